@@ -1,0 +1,9 @@
+//! flexlink: exact equations of motion for flexible manipulators, and the runtime that simulates,
+//! analyses and estimates with them.
+//!
+//! The generator lives in `flexlink-codegen`; this crate holds what runs: evaluation of derived
+//! models, integrators, modal analysis, state space, strain-gauge estimation and the CLI.
+#![forbid(unsafe_code)]
+
+pub mod cli;
+pub use flexlink_codegen as codegen;
