@@ -35,14 +35,23 @@ impl Span {
     pub fn of(span: TokenSpan) -> Span {
         let (start, end) = (span.start(), span.end());
         Span {
-            start: Pos { line: start.line, column: start.column + 1 },
-            end: Pos { line: end.line, column: end.column + 1 },
+            start: Pos {
+                line: start.line,
+                column: start.column + 1,
+            },
+            end: Pos {
+                line: end.line,
+                column: end.column + 1,
+            },
         }
     }
 
     /// The smallest span covering both.
     pub fn join(self, other: Span) -> Span {
-        Span { start: self.start.min(other.start), end: self.end.max(other.end) }
+        Span {
+            start: self.start.min(other.start),
+            end: self.end.max(other.end),
+        }
     }
 }
 
@@ -130,7 +139,10 @@ pub struct ParseError {
 impl ParseError {
     /// Converts syn's error, keeping its location.
     pub fn from_syn(err: &syn::Error) -> ParseError {
-        ParseError { pos: Span::of(err.span()).start, message: err.to_string() }
+        ParseError {
+            pos: Span::of(err.span()).start,
+            message: err.to_string(),
+        }
     }
 }
 
@@ -195,8 +207,10 @@ impl Ast {
     pub fn eval_f64(&self, env: &dyn Fn(&str) -> Option<f64>) -> Result<f64, EvalError> {
         Ok(match &self.kind {
             AstKind::Number(q) => q.to_f64(),
-            AstKind::Name(n) => env(n)
-                .ok_or_else(|| EvalError::UnknownName { name: n.clone(), pos: self.span.start })?,
+            AstKind::Name(n) => env(n).ok_or_else(|| EvalError::UnknownName {
+                name: n.clone(),
+                pos: self.span.start,
+            })?,
             AstKind::Neg(a) => -a.eval_f64(env)?,
             AstKind::Binary(op, a, b) => {
                 let (a, b) = (a.eval_f64(env)?, b.eval_f64(env)?);
@@ -205,20 +219,28 @@ impl Ast {
                     BinOp::Sub => a - b,
                     BinOp::Mul => a * b,
                     BinOp::Div => a / b,
-                    BinOp::Pow if b.fract() == 0.0 && b.abs() <= i32::MAX as f64 => a.powi(b as i32),
+                    BinOp::Pow if b.fract() == 0.0 && b.abs() <= i32::MAX as f64 => {
+                        a.powi(b as i32)
+                    }
                     BinOp::Pow => a.powf(b),
                 }
             }
             AstKind::Call(name, args) => {
-                let values =
-                    args.iter().map(|a| a.eval_f64(env)).collect::<Result<Vec<f64>, _>>()?;
+                let values = args
+                    .iter()
+                    .map(|a| a.eval_f64(env))
+                    .collect::<Result<Vec<f64>, _>>()?;
                 call_f64(name, &values).ok_or_else(|| EvalError::UnknownFunction {
                     name: name.clone(),
                     arity: values.len(),
                     pos: self.span.start,
                 })?
             }
-            AstKind::Vector(_) => return Err(EvalError::VectorValue { pos: self.span.start }),
+            AstKind::Vector(_) => {
+                return Err(EvalError::VectorValue {
+                    pos: self.span.start,
+                })
+            }
         })
     }
 }
@@ -294,7 +316,9 @@ impl Parse for Ast {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let ast = parse_sum(input)?;
         if !input.is_empty() {
-            return Err(input.error("expected an operator `+ - * / ^` or the end of the expression"));
+            return Err(
+                input.error("expected an operator `+ - * / ^` or the end of the expression")
+            );
         }
         Ok(ast)
     }
@@ -308,7 +332,10 @@ pub fn parse_expr(input: ParseStream) -> syn::Result<Ast> {
 
 fn binary(op: BinOp, lhs: Ast, rhs: Ast) -> Ast {
     let span = lhs.span.join(rhs.span);
-    Ast { kind: AstKind::Binary(op, Box::new(lhs), Box::new(rhs)), span }
+    Ast {
+        kind: AstKind::Binary(op, Box::new(lhs), Box::new(rhs)),
+        span,
+    }
 }
 
 fn parse_sum(input: ParseStream) -> syn::Result<Ast> {
@@ -350,7 +377,10 @@ fn parse_unary(input: ParseStream) -> syn::Result<Ast> {
         let minus: Token![-] = input.parse()?;
         let operand = parse_unary(input)?;
         let span = Span::of(minus.span).join(operand.span);
-        return Ok(Ast { kind: AstKind::Neg(Box::new(operand)), span });
+        return Ok(Ast {
+            kind: AstKind::Neg(Box::new(operand)),
+            span,
+        });
     }
     if input.peek(Token![+]) {
         input.parse::<Token![+]>()?;
@@ -382,7 +412,10 @@ fn parse_primary(input: ParseStream) -> syn::Result<Ast> {
         let bracket = syn::bracketed!(content in input);
         let items = parse_list(&content)?;
         let span = Span::of(bracket.span.join());
-        return Ok(Ast { kind: AstKind::Vector(items), span });
+        return Ok(Ast {
+            kind: AstKind::Vector(items),
+            span,
+        });
     }
     if input.peek(Lit) {
         let lit: Lit = input.parse()?;
@@ -398,7 +431,10 @@ fn parse_primary(input: ParseStream) -> syn::Result<Ast> {
             }
         }
         return match value {
-            Some(q) => Ok(Ast { kind: AstKind::Number(q), span }),
+            Some(q) => Ok(Ast {
+                kind: AstKind::Number(q),
+                span,
+            }),
             None => Err(syn::Error::new(lit.span(), "expected a decimal number")),
         };
     }
@@ -411,9 +447,15 @@ fn parse_primary(input: ParseStream) -> syn::Result<Ast> {
             let paren = syn::parenthesized!(content in input);
             let args = parse_list(&content)?;
             span = span.join(Span::of(paren.span.join()));
-            return Ok(Ast { kind: AstKind::Call(name, args), span });
+            return Ok(Ast {
+                kind: AstKind::Call(name, args),
+                span,
+            });
         }
-        return Ok(Ast { kind: AstKind::Name(name), span });
+        return Ok(Ast {
+            kind: AstKind::Name(name),
+            span,
+        });
     }
     Err(input.error("expected a number, a name, `(` or `[`"))
 }
@@ -435,7 +477,10 @@ mod tests {
     use super::*;
 
     fn eval(text: &str) -> f64 {
-        Ast::parse_str(text).unwrap().eval_f64(&|n| if n == "x" { Some(2.0) } else { None }).unwrap()
+        Ast::parse_str(text)
+            .unwrap()
+            .eval_f64(&|n| if n == "x" { Some(2.0) } else { None })
+            .unwrap()
     }
 
     #[test]
@@ -451,10 +496,19 @@ mod tests {
     #[test]
     fn errors_have_positions() {
         let err = Ast::parse_str("3 * (x + )").unwrap_err();
-        assert_eq!(err.pos, Pos { line: 1, column: 10 });
+        assert_eq!(
+            err.pos,
+            Pos {
+                line: 1,
+                column: 10
+            }
+        );
         let err = Ast::parse_str("x y").unwrap_err();
         assert_eq!(err.pos.column, 3);
-        let unknown = Ast::parse_str("x + yy").unwrap().eval_f64(&|_| None).unwrap_err();
+        let unknown = Ast::parse_str("x + yy")
+            .unwrap()
+            .eval_f64(&|_| None)
+            .unwrap_err();
         assert!(unknown.to_string().contains("`x`"));
     }
 
@@ -462,7 +516,10 @@ mod tests {
     fn conditions() {
         let c = Condition::parse_str("x >= 2").unwrap();
         assert!(c.holds(&|_| Some(2.0)).unwrap());
-        assert!(!Condition::parse_str("x < 2").unwrap().holds(&|_| Some(2.0)).unwrap());
+        assert!(!Condition::parse_str("x < 2")
+            .unwrap()
+            .holds(&|_| Some(2.0))
+            .unwrap());
         assert!(Condition::parse_str("x").is_err());
     }
 }

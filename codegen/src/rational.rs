@@ -313,7 +313,10 @@ mod tests {
         assert_eq!(square.checked_div(&big).unwrap(), big);
         let sum = &big + &big;
         assert_eq!(&sum - &big, big);
-        assert_eq!(Rational::integer(i64::MIN).abs(), &Rational::integer(i64::MAX) + &Rational::ONE);
+        assert_eq!(
+            Rational::integer(i64::MIN).abs(),
+            &Rational::integer(i64::MAX) + &Rational::ONE
+        );
     }
 
     #[test]

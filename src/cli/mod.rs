@@ -25,8 +25,8 @@ enum Command {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Expand { expression } => flexlink_codegen::Ast::parse_str(&expression)
-            .map(|e| println!("{e:?}"))
+        Command::Expand { expression } => flexlink_codegen::Expr::parse(&expression)
+            .map(|e| println!("{e}"))
             .map_err(|e| e.to_string()),
     };
     match result {

@@ -1,0 +1,217 @@
+//! Exact calculus on canonical expressions: partial and total time derivatives, definite
+//! integrals over a spatial variable, substitution.
+
+use std::collections::BTreeMap;
+
+use crate::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use crate::rational::Rational;
+
+/// A time-dependent coordinate with the symbols that stand for its first two derivatives.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TimeCoordinate {
+    /// The coordinate, e.g. `theta`.
+    pub position: Name,
+    /// Its velocity symbol, e.g. `theta_dot`.
+    pub velocity: Name,
+    /// Its acceleration symbol, e.g. `theta_ddot`.
+    pub acceleration: Name,
+}
+
+impl TimeCoordinate {
+    /// The coordinate `name` with velocity `name_dot` and acceleration `name_ddot`.
+    pub fn named(name: &str) -> TimeCoordinate {
+        TimeCoordinate {
+            position: name.into(),
+            velocity: format!("{name}_dot").into(),
+            acceleration: format!("{name}_ddot").into(),
+        }
+    }
+}
+
+impl Expr {
+    /// The partial derivative with respect to the symbol `name`.
+    pub fn diff(&self, name: &str) -> Expr {
+        let mut out = Expr::zero();
+        for (m, c) in self.terms() {
+            for (atom, e) in m.factors() {
+                if &**atom.name() != name {
+                    continue;
+                }
+                let rest = m.with_exponent(atom, e - 1);
+                match atom {
+                    Atom::Symbol(_) => out.add_term(rest, c * &Rational::integer(*e as i64)),
+                    Atom::Sin(n) => {
+                        // d/ds sin^e = e sin^(e-1) cos
+                        let with_cos = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), 1));
+                        out.add_term(with_cos, c * &Rational::integer(*e as i64));
+                    }
+                    Atom::Cos(n) => {
+                        // canonical cos powers are 1: d/ds cos = -sin
+                        let with_sin = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), 1));
+                        out.add_term(with_sin, -&(c * &Rational::integer(*e as i64)));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The total time derivative by the chain rule, `sum_i dE/dq_i q_i' + dE/dq_i' q_i''`, for
+    /// the given coordinates; every other symbol is constant in time.
+    pub fn time_derivative(&self, coordinates: &[TimeCoordinate]) -> Expr {
+        let mut out = Expr::zero();
+        for c in coordinates {
+            out += &(&self.diff(&c.position) * &Expr::symbol(&c.velocity));
+            out += &(&self.diff(&c.velocity) * &Expr::symbol(&c.acceleration));
+        }
+        out
+    }
+
+    /// The exact definite integral over `variable` from `lower` to `upper`.
+    ///
+    /// Every term must be a polynomial in `variable` (non-negative powers, not inside sin/cos);
+    /// otherwise the error names the term.
+    pub fn integrate(
+        &self,
+        variable: &str,
+        lower: &Expr,
+        upper: &Expr,
+    ) -> Result<Expr, AlgebraError> {
+        let atom = Atom::Symbol(variable.into());
+        // Group by power of the variable so each antiderivative bound is computed once.
+        let mut by_power: BTreeMap<i32, Expr> = BTreeMap::new();
+        for (m, c) in self.terms() {
+            let non_polynomial = m
+                .factors()
+                .iter()
+                .any(|(a, e)| (a.is_trig() && &**a.name() == variable) || (*a == atom && *e < 0));
+            if non_polynomial {
+                return Err(AlgebraError::NonPolynomialIntegrand {
+                    variable: variable.to_string(),
+                    term: Expr::monomial(m.clone(), c.clone()).to_string(),
+                });
+            }
+            let n = m.exponent(&atom);
+            by_power
+                .entry(n)
+                .or_default()
+                .add_term(m.with_exponent(&atom, 0), c.clone());
+        }
+        let mut out = Expr::zero();
+        let (mut upper_pow, mut lower_pow) = (Expr::int(1), Expr::int(1));
+        let mut power = 0;
+        for (n, coefficient) in by_power {
+            while power < n + 1 {
+                upper_pow = &upper_pow * upper;
+                lower_pow = &lower_pow * lower;
+                power += 1;
+            }
+            let scale = Rational::new(1, n as i64 + 1).ok_or(AlgebraError::DivisionByZero)?;
+            let bounds = (&upper_pow - &lower_pow).scale(&scale);
+            out += &(&coefficient * &bounds);
+        }
+        Ok(out)
+    }
+
+    /// Replaces the symbol `name` by `replacement` everywhere.
+    ///
+    /// Inside sin/cos only a single symbol (a rename) or zero can be substituted; a negative
+    /// power of `name` needs a monomial replacement.
+    pub fn subs(&self, name: &str, replacement: &Expr) -> Result<Expr, AlgebraError> {
+        if !self.depends_on(name) {
+            return Ok(self.clone());
+        }
+        let renamed = replacement.as_symbol().cloned();
+        let is_zero = replacement.is_zero();
+        let mut powers: BTreeMap<i32, Expr> = BTreeMap::new();
+        let mut out = Expr::zero();
+        for (m, c) in self.terms() {
+            let mut term = Expr::monomial(Monomial::one(), c.clone());
+            let mut rest = Monomial::one();
+            for (atom, e) in m.factors() {
+                if &**atom.name() != name {
+                    rest = rest.mul(&Monomial::atom(atom.clone(), *e));
+                    continue;
+                }
+                match (atom, &renamed) {
+                    (Atom::Symbol(_), _) => {
+                        if !powers.contains_key(e) {
+                            powers.insert(*e, replacement.pow(*e)?);
+                        }
+                        term = &term * &powers[e];
+                    }
+                    (Atom::Sin(_), Some(n)) => {
+                        rest = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), *e))
+                    }
+                    (Atom::Cos(_), Some(n)) => {
+                        rest = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), *e))
+                    }
+                    (Atom::Sin(_), None) if is_zero => term = Expr::zero(),
+                    (Atom::Cos(_), None) if is_zero => {}
+                    (_, None) => {
+                        return Err(AlgebraError::SubstitutionIntoTrig {
+                            symbol: name.to_string(),
+                            replacement: replacement.to_string(),
+                        })
+                    }
+                }
+            }
+            out += &term.mul_term(&rest, &Rational::ONE);
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn e(text: &str) -> Expr {
+        Expr::parse(text).unwrap()
+    }
+
+    #[test]
+    fn derivatives_of_trig_and_powers() {
+        assert_eq!(e("x^3*sin(t)").diff("x"), e("3*x^2*sin(t)"));
+        assert_eq!(e("sin(t)^2").diff("t"), e("2*sin(t)*cos(t)"));
+        assert_eq!(e("cos(t)").diff("t"), e("-sin(t)"));
+        assert_eq!(e("x^-2").diff("x"), e("-2*x^-3"));
+        let theta = TimeCoordinate::named("theta");
+        assert_eq!(
+            e("sin(theta)").time_derivative(std::slice::from_ref(&theta)),
+            e("cos(theta)*theta_dot")
+        );
+        assert_eq!(
+            e("theta_dot^2").time_derivative(&[theta]),
+            e("2*theta_dot*theta_ddot")
+        );
+    }
+
+    #[test]
+    fn integrals_with_symbolic_bounds() {
+        assert_eq!(
+            e("x^2").integrate("x", &e("0"), &e("l")).unwrap(),
+            e("1/3*l^3")
+        );
+        assert_eq!(
+            e("a*x + 1").integrate("x", &e("0"), &e("u")).unwrap(),
+            e("1/2*a*u^2 + u")
+        );
+        assert_eq!(e("7").integrate("x", &e("1"), &e("3")).unwrap(), e("14"));
+        let err = e("sin(x)").integrate("x", &e("0"), &e("l")).unwrap_err();
+        assert!(err.to_string().contains("`sin(x)`"), "{err}");
+        assert!(e("x^-1").integrate("x", &e("0"), &e("l")).is_err());
+    }
+
+    #[test]
+    fn substitution() {
+        assert_eq!(
+            e("x^2*y").subs("x", &e("a + 1")).unwrap(),
+            e("a^2*y + 2*a*y + y")
+        );
+        assert_eq!(e("sin(x)*x").subs("x", &e("u")).unwrap(), e("sin(u)*u"));
+        assert_eq!(e("cos(x) + sin(x)").subs("x", &e("0")).unwrap(), e("1"));
+        assert!(e("sin(x)").subs("x", &e("2*u")).is_err());
+        assert!(e("x^-1").subs("x", &e("a + b")).is_err());
+    }
+}

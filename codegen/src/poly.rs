@@ -1,0 +1,646 @@
+//! The canonical expression: a sparse Laurent polynomial with exact rational coefficients over
+//! atoms (symbols, `sin(s)`, `cos(s)`).
+//!
+//! Canonical means equal expressions are structurally equal: terms are kept in a `BTreeMap`
+//! keyed by sorted monomials, zero coefficients never stored, and `cos(s)^2` always rewritten as
+//! `1 - sin(s)^2`, so `sin(t)^2 + cos(t)^2` is exactly `1`. Negative exponents exist only for
+//! plain symbols (parameters such as `1/l`); that is all a Lagrangian of beams needs.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::sync::Arc;
+
+use crate::rational::Rational;
+
+/// A shared, cheaply cloned name.
+pub type Name = Arc<str>;
+
+/// A factor of a monomial.
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
+pub enum Atom {
+    /// A symbol: a parameter, coordinate, velocity, input or spatial variable.
+    Symbol(Name),
+    /// `sin(symbol)`.
+    Sin(Name),
+    /// `cos(symbol)`; never raised above the first power in canonical form.
+    Cos(Name),
+}
+
+impl Atom {
+    /// The symbol this atom depends on.
+    pub fn name(&self) -> &Name {
+        match self {
+            Atom::Symbol(n) | Atom::Sin(n) | Atom::Cos(n) => n,
+        }
+    }
+
+    fn rank(&self) -> u8 {
+        match self {
+            Atom::Symbol(_) => 0,
+            Atom::Sin(_) => 1,
+            Atom::Cos(_) => 2,
+        }
+    }
+
+    /// True for `sin` and `cos` atoms.
+    pub fn is_trig(&self) -> bool {
+        !matches!(self, Atom::Symbol(_))
+    }
+}
+
+impl Ord for Atom {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.name()
+            .cmp(other.name())
+            .then(self.rank().cmp(&other.rank()))
+    }
+}
+
+impl PartialOrd for Atom {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl fmt::Display for Atom {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Atom::Symbol(n) => write!(f, "{n}"),
+            Atom::Sin(n) => write!(f, "sin({n})"),
+            Atom::Cos(n) => write!(f, "cos({n})"),
+        }
+    }
+}
+
+/// A product of atoms raised to non-zero integer powers, sorted by atom.
+#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Debug, Default)]
+pub struct Monomial(Vec<(Atom, i32)>);
+
+impl Monomial {
+    /// The empty product, 1.
+    pub fn one() -> Monomial {
+        Monomial(Vec::new())
+    }
+
+    /// A single atom to a power (the power must not be zero).
+    pub fn atom(atom: Atom, exponent: i32) -> Monomial {
+        if exponent == 0 {
+            Monomial::one()
+        } else {
+            Monomial(vec![(atom, exponent)])
+        }
+    }
+
+    /// The factors in canonical order.
+    pub fn factors(&self) -> &[(Atom, i32)] {
+        &self.0
+    }
+
+    /// True for the empty product.
+    pub fn is_one(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// The exponent of `atom` (zero when absent).
+    pub fn exponent(&self, atom: &Atom) -> i32 {
+        self.0
+            .binary_search_by(|(a, _)| a.cmp(atom))
+            .map(|i| self.0[i].1)
+            .unwrap_or(0)
+    }
+
+    /// The exponent of the plain symbol `name`.
+    pub fn degree_in(&self, name: &str) -> i32 {
+        self.0
+            .iter()
+            .find(|(a, _)| matches!(a, Atom::Symbol(n) if &**n == name))
+            .map(|(_, e)| *e)
+            .unwrap_or(0)
+    }
+
+    /// True when any factor depends on `name` (plainly or through sin/cos).
+    pub fn mentions(&self, name: &str) -> bool {
+        self.0.iter().any(|(a, _)| &**a.name() == name)
+    }
+
+    /// The product of two monomials (exponents added); may hold `cos` powers above one, which
+    /// `Expr::add_term` reduces.
+    pub fn mul(&self, other: &Monomial) -> Monomial {
+        let (a, b) = (&self.0, &other.0);
+        let mut out = Vec::with_capacity(a.len() + b.len());
+        let (mut i, mut j) = (0, 0);
+        while i < a.len() && j < b.len() {
+            match a[i].0.cmp(&b[j].0) {
+                std::cmp::Ordering::Less => {
+                    out.push(a[i].clone());
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    out.push(b[j].clone());
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let e = a[i].1 + b[j].1;
+                    if e != 0 {
+                        out.push((a[i].0.clone(), e));
+                    }
+                    i += 1;
+                    j += 1;
+                }
+            }
+        }
+        out.extend_from_slice(&a[i..]);
+        out.extend_from_slice(&b[j..]);
+        Monomial(out)
+    }
+
+    /// This monomial with the factor of `atom` set to `exponent` (removed when zero).
+    pub fn with_exponent(&self, atom: &Atom, exponent: i32) -> Monomial {
+        let mut v = self.0.clone();
+        match v.binary_search_by(|(a, _)| a.cmp(atom)) {
+            Ok(i) if exponent == 0 => {
+                v.remove(i);
+            }
+            Ok(i) => v[i].1 = exponent,
+            Err(_) if exponent == 0 => {}
+            Err(i) => v.insert(i, (atom.clone(), exponent)),
+        }
+        Monomial(v)
+    }
+
+    /// The total degree in the plain symbols accepted by `filter`.
+    pub fn degree_where(&self, filter: impl Fn(&str) -> bool) -> i32 {
+        self.0
+            .iter()
+            .filter(|(a, _)| matches!(a, Atom::Symbol(n) if filter(n)))
+            .map(|(_, e)| *e)
+            .sum()
+    }
+}
+
+/// What went wrong in an algebraic operation; the message names the offending term.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum AlgebraError {
+    /// Division by a sum: the canonical form holds polynomials, not rational functions.
+    #[error(
+        "cannot divide by `{divisor}`: only monomials in symbols (such as `2*l^2`) can be divisors"
+    )]
+    NonMonomialDivisor {
+        /// The divisor, printed.
+        divisor: String,
+    },
+    /// Division by zero, or a negative power of zero.
+    #[error("division by zero")]
+    DivisionByZero,
+    /// A power whose exponent is not a (small) integer constant.
+    #[error("exponent `{exponent}` must be an integer constant")]
+    NonIntegerExponent {
+        /// The exponent, printed.
+        exponent: String,
+    },
+    /// `sin`/`cos` of something other than a single symbol.
+    #[error("`{function}({argument})`: sin and cos take a single symbol")]
+    TrigArgument {
+        /// `sin` or `cos`.
+        function: String,
+        /// The argument, printed.
+        argument: String,
+    },
+    /// An integrand that is not polynomial in the integration variable.
+    #[error("term `{term}` is not polynomial in `{variable}`, so it cannot be integrated exactly")]
+    NonPolynomialIntegrand {
+        /// The variable of integration.
+        variable: String,
+        /// The offending term, printed.
+        term: String,
+    },
+    /// Substituting an expression for a symbol that appears inside sin or cos.
+    #[error("cannot substitute `{replacement}` for `{symbol}` inside sin/cos (only a single symbol or 0)")]
+    SubstitutionIntoTrig {
+        /// The symbol replaced.
+        symbol: String,
+        /// The replacement, printed.
+        replacement: String,
+    },
+    /// A symbol with no value at evaluation time.
+    #[error("no value for symbol `{name}`")]
+    Unbound {
+        /// The symbol.
+        name: String,
+    },
+}
+
+/// An exact expression in canonical form.
+#[derive(Clone, PartialEq, Eq, Hash, Default, PartialOrd, Ord)]
+pub struct Expr {
+    terms: BTreeMap<Monomial, Rational>,
+}
+
+impl Expr {
+    /// 0.
+    pub fn zero() -> Expr {
+        Expr::default()
+    }
+
+    /// A rational constant.
+    pub fn constant(value: Rational) -> Expr {
+        let mut e = Expr::zero();
+        e.add_term(Monomial::one(), value);
+        e
+    }
+
+    /// An integer constant.
+    pub fn int(value: i64) -> Expr {
+        Expr::constant(Rational::integer(value))
+    }
+
+    /// A symbol.
+    pub fn symbol(name: &str) -> Expr {
+        Expr::monomial(Monomial::atom(Atom::Symbol(name.into()), 1), Rational::ONE)
+    }
+
+    /// `sin(name)`.
+    pub fn sin(name: &str) -> Expr {
+        Expr::monomial(Monomial::atom(Atom::Sin(name.into()), 1), Rational::ONE)
+    }
+
+    /// `cos(name)`.
+    pub fn cos(name: &str) -> Expr {
+        Expr::monomial(Monomial::atom(Atom::Cos(name.into()), 1), Rational::ONE)
+    }
+
+    /// `coefficient * monomial`, normalised.
+    pub fn monomial(monomial: Monomial, coefficient: Rational) -> Expr {
+        let mut e = Expr::zero();
+        e.add_term(monomial, coefficient);
+        e
+    }
+
+    /// The terms in canonical order.
+    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, &Rational)> {
+        self.terms.iter()
+    }
+
+    /// Number of terms.
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    /// True for exactly zero.
+    pub fn is_zero(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// True for an empty expression (zero).
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// The value when the expression is a constant.
+    pub fn as_constant(&self) -> Option<Rational> {
+        match self.terms.len() {
+            0 => Some(Rational::ZERO),
+            1 => self.terms.get(&Monomial::one()).cloned(),
+            _ => None,
+        }
+    }
+
+    /// The single term, when there is exactly one.
+    pub fn as_monomial(&self) -> Option<(&Monomial, &Rational)> {
+        if self.terms.len() == 1 {
+            self.terms.iter().next()
+        } else {
+            None
+        }
+    }
+
+    /// The name when the expression is exactly one symbol.
+    pub fn as_symbol(&self) -> Option<&Name> {
+        match self.as_monomial() {
+            Some((m, c)) if c.is_one() => match m.factors() {
+                [(Atom::Symbol(n), 1)] => Some(n),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// Adds `coefficient * monomial`, rewriting `cos^k` with `k >= 2` through `1 - sin^2`.
+    pub fn add_term(&mut self, monomial: Monomial, coefficient: Rational) {
+        if coefficient.is_zero() {
+            return;
+        }
+        if let Some((atom, e)) = monomial
+            .factors()
+            .iter()
+            .find(|(a, e)| matches!(a, Atom::Cos(_)) && *e >= 2)
+        {
+            let lowered = monomial.with_exponent(atom, e - 2);
+            let sin = Atom::Sin(atom.name().clone());
+            let with_sin = lowered.mul(&Monomial::atom(sin, 2));
+            self.add_term(lowered, coefficient.clone());
+            self.add_term(with_sin, -coefficient);
+            return;
+        }
+        use std::collections::btree_map::Entry;
+        match self.terms.entry(monomial) {
+            Entry::Vacant(v) => {
+                v.insert(coefficient);
+            }
+            Entry::Occupied(mut o) => {
+                let sum = o.get() + &coefficient;
+                if sum.is_zero() {
+                    o.remove();
+                } else {
+                    *o.get_mut() = sum;
+                }
+            }
+        }
+    }
+
+    /// Every coefficient multiplied by `factor`.
+    pub fn scale(&self, factor: &Rational) -> Expr {
+        if factor.is_zero() {
+            return Expr::zero();
+        }
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .map(|(m, c)| (m.clone(), c * factor))
+                .collect(),
+        }
+    }
+
+    /// Multiplication by one term.
+    pub fn mul_term(&self, monomial: &Monomial, coefficient: &Rational) -> Expr {
+        let mut out = Expr::zero();
+        for (m, c) in &self.terms {
+            out.add_term(m.mul(monomial), c * coefficient);
+        }
+        out
+    }
+
+    /// `self ^ exponent`; negative exponents only for a monomial free of sin/cos.
+    pub fn pow(&self, exponent: i32) -> Result<Expr, AlgebraError> {
+        if exponent < 0 {
+            let inverse = self.reciprocal()?;
+            return inverse.pow(-exponent);
+        }
+        let mut result = Expr::int(1);
+        let mut square = self.clone();
+        let mut e = exponent as u32;
+        while e > 0 {
+            if e & 1 == 1 {
+                result = &result * &square;
+            }
+            e >>= 1;
+            if e > 0 {
+                square = &square * &square;
+            }
+        }
+        Ok(result)
+    }
+
+    /// `1 / self` for a non-zero monomial free of sin and cos.
+    pub fn reciprocal(&self) -> Result<Expr, AlgebraError> {
+        if self.is_zero() {
+            return Err(AlgebraError::DivisionByZero);
+        }
+        let not_monomial = || AlgebraError::NonMonomialDivisor {
+            divisor: self.to_string(),
+        };
+        let (m, c) = self.as_monomial().ok_or_else(not_monomial)?;
+        if m.factors().iter().any(|(a, _)| a.is_trig()) {
+            return Err(not_monomial());
+        }
+        let inverse = Monomial(m.factors().iter().map(|(a, e)| (a.clone(), -e)).collect());
+        let c = c.recip().ok_or(AlgebraError::DivisionByZero)?;
+        Ok(Expr::monomial(inverse, c))
+    }
+
+    /// `self / divisor` for a monomial divisor.
+    pub fn div(&self, divisor: &Expr) -> Result<Expr, AlgebraError> {
+        Ok(self * &divisor.reciprocal()?)
+    }
+
+    /// The names of every symbol the expression depends on, sorted.
+    pub fn symbols(&self) -> std::collections::BTreeSet<Name> {
+        self.terms
+            .keys()
+            .flat_map(|m| m.factors().iter().map(|(a, _)| a.name().clone()))
+            .collect()
+    }
+
+    /// True when any term depends on `name`.
+    pub fn depends_on(&self, name: &str) -> bool {
+        self.terms.keys().any(|m| m.mentions(name))
+    }
+
+    /// The terms whose monomials satisfy `keep`.
+    pub fn filter_terms(&self, keep: impl Fn(&Monomial) -> bool) -> Expr {
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .filter(|(m, _)| keep(m))
+                .map(|(m, c)| (m.clone(), c.clone()))
+                .collect(),
+        }
+    }
+
+    /// The coefficient of `name^power`: the terms with exactly that power, with it divided out.
+    pub fn coefficient(&self, name: &str, power: i32) -> Expr {
+        let atom = Atom::Symbol(name.into());
+        let mut out = Expr::zero();
+        for (m, c) in &self.terms {
+            if m.degree_in(name) == power {
+                out.add_term(m.with_exponent(&atom, 0), c.clone());
+            }
+        }
+        out
+    }
+
+    /// Drops every term of total degree above `order` in the symbols `small`.
+    pub fn truncate(&self, small: &[&str], order: i32) -> Expr {
+        self.filter_terms(|m| m.degree_where(|n| small.contains(&n)) <= order)
+    }
+
+    /// Numeric value, looking symbols up in `env`.
+    pub fn eval(&self, env: &dyn Fn(&str) -> Option<f64>) -> Result<f64, AlgebraError> {
+        let mut sum = 0.0;
+        for (m, c) in &self.terms {
+            let mut product = c.to_f64();
+            for (atom, e) in m.factors() {
+                let name = atom.name();
+                let x = env(name).ok_or_else(|| AlgebraError::Unbound {
+                    name: name.to_string(),
+                })?;
+                let base = match atom {
+                    Atom::Symbol(_) => x,
+                    Atom::Sin(_) => x.sin(),
+                    Atom::Cos(_) => x.cos(),
+                };
+                product *= base.powi(*e);
+            }
+            sum += product;
+        }
+        Ok(sum)
+    }
+}
+
+impl From<Rational> for Expr {
+    fn from(value: Rational) -> Self {
+        Expr::constant(value)
+    }
+}
+
+impl std::ops::Add for &Expr {
+    type Output = Expr;
+    fn add(self, rhs: &Expr) -> Expr {
+        let (big, small) = if self.len() >= rhs.len() {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        let mut out = big.clone();
+        for (m, c) in &small.terms {
+            out.add_term(m.clone(), c.clone());
+        }
+        out
+    }
+}
+
+impl std::ops::Sub for &Expr {
+    type Output = Expr;
+    fn sub(self, rhs: &Expr) -> Expr {
+        let mut out = self.clone();
+        for (m, c) in &rhs.terms {
+            out.add_term(m.clone(), -c);
+        }
+        out
+    }
+}
+
+impl std::ops::Neg for &Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        Expr {
+            terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect(),
+        }
+    }
+}
+
+impl std::ops::Mul for &Expr {
+    type Output = Expr;
+    fn mul(self, rhs: &Expr) -> Expr {
+        let mut out = Expr::zero();
+        for (ma, ca) in &self.terms {
+            for (mb, cb) in &rhs.terms {
+                out.add_term(ma.mul(mb), ca * cb);
+            }
+        }
+        out
+    }
+}
+
+macro_rules! owned_ops {
+    ($($trait:ident $method:ident),*) => {$(
+        impl std::ops::$trait for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                std::ops::$trait::$method(&self, &rhs)
+            }
+        }
+        impl std::ops::$trait<&Expr> for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: &Expr) -> Expr {
+                std::ops::$trait::$method(&self, rhs)
+            }
+        }
+    )*};
+}
+owned_ops!(Add add, Sub sub, Mul mul);
+
+impl std::ops::Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        -&self
+    }
+}
+
+impl std::ops::AddAssign<&Expr> for Expr {
+    fn add_assign(&mut self, rhs: &Expr) {
+        for (m, c) in &rhs.terms {
+            self.add_term(m.clone(), c.clone());
+        }
+    }
+}
+
+impl std::ops::SubAssign<&Expr> for Expr {
+    fn sub_assign(&mut self, rhs: &Expr) {
+        for (m, c) in &rhs.terms {
+            self.add_term(m.clone(), -c);
+        }
+    }
+}
+
+impl std::iter::Sum for Expr {
+    fn sum<I: Iterator<Item = Expr>>(iter: I) -> Expr {
+        let mut total = Expr::zero();
+        for e in iter {
+            total += &e;
+        }
+        total
+    }
+}
+
+impl fmt::Display for Monomial {
+    /// `x^2*sin(t)`; the empty monomial prints as `1`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_empty() {
+            return write!(f, "1");
+        }
+        for (i, (atom, e)) in self.0.iter().enumerate() {
+            if i > 0 {
+                write!(f, "*")?;
+            }
+            match e {
+                1 => write!(f, "{atom}")?,
+                _ => write!(f, "{atom}^{e}")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for Expr {
+    /// A math-like form that `Expr::parse` reads back to the same expression.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.terms.is_empty() {
+            return write!(f, "0");
+        }
+        // Highest monomials first, constants last: `x^2 + 2*x + 1`.
+        for (i, (m, c)) in self.terms.iter().rev().enumerate() {
+            let magnitude = c.abs();
+            match (i, c.is_negative()) {
+                (0, true) => write!(f, "-")?,
+                (0, false) => {}
+                (_, true) => write!(f, " - ")?,
+                (_, false) => write!(f, " + ")?,
+            }
+            match (m.is_one(), magnitude.is_one()) {
+                (true, _) => write!(f, "{magnitude}")?,
+                (false, true) => write!(f, "{m}")?,
+                (false, false) => write!(f, "{magnitude}*{m}")?,
+            }
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Debug for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Expr({self})")
+    }
+}
