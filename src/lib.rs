@@ -6,4 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod cli;
+pub mod dynamics;
+pub mod integrate;
+pub mod model;
 pub use flexlink_codegen as codegen;

@@ -1,0 +1,107 @@
+//! No integrator allocates inside a step: a counting global allocator watches the heap while
+//! each method advances hand-written models (the allocator counts this thread only, so the
+//! test harness's own threads cannot disturb it).
+
+#[path = "simulate/models.rs"]
+mod models;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use flexlink::dynamics::{Dynamics, SecondOrderSystem};
+use flexlink::integrate::{Dopri5, Hht, Rk4, State, Stepper};
+use models::{BeadBar, Cantilever};
+use nalgebra::{SVector, Vector2};
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+// SAFETY: forwards to the system allocator unchanged; only counts calls.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> u64 {
+    ALLOCATIONS.with(|c| c.get())
+}
+
+/// Steps until `t_end` and returns the heap allocations made meanwhile, and the steps taken.
+fn count<const N: usize, S: SecondOrderSystem<N>, I: Stepper<N>>(
+    st: &mut I,
+    sys: &mut S,
+    t_end: f64,
+) -> (u64, u64) {
+    st.step(sys, t_end).expect("first step"); // warm-up outside the count
+    let before = allocations();
+    while st.state().t < t_end {
+        st.step(sys, t_end).expect("step");
+        let _ = st.interpolate(st.state().t);
+    }
+    (
+        allocations() - before,
+        st.stats().accepted + st.stats().rejected,
+    )
+}
+
+#[test]
+fn steps_do_not_allocate() {
+    // A driven bead on a bar: torque and axial force laws read the state.
+    let bar = BeadBar::new(0.05, 0.2);
+    let law = |t: f64, q: &SVector<f64, 2>, qd: &SVector<f64, 2>, out: &mut [f64]| {
+        out[0] = -2.0 * (q[1] - 1.0) - 0.5 * qd[1] + 0.1 * t.sin();
+        out[1] = -5.0 * (q[0] - 0.4);
+    };
+    let start = State::new(0.0, Vector2::new(0.3, 0.0), Vector2::new(0.0, 0.0));
+    let mut sys = Dynamics::new(&bar, law);
+
+    let (n, steps) = count(&mut Rk4::new(start, 1e-3).unwrap(), &mut sys, 2.0);
+    assert!(steps > 1000);
+    assert_eq!(n, 0, "rk4 allocated {n} times in {steps} steps");
+
+    let mut dp = Dopri5::new(start, 1e-10, 1e-12, None).unwrap();
+    let (n, steps) = count(&mut dp, &mut sys, 2.0);
+    assert!(steps > 20);
+    assert_eq!(n, 0, "dopri5 allocated {n} times in {steps} steps");
+
+    let (n, steps) = count(
+        &mut Hht::new(start, 1e-2, -0.1, 1e-10, 1e-12).unwrap(),
+        &mut sys,
+        2.0,
+    );
+    assert!(steps > 100);
+    assert_eq!(n, 0, "hht allocated {n} times in {steps} steps");
+
+    let beam = Cantilever::new(0.5, 20.0, 1.0);
+    let mut sys = Dynamics::new(
+        &beam,
+        |_: f64, _: &SVector<f64, 2>, _: &SVector<f64, 2>, _: &mut [f64]| {},
+    );
+    let start = State::new(0.0, Vector2::new(0.01, 0.0), Vector2::zeros());
+    let (n, _) = count(
+        &mut Hht::new(start, 1e-3, 0.0, 1e-12, 1e-15).unwrap(),
+        &mut sys,
+        1.0,
+    );
+    assert_eq!(n, 0, "hht on the cantilever allocated {n} times");
+
+    // The counter does see allocations (the test can fail).
+    let before = allocations();
+    let v: Vec<u64> = (0..64).collect();
+    assert!(allocations() > before && v.len() == 64);
+}
