@@ -91,6 +91,8 @@ pub enum AstKind {
     Call(String, Vec<Ast>),
     /// `[a, b, ...]`, a column vector.
     Vector(Vec<Ast>),
+    /// `v[i]`, a component of a vector (counted from 0).
+    Index(Box<Ast>, Box<Ast>),
 }
 
 /// An expression with its location.
@@ -200,6 +202,10 @@ impl Ast {
             AstKind::Call(_, args) | AstKind::Vector(args) => {
                 args.iter().for_each(|a| a.collect_names(out));
             }
+            AstKind::Index(v, i) => {
+                v.collect_names(out);
+                i.collect_names(out);
+            }
         }
     }
 
@@ -236,7 +242,7 @@ impl Ast {
                     pos: self.span.start,
                 })?
             }
-            AstKind::Vector(_) => {
+            AstKind::Vector(_) | AstKind::Index(..) => {
                 return Err(EvalError::VectorValue {
                     pos: self.span.start,
                 })
@@ -390,7 +396,17 @@ fn parse_unary(input: ParseStream) -> syn::Result<Ast> {
 }
 
 fn parse_power(input: ParseStream) -> syn::Result<Ast> {
-    let base = parse_primary(input)?;
+    let mut base = parse_primary(input)?;
+    while input.peek(syn::token::Bracket) {
+        let content;
+        let bracket = syn::bracketed!(content in input);
+        let index: Ast = content.parse()?;
+        let span = base.span.join(Span::of(bracket.span.join()));
+        base = Ast {
+            kind: AstKind::Index(Box::new(base), Box::new(index)),
+            span,
+        };
+    }
     if input.peek(Token![^]) && !input.peek(Token![^=]) {
         input.parse::<Token![^]>()?;
         // Right-associative, and the exponent may carry its own sign: `l^-1`, `x^2^3`.

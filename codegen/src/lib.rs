@@ -1,17 +1,30 @@
 //! flexlink-codegen: the exact symbolic engine, the model language, the Euler-Lagrange
 //! derivation and the Rust emitter.
+//!
+//! The phases, each a module: `rational` and `poly` (exact arithmetic in canonical form),
+//! `calculus` (derivatives, integrals, substitution), `ast` and `text` (expression syntax),
+//! `parse` and `sema` (model files), `mechanics` (Euler-Lagrange), `diagnostic` (errors with
+//! locations).
 #![forbid(unsafe_code)]
 
 mod ast;
 mod calculus;
+mod diagnostic;
+mod mechanics;
+mod parse;
 mod poly;
 mod rational;
+mod sema;
 mod text;
 
 pub use ast::{
     parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
 };
 pub use calculus::TimeCoordinate;
+pub use diagnostic::{Diagnostic, Diagnostics};
+pub use mechanics::EquationsOfMotion;
+pub use parse::{Declaration, Item, ModelFile, Named};
 pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use rational::Rational;
+pub use sema::Model;
 pub use text::ExprError;

@@ -65,22 +65,22 @@ impl Expr {
                     BinOp::Pow => unreachable_pow(),
                 }
             }
-            AstKind::Call(name, args) => {
-                match (name.as_str(), args.as_slice()) {
-                    ("sin" | "cos", [arg]) => {
-                        let inner = Expr::from_ast(arg)?;
-                        trig(name, &inner).map_err(at)?
-                    }
-                    _ => return Err(ExprError::Unsupported {
+            AstKind::Call(name, args) => match (name.as_str(), args.as_slice()) {
+                ("sin" | "cos", [arg]) => {
+                    let inner = Expr::from_ast(arg)?;
+                    trig(name, &inner).map_err(at)?
+                }
+                _ => {
+                    return Err(ExprError::Unsupported {
                         pos: ast.span.start,
                         message: format!(
                             "unknown function `{name}` with {} argument(s); known: sin(s), cos(s)",
                             args.len()
                         ),
-                    }),
+                    })
                 }
-            }
-            AstKind::Vector(_) => {
+            },
+            AstKind::Vector(_) | AstKind::Index(..) => {
                 return Err(ExprError::Unsupported {
                     pos: ast.span.start,
                     message: "a vector cannot be used as a number here".into(),

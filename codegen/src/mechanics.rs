@@ -1,0 +1,175 @@
+//! Euler-Lagrange equations in the seed's form `M(q) q'' + K q = r(q, q', inputs)`.
+//!
+//! With `p_i = dT/dq'_i`: `M_ij = dp_i/dq'_j` (the Hessian of T in the velocities, symmetric by
+//! construction); `K_ij` is the part of `d^2 V / dq_i dq_j` free of every coordinate (the elastic
+//! stiffness); and `r_i = Q_i - sum_k dp_i/dq_k q'_k + dT/dq_i - dV/dq_i + sum_j K_ij q_j` is the
+//! rest, so that `d/dt p_i - dT/dq_i + dV/dq_i = Q_i` holds exactly.
+
+use crate::calculus::TimeCoordinate;
+use crate::diagnostic::Diagnostics;
+use crate::parse::Declaration;
+use crate::poly::Expr;
+use crate::sema::Model;
+
+/// The derived equations of motion of one model; immutable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EquationsOfMotion {
+    /// The model's name.
+    pub name: String,
+    /// The model's documentation.
+    pub doc: Option<String>,
+    /// Parameters in declaration order.
+    pub parameters: Vec<Declaration>,
+    /// Coordinates in declaration order; rows and columns of M and K follow it.
+    pub coordinates: Vec<Declaration>,
+    /// Inputs with the coordinate index each acts on.
+    pub inputs: Vec<(Declaration, usize)>,
+    /// Mass matrix M(q), symmetric.
+    pub mass: Vec<Vec<Expr>>,
+    /// Constant stiffness K.
+    pub stiffness: Vec<Vec<Expr>>,
+    /// Right-hand side r(q, q', inputs).
+    pub rhs: Vec<Expr>,
+    /// Kinetic energy T.
+    pub kinetic: Expr,
+    /// Potential energy V.
+    pub potential: Expr,
+    /// Generalized forces Q (inputs and `force` items), already part of `rhs`.
+    pub forces: Vec<Expr>,
+    /// Named outputs.
+    pub outputs: Vec<(Declaration, Expr)>,
+    /// The truncation applied to M and r, if any.
+    pub truncation: Option<(Vec<String>, i32)>,
+}
+
+impl EquationsOfMotion {
+    /// Parses, checks and derives a model from its text in one call.
+    pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
+        Ok(EquationsOfMotion::derive(&Model::from_source(text)?))
+    }
+
+    /// Derives the equations of a checked model.
+    pub fn derive(model: &Model) -> EquationsOfMotion {
+        let coords = model.time_coordinates();
+        let n = coords.len();
+        let momenta: Vec<Expr> = coords
+            .iter()
+            .map(|c| model.kinetic.diff(&c.velocity))
+            .collect();
+        let mut mass = vec![vec![Expr::zero(); n]; n];
+        for i in 0..n {
+            for j in i..n {
+                let mij = momenta[i].diff(&coords[j].velocity);
+                mass[j][i] = mij.clone();
+                mass[i][j] = mij;
+            }
+        }
+        let gradient: Vec<Expr> = coords
+            .iter()
+            .map(|c| model.potential.diff(&c.position))
+            .collect();
+        let depends_on_state = |m: &crate::poly::Monomial| {
+            coords
+                .iter()
+                .any(|c| m.mentions(&c.position) || m.mentions(&c.velocity))
+        };
+        let stiffness: Vec<Vec<Expr>> = gradient
+            .iter()
+            .map(|g| {
+                coords
+                    .iter()
+                    .map(|c| g.diff(&c.position).filter_terms(|m| !depends_on_state(m)))
+                    .collect()
+            })
+            .collect();
+        let rhs: Vec<Expr> = (0..n)
+            .map(|i| {
+                let mut r = model.forces[i].clone();
+                for c in &coords {
+                    r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
+                }
+                r += &model.kinetic.diff(&coords[i].position);
+                r -= &gradient[i];
+                for (j, c) in coords.iter().enumerate() {
+                    r += &(&stiffness[i][j] * &Expr::symbol(&c.position));
+                }
+                r
+            })
+            .collect();
+        let (mass, rhs) = match &model.truncation {
+            Some((names, order)) => {
+                let small: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+                (
+                    mass.iter()
+                        .map(|row| row.iter().map(|e| e.truncate(&small, *order)).collect())
+                        .collect(),
+                    rhs.iter().map(|e| e.truncate(&small, *order)).collect(),
+                )
+            }
+            None => (mass, rhs),
+        };
+        EquationsOfMotion {
+            name: model.name.clone(),
+            doc: model.doc.clone(),
+            parameters: model.parameters.clone(),
+            coordinates: model.coordinates.clone(),
+            inputs: model.inputs.clone(),
+            mass,
+            stiffness,
+            rhs,
+            kinetic: model.kinetic.clone(),
+            potential: model.potential.clone(),
+            forces: model.forces.clone(),
+            outputs: model.outputs.clone(),
+            truncation: model.truncation.clone(),
+        }
+    }
+
+    /// The coordinates with their velocity and acceleration symbols.
+    pub fn time_coordinates(&self) -> Vec<TimeCoordinate> {
+        self.coordinates
+            .iter()
+            .map(|c| TimeCoordinate::named(&c.name.name))
+            .collect()
+    }
+
+    /// Names of the parameters, coordinates and inputs, in declaration order.
+    pub fn parameter_names(&self) -> Vec<&str> {
+        self.parameters
+            .iter()
+            .map(|d| d.name.name.as_str())
+            .collect()
+    }
+
+    /// Names of the coordinates in order.
+    pub fn coordinate_names(&self) -> Vec<&str> {
+        self.coordinates
+            .iter()
+            .map(|d| d.name.name.as_str())
+            .collect()
+    }
+
+    /// Names of the inputs in order.
+    pub fn input_names(&self) -> Vec<&str> {
+        self.inputs
+            .iter()
+            .map(|(d, _)| d.name.name.as_str())
+            .collect()
+    }
+
+    /// The residual of the equations as polynomials in the accelerations:
+    /// `M q'' + K q - r` for each coordinate (zero along solutions).
+    pub fn residual(&self) -> Vec<Expr> {
+        let coords = self.time_coordinates();
+        (0..coords.len())
+            .map(|i| {
+                let mut e = -&self.rhs[i];
+                for (j, c) in coords.iter().enumerate() {
+                    e += &(&self.mass[i][j] * &Expr::symbol(&c.acceleration));
+                    e += &(&self.stiffness[i][j] * &Expr::symbol(&c.position));
+                }
+                e
+            })
+            .collect()
+    }
+}

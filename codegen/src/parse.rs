@@ -1,0 +1,262 @@
+//! The model file grammar, parsed with syn so the same text works from a file and in the macro.
+//!
+//! ```text
+//! //! Rotating beam with a sliding particle.
+//! model beam_particle;
+//! /// Beam mass per unit length.
+//! param rho_a: "kg/m";
+//! coord theta: "rad";
+//! input tau: "N m" -> theta;
+//! space x in 0..l;
+//! let w = (3*(x/l)^2 - 2*(x/l)^3) * q1;
+//! kinetic = integral(1/2*rho_a*dot(dt(p), dt(p)));
+//! potential = integral(1/2*ei*d(w, x, 2)^2);
+//! force theta = -c*theta_dot;
+//! output tip: "m" = at(w, x, l);
+//! truncate q1, q2 above 1;
+//! ```
+//! A syntax error skips to the next `;`, so one run reports every broken item.
+
+use proc_macro2::TokenStream;
+use syn::parse::{ParseStream, Parser};
+use syn::{Attribute, Ident, LitInt, LitStr, Token};
+
+use crate::ast::{parse_expr, Ast, Span};
+use crate::diagnostic::{Diagnostic, Diagnostics};
+
+/// A name with its location.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Named {
+    /// The name.
+    pub name: String,
+    /// Where it was written.
+    pub span: Span,
+}
+
+/// A declaration of a parameter, coordinate or input.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Declaration {
+    /// Its name.
+    pub name: Named,
+    /// Its unit, documentation only.
+    pub unit: Option<String>,
+    /// The `///` comment above it.
+    pub doc: Option<String>,
+}
+
+/// One `;`-terminated item of a model file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Item {
+    /// `model NAME;`
+    Model(Named),
+    /// `param NAME: "unit";`
+    Param(Declaration),
+    /// `coord NAME: "unit";`
+    Coord(Declaration),
+    /// `input NAME: "unit" -> COORD;` a generalized force on one coordinate.
+    Input(Declaration, Named),
+    /// `space NAME in LOWER..UPPER;` the spatial variable integrals run over.
+    Space(Named, Ast, Ast),
+    /// `let NAME = EXPR;`
+    Let(Named, Ast),
+    /// `kinetic = EXPR;` (several add up)
+    Kinetic(Ast),
+    /// `potential = EXPR;` (several add up)
+    Potential(Ast),
+    /// `force COORD = EXPR;` a further generalized force (damping, a spring to ground)
+    Force(Named, Ast),
+    /// `output NAME: "unit" = EXPR;`
+    Output(Declaration, Ast),
+    /// `truncate A, B above K;` drop equation terms of total degree above K in A, B.
+    Truncate(Vec<Named>, i32, Span),
+}
+
+/// A parsed model file: its leading `//!` text and its items.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct ModelFile {
+    /// The file's `//!` documentation.
+    pub doc: Option<String>,
+    /// Items in source order.
+    pub items: Vec<Item>,
+}
+
+impl ModelFile {
+    /// Parses a model's text, collecting every syntax error.
+    pub fn parse(text: &str) -> Result<ModelFile, Diagnostics> {
+        let tokens: TokenStream = text
+            .parse()
+            .map_err(|e: proc_macro2::LexError| Diagnostics {
+                items: vec![Diagnostic::new(
+                    Span::of(e.span()),
+                    format!("cannot read the text: {e}"),
+                )],
+            })?;
+        let mut errors = Vec::new();
+        let parser = |input: ParseStream| parse_file(input, &mut errors);
+        match parser.parse2(tokens) {
+            Ok(file) if errors.is_empty() => Ok(file),
+            Ok(_) => Err(Diagnostics { items: errors }),
+            Err(e) => {
+                errors.push(Diagnostic::new(Span::of(e.span()), e.to_string()));
+                Err(Diagnostics { items: errors })
+            }
+        }
+    }
+}
+
+fn doc_of(attrs: &[Attribute]) -> Option<String> {
+    let lines: Vec<String> = attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .filter_map(|a| match &a.meta {
+            syn::Meta::NameValue(nv) => match &nv.value {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(s),
+                    ..
+                }) => Some(s.value().trim().to_string()),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    if lines.is_empty() {
+        None
+    } else {
+        Some(lines.join("\n"))
+    }
+}
+
+fn parse_file(input: ParseStream, errors: &mut Vec<Diagnostic>) -> syn::Result<ModelFile> {
+    let inner = Attribute::parse_inner(input)?;
+    let mut file = ModelFile {
+        doc: doc_of(&inner),
+        items: Vec::new(),
+    };
+    while !input.is_empty() {
+        match parse_item(input) {
+            Ok(item) => file.items.push(item),
+            Err(e) => {
+                errors.push(Diagnostic::new(Span::of(e.span()), e.to_string()));
+                skip_past_semicolon(input)?;
+            }
+        }
+    }
+    Ok(file)
+}
+
+fn skip_past_semicolon(input: ParseStream) -> syn::Result<()> {
+    input.step(|cursor| {
+        let mut rest = *cursor;
+        while let Some((tt, next)) = rest.token_tree() {
+            rest = next;
+            if let proc_macro2::TokenTree::Punct(p) = &tt {
+                if p.as_char() == ';' {
+                    break;
+                }
+            }
+        }
+        Ok(((), rest))
+    })
+}
+
+fn named(input: ParseStream) -> syn::Result<Named> {
+    let ident: Ident = input.parse()?;
+    Ok(Named {
+        name: ident.to_string(),
+        span: Span::of(ident.span()),
+    })
+}
+
+fn declaration(input: ParseStream, attrs: &[Attribute]) -> syn::Result<Declaration> {
+    let name = named(input)?;
+    let unit = if input.peek(Token![:]) {
+        input.parse::<Token![:]>()?;
+        Some(input.parse::<LitStr>()?.value())
+    } else {
+        None
+    };
+    Ok(Declaration {
+        name,
+        unit,
+        doc: doc_of(attrs),
+    })
+}
+
+const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `let`, `kinetic`, `potential`, `force`, `output` or `truncate`";
+
+fn parse_item(input: ParseStream) -> syn::Result<Item> {
+    let attrs = Attribute::parse_outer(input)?;
+    let item = if input.peek(Token![let]) {
+        input.parse::<Token![let]>()?;
+        let name = named(input)?;
+        input.parse::<Token![=]>()?;
+        Item::Let(name, parse_expr(input)?)
+    } else {
+        let keyword: Ident = input
+            .parse()
+            .map_err(|e| syn::Error::new(e.span(), format!("expected an item: {KEYWORDS}")))?;
+        match keyword.to_string().as_str() {
+            "model" => Item::Model(named(input)?),
+            "param" => Item::Param(declaration(input, &attrs)?),
+            "coord" => Item::Coord(declaration(input, &attrs)?),
+            "input" => {
+                let decl = declaration(input, &attrs)?;
+                input.parse::<Token![->]>()?;
+                Item::Input(decl, named(input)?)
+            }
+            "space" => {
+                let name = named(input)?;
+                input.parse::<Token![in]>()?;
+                let lower = parse_expr(input)?;
+                input.parse::<Token![..]>()?;
+                Item::Space(name, lower, parse_expr(input)?)
+            }
+            "kinetic" | "potential" => {
+                input.parse::<Token![=]>()?;
+                let value = parse_expr(input)?;
+                if keyword == "kinetic" {
+                    Item::Kinetic(value)
+                } else {
+                    Item::Potential(value)
+                }
+            }
+            "force" => {
+                let coord = named(input)?;
+                input.parse::<Token![=]>()?;
+                Item::Force(coord, parse_expr(input)?)
+            }
+            "output" => {
+                let decl = declaration(input, &attrs)?;
+                input.parse::<Token![=]>()?;
+                Item::Output(decl, parse_expr(input)?)
+            }
+            "truncate" => {
+                let mut names = vec![named(input)?];
+                while input.peek(Token![,]) {
+                    input.parse::<Token![,]>()?;
+                    names.push(named(input)?);
+                }
+                let above: Ident = input.parse()?;
+                if above != "above" {
+                    return Err(syn::Error::new(
+                        above.span(),
+                        "expected `above` and the highest order kept",
+                    ));
+                }
+                let order: LitInt = input.parse()?;
+                let span = Span::of(order.span());
+                Item::Truncate(names, order.base10_parse()?, span)
+            }
+            other => {
+                return Err(syn::Error::new(
+                    keyword.span(),
+                    format!("unknown item `{other}`; expected {KEYWORDS}"),
+                ));
+            }
+        }
+    };
+    input
+        .parse::<Token![;]>()
+        .map_err(|e| syn::Error::new(e.span(), "expected `;` at the end of the item"))?;
+    Ok(item)
+}
