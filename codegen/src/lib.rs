@@ -10,6 +10,7 @@
 mod ast;
 mod calculus;
 mod diagnostic;
+mod latex;
 mod mechanics;
 mod parse;
 mod poly;
@@ -22,7 +23,8 @@ pub use ast::{
 };
 pub use calculus::TimeCoordinate;
 pub use diagnostic::{Diagnostic, Diagnostics};
-pub use mechanics::EquationsOfMotion;
+pub use latex::latex_symbol;
+pub use mechanics::{EquationsOfMotion, NumericEquations};
 pub use parse::{Declaration, Item, ModelFile, Named};
 pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use rational::Rational;

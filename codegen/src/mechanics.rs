@@ -173,3 +173,51 @@ impl EquationsOfMotion {
             .collect()
     }
 }
+
+/// The equations evaluated at one state: what `flexlink eval` prints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumericEquations {
+    /// M(q), row by row.
+    pub mass: Vec<Vec<f64>>,
+    /// K, row by row.
+    pub stiffness: Vec<Vec<f64>>,
+    /// r(q, q', inputs).
+    pub rhs: Vec<f64>,
+    /// T.
+    pub kinetic: f64,
+    /// V.
+    pub potential: f64,
+    /// The named outputs, in declaration order.
+    pub outputs: Vec<f64>,
+}
+
+impl EquationsOfMotion {
+    /// Evaluates every expression with the symbol values from `env` (parameters, coordinates,
+    /// `<coord>_dot` velocities and inputs); an unbound symbol is an error naming it.
+    pub fn evaluate(
+        &self,
+        env: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<NumericEquations, crate::poly::AlgebraError> {
+        let matrix = |m: &Vec<Vec<Expr>>| -> Result<Vec<Vec<f64>>, crate::poly::AlgebraError> {
+            m.iter()
+                .map(|row| row.iter().map(|e| e.eval(env)).collect())
+                .collect()
+        };
+        Ok(NumericEquations {
+            mass: matrix(&self.mass)?,
+            stiffness: matrix(&self.stiffness)?,
+            rhs: self
+                .rhs
+                .iter()
+                .map(|e| e.eval(env))
+                .collect::<Result<_, _>>()?,
+            kinetic: self.kinetic.eval(env)?,
+            potential: self.potential.eval(env)?,
+            outputs: self
+                .outputs
+                .iter()
+                .map(|(_, e)| e.eval(env))
+                .collect::<Result<_, _>>()?,
+        })
+    }
+}

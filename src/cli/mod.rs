@@ -1,8 +1,15 @@
 //! The `flexlink` command line: one module per subcommand, each with its own arguments.
+//!
+//! Every subcommand's `run` returns `Result<(), Failure>`; a `String` error converts to a
+//! runtime failure (exit code 1), usage errors exit with code 2.
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+
+mod derive;
+mod eval;
+mod load;
 
 /// Exact equations of motion for flexible manipulators.
 #[derive(Debug, Parser)]
@@ -14,6 +21,10 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Derive M, K, r, T and V of a model file and print them.
+    Derive(derive::Args),
+    /// Evaluate M, K, r, the accelerations and the energies at one state, as JSON.
+    Eval(eval::Args),
     /// Print the symbolic engine's canonical form of an expression.
     Expand {
         /// The expression, in the model language's syntax (`x*(y+1) - x*y`).
@@ -21,19 +32,54 @@ enum Command {
     },
 }
 
-/// Runs the command line; errors are printed to stderr and exit with code 1 (usage errors: 2).
+/// Why a subcommand stopped, and with which exit code.
+#[derive(Debug)]
+pub struct Failure {
+    /// 1 for failures of the work itself, 2 for usage errors.
+    pub code: u8,
+    /// What went wrong, for stderr.
+    pub message: String,
+}
+
+impl Failure {
+    /// A failure of the work itself (exit code 1).
+    pub fn runtime(message: impl Into<String>) -> Failure {
+        Failure {
+            code: 1,
+            message: message.into(),
+        }
+    }
+
+    /// A usage error (exit code 2).
+    pub fn usage(message: impl Into<String>) -> Failure {
+        Failure {
+            code: 2,
+            message: message.into(),
+        }
+    }
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Self {
+        Failure::runtime(message)
+    }
+}
+
+/// Runs the command line and returns the process exit code.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let result: Result<(), Failure> = match cli.command {
+        Command::Derive(args) => derive::run(args),
+        Command::Eval(args) => eval::run(args),
         Command::Expand { expression } => flexlink_codegen::Expr::parse(&expression)
             .map(|e| println!("{e}"))
-            .map_err(|e| e.to_string()),
+            .map_err(|e| Failure::runtime(e.to_string())),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("error: {message}");
-            ExitCode::FAILURE
+        Err(failure) => {
+            eprintln!("error: {}", failure.message);
+            ExitCode::from(failure.code)
         }
     }
 }

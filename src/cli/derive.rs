@@ -1,0 +1,132 @@
+//! `flexlink derive`: the derived equations of a model, readable as text, LaTeX or JSON.
+
+use std::path::PathBuf;
+
+use flexlink_codegen::{latex_symbol, EquationsOfMotion, Expr};
+use serde_json::json;
+
+use super::{load, Failure};
+
+/// How to print the equations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// The math-like text form the model language reads.
+    Text,
+    /// LaTeX `align*` blocks to paste into a paper.
+    Latex,
+    /// One JSON object with every expression as text.
+    Json,
+}
+
+/// Derive M, K, r, T and V of a model file and print them.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The model file, e.g. model/beam_particle.flex.
+    pub model: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: Format,
+}
+
+/// Runs the subcommand.
+pub fn run(args: Args) -> Result<(), Failure> {
+    let eom = load::equations(&args.model)?;
+    let text = match args.format {
+        Format::Text => text(&eom),
+        Format::Latex => latex(&eom),
+        Format::Json => json(&eom).to_string(),
+    };
+    println!("{text}");
+    Ok(())
+}
+
+fn entries(eom: &EquationsOfMotion) -> Vec<(String, String, &Expr)> {
+    let n = eom.coordinates.len();
+    let mut out = Vec::new();
+    for i in 0..n {
+        for j in i..n {
+            out.push((
+                format!("m{}{}", i + 1, j + 1),
+                format!("m_{{{}{}}}", i + 1, j + 1),
+                &eom.mass[i][j],
+            ));
+        }
+    }
+    for i in 0..n {
+        for j in i..n {
+            if !eom.stiffness[i][j].is_zero() {
+                out.push((
+                    format!("k{}{}", i + 1, j + 1),
+                    format!("k_{{{}{}}}", i + 1, j + 1),
+                    &eom.stiffness[i][j],
+                ));
+            }
+        }
+    }
+    for i in 0..n {
+        out.push((
+            format!("r{}", i + 1),
+            format!("r_{{{}}}", i + 1),
+            &eom.rhs[i],
+        ));
+    }
+    out.push(("T".into(), "T".into(), &eom.kinetic));
+    out.push(("V".into(), "V".into(), &eom.potential));
+    out
+}
+
+fn text(eom: &EquationsOfMotion) -> String {
+    let coords = eom.coordinate_names().join(", ");
+    let mut out = format!(
+        "model {}: M(q) q'' + K q = r(q, q', inputs), q = [{coords}]\n",
+        eom.name
+    );
+    out.push_str("(M symmetric: the upper triangle is listed; K entries not listed are zero)\n");
+    for (name, _, e) in entries(eom) {
+        out.push_str(&format!("{name} = {e}\n"));
+    }
+    for ((d, _), e) in eom.outputs.iter().map(|(d, e)| ((d, ()), e)) {
+        out.push_str(&format!("output {} = {e}\n", d.name.name));
+    }
+    out.trim_end().to_string()
+}
+
+fn latex(eom: &EquationsOfMotion) -> String {
+    let q: Vec<String> = eom
+        .coordinate_names()
+        .iter()
+        .map(|c| latex_symbol(c))
+        .collect();
+    let mut out = format!(
+        "% {}: M(q) \\ddot q + K q = r(q, \\dot q, u), q = ({})\n\\begin{{align*}}\n",
+        eom.name,
+        q.join(", ")
+    );
+    let rows: Vec<String> = entries(eom)
+        .into_iter()
+        .map(|(_, tex, e)| format!("{tex} &= {}", e.to_latex()))
+        .collect();
+    out.push_str(&rows.join(" \\\\\n"));
+    out.push_str("\n\\end{align*}");
+    out
+}
+
+fn json(eom: &EquationsOfMotion) -> serde_json::Value {
+    let matrix = |m: &Vec<Vec<Expr>>| -> Vec<Vec<String>> {
+        m.iter()
+            .map(|row| row.iter().map(|e| e.to_string()).collect())
+            .collect()
+    };
+    json!({
+        "model": eom.name,
+        "parameters": eom.parameter_names(),
+        "coordinates": eom.coordinate_names(),
+        "inputs": eom.input_names(),
+        "mass_matrix": matrix(&eom.mass),
+        "stiffness": matrix(&eom.stiffness),
+        "rhs": eom.rhs.iter().map(|e| e.to_string()).collect::<Vec<_>>(),
+        "kinetic_energy": eom.kinetic.to_string(),
+        "potential_energy": eom.potential.to_string(),
+        "outputs": eom.outputs.iter().map(|(d, e)| json!({"name": d.name.name, "expression": e.to_string()})).collect::<Vec<_>>(),
+    })
+}
