@@ -371,8 +371,10 @@ def main():
             )
             print(f"{name}, u = {u_frac} l, q2 = {ratio} q1/l: first q1/l with lambda_min <= 0: {text}")
 
-    print("\n== 3. energy drift of free motion, 0.5 s, realistic parameters ==")
-    q0, qd0 = [0.05, 0.075, 0.3, 0.0], [0.0, 0.0, 0.6, 3.0]
+    # g = 0 keeps the free beam spinning instead of falling, so the particle stays on it.
+    print("\n== 3. energy drift of free motion, 1.5 s, realistic parameters with g = 0 ==")
+    q0, qd0 = [0.05, 0.075, 0.2, 0.0], [0.0, 0.0, 0.0, 1.0]
+    spinning = dict(realistic, g=0.0)
     args = list(d.PARAMS) + list(d.COORDS) + list(d.VELS) + list(d.INPUTS)
     for v, e in eoms.items():
         energy = sp.lambdify(args, e["kinetic"] + e["potential"], modules="math")
@@ -380,7 +382,7 @@ def main():
             model = float_model(model_eom)
             out = []
             for dt in (2e-4, 1e-4):
-                drift, qend = energy_drift(model, energy, realistic, q0, qd0, 0.5, dt)
+                drift, qend = energy_drift(model, energy, spinning, q0, qd0, 1.5, dt)
                 out.append(f"dt={dt:g}: {drift:+.3e}")
             print(f"{v} {kind}: relative energy change " + ", ".join(out) + f" (u_end = {qend[2]:.3f})")
 
