@@ -345,7 +345,19 @@ def main():
     # Seed kinematics: the lateral velocity lacks wx*ud, the rest is the same bookkeeping.
     cy_seed_1 = ud * (n1x * wt + n1 * wxt + (n1x * u + 2 * n1) * thd)  # appears with -m in r1
     compact_seed_r1 = rho * thd**2 * eq1 - m * cy_seed_1 + m * thd**2 * n1 * w - g * C * (rho * l / 2 + m * n1)
-    print(f"seed r1 compact form - derivation = {show(compact_seed_r1 - seed['rhs'][0])}")
+    compact_seed = [
+        compact_seed_r1,
+        rho * thd**2 * eq2
+        - m * ud * (n2x * wt + n2 * wxt + (n2x * u + 2 * n2) * thd)
+        + m * thd**2 * n2 * w
+        - g * C * (-rho * l**2 / 12 + m * n2),
+        d.F + m * (thd**2 * (u + w * wx) + thd * (2 * wt + u * wxt) + wt * wxt) - m * g * (S + C * wx),
+        d.TAU - 2 * rho * thd * (qd1 * eq1 + qd2 * eq2)
+        + m * (wx * ud**2 - u * ud * wxt - 2 * thd * w * (wt + wx * ud) - 2 * thd * u * ud)
+        - m * g * (C * u - S * w) - rho * g * (C * l**2 / 2 - S * (l * q1 / 2 - l**2 * q2 / 12)),
+    ]
+    for i, e in enumerate(compact_seed):
+        print(f"seed r{i+1} compact form - derivation = {show(e - seed['rhs'][i])}")
 
     print("\n== 2. smallest eigenvalue of M (rho_a=0.5, ei=20, l=1, m=0.1, g=9.81) ==")
     lams = {}
