@@ -8,5 +8,6 @@
 pub mod cli;
 pub mod dynamics;
 pub mod integrate;
+pub mod link;
 pub mod model;
 pub use flexlink_codegen as codegen;

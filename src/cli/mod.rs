@@ -8,8 +8,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod derive;
+mod estimate;
 mod eval;
 mod load;
+mod modes;
+mod statespace;
 
 /// Exact equations of motion for flexible manipulators.
 #[derive(Debug, Parser)]
@@ -23,8 +26,14 @@ struct Cli {
 enum Command {
     /// Derive M, K, r, T and V of a model file and print them.
     Derive(derive::Args),
+    /// Strain gauges -> modal coordinates and tip deflection (least squares by SVD).
+    Estimate(estimate::Args),
     /// Evaluate M, K, r, the accelerations and the energies at one state, as JSON.
     Eval(eval::Args),
+    /// Euler-Bernoulli modes of a uniform link (clamped-free, or on a hub with inertia).
+    Modes(modes::Args),
+    /// State space, poles and zeros of the motor-driven flexible link.
+    Statespace(statespace::Args),
     /// Print the symbolic engine's canonical form of an expression.
     Expand {
         /// The expression, in the model language's syntax (`x*(y+1) - x*y`).
@@ -71,6 +80,9 @@ pub fn main() -> ExitCode {
     let result: Result<(), Failure> = match cli.command {
         Command::Derive(args) => derive::run(args),
         Command::Eval(args) => eval::run(args),
+        Command::Estimate(args) => estimate::run(args).map_err(Failure::from),
+        Command::Modes(args) => modes::run(args).map_err(Failure::from),
+        Command::Statespace(args) => statespace::run(args).map_err(Failure::from),
         Command::Expand { expression } => flexlink_codegen::Expr::parse(&expression)
             .map(|e| println!("{e}"))
             .map_err(|e| Failure::runtime(e.to_string())),
