@@ -71,8 +71,8 @@ def compile_model(eom):
     return fn
 
 
-def kinetic_integrand(variant):
-    """Beam kinetic energy density and particle kinetic energy, before any integration."""
+def kinetic_integrand():
+    """Beam kinetic energy density before integration over x (same for both kinematics)."""
     v_beam = d.position(d.X).applyfunc(d.time_derivative)
     density = d.RHO_A / 2 * (v_beam.T * v_beam)[0]
     args = list(d.PARAMS) + list(d.COORDS) + list(d.VELS) + [d.X]
@@ -118,7 +118,7 @@ def float_of(x):
 def build_cases(variant):
     eom = d.derive(variant)
     fn = compile_model(eom)
-    density = kinetic_integrand(variant)
+    density = kinetic_integrand()
     cases = []
     worst_power = mp.mpf(0)
     worst_quad = mp.mpf(0)
