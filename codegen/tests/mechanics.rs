@@ -222,3 +222,22 @@ fn energy_balance_is_an_identity() {
         assert_eq!(energy.time_derivative(&coords), power, "{file}");
     }
 }
+
+/// The seed's note (a): dropping every term of second order in the elastic coordinates.
+#[test]
+fn truncation_drops_second_order_elastic_terms_from_the_equations() {
+    let path = format!("{}/../model/beam_particle_seed.flex", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(path).unwrap() + "truncate q1, q2 above 1;\n";
+    let truncated = derive(&text);
+    let full = model_file("beam_particle_seed.flex");
+    let small = ["q1", "q2"];
+    assert_eq!(truncated.mass[3][3], e("1/3*rho_a*l^3 + m*u^2"));
+    for i in 0..4 {
+        assert_eq!(truncated.rhs[i], full.rhs[i].truncate(&small, 1));
+        for j in 0..4 {
+            assert_eq!(truncated.mass[i][j], full.mass[i][j].truncate(&small, 1));
+        }
+    }
+    // The energies themselves are kept whole.
+    assert_eq!(truncated.kinetic, full.kinetic);
+}
