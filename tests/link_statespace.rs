@@ -357,3 +357,39 @@ fn siso_zeros_of_a_known_transfer_function() {
     )
     .is_none());
 }
+
+/// The continuum has a whole sequence of real zero pairs for the tip (`u(0) = u(l) = u''(l)
+/// = u'''(l) = 0` with `beta = kappa e^{i pi/4}`: 49.3285, 266.5669 rad/s for this link, mpmath)
+/// and, for a gauge at `a = 0.1`, a real pair for the strain (`u(0) = u''(a) = u''(l) = u'''(l)
+/// = 0`: 2176.0432 rad/s): both outputs are non-minimum phase beyond a frequency set by the
+/// distance from the hub, the reflected tip is not.
+#[test]
+fn higher_real_zeros_of_tip_and_strain_match_the_continuum() {
+    let link = link();
+    let model = AssumedModes::new(&link, HUB, 40).unwrap();
+    let ss = LinkStateSpace::new(model.clone(), 0.1, 0.0015).unwrap();
+    let real_positive = |out: Output| -> Vec<f64> {
+        let zs = position_output_zeros(&model, &ss.output_vector(out)).unwrap();
+        let mut r: Vec<f64> =
+            zs.s.iter()
+                .filter(|s| s.im == 0.0 && s.re > 0.0)
+                .map(|s| s.re)
+                .collect();
+        r.sort_by(f64::total_cmp);
+        r
+    };
+    let tip = real_positive(Output::Tip);
+    for (got, want) in tip
+        .iter()
+        .zip([49.328_457_755_858_81, 266.566_922_645_161_26])
+    {
+        assert!((got - want).abs() < 1e-3 * want, "tip zero {got} vs {want}");
+    }
+    let strain = real_positive(Output::Strain);
+    let want = 2176.043_231_992_29;
+    assert!(
+        (strain[0] - want).abs() < 1e-3 * want,
+        "strain zero {} vs {want}",
+        strain[0]
+    );
+}

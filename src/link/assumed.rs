@@ -10,7 +10,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::modes::{clamped_free_modes, ClampedFreeMode};
-use super::{mode_count, non_negative, Link, LinkError};
+use super::{count_up_to, non_negative, Link, LinkError, MAX_MODEL_MODES};
 
 /// Mass, stiffness and input of the n-mode model; coordinates `[q1, q2, .., q_{n+1}]` with
 /// `q1` the hub angle and `q_{k+1}` the k-th clamped-free modal coordinate.
@@ -32,7 +32,7 @@ impl AssumedModes {
     /// Builds the model with `n` flexible modes.
     pub fn new(link: &Link, hub_inertia: f64, n: usize) -> Result<Self, LinkError> {
         non_negative("hub_inertia", hub_inertia)?;
-        mode_count("modes", n)?;
+        count_up_to("modes", n, MAX_MODEL_MODES)?;
         let modes = clamped_free_modes(link.length, n)?;
         let mut model = Self {
             link: *link,

@@ -134,14 +134,26 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, LinkError> {
 /// Largest mode count accepted: far beyond what an Euler-Bernoulli model is valid for.
 pub const MAX_MODES: usize = 1000;
 
+/// Largest mode count of the dynamic model: its analysis (zeros, passivity bisection) costs
+/// `O(n^4)`, and the clamped-free basis has long converged by then.
+pub const MAX_MODEL_MODES: usize = 100;
+
 pub(crate) fn mode_count(name: &'static str, value: usize) -> Result<usize, LinkError> {
-    if (1..=MAX_MODES).contains(&value) {
+    count_up_to(name, value, MAX_MODES)
+}
+
+pub(crate) fn count_up_to(
+    name: &'static str,
+    value: usize,
+    max: usize,
+) -> Result<usize, LinkError> {
+    if (1..=max).contains(&value) {
         Ok(value)
     } else {
         Err(LinkError::Count {
             name,
             min: 1,
-            max: MAX_MODES,
+            max,
             value,
         })
     }

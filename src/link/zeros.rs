@@ -162,48 +162,51 @@ pub fn interlacing_modes(zeros: &ZeroSet, poles: &[f64]) -> usize {
 }
 
 /// For `k = 1..=n`, the largest hub inertia for which `tau -> y_r` interlaces over the first
-/// `k` modes (poles fall with `I_h`, the zeros do not move). `None`: fails even at `I_h = 0`;
-/// `Some(f64::INFINITY)`: holds up to `1e6 I_b`. Found by bisection on `ln I_h`.
+/// `k` modes. The zeros do not move with `I_h`; the poles solve the secular equation
+/// `I_h + I_b + rho_a sum_k gamma_k^2 W / (omega_k^2 - W) = 0` in `W = Omega^2` (the Schur
+/// complement of `K - W M`) and fall as `I_h` grows, the j-th from `Omega_j(0)` towards
+/// `omega_j`. So mode `j` interlaces for `I_h < t_j` with `t_j` the inertia that puts the
+/// j-th pole on the j-th zero, read off the same equation at `W = zeta_j^2`, and the answer for
+/// `k` is `min_{j<=k} t_j`. `None`: fails even at `I_h = 0`; `Some(f64::INFINITY)`: holds for
+/// every hub (the zero lies below the clamped-free frequency `omega_j`).
 pub fn passivity_thresholds(
     model: &AssumedModes,
     out: &DVector<f64>,
 ) -> Result<Vec<Option<f64>>, LinkError> {
     let zeros = position_output_zeros(model, out)?;
     let n = model.mode_count();
-    let holds = |ih: f64, k: usize| -> Result<bool, LinkError> {
-        let m = model.with_hub_inertia(ih)?;
-        let poles = generalized_frequencies(&m.mass, &m.stiffness);
-        Ok(interlacing_modes(&zeros, &poles) >= k)
+    let Some(zeta) = zeros.imaginary_magnitudes() else {
+        return Ok(vec![None; n]);
     };
+    let light = model.with_hub_inertia(0.0)?;
+    let poles0 = generalized_frequencies(&light.mass, &light.stiffness);
+    let omega = model.clamped_frequencies();
+    let gamma = model.gammas();
     let ib = model.link.beam_inertia();
+    let mut running = Some(f64::INFINITY);
     let mut out_list = Vec::with_capacity(n);
-    for k in 1..=n {
-        if !holds(0.0, k)? {
-            out_list.push(None);
-            continue;
-        }
-        let top = 1e6 * ib;
-        if holds(top, k)? {
-            out_list.push(Some(f64::INFINITY));
-            continue;
-        }
-        let (mut lo, mut hi) = (1e-12 * ib, top);
-        if !holds(lo, k)? {
-            out_list.push(Some(0.0));
-            continue;
-        }
-        for _ in 0..200 {
-            let mid = (lo * hi).sqrt();
-            if mid <= lo || mid >= hi {
-                break;
+    for j in 0..n {
+        let t = match (zeta.get(j), poles0.get(j)) {
+            (Some(&z), Some(&p0)) if z < p0 && zeta.get(j + 1).is_none_or(|&z1| p0 < z1) => {
+                if z <= omega[j] {
+                    Some(f64::INFINITY)
+                } else {
+                    let w = z * z;
+                    let s: f64 = gamma
+                        .iter()
+                        .zip(&omega)
+                        .map(|(g, o)| g * g * w / (o * o - w))
+                        .sum();
+                    Some((-(ib + model.link.rho_a * s)).max(0.0))
+                }
             }
-            if holds(mid, k)? {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        out_list.push(Some(lo));
+            _ => None,
+        };
+        running = match (running, t) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            _ => None,
+        };
+        out_list.push(running);
     }
     Ok(out_list)
 }
