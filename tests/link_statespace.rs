@@ -386,7 +386,7 @@ fn higher_real_zeros_of_tip_and_strain_match_the_continuum() {
         assert!((got - want).abs() < 1e-3 * want, "tip zero {got} vs {want}");
     }
     let strain = real_positive(Output::Strain);
-    let want = 2176.043_231_992_29;
+    let want = 2_176.043_231_992_29;
     assert!(
         (strain[0] - want).abs() < 1e-3 * want,
         "strain zero {} vs {want}",
