@@ -122,7 +122,7 @@ impl<const N: usize> InputLaw<N> for ZeroInputs {
 }
 
 /// A model driven by an input law, as a [`SecondOrderSystem`].
-pub struct Dynamics<'m, M, L, const N: usize> {
+pub struct Dynamics<'m, M: ?Sized, L, const N: usize> {
     model: &'m M,
     law: L,
     eval: Evaluation<N>,
@@ -131,7 +131,7 @@ pub struct Dynamics<'m, M, L, const N: usize> {
     evaluations: u64,
 }
 
-impl<'m, M: Model<N>, L: InputLaw<N>, const N: usize> Dynamics<'m, M, L, N> {
+impl<'m, M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> Dynamics<'m, M, L, N> {
     /// Wraps a configured model and its input law (allocates the input buffer once, here).
     pub fn new(model: &'m M, law: L) -> Self {
         Dynamics {
@@ -183,7 +183,9 @@ impl<'m, M: Model<N>, L: InputLaw<N>, const N: usize> Dynamics<'m, M, L, N> {
     }
 }
 
-impl<M: Model<N>, L: InputLaw<N>, const N: usize> SecondOrderSystem<N> for Dynamics<'_, M, L, N> {
+impl<M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> SecondOrderSystem<N>
+    for Dynamics<'_, M, L, N>
+{
     fn mass_and_force(
         &mut self,
         t: f64,

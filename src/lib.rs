@@ -10,4 +10,5 @@ pub mod dynamics;
 pub mod integrate;
 pub mod link;
 pub mod model;
+pub mod simulate;
 pub use flexlink_codegen as codegen;

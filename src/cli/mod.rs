@@ -12,6 +12,7 @@ mod estimate;
 mod eval;
 mod load;
 mod modes;
+mod simulate;
 mod statespace;
 
 /// Exact equations of motion for flexible manipulators.
@@ -30,6 +31,8 @@ enum Command {
     Estimate(estimate::Args),
     /// Evaluate M, K, r, the accelerations and the energies at one state, as JSON.
     Eval(eval::Args),
+    /// Simulate a scenario and write CSV, SVG and a summary (or JSON).
+    Simulate(simulate::Args),
     /// Euler-Bernoulli modes of a uniform link (clamped-free, or on a hub with inertia).
     Modes(modes::Args),
     /// State space, poles and zeros of the motor-driven flexible link.
@@ -83,6 +86,7 @@ pub fn main() -> ExitCode {
         Command::Estimate(args) => estimate::run(args).map_err(Failure::from),
         Command::Modes(args) => modes::run(args).map_err(Failure::from),
         Command::Statespace(args) => statespace::run(args).map_err(Failure::from),
+        Command::Simulate(args) => simulate::run(args).map_err(Failure::from),
         Command::Expand { expression } => flexlink_codegen::Expr::parse(&expression)
             .map(|e| println!("{e}"))
             .map_err(|e| Failure::runtime(e.to_string())),

@@ -1,0 +1,446 @@
+//! Scenario files: which model, its parameters, the initial state, input laws, integrator,
+//! duration, output and stop events, read from TOML with the location of every value kept for
+//! error messages.
+//!
+//! ```toml
+//! model = "../model/beam_particle.flex"   # relative to this file, or absolute
+//! t_end = 4.0
+//! output_interval = 0.01
+//! stop_when = ["u > l", "u < 0"]
+//! plot = ["q1", "theta", "u", "energy"]    # columns of the CSV, one panel each
+//! [params]            # every model parameter, as numbers
+//! [initial]           # coordinates (missing ones start at 0)
+//! [initial_velocity]  # velocities (missing ones start at 0)
+//! [inputs]            # expressions of t, coordinates, `<coord>_dot` and parameters
+//! [integrator]        # method = "rk4" | "dopri5" | "hht"; rtol, atol, step, alpha, max_step
+//! [record]            # extra CSV columns: name = expression (may also use inputs, outputs,
+//!                     # `kinetic`, `potential`, `energy`)
+//! ```
+
+use std::fmt;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// A place in a scenario file: `file:line:column`, with the TOML key it belongs to.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Location {
+    /// The scenario file as given (or `<built-in default>`).
+    pub file: String,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// The TOML key path, e.g. `inputs.tau`.
+    pub key: String,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}:{}", self.file, self.line, self.column)?;
+        if !self.key.is_empty() {
+            write!(f, " (`{}`)", self.key)?;
+        }
+        Ok(())
+    }
+}
+
+/// An error in a scenario file, located.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{location}: {message}")]
+pub struct ScenarioError {
+    /// Where.
+    pub location: Location,
+    /// What is wrong, and the rule.
+    pub message: String,
+}
+
+/// The integration method a scenario asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Fixed-step classical Runge-Kutta.
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4).
+    Dopri5,
+    /// Implicit HHT-alpha with Newton iterations, for stiff models.
+    Hht,
+}
+
+impl Method {
+    /// The name used in scenario files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Rk4 => "rk4",
+            Method::Dopri5 => "dopri5",
+            Method::Hht => "hht",
+        }
+    }
+}
+
+/// Integrator settings (`None`: the method's default).
+#[derive(Clone, Debug, PartialEq)]
+pub struct IntegratorSpec {
+    /// The method.
+    pub method: Method,
+    /// Relative tolerance (error control for dopri5, Newton for hht).
+    pub rtol: Option<f64>,
+    /// Absolute tolerance.
+    pub atol: Option<f64>,
+    /// Step size (rk4, hht) or first step (dopri5).
+    pub step: Option<f64>,
+    /// HHT-alpha's `alpha` in `[-1/3, 0]`.
+    pub alpha: Option<f64>,
+    /// Largest step dopri5 may take.
+    pub max_step: Option<f64>,
+}
+
+/// A named number with its location.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Value<T> {
+    /// The key (`rho_a`, `u`).
+    pub name: String,
+    /// The value.
+    pub value: T,
+    /// Where the value was written.
+    pub at: Location,
+}
+
+/// A parsed scenario, not yet checked against a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// The model file, resolved against the scenario's directory.
+    pub model: PathBuf,
+    /// Where `model` was written.
+    pub model_at: Location,
+    /// `[params]`.
+    pub params: Vec<Value<f64>>,
+    /// `[initial]`.
+    pub initial: Vec<Value<f64>>,
+    /// `[initial_velocity]`.
+    pub initial_velocity: Vec<Value<f64>>,
+    /// `[inputs]`: expression texts.
+    pub inputs: Vec<Value<String>>,
+    /// `[record]`: extra columns.
+    pub record: Vec<Value<String>>,
+    /// `[integrator]`.
+    pub integrator: IntegratorSpec,
+    /// End time, positive.
+    pub t_end: f64,
+    /// Sampling interval of the CSV, positive.
+    pub output_interval: f64,
+    /// Events that end the run.
+    pub stop_when: Vec<Value<String>>,
+    /// Columns to plot.
+    pub plot: Vec<Value<String>>,
+    /// The scenario file's name for messages.
+    pub file: String,
+}
+
+/// 1-based line and column of a byte offset.
+pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
+}
+
+struct Reader<'a> {
+    text: &'a str,
+    file: String,
+}
+
+impl Reader<'_> {
+    fn at(&self, span: Range<usize>, key: &str) -> Location {
+        let (line, column) = line_column(self.text, span.start);
+        Location {
+            file: self.file.clone(),
+            line,
+            column,
+            key: key.to_string(),
+        }
+    }
+
+    fn err(&self, span: Range<usize>, key: &str, message: impl Into<String>) -> ScenarioError {
+        ScenarioError {
+            location: self.at(span, key),
+            message: message.into(),
+        }
+    }
+
+    fn number(&self, v: &Spanned<DeValue<'_>>, key: &str) -> Result<f64, ScenarioError> {
+        let parsed = match v.get_ref() {
+            DeValue::Integer(i) if i.radix() == 10 => {
+                i.as_str().replace('_', "").parse::<f64>().ok()
+            }
+            DeValue::Integer(i) => i64::from_str_radix(&i.as_str().replace('_', ""), i.radix())
+                .ok()
+                .map(|x| x as f64),
+            DeValue::Float(f) => f.as_str().replace('_', "").parse::<f64>().ok(),
+            other => {
+                return Err(self.err(
+                    v.span(),
+                    key,
+                    format!("expected a number, found a {}", other.type_str()),
+                ))
+            }
+        };
+        match parsed {
+            Some(x) if x.is_finite() => Ok(x),
+            Some(x) => Err(self.err(v.span(), key, format!("`{key}` = {x} must be finite"))),
+            None => Err(self.err(v.span(), key, "expected a number")),
+        }
+    }
+
+    fn string(&self, v: &Spanned<DeValue<'_>>, key: &str) -> Result<String, ScenarioError> {
+        match v.get_ref() {
+            DeValue::String(s) => Ok(s.to_string()),
+            other => Err(self.err(
+                v.span(),
+                key,
+                format!("expected a string, found a {}", other.type_str()),
+            )),
+        }
+    }
+
+    fn table<'t, 'i>(
+        &self,
+        v: &'t Spanned<DeValue<'i>>,
+        key: &str,
+    ) -> Result<&'t DeTable<'i>, ScenarioError> {
+        match v.get_ref() {
+            DeValue::Table(t) => Ok(t),
+            other => Err(self.err(
+                v.span(),
+                key,
+                format!("expected a table `[{key}]`, found a {}", other.type_str()),
+            )),
+        }
+    }
+
+    /// A string value's location shifted to the start of its text (past the quote).
+    fn string_at(&self, v: &Spanned<DeValue<'_>>, key: &str) -> Location {
+        let mut at = self.at(v.span(), key);
+        at.column += 1;
+        at
+    }
+
+    fn numbers(
+        &self,
+        v: &Spanned<DeValue<'_>>,
+        table: &str,
+    ) -> Result<Vec<Value<f64>>, ScenarioError> {
+        let mut out = Vec::new();
+        for (k, v) in self.table(v, table)?.iter() {
+            let key = format!("{table}.{}", k.get_ref());
+            out.push(Value {
+                name: k.get_ref().to_string(),
+                value: self.number(v, &key)?,
+                at: self.at(v.span(), &key),
+            });
+        }
+        Ok(out)
+    }
+
+    fn strings(
+        &self,
+        v: &Spanned<DeValue<'_>>,
+        table: &str,
+    ) -> Result<Vec<Value<String>>, ScenarioError> {
+        let mut out = Vec::new();
+        for (k, v) in self.table(v, table)?.iter() {
+            let key = format!("{table}.{}", k.get_ref());
+            out.push(Value {
+                name: k.get_ref().to_string(),
+                value: self.string(v, &key)?,
+                at: self.string_at(v, &key),
+            });
+        }
+        Ok(out)
+    }
+
+    fn string_list(
+        &self,
+        v: &Spanned<DeValue<'_>>,
+        key: &str,
+    ) -> Result<Vec<Value<String>>, ScenarioError> {
+        let DeValue::Array(items) = v.get_ref() else {
+            return Err(self.err(v.span(), key, "expected an array of strings"));
+        };
+        let mut out = Vec::new();
+        for (i, item) in items.iter().enumerate() {
+            let k = format!("{key}[{i}]");
+            out.push(Value {
+                name: k.clone(),
+                value: self.string(item, &k)?,
+                at: self.string_at(item, &k),
+            });
+        }
+        Ok(out)
+    }
+}
+
+impl Scenario {
+    /// Parses a scenario. `file` names it in messages; `base` is the directory that a relative
+    /// `model` path is resolved against.
+    pub fn parse(text: &str, file: &str, base: &Path) -> Result<Scenario, ScenarioError> {
+        let r = Reader {
+            text,
+            file: file.to_string(),
+        };
+        let doc = DeTable::parse(text).map_err(|e| {
+            let span = e.span().unwrap_or(0..0);
+            r.err(
+                span,
+                "",
+                format!("invalid TOML: {}", e.message().trim_end_matches('\n')),
+            )
+        })?;
+        let whole = doc.span();
+        let mut model = None;
+        let mut s = Scenario {
+            model: PathBuf::new(),
+            model_at: r.at(0..0, "model"),
+            params: Vec::new(),
+            initial: Vec::new(),
+            initial_velocity: Vec::new(),
+            inputs: Vec::new(),
+            record: Vec::new(),
+            integrator: IntegratorSpec {
+                method: Method::Dopri5,
+                rtol: None,
+                atol: None,
+                step: None,
+                alpha: None,
+                max_step: None,
+            },
+            t_end: f64::NAN,
+            output_interval: f64::NAN,
+            stop_when: Vec::new(),
+            plot: Vec::new(),
+            file: file.to_string(),
+        };
+        let mut seen_t_end = false;
+        for (k, v) in doc.get_ref().iter() {
+            let key = k.get_ref().as_ref();
+            match key {
+                "model" => {
+                    let path = r.string(v, key)?;
+                    s.model_at = r.string_at(v, key);
+                    let p = PathBuf::from(&path);
+                    model = Some(if p.is_absolute() { p } else { base.join(p) });
+                }
+                "t_end" => {
+                    s.t_end = r.number(v, key)?;
+                    seen_t_end = true;
+                    if s.t_end <= 0.0 {
+                        return Err(r.err(v.span(), key, format!("`t_end` = {} must be positive", s.t_end)));
+                    }
+                }
+                "output_interval" => {
+                    s.output_interval = r.number(v, key)?;
+                    if s.output_interval <= 0.0 {
+                        return Err(r.err(
+                            v.span(),
+                            key,
+                            format!("`output_interval` = {} must be positive", s.output_interval),
+                        ));
+                    }
+                }
+                "params" => s.params = r.numbers(v, key)?,
+                "initial" => s.initial = r.numbers(v, key)?,
+                "initial_velocity" => s.initial_velocity = r.numbers(v, key)?,
+                "inputs" => s.inputs = r.strings(v, key)?,
+                "record" => s.record = r.strings(v, key)?,
+                "stop_when" => s.stop_when = r.string_list(v, key)?,
+                "plot" => s.plot = r.string_list(v, key)?,
+                "integrator" => s.integrator = Self::integrator(&r, v)?,
+                other => {
+                    return Err(r.err(
+                        k.span(),
+                        other,
+                        format!(
+                            "unknown key `{other}`; known: model, t_end, output_interval, stop_when, plot, [params], [initial], [initial_velocity], [inputs], [integrator], [record]"
+                        ),
+                    ))
+                }
+            }
+        }
+        let end = whole.end.saturating_sub(1)..whole.end;
+        s.model = model
+            .ok_or_else(|| r.err(0..0, "model", "missing `model = \"path/to/model.flex\"`"))?;
+        if !seen_t_end {
+            return Err(r.err(
+                end.clone(),
+                "t_end",
+                "missing `t_end` (the end time, positive)",
+            ));
+        }
+        if s.output_interval.is_nan() {
+            s.output_interval = s.t_end / 500.0;
+        }
+        Ok(s)
+    }
+
+    fn integrator(
+        r: &Reader<'_>,
+        v: &Spanned<DeValue<'_>>,
+    ) -> Result<IntegratorSpec, ScenarioError> {
+        let mut spec = IntegratorSpec {
+            method: Method::Dopri5,
+            rtol: None,
+            atol: None,
+            step: None,
+            alpha: None,
+            max_step: None,
+        };
+        for (k, v) in r.table(v, "integrator")?.iter() {
+            let name = k.get_ref().as_ref();
+            let key = format!("integrator.{name}");
+            let positive = |x: f64| -> Result<Option<f64>, ScenarioError> {
+                if x > 0.0 {
+                    Ok(Some(x))
+                } else {
+                    Err(r.err(v.span(), &key, format!("`{key}` = {x} must be positive")))
+                }
+            };
+            match name {
+                "method" => {
+                    spec.method = match r.string(v, &key)?.as_str() {
+                        "rk4" => Method::Rk4,
+                        "dopri5" => Method::Dopri5,
+                        "hht" | "hht-alpha" => Method::Hht,
+                        other => {
+                            return Err(r.err(
+                                v.span(),
+                                &key,
+                                format!("unknown method `{other}`; known: `rk4`, `dopri5`, `hht`"),
+                            ))
+                        }
+                    }
+                }
+                "rtol" => spec.rtol = positive(r.number(v, &key)?)?,
+                "atol" => spec.atol = positive(r.number(v, &key)?)?,
+                "step" => spec.step = positive(r.number(v, &key)?)?,
+                "max_step" => spec.max_step = positive(r.number(v, &key)?)?,
+                "alpha" => {
+                    let a = r.number(v, &key)?;
+                    if !(-1.0 / 3.0..=0.0).contains(&a) {
+                        return Err(r.err(v.span(), &key, format!("`alpha` = {a} must lie in [-1/3, 0]")));
+                    }
+                    spec.alpha = Some(a);
+                }
+                other => {
+                    return Err(r.err(
+                        k.span(),
+                        &key,
+                        format!("unknown integrator setting `{other}`; known: method, rtol, atol, step, alpha, max_step"),
+                    ))
+                }
+            }
+        }
+        Ok(spec)
+    }
+}
