@@ -95,7 +95,7 @@ pub fn run(args: Args) -> Result<(), String> {
         }
     );
     for (k, q) in est.q.iter().enumerate() {
-        println!("  q{} = {:.9e} m^(3/2)", k + 1, q);
+        println!("  mode {}: q = {:.9e} m^(3/2)", k + 1, q);
     }
     println!(
         "condition number {:.6e}, rank {}, residual {:.6e}",

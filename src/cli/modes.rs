@@ -36,7 +36,8 @@ struct Row {
     gamma: f64,
     phi_tip: f64,
     phi_dd_root: f64,
-    phi_d_root: f64,
+    /// Hub slope `phi'(0)`: zero by construction for clamped-free modes, so reported for hub modes only.
+    phi_d_root: Option<f64>,
 }
 
 /// Runs the subcommand.
@@ -55,7 +56,7 @@ pub fn run(args: Args) -> Result<(), String> {
                 gamma: m.gamma(),
                 phi_tip: m.phi(l),
                 phi_dd_root: m.derivative(0.0, 2),
-                phi_d_root: m.derivative(0.0, 1),
+                phi_d_root: None,
             })
             .collect(),
         Some(ih) => hub_modes(&link, ih, args.count)
@@ -69,7 +70,7 @@ pub fn run(args: Args) -> Result<(), String> {
                 gamma: m.gamma(),
                 phi_tip: m.phi(l),
                 phi_dd_root: m.derivative(0.0, 2),
-                phi_d_root: m.derivative(0.0, 1),
+                phi_d_root: Some(m.derivative(0.0, 1)),
             })
             .collect(),
     };
@@ -82,7 +83,7 @@ pub fn run(args: Args) -> Result<(), String> {
         let modes: Vec<_> = rows
             .iter()
             .map(|r| {
-                json!({
+                let mut row = json!({
                     "index": r.index,
                     "beta_l": r.beta_l,
                     "beta": r.beta,
@@ -90,9 +91,12 @@ pub fn run(args: Args) -> Result<(), String> {
                     "frequency_hz": r.omega / (2.0 * std::f64::consts::PI),
                     "gamma": r.gamma,
                     "phi_tip": r.phi_tip,
-                    "phi_d_root": r.phi_d_root,
                     "phi_dd_root": r.phi_dd_root,
-                })
+                });
+                if let Some(d) = r.phi_d_root {
+                    row["phi_d_root"] = json!(d);
+                }
+                row
             })
             .collect();
         let out = json!({
