@@ -123,6 +123,6 @@ fn degenerate_layouts_and_bad_input_are_errors() {
     ));
     assert!(matches!(
         estimate_modes(L, 1, &[0.1], &[0.0], 0.0, None, false),
-        Err(LinkError::NotPositive { name: "c", .. })
+        Err(LinkError::Zero { name: "c", .. })
     ));
 }

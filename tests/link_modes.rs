@@ -51,6 +51,28 @@ fn clamped_free_roots_match_reference_to_1e_12() {
     }
 }
 
+/// The n-point rule integrates `x^(2n-1)` exactly.
+#[test]
+fn gauss_legendre_degree_of_exactness() {
+    for n in [3usize, 8, 24] {
+        let rule = gauss_legendre(n);
+        let exact = |p: i32| {
+            if p % 2 == 0 {
+                2.0 / (p as f64 + 1.0)
+            } else {
+                0.0
+            }
+        };
+        for p in 0..(2 * n as i32) {
+            let q: f64 = rule.iter().map(|(x, w)| w * x.powi(p)).sum();
+            assert!((q - exact(p)).abs() < 1e-14, "n {n}, p {p}: {q}");
+        }
+    }
+    // Three points miss x^6: 2 (5/9) (3/5)^3 = 0.24 instead of 2/7.
+    let q: f64 = gauss_legendre(3).iter().map(|(x, w)| w * x.powi(6)).sum();
+    assert!((q - 0.24).abs() < 1e-15);
+}
+
 #[test]
 fn pinned_free_roots_match_reference() {
     for (k, &r) in PINNED_FREE.iter().enumerate() {

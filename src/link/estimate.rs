@@ -4,7 +4,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::modes::{clamped_free_modes, ClampedFreeMode};
-use super::{finite, mode_count, non_negative, positive, LinkError};
+use super::{finite, mode_count, non_negative, nonzero, positive, LinkError};
 
 /// The estimate and the numbers that say how far to trust it.
 #[derive(Debug, Clone)]
@@ -35,8 +35,7 @@ pub fn strain_matrix(
 ) -> Result<DMatrix<f64>, LinkError> {
     positive("length", length)?;
     mode_count("modes", modes)?;
-    finite("c", surface)?;
-    positive("c", surface.abs())?;
+    nonzero("c", surface)?;
     for &x in gauges {
         finite("gauges", x)?;
         if !(0.0..=length).contains(&x) {

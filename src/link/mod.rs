@@ -64,6 +64,9 @@ pub enum LinkError {
     /// A parameter that may be zero (hub inertia, noise) was negative or not finite.
     #[error("`{name}` must be non-negative and finite, got {value}")]
     Negative { name: &'static str, value: f64 },
+    /// A signed coefficient (the gauge's distance from the neutral axis) was zero or not finite.
+    #[error("`{name}` must be nonzero and finite, got {value}")]
+    Zero { name: &'static str, value: f64 },
     /// A measured value or coefficient was NaN or infinite.
     #[error("`{name}` must be finite, got {value}")]
     NotFinite { name: &'static str, value: f64 },
@@ -120,6 +123,14 @@ pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, LinkEr
         Ok(value)
     } else {
         Err(LinkError::Negative { name, value })
+    }
+}
+
+pub(crate) fn nonzero(name: &'static str, value: f64) -> Result<f64, LinkError> {
+    if value.is_finite() && value != 0.0 {
+        Ok(value)
+    } else {
+        Err(LinkError::Zero { name, value })
     }
 }
 

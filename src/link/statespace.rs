@@ -5,7 +5,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::assumed::AssumedModes;
 use super::modes::ClampedFreeMode;
-use super::{finite, positive, LinkError};
+use super::{finite, nonzero, positive, LinkError};
 
 /// The outputs, in the row order of `C`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,8 +70,7 @@ impl LinkStateSpace {
                 length: model.link.length,
             });
         }
-        finite("c", surface)?;
-        positive("c", surface.abs())?;
+        nonzero("c", surface)?;
         let n = model.mode_count() + 1;
         let minv_e1 = model.input_direction();
         // q'' = -M^{-1} K q + M^{-1} e1 tau; M^{-1} K = -(M^{-1} e1) (rho_a omega^2 gamma)^T
@@ -164,7 +163,7 @@ pub fn one_mode_tip(
     finite("q1", hub_angle)?;
     finite("strain", strain)?;
     finite("gauge", gauge)?;
-    positive("c", surface.abs())?;
+    nonzero("c", surface)?;
     if !(0.0..length).contains(&gauge) {
         return Err(LinkError::GaugeOutside {
             value: gauge,
