@@ -126,3 +126,44 @@ fn degenerate_layouts_and_bad_input_are_errors() {
         Err(LinkError::Zero { name: "c", .. })
     ));
 }
+
+/// Monte Carlo check of the tip standard deviation: 4000 noisy strain sets (Box-Muller on a
+/// fixed linear congruential sequence); the sample standard deviation of the estimated tip
+/// has a relative standard error of `1 / sqrt(2 * 4000) = 1.1%`, so 5% is a 4.5-sigma bound.
+#[test]
+fn tip_standard_deviation_matches_monte_carlo() {
+    let gauges = [0.05, 0.2, 0.4, 0.55];
+    let clean = strains_of(&[1e-3, -3e-4, 5e-5], &gauges);
+    let sigma = 2e-6;
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut uniform = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let reference = estimate_modes(L, 3, &gauges, &clean, C, Some(sigma), false).unwrap();
+    let n = 4000;
+    let (mut sum, mut sum2) = (0.0, 0.0);
+    for _ in 0..n {
+        let noisy: Vec<f64> = clean
+            .iter()
+            .map(|e| {
+                let (u1, u2) = (uniform(), uniform());
+                e + sigma * (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+            })
+            .collect();
+        let t = estimate_modes(L, 3, &gauges, &noisy, C, None, false)
+            .unwrap()
+            .tip_deflection;
+        sum += t;
+        sum2 += t * t;
+    }
+    let mean = sum / n as f64;
+    let std = (sum2 / n as f64 - mean * mean).sqrt();
+    let predicted = reference.tip_std.unwrap();
+    assert!(
+        (std - predicted).abs() < 0.05 * predicted,
+        "{std} vs {predicted}"
+    );
+}

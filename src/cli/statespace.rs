@@ -187,9 +187,12 @@ pub fn run(args: Args) -> Result<(), String> {
             "{:>4} {:>16.6} {:>16.6} {:>16.6}",
             k + 1,
             w,
-            seed.get(k).copied().unwrap_or(f64::NAN),
+            seed.get(k).copied().unwrap_or(f64::INFINITY),
             hub_freq.get(k).copied().unwrap_or(f64::NAN)
         );
+    }
+    if seed.is_empty() {
+        println!("(the seed's form divides by I_h = 0: no frequencies, shown as inf)");
     }
     println!("poles: 0 (double), +-i omega_k above");
     for (out, z) in &zeros {
