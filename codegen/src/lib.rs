@@ -9,7 +9,9 @@
 
 mod ast;
 mod calculus;
+mod cse;
 mod diagnostic;
+mod emit;
 mod latex;
 mod mechanics;
 mod parse;
@@ -22,7 +24,11 @@ pub use ast::{
     parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
 };
 pub use calculus::TimeCoordinate;
+pub use cse::{CseError, Dag, InputClass, Kernel, Node, OpCount, Slot};
 pub use diagnostic::{Diagnostic, Diagnostics};
+pub use emit::{
+    generate_workspace, kernel_file, kernel_items, EmitError, GeneratedFile, Kernels,
+};
 pub use latex::latex_symbol;
 pub use mechanics::{EquationsOfMotion, NumericEquations};
 pub use parse::{Declaration, Item, ModelFile, Named};

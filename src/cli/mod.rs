@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand};
 mod derive;
 mod estimate;
 mod eval;
+mod generate;
 mod load;
 mod modes;
 mod simulate;
@@ -31,6 +32,8 @@ enum Command {
     Estimate(estimate::Args),
     /// Evaluate M, K, r, the accelerations and the energies at one state, as JSON.
     Eval(eval::Args),
+    /// Emit the kernels of every model/*.flex into generated/src/ (or --check them).
+    Generate(generate::Args),
     /// Simulate a scenario and write CSV, SVG and a summary (or JSON).
     Simulate(simulate::Args),
     /// Euler-Bernoulli modes of a uniform link (clamped-free, or on a hub with inertia).
@@ -83,6 +86,7 @@ pub fn main() -> ExitCode {
     let result: Result<(), Failure> = match cli.command {
         Command::Derive(args) => derive::run(args),
         Command::Eval(args) => eval::run(args),
+        Command::Generate(args) => generate::run(args),
         Command::Estimate(args) => estimate::run(args).map_err(Failure::from),
         Command::Modes(args) => modes::run(args).map_err(Failure::from),
         Command::Statespace(args) => statespace::run(args).map_err(Failure::from),

@@ -1,0 +1,249 @@
+// @generated from model/flexible_link.flex by flexlink generate; do not edit.
+// eval: 20 outputs, 41 temporaries, 12 adds, 29 multiplies, 0 divides, 0 calls; mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
+//! Kernels of the model `flexible_link`.
+//!
+//! Motor-driven single flexible link, assumed modes (the seed's middle section), with two
+//! flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
+//! clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
+//!
+//! The Lagrangian is the seed's
+//! `L = 1/2 (I_h + I_b) q1'^2 + rho_a/2 sum q_k'^2 + rho_a q1' sum gamma_k q_k' - rho_a/2 sum omega_k^2 q_k^2`
+//! with `gamma_k = int_0^l x phi_k dx`; `flexlink modes --length L --ei EI --rho-a RA --json`
+//! prints `omega`, `gamma` and `phi_tip` for each mode. For another number of modes, copy this
+//! file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
+
+/// Parameters of the model `flexible_link`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Params {
+    /// Parameter `i_h`: Hub inertia of the motor [kg m^2].
+    pub i_h: f64,
+    /// Parameter `rho_a`: Beam mass per unit length [kg/m].
+    pub rho_a: f64,
+    /// Parameter `l`: Beam length [m].
+    pub l: f64,
+    /// Parameter `omega2`: Natural frequency of the first clamped-free mode [rad/s].
+    pub omega2: f64,
+    /// Parameter `omega3`: Natural frequency of the second clamped-free mode [rad/s].
+    pub omega3: f64,
+    /// Parameter `gamma2`: `int_0^l x phi_2 dx` of the normalised first mode [m^(3/2)].
+    pub gamma2: f64,
+    /// Parameter `gamma3`: `int_0^l x phi_3 dx` of the normalised second mode [m^(3/2)].
+    pub gamma3: f64,
+    /// Parameter `phi2_tip`: `phi_2(l)`, the first mode's tip value [m^(-1/2)].
+    pub phi2_tip: f64,
+    /// Parameter `phi3_tip`: `phi_3(l)`, the second mode's tip value [m^(-1/2)].
+    pub phi3_tip: f64,
+}
+impl Params {
+    /// The parameters from values in [`PARAMETERS`] order.
+    pub const fn from_array(values: [f64; NP]) -> Params {
+        Params {
+            i_h: values[0],
+            rho_a: values[1],
+            l: values[2],
+            omega2: values[3],
+            omega3: values[4],
+            gamma2: values[5],
+            gamma3: values[6],
+            phi2_tip: values[7],
+            phi3_tip: values[8],
+        }
+    }
+    /// The values in [`PARAMETERS`] order.
+    pub const fn to_array(&self) -> [f64; NP] {
+        [
+            self.i_h,
+            self.rho_a,
+            self.l,
+            self.omega2,
+            self.omega3,
+            self.gamma2,
+            self.gamma3,
+            self.phi2_tip,
+            self.phi3_tip,
+        ]
+    }
+}
+/// Number of coordinates: rows and columns of M and K, length of r.
+pub const N: usize = 3;
+/// Number of parameters.
+pub const NP: usize = 9;
+/// Number of inputs.
+pub const NU: usize = 1;
+/// Number of named outputs.
+pub const NO: usize = 3;
+/// Index of coordinate `q1`: Hub (motor) angle [rad].
+pub const Q1: usize = 0;
+/// Index of coordinate `q2`: First flexible mode amplitude [m^(1/2)].
+pub const Q2: usize = 1;
+/// Index of coordinate `q3`: Second flexible mode amplitude [m^(1/2)].
+pub const Q3: usize = 2;
+/// Index of input `tau`: Motor torque [N m]. It acts on `q1`.
+pub const IN_TAU: usize = 0;
+/// Index of output `tip_deflection`: Tip deflection `w(l)` relative to the rotating frame [m].
+pub const OUT_TIP_DEFLECTION: usize = 0;
+/// Index of output `tip_position`: Tip position `y = l q1 + w(l)` [m].
+pub const OUT_TIP_POSITION: usize = 1;
+/// Index of output `reflected_tip`: Reflected tip output `y_r = l q1 - w(l)` [m].
+pub const OUT_REFLECTED_TIP: usize = 2;
+/// Coordinate names in index order; velocities are `<name>_dot`.
+pub const COORDINATES: [&str; N] = ["q1", "q2", "q3"];
+/// Parameter names in [`Params::from_array`] order.
+pub const PARAMETERS: [&str; NP] = [
+    "i_h",
+    "rho_a",
+    "l",
+    "omega2",
+    "omega3",
+    "gamma2",
+    "gamma3",
+    "phi2_tip",
+    "phi3_tip",
+];
+/// Input names in index order.
+pub const INPUTS: [&str; NU] = ["tau"];
+/// Output names in index order.
+pub const OUTPUTS: [&str; NO] = ["tip_deflection", "tip_position", "reflected_tip"];
+/// Everything [`eval`] computes; matrices and vectors are indexed by the coordinate
+/// constants, `outputs` by the `OUT_` constants.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Output {
+    /// Mass matrix M(q), symmetric.
+    pub mass: [[f64; N]; N],
+    /// Constant stiffness K.
+    pub stiffness: [[f64; N]; N],
+    /// Right-hand side r(q, q', inputs) of M q'' + K q = r.
+    pub rhs: [f64; N],
+    /// Kinetic energy T.
+    pub kinetic: f64,
+    /// Potential energy V.
+    pub potential: f64,
+    /// The named outputs.
+    pub outputs: [f64; NO],
+}
+impl Output {
+    /// All zeros, a buffer to evaluate into.
+    pub const ZERO: Output = Output {
+        mass: [[0.0; N]; N],
+        stiffness: [[0.0; N]; N],
+        rhs: [0.0; N],
+        kinetic: 0.0,
+        potential: 0.0,
+        outputs: [0.0; NO],
+    };
+}
+impl Default for Output {
+    fn default() -> Output {
+        Output::ZERO
+    }
+}
+/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (41 operations: 12 adds, 29 multiplies, 0 divides, 0 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn eval(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    out: &mut Output,
+) {
+    let t0 = p.l * p.l;
+    let t1 = p.l * t0;
+    let t2 = t1 * p.rho_a;
+    let t3 = 0.3333333333333333 * t2;
+    let t4 = p.i_h + t3;
+    let t5 = p.rho_a * p.gamma2;
+    let t6 = p.rho_a * p.gamma3;
+    let t7 = p.omega2 * p.omega2;
+    let t8 = p.rho_a * t7;
+    let t9 = p.omega3 * p.omega3;
+    let t10 = p.rho_a * t9;
+    let t11 = t4 * qd[Q1];
+    let t12 = p.gamma2 * qd[Q2];
+    let t13 = p.gamma3 * qd[Q3];
+    let t14 = t12 + t13;
+    let t15 = p.rho_a * t14;
+    let t16 = 2.0 * t15;
+    let t17 = t11 + t16;
+    let t18 = qd[Q1] * t17;
+    let t19 = qd[Q2] * qd[Q2];
+    let t20 = qd[Q3] * qd[Q3];
+    let t21 = t19 + t20;
+    let t22 = p.rho_a * t21;
+    let t23 = t18 + t22;
+    let t24 = 0.5 * t23;
+    let t25 = q[Q2] * q[Q2];
+    let t26 = t7 * t25;
+    let t27 = q[Q3] * q[Q3];
+    let t28 = t9 * t27;
+    let t29 = t26 + t28;
+    let t30 = p.rho_a * t29;
+    let t31 = 0.5 * t30;
+    let t32 = q[Q2] * p.phi2_tip;
+    let t33 = q[Q3] * p.phi3_tip;
+    let t34 = t32 + t33;
+    let t35 = p.l * q[Q1];
+    let t36 = t33 + t35;
+    let t37 = t32 + t36;
+    let t38 = t33 - t35;
+    let t39 = t32 + t38;
+    let t40 = -t39;
+    out.mass[Q1][Q1] = t4;
+    out.mass[Q1][Q2] = t5;
+    out.mass[Q2][Q1] = t5;
+    out.mass[Q1][Q3] = t6;
+    out.mass[Q3][Q1] = t6;
+    out.mass[Q2][Q2] = p.rho_a;
+    out.mass[Q2][Q3] = 0.0;
+    out.mass[Q3][Q2] = 0.0;
+    out.mass[Q3][Q3] = p.rho_a;
+    out.stiffness[Q1][Q1] = 0.0;
+    out.stiffness[Q1][Q2] = 0.0;
+    out.stiffness[Q2][Q1] = 0.0;
+    out.stiffness[Q1][Q3] = 0.0;
+    out.stiffness[Q3][Q1] = 0.0;
+    out.stiffness[Q2][Q2] = t8;
+    out.stiffness[Q2][Q3] = 0.0;
+    out.stiffness[Q3][Q2] = 0.0;
+    out.stiffness[Q3][Q3] = t10;
+    out.rhs[Q1] = inputs[IN_TAU];
+    out.rhs[Q2] = 0.0;
+    out.rhs[Q3] = 0.0;
+    out.kinetic = t24;
+    out.potential = t31;
+    out.outputs[OUT_TIP_DEFLECTION] = t34;
+    out.outputs[OUT_TIP_POSITION] = t37;
+    out.outputs[OUT_REFLECTED_TIP] = t40;
+}
+/// Evaluates the mass matrix M(q) alone (7 operations: 1 adds, 6 multiplies, 0 divides, 0 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn mass_matrix(p: &Params, _q: &[f64; N], out: &mut [[f64; N]; N]) {
+    let t0 = p.l * p.l;
+    let t1 = p.l * t0;
+    let t2 = t1 * p.rho_a;
+    let t3 = 0.3333333333333333 * t2;
+    let t4 = p.i_h + t3;
+    let t5 = p.rho_a * p.gamma2;
+    let t6 = p.rho_a * p.gamma3;
+    out[Q1][Q1] = t4;
+    out[Q1][Q2] = t5;
+    out[Q2][Q1] = t5;
+    out[Q1][Q3] = t6;
+    out[Q3][Q1] = t6;
+    out[Q2][Q2] = p.rho_a;
+    out[Q2][Q3] = 0.0;
+    out[Q3][Q2] = 0.0;
+    out[Q3][Q3] = p.rho_a;
+}
+/// Evaluates the generalized forces Q of the inputs and `force` items (part of r).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn generalized_forces(
+    _p: &Params,
+    _q: &[f64; N],
+    _qd: &[f64; N],
+    inputs: &[f64; NU],
+    out: &mut [f64; N],
+) {
+    out[Q1] = inputs[IN_TAU];
+    out[Q2] = 0.0;
+    out[Q3] = 0.0;
+}
