@@ -111,6 +111,20 @@ impl AssumedModes {
         out
     }
 
+    /// `-M^{-1} K`: the accelerations per unit displacement of each coordinate, column by
+    /// column from the exact closed form (the hub column is zero: a rigid rotation).
+    pub fn acceleration_matrix(&self) -> DMatrix<f64> {
+        let n = self.mode_count() + 1;
+        let mut acc = DMatrix::zeros(n, n);
+        let mut q = vec![0.0; n];
+        for j in 1..n {
+            q[j] = 1.0;
+            acc.set_column(j, &DVector::from_vec(self.accelerations(&q, 0.0, false)));
+            q[j] = 0.0;
+        }
+        acc
+    }
+
     /// `M^{-1} e1`: the accelerations per unit torque, `[1, -gamma_1, ..] / D`.
     pub fn input_direction(&self) -> DVector<f64> {
         let d = self.effective_inertia();

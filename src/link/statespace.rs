@@ -73,17 +73,8 @@ impl LinkStateSpace {
         nonzero("c", surface)?;
         let n = model.mode_count() + 1;
         let minv_e1 = model.input_direction();
-        // q'' = -M^{-1} K q + M^{-1} e1 tau; M^{-1} K = -(M^{-1} e1) (rho_a omega^2 gamma)^T
-        // on column j>0 plus omega_j^2 on the diagonal, written via the closed form.
-        let mut acc = DMatrix::zeros(n, n);
-        for j in 1..n {
-            let mut q = vec![0.0; n];
-            q[j] = 1.0;
-            let col = model.accelerations(&q, 0.0, false);
-            for i in 0..n {
-                acc[(i, j)] = col[i];
-            }
-        }
+        // q'' = -M^{-1} K q + M^{-1} e1 tau, spread over the interleaved state.
+        let acc = model.acceleration_matrix();
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         let mut b = DMatrix::zeros(2 * n, 1);
         for i in 0..n {

@@ -107,18 +107,8 @@ pub fn position_output_zeros(
     model: &AssumedModes,
     out: &DVector<f64>,
 ) -> Result<ZeroSet, LinkError> {
-    let n = model.mode_count() + 1;
     let minv_e1 = model.input_direction();
-    let mut az = DMatrix::zeros(n, n);
-    for j in 0..n {
-        let mut q = vec![0.0; n];
-        q[j] = 1.0;
-        // q'' = -M^{-1} K q: the closed-form accelerations with zero torque.
-        let col = model.accelerations(&q, 0.0, false);
-        for i in 0..n {
-            az[(i, j)] = col[i];
-        }
-    }
+    let az = model.acceleration_matrix();
     let z = siso_zeros(&az, &minv_e1, out).ok_or(LinkError::ZeroTransfer { output: "output" })?;
     let mut s = Vec::with_capacity(2 * z.len());
     for zi in &z {
