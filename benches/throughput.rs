@@ -1,1 +1,186 @@
-fn main() {}
+//! Throughput of the runtime: right-hand-side evaluations (model evaluation, `r - K q`,
+//! Cholesky solve) and RK4 steps per second on the rotating beam with a moving particle.
+//!
+//! Three evaluations of the same model side by side: the hand-written kernel of
+//! `benches/sympy_baseline/`, the reference term-by-term evaluation of the derivation (what
+//! `simulate` runs for a model file until compiled kernels land), and, for scale, a two-degree-
+//! of-freedom hand-written bead on a rigid bar. Run: `cargo bench --bench throughput`.
+
+#[path = "sympy_baseline/handwritten_beam_particle.rs"]
+mod handwritten;
+#[path = "../tests/simulate/models.rs"]
+mod models;
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use flexlink::dynamics::{Dynamics, SecondOrderSystem};
+use flexlink::integrate::{Rk4, State, Stepper};
+use flexlink::model::{Evaluation, Model, ModelError};
+use flexlink::simulate::DerivedModel;
+use nalgebra::{SMatrix, SVector, Vector4};
+
+/// The hand-written beam-particle kernel as a [`Model`]: `K` is the constant element stiffness,
+/// `T = qd^T M qd / 2` (no explicit time dependence), `V` elastic plus gravity.
+struct HandBeam {
+    names: [Vec<String>; 3],
+    p: [f64; 5],
+}
+
+impl HandBeam {
+    fn new() -> Self {
+        let s = |l: &[&str]| l.iter().map(|x| x.to_string()).collect();
+        HandBeam {
+            names: [
+                s(&["q1", "q2", "u", "theta"]),
+                s(&["rho_a", "ei", "l", "m", "g"]),
+                s(&["tau", "f"]),
+            ],
+            p: [0.5, 20.0, 1.0, 0.1, 9.81],
+        }
+    }
+}
+
+impl Model<4> for HandBeam {
+    fn name(&self) -> &str {
+        "beam_particle (hand-written)"
+    }
+    fn coordinates(&self) -> &[String] {
+        &self.names[0]
+    }
+    fn parameters(&self) -> &[String] {
+        &self.names[1]
+    }
+    fn inputs(&self) -> &[String] {
+        &self.names[2]
+    }
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        self.p.copy_from_slice(values);
+        Ok(())
+    }
+    fn eval(
+        &self,
+        q: &SVector<f64, 4>,
+        qd: &SVector<f64, 4>,
+        inputs: &[f64],
+        out: &mut Evaluation<4>,
+    ) {
+        let (mut m, mut r) = ([[0.0; 4]; 4], [0.0; 4]);
+        let qa = [q[0], q[1], q[2], q[3]];
+        let qda = [qd[0], qd[1], qd[2], qd[3]];
+        handwritten::mass_and_rhs(&self.p, &qa, &qda, &[inputs[0], inputs[1]], &mut m, &mut r);
+        let [rho_a, ei, l, mass, g] = self.p;
+        out.mass = SMatrix::from_fn(|i, j| m[i][j]);
+        let k = ei / (l * l * l);
+        out.stiffness = SMatrix::zeros();
+        out.stiffness[(0, 0)] = 12.0 * k;
+        out.stiffness[(0, 1)] = -6.0 * l * k;
+        out.stiffness[(1, 0)] = -6.0 * l * k;
+        out.stiffness[(1, 1)] = 4.0 * l * l * k;
+        out.rhs = SVector::from(r);
+        out.kinetic = 0.5 * (qd.transpose() * out.mass * qd)[0];
+        let (s, c) = q[3].sin_cos();
+        let xi = q[2] / l;
+        let w_u = (3.0 * xi * xi - 2.0 * xi * xi * xi) * q[0] + l * (xi * xi * xi - xi * xi) * q[1];
+        let int_w = 0.5 * l * q[0] - l * l / 12.0 * q[1];
+        let elastic = 0.5 * (q.transpose() * out.stiffness * q)[0];
+        out.potential =
+            elastic + rho_a * g * (0.5 * l * l * s + c * int_w) + mass * g * (q[2] * s + w_u * c);
+    }
+    fn generalized_forces(
+        &self,
+        _: &SVector<f64, 4>,
+        _: &SVector<f64, 4>,
+        x: &[f64],
+        out: &mut SVector<f64, 4>,
+    ) {
+        *out = Vector4::new(0.0, 0.0, x[1], x[0]);
+    }
+}
+
+fn law(t: f64, q: &SVector<f64, 4>, qd: &SVector<f64, 4>, out: &mut [f64]) {
+    out[0] = 0.8 * (0.8 - q[3]) - 0.6 * qd[3] + 0.1 * t.sin();
+    out[1] = -3.0 * (q[2] - 0.6) - 0.5 * qd[2];
+}
+
+fn start() -> State<4> {
+    State::new(
+        0.0,
+        Vector4::new(-0.03, -0.04, 0.3, 0.1),
+        Vector4::new(0.01, 0.0, 0.2, 0.5),
+    )
+}
+
+fn bench_model<M: Model<4>>(c: &mut Criterion, label: &str, model: &M, steps: u64) {
+    let law = law as fn(f64, &SVector<f64, 4>, &SVector<f64, 4>, &mut [f64]);
+    let mut sys = Dynamics::new(model, law);
+    let s = start();
+    let mut g = c.benchmark_group(label);
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("rhs_evaluation", |b| {
+        b.iter(|| {
+            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd))
+                .ok()
+        })
+    });
+    g.throughput(Throughput::Elements(steps));
+    g.bench_function(format!("rk4_{steps}_steps"), |b| {
+        b.iter(|| {
+            let mut rk = Rk4::new(black_box(s), 1e-4).ok()?;
+            for _ in 0..steps {
+                rk.step(&mut sys, f64::INFINITY).ok()?;
+            }
+            Some(rk.state().q[0])
+        })
+    });
+    g.finish();
+}
+
+fn throughput(c: &mut Criterion) {
+    bench_model(c, "beam_particle/handwritten", &HandBeam::new(), 1000);
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/model/beam_particle.flex"
+    ));
+    if let Some(eom) = text
+        .ok()
+        .and_then(|t| flexlink::codegen::EquationsOfMotion::from_source(&t).ok())
+    {
+        if let Some(mut derived) = DerivedModel::<4>::new(eom) {
+            if derived.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]).is_ok() {
+                bench_model(c, "beam_particle/reference_evaluation", &derived, 20);
+            }
+        }
+    }
+    let bar = models::BeadBar::new(0.05, 0.2);
+    let bar_law = |_: f64, q: &SVector<f64, 2>, _: &SVector<f64, 2>, out: &mut [f64]| {
+        out[0] = 0.1;
+        out[1] = -(q[0] - 0.5);
+    };
+    let mut sys = Dynamics::new(&bar, bar_law);
+    let s = State::new(
+        0.0,
+        nalgebra::Vector2::new(0.3, 0.0),
+        nalgebra::Vector2::new(0.0, 1.0),
+    );
+    let mut g = c.benchmark_group("bead_bar/handwritten");
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("rhs_evaluation", |b| {
+        b.iter(|| {
+            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd))
+                .ok()
+        })
+    });
+    g.finish();
+}
+
+fn config() -> Criterion {
+    Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(20)
+}
+
+criterion_group! { name = benches; config = config(); targets = throughput }
+criterion_main!(benches);
