@@ -7,7 +7,7 @@ mod models;
 use flexlink::dynamics::{Dynamics, DynamicsError, SecondOrderSystem, ZeroInputs};
 use flexlink::integrate::{Dopri5, Hht, IntegrateError, Rk4, State, Stepper};
 use flexlink::model::Model;
-use models::{BeadBar, Blowup, Cantilever, Chain, Pendulum};
+use models::{BeadBar, Blowup, Cantilever, Chain, ChainN, Pendulum};
 use nalgebra::{SVector, Vector1, Vector2};
 
 fn run<const N: usize, S: SecondOrderSystem<N>, I: Stepper<N>>(
@@ -449,5 +449,75 @@ fn input_power_integral_matches_the_energy_change() {
     assert!(
         (de - work).abs() < 1e-7,
         "energy change {de} vs work {work}"
+    );
+}
+
+#[test]
+fn hht_runs_a_stiff_twelve_mass_chain_at_steps_where_rk4_explodes() {
+    let chain = ChainN::<12>::new(1.0, 1e4);
+    let (w1, w12) = (chain.frequency(1), chain.frequency(12));
+    let h = 4.0 / w12; // w_max h = 4: beyond RK4's stability limit of about 2.8
+    let start = State::new(
+        0.0,
+        chain.mode(1) * 0.01 + chain.mode(12) * 1e-4,
+        SVector::zeros(),
+    );
+    let mut sys = Dynamics::new(&chain, ZeroInputs);
+    let period = 2.0 * std::f64::consts::PI / w1;
+    let rk = run(&mut Rk4::new(start, h).unwrap(), &mut sys, 20.0 * period);
+    let blew_up = match rk {
+        Err(_) => true,
+        Ok(s) => s.q.amax() > 1.0,
+    };
+    assert!(blew_up, "rk4 should be unstable at w h = 4");
+    let mut hht = Hht::new(start, h, -0.3, 1e-12, 1e-15).unwrap();
+    let end = run(&mut hht, &mut sys, 20.0 * period).unwrap();
+    // The slow mode keeps its amplitude (to the method's small damping at w1 h = 0.5), the
+    // fastest is damped away.
+    let project =
+        |q: &SVector<f64, 12>, j: usize| q.dot(&chain.mode(j)) / chain.mode(j).norm_squared();
+    let slow = (project(&end.q, 1).powi(2) + (project(&end.qd, 1) / w1).powi(2)).sqrt();
+    assert!(
+        (slow - 0.01).abs() < 0.01 * 0.05,
+        "slow mode amplitude {slow}"
+    );
+    assert!(
+        project(&end.q, 12).abs() < 1e-8,
+        "fast mode {}",
+        project(&end.q, 12)
+    );
+    // The slow mode's period against the analytic eigenfrequency, resolved with 100 steps a
+    // period: HHT's period error (w1 h)^2 / 12 is then 3e-4.
+    let mut probe = Hht::new(
+        State::new(0.0, chain.mode(1) * 0.01, SVector::zeros()),
+        period / 100.0,
+        -0.05,
+        1e-12,
+        1e-15,
+    )
+    .unwrap();
+    let mut crossings = Vec::new();
+    let mut prev = probe.state().q[11];
+    while probe.state().t < 10.5 * period {
+        probe.step(&mut sys, 10.5 * period).unwrap();
+        let now = probe.state().q[11];
+        if prev > 0.0 && now <= 0.0 {
+            let (mut a, mut b) = (probe.previous_time(), probe.state().t);
+            for _ in 0..60 {
+                let mid = 0.5 * (a + b);
+                if probe.interpolate(mid).q[11] > 0.0 {
+                    a = mid
+                } else {
+                    b = mid
+                }
+            }
+            crossings.push(a);
+        }
+        prev = now;
+    }
+    let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    assert!(
+        (measured - period).abs() / period < 1e-3,
+        "period {measured} vs {period}"
     );
 }

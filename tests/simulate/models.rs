@@ -310,3 +310,84 @@ impl Model<1> for Blowup {
         out[0] = 0.0;
     }
 }
+
+/// `N` equal masses `m` in a line joined by springs `k`, the first tied to a wall, the last
+/// free: the lumped-mass picture of a many-element beam, stiff for large `N`. Its frequencies
+/// are `w_j = 2 sqrt(k/m) sin((2j - 1) pi / (2 (2N + 1)))` with mode shapes
+/// `phi_i = sin((2j - 1) pi i / (2N + 1))`, `i = 1..N`.
+pub struct ChainN<const N: usize> {
+    pub names: [Vec<String>; 3],
+    /// m, k
+    pub p: [f64; 2],
+}
+
+impl<const N: usize> ChainN<N> {
+    pub fn new(m: f64, k: f64) -> Self {
+        let coords = (1..=N).map(|i| format!("x{i}")).collect();
+        ChainN {
+            names: [coords, names(&["m", "k"]), names(&[])],
+            p: [m, k],
+        }
+    }
+    pub fn frequency(&self, j: usize) -> f64 {
+        let [m, k] = self.p;
+        2.0 * (k / m).sqrt()
+            * ((2 * j - 1) as f64 * std::f64::consts::PI / (2 * (2 * N + 1)) as f64).sin()
+    }
+    pub fn mode(&self, j: usize) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| {
+            ((2 * j - 1) as f64 * std::f64::consts::PI * (i + 1) as f64 / (2 * N + 1) as f64).sin()
+        })
+    }
+    fn stiffness(&self) -> SMatrix<f64, N, N> {
+        let k = self.p[1];
+        SMatrix::from_fn(|i, j| {
+            if i == j {
+                if i + 1 == N {
+                    k
+                } else {
+                    2.0 * k
+                }
+            } else if i.abs_diff(j) == 1 {
+                -k
+            } else {
+                0.0
+            }
+        })
+    }
+}
+
+impl<const N: usize> Model<N> for ChainN<N> {
+    fn name(&self) -> &str {
+        "chain_n"
+    }
+    fn coordinates(&self) -> &[String] {
+        &self.names[0]
+    }
+    fn parameters(&self) -> &[String] {
+        &self.names[1]
+    }
+    fn inputs(&self) -> &[String] {
+        &self.names[2]
+    }
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        set("chain_n", &mut self.p, values)
+    }
+    fn eval(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, _: &[f64], out: &mut Evaluation<N>) {
+        let m = self.p[0];
+        out.mass = SMatrix::identity() * m;
+        out.stiffness = self.stiffness();
+        out.rhs = SVector::zeros();
+        out.kinetic = 0.5 * m * qd.norm_squared();
+        out.potential = 0.5 * (q.transpose() * out.stiffness * q)[0];
+    }
+    fn generalized_forces(
+        &self,
+        _: &SVector<f64, N>,
+        _: &SVector<f64, N>,
+        _: &[f64],
+        out: &mut SVector<f64, N>,
+    ) {
+        *out = SVector::zeros();
+    }
+}
