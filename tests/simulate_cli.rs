@@ -118,11 +118,22 @@ fn json_is_one_object_with_the_documented_keys() {
     // No inputs: the balance is energy conservation, closed to RK4's order (the stiff second
     // beam mode dominates the error): halving the step divides it by more than 2^3.8.
     let e1 = v["energy_balance_error"].as_f64().unwrap();
-    std::fs::write(&path, beam_scenario("").replace("step = 0.001", "step = 0.0005")).unwrap();
-    let out = bin().args(["simulate", path.to_str().unwrap(), "--json", "--out"]).arg(&dir).output().unwrap();
+    std::fs::write(
+        &path,
+        beam_scenario("").replace("step = 0.001", "step = 0.0005"),
+    )
+    .unwrap();
+    let out = bin()
+        .args(["simulate", path.to_str().unwrap(), "--json", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let e2 = v["energy_balance_error"].as_f64().unwrap();
-    assert!((e1 / e2).log2() > 3.8 && e2.abs() < 1e-5, "energy balance {e1:e} -> {e2:e}");
+    assert!(
+        (e1 / e2).log2() > 3.8 && e2.abs() < 1e-5,
+        "energy balance {e1:e} -> {e2:e}"
+    );
 }
 
 #[test]
