@@ -8,6 +8,7 @@
 pub mod cli;
 pub mod dynamics;
 pub mod integrate;
+pub mod kernels;
 pub mod link;
 pub mod model;
 pub mod simulate;

@@ -3,7 +3,8 @@
 //!
 //! The kernels use fixed-size arrays with constant indices only, never allocate, never panic and
 //! need nothing but `core`; `sin`/`cos` go through private shims that call `libm` when the
-//! compiling crate has a `libm` feature enabled, and the inherent `f64` methods otherwise.
+//! compiling crate has a `libm` feature enabled, and the inherent `f64` methods otherwise (a crate
+//! without that feature expands the macro inside `#[allow(unexpected_cfgs)]`).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -205,6 +206,8 @@ fn lib_file(modules: &[(String, Option<String>)]) -> String {
         if line.len() > 3 {
             let _ = writeln!(out, "{line}");
         }
+        // Formatted by prettyplease, not rustfmt; `cargo fmt --check` must not fight it.
+        let _ = writeln!(out, "#[rustfmt::skip]");
         let _ = writeln!(out, "pub mod {stem};");
     }
     out
@@ -515,14 +518,12 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
         quote!(
             /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
             #[cfg(feature = "libm")]
-            #[allow(unexpected_cfgs)]
             #[inline(always)]
             fn sin(x: f64) -> f64 {
                 ::libm::sin(x)
             }
             /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
             #[cfg(not(feature = "libm"))]
-            #[allow(unexpected_cfgs)]
             #[inline(always)]
             fn sin(x: f64) -> f64 {
                 x.sin()
@@ -533,14 +534,12 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
         quote!(
             /// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
             #[cfg(feature = "libm")]
-            #[allow(unexpected_cfgs)]
             #[inline(always)]
             fn cos(x: f64) -> f64 {
                 ::libm::cos(x)
             }
             /// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
             #[cfg(not(feature = "libm"))]
-            #[allow(unexpected_cfgs)]
             #[inline(always)]
             fn cos(x: f64) -> f64 {
                 x.cos()

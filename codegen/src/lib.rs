@@ -26,9 +26,7 @@ pub use ast::{
 pub use calculus::TimeCoordinate;
 pub use cse::{CseError, Dag, InputClass, Kernel, Node, OpCount, Slot};
 pub use diagnostic::{Diagnostic, Diagnostics};
-pub use emit::{
-    generate_workspace, kernel_file, kernel_items, EmitError, GeneratedFile, Kernels,
-};
+pub use emit::{generate_workspace, kernel_file, kernel_items, EmitError, GeneratedFile, Kernels};
 pub use latex::latex_symbol;
 pub use mechanics::{EquationsOfMotion, NumericEquations};
 pub use parse::{Declaration, Item, ModelFile, Named};

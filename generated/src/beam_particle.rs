@@ -708,28 +708,24 @@ pub fn generalized_forces(
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]
-#[allow(unexpected_cfgs)]
 #[inline(always)]
 fn sin(x: f64) -> f64 {
     ::libm::sin(x)
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(not(feature = "libm"))]
-#[allow(unexpected_cfgs)]
 #[inline(always)]
 fn sin(x: f64) -> f64 {
     x.sin()
 }
 /// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
 #[cfg(feature = "libm")]
-#[allow(unexpected_cfgs)]
 #[inline(always)]
 fn cos(x: f64) -> f64 {
     ::libm::cos(x)
 }
 /// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
 #[cfg(not(feature = "libm"))]
-#[allow(unexpected_cfgs)]
 #[inline(always)]
 fn cos(x: f64) -> f64 {
     x.cos()

@@ -11,11 +11,14 @@
 compile_error!("flexlink-kernels needs the `std` or the `libm` feature for sin and cos");
 
 /// Rotating flexible beam carrying a sliding particle (exact kinematics).
+#[rustfmt::skip]
 pub mod beam_particle;
 /// Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's
 /// printed matrices.
+#[rustfmt::skip]
 pub mod beam_particle_seed;
 /// Motor-driven single flexible link, assumed modes (the seed's middle section), with two
 /// flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
 /// clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
+#[rustfmt::skip]
 pub mod flexible_link;

@@ -1,0 +1,88 @@
+//! A counting global allocator proves that the kernels, their runtime adapters and the DAG
+//! interpreter allocate nothing per call. This binary holds a single test so that no other
+//! test thread allocates while it counts.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use flexlink::kernels::{BeamParticle, InterpretedModel};
+use flexlink::model::{Evaluation, Model};
+use flexlink_codegen::EquationsOfMotion;
+use flexlink_kernels::beam_particle as k;
+use nalgebra::SVector;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    f();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+#[test]
+fn kernels_adapters_and_interpreter_do_not_allocate() {
+    let text = include_str!("../model/beam_particle.flex");
+    let eom = match EquationsOfMotion::from_source(text) {
+        Ok(eom) => eom,
+        Err(d) => panic!("{}", d.render("model/beam_particle.flex", text)),
+    };
+    let values = [1.2, 3.4, 1.1, 0.7, 9.81];
+    let p = k::Params::from_array(values);
+    let mut compiled = BeamParticle::new(p);
+    let mut interpreted = match InterpretedModel::<4>::new(&eom) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    assert!(compiled.set_parameters(&values).is_ok());
+    assert!(interpreted.set_parameters(&values).is_ok());
+    let mut out = k::Output::ZERO;
+    let mut mass = [[0.0; k::N]; k::N];
+    let mut forces = [0.0; k::N];
+    let mut eval = Evaluation::<4>::zeros();
+    let mut q = SVector::<f64, 4>::new(0.01, 0.02, 0.5, 0.3);
+    let qd = SVector::<f64, 4>::new(0.1, -0.2, 0.3, 1.0);
+    let mut f = SVector::<f64, 4>::zeros();
+    let mut o = [0.0; 2];
+    let mut checksum = 0.0;
+    let n = allocations_during(|| {
+        for step in 0..1000 {
+            q[2] = 0.1 + 0.001 * step as f64;
+            let qa: [f64; 4] = q.into();
+            k::eval(&p, &qa, &qd.into(), &[1.0, -0.5], &mut out);
+            k::mass_matrix(&p, &qa, &mut mass);
+            k::generalized_forces(&p, &qa, &qd.into(), &[1.0, -0.5], &mut forces);
+            for model in [&compiled as &dyn Model<4>, &interpreted] {
+                model.eval(&q, &qd, &[1.0, -0.5], &mut eval);
+                model.generalized_forces(&q, &qd, &[1.0, -0.5], &mut f);
+                model.eval_outputs(&q, &qd, &mut o);
+                checksum += eval.mass[(2, 2)] + f[3] + o[1];
+            }
+            checksum += out.rhs[0] + mass[3][3] + forces[3];
+        }
+    });
+    assert!(checksum.is_finite());
+    assert_eq!(n, 0, "{n} heap allocations in 1000 evaluations");
+    // The counter works: building a model allocates.
+    assert!(allocations_during(|| drop(InterpretedModel::<4>::new(&eom))) > 0);
+}

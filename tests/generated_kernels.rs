@@ -1,0 +1,255 @@
+//! The generated kernels against the interpreted exact expressions, the macro expansion against
+//! the checked-in module, and the runtime adapters against both.
+//!
+//! Tolerance: each entry is a polynomial; evaluating it in floating point in any order (term by
+//! term here, factored and shared in the kernel) errs by a small multiple of machine epsilon
+//! times the sum of the absolute values of its terms. That sum is the scale used, with a bound
+//! of 1e-13 relative to it, so cancellation between large terms cannot hide or fake an error.
+
+use flexlink::kernels::{BeamParticle, BeamParticleMacro, InterpretedModel};
+use flexlink::model::{Evaluation, Model};
+use flexlink_codegen::{EquationsOfMotion, Expr};
+use nalgebra::SVector;
+
+const TOL: f64 = 1e-13;
+
+/// A small deterministic generator (xorshift), so a failure reproduces.
+struct Rng(u64);
+
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+}
+
+/// A random state: parameters in [0.5, 2], coordinates in [-1, 1], velocities in [-2, 2],
+/// inputs in [-5, 5].
+struct State {
+    params: Vec<f64>,
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    inputs: Vec<f64>,
+}
+
+impl State {
+    fn random(eom: &EquationsOfMotion, rng: &mut Rng) -> State {
+        let n = eom.coordinates.len();
+        State {
+            params: (0..eom.parameters.len())
+                .map(|_| rng.range(0.5, 2.0))
+                .collect(),
+            q: (0..n).map(|_| rng.range(-1.0, 1.0)).collect(),
+            qd: (0..n).map(|_| rng.range(-2.0, 2.0)).collect(),
+            inputs: (0..eom.inputs.len())
+                .map(|_| rng.range(-5.0, 5.0))
+                .collect(),
+        }
+    }
+
+    fn env<'a>(&'a self, eom: &'a EquationsOfMotion) -> impl Fn(&str) -> Option<f64> + 'a {
+        move |name: &str| {
+            let pos = |list: Vec<&str>| list.iter().position(|n| *n == name);
+            if let Some(i) = pos(eom.parameter_names()) {
+                return Some(self.params[i]);
+            }
+            if let Some(i) = pos(eom.coordinate_names()) {
+                return Some(self.q[i]);
+            }
+            if let Some(i) = name
+                .strip_suffix("_dot")
+                .and_then(|c| eom.coordinate_names().iter().position(|n| *n == c))
+            {
+                return Some(self.qd[i]);
+            }
+            pos(eom.input_names()).map(|i| self.inputs[i])
+        }
+    }
+}
+
+/// Sum of the absolute values of the terms of `e` at the state.
+fn scale(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> f64 {
+    e.terms()
+        .map(
+            |(m, c)| match Expr::monomial(m.clone(), c.clone()).eval(env) {
+                Ok(v) => v.abs(),
+                Err(err) => panic!("term of `{e}` does not evaluate: {err}"),
+            },
+        )
+        .sum()
+}
+
+fn check(what: &str, e: &Expr, env: &dyn Fn(&str) -> Option<f64>, got: f64) {
+    let want = match e.eval(env) {
+        Ok(v) => v,
+        Err(err) => panic!("{what} does not evaluate: {err}"),
+    };
+    let s = scale(e, env);
+    assert!(
+        (got - want).abs() <= TOL * s || (s == 0.0 && got == 0.0),
+        "{what}: kernel {got:e}, exact {want:e}, scale {s:e}"
+    );
+}
+
+fn source(file: &str) -> EquationsOfMotion {
+    let path = format!("{}/model/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    EquationsOfMotion::from_source(&text).unwrap_or_else(|d| panic!("{}", d.render(file, &text)))
+}
+
+macro_rules! agreement_test {
+    ($test:ident, $module:ident, $file:literal) => {
+        #[test]
+        fn $test() {
+            use flexlink_kernels::$module as k;
+            let eom = source($file);
+            assert_eq!(eom.coordinates.len(), k::N);
+            let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+            for _ in 0..128 {
+                let s = State::random(&eom, &mut rng);
+                let env = s.env(&eom);
+                let p = k::Params::from_array(std::array::from_fn(|i| s.params[i]));
+                let q: [f64; k::N] = std::array::from_fn(|i| s.q[i]);
+                let qd: [f64; k::N] = std::array::from_fn(|i| s.qd[i]);
+                let u: [f64; k::NU] = std::array::from_fn(|i| s.inputs[i]);
+                let mut out = k::Output::ZERO;
+                k::eval(&p, &q, &qd, &u, &mut out);
+                let mut mass = [[0.0; k::N]; k::N];
+                k::mass_matrix(&p, &q, &mut mass);
+                let mut forces = [0.0; k::N];
+                k::generalized_forces(&p, &q, &qd, &u, &mut forces);
+                for i in 0..k::N {
+                    for j in 0..k::N {
+                        check(
+                            &format!("M[{i}][{j}]"),
+                            &eom.mass[i][j],
+                            &env,
+                            out.mass[i][j],
+                        );
+                        check(
+                            &format!("mass_matrix[{i}][{j}]"),
+                            &eom.mass[i][j],
+                            &env,
+                            mass[i][j],
+                        );
+                        check(
+                            &format!("K[{i}][{j}]"),
+                            &eom.stiffness[i][j],
+                            &env,
+                            out.stiffness[i][j],
+                        );
+                    }
+                    check(&format!("r[{i}]"), &eom.rhs[i], &env, out.rhs[i]);
+                    check(&format!("Q[{i}]"), &eom.forces[i], &env, forces[i]);
+                }
+                check("T", &eom.kinetic, &env, out.kinetic);
+                check("V", &eom.potential, &env, out.potential);
+                for (k, (d, e)) in eom.outputs.iter().enumerate() {
+                    check(&d.name.name, e, &env, out.outputs[k]);
+                }
+            }
+        }
+    };
+}
+
+agreement_test!(
+    beam_particle_agrees_with_the_exact_expressions,
+    beam_particle,
+    "beam_particle.flex"
+);
+agreement_test!(
+    beam_particle_seed_agrees_with_the_exact_expressions,
+    beam_particle_seed,
+    "beam_particle_seed.flex"
+);
+agreement_test!(
+    flexible_link_agrees_with_the_exact_expressions,
+    flexible_link,
+    "flexible_link.flex"
+);
+
+#[test]
+fn the_macro_expansion_computes_exactly_what_the_checked_in_module_does() {
+    use flexlink::kernels::beam_particle_macro as m;
+    use flexlink_kernels::beam_particle as k;
+    assert_eq!(m::COORDINATES, k::COORDINATES);
+    assert_eq!(m::PARAMETERS, k::PARAMETERS);
+    let mut rng = Rng(7);
+    for _ in 0..100 {
+        let values: [f64; k::NP] = std::array::from_fn(|_| rng.range(0.5, 2.0));
+        let q: [f64; k::N] = std::array::from_fn(|_| rng.range(-1.0, 1.0));
+        let qd: [f64; k::N] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
+        let u: [f64; k::NU] = std::array::from_fn(|_| rng.range(-5.0, 5.0));
+        let (mut a, mut b) = (k::Output::ZERO, m::Output::ZERO);
+        k::eval(&k::Params::from_array(values), &q, &qd, &u, &mut a);
+        m::eval(&m::Params::from_array(values), &q, &qd, &u, &mut b);
+        // Same code, so bit-for-bit the same numbers.
+        assert_eq!(a.mass, b.mass);
+        assert_eq!(a.stiffness, b.stiffness);
+        assert_eq!(a.rhs, b.rhs);
+        assert_eq!(
+            (a.kinetic, a.potential, a.outputs),
+            (b.kinetic, b.potential, b.outputs)
+        );
+    }
+}
+
+#[test]
+fn adapters_and_interpreter_agree_with_the_kernel() {
+    let eom = source("beam_particle.flex");
+    let values = [1.2, 3.4, 1.1, 0.7, 9.81];
+    let mut compiled = BeamParticle::new(Default::default());
+    let mut expanded = BeamParticleMacro::new(Default::default());
+    let mut interpreted = match InterpretedModel::<4>::new(&eom) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    for model in [
+        &mut compiled as &mut dyn Model<4>,
+        &mut expanded,
+        &mut interpreted,
+    ] {
+        assert!(model.set_parameters(&values).is_ok());
+        assert!(model.set_parameters(&values[..4]).is_err());
+    }
+    let mut rng = Rng(11);
+    for _ in 0..100 {
+        let q = SVector::<f64, 4>::from_fn(|_, _| rng.range(-1.0, 1.0));
+        let qd = SVector::<f64, 4>::from_fn(|_, _| rng.range(-2.0, 2.0));
+        let u = [rng.range(-5.0, 5.0), rng.range(-5.0, 5.0)];
+        let s = State {
+            params: values.to_vec(),
+            q: q.iter().copied().collect(),
+            qd: qd.iter().copied().collect(),
+            inputs: u.to_vec(),
+        };
+        let env = s.env(&eom);
+        for model in [&compiled as &dyn Model<4>, &expanded, &interpreted] {
+            let mut e = Evaluation::<4>::zeros();
+            model.eval(&q, &qd, &u, &mut e);
+            let mut f = SVector::<f64, 4>::zeros();
+            model.generalized_forces(&q, &qd, &u, &mut f);
+            let mut o = [0.0; 2];
+            model.eval_outputs(&q, &qd, &mut o);
+            for i in 0..4 {
+                for j in 0..4 {
+                    check("M", &eom.mass[i][j], &env, e.mass[(i, j)]);
+                    check("K", &eom.stiffness[i][j], &env, e.stiffness[(i, j)]);
+                }
+                check("r", &eom.rhs[i], &env, e.rhs[i]);
+                check("Q", &eom.forces[i], &env, f[i]);
+            }
+            check("T", &eom.kinetic, &env, e.kinetic);
+            check("V", &eom.potential, &env, e.potential);
+            for (k, (_, x)) in eom.outputs.iter().enumerate() {
+                check("output", x, &env, o[k]);
+            }
+        }
+    }
+}
