@@ -1,10 +1,11 @@
 //! Throughput of the runtime: right-hand-side evaluations (model evaluation, `r - K q`,
 //! Cholesky solve) and RK4 steps per second on the rotating beam with a moving particle.
 //!
-//! Three evaluations of the same model side by side: the hand-written kernel of
-//! `benches/sympy_baseline/`, the reference term-by-term evaluation of the derivation (what
-//! `simulate` runs for a model file until compiled kernels land), and, for scale, a two-degree-
-//! of-freedom hand-written bead on a rigid bar. Run: `cargo bench --bench throughput`.
+//! The same model evaluated four ways, side by side: the generated kernel (what `simulate` runs
+//! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the DAG
+//! interpreter (what runs for any other model file) and the term-by-term reference evaluation
+//! of the derivation; and, for scale, a hand-written two-degree-of-freedom bead on a rigid bar.
+//! Run: `cargo bench --bench throughput`.
 
 #[path = "sympy_baseline/handwritten_beam_particle.rs"]
 mod handwritten;
@@ -138,6 +139,11 @@ fn bench_model<M: Model<4>>(c: &mut Criterion, label: &str, model: &M, steps: u6
 }
 
 fn throughput(c: &mut Criterion) {
+    let params = [0.5, 20.0, 1.0, 0.1, 9.81];
+    let mut kernel = flexlink::kernels::BeamParticle::new(Default::default());
+    if kernel.set_parameters(&params).is_ok() {
+        bench_model(c, "beam_particle/generated", &kernel, 1000);
+    }
     bench_model(c, "beam_particle/handwritten", &HandBeam::new(), 1000);
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -147,8 +153,13 @@ fn throughput(c: &mut Criterion) {
         .ok()
         .and_then(|t| flexlink::codegen::EquationsOfMotion::from_source(&t).ok())
     {
+        if let Ok(mut interpreted) = flexlink::kernels::InterpretedModel::<4>::new(&eom) {
+            if interpreted.set_parameters(&params).is_ok() {
+                bench_model(c, "beam_particle/interpreted", &interpreted, 200);
+            }
+        }
         if let Some(mut derived) = DerivedModel::<4>::new(eom) {
-            if derived.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]).is_ok() {
+            if derived.set_parameters(&params).is_ok() {
                 bench_model(c, "beam_particle/reference_evaluation", &derived, 20);
             }
         }

@@ -84,11 +84,87 @@ any_model!(
 /// Turns a model file (its path and text) into a runnable model.
 pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, String>;
 
-/// The loader the CLI uses: derives the model file at start-up and evaluates the derivation
-/// term by term. Generated kernels (for the models compiled into the binary) and a compiled
-/// interpreter plug in here as they land.
+/// The model files compiled into the binary, with the exact text their kernels were generated
+/// from (a test of the generated kernels keeps them in step with these files).
+const COMPILED: [(&str, &str); 3] = [
+    (
+        "beam_particle",
+        include_str!("../../model/beam_particle.flex"),
+    ),
+    (
+        "beam_particle_seed",
+        include_str!("../../model/beam_particle_seed.flex"),
+    ),
+    (
+        "flexible_link",
+        include_str!("../../model/flexible_link.flex"),
+    ),
+];
+
+/// The compiled kernel for a model text, when the text is one the binary was built from
+/// (trailing spaces and line endings aside).
+pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
+    use crate::kernels::{BeamParticle, BeamParticleSeed, FlexibleLink};
+    let same = |a: &str, b: &str| {
+        a.lines()
+            .map(str::trim_end)
+            .eq(b.lines().map(str::trim_end))
+    };
+    let (name, _) = COMPILED.iter().find(|(_, text)| same(text, source_text))?;
+    // A kernel whose dimension changed on regeneration fails to compile here, on purpose.
+    let model = match *name {
+        "beam_particle" => AnyModel::D4(Box::new(BeamParticle::new(Default::default()))),
+        "beam_particle_seed" => AnyModel::D4(Box::new(BeamParticleSeed::new(Default::default()))),
+        "flexible_link" => AnyModel::D3(Box::new(FlexibleLink::new(Default::default()))),
+        _ => return None,
+    };
+    Some(LoadedModel {
+        evaluator: format!("generated kernel `flexlink_kernels::{name}`"),
+        model,
+    })
+}
+
+macro_rules! interpreted {
+    ($eom:expr, $($variant:ident = $n:literal),*) => {
+        match $eom.coordinates.len() {
+            $($n => crate::kernels::InterpretedModel::<$n>::new($eom)
+                .map(|m| Some(AnyModel::$variant(Box::new(m))))
+                .map_err(|e| e.to_string()),)*
+            _ => Ok(None),
+        }
+    };
+}
+
+/// The loader the CLI uses. A model file identical to one compiled into the binary runs on its
+/// generated kernel; any other is derived at start-up and run by the interpreter of the same
+/// shared-subexpression program the kernels are emitted from.
 pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, String> {
-    load_derived(path, source_text)
+    if let Some(loaded) = compiled_kernel(source_text) {
+        return Ok(loaded);
+    }
+    let eom = flexlink_codegen::EquationsOfMotion::from_source(source_text)
+        .map_err(|d| d.render(&path.display().to_string(), source_text))?;
+    let n = eom.coordinates.len();
+    let model = interpreted!(
+        &eom,
+        D1 = 1,
+        D2 = 2,
+        D3 = 3,
+        D4 = 4,
+        D5 = 5,
+        D6 = 6,
+        D7 = 7,
+        D8 = 8,
+        D9 = 9,
+        D10 = 10,
+        D11 = 11,
+        D12 = 12
+    )?
+    .ok_or_else(|| format!("the model has {n} coordinates; simulate supports 1 to 12"))?;
+    Ok(LoadedModel {
+        evaluator: "derived at start-up, interpreted".into(),
+        model,
+    })
 }
 
 /// Why a simulation could not start.

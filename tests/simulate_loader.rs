@@ -1,0 +1,91 @@
+//! Which evaluation runs a scenario's model: the generated kernel when the model file is the
+//! one compiled in, the interpreter for any other text; both, and the term-by-term reference
+//! evaluation of the derivation, give the same trajectory.
+
+use std::path::Path;
+
+use flexlink::simulate::{self, AnyModel, LoadedModel, Report, Scenario};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn default_scenario() -> Scenario {
+    let mut s = simulate::read_scenario(None).unwrap();
+    s.t_end = 1.0;
+    s
+}
+
+fn run_with(loader: &simulate::ModelLoader) -> Report {
+    let r = simulate::run(&default_scenario(), loader, &mut |_| {}).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    r
+}
+
+#[test]
+fn the_compiled_model_runs_on_its_kernel_and_an_edited_one_is_interpreted() {
+    let path = root().join("model/beam_particle.flex");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let kernel = simulate::load_model(&path, &text).unwrap();
+    assert!(
+        kernel.evaluator.contains("generated kernel"),
+        "{}",
+        kernel.evaluator
+    );
+    assert_eq!(kernel.model.dimension(), 4);
+    let edited = text.replace("model beam_particle;", "model beam_particle_copy;");
+    let interpreted = simulate::load_model(&path, &edited).unwrap();
+    assert!(
+        interpreted.evaluator.contains("interpreted"),
+        "{}",
+        interpreted.evaluator
+    );
+    let link = root().join("model/flexible_link.flex");
+    let loaded = simulate::load_model(&link, &std::fs::read_to_string(&link).unwrap()).unwrap();
+    assert!(
+        loaded.evaluator.contains("flexible_link"),
+        "{}",
+        loaded.evaluator
+    );
+    let err = simulate::load_model(&path, "model broken; coord q1;;")
+        .err()
+        .unwrap();
+    assert!(err.contains("beam_particle.flex:1:"), "{err}");
+}
+
+#[test]
+fn kernel_interpreter_and_reference_evaluation_agree_along_the_default_run() {
+    let kernel = run_with(&simulate::load_model);
+    let interpreted = run_with(&|p: &Path, text: &str| {
+        simulate::load_model(
+            p,
+            &text.replace("model beam_particle;", "model beam_particle_copy;"),
+        )
+    });
+    let reference = run_with(&|p: &Path, text: &str| {
+        let eom = flexlink::codegen::EquationsOfMotion::from_source(text)
+            .map_err(|d| d.render(&p.display().to_string(), text))?;
+        let m = simulate::DerivedModel::<4>::new(eom).ok_or("dimension")?;
+        Ok(LoadedModel {
+            evaluator: "reference".into(),
+            model: AnyModel::D4(Box::new(m)),
+        })
+    });
+    assert!(kernel.evaluator.contains("kernel") && interpreted.evaluator.contains("interpreted"));
+    for other in [&interpreted, &reference] {
+        assert_eq!(kernel.rows.len(), other.rows.len());
+        let worst = kernel
+            .rows
+            .iter()
+            .zip(&other.rows)
+            .flat_map(|(a, b)| a[1..9].iter().zip(&b[1..9]).map(|(x, y)| (x - y).abs()))
+            .fold(0.0_f64, f64::max);
+        assert!(
+            worst < 1e-9,
+            "{}: worst difference {worst:e}",
+            other.evaluator
+        );
+        let de = (kernel.energy_final - other.energy_final).abs();
+        assert!(de < 1e-10, "{}: energy differs by {de:e}", other.evaluator);
+    }
+}
