@@ -122,6 +122,8 @@ macro_rules! agreement_test {
                 k::eval(&p, &q, &qd, &u, &mut out);
                 let mut mass = [[0.0; k::N]; k::N];
                 k::mass_matrix(&p, &q, &mut mass);
+                let (mut m2, mut r2) = ([[0.0; k::N]; k::N], [0.0; k::N]);
+                k::mass_and_rhs(&p, &q, &qd, &u, &mut m2, &mut r2);
                 let mut forces = [0.0; k::N];
                 k::generalized_forces(&p, &q, &qd, &u, &mut forces);
                 for i in 0..k::N {
@@ -146,6 +148,15 @@ macro_rules! agreement_test {
                         );
                     }
                     check(&format!("r[{i}]"), &eom.rhs[i], &env, out.rhs[i]);
+                    check(&format!("mass_and_rhs r[{i}]"), &eom.rhs[i], &env, r2[i]);
+                    for j in 0..k::N {
+                        check(
+                            &format!("mass_and_rhs M[{i}][{j}]"),
+                            &eom.mass[i][j],
+                            &env,
+                            m2[i][j],
+                        );
+                    }
                     check(&format!("Q[{i}]"), &eom.forces[i], &env, forces[i]);
                 }
                 check("T", &eom.kinetic, &env, out.kinetic);

@@ -1022,6 +1022,24 @@ impl Kernel {
         Kernel::new(Kernel::state_inputs(eom), slots, &exprs)
     }
 
+    /// M (upper triangle) and r, what an integrator needs per step besides the constant K.
+    pub fn mass_rhs(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
+        let n = eom.coordinates.len();
+        let mut slots = Vec::new();
+        let mut exprs = Vec::new();
+        for i in 0..n {
+            for j in i..n {
+                slots.push(Slot::Mass(i, j));
+                exprs.push(eom.mass[i][j].clone());
+            }
+        }
+        for i in 0..n {
+            slots.push(Slot::Rhs(i));
+            exprs.push(eom.rhs[i].clone());
+        }
+        Kernel::new(Kernel::state_inputs(eom), slots, &exprs)
+    }
+
     /// M alone (upper triangle), over the parameters and coordinates only.
     pub fn mass(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
         let n = eom.coordinates.len();
@@ -1117,18 +1135,9 @@ mod tests {
     #[test]
     fn upper_mass_and_rhs_need_at_most_350_operations() {
         let eom = EquationsOfMotion::from_source(EXACT).expect("model derives");
-        let kernel = Kernel::fused(&eom).expect("kernel builds");
-        let mut exprs = Vec::new();
-        for i in 0..4 {
-            for j in i..4 {
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        exprs.extend(eom.rhs.iter().cloned());
-        let dag = Dag::build(&kernel.inputs, &exprs).expect("dag builds");
-        let fused = kernel.dag.op_count();
-        eprintln!("M upper + r: {}; fused: {fused}", dag.op_count());
-        assert!(dag.op_count().total() <= 350, "{}", dag.op_count());
+        let kernel = Kernel::mass_rhs(&eom).expect("kernel builds");
+        let count = kernel.dag.op_count();
+        assert!(count.total() <= 350, "{count}");
     }
 
     #[test]

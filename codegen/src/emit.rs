@@ -49,6 +49,8 @@ pub struct Kernels {
     pub fused: Kernel,
     /// M alone.
     pub mass: Kernel,
+    /// M and r.
+    pub mass_rhs: Kernel,
     /// The generalized forces Q.
     pub forces: Kernel,
 }
@@ -59,6 +61,7 @@ impl Kernels {
         Ok(Kernels {
             fused: Kernel::fused(eom)?,
             mass: Kernel::mass(eom)?,
+            mass_rhs: Kernel::mass_rhs(eom)?,
             forces: Kernel::forces(eom)?,
         })
     }
@@ -78,8 +81,9 @@ impl Kernels {
             )
         };
         format!(
-            "{}; {}",
+            "{}\n// {}\n// {}",
             one("eval", &self.fused),
+            one("mass_and_rhs", &self.mass_rhs),
             one("mass_matrix", &self.mass)
         )
     }
@@ -463,6 +467,14 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
             vec![quote!(out.rhs[#c])]
         }
     });
+    let mass_rhs = function_body(&kernels.mass_rhs, |slot| match slot {
+        Slot::Mass(i, j) => mirrored(quote!(mass), &coord_idents, i, j),
+        Slot::Rhs(i) => {
+            let c = &coord_idents[i];
+            vec![quote!(rhs[#c])]
+        }
+        _ => Vec::new(),
+    });
     let mass = function_body(&kernels.mass, |slot| match slot {
         Slot::Mass(i, j) => mirrored(quote!(out), &coord_idents, i, j),
         _ => Vec::new(),
@@ -474,8 +486,8 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
         }
         _ => Vec::new(),
     });
-    let uses_sin = fused.uses_sin || mass.uses_sin || forces.uses_sin;
-    let uses_cos = fused.uses_cos || mass.uses_cos || forces.uses_cos;
+    let uses_sin = fused.uses_sin || mass_rhs.uses_sin || mass.uses_sin || forces.uses_sin;
+    let uses_cos = fused.uses_cos || mass_rhs.uses_cos || mass.uses_cos || forces.uses_cos;
     let arg = |used: bool, name: &str| {
         if used {
             ident(name)
@@ -490,6 +502,18 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
         arg(fused.reads[3], "inputs"),
     );
     let (mp, mq) = (arg(mass.reads[0], "p"), arg(mass.reads[1], "q"));
+    let (rp, rq, rqd, rin) = (
+        arg(mass_rhs.reads[0], "p"),
+        arg(mass_rhs.reads[1], "q"),
+        arg(mass_rhs.reads[2], "qd"),
+        arg(mass_rhs.reads[3], "inputs"),
+    );
+    let mass_rhs_stmts = &mass_rhs.statements;
+    let mass_rhs_doc = doc(&format!(
+        "Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant \
+         K ({}).",
+        kernels.mass_rhs.dag.op_count()
+    ));
     let (gp, gq, gqd, gin) = (
         arg(forces.reads[0], "p"),
         arg(forces.reads[1], "q"),
@@ -627,6 +651,19 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
         #lints
         pub fn eval(#fp: &Params, #fq: &[f64; N], #fqd: &[f64; N], #fin: &[f64; NU], out: &mut Output) {
             #(#fused_stmts)*
+        }
+
+        #mass_rhs_doc
+        #lints
+        pub fn mass_and_rhs(
+            #rp: &Params,
+            #rq: &[f64; N],
+            #rqd: &[f64; N],
+            #rin: &[f64; NU],
+            mass: &mut [[f64; N]; N],
+            rhs: &mut [f64; N],
+        ) {
+            #(#mass_rhs_stmts)*
         }
 
         #mass_doc

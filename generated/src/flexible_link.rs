@@ -1,5 +1,7 @@
 // @generated from model/flexible_link.flex by flexlink generate; do not edit.
-// eval: 20 outputs, 41 temporaries, 12 adds, 29 multiplies, 0 divides, 0 calls; mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
+// eval: 20 outputs, 41 temporaries, 12 adds, 29 multiplies, 0 divides, 0 calls
+// mass_and_rhs: 9 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
+// mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 //! Kernels of the model `flexible_link`.
 //!
 //! Motor-driven single flexible link, assumed modes (the seed's middle section), with two
@@ -213,6 +215,36 @@ pub fn eval(
     out.outputs[OUT_TIP_DEFLECTION] = t34;
     out.outputs[OUT_TIP_POSITION] = t37;
     out.outputs[OUT_REFLECTED_TIP] = t40;
+}
+/// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K (7 operations: 1 adds, 6 multiplies, 0 divides, 0 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn mass_and_rhs(
+    p: &Params,
+    _q: &[f64; N],
+    _qd: &[f64; N],
+    inputs: &[f64; NU],
+    mass: &mut [[f64; N]; N],
+    rhs: &mut [f64; N],
+) {
+    let t0 = p.l * p.l;
+    let t1 = p.l * t0;
+    let t2 = t1 * p.rho_a;
+    let t3 = 0.3333333333333333 * t2;
+    let t4 = p.i_h + t3;
+    let t5 = p.rho_a * p.gamma2;
+    let t6 = p.rho_a * p.gamma3;
+    mass[Q1][Q1] = t4;
+    mass[Q1][Q2] = t5;
+    mass[Q2][Q1] = t5;
+    mass[Q1][Q3] = t6;
+    mass[Q3][Q1] = t6;
+    mass[Q2][Q2] = p.rho_a;
+    mass[Q2][Q3] = 0.0;
+    mass[Q3][Q2] = 0.0;
+    mass[Q3][Q3] = p.rho_a;
+    rhs[Q1] = inputs[IN_TAU];
+    rhs[Q2] = 0.0;
+    rhs[Q3] = 0.0;
 }
 /// Evaluates the mass matrix M(q) alone (7 operations: 1 adds, 6 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]

@@ -1,0 +1,157 @@
+//! Evaluation cost of the beam-with-particle equations: the generated kernel, the same DAG
+//! interpreted, the hand-written function, and a full acceleration (M, r, Cholesky solve).
+//!
+//! The states cycle through the same 16-entry table as the SymPy-C harness
+//! (`benches/sympy_baseline/harness.c`), with the angle nudged on every call, so the numbers
+//! compare with `benches/sympy_baseline/run.sh` run on the same machine.
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use flexlink_codegen::{EquationsOfMotion, Kernel};
+use flexlink_kernels::beam_particle as k;
+use nalgebra::{Cholesky, SMatrix, SVector};
+
+#[path = "sympy_baseline/handwritten_beam_particle.rs"]
+#[allow(dead_code)]
+mod handwritten;
+
+const TABLE: usize = 16;
+const PARAMS: [f64; 5] = [0.5, 20.0, 1.0, 0.1, 9.81];
+
+/// The harness's table of states: `(q, qd, inputs)`.
+fn states() -> Vec<([f64; 4], [f64; 4], [f64; 2])> {
+    (0..TABLE)
+        .map(|i| {
+            let s = i as f64 / TABLE as f64;
+            (
+                [
+                    0.05 * (7.0 * s).sin(),
+                    -0.08 * (5.0 * s).cos(),
+                    0.05 + 0.9 * s,
+                    -3.0 + 6.0 * s,
+                ],
+                [
+                    0.4 * (3.0 * s).cos(),
+                    -0.7 * (2.0 * s).sin(),
+                    1.5 - 3.0 * s,
+                    2.0 * (4.0 * s).sin(),
+                ],
+                [0.3 - s, 0.1 * s],
+            )
+        })
+        .collect()
+}
+
+/// The state of call `n`, as in the C harness.
+fn state(table: &[([f64; 4], [f64; 4], [f64; 2])], n: usize) -> ([f64; 4], [f64; 4], [f64; 2]) {
+    let (mut q, qd, u) = table[n & (TABLE - 1)];
+    q[3] += 1e-9 * (n & 1023) as f64;
+    (q, qd, u)
+}
+
+fn bench(c: &mut Criterion) {
+    let table = states();
+    let p = k::Params::from_array(PARAMS);
+    let mut g = c.benchmark_group("beam_particle");
+
+    let mut n = 0usize;
+    g.bench_function("generated", |b| {
+        let (mut m, mut r) = ([[0.0; 4]; 4], [0.0; 4]);
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            k::mass_and_rhs(
+                black_box(&p),
+                black_box(&q),
+                black_box(&qd),
+                black_box(&u),
+                &mut m,
+                &mut r,
+            );
+            black_box((&m, &r));
+        })
+    });
+
+    g.bench_function("fused", |b| {
+        let mut out = k::Output::ZERO;
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            k::eval(
+                black_box(&p),
+                black_box(&q),
+                black_box(&qd),
+                black_box(&u),
+                &mut out,
+            );
+            black_box(&out);
+        })
+    });
+
+    let text = include_str!("../model/beam_particle.flex");
+    let kernel = EquationsOfMotion::from_source(text)
+        .ok()
+        .and_then(|eom| Kernel::mass_rhs(&eom).ok());
+    if let Some(kernel) = kernel {
+        g.bench_function("interpreted", |b| {
+            let mut inputs = vec![0.0; kernel.dag.input_len()];
+            let mut scratch = vec![0.0; kernel.dag.scratch_len()];
+            let mut out = vec![0.0; kernel.slots.len()];
+            b.iter(|| {
+                n = n.wrapping_add(1);
+                let (q, qd, u) = state(&table, n);
+                let values = PARAMS.iter().chain(&q).chain(&qd).chain(&u);
+                for (slot, v) in inputs.iter_mut().zip(values) {
+                    *slot = *v;
+                }
+                let ok = kernel
+                    .dag
+                    .eval(black_box(&inputs), &mut scratch, &mut out)
+                    .is_ok();
+                black_box((ok, &out));
+            })
+        });
+    }
+
+    g.bench_function("handwritten", |b| {
+        let (mut m, mut r) = ([[0.0; 4]; 4], [0.0; 4]);
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            handwritten::mass_and_rhs(
+                black_box(&PARAMS),
+                black_box(&q),
+                black_box(&qd),
+                black_box(&u),
+                &mut m,
+                &mut r,
+            );
+            black_box((&m, &r));
+        })
+    });
+
+    g.bench_function("accel", |b| {
+        let mut out = k::Output::ZERO;
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            k::eval(
+                black_box(&p),
+                black_box(&q),
+                black_box(&qd),
+                black_box(&u),
+                &mut out,
+            );
+            let mass = SMatrix::<f64, 4, 4>::from_fn(|i, j| out.mass[i][j]);
+            let stiffness = SMatrix::<f64, 4, 4>::from_fn(|i, j| out.stiffness[i][j]);
+            let force = SVector::<f64, 4>::from(out.rhs) - stiffness * SVector::from(q);
+            let qdd = Cholesky::new(mass).map(|ch| ch.solve(&force));
+            black_box(qdd);
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(kernels, bench);
+criterion_main!(kernels);
