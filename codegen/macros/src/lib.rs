@@ -87,3 +87,31 @@ fn failure(lit: &LitStr, message: &str, file: Option<&str>) -> TokenStream2 {
         pub const OUTPUTS: [&str; 0] = [];
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn expand_path(path: &str) -> String {
+        expand(&LitStr::new(path, proc_macro2::Span::call_site())).to_string()
+    }
+
+    #[test]
+    fn a_model_error_is_one_compile_error_with_stubs_and_the_file_dependency() {
+        let out = expand_path("../../tests/ui/broken_model.flex");
+        assert_eq!(out.matches("compile_error").count(), 1, "{out}");
+        assert!(out.contains("../../tests/ui/broken_model.flex:7:"), "{out}");
+        assert!(out.contains("thta_dot"), "{out}");
+        assert!(out.contains("include_bytes"), "{out}");
+        assert!(out.contains("pub const N : usize = 0"), "{out}");
+    }
+
+    #[test]
+    fn a_good_model_expands_to_the_kernel_items_and_its_file_dependency() {
+        let out = expand_path("../../model/beam_particle.flex");
+        assert!(!out.contains("compile_error"), "{out}");
+        assert!(out.contains("include_bytes"));
+        assert!(out.contains("pub fn eval"));
+        assert!(out.contains("pub fn mass_matrix"));
+    }
+}

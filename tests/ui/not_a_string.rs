@@ -1,0 +1,5 @@
+mod kernel {
+    flexlink_macros::model!(model / beam_particle);
+}
+
+fn main() {}
