@@ -60,7 +60,7 @@ impl Model<4> for HandBeam {
         self.p.copy_from_slice(values);
         Ok(())
     }
-    fn eval(
+    fn eval_dynamics(
         &self,
         q: &SVector<f64, 4>,
         qd: &SVector<f64, 4>,
@@ -71,7 +71,7 @@ impl Model<4> for HandBeam {
         let qa = [q[0], q[1], q[2], q[3]];
         let qda = [qd[0], qd[1], qd[2], qd[3]];
         handwritten::mass_and_rhs(&self.p, &qa, &qda, &[inputs[0], inputs[1]], &mut m, &mut r);
-        let [rho_a, ei, l, mass, g] = self.p;
+        let [_, ei, l, _, _] = self.p;
         out.mass = SMatrix::from_fn(|i, j| m[i][j]);
         let k = ei / (l * l * l);
         out.stiffness = SMatrix::zeros();
@@ -80,6 +80,16 @@ impl Model<4> for HandBeam {
         out.stiffness[(1, 0)] = -6.0 * l * k;
         out.stiffness[(1, 1)] = 4.0 * l * l * k;
         out.rhs = SVector::from(r);
+    }
+    fn eval(
+        &self,
+        q: &SVector<f64, 4>,
+        qd: &SVector<f64, 4>,
+        inputs: &[f64],
+        out: &mut Evaluation<4>,
+    ) {
+        self.eval_dynamics(q, qd, inputs, out);
+        let [rho_a, _, l, mass, g] = self.p;
         out.kinetic = 0.5 * (qd.transpose() * out.mass * qd)[0];
         let (s, c) = q[3].sin_cos();
         let xi = q[2] / l;
@@ -119,6 +129,19 @@ fn bench_model<M: Model<4>>(c: &mut Criterion, label: &str, model: &M, steps: u6
     let s = start();
     let mut g = c.benchmark_group(label);
     g.throughput(Throughput::Elements(1));
+    // The model alone, to see what the input law, `r - K q` and the Cholesky solve add.
+    let mut e = Evaluation::zeros();
+    g.bench_function("model_eval_dynamics", |b| {
+        b.iter(|| {
+            model.eval_dynamics(
+                black_box(&s.q),
+                black_box(&s.qd),
+                black_box(&[0.3, -0.2]),
+                &mut e,
+            );
+            e.rhs[0]
+        })
+    });
     g.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
             sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd))
@@ -144,7 +167,21 @@ fn throughput(c: &mut Criterion) {
     if kernel.set_parameters(&params).is_ok() {
         bench_model(c, "beam_particle/generated", &kernel, 1000);
     }
-    bench_model(c, "beam_particle/handwritten", &HandBeam::new(), 1000);
+    // The hand-written kernel must be the same model before its speed means anything.
+    let hand = HandBeam::new();
+    let (mut a, mut b) = (Evaluation::zeros(), Evaluation::zeros());
+    let s = start();
+    kernel.eval(&s.q, &s.qd, &[0.3, -0.2], &mut a);
+    hand.eval(&s.q, &s.qd, &[0.3, -0.2], &mut b);
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + x.abs());
+    assert!(
+        a.mass.iter().zip(b.mass.iter()).all(|(x, y)| close(*x, *y))
+            && a.rhs.iter().zip(b.rhs.iter()).all(|(x, y)| close(*x, *y))
+            && close(a.kinetic, b.kinetic)
+            && close(a.potential, b.potential),
+        "hand-written and generated kernels disagree: {a:?} vs {b:?}"
+    );
+    bench_model(c, "beam_particle/handwritten", &hand, 1000);
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/model/beam_particle.flex"

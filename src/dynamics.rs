@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use nalgebra::{Cholesky, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
 use crate::model::{Evaluation, Model};
 
@@ -78,13 +78,12 @@ pub trait SecondOrderSystem<const N: usize> {
         let mut mass = SMatrix::<f64, N, N>::zeros();
         let mut force = SVector::<f64, N>::zeros();
         self.mass_and_force(t, q, qd, &mut mass, &mut force)?;
-        let Some(chol) = Cholesky::new(mass) else {
+        let Some(qdd) = cholesky_solve(&mass, &force) else {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
                 state: self.describe_state(q, qd),
             });
         };
-        let qdd = chol.solve(&force);
         if !qdd.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
                 what: "acceleration".into(),
@@ -203,7 +202,8 @@ impl<M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> SecondOrderSystem<N>
                 state: self.describe_state(q, qd),
             });
         }
-        self.model.eval(q, qd, &self.inputs, &mut self.eval);
+        self.model
+            .eval_dynamics(q, qd, &self.inputs, &mut self.eval);
         self.evaluations += 1;
         *mass = self.eval.mass;
         *force = self.eval.rhs - self.eval.stiffness * q;
@@ -230,4 +230,87 @@ pub fn describe_named<const N: usize>(
         parts.push(format!("{}_dot = {}", name(i), qd[i]));
     }
     parts.join(", ")
+}
+
+/// Solves `M x = b` for symmetric positive definite `M` by the square-root-free Cholesky
+/// factorisation `M = L D L^T` (reading the lower triangle); `None` when a pivot of `D` is not
+/// positive (or not finite), which is exactly when `M` is not positive definite. Plain loops
+/// over the static size, which the compiler unrolls; no square roots on the critical path,
+/// since this runs in every stage of every step.
+pub fn cholesky_solve<const N: usize>(
+    m: &SMatrix<f64, N, N>,
+    b: &SVector<f64, N>,
+) -> Option<SVector<f64, N>> {
+    // l[i][k] for k < i holds L; ld[i][k] = L_ik d_k.
+    let mut l = [[0.0f64; N]; N];
+    let mut ld = [[0.0f64; N]; N];
+    let mut inv_d = [0.0f64; N];
+    for j in 0..N {
+        let mut d = m[(j, j)];
+        for k in 0..j {
+            d -= l[j][k] * ld[j][k];
+        }
+        // `d > 0` is false for NaN too.
+        if !(d > 0.0 && d.is_finite()) {
+            return None;
+        }
+        inv_d[j] = 1.0 / d;
+        for i in j + 1..N {
+            let mut v = m[(i, j)];
+            for k in 0..j {
+                v -= l[i][k] * ld[j][k];
+            }
+            ld[i][j] = v;
+            l[i][j] = v * inv_d[j];
+        }
+    }
+    let mut y = [0.0f64; N];
+    for i in 0..N {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= l[i][k] * y[k];
+        }
+        y[i] = v;
+    }
+    let mut x = SVector::<f64, N>::zeros();
+    for i in (0..N).rev() {
+        let mut v = y[i] * inv_d[i];
+        for k in i + 1..N {
+            v -= l[k][i] * x[k];
+        }
+        x[i] = v;
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Cholesky, Matrix4, Vector4};
+
+    #[test]
+    fn cholesky_solve_agrees_with_nalgebra_and_rejects_indefinite_matrices() {
+        // Deterministic pseudo-random SPD matrices A^T A + 0.1 I.
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..50 {
+            let a = Matrix4::from_fn(|_, _| next());
+            let m = a.transpose() * a + Matrix4::identity() * 0.1;
+            let b = Vector4::from_fn(|_, _| next());
+            let x = cholesky_solve(&m, &b).unwrap();
+            let y = Cholesky::new(m).unwrap().solve(&b);
+            assert!((x - y).amax() < 1e-12 * (1.0 + y.amax()), "{x} vs {y}");
+            assert!((m * x - b).amax() < 1e-12);
+        }
+        let indefinite = Matrix4::from_diagonal(&Vector4::new(1.0, 2.0, -1e-9, 3.0));
+        assert!(cholesky_solve(&indefinite, &Vector4::zeros()).is_none());
+        assert!(cholesky_solve(&Matrix4::zeros(), &Vector4::zeros()).is_none());
+        let nan = Matrix4::from_diagonal(&Vector4::new(1.0, f64::NAN, 1.0, 1.0));
+        assert!(cholesky_solve(&nan, &Vector4::zeros()).is_none());
+    }
 }

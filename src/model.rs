@@ -72,8 +72,9 @@ pub enum ModelError {
 
 /// A model of a mechanical system with `N` generalized coordinates.
 ///
-/// Implementations must not allocate in [`Model::eval`], [`Model::generalized_forces`] or
-/// [`Model::eval_outputs`]: the integrators call them inside every step.
+/// Implementations must not allocate in [`Model::eval`], [`Model::eval_dynamics`],
+/// [`Model::generalized_forces`] or [`Model::eval_outputs`]: the integrators call them inside
+/// every step.
 pub trait Model<const N: usize> {
     /// The model's name, for summaries and error messages.
     fn name(&self) -> &str;
@@ -103,6 +104,20 @@ pub trait Model<const N: usize> {
         inputs: &[f64],
         out: &mut Evaluation<N>,
     );
+
+    /// `M`, `K` and `r` alone, what a time step needs; the energies in `out` may be left
+    /// stale. Integrators call this in every stage, so a model whose kernel can skip the
+    /// energies (or reuse a `K` cached by [`Model::set_parameters`]) should override it; the
+    /// default is the full [`Model::eval`].
+    fn eval_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        inputs: &[f64],
+        out: &mut Evaluation<N>,
+    ) {
+        self.eval(q, qd, inputs, out)
+    }
 
     /// The generalized forces `Q` of the inputs alone (the part of `r` they contribute), so that
     /// the input power is `Q . q'` and the energy balance `E(t) - E(0) - int Q . q' dt` can be

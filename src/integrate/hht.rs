@@ -14,10 +14,10 @@
 //! without derivative code; it is kept across steps while Newton converges quickly (modified
 //! Newton) and rebuilt when it does not.
 
-use nalgebra::{Cholesky, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
 use super::{hermite5, min_step, IntegrateError, State, Stats, Stepper};
-use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::dynamics::{cholesky_solve, DynamicsError, SecondOrderSystem};
 
 const MAX_ITERATIONS: u32 = 12;
 /// Iterations above which the kept Jacobian is rebuilt for the next step.
@@ -237,7 +237,7 @@ impl<const N: usize> Stepper<N> for Hht<N> {
                     let mut f = SVector::zeros();
                     sys.mass_and_force(t1, &q1, &v1, &mut m, &mut f)?;
                     self.stats.evaluations += 1;
-                    if Cholesky::new(m).is_none() {
+                    if cholesky_solve(&m, &f).is_none() {
                         return Err(DynamicsError::NotPositiveDefinite {
                             t: t1,
                             state: sys.describe_state(&q1, &v1),
