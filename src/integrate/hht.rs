@@ -219,7 +219,8 @@ impl<const N: usize> Stepper<N> for Hht<N> {
         }
         loop {
             let mut h = self.h;
-            if t + h > t_max || t_max - (t + h) < min_step(t_max) {
+            // A remainder below a millionth of a step joins this step instead of trailing it.
+            if t + h > t_max || t_max - (t + h) < min_step(t_max).max(1e-6 * h) {
                 h = t_max - t;
             }
             if h < min_step(t) {
