@@ -105,3 +105,42 @@ fn steps_do_not_allocate() {
     let v: Vec<u64> = (0..64).collect();
     assert!(allocations() > before && v.len() == 64);
 }
+
+#[test]
+fn compiled_input_laws_do_not_allocate() {
+    use flexlink::codegen::Ast;
+    use flexlink::simulate::compile;
+    // The scenario machinery's input laws: expressions compiled to closures over a slot array.
+    let names = ["t", "u", "theta", "u_dot", "theta_dot", "i", "m"];
+    let slot = |n: &str| names.iter().position(|x| *x == n);
+    let tau = compile(
+        &Ast::parse_str("-2*(theta - 1) - 0.5*theta_dot + 0.1*sin(3*t)").unwrap(),
+        &slot,
+    )
+    .unwrap();
+    let f = compile(
+        &Ast::parse_str("-50*(u - 0.4)^1 - max(u_dot, -1)*m/2").unwrap(),
+        &slot,
+    )
+    .unwrap();
+    let mut slots = vec![0.0; names.len()];
+    slots[5] = 0.05;
+    slots[6] = 0.2;
+    let law = move |t: f64, q: &SVector<f64, 2>, qd: &SVector<f64, 2>, out: &mut [f64]| {
+        slots[0] = t;
+        slots[1..3].copy_from_slice(q.as_slice());
+        slots[3..5].copy_from_slice(qd.as_slice());
+        out[0] = tau(&slots);
+        out[1] = f(&slots);
+    };
+    let bar = BeadBar::new(0.05, 0.2);
+    let mut sys = Dynamics::new(&bar, law);
+    let start = State::new(0.0, Vector2::new(0.3, 0.0), Vector2::zeros());
+    let (n, steps) = count(
+        &mut Dopri5::new(start, 1e-10, 1e-12, None).unwrap(),
+        &mut sys,
+        2.0,
+    );
+    assert!(steps > 20);
+    assert_eq!(n, 0, "allocated {n} times in {steps} steps");
+}

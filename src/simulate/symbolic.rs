@@ -2,8 +2,9 @@
 //! energies, forces and outputs evaluated term by term from the exact derivation.
 //!
 //! It is the slow path (it looks names up and converts exact coefficients on every call, so it
-//! allocates); it exists so that any model file runs, and it is the baseline the generated
-//! kernels and a compiled interpreter are checked and timed against.
+//! allocates): `simulate` runs generated kernels or the interpreter instead. It stays as the
+//! plainest route from the derivation to numbers, the one the faster evaluations are checked
+//! against and timed against (`tests/simulate_loader.rs`, `benches/throughput.rs`).
 
 use flexlink_codegen::{EquationsOfMotion, Expr};
 use nalgebra::SVector;
