@@ -146,19 +146,24 @@ impl Dag {
     /// Builds one DAG for all `exprs` at once over the named inputs; output `k` is `exprs[k]`.
     /// Several factoring orders are tried and the one with the fewest operations is kept.
     pub fn build(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
-        let mut best = Builder::run(inputs, exprs, Strategy::Tiered, true)?;
-        for strategy in [
-            Strategy::Tiered,
-            Strategy::Greedy,
-            Strategy::GreedyTrigFirst,
-        ] {
-            for roots in [false, true] {
+        let mut best: Option<Dag> = None;
+        for strategy in Strategy::CANDIDATES {
+            for roots in [true, false] {
                 let dag = Builder::run(inputs, exprs, strategy, roots)?;
-                if dag.op_count().total() < best.op_count().total() {
-                    best = dag;
+                if best
+                    .as_ref()
+                    .is_none_or(|b| dag.op_count().total() < b.op_count().total())
+                {
+                    best = Some(dag);
                 }
             }
         }
+        // CANDIDATES is not empty, so `best` is set; an empty DAG is the harmless fallback.
+        let best = best.unwrap_or(Dag {
+            nodes: Vec::new(),
+            outputs: Vec::new(),
+            inputs: inputs.len(),
+        });
         Ok(best)
     }
 
@@ -298,15 +303,37 @@ pub enum InputClass {
     Input,
 }
 
-/// How the factoring variable is chosen when several occur equally often.
+/// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms
+/// hold it first, with the rank of each class of variable breaking ties.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Strategy {
-    /// The most frequent variable; ties go to velocities, coordinates, ratios, parameters.
-    Greedy,
-    /// Like `Greedy` with sin/cos before everything else on ties.
-    GreedyTrigFirst,
-    /// The first class present in the priority order, the most frequent within it.
-    Tiered,
+struct Strategy {
+    tiered: bool,
+    /// Rank (lower first) of: velocities and inputs, coordinates, parameters, sin/cos,
+    /// inverses, ratios.
+    order: [u32; 6],
+}
+
+impl Strategy {
+    /// The orders tried; the cheapest result wins. Ratios and sin/cos late keeps the
+    /// remaining coefficient polynomials univariate, which the root factoring shares.
+    const CANDIDATES: [Strategy; 4] = [
+        Strategy {
+            tiered: true,
+            order: [1, 2, 3, 4, 5, 6],
+        },
+        Strategy {
+            tiered: true,
+            order: [1, 3, 2, 4, 5, 6],
+        },
+        Strategy {
+            tiered: true,
+            order: [2, 3, 1, 4, 5, 6],
+        },
+        Strategy {
+            tiered: false,
+            order: [1, 2, 3, 4, 5, 6],
+        },
+    ];
 }
 
 /// A shared variable of the rewritten polynomials.
@@ -712,9 +739,10 @@ impl Builder {
         }
         let score = |(v, c): (&usize, &usize)| {
             let r = std::cmp::Reverse(self.priority[*v]);
-            match self.strategy {
-                Strategy::Tiered => (r, *c, std::cmp::Reverse(*v)),
-                _ => (std::cmp::Reverse(0), *c, std::cmp::Reverse(*v)),
+            if self.strategy.tiered {
+                (r, *c, std::cmp::Reverse(*v))
+            } else {
+                (std::cmp::Reverse(0), *c, std::cmp::Reverse(*v))
             }
         };
         counts
@@ -912,24 +940,19 @@ fn choose_ratios(
     Ok(best.into_iter().map(|(den, (_, num))| (den, num)).collect())
 }
 
-/// Rank of a variable (lower first): velocities and inputs, coordinates, parameters, sin/cos,
-/// inverses, ratios; trig first under [`Strategy::GreedyTrigFirst`].
+/// Rank of a variable (lower first) under a strategy's class order.
 fn rank(v: Var, inputs: &[(String, InputClass)], strategy: Strategy) -> u32 {
     let class = |i: usize| inputs.get(i).map_or(InputClass::Parameter, |(_, c)| *c);
-    let trig = if strategy == Strategy::GreedyTrigFirst {
-        0
-    } else {
-        4
-    };
+    let o = strategy.order;
     match v {
         Var::Input(i) => match class(i) {
-            InputClass::Velocity | InputClass::Input => 1,
-            InputClass::Coordinate => 2,
-            InputClass::Parameter => 3,
+            InputClass::Velocity | InputClass::Input => o[0],
+            InputClass::Coordinate => o[1],
+            InputClass::Parameter => o[2],
         },
-        Var::Sin(_) | Var::Cos(_) => trig,
-        Var::Inv(_) => 5,
-        Var::Ratio(..) => 6,
+        Var::Sin(_) | Var::Cos(_) => o[3],
+        Var::Inv(_) => o[4],
+        Var::Ratio(..) => o[5],
     }
 }
 

@@ -1,5 +1,5 @@
 // @generated from model/flexible_link.flex by flexlink generate; do not edit.
-// eval: 20 outputs, 41 temporaries, 12 adds, 29 multiplies, 0 divides, 0 calls
+// eval: 20 outputs, 38 temporaries, 9 adds, 29 multiplies, 0 divides, 0 calls
 // mass_and_rhs: 9 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 // mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 //! Kernels of the model `flexible_link`.
@@ -139,7 +139,7 @@ impl Default for Output {
         Output::ZERO
     }
 }
-/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (41 operations: 12 adds, 29 multiplies, 0 divides, 0 calls).
+/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (38 operations: 9 adds, 29 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
     p: &Params,
@@ -184,11 +184,8 @@ pub fn eval(
     let t33 = q[Q3] * p.phi3_tip;
     let t34 = t32 + t33;
     let t35 = p.l * q[Q1];
-    let t36 = t33 + t35;
-    let t37 = t32 + t36;
-    let t38 = t33 - t35;
-    let t39 = t32 + t38;
-    let t40 = -t39;
+    let t36 = t34 + t35;
+    let t37 = t35 - t34;
     out.mass[Q1][Q1] = t4;
     out.mass[Q1][Q2] = t5;
     out.mass[Q2][Q1] = t5;
@@ -213,8 +210,8 @@ pub fn eval(
     out.kinetic = t24;
     out.potential = t31;
     out.outputs[OUT_TIP_DEFLECTION] = t34;
-    out.outputs[OUT_TIP_POSITION] = t37;
-    out.outputs[OUT_REFLECTED_TIP] = t40;
+    out.outputs[OUT_TIP_POSITION] = t36;
+    out.outputs[OUT_REFLECTED_TIP] = t37;
 }
 /// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K (7 operations: 1 adds, 6 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
