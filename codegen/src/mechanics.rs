@@ -40,6 +40,99 @@ pub struct EquationsOfMotion {
     pub outputs: Vec<(Declaration, Expr)>,
     /// The truncation applied to M and r, if any.
     pub truncation: Option<(Vec<String>, i32)>,
+    /// Extra terms that hold while a coordinate lies in one mesh element (a particle on a
+    /// multi-element beam): the full equations there are these plus the ones above.
+    pub regions: Option<RegionEquations>,
+}
+
+/// The per-element parts of a model whose energy depends on the element holding a coordinate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RegionEquations {
+    /// Index of the selecting coordinate.
+    pub coordinate: usize,
+    /// The mesh nodes, increasing; element `e` is `breaks[e] <= q <= breaks[e + 1]`.
+    pub breaks: Vec<Expr>,
+    /// The terms added on each element.
+    pub pieces: Vec<PieceEquations>,
+}
+
+/// M, K, r, T and V of one energy contribution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PieceEquations {
+    /// Mass matrix part.
+    pub mass: Vec<Vec<Expr>>,
+    /// Stiffness part.
+    pub stiffness: Vec<Vec<Expr>>,
+    /// Right-hand side part.
+    pub rhs: Vec<Expr>,
+    /// Kinetic energy part.
+    pub kinetic: Expr,
+    /// Potential energy part.
+    pub potential: Expr,
+}
+
+/// The Euler-Lagrange terms of one Lagrangian `T - V` with generalized forces `Q`.
+fn lagrange(
+    coords: &[TimeCoordinate],
+    kinetic: &Expr,
+    potential: &Expr,
+    forces: &[Expr],
+    truncation: Option<(&[String], i32)>,
+) -> PieceEquations {
+    let n = coords.len();
+    let momenta: Vec<Expr> = coords.iter().map(|c| kinetic.diff(&c.velocity)).collect();
+    let mut mass = vec![vec![Expr::zero(); n]; n];
+    for i in 0..n {
+        for j in i..n {
+            let mij = momenta[i].diff(&coords[j].velocity);
+            mass[j][i] = mij.clone();
+            mass[i][j] = mij;
+        }
+    }
+    let gradient: Vec<Expr> = coords.iter().map(|c| potential.diff(&c.position)).collect();
+    let depends_on_state = |m: &crate::poly::Monomial| {
+        coords
+            .iter()
+            .any(|c| m.mentions(&c.position) || m.mentions(&c.velocity))
+    };
+    let stiffness: Vec<Vec<Expr>> = gradient
+        .iter()
+        .map(|g| {
+            coords
+                .iter()
+                .map(|c| g.diff(&c.position).filter_terms(|m| !depends_on_state(m)))
+                .collect()
+        })
+        .collect();
+    let mut rhs: Vec<Expr> = (0..n)
+        .map(|i| {
+            let mut r = forces[i].clone();
+            for c in coords {
+                r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
+            }
+            r += &kinetic.diff(&coords[i].position);
+            r -= &gradient[i];
+            for (j, c) in coords.iter().enumerate() {
+                r += &(&stiffness[i][j] * &Expr::symbol(&c.position));
+            }
+            r
+        })
+        .collect();
+    if let Some((names, order)) = truncation {
+        let small: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+        mass = mass
+            .iter()
+            .map(|row| row.iter().map(|e| e.truncate(&small, order)).collect())
+            .collect();
+        rhs = rhs.iter().map(|e| e.truncate(&small, order)).collect();
+    }
+    PieceEquations {
+        mass,
+        stiffness,
+        rhs,
+        kinetic: kinetic.clone(),
+        potential: potential.clone(),
+    }
 }
 
 impl EquationsOfMotion {
@@ -51,77 +144,47 @@ impl EquationsOfMotion {
     /// Derives the equations of a checked model.
     pub fn derive(model: &Model) -> EquationsOfMotion {
         let coords = model.time_coordinates();
-        let n = coords.len();
-        let momenta: Vec<Expr> = coords
-            .iter()
-            .map(|c| model.kinetic.diff(&c.velocity))
-            .collect();
-        let mut mass = vec![vec![Expr::zero(); n]; n];
-        for i in 0..n {
-            for j in i..n {
-                let mij = momenta[i].diff(&coords[j].velocity);
-                mass[j][i] = mij.clone();
-                mass[i][j] = mij;
-            }
-        }
-        let gradient: Vec<Expr> = coords
-            .iter()
-            .map(|c| model.potential.diff(&c.position))
-            .collect();
-        let depends_on_state = |m: &crate::poly::Monomial| {
-            coords
-                .iter()
-                .any(|c| m.mentions(&c.position) || m.mentions(&c.velocity))
-        };
-        let stiffness: Vec<Vec<Expr>> = gradient
-            .iter()
-            .map(|g| {
-                coords
+        let truncation = model
+            .truncation
+            .as_ref()
+            .map(|(names, order)| (names.as_slice(), *order));
+        let base = lagrange(
+            &coords,
+            &model.kinetic,
+            &model.potential,
+            &model.forces,
+            truncation,
+        );
+        // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
+        // energy gives extra terms derived on their own: no copy of the beam per element.
+        let regions = model.regions.as_ref().map(|r| {
+            let no_force = vec![Expr::zero(); coords.len()];
+            RegionEquations {
+                coordinate: r.coordinate,
+                breaks: r.breaks.clone(),
+                pieces: r
+                    .kinetic
                     .iter()
-                    .map(|c| g.diff(&c.position).filter_terms(|m| !depends_on_state(m)))
-                    .collect()
-            })
-            .collect();
-        let rhs: Vec<Expr> = (0..n)
-            .map(|i| {
-                let mut r = model.forces[i].clone();
-                for c in &coords {
-                    r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
-                }
-                r += &model.kinetic.diff(&coords[i].position);
-                r -= &gradient[i];
-                for (j, c) in coords.iter().enumerate() {
-                    r += &(&stiffness[i][j] * &Expr::symbol(&c.position));
-                }
-                r
-            })
-            .collect();
-        let (mass, rhs) = match &model.truncation {
-            Some((names, order)) => {
-                let small: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-                (
-                    mass.iter()
-                        .map(|row| row.iter().map(|e| e.truncate(&small, *order)).collect())
-                        .collect(),
-                    rhs.iter().map(|e| e.truncate(&small, *order)).collect(),
-                )
+                    .zip(&r.potential)
+                    .map(|(t, v)| lagrange(&coords, t, v, &no_force, truncation))
+                    .collect(),
             }
-            None => (mass, rhs),
-        };
+        });
         EquationsOfMotion {
             name: model.name.clone(),
             doc: model.doc.clone(),
             parameters: model.parameters.clone(),
             coordinates: model.coordinates.clone(),
             inputs: model.inputs.clone(),
-            mass,
-            stiffness,
-            rhs,
-            kinetic: model.kinetic.clone(),
-            potential: model.potential.clone(),
+            mass: base.mass,
+            stiffness: base.stiffness,
+            rhs: base.rhs,
+            kinetic: base.kinetic,
+            potential: base.potential,
             forces: model.forces.clone(),
             outputs: model.outputs.clone(),
             truncation: model.truncation.clone(),
+            regions,
         }
     }
 
@@ -198,26 +261,69 @@ impl EquationsOfMotion {
         &self,
         env: &dyn Fn(&str) -> Option<f64>,
     ) -> Result<NumericEquations, crate::poly::AlgebraError> {
-        let matrix = |m: &Vec<Vec<Expr>>| -> Result<Vec<Vec<f64>>, crate::poly::AlgebraError> {
+        type R<T> = Result<T, crate::poly::AlgebraError>;
+        let matrix = |m: &Vec<Vec<Expr>>| -> R<Vec<Vec<f64>>> {
             m.iter()
                 .map(|row| row.iter().map(|e| e.eval(env)).collect())
                 .collect()
         };
-        Ok(NumericEquations {
+        let vector = |v: &Vec<Expr>| -> R<Vec<f64>> { v.iter().map(|e| e.eval(env)).collect() };
+        let mut out = NumericEquations {
             mass: matrix(&self.mass)?,
             stiffness: matrix(&self.stiffness)?,
-            rhs: self
-                .rhs
-                .iter()
-                .map(|e| e.eval(env))
-                .collect::<Result<_, _>>()?,
+            rhs: vector(&self.rhs)?,
             kinetic: self.kinetic.eval(env)?,
             potential: self.potential.eval(env)?,
             outputs: self
                 .outputs
                 .iter()
                 .map(|(_, e)| e.eval(env))
-                .collect::<Result<_, _>>()?,
-        })
+                .collect::<R<_>>()?,
+        };
+        if let Some(regions) = &self.regions {
+            let e = self.element(regions, env)?;
+            let piece = &regions.pieces[e];
+            let add =
+                |a: &mut Vec<f64>, b: Vec<f64>| a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+            for (row, extra) in out.mass.iter_mut().zip(matrix(&piece.mass)?) {
+                add(row, extra);
+            }
+            for (row, extra) in out.stiffness.iter_mut().zip(matrix(&piece.stiffness)?) {
+                add(row, extra);
+            }
+            add(&mut out.rhs, vector(&piece.rhs)?);
+            out.kinetic += piece.kinetic.eval(env)?;
+            out.potential += piece.potential.eval(env)?;
+        }
+        Ok(out)
+    }
+
+    /// The mesh element that holds the selecting coordinate (the lower one at a shared node).
+    pub fn element(
+        &self,
+        regions: &RegionEquations,
+        env: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<usize, crate::poly::AlgebraError> {
+        let name = &self.coordinates[regions.coordinate].name.name;
+        let value =
+            env(name).ok_or_else(|| crate::poly::AlgebraError::Unbound { name: name.clone() })?;
+        let nodes: Vec<f64> = regions
+            .breaks
+            .iter()
+            .map(|b| b.eval(env))
+            .collect::<Result<_, _>>()?;
+        let (lower, upper) = (nodes[0], nodes[nodes.len() - 1]);
+        if !(value >= lower && value <= upper) {
+            return Err(crate::poly::AlgebraError::OutsideMesh {
+                coordinate: name.clone(),
+                value,
+                lower,
+                upper,
+            });
+        }
+        Ok(nodes
+            .windows(2)
+            .position(|w| value <= w[1])
+            .unwrap_or(nodes.len() - 2))
     }
 }

@@ -7,7 +7,8 @@
 //! param rho_a: "kg/m";
 //! coord theta: "rad";
 //! input tau: "N m" -> theta;
-//! space x in 0..l;
+//! space x in 0..l elements 4;
+//! field w = hermite(x, q);
 //! let w = (3*(x/l)^2 - 2*(x/l)^3) * q1;
 //! kinetic = integral(1/2*rho_a*dot(dt(p), dt(p)));
 //! potential = integral(1/2*ei*d(w, x, 2)^2);
@@ -55,8 +56,13 @@ pub enum Item {
     Coord(Declaration),
     /// `input NAME: "unit" -> COORD;` a generalized force on one coordinate.
     Input(Declaration, Named),
-    /// `space NAME in LOWER..UPPER;` the spatial variable integrals run over.
-    Space(Named, Ast, Ast),
+    /// `space NAME in LOWER..UPPER [elements N];` the spatial variable integrals run over,
+    /// optionally cut into `N` equal finite elements.
+    Space(Named, Ast, Ast, Option<(i64, Span)>),
+    /// `field W = hermite(X, Q);` a beam deflection field on the mesh of `X`, interpolated by
+    /// cubic Hermite polynomials, clamped at the lower end; declares the coordinates
+    /// `Q1, Q2, ..., Q2N` (deflection and slope of each free node, from the hub out).
+    Field(Named, Named, Named),
     /// `let NAME = EXPR;`
     Let(Named, Ast),
     /// `kinetic = EXPR;` (several add up)
@@ -182,7 +188,7 @@ fn declaration(input: ParseStream, attrs: &[Attribute]) -> syn::Result<Declarati
     })
 }
 
-const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `let`, `kinetic`, `potential`, `force`, `output` or `truncate`";
+const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `field`, `let`, `kinetic`, `potential`, `force`, `output` or `truncate`";
 
 fn parse_item(input: ParseStream) -> syn::Result<Item> {
     let attrs = Attribute::parse_outer(input)?;
@@ -209,7 +215,40 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
                 input.parse::<Token![in]>()?;
                 let lower = parse_expr(input)?;
                 input.parse::<Token![..]>()?;
-                Item::Space(name, lower, parse_expr(input)?)
+                let upper = parse_expr(input)?;
+                let elements = if input.peek(Ident) {
+                    let word: Ident = input.parse()?;
+                    if word != "elements" {
+                        return Err(syn::Error::new(word.span(), "expected `elements N` or `;`"));
+                    }
+                    let n: LitInt = input.parse()?;
+                    Some((n.base10_parse()?, Span::of(n.span())))
+                } else {
+                    None
+                };
+                Item::Space(name, lower, upper, elements)
+            }
+            "field" => {
+                let name = named(input)?;
+                input.parse::<Token![=]>()?;
+                let function = named(input)?;
+                if function.name != "hermite" {
+                    return Err(syn::Error::new(
+                        input.span(),
+                        "expected `hermite(x, q)`: the only field interpolation",
+                    ));
+                }
+                let content;
+                syn::parenthesized!(content in input);
+                let space = named(&content)?;
+                content.parse::<Token![,]>()?;
+                let coords = named(&content)?;
+                if !content.is_empty() {
+                    return Err(
+                        content.error("`hermite` takes the space variable and a coordinate prefix")
+                    );
+                }
+                Item::Field(name, space, coords)
             }
             "kinetic" | "potential" => {
                 input.parse::<Token![=]>()?;

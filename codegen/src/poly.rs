@@ -179,7 +179,7 @@ impl Monomial {
 }
 
 /// What went wrong in an algebraic operation; the message names the offending term.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum AlgebraError {
     /// Division by a sum: the canonical form holds polynomials, not rational functions.
     #[error(
@@ -221,6 +221,19 @@ pub enum AlgebraError {
         symbol: String,
         /// The replacement, printed.
         replacement: String,
+    },
+    /// A coordinate that selects a mesh element lies outside the mesh: usually a particle that
+    /// has left the beam.
+    #[error("coordinate `{coordinate}` = {value} lies outside the mesh [{lower}, {upper}] (has the particle left the beam?)")]
+    OutsideMesh {
+        /// The selecting coordinate.
+        coordinate: String,
+        /// Its value.
+        value: f64,
+        /// The first mesh node.
+        lower: f64,
+        /// The last mesh node.
+        upper: f64,
     },
     /// A symbol with no value at evaluation time.
     #[error("no value for symbol `{name}`")]

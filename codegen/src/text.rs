@@ -4,7 +4,7 @@ use crate::ast::{Ast, AstKind, BinOp, ParseError, Pos};
 use crate::poly::{AlgebraError, Expr};
 
 /// An error reading an expression: bad syntax, or an operation the canonical form cannot hold.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ExprError {
     /// The text is not an expression.
     #[error(transparent)]
