@@ -148,8 +148,11 @@ impl Dag {
     pub fn build(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
         let mut best: Option<Dag> = None;
         for strategy in Strategy::CANDIDATES {
-            for roots in [true, false] {
-                let dag = Builder::run(inputs, exprs, strategy, roots)?;
+            for (roots, norm) in [true, false]
+                .into_iter()
+                .flat_map(|r| [Norm::Lead, Norm::Content, Norm::Mode].map(|n| (r, n)))
+            {
+                let dag = Builder::run(inputs, exprs, strategy, roots, norm)?;
                 if best
                     .as_ref()
                     .is_none_or(|b| dag.op_count().total() < b.op_count().total())
@@ -336,6 +339,51 @@ impl Strategy {
     ];
 }
 
+/// Which constant a polynomial is divided by before it is built (and shared): the choice decides
+/// how many coefficients become one and cost no multiplication.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Norm {
+    /// The first coefficient in canonical order.
+    Lead,
+    /// The rational content (gcd of the coefficients), with the first one's sign.
+    Content,
+    /// The most frequent coefficient magnitude, with the first one's sign.
+    Mode,
+}
+
+impl Norm {
+    /// The divisor of `p`, or `None` to use the first coefficient.
+    fn factor(&self, p: &Poly) -> Option<Rational> {
+        let first = &p.first()?.1;
+        let signed = |c: Rational| if first.is_negative() { -&c } else { c };
+        match self {
+            Norm::Lead => None,
+            Norm::Content => {
+                let (mut num, mut den) = (0i64, 1i64);
+                for (_, c) in p {
+                    let Rational::Small(n, d) = c else {
+                        return None;
+                    };
+                    num = gcd(num, *n);
+                    den = den.checked_mul(*d / gcd(den, *d))?;
+                }
+                Rational::new(num, den).map(signed)
+            }
+            Norm::Mode => {
+                let mut counts: BTreeMap<Rational, usize> = BTreeMap::new();
+                for (_, c) in p {
+                    *counts.entry(c.abs()).or_insert(0) += 1;
+                }
+                let best = counts
+                    .iter()
+                    .max_by_key(|(_, n)| **n)
+                    .map(|(c, _)| c.clone())?;
+                Some(signed(best))
+            }
+        }
+    }
+}
+
 /// A shared variable of the rewritten polynomials.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 enum Var {
@@ -351,13 +399,13 @@ enum Var {
 type Mono = Vec<(usize, u32)>;
 type Poly = Vec<(Mono, Rational)>;
 
-/// A built subexpression: zero, a constant, or a node times an exact scale.
+/// A built subexpression: zero, a constant, or a sum of nodes times exact scales.
 #[derive(Clone, Debug, PartialEq)]
 enum Value {
     Zero,
     Const(Rational),
-    /// `scale * node`, the scale never zero.
-    Node(usize, Rational),
+    /// `sum of scale * node`, scales never zero, not yet added up.
+    Sum(Vec<(usize, Rational)>),
 }
 
 struct Builder {
@@ -371,6 +419,7 @@ struct Builder {
     memo: HashMap<Poly, Value>,
     strategy: Strategy,
     factor_roots: bool,
+    norm: Norm,
     inverse_used: Vec<bool>,
 }
 
@@ -380,6 +429,7 @@ impl Builder {
         exprs: &[Expr],
         strategy: Strategy,
         factor_roots: bool,
+        norm: Norm,
     ) -> Result<Dag, CseError> {
         let index_of: HashMap<&str, usize> = inputs
             .iter()
@@ -404,6 +454,7 @@ impl Builder {
             memo: HashMap::new(),
             strategy,
             factor_roots,
+            norm,
             inverse_used: vec![false; inputs.len()],
         };
         let mut polys = Vec::with_capacity(exprs.len());
@@ -558,14 +609,14 @@ impl Builder {
         n
     }
 
-    /// Builds `p` as a scaled node: the first coefficient is split off, so polynomials that
+    /// Builds `p` as a scaled node: a constant is split off ([`Norm`]), so polynomials that
     /// differ by a constant factor share one node and the factor is applied as late as possible.
     fn build(&mut self, p: &Poly) -> Value {
         match p.first() {
             None => Value::Zero,
             Some((m, c)) if p.len() == 1 && m.is_empty() => Value::Const(c.clone()),
-            Some((_, c)) => {
-                let c = c.clone();
+            Some((_, lead)) => {
+                let c = self.norm.factor(p).unwrap_or_else(|| lead.clone());
                 let Some(inv) = c.recip() else {
                     return Value::Zero;
                 };
@@ -573,7 +624,11 @@ impl Builder {
                 let v = match self.memo.get(&normal) {
                     Some(v) => v.clone(),
                     None => {
-                        let v = self.build_normal(&normal);
+                        let v = match self.build_normal(&normal) {
+                            // Shared subexpressions become one node each, so every use reads it.
+                            Value::Sum(t) if t.len() > 1 => Value::Sum(vec![self.collapse(t)]),
+                            v => v,
+                        };
                         self.memo.insert(normal, v.clone());
                         v
                     }
@@ -583,7 +638,7 @@ impl Builder {
         }
     }
 
-    /// Builds a polynomial whose first coefficient is one.
+    /// Builds a polynomial normalised by [`Norm::factor`].
     fn build_normal(&mut self, p: &Poly) -> Value {
         // A monomial common to every term comes out first: p = g * p1.
         let mut common: Mono = p[0].0.clone();
@@ -763,8 +818,11 @@ impl Builder {
     fn mul(&mut self, node: usize, v: Value) -> Value {
         match v {
             Value::Zero => Value::Zero,
-            Value::Const(c) => Value::Node(node, c),
-            Value::Node(n, c) => Value::Node(self.node(Node::Mul(node, n)), c),
+            Value::Const(c) => Value::Sum(vec![(node, c)]),
+            Value::Sum(terms) => {
+                let (n, c) = self.collapse(terms);
+                Value::Sum(vec![(self.node(Node::Mul(node, n)), c)])
+            }
         }
     }
 
@@ -772,82 +830,118 @@ impl Builder {
         match (a, b) {
             (Value::Zero, _) | (_, Value::Zero) => Value::Zero,
             (Value::Const(x), Value::Const(y)) => Value::Const(&x * &y),
-            (Value::Const(x), Value::Node(n, y)) | (Value::Node(n, y), Value::Const(x)) => {
-                Value::Node(n, &x * &y)
+            (Value::Const(x), Value::Sum(t)) | (Value::Sum(t), Value::Const(x)) => {
+                Value::Sum(t.into_iter().map(|(n, c)| (n, &c * &x)).collect())
             }
-            (Value::Node(m, x), Value::Node(n, y)) => {
-                Value::Node(self.node(Node::Mul(m, n)), &x * &y)
+            (Value::Sum(s), Value::Sum(t)) => {
+                let (m, x) = self.collapse(s);
+                let (n, y) = self.collapse(t);
+                Value::Sum(vec![(self.node(Node::Mul(m, n)), &x * &y)])
             }
         }
     }
 
-    /// `a + b`, keeping a scale of one where either side has it, else the first side's.
+    /// `a + b`, kept as a list of scaled nodes until a product or an output needs one node.
     fn add(&mut self, a: Value, b: Value) -> Value {
-        let (a, b) = match (a, b) {
-            (Value::Zero, v) | (v, Value::Zero) => return v,
-            (Value::Const(x), Value::Const(y)) => {
-                let s = &x + &y;
-                return if s.is_zero() {
-                    Value::Zero
-                } else {
-                    Value::Const(s)
-                };
+        let mut terms = Vec::new();
+        for v in [a, b] {
+            match v {
+                Value::Zero => {}
+                Value::Const(k) => terms.push((self.node(Node::Const(1.0)), k)),
+                Value::Sum(t) => terms.extend(t),
             }
-            (Value::Const(k), Value::Node(n, c)) | (Value::Node(n, c), Value::Const(k)) => {
-                let one = self.node(Node::Const(1.0));
-                ((n, c), (one, k))
+        }
+        let mut merged: Vec<(usize, Rational)> = Vec::with_capacity(terms.len());
+        for (n, c) in terms {
+            match merged.iter_mut().find(|(m, _)| *m == n) {
+                Some((_, k)) => *k = &*k + &c,
+                None => merged.push((n, c)),
             }
-            (Value::Node(m, x), Value::Node(n, y)) => ((m, x), (n, y)),
+        }
+        merged.retain(|(_, c)| !c.is_zero());
+        let one = self.node(Node::Const(1.0));
+        match merged.as_slice() {
+            [] => Value::Zero,
+            [(n, c)] if *n == one => Value::Const(c.clone()),
+            _ => Value::Sum(merged),
+        }
+    }
+
+    /// One node and a scale for a sum of scaled nodes: the most frequent magnitude is factored
+    /// out, so only the other terms cost a multiplication.
+    fn collapse(&mut self, terms: Vec<(usize, Rational)>) -> (usize, Rational) {
+        if let [(n, c)] = terms.as_slice() {
+            return (*n, c.clone());
+        }
+        let mut counts: Vec<(Rational, usize)> = Vec::new();
+        for (_, c) in &terms {
+            let a = c.abs();
+            match counts.iter_mut().find(|(k, _)| *k == a) {
+                Some((_, n)) => *n += 1,
+                None => counts.push((a, 1)),
+            }
+        }
+        let mut scale = counts
+            .iter()
+            .fold(None::<&(Rational, usize)>, |best, e| match best {
+                Some(b) if b.1 >= e.1 => Some(b),
+                _ => Some(e),
+            })
+            .map_or(Rational::ONE, |(k, _)| k.clone());
+        let positives = terms.iter().filter(|(_, c)| !c.is_negative()).count();
+        if positives * 2 < terms.len() {
+            scale = -&scale;
+        }
+        let Some(inv) = scale.recip() else {
+            return (self.node(Node::Const(0.0)), Rational::ONE);
         };
-        let ((a, ca), (b, cb)) = if ca_is_unit(&b.1) && !ca_is_unit(&a.1) {
-            (b, a)
-        } else {
-            (a, b)
-        };
-        // ca * (a + ratio * b)
-        let Some(ratio) = cb.checked_div(&ca) else {
-            return Value::Zero;
-        };
-        let one = Rational::ONE;
-        let node = if ratio == one {
-            self.node(Node::Add(a, b))
-        } else if ratio == -&one {
-            self.node(Node::Sub(a, b))
-        } else if self.nodes[b] == Node::Const(1.0) {
-            let k = self.constant(&ratio.abs());
-            if ratio.is_negative() {
-                self.node(Node::Sub(a, k))
+        // Start from a term with a positive ratio so no negation is needed.
+        let start = terms
+            .iter()
+            .position(|(_, c)| !(c * &inv).is_negative())
+            .unwrap_or(0);
+        let mut order: Vec<usize> = vec![start];
+        order.extend((0..terms.len()).filter(|&i| i != start));
+        let mut acc: Option<usize> = None;
+        for i in order {
+            let (n, c) = &terms[i];
+            let ratio = c * &inv;
+            let magnitude = ratio.abs();
+            let term = if magnitude.is_one() {
+                *n
+            } else if self.nodes[*n] == Node::Const(1.0) {
+                self.constant(&magnitude)
             } else {
-                self.node(Node::Add(a, k))
-            }
-        } else {
-            let k = self.constant(&ratio.abs());
-            let scaled = self.node(Node::Mul(k, b));
-            if ratio.is_negative() {
-                self.node(Node::Sub(a, scaled))
-            } else {
-                self.node(Node::Add(a, scaled))
-            }
-        };
-        Value::Node(node, ca)
+                let k = self.constant(&magnitude);
+                self.node(Node::Mul(k, *n))
+            };
+            acc = Some(match acc {
+                None if ratio.is_negative() => self.node(Node::Neg(term)),
+                None => term,
+                Some(a) if ratio.is_negative() => self.node(Node::Sub(a, term)),
+                Some(a) => self.node(Node::Add(a, term)),
+            });
+        }
+        (acc.unwrap_or(0), scale)
     }
 
     fn materialize(&mut self, v: Value) -> usize {
         match v {
             Value::Zero => self.node(Node::Const(0.0)),
             Value::Const(c) => self.constant(&c),
-            Value::Node(n, c) if c.is_one() => n,
-            Value::Node(n, c) if (-&c).is_one() => self.node(Node::Neg(n)),
-            Value::Node(n, c) => {
-                let k = self.constant(&c);
-                self.node(Node::Mul(k, n))
+            Value::Sum(terms) => {
+                let (n, c) = self.collapse(terms);
+                if c.is_one() {
+                    n
+                } else if (-&c).is_one() {
+                    self.node(Node::Neg(n))
+                } else {
+                    let k = self.constant(&c);
+                    self.node(Node::Mul(k, n))
+                }
             }
         }
     }
-}
-
-fn ca_is_unit(c: &Rational) -> bool {
-    c.abs().is_one()
 }
 
 /// `value * c`.
@@ -855,7 +949,7 @@ fn scale(v: Value, c: &Rational) -> Value {
     match v {
         Value::Zero => Value::Zero,
         Value::Const(k) => Value::Const(&k * c),
-        Value::Node(n, k) => Value::Node(n, &k * c),
+        Value::Sum(t) => Value::Sum(t.into_iter().map(|(n, k)| (n, &k * c)).collect()),
     }
 }
 
