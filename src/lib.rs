@@ -7,6 +7,7 @@
 
 pub mod cli;
 pub mod dynamics;
+pub mod eigen;
 pub mod integrate;
 pub mod kernels;
 pub mod link;

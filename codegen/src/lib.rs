@@ -28,7 +28,7 @@ pub use cse::{CseError, Dag, InputClass, Kernel, Node, OpCount, Slot};
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use emit::{generate_workspace, kernel_file, kernel_items, EmitError, GeneratedFile, Kernels};
 pub use latex::latex_symbol;
-pub use mechanics::{EquationsOfMotion, NumericEquations, PieceEquations, RegionEquations};
+pub use mechanics::{EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations};
 pub use parse::{Declaration, Item, ModelFile, Named};
 pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use rational::Rational;

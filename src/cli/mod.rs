@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod derive;
+mod eigen;
 mod estimate;
 mod eval;
 mod generate;
@@ -30,6 +31,8 @@ enum Command {
     Derive(derive::Args),
     /// Strain gauges -> modal coordinates and tip deflection (least squares by SVD).
     Estimate(estimate::Args),
+    /// Natural frequencies and mode shapes about a configuration, with coordinates frozen.
+    Eigen(eigen::Args),
     /// Evaluate M, K, r, the accelerations and the energies at one state, as JSON.
     Eval(eval::Args),
     /// Emit the kernels of every model/*.flex into generated/src/ (or --check them).
@@ -85,6 +88,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: Result<(), Failure> = match cli.command {
         Command::Derive(args) => derive::run(args),
+        Command::Eigen(args) => eigen::run(args),
         Command::Eval(args) => eval::run(args),
         Command::Generate(args) => generate::run(args),
         Command::Estimate(args) => estimate::run(args).map_err(Failure::from),

@@ -1,0 +1,145 @@
+//! Small oscillations of any derived model about a configuration: the generalized eigenproblem
+//! `K_t phi = omega^2 M phi` of the linearised equations, with chosen coordinates held fixed.
+
+use flexlink_codegen::{AlgebraError, EquationsOfMotion};
+use nalgebra::{DMatrix, SymmetricEigen};
+
+/// One natural mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mode {
+    /// `omega^2`; negative for an unstable direction.
+    pub eigenvalue: f64,
+    /// Angular frequency `sqrt(eigenvalue)` in rad/s (negative `-sqrt(-eigenvalue)` when unstable).
+    pub omega: f64,
+    /// Mode shape over the free coordinates, largest component `+1`.
+    pub shape: Vec<f64>,
+}
+
+/// Natural modes about one configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Oscillations {
+    /// Coordinates that move, in model order.
+    pub free: Vec<String>,
+    /// Coordinates held at their values.
+    pub frozen: Vec<String>,
+    /// Modes by increasing eigenvalue.
+    pub modes: Vec<Mode>,
+    /// `|r - K q|` over the free coordinates: zero at an equilibrium (or a steady motion).
+    pub equilibrium_residual: f64,
+    /// `|K_t - K_t^T| / |K_t|`: the symmetric part is analysed; non-zero away from equilibria.
+    pub asymmetry: f64,
+    /// `|C|` of the tangent damping `-dr/dq'` over the free coordinates, which the undamped
+    /// eigenproblem leaves out (gyroscopic coupling under rotation, dissipation).
+    pub damping_norm: f64,
+}
+
+/// Why the eigenproblem could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum EigenError {
+    /// `--freeze` named something that is not a coordinate.
+    #[error("cannot freeze `{name}`: not a coordinate; coordinates: {expected}")]
+    UnknownCoordinate {
+        /// The name given.
+        name: String,
+        /// The model's coordinates.
+        expected: String,
+    },
+    /// Every coordinate was frozen.
+    #[error("every coordinate is frozen: nothing can oscillate")]
+    NothingFree,
+    /// The mass matrix over the free coordinates is singular or indefinite.
+    #[error(
+        "the mass matrix over the free coordinates is not positive definite at this configuration"
+    )]
+    MassNotPositiveDefinite,
+    /// Evaluating the equations failed (a missing value, a particle off the mesh).
+    #[error(transparent)]
+    Algebra(#[from] AlgebraError),
+}
+
+/// Natural modes of `eom` about the state in `env` (velocities included, e.g. a steady hub
+/// rotation), with the coordinates in `freeze` held fixed.
+pub fn small_oscillations(
+    eom: &EquationsOfMotion,
+    env: &dyn Fn(&str) -> Option<f64>,
+    freeze: &[String],
+) -> Result<Oscillations, EigenError> {
+    let names: Vec<String> = eom
+        .coordinate_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    for f in freeze {
+        if !names.contains(f) {
+            let expected = names
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            return Err(EigenError::UnknownCoordinate {
+                name: f.clone(),
+                expected,
+            });
+        }
+    }
+    let free: Vec<usize> = (0..names.len())
+        .filter(|i| !freeze.contains(&names[*i]))
+        .collect();
+    if free.is_empty() {
+        return Err(EigenError::NothingFree);
+    }
+    let lin = eom.linearize(env)?;
+    let n = free.len();
+    let pick = |m: &Vec<Vec<f64>>| DMatrix::from_fn(n, n, |i, j| m[free[i]][free[j]]);
+    let (mass, stiffness, damping) = (pick(&lin.mass), pick(&lin.stiffness), pick(&lin.damping));
+    let residual = free
+        .iter()
+        .map(|&i| lin.residual[i].powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let asymmetry =
+        (&stiffness - stiffness.transpose()).norm() / stiffness.norm().max(f64::MIN_POSITIVE);
+    let chol = mass
+        .clone()
+        .cholesky()
+        .ok_or(EigenError::MassNotPositiveDefinite)?;
+    let l_inv = chol
+        .l()
+        .try_inverse()
+        .ok_or(EigenError::MassNotPositiveDefinite)?;
+    let symmetric = (&stiffness + stiffness.transpose()) * 0.5;
+    let a = &l_inv * symmetric * l_inv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let eig = SymmetricEigen::new(a);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let back = l_inv.transpose();
+    let modes = order
+        .into_iter()
+        .map(|k| {
+            let lambda = eig.eigenvalues[k];
+            let phi = &back * eig.eigenvectors.column(k);
+            let peak = phi
+                .iter()
+                .copied()
+                .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+            let shape = phi
+                .iter()
+                .map(|x| if peak != 0.0 { x / peak } else { *x })
+                .collect();
+            Mode {
+                eigenvalue: lambda,
+                omega: lambda.signum() * lambda.abs().sqrt(),
+                shape,
+            }
+        })
+        .collect();
+    Ok(Oscillations {
+        free: free.iter().map(|&i| names[i].clone()).collect(),
+        frozen: freeze.to_vec(),
+        modes,
+        equilibrium_residual: residual,
+        asymmetry,
+        damping_norm: damping.norm(),
+    })
+}
