@@ -89,3 +89,31 @@ fn kernel_interpreter_and_reference_evaluation_agree_along_the_default_run() {
         assert!(de < 1e-10, "{}: energy differs by {de:e}", other.evaluator);
     }
 }
+
+#[test]
+fn the_derived_beam_conserves_energy_without_inputs_at_tight_tolerances() {
+    // The default configuration released with no torque and no axial force: gravity and
+    // elasticity are in V, so T + V is conserved.
+    let mut s = default_scenario();
+    s.inputs.clear();
+    s.t_end = 0.6;
+    s.integrator.rtol = Some(1e-13);
+    s.integrator.atol = Some(1e-15);
+    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    assert_eq!(r.input_work, 0.0);
+    // The beam swings down under gravity and the particle slides off its end (the event ends
+    // the run there): a large exchange of potential and kinetic energy.
+    assert_eq!(r.events.first().map(|e| e.condition.as_str()), Some("u > l"));
+    let kinetic = r
+        .rows
+        .iter()
+        .map(|row| row[r.columns.iter().position(|c| c == "kinetic").unwrap()]);
+    let peak = kinetic.fold(0.0_f64, f64::max);
+    assert!(peak > 1.0, "peak kinetic energy {peak}");
+    let rel = (r.energy_final - r.energy_initial).abs() / peak;
+    assert!(
+        rel < 1e-10,
+        "energy drift {rel:e} of the peak kinetic energy"
+    );
+}
