@@ -211,6 +211,38 @@ fn the_macro_expansion_computes_exactly_what_the_checked_in_module_does() {
     }
 }
 
+/// The same kernel split into parts of at most 60 operations (temporaries shared through an
+/// array): the same operations in the same order, so the same bits.
+#[allow(unexpected_cfgs)]
+mod split {
+    flexlink_macros::model!("model/beam_particle.flex", max_operations = 60);
+}
+
+#[test]
+fn a_split_kernel_computes_exactly_what_the_whole_one_does() {
+    use flexlink_kernels::beam_particle as k;
+    let mut rng = Rng(13);
+    for _ in 0..100 {
+        let values: [f64; k::NP] = std::array::from_fn(|_| rng.range(0.5, 2.0));
+        let q: [f64; k::N] = std::array::from_fn(|_| rng.range(-1.0, 1.0));
+        let qd: [f64; k::N] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
+        let u: [f64; k::NU] = std::array::from_fn(|_| rng.range(-5.0, 5.0));
+        let (mut a, mut b) = (k::Output::ZERO, split::Output::ZERO);
+        k::eval(&k::Params::from_array(values), &q, &qd, &u, &mut a);
+        split::eval(&split::Params::from_array(values), &q, &qd, &u, &mut b);
+        assert_eq!(a.mass, b.mass);
+        assert_eq!(a.rhs, b.rhs);
+        assert_eq!(
+            (a.kinetic, a.potential, a.outputs),
+            (b.kinetic, b.potential, b.outputs)
+        );
+        let (mut m1, mut m2) = ([[0.0; k::N]; k::N], [[0.0; k::N]; k::N]);
+        k::mass_matrix(&k::Params::from_array(values), &q, &mut m1);
+        split::mass_matrix(&split::Params::from_array(values), &q, &mut m2);
+        assert_eq!(m1, m2);
+    }
+}
+
 #[test]
 fn adapters_and_interpreter_agree_with_the_kernel() {
     let eom = source("beam_particle.flex");

@@ -91,15 +91,23 @@ impl Kernels {
 
 /// The items of a model's kernel module: what both the macro and `generated/` contain.
 pub fn kernel_items(eom: &EquationsOfMotion) -> Result<TokenStream, EmitError> {
+    kernel_items_split(eom, MAX_OPERATIONS_PER_FUNCTION)
+}
+
+/// [`kernel_items`] with functions split into parts of at most `max_operations` operations.
+pub fn kernel_items_split(
+    eom: &EquationsOfMotion,
+    max_operations: usize,
+) -> Result<TokenStream, EmitError> {
     let kernels = Kernels::new(eom)?;
-    items(eom, &kernels)
+    items(eom, &kernels, max_operations)
 }
 
 /// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;
 /// `source` is the model's path relative to the workspace root, e.g. `model/beam_particle.flex`.
 pub fn kernel_file(eom: &EquationsOfMotion, source: &str) -> Result<String, EmitError> {
     let kernels = Kernels::new(eom)?;
-    let tokens = items(eom, &kernels)?;
+    let tokens = items(eom, &kernels, MAX_OPERATIONS_PER_FUNCTION)?;
     let file: syn::File = syn::parse2(tokens).map_err(|e| EmitError::Syntax {
         message: e.to_string(),
     })?;
@@ -272,20 +280,90 @@ fn literal(v: f64) -> TokenStream {
 struct Body {
     statements: Vec<TokenStream>,
     operands: Vec<TokenStream>,
+    /// Private functions the statements call when the DAG is split.
+    helpers: Vec<TokenStream>,
     uses_sin: bool,
     uses_cos: bool,
     reads: [bool; 4],
 }
 
-fn body(dag: &Dag, refs: &[TokenStream], classes: &[InputClass]) -> Body {
-    let mut statements = Vec::new();
-    let mut operands: Vec<TokenStream> = Vec::with_capacity(dag.nodes().len());
-    let (mut uses_sin, mut uses_cos) = (false, false);
+/// How a split function's parts are declared and called.
+struct Parts {
+    /// Name prefix of the parts, e.g. `eval`.
+    name: String,
+    /// The parent's arguments without its outputs, e.g. `p: &Params, q: &[f64; N]`.
+    params: TokenStream,
+    /// The same as call arguments, e.g. `p, q`.
+    args: TokenStream,
+}
+
+/// Most operations one emitted function holds; larger DAGs are split into parts that pass the
+/// temporaries they share through one array, so rustc never sees a giant function.
+pub const MAX_OPERATIONS_PER_FUNCTION: usize = 2000;
+
+/// The expression of one operation node, its operands named by `operand`.
+fn operation(
+    dag: &Dag,
+    node: Node,
+    operand: &dyn Fn(usize) -> TokenStream,
+    trig: &mut (bool, bool),
+) -> TokenStream {
+    match node {
+        Node::Input(_) | Node::Const(_) => TokenStream::new(),
+        Node::Add(a, b) => {
+            let (a, b) = (operand(a), operand(b));
+            quote!(#a + #b)
+        }
+        Node::Sub(a, b) => {
+            let (a, b) = (operand(a), operand(b));
+            quote!(#a - #b)
+        }
+        Node::Mul(a, b) => {
+            // Constants first reads as a coefficient.
+            let (a, b) = if matches!(dag.nodes()[b], Node::Const(_)) {
+                (b, a)
+            } else {
+                (a, b)
+            };
+            let (a, b) = (operand(a), operand(b));
+            quote!(#a * #b)
+        }
+        Node::Div(a, b) => {
+            let (a, b) = (operand(a), operand(b));
+            quote!(#a / #b)
+        }
+        Node::Neg(a) => {
+            let a = operand(a);
+            quote!(-#a)
+        }
+        Node::Sin(a) => {
+            trig.0 = true;
+            let a = operand(a);
+            quote!(sin(#a))
+        }
+        Node::Cos(a) => {
+            trig.1 = true;
+            let a = operand(a);
+            quote!(cos(#a))
+        }
+    }
+}
+
+fn body(
+    dag: &Dag,
+    refs: &[TokenStream],
+    classes: &[InputClass],
+    limit: usize,
+    parts: &Parts,
+) -> Body {
+    let nodes = dag.nodes();
     let mut reads = [false; 4];
-    let mut temp = 0usize;
-    for node in dag.nodes() {
-        let op = |i: usize, operands: &Vec<TokenStream>| operands[i].clone();
-        let expr = match *node {
+    // Leaves are named the same everywhere: inputs by reference, constants as literals.
+    let mut leaf: Vec<Option<TokenStream>> = vec![None; nodes.len()];
+    let mut temp = vec![0usize; nodes.len()];
+    let mut count = 0usize;
+    for (i, node) in nodes.iter().enumerate() {
+        match *node {
             Node::Input(k) => {
                 reads[match classes[k] {
                     InputClass::Parameter => 0,
@@ -293,61 +371,124 @@ fn body(dag: &Dag, refs: &[TokenStream], classes: &[InputClass]) -> Body {
                     InputClass::Velocity => 2,
                     InputClass::Input => 3,
                 }] = true;
-                operands.push(refs[k].clone());
-                continue;
+                leaf[i] = Some(refs[k].clone());
             }
-            Node::Const(c) => {
-                operands.push(literal(c));
-                continue;
+            Node::Const(c) => leaf[i] = Some(literal(c)),
+            _ => {
+                temp[i] = count;
+                count += 1;
             }
-            Node::Add(a, b) => {
-                let (a, b) = (op(a, &operands), op(b, &operands));
-                quote!(#a + #b)
+        }
+    }
+    let local = |i: usize| -> TokenStream {
+        match &leaf[i] {
+            Some(t) => t.clone(),
+            None => {
+                let t = format_ident!("t{}", temp[i]);
+                quote!(#t)
             }
-            Node::Sub(a, b) => {
-                let (a, b) = (op(a, &operands), op(b, &operands));
-                quote!(#a - #b)
+        }
+    };
+    let mut trig = (false, false);
+    if count <= limit {
+        let mut statements = Vec::with_capacity(count);
+        for (i, node) in nodes.iter().enumerate() {
+            if leaf[i].is_none() {
+                let t = format_ident!("t{}", temp[i]);
+                let expr = operation(dag, *node, &local, &mut trig);
+                statements.push(quote!(let #t = #expr;));
             }
-            Node::Mul(a, b) => {
-                // Constants first reads as a coefficient.
-                let (a, b) = if matches!(dag.nodes()[b], Node::Const(_)) {
-                    (b, a)
-                } else {
-                    (a, b)
-                };
-                let (a, b) = (op(a, &operands), op(b, &operands));
-                quote!(#a * #b)
+        }
+        return Body {
+            statements,
+            operands: (0..nodes.len()).map(local).collect(),
+            helpers: Vec::new(),
+            uses_sin: trig.0,
+            uses_cos: trig.1,
+            reads,
+        };
+    }
+    // Split: part k holds operations k*limit .. (k+1)*limit; a temporary read by a later part
+    // or by an output is stored in the shared array `t`.
+    let part = |i: usize| temp[i] / limit;
+    let mut exported = vec![false; nodes.len()];
+    for (j, node) in nodes.iter().enumerate() {
+        for c in node.children() {
+            if leaf[c].is_none() && leaf[j].is_none() && part(c) != part(j) {
+                exported[c] = true;
             }
-            Node::Div(a, b) => {
-                let (a, b) = (op(a, &operands), op(b, &operands));
-                quote!(#a / #b)
-            }
-            Node::Neg(a) => {
-                let a = op(a, &operands);
-                quote!(-#a)
-            }
-            Node::Sin(a) => {
-                uses_sin = true;
-                let a = op(a, &operands);
-                quote!(sin(#a))
-            }
-            Node::Cos(a) => {
-                uses_cos = true;
-                let a = op(a, &operands);
-                quote!(cos(#a))
+        }
+    }
+    for &o in dag.outputs() {
+        if leaf[o].is_none() {
+            exported[o] = true;
+        }
+    }
+    let mut slot = vec![0usize; nodes.len()];
+    let mut shared = 0usize;
+    for i in 0..nodes.len() {
+        if exported[i] {
+            slot[i] = shared;
+            shared += 1;
+        }
+    }
+    let stored = |i: usize| {
+        let k = Literal::usize_unsuffixed(slot[i]);
+        quote!(t[#k])
+    };
+    let width = Literal::usize_unsuffixed(shared);
+    let (name, params, args) = (&parts.name, &parts.params, &parts.args);
+    let mut helpers = Vec::new();
+    let mut statements = vec![quote!(let mut t = [0.0; #width];)];
+    for k in 0..count.div_ceil(limit) {
+        let mut stmts = Vec::new();
+        let operand = |i: usize| {
+            if leaf[i].is_none() && part(i) != k {
+                stored(i)
+            } else {
+                local(i)
             }
         };
-        let t = format_ident!("t{}", temp);
-        temp += 1;
-        statements.push(quote!(let #t = #expr;));
-        operands.push(quote!(#t));
+        for (i, node) in nodes.iter().enumerate() {
+            if leaf[i].is_none() && part(i) == k {
+                let t = format_ident!("t{}", temp[i]);
+                let expr = operation(dag, *node, &operand, &mut trig);
+                stmts.push(quote!(let #t = #expr;));
+                if exported[i] {
+                    let s = stored(i);
+                    stmts.push(quote!(#s = #t;));
+                }
+            }
+        }
+        let f = format_ident!("{}_part{}", name, k);
+        let doc = doc(&format!(
+            "Part {k} of [`{name}`], split to keep functions small."
+        ));
+        helpers.push(quote! {
+            #doc
+            #[allow(unused_variables, clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+            fn #f(#params, t: &mut [f64; #width]) {
+                #(#stmts)*
+            }
+        });
+        statements.push(quote!(#f(#args, &mut t);));
     }
+    let operands = (0..nodes.len())
+        .map(|i| {
+            if leaf[i].is_none() {
+                stored(i)
+            } else {
+                local(i)
+            }
+        })
+        .collect();
     Body {
         statements,
         operands,
-        uses_sin,
-        uses_cos,
-        reads,
+        helpers,
+        uses_sin: trig.0,
+        uses_cos: trig.1,
+        reads: [true; 4],
     }
 }
 
@@ -369,7 +510,12 @@ fn describe(d: &Declaration, kind: &str) -> String {
     s
 }
 
-fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, EmitError> {
+fn items(
+    eom: &EquationsOfMotion,
+    kernels: &Kernels,
+    limit: usize,
+) -> Result<TokenStream, EmitError> {
+    let limit = limit.max(1);
     let n = eom.coordinates.len();
     let np = eom.parameters.len();
     let nu = eom.inputs.len();
@@ -449,43 +595,79 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
     let coord_idents: Vec<Ident> = coord_names.iter().map(|c| coordinate_const(c)).collect();
     let output_idents: Vec<Ident> = output_names.iter().map(|c| output_const(c)).collect();
 
-    let fused = function_body(&kernels.fused, |slot| match slot {
-        Slot::Mass(i, j) => mirrored(quote!(out.mass), &coord_idents, i, j),
-        Slot::Stiffness(i, j) => mirrored(quote!(out.stiffness), &coord_idents, i, j),
-        Slot::Rhs(i) => {
-            let c = &coord_idents[i];
-            vec![quote!(out.rhs[#c])]
-        }
-        Slot::Kinetic => vec![quote!(out.kinetic)],
-        Slot::Potential => vec![quote!(out.potential)],
-        Slot::Output(k) => {
-            let c = &output_idents[k];
-            vec![quote!(out.outputs[#c])]
-        }
-        Slot::Force(i) => {
-            let c = &coord_idents[i];
-            vec![quote!(out.rhs[#c])]
-        }
-    });
-    let mass_rhs = function_body(&kernels.mass_rhs, |slot| match slot {
-        Slot::Mass(i, j) => mirrored(quote!(mass), &coord_idents, i, j),
-        Slot::Rhs(i) => {
-            let c = &coord_idents[i];
-            vec![quote!(rhs[#c])]
-        }
-        _ => Vec::new(),
-    });
-    let mass = function_body(&kernels.mass, |slot| match slot {
-        Slot::Mass(i, j) => mirrored(quote!(out), &coord_idents, i, j),
-        _ => Vec::new(),
-    });
-    let forces = function_body(&kernels.forces, |slot| match slot {
-        Slot::Force(i) => {
-            let c = &coord_idents[i];
-            vec![quote!(out[#c])]
-        }
-        _ => Vec::new(),
-    });
+    let fused = function_body(
+        &kernels.fused,
+        limit,
+        Parts {
+            name: "eval".into(),
+            params: quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU]),
+            args: quote!(p, q, qd, inputs),
+        },
+        |slot| match slot {
+            Slot::Mass(i, j) => mirrored(quote!(out.mass), &coord_idents, i, j),
+            Slot::Stiffness(i, j) => mirrored(quote!(out.stiffness), &coord_idents, i, j),
+            Slot::Rhs(i) => {
+                let c = &coord_idents[i];
+                vec![quote!(out.rhs[#c])]
+            }
+            Slot::Kinetic => vec![quote!(out.kinetic)],
+            Slot::Potential => vec![quote!(out.potential)],
+            Slot::Output(k) => {
+                let c = &output_idents[k];
+                vec![quote!(out.outputs[#c])]
+            }
+            Slot::Force(i) => {
+                let c = &coord_idents[i];
+                vec![quote!(out.rhs[#c])]
+            }
+        },
+    );
+    let mass_rhs = function_body(
+        &kernels.mass_rhs,
+        limit,
+        Parts {
+            name: "mass_and_rhs".into(),
+            params: quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU]),
+            args: quote!(p, q, qd, inputs),
+        },
+        |slot| match slot {
+            Slot::Mass(i, j) => mirrored(quote!(mass), &coord_idents, i, j),
+            Slot::Rhs(i) => {
+                let c = &coord_idents[i];
+                vec![quote!(rhs[#c])]
+            }
+            _ => Vec::new(),
+        },
+    );
+    let mass = function_body(
+        &kernels.mass,
+        limit,
+        Parts {
+            name: "mass_matrix".into(),
+            params: quote!(p: &Params, q: &[f64; N]),
+            args: quote!(p, q),
+        },
+        |slot| match slot {
+            Slot::Mass(i, j) => mirrored(quote!(out), &coord_idents, i, j),
+            _ => Vec::new(),
+        },
+    );
+    let forces = function_body(
+        &kernels.forces,
+        limit,
+        Parts {
+            name: "generalized_forces".into(),
+            params: quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU]),
+            args: quote!(p, q, qd, inputs),
+        },
+        |slot| match slot {
+            Slot::Force(i) => {
+                let c = &coord_idents[i];
+                vec![quote!(out[#c])]
+            }
+            _ => Vec::new(),
+        },
+    );
     let uses_sin = fused.uses_sin || mass_rhs.uses_sin || mass.uses_sin || forces.uses_sin;
     let uses_cos = fused.uses_cos || mass_rhs.uses_cos || mass.uses_cos || forces.uses_cos;
     let arg = |used: bool, name: &str| {
@@ -523,6 +705,12 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
     let fused_stmts = &fused.statements;
     let mass_stmts = &mass.statements;
     let forces_stmts = &forces.statements;
+    let helpers = fused
+        .helpers
+        .iter()
+        .chain(&mass_rhs.helpers)
+        .chain(&mass.helpers)
+        .chain(&forces.helpers);
     let fused_doc = doc(&format!(
         "Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary ({}).",
         kernels.fused.dag.op_count()
@@ -678,6 +866,8 @@ fn items(eom: &EquationsOfMotion, kernels: &Kernels) -> Result<TokenStream, Emit
             #(#forces_stmts)*
         }
 
+        #(#helpers)*
+
         #sin_shim
         #cos_shim
     })
@@ -692,10 +882,15 @@ fn mirrored(target: TokenStream, idents: &[Ident], i: usize, j: usize) -> Vec<To
     }
 }
 
-fn function_body(kernel: &Kernel, targets: impl Fn(Slot) -> Vec<TokenStream>) -> Body {
+fn function_body(
+    kernel: &Kernel,
+    limit: usize,
+    parts: Parts,
+    targets: impl Fn(Slot) -> Vec<TokenStream>,
+) -> Body {
     let refs = input_refs(kernel);
     let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
-    let mut b = body(&kernel.dag, &refs, &classes);
+    let mut b = body(&kernel.dag, &refs, &classes, limit, &parts);
     for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
         let value = b.operands[node].clone();
         for target in targets(*slot) {
@@ -703,4 +898,64 @@ fn function_body(kernel: &Kernel, targets: impl Fn(Slot) -> Vec<TokenStream>) ->
         }
     }
     b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn beam() -> EquationsOfMotion {
+        let text = include_str!("../../model/beam_particle.flex");
+        EquationsOfMotion::from_source(text).expect("model derives")
+    }
+
+    /// Operations (`let` statements) of each function in the emitted items.
+    fn operations_per_function(tokens: TokenStream) -> Vec<(String, usize)> {
+        let file: syn::File = syn::parse2(tokens).expect("emitted code parses");
+        file.items
+            .iter()
+            .filter_map(|item| match item {
+                syn::Item::Fn(f) => Some((
+                    f.sig.ident.to_string(),
+                    f.block
+                        .stmts
+                        .iter()
+                        .filter(|s| matches!(s, syn::Stmt::Local(_)))
+                        .count(),
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn large_functions_are_split_into_parts_within_the_limit() {
+        let eom = beam();
+        let whole = operations_per_function(kernel_items(&eom).expect("emits"));
+        assert!(whole.iter().all(|(name, _)| !name.contains("_part")));
+        let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
+        let parts: Vec<&(String, usize)> = split
+            .iter()
+            .filter(|(n, _)| n.starts_with("eval_part"))
+            .collect();
+        let eval_ops = whole
+            .iter()
+            .find(|(n, _)| n == "eval")
+            .map_or(0, |(_, k)| *k);
+        assert_eq!(parts.len(), eval_ops.div_ceil(60), "{split:?}");
+        assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
+        // Every operation is still emitted exactly once.
+        assert_eq!(parts.iter().map(|(_, k)| k).sum::<usize>(), eval_ops);
+    }
+
+    #[test]
+    fn the_file_is_the_items_with_a_header() {
+        let eom = beam();
+        let file = kernel_file(&eom, "model/beam_particle.flex").expect("emits");
+        let items: syn::File = syn::parse2(kernel_items(&eom).expect("emits")).expect("parses");
+        assert!(file.starts_with(
+            "// @generated from model/beam_particle.flex by flexlink generate; do not edit.\n"
+        ));
+        assert!(file.ends_with(&prettyplease::unparse(&items)));
+    }
 }

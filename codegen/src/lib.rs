@@ -26,7 +26,10 @@ pub use ast::{
 pub use calculus::TimeCoordinate;
 pub use cse::{CseError, Dag, InputClass, Kernel, Node, OpCount, Slot};
 pub use diagnostic::{Diagnostic, Diagnostics};
-pub use emit::{generate_workspace, kernel_file, kernel_items, EmitError, GeneratedFile, Kernels};
+pub use emit::{
+    generate_workspace, kernel_file, kernel_items, kernel_items_split, EmitError, GeneratedFile,
+    Kernels, MAX_OPERATIONS_PER_FUNCTION,
+};
 pub use latex::latex_symbol;
 pub use mechanics::{EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations};
 pub use parse::{Declaration, Item, ModelFile, Named};

@@ -12,16 +12,55 @@ use std::path::PathBuf;
 use proc_macro::TokenStream;
 use proc_macro2::TokenStream as TokenStream2;
 use quote::quote;
-use syn::{parse_macro_input, LitStr};
+use syn::parse::{Parse, ParseStream};
+use syn::{parse_macro_input, Ident, LitInt, LitStr, Token};
 
-/// Expands to the kernel items of the model file at the given path (relative to the crate).
+/// Expands to the kernel items of the model file at the given path (relative to the crate):
+/// `model!("model/x.flex")`, or `model!("model/x.flex", max_operations = 500)` to split every
+/// function into parts of at most that many operations.
 #[proc_macro]
 pub fn model(input: TokenStream) -> TokenStream {
-    let lit = parse_macro_input!(input as LitStr);
-    expand(&lit).into()
+    let args = parse_macro_input!(input as Args);
+    expand(&args.path, args.max_operations).into()
 }
 
-fn expand(lit: &LitStr) -> TokenStream2 {
+/// The macro's arguments.
+struct Args {
+    path: LitStr,
+    max_operations: usize,
+}
+
+impl Parse for Args {
+    fn parse(input: ParseStream) -> syn::Result<Args> {
+        let path: LitStr = input.parse()?;
+        let mut max_operations = flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION;
+        if input.parse::<Option<Token![,]>>()?.is_some() && !input.is_empty() {
+            let key: Ident = input.parse()?;
+            if key != "max_operations" {
+                return Err(syn::Error::new(
+                    key.span(),
+                    format!("unknown argument `{key}`; expected `max_operations`"),
+                ));
+            }
+            input.parse::<Token![=]>()?;
+            let value: LitInt = input.parse()?;
+            max_operations = value.base10_parse()?;
+            if max_operations == 0 {
+                return Err(syn::Error::new(
+                    value.span(),
+                    "`max_operations` must be at least 1",
+                ));
+            }
+            let _ = input.parse::<Option<Token![,]>>()?;
+        }
+        Ok(Args {
+            path,
+            max_operations,
+        })
+    }
+}
+
+fn expand(lit: &LitStr, max_operations: usize) -> TokenStream2 {
     let relative = lit.value();
     let Ok(dir) = std::env::var("CARGO_MANIFEST_DIR") else {
         return failure(
@@ -43,7 +82,7 @@ fn expand(lit: &LitStr) -> TokenStream2 {
         Ok(eom) => eom,
         Err(d) => return failure(lit, &d.render(&relative, &text), Some(&absolute)),
     };
-    match flexlink_codegen::kernel_items(&eom) {
+    match flexlink_codegen::kernel_items_split(&eom, max_operations) {
         Ok(items) => quote! {
             const _: &[u8] = include_bytes!(#absolute);
             #items
@@ -93,7 +132,8 @@ mod tests {
     use super::*;
 
     fn expand_path(path: &str) -> String {
-        expand(&LitStr::new(path, proc_macro2::Span::call_site())).to_string()
+        let lit = LitStr::new(path, proc_macro2::Span::call_site());
+        expand(&lit, flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION).to_string()
     }
 
     #[test]
