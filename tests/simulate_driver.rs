@@ -423,3 +423,83 @@ fn the_default_scenario_parses_and_names_the_beam_model() {
     assert!(names.contains(&"tau") && names.contains(&"f"));
     let _ = SimulateError::Scenario;
 }
+
+#[test]
+fn locations_count_characters_not_bytes() {
+    let text = "a\u{e9}\nb\u{b5}c";
+    assert_eq!(simulate::line_column(text, 7), (2, 3));
+    assert_eq!(simulate::line_column(text, 6), (2, 2)); // inside a character: its start
+    assert_eq!(simulate::line_column(text, 99), (2, 4));
+    let e = run_err(
+        "bead",
+        "e-unicode",
+        "# \u{3b8} \u{2192} \u{3c4}\nmodel = \"model.flex\"\nt_end = 1.0\n[params]\ni = 0.05\nm = 0.2\n[inputs]\ntau = \"thta\"\n",
+    );
+    assert!(
+        e.contains("scenario.toml:8:8") && e.contains("unknown name `thta`"),
+        "{e}"
+    );
+}
+
+mod compiled_vs_tree {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Random expressions over `x`, `y`, `z` in the model language's syntax.
+    fn expression() -> impl Strategy<Value = String> {
+        let leaf = prop_oneof![
+            Just("x".to_string()),
+            Just("y".to_string()),
+            Just("z".to_string()),
+            (0u32..50).prop_map(|n| format!("{}", n as f64 / 4.0)),
+        ];
+        leaf.prop_recursive(4, 32, 3, |inner| {
+            prop_oneof![
+                (
+                    inner.clone(),
+                    inner.clone(),
+                    prop_oneof![Just("+"), Just("-"), Just("*"), Just("/")]
+                )
+                    .prop_map(|(a, b, op)| format!("({a} {op} {b})")),
+                (inner.clone(), -3i32..4).prop_map(|(a, n)| format!("({a})^{n}")),
+                (
+                    inner.clone(),
+                    prop_oneof![
+                        Just("sin"),
+                        Just("cos"),
+                        Just("exp"),
+                        Just("abs"),
+                        Just("sqrt"),
+                        Just("sign")
+                    ]
+                )
+                    .prop_map(|(a, f)| format!("{f}({a})")),
+                (
+                    inner.clone(),
+                    inner.clone(),
+                    prop_oneof![Just("min"), Just("max")]
+                )
+                    .prop_map(|(a, b, f)| format!("{f}({a}, {b})")),
+                inner.prop_map(|a| format!("-{a}")),
+            ]
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn compiled_closures_evaluate_like_the_syntax_tree(
+            text in expression(),
+            x in -3.0f64..3.0, y in -3.0f64..3.0, z in -3.0f64..3.0,
+        ) {
+            let names = ["x", "y", "z"];
+            let values = [x, y, z];
+            let slot = |n: &str| names.iter().position(|v| *v == n);
+            let ast = Ast::parse_str(&text).unwrap();
+            let f = compile(&ast, &slot).unwrap();
+            let expected = ast.eval_f64(&|n| slot(n).map(|i| values[i])).unwrap();
+            let got = f(&values);
+            prop_assert!(got.to_bits() == expected.to_bits() || (got.is_nan() && expected.is_nan()),
+                "{}: {} vs {}", text, got, expected);
+        }
+    }
+}
