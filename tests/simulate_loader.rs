@@ -104,7 +104,10 @@ fn the_derived_beam_conserves_energy_without_inputs_at_tight_tolerances() {
     assert_eq!(r.input_work, 0.0);
     // The beam swings down under gravity and the particle slides off its end (the event ends
     // the run there): a large exchange of potential and kinetic energy.
-    assert_eq!(r.events.first().map(|e| e.condition.as_str()), Some("u > l"));
+    assert_eq!(
+        r.events.first().map(|e| e.condition.as_str()),
+        Some("u > l")
+    );
     let kinetic = r
         .rows
         .iter()
@@ -115,5 +118,30 @@ fn the_derived_beam_conserves_energy_without_inputs_at_tight_tolerances() {
     assert!(
         rel < 1e-10,
         "energy drift {rel:e} of the peak kinetic energy"
+    );
+}
+
+#[test]
+fn the_default_scenario_runs_without_the_source_tree() {
+    let mut s = simulate::read_scenario(None).unwrap();
+    s.model = std::path::PathBuf::from("/nonexistent/model/beam_particle.flex");
+    s.t_end = 0.05;
+    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    assert!(
+        r.error.is_none() && r.evaluator.contains("generated kernel"),
+        "{}",
+        r.evaluator
+    );
+    // Any other scenario naming a missing model file is an error that names it.
+    let (dir, mut other) = (std::env::temp_dir(), simulate::read_scenario(None).unwrap());
+    other.file = dir.join("x.toml").display().to_string();
+    other.model = std::path::PathBuf::from("/nonexistent/model/beam_particle.flex");
+    let e = simulate::run(&other, &simulate::load_model, &mut |_| {})
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("cannot load model `/nonexistent/model/beam_particle.flex`"),
+        "{e}"
     );
 }

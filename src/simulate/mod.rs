@@ -25,6 +25,9 @@ use crate::model::Model;
 /// spring force moves the particle outward.
 pub const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/default.toml");
 
+/// How messages name the built-in default scenario.
+const DEFAULT_FILE: &str = "<built-in default scenario>";
+
 /// A model of any supported dimension, boxed, with a word on how it is evaluated.
 pub struct LoadedModel {
     /// Which implementation runs, for the summary (e.g. `generated kernel`, `interpreter`).
@@ -200,11 +203,7 @@ pub fn read_scenario(path: Option<&Path>) -> Result<Scenario, SimulateError> {
     match path {
         None => {
             let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
-            Ok(Scenario::parse(
-                DEFAULT_SCENARIO,
-                "<built-in default scenario>",
-                &base,
-            )?)
+            Ok(Scenario::parse(DEFAULT_SCENARIO, DEFAULT_FILE, &base)?)
         }
         Some(p) => {
             let text = std::fs::read_to_string(p).map_err(|source| SimulateError::Io {
@@ -232,11 +231,21 @@ pub fn run(
     progress: &mut dyn FnMut(f64),
 ) -> Result<Report, SimulateError> {
     let path = &scenario.model;
-    let text = std::fs::read_to_string(path).map_err(|source| SimulateError::Model {
-        location: scenario.model_at.clone(),
-        path: path.clone(),
-        message: source.to_string(),
-    })?;
+    let text = match std::fs::read_to_string(path) {
+        Ok(text) => text,
+        // The built-in default also runs where the source tree is not at hand: its model is
+        // compiled in.
+        Err(_) if scenario.file == DEFAULT_FILE && path.ends_with("beam_particle.flex") => {
+            COMPILED[0].1.to_string()
+        }
+        Err(source) => {
+            return Err(SimulateError::Model {
+                location: scenario.model_at.clone(),
+                path: path.clone(),
+                message: source.to_string(),
+            })
+        }
+    };
     let mut loaded = loader(path, &text).map_err(|message| SimulateError::Model {
         location: scenario.model_at.clone(),
         path: path.clone(),
