@@ -299,7 +299,10 @@ tau = "0.1*t"
         "{e}"
     );
     let e = run_err("bead", "e-missing", &base.replace("m = 0.2\n", ""));
-    assert!(e.contains("missing parameter(s) `m`"), "{e}");
+    assert!(
+        e.contains("scenario.toml:3:") && e.contains("missing parameter(s) `m`"),
+        "{e}"
+    );
     let e = run_err("bead", "e-tend", &base.replace("t_end = 1.0", "t_end = -1"));
     assert!(
         e.contains("scenario.toml:2:9") && e.contains("`t_end` = -1 must be positive"),

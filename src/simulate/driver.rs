@@ -204,12 +204,7 @@ pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
         .collect();
     if !missing.is_empty() {
         return Err(ScenarioError {
-            location: Location {
-                file: scenario.file.clone(),
-                line: 1,
-                column: 1,
-                key: "params".into(),
-            },
+            location: scenario.params_at.clone(),
             message: format!(
                 "missing parameter(s) {} in [params]; the model `{}` needs: {}",
                 missing.join(", "),
@@ -222,12 +217,7 @@ pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
     model
         .set_parameters(&param_values)
         .map_err(|e| ScenarioError {
-            location: Location {
-                file: scenario.file.clone(),
-                line: 1,
-                column: 1,
-                key: "params".into(),
-            },
+            location: scenario.params_at.clone(),
             message: e.to_string(),
         })?;
     let q0 = by_name(&scenario.initial, &coords, "initial", "coordinate")?;

@@ -116,6 +116,8 @@ pub struct Scenario {
     pub model_at: Location,
     /// `[params]`.
     pub params: Vec<Value<f64>>,
+    /// Where `[params]` starts (the file's start when it is missing).
+    pub params_at: Location,
     /// `[initial]`.
     pub initial: Vec<Value<f64>>,
     /// `[initial_velocity]`.
@@ -307,6 +309,7 @@ impl Scenario {
             model: PathBuf::new(),
             model_at: r.at(0..0, "model"),
             params: Vec::new(),
+            params_at: r.at(0..0, "params"),
             initial: Vec::new(),
             initial_velocity: Vec::new(),
             inputs: Vec::new(),
@@ -352,7 +355,10 @@ impl Scenario {
                         ));
                     }
                 }
-                "params" => s.params = r.numbers(v, key)?,
+                "params" => {
+                    s.params = r.numbers(v, key)?;
+                    s.params_at = r.at(k.span(), key);
+                }
                 "initial" => s.initial = r.numbers(v, key)?,
                 "initial_velocity" => s.initial_velocity = r.numbers(v, key)?,
                 "inputs" => s.inputs = r.strings(v, key)?,
