@@ -344,7 +344,10 @@ pub struct Linearization {
 impl EquationsOfMotion {
     /// Linearises `M q'' + K q - r = 0` about the state in `env`, exactly: the derivatives of r
     /// are taken symbolically, then evaluated (with the element that holds the state, on a mesh).
-    pub fn linearize(&self, env: &dyn Fn(&str) -> Option<f64>) -> Result<Linearization, crate::poly::AlgebraError> {
+    pub fn linearize(
+        &self,
+        env: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<Linearization, crate::poly::AlgebraError> {
         let coords = self.time_coordinates();
         let n = coords.len();
         let piece = match &self.regions {
@@ -366,11 +369,19 @@ impl EquationsOfMotion {
             for (j, c) in coords.iter().enumerate() {
                 let k = sum(&self.stiffness[i][j], piece.map(|p| &p.stiffness[i][j]))?;
                 out.mass[i][j] = sum(&self.mass[i][j], piece.map(|p| &p.mass[i][j]))?;
-                let dr_dq = sum(&self.rhs[i].diff(&c.position), rhs_piece.map(|r| r.diff(&c.position)).as_ref())?;
-                let dr_dv = sum(&self.rhs[i].diff(&c.velocity), rhs_piece.map(|r| r.diff(&c.velocity)).as_ref())?;
+                let dr_dq = sum(
+                    &self.rhs[i].diff(&c.position),
+                    rhs_piece.map(|r| r.diff(&c.position)).as_ref(),
+                )?;
+                let dr_dv = sum(
+                    &self.rhs[i].diff(&c.velocity),
+                    rhs_piece.map(|r| r.diff(&c.velocity)).as_ref(),
+                )?;
                 out.stiffness[i][j] = k - dr_dq;
                 out.damping[i][j] = -dr_dv;
-                let q = env(&c.position).ok_or_else(|| crate::poly::AlgebraError::Unbound { name: c.position.to_string() })?;
+                let q = env(&c.position).ok_or_else(|| crate::poly::AlgebraError::Unbound {
+                    name: c.position.to_string(),
+                })?;
                 residual -= k * q;
             }
             out.residual[i] = residual;
