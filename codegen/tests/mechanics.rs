@@ -226,7 +226,10 @@ fn energy_balance_is_an_identity() {
 /// The seed's note (a): dropping every term of second order in the elastic coordinates.
 #[test]
 fn truncation_drops_second_order_elastic_terms_from_the_equations() {
-    let path = format!("{}/../model/beam_particle_seed.flex", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../model/beam_particle_seed.flex",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(path).unwrap() + "truncate q1, q2 above 1;\n";
     let truncated = derive(&text);
     let full = model_file("beam_particle_seed.flex");
