@@ -12,7 +12,8 @@ use std::path::Path;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::cse::{CseError, Dag, InputClass, Kernel, Node, OpCount, Slot};
+use crate::dag::{CseError, Dag, InputClass, Node, OpCount};
+use crate::kernel::{Kernel, Slot};
 use crate::mechanics::EquationsOfMotion;
 use crate::parse::Declaration;
 

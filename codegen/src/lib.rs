@@ -10,8 +10,10 @@
 mod ast;
 mod calculus;
 mod cse;
+mod dag;
 mod diagnostic;
 mod emit;
+mod kernel;
 mod latex;
 mod mechanics;
 mod parse;
@@ -24,12 +26,13 @@ pub use ast::{
     parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
 };
 pub use calculus::TimeCoordinate;
-pub use cse::{CseError, Dag, InputClass, Kernel, Node, OpCount, Slot};
+pub use dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use emit::{
     generate_workspace, kernel_file, kernel_items, kernel_items_split, EmitError, GeneratedFile,
     Kernels, MAX_OPERATIONS_PER_FUNCTION,
 };
+pub use kernel::{Kernel, Slot};
 pub use latex::latex_symbol;
 pub use mechanics::{EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations};
 pub use parse::{Declaration, Item, ModelFile, Named};
