@@ -7,12 +7,12 @@
 //! without that feature expands the macro inside `#[allow(unexpected_cfgs)]`).
 
 use std::fmt::Write as _;
-use std::path::Path;
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
-use quote::{format_ident, quote};
+use quote::quote;
 
-use crate::dag::{CseError, Dag, InputClass, Node, OpCount};
+use crate::body::{body, Body, Parts, MAX_OPERATIONS_PER_FUNCTION};
+use crate::dag::{CseError, InputClass, OpCount};
 use crate::kernel::{Kernel, Slot};
 use crate::mechanics::EquationsOfMotion;
 use crate::parse::Declaration;
@@ -104,128 +104,6 @@ pub fn kernel_items_split(
     items(eom, &kernels, max_operations)
 }
 
-/// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;
-/// `source` is the model's path relative to the workspace root, e.g. `model/beam_particle.flex`.
-pub fn kernel_file(eom: &EquationsOfMotion, source: &str) -> Result<String, EmitError> {
-    let kernels = Kernels::new(eom)?;
-    let tokens = items(eom, &kernels, MAX_OPERATIONS_PER_FUNCTION)?;
-    let file: syn::File = syn::parse2(tokens).map_err(|e| EmitError::Syntax {
-        message: e.to_string(),
-    })?;
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "// @generated from {source} by flexlink generate; do not edit."
-    );
-    let _ = writeln!(out, "// {}", kernels.figures());
-    let _ = writeln!(out, "//! Kernels of the model `{}`.", eom.name);
-    if let Some(doc) = &eom.doc {
-        let _ = writeln!(out, "//!");
-        for line in doc.lines() {
-            let line = line.strip_prefix(' ').unwrap_or(line);
-            if line.is_empty() {
-                let _ = writeln!(out, "//!");
-            } else {
-                let _ = writeln!(out, "//! {line}");
-            }
-        }
-    }
-    out.push('\n');
-    out.push_str(&prettyplease::unparse(&file));
-    Ok(out)
-}
-
-/// One emitted file, its path relative to the workspace root and its contents.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct GeneratedFile {
-    /// E.g. `generated/src/beam_particle.rs`.
-    pub path: String,
-    /// The full text.
-    pub contents: String,
-}
-
-/// Everything `flexlink generate` writes for the workspace at `root`: one module per
-/// `model/*.flex` (sorted by name) and `generated/src/lib.rs` declaring them.
-pub fn generate_workspace(root: &Path) -> Result<Vec<GeneratedFile>, EmitError> {
-    let dir = root.join("model");
-    let entries = std::fs::read_dir(&dir).map_err(|e| EmitError::Model {
-        message: format!("cannot read `{}`: {e}", dir.display()),
-    })?;
-    let mut stems: Vec<String> = entries
-        .filter_map(|e| e.ok())
-        .filter_map(|e| {
-            let path = e.path();
-            let is_flex = path.extension().is_some_and(|x| x == "flex") && path.is_file();
-            let stem = path.file_stem()?.to_str()?.to_string();
-            is_flex.then_some(stem)
-        })
-        .collect();
-    stems.sort();
-    let mut files = Vec::with_capacity(stems.len() + 1);
-    let mut modules = Vec::with_capacity(stems.len());
-    for stem in &stems {
-        let source = format!("model/{stem}.flex");
-        let text = std::fs::read_to_string(root.join(&source)).map_err(|e| EmitError::Model {
-            message: format!("cannot read `{source}`: {e}"),
-        })?;
-        let eom = EquationsOfMotion::from_source(&text).map_err(|d| EmitError::Model {
-            message: d.render(&source, &text),
-        })?;
-        files.push(GeneratedFile {
-            path: format!("generated/src/{stem}.rs"),
-            contents: kernel_file(&eom, &source)?,
-        });
-        modules.push((stem.clone(), eom.doc.clone()));
-    }
-    files.push(GeneratedFile {
-        path: "generated/src/lib.rs".into(),
-        contents: lib_file(&modules),
-    });
-    Ok(files)
-}
-
-fn lib_file(modules: &[(String, Option<String>)]) -> String {
-    let mut out = String::new();
-    out.push_str("// @generated from model/*.flex by flexlink generate; do not edit.\n");
-    out.push_str("//! Generated dynamics kernels of the models in `model/`.\n");
-    out.push_str("//!\n");
-    out.push_str("//! Every module is emitted by `flexlink generate` and must not be edited by hand; a test in\n");
-    out.push_str(
-        "//! the root package regenerates them in memory and fails when these files are stale.\n",
-    );
-    out.push_str("//! Build without `std` with `--no-default-features --features libm`.\n");
-    out.push_str("#![cfg_attr(not(feature = \"std\"), no_std)]\n");
-    out.push_str("#![forbid(unsafe_code)]\n\n");
-    out.push_str("#[cfg(not(any(feature = \"std\", feature = \"libm\")))]\n");
-    out.push_str("compile_error!(\"flexlink-kernels needs the `std` or the `libm` feature for sin and cos\");\n\n");
-    for (stem, doc) in modules {
-        // The first paragraph of the model's documentation, rewrapped.
-        let summary: Vec<&str> = doc
-            .as_deref()
-            .unwrap_or("")
-            .lines()
-            .map(str::trim)
-            .take_while(|l| !l.is_empty())
-            .collect();
-        let mut line = String::from("///");
-        for word in summary.join(" ").split_whitespace() {
-            if line.len() + word.len() + 1 > 96 {
-                let _ = writeln!(out, "{line}");
-                line = String::from("///");
-            }
-            line.push(' ');
-            line.push_str(word);
-        }
-        if line.len() > 3 {
-            let _ = writeln!(out, "{line}");
-        }
-        // Formatted by prettyplease, not rustfmt; `cargo fmt --check` must not fight it.
-        let _ = writeln!(out, "#[rustfmt::skip]");
-        let _ = writeln!(out, "pub mod {stem};");
-    }
-    out
-}
-
 /// How the kernel code refers to one input of a DAG.
 fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
     kernel
@@ -252,7 +130,7 @@ fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
         .collect()
 }
 
-fn ident(name: &str) -> Ident {
+pub(crate) fn ident(name: &str) -> Ident {
     Ident::new(name, Span::call_site())
 }
 
@@ -268,7 +146,7 @@ fn output_const(name: &str) -> Ident {
     ident(&format!("OUT_{}", name.to_uppercase()))
 }
 
-fn literal(v: f64) -> TokenStream {
+pub(crate) fn literal(v: f64) -> TokenStream {
     let lit = Literal::f64_unsuffixed(v.abs());
     if v.is_sign_negative() {
         quote!(-#lit)
@@ -277,223 +155,7 @@ fn literal(v: f64) -> TokenStream {
     }
 }
 
-/// The statements evaluating a DAG and a way to name any of its nodes.
-struct Body {
-    statements: Vec<TokenStream>,
-    operands: Vec<TokenStream>,
-    /// Private functions the statements call when the DAG is split.
-    helpers: Vec<TokenStream>,
-    uses_sin: bool,
-    uses_cos: bool,
-    reads: [bool; 4],
-}
-
-/// How a split function's parts are declared and called.
-struct Parts {
-    /// Name prefix of the parts, e.g. `eval`.
-    name: String,
-    /// The parent's arguments without its outputs, e.g. `p: &Params, q: &[f64; N]`.
-    params: TokenStream,
-    /// The same as call arguments, e.g. `p, q`.
-    args: TokenStream,
-}
-
-/// Most operations one emitted function holds; larger DAGs are split into parts that pass the
-/// temporaries they share through one array, so rustc never sees a giant function.
-pub const MAX_OPERATIONS_PER_FUNCTION: usize = 2000;
-
-/// The expression of one operation node, its operands named by `operand`.
-fn operation(
-    dag: &Dag,
-    node: Node,
-    operand: &dyn Fn(usize) -> TokenStream,
-    trig: &mut (bool, bool),
-) -> TokenStream {
-    match node {
-        Node::Input(_) | Node::Const(_) => TokenStream::new(),
-        Node::Add(a, b) => {
-            let (a, b) = (operand(a), operand(b));
-            quote!(#a + #b)
-        }
-        Node::Sub(a, b) => {
-            let (a, b) = (operand(a), operand(b));
-            quote!(#a - #b)
-        }
-        Node::Mul(a, b) => {
-            // Constants first reads as a coefficient.
-            let (a, b) = if matches!(dag.nodes()[b], Node::Const(_)) {
-                (b, a)
-            } else {
-                (a, b)
-            };
-            let (a, b) = (operand(a), operand(b));
-            quote!(#a * #b)
-        }
-        Node::Div(a, b) => {
-            let (a, b) = (operand(a), operand(b));
-            quote!(#a / #b)
-        }
-        Node::Neg(a) => {
-            let a = operand(a);
-            quote!(-#a)
-        }
-        Node::Sin(a) => {
-            trig.0 = true;
-            let a = operand(a);
-            quote!(sin(#a))
-        }
-        Node::Cos(a) => {
-            trig.1 = true;
-            let a = operand(a);
-            quote!(cos(#a))
-        }
-    }
-}
-
-fn body(
-    dag: &Dag,
-    refs: &[TokenStream],
-    classes: &[InputClass],
-    limit: usize,
-    parts: &Parts,
-) -> Body {
-    let nodes = dag.nodes();
-    let mut reads = [false; 4];
-    // Leaves are named the same everywhere: inputs by reference, constants as literals.
-    let mut leaf: Vec<Option<TokenStream>> = vec![None; nodes.len()];
-    let mut temp = vec![0usize; nodes.len()];
-    let mut count = 0usize;
-    for (i, node) in nodes.iter().enumerate() {
-        match *node {
-            Node::Input(k) => {
-                reads[match classes[k] {
-                    InputClass::Parameter => 0,
-                    InputClass::Coordinate => 1,
-                    InputClass::Velocity => 2,
-                    InputClass::Input => 3,
-                }] = true;
-                leaf[i] = Some(refs[k].clone());
-            }
-            Node::Const(c) => leaf[i] = Some(literal(c)),
-            _ => {
-                temp[i] = count;
-                count += 1;
-            }
-        }
-    }
-    let local = |i: usize| -> TokenStream {
-        match &leaf[i] {
-            Some(t) => t.clone(),
-            None => {
-                let t = format_ident!("t{}", temp[i]);
-                quote!(#t)
-            }
-        }
-    };
-    let mut trig = (false, false);
-    if count <= limit {
-        let mut statements = Vec::with_capacity(count);
-        for (i, node) in nodes.iter().enumerate() {
-            if leaf[i].is_none() {
-                let t = format_ident!("t{}", temp[i]);
-                let expr = operation(dag, *node, &local, &mut trig);
-                statements.push(quote!(let #t = #expr;));
-            }
-        }
-        return Body {
-            statements,
-            operands: (0..nodes.len()).map(local).collect(),
-            helpers: Vec::new(),
-            uses_sin: trig.0,
-            uses_cos: trig.1,
-            reads,
-        };
-    }
-    // Split: part k holds operations k*limit .. (k+1)*limit; a temporary read by a later part
-    // or by an output is stored in the shared array `t`.
-    let part = |i: usize| temp[i] / limit;
-    let mut exported = vec![false; nodes.len()];
-    for (j, node) in nodes.iter().enumerate() {
-        for c in node.children() {
-            if leaf[c].is_none() && leaf[j].is_none() && part(c) != part(j) {
-                exported[c] = true;
-            }
-        }
-    }
-    for &o in dag.outputs() {
-        if leaf[o].is_none() {
-            exported[o] = true;
-        }
-    }
-    let mut slot = vec![0usize; nodes.len()];
-    let mut shared = 0usize;
-    for i in 0..nodes.len() {
-        if exported[i] {
-            slot[i] = shared;
-            shared += 1;
-        }
-    }
-    let stored = |i: usize| {
-        let k = Literal::usize_unsuffixed(slot[i]);
-        quote!(t[#k])
-    };
-    let width = Literal::usize_unsuffixed(shared);
-    let (name, params, args) = (&parts.name, &parts.params, &parts.args);
-    let mut helpers = Vec::new();
-    let mut statements = vec![quote!(let mut t = [0.0; #width];)];
-    for k in 0..count.div_ceil(limit) {
-        let mut stmts = Vec::new();
-        let operand = |i: usize| {
-            if leaf[i].is_none() && part(i) != k {
-                stored(i)
-            } else {
-                local(i)
-            }
-        };
-        for (i, node) in nodes.iter().enumerate() {
-            if leaf[i].is_none() && part(i) == k {
-                let t = format_ident!("t{}", temp[i]);
-                let expr = operation(dag, *node, &operand, &mut trig);
-                stmts.push(quote!(let #t = #expr;));
-                if exported[i] {
-                    let s = stored(i);
-                    stmts.push(quote!(#s = #t;));
-                }
-            }
-        }
-        let f = format_ident!("{}_part{}", name, k);
-        let doc = doc(&format!(
-            "Part {k} of [`{name}`], split to keep functions small."
-        ));
-        helpers.push(quote! {
-            #doc
-            #[allow(unused_variables, clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-            fn #f(#params, t: &mut [f64; #width]) {
-                #(#stmts)*
-            }
-        });
-        statements.push(quote!(#f(#args, &mut t);));
-    }
-    let operands = (0..nodes.len())
-        .map(|i| {
-            if leaf[i].is_none() {
-                stored(i)
-            } else {
-                local(i)
-            }
-        })
-        .collect();
-    Body {
-        statements,
-        operands,
-        helpers,
-        uses_sin: trig.0,
-        uses_cos: trig.1,
-        reads: [true; 4],
-    }
-}
-
-fn doc(text: &str) -> TokenStream {
+pub(crate) fn doc(text: &str) -> TokenStream {
     let text = format!(" {text}");
     quote!(#[doc = #text])
 }
@@ -511,7 +173,7 @@ fn describe(d: &Declaration, kind: &str) -> String {
     s
 }
 
-fn items(
+pub(crate) fn items(
     eom: &EquationsOfMotion,
     kernels: &Kernels,
     limit: usize,
@@ -904,6 +566,7 @@ fn function_body(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::workspace::kernel_file;
 
     fn beam() -> EquationsOfMotion {
         let text = include_str!("../../model/beam_particle.flex");

@@ -8,6 +8,7 @@
 #![forbid(unsafe_code)]
 
 mod ast;
+mod body;
 mod calculus;
 mod cse;
 mod dag;
@@ -21,17 +22,16 @@ mod poly;
 mod rational;
 mod sema;
 mod text;
+mod workspace;
 
 pub use ast::{
     parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
 };
+pub use body::MAX_OPERATIONS_PER_FUNCTION;
 pub use calculus::TimeCoordinate;
 pub use dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use diagnostic::{Diagnostic, Diagnostics};
-pub use emit::{
-    generate_workspace, kernel_file, kernel_items, kernel_items_split, EmitError, GeneratedFile,
-    Kernels, MAX_OPERATIONS_PER_FUNCTION,
-};
+pub use emit::{kernel_items, kernel_items_split, EmitError, Kernels};
 pub use kernel::{Kernel, Slot};
 pub use latex::latex_symbol;
 pub use mechanics::{EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations};
@@ -40,3 +40,4 @@ pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use rational::Rational;
 pub use sema::{Model, Regions};
 pub use text::ExprError;
+pub use workspace::{generate_workspace, kernel_file, GeneratedFile};

@@ -1,0 +1,131 @@
+//! The files `flexlink generate` writes: one formatted module per model with its `@generated`
+//! header, and the `lib.rs` declaring them.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use crate::body::MAX_OPERATIONS_PER_FUNCTION;
+use crate::emit::{items, EmitError, Kernels};
+use crate::mechanics::EquationsOfMotion;
+
+/// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;
+/// `source` is the model's path relative to the workspace root, e.g. `model/beam_particle.flex`.
+pub fn kernel_file(eom: &EquationsOfMotion, source: &str) -> Result<String, EmitError> {
+    let kernels = Kernels::new(eom)?;
+    let tokens = items(eom, &kernels, MAX_OPERATIONS_PER_FUNCTION)?;
+    let file: syn::File = syn::parse2(tokens).map_err(|e| EmitError::Syntax {
+        message: e.to_string(),
+    })?;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "// @generated from {source} by flexlink generate; do not edit."
+    );
+    let _ = writeln!(out, "// {}", kernels.figures());
+    let _ = writeln!(out, "//! Kernels of the model `{}`.", eom.name);
+    if let Some(doc) = &eom.doc {
+        let _ = writeln!(out, "//!");
+        for line in doc.lines() {
+            let line = line.strip_prefix(' ').unwrap_or(line);
+            if line.is_empty() {
+                let _ = writeln!(out, "//!");
+            } else {
+                let _ = writeln!(out, "//! {line}");
+            }
+        }
+    }
+    out.push('\n');
+    out.push_str(&prettyplease::unparse(&file));
+    Ok(out)
+}
+
+/// One emitted file, its path relative to the workspace root and its contents.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GeneratedFile {
+    /// E.g. `generated/src/beam_particle.rs`.
+    pub path: String,
+    /// The full text.
+    pub contents: String,
+}
+
+/// Everything `flexlink generate` writes for the workspace at `root`: one module per
+/// `model/*.flex` (sorted by name) and `generated/src/lib.rs` declaring them.
+pub fn generate_workspace(root: &Path) -> Result<Vec<GeneratedFile>, EmitError> {
+    let dir = root.join("model");
+    let entries = std::fs::read_dir(&dir).map_err(|e| EmitError::Model {
+        message: format!("cannot read `{}`: {e}", dir.display()),
+    })?;
+    let mut stems: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let path = e.path();
+            let is_flex = path.extension().is_some_and(|x| x == "flex") && path.is_file();
+            let stem = path.file_stem()?.to_str()?.to_string();
+            is_flex.then_some(stem)
+        })
+        .collect();
+    stems.sort();
+    let mut files = Vec::with_capacity(stems.len() + 1);
+    let mut modules = Vec::with_capacity(stems.len());
+    for stem in &stems {
+        let source = format!("model/{stem}.flex");
+        let text = std::fs::read_to_string(root.join(&source)).map_err(|e| EmitError::Model {
+            message: format!("cannot read `{source}`: {e}"),
+        })?;
+        let eom = EquationsOfMotion::from_source(&text).map_err(|d| EmitError::Model {
+            message: d.render(&source, &text),
+        })?;
+        files.push(GeneratedFile {
+            path: format!("generated/src/{stem}.rs"),
+            contents: kernel_file(&eom, &source)?,
+        });
+        modules.push((stem.clone(), eom.doc.clone()));
+    }
+    files.push(GeneratedFile {
+        path: "generated/src/lib.rs".into(),
+        contents: lib_file(&modules),
+    });
+    Ok(files)
+}
+
+fn lib_file(modules: &[(String, Option<String>)]) -> String {
+    let mut out = String::new();
+    out.push_str("// @generated from model/*.flex by flexlink generate; do not edit.\n");
+    out.push_str("//! Generated dynamics kernels of the models in `model/`.\n");
+    out.push_str("//!\n");
+    out.push_str("//! Every module is emitted by `flexlink generate` and must not be edited by hand; a test in\n");
+    out.push_str(
+        "//! the root package regenerates them in memory and fails when these files are stale.\n",
+    );
+    out.push_str("//! Build without `std` with `--no-default-features --features libm`.\n");
+    out.push_str("#![cfg_attr(not(feature = \"std\"), no_std)]\n");
+    out.push_str("#![forbid(unsafe_code)]\n\n");
+    out.push_str("#[cfg(not(any(feature = \"std\", feature = \"libm\")))]\n");
+    out.push_str("compile_error!(\"flexlink-kernels needs the `std` or the `libm` feature for sin and cos\");\n\n");
+    for (stem, doc) in modules {
+        // The first paragraph of the model's documentation, rewrapped.
+        let summary: Vec<&str> = doc
+            .as_deref()
+            .unwrap_or("")
+            .lines()
+            .map(str::trim)
+            .take_while(|l| !l.is_empty())
+            .collect();
+        let mut line = String::from("///");
+        for word in summary.join(" ").split_whitespace() {
+            if line.len() + word.len() + 1 > 96 {
+                let _ = writeln!(out, "{line}");
+                line = String::from("///");
+            }
+            line.push(' ');
+            line.push_str(word);
+        }
+        if line.len() > 3 {
+            let _ = writeln!(out, "{line}");
+        }
+        // Formatted by prettyplease, not rustfmt; `cargo fmt --check` must not fight it.
+        let _ = writeln!(out, "#[rustfmt::skip]");
+        let _ = writeln!(out, "pub mod {stem};");
+    }
+    out
+}
