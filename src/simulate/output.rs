@@ -74,15 +74,11 @@ pub fn write_svg(report: &Report, path: &Path) -> Result<(), String> {
             0.5 * lo.abs().max(1e-12)
         };
         let (lo, hi) = (lo - pad, hi + pad);
-        let label = match name.as_str() {
-            "q1" => "q1 (tip deflection)".to_string(),
-            other => other.to_string(),
-        };
         let mut chart = ChartBuilder::on(area)
             .margin(8)
             .x_label_area_size(30)
             .y_label_area_size(70)
-            .caption(&label, ("sans-serif", 16))
+            .caption(name, ("sans-serif", 16))
             .build_cartesian_2d(0.0..t_max, lo..hi)
             .map_err(|x| e(&x))?;
         chart
