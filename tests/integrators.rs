@@ -63,6 +63,7 @@ fn rk4_converges_with_order_four() {
         .map(|&h| free_bead_error(Rk4::new(free_bead_start(), h).unwrap(), 2.0))
         .collect();
     let p = orders(&errors);
+    eprintln!("errors {errors:?}, observed orders {p:.3?}");
     assert!(
         p.iter().all(|&p| (p - 4.0).abs() < 0.25),
         "errors {errors:?}, orders {p:?}"
@@ -88,6 +89,7 @@ fn dopri5_converges_with_order_five() {
         })
         .collect();
     let p = orders(&errors);
+    eprintln!("errors {errors:?}, observed orders {p:.3?}");
     assert!(
         p.iter().all(|&p| (p - 5.0).abs() < 0.2),
         "errors {errors:?}, orders {p:?}"
@@ -106,6 +108,7 @@ fn hht_converges_with_order_two() {
         })
         .collect();
     let p = orders(&errors);
+    eprintln!("errors {errors:?}, observed orders {p:.3?}");
     assert!(
         p.iter().all(|&p| (p - 2.0).abs() < 0.15),
         "errors {errors:?}, orders {p:?}"
