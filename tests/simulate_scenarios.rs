@@ -24,8 +24,15 @@ fn every_shipped_scenario_runs() {
         let r =
             simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
         assert!(r.error.is_none(), "{}: {:?}", path.display(), r.error);
+        // Models compiled into the binary run on their kernels, any other is interpreted.
+        let compiled = s.model.parent().is_some_and(|d| d.ends_with("model"));
+        let expected = if compiled {
+            "generated kernel"
+        } else {
+            "interpreted"
+        };
         assert!(
-            r.evaluator.contains("generated kernel"),
+            r.evaluator.contains(expected),
             "{}: {}",
             path.display(),
             r.evaluator
@@ -42,9 +49,50 @@ fn every_shipped_scenario_runs() {
             r.energy_balance_error
         );
     }
-    assert!(count >= 3, "found {count} scenarios");
+    assert!(count >= 4, "found {count} scenarios");
     assert_eq!(
         std::fs::read_to_string(dir.join("default.toml")).unwrap(),
         simulate::DEFAULT_SCENARIO
     );
+}
+
+#[test]
+fn hht_runs_the_stiff_five_element_beam_in_far_fewer_steps_than_dopri5() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut hht = simulate::read_scenario(Some(&dir.join("stiff_beam_hht.toml"))).unwrap();
+    hht.t_end = 0.2;
+    let mut dp = hht.clone();
+    dp.integrator = simulate::IntegratorSpec {
+        method: simulate::Method::Dopri5,
+        rtol: Some(1e-8),
+        atol: Some(1e-10),
+        step: None,
+        alpha: None,
+        max_step: None,
+    };
+    let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
+    let b = simulate::run(&dp, &simulate::load_model, &mut |_| {}).unwrap();
+    assert!(
+        a.error.is_none() && b.error.is_none(),
+        "{:?} {:?}",
+        a.error,
+        b.error
+    );
+    assert_eq!(a.coordinates.len(), 12);
+    assert!(
+        a.stats.accepted * 10 < b.stats.accepted,
+        "hht {} steps, dopri5 {}",
+        a.stats.accepted,
+        b.stats.accepted
+    );
+    // The slow motion agrees; the fast elastic ringing is what HHT-alpha damps.
+    let col = |r: &simulate::Report, name: &str| r.columns.iter().position(|c| c == name).unwrap();
+    let (ta, tb) = (col(&a, "theta"), col(&b, "theta"));
+    let worst = a
+        .rows
+        .iter()
+        .zip(&b.rows)
+        .map(|(x, y)| (x[ta] - y[tb]).abs())
+        .fold(0.0_f64, f64::max);
+    assert!(worst < 1e-3, "theta differs by {worst}");
 }
