@@ -167,7 +167,7 @@ fn describe(d: &Declaration, kind: &str) -> String {
         let _ = write!(s, ": {}", doc.trim_end_matches('.'));
     }
     if let Some(unit) = &d.unit {
-        let _ = write!(s, " [{unit}]");
+        let _ = write!(s, ", in `{unit}`");
     }
     s.push('.');
     s

@@ -15,15 +15,15 @@
 /// Parameters of the model `beam_particle`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Params {
-    /// Parameter `rho_a`: Beam mass per unit length [kg/m].
+    /// Parameter `rho_a`: Beam mass per unit length, in `kg/m`.
     pub rho_a: f64,
-    /// Parameter `ei`: Flexural rigidity E I [N m^2].
+    /// Parameter `ei`: Flexural rigidity E I, in `N m^2`.
     pub ei: f64,
-    /// Parameter `l`: Beam length [m].
+    /// Parameter `l`: Beam length, in `m`.
     pub l: f64,
-    /// Parameter `m`: Particle mass [kg].
+    /// Parameter `m`: Particle mass, in `kg`.
     pub m: f64,
-    /// Parameter `g`: Gravitational acceleration [m/s^2].
+    /// Parameter `g`: Gravitational acceleration, in `m/s^2`.
     pub g: f64,
 }
 impl Params {
@@ -50,21 +50,21 @@ pub const NP: usize = 5;
 pub const NU: usize = 2;
 /// Number of named outputs.
 pub const NO: usize = 2;
-/// Index of coordinate `q1`: Tip deflection [m].
+/// Index of coordinate `q1`: Tip deflection, in `m`.
 pub const Q1: usize = 0;
-/// Index of coordinate `q2`: Tip slope [rad].
+/// Index of coordinate `q2`: Tip slope, in `rad`.
 pub const Q2: usize = 1;
-/// Index of coordinate `u`: Particle position along the beam, from the hub [m].
+/// Index of coordinate `u`: Particle position along the beam, from the hub, in `m`.
 pub const U: usize = 2;
-/// Index of coordinate `theta`: Hub angle from the horizontal [rad].
+/// Index of coordinate `theta`: Hub angle from the horizontal, in `rad`.
 pub const THETA: usize = 3;
-/// Index of input `tau`: Hub torque [N m]. It acts on `theta`.
+/// Index of input `tau`: Hub torque, in `N m`. It acts on `theta`.
 pub const IN_TAU: usize = 0;
-/// Index of input `f`: Axial force between beam and particle [N]. It acts on `u`.
+/// Index of input `f`: Axial force between beam and particle, in `N`. It acts on `u`.
 pub const IN_F: usize = 1;
-/// Index of output `tip_deflection`: Tip deflection in the rotating frame [m].
+/// Index of output `tip_deflection`: Tip deflection in the rotating frame, in `m`.
 pub const OUT_TIP_DEFLECTION: usize = 0;
-/// Index of output `particle_deflection`: Lateral deflection of the beam under the particle [m].
+/// Index of output `particle_deflection`: Lateral deflection of the beam under the particle, in `m`.
 pub const OUT_PARTICLE_DEFLECTION: usize = 1;
 /// Coordinate names in index order; velocities are `<name>_dot`.
 pub const COORDINATES: [&str; N] = ["q1", "q2", "u", "theta"];

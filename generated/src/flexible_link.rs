@@ -17,23 +17,23 @@
 /// Parameters of the model `flexible_link`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Params {
-    /// Parameter `i_h`: Hub inertia of the motor [kg m^2].
+    /// Parameter `i_h`: Hub inertia of the motor, in `kg m^2`.
     pub i_h: f64,
-    /// Parameter `rho_a`: Beam mass per unit length [kg/m].
+    /// Parameter `rho_a`: Beam mass per unit length, in `kg/m`.
     pub rho_a: f64,
-    /// Parameter `l`: Beam length [m].
+    /// Parameter `l`: Beam length, in `m`.
     pub l: f64,
-    /// Parameter `omega2`: Natural frequency of the first clamped-free mode [rad/s].
+    /// Parameter `omega2`: Natural frequency of the first clamped-free mode, in `rad/s`.
     pub omega2: f64,
-    /// Parameter `omega3`: Natural frequency of the second clamped-free mode [rad/s].
+    /// Parameter `omega3`: Natural frequency of the second clamped-free mode, in `rad/s`.
     pub omega3: f64,
-    /// Parameter `gamma2`: `int_0^l x phi_2 dx` of the normalised first mode [m^(3/2)].
+    /// Parameter `gamma2`: `int_0^l x phi_2 dx` of the normalised first mode, in `m^(3/2)`.
     pub gamma2: f64,
-    /// Parameter `gamma3`: `int_0^l x phi_3 dx` of the normalised second mode [m^(3/2)].
+    /// Parameter `gamma3`: `int_0^l x phi_3 dx` of the normalised second mode, in `m^(3/2)`.
     pub gamma3: f64,
-    /// Parameter `phi2_tip`: `phi_2(l)`, the first mode's tip value [m^(-1/2)].
+    /// Parameter `phi2_tip`: `phi_2(l)`, the first mode's tip value, in `m^(-1/2)`.
     pub phi2_tip: f64,
-    /// Parameter `phi3_tip`: `phi_3(l)`, the second mode's tip value [m^(-1/2)].
+    /// Parameter `phi3_tip`: `phi_3(l)`, the second mode's tip value, in `m^(-1/2)`.
     pub phi3_tip: f64,
 }
 impl Params {
@@ -74,19 +74,19 @@ pub const NP: usize = 9;
 pub const NU: usize = 1;
 /// Number of named outputs.
 pub const NO: usize = 3;
-/// Index of coordinate `q1`: Hub (motor) angle [rad].
+/// Index of coordinate `q1`: Hub (motor) angle, in `rad`.
 pub const Q1: usize = 0;
-/// Index of coordinate `q2`: First flexible mode amplitude [m^(1/2)].
+/// Index of coordinate `q2`: First flexible mode amplitude, in `m^(1/2)`.
 pub const Q2: usize = 1;
-/// Index of coordinate `q3`: Second flexible mode amplitude [m^(1/2)].
+/// Index of coordinate `q3`: Second flexible mode amplitude, in `m^(1/2)`.
 pub const Q3: usize = 2;
-/// Index of input `tau`: Motor torque [N m]. It acts on `q1`.
+/// Index of input `tau`: Motor torque, in `N m`. It acts on `q1`.
 pub const IN_TAU: usize = 0;
-/// Index of output `tip_deflection`: Tip deflection `w(l)` relative to the rotating frame [m].
+/// Index of output `tip_deflection`: Tip deflection `w(l)` relative to the rotating frame, in `m`.
 pub const OUT_TIP_DEFLECTION: usize = 0;
-/// Index of output `tip_position`: Tip position `y = l q1 + w(l)` [m].
+/// Index of output `tip_position`: Tip position `y = l q1 + w(l)`, in `m`.
 pub const OUT_TIP_POSITION: usize = 1;
-/// Index of output `reflected_tip`: Reflected tip output `y_r = l q1 - w(l)` [m].
+/// Index of output `reflected_tip`: Reflected tip output `y_r = l q1 - w(l)`, in `m`.
 pub const OUT_REFLECTED_TIP: usize = 2;
 /// Coordinate names in index order; velocities are `<name>_dot`.
 pub const COORDINATES: [&str; N] = ["q1", "q2", "q3"];
