@@ -34,7 +34,9 @@ pub use diagnostic::{Diagnostic, Diagnostics};
 pub use emit::{kernel_items, kernel_items_split, EmitError, Kernels};
 pub use kernel::{Kernel, Slot};
 pub use latex::latex_symbol;
-pub use mechanics::{EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations};
+pub use mechanics::{
+    EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations,
+};
 pub use parse::{Declaration, Item, ModelFile, Named};
 pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use rational::Rational;
