@@ -44,11 +44,15 @@ pub fn run(args: Args) -> Result<(), Failure> {
             stale.join(", ")
         )));
     }
-    let verb = if args.check { "up to date" } else { "written" };
-    println!(
-        "{} file(s) {verb}, {} changed",
-        files.len(),
-        if args.check { 0 } else { stale.len() }
-    );
+    if args.check {
+        println!("{} file(s) up to date", files.len());
+    } else {
+        println!(
+            "wrote {} of {} file(s), {} unchanged",
+            stale.len(),
+            files.len(),
+            files.len() - stale.len()
+        );
+    }
     Ok(())
 }
