@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use flexlink_codegen::{latex_symbol, EquationsOfMotion, Expr};
+use flexlink_codegen::{latex_symbol, EquationsOfMotion, Expr, PieceEquations};
 use serde_json::json;
 
 use super::{load, Failure};
@@ -40,38 +40,78 @@ pub fn run(args: Args) -> Result<(), Failure> {
     Ok(())
 }
 
-fn entries(eom: &EquationsOfMotion) -> Vec<(String, String, &Expr)> {
-    let n = eom.coordinates.len();
+/// The base equations as one set of entries.
+fn base(eom: &EquationsOfMotion) -> PieceEquations {
+    PieceEquations {
+        mass: eom.mass.clone(),
+        stiffness: eom.stiffness.clone(),
+        rhs: eom.rhs.clone(),
+        kinetic: eom.kinetic.clone(),
+        potential: eom.potential.clone(),
+    }
+}
+
+/// Where each element's extra terms hold, e.g. `0 <= u <= 1/8*l`.
+fn element_ranges(eom: &EquationsOfMotion) -> Vec<(String, &PieceEquations)> {
+    let Some(regions) = &eom.regions else {
+        return Vec::new();
+    };
+    let var = &eom.coordinates[regions.coordinate].name.name;
+    regions
+        .pieces
+        .iter()
+        .enumerate()
+        .map(|(e, p)| {
+            (
+                format!(
+                    "{} <= {var} <= {}",
+                    regions.breaks[e],
+                    regions.breaks[e + 1]
+                ),
+                p,
+            )
+        })
+        .collect()
+}
+
+/// Named entries of one set of equations; `sparse` leaves out zero mass and rhs entries.
+fn piece_entries(p: &PieceEquations, sparse: bool) -> Vec<(String, String, Expr)> {
+    let n = p.rhs.len();
+    let sep = if n > 9 { "," } else { "" };
     let mut out = Vec::new();
     for i in 0..n {
         for j in i..n {
-            out.push((
-                format!("m{}{}", i + 1, j + 1),
-                format!("m_{{{}{}}}", i + 1, j + 1),
-                &eom.mass[i][j],
-            ));
-        }
-    }
-    for i in 0..n {
-        for j in i..n {
-            if !eom.stiffness[i][j].is_zero() {
+            if !sparse || !p.mass[i][j].is_zero() {
                 out.push((
-                    format!("k{}{}", i + 1, j + 1),
-                    format!("k_{{{}{}}}", i + 1, j + 1),
-                    &eom.stiffness[i][j],
+                    format!("m{}{}", i + 1, j + 1),
+                    format!("m_{{{}{sep}{}}}", i + 1, j + 1),
+                    p.mass[i][j].clone(),
                 ));
             }
         }
     }
     for i in 0..n {
-        out.push((
-            format!("r{}", i + 1),
-            format!("r_{{{}}}", i + 1),
-            &eom.rhs[i],
-        ));
+        for j in i..n {
+            if !p.stiffness[i][j].is_zero() {
+                out.push((
+                    format!("k{}{}", i + 1, j + 1),
+                    format!("k_{{{}{sep}{}}}", i + 1, j + 1),
+                    p.stiffness[i][j].clone(),
+                ));
+            }
+        }
     }
-    out.push(("T".into(), "T".into(), &eom.kinetic));
-    out.push(("V".into(), "V".into(), &eom.potential));
+    for i in 0..n {
+        if !sparse || !p.rhs[i].is_zero() {
+            out.push((
+                format!("r{}", i + 1),
+                format!("r_{{{}}}", i + 1),
+                p.rhs[i].clone(),
+            ));
+        }
+    }
+    out.push(("T".into(), "T".into(), p.kinetic.clone()));
+    out.push(("V".into(), "V".into(), p.potential.clone()));
     out
 }
 
@@ -82,8 +122,14 @@ fn text(eom: &EquationsOfMotion) -> String {
         eom.name
     );
     out.push_str("(M symmetric: the upper triangle is listed; K entries not listed are zero)\n");
-    for (name, _, e) in entries(eom) {
+    for (name, _, e) in piece_entries(&base(eom), false) {
         out.push_str(&format!("{name} = {e}\n"));
+    }
+    for (range, piece) in element_ranges(eom) {
+        out.push_str(&format!("while {range}, add:\n"));
+        for (name, _, e) in piece_entries(piece, true) {
+            out.push_str(&format!("  {name} += {e}\n"));
+        }
     }
     for ((d, _), e) in eom.outputs.iter().map(|(d, e)| ((d, ()), e)) {
         out.push_str(&format!("output {} = {e}\n", d.name.name));
@@ -102,12 +148,22 @@ fn latex(eom: &EquationsOfMotion) -> String {
         eom.name,
         q.join(", ")
     );
-    let rows: Vec<String> = entries(eom)
+    let rows: Vec<String> = piece_entries(&base(eom), false)
         .into_iter()
         .map(|(_, tex, e)| format!("{tex} &= {}", e.to_latex()))
         .collect();
     out.push_str(&rows.join(" \\\\\n"));
     out.push_str("\n\\end{align*}");
+    for (range, piece) in element_ranges(eom) {
+        let range = range.replace("<=", "\\le").replace('*', " ");
+        out.push_str(&format!("\n% while {range}, add:\n\\begin{{align*}}\n"));
+        let rows: Vec<String> = piece_entries(piece, true)
+            .into_iter()
+            .map(|(_, tex, e)| format!("{tex} &\\mathrel{{+}}= {}", e.to_latex()))
+            .collect();
+        out.push_str(&rows.join(" \\\\\n"));
+        out.push_str("\n\\end{align*}");
+    }
     out
 }
 
@@ -128,5 +184,16 @@ fn json(eom: &EquationsOfMotion) -> serde_json::Value {
         "kinetic_energy": eom.kinetic.to_string(),
         "potential_energy": eom.potential.to_string(),
         "outputs": eom.outputs.iter().map(|(d, e)| json!({"name": d.name.name, "expression": e.to_string()})).collect::<Vec<_>>(),
+        "regions": eom.regions.as_ref().map(|r| json!({
+            "coordinate": eom.coordinates[r.coordinate].name.name,
+            "breaks": r.breaks.iter().map(|b| b.to_string()).collect::<Vec<_>>(),
+            "pieces": r.pieces.iter().map(|p| json!({
+                "mass_matrix": matrix(&p.mass),
+                "stiffness": matrix(&p.stiffness),
+                "rhs": p.rhs.iter().map(|e| e.to_string()).collect::<Vec<_>>(),
+                "kinetic_energy": p.kinetic.to_string(),
+                "potential_energy": p.potential.to_string(),
+            })).collect::<Vec<_>>(),
+        })),
     })
 }
