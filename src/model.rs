@@ -130,6 +130,16 @@ pub trait Model<const N: usize> {
         out: &mut SVector<f64, N>,
     );
 
+    /// Why a state lies outside the model's domain, e.g. "coordinate `u` = 1.2 lies outside
+    /// the mesh [0, 1]" for a particle past the last element of a multi-element beam; `None`
+    /// when the state is valid (the default). Evaluation itself extrapolates there, so that trial
+    /// stages of a step may overshoot; the simulation checks this on accepted steps and stops.
+    /// Called rarely, so it may allocate.
+    fn state_error(&self, q: &SVector<f64, N>) -> Option<String> {
+        let _ = q;
+        None
+    }
+
     /// Evaluates the named outputs into `out` (length [`Model::outputs`]`.len()`).
     fn eval_outputs(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
         let _ = (q, qd, out);

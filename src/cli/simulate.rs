@@ -105,6 +105,11 @@ pub fn run(args: Args) -> Result<(), String> {
     }
     svg_result?;
     match report.error {
+        // Errors that name their own time (a state outside the model's domain).
+        Some(e) if e.starts_with("t = ") => Err(format!(
+            "simulation stopped: {e} (rows so far written to `{}`)",
+            csv.display()
+        )),
         Some(e) => Err(format!(
             "simulation stopped at t = {}: {e} (rows so far written to `{}`)",
             report.t_final,

@@ -437,6 +437,15 @@ fn work_over<
     ((b - a) / 6.0 * (p_a + 4.0 * p_m + p_b), p_b)
 }
 
+/// `t = ..: message`, with the likely cause added for a coordinate outside a mesh.
+fn state_message(t: f64, message: &str) -> String {
+    if message.contains("outside the mesh") && !message.contains("left the beam") {
+        format!("t = {t}: {message} (has the particle left the beam?)")
+    } else {
+        format!("t = {t}: {message}")
+    }
+}
+
 fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, I: Stepper<N>>(
     mut st: I,
     sys: &mut Dynamics<'_, M, L, N>,
@@ -530,7 +539,12 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
     let mut done = !events.is_empty();
     if done {
         rows.push(make_row(sys, &mut slots, &mut outputs, &state0, 0.0));
+    } else if let Some(message) = sys.model().state_error(&state0.q) {
+        error = Some(state_message(state0.t, &message));
+        done = true;
     }
+    // The last state inside the model's domain, when the run left it.
+    let mut last_valid = None;
     let mut last_report = 0u64;
     while !done {
         if let Err(e) = st.step(sys, t_end) {
@@ -560,7 +574,33 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
                 }
             }
         }
-        let until = stop_at.as_ref().map_or(b, |(t, _)| *t);
+        // A state outside the model's domain (a particle past the end of the mesh) ends the run
+        // unless an event fired first; the step is cut where the domain was left.
+        let end = *st.state();
+        if let Some(message) = sys.model().state_error(&end.q) {
+            let (mut lo, mut hi) = (a, b);
+            for _ in 0..200 {
+                if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
+                    break;
+                }
+                let mid = 0.5 * (lo + hi);
+                if sys.model().state_error(&st.interpolate(mid).q).is_some() {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            if stop_at.as_ref().is_none_or(|(t, _)| *t > hi) {
+                stop_at = None;
+                error = Some(state_message(end.t, &message));
+                last_valid = Some(st.interpolate(lo));
+            }
+        }
+        let until = match (&stop_at, &last_valid) {
+            (Some((t, _)), _) => *t,
+            (None, Some(s)) => s.t,
+            (None, None) => b,
+        };
         // Samples inside the step (those on or before the stop time).
         loop {
             let ts = k as f64 * dt;
@@ -582,7 +622,7 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
             }
             events.push(Event { condition, t });
             done = true;
-        } else if b >= t_end {
+        } else if error.is_some() || b >= t_end {
             done = true;
         }
         let steps = st.stats().accepted;
@@ -593,10 +633,11 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
     }
     progress(1.0);
     // The final state: the event point, the end time, or the last good state before a failure.
-    let last = match events.last() {
-        Some(e) if e.t > state0.t => st.interpolate(e.t),
-        Some(_) => state0,
-        None => *st.state(),
+    let last = match (events.last(), last_valid) {
+        (Some(e), _) if e.t > state0.t => st.interpolate(e.t),
+        (Some(_), _) => state0,
+        (None, Some(s)) => s,
+        (None, None) => *st.state(),
     };
     if rows.last().is_none_or(|r| r[0] < last.t) {
         rows.push(make_row(sys, &mut slots, &mut outputs, &last, work));

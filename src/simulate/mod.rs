@@ -5,6 +5,19 @@
 //! compiled into the binary, or the interpreter of a freshly derived model) is decided by a
 //! [`ModelLoader`], so the loop itself never knows.
 
+/// Calls `$callback!(args.., D1 = 1, ..)` with every coordinate count `simulate` supports: the
+/// one list to extend (each entry instantiates the integrators and the driver once more, which
+/// costs compile time; see `SUPPORTED_DIMENSIONS`).
+macro_rules! with_dimensions {
+    ($callback:ident $(, $arg:expr)*) => {
+        $callback! {
+            $($arg,)*
+            D1 = 1, D2 = 2, D3 = 3, D4 = 4, D5 = 5, D6 = 6, D7 = 7, D8 = 8, D9 = 9, D10 = 10,
+            D11 = 11, D12 = 12, D14 = 14, D16 = 16, D18 = 18, D34 = 34
+        }
+    };
+}
+
 mod driver;
 mod expr;
 mod output;
@@ -38,7 +51,7 @@ pub struct LoadedModel {
 
 macro_rules! any_model {
     ($($variant:ident = $n:literal),*) => {
-        /// A model whose dimension is known only at run time (1 to 12 coordinates).
+        /// A model whose dimension is known only at run time (see [`SUPPORTED_DIMENSIONS`]).
         pub enum AnyModel {
             $(
                 #[doc = concat!("A model with ", stringify!($n), " coordinate(s).")]
@@ -69,20 +82,12 @@ macro_rules! any_model {
     };
 }
 
-any_model!(
-    D1 = 1,
-    D2 = 2,
-    D3 = 3,
-    D4 = 4,
-    D5 = 5,
-    D6 = 6,
-    D7 = 7,
-    D8 = 8,
-    D9 = 9,
-    D10 = 10,
-    D11 = 11,
-    D12 = 12
-);
+with_dimensions!(any_model);
+
+/// The coordinate counts [`AnyModel`] covers: every small model, and beams of 6, 7, 8 and 16
+/// Hermite elements with a particle (`2 N + 2` coordinates). Each dimension instantiates the
+/// integrators and the driver once more, so the list is kept short.
+pub const SUPPORTED_DIMENSIONS: &str = "1 to 12, 14, 16, 18 or 34 coordinates";
 
 /// Turns a model file (its path and text) into a runnable model.
 pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, String>;
@@ -147,23 +152,16 @@ pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, String>
     }
     let eom = flexlink_codegen::EquationsOfMotion::from_source(source_text)
         .map_err(|d| d.render(&path.display().to_string(), source_text))?;
+    if eom.regions.is_some() {
+        return Ok(LoadedModel {
+            evaluator: "derived at start-up, reference term-by-term evaluation".into(),
+            model: symbolic::derived_model(eom)?,
+        });
+    }
     let n = eom.coordinates.len();
-    let model = interpreted!(
-        &eom,
-        D1 = 1,
-        D2 = 2,
-        D3 = 3,
-        D4 = 4,
-        D5 = 5,
-        D6 = 6,
-        D7 = 7,
-        D8 = 8,
-        D9 = 9,
-        D10 = 10,
-        D11 = 11,
-        D12 = 12
-    )?
-    .ok_or_else(|| format!("the model has {n} coordinates; simulate supports 1 to 12"))?;
+    let model = with_dimensions!(interpreted, &eom)?.ok_or_else(|| {
+        format!("the model has {n} coordinates; simulate supports {SUPPORTED_DIMENSIONS}")
+    })?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, interpreted".into(),
         model,

@@ -5,13 +5,18 @@
 //! allocates): `simulate` runs generated kernels or the interpreter instead. It stays as the
 //! plainest route from the derivation to numbers, the one the faster evaluations are checked
 //! against and timed against (`tests/simulate_loader.rs`, `benches/throughput.rs`).
+//!
+//! On a mesh (a particle on a multi-element beam) it adds the terms of the element that holds
+//! the selecting coordinate, chosen as `EquationsOfMotion::evaluate` chooses it; outside the
+//! mesh it extrapolates with the end element (trial stages of a step may overshoot) and reports
+//! the state through [`Model::state_error`].
 
-use flexlink_codegen::{EquationsOfMotion, Expr};
+use flexlink_codegen::{AlgebraError, EquationsOfMotion, Expr};
 use nalgebra::SVector;
 
 use crate::model::{Evaluation, Model, ModelError};
 
-use super::{AnyModel, LoadedModel};
+use super::{AnyModel, LoadedModel, SUPPORTED_DIMENSIONS};
 
 /// A derived model evaluated term by term.
 pub struct DerivedModel<const N: usize> {
@@ -83,6 +88,23 @@ impl<const N: usize> DerivedModel<N> {
     fn value(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> f64 {
         e.eval(env).unwrap_or(f64::NAN)
     }
+
+    /// The mesh element whose terms apply (none without a mesh) and, outside the mesh, why the
+    /// state is invalid; the end element nearest the coordinate is used there.
+    fn element(&self, env: &dyn Fn(&str) -> Option<f64>) -> (Option<usize>, Option<String>) {
+        let Some(regions) = &self.eom.regions else {
+            return (None, None);
+        };
+        let last = regions.pieces.len().saturating_sub(1);
+        match self.eom.element(regions, env) {
+            Ok(e) => (Some(e.min(last)), None),
+            Err(err @ AlgebraError::OutsideMesh { value, lower, .. }) => {
+                let e = if value < lower { 0 } else { last };
+                (Some(e), Some(err.to_string()))
+            }
+            Err(err) => (Some(0), Some(err.to_string())),
+        }
+    }
 }
 
 impl<const N: usize> Model<N> for DerivedModel<N> {
@@ -135,6 +157,29 @@ impl<const N: usize> Model<N> for DerivedModel<N> {
         }
         out.kinetic = Self::value(&self.eom.kinetic, &env);
         out.potential = Self::value(&self.eom.potential, &env);
+        let (Some(e), Some(regions)) = (self.element(&env).0, &self.eom.regions) else {
+            return;
+        };
+        let Some(piece) = regions.pieces.get(e) else {
+            return;
+        };
+        for i in 0..N {
+            for j in 0..N {
+                out.mass[(i, j)] += Self::value(&piece.mass[i][j], &env);
+                out.stiffness[(i, j)] += Self::value(&piece.stiffness[i][j], &env);
+            }
+            out.rhs[i] += Self::value(&piece.rhs[i], &env);
+        }
+        out.kinetic += Self::value(&piece.kinetic, &env);
+        out.potential += Self::value(&piece.potential, &env);
+    }
+
+    fn state_error(&self, q: &SVector<f64, N>) -> Option<String> {
+        self.eom.regions.as_ref()?;
+        let zeros = SVector::<f64, N>::zeros();
+        let inputs = vec![0.0; self.inputs.len()];
+        let env = self.lookup(q, &zeros, &inputs);
+        self.element(&env).1
     }
 
     fn generalized_forces(
@@ -168,29 +213,20 @@ macro_rules! boxed {
     };
 }
 
+/// Wraps derived equations for the reference evaluation at their dimension.
+pub(crate) fn derived_model(eom: EquationsOfMotion) -> Result<AnyModel, String> {
+    let n = eom.coordinate_names().len();
+    with_dimensions!(boxed, eom).ok_or_else(|| {
+        format!("the model has {n} coordinates; simulate supports {SUPPORTED_DIMENSIONS}")
+    })
+}
+
 /// Derives a model file and wraps it for the reference evaluation.
 pub fn load_derived(path: &std::path::Path, text: &str) -> Result<LoadedModel, String> {
     let eom = EquationsOfMotion::from_source(text)
         .map_err(|d| d.render(&path.display().to_string(), text))?;
-    let n = eom.coordinate_names().len();
-    let model = boxed!(
-        eom,
-        D1 = 1,
-        D2 = 2,
-        D3 = 3,
-        D4 = 4,
-        D5 = 5,
-        D6 = 6,
-        D7 = 7,
-        D8 = 8,
-        D9 = 9,
-        D10 = 10,
-        D11 = 11,
-        D12 = 12
-    )
-    .ok_or_else(|| format!("the model has {n} coordinates; simulate supports 1 to 12"))?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, reference term-by-term evaluation".into(),
-        model,
+        model: derived_model(eom)?,
     })
 }
