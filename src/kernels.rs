@@ -50,6 +50,13 @@ fn fixed<const K: usize>(values: &[f64]) -> [f64; K] {
     out
 }
 
+/// The message of a state whose selecting coordinate left the mesh.
+fn outside_mesh(coordinate: &str, value: f64, nodes: &[f64]) -> String {
+    let lower = nodes.first().copied().unwrap_or(f64::NAN);
+    let upper = nodes.last().copied().unwrap_or(f64::NAN);
+    format!("coordinate `{coordinate}` = {value} lies outside the mesh [{lower}, {upper}]")
+}
+
 macro_rules! kernel_model {
     ($(#[$doc:meta])* $ty:ident, $($m:ident)::+, $name:literal) => {
         $(#[$doc])*
@@ -143,6 +150,20 @@ macro_rules! kernel_model {
                 *out = SVector::from(f);
             }
 
+            fn state_error(&self, q: &SVector<f64, { $($m)::+::N }>) -> Option<String> {
+                use $($m)::+ as k;
+                let c = k::ELEMENT_COORDINATE?;
+                let q: [f64; k::N] = (*q).into();
+                if k::element_of(&self.params, &q).is_some() {
+                    return None;
+                }
+                Some(outside_mesh(
+                    k::COORDINATES.get(c).copied().unwrap_or("?"),
+                    q.get(c).copied().unwrap_or(f64::NAN),
+                    &k::mesh_nodes(&self.params),
+                ))
+            }
+
             fn eval_outputs(
                 &self,
                 q: &SVector<f64, { $($m)::+::N }>,
@@ -173,6 +194,12 @@ kernel_model!(
     "beam_particle_seed"
 );
 kernel_model!(
+    /// The exact beam of eight elements with a sliding particle, `model/beam_particle_8.flex`.
+    BeamParticle8,
+    flexlink_kernels::beam_particle_8,
+    "beam_particle_8"
+);
+kernel_model!(
     /// The motor-driven flexible link in assumed modes, `model/flexible_link.flex`.
     FlexibleLink,
     flexlink_kernels::flexible_link,
@@ -193,6 +220,7 @@ struct Buffers {
     out: Vec<f64>,
     forces_scratch: Vec<f64>,
     forces_out: Vec<f64>,
+    nodes: Vec<f64>,
 }
 
 /// Any derived model run by the DAG interpreter ([`flexlink_codegen::Dag::eval`]): the same
@@ -244,10 +272,17 @@ impl<const N: usize> InterpretedModel<N> {
         let forces = Kernel::forces(eom)?;
         let buffers = Buffers {
             inputs: vec![0.0; fused.inputs.len()],
-            scratch: vec![0.0; fused.dag.scratch_len()],
+            scratch: vec![0.0; fused.scratch_len()],
             out: vec![0.0; fused.slots.len()],
-            forces_scratch: vec![0.0; forces.dag.scratch_len()],
+            forces_scratch: vec![0.0; forces.scratch_len()],
             forces_out: vec![0.0; forces.slots.len()],
+            nodes: vec![
+                0.0;
+                fused
+                    .elements
+                    .as_ref()
+                    .map_or(0, |e| e.nodes.outputs().len())
+            ],
         };
         Ok(InterpretedModel {
             name: eom.name.clone(),
@@ -326,7 +361,6 @@ impl<const N: usize> Model<N> for InterpretedModel<N> {
         // Lengths come from the DAG itself, so this cannot fail.
         if self
             .fused
-            .dag
             .eval(&b.inputs, &mut b.scratch, &mut b.out)
             .is_err()
         {
@@ -381,13 +415,35 @@ impl<const N: usize> Model<N> for InterpretedModel<N> {
         }
     }
 
+    fn state_error(&self, q: &SVector<f64, N>) -> Option<String> {
+        let el = self.fused.elements.as_ref()?;
+        let mut guard = self.buffers.borrow_mut();
+        let b = &mut *guard;
+        self.load(b, q, &SVector::zeros(), &[]);
+        let Buffers {
+            inputs,
+            scratch,
+            nodes,
+            ..
+        } = b;
+        let (_, inside) = self.fused.element(inputs, scratch).ok()?;
+        if inside || el.nodes.eval(inputs, scratch, nodes).is_err() {
+            return None;
+        }
+        let name = self
+            .coordinates
+            .get(el.coordinate)
+            .map_or("?", |s| s.as_str());
+        let value = q.get(el.coordinate).copied().unwrap_or(f64::NAN);
+        Some(outside_mesh(name, value, nodes))
+    }
+
     fn eval_outputs(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
         self.load(b, q, qd, &[]);
         if self
             .fused
-            .dag
             .eval(&b.inputs, &mut b.scratch, &mut b.out)
             .is_err()
         {

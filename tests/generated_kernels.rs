@@ -296,3 +296,213 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
         }
     }
 }
+
+/// `M`, `K`, `r`, `T`, `V` of a model on a mesh at one state: the shared terms plus those of
+/// the element `eom.evaluate` selects, each with the scale of both parts.
+struct Reference<'a> {
+    eom: &'a EquationsOfMotion,
+    piece: &'a flexlink_codegen::PieceEquations,
+}
+
+impl Reference<'_> {
+    fn check(
+        &self,
+        what: &str,
+        base: &Expr,
+        piece: &Expr,
+        env: &dyn Fn(&str) -> Option<f64>,
+        got: &[f64],
+    ) {
+        let value = |e: &Expr| match e.eval(env) {
+            Ok(v) => v,
+            Err(err) => panic!("{what} does not evaluate: {err}"),
+        };
+        let want = value(base) + value(piece);
+        let s = scale(base, env) + scale(piece, env);
+        for (k, got) in got.iter().enumerate() {
+            assert!(
+                (got - want).abs() <= TOL * s || (s == 0.0 && *got == 0.0),
+                "{what} (value {k}) of `{}`: {got:e}, exact {want:e}, scale {s:e}",
+                self.eom.name
+            );
+        }
+    }
+}
+
+/// States of the eight-element beam with the particle in every element, exactly at every node
+/// and at both ends: the compiled kernel, its adapter and the interpreter against the exact
+/// per-element expressions.
+#[test]
+fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
+    use flexlink::kernels::BeamParticle8;
+    use flexlink_kernels::beam_particle_8 as k;
+    let eom = source("beam_particle_8.flex");
+    let regions = eom.regions.as_ref().expect("the model has a mesh");
+    assert_eq!(
+        (k::N, k::ELEMENTS, k::ELEMENT_COORDINATE),
+        (18, 8, Some(k::U))
+    );
+    assert_eq!(regions.coordinate, k::U);
+    let mut interpreted = match InterpretedModel::<18>::new(&eom) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    let mut rng = Rng(0x5851_f42d_4c95_7f2d);
+    let mut seen = [0usize; 8];
+    for sample in 0..160 {
+        let mut s = State::random(&eom, &mut rng);
+        let nodes: Vec<f64> = {
+            let env0 = s.env(&eom);
+            regions
+                .breaks
+                .iter()
+                .map(|b| b.eval(&env0).expect("nodes evaluate"))
+                .collect()
+        };
+        // Every fifth state sits exactly on a node, the others inside a chosen element.
+        let e = sample % 8;
+        s.q[k::U] = if sample % 5 == 0 {
+            nodes[(sample / 5) % 9]
+        } else {
+            nodes[e] + (nodes[e + 1] - nodes[e]) * rng.unit()
+        };
+        let env = s.env(&eom);
+        let element = eom.element(regions, &env).expect("on the mesh");
+        seen[element] += 1;
+        let r = Reference {
+            eom: &eom,
+            piece: &regions.pieces[element],
+        };
+        let p = k::Params::from_array(std::array::from_fn(|i| s.params[i]));
+        let q: [f64; k::N] = std::array::from_fn(|i| s.q[i]);
+        let qd: [f64; k::N] = std::array::from_fn(|i| s.qd[i]);
+        let u: [f64; k::NU] = std::array::from_fn(|i| s.inputs[i]);
+        assert_eq!(k::element_of(&p, &q), Some(element), "u = {}", q[k::U]);
+        let mut out = k::Output::ZERO;
+        k::eval(&p, &q, &qd, &u, &mut out);
+        let mut mass = [[0.0; k::N]; k::N];
+        k::mass_matrix(&p, &q, &mut mass);
+        let (mut m2, mut r2) = ([[0.0; k::N]; k::N], [0.0; k::N]);
+        k::mass_and_rhs(&p, &q, &qd, &u, &mut m2, &mut r2);
+        let mut adapter = BeamParticle8::new(p);
+        assert!(interpreted.set_parameters(&s.params).is_ok());
+        assert!(adapter.set_parameters(&s.params).is_ok());
+        let (sq, sqd) = (SVector::from(q), SVector::from(qd));
+        assert_eq!(adapter.state_error(&sq), None);
+        assert_eq!(interpreted.state_error(&sq), None);
+        let mut ie = Evaluation::<18>::zeros();
+        interpreted.eval(&sq, &sqd, &u, &mut ie);
+        let mut ae = Evaluation::<18>::zeros();
+        adapter.eval(&sq, &sqd, &u, &mut ae);
+        for i in 0..k::N {
+            for j in 0..k::N {
+                // eval, mass_matrix, mass_and_rhs, interpreter, adapter.
+                let m = [
+                    out.mass[i][j],
+                    mass[i][j],
+                    m2[i][j],
+                    ie.mass[(i, j)],
+                    ae.mass[(i, j)],
+                ];
+                let (bm, pm) = (&eom.mass[i][j], &r.piece.mass[i][j]);
+                r.check(&format!("M[{i}][{j}]"), bm, pm, &env, &m);
+                let (bk, pk) = (&eom.stiffness[i][j], &r.piece.stiffness[i][j]);
+                let k2 = [out.stiffness[i][j], ie.stiffness[(i, j)]];
+                r.check(&format!("K[{i}][{j}]"), bk, pk, &env, &k2);
+            }
+            let (br, pr) = (&eom.rhs[i], &r.piece.rhs[i]);
+            let rr = [out.rhs[i], r2[i], ie.rhs[i], ae.rhs[i]];
+            r.check(&format!("r[{i}]"), br, pr, &env, &rr);
+        }
+        let (t, v) = (&r.piece.kinetic, &r.piece.potential);
+        r.check("T", &eom.kinetic, t, &env, &[out.kinetic, ie.kinetic]);
+        r.check("V", &eom.potential, v, &env, &[out.potential, ie.potential]);
+        // The reference's own evaluation, element selection included, agrees as well.
+        let numeric = eom.evaluate(&env).expect("on the mesh");
+        for i in 0..k::N {
+            let s = scale(&eom.rhs[i], &env) + scale(&r.piece.rhs[i], &env);
+            let (want, got) = (numeric.rhs[i], out.rhs[i]);
+            assert!(
+                (want - got).abs() <= TOL * s,
+                "r[{i}]: {got:e} vs {want:e}, scale {s:e}"
+            );
+        }
+        check(
+            "tip",
+            &eom.outputs[0].1,
+            &env,
+            out.outputs[k::OUT_TIP_DEFLECTION],
+        );
+    }
+    assert!(
+        seen.iter().all(|&n| n >= 10),
+        "states per element: {seen:?}"
+    );
+}
+
+/// Beyond either end the kernels extrapolate with the end element (finite numbers for an
+/// integrator's trial stage) while `element_of` and `state_error` report the state.
+#[test]
+fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
+    use flexlink::kernels::BeamParticle8;
+    use flexlink_kernels::beam_particle_8 as k;
+    let eom = source("beam_particle_8.flex");
+    let values = [1.2, 3.4, 1.1, 0.7, 9.81];
+    let p = k::Params::from_array(values);
+    let mut adapter = BeamParticle8::new(p);
+    let mut interpreted = match InterpretedModel::<18>::new(&eom) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    assert!(interpreted.set_parameters(&values).is_ok());
+    assert!(adapter.set_parameters(&values).is_ok());
+    let regions = eom.regions.as_ref().expect("the model has a mesh");
+    for (u, end) in [(1.3, 7), (-0.2, 0)] {
+        let mut q = [0.1; k::N];
+        q[k::U] = u;
+        let qd = [0.3; k::N];
+        assert_eq!(k::element_of(&p, &q), None);
+        let message = format!("coordinate `u` = {u} lies outside the mesh [0, 1.1]");
+        let sq = SVector::from(q);
+        assert_eq!(adapter.state_error(&sq).as_deref(), Some(message.as_str()));
+        assert_eq!(
+            interpreted.state_error(&sq).as_deref(),
+            Some(message.as_str())
+        );
+        let mut out = k::Output::ZERO;
+        k::eval(&p, &q, &qd, &[0.0; k::NU], &mut out);
+        // The end element's polynomials, evaluated where they no longer hold.
+        let s = State {
+            params: values.to_vec(),
+            q: q.to_vec(),
+            qd: qd.to_vec(),
+            inputs: vec![0.0; k::NU],
+        };
+        let env = s.env(&eom);
+        let r = Reference {
+            eom: &eom,
+            piece: &regions.pieces[end],
+        };
+        let mut ie = Evaluation::<18>::zeros();
+        interpreted.eval(&sq, &SVector::from(qd), &[0.0; 2], &mut ie);
+        for i in 0..k::N {
+            for j in 0..k::N {
+                let m = [out.mass[i][j], ie.mass[(i, j)]];
+                r.check("M", &eom.mass[i][j], &r.piece.mass[i][j], &env, &m);
+            }
+            r.check(
+                "r",
+                &eom.rhs[i],
+                &r.piece.rhs[i],
+                &env,
+                &[out.rhs[i], ie.rhs[i]],
+            );
+        }
+    }
+    // Models without a mesh accept every state.
+    let compiled = BeamParticle::new(Default::default());
+    assert_eq!(
+        compiled.state_error(&SVector::from([0.0, 0.0, 9.0, 0.0])),
+        None
+    );
+}

@@ -27,3 +27,13 @@ fn beam_particle_seed_kernel() {
 fn flexible_link_kernel() {
     insta::assert_snapshot!("flexible_link", emitted("flexible_link.flex"));
 }
+
+/// The eight-element model's file is too long to review as a snapshot (`generated/` and its
+/// up-to-date test pin it); its header with the operation counts of the shared part and of
+/// each element is what a change of the generator shows here.
+#[test]
+fn beam_particle_8_header() {
+    let text = emitted("beam_particle_8.flex");
+    let header: Vec<&str> = text.lines().take_while(|l| l.starts_with("// ")).collect();
+    insta::assert_snapshot!("beam_particle_8_header", header.join("\n"));
+}

@@ -12,8 +12,8 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
 use crate::body::{body, Body, Parts, MAX_OPERATIONS_PER_FUNCTION};
-use crate::dag::{CseError, InputClass, OpCount};
-use crate::kernel::{Kernel, Slot};
+use crate::dag::{CseError, Dag, InputClass, Node, OpCount};
+use crate::kernel::{ElementKernels, Kernel, Slot};
 use crate::mechanics::EquationsOfMotion;
 use crate::parse::Declaration;
 
@@ -81,12 +81,39 @@ impl Kernels {
                 c.calls
             )
         };
-        format!(
+        let mut text = format!(
             "{}\n// {}\n// {}",
             one("eval", &self.fused),
             one("mass_and_rhs", &self.mass_rhs),
             one("mass_matrix", &self.mass)
-        )
+        );
+        for (name, k) in [
+            ("eval", &self.fused),
+            ("mass_and_rhs", &self.mass_rhs),
+            ("mass_matrix", &self.mass),
+        ] {
+            if let Some(el) = &k.elements {
+                let counts: Vec<String> = el
+                    .pieces
+                    .iter()
+                    .map(|d| d.op_count().total().to_string())
+                    .collect();
+                let _ = write!(
+                    text,
+                    "\n// {name}_element0..{}: {} operations each",
+                    el.pieces.len().saturating_sub(1),
+                    counts.join(", ")
+                );
+            }
+        }
+        if let Some(el) = &self.mass.elements {
+            let _ = write!(
+                text,
+                "\n// mesh_nodes: {} operations",
+                el.nodes.op_count().total()
+            );
+        }
+        text
     }
 }
 
@@ -258,63 +285,168 @@ pub(crate) fn items(
     let coord_idents: Vec<Ident> = coord_names.iter().map(|c| coordinate_const(c)).collect();
     let output_idents: Vec<Ident> = output_names.iter().map(|c| output_const(c)).collect();
 
-    let fused = function_body(
-        &kernels.fused,
-        limit,
-        Parts {
-            name: "eval".into(),
-            params: quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU]),
-            args: quote!(p, q, qd, inputs),
-        },
-        |slot| match slot {
-            Slot::Mass(i, j) => mirrored(quote!(out.mass), &coord_idents, i, j),
-            Slot::Stiffness(i, j) => mirrored(quote!(out.stiffness), &coord_idents, i, j),
-            Slot::Rhs(i) => {
-                let c = &coord_idents[i];
-                vec![quote!(out.rhs[#c])]
-            }
-            Slot::Kinetic => vec![quote!(out.kinetic)],
-            Slot::Potential => vec![quote!(out.potential)],
-            Slot::Output(k) => {
-                let c = &output_idents[k];
-                vec![quote!(out.outputs[#c])]
-            }
-            Slot::Force(i) => {
-                let c = &coord_idents[i];
-                vec![quote!(out.rhs[#c])]
-            }
-        },
-    );
-    let mass_rhs = function_body(
+    let fused_targets = |slot| match slot {
+        Slot::Mass(i, j) => mirrored(quote!(out.mass), &coord_idents, i, j),
+        Slot::Stiffness(i, j) => mirrored(quote!(out.stiffness), &coord_idents, i, j),
+        Slot::Rhs(i) => {
+            let c = &coord_idents[i];
+            vec![quote!(out.rhs[#c])]
+        }
+        Slot::Kinetic => vec![quote!(out.kinetic)],
+        Slot::Potential => vec![quote!(out.potential)],
+        Slot::Output(k) => {
+            let c = &output_idents[k];
+            vec![quote!(out.outputs[#c])]
+        }
+        Slot::Force(i) => {
+            let c = &coord_idents[i];
+            vec![quote!(out.rhs[#c])]
+        }
+    };
+    let mass_rhs_targets = |slot| match slot {
+        Slot::Mass(i, j) => mirrored(quote!(mass), &coord_idents, i, j),
+        Slot::Rhs(i) => {
+            let c = &coord_idents[i];
+            vec![quote!(rhs[#c])]
+        }
+        _ => Vec::new(),
+    };
+    let mass_targets = |slot| match slot {
+        Slot::Mass(i, j) => mirrored(quote!(out), &coord_idents, i, j),
+        _ => Vec::new(),
+    };
+    let state_parts = |name: &str| Parts {
+        name: name.into(),
+        params: quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU]),
+        args: quote!(p, q, qd, inputs),
+    };
+    let mass_parts = |name: &str| Parts {
+        name: name.into(),
+        params: quote!(p: &Params, q: &[f64; N]),
+        args: quote!(p, q),
+    };
+    let mut fused = function_body(&kernels.fused, limit, state_parts("eval"), fused_targets);
+    let mut mass_rhs = function_body(
         &kernels.mass_rhs,
         limit,
-        Parts {
-            name: "mass_and_rhs".into(),
-            params: quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU]),
-            args: quote!(p, q, qd, inputs),
-        },
-        |slot| match slot {
-            Slot::Mass(i, j) => mirrored(quote!(mass), &coord_idents, i, j),
-            Slot::Rhs(i) => {
-                let c = &coord_idents[i];
-                vec![quote!(rhs[#c])]
-            }
-            _ => Vec::new(),
-        },
+        state_parts("mass_and_rhs"),
+        mass_rhs_targets,
     );
-    let mass = function_body(
+    let mut mass = function_body(
         &kernels.mass,
         limit,
-        Parts {
-            name: "mass_matrix".into(),
-            params: quote!(p: &Params, q: &[f64; N]),
-            args: quote!(p, q),
-        },
-        |slot| match slot {
-            Slot::Mass(i, j) => mirrored(quote!(out), &coord_idents, i, j),
-            _ => Vec::new(),
-        },
+        mass_parts("mass_matrix"),
+        mass_targets,
     );
+    let mesh = match (
+        &kernels.fused.elements,
+        &kernels.mass_rhs.elements,
+        &kernels.mass.elements,
+    ) {
+        (Some(fe), Some(re), Some(me)) => {
+            let selecting = &coord_idents[me.coordinate];
+            let select = quote!(locate(&mesh_nodes(p), q[#selecting]));
+            let mut items = Vec::new();
+            for (base, kernel, el, name, outs, outs_ty, targets) in [
+                (
+                    &mut fused,
+                    &kernels.fused,
+                    fe,
+                    "eval",
+                    quote!(out),
+                    vec![("out", quote!(&mut Output))],
+                    &fused_targets as &dyn Fn(Slot) -> Vec<TokenStream>,
+                ),
+                (
+                    &mut mass_rhs,
+                    &kernels.mass_rhs,
+                    re,
+                    "mass_and_rhs",
+                    quote!(mass, rhs),
+                    vec![
+                        ("mass", quote!(&mut [[f64; N]; N])),
+                        ("rhs", quote!(&mut [f64; N])),
+                    ],
+                    &mass_rhs_targets,
+                ),
+                (
+                    &mut mass,
+                    &kernels.mass,
+                    me,
+                    "mass_matrix",
+                    quote!(out),
+                    vec![("out", quote!(&mut [[f64; N]; N]))],
+                    &mass_targets,
+                ),
+            ] {
+                let state = name != "mass_matrix";
+                let mut arms = Vec::new();
+                for (e, piece) in el.pieces.iter().enumerate() {
+                    let f = format!("{name}_element{e}");
+                    let parts = if state {
+                        state_parts(&f)
+                    } else {
+                        mass_parts(&f)
+                    };
+                    let (item, b) =
+                        element_function(kernel, piece, limit, parts, &outs_ty, targets, e);
+                    base.uses_sin |= b.uses_sin;
+                    base.uses_cos |= b.uses_cos;
+                    base.helpers.extend(b.helpers);
+                    base.helpers.push(item);
+                    let f = ident(&f);
+                    let args = if state {
+                        quote!(p, q, qd, inputs, #outs)
+                    } else {
+                        quote!(p, q, #outs)
+                    };
+                    let e_lit = Literal::usize_unsuffixed(e);
+                    if e + 1 == el.pieces.len() {
+                        arms.push(quote!(_ => #f(#args),));
+                    } else {
+                        arms.push(quote!(#e_lit => #f(#args),));
+                    }
+                }
+                base.statements.push(quote!(match #select { #(#arms)* }));
+                base.reads = [true; 4];
+                if !state {
+                    base.reads = [true, true, false, false];
+                }
+            }
+            items.push(mesh_items(
+                me,
+                &kernels.mass,
+                limit,
+                selecting,
+                &coord_idents,
+            )?);
+            Some(items)
+        }
+        _ => None,
+    };
+    let mesh_consts = match &mesh {
+        Some(items) => quote!(#(#items)*),
+        None => {
+            let doc = doc(&format!(
+                "The model `{}` has no mesh: everything lies in its one element.",
+                eom.name
+            ));
+            quote!(
+                /// Number of mesh elements; one without a mesh.
+                pub const ELEMENTS: usize = 1;
+                /// The coordinate that selects the mesh element, if any.
+                pub const ELEMENT_COORDINATE: Option<usize> = None;
+                #doc
+                pub fn element_of(_p: &Params, _q: &[f64; N]) -> Option<usize> {
+                    Some(0)
+                }
+                /// The nodes of the one element without a mesh: the whole line.
+                pub fn mesh_nodes(_p: &Params) -> [f64; 2] {
+                    [f64::NEG_INFINITY, f64::INFINITY]
+                }
+            )
+        }
+    };
     let forces = function_body(
         &kernels.forces,
         limit,
@@ -453,6 +585,7 @@ pub(crate) fn items(
         #(#coord_consts)*
         #(#input_consts)*
         #(#output_consts)*
+        #mesh_consts
         /// Coordinate names in index order; velocities are `<name>_dot`.
         pub const COORDINATES: [&str; N] = [#(#coord_names),*];
         /// Parameter names in [`Params::from_array`] order.
@@ -533,6 +666,124 @@ pub(crate) fn items(
 
         #sin_shim
         #cos_shim
+    })
+}
+
+/// One element's function: its own shared temporaries, then its terms added to the outputs.
+#[allow(clippy::too_many_arguments)]
+fn element_function(
+    kernel: &Kernel,
+    piece: &Dag,
+    limit: usize,
+    parts: Parts,
+    outs_ty: &[(&str, TokenStream)],
+    targets: &dyn Fn(Slot) -> Vec<TokenStream>,
+    element: usize,
+) -> (TokenStream, Body) {
+    let refs = input_refs(kernel);
+    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
+    let mut b = body(piece, &refs, &classes, limit, &parts);
+    let mut writes = false;
+    for (slot, &node) in kernel.slots.iter().zip(piece.outputs()) {
+        if matches!(piece.nodes()[node], Node::Const(c) if c == 0.0) {
+            continue;
+        }
+        let value = b.operands[node].clone();
+        for target in targets(*slot) {
+            writes = true;
+            b.statements.push(quote!(#target += #value;));
+        }
+    }
+    let arg = |used: bool, name: &str| {
+        if used {
+            ident(name)
+        } else {
+            ident(&format!("_{name}"))
+        }
+    };
+    let (p, q) = (arg(b.reads[0], "p"), arg(b.reads[1], "q"));
+    let params = if parts.name.starts_with("mass_matrix") {
+        quote!(#p: &Params, #q: &[f64; N])
+    } else {
+        let (qd, inputs) = (arg(b.reads[2], "qd"), arg(b.reads[3], "inputs"));
+        quote!(#p: &Params, #q: &[f64; N], #qd: &[f64; N], #inputs: &[f64; NU])
+    };
+    // An element that adds nothing leaves its outputs untouched.
+    let outs_ty = outs_ty.iter().map(|(name, ty)| {
+        let name = arg(writes, name);
+        quote!(#name: #ty)
+    });
+    let f = ident(&parts.name);
+    let doc = doc(&format!(
+        "The terms of element {element} alone, added to the shared ones ({}).",
+        piece.op_count()
+    ));
+    let stmts = &b.statements;
+    let item = quote! {
+        #doc
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+        fn #f(#params, #(#outs_ty),*) {
+            #(#stmts)*
+        }
+    };
+    (item, b)
+}
+
+/// The mesh items: element count, selecting coordinate, node values and element lookup.
+fn mesh_items(
+    el: &ElementKernels,
+    kernel: &Kernel,
+    limit: usize,
+    selecting: &Ident,
+    coord_idents: &[Ident],
+) -> Result<TokenStream, EmitError> {
+    let _ = coord_idents;
+    let refs = input_refs(kernel);
+    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
+    let parts = Parts {
+        name: "mesh_nodes".into(),
+        params: quote!(p: &Params),
+        args: quote!(p),
+    };
+    let b = body(&el.nodes, &refs, &classes, limit, &parts);
+    if b.reads[1..].iter().any(|r| *r) {
+        return Err(EmitError::Syntax {
+            message: "mesh nodes depend on the state".into(),
+        });
+    }
+    let p = if b.reads[0] { ident("p") } else { ident("_p") };
+    let values: Vec<&TokenStream> = el.nodes.outputs().iter().map(|&o| &b.operands[o]).collect();
+    let stmts = &b.statements;
+    let helpers = &b.helpers;
+    let ne = Literal::usize_unsuffixed(el.pieces.len());
+    let nn = Literal::usize_unsuffixed(el.pieces.len() + 1);
+    Ok(quote! {
+        /// Number of mesh elements.
+        pub const ELEMENTS: usize = #ne;
+        /// The coordinate that selects the mesh element whose terms apply.
+        pub const ELEMENT_COORDINATE: Option<usize> = Some(#selecting);
+        /// The mesh nodes, increasing: element `e` spans `nodes[e] ..= nodes[e + 1]`.
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        pub fn mesh_nodes(#p: &Params) -> [f64; #nn] {
+            #(#stmts)*
+            [#(#values),*]
+        }
+        /// The element that holds the selecting coordinate (the lower one at a shared node), or
+        /// `None` outside the mesh, where the kernels extrapolate with the end element.
+        pub fn element_of(p: &Params, q: &[f64; N]) -> Option<usize> {
+            let nodes = mesh_nodes(p);
+            let x = q[#selecting];
+            if x >= nodes[0] && x <= nodes[ELEMENTS] {
+                Some(locate(&nodes, x))
+            } else {
+                None
+            }
+        }
+        /// The element of `x` by the nodes it passes; the end elements outside the mesh.
+        fn locate(nodes: &[f64; #nn], x: f64) -> usize {
+            nodes[1..ELEMENTS].iter().take_while(|b| x > **b).count()
+        }
+        #(#helpers)*
     })
 }
 

@@ -2,7 +2,7 @@
 //! with what each input and output means.
 
 use crate::dag::{CseError, Dag, InputClass};
-use crate::mechanics::EquationsOfMotion;
+use crate::mechanics::{EquationsOfMotion, PieceEquations};
 use crate::poly::Expr;
 
 /// Where one output of a [`Kernel`] goes.
@@ -31,8 +31,36 @@ pub struct Kernel {
     pub inputs: Vec<(String, InputClass)>,
     /// The meaning of each DAG output.
     pub slots: Vec<Slot>,
-    /// The program.
+    /// The program of the terms every element shares (the whole model without a mesh).
     pub dag: Dag,
+    /// The per-element terms of a model on a mesh, added to the outputs of `dag`.
+    pub elements: Option<ElementKernels>,
+}
+
+/// The element-dependent part of a [`Kernel`]: the beam is derived once, and only the terms of
+/// whatever sits at a coordinate on the mesh (a particle at `u`) differ per element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElementKernels {
+    /// Index of the selecting coordinate among the model's coordinates.
+    pub coordinate: usize,
+    /// Index of that coordinate in the kernel's input vector.
+    pub input: usize,
+    /// The `N + 1` mesh nodes over the kernel's inputs, increasing.
+    pub nodes: Dag,
+    /// One program per element; its output `k` adds to the base output `k`.
+    pub pieces: Vec<Dag>,
+}
+
+/// The element that holds `x` among increasing `nodes` (the lower one at a shared node), and
+/// whether `x` lies on the mesh at all; outside it the end element is returned, so that an
+/// integrator's trial stage a little beyond the mesh still gets finite numbers.
+pub fn locate(nodes: &[f64], x: f64) -> (usize, bool) {
+    let Some(last) = nodes.len().checked_sub(1) else {
+        return (0, false);
+    };
+    let inside = x >= nodes[0] && x <= nodes[last];
+    let inner = nodes.get(1..last).unwrap_or(&[]);
+    (inner.iter().take_while(|b| x > **b).count(), inside)
 }
 
 impl Kernel {
@@ -91,7 +119,7 @@ impl Kernel {
             slots.push(Slot::Output(k));
             exprs.push(e.clone());
         }
-        Kernel::new(Kernel::state_inputs(eom), slots, &exprs)
+        Kernel::new(eom, Kernel::state_inputs(eom), slots, &exprs)
     }
 
     /// M (upper triangle) and r, what an integrator needs per step besides the constant K.
@@ -109,7 +137,7 @@ impl Kernel {
             slots.push(Slot::Rhs(i));
             exprs.push(eom.rhs[i].clone());
         }
-        Kernel::new(Kernel::state_inputs(eom), slots, &exprs)
+        Kernel::new(eom, Kernel::state_inputs(eom), slots, &exprs)
     }
 
     /// M alone (upper triangle), over the parameters and coordinates only.
@@ -127,22 +155,153 @@ impl Kernel {
                 exprs.push(eom.mass[i][j].clone());
             }
         }
-        Kernel::new(inputs, slots, &exprs)
+        Kernel::new(eom, inputs, slots, &exprs)
     }
 
     /// The generalized forces Q, over the full state and the inputs.
     pub fn forces(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
+        // The per-element energies carry no forces, so this kernel needs no elements.
         let slots = (0..eom.forces.len()).map(Slot::Force).collect();
-        Kernel::new(Kernel::state_inputs(eom), slots, &eom.forces)
+        let inputs = Kernel::state_inputs(eom);
+        let dag = Dag::build(&inputs, &eom.forces)?;
+        Ok(Kernel {
+            inputs,
+            slots,
+            dag,
+            elements: None,
+        })
     }
 
     fn new(
+        eom: &EquationsOfMotion,
         inputs: Vec<(String, InputClass)>,
         slots: Vec<Slot>,
         exprs: &[Expr],
     ) -> Result<Kernel, CseError> {
         let dag = Dag::build(&inputs, exprs)?;
-        Ok(Kernel { inputs, slots, dag })
+        let elements = match &eom.regions {
+            None => None,
+            Some(regions) => {
+                let name = eom
+                    .coordinates
+                    .get(regions.coordinate)
+                    .map(|d| d.name.name.as_str())
+                    .unwrap_or_default();
+                let input = inputs
+                    .iter()
+                    .position(|(n, c)| n == name && *c == InputClass::Coordinate)
+                    .ok_or_else(|| CseError::UnknownSymbol { name: name.into() })?;
+                let pieces = regions
+                    .pieces
+                    .iter()
+                    .map(|piece| {
+                        let exprs: Vec<Expr> =
+                            slots.iter().map(|s| piece_expr(piece, *s)).collect();
+                        Dag::build(&inputs, &exprs)
+                    })
+                    .collect::<Result<_, _>>()?;
+                Some(ElementKernels {
+                    coordinate: regions.coordinate,
+                    input,
+                    nodes: Dag::build(&inputs, &regions.breaks)?,
+                    pieces,
+                })
+            }
+        };
+        Ok(Kernel {
+            inputs,
+            slots,
+            dag,
+            elements,
+        })
+    }
+
+    /// The scratch length [`Kernel::eval`] needs: the largest program plus, on a mesh, room
+    /// for one element's outputs.
+    pub fn scratch_len(&self) -> usize {
+        let base = self.dag.scratch_len();
+        match &self.elements {
+            None => base,
+            Some(el) => el
+                .pieces
+                .iter()
+                .map(|d| d.scratch_len() + self.slots.len())
+                .chain([el.nodes.scratch_len() + el.nodes.outputs().len(), base])
+                .max()
+                .unwrap_or(base),
+        }
+    }
+
+    /// The element holding the state in `inputs` (the lower one at a shared node, the end one
+    /// outside the mesh) and whether it lies on the mesh; `(0, true)` without a mesh.
+    pub fn element(&self, inputs: &[f64], scratch: &mut [f64]) -> Result<(usize, bool), CseError> {
+        let Some(el) = &self.elements else {
+            return Ok((0, true));
+        };
+        let n = el.nodes.outputs().len();
+        let (s, nodes) = split_tail(scratch, n, self.scratch_len())?;
+        el.nodes.eval(inputs, s, nodes)?;
+        let x = inputs.get(el.input).copied().unwrap_or(f64::NAN);
+        Ok(locate(nodes, x))
+    }
+
+    /// Interprets the kernel without allocating: the shared terms plus those of the element
+    /// holding the state, as [`Kernel::element`] selects it; returns that selection.
+    pub fn eval(
+        &self,
+        inputs: &[f64],
+        scratch: &mut [f64],
+        out: &mut [f64],
+    ) -> Result<(usize, bool), CseError> {
+        if scratch.len() < self.scratch_len() {
+            return Err(CseError::BufferLength {
+                buffer: "scratch",
+                expected: self.scratch_len(),
+                got: scratch.len(),
+            });
+        }
+        self.dag.eval(inputs, scratch, out)?;
+        let Some(el) = &self.elements else {
+            return Ok((0, true));
+        };
+        let (e, inside) = self.element(inputs, scratch)?;
+        let (s, extra) = split_tail(scratch, out.len(), self.scratch_len())?;
+        if let Some(piece) = el.pieces.get(e) {
+            piece.eval(inputs, s, extra)?;
+            for (o, x) in out.iter_mut().zip(extra.iter()) {
+                *o += *x;
+            }
+        }
+        Ok((e, inside))
+    }
+}
+
+/// Splits the last `n` entries off `scratch`, checking its length first.
+fn split_tail(
+    scratch: &mut [f64],
+    n: usize,
+    expected: usize,
+) -> Result<(&mut [f64], &mut [f64]), CseError> {
+    if scratch.len() < expected || scratch.len() < n {
+        return Err(CseError::BufferLength {
+            buffer: "scratch",
+            expected,
+            got: scratch.len(),
+        });
+    }
+    let at = scratch.len() - n;
+    Ok(scratch.split_at_mut(at))
+}
+
+/// The expression a slot holds in one element's terms; forces and outputs have none.
+fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
+    match slot {
+        Slot::Mass(i, j) => piece.mass[i][j].clone(),
+        Slot::Stiffness(i, j) => piece.stiffness[i][j].clone(),
+        Slot::Rhs(i) => piece.rhs[i].clone(),
+        Slot::Kinetic => piece.kinetic.clone(),
+        Slot::Potential => piece.potential.clone(),
+        Slot::Output(_) | Slot::Force(_) => Expr::zero(),
     }
 }
 
@@ -210,6 +369,121 @@ mod tests {
         let kernel = Kernel::mass_rhs(&eom).expect("kernel builds");
         let count = kernel.dag.op_count();
         assert!(count.total() <= 350, "{count}");
+    }
+
+    /// A rotating beam of three elements carrying a particle (exact kinematics).
+    const MESH: &str = "model mesh; param rho_a; param ei; param l; param m; param g;
+        space x in 0..l elements 3;
+        field w = hermite(x, q);
+        coord u; coord theta; input tau -> theta; input f -> u;
+        let p = rot(theta) * [x, w];
+        let particle = at(p, x, u);
+        kinetic = integral(1/2*rho_a*dot(dt(p), dt(p))) + 1/2*m*dot(dt(particle), dt(particle));
+        potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];";
+
+    #[test]
+    fn locate_takes_the_lower_element_at_a_node_and_the_end_ones_outside() {
+        let nodes = [0.0, 1.0, 2.0, 3.0];
+        let cases = [
+            (0.0, (0, true)),
+            (0.5, (0, true)),
+            (1.0, (0, true)),
+            (1.0 + 1e-12, (1, true)),
+            (2.0, (1, true)),
+            (3.0, (2, true)),
+            (3.5, (2, false)),
+            (-0.1, (0, false)),
+            (f64::NAN, (0, false)),
+        ];
+        for (x, want) in cases {
+            assert_eq!(locate(&nodes, x), want, "x = {x}");
+        }
+        assert_eq!(locate(&[], 1.0), (0, false));
+    }
+
+    #[test]
+    fn mesh_kernel_agrees_with_the_reference_evaluation_in_every_element() {
+        let eom = EquationsOfMotion::from_source(MESH).expect("model derives");
+        let kernel = Kernel::fused(&eom).expect("kernel builds");
+        let el = kernel.elements.as_ref().expect("the kernel has elements");
+        assert_eq!((el.pieces.len(), el.coordinate), (3, 6));
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let mut scratch = vec![0.0; kernel.scratch_len()];
+        let mut out = vec![0.0; kernel.slots.len()];
+        let mut seen = [0; 3];
+        for k in 0..60 {
+            let mut x: Vec<f64> = kernel.inputs.iter().map(|_| 0.5 + rng.next()).collect();
+            let l = x[2];
+            // Inside each element in turn, and on every node (where u = k/3 l exactly).
+            x[el.input] = if k % 4 == 0 {
+                ((k / 4) % 4) as f64 / 3.0 * l
+            } else {
+                l * ((k % 3) as f64 + rng.next()) / 3.0
+            };
+            let env = |name: &str| {
+                kernel
+                    .inputs
+                    .iter()
+                    .position(|(n, _)| n == name)
+                    .map(|i| x[i])
+            };
+            let want = eom.evaluate(&env).expect("on the mesh");
+            let regions = eom.regions.as_ref().expect("mesh");
+            let e = eom.element(regions, &env).expect("on the mesh");
+            seen[e] += 1;
+            let got = kernel
+                .eval(&x, &mut scratch, &mut out)
+                .expect("lengths match");
+            assert_eq!(got, (e, true));
+            let piece = &regions.pieces[e];
+            for (slot, v) in kernel.slots.iter().zip(&out) {
+                let base = match *slot {
+                    Slot::Mass(i, j) => &eom.mass[i][j],
+                    Slot::Stiffness(i, j) => &eom.stiffness[i][j],
+                    Slot::Rhs(i) => &eom.rhs[i],
+                    Slot::Kinetic => &eom.kinetic,
+                    Slot::Potential => &eom.potential,
+                    Slot::Output(i) => &eom.outputs[i].1,
+                    Slot::Force(i) => &eom.forces[i],
+                };
+                let extra = piece_expr(piece, *slot);
+                let w = base.eval(&env).expect("bound") + extra.eval(&env).expect("bound");
+                let scale = |e: &Expr| -> f64 {
+                    e.terms()
+                        .map(|(m, c)| {
+                            let term = Expr::monomial(m.clone(), c.clone());
+                            term.eval(&env).unwrap_or(f64::NAN).abs()
+                        })
+                        .sum()
+                };
+                let s = scale(base) + scale(&extra);
+                assert!(
+                    (v - w).abs() <= 1e-13 * s,
+                    "{slot:?}: {v} vs {w}, scale {s}"
+                );
+            }
+            // The reference's own evaluation selects the same element.
+            for (i, r) in want.rhs.iter().enumerate() {
+                let v = out[kernel
+                    .slots
+                    .iter()
+                    .position(|s| *s == Slot::Rhs(i))
+                    .unwrap_or(0)];
+                assert!(
+                    (v - r).abs() <= 1e-9 * (1.0 + r.abs()),
+                    "r[{i}]: {v} vs {r}"
+                );
+            }
+        }
+        assert!(seen.iter().all(|&n| n > 10), "{seen:?}");
+        let short = kernel.eval(&vec![0.5; kernel.inputs.len()], &mut [0.0; 3], &mut out);
+        assert!(matches!(
+            short,
+            Err(CseError::BufferLength {
+                buffer: "scratch",
+                ..
+            })
+        ));
     }
 
     #[test]

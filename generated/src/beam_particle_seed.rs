@@ -66,6 +66,18 @@ pub const IN_F: usize = 1;
 pub const OUT_TIP_DEFLECTION: usize = 0;
 /// Index of output `particle_deflection`: Lateral deflection of the beam under the particle, in `m`.
 pub const OUT_PARTICLE_DEFLECTION: usize = 1;
+/// Number of mesh elements; one without a mesh.
+pub const ELEMENTS: usize = 1;
+/// The coordinate that selects the mesh element, if any.
+pub const ELEMENT_COORDINATE: Option<usize> = None;
+/// The model `beam_particle_seed` has no mesh: everything lies in its one element.
+pub fn element_of(_p: &Params, _q: &[f64; N]) -> Option<usize> {
+    Some(0)
+}
+/// The nodes of the one element without a mesh: the whole line.
+pub fn mesh_nodes(_p: &Params) -> [f64; 2] {
+    [f64::NEG_INFINITY, f64::INFINITY]
+}
 /// Coordinate names in index order; velocities are `<name>_dot`.
 pub const COORDINATES: [&str; N] = ["q1", "q2", "u", "theta"];
 /// Parameter names in [`Params::from_array`] order.

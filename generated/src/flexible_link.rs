@@ -88,6 +88,18 @@ pub const OUT_TIP_DEFLECTION: usize = 0;
 pub const OUT_TIP_POSITION: usize = 1;
 /// Index of output `reflected_tip`: Reflected tip output `y_r = l q1 - w(l)`, in `m`.
 pub const OUT_REFLECTED_TIP: usize = 2;
+/// Number of mesh elements; one without a mesh.
+pub const ELEMENTS: usize = 1;
+/// The coordinate that selects the mesh element, if any.
+pub const ELEMENT_COORDINATE: Option<usize> = None;
+/// The model `flexible_link` has no mesh: everything lies in its one element.
+pub fn element_of(_p: &Params, _q: &[f64; N]) -> Option<usize> {
+    Some(0)
+}
+/// The nodes of the one element without a mesh: the whole line.
+pub fn mesh_nodes(_p: &Params) -> [f64; 2] {
+    [f64::NEG_INFINITY, f64::INFINITY]
+}
 /// Coordinate names in index order; velocities are `<name>_dot`.
 pub const COORDINATES: [&str; N] = ["q1", "q2", "q3"];
 /// Parameter names in [`Params::from_array`] order.

@@ -13,6 +13,10 @@ compile_error!("flexlink-kernels needs the `std` or the `libm` feature for sin a
 /// Rotating flexible beam carrying a sliding particle (exact kinematics).
 #[rustfmt::skip]
 pub mod beam_particle;
+/// Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact
+/// kinematics).
+#[rustfmt::skip]
+pub mod beam_particle_8;
 /// Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's
 /// printed matrices.
 #[rustfmt::skip]
