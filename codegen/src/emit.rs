@@ -864,6 +864,40 @@ mod tests {
     }
 
     #[test]
+    fn element_functions_are_split_too_and_every_name_is_unique() {
+        let text = include_str!("../../tests/ui/mesh_model.flex");
+        let eom = EquationsOfMotion::from_source(text).expect("model derives");
+        let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
+        assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
+        for name in [
+            "eval_element0_part0",
+            "eval_element1_part0",
+            "mass_matrix_element1",
+        ] {
+            assert!(split.iter().any(|(n, _)| n == name), "{name}: {split:?}");
+        }
+        // `sin` and `cos` have one definition per `cfg`; every other name is unique.
+        let mut names: Vec<&String> = split
+            .iter()
+            .map(|(n, _)| n)
+            .filter(|n| *n != "sin" && *n != "cos")
+            .collect();
+        names.sort();
+        let count = names.len();
+        names.dedup();
+        assert_eq!(names.len(), count);
+        // Unsplit, each element has one function holding all its operations.
+        let whole = operations_per_function(kernel_items(&eom).expect("emits"));
+        let kernels = Kernels::new(&eom).expect("kernels build");
+        let pieces = &kernels.fused.elements.as_ref().expect("elements").pieces;
+        for (e, piece) in pieces.iter().enumerate() {
+            let name = format!("eval_element{e}");
+            let lets = whole.iter().find(|(n, _)| *n == name).map(|(_, k)| *k);
+            assert_eq!(lets, Some(piece.temporaries()), "{name}");
+        }
+    }
+
+    #[test]
     fn the_file_is_the_items_with_a_header() {
         let eom = beam();
         let file = kernel_file(&eom, "model/beam_particle.flex").expect("emits");

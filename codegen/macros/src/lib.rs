@@ -154,4 +154,24 @@ mod tests {
         assert!(out.contains("pub fn eval"));
         assert!(out.contains("pub fn mass_matrix"));
     }
+
+    #[test]
+    fn a_mesh_model_expands_to_what_generate_writes_with_one_function_per_element() {
+        let relative = "../../tests/ui/mesh_model.flex";
+        let out = expand_path(relative);
+        let path = format!("{}/{relative}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let eom = flexlink_codegen::EquationsOfMotion::from_source(&text)
+            .unwrap_or_else(|d| panic!("{}", d.render(relative, &text)));
+        let items = flexlink_codegen::kernel_items(&eom).unwrap_or_else(|e| panic!("{e}"));
+        assert!(out.ends_with(&items.to_string()), "{out}");
+        for f in [
+            "eval_element1",
+            "mass_and_rhs_element1",
+            "mass_matrix_element1",
+        ] {
+            assert!(out.contains(&format!("fn {f}")), "{f} missing");
+        }
+        assert!(out.contains("pub fn element_of"));
+    }
 }

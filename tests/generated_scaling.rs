@@ -1,0 +1,132 @@
+//! How the cost of a multi-element beam grows with the number of elements `N`: derivation, CSE
+//! and emission time, operation counts of the shared terms and of each element, and what rustc
+//! needs for the emitted file. The report is ignored in normal runs (it derives up to 64
+//! elements); run it with
+//! `cargo test --release --test generated_scaling -- --ignored --nocapture`.
+//! The small cases are checked in every run: the operations of one evaluation must grow at
+//! most linearly in `N`.
+
+use std::time::Instant;
+
+use flexlink_codegen::{kernel_file, EquationsOfMotion, Kernel, Kernels};
+
+/// The rotating beam of `n` Hermite elements with a sliding particle, exact kinematics.
+fn beam_particle(n: usize) -> String {
+    format!(
+        "model mesh; param rho_a; param ei; param l; param m; param g;
+         space x in 0..l elements {n};
+         field w = hermite(x, q);
+         coord u; coord theta; input tau -> theta; input f -> u;
+         let p = rot(theta) * [x, w];
+         let v = dt(p);
+         let particle = at(p, x, u);
+         let vp = dt(particle);
+         kinetic = integral(1/2*rho_a*dot(v, v)) + 1/2*m*dot(vp, vp);
+         potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];
+         output tip = at(w, x, l);"
+    )
+}
+
+fn derive(n: usize) -> EquationsOfMotion {
+    let text = beam_particle(n);
+    EquationsOfMotion::from_source(&text).unwrap_or_else(|d| panic!("{}", d.render("mesh", &text)))
+}
+
+/// Operations of the shared terms and the most of any element.
+fn operations(kernel: &Kernel) -> (usize, usize) {
+    let base = kernel.dag.op_count().total();
+    let element = kernel.elements.as_ref().map_or(0, |el| {
+        el.pieces
+            .iter()
+            .map(|d| d.op_count().total())
+            .max()
+            .unwrap_or(0)
+    });
+    (base, element)
+}
+
+/// One evaluation (shared terms plus one element) must not cost more than linear growth from
+/// two to eight elements allows: the beam's matrices are banded except for the hub row, and
+/// an element's terms touch only its own nodes, the particle and the hub.
+#[test]
+fn operations_per_evaluation_grow_at_most_linearly() {
+    let per_eval = |n: usize| {
+        let kernel = Kernel::mass_rhs(&derive(n)).expect("kernel builds");
+        let (base, element) = operations(&kernel);
+        (base, element)
+    };
+    let (b2, e2) = per_eval(2);
+    let (b8, e8) = per_eval(8);
+    // Linear growth: quadrupling N at most quadruples the shared part, and the element part
+    // does not grow (each element has the same four node coordinates).
+    assert!(b8 <= 4 * b2, "shared terms: {b2} at N = 2, {b8} at N = 8");
+    assert!(
+        e8 <= e2 + e2 / 10,
+        "one element: {e2} at N = 2, {e8} at N = 8"
+    );
+}
+
+/// Wall time and peak memory of `/usr/bin/time -v rustc` on one file, if both are available.
+fn rustc_cost(path: &std::path::Path, out_dir: &std::path::Path) -> Option<(f64, f64)> {
+    let start = Instant::now();
+    let output = std::process::Command::new("/usr/bin/time")
+        .arg("-v")
+        .args(["rustc", "--edition", "2021", "--crate-type", "lib"])
+        .args(["-C", "opt-level=3", "--out-dir"])
+        .arg(out_dir)
+        .arg(path)
+        .output()
+        .ok()?;
+    let seconds = start.elapsed().as_secs_f64();
+    if !output.status.success() {
+        println!("rustc failed: {}", String::from_utf8_lossy(&output.stderr));
+        return None;
+    }
+    let report = String::from_utf8_lossy(&output.stderr);
+    let kib: f64 = report
+        .lines()
+        .find_map(|l| {
+            l.trim()
+                .strip_prefix("Maximum resident set size (kbytes): ")
+        })?
+        .trim()
+        .parse()
+        .ok()?;
+    Some((seconds, kib / 1024.0))
+}
+
+#[test]
+#[ignore = "timing report: cargo test --release --test generated_scaling -- --ignored --nocapture"]
+fn scaling_report() {
+    let dir = std::env::temp_dir().join("flexlink_scaling");
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    println!(
+        "| N | coords | derive ms | CSE ms | emit ms | eval ops shared | eval ops per element | \
+         mass_and_rhs ops shared + element | lines | rustc -O3 s | rustc peak MiB |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for n in [1usize, 2, 4, 8, 16, 32, 64] {
+        let text = beam_particle(n);
+        let start = Instant::now();
+        let eom = EquationsOfMotion::from_source(&text).expect("derives");
+        let derive_ms = start.elapsed().as_secs_f64() * 1e3;
+        let start = Instant::now();
+        let kernels = Kernels::new(&eom).expect("kernels build");
+        let cse_ms = start.elapsed().as_secs_f64() * 1e3;
+        // `kernel_file` runs the CSE again; emission is what it takes beyond that.
+        let start = Instant::now();
+        let file = kernel_file(&eom, "model/mesh.flex").expect("emits");
+        let emit_ms = (start.elapsed().as_secs_f64() * 1e3 - cse_ms).max(0.0);
+        let (fb, fe) = operations(&kernels.fused);
+        let (rb, re) = operations(&kernels.mass_rhs);
+        let path = dir.join(format!("beam_particle_{n}.rs"));
+        std::fs::write(&path, &file).expect("file written");
+        let (rustc_s, rustc_mib) = rustc_cost(&path, &dir).unwrap_or((f64::NAN, f64::NAN));
+        println!(
+            "| {n} | {} | {derive_ms:.1} | {cse_ms:.1} | {emit_ms:.1} | {fb} | {fe} | {rb} + {re} | \
+             {} | {rustc_s:.1} | {rustc_mib:.0} |",
+            eom.coordinates.len(),
+            file.lines().count()
+        );
+    }
+}
