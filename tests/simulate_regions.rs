@@ -231,7 +231,7 @@ fn energy_is_conserved_while_the_particle_crosses_element_nodes() {
         r.stats.accepted,
         worst / peak
     );
-    assert!(worst < 1e-8 * peak, "drift {:e} of {peak}", worst / peak);
+    assert!(worst < 1e-9 * peak, "drift {:e} of {peak}", worst / peak);
 }
 
 #[test]
@@ -274,4 +274,26 @@ fn a_start_outside_the_mesh_is_an_error() {
         "{error}"
     );
     assert_eq!(r.stats.accepted, 0);
+}
+
+#[test]
+fn interpreter_and_reference_evaluation_agree_while_the_particle_crosses_a_node() {
+    let s = scenario(
+        "t_end = 0.08\noutput_interval = 0.01\n\
+         [initial]\nu = 0.3\n[initial_velocity]\nu = 1.0\n\
+         [inputs]\ntau = \"0.3*sin(20*t)\"\n\
+         [integrator]\nmethod = \"dopri5\"\nrtol = 1e-10\natol = 1e-12\n",
+    );
+    let fast = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    let reference = simulate::run(&s, &simulate::load_derived, &mut |_| {}).unwrap();
+    assert!(fast.evaluator.contains("interpreted"), "{}", fast.evaluator);
+    assert!(fast.error.is_none() && reference.error.is_none());
+    let cu = column(&fast, "u");
+    assert!(fast.rows[0][cu] < 1.0 / 3.0 && fast.rows.last().unwrap()[cu] > 1.0 / 3.0);
+    assert_eq!(fast.rows.len(), reference.rows.len());
+    for (a, b) in fast.rows.iter().zip(&reference.rows) {
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() < 1e-9 * y.abs().max(1.0), "{x} vs {y}");
+        }
+    }
 }

@@ -94,10 +94,14 @@ pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, String>;
 
 /// The model files compiled into the binary, with the exact text their kernels were generated
 /// from (a test of the generated kernels keeps them in step with these files).
-const COMPILED: [(&str, &str); 3] = [
+const COMPILED: [(&str, &str); 4] = [
     (
         "beam_particle",
         include_str!("../../model/beam_particle.flex"),
+    ),
+    (
+        "beam_particle_8",
+        include_str!("../../model/beam_particle_8.flex"),
     ),
     (
         "beam_particle_seed",
@@ -112,7 +116,7 @@ const COMPILED: [(&str, &str); 3] = [
 /// The compiled kernel for a model text, when the text is one the binary was built from
 /// (trailing spaces and line endings aside).
 pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
-    use crate::kernels::{BeamParticle, BeamParticleSeed, FlexibleLink};
+    use crate::kernels::{BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink};
     let same = |a: &str, b: &str| {
         a.lines()
             .map(str::trim_end)
@@ -122,6 +126,7 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
     // A kernel whose dimension changed on regeneration fails to compile here, on purpose.
     let model = match *name {
         "beam_particle" => AnyModel::D4(Box::new(BeamParticle::new(Default::default()))),
+        "beam_particle_8" => AnyModel::D18(Box::new(BeamParticle8::new(Default::default()))),
         "beam_particle_seed" => AnyModel::D4(Box::new(BeamParticleSeed::new(Default::default()))),
         "flexible_link" => AnyModel::D3(Box::new(FlexibleLink::new(Default::default()))),
         _ => return None,
@@ -145,19 +150,15 @@ macro_rules! interpreted {
 
 /// The loader the CLI uses. A model file identical to one compiled into the binary runs on its
 /// generated kernel; any other is derived at start-up and run by the interpreter of the same
-/// shared-subexpression program the kernels are emitted from.
+/// shared-subexpression program the kernels are emitted from (on a mesh, the shared terms plus
+/// those of the element holding the particle; [`DerivedModel`] is the reference it is checked
+/// against).
 pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, String> {
     if let Some(loaded) = compiled_kernel(source_text) {
         return Ok(loaded);
     }
     let eom = flexlink_codegen::EquationsOfMotion::from_source(source_text)
         .map_err(|d| d.render(&path.display().to_string(), source_text))?;
-    if eom.regions.is_some() {
-        return Ok(LoadedModel {
-            evaluator: "derived at start-up, reference term-by-term evaluation".into(),
-            model: symbolic::derived_model(eom)?,
-        });
-    }
     let n = eom.coordinates.len();
     let model = with_dimensions!(interpreted, &eom)?.ok_or_else(|| {
         format!("the model has {n} coordinates; simulate supports {SUPPORTED_DIMENSIONS}")

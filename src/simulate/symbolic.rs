@@ -214,7 +214,7 @@ macro_rules! boxed {
 }
 
 /// Wraps derived equations for the reference evaluation at their dimension.
-pub(crate) fn derived_model(eom: EquationsOfMotion) -> Result<AnyModel, String> {
+fn derived_model(eom: EquationsOfMotion) -> Result<AnyModel, String> {
     let n = eom.coordinate_names().len();
     with_dimensions!(boxed, eom).ok_or_else(|| {
         format!("the model has {n} coordinates; simulate supports {SUPPORTED_DIMENSIONS}")
