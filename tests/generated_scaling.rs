@@ -8,7 +8,7 @@
 
 use std::time::Instant;
 
-use flexlink_codegen::{kernel_file, EquationsOfMotion, Kernel, Kernels};
+use flexlink_codegen::{EquationsOfMotion, Kernel, Kernels};
 
 /// The rotating beam of `n` Hermite elements with a sliding particle, exact kinematics.
 fn beam_particle(n: usize) -> String {
@@ -105,7 +105,15 @@ fn scaling_report() {
          mass_and_rhs ops shared + element | lines | rustc -O3 s | rustc peak MiB |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
-    for n in [1usize, 2, 4, 8, 16, 32, 64] {
+    // `FLEXLINK_SCALING_N=8,16` runs only those sizes.
+    let sizes: Vec<usize> = match std::env::var("FLEXLINK_SCALING_N") {
+        Ok(list) => list
+            .split(',')
+            .filter_map(|s| s.trim().parse().ok())
+            .collect(),
+        Err(_) => vec![1, 2, 4, 8, 16, 32, 64],
+    };
+    for n in sizes {
         let text = beam_particle(n);
         let start = Instant::now();
         let eom = EquationsOfMotion::from_source(&text).expect("derives");
@@ -113,10 +121,9 @@ fn scaling_report() {
         let start = Instant::now();
         let kernels = Kernels::new(&eom).expect("kernels build");
         let cse_ms = start.elapsed().as_secs_f64() * 1e3;
-        // `kernel_file` runs the CSE again; emission is what it takes beyond that.
         let start = Instant::now();
-        let file = kernel_file(&eom, "model/mesh.flex").expect("emits");
-        let emit_ms = (start.elapsed().as_secs_f64() * 1e3 - cse_ms).max(0.0);
+        let file = kernels.file(&eom, "model/mesh.flex").expect("emits");
+        let emit_ms = start.elapsed().as_secs_f64() * 1e3;
         let (fb, fe) = operations(&kernels.fused);
         let (rb, re) = operations(&kernels.mass_rhs);
         let path = dir.join(format!("beam_particle_{n}.rs"));

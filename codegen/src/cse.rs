@@ -17,24 +17,64 @@ use crate::rational::Rational;
 
 /// The cheapest DAG over all candidate factoring strategies.
 pub(crate) fn optimise(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
-    let mut best: Option<Dag> = None;
-    for strategy in Strategy::CANDIDATES {
-        for (roots, norm) in [true, false]
-            .into_iter()
-            .flat_map(|r| [Norm::Lead, Norm::Content, Norm::Mode].map(|n| (r, n)))
+    Ok(optimise_choice(inputs, exprs)?.0)
+}
+
+/// One way of factoring, as [`optimise`] tries them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Choice {
+    strategy: Strategy,
+    roots: bool,
+    norm: Norm,
+}
+
+/// Every candidate in the order tried; on ties the first wins.
+fn choices() -> impl Iterator<Item = Choice> {
+    Strategy::CANDIDATES.into_iter().flat_map(|strategy| {
+        [true, false].into_iter().flat_map(move |roots| {
+            [Norm::Lead, Norm::Content, Norm::Mode].map(|norm| Choice {
+                strategy,
+                roots,
+                norm,
+            })
+        })
+    })
+}
+
+/// [`optimise`] and the choice that won, so that programs of the same shape (the elements of
+/// one mesh) can be built with it directly instead of searching again.
+pub(crate) fn optimise_choice(
+    inputs: &[(String, InputClass)],
+    exprs: &[Expr],
+) -> Result<(Dag, Choice), CseError> {
+    let mut best: Option<(Dag, Choice)> = None;
+    for choice in choices() {
+        let dag = build_with(inputs, exprs, choice)?;
+        if best
+            .as_ref()
+            .is_none_or(|(b, _)| dag.op_count().total() < b.op_count().total())
         {
-            let dag = Builder::run(inputs, exprs, strategy, roots, norm)?;
-            if best
-                .as_ref()
-                .is_none_or(|b| dag.op_count().total() < b.op_count().total())
-            {
-                best = Some(dag);
-            }
+            best = Some((dag, choice));
         }
     }
-    // CANDIDATES is not empty, so `best` is set; an empty DAG is the harmless fallback.
-    let best = best.unwrap_or(Dag::compact(Vec::new(), Vec::new(), inputs.len()));
-    Ok(best)
+    // There are candidates, so `best` is set; an empty DAG is the harmless fallback.
+    Ok(best.unwrap_or_else(|| {
+        let fallback = Choice {
+            strategy: Strategy::CANDIDATES[0],
+            roots: true,
+            norm: Norm::Lead,
+        };
+        (Dag::compact(Vec::new(), Vec::new(), inputs.len()), fallback)
+    }))
+}
+
+/// The DAG of one factoring choice.
+pub(crate) fn build_with(
+    inputs: &[(String, InputClass)],
+    exprs: &[Expr],
+    choice: Choice,
+) -> Result<Dag, CseError> {
+    Builder::run(inputs, exprs, choice.strategy, choice.roots, choice.norm)
 }
 
 /// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms

@@ -191,15 +191,25 @@ impl Kernel {
                     .iter()
                     .position(|(n, c)| n == name && *c == InputClass::Coordinate)
                     .ok_or_else(|| CseError::UnknownSymbol { name: name.into() })?;
-                let pieces = regions
-                    .pieces
-                    .iter()
-                    .map(|piece| {
-                        let exprs: Vec<Expr> =
-                            slots.iter().map(|s| piece_expr(piece, *s)).collect();
-                        Dag::build(&inputs, &exprs)
-                    })
-                    .collect::<Result<_, _>>()?;
+                // Elements past the first have the same shape (four free node coordinates,
+                // shifted), so the factoring that wins on the second serves all the others;
+                // the first, clamped at the hub, gets its own search.
+                let mut pieces = Vec::with_capacity(regions.pieces.len());
+                let mut choice = None;
+                for (e, piece) in regions.pieces.iter().enumerate() {
+                    let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(piece, *s)).collect();
+                    let dag = match choice {
+                        Some(c) => crate::cse::build_with(&inputs, &exprs, c)?,
+                        None => {
+                            let (dag, c) = crate::cse::optimise_choice(&inputs, &exprs)?;
+                            if e == 1 {
+                                choice = Some(c);
+                            }
+                            dag
+                        }
+                    };
+                    pieces.push(dag);
+                }
                 Some(ElementKernels {
                     coordinate: regions.coordinate,
                     input,

@@ -11,8 +11,22 @@ use crate::mechanics::EquationsOfMotion;
 /// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;
 /// `source` is the model's path relative to the workspace root, e.g. `model/beam_particle.flex`.
 pub fn kernel_file(eom: &EquationsOfMotion, source: &str) -> Result<String, EmitError> {
-    let kernels = Kernels::new(eom)?;
-    let tokens = items(eom, &kernels, MAX_OPERATIONS_PER_FUNCTION)?;
+    Kernels::new(eom)?.file(eom, source)
+}
+
+impl Kernels {
+    /// [`kernel_file`] from kernels already built, so emission can be timed apart from CSE.
+    pub fn file(&self, eom: &EquationsOfMotion, source: &str) -> Result<String, EmitError> {
+        file_text(eom, self, source)
+    }
+}
+
+fn file_text(
+    eom: &EquationsOfMotion,
+    kernels: &Kernels,
+    source: &str,
+) -> Result<String, EmitError> {
+    let tokens = items(eom, kernels, MAX_OPERATIONS_PER_FUNCTION)?;
     let file: syn::File = syn::parse2(tokens).map_err(|e| EmitError::Syntax {
         message: e.to_string(),
     })?;
