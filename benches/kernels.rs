@@ -153,5 +153,62 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(kernels, bench);
+/// The eight-element beam: the shared terms plus one element's, the particle visiting every
+/// element in turn, compiled and interpreted.
+fn bench_mesh(c: &mut Criterion) {
+    use flexlink_kernels::beam_particle_8 as k8;
+    let p = k8::Params::from_array(PARAMS);
+    let table: Vec<([f64; k8::N], [f64; k8::N], [f64; 2])> = (0..TABLE)
+        .map(|i| {
+            let s = i as f64 / TABLE as f64;
+            let mut q: [f64; k8::N] = std::array::from_fn(|j| 0.01 * ((j + 1) as f64 * s).sin());
+            let qd: [f64; k8::N] = std::array::from_fn(|j| 0.1 * ((j + 2) as f64 * s).cos());
+            q[k8::U] = 0.02 + 0.96 * s;
+            q[k8::THETA] = -3.0 + 6.0 * s;
+            (q, qd, [0.3 - s, 0.1 * s])
+        })
+        .collect();
+    let mut g = c.benchmark_group("beam_particle_8");
+    let mut n = 0usize;
+    g.bench_function("generated", |b| {
+        let (mut m, mut r) = ([[0.0; k8::N]; k8::N], [0.0; k8::N]);
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table[n & (TABLE - 1)];
+            k8::mass_and_rhs(
+                black_box(&p),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut m,
+                &mut r,
+            );
+            black_box((&m, &r));
+        })
+    });
+    let text = include_str!("../model/beam_particle_8.flex");
+    let kernel = EquationsOfMotion::from_source(text)
+        .ok()
+        .and_then(|eom| Kernel::mass_rhs(&eom).ok());
+    if let Some(kernel) = kernel {
+        g.bench_function("interpreted", |b| {
+            let mut inputs = vec![0.0; kernel.dag.input_len()];
+            let mut scratch = vec![0.0; kernel.scratch_len()];
+            let mut out = vec![0.0; kernel.slots.len()];
+            b.iter(|| {
+                n = n.wrapping_add(1);
+                let (q, qd, u) = &table[n & (TABLE - 1)];
+                let values = PARAMS.iter().chain(q).chain(qd).chain(u);
+                for (slot, v) in inputs.iter_mut().zip(values) {
+                    *slot = *v;
+                }
+                let element = kernel.eval(black_box(&inputs), &mut scratch, &mut out);
+                black_box((element.is_ok(), &out));
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(kernels, bench, bench_mesh);
 criterion_main!(kernels);
