@@ -226,3 +226,46 @@ fn the_particle_leaving_the_beam_ends_the_run() {
             && t == v["t_final"].as_f64().unwrap()
     );
 }
+
+#[test]
+fn a_particle_leaving_the_mesh_without_an_event_exits_1_with_the_rows_kept() {
+    let dir = scratch("mesh");
+    let path = dir.join("mesh.toml");
+    // The five-element beam, softened so that a fixed RK4 step resolves it.
+    let model = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/beam_5_elements.flex"
+    );
+    std::fs::write(
+        &path,
+        format!(
+            "model = \"{model}\"\nt_end = 1.0\noutput_interval = 0.01\n\
+             [params]\nrho_a = 0.5\nei = 2.0\nl = 1.0\nm = 0.1\ng = 9.81\n\
+             [initial]\nu = 0.5\n[initial_velocity]\nu = 3.0\n\
+             [integrator]\nmethod = \"rk4\"\nstep = 0.0005\n"
+        ),
+    )
+    .unwrap();
+    let out = bin()
+        .args(["simulate", path.to_str().unwrap(), "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("simulation stopped: t = ")
+            && stderr.contains("lies outside the mesh [0, 1] (has the particle left the beam?)")
+            && stderr.contains("mesh.csv"),
+        "{stderr}"
+    );
+    let csv = std::fs::read_to_string(dir.join("mesh.csv")).unwrap();
+    let rows = csv.lines().filter(|l| !l.starts_with('#')).count() - 1;
+    // The particle reaches the tip after about 1/6 s: some 17 rows at 0.01 s.
+    assert!(rows >= 10, "{csv}");
+    let last = csv.lines().last().unwrap();
+    assert!(
+        last.starts_with("# error: t = ") && last.contains("coordinate `u` = "),
+        "{last}"
+    );
+}
