@@ -29,6 +29,13 @@ pub enum EmitError {
         /// The clashing constant name.
         name: String,
     },
+    /// The mesh nodes must be numbers fixed by the parameters; a node that moves with the state
+    /// (a bound written with a coordinate) cannot select an element before the state is known.
+    #[error("the mesh nodes of `{model}` depend on the state; bound the space by parameters")]
+    MovingMesh {
+        /// The model.
+        model: String,
+    },
     /// The emitted tokens did not parse as a Rust file (a defect of the emitter).
     #[error("emitted code does not parse: {message}")]
     Syntax {
@@ -413,13 +420,7 @@ pub(crate) fn items(
                     base.reads = [true, true, false, false];
                 }
             }
-            items.push(mesh_items(
-                me,
-                &kernels.mass,
-                limit,
-                selecting,
-                &coord_idents,
-            )?);
+            items.push(mesh_items(eom, me, &kernels.mass, limit, selecting)?);
             Some(items)
         }
         _ => None,
@@ -731,13 +732,12 @@ fn element_function(
 
 /// The mesh items: element count, selecting coordinate, node values and element lookup.
 fn mesh_items(
+    eom: &EquationsOfMotion,
     el: &ElementKernels,
     kernel: &Kernel,
     limit: usize,
     selecting: &Ident,
-    coord_idents: &[Ident],
 ) -> Result<TokenStream, EmitError> {
-    let _ = coord_idents;
     let refs = input_refs(kernel);
     let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
     let parts = Parts {
@@ -747,8 +747,8 @@ fn mesh_items(
     };
     let b = body(&el.nodes, &refs, &classes, limit, &parts);
     if b.reads[1..].iter().any(|r| *r) {
-        return Err(EmitError::Syntax {
-            message: "mesh nodes depend on the state".into(),
+        return Err(EmitError::MovingMesh {
+            model: eom.name.clone(),
         });
     }
     let p = if b.reads[0] { ident("p") } else { ident("_p") };
