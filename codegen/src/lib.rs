@@ -32,7 +32,7 @@ pub use calculus::TimeCoordinate;
 pub use dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use emit::{kernel_items, kernel_items_split, EmitError, Kernels};
-pub use kernel::{Kernel, Slot};
+pub use kernel::{locate, ElementKernels, Kernel, Slot};
 pub use latex::latex_symbol;
 pub use mechanics::{
     EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations,
