@@ -29,14 +29,16 @@ fn flatten(v: &Value) -> Vec<f64> {
     }
 }
 
-/// Relative 1e-12, measured against the largest entry of the same quantity: an entry that is
-/// the difference of large terms (e.g. `m34` near zero) cannot be more exact than that scale.
+/// Relative 1e-12 entry by entry. `eval` works in exact arithmetic (only sin and cos are
+/// rounded), so even entries that are differences of large terms keep their relative accuracy;
+/// the absolute floor of 1e-20 of the quantity's largest entry only admits the reference's own
+/// residue at entries that vanish exactly (30-digit evaluation leaves 1e-31 there).
 fn assert_close(name: &str, case: &str, got: &Value, want: &Value) {
     let (got, want) = (flatten(got), flatten(want));
     assert_eq!(got.len(), want.len(), "{case}: {name} has the wrong shape");
     let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     for (i, (g, w)) in got.iter().zip(&want).enumerate() {
-        let tol = 1e-12 * scale.max(f64::MIN_POSITIVE);
+        let tol = 1e-12 * w.abs() + 1e-20 * scale;
         assert!(
             (g - w).abs() <= tol,
             "{case}: {name}[{i}] = {g}, reference {w} (tolerance {tol:e})"

@@ -35,7 +35,8 @@ pub use emit::{kernel_items, kernel_items_split, EmitError, Kernels};
 pub use kernel::{locate, ElementKernels, Kernel, Slot};
 pub use latex::latex_symbol;
 pub use mechanics::{
-    EquationsOfMotion, Linearization, NumericEquations, PieceEquations, RegionEquations,
+    solve_positive_definite, EquationsOfMotion, ExactEquations, Linearization, NumericEquations,
+    PieceEquations, RegionEquations,
 };
 pub use parse::{Declaration, Item, ModelFile, Named};
 pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};

@@ -8,7 +8,8 @@
 use crate::calculus::TimeCoordinate;
 use crate::diagnostic::Diagnostics;
 use crate::parse::Declaration;
-use crate::poly::Expr;
+use crate::poly::{AlgebraError, Expr};
+use crate::rational::Rational;
 use crate::sema::Model;
 
 /// The derived equations of motion of one model; immutable.
@@ -388,4 +389,124 @@ impl EquationsOfMotion {
         }
         Ok(out)
     }
+}
+
+/// The equations evaluated exactly at rational symbol values (sin and cos rounded once).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExactEquations {
+    /// M(q), row by row.
+    pub mass: Vec<Vec<Rational>>,
+    /// K, row by row.
+    pub stiffness: Vec<Vec<Rational>>,
+    /// r(q, q', inputs).
+    pub rhs: Vec<Rational>,
+    /// T.
+    pub kinetic: Rational,
+    /// V.
+    pub potential: Rational,
+}
+
+impl EquationsOfMotion {
+    /// Evaluates M, K, r, T and V with exact rational arithmetic: inputs given as `f64` are
+    /// taken at their exact binary values, so the results are exact up to the rounding of
+    /// sin and cos, however much the expanded terms cancel.
+    pub fn evaluate_exact(
+        &self,
+        env: &dyn Fn(&str) -> Option<Rational>,
+    ) -> Result<ExactEquations, AlgebraError> {
+        let matrix = |m: &Vec<Vec<Expr>>| -> Result<Vec<Vec<Rational>>, AlgebraError> {
+            m.iter()
+                .map(|row| row.iter().map(|e| e.eval_exact(env)).collect())
+                .collect()
+        };
+        let vector = |v: &Vec<Expr>| -> Result<Vec<Rational>, AlgebraError> {
+            v.iter().map(|e| e.eval_exact(env)).collect()
+        };
+        let mut out = ExactEquations {
+            mass: matrix(&self.mass)?,
+            stiffness: matrix(&self.stiffness)?,
+            rhs: vector(&self.rhs)?,
+            kinetic: self.kinetic.eval_exact(env)?,
+            potential: self.potential.eval_exact(env)?,
+        };
+        if let Some(regions) = &self.regions {
+            let name = &self.coordinates[regions.coordinate].name.name;
+            let value = env(name).ok_or_else(|| AlgebraError::Unbound { name: name.clone() })?;
+            let nodes: Vec<Rational> = regions
+                .breaks
+                .iter()
+                .map(|b| b.eval_exact(env))
+                .collect::<Result<_, _>>()?;
+            let (lower, upper) = (&nodes[0], &nodes[nodes.len() - 1]);
+            if value < *lower || value > *upper {
+                return Err(AlgebraError::OutsideMesh {
+                    coordinate: name.clone(),
+                    value: value.to_f64(),
+                    lower: lower.to_f64(),
+                    upper: upper.to_f64(),
+                });
+            }
+            let e = nodes
+                .windows(2)
+                .position(|w| value <= w[1])
+                .unwrap_or(nodes.len() - 2);
+            let piece = &regions.pieces[e];
+            let add_matrix = |a: &mut Vec<Vec<Rational>>, b: Vec<Vec<Rational>>| {
+                for (ra, rb) in a.iter_mut().zip(b) {
+                    for (x, y) in ra.iter_mut().zip(rb) {
+                        *x = &*x + &y;
+                    }
+                }
+            };
+            add_matrix(&mut out.mass, matrix(&piece.mass)?);
+            add_matrix(&mut out.stiffness, matrix(&piece.stiffness)?);
+            for (x, y) in out.rhs.iter_mut().zip(vector(&piece.rhs)?) {
+                *x = &*x + &y;
+            }
+            out.kinetic = &out.kinetic + &piece.kinetic.eval_exact(env)?;
+            out.potential = &out.potential + &piece.potential.eval_exact(env)?;
+        }
+        Ok(out)
+    }
+}
+
+/// Solves `M x = b` exactly for a symmetric positive definite `M` by `L D L^T`; `None` when a
+/// pivot is not positive (M not positive definite).
+pub fn solve_positive_definite(mass: &[Vec<Rational>], b: &[Rational]) -> Option<Vec<Rational>> {
+    let n = b.len();
+    let mut l = vec![vec![Rational::ZERO; n]; n];
+    let mut d = vec![Rational::ZERO; n];
+    for j in 0..n {
+        let mut dj = mass[j][j].clone();
+        for k in 0..j {
+            dj = &dj - &(&(&l[j][k] * &l[j][k]) * &d[k]);
+        }
+        if dj <= Rational::ZERO {
+            return None;
+        }
+        d[j] = dj;
+        l[j][j] = Rational::ONE;
+        for i in j + 1..n {
+            let mut v = mass[i][j].clone();
+            for k in 0..j {
+                v = &v - &(&(&l[i][k] * &l[j][k]) * &d[k]);
+            }
+            l[i][j] = v.checked_div(&d[j])?;
+        }
+    }
+    let mut y = b.to_vec();
+    for i in 0..n {
+        for k in 0..i {
+            y[i] = &y[i] - &(&l[i][k] * &y[k]);
+        }
+    }
+    for i in 0..n {
+        y[i] = y[i].checked_div(&d[i])?;
+    }
+    for i in (0..n).rev() {
+        for k in i + 1..n {
+            y[i] = &y[i] - &(&l[k][i] * &y[k]);
+        }
+    }
+    Some(y)
 }

@@ -502,6 +502,37 @@ impl Expr {
     }
 }
 
+impl Expr {
+    /// Exact value at rational symbol values: only `sin` and `cos` are rounded (to the nearest
+    /// `f64`, then taken exactly), so sums that cancel lose nothing.
+    pub fn eval_exact(
+        &self,
+        env: &dyn Fn(&str) -> Option<Rational>,
+    ) -> Result<Rational, AlgebraError> {
+        let mut sum = Rational::ZERO;
+        for (m, c) in &self.terms {
+            let mut product = c.clone();
+            for (atom, e) in m.factors() {
+                let name = atom.name();
+                let x = env(name).ok_or_else(|| AlgebraError::Unbound {
+                    name: name.to_string(),
+                })?;
+                let base =
+                    match atom {
+                        Atom::Symbol(_) => x,
+                        Atom::Sin(_) => Rational::from_f64(x.to_f64().sin())
+                            .ok_or(AlgebraError::DivisionByZero)?,
+                        Atom::Cos(_) => Rational::from_f64(x.to_f64().cos())
+                            .ok_or(AlgebraError::DivisionByZero)?,
+                    };
+                product = &product * &base.pow(*e).ok_or(AlgebraError::DivisionByZero)?;
+            }
+            sum = &sum + &product;
+        }
+        Ok(sum)
+    }
+}
+
 impl From<Rational> for Expr {
     fn from(value: Rational) -> Self {
         Expr::constant(value)

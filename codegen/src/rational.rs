@@ -90,6 +90,12 @@ impl Rational {
         }
     }
 
+    /// The exact value of a finite `f64` (every finite double is a dyadic rational); `None` for
+    /// NaN and infinities.
+    pub fn from_f64(x: f64) -> Option<Rational> {
+        BigRational::from_float(x).map(Self::from_big)
+    }
+
     fn from_big(value: BigRational) -> Rational {
         match (value.numer().to_i64(), value.denom().to_i64()) {
             (Some(n), Some(d)) => Rational::Small(n, d),

@@ -107,3 +107,26 @@ fn bad_input_is_an_error_not_a_panic() {
     let msg = Expr::parse("y + sin(2*x)").unwrap_err().to_string();
     assert!(msg.contains("sin(2*x)") && msg.contains("1:5"), "{msg}");
 }
+
+#[test]
+fn exact_evaluation_loses_nothing_to_cancellation() {
+    use flexlink_codegen::solve_positive_definite;
+    // (x - y)^2 expanded: at x = 1e8 + 1, y = 1e8 the three terms cancel to 1.
+    let f = e("x^2 - 2*x*y + y^2");
+    let value = |name: &str| if name == "x" { 1e8 + 1.0 } else { 1e8 };
+    let exact = f.eval_exact(&|n| Rational::from_f64(value(n))).unwrap();
+    assert_eq!(exact, Rational::ONE);
+    // The same sum in floating point keeps nothing of it.
+    let float = f.eval(&|n| Some(value(n))).unwrap();
+    assert!((float - 1.0).abs() > 0.5, "{float}");
+    assert_eq!(Rational::from_f64(0.5), Rational::new(1, 2));
+    assert!(Rational::from_f64(f64::NAN).is_none());
+    let q = |n| Rational::integer(n);
+    let m = vec![vec![q(4), q(2)], vec![q(2), q(3)]];
+    assert_eq!(
+        solve_positive_definite(&m, &[q(2), q(1)]),
+        Some(vec![Rational::new(1, 2).unwrap(), q(0)])
+    );
+    let indefinite = vec![vec![q(1), q(2)], vec![q(2), q(1)]];
+    assert_eq!(solve_positive_definite(&indefinite, &[q(1), q(1)]), None);
+}

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use nalgebra::{DMatrix, DVector};
+use flexlink_codegen::{solve_positive_definite, Rational};
 use serde_json::{json, Value};
 
 use super::{load, Failure};
@@ -51,6 +51,25 @@ pub fn parse_assignments(flag: &str, text: &str) -> Result<BTreeMap<String, f64>
         }
     }
     Ok(out)
+}
+
+/// The exact values of `NAME=V,...` (already checked by [`parse_assignments`]): the decimal
+/// as written, or the parsed double's exact binary value for other spellings (`1e-3` is a
+/// decimal too; `inf` is rejected earlier).
+fn exact_assignments(text: &str) -> BTreeMap<String, Rational> {
+    let mut out = BTreeMap::new();
+    for (name, value) in text.split(',').filter_map(|e| e.split_once('=')) {
+        let value = value.trim();
+        let parsed: f64 = value.parse().unwrap_or(f64::NAN);
+        let unsigned = value.trim_start_matches(['+', '-']);
+        let decimal = Rational::from_decimal(unsigned)
+            .map(|q| if value.starts_with('-') { -q } else { q })
+            .filter(|q| q.to_f64() == parsed);
+        if let Some(q) = decimal.or_else(|| Rational::from_f64(parsed)) {
+            out.insert(name.trim().to_string(), q);
+        }
+    }
+    out
 }
 
 /// Checks that `given` names exactly `expected`, and returns the values in that order.
@@ -138,18 +157,52 @@ pub fn run(args: Args) -> Result<(), Failure> {
     for (name, value) in eom.input_names().into_iter().zip(inputs) {
         env.insert(name.to_string(), value);
     }
-    let numeric = eom
-        .evaluate(&|name| env.get(name).copied())
+    // Exact arithmetic: each value is taken as the decimal the user wrote (or its exact binary
+    // value), so entries whose expanded terms cancel, and the solve for the accelerations, lose
+    // nothing; only sin and cos are rounded, once, and every printed number once at the end.
+    let mut exact: BTreeMap<String, Rational> = BTreeMap::new();
+    exact.extend(exact_assignments(&args.param));
+    exact.extend(exact_assignments(&args.q));
+    exact.extend(exact_assignments(&args.input));
+    for (name, value) in exact_assignments(&args.qd) {
+        exact.insert(format!("{name}_dot"), value);
+    }
+    if let Some(missing) = env.keys().find(|k| !exact.contains_key(*k)) {
+        return Err(Failure::usage(format!(
+            "value of `{missing}` must be a finite number"
+        )));
+    }
+    let equations = eom
+        .evaluate_exact(&|name| exact.get(name).cloned())
         .map_err(|e| Failure::runtime(e.to_string()))?;
-    let n = coordinates.len();
-    let mass = DMatrix::from_fn(n, n, |i, j| numeric.mass[i][j]);
-    let stiffness = DMatrix::from_fn(n, n, |i, j| numeric.stiffness[i][j]);
-    let force =
-        DVector::from_column_slice(&numeric.rhs) - stiffness * DVector::from_column_slice(&q);
-    let qdd = mass.clone().cholesky().map(|c| c.solve(&force)).ok_or_else(|| {
+    let force: Vec<Rational> = (0..coordinates.len())
+        .map(|i| {
+            let kq = coordinates
+                .iter()
+                .enumerate()
+                .fold(Rational::ZERO, |acc, (j, c)| {
+                    &acc + &(&equations.stiffness[i][j] * &exact[*c])
+                });
+            &equations.rhs[i] - &kq
+        })
+        .collect();
+    let qdd = solve_positive_definite(&equations.mass, &force).ok_or_else(|| {
         Failure::runtime("the mass matrix is not positive definite at this state, so the accelerations are undefined")
     })?;
-    let qdd: Vec<f64> = qdd.iter().copied().collect();
+    let to_f64 = |m: &Vec<Vec<Rational>>| -> Vec<Vec<f64>> {
+        m.iter()
+            .map(|row| row.iter().map(Rational::to_f64).collect())
+            .collect()
+    };
+    let numeric = flexlink_codegen::NumericEquations {
+        mass: to_f64(&equations.mass),
+        stiffness: to_f64(&equations.stiffness),
+        rhs: equations.rhs.iter().map(Rational::to_f64).collect(),
+        kinetic: equations.kinetic.to_f64(),
+        potential: equations.potential.to_f64(),
+        outputs: Vec::new(),
+    };
+    let qdd: Vec<f64> = qdd.iter().map(Rational::to_f64).collect();
     let out = json!({
         "model": eom.name,
         "coordinates": coordinates,
