@@ -20,6 +20,11 @@ param m: "kg";
 /// Gravitational acceleration.
 param g: "m/s^2";
 
+/// The beam: eight cubic Hermite elements; `q1`..`q16` are the deflection and slope of nodes
+/// 1 to 8 (node 0 is clamped at the hub).
+space x in 0..l elements 8;
+field w = hermite(x, q);
+
 /// Particle position along the beam, from the hub.
 coord u: "m";
 /// Hub angle from the horizontal.
@@ -29,9 +34,6 @@ coord theta: "rad";
 input tau: "N m" -> theta;
 /// Axial force between beam and particle.
 input f: "N" -> u;
-
-space x in 0..l elements 8;
-field w = hermite(x, q);
 
 let p = rot(theta) * [x, w];
 let v = dt(p);
