@@ -16,7 +16,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::{hermite5, min_step, IntegrateError, State, Stats, Stepper};
+use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::{cholesky_solve, DynamicsError, SecondOrderSystem};
 
 const MAX_ITERATIONS: u32 = 12;
@@ -272,14 +272,7 @@ impl<const N: usize> Stepper<N> for Hht<N> {
     }
 
     fn interpolate(&self, t: f64) -> State<N> {
-        let (p, c) = (&self.prev, &self.state);
-        let h = c.t - p.t;
-        if h <= 0.0 {
-            return *c;
-        }
-        let s = (t - p.t) / h;
-        let (q, qd) = hermite5(s, h, &p.q, &p.qd, &self.prev_acc, &c.q, &c.qd, &self.acc);
-        State::new(t, q, qd)
+        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t)
     }
 
     fn previous_time(&self) -> f64 {

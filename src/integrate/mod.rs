@@ -104,6 +104,24 @@ pub(crate) fn min_step(t: f64) -> f64 {
     16.0 * f64::EPSILON * t.abs().max(1.0)
 }
 
+/// The state at `t` between two accepted steps, from their states and accelerations: the
+/// dense output of the steppers that keep `q''` at both ends of a step.
+pub(crate) fn interpolate_step<const N: usize>(
+    prev: &State<N>,
+    prev_acc: &SVector<f64, N>,
+    state: &State<N>,
+    acc: &SVector<f64, N>,
+    t: f64,
+) -> State<N> {
+    let h = state.t - prev.t;
+    if h <= 0.0 {
+        return *state;
+    }
+    let s = (t - prev.t) / h;
+    let (q, qd) = hermite5(s, h, &prev.q, &prev.qd, prev_acc, &state.q, &state.qd, acc);
+    State::new(t, q, qd)
+}
+
 /// Quintic Hermite interpolation of `q` from `q, q', q''` at both ends (fifth order); used for
 /// the coordinates where the accelerations at both ends are known.
 #[allow(clippy::too_many_arguments)]

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use super::{hermite5, min_step, IntegrateError, State, Stats, Stepper};
+use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::SecondOrderSystem;
 
 /// Fixed-step RK4 on `(q, q')`; the last step is shortened to land on `t_max`.
@@ -103,14 +103,7 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
     }
 
     fn interpolate(&self, t: f64) -> State<N> {
-        let (p, c) = (&self.prev, &self.state);
-        let h = c.t - p.t;
-        if h <= 0.0 {
-            return *c;
-        }
-        let s = (t - p.t) / h;
-        let (q, qd) = hermite5(s, h, &p.q, &p.qd, &self.prev_acc, &c.q, &c.qd, &self.acc);
-        State::new(t, q, qd)
+        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t)
     }
 
     fn previous_time(&self) -> f64 {
