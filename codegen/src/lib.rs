@@ -2,7 +2,7 @@
 //! derivation and the Rust emitter.
 //!
 //! The phases, each a module: `rational` and `poly` (exact arithmetic in canonical form),
-//! `calculus` (derivatives, integrals, substitution), `ast` and `text` (expression syntax),
+//! `calculus` (derivatives, integrals, substitution), `trig` (sin and cos of sums), `ast` and `text` (expression syntax),
 //! `parse` and `sema` (model files), `mechanics` (Euler-Lagrange), `diagnostic` (errors with
 //! locations).
 #![forbid(unsafe_code)]
@@ -22,6 +22,7 @@ mod poly;
 mod rational;
 mod sema;
 mod text;
+mod trig;
 mod workspace;
 
 pub use ast::{
@@ -43,4 +44,7 @@ pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use rational::Rational;
 pub use sema::{Model, Regions};
 pub use text::ExprError;
+pub use trig::{
+    sin_cos_multiple, Angle, AngleError, MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS,
+};
 pub use workspace::{generate_workspace, kernel_file, GeneratedFile};

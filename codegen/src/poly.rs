@@ -206,6 +206,18 @@ pub enum AlgebraError {
         /// The argument, printed.
         argument: String,
     },
+    /// `sin`/`cos` (or `rot`) of a combination that is not a bounded integer combination of
+    /// symbols: usually a constant offset, a fractional or symbolic coefficient, or a unit
+    /// mistake giving a huge multiple.
+    #[error("`{function}({argument})`: {reason}")]
+    TrigCombination {
+        /// `sin`, `cos` or `rot`.
+        function: String,
+        /// The argument, printed.
+        argument: String,
+        /// The part of the argument that is not allowed.
+        reason: crate::trig::AngleError,
+    },
     /// An integrand that is not polynomial in the integration variable.
     #[error("term `{term}` is not polynomial in `{variable}`, so it cannot be integrated exactly")]
     NonPolynomialIntegrand {
