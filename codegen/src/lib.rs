@@ -2,9 +2,9 @@
 //! derivation and the Rust emitter.
 //!
 //! The phases, each a module: `rational` and `poly` (exact arithmetic in canonical form),
-//! `calculus` (derivatives, integrals, substitution), `trig` (sin and cos of sums), `ast` and `text` (expression syntax),
-//! `parse` and `sema` (model files), `mechanics` (Euler-Lagrange), `diagnostic` (errors with
-//! locations).
+//! `calculus` (derivatives, integrals, substitution), `trig` (sin and cos of sums), `ast` and
+//! `text` (expression syntax), `parse` and `sema` (model files), `mechanics` (Euler-Lagrange),
+//! `diagnostic` (errors with locations).
 #![forbid(unsafe_code)]
 
 mod ast;
