@@ -14,6 +14,7 @@ mod cse;
 mod dag;
 mod diagnostic;
 mod emit;
+pub mod jacobian;
 mod kernel;
 mod latex;
 mod mechanics;
