@@ -11,6 +11,7 @@ pub mod eigen;
 pub mod integrate;
 pub mod kernels;
 pub mod link;
+pub mod linearize;
 pub mod model;
 pub mod simulate;
 pub use flexlink_codegen as codegen;

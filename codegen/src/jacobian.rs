@@ -101,16 +101,16 @@ fn block(eom: &EquationsOfMotion, mass: &[Vec<Expr>], rhs: &[Expr]) -> JacobianB
 }
 
 impl EquationsOfMotion {
-    /// The derivatives of the base terms (`None`) or of element `e`'s extra terms on a mesh
-    /// (`Some(e)`; `None` is returned for an element the model does not have).
-    pub fn jacobian_block(&self, element: Option<usize>) -> Option<JacobianBlock> {
-        match element {
-            None => Some(block(self, &self.mass, &self.rhs)),
-            Some(e) => {
-                let piece = self.regions.as_ref()?.pieces.get(e)?;
-                Some(block(self, &piece.mass, &piece.rhs))
-            }
-        }
+    /// The derivatives of the terms that hold everywhere (all of them without a mesh).
+    pub fn jacobian_block(&self) -> JacobianBlock {
+        block(self, &self.mass, &self.rhs)
+    }
+
+    /// The derivatives of element `e`'s extra terms on a mesh; `None` for a model without a
+    /// mesh or an element it does not have.
+    pub fn element_jacobian_block(&self, e: usize) -> Option<JacobianBlock> {
+        let piece = self.regions.as_ref()?.pieces.get(e)?;
+        Some(block(self, &piece.mass, &piece.rhs))
     }
 
     /// The derivatives of the named outputs in the coordinates, velocities and inputs.
@@ -132,7 +132,7 @@ impl EquationsOfMotion {
         Jacobians {
             base: block(self, &self.mass, &self.rhs),
             pieces: (0..pieces)
-                .filter_map(|e| self.jacobian_block(Some(e)))
+                .filter_map(|e| self.element_jacobian_block(e))
                 .collect(),
             outputs: self.output_jacobians(),
         }

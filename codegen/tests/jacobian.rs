@@ -30,7 +30,7 @@ fn pendulum_with_torque() {
          kinetic = 1/2*m*dot(dt(rot(theta)*[l, 0]), dt(rot(theta)*[l, 0]));
          potential = m*g*(rot(theta)*[l, 0])[1];",
     );
-    let j = eom.jacobian_block(None).unwrap();
+    let j = eom.jacobian_block();
     assert_eq!(j.rhs_position, matrix(&[&["m*g*l*sin(theta)"]]));
     assert_eq!(j.rhs_velocity, matrix(&[&["0"]]));
     assert_eq!(j.rhs_input, matrix(&[&["1"]]));
@@ -67,7 +67,7 @@ fn rotating_bar_with_sliding_bead() {
          kinetic = 1/2*i_hub*theta_dot^2 + 1/2*m*dot(dt(p), dt(p));
          potential = 0;",
     );
-    let j = eom.jacobian_block(None).unwrap();
+    let j = eom.jacobian_block();
     assert_eq!(
         j.mass_position,
         matrix(&[&["0", "0"], &["2*m*u*theta_ddot", "0"]])
@@ -162,11 +162,11 @@ fn to_f64(m: &[Vec<Rational>]) -> DMatrix<f64> {
 /// column's size for the accelerations is what they resolve there; the 1e-10 agreement is
 /// checked against an independent derivation in the runtime's tests.
 fn check_against_differences(eom: &EquationsOfMotion, env: &Env, label: &str) {
-    let blocks: Vec<JacobianBlock> = std::iter::once(eom.jacobian_block(None).unwrap())
+    let blocks: Vec<JacobianBlock> = std::iter::once(eom.jacobian_block())
         .chain(
             eom.element_exact(&exact_env(env))
                 .unwrap()
-                .and_then(|e| eom.jacobian_block(Some(e))),
+                .and_then(|e| eom.element_jacobian_block(e)),
         )
         .collect();
     let (m0, _, qdd) = accelerations(eom, env);
@@ -318,5 +318,5 @@ fn mesh_of_three_elements_against_finite_differences() {
     assert_eq!(seen.len(), 3);
     let all = eom.jacobians();
     assert_eq!(all.pieces.len(), 3);
-    assert!(eom.jacobian_block(Some(3)).is_none());
+    assert!(eom.element_jacobian_block(3).is_none());
 }
