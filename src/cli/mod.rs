@@ -7,11 +7,13 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod bode;
 mod derive;
 mod eigen;
 mod estimate;
 mod eval;
 mod generate;
+mod linearize;
 mod load;
 mod modes;
 mod simulate;
@@ -35,6 +37,10 @@ enum Command {
     Eigen(eigen::Args),
     /// Evaluate M, K, r, the accelerations and the energies at one state, as JSON.
     Eval(eval::Args),
+    /// A, B, C, D of any model about any state, with poles and the equilibrium residual.
+    Linearize(linearize::Args),
+    /// Frequency response, zeros and Bode plot of one input/output pair about a state.
+    Bode(bode::Args),
     /// Emit the kernels of every model/*.flex into generated/src/ (or --check them).
     Generate(generate::Args),
     /// Simulate a scenario and write CSV, SVG and a summary (or JSON).
@@ -123,6 +129,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Eigen(args) => eigen::run(args),
         Command::Eval(args) => eval::run(args),
         Command::Generate(args) => generate::run(args),
+        Command::Linearize(args) => linearize::run(args),
+        Command::Bode(args) => bode::run(args),
         Command::Estimate(args) => estimate::run(args).map_err(Failure::from),
         Command::Modes(args) => modes::run(args).map_err(Failure::from),
         Command::Statespace(args) => statespace::run(args).map_err(Failure::from),
