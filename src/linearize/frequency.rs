@@ -202,14 +202,22 @@ pub fn unwrapped_phase(
     } else {
         offset = 0.0;
     }
-    omega
+    let mut phase: Vec<f64> = omega
         .iter()
         .zip(&principal)
         .map(|(&w, &p)| {
             let target = guide(w) + offset;
             p + 360.0 * ((target - p) / 360.0).round()
         })
-        .collect()
+        .collect();
+    // One whole-curve shift by a multiple of 360 puts the first point in (-270, 90]: a double
+    // integrator starts at -180, a static gain at 0.
+    let start = phase[0];
+    let shift = 360.0 * ((start - 90.0) / 360.0).ceil();
+    if shift != 0.0 {
+        phase.iter_mut().for_each(|p| *p -= shift);
+    }
+    phase
 }
 
 /// The Bode data of one channel on a logarithmic grid.
@@ -239,6 +247,16 @@ pub fn bode(
         zeros,
         poles,
     })
+}
+
+/// A frequency tick as people write it: `0.1`, `2`, `100`, `1.5e4`.
+fn tick(w: f64) -> String {
+    if (1e-3..1e5).contains(&w.abs()) {
+        let s = format!("{w:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{w:.2e}")
+    }
 }
 
 fn range(values: &[f64], step: f64) -> (f64, f64) {
@@ -297,7 +315,7 @@ pub fn write_svg(bode: &Bode, model: &str, path: &Path) -> Result<(), FrequencyE
             .configure_mesh()
             .x_desc(if k == 1 { "omega [rad/s]" } else { "" })
             .y_desc(*label)
-            .x_label_formatter(&|w| format!("{w:.3e}"))
+            .x_label_formatter(&|w| tick(*w))
             .light_line_style(grey)
             .draw()
             .map_err(|x| err(&x))?;
