@@ -80,7 +80,9 @@ pub enum LinearizeError {
         expected: String,
     },
     /// An output name that is neither a named output nor a coordinate.
-    #[error("unknown output `{name}`; outputs are the named outputs and the coordinates: {expected}")]
+    #[error(
+        "unknown output `{name}`; outputs are the named outputs and the coordinates: {expected}"
+    )]
     UnknownOutput {
         /// The name given.
         name: String,
@@ -282,9 +284,8 @@ pub fn linearize(
         .map(|&i| free.iter().map(|&j| dr_dv[i][j].clone()).collect())
         .collect();
     let input: Vec<Vec<Expr>> = free.iter().map(|&i| dr_du[i].clone()).collect();
-    let to_matrix = |rows: Vec<Vec<f64>>, cols: usize| {
-        DMatrix::from_fn(rows.len(), cols, |i, j| rows[i][j])
-    };
+    let to_matrix =
+        |rows: Vec<Vec<f64>>, cols: usize| DMatrix::from_fn(rows.len(), cols, |i, j| rows[i][j]);
     let aq = chol.solve(&to_matrix(eval.matrix(&position)?, n));
     let av = chol.solve(&to_matrix(eval.matrix(&velocity)?, n));
     let bu = chol.solve(&to_matrix(eval.matrix(&input)?, m_in));
@@ -366,7 +367,11 @@ fn output_rows(
     options: &Options,
 ) -> Result<Vec<OutputRow>, LinearizeError> {
     let names = eom.coordinate_names();
-    let named: Vec<&str> = eom.outputs.iter().map(|(d, _)| d.name.name.as_str()).collect();
+    let named: Vec<&str> = eom
+        .outputs
+        .iter()
+        .map(|(d, _)| d.name.name.as_str())
+        .collect();
     let Some(chosen) = &options.outputs else {
         return Ok((0..named.len())
             .map(OutputRow::Named)

@@ -19,7 +19,9 @@ use super::{sort_complex, StateSpace};
 #[derive(Debug, thiserror::Error)]
 pub enum FrequencyError {
     /// The frequency range is empty, negative or not finite.
-    #[error("the frequency range must satisfy 0 < from < to (finite), got from = {from}, to = {to}")]
+    #[error(
+        "the frequency range must satisfy 0 < from < to (finite), got from = {from}, to = {to}"
+    )]
     Range {
         /// Lower end, rad/s.
         from: f64,
@@ -227,12 +229,11 @@ pub fn bode(
     output: usize,
     omega: Vec<f64>,
 ) -> Result<Bode, FrequencyError> {
-    let zeros = transmission_zeros(ss, input, output).ok_or_else(|| {
-        FrequencyError::ZeroTransfer {
+    let zeros =
+        transmission_zeros(ss, input, output).ok_or_else(|| FrequencyError::ZeroTransfer {
             input: ss.inputs[input].clone(),
             output: ss.outputs[output].clone(),
-        }
-    })?;
+        })?;
     let poles = ss.poles();
     let g = response(ss, input, output, &omega)?;
     let magnitude_db = g.iter().map(|x| 20.0 * x.norm().log10()).collect();
@@ -290,11 +291,10 @@ pub fn write_svg(bode: &Bode, model: &str, path: &Path) -> Result<(), FrequencyE
     };
     let root = SVGBackend::new(path, (900, 640)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| err(&x))?;
-    let title = format!(
-        "{model}: {} -> {} (Bode)",
-        bode.input, bode.output
-    );
-    let root = root.titled(&title, ("sans-serif", 20)).map_err(|x| err(&x))?;
+    let title = format!("{model}: {} -> {} (Bode)", bode.input, bode.output);
+    let root = root
+        .titled(&title, ("sans-serif", 20))
+        .map_err(|x| err(&x))?;
     let panels = root.split_evenly((2, 1));
     let blue = RGBColor(31, 119, 180);
     let red = RGBColor(214, 39, 40);
@@ -332,10 +332,7 @@ pub fn write_svg(bode: &Bode, model: &str, path: &Path) -> Result<(), FrequencyE
         segments.push(segment);
         for s in segments {
             chart
-                .draw_series(LineSeries::new(
-                    s,
-                    ShapeStyle::from(color).stroke_width(2),
-                ))
+                .draw_series(LineSeries::new(s, ShapeStyle::from(color).stroke_width(2)))
                 .map_err(|x| err(&x))?;
         }
     }
