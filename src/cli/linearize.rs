@@ -228,7 +228,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "model {}: state x = [{}], inputs u = [{}], outputs y = [{}]{}",
+        "model {}: state x = [{}], inputs [{}], outputs y = [{}]{}",
         given.eom.name,
         ss.state.join(", "),
         ss.inputs.join(", "),
