@@ -10,6 +10,7 @@ pub mod dynamics;
 pub mod eigen;
 pub mod integrate;
 pub mod kernels;
+pub mod linearize;
 pub mod link;
 pub mod model;
 pub mod simulate;
