@@ -1,46 +1,36 @@
 //! flexlink-codegen: the exact symbolic engine, the model language, the Euler-Lagrange
 //! derivation and the Rust emitter.
 //!
-//! The phases, each a module: `rational` and `poly` (exact arithmetic in canonical form),
-//! `calculus` (derivatives, integrals, substitution), `ast` and `text` (expression syntax),
-//! `parse` and `sema` (model files), `mechanics` (Euler-Lagrange), `diagnostic` (errors with
-//! locations).
+//! Layers, each using only the ones above it in this list:
+//! `algebra` (exact rationals, canonical polynomials, calculus), `lang` (the model language:
+//! parser, semantic analysis, diagnostics), `mechanics` (Euler-Lagrange, meshes), `lower` (one
+//! DAG of everything a kernel computes, built by CSE and factoring) and `emit` (Rust printing).
+//! The public names are re-exported here; `docs/architecture.md` draws the pipeline.
 #![forbid(unsafe_code)]
 
-mod ast;
-mod body;
-mod calculus;
-mod cse;
-mod dag;
-mod diagnostic;
+mod algebra;
 mod emit;
-mod kernel;
-mod latex;
+mod lang;
+mod lower;
 mod mechanics;
-mod parse;
-mod poly;
-mod rational;
-mod sema;
-mod text;
-mod workspace;
 
-pub use ast::{
+pub use algebra::calculus::TimeCoordinate;
+pub use algebra::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+pub use algebra::rational::Rational;
+pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
+pub use emit::items::{kernel_items, kernel_items_split, EmitError, Kernels};
+pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};
+pub use lang::ast::{
     parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
 };
-pub use body::MAX_OPERATIONS_PER_FUNCTION;
-pub use calculus::TimeCoordinate;
-pub use dag::{CseError, Dag, InputClass, Node, OpCount};
-pub use diagnostic::{Diagnostic, Diagnostics};
-pub use emit::{kernel_items, kernel_items_split, EmitError, Kernels};
-pub use kernel::{locate, ElementKernels, Kernel, Slot};
-pub use latex::latex_symbol;
+pub use lang::diagnostic::{Diagnostic, Diagnostics};
+pub use lang::latex::latex_symbol;
+pub use lang::parse::{Declaration, Item, ModelFile, Named};
+pub use lang::sema::{Model, Regions};
+pub use lang::text::ExprError;
+pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
+pub use lower::kernel::{locate, ElementKernels, Kernel, Slot};
 pub use mechanics::{
     solve_positive_definite, EquationsOfMotion, ExactEquations, Linearization, NumericEquations,
     PieceEquations, RegionEquations,
 };
-pub use parse::{Declaration, Item, ModelFile, Named};
-pub use poly::{AlgebraError, Atom, Expr, Monomial, Name};
-pub use rational::Rational;
-pub use sema::{Model, Regions};
-pub use text::ExprError;
-pub use workspace::{generate_workspace, kernel_file, GeneratedFile};

@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 
-use crate::rational::Rational;
+use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;

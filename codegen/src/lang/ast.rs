@@ -10,7 +10,7 @@ use proc_macro2::Span as TokenSpan;
 use syn::parse::{Parse, ParseStream};
 use syn::{Ident, Lit, Token};
 
-use crate::rational::Rational;
+use crate::algebra::rational::Rational;
 
 /// A 1-based line and column in the text an expression came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]

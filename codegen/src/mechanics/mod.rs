@@ -5,12 +5,12 @@
 //! stiffness); and `r_i = Q_i - sum_k dp_i/dq_k q'_k + dT/dq_i - dV/dq_i + sum_j K_ij q_j` is the
 //! rest, so that `d/dt p_i - dT/dq_i + dV/dq_i = Q_i` holds exactly.
 
-use crate::calculus::TimeCoordinate;
-use crate::diagnostic::Diagnostics;
-use crate::parse::Declaration;
-use crate::poly::{AlgebraError, Expr};
-use crate::rational::Rational;
-use crate::sema::Model;
+use crate::algebra::calculus::TimeCoordinate;
+use crate::algebra::poly::{AlgebraError, Expr};
+use crate::algebra::rational::Rational;
+use crate::lang::diagnostic::Diagnostics;
+use crate::lang::parse::Declaration;
+use crate::lang::sema::Model;
 
 /// The derived equations of motion of one model; immutable.
 #[derive(Clone, Debug, PartialEq)]
@@ -91,7 +91,7 @@ fn lagrange(
         }
     }
     let gradient: Vec<Expr> = coords.iter().map(|c| potential.diff(&c.position)).collect();
-    let depends_on_state = |m: &crate::poly::Monomial| {
+    let depends_on_state = |m: &crate::algebra::poly::Monomial| {
         coords
             .iter()
             .any(|c| m.mentions(&c.position) || m.mentions(&c.velocity))
@@ -261,8 +261,8 @@ impl EquationsOfMotion {
     pub fn evaluate(
         &self,
         env: &dyn Fn(&str) -> Option<f64>,
-    ) -> Result<NumericEquations, crate::poly::AlgebraError> {
-        type R<T> = Result<T, crate::poly::AlgebraError>;
+    ) -> Result<NumericEquations, crate::algebra::poly::AlgebraError> {
+        type R<T> = Result<T, crate::algebra::poly::AlgebraError>;
         let matrix = |m: &Vec<Vec<Expr>>| -> R<Vec<Vec<f64>>> {
             m.iter()
                 .map(|row| row.iter().map(|e| e.eval(env)).collect())
@@ -304,10 +304,10 @@ impl EquationsOfMotion {
         &self,
         regions: &RegionEquations,
         env: &dyn Fn(&str) -> Option<f64>,
-    ) -> Result<usize, crate::poly::AlgebraError> {
+    ) -> Result<usize, crate::algebra::poly::AlgebraError> {
         let name = &self.coordinates[regions.coordinate].name.name;
-        let value =
-            env(name).ok_or_else(|| crate::poly::AlgebraError::Unbound { name: name.clone() })?;
+        let value = env(name)
+            .ok_or_else(|| crate::algebra::poly::AlgebraError::Unbound { name: name.clone() })?;
         let nodes: Vec<f64> = regions
             .breaks
             .iter()
@@ -315,7 +315,7 @@ impl EquationsOfMotion {
             .collect::<Result<_, _>>()?;
         let (lower, upper) = (nodes[0], nodes[nodes.len() - 1]);
         if !(value >= lower && value <= upper) {
-            return Err(crate::poly::AlgebraError::OutsideMesh {
+            return Err(crate::algebra::poly::AlgebraError::OutsideMesh {
                 coordinate: name.clone(),
                 value,
                 lower,
@@ -348,14 +348,14 @@ impl EquationsOfMotion {
     pub fn linearize(
         &self,
         env: &dyn Fn(&str) -> Option<f64>,
-    ) -> Result<Linearization, crate::poly::AlgebraError> {
+    ) -> Result<Linearization, crate::algebra::poly::AlgebraError> {
         let coords = self.time_coordinates();
         let n = coords.len();
         let piece = match &self.regions {
             Some(regions) => Some(&regions.pieces[self.element(regions, env)?]),
             None => None,
         };
-        let sum = |a: &Expr, b: Option<&Expr>| -> Result<f64, crate::poly::AlgebraError> {
+        let sum = |a: &Expr, b: Option<&Expr>| -> Result<f64, crate::algebra::poly::AlgebraError> {
             Ok(a.eval(env)? + b.map(|b| b.eval(env)).transpose()?.unwrap_or(0.0))
         };
         let mut out = Linearization {
@@ -380,8 +380,10 @@ impl EquationsOfMotion {
                 )?;
                 out.stiffness[i][j] = k - dr_dq;
                 out.damping[i][j] = -dr_dv;
-                let q = env(&c.position).ok_or_else(|| crate::poly::AlgebraError::Unbound {
-                    name: c.position.to_string(),
+                let q = env(&c.position).ok_or_else(|| {
+                    crate::algebra::poly::AlgebraError::Unbound {
+                        name: c.position.to_string(),
+                    }
                 })?;
                 residual -= k * q;
             }

@@ -1,7 +1,7 @@
 //! Reading canonical expressions from the math-like text form that `Display` prints.
 
-use crate::ast::{Ast, AstKind, BinOp, ParseError, Pos};
-use crate::poly::{AlgebraError, Expr};
+use crate::algebra::poly::{AlgebraError, Expr};
+use crate::lang::ast::{Ast, AstKind, BinOp, ParseError, Pos};
 
 /// An error reading an expression: bad syntax, or an operation the canonical form cannot hold.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

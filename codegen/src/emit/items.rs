@@ -11,11 +11,11 @@ use std::fmt::Write as _;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
-use crate::body::{body, Body, Parts, MAX_OPERATIONS_PER_FUNCTION};
-use crate::dag::{CseError, Dag, InputClass, Node, OpCount};
-use crate::kernel::{ElementKernels, Kernel, Slot};
+use crate::emit::body::{body, Body, Parts, MAX_OPERATIONS_PER_FUNCTION};
+use crate::lang::parse::Declaration;
+use crate::lower::dag::{CseError, Dag, InputClass, Node, OpCount};
+use crate::lower::kernel::{ElementKernels, Kernel, Slot};
 use crate::mechanics::EquationsOfMotion;
-use crate::parse::Declaration;
 
 /// Why a model could not be emitted.
 #[derive(Debug, thiserror::Error)]
@@ -817,10 +817,10 @@ fn function_body(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::workspace::kernel_file;
+    use crate::emit::workspace::kernel_file;
 
     fn beam() -> EquationsOfMotion {
-        let text = include_str!("../../model/beam_particle.flex");
+        let text = include_str!("../../../model/beam_particle.flex");
         EquationsOfMotion::from_source(text).expect("model derives")
     }
 
@@ -865,7 +865,7 @@ mod tests {
 
     #[test]
     fn element_functions_are_split_too_and_every_name_is_unique() {
-        let text = include_str!("../../tests/ui/mesh_model.flex");
+        let text = include_str!("../../../tests/ui/mesh_model.flex");
         let eom = EquationsOfMotion::from_source(text).expect("model derives");
         let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
         assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");

@@ -3,8 +3,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::dag::{Dag, InputClass, Node};
-use crate::emit::{doc, literal};
+use crate::emit::items::{doc, literal};
+use crate::lower::dag::{Dag, InputClass, Node};
 
 /// The statements evaluating a DAG and a way to name any of its nodes.
 pub(crate) struct Body {

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use crate::ast::Span;
+use crate::lang::ast::Span;
 
 /// One problem found in a model, with where it is.
 #[derive(Clone, Debug, PartialEq, Eq)]

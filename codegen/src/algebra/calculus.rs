@@ -3,8 +3,8 @@
 
 use std::collections::BTreeMap;
 
-use crate::poly::{AlgebraError, Atom, Expr, Monomial, Name};
-use crate::rational::Rational;
+use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use super::rational::Rational;
 
 /// A time-dependent coordinate with the symbols that stand for its first two derivatives.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use crate::poly::Expr;
+use crate::algebra::poly::Expr;
 
 /// One operation of the DAG; children are indices of earlier nodes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -137,7 +137,7 @@ impl Dag {
     /// Builds one DAG for all `exprs` at once over the named inputs; output `k` is `exprs[k]`.
     /// Several factoring orders are tried and the one with the fewest operations is kept.
     pub fn build(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
-        crate::cse::optimise(inputs, exprs)
+        crate::lower::cse::optimise(inputs, exprs)
     }
 
     /// The nodes in evaluation order.

@@ -22,8 +22,8 @@ use proc_macro2::TokenStream;
 use syn::parse::{ParseStream, Parser};
 use syn::{Attribute, Ident, LitInt, LitStr, Token};
 
-use crate::ast::{parse_expr, Ast, Span};
-use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::lang::ast::{parse_expr, Ast, Span};
+use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 
 /// A name with its location.
 #[derive(Clone, Debug, PartialEq)]

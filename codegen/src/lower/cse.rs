@@ -11,9 +11,9 @@
 
 use std::collections::{BTreeMap, HashMap};
 
-use crate::dag::{CseError, Dag, InputClass, Node};
-use crate::poly::{Atom, Expr};
-use crate::rational::Rational;
+use crate::algebra::poly::{Atom, Expr};
+use crate::algebra::rational::Rational;
+use crate::lower::dag::{CseError, Dag, InputClass, Node};
 
 /// The cheapest DAG over all candidate factoring strategies.
 pub(crate) fn optimise(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {

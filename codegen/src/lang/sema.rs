@@ -3,12 +3,12 @@
 
 use std::collections::BTreeMap;
 
-use crate::ast::{Ast, AstKind, BinOp, Pos, Span};
-use crate::calculus::TimeCoordinate;
-use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::parse::{Declaration, Item, ModelFile, Named};
-use crate::poly::{AlgebraError, Expr};
-use crate::text::{integer_exponent, trig};
+use crate::algebra::calculus::TimeCoordinate;
+use crate::algebra::poly::{AlgebraError, Expr};
+use crate::lang::ast::{Ast, AstKind, BinOp, Pos, Span};
+use crate::lang::diagnostic::{Diagnostic, Diagnostics};
+use crate::lang::parse::{Declaration, Item, ModelFile, Named};
+use crate::lang::text::{integer_exponent, trig};
 
 /// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
 #[derive(Clone, Debug, PartialEq)]
@@ -319,14 +319,17 @@ impl Context {
                     if let (Some(a), Some(b)) = bounds {
                         if let (Some(count), Some((_, span))) = (self.elements, elements) {
                             let step = (&b - &a).scale(
-                                &crate::rational::Rational::new(1, count)
-                                    .unwrap_or(crate::rational::Rational::ONE),
+                                &crate::algebra::rational::Rational::new(1, count)
+                                    .unwrap_or(crate::algebra::rational::Rational::ONE),
                             );
                             if step.reciprocal().is_err() {
                                 self.error(*span, format!("the element length `{step}` must be a monomial such as `l/8` (it divides the local coordinate)"));
                             }
                             let nodes = (0..=count)
-                                .map(|k| &a + &step.scale(&crate::rational::Rational::integer(k)))
+                                .map(|k| {
+                                    &a + &step
+                                        .scale(&crate::algebra::rational::Rational::integer(k))
+                                })
                                 .collect();
                             self.mesh = Some(nodes);
                         }
@@ -833,7 +836,7 @@ impl Context {
 
     fn plain_add(&mut self, a: Value, b: Value, span: Span) -> Option<Value> {
         let ast = Ast {
-            kind: AstKind::Number(crate::rational::Rational::ZERO),
+            kind: AstKind::Number(crate::algebra::rational::Rational::ZERO),
             span,
         };
         self.binary(BinOp::Add, a, b, &ast, span)

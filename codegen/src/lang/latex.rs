@@ -1,6 +1,6 @@
 //! LaTeX rendering of canonical expressions, for pasting derived equations into a paper.
 
-use crate::poly::{Atom, Expr, Monomial};
+use crate::algebra::poly::{Atom, Expr, Monomial};
 
 const GREEK: [&str; 24] = [
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",

@@ -4,8 +4,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use crate::body::MAX_OPERATIONS_PER_FUNCTION;
-use crate::emit::{items, EmitError, Kernels};
+use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
+use crate::emit::items::{items, EmitError, Kernels};
 use crate::mechanics::EquationsOfMotion;
 
 /// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;

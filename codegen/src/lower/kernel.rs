@@ -1,9 +1,9 @@
 //! Kernels: the DAGs of a model's outputs (M, K, r, energies, named outputs, forces) together
 //! with what each input and output means.
 
-use crate::dag::{CseError, Dag, InputClass};
+use crate::algebra::poly::Expr;
+use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
-use crate::poly::Expr;
 
 /// Where one output of a [`Kernel`] goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -199,9 +199,9 @@ impl Kernel {
                 for (e, piece) in regions.pieces.iter().enumerate() {
                     let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(piece, *s)).collect();
                     let dag = match choice {
-                        Some(c) => crate::cse::build_with(&inputs, &exprs, c)?,
+                        Some(c) => crate::lower::cse::build_with(&inputs, &exprs, c)?,
                         None => {
-                            let (dag, c) = crate::cse::optimise_choice(&inputs, &exprs)?;
+                            let (dag, c) = crate::lower::cse::optimise_choice(&inputs, &exprs)?;
                             if e == 1 {
                                 choice = Some(c);
                             }
@@ -319,7 +319,7 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
 mod tests {
     use super::*;
 
-    const EXACT: &str = include_str!("../../model/beam_particle.flex");
+    const EXACT: &str = include_str!("../../../model/beam_particle.flex");
 
     /// A small deterministic generator (xorshift), so failures reproduce.
     struct Rng(u64);

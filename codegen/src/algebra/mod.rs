@@ -1,0 +1,11 @@
+//! Exact algebra: the bottom layer, using nothing else in the crate.
+//!
+//! - [`rational`]: exact rationals, small (`i64` pairs) or big, always reduced.
+//! - [`poly`]: canonical sparse Laurent polynomials over atoms (symbols and `sin`/`cos` of
+//!   symbols), with their arithmetic and evaluation.
+//! - [`calculus`]: `d/dx`, the total time derivative `d/dt` by the chain rule over
+//!   [`calculus::TimeCoordinate`]s, exact integrals, substitution and truncation.
+
+pub(crate) mod calculus;
+pub(crate) mod poly;
+pub(crate) mod rational;

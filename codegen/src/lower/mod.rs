@@ -1,0 +1,13 @@
+//! Lowering: the outputs of a model as one straight-line program. Uses [`crate::algebra`] and
+//! [`crate::mechanics`] (and, through them, the language's declarations).
+//!
+//! - [`dag`]: the plain IR, a flat list of nodes in topological order, with its interpreter and
+//!   operation counts; it knows nothing of how it was built.
+//! - [`cse`]: the pass that builds a DAG from polynomials, sharing common subexpressions and
+//!   factoring (Horner, rational roots), trying several orders and keeping the cheapest.
+//! - [`kernel`]: what each kernel of a model computes (M, K, r, energies, outputs, forces) as
+//!   DAGs with the meaning of every input and output, per mesh element where there is one.
+
+pub(crate) mod cse;
+pub(crate) mod dag;
+pub(crate) mod kernel;
