@@ -3,7 +3,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::emit::items::{doc, literal};
+use crate::emit::tokens::{doc, literal};
 use crate::lower::dag::{Dag, InputClass, Node};
 
 /// The statements evaluating a DAG and a way to name any of its nodes.

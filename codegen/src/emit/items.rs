@@ -8,11 +8,11 @@
 
 use std::fmt::Write as _;
 
-use proc_macro2::{Ident, Literal, Span, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::{body, Body, Parts, MAX_OPERATIONS_PER_FUNCTION};
-use crate::lang::parse::Declaration;
+use crate::emit::tokens::{coordinate_const, describe, doc, ident, input_const, output_const};
 use crate::lower::dag::{CseError, Dag, InputClass, Node, OpCount};
 use crate::lower::kernel::{ElementKernels, Kernel, Slot};
 use crate::mechanics::EquationsOfMotion;
@@ -162,49 +162,6 @@ fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
             }
         })
         .collect()
-}
-
-pub(crate) fn ident(name: &str) -> Ident {
-    Ident::new(name, Span::call_site())
-}
-
-fn coordinate_const(name: &str) -> Ident {
-    ident(&name.to_uppercase())
-}
-
-fn input_const(name: &str) -> Ident {
-    ident(&format!("IN_{}", name.to_uppercase()))
-}
-
-fn output_const(name: &str) -> Ident {
-    ident(&format!("OUT_{}", name.to_uppercase()))
-}
-
-pub(crate) fn literal(v: f64) -> TokenStream {
-    let lit = Literal::f64_unsuffixed(v.abs());
-    if v.is_sign_negative() {
-        quote!(-#lit)
-    } else {
-        quote!(#lit)
-    }
-}
-
-pub(crate) fn doc(text: &str) -> TokenStream {
-    let text = format!(" {text}");
-    quote!(#[doc = #text])
-}
-
-fn describe(d: &Declaration, kind: &str) -> String {
-    let mut s = format!("{kind} `{}`", d.name.name);
-    if let Some(doc) = &d.doc {
-        let doc = doc.split_whitespace().collect::<Vec<_>>().join(" ");
-        let _ = write!(s, ": {}", doc.trim_end_matches('.'));
-    }
-    if let Some(unit) = &d.unit {
-        let _ = write!(s, ", in `{unit}`");
-    }
-    s.push('.');
-    s
 }
 
 pub(crate) fn items(

@@ -3,9 +3,11 @@
 //! language's declarations for documentation.
 //!
 //! - [`body`]: the statements of one DAG, split into parts when a function would grow too large.
+//! - [`tokens`]: identifiers, index constants, literals and doc attributes.
 //! - [`items`]: every item of a model's kernel module.
 //! - [`workspace`]: the files `flexlink generate` writes.
 
 pub(crate) mod body;
 pub(crate) mod items;
+pub(crate) mod tokens;
 pub(crate) mod workspace;

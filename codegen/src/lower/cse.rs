@@ -15,7 +15,8 @@ use crate::algebra::poly::{Atom, Expr};
 use crate::algebra::rational::Rational;
 use crate::lower::dag::{CseError, Dag, InputClass, Node};
 
-/// The cheapest DAG over all candidate factoring strategies.
+/// Builds one DAG for all `exprs` at once over the named inputs; output `k` is `exprs[k]`.
+/// Several factoring orders are tried and the one with the fewest operations is kept.
 pub(crate) fn optimise(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
     Ok(optimise_choice(inputs, exprs)?.0)
 }

@@ -1,10 +1,8 @@
 //! The straight-line program: a flat list of nodes whose children are earlier indices (a
 //! topological order by construction), emitted as code in the same order and interpreted by a
-//! single allocation-free loop.
+//! single allocation-free loop. This is plain IR: [`crate::lower::cse`] builds it.
 
 use std::fmt;
-
-use crate::algebra::poly::Expr;
 
 /// One operation of the DAG; children are indices of earlier nodes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -134,12 +132,6 @@ pub struct Dag {
 }
 
 impl Dag {
-    /// Builds one DAG for all `exprs` at once over the named inputs; output `k` is `exprs[k]`.
-    /// Several factoring orders are tried and the one with the fewest operations is kept.
-    pub fn build(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
-        crate::lower::cse::optimise(inputs, exprs)
-    }
-
     /// The nodes in evaluation order.
     pub fn nodes(&self) -> &[Node] {
         &self.nodes

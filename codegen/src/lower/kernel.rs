@@ -2,6 +2,7 @@
 //! with what each input and output means.
 
 use crate::algebra::poly::Expr;
+use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
 
@@ -163,7 +164,7 @@ impl Kernel {
         // The per-element energies carry no forces, so this kernel needs no elements.
         let slots = (0..eom.forces.len()).map(Slot::Force).collect();
         let inputs = Kernel::state_inputs(eom);
-        let dag = Dag::build(&inputs, &eom.forces)?;
+        let dag = cse::optimise(&inputs, &eom.forces)?;
         Ok(Kernel {
             inputs,
             slots,
@@ -178,7 +179,7 @@ impl Kernel {
         slots: Vec<Slot>,
         exprs: &[Expr],
     ) -> Result<Kernel, CseError> {
-        let dag = Dag::build(&inputs, exprs)?;
+        let dag = cse::optimise(&inputs, exprs)?;
         let elements = match &eom.regions {
             None => None,
             Some(regions) => {
@@ -199,9 +200,9 @@ impl Kernel {
                 for (e, piece) in regions.pieces.iter().enumerate() {
                     let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(piece, *s)).collect();
                     let dag = match choice {
-                        Some(c) => crate::lower::cse::build_with(&inputs, &exprs, c)?,
+                        Some(c) => cse::build_with(&inputs, &exprs, c)?,
                         None => {
-                            let (dag, c) = crate::lower::cse::optimise_choice(&inputs, &exprs)?;
+                            let (dag, c) = cse::optimise_choice(&inputs, &exprs)?;
                             if e == 1 {
                                 choice = Some(c);
                             }
@@ -213,7 +214,7 @@ impl Kernel {
                 Some(ElementKernels {
                     coordinate: regions.coordinate,
                     input,
-                    nodes: Dag::build(&inputs, &regions.breaks)?,
+                    nodes: cse::optimise(&inputs, &regions.breaks)?,
                     pieces,
                 })
             }
@@ -345,7 +346,7 @@ mod tests {
         let eom = EquationsOfMotion::from_source(EXACT).expect("model derives");
         let inputs = Kernel::state_inputs(&eom);
         let exprs = exprs_of(&eom);
-        let dag = Dag::build(&inputs, &exprs).expect("dag builds");
+        let dag = cse::optimise(&inputs, &exprs).expect("dag builds");
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
         let mut scratch = vec![0.0; dag.scratch_len()];
         let mut out = vec![0.0; exprs.len()];
@@ -499,7 +500,7 @@ mod tests {
     #[test]
     fn wrong_buffer_lengths_are_errors() {
         let inputs = vec![("x".to_string(), InputClass::Coordinate)];
-        let dag = Dag::build(&inputs, &[Expr::symbol("x")]).expect("dag builds");
+        let dag = cse::optimise(&inputs, &[Expr::symbol("x")]).expect("dag builds");
         let err = dag.eval(&[], &mut [0.0; 4], &mut [0.0]).unwrap_err();
         assert!(matches!(
             err,
@@ -508,7 +509,7 @@ mod tests {
                 ..
             }
         ));
-        let err = Dag::build(&inputs, &[Expr::symbol("y")]).unwrap_err();
+        let err = cse::optimise(&inputs, &[Expr::symbol("y")]).unwrap_err();
         assert_eq!(err.to_string(), "symbol `y` is not an input of the kernel");
     }
 }
