@@ -29,8 +29,9 @@ pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{Model, Regions};
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
-pub use lower::kernel::{locate, ElementKernels, Kernel, Slot};
-pub use mechanics::{
-    solve_positive_definite, EquationsOfMotion, ExactEquations, Linearization, NumericEquations,
-    PieceEquations, RegionEquations,
-};
+pub use lower::kernel::{ElementKernels, Kernel, Slot};
+pub use mechanics::evaluate::{ExactEquations, NumericEquations};
+pub use mechanics::linearize::Linearization;
+pub use mechanics::mesh::locate;
+pub use mechanics::solve::solve_positive_definite;
+pub use mechanics::{EquationsOfMotion, PieceEquations, RegionEquations};

@@ -4,6 +4,7 @@
 use crate::algebra::poly::Expr;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
+use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
 
 /// Where one output of a [`Kernel`] goes.
@@ -50,18 +51,6 @@ pub struct ElementKernels {
     pub nodes: Dag,
     /// One program per element; its output `k` adds to the base output `k`.
     pub pieces: Vec<Dag>,
-}
-
-/// The element that holds `x` among increasing `nodes` (the lower one at a shared node), and
-/// whether `x` lies on the mesh at all; outside it the end element is returned, so that an
-/// integrator's trial stage a little beyond the mesh still gets finite numbers.
-pub fn locate(nodes: &[f64], x: f64) -> (usize, bool) {
-    let Some(last) = nodes.len().checked_sub(1) else {
-        return (0, false);
-    };
-    let inside = x >= nodes[0] && x <= nodes[last];
-    let inner = nodes.get(1..last).unwrap_or(&[]);
-    (inner.iter().take_while(|b| x > **b).count(), inside)
 }
 
 impl Kernel {
@@ -253,7 +242,7 @@ impl Kernel {
         let (s, nodes) = split_tail(scratch, n, self.scratch_len())?;
         el.nodes.eval(inputs, s, nodes)?;
         let x = inputs.get(el.input).copied().unwrap_or(f64::NAN);
-        Ok(locate(nodes, x))
+        Ok(locate(nodes, &x))
     }
 
     /// Interprets the kernel without allocating: the shared terms plus those of the element
@@ -391,26 +380,6 @@ mod tests {
         let particle = at(p, x, u);
         kinetic = integral(1/2*rho_a*dot(dt(p), dt(p))) + 1/2*m*dot(dt(particle), dt(particle));
         potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];";
-
-    #[test]
-    fn locate_takes_the_lower_element_at_a_node_and_the_end_ones_outside() {
-        let nodes = [0.0, 1.0, 2.0, 3.0];
-        let cases = [
-            (0.0, (0, true)),
-            (0.5, (0, true)),
-            (1.0, (0, true)),
-            (1.0 + 1e-12, (1, true)),
-            (2.0, (1, true)),
-            (3.0, (2, true)),
-            (3.5, (2, false)),
-            (-0.1, (0, false)),
-            (f64::NAN, (0, false)),
-        ];
-        for (x, want) in cases {
-            assert_eq!(locate(&nodes, x), want, "x = {x}");
-        }
-        assert_eq!(locate(&[], 1.0), (0, false));
-    }
 
     #[test]
     fn mesh_kernel_agrees_with_the_reference_evaluation_in_every_element() {
