@@ -1,0 +1,315 @@
+//! Recursive factoring of the rewritten polynomials into the node table: common monomials
+//! first, then rational linear factors of univariate remainders, then multivariate Horner in
+//! the variable the strategy picks.
+
+use std::collections::{BTreeMap, HashMap};
+
+use crate::algebra::poly::Expr;
+use crate::algebra::rational::Rational;
+use crate::lower::dag::{CseError, Dag, InputClass};
+
+use super::graph::{scale, Graph, Value};
+use super::rewrite::{choose_ratios, rank, rewrite};
+use super::{gcd, Mono, Norm, Poly, Strategy};
+
+/// One factoring run: the node table and the choices that steer it.
+pub(super) struct Builder {
+    graph: Graph,
+    priority: Vec<u32>,
+    memo: HashMap<Poly, Value>,
+    strategy: Strategy,
+    factor_roots: bool,
+    norm: Norm,
+}
+
+impl Builder {
+    /// The DAG of `exprs` under one strategy.
+    pub(super) fn run(
+        inputs: &[(String, InputClass)],
+        exprs: &[Expr],
+        strategy: Strategy,
+        factor_roots: bool,
+        norm: Norm,
+    ) -> Result<Dag, CseError> {
+        let index_of: HashMap<&str, usize> = inputs
+            .iter()
+            .enumerate()
+            .map(|(i, (n, _))| (n.as_str(), i))
+            .collect();
+        let lookup = |name: &str| {
+            index_of
+                .get(name)
+                .copied()
+                .ok_or_else(|| CseError::UnknownSymbol { name: name.into() })
+        };
+        let ratios = choose_ratios(exprs, &lookup)?;
+        let mut b = Builder {
+            graph: Graph::new(inputs.len()),
+            priority: Vec::new(),
+            memo: HashMap::new(),
+            strategy,
+            factor_roots,
+            norm,
+        };
+        let mut polys = Vec::with_capacity(exprs.len());
+        for e in exprs {
+            polys.push(rewrite(&mut b.graph, e, &ratios, &lookup)?);
+        }
+        b.priority = b
+            .graph
+            .vars()
+            .iter()
+            .map(|v| rank(*v, inputs, strategy))
+            .collect();
+        let mut outputs = Vec::with_capacity(polys.len());
+        for p in &polys {
+            let v = b.build(p);
+            outputs.push(b.graph.materialize(v));
+        }
+        Ok(Dag::compact(b.graph.nodes, outputs, inputs.len()))
+    }
+
+    /// differ by a constant factor share one node and the factor is applied as late as possible.
+    fn build(&mut self, p: &Poly) -> Value {
+        match p.first() {
+            None => Value::Zero,
+            Some((m, c)) if p.len() == 1 && m.is_empty() => Value::Const(c.clone()),
+            Some((_, lead)) => {
+                let c = self.norm.factor(p).unwrap_or_else(|| lead.clone());
+                let Some(inv) = c.recip() else {
+                    return Value::Zero;
+                };
+                let normal: Poly = p.iter().map(|(m, k)| (m.clone(), k * &inv)).collect();
+                let v = match self.memo.get(&normal) {
+                    Some(v) => v.clone(),
+                    None => {
+                        let v = match self.build_normal(&normal) {
+                            // Shared subexpressions become one node each, so every use reads it.
+                            Value::Sum(t) if t.len() > 1 => {
+                                Value::Sum(vec![self.graph.collapse(t)])
+                            }
+                            v => v,
+                        };
+                        self.memo.insert(normal, v.clone());
+                        v
+                    }
+                };
+                scale(v, &c)
+            }
+        }
+    }
+
+    /// Builds a polynomial normalised by [`Norm::factor`].
+    fn build_normal(&mut self, p: &Poly) -> Value {
+        // A monomial common to every term comes out first: p = g * p1.
+        let mut common: Mono = p[0].0.clone();
+        for (m, _) in &p[1..] {
+            common.retain_mut(|(v, e)| match m.iter().find(|(w, _)| w == v) {
+                Some((_, f)) => {
+                    *e = (*e).min(*f);
+                    true
+                }
+                None => false,
+            });
+        }
+        if !common.is_empty() {
+            let reduced: Poly = p
+                .iter()
+                .map(|(m, c)| {
+                    let m: Mono = m
+                        .iter()
+                        .filter_map(|(v, e)| {
+                            let g = common.iter().find(|(w, _)| w == v).map_or(0, |(_, f)| *f);
+                            (*e > g).then_some((*v, *e - g))
+                        })
+                        .collect();
+                    (m, c.clone())
+                })
+                .collect();
+            let mut reduced = reduced;
+            reduced.sort();
+            let mut value = self.build(&reduced);
+            for &(v, e) in common.iter().rev() {
+                let power = self.graph.pow(v, e);
+                value = self.graph.mul(power, value);
+            }
+            return value;
+        }
+        if self.factor_roots {
+            if let Some(v) = self.build_univariate(p) {
+                return v;
+            }
+        }
+        let x = self.choose(p);
+        let d = p
+            .iter()
+            .filter_map(|(m, _)| m.iter().find(|(v, _)| *v == x).map(|(_, e)| *e))
+            .min()
+            .unwrap_or(1);
+        let mut with: Poly = Vec::new();
+        let mut without: Poly = Vec::new();
+        for (m, c) in p {
+            if let Some(pos) = m.iter().position(|(v, _)| *v == x) {
+                let mut m = m.clone();
+                if m[pos].1 == d {
+                    m.remove(pos);
+                } else {
+                    m[pos].1 -= d;
+                }
+                with.push((m, c.clone()));
+            } else {
+                without.push((m.clone(), c.clone()));
+            }
+        }
+        with.sort();
+        let inner = self.build(&with);
+        let power = self.graph.pow(x, d);
+        let product = self.graph.mul(power, inner);
+        let rest = self.build(&without);
+        self.graph.add(product, rest)
+    }
+
+    /// A polynomial in one variable with a constant term, as a product of its rational linear
+    /// factors (shared between outputs) and what remains; `None` when it has no rational root.
+    fn build_univariate(&mut self, p: &Poly) -> Option<Value> {
+        let x = p.iter().find_map(|(m, _)| m.first().map(|(v, _)| *v))?;
+        if p.len() < 2
+            || !p[0].0.is_empty()
+            || p.iter()
+                .any(|(m, _)| m.len() > 1 || m.first().is_some_and(|(v, _)| *v != x))
+        {
+            return None;
+        }
+        let degree = p
+            .iter()
+            .map(|(m, _)| m.first().map_or(0, |(_, e)| *e))
+            .max()? as usize;
+        if degree < 2 {
+            return None;
+        }
+        let mut coef = vec![Rational::ZERO; degree + 1];
+        for (m, c) in p {
+            coef[m.first().map_or(0, |(_, e)| *e as usize)] = c.clone();
+        }
+        let mut factors: Vec<Rational> = Vec::new();
+        while coef.len() > 1 {
+            let Some(root) = rational_root(&coef) else {
+                break;
+            };
+            // Synthetic division by (x - root).
+            let mut quotient = vec![Rational::ZERO; coef.len() - 1];
+            let mut carry = Rational::ZERO;
+            for k in (1..coef.len()).rev() {
+                carry = &coef[k] + &(&carry * &root);
+                quotient[k - 1] = carry.clone();
+            }
+            coef = quotient;
+            factors.push(root);
+        }
+        if factors.is_empty() {
+            return None;
+        }
+        // p = lead * prod (x - r) * rest = prod (1 - x/r) * rest', the constant term being 1.
+        let mut value = Value::Const(Rational::ONE);
+        factors.sort();
+        for r in &factors {
+            let inv = r.recip()?;
+            let linear: Poly = vec![(Vec::new(), Rational::ONE), (vec![(x, 1)], -&inv)];
+            let f = self.build(&linear);
+            value = self.graph.mul_values(value, f);
+        }
+        let rest: Poly = coef
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c.is_zero())
+            .map(|(k, c)| {
+                (
+                    if k == 0 {
+                        Vec::new()
+                    } else {
+                        vec![(x, k as u32)]
+                    },
+                    c.clone(),
+                )
+            })
+            .collect();
+        let mut rest_scale = Rational::ONE;
+        for r in &factors {
+            rest_scale = &rest_scale * &(-r);
+        }
+        let rest: Poly = rest
+            .iter()
+            .map(|(m, c)| (m.clone(), c * &rest_scale))
+            .collect();
+        let rest = self.build(&rest);
+        Some(self.graph.mul_values(value, rest))
+    }
+
+    /// The factoring variable of a polynomial with at least one non-constant term.
+    fn choose(&self, p: &Poly) -> usize {
+        let mut counts: BTreeMap<usize, usize> = BTreeMap::new();
+        for (m, _) in p {
+            for (v, _) in m {
+                *counts.entry(*v).or_insert(0) += 1;
+            }
+        }
+        let score = |(v, c): (&usize, &usize)| {
+            let r = std::cmp::Reverse(self.priority[*v]);
+            if self.strategy.tiered {
+                (r, *c, std::cmp::Reverse(*v))
+            } else {
+                (std::cmp::Reverse(0), *c, std::cmp::Reverse(*v))
+            }
+        };
+        counts
+            .iter()
+            .max_by_key(|e| {
+                let (a, b, c) = score(*e);
+                (a, b, std::cmp::Reverse(self.priority[*e.0]), c)
+            })
+            .map(|(v, _)| *v)
+            .unwrap_or(0)
+    }
+}
+
+/// A rational root of the polynomial with these coefficients (lowest power first), by the
+/// rational root theorem on its integer multiple; `None` when there is none or the integers grow
+/// too large to search.
+fn rational_root(coef: &[Rational]) -> Option<Rational> {
+    let lcm = coef.iter().try_fold(1i64, |acc, c| {
+        let d = denominator(c)?;
+        let g = gcd(acc, d);
+        acc.checked_mul(d / g)
+    })?;
+    let ints: Vec<i64> = coef
+        .iter()
+        .map(|c| (c * &Rational::integer(lcm)).to_i64())
+        .collect::<Option<_>>()?;
+    let (a0, an) = (ints.first()?.unsigned_abs(), ints.last()?.unsigned_abs());
+    if a0 == 0 || an == 0 || a0 > 100_000 || an > 100_000 {
+        return None;
+    }
+    let divisors = |n: u64| (1..=n).filter(move |d| n % d == 0);
+    for q in divisors(an) {
+        for p in divisors(a0) {
+            for sign in [1i64, -1] {
+                let r = Rational::new(sign * p as i64, q as i64)?;
+                let mut acc = Rational::ZERO;
+                for c in coef.iter().rev() {
+                    acc = &(&acc * &r) + c;
+                }
+                if acc.is_zero() {
+                    return Some(r);
+                }
+            }
+        }
+    }
+    None
+}
+
+fn denominator(c: &Rational) -> Option<i64> {
+    match c {
+        Rational::Small(_, d) => Some(*d),
+        Rational::Big(_) => None,
+    }
+}

@@ -1,0 +1,174 @@
+//! Common-subexpression elimination: every output of a model into one hash-consed DAG.
+//!
+//! Polynomials are first rewritten in shared variables: negative powers of a parameter become
+//! powers of its inverse, and the most frequent pairing `u^j l^-k` becomes powers of the ratio
+//! `u/l`. Each polynomial is then factored recursively (multivariate Horner, `p = x^d p1 + p0`,
+//! the variable chosen by class and frequency), univariate remainders are split into their
+//! rational linear factors, sums keep their scaled terms until a product needs one node, and
+//! integer powers are built as multiplication chains shared by every output. Several factoring
+//! orders are tried and the cheapest DAG is kept. Maps are only looked up, never iterated, so the
+//! result is deterministic.
+
+mod factor;
+mod graph;
+mod rewrite;
+
+use std::collections::BTreeMap;
+
+use crate::algebra::poly::Expr;
+use crate::algebra::rational::Rational;
+use crate::lower::dag::{CseError, Dag, InputClass};
+
+/// A monomial over the shared variables: `(variable, exponent)`, sorted, exponents positive.
+type Mono = Vec<(usize, u32)>;
+/// A polynomial over the shared variables: `(monomial, coefficient)`, sorted.
+type Poly = Vec<(Mono, Rational)>;
+
+/// Builds one DAG for all `exprs` at once over the named inputs; output `k` is `exprs[k]`.
+/// Several factoring orders are tried and the one with the fewest operations is kept.
+pub(crate) fn optimise(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
+    Ok(optimise_choice(inputs, exprs)?.0)
+}
+
+/// One way of factoring, as [`optimise`] tries them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Choice {
+    strategy: Strategy,
+    roots: bool,
+    norm: Norm,
+}
+
+/// Every candidate in the order tried; on ties the first wins.
+fn choices() -> impl Iterator<Item = Choice> {
+    Strategy::CANDIDATES.into_iter().flat_map(|strategy| {
+        [true, false].into_iter().flat_map(move |roots| {
+            [Norm::Lead, Norm::Content, Norm::Mode].map(|norm| Choice {
+                strategy,
+                roots,
+                norm,
+            })
+        })
+    })
+}
+
+/// [`optimise`] and the choice that won, so that programs of the same shape (the elements of
+/// one mesh) can be built with it directly instead of searching again.
+pub(crate) fn optimise_choice(
+    inputs: &[(String, InputClass)],
+    exprs: &[Expr],
+) -> Result<(Dag, Choice), CseError> {
+    let mut best: Option<(Dag, Choice)> = None;
+    for choice in choices() {
+        let dag = build_with(inputs, exprs, choice)?;
+        if best
+            .as_ref()
+            .is_none_or(|(b, _)| dag.op_count().total() < b.op_count().total())
+        {
+            best = Some((dag, choice));
+        }
+    }
+    // There are candidates, so `best` is set; an empty DAG is the harmless fallback.
+    Ok(best.unwrap_or_else(|| {
+        let fallback = Choice {
+            strategy: Strategy::CANDIDATES[0],
+            roots: true,
+            norm: Norm::Lead,
+        };
+        (Dag::compact(Vec::new(), Vec::new(), inputs.len()), fallback)
+    }))
+}
+
+/// The DAG of one factoring choice.
+pub(crate) fn build_with(
+    inputs: &[(String, InputClass)],
+    exprs: &[Expr],
+    choice: Choice,
+) -> Result<Dag, CseError> {
+    factor::Builder::run(inputs, exprs, choice.strategy, choice.roots, choice.norm)
+}
+
+/// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms
+/// hold it first, with the rank of each class of variable breaking ties.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Strategy {
+    tiered: bool,
+    /// Rank (lower first) of: velocities and inputs, coordinates, parameters, sin/cos,
+    /// inverses, ratios.
+    order: [u32; 6],
+}
+
+impl Strategy {
+    /// The orders tried; the cheapest result wins. Ratios and sin/cos late keeps the
+    /// remaining coefficient polynomials univariate, which the root factoring shares.
+    const CANDIDATES: [Strategy; 4] = [
+        Strategy {
+            tiered: true,
+            order: [1, 2, 3, 4, 5, 6],
+        },
+        Strategy {
+            tiered: true,
+            order: [1, 3, 2, 4, 5, 6],
+        },
+        Strategy {
+            tiered: true,
+            order: [2, 3, 1, 4, 5, 6],
+        },
+        Strategy {
+            tiered: false,
+            order: [1, 2, 3, 4, 5, 6],
+        },
+    ];
+}
+
+/// Which constant a polynomial is divided by before it is built (and shared): the choice decides
+/// how many coefficients become one and cost no multiplication.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Norm {
+    /// The first coefficient in canonical order.
+    Lead,
+    /// The rational content (gcd of the coefficients), with the first one's sign.
+    Content,
+    /// The most frequent coefficient magnitude, with the first one's sign.
+    Mode,
+}
+
+impl Norm {
+    /// The divisor of `p`, or `None` to use the first coefficient.
+    fn factor(&self, p: &Poly) -> Option<Rational> {
+        let first = &p.first()?.1;
+        let signed = |c: Rational| if first.is_negative() { -&c } else { c };
+        match self {
+            Norm::Lead => None,
+            Norm::Content => {
+                let (mut num, mut den) = (0i64, 1i64);
+                for (_, c) in p {
+                    let Rational::Small(n, d) = c else {
+                        return None;
+                    };
+                    num = gcd(num, *n);
+                    den = den.checked_mul(*d / gcd(den, *d))?;
+                }
+                Rational::new(num, den).map(signed)
+            }
+            Norm::Mode => {
+                let mut counts: BTreeMap<Rational, usize> = BTreeMap::new();
+                for (_, c) in p {
+                    *counts.entry(c.abs()).or_insert(0) += 1;
+                }
+                let best = counts
+                    .iter()
+                    .max_by_key(|(_, n)| **n)
+                    .map(|(c, _)| c.clone())?;
+                Some(signed(best))
+            }
+        }
+    }
+}
+
+fn gcd(a: i64, b: i64) -> i64 {
+    if b == 0 {
+        a.abs()
+    } else {
+        gcd(b, a % b)
+    }
+}
