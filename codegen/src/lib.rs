@@ -18,7 +18,7 @@ pub use algebra::calculus::TimeCoordinate;
 pub use algebra::poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use algebra::rational::Rational;
 pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
-pub use emit::items::{kernel_items, kernel_items_split, EmitError, Kernels};
+pub use emit::items::{kernel_items, kernel_items_split, EmitError};
 pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};
 pub use lang::ast::{
     parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
@@ -29,7 +29,7 @@ pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{Model, Regions};
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
-pub use lower::kernel::{ElementKernels, Kernel, Slot};
+pub use lower::kernel::{ElementKernels, Kernel, Kernels, Slot};
 pub use mechanics::evaluate::{ExactEquations, NumericEquations};
 pub use mechanics::linearize::Linearization;
 pub use mechanics::mesh::locate;

@@ -4,10 +4,16 @@
 //!
 //! - [`body`]: the statements of one DAG, split into parts when a function would grow too large.
 //! - [`tokens`]: identifiers, index constants, literals and doc attributes.
-//! - [`items`]: every item of a model's kernel module.
+//! - [`functions`]: the kernel functions described as data, and their emitter.
+//! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
+//! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
+//! - [`items`]: every item of a model's kernel module, composed from the above.
 //! - [`workspace`]: the files `flexlink generate` writes.
 
 pub(crate) mod body;
+pub(crate) mod functions;
 pub(crate) mod items;
+pub(crate) mod mesh;
+pub(crate) mod module;
 pub(crate) mod tokens;
 pub(crate) mod workspace;

@@ -57,3 +57,12 @@ pub(crate) fn describe(d: &Declaration, kind: &str) -> String {
     s.push('.');
     s
 }
+
+/// An argument name, `_`-prefixed when the body does not read it.
+pub(crate) fn argument(used: bool, name: &str) -> Ident {
+    if used {
+        ident(name)
+    } else {
+        ident(&format!("_{name}"))
+    }
+}

@@ -5,7 +5,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
-use crate::emit::items::{items, EmitError, Kernels};
+use crate::emit::items::{items, EmitError};
+use crate::lower::dag::OpCount;
+use crate::lower::kernel::{Kernel, Kernels};
 use crate::mechanics::EquationsOfMotion;
 
 /// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;
@@ -18,6 +20,57 @@ impl Kernels {
     /// [`kernel_file`] from kernels already built, so emission can be timed apart from CSE.
     pub fn file(&self, eom: &EquationsOfMotion, source: &str) -> Result<String, EmitError> {
         file_text(eom, self, source)
+    }
+}
+
+impl Kernels {
+    /// The header line with the figures: outputs, temporaries and operations of each function.
+    pub fn figures(&self) -> String {
+        let one = |name: &str, k: &Kernel| {
+            let c: OpCount = k.dag.op_count();
+            format!(
+                "{name}: {} outputs, {} temporaries, {} adds, {} multiplies, {} divides, {} calls",
+                k.slots.len(),
+                k.dag.temporaries(),
+                c.adds,
+                c.muls,
+                c.divs,
+                c.calls
+            )
+        };
+        let mut text = format!(
+            "{}\n// {}\n// {}",
+            one("eval", &self.fused),
+            one("mass_and_rhs", &self.mass_rhs),
+            one("mass_matrix", &self.mass)
+        );
+        for (name, k) in [
+            ("eval", &self.fused),
+            ("mass_and_rhs", &self.mass_rhs),
+            ("mass_matrix", &self.mass),
+        ] {
+            if let Some(el) = &k.elements {
+                let counts: Vec<String> = el
+                    .pieces
+                    .iter()
+                    .map(|d| d.op_count().total().to_string())
+                    .collect();
+                let _ = write!(
+                    text,
+                    "\n// {name}_element0..{}: {} operations each",
+                    el.pieces.len().saturating_sub(1),
+                    counts.join(", ")
+                );
+            }
+        }
+        if let Some(el) = &self.mass.elements {
+            let _ = write!(
+                text,
+                "\n// mesh_nodes: {} operations",
+                el.nodes.op_count().total()
+            );
+        }
+        text
     }
 }
 

@@ -7,6 +7,31 @@ use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
 
+/// The four kernels of a model: fused, mass alone, mass and right-hand side, forces.
+#[derive(Clone, Debug)]
+pub struct Kernels {
+    /// M, K, r, T, V and the outputs.
+    pub fused: Kernel,
+    /// M alone.
+    pub mass: Kernel,
+    /// M and r.
+    pub mass_rhs: Kernel,
+    /// The generalized forces Q.
+    pub forces: Kernel,
+}
+
+impl Kernels {
+    /// Builds all four kernels of a model.
+    pub fn new(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
+        Ok(Kernels {
+            fused: Kernel::fused(eom)?,
+            mass: Kernel::mass(eom)?,
+            mass_rhs: Kernel::mass_rhs(eom)?,
+            forces: Kernel::forces(eom)?,
+        })
+    }
+}
+
 /// Where one output of a [`Kernel`] goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Slot {

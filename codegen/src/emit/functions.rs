@@ -1,0 +1,403 @@
+//! The kernel functions of a model described as data: each [`KernelFunction`] names its kernel,
+//! what it reads ([`Reads`]), where each output goes ([`Destination`]) and its documentation.
+//! One emitter turns a description into the function, its parts when it is split and, on a
+//! mesh, one function per element with the `match` that selects it.
+//!
+//! To emit a new kernel function, build its [`Kernel`] in [`Kernels`], add a [`Destination`]
+//! (its output parameters and where each [`Slot`] is written) and one entry to
+//! [`kernel_functions`].
+
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::quote;
+
+use crate::emit::body::{body, Body, Parts};
+use crate::emit::tokens::{argument, coordinate_const, doc, ident, input_const, output_const};
+use crate::lower::dag::{Dag, InputClass, Node};
+use crate::lower::kernel::{Kernel, Kernels, Slot};
+use crate::mechanics::EquationsOfMotion;
+
+/// The argument names of every kernel function, in order.
+const ARGUMENTS: [&str; 4] = ["p", "q", "qd", "inputs"];
+
+/// What a kernel function reads besides its outputs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Reads {
+    /// `p, q, qd, inputs`: parameters, the full state and the inputs.
+    State,
+    /// `p, q`: parameters and coordinates only.
+    Configuration,
+}
+
+impl Reads {
+    /// How many of [`ARGUMENTS`] the function takes.
+    fn count(self) -> usize {
+        match self {
+            Reads::State => 4,
+            Reads::Configuration => 2,
+        }
+    }
+
+    /// The parameter list, e.g. `p: &Params, q: &[f64; N]`; an argument whose `used` entry is
+    /// false is `_`-prefixed.
+    pub(crate) fn params(self, used: [bool; 4]) -> TokenStream {
+        let types = [
+            quote!(&Params),
+            quote!(&[f64; N]),
+            quote!(&[f64; N]),
+            quote!(&[f64; NU]),
+        ];
+        let params = (0..self.count()).map(|i| {
+            let name = argument(used[i], ARGUMENTS[i]);
+            let ty = &types[i];
+            quote!(#name: #ty)
+        });
+        quote!(#(#params),*)
+    }
+
+    /// The argument names, e.g. `p, q`, followed by `outputs`.
+    fn args(self, outputs: &[(&str, TokenStream)]) -> TokenStream {
+        let names = ARGUMENTS[..self.count()]
+            .iter()
+            .chain(outputs.iter().map(|(n, _)| n))
+            .map(|n| ident(n));
+        quote!(#(#names),*)
+    }
+
+    /// How the parts of a split function are declared and called.
+    fn parts(self, name: &str) -> Parts {
+        Parts {
+            name: name.into(),
+            params: self.params([true; 4]),
+            args: self.args(&[]),
+        }
+    }
+}
+
+/// Where the outputs of a kernel function go.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Destination {
+    /// One `out: &mut Output` holding M, K, r, T, V and the named outputs.
+    Output,
+    /// `mass: &mut [[f64; N]; N]` and `rhs: &mut [f64; N]`.
+    MassAndRhs,
+    /// `out: &mut [[f64; N]; N]`, the mass matrix.
+    Mass,
+    /// `out: &mut [f64; N]`, the generalized forces.
+    Forces,
+}
+
+impl Destination {
+    /// The output parameters, names and types.
+    fn outputs(self) -> Vec<(&'static str, TokenStream)> {
+        match self {
+            Destination::Output => vec![("out", quote!(&mut Output))],
+            Destination::MassAndRhs => vec![
+                ("mass", quote!(&mut [[f64; N]; N])),
+                ("rhs", quote!(&mut [f64; N])),
+            ],
+            Destination::Mass => vec![("out", quote!(&mut [[f64; N]; N]))],
+            Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
+        }
+    }
+
+    /// The places one output is written to: both mirror entries of a symmetric matrix, none
+    /// for a slot this function does not hold.
+    fn targets(self, slot: Slot, names: &Names) -> Vec<TokenStream> {
+        let coordinate = |i: usize| &names.coordinates[i];
+        match (self, slot) {
+            (Destination::Output, Slot::Mass(i, j)) => names.mirrored(quote!(out.mass), i, j),
+            (Destination::Output, Slot::Stiffness(i, j)) => {
+                names.mirrored(quote!(out.stiffness), i, j)
+            }
+            (Destination::Output, Slot::Rhs(i) | Slot::Force(i)) => {
+                let c = coordinate(i);
+                vec![quote!(out.rhs[#c])]
+            }
+            (Destination::Output, Slot::Kinetic) => vec![quote!(out.kinetic)],
+            (Destination::Output, Slot::Potential) => vec![quote!(out.potential)],
+            (Destination::Output, Slot::Output(k)) => {
+                let c = &names.outputs[k];
+                vec![quote!(out.outputs[#c])]
+            }
+            (Destination::MassAndRhs, Slot::Mass(i, j)) => names.mirrored(quote!(mass), i, j),
+            (Destination::MassAndRhs, Slot::Rhs(i)) => {
+                let c = coordinate(i);
+                vec![quote!(rhs[#c])]
+            }
+            (Destination::Mass, Slot::Mass(i, j)) => names.mirrored(quote!(out), i, j),
+            (Destination::Forces, Slot::Force(i)) => {
+                let c = coordinate(i);
+                vec![quote!(out[#c])]
+            }
+            _ => Vec::new(),
+        }
+    }
+}
+
+/// One emitted kernel function.
+pub(crate) struct KernelFunction<'a> {
+    /// Its name, also the prefix of its parts and element functions.
+    pub(crate) name: &'static str,
+    /// The DAGs it evaluates.
+    pub(crate) kernel: &'a Kernel,
+    /// Its arguments before the outputs.
+    pub(crate) reads: Reads,
+    /// Its outputs.
+    pub(crate) destination: Destination,
+    /// Its documentation.
+    pub(crate) doc: String,
+}
+
+/// Every kernel function of a model, in the order they are emitted.
+pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 4] {
+    [
+        KernelFunction {
+            name: "eval",
+            kernel: &kernels.fused,
+            reads: Reads::State,
+            destination: Destination::Output,
+            doc: format!(
+                "Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary \
+                 ({}).",
+                kernels.fused.dag.op_count()
+            ),
+        },
+        KernelFunction {
+            name: "mass_and_rhs",
+            kernel: &kernels.mass_rhs,
+            reads: Reads::State,
+            destination: Destination::MassAndRhs,
+            doc: format!(
+                "Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the \
+                 constant K ({}).",
+                kernels.mass_rhs.dag.op_count()
+            ),
+        },
+        KernelFunction {
+            name: "mass_matrix",
+            kernel: &kernels.mass,
+            reads: Reads::Configuration,
+            destination: Destination::Mass,
+            doc: format!(
+                "Evaluates the mass matrix M(q) alone ({}).",
+                kernels.mass.dag.op_count()
+            ),
+        },
+        KernelFunction {
+            name: "generalized_forces",
+            kernel: &kernels.forces,
+            reads: Reads::State,
+            destination: Destination::Forces,
+            doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
+                .into(),
+        },
+    ]
+}
+
+/// The index constants the kernel code writes through.
+pub(crate) struct Names {
+    /// One per coordinate, e.g. `THETA`.
+    pub(crate) coordinates: Vec<Ident>,
+    /// One per named output, e.g. `OUT_TIP`.
+    pub(crate) outputs: Vec<Ident>,
+}
+
+impl Names {
+    /// The constants of a model.
+    pub(crate) fn of(eom: &EquationsOfMotion) -> Names {
+        Names {
+            coordinates: eom
+                .coordinate_names()
+                .iter()
+                .map(|c| coordinate_const(c))
+                .collect(),
+            outputs: eom
+                .outputs
+                .iter()
+                .map(|(d, _)| output_const(&d.name.name))
+                .collect(),
+        }
+    }
+
+    /// `target[i][j]`, and `target[j][i]` off the diagonal.
+    fn mirrored(&self, target: TokenStream, i: usize, j: usize) -> Vec<TokenStream> {
+        let (a, b) = (&self.coordinates[i], &self.coordinates[j]);
+        if i == j {
+            vec![quote!(#target[#a][#b])]
+        } else {
+            vec![quote!(#target[#a][#b]), quote!(#target[#b][#a])]
+        }
+    }
+}
+
+/// A function's item and the private items it calls.
+pub(crate) struct Emitted {
+    /// The `pub fn`.
+    pub(crate) item: TokenStream,
+    /// Its parts and element functions.
+    pub(crate) helpers: Vec<TokenStream>,
+    /// Whether it calls `sin`.
+    pub(crate) uses_sin: bool,
+    /// Whether it calls `cos`.
+    pub(crate) uses_cos: bool,
+}
+
+/// The allow list of every emitted kernel function.
+pub(crate) fn lints() -> TokenStream {
+    quote!(
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::too_many_lines
+        )]
+    )
+}
+
+/// Emits one kernel function; `select` is the expression of the element index on a mesh.
+pub(crate) fn emit_function(
+    f: &KernelFunction<'_>,
+    names: &Names,
+    limit: usize,
+    select: Option<&TokenStream>,
+) -> Emitted {
+    let mut base = function_body(f.kernel, limit, f.reads.parts(f.name), |slot| {
+        f.destination.targets(slot, names)
+    });
+    if let (Some(el), Some(select)) = (&f.kernel.elements, select) {
+        let outputs = f.destination.outputs();
+        let mut arms = Vec::new();
+        for (e, piece) in el.pieces.iter().enumerate() {
+            let name = format!("{}_element{e}", f.name);
+            let (item, b) = element_function(f, piece, limit, &name, &outputs, names, e);
+            base.uses_sin |= b.uses_sin;
+            base.uses_cos |= b.uses_cos;
+            base.helpers.extend(b.helpers);
+            base.helpers.push(item);
+            let call = ident(&name);
+            let args = f.reads.args(&outputs);
+            if e + 1 == el.pieces.len() {
+                arms.push(quote!(_ => #call(#args),));
+            } else {
+                let e = Literal::usize_unsuffixed(e);
+                arms.push(quote!(#e => #call(#args),));
+            }
+        }
+        base.statements.push(quote!(match #select { #(#arms)* }));
+        base.reads = [true; 4];
+    }
+    let doc = doc(&f.doc);
+    let lints = lints();
+    let name = ident(f.name);
+    let params = f.reads.params(base.reads);
+    let outputs = f.destination.outputs().into_iter().map(|(n, ty)| {
+        let n = ident(n);
+        quote!(#n: #ty)
+    });
+    let stmts = &base.statements;
+    Emitted {
+        item: quote! {
+            #doc
+            #lints
+            pub fn #name(#params, #(#outputs),*) {
+                #(#stmts)*
+            }
+        },
+        helpers: base.helpers,
+        uses_sin: base.uses_sin,
+        uses_cos: base.uses_cos,
+    }
+}
+
+/// How the kernel code refers to one input of a DAG.
+pub(crate) fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
+    kernel
+        .inputs
+        .iter()
+        .map(|(name, class)| match class {
+            InputClass::Parameter => {
+                let f = ident(name);
+                quote!(p.#f)
+            }
+            InputClass::Coordinate => {
+                let c = coordinate_const(name);
+                quote!(q[#c])
+            }
+            InputClass::Velocity => {
+                let c = coordinate_const(name.strip_suffix("_dot").unwrap_or(name));
+                quote!(qd[#c])
+            }
+            InputClass::Input => {
+                let c = input_const(name);
+                quote!(inputs[#c])
+            }
+        })
+        .collect()
+}
+
+/// The statements of `dag` over the kernel's inputs.
+pub(crate) fn dag_body(kernel: &Kernel, dag: &Dag, limit: usize, parts: &Parts) -> Body {
+    let refs = input_refs(kernel);
+    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
+    body(dag, &refs, &classes, limit, parts)
+}
+
+/// The shared program of a kernel with every output assigned to its targets.
+fn function_body(
+    kernel: &Kernel,
+    limit: usize,
+    parts: Parts,
+    targets: impl Fn(Slot) -> Vec<TokenStream>,
+) -> Body {
+    let mut b = dag_body(kernel, &kernel.dag, limit, &parts);
+    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
+        let value = b.operands[node].clone();
+        for target in targets(*slot) {
+            b.statements.push(quote!(#target = #value;));
+        }
+    }
+    b
+}
+
+/// One element's function: its own shared temporaries, then its terms added to the outputs.
+fn element_function(
+    f: &KernelFunction<'_>,
+    piece: &Dag,
+    limit: usize,
+    name: &str,
+    outputs: &[(&str, TokenStream)],
+    names: &Names,
+    element: usize,
+) -> (TokenStream, Body) {
+    let mut b = dag_body(f.kernel, piece, limit, &f.reads.parts(name));
+    let mut writes = false;
+    for (slot, &node) in f.kernel.slots.iter().zip(piece.outputs()) {
+        if matches!(piece.nodes()[node], Node::Const(c) if c == 0.0) {
+            continue;
+        }
+        let value = b.operands[node].clone();
+        for target in f.destination.targets(*slot, names) {
+            writes = true;
+            b.statements.push(quote!(#target += #value;));
+        }
+    }
+    let params = f.reads.params(b.reads);
+    // An element that adds nothing leaves its outputs untouched.
+    let outputs = outputs.iter().map(|(n, ty)| {
+        let n = argument(writes, n);
+        quote!(#n: #ty)
+    });
+    let call = ident(name);
+    let doc = doc(&format!(
+        "The terms of element {element} alone, added to the shared ones ({}).",
+        piece.op_count()
+    ));
+    let stmts = &b.statements;
+    let item = quote! {
+        #doc
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+        fn #call(#params, #(#outputs),*) {
+            #(#stmts)*
+        }
+    };
+    (item, b)
+}
