@@ -1,0 +1,155 @@
+//! The built-in functions of the model language. To add one: a match arm in
+//! [`Context::call`] with its arity message, the name in [`FUNCTIONS`], and a method (or a pure
+//! function in [`super::value`]) that computes it; then document it in
+//! `docs/model-language.md` and add a `model/fail/` case for its misuse.
+
+use crate::lang::ast::{Ast, Span};
+use crate::lang::text::trig;
+
+use super::mesh::{at_piecewise, integrate_mesh};
+use super::value::{algebra, dot, Value};
+use super::Context;
+
+/// The names of the built-in functions, for the message on an unknown one.
+const FUNCTIONS: &str = "sin, cos, rot, dot, dt, d, at, integral";
+
+impl Context {
+    pub(super) fn call(&mut self, name: &str, args: &[Ast], span: Span) -> Option<Value> {
+        let arity = |cx: &mut Context, expected: &str| {
+            cx.error(
+                span,
+                format!(
+                    "`{name}` takes {expected}, found {} argument(s)",
+                    args.len()
+                ),
+            );
+            None
+        };
+        match (name, args) {
+            ("sin" | "cos", [a]) => {
+                let inner = self.scalar(a)?;
+                self.report(algebra(span, trig(name, &inner).map(Value::Scalar)))
+            }
+            ("rot", [a]) => self.rotation(a),
+            ("dot", [a, b]) => {
+                let (x, y) = (self.eval(a)?, self.eval(b)?);
+                self.report(dot(x, y, span))
+            }
+            ("dt", [a]) => {
+                let v = self.eval(a)?;
+                let coords = self.coordinates.clone();
+                self.report(v.map_at(span, &mut |e| Ok(e.time_derivative(&coords))))
+            }
+            ("d", [a, var]) | ("d", [a, var, _]) => self.derivative(a, var, args.get(2), span),
+            ("d", _) => arity(self, "an expression, a symbol and an optional order"),
+            ("at", [a, var, value]) => self.at(a, var, value, span),
+            ("integral", [a]) => self.integral_over_space(a, span),
+            ("integral", [a, var, lo, hi]) => {
+                let v = self.eval(a)?;
+                let var = self.symbol_arg(var, "integral")?;
+                let (lo, hi) = (self.scalar(lo)?, self.scalar(hi)?);
+                if matches!(&v, Value::Piecewise(p) if p.var == var) {
+                    self.error(span, format!("integrate a field on the mesh of `{var}` with `integral(f)` over the whole mesh"));
+                    return None;
+                }
+                self.report(v.map_at(span, &mut |e| e.integrate(&var, &lo, &hi)))
+            }
+            ("integral", _) => arity(self, "1 argument (over the `space` range) or 4: f, x, a, b"),
+            ("sin" | "cos" | "rot" | "dt", _) => arity(self, "1 argument"),
+            ("dot", _) => arity(self, "2 arguments"),
+            ("at", _) => arity(self, "3 arguments: an expression, a symbol and its value"),
+            _ => {
+                self.error(
+                    span,
+                    format!("unknown function `{name}`; known: {FUNCTIONS}"),
+                );
+                None
+            }
+        }
+    }
+
+    /// `rot(a)`, the 2-D rotation matrix `[[cos a, -sin a], [sin a, cos a]]`.
+    fn rotation(&mut self, a: &Ast) -> Option<Value> {
+        let inner = self.scalar(a)?;
+        let (c, s) = (trig("cos", &inner), trig("sin", &inner));
+        match (c, s) {
+            (Ok(c), Ok(s)) => Some(Value::Matrix(vec![vec![c.clone(), -&s], vec![s, c]])),
+            (Err(e), _) | (_, Err(e)) => {
+                self.error(a.span, e.to_string());
+                None
+            }
+        }
+    }
+
+    /// `d(a, var)` and `d(a, var, order)`, the partial derivative.
+    fn derivative(&mut self, a: &Ast, var: &Ast, order: Option<&Ast>, span: Span) -> Option<Value> {
+        let v = self.eval(a)?;
+        let var = self.symbol_arg(var, "d")?;
+        let order = match order {
+            Some(ast) => {
+                let n = self.scalar(ast)?;
+                match n
+                    .as_constant()
+                    .and_then(|q| q.to_i64())
+                    .filter(|k| (0..=16).contains(k))
+                {
+                    Some(k) => k,
+                    None => {
+                        self.error(
+                            ast.span,
+                            format!("derivative order `{n}` must be an integer from 0 to 16"),
+                        );
+                        return None;
+                    }
+                }
+            }
+            None => 1,
+        };
+        self.report(v.map_at(span, &mut |e| {
+            Ok((0..order).fold(e.clone(), |acc, _| acc.diff(&var)))
+        }))
+    }
+
+    /// `at(a, var, value)`: `a` with `var` replaced by `value`, per element on a mesh.
+    fn at(&mut self, a: &Ast, var: &Ast, value: &Ast, span: Span) -> Option<Value> {
+        let v = self.eval(a)?;
+        let var = self.symbol_arg(var, "at")?;
+        let value_span = value.span;
+        let value = self.scalar(value)?;
+        let result = match v {
+            Value::Piecewise(p) if p.var == var => {
+                at_piecewise(*p, &value, &self.coordinates, value_span)
+            }
+            v => v.map_at(span, &mut |e| e.subs(&var, &value)),
+        };
+        self.report(result)
+    }
+
+    /// `integral(a)` over the `space` range, element by element on a mesh.
+    fn integral_over_space(&mut self, a: &Ast, span: Span) -> Option<Value> {
+        let Some((x, lo, hi)) = self.space.clone() else {
+            self.error(span, "`integral(f)` needs a `space NAME in A..B;` declaration (or write `integral(f, x, a, b)`)");
+            return None;
+        };
+        let result = match self.eval(a)? {
+            Value::Piecewise(p) if p.var == x => integrate_mesh(&p, &x, &lo, &hi, span),
+            v => v.map_at(span, &mut |e| e.integrate(&x, &lo, &hi)),
+        };
+        self.report(result)
+    }
+
+    /// A function argument that must be a plain symbol, such as the variable of `d`.
+    fn symbol_arg(&mut self, arg: &Ast, function: &str) -> Option<String> {
+        let value = self.scalar(arg)?;
+        match value.as_symbol() {
+            Some(n) => Some(n.to_string()),
+            None => {
+                self.error(
+                    arg.span,
+                    format!("`{function}` needs a symbol here, found `{value}`"),
+                );
+                None
+            }
+        }
+    }
+}

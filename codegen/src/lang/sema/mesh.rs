@@ -1,0 +1,275 @@
+//! Meshes: `space x in a..b elements N`, Hermite beam fields on it, evaluation of a field at a
+//! coordinate (which makes a term per element) or at a node, integrals element by element and
+//! the per-element energy terms of the model.
+
+use crate::algebra::calculus::TimeCoordinate;
+use crate::algebra::poly::Expr;
+use crate::algebra::rational::Rational;
+use crate::lang::ast::{Ast, Span};
+use crate::lang::parse::{Declaration, Named};
+
+use super::value::{fail, plain_add, Checked, Piecewise, Value};
+use super::{Context, Model, Regions, SymbolKind};
+
+impl Context {
+    /// `space x in lower..upper [elements N]`: the space variable and, with `N`, its mesh
+    /// nodes; `elements` locates the `elements N` text.
+    pub(super) fn declare_space(
+        &mut self,
+        n: &Named,
+        lower: &Ast,
+        upper: &Ast,
+        elements: Option<Span>,
+    ) {
+        if self.space.is_some() {
+            self.error(n.span, "a model has one `space` variable");
+            return;
+        }
+        self.declare(n, SymbolKind::Space);
+        let bounds = (self.scalar(lower), self.scalar(upper));
+        if let (Some(a), Some(b)) = bounds {
+            if let (Some(count), Some(span)) = (self.elements, elements) {
+                let step = (&b - &a).scale(&Rational::new(1, count).unwrap_or(Rational::ONE));
+                if step.reciprocal().is_err() {
+                    self.error(span, format!("the element length `{step}` must be a monomial such as `l/8` (it divides the local coordinate)"));
+                }
+                let nodes = (0..=count)
+                    .map(|k| &a + &step.scale(&Rational::integer(k)))
+                    .collect();
+                self.mesh = Some(nodes);
+            }
+            self.space = Some((n.name.clone(), a, b));
+        }
+    }
+
+    /// The coordinates of `field w = hermite(x, q)`: deflection `q(2k-1)` and slope `q(2k)` of
+    /// each free node `k`.
+    pub(super) fn declare_field(&mut self, w: &Named, prefix: &Named, model: &mut Model) {
+        let Some(n) = self.elements else {
+            self.error(
+                w.span,
+                format!(
+                    "field `{}` needs a mesh: `space x in a..b elements N;`",
+                    w.name
+                ),
+            );
+            return;
+        };
+        for k in 1..=2 * n {
+            let name = format!("{}{k}", prefix.name);
+            let what = if k % 2 == 1 { "deflection" } else { "slope" };
+            let doc = format!("{what} of node {} of `{}`", (k + 1) / 2, w.name);
+            let decl = Declaration {
+                name: Named {
+                    name: name.clone(),
+                    span: prefix.span,
+                },
+                unit: Some(if k % 2 == 1 { "m" } else { "rad" }.to_string()),
+                doc: Some(doc),
+            };
+            self.declare_coordinate(&name, prefix.span);
+            model.coordinates.push(decl);
+        }
+        self.later_lets
+            .entry(w.name.clone())
+            .or_insert(w.span.start);
+    }
+
+    /// `hermite(x, q)`: on element `e` with nodes `x_e`, `x_e + h` and `s = (x - x_e)/h`,
+    /// `w = H1 w_e + h H2 s_e + H3 w_e+1 + h H4 s_e+1` with the cubic Hermite polynomials
+    /// `H1 = 1 - 3s^2 + 2s^3`, `H2 = s - 2s^2 + s^3`, `H3 = 3s^2 - 2s^3`, `H4 = s^3 - s^2`; node 0
+    /// is clamped (`w_0 = s_0 = 0`) and node `k` carries `q(2k-1)`, `q(2k)`.
+    pub(super) fn hermite_field(&mut self, w: &Named, x: &Named, prefix: &Named) -> Option<Value> {
+        let Some((space, _, _)) = self.space.clone() else {
+            self.error(
+                x.span,
+                format!(
+                    "field `{}` needs `space {} in a..b elements N;`",
+                    w.name, x.name
+                ),
+            );
+            return None;
+        };
+        if space != x.name {
+            self.error(
+                x.span,
+                format!("unknown space variable `{}`; declared: `{space}`", x.name),
+            );
+            return None;
+        }
+        let nodes = self.mesh.clone()?;
+        let xs = Expr::symbol(&space);
+        let node = |k: usize| -> (Expr, Expr) {
+            if k == 0 {
+                (Expr::zero(), Expr::zero())
+            } else {
+                (
+                    Expr::symbol(&format!("{}{}", prefix.name, 2 * k - 1)),
+                    Expr::symbol(&format!("{}{}", prefix.name, 2 * k)),
+                )
+            }
+        };
+        let mut pieces = Vec::new();
+        for e in 0..nodes.len() - 1 {
+            let h = &nodes[e + 1] - &nodes[e];
+            let local = match (&xs - &nodes[e]).div(&h) {
+                Ok(s) => s,
+                Err(err) => {
+                    self.error(w.span, err.to_string());
+                    return None;
+                }
+            };
+            let p = |k: i32| local.pow(k).unwrap_or_default();
+            let (s2, s3) = (p(2), p(3));
+            let h1 = &(&Expr::int(1) - &s2.scale(&3.into())) + &s3.scale(&2.into());
+            let h2 = &(&local - &s2.scale(&2.into())) + &s3;
+            let h3 = &s2.scale(&3.into()) - &s3.scale(&2.into());
+            let h4 = &s3 - &s2;
+            let (w0, t0) = node(e);
+            let (w1, t1) = node(e + 1);
+            let value =
+                &(&(&h1 * &w0) + &(&(&h * &h2) * &t0)) + &(&(&h3 * &w1) + &(&(&h * &h4) * &t1));
+            pieces.push(Value::Scalar(value));
+        }
+        Some(Value::Piecewise(Box::new(Piecewise {
+            var: space,
+            breaks: nodes,
+            base: Value::Scalar(Expr::zero()),
+            pieces,
+        })))
+    }
+
+    /// The energy as a plain part and, when it holds a particle on a mesh, per-element parts
+    /// selected by a coordinate.
+    #[allow(clippy::type_complexity)]
+    pub(super) fn energy(
+        &mut self,
+        e: &Ast,
+        which: &str,
+    ) -> Option<(Expr, Option<(usize, Vec<Expr>, Vec<Expr>)>)> {
+        let (base, pieces) = match self.eval(e)? {
+            Value::Scalar(v) => (v, None),
+            Value::Piecewise(p) => {
+                let Value::Scalar(base) = p.base else {
+                    self.error(e.span, format!("the {which} energy must be a scalar"));
+                    return None;
+                };
+                let coordinate = self.coordinates.iter().position(|c| *c.position == *p.var);
+                let Some(coordinate) = coordinate else {
+                    self.error(e.span, format!("the {which} energy still depends on the element of `{}`: integrate it over the beam with `integral(...)`", p.var));
+                    return None;
+                };
+                let mut pieces = Vec::new();
+                for piece in p.pieces {
+                    match piece {
+                        Value::Scalar(v) => pieces.push(v),
+                        _ => {
+                            self.error(e.span, format!("the {which} energy must be a scalar"));
+                            return None;
+                        }
+                    }
+                }
+                (base, Some((coordinate, p.breaks, pieces)))
+            }
+            other => {
+                self.error(e.span, format!("expected a scalar, found {}", other.kind()));
+                return None;
+            }
+        };
+        let all: Vec<&Expr> = std::iter::once(&base)
+            .chain(pieces.iter().flat_map(|(_, _, p)| p.iter()))
+            .collect();
+        for value in all {
+            if !self.check_energy(value, e.span, which) {
+                return None;
+            }
+        }
+        Some((base, pieces))
+    }
+
+    pub(super) fn add_regions(
+        &mut self,
+        model: &mut Model,
+        span: Span,
+        coordinate: usize,
+        breaks: Vec<Expr>,
+        pieces: Vec<Expr>,
+        kinetic: bool,
+    ) {
+        let n = pieces.len();
+        let regions = model.regions.get_or_insert_with(|| Regions {
+            coordinate,
+            breaks: breaks.clone(),
+            kinetic: vec![Expr::zero(); n],
+            potential: vec![Expr::zero(); n],
+        });
+        if regions.coordinate != coordinate || regions.breaks != breaks {
+            self.error(span, "all per-element energy terms must be selected by the same coordinate on the same mesh");
+            return;
+        }
+        let target = if kinetic {
+            &mut regions.kinetic
+        } else {
+            &mut regions.potential
+        };
+        for (t, p) in target.iter_mut().zip(&pieces) {
+            *t += p;
+        }
+    }
+}
+
+/// `at(field, x, value)`: at a coordinate the result is piecewise in that coordinate (the
+/// element holding it is chosen at run time); at a mesh node it is that node's element.
+pub(super) fn at_piecewise(
+    p: Piecewise,
+    value: &Expr,
+    coordinates: &[TimeCoordinate],
+    span: Span,
+) -> Checked<Value> {
+    let subs = |v: &Value| v.map_at(span, &mut |e| e.subs(&p.var, value));
+    if let Some(name) = value.as_symbol() {
+        if coordinates.iter().any(|c| *c.position == **name) {
+            let base = subs(&p.base)?;
+            let pieces = p.pieces.iter().map(subs).collect::<Checked<Vec<_>>>()?;
+            return Ok(Value::Piecewise(Box::new(Piecewise {
+                var: name.to_string(),
+                breaks: p.breaks,
+                base,
+                pieces,
+            })));
+        }
+    }
+    if let Some(k) = p.breaks.iter().position(|b| b == value) {
+        let element = k.saturating_sub(1).min(p.pieces.len() - 1);
+        let base = subs(&p.base)?;
+        let piece = subs(&p.pieces[element])?;
+        return plain_add(base, piece, span);
+    }
+    let nodes: Vec<String> = p.breaks.iter().map(|b| format!("`{b}`")).collect();
+    fail(
+        span,
+        format!(
+            "cannot tell which element holds `{} = {value}`: use a coordinate or a mesh node ({})",
+            p.var,
+            nodes.join(", ")
+        ),
+    )
+}
+
+/// The integral over `lo..hi` of a field on the mesh of `x`: the shared part over the whole
+/// range, each element's part over its own nodes.
+pub(super) fn integrate_mesh(
+    p: &Piecewise,
+    x: &str,
+    lo: &Expr,
+    hi: &Expr,
+    span: Span,
+) -> Checked<Value> {
+    let mut total = p.base.map_at(span, &mut |e| e.integrate(x, lo, hi))?;
+    for (e, piece) in p.pieces.iter().enumerate() {
+        let (a, b) = (&p.breaks[e], &p.breaks[e + 1]);
+        let part = piece.map_at(span, &mut |f| f.integrate(x, a, b))?;
+        total = plain_add(total, part, span)?;
+    }
+    Ok(total)
+}

@@ -1,0 +1,226 @@
+//! Meaning of a parsed model: names resolved, local definitions evaluated, energies integrated,
+//! every problem reported with its location.
+//!
+//! - this module: the [`Model`] it produces and the [`Context`] that evaluates expressions,
+//!   resolving names;
+//! - [`declare`]: the passes over a file's items (declarations first, so an expression may use
+//!   a symbol declared anywhere) and the checks on energies, forces and outputs;
+//! - [`value`]: values (scalars, vectors, matrices, piecewise on a mesh) and their algebra as
+//!   pure functions;
+//! - [`call`]: the built-in functions (`sin`, `rot`, `dot`, `dt`, `d`, `at`, `integral`);
+//! - [`mesh`]: `space ... elements N`, Hermite fields and per-element energy terms.
+
+mod call;
+mod declare;
+mod mesh;
+mod value;
+
+use std::collections::BTreeMap;
+
+use crate::algebra::calculus::TimeCoordinate;
+use crate::algebra::poly::Expr;
+use crate::lang::ast::{Ast, AstKind, Pos, Span};
+use crate::lang::diagnostic::{Diagnostic, Diagnostics};
+use crate::lang::parse::{Declaration, ModelFile};
+
+use value::{Checked, Value};
+
+/// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// The name after `model`.
+    pub name: String,
+    /// The file's `//!` documentation.
+    pub doc: Option<String>,
+    /// Parameters in declaration order.
+    pub parameters: Vec<Declaration>,
+    /// Generalized coordinates in declaration order.
+    pub coordinates: Vec<Declaration>,
+    /// Inputs, each with the index of the coordinate its generalized force acts on.
+    pub inputs: Vec<(Declaration, usize)>,
+    /// Kinetic energy T(q, q').
+    pub kinetic: Expr,
+    /// Potential energy V(q).
+    pub potential: Expr,
+    /// Generalized force on each coordinate (inputs and `force` items).
+    pub forces: Vec<Expr>,
+    /// Named outputs.
+    pub outputs: Vec<(Declaration, Expr)>,
+    /// Coordinates and the highest total degree in them kept in the equations.
+    pub truncation: Option<(Vec<String>, i32)>,
+    /// Energy terms that hold only while a coordinate lies in one element of the mesh (a
+    /// particle at `x = u` on a multi-element beam), added to `kinetic` and `potential`.
+    pub regions: Option<Regions>,
+}
+
+/// Energies that depend on which mesh element holds a coordinate.
+///
+/// While `breaks[e] <= q[coordinate] <= breaks[e + 1]`, the model's energies are
+/// `kinetic + pieces_kinetic[e]` and `potential + pieces_potential[e]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Regions {
+    /// Index of the coordinate that selects the element (e.g. the particle position `u`).
+    pub coordinate: usize,
+    /// The mesh nodes, `N + 1` of them, increasing.
+    pub breaks: Vec<Expr>,
+    /// Kinetic energy added in each element.
+    pub kinetic: Vec<Expr>,
+    /// Potential energy added in each element.
+    pub potential: Vec<Expr>,
+}
+
+impl Model {
+    /// The time coordinates with their `_dot` and `_ddot` symbols.
+    pub fn time_coordinates(&self) -> Vec<TimeCoordinate> {
+        self.coordinates
+            .iter()
+            .map(|c| TimeCoordinate::named(&c.name.name))
+            .collect()
+    }
+
+    /// Parses and checks a model's text.
+    pub fn from_source(text: &str) -> Result<Model, Diagnostics> {
+        let file = ModelFile::parse(text)?;
+        Model::from_file(&file)
+    }
+
+    /// Checks a parsed file, collecting every error.
+    pub fn from_file(file: &ModelFile) -> Result<Model, Diagnostics> {
+        let mut cx = Context::default();
+        let model = cx.build(file);
+        if cx.errors.is_empty() {
+            Ok(model)
+        } else {
+            Err(Diagnostics { items: cx.errors })
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum SymbolKind {
+    Parameter,
+    Coordinate,
+    Velocity,
+    Input,
+    Space,
+}
+
+/// The state of one analysis: what is declared and defined so far, and every error found.
+#[derive(Default)]
+struct Context {
+    errors: Vec<Diagnostic>,
+    symbols: BTreeMap<String, (SymbolKind, Span)>,
+    lets: BTreeMap<String, Option<Value>>,
+    later_lets: BTreeMap<String, Pos>,
+    coordinates: Vec<TimeCoordinate>,
+    space: Option<(String, Expr, Expr)>,
+    /// Mesh nodes of the space variable, when it has `elements N`.
+    mesh: Option<Vec<Expr>>,
+    /// Elements declared on the space item (known in the first pass).
+    elements: Option<i64>,
+}
+
+impl Context {
+    fn error(&mut self, span: Span, message: impl Into<String>) {
+        self.errors.push(Diagnostic::new(span, message));
+    }
+
+    /// The value, or `None` with its diagnostic recorded.
+    fn report<T>(&mut self, r: Checked<T>) -> Option<T> {
+        r.map_err(|d| self.errors.push(d)).ok()
+    }
+
+    fn scalar(&mut self, ast: &Ast) -> Option<Expr> {
+        match self.eval(ast)? {
+            Value::Scalar(e) => Some(e),
+            other => {
+                self.error(
+                    ast.span,
+                    format!("expected a scalar, found {}", other.kind()),
+                );
+                None
+            }
+        }
+    }
+
+    fn eval(&mut self, ast: &Ast) -> Option<Value> {
+        match &ast.kind {
+            AstKind::Number(q) => Some(Value::Scalar(Expr::constant(q.clone()))),
+            AstKind::Name(n) => self.name(n, ast.span),
+            AstKind::Neg(a) => {
+                let v = self.eval(a)?;
+                self.report(value::negate(&v, ast.span))
+            }
+            AstKind::Binary(op, a, b) => {
+                let (lhs, rhs) = (self.eval(a), self.eval(b));
+                let (lhs, rhs) = (lhs?, rhs?);
+                self.report(value::binary(*op, lhs, rhs, ast.span, b.span))
+            }
+            AstKind::Vector(items) => {
+                let values: Vec<Option<Value>> = items.iter().map(|i| self.eval(i)).collect();
+                let values = values.into_iter().collect::<Option<Vec<_>>>()?;
+                self.report(value::vector(values, ast.span))
+            }
+            AstKind::Index(v, i) => {
+                let vector = self.eval(v)?;
+                let index = self.scalar(i)?;
+                self.report(value::index(vector, &index, v.span, i.span))
+            }
+            AstKind::Call(name, args) => self.call(name, args, ast.span),
+        }
+    }
+
+    fn name(&mut self, n: &str, span: Span) -> Option<Value> {
+        if self.symbols.contains_key(n) {
+            return Some(Value::Scalar(Expr::symbol(n)));
+        }
+        match self.lets.get(n) {
+            Some(Some(v)) => return Some(v.clone()),
+            Some(None) => return None, // its definition already failed and was reported
+            None => {}
+        }
+        if let Some(pos) = self.later_lets.get(n) {
+            let line = pos.line;
+            self.error(
+                span,
+                format!("`{n}` is used before its definition on line {line}"),
+            );
+            return None;
+        }
+        let known: Vec<&str> = self
+            .symbols
+            .keys()
+            .chain(self.lets.keys())
+            .map(|s| s.as_str())
+            .collect();
+        let close: Vec<String> = known
+            .iter()
+            .filter(|k| edit_distance(k, n) <= 2)
+            .map(|k| format!("`{k}`"))
+            .collect();
+        let hint = if close.is_empty() {
+            let all: Vec<String> = known.iter().map(|k| format!("`{k}`")).collect();
+            format!("defined: {}", all.join(", "))
+        } else {
+            format!("did you mean {}?", close.join(" or "))
+        };
+        self.error(span, format!("unknown name `{n}`; {hint}"));
+        None
+    }
+}
+
+/// Levenshtein distance, for "did you mean" hints.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut previous = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let substitution = previous + usize::from(ca != *cb);
+            previous = row[j + 1];
+            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
+        }
+    }
+    row[b.len()]
+}
