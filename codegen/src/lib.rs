@@ -20,11 +20,12 @@ pub use algebra::rational::Rational;
 pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
 pub use emit::items::{kernel_items, kernel_items_split, EmitError};
 pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};
-pub use lang::ast::{
-    parse_expr, Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span,
-};
+pub use lang::ast::{Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span};
 pub use lang::diagnostic::{Diagnostic, Diagnostics};
 pub use lang::latex::latex_symbol;
+pub use lang::numeric::{
+    numeric_function, numeric_function_names, NumericFunction, NUMERIC_FUNCTIONS,
+};
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{Model, Regions};
 pub use lang::text::ExprError;

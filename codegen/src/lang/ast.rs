@@ -7,10 +7,11 @@
 use std::fmt;
 
 use proc_macro2::Span as TokenSpan;
-use syn::parse::{Parse, ParseStream};
+use syn::parse::{ParseStream, Parser};
 use syn::{Ident, Lit, Token};
 
 use crate::algebra::rational::Rational;
+use crate::lang::numeric::numeric_function;
 
 /// A 1-based line and column in the text an expression came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
@@ -32,7 +33,7 @@ pub struct Span {
 
 impl Span {
     /// The location of a token.
-    pub fn of(span: TokenSpan) -> Span {
+    pub(crate) fn of(span: TokenSpan) -> Span {
         let (start, end) = (span.start(), span.end());
         Span {
             start: Pos {
@@ -140,7 +141,7 @@ pub struct ParseError {
 
 impl ParseError {
     /// Converts syn's error, keeping its location.
-    pub fn from_syn(err: &syn::Error) -> ParseError {
+    pub(crate) fn from_syn(err: &syn::Error) -> ParseError {
         ParseError {
             pos: Span::of(err.span()).start,
             message: err.to_string(),
@@ -180,7 +181,9 @@ pub enum EvalError {
 impl Ast {
     /// Parses an expression from text, reporting the position of the first error.
     pub fn parse_str(text: &str) -> Result<Ast, ParseError> {
-        syn::parse_str::<Ast>(text).map_err(|e| ParseError::from_syn(&e))
+        parse_whole
+            .parse_str(text)
+            .map_err(|e| ParseError::from_syn(&e))
     }
 
     /// The names this expression mentions (excluding function names), in first-use order.
@@ -251,32 +254,18 @@ impl Ast {
     }
 }
 
+/// A numeric function of the language applied to its arguments; `None` for an unknown name or
+/// the wrong arity.
 fn call_f64(name: &str, args: &[f64]) -> Option<f64> {
-    Some(match (name, args) {
-        ("sin", [x]) => x.sin(),
-        ("cos", [x]) => x.cos(),
-        ("tan", [x]) => x.tan(),
-        ("sqrt", [x]) => x.sqrt(),
-        ("exp", [x]) => x.exp(),
-        ("ln", [x]) => x.ln(),
-        ("abs", [x]) => x.abs(),
-        ("sign", [x]) => {
-            if *x == 0.0 {
-                0.0
-            } else {
-                x.signum()
-            }
-        }
-        ("min", [a, b]) => a.min(*b),
-        ("max", [a, b]) => a.max(*b),
-        _ => return None,
-    })
+    numeric_function(name, args.len())?.apply(args)
 }
 
 impl Condition {
     /// Parses `lhs op rhs` with op one of `< <= > >=`.
     pub fn parse_str(text: &str) -> Result<Condition, ParseError> {
-        syn::parse_str::<Condition>(text).map_err(|e| ParseError::from_syn(&e))
+        parse_condition
+            .parse_str(text)
+            .map_err(|e| ParseError::from_syn(&e))
     }
 
     /// Whether the condition holds.
@@ -291,48 +280,43 @@ impl Condition {
     }
 }
 
-impl Parse for Condition {
-    fn parse(input: ParseStream) -> syn::Result<Self> {
-        let lhs = parse_sum(input)?;
-        let op = if input.peek(Token![<=]) {
-            input.parse::<Token![<=]>()?;
-            CmpOp::Le
-        } else if input.peek(Token![>=]) {
-            input.parse::<Token![>=]>()?;
-            CmpOp::Ge
-        } else if input.peek(Token![<]) {
-            input.parse::<Token![<]>()?;
-            CmpOp::Lt
-        } else if input.peek(Token![>]) {
-            input.parse::<Token![>]>()?;
-            CmpOp::Gt
-        } else {
-            return Err(input.error("expected a comparison `<`, `<=`, `>` or `>=`"));
-        };
-        let rhs = parse_sum(input)?;
-        if !input.is_empty() {
-            return Err(input.error("unexpected text after the condition"));
-        }
-        Ok(Condition { lhs, op, rhs })
+/// `lhs op rhs`, the whole input.
+fn parse_condition(input: ParseStream) -> syn::Result<Condition> {
+    let lhs = parse_sum(input)?;
+    let op = if input.peek(Token![<=]) {
+        input.parse::<Token![<=]>()?;
+        CmpOp::Le
+    } else if input.peek(Token![>=]) {
+        input.parse::<Token![>=]>()?;
+        CmpOp::Ge
+    } else if input.peek(Token![<]) {
+        input.parse::<Token![<]>()?;
+        CmpOp::Lt
+    } else if input.peek(Token![>]) {
+        input.parse::<Token![>]>()?;
+        CmpOp::Gt
+    } else {
+        return Err(input.error("expected a comparison `<`, `<=`, `>` or `>=`"));
+    };
+    let rhs = parse_sum(input)?;
+    if !input.is_empty() {
+        return Err(input.error("unexpected text after the condition"));
     }
+    Ok(Condition { lhs, op, rhs })
 }
 
-impl Parse for Ast {
-    /// A whole expression: the input must be used up.
-    fn parse(input: ParseStream) -> syn::Result<Self> {
-        let ast = parse_sum(input)?;
-        if !input.is_empty() {
-            return Err(
-                input.error("expected an operator `+ - * / ^` or the end of the expression")
-            );
-        }
-        Ok(ast)
+/// A whole expression: the input must be used up.
+fn parse_whole(input: ParseStream) -> syn::Result<Ast> {
+    let ast = parse_sum(input)?;
+    if !input.is_empty() {
+        return Err(input.error("expected an operator `+ - * / ^` or the end of the expression"));
     }
+    Ok(ast)
 }
 
 /// Parses one expression from a stream, stopping at any token that cannot continue it
 /// (a `;`, a `,`, a closing bracket), for use inside larger grammars.
-pub fn parse_expr(input: ParseStream) -> syn::Result<Ast> {
+pub(crate) fn parse_expr(input: ParseStream) -> syn::Result<Ast> {
     parse_sum(input)
 }
 
@@ -400,7 +384,7 @@ fn parse_power(input: ParseStream) -> syn::Result<Ast> {
     while input.peek(syn::token::Bracket) {
         let content;
         let bracket = syn::bracketed!(content in input);
-        let index: Ast = content.parse()?;
+        let index = parse_whole(&content)?;
         let span = base.span.join(Span::of(bracket.span.join()));
         base = Ast {
             kind: AstKind::Index(Box::new(base), Box::new(index)),
@@ -420,7 +404,7 @@ fn parse_primary(input: ParseStream) -> syn::Result<Ast> {
     if input.peek(syn::token::Paren) {
         let content;
         syn::parenthesized!(content in input);
-        let inner: Ast = content.parse()?;
+        let inner = parse_whole(&content)?;
         return Ok(inner);
     }
     if input.peek(syn::token::Bracket) {

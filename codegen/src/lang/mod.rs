@@ -7,10 +7,12 @@
 //! - [`sema`]: semantic analysis, from parsed items to a [`sema::Model`] of exact energies.
 //! - [`diagnostic`]: errors with `file:line:col` spans and their rendering.
 //! - [`latex`]: LaTeX printing of symbols and polynomials.
+//! - [`numeric`]: the table of numeric functions every `f64` evaluator of the language uses.
 
 pub(crate) mod ast;
 pub(crate) mod diagnostic;
 pub(crate) mod latex;
+pub(crate) mod numeric;
 pub(crate) mod parse;
 pub(crate) mod sema;
 pub(crate) mod text;
