@@ -108,69 +108,30 @@ impl Kernel {
     /// M (upper triangle), K (upper triangle), r, T, V and the named outputs, sharing one DAG.
     pub fn fused(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
         let n = eom.coordinates.len();
-        let mut slots = Vec::new();
-        let mut exprs = Vec::new();
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Mass(i, j));
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Stiffness(i, j));
-                exprs.push(eom.stiffness[i][j].clone());
-            }
-        }
-        for i in 0..n {
-            slots.push(Slot::Rhs(i));
-            exprs.push(eom.rhs[i].clone());
-        }
-        slots.push(Slot::Kinetic);
-        exprs.push(eom.kinetic.clone());
-        slots.push(Slot::Potential);
-        exprs.push(eom.potential.clone());
-        for (k, (_, e)) in eom.outputs.iter().enumerate() {
-            slots.push(Slot::Output(k));
-            exprs.push(e.clone());
-        }
-        Kernel::new(eom, Kernel::state_inputs(eom), slots, &exprs)
+        let slots = upper(n, Slot::Mass)
+            .chain(upper(n, Slot::Stiffness))
+            .chain((0..n).map(Slot::Rhs))
+            .chain([Slot::Kinetic, Slot::Potential])
+            .chain((0..eom.outputs.len()).map(Slot::Output))
+            .collect();
+        Kernel::new(eom, Kernel::state_inputs(eom), slots)
     }
 
     /// M (upper triangle) and r, what an integrator needs per step besides the constant K.
     pub fn mass_rhs(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
         let n = eom.coordinates.len();
-        let mut slots = Vec::new();
-        let mut exprs = Vec::new();
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Mass(i, j));
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        for i in 0..n {
-            slots.push(Slot::Rhs(i));
-            exprs.push(eom.rhs[i].clone());
-        }
-        Kernel::new(eom, Kernel::state_inputs(eom), slots, &exprs)
+        let slots = upper(n, Slot::Mass).chain((0..n).map(Slot::Rhs)).collect();
+        Kernel::new(eom, Kernel::state_inputs(eom), slots)
     }
 
     /// M alone (upper triangle), over the parameters and coordinates only.
     pub fn mass(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
-        let n = eom.coordinates.len();
         let inputs: Vec<(String, InputClass)> = Kernel::state_inputs(eom)
             .into_iter()
             .filter(|(_, c)| matches!(c, InputClass::Parameter | InputClass::Coordinate))
             .collect();
-        let mut slots = Vec::new();
-        let mut exprs = Vec::new();
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Mass(i, j));
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        Kernel::new(eom, inputs, slots, &exprs)
+        let slots = upper(eom.coordinates.len(), Slot::Mass).collect();
+        Kernel::new(eom, inputs, slots)
     }
 
     /// The generalized forces Q, over the full state and the inputs.
@@ -187,13 +148,14 @@ impl Kernel {
         })
     }
 
+    /// The kernel of `slots` over `inputs`, with per-element programs on a mesh.
     fn new(
         eom: &EquationsOfMotion,
         inputs: Vec<(String, InputClass)>,
         slots: Vec<Slot>,
-        exprs: &[Expr],
     ) -> Result<Kernel, CseError> {
-        let dag = cse::optimise(&inputs, exprs)?;
+        let exprs: Vec<Expr> = slots.iter().map(|s| base_expr(eom, *s)).collect();
+        let dag = cse::optimise(&inputs, &exprs)?;
         let elements = match &eom.regions {
             None => None,
             Some(regions) => {
@@ -316,6 +278,24 @@ fn split_tail(
     }
     let at = scratch.len() - n;
     Ok(scratch.split_at_mut(at))
+}
+
+/// The slots of the upper triangle of an `n x n` matrix, row by row.
+fn upper(n: usize, slot: fn(usize, usize) -> Slot) -> impl Iterator<Item = Slot> {
+    (0..n).flat_map(move |i| (i..n).map(move |j| slot(i, j)))
+}
+
+/// The expression a slot holds in the terms every element shares.
+fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
+    match slot {
+        Slot::Mass(i, j) => eom.mass[i][j].clone(),
+        Slot::Stiffness(i, j) => eom.stiffness[i][j].clone(),
+        Slot::Rhs(i) => eom.rhs[i].clone(),
+        Slot::Kinetic => eom.kinetic.clone(),
+        Slot::Potential => eom.potential.clone(),
+        Slot::Output(k) => eom.outputs[k].1.clone(),
+        Slot::Force(i) => eom.forces[i].clone(),
+    }
 }
 
 /// The expression a slot holds in one element's terms; forces and outputs have none.
@@ -442,15 +422,7 @@ mod tests {
             assert_eq!(got, (e, true));
             let piece = &regions.pieces[e];
             for (slot, v) in kernel.slots.iter().zip(&out) {
-                let base = match *slot {
-                    Slot::Mass(i, j) => &eom.mass[i][j],
-                    Slot::Stiffness(i, j) => &eom.stiffness[i][j],
-                    Slot::Rhs(i) => &eom.rhs[i],
-                    Slot::Kinetic => &eom.kinetic,
-                    Slot::Potential => &eom.potential,
-                    Slot::Output(i) => &eom.outputs[i].1,
-                    Slot::Force(i) => &eom.forces[i],
-                };
+                let base = &base_expr(&eom, *slot);
                 let extra = piece_expr(piece, *slot);
                 let w = base.eval(&env).expect("bound") + extra.eval(&env).expect("bound");
                 let scale = |e: &Expr| -> f64 {
