@@ -9,8 +9,8 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::Parts;
+use crate::emit::error::EmitError;
 use crate::emit::functions::dag_body;
-use crate::emit::items::EmitError;
 use crate::emit::tokens::{doc, ident};
 use crate::lower::kernel::{ElementKernels, Kernel};
 use crate::mechanics::EquationsOfMotion;

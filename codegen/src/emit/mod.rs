@@ -3,6 +3,7 @@
 //! language's declarations for documentation.
 //!
 //! - [`body`]: the statements of one DAG, split into parts when a function would grow too large.
+//! - [`error`]: why a model could not be emitted.
 //! - [`tokens`]: identifiers, index constants, literals and doc attributes.
 //! - [`functions`]: the kernel functions described as data, and their emitter.
 //! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
@@ -11,6 +12,7 @@
 //! - [`workspace`]: the files `flexlink generate` writes.
 
 pub(crate) mod body;
+pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;
 pub(crate) mod mesh;

@@ -4,7 +4,7 @@
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
-use crate::emit::items::EmitError;
+use crate::emit::error::EmitError;
 use crate::emit::tokens::{coordinate_const, describe, doc, ident, input_const, output_const};
 use crate::mechanics::EquationsOfMotion;
 

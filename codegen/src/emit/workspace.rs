@@ -5,7 +5,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
-use crate::emit::items::{items, EmitError};
+use crate::emit::error::EmitError;
+use crate::emit::items::items;
 use crate::lower::dag::OpCount;
 use crate::lower::kernel::{Kernel, Kernels};
 use crate::mechanics::EquationsOfMotion;

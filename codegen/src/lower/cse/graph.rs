@@ -1,12 +1,22 @@
-//! The hash-consed node table the factoring builds into, and sums of scaled nodes that stay
-//! unadded until a product or an output needs them as one node.
+//! The hash-consed node table the factoring builds into, the shared variables it names, and
+//! sums of scaled nodes that stay unadded until a product or an output needs them as one node.
 
 use std::collections::{BTreeMap, HashMap};
 
 use crate::algebra::rational::Rational;
 use crate::lower::dag::Node;
 
-use super::rewrite::Var;
+/// A shared variable of the rewritten polynomials.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(super) enum Var {
+    Input(usize),
+    Sin(usize),
+    Cos(usize),
+    /// `1 / input`.
+    Inv(usize),
+    /// `numerator / denominator`.
+    Ratio(usize, usize),
+}
 
 /// A built subexpression: zero, a constant, or a sum of nodes times exact scales.
 #[derive(Clone, Debug, PartialEq)]

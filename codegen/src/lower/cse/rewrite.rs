@@ -6,20 +6,8 @@ use std::collections::BTreeMap;
 use crate::algebra::poly::{Atom, Expr};
 use crate::lower::dag::{CseError, InputClass};
 
-use super::graph::Graph;
+use super::graph::{Graph, Var};
 use super::{Mono, Poly, Strategy};
-
-/// A shared variable of the rewritten polynomials.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub(super) enum Var {
-    Input(usize),
-    Sin(usize),
-    Cos(usize),
-    /// `1 / input`.
-    Inv(usize),
-    /// `numerator / denominator`.
-    Ratio(usize, usize),
-}
 
 pub(super) fn rewrite(
     graph: &mut Graph,

@@ -1,0 +1,36 @@
+//! Why a model could not be emitted.
+
+use crate::lower::dag::CseError;
+
+/// Why a model could not be emitted.
+#[derive(Debug, thiserror::Error)]
+pub enum EmitError {
+    /// The expressions could not be turned into a DAG.
+    #[error(transparent)]
+    Cse(#[from] CseError),
+    /// Two generated constants would have the same name, e.g. a coordinate `n` and `N`.
+    #[error("generated name `{name}` is used twice; rename the declaration that produces it")]
+    NameClash {
+        /// The clashing constant name.
+        name: String,
+    },
+    /// The mesh nodes must be numbers fixed by the parameters; a node that moves with the state
+    /// (a bound written with a coordinate) cannot select an element before the state is known.
+    #[error("the mesh nodes of `{model}` depend on the state; bound the space by parameters")]
+    MovingMesh {
+        /// The model.
+        model: String,
+    },
+    /// The emitted tokens did not parse as a Rust file (a defect of the emitter).
+    #[error("emitted code does not parse: {message}")]
+    Syntax {
+        /// The parser's message.
+        message: String,
+    },
+    /// A model file could not be read or has errors; the message is fully rendered.
+    #[error("{message}")]
+    Model {
+        /// The rendered diagnostics, `model/x.flex:line:col: error: ...`.
+        message: String,
+    },
+}
