@@ -69,6 +69,7 @@ impl Builder {
         Ok(Dag::compact(b.graph.nodes, outputs, inputs.len()))
     }
 
+    /// Builds `p` as a scaled node: a constant is split off ([`Norm`]), so polynomials that
     /// differ by a constant factor share one node and the factor is applied as late as possible.
     fn build(&mut self, p: &Poly) -> Value {
         match p.first() {

@@ -9,6 +9,7 @@ use crate::lower::dag::{CseError, InputClass};
 use super::graph::{Graph, Var};
 use super::{Mono, Poly, Strategy};
 
+/// Rewrites an expression as a polynomial in shared variables with non-negative exponents.
 pub(super) fn rewrite(
     graph: &mut Graph,
     e: &Expr,
