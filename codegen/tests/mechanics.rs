@@ -244,3 +244,32 @@ fn truncation_drops_second_order_elastic_terms_from_the_equations() {
     // The energies themselves are kept whole.
     assert_eq!(truncated.kinetic, full.kinetic);
 }
+
+#[test]
+fn double_pendulum_with_a_relative_joint_angle() {
+    // Point masses at the ends of two massless rods; `theta2` is measured from rod 1, so rod 2
+    // points along `theta1 + theta2`: M11 = m1 l1^2 + m2 (l1^2 + l2^2 + 2 l1 l2 cos theta2),
+    // M12 = m2 (l2^2 + l1 l2 cos theta2), M22 = m2 l2^2.
+    let eom = derive(
+        "model double_pendulum; param m1; param m2; param l1; param l2; param g;
+         coord theta1; coord theta2;
+         let p1 = rot(theta1) * [l1, 0];
+         let p2 = p1 + rot(theta1 + theta2) * [l2, 0];
+         kinetic = 1/2*m1*dot(dt(p1), dt(p1)) + 1/2*m2*dot(dt(p2), dt(p2));
+         potential = m1*g*p1[1] + m2*g*p2[1];",
+    );
+    assert_eq!(
+        eom.mass,
+        vec![
+            vec![
+                e("m1*l1^2 + m2*l1^2 + m2*l2^2 + 2*m2*l1*l2*cos(theta2)"),
+                e("m2*l2^2 + m2*l1*l2*cos(theta2)"),
+            ],
+            vec![e("m2*l2^2 + m2*l1*l2*cos(theta2)"), e("m2*l2^2")],
+        ]
+    );
+    // Gravity on rod 2 acts through cos(theta1 + theta2), expanded exactly.
+    let g2 = e("-m2*g*l2*(cos(theta1)*cos(theta2) - sin(theta1)*sin(theta2))");
+    let coriolis2 = e("-m2*l1*l2*sin(theta2)*theta1_dot^2");
+    assert_eq!(eom.rhs[1], &g2 + &coriolis2);
+}

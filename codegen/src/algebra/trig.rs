@@ -13,8 +13,8 @@
 
 use std::fmt;
 
-use crate::poly::{AlgebraError, Atom, Expr, Monomial, Name};
-use crate::rational::Rational;
+use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use super::rational::Rational;
 
 /// The largest `|n|` accepted for a term `n*s` of an angle: `cos(64*t)` is a polynomial of
 /// degree 64 in `sin(t)` with coefficients near `2^63`.

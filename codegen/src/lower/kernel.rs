@@ -1,9 +1,36 @@
 //! Kernels: the DAGs of a model's outputs (M, K, r, energies, named outputs, forces) together
 //! with what each input and output means.
 
-use crate::dag::{CseError, Dag, InputClass};
+use crate::algebra::poly::Expr;
+use crate::lower::cse;
+use crate::lower::dag::{CseError, Dag, InputClass};
+use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
-use crate::poly::Expr;
+
+/// The four kernels of a model: fused, mass alone, mass and right-hand side, forces.
+#[derive(Clone, Debug)]
+pub struct Kernels {
+    /// M, K, r, T, V and the outputs.
+    pub fused: Kernel,
+    /// M alone.
+    pub mass: Kernel,
+    /// M and r.
+    pub mass_rhs: Kernel,
+    /// The generalized forces Q.
+    pub forces: Kernel,
+}
+
+impl Kernels {
+    /// Builds all four kernels of a model.
+    pub fn new(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
+        Ok(Kernels {
+            fused: Kernel::fused(eom)?,
+            mass: Kernel::mass(eom)?,
+            mass_rhs: Kernel::mass_rhs(eom)?,
+            forces: Kernel::forces(eom)?,
+        })
+    }
+}
 
 /// Where one output of a [`Kernel`] goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -51,18 +78,6 @@ pub struct ElementKernels {
     pub pieces: Vec<Dag>,
 }
 
-/// The element that holds `x` among increasing `nodes` (the lower one at a shared node), and
-/// whether `x` lies on the mesh at all; outside it the end element is returned, so that an
-/// integrator's trial stage a little beyond the mesh still gets finite numbers.
-pub fn locate(nodes: &[f64], x: f64) -> (usize, bool) {
-    let Some(last) = nodes.len().checked_sub(1) else {
-        return (0, false);
-    };
-    let inside = x >= nodes[0] && x <= nodes[last];
-    let inner = nodes.get(1..last).unwrap_or(&[]);
-    (inner.iter().take_while(|b| x > **b).count(), inside)
-}
-
 impl Kernel {
     /// The input vector of the fused kernel: parameters, coordinates, velocities, inputs.
     pub fn state_inputs(eom: &EquationsOfMotion) -> Vec<(String, InputClass)> {
@@ -93,69 +108,30 @@ impl Kernel {
     /// M (upper triangle), K (upper triangle), r, T, V and the named outputs, sharing one DAG.
     pub fn fused(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
         let n = eom.coordinates.len();
-        let mut slots = Vec::new();
-        let mut exprs = Vec::new();
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Mass(i, j));
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Stiffness(i, j));
-                exprs.push(eom.stiffness[i][j].clone());
-            }
-        }
-        for i in 0..n {
-            slots.push(Slot::Rhs(i));
-            exprs.push(eom.rhs[i].clone());
-        }
-        slots.push(Slot::Kinetic);
-        exprs.push(eom.kinetic.clone());
-        slots.push(Slot::Potential);
-        exprs.push(eom.potential.clone());
-        for (k, (_, e)) in eom.outputs.iter().enumerate() {
-            slots.push(Slot::Output(k));
-            exprs.push(e.clone());
-        }
-        Kernel::new(eom, Kernel::state_inputs(eom), slots, &exprs)
+        let slots = upper(n, Slot::Mass)
+            .chain(upper(n, Slot::Stiffness))
+            .chain((0..n).map(Slot::Rhs))
+            .chain([Slot::Kinetic, Slot::Potential])
+            .chain((0..eom.outputs.len()).map(Slot::Output))
+            .collect();
+        Kernel::new(eom, Kernel::state_inputs(eom), slots)
     }
 
     /// M (upper triangle) and r, what an integrator needs per step besides the constant K.
     pub fn mass_rhs(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
         let n = eom.coordinates.len();
-        let mut slots = Vec::new();
-        let mut exprs = Vec::new();
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Mass(i, j));
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        for i in 0..n {
-            slots.push(Slot::Rhs(i));
-            exprs.push(eom.rhs[i].clone());
-        }
-        Kernel::new(eom, Kernel::state_inputs(eom), slots, &exprs)
+        let slots = upper(n, Slot::Mass).chain((0..n).map(Slot::Rhs)).collect();
+        Kernel::new(eom, Kernel::state_inputs(eom), slots)
     }
 
     /// M alone (upper triangle), over the parameters and coordinates only.
     pub fn mass(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
-        let n = eom.coordinates.len();
         let inputs: Vec<(String, InputClass)> = Kernel::state_inputs(eom)
             .into_iter()
             .filter(|(_, c)| matches!(c, InputClass::Parameter | InputClass::Coordinate))
             .collect();
-        let mut slots = Vec::new();
-        let mut exprs = Vec::new();
-        for i in 0..n {
-            for j in i..n {
-                slots.push(Slot::Mass(i, j));
-                exprs.push(eom.mass[i][j].clone());
-            }
-        }
-        Kernel::new(eom, inputs, slots, &exprs)
+        let slots = upper(eom.coordinates.len(), Slot::Mass).collect();
+        Kernel::new(eom, inputs, slots)
     }
 
     /// The generalized forces Q, over the full state and the inputs.
@@ -163,7 +139,7 @@ impl Kernel {
         // The per-element energies carry no forces, so this kernel needs no elements.
         let slots = (0..eom.forces.len()).map(Slot::Force).collect();
         let inputs = Kernel::state_inputs(eom);
-        let dag = Dag::build(&inputs, &eom.forces)?;
+        let dag = cse::optimise(&inputs, &eom.forces)?;
         Ok(Kernel {
             inputs,
             slots,
@@ -172,13 +148,14 @@ impl Kernel {
         })
     }
 
+    /// The kernel of `slots` over `inputs`, with per-element programs on a mesh.
     fn new(
         eom: &EquationsOfMotion,
         inputs: Vec<(String, InputClass)>,
         slots: Vec<Slot>,
-        exprs: &[Expr],
     ) -> Result<Kernel, CseError> {
-        let dag = Dag::build(&inputs, exprs)?;
+        let exprs: Vec<Expr> = slots.iter().map(|s| base_expr(eom, *s)).collect();
+        let dag = cse::optimise(&inputs, &exprs)?;
         let elements = match &eom.regions {
             None => None,
             Some(regions) => {
@@ -199,9 +176,9 @@ impl Kernel {
                 for (e, piece) in regions.pieces.iter().enumerate() {
                     let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(piece, *s)).collect();
                     let dag = match choice {
-                        Some(c) => crate::cse::build_with(&inputs, &exprs, c)?,
+                        Some(c) => cse::build_with(&inputs, &exprs, c)?,
                         None => {
-                            let (dag, c) = crate::cse::optimise_choice(&inputs, &exprs)?;
+                            let (dag, c) = cse::optimise_choice(&inputs, &exprs)?;
                             if e == 1 {
                                 choice = Some(c);
                             }
@@ -213,7 +190,7 @@ impl Kernel {
                 Some(ElementKernels {
                     coordinate: regions.coordinate,
                     input,
-                    nodes: Dag::build(&inputs, &regions.breaks)?,
+                    nodes: cse::optimise(&inputs, &regions.breaks)?,
                     pieces,
                 })
             }
@@ -252,7 +229,7 @@ impl Kernel {
         let (s, nodes) = split_tail(scratch, n, self.scratch_len())?;
         el.nodes.eval(inputs, s, nodes)?;
         let x = inputs.get(el.input).copied().unwrap_or(f64::NAN);
-        Ok(locate(nodes, x))
+        Ok(locate(nodes, &x))
     }
 
     /// Interprets the kernel without allocating: the shared terms plus those of the element
@@ -303,6 +280,24 @@ fn split_tail(
     Ok(scratch.split_at_mut(at))
 }
 
+/// The slots of the upper triangle of an `n x n` matrix, row by row.
+fn upper(n: usize, slot: fn(usize, usize) -> Slot) -> impl Iterator<Item = Slot> {
+    (0..n).flat_map(move |i| (i..n).map(move |j| slot(i, j)))
+}
+
+/// The expression a slot holds in the terms every element shares.
+fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
+    match slot {
+        Slot::Mass(i, j) => eom.mass[i][j].clone(),
+        Slot::Stiffness(i, j) => eom.stiffness[i][j].clone(),
+        Slot::Rhs(i) => eom.rhs[i].clone(),
+        Slot::Kinetic => eom.kinetic.clone(),
+        Slot::Potential => eom.potential.clone(),
+        Slot::Output(k) => eom.outputs[k].1.clone(),
+        Slot::Force(i) => eom.forces[i].clone(),
+    }
+}
+
 /// The expression a slot holds in one element's terms; forces and outputs have none.
 fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
     match slot {
@@ -319,7 +314,7 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
 mod tests {
     use super::*;
 
-    const EXACT: &str = include_str!("../../model/beam_particle.flex");
+    const EXACT: &str = include_str!("../../../model/beam_particle.flex");
 
     /// A small deterministic generator (xorshift), so failures reproduce.
     struct Rng(u64);
@@ -345,7 +340,7 @@ mod tests {
         let eom = EquationsOfMotion::from_source(EXACT).expect("model derives");
         let inputs = Kernel::state_inputs(&eom);
         let exprs = exprs_of(&eom);
-        let dag = Dag::build(&inputs, &exprs).expect("dag builds");
+        let dag = cse::optimise(&inputs, &exprs).expect("dag builds");
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
         let mut scratch = vec![0.0; dag.scratch_len()];
         let mut out = vec![0.0; exprs.len()];
@@ -392,26 +387,6 @@ mod tests {
         potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];";
 
     #[test]
-    fn locate_takes_the_lower_element_at_a_node_and_the_end_ones_outside() {
-        let nodes = [0.0, 1.0, 2.0, 3.0];
-        let cases = [
-            (0.0, (0, true)),
-            (0.5, (0, true)),
-            (1.0, (0, true)),
-            (1.0 + 1e-12, (1, true)),
-            (2.0, (1, true)),
-            (3.0, (2, true)),
-            (3.5, (2, false)),
-            (-0.1, (0, false)),
-            (f64::NAN, (0, false)),
-        ];
-        for (x, want) in cases {
-            assert_eq!(locate(&nodes, x), want, "x = {x}");
-        }
-        assert_eq!(locate(&[], 1.0), (0, false));
-    }
-
-    #[test]
     fn mesh_kernel_agrees_with_the_reference_evaluation_in_every_element() {
         let eom = EquationsOfMotion::from_source(MESH).expect("model derives");
         let kernel = Kernel::fused(&eom).expect("kernel builds");
@@ -447,15 +422,7 @@ mod tests {
             assert_eq!(got, (e, true));
             let piece = &regions.pieces[e];
             for (slot, v) in kernel.slots.iter().zip(&out) {
-                let base = match *slot {
-                    Slot::Mass(i, j) => &eom.mass[i][j],
-                    Slot::Stiffness(i, j) => &eom.stiffness[i][j],
-                    Slot::Rhs(i) => &eom.rhs[i],
-                    Slot::Kinetic => &eom.kinetic,
-                    Slot::Potential => &eom.potential,
-                    Slot::Output(i) => &eom.outputs[i].1,
-                    Slot::Force(i) => &eom.forces[i],
-                };
+                let base = &base_expr(&eom, *slot);
                 let extra = piece_expr(piece, *slot);
                 let w = base.eval(&env).expect("bound") + extra.eval(&env).expect("bound");
                 let scale = |e: &Expr| -> f64 {
@@ -499,7 +466,7 @@ mod tests {
     #[test]
     fn wrong_buffer_lengths_are_errors() {
         let inputs = vec![("x".to_string(), InputClass::Coordinate)];
-        let dag = Dag::build(&inputs, &[Expr::symbol("x")]).expect("dag builds");
+        let dag = cse::optimise(&inputs, &[Expr::symbol("x")]).expect("dag builds");
         let err = dag.eval(&[], &mut [0.0; 4], &mut [0.0]).unwrap_err();
         assert!(matches!(
             err,
@@ -508,7 +475,7 @@ mod tests {
                 ..
             }
         ));
-        let err = Dag::build(&inputs, &[Expr::symbol("y")]).unwrap_err();
+        let err = cse::optimise(&inputs, &[Expr::symbol("y")]).unwrap_err();
         assert_eq!(err.to_string(), "symbol `y` is not an input of the kernel");
     }
 }

@@ -14,9 +14,9 @@
 //! stiffness taken at rest leaves out. On a mesh the terms of the element that holds the
 //! selecting coordinate are added to the base terms, block by block, exactly as M and r are.
 
+use crate::algebra::poly::{AlgebraError, Expr};
+use crate::algebra::rational::Rational;
 use crate::mechanics::EquationsOfMotion;
-use crate::poly::{AlgebraError, Expr};
-use crate::rational::Rational;
 
 /// The derivatives of one energy contribution (the base model, or one element's extra terms).
 #[derive(Clone, Debug, PartialEq)]

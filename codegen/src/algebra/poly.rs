@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 
-use crate::rational::Rational;
+use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;
@@ -198,14 +198,6 @@ pub enum AlgebraError {
         /// The exponent, printed.
         exponent: String,
     },
-    /// `sin`/`cos` of something other than a single symbol.
-    #[error("`{function}({argument})`: sin and cos take a single symbol")]
-    TrigArgument {
-        /// `sin` or `cos`.
-        function: String,
-        /// The argument, printed.
-        argument: String,
-    },
     /// `sin`/`cos` (or `rot`) of a combination that is not a bounded integer combination of
     /// symbols: usually a constant offset, a fractional or symbolic coefficient, or a unit
     /// mistake giving a huge multiple.
@@ -216,7 +208,7 @@ pub enum AlgebraError {
         /// The argument, printed.
         argument: String,
         /// The part of the argument that is not allowed.
-        reason: crate::trig::AngleError,
+        reason: super::trig::AngleError,
     },
     /// An integrand that is not polynomial in the integration variable.
     #[error("term `{term}` is not polynomial in `{variable}`, so it cannot be integrated exactly")]

@@ -1,7 +1,7 @@
 //! Reading canonical expressions from the math-like text form that `Display` prints.
 
-use crate::ast::{Ast, AstKind, BinOp, ParseError, Pos};
-use crate::poly::{AlgebraError, Expr};
+use crate::algebra::poly::{AlgebraError, Expr};
+use crate::lang::ast::{Ast, AstKind, BinOp, ParseError, Pos};
 
 /// An error reading an expression: bad syntax, or an operation the canonical form cannot hold.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -74,7 +74,7 @@ impl Expr {
                     return Err(ExprError::Unsupported {
                         pos: ast.span.start,
                         message: format!(
-                            "unknown function `{name}` with {} argument(s); known: sin(s), cos(s)",
+                            "unknown function `{name}` with {} argument(s); known: sin(a), cos(a) of an integer combination of symbols",
                             args.len()
                         ),
                     })
@@ -109,19 +109,9 @@ pub(crate) fn integer_exponent(exponent: &Expr) -> Result<i32, AlgebraError> {
 
 /// `sin(arg)` or `cos(arg)` for a single-symbol or zero argument.
 pub(crate) fn trig(function: &str, arg: &Expr) -> Result<Expr, AlgebraError> {
-    if arg.is_zero() {
-        return Ok(if function == "sin" {
-            Expr::zero()
-        } else {
-            Expr::int(1)
-        });
-    }
-    match arg.as_symbol() {
-        Some(n) if function == "sin" => Ok(Expr::sin(n)),
-        Some(n) => Ok(Expr::cos(n)),
-        None => Err(AlgebraError::TrigArgument {
-            function: function.to_string(),
-            argument: arg.to_string(),
-        }),
+    if function == "sin" {
+        Expr::sin_of(arg)
+    } else {
+        Expr::cos_of(arg)
     }
 }

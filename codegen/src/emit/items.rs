@@ -1,0 +1,205 @@
+//! The items of a model's kernel module, composed from its parts: the model-level items
+//! ([`crate::emit::module`]), the mesh items ([`crate::emit::mesh`]), one function per
+//! [`crate::emit::functions::KernelFunction`] with its helpers, and the `sin`/`cos` shims.
+//!
+//! The result is a token stream built with `quote!` (what the proc macro expands to);
+//! [`crate::emit::workspace`] formats it into a file (what `generated/` holds). The kernels use
+//! fixed-size arrays with constant indices only, never allocate, never panic and need nothing
+//! but `core`; `sin`/`cos` go through private shims that call `libm` when the compiling crate
+//! has a `libm` feature enabled, and the inherent `f64` methods otherwise (a crate without that
+//! feature expands the macro inside `#[allow(unexpected_cfgs)]`).
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
+use crate::emit::error::EmitError;
+use crate::emit::functions::{emit_function, kernel_functions, Emitted, Names};
+use crate::emit::mesh::{mesh_items, no_mesh_items, select};
+use crate::emit::module::{check_names, module_items};
+use crate::lower::kernel::Kernels;
+use crate::mechanics::EquationsOfMotion;
+
+/// The items of a model's kernel module: what both the macro and `generated/` contain.
+pub fn kernel_items(eom: &EquationsOfMotion) -> Result<TokenStream, EmitError> {
+    kernel_items_split(eom, MAX_OPERATIONS_PER_FUNCTION)
+}
+
+/// [`kernel_items`] with functions split into parts of at most `max_operations` operations.
+pub fn kernel_items_split(
+    eom: &EquationsOfMotion,
+    max_operations: usize,
+) -> Result<TokenStream, EmitError> {
+    let kernels = Kernels::new(eom)?;
+    items(eom, &kernels, max_operations)
+}
+
+/// The items of a model's kernel module from kernels already built, every function split into
+/// parts of at most `limit` operations.
+pub(crate) fn items(
+    eom: &EquationsOfMotion,
+    kernels: &Kernels,
+    limit: usize,
+) -> Result<TokenStream, EmitError> {
+    let limit = limit.max(1);
+    check_names(eom)?;
+    let names = Names::of(eom);
+    let (mesh, select) = match &kernels.mass.elements {
+        Some(el) => {
+            let selecting = &names.coordinates[el.coordinate];
+            let items = mesh_items(eom, el, &kernels.mass, limit, selecting)?;
+            (items, Some(select(selecting)))
+        }
+        None => (no_mesh_items(eom), None),
+    };
+    let functions: Vec<Emitted> = kernel_functions(kernels)
+        .iter()
+        .map(|f| emit_function(f, &names, limit, select.as_ref()))
+        .collect();
+    let module = module_items(eom, mesh);
+    let items = functions.iter().map(|f| &f.item);
+    let helpers = functions.iter().flat_map(|f| &f.helpers);
+    let shims = trig_shims(
+        functions.iter().any(|f| f.uses_sin),
+        functions.iter().any(|f| f.uses_cos),
+    );
+    Ok(quote! {
+        #module
+        #(#items)*
+        #(#helpers)*
+        #shims
+    })
+}
+
+/// Private `sin` and `cos` for the kernels that call them: through `libm` where the crate
+/// enables it, else the inherent `f64` methods.
+fn trig_shims(uses_sin: bool, uses_cos: bool) -> TokenStream {
+    let sin_shim = uses_sin.then(|| {
+        quote!(
+            /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
+            #[cfg(feature = "libm")]
+            #[inline(always)]
+            fn sin(x: f64) -> f64 {
+                ::libm::sin(x)
+            }
+            /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
+            #[cfg(not(feature = "libm"))]
+            #[inline(always)]
+            fn sin(x: f64) -> f64 {
+                x.sin()
+            }
+        )
+    });
+    let cos_shim = uses_cos.then(|| {
+        quote!(
+            /// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
+            #[cfg(feature = "libm")]
+            #[inline(always)]
+            fn cos(x: f64) -> f64 {
+                ::libm::cos(x)
+            }
+            /// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
+            #[cfg(not(feature = "libm"))]
+            #[inline(always)]
+            fn cos(x: f64) -> f64 {
+                x.cos()
+            }
+        )
+    });
+    quote!(#sin_shim #cos_shim)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::emit::workspace::kernel_file;
+
+    fn beam() -> EquationsOfMotion {
+        let text = include_str!("../../../model/beam_particle.flex");
+        EquationsOfMotion::from_source(text).expect("model derives")
+    }
+
+    /// Operations (`let` statements) of each function in the emitted items.
+    fn operations_per_function(tokens: TokenStream) -> Vec<(String, usize)> {
+        let file: syn::File = syn::parse2(tokens).expect("emitted code parses");
+        file.items
+            .iter()
+            .filter_map(|item| match item {
+                syn::Item::Fn(f) => Some((
+                    f.sig.ident.to_string(),
+                    f.block
+                        .stmts
+                        .iter()
+                        .filter(|s| matches!(s, syn::Stmt::Local(_)))
+                        .count(),
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn large_functions_are_split_into_parts_within_the_limit() {
+        let eom = beam();
+        let whole = operations_per_function(kernel_items(&eom).expect("emits"));
+        assert!(whole.iter().all(|(name, _)| !name.contains("_part")));
+        let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
+        let parts: Vec<&(String, usize)> = split
+            .iter()
+            .filter(|(n, _)| n.starts_with("eval_part"))
+            .collect();
+        let eval_ops = whole
+            .iter()
+            .find(|(n, _)| n == "eval")
+            .map_or(0, |(_, k)| *k);
+        assert_eq!(parts.len(), eval_ops.div_ceil(60), "{split:?}");
+        assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
+        // Every operation is still emitted exactly once.
+        assert_eq!(parts.iter().map(|(_, k)| k).sum::<usize>(), eval_ops);
+    }
+
+    #[test]
+    fn element_functions_are_split_too_and_every_name_is_unique() {
+        let text = include_str!("../../../tests/ui/mesh_model.flex");
+        let eom = EquationsOfMotion::from_source(text).expect("model derives");
+        let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
+        assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
+        for name in [
+            "eval_element0_part0",
+            "eval_element1_part0",
+            "mass_matrix_element1",
+        ] {
+            assert!(split.iter().any(|(n, _)| n == name), "{name}: {split:?}");
+        }
+        // `sin` and `cos` have one definition per `cfg`; every other name is unique.
+        let mut names: Vec<&String> = split
+            .iter()
+            .map(|(n, _)| n)
+            .filter(|n| *n != "sin" && *n != "cos")
+            .collect();
+        names.sort();
+        let count = names.len();
+        names.dedup();
+        assert_eq!(names.len(), count);
+        // Unsplit, each element has one function holding all its operations.
+        let whole = operations_per_function(kernel_items(&eom).expect("emits"));
+        let kernels = Kernels::new(&eom).expect("kernels build");
+        let pieces = &kernels.fused.elements.as_ref().expect("elements").pieces;
+        for (e, piece) in pieces.iter().enumerate() {
+            let name = format!("eval_element{e}");
+            let lets = whole.iter().find(|(n, _)| *n == name).map(|(_, k)| *k);
+            assert_eq!(lets, Some(piece.temporaries()), "{name}");
+        }
+    }
+
+    #[test]
+    fn the_file_is_the_items_with_a_header() {
+        let eom = beam();
+        let file = kernel_file(&eom, "model/beam_particle.flex").expect("emits");
+        let items: syn::File = syn::parse2(kernel_items(&eom).expect("emits")).expect("parses");
+        assert!(file.starts_with(
+            "// @generated from model/beam_particle.flex by flexlink generate; do not edit.\n"
+        ));
+        assert!(file.ends_with(&prettyplease::unparse(&items)));
+    }
+}

@@ -1,0 +1,21 @@
+//! Emission: printers of the lowered DAGs as Rust, token streams built with `quote!` and files
+//! formatted by prettyplease. The top layer; uses [`crate::lower`], [`crate::mechanics`] and the
+//! language's declarations for documentation.
+//!
+//! - [`body`]: the statements of one DAG, split into parts when a function would grow too large.
+//! - [`error`]: why a model could not be emitted.
+//! - [`tokens`]: identifiers, index constants, literals and doc attributes.
+//! - [`functions`]: the kernel functions described as data, and their emitter.
+//! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
+//! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
+//! - [`items`]: every item of a model's kernel module, composed from the above.
+//! - [`workspace`]: the files `flexlink generate` writes.
+
+pub(crate) mod body;
+pub(crate) mod error;
+pub(crate) mod functions;
+pub(crate) mod items;
+pub(crate) mod mesh;
+pub(crate) mod module;
+pub(crate) mod tokens;
+pub(crate) mod workspace;

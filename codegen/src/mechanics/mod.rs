@@ -1,0 +1,186 @@
+//! Energies to equations of motion: the Euler-Lagrange derivation, evaluation of the result
+//! (in `f64` or exactly), linearisation and element location on a mesh. Uses
+//! [`crate::algebra`] and the checked [`crate::lang::sema::Model`] of the language layer.
+//!
+//! - [`lagrange`]: `M`, `K`, `r` of one Lagrangian with generalized forces.
+//! - [`evaluate`]: every expression at one state, one algorithm over any [`evaluate::Scalar`].
+//! - [`linearize`]: tangent stiffness and damping about a state.
+//! - [`mesh`]: which element holds a coordinate; the one rule every consumer of a mesh follows.
+//! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
+
+pub(crate) mod evaluate;
+pub mod jacobian;
+pub(crate) mod lagrange;
+pub(crate) mod linearize;
+pub(crate) mod mesh;
+pub(crate) mod solve;
+
+use crate::algebra::calculus::TimeCoordinate;
+use crate::algebra::poly::Expr;
+use crate::lang::diagnostic::Diagnostics;
+use crate::lang::parse::Declaration;
+use crate::lang::sema::Model;
+
+use lagrange::lagrange;
+
+/// The derived equations of motion of one model; immutable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EquationsOfMotion {
+    /// The model's name.
+    pub name: String,
+    /// The model's documentation.
+    pub doc: Option<String>,
+    /// Parameters in declaration order.
+    pub parameters: Vec<Declaration>,
+    /// Coordinates in declaration order; rows and columns of M and K follow it.
+    pub coordinates: Vec<Declaration>,
+    /// Inputs with the coordinate index each acts on.
+    pub inputs: Vec<(Declaration, usize)>,
+    /// Mass matrix M(q), symmetric.
+    pub mass: Vec<Vec<Expr>>,
+    /// Constant stiffness K.
+    pub stiffness: Vec<Vec<Expr>>,
+    /// Right-hand side r(q, q', inputs).
+    pub rhs: Vec<Expr>,
+    /// Kinetic energy T.
+    pub kinetic: Expr,
+    /// Potential energy V.
+    pub potential: Expr,
+    /// Generalized forces Q (inputs and `force` items), already part of `rhs`.
+    pub forces: Vec<Expr>,
+    /// Named outputs.
+    pub outputs: Vec<(Declaration, Expr)>,
+    /// The truncation applied to M and r, if any.
+    pub truncation: Option<(Vec<String>, i32)>,
+    /// Extra terms that hold while a coordinate lies in one mesh element (a particle on a
+    /// multi-element beam): the full equations there are these plus the ones above.
+    pub regions: Option<RegionEquations>,
+}
+
+/// The per-element parts of a model whose energy depends on the element holding a coordinate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RegionEquations {
+    /// Index of the selecting coordinate.
+    pub coordinate: usize,
+    /// The mesh nodes, increasing; element `e` is `breaks[e] <= q <= breaks[e + 1]`.
+    pub breaks: Vec<Expr>,
+    /// The terms added on each element.
+    pub pieces: Vec<PieceEquations>,
+}
+
+/// M, K, r, T and V of one energy contribution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PieceEquations {
+    /// Mass matrix part.
+    pub mass: Vec<Vec<Expr>>,
+    /// Stiffness part.
+    pub stiffness: Vec<Vec<Expr>>,
+    /// Right-hand side part.
+    pub rhs: Vec<Expr>,
+    /// Kinetic energy part.
+    pub kinetic: Expr,
+    /// Potential energy part.
+    pub potential: Expr,
+}
+
+impl EquationsOfMotion {
+    /// Parses, checks and derives a model from its text in one call.
+    pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
+        Ok(EquationsOfMotion::derive(&Model::from_source(text)?))
+    }
+
+    /// Derives the equations of a checked model.
+    pub fn derive(model: &Model) -> EquationsOfMotion {
+        let coords = model.time_coordinates();
+        let truncation = model
+            .truncation
+            .as_ref()
+            .map(|(names, order)| (names.as_slice(), *order));
+        let base = lagrange(
+            &coords,
+            &model.kinetic,
+            &model.potential,
+            &model.forces,
+            truncation,
+        );
+        // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
+        // energy gives extra terms derived on their own: no copy of the beam per element.
+        let regions = model.regions.as_ref().map(|r| {
+            let no_force = vec![Expr::zero(); coords.len()];
+            RegionEquations {
+                coordinate: r.coordinate,
+                breaks: r.breaks.clone(),
+                pieces: r
+                    .kinetic
+                    .iter()
+                    .zip(&r.potential)
+                    .map(|(t, v)| lagrange(&coords, t, v, &no_force, truncation))
+                    .collect(),
+            }
+        });
+        EquationsOfMotion {
+            name: model.name.clone(),
+            doc: model.doc.clone(),
+            parameters: model.parameters.clone(),
+            coordinates: model.coordinates.clone(),
+            inputs: model.inputs.clone(),
+            mass: base.mass,
+            stiffness: base.stiffness,
+            rhs: base.rhs,
+            kinetic: base.kinetic,
+            potential: base.potential,
+            forces: model.forces.clone(),
+            outputs: model.outputs.clone(),
+            truncation: model.truncation.clone(),
+            regions,
+        }
+    }
+
+    /// The coordinates with their velocity and acceleration symbols.
+    pub fn time_coordinates(&self) -> Vec<TimeCoordinate> {
+        self.coordinates
+            .iter()
+            .map(|c| TimeCoordinate::named(&c.name.name))
+            .collect()
+    }
+
+    /// Names of the parameters, coordinates and inputs, in declaration order.
+    pub fn parameter_names(&self) -> Vec<&str> {
+        self.parameters
+            .iter()
+            .map(|d| d.name.name.as_str())
+            .collect()
+    }
+
+    /// Names of the coordinates in order.
+    pub fn coordinate_names(&self) -> Vec<&str> {
+        self.coordinates
+            .iter()
+            .map(|d| d.name.name.as_str())
+            .collect()
+    }
+
+    /// Names of the inputs in order.
+    pub fn input_names(&self) -> Vec<&str> {
+        self.inputs
+            .iter()
+            .map(|(d, _)| d.name.name.as_str())
+            .collect()
+    }
+
+    /// The residual of the equations as polynomials in the accelerations:
+    /// `M q'' + K q - r` for each coordinate (zero along solutions).
+    pub fn residual(&self) -> Vec<Expr> {
+        let coords = self.time_coordinates();
+        (0..coords.len())
+            .map(|i| {
+                let mut e = -&self.rhs[i];
+                for (j, c) in coords.iter().enumerate() {
+                    e += &(&self.mass[i][j] * &Expr::symbol(&c.acceleration));
+                    e += &(&self.stiffness[i][j] * &Expr::symbol(&c.position));
+                }
+                e
+            })
+            .collect()
+    }
+}
