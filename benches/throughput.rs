@@ -18,7 +18,7 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::integrate::{Rk4, State, Stepper};
-use flexlink::model::{Evaluation, Model, ModelError};
+use flexlink::model::{Const, EvalError, Evaluation, Model, ModelError};
 use flexlink::simulate::DerivedModel;
 use nalgebra::{SMatrix, SVector, Vector4};
 
@@ -43,7 +43,7 @@ impl HandBeam {
     }
 }
 
-impl Model<4> for HandBeam {
+impl Model<Const<4>> for HandBeam {
     fn name(&self) -> &str {
         "beam_particle (hand-written)"
     }
@@ -65,8 +65,8 @@ impl Model<4> for HandBeam {
         q: &SVector<f64, 4>,
         qd: &SVector<f64, 4>,
         inputs: &[f64],
-        out: &mut Evaluation<4>,
-    ) {
+        out: &mut Evaluation<Const<4>>,
+    ) -> Result<(), EvalError> {
         let (mut m, mut r) = ([[0.0; 4]; 4], [0.0; 4]);
         let qa = [q[0], q[1], q[2], q[3]];
         let qda = [qd[0], qd[1], qd[2], qd[3]];
@@ -80,15 +80,16 @@ impl Model<4> for HandBeam {
         out.stiffness[(1, 0)] = -6.0 * l * k;
         out.stiffness[(1, 1)] = 4.0 * l * l * k;
         out.rhs = SVector::from(r);
+        Ok(())
     }
     fn eval(
         &self,
         q: &SVector<f64, 4>,
         qd: &SVector<f64, 4>,
         inputs: &[f64],
-        out: &mut Evaluation<4>,
-    ) {
-        self.eval_dynamics(q, qd, inputs, out);
+        out: &mut Evaluation<Const<4>>,
+    ) -> Result<(), EvalError> {
+        self.eval_dynamics(q, qd, inputs, out).unwrap();
         let [rho_a, _, l, mass, g] = self.p;
         out.kinetic = 0.5 * (qd.transpose() * out.mass * qd)[0];
         let (s, c) = q[3].sin_cos();
@@ -98,6 +99,7 @@ impl Model<4> for HandBeam {
         let elastic = 0.5 * (q.transpose() * out.stiffness * q)[0];
         out.potential =
             elastic + rho_a * g * (0.5 * l * l * s + c * int_w) + mass * g * (q[2] * s + w_u * c);
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -105,8 +107,9 @@ impl Model<4> for HandBeam {
         _: &SVector<f64, 4>,
         x: &[f64],
         out: &mut SVector<f64, 4>,
-    ) {
+    ) -> Result<(), EvalError> {
         *out = Vector4::new(0.0, 0.0, x[1], x[0]);
+        Ok(())
     }
 }
 
@@ -115,7 +118,7 @@ fn law(t: f64, q: &SVector<f64, 4>, qd: &SVector<f64, 4>, out: &mut [f64]) {
     out[1] = -3.0 * (q[2] - 0.6) - 0.5 * qd[2];
 }
 
-fn start() -> State<4> {
+fn start() -> State<Const<4>> {
     State::new(
         0.0,
         Vector4::new(-0.03, -0.04, 0.3, 0.1),
@@ -123,7 +126,7 @@ fn start() -> State<4> {
     )
 }
 
-fn bench_model<M: Model<4>>(c: &mut Criterion, label: &str, model: &M, steps: u64) {
+fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, steps: u64) {
     let law = law as fn(f64, &SVector<f64, 4>, &SVector<f64, 4>, &mut [f64]);
     let mut sys = Dynamics::new(model, law);
     let s = start();
@@ -133,18 +136,21 @@ fn bench_model<M: Model<4>>(c: &mut Criterion, label: &str, model: &M, steps: u6
     let mut e = Evaluation::zeros();
     g.bench_function("model_eval_dynamics", |b| {
         b.iter(|| {
-            model.eval_dynamics(
-                black_box(&s.q),
-                black_box(&s.qd),
-                black_box(&[0.3, -0.2]),
-                &mut e,
-            );
+            model
+                .eval_dynamics(
+                    black_box(&s.q),
+                    black_box(&s.qd),
+                    black_box(&[0.3, -0.2]),
+                    &mut e,
+                )
+                .unwrap();
             e.rhs[0]
         })
     });
+    let mut qdd = s.q;
     g.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
-            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd))
+            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
                 .ok()
         })
     });
@@ -171,8 +177,8 @@ fn throughput(c: &mut Criterion) {
     let hand = HandBeam::new();
     let (mut a, mut b) = (Evaluation::zeros(), Evaluation::zeros());
     let s = start();
-    kernel.eval(&s.q, &s.qd, &[0.3, -0.2], &mut a);
-    hand.eval(&s.q, &s.qd, &[0.3, -0.2], &mut b);
+    kernel.eval(&s.q, &s.qd, &[0.3, -0.2], &mut a).unwrap();
+    hand.eval(&s.q, &s.qd, &[0.3, -0.2], &mut b).unwrap();
     let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + x.abs());
     assert!(
         a.mass.iter().zip(b.mass.iter()).all(|(x, y)| close(*x, *y))
@@ -190,12 +196,12 @@ fn throughput(c: &mut Criterion) {
         .ok()
         .and_then(|t| flexlink::codegen::EquationsOfMotion::from_source(&t).ok())
     {
-        if let Ok(mut interpreted) = flexlink::kernels::InterpretedModel::<4>::new(&eom) {
+        if let Ok(mut interpreted) = flexlink::kernels::InterpretedModel::<Const<4>>::new(&eom) {
             if interpreted.set_parameters(&params).is_ok() {
                 bench_model(c, "beam_particle/interpreted", &interpreted, 200);
             }
         }
-        if let Some(mut derived) = DerivedModel::<4>::new(eom) {
+        if let Ok(mut derived) = DerivedModel::<Const<4>>::new(eom) {
             if derived.set_parameters(&params).is_ok() {
                 bench_model(c, "beam_particle/reference_evaluation", &derived, 20);
             }
@@ -214,9 +220,10 @@ fn throughput(c: &mut Criterion) {
     );
     let mut g = c.benchmark_group("bead_bar/handwritten");
     g.throughput(Throughput::Elements(1));
+    let mut qdd = s.q;
     g.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
-            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd))
+            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
                 .ok()
         })
     });

@@ -1,14 +1,16 @@
 //! From a [`Model`] and an input law to the second-order system `q'' = M^-1 (r - K q)` the
 //! integrators advance.
 //!
-//! `M` is factored by Cholesky at every evaluation (never inverted): it is what tells a
-//! physically broken state (a mass matrix that lost definiteness) from a merely stiff one.
+//! `M` is factored by the square-root-free Cholesky factorisation `L D L^T` at every evaluation
+//! (never inverted): it is what tells a physically broken state (a mass matrix that lost
+//! definiteness) from a merely stiff one. The factors live in a workspace sized once, so an
+//! evaluation allocates nothing at any dimension.
 
 use std::fmt::Write as _;
 
-use nalgebra::{SMatrix, SVector};
-
-use crate::model::{Evaluation, Model};
+use crate::model::{
+    Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
+};
 
 /// Why the right-hand side could not be evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -33,79 +35,73 @@ pub enum DynamicsError {
         /// The state, as `name = value` pairs.
         state: String,
     },
+    /// The model refused the evaluation (buffers of the wrong length).
+    #[error("cannot evaluate the model at t = {t}: {source}")]
+    Eval {
+        /// Time of the failure.
+        t: f64,
+        /// The model's reason.
+        source: EvalError,
+    },
 }
 
 /// A second-order system `M(t, q, q') q'' = F(t, q, q')` as the integrators see it.
-pub trait SecondOrderSystem<const N: usize> {
-    /// Evaluates the mass matrix and the force `F` (for models: `r - K q`).
+pub trait SecondOrderSystem<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Evaluates the mass matrix and the force `F` (for models: `r - K q`) into `mass` and
+    /// `force`.
     fn mass_and_force(
         &mut self,
         t: f64,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        mass: &mut SMatrix<f64, N, N>,
-        force: &mut SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        mass: &mut Matrix<D>,
+        force: &mut Vector<D>,
     ) -> Result<(), DynamicsError>;
 
     /// Formats a state for error messages (only called on failure, so it may allocate).
-    fn describe_state(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> String {
+    fn describe_state(&self, q: &Vector<D>, qd: &Vector<D>) -> String {
+        let n = q.len();
         let mut s = String::new();
-        for i in 0..N {
+        for i in 0..n {
             let _ = write!(s, "q[{i}] = {:e}, ", q[i]);
         }
-        for i in 0..N {
-            let sep = if i + 1 < N { ", " } else { "" };
+        for i in 0..n {
+            let sep = if i + 1 < n { ", " } else { "" };
             let _ = write!(s, "qd[{i}] = {:e}{sep}", qd[i]);
         }
         s
     }
 
-    /// The acceleration `q'' = M^-1 F`, solved by Cholesky; fails on a non-finite state or
-    /// acceleration and on a mass matrix that is not positive definite.
+    /// The acceleration `q'' = M^-1 F` into `out`, solved by `L D L^T` in a workspace the
+    /// system owns (no allocation); fails on a non-finite state or acceleration and on a mass
+    /// matrix that is not positive definite.
     fn acceleration(
         &mut self,
         t: f64,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-    ) -> Result<SVector<f64, N>, DynamicsError> {
-        if !(q.iter().all(|x| x.is_finite()) && qd.iter().all(|x| x.is_finite())) {
-            return Err(DynamicsError::NonFinite {
-                what: "state".into(),
-                t,
-                state: self.describe_state(q, qd),
-            });
-        }
-        let mut mass = SMatrix::<f64, N, N>::zeros();
-        let mut force = SVector::<f64, N>::zeros();
-        self.mass_and_force(t, q, qd, &mut mass, &mut force)?;
-        let Some(qdd) = cholesky_solve(&mass, &force) else {
-            return Err(DynamicsError::NotPositiveDefinite {
-                t,
-                state: self.describe_state(q, qd),
-            });
-        };
-        if !qdd.iter().all(|x| x.is_finite()) {
-            return Err(DynamicsError::NonFinite {
-                what: "acceleration".into(),
-                t,
-                state: self.describe_state(q, qd),
-            });
-        }
-        Ok(qdd)
-    }
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<(), DynamicsError>;
 }
 
 /// An input law: fills the model's inputs (in [`Model::inputs`] order) from time and state.
-pub trait InputLaw<const N: usize> {
+pub trait InputLaw<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
     /// Writes the input values into `out`; must not allocate.
-    fn inputs(&mut self, t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]);
+    fn inputs(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]);
 }
 
-impl<const N: usize, F> InputLaw<N> for F
+impl<D: Dim, F> InputLaw<D> for F
 where
-    F: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>, &mut [f64]),
+    DefaultAllocator: Allocator<D>,
+    F: FnMut(f64, &Vector<D>, &Vector<D>, &mut [f64]),
 {
-    fn inputs(&mut self, t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
+    fn inputs(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]) {
         self(t, q, qd, out)
     }
 }
@@ -114,31 +110,46 @@ where
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ZeroInputs;
 
-impl<const N: usize> InputLaw<N> for ZeroInputs {
-    fn inputs(&mut self, _: f64, _: &SVector<f64, N>, _: &SVector<f64, N>, out: &mut [f64]) {
+impl<D: Dim> InputLaw<D> for ZeroInputs
+where
+    DefaultAllocator: Allocator<D>,
+{
+    fn inputs(&mut self, _: f64, _: &Vector<D>, _: &Vector<D>, out: &mut [f64]) {
         out.iter_mut().for_each(|x| *x = 0.0);
     }
 }
 
 /// A model driven by an input law, as a [`SecondOrderSystem`].
-pub struct Dynamics<'m, M: ?Sized, L, const N: usize> {
+pub struct Dynamics<'m, M: ?Sized, L, D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     model: &'m M,
     law: L,
-    eval: Evaluation<N>,
+    eval: Evaluation<D>,
     inputs: Vec<f64>,
-    forces: SVector<f64, N>,
+    forces: Vector<D>,
+    force: Vector<D>,
+    ldl: Ldl<D>,
     evaluations: u64,
 }
 
-impl<'m, M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> Dynamics<'m, M, L, N> {
-    /// Wraps a configured model and its input law (allocates the input buffer once, here).
+impl<'m, M: Model<D> + ?Sized, L: InputLaw<D>, D: Dim> Dynamics<'m, M, L, D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Wraps a configured model and its input law; every buffer (evaluation, inputs, the
+    /// factorisation workspace) is sized here, once, from the model.
     pub fn new(model: &'m M, law: L) -> Self {
+        let dim = model.dimension();
         Dynamics {
             model,
             law,
-            eval: Evaluation::zeros(),
+            eval: Evaluation::with_dimension(dim),
             inputs: vec![0.0; model.inputs().len()],
-            forces: SVector::zeros(),
+            forces: Vector::zeros_generic(dim, Const::<1>),
+            force: Vector::zeros_generic(dim, Const::<1>),
+            ldl: Ldl::new(dim),
             evaluations: 0,
         }
     }
@@ -158,40 +169,43 @@ impl<'m, M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> Dynamics<'m, M, L
     pub fn evaluate(
         &mut self,
         t: f64,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-    ) -> (&Evaluation<N>, &[f64]) {
+        q: &Vector<D>,
+        qd: &Vector<D>,
+    ) -> Result<(&Evaluation<D>, &[f64]), DynamicsError> {
         self.law.inputs(t, q, qd, &mut self.inputs);
-        self.model.eval(q, qd, &self.inputs, &mut self.eval);
+        self.model
+            .eval(q, qd, &self.inputs, &mut self.eval)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
         self.evaluations += 1;
-        (&self.eval, &self.inputs)
+        Ok((&self.eval, &self.inputs))
     }
 
     /// Input power `Q . q'` at a state, from the model's generalized input forces.
-    pub fn input_power(&mut self, t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
+    pub fn input_power(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+    ) -> Result<f64, DynamicsError> {
         self.law.inputs(t, q, qd, &mut self.inputs);
         self.model
-            .generalized_forces(q, qd, &self.inputs, &mut self.forces);
-        self.forces.dot(qd)
+            .generalized_forces(q, qd, &self.inputs, &mut self.forces)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
+        Ok(self.forces.dot(qd))
     }
 
     /// The current input values for a state (into the internal buffer).
-    pub fn inputs_at(&mut self, t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> &[f64] {
+    pub fn inputs_at(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>) -> &[f64] {
         self.law.inputs(t, q, qd, &mut self.inputs);
         &self.inputs
     }
-}
 
-impl<M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> SecondOrderSystem<N>
-    for Dynamics<'_, M, L, N>
-{
-    fn mass_and_force(
+    /// Inputs, model evaluation and `F = r - K q` into the internal buffers.
+    fn evaluate_force(
         &mut self,
         t: f64,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        mass: &mut SMatrix<f64, N, N>,
-        force: &mut SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
     ) -> Result<(), DynamicsError> {
         self.law.inputs(t, q, qd, &mut self.inputs);
         if let Some(i) = self.inputs.iter().position(|x| !x.is_finite()) {
@@ -203,83 +217,191 @@ impl<M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> SecondOrderSystem<N>
             });
         }
         self.model
-            .eval_dynamics(q, qd, &self.inputs, &mut self.eval);
+            .eval_dynamics(q, qd, &self.inputs, &mut self.eval)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
         self.evaluations += 1;
-        *mass = self.eval.mass;
-        *force = self.eval.rhs - self.eval.stiffness * q;
+        // F = r - K q, with K q summed first as `K * q` would.
+        self.force.gemv(1.0, &self.eval.stiffness, q, 0.0);
+        self.force.zip_apply(&self.eval.rhs, |f, r| *f = r - *f);
+        Ok(())
+    }
+}
+
+impl<M: Model<D> + ?Sized, L: InputLaw<D>, D: Dim> SecondOrderSystem<D> for Dynamics<'_, M, L, D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn mass_and_force(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        mass: &mut Matrix<D>,
+        force: &mut Vector<D>,
+    ) -> Result<(), DynamicsError> {
+        self.evaluate_force(t, q, qd)?;
+        mass.copy_from(&self.eval.mass);
+        force.copy_from(&self.force);
         Ok(())
     }
 
-    fn describe_state(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> String {
+    fn describe_state(&self, q: &Vector<D>, qd: &Vector<D>) -> String {
         describe_named(self.model.coordinates(), q, qd)
+    }
+
+    fn acceleration(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<(), DynamicsError> {
+        if !(q.iter().all(|x| x.is_finite()) && qd.iter().all(|x| x.is_finite())) {
+            return Err(DynamicsError::NonFinite {
+                what: "state".into(),
+                t,
+                state: self.describe_state(q, qd),
+            });
+        }
+        self.evaluate_force(t, q, qd)?;
+        if !self.ldl.factor(&self.eval.mass) {
+            return Err(DynamicsError::NotPositiveDefinite {
+                t,
+                state: self.describe_state(q, qd),
+            });
+        }
+        out.copy_from(&self.force);
+        self.ldl.solve_in_place(out);
+        if !out.iter().all(|x| x.is_finite()) {
+            return Err(DynamicsError::NonFinite {
+                what: "acceleration".into(),
+                t,
+                state: self.describe_state(q, qd),
+            });
+        }
+        Ok(())
     }
 }
 
 /// Formats `q1 = .., u = .., q1_dot = ..` from coordinate names (for error messages).
-pub fn describe_named<const N: usize>(
-    names: &[String],
-    q: &SVector<f64, N>,
-    qd: &SVector<f64, N>,
-) -> String {
+pub fn describe_named<D: Dim>(names: &[String], q: &Vector<D>, qd: &Vector<D>) -> String
+where
+    DefaultAllocator: Allocator<D>,
+{
+    let n = q.len();
     let name = |i: usize| names.get(i).cloned().unwrap_or_else(|| format!("q[{i}]"));
-    let mut parts = Vec::with_capacity(2 * N);
-    for i in 0..N {
+    let mut parts = Vec::with_capacity(2 * n);
+    for i in 0..n {
         parts.push(format!("{} = {}", name(i), q[i]));
     }
-    for i in 0..N {
+    for i in 0..n {
         parts.push(format!("{}_dot = {}", name(i), qd[i]));
     }
     parts.join(", ")
 }
 
-/// Solves `M x = b` for symmetric positive definite `M` by the square-root-free Cholesky
-/// factorisation `M = L D L^T` (reading the lower triangle); `None` when a pivot of `D` is not
-/// positive (or not finite), which is exactly when `M` is not positive definite. Plain loops
-/// over the static size, which the compiler unrolls; no square roots on the critical path,
-/// since this runs in every stage of every step.
-pub fn cholesky_solve<const N: usize>(
-    m: &SMatrix<f64, N, N>,
-    b: &SVector<f64, N>,
-) -> Option<SVector<f64, N>> {
-    // l[i][k] for k < i holds L; ld[i][k] = L_ik d_k.
-    let mut l = [[0.0f64; N]; N];
-    let mut ld = [[0.0f64; N]; N];
-    let mut inv_d = [0.0f64; N];
-    for j in 0..N {
-        let mut d = m[(j, j)];
-        for k in 0..j {
-            d -= l[j][k] * ld[j][k];
+/// The square-root-free Cholesky factorisation `M = L D L^T` of a symmetric matrix (reading
+/// its lower triangle), in a workspace sized once: factoring and solving allocate nothing.
+///
+/// No square roots on the critical path, since this runs in every stage of every step; the
+/// loops run over contiguous columns (column `i` of the workspace holds row `i` of `L`), and
+/// over a static size the compiler unrolls them.
+#[derive(Clone, Debug)]
+pub struct Ldl<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Column `i` holds row `i` of `L` (entries `0..i`).
+    lt: Matrix<D>,
+    /// Column `i` holds row `i` of `L D` (entries `0..i`).
+    ldt: Matrix<D>,
+    inv_d: Vector<D>,
+}
+
+impl<D: Dim> Ldl<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// A workspace for matrices of dimension `dim`.
+    pub fn new(dim: D) -> Self {
+        Ldl {
+            lt: Matrix::zeros_generic(dim, dim),
+            ldt: Matrix::zeros_generic(dim, dim),
+            inv_d: Vector::zeros_generic(dim, Const::<1>),
         }
-        // `d > 0` is false for NaN too.
-        if !(d > 0.0 && d.is_finite()) {
-            return None;
-        }
-        inv_d[j] = 1.0 / d;
-        for i in j + 1..N {
-            let mut v = m[(i, j)];
+    }
+
+    /// Factors `m`; `false` when a pivot of `D` is not positive (or not finite), which is
+    /// exactly when `m` is not positive definite.
+    pub fn factor(&mut self, m: &Matrix<D>) -> bool {
+        let n = m.nrows();
+        let a = m.as_slice();
+        let lt = self.lt.as_mut_slice();
+        let ldt = self.ldt.as_mut_slice();
+        let inv_d = self.inv_d.as_mut_slice();
+        for j in 0..n {
+            let mut d = a[j * n + j];
             for k in 0..j {
-                v -= l[i][k] * ld[j][k];
+                d -= lt[j * n + k] * ldt[j * n + k];
             }
-            ld[i][j] = v;
-            l[i][j] = v * inv_d[j];
+            // `d > 0` is false for NaN too.
+            if !(d > 0.0 && d.is_finite()) {
+                return false;
+            }
+            let inv = 1.0 / d;
+            inv_d[j] = inv;
+            for i in j + 1..n {
+                // Lower triangle, column j: entry (i, j).
+                let mut v = a[j * n + i];
+                let (row_i, row_j) = (i * n, j * n);
+                for k in 0..j {
+                    v -= lt[row_i + k] * ldt[row_j + k];
+                }
+                ldt[row_i + j] = v;
+                lt[row_i + j] = v * inv;
+            }
+        }
+        true
+    }
+
+    /// Solves `M x = b` in place (`b` becomes `x`) with the factors of the last successful
+    /// [`Ldl::factor`].
+    pub fn solve_in_place(&self, b: &mut Vector<D>) {
+        let n = b.len();
+        let lt = self.lt.as_slice();
+        let inv_d = self.inv_d.as_slice();
+        let x = b.as_mut_slice();
+        for i in 0..n {
+            let mut v = x[i];
+            for k in 0..i {
+                v -= lt[i * n + k] * x[k];
+            }
+            x[i] = v;
+        }
+        for i in (0..n).rev() {
+            let mut v = x[i] * inv_d[i];
+            for k in i + 1..n {
+                v -= lt[k * n + i] * x[k];
+            }
+            x[i] = v;
         }
     }
-    let mut y = [0.0f64; N];
-    for i in 0..N {
-        let mut v = b[i];
-        for k in 0..i {
-            v -= l[i][k] * y[k];
-        }
-        y[i] = v;
+}
+
+/// Solves `M x = b` for symmetric positive definite `M` by `L D L^T` (reading the lower
+/// triangle); `None` when `M` is not positive definite. A convenience that builds its own
+/// workspace (on the heap for `Dyn`); the integrators use [`Ldl`] directly.
+pub fn cholesky_solve<D: Dim>(m: &Matrix<D>, b: &Vector<D>) -> Option<Vector<D>>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let (dim, _) = m.shape_generic();
+    let mut ldl = Ldl::new(dim);
+    if !ldl.factor(m) {
+        return None;
     }
-    let mut x = SVector::<f64, N>::zeros();
-    for i in (0..N).rev() {
-        let mut v = y[i] * inv_d[i];
-        for k in i + 1..N {
-            v -= l[k][i] * x[k];
-        }
-        x[i] = v;
-    }
+    let mut x = b.clone();
+    ldl.solve_in_place(&mut x);
     Some(x)
 }
 

@@ -1,15 +1,23 @@
-//! Runtime adapters: every generated kernel of `flexlink-kernels` as a [`Model`], and the DAG
-//! interpreter as a [`Model`] for model files that are not compiled into the binary.
+//! Runtime adapters: any generated kernel (a module implementing
+//! [`flexlink_kernel_api::Kernel`]) as a [`Model`] at its static dimension through one generic
+//! adapter, [`Compiled`], and the DAG interpreter as a [`Model`] for model files that are not
+//! compiled into the binary, at a dimension chosen at run time.
 //!
-//! The adapters only copy between nalgebra's static types and the kernels' plain arrays, so a
+//! The kernel adapter only hands nalgebra's static storage to the kernels' plain arrays, so a
 //! call allocates nothing and costs little more than the kernel itself.
+
+mod shipped;
 
 use std::cell::RefCell;
 
-use flexlink_codegen::{CseError, EquationsOfMotion, Kernel, Slot};
-use nalgebra::SVector;
+use flexlink_codegen::{CseError, EquationsOfMotion, Kernel as Program, Slot};
+use flexlink_kernel_api::Kernel;
+use nalgebra::SMatrix;
 
-use crate::model::{Evaluation, Model, ModelError};
+use crate::model::{
+    Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError,
+    StateError, Vector,
+};
 
 /// The kernel of `model/beam_particle.flex` expanded in place by the proc macro; a test checks
 /// that it is the same code as the checked-in `flexlink_kernels::beam_particle`. This crate has
@@ -18,6 +26,18 @@ use crate::model::{Evaluation, Model, ModelError};
 pub mod beam_particle_macro {
     flexlink_macros::model!("model/beam_particle.flex");
 }
+
+/// The exact beam with a sliding particle, `model/beam_particle.flex`, compiled.
+pub type BeamParticle = Compiled<shipped::BeamParticle, { flexlink_kernels::beam_particle::N }>;
+/// The beam with a particle in the seed's kinematics, `model/beam_particle_seed.flex`.
+pub type BeamParticleSeed =
+    Compiled<shipped::BeamParticleSeed, { flexlink_kernels::beam_particle_seed::N }>;
+/// The exact beam of eight elements with a sliding particle, `model/beam_particle_8.flex`.
+pub type BeamParticle8 = Compiled<shipped::BeamParticle8, { flexlink_kernels::beam_particle_8::N }>;
+/// The motor-driven flexible link in assumed modes, `model/flexible_link.flex`.
+pub type FlexibleLink = Compiled<shipped::FlexibleLink, { flexlink_kernels::flexible_link::N }>;
+/// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
+pub type BeamParticleMacro = Compiled<shipped::BeamParticleMacro, { beam_particle_macro::N }>;
 
 fn names(list: &[&str]) -> Vec<String> {
     list.iter().map(|s| s.to_string()).collect()
@@ -41,176 +61,207 @@ fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(),
     Ok(())
 }
 
-/// Copies a slice into a fixed array, missing entries zero, so a short slice cannot panic.
-fn fixed<const K: usize>(values: &[f64]) -> [f64; K] {
-    let mut out = [0.0; K];
-    for (o, v) in out.iter_mut().zip(values) {
-        *o = *v;
+/// The names a model reports, owned once so that the [`Model`] accessors can lend them.
+#[derive(Clone, Debug)]
+struct Names {
+    coordinates: Vec<String>,
+    parameters: Vec<String>,
+    inputs: Vec<String>,
+    outputs: Vec<String>,
+}
+
+/// Any generated kernel as a runtime [`Model`] at its static dimension `N`: the one adapter
+/// for the kernels of this workspace, those a user's crate expands with `model!`, and those
+/// `flexlink generate` writes.
+///
+/// A generated module `arm` (from `model!` or `flexlink generate`) exports the unit struct
+/// `arm::Kernel`; the runtime model is then one line,
+/// `let model = flexlink::Compiled::from_kernel(arm::Kernel, params);`, or with the types
+/// spelled out, `flexlink::Compiled::<arm::Kernel, { arm::N }>::new(params)`.
+///
+/// ```
+/// use flexlink::model::Model;
+/// let model = flexlink::kernels::BeamParticle::new(Default::default());
+/// assert_eq!(model.coordinates(), ["q1", "q2", "u", "theta"]);
+/// ```
+///
+/// The constant stiffness `K` is evaluated once per parameter set, so a time step runs the
+/// kernel's fused `mass_and_rhs` alone.
+#[derive(Clone, Debug)]
+pub struct Compiled<K: Kernel<N>, const N: usize> {
+    params: K::Params,
+    stiffness: SMatrix<f64, N, N>,
+    names: Names,
+}
+
+impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
+    /// The model with the given parameters.
+    pub fn new(params: K::Params) -> Self {
+        let mut model = Compiled {
+            params,
+            stiffness: SMatrix::zeros(),
+            names: Names {
+                coordinates: names(&K::COORDINATES),
+                parameters: names(K::PARAMETERS),
+                inputs: names(K::INPUTS),
+                outputs: names(K::OUTPUTS),
+            },
+        };
+        model.cache_stiffness();
+        model
     }
-    out
+
+    /// The model of the kernel `kernel` (the unit struct a generated module exports) with the
+    /// given parameters; the same as [`Compiled::new`], with the kernel named by a value so
+    /// that neither it nor `N` needs spelling out.
+    pub fn from_kernel(kernel: K, params: K::Params) -> Self {
+        let _ = kernel;
+        Self::new(params)
+    }
+
+    /// The current parameters.
+    pub fn params(&self) -> &K::Params {
+        &self.params
+    }
+
+    /// `K` at the current parameters (it depends on neither state nor inputs).
+    fn cache_stiffness(&mut self) {
+        let zero = [0.0; N];
+        let inputs = vec![0.0; K::INPUTS.len()];
+        let mut e = flexlink_kernel_api::Evaluation::<N>::ZERO;
+        // The input slice has the kernel's own length, so this cannot fail.
+        if K::eval(&self.params, &zero, &zero, &inputs, &mut e).is_ok() {
+            self.stiffness = SMatrix::from_fn(|i, j| e.stiffness[i][j]);
+        }
+    }
 }
 
-/// The message of a state whose selecting coordinate left the mesh.
-fn outside_mesh(coordinate: &str, value: f64, nodes: &[f64]) -> String {
-    let lower = nodes.first().copied().unwrap_or(f64::NAN);
-    let upper = nodes.last().copied().unwrap_or(f64::NAN);
-    format!("coordinate `{coordinate}` = {value} lies outside the mesh [{lower}, {upper}]")
+/// The coordinates of a static vector as the array a kernel takes.
+fn array<const N: usize>(v: &Vector<Const<N>>) -> &[f64; N] {
+    &v.data.0[0]
 }
 
-macro_rules! kernel_model {
-    ($(#[$doc:meta])* $ty:ident, $($m:ident)::+, $name:literal) => {
-        $(#[$doc])*
-        #[derive(Clone, Debug)]
-        pub struct $ty {
-            params: $($m)::+::Params,
-            coordinates: Vec<String>,
-            parameters: Vec<String>,
-            inputs: Vec<String>,
-            outputs: Vec<String>,
-        }
+impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
+    fn name(&self) -> &str {
+        K::NAME
+    }
 
-        impl $ty {
-            /// The model with the given parameters.
-            pub fn new(params: $($m)::+::Params) -> Self {
-                use $($m)::+ as k;
-                $ty {
-                    params,
-                    coordinates: names(&k::COORDINATES),
-                    parameters: names(&k::PARAMETERS),
-                    inputs: names(&k::INPUTS),
-                    outputs: names(&k::OUTPUTS),
-                }
-            }
+    fn coordinates(&self) -> &[String] {
+        &self.names.coordinates
+    }
 
-            /// The current parameters.
-            pub fn params(&self) -> &$($m)::+::Params {
-                &self.params
-            }
-        }
+    fn dimension(&self) -> Const<N> {
+        Const::<N>
+    }
 
-        impl Model<{ $($m)::+::N }> for $ty {
-            fn name(&self) -> &str {
-                $name
-            }
+    fn parameters(&self) -> &[String] {
+        &self.names.parameters
+    }
 
-            fn coordinates(&self) -> &[String] {
-                &self.coordinates
-            }
+    fn inputs(&self) -> &[String] {
+        &self.names.inputs
+    }
 
-            fn parameters(&self) -> &[String] {
-                &self.parameters
-            }
+    fn outputs(&self) -> &[String] {
+        &self.names.outputs
+    }
 
-            fn inputs(&self) -> &[String] {
-                &self.inputs
-            }
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
+        check_parameters(K::NAME, &self.names.parameters, values)?;
+        self.params = K::params_from_slice(values).ok_or_else(|| ModelError::ParameterCount {
+            model: K::NAME.into(),
+            expected: K::PARAMETERS.len(),
+            got: values.len(),
+        })?;
+        self.cache_stiffness();
+        Ok(())
+    }
 
-            fn outputs(&self) -> &[String] {
-                &self.outputs
-            }
-
-            fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
-                use $($m)::+ as k;
-                check_parameters($name, &self.parameters, values)?;
-                self.params = k::Params::from_array(fixed(values));
-                Ok(())
-            }
-
-            fn eval(
-                &self,
-                q: &SVector<f64, { $($m)::+::N }>,
-                qd: &SVector<f64, { $($m)::+::N }>,
-                inputs: &[f64],
-                out: &mut Evaluation<{ $($m)::+::N }>,
-            ) {
-                use $($m)::+ as k;
-                let mut o = k::Output::ZERO;
-                k::eval(&self.params, &(*q).into(), &(*qd).into(), &fixed(inputs), &mut o);
-                for i in 0..k::N {
-                    for j in 0..k::N {
-                        out.mass[(i, j)] = o.mass[i][j];
-                        out.stiffness[(i, j)] = o.stiffness[i][j];
-                    }
-                }
-                out.rhs = SVector::from(o.rhs);
-                out.kinetic = o.kinetic;
-                out.potential = o.potential;
-            }
-
-            fn generalized_forces(
-                &self,
-                q: &SVector<f64, { $($m)::+::N }>,
-                qd: &SVector<f64, { $($m)::+::N }>,
-                inputs: &[f64],
-                out: &mut SVector<f64, { $($m)::+::N }>,
-            ) {
-                use $($m)::+ as k;
-                let mut f = [0.0; k::N];
-                k::generalized_forces(&self.params, &(*q).into(), &(*qd).into(), &fixed(inputs), &mut f);
-                *out = SVector::from(f);
-            }
-
-            fn state_error(&self, q: &SVector<f64, { $($m)::+::N }>) -> Option<String> {
-                use $($m)::+ as k;
-                let c = k::ELEMENT_COORDINATE?;
-                let q: [f64; k::N] = (*q).into();
-                if k::element_of(&self.params, &q).is_some() {
-                    return None;
-                }
-                Some(outside_mesh(
-                    k::COORDINATES.get(c).copied().unwrap_or("?"),
-                    q.get(c).copied().unwrap_or(f64::NAN),
-                    &k::mesh_nodes(&self.params),
-                ))
-            }
-
-            fn eval_outputs(
-                &self,
-                q: &SVector<f64, { $($m)::+::N }>,
-                qd: &SVector<f64, { $($m)::+::N }>,
-                out: &mut [f64],
-            ) {
-                use $($m)::+ as k;
-                let mut o = k::Output::ZERO;
-                k::eval(&self.params, &(*q).into(), &(*qd).into(), &[0.0; k::NU], &mut o);
-                for (d, s) in out.iter_mut().zip(o.outputs) {
-                    *d = s;
-                }
+    fn eval(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        inputs: &[f64],
+        out: &mut Evaluation<Const<N>>,
+    ) -> Result<(), EvalError> {
+        let mut e = flexlink_kernel_api::Evaluation::<N>::ZERO;
+        K::eval(&self.params, array(q), array(qd), inputs, &mut e)?;
+        for i in 0..N {
+            for j in 0..N {
+                out.mass[(i, j)] = e.mass[i][j];
+                out.stiffness[(i, j)] = e.stiffness[i][j];
             }
         }
-    };
+        out.rhs = Vector::from(e.rhs);
+        out.kinetic = e.kinetic;
+        out.potential = e.potential;
+        Ok(())
+    }
+
+    fn eval_dynamics(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        inputs: &[f64],
+        out: &mut Evaluation<Const<N>>,
+    ) -> Result<(), EvalError> {
+        // The kernel writes row-major arrays straight into nalgebra's column-major storage:
+        // the transpose, which for the symmetric `M` is `M` itself.
+        K::mass_and_rhs(
+            &self.params,
+            array(q),
+            array(qd),
+            inputs,
+            &mut out.mass.data.0,
+            &mut out.rhs.data.0[0],
+        )?;
+        out.stiffness = self.stiffness;
+        Ok(())
+    }
+
+    fn generalized_forces(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        inputs: &[f64],
+        out: &mut Vector<Const<N>>,
+    ) -> Result<(), EvalError> {
+        K::generalized_forces(
+            &self.params,
+            array(q),
+            array(qd),
+            inputs,
+            &mut out.data.0[0],
+        )?;
+        Ok(())
+    }
+
+    fn check_state(&self, q: &Vector<Const<N>>) -> Result<(), StateError> {
+        let Some(c) = K::ELEMENT_COORDINATE else {
+            return Ok(());
+        };
+        if K::element_of(&self.params, array(q)).is_some() {
+            return Ok(());
+        }
+        let (lower, upper) = K::mesh_bounds(&self.params);
+        Err(StateError::OutsideMesh {
+            coordinate: K::COORDINATES.get(c).copied().unwrap_or("?").to_string(),
+            value: q.get(c).copied().unwrap_or(f64::NAN),
+            lower,
+            upper,
+        })
+    }
+
+    fn eval_outputs(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        K::outputs(&self.params, array(q), array(qd), out)?;
+        Ok(())
+    }
 }
-
-kernel_model!(
-    /// The exact beam with a sliding particle, `model/beam_particle.flex`, compiled.
-    BeamParticle,
-    flexlink_kernels::beam_particle,
-    "beam_particle"
-);
-kernel_model!(
-    /// The beam with a particle in the seed's kinematics, `model/beam_particle_seed.flex`.
-    BeamParticleSeed,
-    flexlink_kernels::beam_particle_seed,
-    "beam_particle_seed"
-);
-kernel_model!(
-    /// The exact beam of eight elements with a sliding particle, `model/beam_particle_8.flex`.
-    BeamParticle8,
-    flexlink_kernels::beam_particle_8,
-    "beam_particle_8"
-);
-kernel_model!(
-    /// The motor-driven flexible link in assumed modes, `model/flexible_link.flex`.
-    FlexibleLink,
-    flexlink_kernels::flexible_link,
-    "flexible_link"
-);
-kernel_model!(
-    /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
-    BeamParticleMacro,
-    crate::kernels::beam_particle_macro,
-    "beam_particle"
-);
 
 /// Buffers of the interpreter, reused by every call.
 #[derive(Clone, Debug)]
@@ -226,24 +277,25 @@ struct Buffers {
 /// Any derived model run by the DAG interpreter ([`flexlink_codegen::Dag::eval`]): the same
 /// shared-subexpression program the kernels are emitted from, without compiling it.
 ///
-/// Buffers are allocated once in [`InterpretedModel::new`]; evaluation allocates nothing.
+/// Runs at any dimension: `InterpretedModel<Dyn>` for a model file read at start-up (what
+/// `simulate` uses), or `InterpretedModel<Const<N>>` to compare with a compiled kernel of `N`
+/// coordinates. Buffers are allocated once in [`InterpretedModel::new`]; evaluation allocates
+/// nothing.
 #[derive(Clone, Debug)]
-pub struct InterpretedModel<const N: usize> {
+pub struct InterpretedModel<D: Dim = Dyn> {
     name: String,
-    fused: Kernel,
-    forces: Kernel,
-    coordinates: Vec<String>,
-    parameters: Vec<String>,
-    inputs: Vec<String>,
-    outputs: Vec<String>,
+    dim: D,
+    fused: Program,
+    forces: Program,
+    names: Names,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
 }
 
-/// Why a derived model cannot be interpreted with `N` coordinates.
+/// Why a derived model cannot be interpreted at the requested dimension.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum InterpretError {
-    /// The model has a different number of coordinates than the caller's `N`.
+    /// The model has a different number of coordinates than the caller's static `N`.
     #[error("model `{model}` has {got} coordinate(s), expected {expected}")]
     Dimension {
         /// The model.
@@ -258,18 +310,25 @@ pub enum InterpretError {
     Cse(#[from] CseError),
 }
 
-impl<const N: usize> InterpretedModel<N> {
+/// The dimension `D` for `n` coordinates: any `n` for `Dyn`, exactly `N` for `Const<N>`.
+pub(crate) fn dimension_for<D: Dim>(n: usize) -> Option<D> {
+    match D::try_to_usize() {
+        Some(fixed) if fixed != n => None,
+        _ => Some(D::from_usize(n)),
+    }
+}
+
+impl<D: Dim> InterpretedModel<D> {
     /// Compiles the equations into DAGs; parameters start at zero.
     pub fn new(eom: &EquationsOfMotion) -> Result<Self, InterpretError> {
-        if eom.coordinates.len() != N {
-            return Err(InterpretError::Dimension {
-                model: eom.name.clone(),
-                expected: N,
-                got: eom.coordinates.len(),
-            });
-        }
-        let fused = Kernel::fused(eom)?;
-        let forces = Kernel::forces(eom)?;
+        let n = eom.coordinates.len();
+        let dim = dimension_for::<D>(n).ok_or_else(|| InterpretError::Dimension {
+            model: eom.name.clone(),
+            expected: D::try_to_usize().unwrap_or(n),
+            got: n,
+        })?;
+        let fused = Program::fused(eom)?;
+        let forces = Program::forces(eom)?;
         let buffers = Buffers {
             inputs: vec![0.0; fused.inputs.len()],
             scratch: vec![0.0; fused.scratch_len()],
@@ -286,14 +345,17 @@ impl<const N: usize> InterpretedModel<N> {
         };
         Ok(InterpretedModel {
             name: eom.name.clone(),
-            coordinates: names(&eom.coordinate_names()),
-            parameters: names(&eom.parameter_names()),
-            inputs: names(&eom.input_names()),
-            outputs: eom
-                .outputs
-                .iter()
-                .map(|(d, _)| d.name.name.clone())
-                .collect(),
+            dim,
+            names: Names {
+                coordinates: names(&eom.coordinate_names()),
+                parameters: names(&eom.parameter_names()),
+                inputs: names(&eom.input_names()),
+                outputs: eom
+                    .outputs
+                    .iter()
+                    .map(|(d, _)| d.name.name.clone())
+                    .collect(),
+            },
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
@@ -302,70 +364,98 @@ impl<const N: usize> InterpretedModel<N> {
     }
 
     /// The fused kernel it interprets.
-    pub fn kernel(&self) -> &Kernel {
+    pub fn kernel(&self) -> &Program {
         &self.fused
     }
 
-    /// Fills the input vector: parameters, coordinates, velocities, inputs (missing ones zero).
-    fn load(&self, b: &mut Buffers, q: &SVector<f64, N>, qd: &SVector<f64, N>, inputs: &[f64]) {
+    /// Checks the input slice against the model's inputs.
+    fn check_inputs(&self, inputs: &[f64]) -> Result<(), EvalError> {
+        if inputs.len() == self.names.inputs.len() {
+            Ok(())
+        } else {
+            Err(EvalError::InputCount {
+                expected: self.names.inputs.len(),
+                got: inputs.len(),
+            })
+        }
+    }
+}
+
+impl<D: Dim> InterpretedModel<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Fills the input vector: parameters, coordinates, velocities, inputs (all zero when
+    /// `inputs` is `None`). The lengths were checked by the caller or fixed at construction.
+    fn load(&self, b: &mut Buffers, q: &Vector<D>, qd: Option<&Vector<D>>, inputs: Option<&[f64]>) {
+        let zeros = std::iter::repeat(0.0);
+        let velocities = qd.into_iter().flat_map(|v| v.iter().copied());
+        let inputs = inputs.into_iter().flat_map(|u| u.iter().copied());
         let values = self
             .params
             .iter()
-            .chain(q.iter())
-            .chain(qd.iter())
             .copied()
-            .chain(inputs.iter().copied().chain(std::iter::repeat(0.0)));
+            .chain(q.iter().copied())
+            .chain(velocities.chain(zeros.clone()).take(q.len()))
+            .chain(inputs.chain(zeros));
         for (slot, v) in b.inputs.iter_mut().zip(values) {
             *slot = v;
         }
     }
 }
 
-impl<const N: usize> Model<N> for InterpretedModel<N> {
+impl<D: Dim> Model<D> for InterpretedModel<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     fn name(&self) -> &str {
         &self.name
     }
 
     fn coordinates(&self) -> &[String] {
-        &self.coordinates
+        &self.names.coordinates
+    }
+
+    fn dimension(&self) -> D {
+        self.dim
     }
 
     fn parameters(&self) -> &[String] {
-        &self.parameters
+        &self.names.parameters
     }
 
     fn inputs(&self) -> &[String] {
-        &self.inputs
+        &self.names.inputs
     }
 
     fn outputs(&self) -> &[String] {
-        &self.outputs
+        &self.names.outputs
     }
 
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
-        check_parameters(&self.name, &self.parameters, values)?;
+        check_parameters(&self.name, &self.names.parameters, values)?;
         self.params.copy_from_slice(values);
         Ok(())
     }
 
     fn eval(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut Evaluation<N>,
-    ) {
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError> {
+        self.check_inputs(inputs)?;
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
-        self.load(b, q, qd, inputs);
-        // Lengths come from the DAG itself, so this cannot fail.
-        if self
-            .fused
-            .eval(&b.inputs, &mut b.scratch, &mut b.out)
-            .is_err()
-        {
-            return;
-        }
+        self.load(b, q, Some(qd), Some(inputs));
+        self.fused.eval(&b.inputs, &mut b.scratch, &mut b.out)?;
+        // Entries the program does not name are zero; nothing of an earlier call survives.
+        out.mass.fill(0.0);
+        out.stiffness.fill(0.0);
+        out.rhs.fill(0.0);
+        out.kinetic = 0.0;
+        out.potential = 0.0;
         for (slot, v) in self.fused.slots.iter().zip(&b.out) {
             match *slot {
                 Slot::Mass(i, j) => {
@@ -382,73 +472,91 @@ impl<const N: usize> Model<N> for InterpretedModel<N> {
                 Slot::Output(_) | Slot::Force(_) => {}
             }
         }
+        Ok(())
     }
 
     fn generalized_forces(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut SVector<f64, N>,
-    ) {
+        out: &mut Vector<D>,
+    ) -> Result<(), EvalError> {
+        self.check_inputs(inputs)?;
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
-        self.load(b, q, qd, inputs);
+        self.load(b, q, Some(qd), Some(inputs));
         let Buffers {
             inputs,
             forces_scratch,
             forces_out,
             ..
         } = b;
-        if self
-            .forces
-            .dag
-            .eval(inputs, forces_scratch, forces_out)
-            .is_err()
-        {
-            return;
-        }
+        self.forces.dag.eval(inputs, forces_scratch, forces_out)?;
+        out.fill(0.0);
         for (slot, v) in self.forces.slots.iter().zip(forces_out.iter()) {
             if let Slot::Force(i) = *slot {
                 out[i] = *v;
             }
         }
+        Ok(())
     }
 
-    fn state_error(&self, q: &SVector<f64, N>) -> Option<String> {
-        let el = self.fused.elements.as_ref()?;
+    fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
+        let Some(el) = self.fused.elements.as_ref() else {
+            return Ok(());
+        };
+        let coordinate = || {
+            self.names
+                .coordinates
+                .get(el.coordinate)
+                .map_or("?", |s| s.as_str())
+                .to_string()
+        };
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
-        self.load(b, q, &SVector::zeros(), &[]);
+        self.load(b, q, None, None);
         let Buffers {
             inputs,
             scratch,
             nodes,
             ..
         } = b;
-        let (_, inside) = self.fused.element(inputs, scratch).ok()?;
-        if inside || el.nodes.eval(inputs, scratch, nodes).is_err() {
-            return None;
+        let undetermined = |e: CseError| StateError::Undetermined {
+            coordinate: coordinate(),
+            reason: e.to_string(),
+        };
+        let (_, inside) = self.fused.element(inputs, scratch).map_err(undetermined)?;
+        if inside {
+            return Ok(());
         }
-        let name = self
-            .coordinates
-            .get(el.coordinate)
-            .map_or("?", |s| s.as_str());
-        let value = q.get(el.coordinate).copied().unwrap_or(f64::NAN);
-        Some(outside_mesh(name, value, nodes))
+        el.nodes
+            .eval(inputs, scratch, nodes)
+            .map_err(undetermined)?;
+        Err(StateError::OutsideMesh {
+            coordinate: coordinate(),
+            value: q.get(el.coordinate).copied().unwrap_or(f64::NAN),
+            lower: nodes.first().copied().unwrap_or(f64::NAN),
+            upper: nodes.last().copied().unwrap_or(f64::NAN),
+        })
     }
 
-    fn eval_outputs(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
+    fn eval_outputs(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        if out.len() != self.names.outputs.len() {
+            return Err(EvalError::OutputCount {
+                expected: self.names.outputs.len(),
+                got: out.len(),
+            });
+        }
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
-        self.load(b, q, qd, &[]);
-        if self
-            .fused
-            .eval(&b.inputs, &mut b.scratch, &mut b.out)
-            .is_err()
-        {
-            return;
-        }
+        self.load(b, q, Some(qd), None);
+        self.fused.eval(&b.inputs, &mut b.scratch, &mut b.out)?;
         for (slot, v) in self.fused.slots.iter().zip(&b.out) {
             if let Slot::Output(k) = *slot {
                 if let Some(o) = out.get_mut(k) {
@@ -456,5 +564,6 @@ impl<const N: usize> Model<N> for InterpretedModel<N> {
                 }
             }
         }
+        Ok(())
     }
 }

@@ -14,3 +14,4 @@ pub mod link;
 pub mod model;
 pub mod simulate;
 pub use flexlink_codegen as codegen;
+pub use kernels::Compiled;

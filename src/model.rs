@@ -3,31 +3,49 @@
 //!
 //! The equations of motion are `M(q) q'' + K q = r(q, q', inputs)`, where `r` already contains
 //! the generalized forces of the inputs.
+//!
+//! Everything is generic over the number of coordinates the nalgebra way: `D: Dim`, with
+//! `Const<N>` (stack storage, loops the compiler unrolls) for kernels compiled into the binary
+//! and `Dyn` (heap storage, sized once when a model is built) for models derived at start-up.
 
-use nalgebra::{SMatrix, SVector};
+pub use nalgebra::allocator::Allocator;
+pub use nalgebra::{Const, DefaultAllocator, Dim, Dyn};
+use nalgebra::{OMatrix, OVector};
+
+/// A vector of `D` coordinates (or velocities, accelerations, forces).
+pub type Vector<D> = OVector<f64, D>;
+
+/// A `D` by `D` matrix (mass, stiffness, Jacobian).
+pub type Matrix<D> = OMatrix<f64, D, D>;
 
 /// Everything one evaluation of a model produces, filled in place so that no call allocates.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Evaluation<const N: usize> {
+pub struct Evaluation<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     /// Mass matrix `M(q)`, symmetric and positive definite for a well-posed model.
-    pub mass: SMatrix<f64, N, N>,
+    pub mass: Matrix<D>,
     /// Constant elastic stiffness `K`.
-    pub stiffness: SMatrix<f64, N, N>,
+    pub stiffness: Matrix<D>,
     /// Right-hand side `r(q, q', inputs)`, including the generalized input forces.
-    pub rhs: SVector<f64, N>,
+    pub rhs: Vector<D>,
     /// Kinetic energy `T(q, q')`.
     pub kinetic: f64,
     /// Potential energy `V(q)` (elastic plus gravity).
     pub potential: f64,
 }
 
-impl<const N: usize> Evaluation<N> {
-    /// All zeros, as a buffer to evaluate into.
-    pub fn zeros() -> Self {
+impl<D: Dim> Evaluation<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// All zeros at dimension `dim` (allocates for `Dyn`), as a buffer to evaluate into.
+    pub fn with_dimension(dim: D) -> Self {
         Evaluation {
-            mass: SMatrix::zeros(),
-            stiffness: SMatrix::zeros(),
-            rhs: SVector::zeros(),
+            mass: Matrix::zeros_generic(dim, dim),
+            stiffness: Matrix::zeros_generic(dim, dim),
+            rhs: Vector::zeros_generic(dim, Const::<1>),
             kinetic: 0.0,
             potential: 0.0,
         }
@@ -39,7 +57,14 @@ impl<const N: usize> Evaluation<N> {
     }
 }
 
-impl<const N: usize> Default for Evaluation<N> {
+impl<const N: usize> Evaluation<Const<N>> {
+    /// All zeros, as a buffer to evaluate into.
+    pub fn zeros() -> Self {
+        Self::with_dimension(Const::<N>)
+    }
+}
+
+impl<const N: usize> Default for Evaluation<Const<N>> {
     fn default() -> Self {
         Self::zeros()
     }
@@ -70,17 +95,93 @@ pub enum ModelError {
     },
 }
 
-/// A model of a mechanical system with `N` generalized coordinates.
+/// Why a model could not be evaluated. A simulation sizes its buffers from the model when it is
+/// set up, so these only reach callers that evaluate a model directly with slices of their own.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum EvalError {
+    /// The input slice does not hold one value per [`Model::inputs`] entry.
+    #[error("the model takes {expected} input(s), got {got}")]
+    InputCount {
+        /// How many inputs the model declares.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// The output slice does not have one entry per [`Model::outputs`] name.
+    #[error("the model has {expected} output(s), got room for {got}")]
+    OutputCount {
+        /// How many outputs the model declares.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// The interpreter's program refused its buffers; a bug in the model's construction, since
+    /// they are sized from the program itself.
+    #[error("the interpreter cannot evaluate the model: {0}")]
+    Interpreter(#[from] flexlink_codegen::CseError),
+    /// An expression of the reference evaluation has no value (a symbol without one, a
+    /// division by zero).
+    #[error("cannot evaluate the model's expressions: {0}")]
+    Expression(#[from] flexlink_codegen::AlgebraError),
+}
+
+impl From<flexlink_kernel_api::KernelError> for EvalError {
+    fn from(e: flexlink_kernel_api::KernelError) -> Self {
+        use flexlink_kernel_api::KernelError;
+        match e {
+            KernelError::InputLength { expected, got } => EvalError::InputCount { expected, got },
+            KernelError::OutputLength { expected, got } => EvalError::OutputCount { expected, got },
+        }
+    }
+}
+
+/// Why a state lies outside the model's domain.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StateError {
+    /// The coordinate that selects a mesh element (a particle's position along a beam of
+    /// several elements) lies past the first or last node; usually the particle left the beam.
+    #[error("coordinate `{coordinate}` = {value} lies outside the mesh [{lower}, {upper}]")]
+    OutsideMesh {
+        /// The selecting coordinate.
+        coordinate: String,
+        /// Its value.
+        value: f64,
+        /// The first mesh node.
+        lower: f64,
+        /// The last mesh node.
+        upper: f64,
+    },
+    /// The element holding the state could not be determined (a non-finite coordinate, or a
+    /// mesh whose nodes could not be evaluated).
+    #[error("the mesh element of coordinate `{coordinate}` cannot be determined: {reason}")]
+    Undetermined {
+        /// The selecting coordinate.
+        coordinate: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// A model of a mechanical system with `D` generalized coordinates.
 ///
 /// Implementations must not allocate in [`Model::eval`], [`Model::eval_dynamics`],
 /// [`Model::generalized_forces`] or [`Model::eval_outputs`]: the integrators call them inside
 /// every step.
-pub trait Model<const N: usize> {
+pub trait Model<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     /// The model's name, for summaries and error messages.
     fn name(&self) -> &str;
 
-    /// The `N` coordinate names in state order, e.g. `q1 q2 u theta`.
+    /// The coordinate names in state order, e.g. `q1 q2 u theta`.
     fn coordinates(&self) -> &[String];
+
+    /// The number of coordinates as a dimension; by default the length of
+    /// [`Model::coordinates`] (which for `Const<N>` must be `N`).
+    fn dimension(&self) -> D {
+        D::from_usize(self.coordinates().len())
+    }
 
     /// Parameter names, in the order [`Model::set_parameters`] expects them.
     fn parameters(&self) -> &[String];
@@ -96,14 +197,15 @@ pub trait Model<const N: usize> {
     /// Sets all parameter values, in [`Model::parameters`] order.
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError>;
 
-    /// Evaluates `M`, `K`, `r` and the energies at one state and input.
+    /// Evaluates `M`, `K`, `r` and the energies at one state and input (one value per
+    /// [`Model::inputs`] entry).
     fn eval(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut Evaluation<N>,
-    );
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError>;
 
     /// `M`, `K` and `r` alone, what a time step needs; the energies in `out` may be left
     /// stale. Integrators call this in every stage, so a model whose kernel can skip the
@@ -111,11 +213,11 @@ pub trait Model<const N: usize> {
     /// default is the full [`Model::eval`].
     fn eval_dynamics(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut Evaluation<N>,
-    ) {
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError> {
         self.eval(q, qd, inputs, out)
     }
 
@@ -124,24 +226,37 @@ pub trait Model<const N: usize> {
     /// checked.
     fn generalized_forces(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut SVector<f64, N>,
-    );
+        out: &mut Vector<D>,
+    ) -> Result<(), EvalError>;
 
-    /// Why a state lies outside the model's domain, e.g. "coordinate `u` = 1.2 lies outside
-    /// the mesh [0, 1]" for a particle past the last element of a multi-element beam; `None`
-    /// when the state is valid (the default). Evaluation itself extrapolates there, so that trial
-    /// stages of a step may overshoot; the simulation checks this on accepted steps and stops.
-    /// Called rarely, so it may allocate.
-    fn state_error(&self, q: &SVector<f64, N>) -> Option<String> {
+    /// Whether a state lies inside the model's domain; the default accepts every state. A
+    /// multi-element beam reports a particle past its last element as
+    /// [`StateError::OutsideMesh`]. Evaluation itself extrapolates there, so that trial stages
+    /// of a step may overshoot; the simulation checks this on accepted steps and stops. Called
+    /// rarely, so it may allocate.
+    fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
         let _ = q;
-        None
+        Ok(())
     }
 
     /// Evaluates the named outputs into `out` (length [`Model::outputs`]`.len()`).
-    fn eval_outputs(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
-        let _ = (q, qd, out);
+    fn eval_outputs(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        let _ = (q, qd);
+        if out.is_empty() {
+            Ok(())
+        } else {
+            Err(EvalError::OutputCount {
+                expected: 0,
+                got: out.len(),
+            })
+        }
     }
 }

@@ -5,6 +5,7 @@
 #[path = "simulate/models.rs"]
 mod models;
 
+use flexlink::model::Const;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -42,7 +43,7 @@ fn allocations() -> u64 {
 }
 
 /// Steps until `t_end` and returns the heap allocations made meanwhile, and the steps taken.
-fn count<const N: usize, S: SecondOrderSystem<N>, I: Stepper<N>>(
+fn count<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
     st: &mut I,
     sys: &mut S,
     t_end: f64,

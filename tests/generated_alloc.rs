@@ -2,6 +2,7 @@
 //! interpreter allocate nothing per call. This binary holds a single test so that no other
 //! test thread allocates while it counts.
 
+use flexlink::model::Const;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -50,7 +51,7 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     let values = [1.2, 3.4, 1.1, 0.7, 9.81];
     let p = k::Params::from_array(values);
     let mut compiled = BeamParticle::new(p);
-    let mut interpreted = match InterpretedModel::<4>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<4>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
@@ -59,7 +60,7 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     let mut out = k::Output::ZERO;
     let mut mass = [[0.0; k::N]; k::N];
     let mut forces = [0.0; k::N];
-    let mut eval = Evaluation::<4>::zeros();
+    let mut eval = Evaluation::<Const<4>>::zeros();
     let mut q = SVector::<f64, 4>::new(0.01, 0.02, 0.5, 0.3);
     let qd = SVector::<f64, 4>::new(0.1, -0.2, 0.3, 1.0);
     let mut f = SVector::<f64, 4>::zeros();
@@ -72,10 +73,12 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
             k::eval(&p, &qa, &qd.into(), &[1.0, -0.5], &mut out);
             k::mass_matrix(&p, &qa, &mut mass);
             k::generalized_forces(&p, &qa, &qd.into(), &[1.0, -0.5], &mut forces);
-            for model in [&compiled as &dyn Model<4>, &interpreted] {
-                model.eval(&q, &qd, &[1.0, -0.5], &mut eval);
-                model.generalized_forces(&q, &qd, &[1.0, -0.5], &mut f);
-                model.eval_outputs(&q, &qd, &mut o);
+            for model in [&compiled as &dyn Model<Const<4>>, &interpreted] {
+                model.eval(&q, &qd, &[1.0, -0.5], &mut eval).unwrap();
+                model
+                    .generalized_forces(&q, &qd, &[1.0, -0.5], &mut f)
+                    .unwrap();
+                model.eval_outputs(&q, &qd, &mut o).unwrap();
                 checksum += eval.mass[(2, 2)] + f[3] + o[1];
             }
             checksum += out.rhs[0] + mass[3][3] + forces[3];
@@ -84,5 +87,5 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     assert!(checksum.is_finite());
     assert_eq!(n, 0, "{n} heap allocations in 1000 evaluations");
     // The counter works: building a model allocates.
-    assert!(allocations_during(|| drop(InterpretedModel::<4>::new(&eom))) > 0);
+    assert!(allocations_during(|| drop(InterpretedModel::<Const<4>>::new(&eom))) > 0);
 }

@@ -7,6 +7,7 @@
 //! of 1e-13 relative to it, so cancellation between large terms cannot hide or fake an error.
 
 use flexlink::kernels::{BeamParticle, BeamParticleMacro, InterpretedModel};
+use flexlink::model::Const;
 use flexlink::model::{Evaluation, Model};
 use flexlink_codegen::{EquationsOfMotion, Expr};
 use nalgebra::SVector;
@@ -249,12 +250,12 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
     let values = [1.2, 3.4, 1.1, 0.7, 9.81];
     let mut compiled = BeamParticle::new(Default::default());
     let mut expanded = BeamParticleMacro::new(Default::default());
-    let mut interpreted = match InterpretedModel::<4>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<4>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
     for model in [
-        &mut compiled as &mut dyn Model<4>,
+        &mut compiled as &mut dyn Model<Const<4>>,
         &mut expanded,
         &mut interpreted,
     ] {
@@ -273,13 +274,13 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
             inputs: u.to_vec(),
         };
         let env = s.env(&eom);
-        for model in [&compiled as &dyn Model<4>, &expanded, &interpreted] {
-            let mut e = Evaluation::<4>::zeros();
-            model.eval(&q, &qd, &u, &mut e);
+        for model in [&compiled as &dyn Model<Const<4>>, &expanded, &interpreted] {
+            let mut e = Evaluation::<Const<4>>::zeros();
+            model.eval(&q, &qd, &u, &mut e).unwrap();
             let mut f = SVector::<f64, 4>::zeros();
-            model.generalized_forces(&q, &qd, &u, &mut f);
+            model.generalized_forces(&q, &qd, &u, &mut f).unwrap();
             let mut o = [0.0; 2];
-            model.eval_outputs(&q, &qd, &mut o);
+            model.eval_outputs(&q, &qd, &mut o).unwrap();
             for i in 0..4 {
                 for j in 0..4 {
                     check("M", &eom.mass[i][j], &env, e.mass[(i, j)]);
@@ -343,7 +344,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         (18, 8, Some(k::U))
     );
     assert_eq!(regions.coordinate, k::U);
-    let mut interpreted = match InterpretedModel::<18>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<18>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
@@ -388,12 +389,12 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         assert!(interpreted.set_parameters(&s.params).is_ok());
         assert!(adapter.set_parameters(&s.params).is_ok());
         let (sq, sqd) = (SVector::from(q), SVector::from(qd));
-        assert_eq!(adapter.state_error(&sq), None);
-        assert_eq!(interpreted.state_error(&sq), None);
-        let mut ie = Evaluation::<18>::zeros();
-        interpreted.eval(&sq, &sqd, &u, &mut ie);
-        let mut ae = Evaluation::<18>::zeros();
-        adapter.eval(&sq, &sqd, &u, &mut ae);
+        assert_eq!(adapter.check_state(&sq), Ok(()));
+        assert_eq!(interpreted.check_state(&sq), Ok(()));
+        let mut ie = Evaluation::<Const<18>>::zeros();
+        interpreted.eval(&sq, &sqd, &u, &mut ie).unwrap();
+        let mut ae = Evaluation::<Const<18>>::zeros();
+        adapter.eval(&sq, &sqd, &u, &mut ae).unwrap();
         for i in 0..k::N {
             for j in 0..k::N {
                 // eval, mass_matrix, mass_and_rhs, interpreter, adapter.
@@ -450,7 +451,7 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     let values = [1.2, 3.4, 1.1, 0.7, 9.81];
     let p = k::Params::from_array(values);
     let mut adapter = BeamParticle8::new(p);
-    let mut interpreted = match InterpretedModel::<18>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<18>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
@@ -464,9 +465,20 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
         assert_eq!(k::element_of(&p, &q), None);
         let message = format!("coordinate `u` = {u} lies outside the mesh [0, 1.1]");
         let sq = SVector::from(q);
-        assert_eq!(adapter.state_error(&sq).as_deref(), Some(message.as_str()));
         assert_eq!(
-            interpreted.state_error(&sq).as_deref(),
+            adapter
+                .check_state(&sq)
+                .err()
+                .map(|e| e.to_string())
+                .as_deref(),
+            Some(message.as_str())
+        );
+        assert_eq!(
+            interpreted
+                .check_state(&sq)
+                .err()
+                .map(|e| e.to_string())
+                .as_deref(),
             Some(message.as_str())
         );
         let mut out = k::Output::ZERO;
@@ -483,8 +495,10 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
             eom: &eom,
             piece: &regions.pieces[end],
         };
-        let mut ie = Evaluation::<18>::zeros();
-        interpreted.eval(&sq, &SVector::from(qd), &[0.0; 2], &mut ie);
+        let mut ie = Evaluation::<Const<18>>::zeros();
+        interpreted
+            .eval(&sq, &SVector::from(qd), &[0.0; 2], &mut ie)
+            .unwrap();
         for i in 0..k::N {
             for j in 0..k::N {
                 let m = [out.mass[i][j], ie.mass[(i, j)]];
@@ -502,7 +516,7 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     // Models without a mesh accept every state.
     let compiled = BeamParticle::new(Default::default());
     assert_eq!(
-        compiled.state_error(&SVector::from([0.0, 0.0, 9.0, 0.0])),
-        None
+        compiled.check_state(&SVector::from([0.0, 0.0, 9.0, 0.0])),
+        Ok(())
     );
 }

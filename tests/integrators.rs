@@ -6,24 +6,27 @@ mod models;
 
 use flexlink::dynamics::{Dynamics, DynamicsError, SecondOrderSystem, ZeroInputs};
 use flexlink::integrate::{Dopri5, Hht, IntegrateError, Rk4, State, Stepper};
+use flexlink::model::Const;
 use flexlink::model::Model;
 use models::{BeadBar, Blowup, Cantilever, Chain, ChainN, Pendulum};
 use nalgebra::{SVector, Vector1, Vector2};
 
-fn run<const N: usize, S: SecondOrderSystem<N>, I: Stepper<N>>(
+fn run<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
     stepper: &mut I,
     sys: &mut S,
     t_end: f64,
-) -> Result<State<N>, IntegrateError> {
+) -> Result<State<Const<N>>, IntegrateError> {
     while stepper.state().t < t_end {
         stepper.step(sys, t_end)?;
     }
     Ok(*stepper.state())
 }
 
-fn energy<const N: usize, M: Model<N>>(model: &M, s: &State<N>) -> f64 {
+fn energy<const N: usize, M: Model<Const<N>>>(model: &M, s: &State<Const<N>>) -> f64 {
     let mut e = flexlink::model::Evaluation::zeros();
-    model.eval(&s.q, &s.qd, &vec![0.0; model.inputs().len()], &mut e);
+    model
+        .eval(&s.q, &s.qd, &vec![0.0; model.inputs().len()], &mut e)
+        .unwrap();
     e.energy()
 }
 
@@ -40,11 +43,11 @@ fn free_bead_exact(t: f64) -> (f64, f64) {
     (p.norm(), p.y.atan2(p.x))
 }
 
-fn free_bead_start() -> State<2> {
+fn free_bead_start() -> State<Const<2>> {
     State::new(0.0, Vector2::new(0.5, 0.2), Vector2::new(0.3, 1.5))
 }
 
-fn free_bead_error<I: Stepper<2>>(mut stepper: I, t_end: f64) -> f64 {
+fn free_bead_error<I: Stepper<Const<2>>>(mut stepper: I, t_end: f64) -> f64 {
     let model = BeadBar::new(0.0, 0.7);
     let mut sys = Dynamics::new(&model, ZeroInputs);
     let end = run(&mut stepper, &mut sys, t_end).unwrap();
@@ -222,14 +225,14 @@ fn frequencies_2x2(
 }
 
 /// Period from the upward zero crossings of the first coordinate, found on dense output.
-fn measured_period<I: Stepper<2>, S: SecondOrderSystem<2>>(
+fn measured_period<I: Stepper<Const<2>>, S: SecondOrderSystem<Const<2>>>(
     mut st: I,
     sys: &mut S,
     t_end: f64,
     pick: Vector2<f64>,
 ) -> f64 {
     let mut crossings = Vec::new();
-    let g = |s: &State<2>| s.q.dot(&pick);
+    let g = |s: &State<Const<2>>| s.q.dot(&pick);
     let mut prev = g(st.state());
     while st.state().t < t_end {
         st.step(sys, t_end).unwrap();
@@ -416,9 +419,9 @@ fn nan_state_and_bad_settings_are_errors() {
             .contains("non-finite state at t = 0: phi = NaN"),
         "{err}"
     );
-    assert!(Rk4::<1>::new(start, 0.0).is_err());
-    assert!(Dopri5::<1>::new(start, -1.0, 1e-9, None).is_err());
-    assert!(Hht::<1>::new(start, 0.1, -0.5, 1e-9, 1e-9).is_err());
+    assert!(Rk4::<Const<1>>::new(start, 0.0).is_err());
+    assert!(Dopri5::<Const<1>>::new(start, -1.0, 1e-9, None).is_err());
+    assert!(Hht::<Const<1>>::new(start, 0.1, -0.5, 1e-9, 1e-9).is_err());
     let nan_input =
         |_: f64, _: &SVector<f64, 1>, _: &SVector<f64, 1>, out: &mut [f64]| out[0] = f64::NAN;
     let mut sys = Dynamics::new(&model, nan_input);
@@ -439,11 +442,11 @@ fn input_power_integral_matches_the_energy_change() {
     let start = State::new(0.0, Vector1::new(0.3), Vector1::new(0.0));
     let mut rk = Rk4::new(start, 1e-4).unwrap();
     let mut work = 0.0;
-    let mut p_prev = sys.input_power(0.0, &start.q, &start.qd);
+    let mut p_prev = sys.input_power(0.0, &start.q, &start.qd).unwrap();
     while rk.state().t < 3.0 {
         rk.step(&mut sys, 3.0).unwrap();
         let s = *rk.state();
-        let p = sys.input_power(s.t, &s.q, &s.qd);
+        let p = sys.input_power(s.t, &s.q, &s.qd).unwrap();
         work += 0.5 * (p + p_prev) * (s.t - rk.previous_time());
         p_prev = p;
     }

@@ -8,7 +8,9 @@ mod models;
 use std::path::{Path, PathBuf};
 
 use flexlink::codegen::Ast;
-use flexlink::simulate::{self, compile, AnyModel, LoadedModel, Report, Scenario, SimulateError};
+use flexlink::simulate::{
+    self, compile, AnyModel, LoadError, LoadedModel, Report, Scenario, SimulateError,
+};
 use models::{BeadBar, Blowup, Pendulum};
 use nalgebra::Vector2;
 
@@ -23,15 +25,15 @@ fn setup(name: &str, scenario: &str) -> (PathBuf, Scenario) {
     (dir, s)
 }
 
-fn loader(which: &'static str) -> impl Fn(&Path, &str) -> Result<LoadedModel, String> {
+fn loader(which: &'static str) -> impl Fn(&Path, &str) -> Result<LoadedModel, LoadError> {
     move |_: &Path, _: &str| {
         let model = match which {
-            "bead" => AnyModel::D2(Box::new(BeadBar::new(0.05, 0.2))),
-            "free_bead" => AnyModel::D2(Box::new(BeadBar::new(0.0, 0.7))),
-            "massless" => AnyModel::D2(Box::new(BeadBar::new(0.0, 0.0))),
-            "pendulum" => AnyModel::D1(Box::new(Pendulum::new(1.0, 1.0, 9.81))),
-            "blowup" => AnyModel::D1(Box::new(Blowup::new())),
-            _ => return Err(format!("no model `{which}`")),
+            "bead" => AnyModel::new(BeadBar::new(0.05, 0.2)),
+            "free_bead" => AnyModel::new(BeadBar::new(0.0, 0.7)),
+            "massless" => AnyModel::new(BeadBar::new(0.0, 0.0)),
+            "pendulum" => AnyModel::new(Pendulum::new(1.0, 1.0, 9.81)),
+            "blowup" => AnyModel::new(Blowup::new()),
+            _ => return Err(LoadError::Custom(format!("no model `{which}`").into())),
         };
         Ok(LoadedModel {
             evaluator: "hand-written".into(),

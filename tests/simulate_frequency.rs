@@ -8,17 +8,20 @@
 //! particle at `u`. Started in the first eigenvector at a tiny amplitude, the simulated
 //! period must equal `2 pi / w1`.
 
+use flexlink::model::Const;
 use std::path::Path;
 
 use flexlink::dynamics::{Dynamics, ZeroInputs};
 use flexlink::integrate::{Dopri5, State, Stepper};
 use flexlink::model::{Evaluation, Model};
-use flexlink::simulate::{self, AnyModel};
+use flexlink::simulate;
 use nalgebra::{DMatrix, SVector, SymmetricEigen};
 
-fn first_mode(model: &dyn Model<4>, q0: &SVector<f64, 4>) -> (f64, SVector<f64, 4>, f64) {
+fn first_mode(model: &dyn Model<Const<4>>, q0: &SVector<f64, 4>) -> (f64, SVector<f64, 4>, f64) {
     let mut e = Evaluation::zeros();
-    model.eval(q0, &SVector::zeros(), &[0.0, 0.0], &mut e);
+    model
+        .eval(q0, &SVector::zeros(), &[0.0, 0.0], &mut e)
+        .unwrap();
     let m = DMatrix::from_fn(4, 4, |i, j| e.mass[(i, j)]);
     let k = DMatrix::from_fn(4, 4, |i, j| e.stiffness[(i, j)]);
     let l = m.clone().cholesky().unwrap().l();
@@ -38,22 +41,22 @@ fn first_mode(model: &dyn Model<4>, q0: &SVector<f64, 4>) -> (f64, SVector<f64, 
 
 #[test]
 fn free_vibration_matches_the_eigenfrequency_of_k_and_m() {
+    // What `simulate` loads for this model file: its generated kernel.
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("model/beam_particle.flex");
     let loaded = simulate::load_model(&path, &std::fs::read_to_string(&path).unwrap()).unwrap();
-    let AnyModel::D4(mut model) = loaded.model else {
-        panic!("beam_particle has 4 coordinates")
-    };
+    assert!(loaded.evaluator.contains("generated kernel") && loaded.model.dimension() == 4);
+    let mut model = flexlink::kernels::BeamParticle::new(Default::default());
     model.set_parameters(&[0.5, 20.0, 1.0, 0.1, 0.0]).unwrap(); // g = 0
     for u in [0.3, 0.8] {
         let q0 = SVector::<f64, 4>::new(0.0, 0.0, u, 0.4);
-        let (w1, mode, w2) = first_mode(model.as_ref(), &q0);
+        let (w1, mode, w2) = first_mode(&model, &q0);
         assert!(w2 > 3.0 * w1 && w1 > 10.0, "w1 = {w1}, w2 = {w2}");
         let start = State::new(0.0, q0 + mode * 1e-6, SVector::zeros());
-        let mut sys = Dynamics::new(model.as_ref(), ZeroInputs);
+        let mut sys = Dynamics::new(&model, ZeroInputs);
         let period = 2.0 * std::f64::consts::PI / w1;
         let t_end = 10.5 * period;
         let mut st = Dopri5::new(start, 1e-12, 1e-18, None).unwrap();
-        let g = |s: &State<4>| s.q[0];
+        let g = |s: &State<Const<4>>| s.q[0];
         let mut crossings = Vec::new();
         let mut prev = g(st.state());
         while st.state().t < t_end {

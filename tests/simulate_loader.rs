@@ -2,9 +2,10 @@
 //! one compiled in, the interpreter for any other text; both, and the term-by-term reference
 //! evaluation of the derivation, give the same trajectory.
 
+use flexlink::model::Const;
 use std::path::Path;
 
-use flexlink::simulate::{self, AnyModel, LoadedModel, Report, Scenario};
+use flexlink::simulate::{self, AnyModel, LoadError, LoadedModel, Report, Scenario};
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -49,7 +50,8 @@ fn the_compiled_model_runs_on_its_kernel_and_an_edited_one_is_interpreted() {
     );
     let err = simulate::load_model(&path, "model broken; coord q1;;")
         .err()
-        .unwrap();
+        .unwrap()
+        .to_string();
     assert!(err.contains("beam_particle.flex:1:"), "{err}");
 }
 
@@ -64,11 +66,11 @@ fn kernel_interpreter_and_reference_evaluation_agree_along_the_default_run() {
     });
     let reference = run_with(&|p: &Path, text: &str| {
         let eom = flexlink::codegen::EquationsOfMotion::from_source(text)
-            .map_err(|d| d.render(&p.display().to_string(), text))?;
-        let m = simulate::DerivedModel::<4>::new(eom).ok_or("dimension")?;
+            .map_err(|d| LoadError::derive(p, text, d))?;
+        let m = simulate::DerivedModel::<Const<4>>::new(eom)?;
         Ok(LoadedModel {
             evaluator: "reference".into(),
-            model: AnyModel::D4(Box::new(m)),
+            model: AnyModel::new(m),
         })
     });
     assert!(kernel.evaluator.contains("kernel") && interpreted.evaluator.contains("interpreted"));

@@ -2,6 +2,7 @@
 //! moving particle, against the independent SymPy/mpmath reference values in `tests/data/`.
 
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
+use flexlink::model::Const;
 use flexlink::model::Model;
 use flexlink::simulate::DerivedModel;
 use nalgebra::SVector;
@@ -11,7 +12,7 @@ fn check(model_file: &str, data_file: &str) {
     let root = env!("CARGO_MANIFEST_DIR");
     let text = std::fs::read_to_string(format!("{root}/{model_file}")).unwrap();
     let eom = flexlink::codegen::EquationsOfMotion::from_source(&text).unwrap();
-    let mut model = DerivedModel::<4>::new(eom).unwrap();
+    let mut model = DerivedModel::<Const<4>>::new(eom).unwrap();
     let cases: Vec<Value> =
         serde_json::from_str(&std::fs::read_to_string(format!("{root}/{data_file}")).unwrap())
             .unwrap();
@@ -35,7 +36,8 @@ fn check(model_file: &str, data_file: &str) {
             out.copy_from_slice(&inputs)
         };
         let mut sys = Dynamics::new(&model, law);
-        let qdd = sys.acceleration(0.0, &q, &qd).unwrap();
+        let mut qdd = SVector::<f64, 4>::zeros();
+        sys.acceleration(0.0, &q, &qd, &mut qdd).unwrap();
         let expected: Vec<f64> = case["qdd"]
             .as_array()
             .unwrap()

@@ -3,6 +3,7 @@
 //! particle crosses element nodes, and a particle that leaves the mesh ends the run with a clear
 //! error and the rows so far.
 
+use flexlink::model::Const;
 use std::path::{Path, PathBuf};
 
 use flexlink::codegen::EquationsOfMotion;
@@ -49,7 +50,7 @@ fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_n
         .collect();
     let iu = names.iter().position(|n| n == "u").unwrap();
     assert_eq!(regions.coordinate, iu);
-    let mut model = DerivedModel::<12>::new(eom.clone()).unwrap();
+    let mut model = DerivedModel::<Const<12>>::new(eom.clone()).unwrap();
     let order: Vec<f64> = model
         .parameters()
         .iter()
@@ -57,7 +58,7 @@ fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_n
         .collect();
     model.set_parameters(&order).unwrap();
     let mut next = rng(7);
-    let mut out = Evaluation::<12>::zeros();
+    let mut out = Evaluation::<Const<12>>::zeros();
     let mut elements_seen = [false; 5];
     // Interior points of every element, then every node (both ends included).
     let mut us: Vec<f64> = (0..40).map(|k| (k as f64 + 0.5 + next()) / 40.0).collect();
@@ -90,7 +91,7 @@ fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_n
         let qv = DVector::from_fn(12, |i, _| q[i]);
         let expected = m.cholesky().unwrap().solve(&(r - k * qv));
 
-        model.eval(&q, &qd, &inputs, &mut out);
+        model.eval(&q, &qd, &inputs, &mut out).unwrap();
         let got = cholesky_solve(&out.mass, &(out.rhs - out.stiffness * q)).unwrap();
         let scale = expected.amax().max(1.0);
         for i in 0..12 {
@@ -103,7 +104,7 @@ fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_n
         }
         let energy = reference.kinetic + reference.potential;
         assert!((out.energy() - energy).abs() < 1e-12 * energy.abs().max(1.0));
-        assert_eq!(model.state_error(&q), None, "u = {u}");
+        assert_eq!(model.check_state(&q), Ok(()), "u = {u}");
     }
     assert_eq!(elements_seen, [true; 5]);
 }
@@ -112,7 +113,7 @@ fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_n
 fn outside_the_mesh_the_end_element_extrapolates_and_the_state_is_reported() {
     let eom = five_elements();
     let regions = eom.regions.clone().unwrap();
-    let mut model = DerivedModel::<12>::new(eom.clone()).unwrap();
+    let mut model = DerivedModel::<Const<12>>::new(eom.clone()).unwrap();
     let order: Vec<f64> = model
         .parameters()
         .iter()
@@ -124,15 +125,18 @@ fn outside_the_mesh_the_end_element_extrapolates_and_the_state_is_reported() {
         let mut q = SVector::<f64, 12>::from_fn(|i, _| 0.01 * i as f64);
         q[iu] = u;
         let qd = SVector::<f64, 12>::from_fn(|i, _| 0.1 * i as f64);
-        let message = model.state_error(&q).expect("outside the mesh");
+        let message = model
+            .check_state(&q)
+            .expect_err("outside the mesh")
+            .to_string();
         assert!(
             message.contains(&format!(
                 "coordinate `u` = {u} lies outside the mesh [0, 1]"
             )),
             "{message}"
         );
-        let mut out = Evaluation::<12>::zeros();
-        model.eval(&q, &qd, &[0.0, 0.0], &mut out);
+        let mut out = Evaluation::<Const<12>>::zeros();
+        model.eval(&q, &qd, &[0.0, 0.0], &mut out).unwrap();
         // The end element's polynomial continued past the node.
         let names = eom.coordinate_names();
         let env = |name: &str| -> Option<f64> {

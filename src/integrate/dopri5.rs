@@ -1,10 +1,9 @@
 //! Dormand-Prince 5(4): an explicit embedded Runge-Kutta pair with PI step-size control and
 //! fourth-order dense output, after Hairer, Norsett and Wanner (Solving ODEs I, II.4-II.6).
 
-use nalgebra::SVector;
-
 use super::{min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::SecondOrderSystem;
+use crate::model::{Allocator, Const, DefaultAllocator, Dim, Vector};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -54,32 +53,98 @@ const BETA: f64 = 0.04;
 const EXPO1: f64 = 0.2 - BETA * 0.75;
 
 /// A pair of vectors `(q, q')`, or a stage `(q', q'')`.
-type Pair<const N: usize> = (SVector<f64, N>, SVector<f64, N>);
+#[derive(Clone, Debug)]
+struct Pair<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    q: Vector<D>,
+    v: Vector<D>,
+}
+
+impl<D: Dim> Pair<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    fn zeros(dim: D) -> Self {
+        let z = Vector::zeros_generic(dim, Const::<1>);
+        Pair { q: z.clone(), v: z }
+    }
+}
+
+/// The seven stages `k1..k7` (`k[0]` is the first), a stage state and the new state.
+#[derive(Clone, Debug)]
+struct Work<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    k: [Pair<D>; 7],
+    y: Pair<D>,
+    y1: Pair<D>,
+}
+
+/// The stage `k` at `(t, y)`: `(y.v, q''(t, y))`.
+fn stage<D: Dim, S: SecondOrderSystem<D>>(
+    sys: &mut S,
+    stats: &mut Stats,
+    t: f64,
+    y: &Pair<D>,
+    k: &mut Pair<D>,
+) -> Result<(), IntegrateError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    stats.evaluations += 1;
+    k.q.copy_from(&y.v);
+    sys.acceleration(t, &y.q, &y.v, &mut k.v)?;
+    Ok(())
+}
+
+/// `out = y0 + h sum a_j k_j`, accumulated in the order given.
+fn combine<D: Dim>(out: &mut Pair<D>, y0: &State<D>, h: f64, ks: &[(&Pair<D>, f64)])
+where
+    DefaultAllocator: Allocator<D>,
+{
+    out.q.copy_from(&y0.q);
+    out.v.copy_from(&y0.qd);
+    for (k, a) in ks {
+        out.q.axpy(a * h, &k.q, 1.0);
+        out.v.axpy(a * h, &k.v, 1.0);
+    }
+}
 
 /// Adaptive Dormand-Prince 5(4) on `(q, q')` with relative and absolute tolerances.
 #[derive(Clone, Debug)]
-pub struct Dopri5<const N: usize> {
+pub struct Dopri5<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
     rtol: f64,
     atol: f64,
     h: f64,
     h_max: f64,
-    state: State<N>,
-    prev: State<N>,
-    /// Stage 1 of the next step (FSAL: the last stage of the previous one).
-    k1: Option<Pair<N>>,
+    state: State<D>,
+    prev: State<D>,
+    /// Whether `work.k[0]` holds stage 1 of the next step (FSAL: the last stage of the
+    /// previous one).
+    have_k1: bool,
     /// Dense-output coefficients of the last accepted step.
-    cont: [Pair<N>; 5],
+    cont: [Pair<D>; 5],
+    work: Work<D>,
     err_old: f64,
     last_rejected: bool,
     fixed: bool,
     stats: Stats,
 }
 
-impl<const N: usize> Dopri5<N> {
+impl<D: Dim> Dopri5<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
     /// Starts at `state` with tolerances `rtol`, `atol` (positive); the first step is chosen
     /// automatically unless `h0` is given.
     pub fn new(
-        state: State<N>,
+        state: State<D>,
         rtol: f64,
         atol: f64,
         h0: Option<f64>,
@@ -102,16 +167,22 @@ impl<const N: usize> Dopri5<N> {
                 });
             }
         }
-        let zero = (SVector::zeros(), SVector::zeros());
+        let dim = state.dimension();
+        let zero = Pair::zeros(dim);
         Ok(Dopri5 {
             rtol,
             atol,
             h: h0.unwrap_or(0.0),
             h_max: f64::INFINITY,
+            prev: state.clone(),
             state,
-            prev: state,
-            k1: None,
-            cont: [zero; 5],
+            have_k1: false,
+            cont: std::array::from_fn(|_| zero.clone()),
+            work: Work {
+                k: std::array::from_fn(|_| zero.clone()),
+                y: zero.clone(),
+                y1: zero,
+            },
             err_old: 1e-4,
             last_rejected: false,
             fixed: false,
@@ -120,7 +191,7 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// The same method with a fixed step and no error control, to measure its order.
-    pub fn fixed(state: State<N>, h: f64) -> Result<Self, IntegrateError> {
+    pub fn fixed(state: State<D>, h: f64) -> Result<Self, IntegrateError> {
         let mut d = Self::new(state, 1.0, 1.0, Some(h))?;
         d.fixed = true;
         Ok(d)
@@ -139,37 +210,30 @@ impl<const N: usize> Dopri5<N> {
         self.h
     }
 
-    fn eval<S: SecondOrderSystem<N>>(
+    /// Hairer's starting step: balances the first and an estimated second derivative (uses
+    /// `work.k[1]` and `work.y` as scratch; `work.k[0]` holds stage 1).
+    fn initial_step<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
-        t: f64,
-        y: &Pair<N>,
-    ) -> Result<Pair<N>, IntegrateError> {
-        self.stats.evaluations += 1;
-        let a = sys.acceleration(t, &y.0, &y.1)?;
-        Ok((y.1, a))
-    }
-
-    fn weight(&self, y0: f64, y1: f64) -> f64 {
-        self.atol + self.rtol * y0.abs().max(y1.abs())
-    }
-
-    /// Hairer's starting step: balances the first and an estimated second derivative.
-    fn initial_step<S: SecondOrderSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        k1: &Pair<N>,
         t_max: f64,
-    ) -> Result<f64, IntegrateError> {
-        let State { t, q, qd } = self.state;
+    ) -> Result<f64, IntegrateError>
+    where
+        DefaultAllocator: Allocator<D, D>,
+    {
+        let (atol, rtol) = (self.atol, self.rtol);
+        let weight = |y0: f64, y1: f64| atol + rtol * y0.abs().max(y1.abs());
+        let State { t, q, qd } = &self.state;
+        let t = *t;
+        let n = q.len();
+        let k1 = &self.work.k[0];
         let mut dnf = 0.0;
         let mut dny = 0.0;
-        for i in 0..N {
-            let (sq, sv) = (self.weight(q[i], q[i]), self.weight(qd[i], qd[i]));
-            dnf += (k1.0[i] / sq).powi(2) + (k1.1[i] / sv).powi(2);
+        for i in 0..n {
+            let (sq, sv) = (weight(q[i], q[i]), weight(qd[i], qd[i]));
+            dnf += (k1.q[i] / sq).powi(2) + (k1.v[i] / sv).powi(2);
             dny += (q[i] / sq).powi(2) + (qd[i] / sv).powi(2);
         }
-        let n2 = (2 * N) as f64;
+        let n2 = (2 * n) as f64;
         let (dnf, dny) = ((dnf / n2).sqrt(), (dny / n2).sqrt());
         let span = (t_max - t).abs();
         let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
@@ -178,12 +242,14 @@ impl<const N: usize> Dopri5<N> {
             0.01 * dny / dnf
         };
         h = h.min(self.h_max).min(span);
-        let y1 = (q + k1.0 * h, qd + k1.1 * h);
-        let k2 = self.eval(sys, t + h, &y1)?;
+        combine(&mut self.work.y, &self.state, h, &[(&self.work.k[0], 1.0)]);
+        let [k1, k2, ..] = &mut self.work.k;
+        stage(sys, &mut self.stats, t + h, &self.work.y, k2)?;
+        let State { q, qd, .. } = &self.state;
         let mut der2 = 0.0;
-        for i in 0..N {
-            let (sq, sv) = (self.weight(q[i], q[i]), self.weight(qd[i], qd[i]));
-            der2 += ((k2.0[i] - k1.0[i]) / sq).powi(2) + ((k2.1[i] - k1.1[i]) / sv).powi(2);
+        for i in 0..n {
+            let (sq, sv) = (weight(q[i], q[i]), weight(qd[i], qd[i]));
+            der2 += ((k2.q[i] - k1.q[i]) / sq).powi(2) + ((k2.v[i] - k1.v[i]) / sv).powi(2);
         }
         let der2 = (der2 / n2).sqrt() / h;
         let der12 = der2.max(dnf);
@@ -196,29 +262,31 @@ impl<const N: usize> Dopri5<N> {
     }
 }
 
-impl<const N: usize> Stepper<N> for Dopri5<N> {
-    fn state(&self) -> &State<N> {
+impl<D: Dim> Stepper<D> for Dopri5<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn state(&self) -> &State<D> {
         &self.state
     }
 
-    fn step<S: SecondOrderSystem<N>>(
+    fn step<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         t_max: f64,
     ) -> Result<(), IntegrateError> {
-        let State { t, q, qd } = self.state;
-        let y = (q, qd);
-        let k1 = match self.k1 {
-            Some(k) => k,
-            None => {
-                let k = self.eval(sys, t, &y)?;
-                self.k1 = Some(k);
-                k
-            }
-        };
-        if self.h <= 0.0 {
-            self.h = self.initial_step(sys, &k1, t_max)?;
+        let t = self.state.t;
+        if !self.have_k1 {
+            let Work { k, y, .. } = &mut self.work;
+            y.q.copy_from(&self.state.q);
+            y.v.copy_from(&self.state.qd);
+            stage(sys, &mut self.stats, t, y, &mut k[0])?;
+            self.have_k1 = true;
         }
+        if self.h <= 0.0 {
+            self.h = self.initial_step(sys, t_max)?;
+        }
+        let n = self.state.q.len();
         loop {
             let mut h = self.h.min(self.h_max);
             let mut last = false;
@@ -233,53 +301,56 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
                     h_min: min_step(t),
                 });
             }
-            let comb = |ks: &[(&Pair<N>, f64)]| -> Pair<N> {
-                let mut out = y;
-                for (k, a) in ks {
-                    out.0 += k.0 * (a * h);
-                    out.1 += k.1 * (a * h);
-                }
-                out
-            };
-            let k2 = self.eval(sys, t + C2 * h, &comb(&[(&k1, A21)]))?;
-            let k3 = self.eval(sys, t + C3 * h, &comb(&[(&k1, A31), (&k2, A32)]))?;
-            let k4 = self.eval(
-                sys,
-                t + C4 * h,
-                &comb(&[(&k1, A41), (&k2, A42), (&k3, A43)]),
-            )?;
-            let k5 = self.eval(
-                sys,
-                t + C5 * h,
-                &comb(&[(&k1, A51), (&k2, A52), (&k3, A53), (&k4, A54)]),
-            )?;
-            let k6 = self.eval(
-                sys,
-                t + h,
-                &comb(&[(&k1, A61), (&k2, A62), (&k3, A63), (&k4, A64), (&k5, A65)]),
-            )?;
-            let y1 = comb(&[(&k1, A71), (&k3, A73), (&k4, A74), (&k5, A75), (&k6, A76)]);
+            let y0 = &self.state;
+            let Work { k, y, y1 } = &mut self.work;
+            let stats = &mut self.stats;
+            let [k1, k2, k3, k4, k5, k6, k7] = k;
+            combine(y, y0, h, &[(k1, A21)]);
+            stage(sys, stats, t + C2 * h, y, k2)?;
+            combine(y, y0, h, &[(k1, A31), (k2, A32)]);
+            stage(sys, stats, t + C3 * h, y, k3)?;
+            combine(y, y0, h, &[(k1, A41), (k2, A42), (k3, A43)]);
+            stage(sys, stats, t + C4 * h, y, k4)?;
+            combine(y, y0, h, &[(k1, A51), (k2, A52), (k3, A53), (k4, A54)]);
+            stage(sys, stats, t + C5 * h, y, k5)?;
+            combine(
+                y,
+                y0,
+                h,
+                &[(k1, A61), (k2, A62), (k3, A63), (k4, A64), (k5, A65)],
+            );
+            stage(sys, stats, t + h, y, k6)?;
+            combine(
+                y1,
+                y0,
+                h,
+                &[(k1, A71), (k3, A73), (k4, A74), (k5, A75), (k6, A76)],
+            );
             let t_new = if last { t_max } else { t + h };
-            let k7 = self.eval(sys, t_new, &y1)?;
+            stage(sys, stats, t_new, y1, k7)?;
             let mut err = 0.0;
             for part in 0..2 {
-                let sel = |p: &Pair<N>| if part == 0 { p.0 } else { p.1 };
-                let e = (sel(&k1) * E1
-                    + sel(&k3) * E3
-                    + sel(&k4) * E4
-                    + sel(&k5) * E5
-                    + sel(&k6) * E6
-                    + sel(&k7) * E7)
-                    * h;
-                let (a, b) = (sel(&y), sel(&y1));
-                for i in 0..N {
-                    err += (e[i] / self.weight(a[i], b[i])).powi(2);
+                let sel = |p: &Pair<D>, i: usize| if part == 0 { p.q[i] } else { p.v[i] };
+                let (a, b) = if part == 0 {
+                    (&y0.q, &y1.q)
+                } else {
+                    (&y0.qd, &y1.v)
+                };
+                for i in 0..n {
+                    let e = (sel(k1, i) * E1
+                        + sel(k3, i) * E3
+                        + sel(k4, i) * E4
+                        + sel(k5, i) * E5
+                        + sel(k6, i) * E6
+                        + sel(k7, i) * E7)
+                        * h;
+                    err += (e / (self.atol + self.rtol * a[i].abs().max(b[i].abs()))).powi(2);
                 }
             }
             let err = if self.fixed {
                 0.0
             } else {
-                (err / (2 * N) as f64).sqrt()
+                (err / (2 * n) as f64).sqrt()
             };
             if !err.is_finite() {
                 self.stats.rejected += 1;
@@ -299,23 +370,45 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
                 self.err_old = err.max(1e-4);
                 self.last_rejected = false;
                 self.stats.accepted += 1;
-                let ydiff = (y1.0 - y.0, y1.1 - y.1);
-                let bspl = (k1.0 * h - ydiff.0, k1.1 * h - ydiff.1);
-                let r4 = (ydiff.0 - k7.0 * h - bspl.0, ydiff.1 - k7.1 * h - bspl.1);
-                let dense = |s: fn(&Pair<N>) -> SVector<f64, N>| {
-                    (s(&k1) * D1
-                        + s(&k3) * D3
-                        + s(&k4) * D4
-                        + s(&k5) * D5
-                        + s(&k6) * D6
-                        + s(&k7) * D7)
-                        * h
-                };
-                let r5 = (dense(|p| p.0), dense(|p| p.1));
-                self.cont = [y, ydiff, bspl, r4, r5];
-                self.prev = self.state;
-                self.state = State::new(t_new, y1.0, y1.1);
-                self.k1 = Some(k7);
+                // Dense output: y, ydiff, bspl, r4, r5 for q and q'.
+                let [r1, r2, r3, r4, r5] = &mut self.cont;
+                for part in 0..2 {
+                    let sel = |p: &Pair<D>, i: usize| if part == 0 { p.q[i] } else { p.v[i] };
+                    let (y0p, y1p) = if part == 0 {
+                        (&y0.q, &y1.q)
+                    } else {
+                        (&y0.qd, &y1.v)
+                    };
+                    for i in 0..n {
+                        let ydiff = y1p[i] - y0p[i];
+                        let bspl = sel(k1, i) * h - ydiff;
+                        let c4 = ydiff - sel(k7, i) * h - bspl;
+                        let c5 = (sel(k1, i) * D1
+                            + sel(k3, i) * D3
+                            + sel(k4, i) * D4
+                            + sel(k5, i) * D5
+                            + sel(k6, i) * D6
+                            + sel(k7, i) * D7)
+                            * h;
+                        let vals = [y0p[i], ydiff, bspl, c4, c5];
+                        for (r, x) in [&mut *r1, &mut *r2, &mut *r3, &mut *r4, &mut *r5]
+                            .into_iter()
+                            .zip(vals)
+                        {
+                            if part == 0 {
+                                r.q[i] = x;
+                            } else {
+                                r.v[i] = x;
+                            }
+                        }
+                    }
+                }
+                std::mem::swap(&mut self.prev, &mut self.state);
+                self.state.t = t_new;
+                self.state.q.copy_from(&y1.q);
+                self.state.qd.copy_from(&y1.v);
+                // FSAL: the last stage is the first of the next step.
+                std::mem::swap(k1, k7);
                 // Keep the controller's step even when the last one was clipped to t_max.
                 if !last && !self.fixed {
                     self.h = h_new;
@@ -328,17 +421,20 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
         }
     }
 
-    fn interpolate(&self, t: f64) -> State<N> {
+    fn interpolate_into(&self, t: f64, out: &mut State<D>) {
         let h = self.state.t - self.prev.t;
         if h <= 0.0 {
-            return self.state;
+            out.copy_from(&self.state);
+            return;
         }
         let s = (t - self.prev.t) / h;
         let s1 = 1.0 - s;
         let [r1, r2, r3, r4, r5] = &self.cont;
-        let q = r1.0 + (r2.0 + (r3.0 + (r4.0 + r5.0 * s1) * s) * s1) * s;
-        let qd = r1.1 + (r2.1 + (r3.1 + (r4.1 + r5.1 * s1) * s) * s1) * s;
-        State::new(t, q, qd)
+        out.t = t;
+        for i in 0..out.q.len() {
+            out.q[i] = r1.q[i] + (r2.q[i] + (r3.q[i] + (r4.q[i] + r5.q[i] * s1) * s) * s1) * s;
+            out.qd[i] = r1.v[i] + (r2.v[i] + (r3.v[i] + (r4.v[i] + r5.v[i] * s1) * s) * s1) * s;
+        }
     }
 
     fn previous_time(&self) -> f64 {

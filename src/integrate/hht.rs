@@ -14,18 +14,43 @@
 //! without derivative code; it is kept across steps while Newton converges quickly (modified
 //! Newton) and rebuilt when it does not.
 
-use nalgebra::{SMatrix, SVector};
-
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
-use crate::dynamics::{cholesky_solve, DynamicsError, SecondOrderSystem};
+use crate::dynamics::{DynamicsError, Ldl, SecondOrderSystem};
+use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 const MAX_ITERATIONS: u32 = 12;
 /// Iterations above which the kept Jacobian is rebuilt for the next step.
 const SLOW_CONVERGENCE: u32 = 4;
 
+/// Buffers of one step, sized once.
+#[derive(Clone, Debug)]
+struct Work<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// The Newton iterate (true acceleration at the new time) and a perturbed copy.
+    x: Vector<D>,
+    xp: Vector<D>,
+    /// Residuals: at the iterate, at the perturbed iterate, the Newton increment.
+    r0: Vector<D>,
+    rp: Vector<D>,
+    da: Vector<D>,
+    /// The predicted algorithmic acceleration, coordinates and velocities.
+    a1: Vector<D>,
+    q1: Vector<D>,
+    v1: Vector<D>,
+    /// Mass matrix and force at the new time.
+    m: Matrix<D>,
+    f: Vector<D>,
+    ldl: Ldl<D>,
+}
+
 /// HHT-alpha with Newton iterations and a nominal fixed step, halved when Newton fails.
 #[derive(Clone, Debug)]
-pub struct Hht<const N: usize> {
+pub struct Hht<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     h_nominal: f64,
     h: f64,
     alpha: f64,
@@ -33,25 +58,31 @@ pub struct Hht<const N: usize> {
     gamma: f64,
     rtol: f64,
     atol: f64,
-    state: State<N>,
-    prev: State<N>,
+    state: State<D>,
+    prev: State<D>,
     /// True acceleration at the current and previous state.
-    acc: SVector<f64, N>,
-    prev_acc: SVector<f64, N>,
+    acc: Vector<D>,
+    prev_acc: Vector<D>,
     /// Algorithmic acceleration of the current state.
-    alg: SVector<f64, N>,
+    alg: Vector<D>,
     started: bool,
-    jacobian: Option<(Lu<N>, f64)>,
+    /// Newton's Jacobian, factored, and the step it was built for (`None`: none kept).
+    jacobian: Lu<D>,
+    jacobian_step: Option<f64>,
     successes: u32,
+    work: Work<D>,
     stats: Stats,
 }
 
-impl<const N: usize> Hht<N> {
+impl<D: Dim> Hht<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     /// Starts at `state` with step `h`, `alpha` in `[-1/3, 0]` (0 is the trapezoidal rule,
     /// energy conserving for linear systems; -0.05 is a common mildly damped choice), and
     /// Newton tolerances on the increments of `q` and `q'`.
     pub fn new(
-        state: State<N>,
+        state: State<D>,
         h: f64,
         alpha: f64,
         rtol: f64,
@@ -80,6 +111,8 @@ impl<const N: usize> Hht<N> {
                 });
             }
         }
+        let dim = state.dimension();
+        let zero = Vector::zeros_generic(dim, Const::<1>);
         Ok(Hht {
             h_nominal: h,
             h,
@@ -88,80 +121,110 @@ impl<const N: usize> Hht<N> {
             gamma: 0.5 - alpha,
             rtol,
             atol,
+            prev: state.clone(),
             state,
-            prev: state,
-            acc: SVector::zeros(),
-            prev_acc: SVector::zeros(),
-            alg: SVector::zeros(),
+            acc: zero.clone(),
+            prev_acc: zero.clone(),
+            alg: zero.clone(),
             started: false,
-            jacobian: None,
+            jacobian: Lu::new(dim),
+            jacobian_step: None,
             successes: 0,
+            work: Work {
+                x: zero.clone(),
+                xp: zero.clone(),
+                r0: zero.clone(),
+                rp: zero.clone(),
+                da: zero.clone(),
+                a1: zero.clone(),
+                q1: zero.clone(),
+                v1: zero.clone(),
+                m: Matrix::zeros_generic(dim, dim),
+                f: zero,
+                ldl: Ldl::new(dim),
+            },
             stats: Stats::default(),
         })
     }
 
-    /// The new algorithmic acceleration, coordinates and velocities for a trial acceleration.
-    fn predict(
-        &self,
-        h: f64,
-        x: &SVector<f64, N>,
-    ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+    /// The algorithmic acceleration, coordinates and velocities for the trial acceleration
+    /// `x`, into `work.a1`, `work.q1`, `work.v1`.
+    fn predict(&mut self, h: f64, x: Trial) {
         let State { q, qd, .. } = &self.state;
-        let a1 = x * (1.0 + self.alpha) - self.acc * self.alpha;
-        let q1 = q + qd * h + (self.alg * (0.5 - self.beta) + a1 * self.beta) * (h * h);
-        let v1 = qd + (self.alg * (1.0 - self.gamma) + a1 * self.gamma) * h;
-        (a1, q1, v1)
-    }
-
-    /// The equation-of-motion residual `M(q1) x - F(t1, q1, v1)` at a trial acceleration.
-    fn residual<S: SecondOrderSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t1: f64,
-        h: f64,
-        x: &SVector<f64, N>,
-    ) -> Result<SVector<f64, N>, DynamicsError> {
-        let (_, q1, v1) = self.predict(h, x);
-        let mut m = SMatrix::zeros();
-        let mut f = SVector::zeros();
-        sys.mass_and_force(t1, &q1, &v1, &mut m, &mut f)?;
-        self.stats.evaluations += 1;
-        Ok(m * x - f)
-    }
-
-    fn build_jacobian<S: SecondOrderSystem<N>>(
-        &mut self,
-        sys: &mut S,
-        t1: f64,
-        h: f64,
-        a: &SVector<f64, N>,
-        r0: &SVector<f64, N>,
-    ) -> Result<bool, DynamicsError> {
-        let scale = a.amax().max(self.acc.amax()).max(1e-8);
-        let mut jac = SMatrix::<f64, N, N>::zeros();
-        for j in 0..N {
-            let delta = f64::EPSILON.sqrt() * a[j].abs().max(scale);
-            let mut ap = *a;
-            ap[j] += delta;
-            let rp = self.residual(sys, t1, h, &ap)?;
-            jac.set_column(j, &((rp - r0) / delta));
+        let w = &mut self.work;
+        let x = match x {
+            Trial::Iterate => &w.x,
+            Trial::Perturbed => &w.xp,
+        };
+        let (alpha, beta, gamma) = (self.alpha, self.beta, self.gamma);
+        for i in 0..q.len() {
+            let a1 = x[i] * (1.0 + alpha) - self.acc[i] * alpha;
+            w.a1[i] = a1;
+            w.q1[i] = q[i] + qd[i] * h + (self.alg[i] * (0.5 - beta) + a1 * beta) * (h * h);
+            w.v1[i] = qd[i] + (self.alg[i] * (1.0 - gamma) + a1 * gamma) * h;
         }
-        self.jacobian = Lu::new(jac).map(|lu| (lu, h));
-        Ok(self.jacobian.is_some())
     }
 
-    /// Newton iterations for one step of size `h`; `Ok(None)` when they do not converge.
-    fn solve<S: SecondOrderSystem<N>>(
+    /// The equation-of-motion residual `M(q1) x - F(t1, q1, v1)` at a trial acceleration, into
+    /// `work.r0` (iterate) or `work.rp` (perturbed).
+    fn residual<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         t1: f64,
         h: f64,
-    ) -> Result<Option<(SVector<f64, N>, u32)>, DynamicsError> {
-        let mut a = self.acc;
+        x: Trial,
+    ) -> Result<(), DynamicsError> {
+        self.predict(h, x);
+        let w = &mut self.work;
+        sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
+        self.stats.evaluations += 1;
+        let (x, r) = match x {
+            Trial::Iterate => (&w.x, &mut w.r0),
+            Trial::Perturbed => (&w.xp, &mut w.rp),
+        };
+        r.gemv(1.0, &w.m, x, 0.0);
+        *r -= &w.f;
+        Ok(())
+    }
+
+    /// Builds and factors Newton's Jacobian by forward differences about `work.x`, whose
+    /// residual is in `work.r0`; `false` when it is singular.
+    fn build_jacobian<S: SecondOrderSystem<D>>(
+        &mut self,
+        sys: &mut S,
+        t1: f64,
+        h: f64,
+    ) -> Result<bool, DynamicsError> {
+        let scale = self.work.x.amax().max(self.acc.amax()).max(1e-8);
+        for j in 0..self.work.x.len() {
+            let delta = f64::EPSILON.sqrt() * self.work.x[j].abs().max(scale);
+            self.work.xp.copy_from(&self.work.x);
+            self.work.xp[j] += delta;
+            self.residual(sys, t1, h, Trial::Perturbed)?;
+            let w = &self.work;
+            let mut column = self.jacobian.lu.column_mut(j);
+            for i in 0..w.rp.len() {
+                column[i] = (w.rp[i] - w.r0[i]) / delta;
+            }
+        }
+        let ok = self.jacobian.factor();
+        self.jacobian_step = ok.then_some(h);
+        Ok(ok)
+    }
+
+    /// Newton iterations for one step of size `h` from `work.x = acc`; the converged
+    /// acceleration is left in `work.x`. `Ok(None)` when they do not converge.
+    fn solve<S: SecondOrderSystem<D>>(
+        &mut self,
+        sys: &mut S,
+        t1: f64,
+        h: f64,
+    ) -> Result<Option<u32>, DynamicsError> {
+        self.work.x.copy_from(&self.acc);
         let mut fresh = false;
-        if self.jacobian.as_ref().is_none_or(|(_, hj)| *hj != h) {
-            let r0 = self.residual(sys, t1, h, &a)?;
-            if !self.build_jacobian(sys, t1, h, &a, &r0)? {
+        if self.jacobian_step != Some(h) {
+            self.residual(sys, t1, h, Trial::Iterate)?;
+            if !self.build_jacobian(sys, t1, h)? {
                 return Ok(None);
             }
             fresh = true;
@@ -170,28 +233,31 @@ impl<const N: usize> Hht<N> {
         let dv_scale = (1.0 + self.alpha) * self.gamma * h;
         for iteration in 1..=MAX_ITERATIONS {
             self.stats.newton_iterations += 1;
-            let r = self.residual(sys, t1, h, &a)?;
-            let Some((lu, _)) = &self.jacobian else {
+            self.residual(sys, t1, h, Trial::Iterate)?;
+            if self.jacobian_step.is_none() {
                 return Ok(None);
-            };
-            let da = lu.solve(&r);
-            a -= da;
-            if !a.iter().all(|x| x.is_finite()) {
+            }
+            let w = &mut self.work;
+            w.da.copy_from(&w.r0);
+            self.jacobian.solve_in_place(&mut w.da);
+            w.x -= &w.da;
+            if !w.x.iter().all(|x| x.is_finite()) {
                 break;
             }
-            let (_, q1, v1) = self.predict(h, &a);
+            self.predict(h, Trial::Iterate);
+            let w = &self.work;
             let mut worst: f64 = 0.0;
-            for i in 0..N {
+            for i in 0..w.x.len() {
                 worst = worst
-                    .max((dq_scale * da[i]).abs() / (self.atol + self.rtol * q1[i].abs()))
-                    .max((dv_scale * da[i]).abs() / (self.atol + self.rtol * v1[i].abs()));
+                    .max((dq_scale * w.da[i]).abs() / (self.atol + self.rtol * w.q1[i].abs()))
+                    .max((dv_scale * w.da[i]).abs() / (self.atol + self.rtol * w.v1[i].abs()));
             }
             if worst <= 1.0 {
-                return Ok(Some((a, iteration)));
+                return Ok(Some(iteration));
             }
         }
         // A kept Jacobian may be stale: rebuild once before giving up on this step size.
-        self.jacobian = None;
+        self.jacobian_step = None;
         if fresh {
             return Ok(None);
         }
@@ -199,21 +265,33 @@ impl<const N: usize> Hht<N> {
     }
 }
 
-impl<const N: usize> Stepper<N> for Hht<N> {
-    fn state(&self) -> &State<N> {
+/// Which trial acceleration a prediction or residual is for.
+#[derive(Clone, Copy, Debug)]
+enum Trial {
+    /// `work.x`
+    Iterate,
+    /// `work.xp`
+    Perturbed,
+}
+
+impl<D: Dim> Stepper<D> for Hht<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn state(&self) -> &State<D> {
         &self.state
     }
 
-    fn step<S: SecondOrderSystem<N>>(
+    fn step<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         t_max: f64,
     ) -> Result<(), IntegrateError> {
         let t = self.state.t;
         if !self.started {
-            let State { q, qd, .. } = self.state;
-            self.acc = sys.acceleration(t, &q, &qd)?;
-            self.alg = self.acc;
+            let State { q, qd, .. } = &self.state;
+            sys.acceleration(t, q, qd, &mut self.acc)?;
+            self.alg.copy_from(&self.acc);
             self.stats.evaluations += 1;
             self.started = true;
         }
@@ -232,27 +310,28 @@ impl<const N: usize> Stepper<N> for Hht<N> {
             }
             let t1 = if h == t_max - t { t_max } else { t + h };
             match self.solve(sys, t1, h)? {
-                Some((x, iterations)) => {
-                    let (a1, q1, v1) = self.predict(h, &x);
-                    let mut m = SMatrix::zeros();
-                    let mut f = SVector::zeros();
-                    sys.mass_and_force(t1, &q1, &v1, &mut m, &mut f)?;
+                Some(iterations) => {
+                    self.predict(h, Trial::Iterate);
+                    let w = &mut self.work;
+                    sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
                     self.stats.evaluations += 1;
-                    if cholesky_solve(&m, &f).is_none() {
+                    if !w.ldl.factor(&w.m) {
                         return Err(DynamicsError::NotPositiveDefinite {
                             t: t1,
-                            state: sys.describe_state(&q1, &v1),
+                            state: sys.describe_state(&w.q1, &w.v1),
                         }
                         .into());
                     }
-                    self.prev = self.state;
-                    self.prev_acc = self.acc;
-                    self.state = State::new(t1, q1, v1);
-                    self.acc = x;
-                    self.alg = a1;
+                    std::mem::swap(&mut self.prev, &mut self.state);
+                    std::mem::swap(&mut self.prev_acc, &mut self.acc);
+                    self.state.t = t1;
+                    self.state.q.copy_from(&w.q1);
+                    self.state.qd.copy_from(&w.v1);
+                    self.acc.copy_from(&w.x);
+                    self.alg.copy_from(&w.a1);
                     self.stats.accepted += 1;
                     if iterations > SLOW_CONVERGENCE {
-                        self.jacobian = None;
+                        self.jacobian_step = None;
                     }
                     self.successes += 1;
                     if self.h < self.h_nominal && self.successes >= 4 {
@@ -263,7 +342,7 @@ impl<const N: usize> Stepper<N> for Hht<N> {
                 }
                 None => {
                     self.stats.rejected += 1;
-                    self.jacobian = None;
+                    self.jacobian_step = None;
                     self.successes = 0;
                     self.h = 0.5 * h;
                 }
@@ -271,8 +350,8 @@ impl<const N: usize> Stepper<N> for Hht<N> {
         }
     }
 
-    fn interpolate(&self, t: f64) -> State<N> {
-        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t)
+    fn interpolate_into(&self, t: f64, out: &mut State<D>) {
+        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t, out)
     }
 
     fn previous_time(&self) -> f64 {
@@ -284,60 +363,73 @@ impl<const N: usize> Stepper<N> for Hht<N> {
     }
 }
 
-/// LU factors with partial pivoting of a static matrix (nalgebra's `LU` needs type-level
-/// dimensions that a generic `const N` cannot provide).
+/// LU factors with partial pivoting, in place in a matrix sized once.
 #[derive(Clone, Debug)]
-struct Lu<const N: usize> {
-    lu: SMatrix<f64, N, N>,
-    perm: [usize; N],
+struct Lu<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    lu: Matrix<D>,
+    perm: Vec<usize>,
 }
 
-impl<const N: usize> Lu<N> {
-    /// Factors `a`; `None` when a pivot vanishes (singular to working precision).
-    fn new(mut a: SMatrix<f64, N, N>) -> Option<Self> {
-        let mut perm = [0; N];
+impl<D: Dim> Lu<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn new(dim: D) -> Self {
+        Lu {
+            lu: Matrix::zeros_generic(dim, dim),
+            perm: vec![0; dim.value()],
+        }
+    }
+
+    /// Factors the matrix held in `lu`; `false` when a pivot vanishes (singular to working
+    /// precision).
+    fn factor(&mut self) -> bool {
+        let a = &mut self.lu;
+        let n = a.nrows();
         let norm = a.amax();
-        for k in 0..N {
+        for k in 0..n {
             let mut p = k;
-            for i in k + 1..N {
+            for i in k + 1..n {
                 if a[(i, k)].abs() > a[(p, k)].abs() {
                     p = i;
                 }
             }
             let pivot = a[(p, k)];
-            if pivot.abs() <= norm * f64::EPSILON * N as f64 || !pivot.is_finite() {
-                return None;
+            if pivot.abs() <= norm * f64::EPSILON * n as f64 || !pivot.is_finite() {
+                return false;
             }
-            perm[k] = p;
+            self.perm[k] = p;
             a.swap_rows(k, p);
-            for i in k + 1..N {
+            for i in k + 1..n {
                 let l = a[(i, k)] / pivot;
                 a[(i, k)] = l;
-                for j in k + 1..N {
+                for j in k + 1..n {
                     a[(i, j)] -= l * a[(k, j)];
                 }
             }
         }
-        Some(Lu { lu: a, perm })
+        true
     }
 
-    /// Solves `A x = b`.
-    fn solve(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
-        let mut x = *b;
-        for k in 0..N {
+    /// Solves `A x = b` in place.
+    fn solve_in_place(&self, x: &mut Vector<D>) {
+        let n = x.len();
+        for k in 0..n {
             x.swap_rows(k, self.perm[k]);
         }
-        for i in 0..N {
+        for i in 0..n {
             for j in 0..i {
                 x[i] -= self.lu[(i, j)] * x[j];
             }
         }
-        for i in (0..N).rev() {
-            for j in i + 1..N {
+        for i in (0..n).rev() {
+            for j in i + 1..n {
                 x[i] -= self.lu[(i, j)] * x[j];
             }
             x[i] /= self.lu[(i, i)];
         }
-        x
     }
 }

@@ -1,4 +1,4 @@
-//! Time integrators for second-order systems over nalgebra static vectors.
+//! Time integrators for second-order systems over nalgebra vectors of any dimension.
 //!
 //! Three methods, one interface ([`Stepper`]): fixed-step [`Rk4`], adaptive [`Dopri5`] with PI
 //! step control and dense output, and implicit [`Hht`] (HHT-alpha, the Newmark family with
@@ -13,25 +13,51 @@ pub use dopri5::Dopri5;
 pub use hht::Hht;
 pub use rk4::Rk4;
 
-use nalgebra::SVector;
-
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::model::{Allocator, Const, DefaultAllocator, Dim, Vector};
 
 /// Time, coordinates and velocities.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct State<const N: usize> {
+#[derive(Clone, Debug, PartialEq)]
+pub struct State<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
     /// Time.
     pub t: f64,
     /// Coordinates `q`.
-    pub q: SVector<f64, N>,
+    pub q: Vector<D>,
     /// Velocities `q'`.
-    pub qd: SVector<f64, N>,
+    pub qd: Vector<D>,
 }
 
-impl<const N: usize> State<N> {
+/// A state of static dimension is plain data, copied like the vectors it holds.
+impl<const N: usize> Copy for State<Const<N>> {}
+
+impl<D: Dim> State<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
     /// A state at time `t`.
-    pub fn new(t: f64, q: SVector<f64, N>, qd: SVector<f64, N>) -> Self {
+    pub fn new(t: f64, q: Vector<D>, qd: Vector<D>) -> Self {
         State { t, q, qd }
+    }
+
+    /// The state at rest at the origin, `t = 0` (allocates for `Dyn`).
+    pub fn zeros(dim: D) -> Self {
+        let zero = Vector::zeros_generic(dim, Const::<1>);
+        State::new(0.0, zero.clone(), zero)
+    }
+
+    /// The dimension of the state.
+    pub fn dimension(&self) -> D {
+        self.q.shape_generic().0
+    }
+
+    /// Copies `other` into `self` without allocating.
+    pub fn copy_from(&mut self, other: &State<D>) {
+        self.t = other.t;
+        self.q.copy_from(&other.q);
+        self.qd.copy_from(&other.qd);
     }
 }
 
@@ -78,19 +104,33 @@ pub enum IntegrateError {
 }
 
 /// A one-step method: owns the current state and advances it one accepted step at a time.
-pub trait Stepper<const N: usize> {
+///
+/// Every buffer a step needs is allocated when the method is built; [`Stepper::step`] and
+/// [`Stepper::interpolate_into`] allocate nothing.
+pub trait Stepper<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     /// The current state (the end of the last accepted step).
-    fn state(&self) -> &State<N>;
+    fn state(&self) -> &State<D>;
 
     /// Takes one accepted step, ending no later than `t_max`.
-    fn step<S: SecondOrderSystem<N>>(
+    fn step<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         t_max: f64,
     ) -> Result<(), IntegrateError>;
 
-    /// The state at `t` inside the last accepted step, from the method's dense output.
-    fn interpolate(&self, t: f64) -> State<N>;
+    /// The state at `t` inside the last accepted step, from the method's dense output, into
+    /// `out` (no allocation).
+    fn interpolate_into(&self, t: f64, out: &mut State<D>);
+
+    /// The state at `t` inside the last accepted step (a new state: allocates for `Dyn`).
+    fn interpolate(&self, t: f64) -> State<D> {
+        let mut out = self.state().clone();
+        self.interpolate_into(t, &mut out);
+        out
+    }
 
     /// The start time of the last accepted step (equal to the current time before any step).
     fn previous_time(&self) -> f64;
@@ -106,35 +146,54 @@ pub(crate) fn min_step(t: f64) -> f64 {
 
 /// The state at `t` between two accepted steps, from their states and accelerations: the
 /// dense output of the steppers that keep `q''` at both ends of a step.
-pub(crate) fn interpolate_step<const N: usize>(
-    prev: &State<N>,
-    prev_acc: &SVector<f64, N>,
-    state: &State<N>,
-    acc: &SVector<f64, N>,
+pub(crate) fn interpolate_step<D: Dim>(
+    prev: &State<D>,
+    prev_acc: &Vector<D>,
+    state: &State<D>,
+    acc: &Vector<D>,
     t: f64,
-) -> State<N> {
+    out: &mut State<D>,
+) where
+    DefaultAllocator: Allocator<D>,
+{
     let h = state.t - prev.t;
     if h <= 0.0 {
-        return *state;
+        out.copy_from(state);
+        return;
     }
     let s = (t - prev.t) / h;
-    let (q, qd) = hermite5(s, h, &prev.q, &prev.qd, prev_acc, &state.q, &state.qd, acc);
-    State::new(t, q, qd)
+    out.t = t;
+    hermite5(
+        s,
+        h,
+        &prev.q,
+        &prev.qd,
+        prev_acc,
+        &state.q,
+        &state.qd,
+        acc,
+        &mut out.q,
+        &mut out.qd,
+    );
 }
 
-/// Quintic Hermite interpolation of `q` from `q, q', q''` at both ends (fifth order); used for
-/// the coordinates where the accelerations at both ends are known.
+/// Quintic Hermite interpolation of `q` from `q, q', q''` at both ends (fifth order), into
+/// `q` and `v`; used for the coordinates where the accelerations at both ends are known.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn hermite5<const N: usize>(
+pub(crate) fn hermite5<D: Dim>(
     s: f64,
     h: f64,
-    q0: &SVector<f64, N>,
-    v0: &SVector<f64, N>,
-    a0: &SVector<f64, N>,
-    q1: &SVector<f64, N>,
-    v1: &SVector<f64, N>,
-    a1: &SVector<f64, N>,
-) -> (SVector<f64, N>, SVector<f64, N>) {
+    q0: &Vector<D>,
+    v0: &Vector<D>,
+    a0: &Vector<D>,
+    q1: &Vector<D>,
+    v1: &Vector<D>,
+    a1: &Vector<D>,
+    q: &mut Vector<D>,
+    v: &mut Vector<D>,
+) where
+    DefaultAllocator: Allocator<D>,
+{
     let (s2, s3) = (s * s, s * s * s);
     let (s4, s5) = (s3 * s, s3 * s2);
     // Basis polynomials and their derivatives with respect to s.
@@ -151,7 +210,14 @@ pub(crate) fn hermite5<const N: usize>(
     let d4 = -12.0 * s2 + 28.0 * s3 - 15.0 * s4;
     let d3 = 0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4);
     let hh = h * h;
-    let q = q0 * h0 + v0 * (h1 * h) + a0 * (h2 * hh) + q1 * h5 + v1 * (h4 * h) + a1 * (h3 * hh);
-    let v = (q0 * d0 + q1 * d5) / h + v0 * d1 + v1 * d4 + (a0 * d2 + a1 * d3) * h;
-    (q, v)
+    for i in 0..q0.len() {
+        q[i] = q0[i] * h0
+            + v0[i] * (h1 * h)
+            + a0[i] * (h2 * hh)
+            + q1[i] * h5
+            + v1[i] * (h4 * h)
+            + a1[i] * (h3 * hh);
+        v[i] =
+            (q0[i] * d0 + q1[i] * d5) / h + v0[i] * d1 + v1[i] * d4 + (a0[i] * d2 + a1[i] * d3) * h;
+    }
 }

@@ -1,28 +1,49 @@
 //! The classical fourth-order Runge-Kutta method with a fixed step.
 
-use nalgebra::SVector;
-
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::SecondOrderSystem;
+use crate::model::{Allocator, Const, DefaultAllocator, Dim, Vector};
+
+/// Stage buffers of one step, sized once.
+#[derive(Clone, Debug)]
+struct Work<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    /// Stage coordinates and velocities.
+    q: Vector<D>,
+    v: [Vector<D>; 3],
+    a: [Vector<D>; 3],
+    /// The new state's increments.
+    dq: Vector<D>,
+    dv: Vector<D>,
+}
 
 /// Fixed-step RK4 on `(q, q')`; the last step is shortened to land on `t_max`.
 ///
 /// Four evaluations per step; the acceleration at the end of a step is the first stage of the
 /// next, so dense output (quintic Hermite from `q, q', q''` at both ends) costs nothing extra.
 #[derive(Clone, Debug)]
-pub struct Rk4<const N: usize> {
+pub struct Rk4<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
     h: f64,
-    state: State<N>,
-    prev: State<N>,
-    acc: SVector<f64, N>,
-    prev_acc: SVector<f64, N>,
+    state: State<D>,
+    prev: State<D>,
+    acc: Vector<D>,
+    prev_acc: Vector<D>,
     have_acc: bool,
+    work: Work<D>,
     stats: Stats,
 }
 
-impl<const N: usize> Rk4<N> {
+impl<D: Dim> Rk4<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
     /// Starts at `state` with step `h` (positive and finite).
-    pub fn new(state: State<N>, h: f64) -> Result<Self, IntegrateError> {
+    pub fn new(state: State<D>, h: f64) -> Result<Self, IntegrateError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(IntegrateError::InvalidSetting {
                 name: "step",
@@ -30,13 +51,21 @@ impl<const N: usize> Rk4<N> {
                 rule: "must be positive and finite",
             });
         }
+        let zero = Vector::zeros_generic(state.dimension(), Const::<1>);
         Ok(Rk4 {
             h,
+            prev: state.clone(),
             state,
-            prev: state,
-            acc: SVector::zeros(),
-            prev_acc: SVector::zeros(),
+            acc: zero.clone(),
+            prev_acc: zero.clone(),
             have_acc: false,
+            work: Work {
+                q: zero.clone(),
+                v: [zero.clone(), zero.clone(), zero.clone()],
+                a: [zero.clone(), zero.clone(), zero.clone()],
+                dq: zero.clone(),
+                dv: zero,
+            },
             stats: Stats::default(),
         })
     }
@@ -47,17 +76,20 @@ impl<const N: usize> Rk4<N> {
     }
 }
 
-impl<const N: usize> Stepper<N> for Rk4<N> {
-    fn state(&self) -> &State<N> {
+impl<D: Dim> Stepper<D> for Rk4<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn state(&self) -> &State<D> {
         &self.state
     }
 
-    fn step<S: SecondOrderSystem<N>>(
+    fn step<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         t_max: f64,
     ) -> Result<(), IntegrateError> {
-        let State { t, q, qd } = self.state;
+        let t = self.state.t;
         let mut h = self.h;
         // A remainder below a millionth of a step joins this step instead of trailing it.
         if t + h > t_max || t_max - (t + h) < min_step(t_max).max(1e-6 * h) {
@@ -70,40 +102,62 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
                 h_min: min_step(t),
             });
         }
+        let State { q, qd, .. } = &self.state;
         if !self.have_acc {
-            self.acc = sys.acceleration(t, &q, &qd)?;
+            sys.acceleration(t, q, qd, &mut self.acc)?;
             self.stats.evaluations += 1;
             self.have_acc = true;
         }
         let half = 0.5 * h;
-        let a1 = self.acc;
-        let v1 = qd;
-        let q2 = q + v1 * half;
-        let v2 = qd + a1 * half;
-        let a2 = sys.acceleration(t + half, &q2, &v2)?;
-        let q3 = q + v2 * half;
-        let v3 = qd + a2 * half;
-        let a3 = sys.acceleration(t + half, &q3, &v3)?;
-        let q4 = q + v3 * h;
-        let v4 = qd + a3 * h;
-        let a4 = sys.acceleration(t + h, &q4, &v4)?;
+        let w = &mut self.work;
+        let [v2, v3, v4] = &mut w.v;
+        let [a2, a3, a4] = &mut w.a;
+        // Stage 2: q + v1 h/2, qd + a1 h/2 (v1 = qd, a1 = the acceleration at the start).
+        w.q.copy_from(q);
+        w.q.axpy(half, qd, 1.0);
+        v2.copy_from(qd);
+        v2.axpy(half, &self.acc, 1.0);
+        sys.acceleration(t + half, &w.q, v2, a2)?;
+        // Stage 3.
+        w.q.copy_from(q);
+        w.q.axpy(half, v2, 1.0);
+        v3.copy_from(qd);
+        v3.axpy(half, a2, 1.0);
+        sys.acceleration(t + half, &w.q, v3, a3)?;
+        // Stage 4.
+        w.q.copy_from(q);
+        w.q.axpy(h, v3, 1.0);
+        v4.copy_from(qd);
+        v4.axpy(h, a3, 1.0);
+        sys.acceleration(t + h, &w.q, v4, a4)?;
+        // (v1 + 2 (v2 + v3) + v4) h/6 and the same for the accelerations.
         let sixth = h / 6.0;
-        let q_new = q + (v1 + (v2 + v3) * 2.0 + v4) * sixth;
-        let qd_new = qd + (a1 + (a2 + a3) * 2.0 + a4) * sixth;
+        for i in 0..q.len() {
+            w.dq[i] = (qd[i] + (v2[i] + v3[i]) * 2.0 + v4[i]) * sixth;
+            w.dv[i] = (self.acc[i] + (a2[i] + a3[i]) * 2.0 + a4[i]) * sixth;
+        }
         // Exactly t_max on the shortened last step, so the caller's end test is exact.
         let t_new = if h == t_max - t { t_max } else { t + h };
-        let acc_new = sys.acceleration(t_new, &q_new, &qd_new)?;
+        // The new state into the stage buffers first: a failed evaluation there leaves the
+        // stepper at the start of the step.
+        w.q.copy_from(q);
+        w.q += &w.dq;
+        v2.copy_from(qd);
+        *v2 += &w.dv;
+        sys.acceleration(t_new, &w.q, v2, a2)?;
+        std::mem::swap(&mut self.prev, &mut self.state);
+        std::mem::swap(&mut self.prev_acc, &mut self.acc);
+        self.state.t = t_new;
+        std::mem::swap(&mut self.state.q, &mut w.q);
+        std::mem::swap(&mut self.state.qd, v2);
+        std::mem::swap(&mut self.acc, a2);
         self.stats.evaluations += 4;
-        self.prev = self.state;
-        self.prev_acc = self.acc;
-        self.state = State::new(t_new, q_new, qd_new);
-        self.acc = acc_new;
         self.stats.accepted += 1;
         Ok(())
     }
 
-    fn interpolate(&self, t: f64) -> State<N> {
-        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t)
+    fn interpolate_into(&self, t: f64, out: &mut State<D>) {
+        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t, out)
     }
 
     fn previous_time(&self) -> f64 {

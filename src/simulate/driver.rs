@@ -5,13 +5,13 @@
 use std::time::{Duration, Instant};
 
 use flexlink_codegen::{Ast, Condition};
-use nalgebra::SVector;
 
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};
 use super::scenario::{Location, Method, Scenario, ScenarioError, Value};
-use crate::dynamics::Dynamics;
+use crate::dynamics::DynamicsError;
+use crate::dynamics::{Dynamics, InputLaw};
 use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
-use crate::model::Model;
+use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
 
 /// Most rows a run may produce (keeps a mistyped `output_interval` from exhausting memory).
 pub const MAX_ROWS: f64 = 1e7;
@@ -178,15 +178,20 @@ fn by_name(
     Ok(out)
 }
 
-/// Runs a scenario on a model of dimension `N`. Errors in the scenario (unknown names, missing
-/// parameters, malformed expressions) are returned as `Err`; failures during integration end
-/// the run with `Report::error` set and the rows computed so far kept.
-pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
+/// Runs a scenario on a model of any dimension `D`. Errors in the scenario (unknown names,
+/// missing parameters, malformed expressions) are returned as `Err`; failures during
+/// integration end the run with `Report::error` set and the rows computed so far kept.
+pub fn simulate<D: Dim, M: Model<D> + ?Sized>(
     model: &mut M,
     scenario: &Scenario,
     evaluator: &str,
     progress: &mut dyn FnMut(f64),
-) -> Result<Report, ScenarioError> {
+) -> Result<Report, ScenarioError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let dim = model.dimension();
+    let n = dim.value();
     let coords: Vec<String> = model.coordinates().to_vec();
     let params: Vec<String> = model.parameters().to_vec();
     let input_names: Vec<String> = model.inputs().to_vec();
@@ -228,8 +233,10 @@ pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
         "initial_velocity",
         "coordinate",
     )?;
-    let q0 = SVector::<f64, N>::from_iterator(q0.into_iter().map(|v| v.unwrap_or(0.0)));
-    let qd0 = SVector::<f64, N>::from_iterator(qd0.into_iter().map(|v| v.unwrap_or(0.0)));
+    let q0 =
+        Vector::from_iterator_generic(dim, Const::<1>, q0.into_iter().map(|v| v.unwrap_or(0.0)));
+    let qd0 =
+        Vector::from_iterator_generic(dim, Const::<1>, qd0.into_iter().map(|v| v.unwrap_or(0.0)));
 
     // Input laws.
     let mut laws: Vec<Option<Compiled>> = (0..input_names.len()).map(|_| None).collect();
@@ -329,11 +336,11 @@ pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
 
     // The input law reads a slot array owned by the closure: no allocation per call.
     let mut law_slots = vec![0.0; layout.input_visible];
-    law_slots[1 + 2 * N..].copy_from_slice(&param_values);
-    let law = move |t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]| {
+    law_slots[1 + 2 * n..].copy_from_slice(&param_values);
+    let law = move |t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]| {
         law_slots[0] = t;
-        law_slots[1..1 + N].copy_from_slice(q.as_slice());
-        law_slots[1 + N..1 + 2 * N].copy_from_slice(qd.as_slice());
+        law_slots[1..1 + n].copy_from_slice(q.as_slice());
+        law_slots[1 + n..1 + 2 * n].copy_from_slice(qd.as_slice());
         for (o, f) in out.iter_mut().zip(&laws) {
             *o = f.as_ref().map_or(0.0, |f| f(&law_slots));
         }
@@ -414,43 +421,154 @@ struct Context<'a> {
     progress: &'a mut dyn FnMut(f64),
 }
 
-/// Simpson's rule for the input work over `[a, b]` from the dense output.
-fn work_over<
-    const N: usize,
-    M: Model<N> + ?Sized,
-    L: crate::dynamics::InputLaw<N>,
-    I: Stepper<N>,
->(
+/// Simpson's rule for the input work over `[a, b]` from the dense output; `p_a` is the power
+/// at `a`. Returns the work and the power at `b`.
+fn work_over<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     st: &I,
-    sys: &mut Dynamics<'_, M, L, N>,
+    sys: &mut Dynamics<'_, M, L, D>,
+    scratch: &mut State<D>,
     a: f64,
     p_a: f64,
     b: f64,
-) -> (f64, f64) {
+) -> Result<(f64, f64), DynamicsError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     if b <= a {
-        return (0.0, p_a);
+        return Ok((0.0, p_a));
     }
-    let m = st.interpolate(0.5 * (a + b));
-    let e = st.interpolate(b);
-    let p_m = sys.input_power(m.t, &m.q, &m.qd);
-    let p_b = sys.input_power(e.t, &e.q, &e.qd);
-    ((b - a) / 6.0 * (p_a + 4.0 * p_m + p_b), p_b)
+    st.interpolate_into(0.5 * (a + b), scratch);
+    let p_m = sys.input_power(scratch.t, &scratch.q, &scratch.qd)?;
+    st.interpolate_into(b, scratch);
+    let p_b = sys.input_power(scratch.t, &scratch.q, &scratch.qd)?;
+    Ok(((b - a) / 6.0 * (p_a + 4.0 * p_m + p_b), p_b))
 }
 
 /// `t = ..: message`, with the likely cause added for a coordinate outside a mesh.
-fn state_message(t: f64, message: &str) -> String {
-    if message.contains("outside the mesh") && !message.contains("left the beam") {
-        format!("t = {t}: {message} (has the particle left the beam?)")
-    } else {
-        format!("t = {t}: {message}")
+fn state_message(t: f64, error: &StateError) -> String {
+    match error {
+        StateError::OutsideMesh { .. } => {
+            format!("t = {t}: {error} (has the particle left the beam?)")
+        }
+        StateError::Undetermined { .. } => format!("t = {t}: {error}"),
     }
 }
 
-fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, I: Stepper<N>>(
+/// The slot array of the expression environment at one state, and the row builder.
+struct Slots<'a> {
+    values: Vec<f64>,
+    outputs: Vec<f64>,
+    n: usize,
+    params: &'a [f64],
+    n_inputs: usize,
+    n_outputs: usize,
+    records: &'a [(String, Compiled)],
+    e0: f64,
+}
+
+impl Slots<'_> {
+    fn all(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Fills the slots at a state; `full` also evaluates the model for the derived slots.
+    fn fill<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
+        &mut self,
+        sys: &mut Dynamics<'_, M, L, D>,
+        s: &State<D>,
+        full: bool,
+    ) -> Result<(), DynamicsError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        let (n, all) = (self.n, self.all());
+        let slots = &mut self.values;
+        slots[0] = s.t;
+        slots[1..1 + n].copy_from_slice(s.q.as_slice());
+        slots[1 + n..1 + 2 * n].copy_from_slice(s.qd.as_slice());
+        if full {
+            let base = 1 + 2 * n + self.params.len();
+            let (ev, inputs) = sys.evaluate(s.t, &s.q, &s.qd)?;
+            let (kin, pot) = (ev.kinetic, ev.potential);
+            slots[base..base + self.n_inputs].copy_from_slice(inputs);
+            sys.model()
+                .eval_outputs(&s.q, &s.qd, &mut self.outputs)
+                .map_err(|source| DynamicsError::Eval { t: s.t, source })?;
+            slots[base + self.n_inputs..base + self.n_inputs + self.n_outputs]
+                .copy_from_slice(&self.outputs);
+            slots[all - 3] = kin;
+            slots[all - 2] = pot;
+            slots[all - 1] = kin + pot;
+        }
+        Ok(())
+    }
+
+    /// One CSV row at a state with the input work done so far.
+    fn row<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
+        &mut self,
+        sys: &mut Dynamics<'_, M, L, D>,
+        s: &State<D>,
+        work: f64,
+    ) -> Result<Vec<f64>, DynamicsError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        self.fill(sys, s, true)?;
+        let (n, all) = (self.n, self.all());
+        let slots = &self.values;
+        let base = 1 + 2 * n + self.params.len();
+        let mut row =
+            Vec::with_capacity(2 * n + 6 + self.n_inputs + self.n_outputs + self.records.len());
+        row.extend_from_slice(&slots[..1 + 2 * n]);
+        let energy = slots[all - 1];
+        row.extend_from_slice(&[
+            slots[all - 3],
+            slots[all - 2],
+            energy,
+            work,
+            energy - self.e0 - work,
+        ]);
+        row.extend_from_slice(&slots[base..base + self.n_inputs + self.n_outputs]);
+        row.extend(self.records.iter().map(|(_, f)| f(slots)));
+        Ok(row)
+    }
+
+    /// Whether a stop condition holds at a state.
+    fn holds<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
+        &mut self,
+        sys: &mut Dynamics<'_, M, L, D>,
+        s: &State<D>,
+        c: &(String, CompiledCondition, bool),
+    ) -> Result<bool, DynamicsError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        self.fill(sys, s, c.2)?;
+        Ok(c.1.holds(&self.values))
+    }
+}
+
+/// What the loop carries from step to step.
+struct Progress<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    rows: Vec<Vec<f64>>,
+    events: Vec<Event>,
+    error: Option<String>,
+    work: f64,
+    /// The last state inside the model's domain, when the run left it.
+    last_valid: Option<State<D>>,
+}
+
+fn drive<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     mut st: I,
-    sys: &mut Dynamics<'_, M, L, N>,
+    sys: &mut Dynamics<'_, M, L, D>,
     ctx: Context<'_>,
-) -> Report {
+) -> Report
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     let Context {
         scenario,
         conditions,
@@ -461,109 +579,140 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
         all,
         progress,
     } = ctx;
-    let t_end = scenario.t_end;
-    let dt = scenario.output_interval;
-    let mut slots = vec![0.0; all];
-    slots[1 + 2 * N..1 + 2 * N + params.len()].copy_from_slice(params);
-    let mut outputs = vec![0.0; n_outputs];
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    let mut events = Vec::new();
-    let mut error = None;
-
-    // Fills the slot array at a state; `full` also evaluates the model for the derived slots.
-    let fill = |sys: &mut Dynamics<'_, M, L, N>,
-                slots: &mut [f64],
-                outputs: &mut [f64],
-                s: &State<N>,
-                full: bool| {
-        slots[0] = s.t;
-        slots[1..1 + N].copy_from_slice(s.q.as_slice());
-        slots[1 + N..1 + 2 * N].copy_from_slice(s.qd.as_slice());
-        if full {
-            let base = 1 + 2 * N + params.len();
-            let (ev, inputs) = sys.evaluate(s.t, &s.q, &s.qd);
-            let (kin, pot) = (ev.kinetic, ev.potential);
-            slots[base..base + n_inputs].copy_from_slice(inputs);
-            sys.model().eval_outputs(&s.q, &s.qd, outputs);
-            slots[base + n_inputs..base + n_inputs + n_outputs].copy_from_slice(outputs);
-            slots[all - 3] = kin;
-            slots[all - 2] = pot;
-            slots[all - 1] = kin + pot;
+    let state0 = st.state().clone();
+    let n = state0.q.len();
+    let mut slots = Slots {
+        values: vec![0.0; all],
+        outputs: vec![0.0; n_outputs],
+        n,
+        params,
+        n_inputs,
+        n_outputs,
+        records,
+        e0: 0.0,
+    };
+    slots.values[1 + 2 * n..1 + 2 * n + params.len()].copy_from_slice(params);
+    let mut run = Progress {
+        rows: Vec::new(),
+        events: Vec::new(),
+        error: None,
+        work: 0.0,
+        last_valid: None,
+    };
+    if let Err(e) = drive_loop(
+        &mut st, sys, scenario, conditions, &mut slots, &mut run, progress,
+    ) {
+        run.error = Some(e.to_string());
+    }
+    progress(1.0);
+    // The final state: the event point, the end time, or the last good state before a failure.
+    let last = match (run.events.last(), run.last_valid.take()) {
+        (Some(e), _) if e.t > state0.t => st.interpolate(e.t),
+        (Some(_), _) => state0.clone(),
+        (None, Some(s)) => s,
+        (None, None) => st.state().clone(),
+    };
+    let mut finish = || -> Result<f64, DynamicsError> {
+        if run.rows.last().is_none_or(|r| r[0] < last.t) {
+            let row = slots.row(sys, &last, run.work)?;
+            run.rows.push(row);
+        }
+        slots.fill(sys, &last, true)?;
+        Ok(slots.values[all - 1])
+    };
+    let e1 = match finish() {
+        Ok(e1) => e1,
+        Err(e) => {
+            run.error.get_or_insert_with(|| e.to_string());
+            f64::NAN
         }
     };
-    let state0 = *st.state();
-    fill(sys, &mut slots, &mut outputs, &state0, true);
-    let e0 = slots[all - 1];
-    let make_row = |sys: &mut Dynamics<'_, M, L, N>,
-                    slots: &mut [f64],
-                    outputs: &mut [f64],
-                    s: &State<N>,
-                    work: f64| {
-        fill(sys, slots, outputs, s, true);
-        let base = 1 + 2 * N + params.len();
-        let mut row = Vec::with_capacity(2 * N + 6 + n_inputs + n_outputs + records.len());
-        row.extend_from_slice(&slots[..1 + 2 * N]);
-        let energy = slots[all - 1];
-        row.extend_from_slice(&[
-            slots[all - 3],
-            slots[all - 2],
-            energy,
-            work,
-            energy - e0 - work,
-        ]);
-        row.extend_from_slice(&slots[base..base + n_inputs + n_outputs]);
-        row.extend(records.iter().map(|(_, f)| f(slots)));
-        row
-    };
+    let e0 = slots.e0;
+    Report {
+        model: String::new(),
+        evaluator: String::new(),
+        method: Method::Dopri5,
+        columns: Vec::new(),
+        rows: run.rows,
+        coordinates: Vec::new(),
+        plot: Vec::new(),
+        t_final: last.t,
+        q: last.q.iter().copied().collect(),
+        qd: last.qd.iter().copied().collect(),
+        stats: st.stats(),
+        energy_initial: e0,
+        energy_final: e1,
+        input_work: run.work,
+        energy_balance_error: e1 - e0 - run.work,
+        events: run.events,
+        error: run.error,
+        wall_time: Duration::ZERO,
+    }
+}
 
-    let mut work = 0.0;
-    let mut p_prev = sys.input_power(state0.t, &state0.q, &state0.qd);
+/// The stepping loop of [`drive`]; an evaluation failure outside a step ends it as `Err`, a
+/// failed step or a state outside the domain through `run.error`.
+fn drive_loop<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
+    st: &mut I,
+    sys: &mut Dynamics<'_, M, L, D>,
+    scenario: &Scenario,
+    conditions: &Conditions,
+    slots: &mut Slots<'_>,
+    run: &mut Progress<D>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<(), DynamicsError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let t_end = scenario.t_end;
+    let dt = scenario.output_interval;
+    let all = slots.all();
+    let state0 = st.state().clone();
+    slots.fill(sys, &state0, true)?;
+    slots.e0 = slots.values[all - 1];
+    let mut p_prev = sys.input_power(state0.t, &state0.q, &state0.qd)?;
     let mut k: u64 = 0; // next sample index: t = k dt
-    let holds_at = |sys: &mut Dynamics<'_, M, L, N>,
-                    slots: &mut [f64],
-                    outputs: &mut [f64],
-                    s: &State<N>,
-                    c: &(String, CompiledCondition, bool)| {
-        fill(sys, slots, outputs, s, c.2);
-        c.1.holds(slots)
-    };
+                        // Scratch states for the dense output, allocated once.
+    let mut end = state0.clone();
+    let mut probe = state0.clone();
     // An event already true at the start ends the run at once.
     for c in conditions {
-        if holds_at(sys, &mut slots, &mut outputs, &state0, c) {
-            events.push(Event {
+        if slots.holds(sys, &state0, c)? {
+            run.events.push(Event {
                 condition: c.0.clone(),
                 t: state0.t,
             });
         }
     }
-    let mut done = !events.is_empty();
-    if done {
-        rows.push(make_row(sys, &mut slots, &mut outputs, &state0, 0.0));
-    } else if let Some(message) = sys.model().state_error(&state0.q) {
-        error = Some(state_message(state0.t, &message));
-        done = true;
+    if !run.events.is_empty() {
+        let row = slots.row(sys, &state0, 0.0)?;
+        run.rows.push(row);
+        return Ok(());
     }
-    // The last state inside the model's domain, when the run left it.
-    let mut last_valid = None;
+    if let Err(e) = sys.model().check_state(&state0.q) {
+        run.error = Some(state_message(state0.t, &e));
+        return Ok(());
+    }
     let mut last_report = 0u64;
-    while !done {
+    loop {
         if let Err(e) = st.step(sys, t_end) {
-            error = Some(e.to_string());
-            break;
+            run.error = Some(e.to_string());
+            return Ok(());
         }
         let (a, b) = (st.previous_time(), st.state().t);
+        end.copy_from(st.state());
         // Earliest event in this step, located by bisection on the dense output.
         let mut stop_at = None;
         for c in conditions {
-            let end = *st.state();
-            if holds_at(sys, &mut slots, &mut outputs, &end, c) {
+            if slots.holds(sys, &end, c)? {
                 let (mut lo, mut hi) = (a, b);
                 for _ in 0..200 {
                     if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
                         break;
                     }
                     let mid = 0.5 * (lo + hi);
-                    if holds_at(sys, &mut slots, &mut outputs, &st.interpolate(mid), c) {
+                    st.interpolate_into(mid, &mut probe);
+                    if slots.holds(sys, &probe, c)? {
                         hi = mid;
                     } else {
                         lo = mid;
@@ -576,15 +725,15 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
         }
         // A state outside the model's domain (a particle past the end of the mesh) ends the run
         // unless an event fired first; the step is cut where the domain was left.
-        let end = *st.state();
-        if let Some(message) = sys.model().state_error(&end.q) {
+        if let Err(state_error) = sys.model().check_state(&end.q) {
             let (mut lo, mut hi) = (a, b);
             for _ in 0..200 {
                 if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
                     break;
                 }
                 let mid = 0.5 * (lo + hi);
-                if sys.model().state_error(&st.interpolate(mid).q).is_some() {
+                st.interpolate_into(mid, &mut probe);
+                if sys.model().check_state(&probe.q).is_err() {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -592,11 +741,11 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
             }
             if stop_at.as_ref().is_none_or(|(t, _)| *t > hi) {
                 stop_at = None;
-                error = Some(state_message(end.t, &message));
-                last_valid = Some(st.interpolate(lo));
+                run.error = Some(state_message(end.t, &state_error));
+                run.last_valid = Some(st.interpolate(lo));
             }
         }
-        let until = match (&stop_at, &last_valid) {
+        let until = match (&stop_at, &run.last_valid) {
             (Some((t, _)), _) => *t,
             (None, Some(s)) => s.t,
             (None, None) => b,
@@ -607,61 +756,34 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
             if ts > until || ts > t_end {
                 break;
             }
-            let s = if k == 0 { state0 } else { st.interpolate(ts) };
-            let (w, _) = work_over(&st, sys, a, p_prev, ts);
-            rows.push(make_row(sys, &mut slots, &mut outputs, &s, work + w));
+            if k == 0 {
+                probe.copy_from(&state0);
+            } else {
+                st.interpolate_into(ts, &mut probe);
+            }
+            let (w, _) = work_over(st, sys, &mut end, a, p_prev, ts)?;
+            let row = slots.row(sys, &probe, run.work + w)?;
+            run.rows.push(row);
             k += 1;
         }
-        let (w, p) = work_over(&st, sys, a, p_prev, until);
-        work += w;
+        let (w, p) = work_over(st, sys, &mut end, a, p_prev, until)?;
+        run.work += w;
         p_prev = p;
         if let Some((t, condition)) = stop_at {
-            let s = st.interpolate(t);
-            if rows.last().is_none_or(|r| r[0] < t) {
-                rows.push(make_row(sys, &mut slots, &mut outputs, &s, work));
+            st.interpolate_into(t, &mut probe);
+            if run.rows.last().is_none_or(|r| r[0] < t) {
+                let row = slots.row(sys, &probe, run.work)?;
+                run.rows.push(row);
             }
-            events.push(Event { condition, t });
-            done = true;
-        } else if error.is_some() || b >= t_end {
-            done = true;
+            run.events.push(Event { condition, t });
+            return Ok(());
+        } else if run.error.is_some() || b >= t_end {
+            return Ok(());
         }
         let steps = st.stats().accepted;
         if steps - last_report >= 64 {
             last_report = steps;
             progress(b / t_end);
         }
-    }
-    progress(1.0);
-    // The final state: the event point, the end time, or the last good state before a failure.
-    let last = match (events.last(), last_valid) {
-        (Some(e), _) if e.t > state0.t => st.interpolate(e.t),
-        (Some(_), _) => state0,
-        (None, Some(s)) => s,
-        (None, None) => *st.state(),
-    };
-    if rows.last().is_none_or(|r| r[0] < last.t) {
-        rows.push(make_row(sys, &mut slots, &mut outputs, &last, work));
-    }
-    fill(sys, &mut slots, &mut outputs, &last, true);
-    let e1 = slots[all - 1];
-    Report {
-        model: String::new(),
-        evaluator: String::new(),
-        method: Method::Dopri5,
-        columns: Vec::new(),
-        rows,
-        coordinates: Vec::new(),
-        plot: Vec::new(),
-        t_final: last.t,
-        q: last.q.iter().copied().collect(),
-        qd: last.qd.iter().copied().collect(),
-        stats: st.stats(),
-        energy_initial: e0,
-        energy_final: e1,
-        input_work: work,
-        energy_balance_error: e1 - e0 - work,
-        events,
-        error,
-        wall_time: Duration::ZERO,
     }
 }

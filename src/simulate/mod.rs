@@ -5,19 +5,6 @@
 //! compiled into the binary, or the interpreter of a freshly derived model) is decided by a
 //! [`ModelLoader`], so the loop itself never knows.
 
-/// Calls `$callback!(args.., D1 = 1, ..)` with every coordinate count `simulate` supports: the
-/// one list to extend (each entry instantiates the integrators and the driver once more, which
-/// costs compile time; see `SUPPORTED_DIMENSIONS`).
-macro_rules! with_dimensions {
-    ($callback:ident $(, $arg:expr)*) => {
-        $callback! {
-            $($arg,)*
-            D1 = 1, D2 = 2, D3 = 3, D4 = 4, D5 = 5, D6 = 6, D7 = 7, D8 = 8, D9 = 9, D10 = 10,
-            D11 = 11, D12 = 12, D14 = 14, D16 = 16, D18 = 18, D34 = 34
-        }
-    };
-}
-
 mod driver;
 mod expr;
 mod output;
@@ -32,7 +19,8 @@ pub use output::{json, summary, write_csv, write_svg};
 pub use scenario::{line_column, IntegratorSpec, Location, Method, Scenario, ScenarioError, Value};
 pub use symbolic::{load_derived, DerivedModel};
 
-use crate::model::Model;
+use crate::kernels::{InterpretError, InterpretedModel};
+use crate::model::{Allocator, DefaultAllocator, Dim, Dyn, Model};
 
 /// The built-in default scenario: a hub slew of the flexible beam under a PD torque law while a
 /// spring force moves the particle outward.
@@ -41,7 +29,7 @@ pub const DEFAULT_SCENARIO: &str = include_str!("../../scenarios/default.toml");
 /// How messages name the built-in default scenario.
 const DEFAULT_FILE: &str = "<built-in default scenario>";
 
-/// A model of any supported dimension, boxed, with a word on how it is evaluated.
+/// A runnable model, boxed, with a word on how it is evaluated.
 pub struct LoadedModel {
     /// Which implementation runs, for the summary (e.g. `generated kernel`, `interpreter`).
     pub evaluator: String,
@@ -49,48 +37,142 @@ pub struct LoadedModel {
     pub model: AnyModel,
 }
 
-macro_rules! any_model {
-    ($($variant:ident = $n:literal),*) => {
-        /// A model whose dimension is known only at run time (see [`SUPPORTED_DIMENSIONS`]).
-        pub enum AnyModel {
-            $(
-                #[doc = concat!("A model with ", stringify!($n), " coordinate(s).")]
-                $variant(Box<dyn Model<$n> + Send>),
-            )*
-        }
+/// A model of any dimension behind one type: a compiled kernel keeps its static `Const<N>`
+/// (the driver is instantiated for it once, when it is boxed), a model derived at start-up
+/// runs at `Dyn`. No list of supported sizes: any [`Model`] can be boxed.
+pub struct AnyModel(Box<dyn Runnable + Send>);
 
-        impl AnyModel {
-            /// Runs [`simulate`] at the model's static dimension.
-            pub fn simulate(
-                &mut self,
-                scenario: &Scenario,
-                evaluator: &str,
-                progress: &mut dyn FnMut(f64),
-            ) -> Result<Report, ScenarioError> {
-                match self {
-                    $(AnyModel::$variant(m) => simulate::<$n, _>(m.as_mut(), scenario, evaluator, progress),)*
-                }
-            }
+/// The object-safe face of a [`Model`] at its own dimension.
+trait Runnable {
+    fn simulate(
+        &mut self,
+        scenario: &Scenario,
+        evaluator: &str,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<Report, ScenarioError>;
 
-            /// The number of coordinates.
-            pub fn dimension(&self) -> usize {
-                match self {
-                    $(AnyModel::$variant(_) => $n,)*
-                }
-            }
-        }
-    };
+    fn dimension(&self) -> usize;
+
+    fn name(&self) -> &str;
 }
 
-with_dimensions!(any_model);
+struct Erased<M, D>(M, std::marker::PhantomData<fn() -> D>);
 
-/// The coordinate counts [`AnyModel`] covers: every small model, and beams of 6, 7, 8 and 16
-/// Hermite elements with a particle (`2 N + 2` coordinates). Each dimension instantiates the
-/// integrators and the driver once more, so the list is kept short.
-pub const SUPPORTED_DIMENSIONS: &str = "1 to 12, 14, 16, 18 or 34 coordinates";
+impl<D: Dim, M: Model<D>> Runnable for Erased<M, D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn simulate(
+        &mut self,
+        scenario: &Scenario,
+        evaluator: &str,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<Report, ScenarioError> {
+        simulate::<D, M>(&mut self.0, scenario, evaluator, progress)
+    }
+
+    fn dimension(&self) -> usize {
+        self.0.dimension().value()
+    }
+
+    fn name(&self) -> &str {
+        self.0.name()
+    }
+}
+
+impl AnyModel {
+    /// Boxes a model of any dimension.
+    pub fn new<D: Dim, M: Model<D> + Send + 'static>(model: M) -> Self
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        AnyModel(Box::new(Erased(model, std::marker::PhantomData)))
+    }
+
+    /// Runs [`simulate`] at the model's own dimension.
+    pub fn simulate(
+        &mut self,
+        scenario: &Scenario,
+        evaluator: &str,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<Report, ScenarioError> {
+        self.0.simulate(scenario, evaluator, progress)
+    }
+
+    /// The number of coordinates.
+    pub fn dimension(&self) -> usize {
+        self.0.dimension()
+    }
+
+    /// The model's name.
+    pub fn name(&self) -> &str {
+        self.0.name()
+    }
+}
+
+/// Why a model file could not be turned into a runnable model.
+#[derive(Debug)]
+pub enum LoadError {
+    /// The model file does not derive (a syntax or semantic error); displayed as the rendered
+    /// diagnostics with `file:line:col`.
+    Derive {
+        /// The model file, as messages name it.
+        file: String,
+        /// Its text.
+        source_text: String,
+        /// What is wrong with it.
+        diagnostics: flexlink_codegen::Diagnostics,
+    },
+    /// The derived equations could not be compiled for the interpreter.
+    Interpret(InterpretError),
+    /// The reason of a loader other than the built-in ones (one that builds hand-written
+    /// models, say).
+    Custom(Box<dyn std::error::Error + Send + Sync>),
+}
+
+impl LoadError {
+    /// The diagnostics of a model file that does not derive.
+    pub fn derive(path: &Path, text: &str, diagnostics: flexlink_codegen::Diagnostics) -> Self {
+        LoadError::Derive {
+            file: path.display().to_string(),
+            source_text: text.to_string(),
+            diagnostics,
+        }
+    }
+}
+
+impl std::fmt::Display for LoadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LoadError::Derive {
+                file,
+                source_text,
+                diagnostics,
+            } => f.write_str(&diagnostics.render(file, source_text)),
+            LoadError::Interpret(e) => e.fmt(f),
+            LoadError::Custom(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            LoadError::Derive { .. } => None,
+            LoadError::Interpret(e) => Some(e),
+            LoadError::Custom(e) => Some(e.as_ref()),
+        }
+    }
+}
+
+impl From<InterpretError> for LoadError {
+    fn from(e: InterpretError) -> Self {
+        LoadError::Interpret(e)
+    }
+}
 
 /// Turns a model file (its path and text) into a runnable model.
-pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, String>;
+pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, LoadError>;
 
 /// The model files compiled into the binary, with the exact text their kernels were generated
 /// from (a test of the generated kernels keeps them in step with these files).
@@ -123,12 +205,11 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
             .eq(b.lines().map(str::trim_end))
     };
     let (name, _) = COMPILED.iter().find(|(_, text)| same(text, source_text))?;
-    // A kernel whose dimension changed on regeneration fails to compile here, on purpose.
     let model = match *name {
-        "beam_particle" => AnyModel::D4(Box::new(BeamParticle::new(Default::default()))),
-        "beam_particle_8" => AnyModel::D18(Box::new(BeamParticle8::new(Default::default()))),
-        "beam_particle_seed" => AnyModel::D4(Box::new(BeamParticleSeed::new(Default::default()))),
-        "flexible_link" => AnyModel::D3(Box::new(FlexibleLink::new(Default::default()))),
+        "beam_particle" => AnyModel::new(BeamParticle::new(Default::default())),
+        "beam_particle_8" => AnyModel::new(BeamParticle8::new(Default::default())),
+        "beam_particle_seed" => AnyModel::new(BeamParticleSeed::new(Default::default())),
+        "flexible_link" => AnyModel::new(FlexibleLink::new(Default::default())),
         _ => return None,
     };
     Some(LoadedModel {
@@ -137,35 +218,21 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
     })
 }
 
-macro_rules! interpreted {
-    ($eom:expr, $($variant:ident = $n:literal),*) => {
-        match $eom.coordinates.len() {
-            $($n => crate::kernels::InterpretedModel::<$n>::new($eom)
-                .map(|m| Some(AnyModel::$variant(Box::new(m))))
-                .map_err(|e| e.to_string()),)*
-            _ => Ok(None),
-        }
-    };
-}
-
 /// The loader the CLI uses. A model file identical to one compiled into the binary runs on its
-/// generated kernel; any other is derived at start-up and run by the interpreter of the same
-/// shared-subexpression program the kernels are emitted from (on a mesh, the shared terms plus
-/// those of the element holding the particle; [`DerivedModel`] is the reference it is checked
-/// against).
-pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, String> {
+/// generated kernel; any other, of any number of coordinates, is derived at start-up and run by
+/// the interpreter of the same shared-subexpression program the kernels are emitted from (on a
+/// mesh, the shared terms plus those of the element holding the particle; [`DerivedModel`] is
+/// the reference it is checked against).
+pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, LoadError> {
     if let Some(loaded) = compiled_kernel(source_text) {
         return Ok(loaded);
     }
     let eom = flexlink_codegen::EquationsOfMotion::from_source(source_text)
-        .map_err(|d| d.render(&path.display().to_string(), source_text))?;
-    let n = eom.coordinates.len();
-    let model = with_dimensions!(interpreted, &eom)?.ok_or_else(|| {
-        format!("the model has {n} coordinates; simulate supports {SUPPORTED_DIMENSIONS}")
-    })?;
+        .map_err(|d| LoadError::derive(path, source_text, d))?;
+    let model = InterpretedModel::<Dyn>::new(&eom)?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, interpreted".into(),
-        model,
+        model: AnyModel::new(model),
     })
 }
 
@@ -185,15 +252,25 @@ pub enum SimulateError {
         /// The system's reason.
         source: std::io::Error,
     },
+    /// The model file could not be read.
+    #[error("{location}: cannot load model `{path}`: {source}")]
+    ModelFile {
+        /// Where the scenario names the model.
+        location: Location,
+        /// The model file.
+        path: PathBuf,
+        /// The system's reason.
+        source: std::io::Error,
+    },
     /// The model file could not be loaded.
-    #[error("{location}: cannot load model `{path}`: {message}")]
+    #[error("{location}: cannot load model `{path}`: {source}")]
     Model {
         /// Where the scenario names the model.
         location: Location,
         /// The model file.
         path: PathBuf,
         /// The loader's reason.
-        message: String,
+        source: Box<LoadError>,
     },
 }
 
@@ -238,17 +315,17 @@ pub fn run(
             COMPILED[0].1.to_string()
         }
         Err(source) => {
-            return Err(SimulateError::Model {
+            return Err(SimulateError::ModelFile {
                 location: scenario.model_at.clone(),
                 path: path.clone(),
-                message: source.to_string(),
+                source,
             })
         }
     };
-    let mut loaded = loader(path, &text).map_err(|message| SimulateError::Model {
+    let mut loaded = loader(path, &text).map_err(|source| SimulateError::Model {
         location: scenario.model_at.clone(),
         path: path.clone(),
-        message,
+        source: Box::new(source),
     })?;
     Ok(loaded
         .model

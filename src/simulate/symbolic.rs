@@ -12,15 +12,20 @@
 //! the state through [`Model::state_error`].
 
 use flexlink_codegen::{AlgebraError, EquationsOfMotion, Expr};
-use nalgebra::SVector;
 
-use crate::model::{Evaluation, Model, ModelError};
+use crate::kernels::{dimension_for, InterpretError};
+use crate::model::{
+    Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError, StateError,
+    Vector,
+};
 
-use super::{AnyModel, LoadedModel, SUPPORTED_DIMENSIONS};
+use super::{AnyModel, LoadError, LoadedModel};
 
-/// A derived model evaluated term by term.
-pub struct DerivedModel<const N: usize> {
+/// A derived model evaluated term by term, at any dimension (`Dyn` for a model read at
+/// start-up).
+pub struct DerivedModel<D: Dim = Dyn> {
     eom: EquationsOfMotion,
+    dim: D,
     coordinates: Vec<String>,
     velocities: Vec<String>,
     parameters: Vec<String>,
@@ -29,17 +34,21 @@ pub struct DerivedModel<const N: usize> {
     values: Vec<f64>,
 }
 
-impl<const N: usize> DerivedModel<N> {
-    /// Wraps derived equations with `N` coordinates; `None` when the count differs.
-    pub fn new(eom: EquationsOfMotion) -> Option<Self> {
+impl<D: Dim> DerivedModel<D> {
+    /// Wraps derived equations; fails when `D` is a static size other than the model's
+    /// number of coordinates (never for `Dyn`).
+    pub fn new(eom: EquationsOfMotion) -> Result<Self, InterpretError> {
         let coordinates: Vec<String> = eom
             .coordinate_names()
             .iter()
             .map(|s| s.to_string())
             .collect();
-        if coordinates.len() != N {
-            return None;
-        }
+        let dim =
+            dimension_for::<D>(coordinates.len()).ok_or_else(|| InterpretError::Dimension {
+                model: eom.name.clone(),
+                expected: D::try_to_usize().unwrap_or(coordinates.len()),
+                got: coordinates.len(),
+            })?;
         let velocities = coordinates.iter().map(|c| format!("{c}_dot")).collect();
         let parameters: Vec<String> = eom
             .parameter_names()
@@ -53,8 +62,9 @@ impl<const N: usize> DerivedModel<N> {
             .map(|(d, _)| d.name.name.clone())
             .collect();
         let values = vec![0.0; parameters.len()];
-        Some(DerivedModel {
+        Ok(DerivedModel {
             eom,
+            dim,
             coordinates,
             velocities,
             parameters,
@@ -64,11 +74,65 @@ impl<const N: usize> DerivedModel<N> {
         })
     }
 
+    /// The selecting coordinate of the mesh, by name.
+    fn mesh_coordinate(&self) -> String {
+        self.eom
+            .regions
+            .as_ref()
+            .and_then(|r| self.coordinates.get(r.coordinate))
+            .cloned()
+            .unwrap_or_else(|| "?".into())
+    }
+
+    /// The mesh element whose terms apply (none without a mesh) and, outside the mesh, why the
+    /// state is invalid; the end element nearest the coordinate is used there.
+    fn element(
+        &self,
+        env: &dyn Fn(&str) -> Option<f64>,
+    ) -> (Option<usize>, Result<(), StateError>) {
+        let Some(regions) = &self.eom.regions else {
+            return (None, Ok(()));
+        };
+        let last = regions.pieces.len().saturating_sub(1);
+        match self.eom.element(regions, env) {
+            Ok(e) => (Some(e.min(last)), Ok(())),
+            Err(AlgebraError::OutsideMesh {
+                coordinate,
+                value,
+                lower,
+                upper,
+            }) => {
+                let e = if value < lower { 0 } else { last };
+                (
+                    Some(e),
+                    Err(StateError::OutsideMesh {
+                        coordinate,
+                        value,
+                        lower,
+                        upper,
+                    }),
+                )
+            }
+            Err(err) => (
+                Some(0),
+                Err(StateError::Undetermined {
+                    coordinate: self.mesh_coordinate(),
+                    reason: err.to_string(),
+                }),
+            ),
+        }
+    }
+}
+
+impl<D: Dim> DerivedModel<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
     fn lookup<'a>(
         &'a self,
-        q: &'a SVector<f64, N>,
-        qd: &'a SVector<f64, N>,
-        inputs: &'a [f64],
+        q: &'a Vector<D>,
+        qd: Option<&'a Vector<D>>,
+        inputs: Option<&'a [f64]>,
     ) -> impl Fn(&str) -> Option<f64> + 'a {
         move |name: &str| {
             let find = |list: &[String]| list.iter().position(|n| n == name);
@@ -76,44 +140,41 @@ impl<const N: usize> DerivedModel<N> {
                 return Some(q[i]);
             }
             if let Some(i) = find(&self.velocities) {
-                return Some(qd[i]);
+                return Some(qd.map_or(0.0, |v| v[i]));
             }
             if let Some(i) = find(&self.parameters) {
                 return Some(self.values[i]);
             }
-            find(&self.inputs).and_then(|i| inputs.get(i).copied())
+            find(&self.inputs).map(|i| inputs.and_then(|u| u.get(i).copied()).unwrap_or(0.0))
         }
     }
 
-    fn value(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> f64 {
-        e.eval(env).unwrap_or(f64::NAN)
-    }
-
-    /// The mesh element whose terms apply (none without a mesh) and, outside the mesh, why the
-    /// state is invalid; the end element nearest the coordinate is used there.
-    fn element(&self, env: &dyn Fn(&str) -> Option<f64>) -> (Option<usize>, Option<String>) {
-        let Some(regions) = &self.eom.regions else {
-            return (None, None);
-        };
-        let last = regions.pieces.len().saturating_sub(1);
-        match self.eom.element(regions, env) {
-            Ok(e) => (Some(e.min(last)), None),
-            Err(err @ AlgebraError::OutsideMesh { value, lower, .. }) => {
-                let e = if value < lower { 0 } else { last };
-                (Some(e), Some(err.to_string()))
-            }
-            Err(err) => (Some(0), Some(err.to_string())),
+    fn check_inputs(&self, inputs: &[f64]) -> Result<(), EvalError> {
+        if inputs.len() == self.inputs.len() {
+            Ok(())
+        } else {
+            Err(EvalError::InputCount {
+                expected: self.inputs.len(),
+                got: inputs.len(),
+            })
         }
     }
 }
 
-impl<const N: usize> Model<N> for DerivedModel<N> {
+impl<D: Dim> Model<D> for DerivedModel<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     fn name(&self) -> &str {
         &self.eom.name
     }
 
     fn coordinates(&self) -> &[String] {
         &self.coordinates
+    }
+
+    fn dimension(&self) -> D {
+        self.dim
     }
 
     fn parameters(&self) -> &[String] {
@@ -142,91 +203,95 @@ impl<const N: usize> Model<N> for DerivedModel<N> {
 
     fn eval(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut Evaluation<N>,
-    ) {
-        let env = self.lookup(q, qd, inputs);
-        for i in 0..N {
-            for j in 0..N {
-                out.mass[(i, j)] = Self::value(&self.eom.mass[i][j], &env);
-                out.stiffness[(i, j)] = Self::value(&self.eom.stiffness[i][j], &env);
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError> {
+        self.check_inputs(inputs)?;
+        let env = self.lookup(q, Some(qd), Some(inputs));
+        let value = |e: &Expr| e.eval(&env);
+        let n = self.coordinates.len();
+        for i in 0..n {
+            for j in 0..n {
+                out.mass[(i, j)] = value(&self.eom.mass[i][j])?;
+                out.stiffness[(i, j)] = value(&self.eom.stiffness[i][j])?;
             }
-            out.rhs[i] = Self::value(&self.eom.rhs[i], &env);
+            out.rhs[i] = value(&self.eom.rhs[i])?;
         }
-        out.kinetic = Self::value(&self.eom.kinetic, &env);
-        out.potential = Self::value(&self.eom.potential, &env);
+        out.kinetic = value(&self.eom.kinetic)?;
+        out.potential = value(&self.eom.potential)?;
+        // Outside the mesh the end element extrapolates; `check_state` reports the state.
         let (Some(e), Some(regions)) = (self.element(&env).0, &self.eom.regions) else {
-            return;
+            return Ok(());
         };
         let Some(piece) = regions.pieces.get(e) else {
-            return;
+            return Ok(());
         };
-        for i in 0..N {
-            for j in 0..N {
-                out.mass[(i, j)] += Self::value(&piece.mass[i][j], &env);
-                out.stiffness[(i, j)] += Self::value(&piece.stiffness[i][j], &env);
+        for i in 0..n {
+            for j in 0..n {
+                out.mass[(i, j)] += value(&piece.mass[i][j])?;
+                out.stiffness[(i, j)] += value(&piece.stiffness[i][j])?;
             }
-            out.rhs[i] += Self::value(&piece.rhs[i], &env);
+            out.rhs[i] += value(&piece.rhs[i])?;
         }
-        out.kinetic += Self::value(&piece.kinetic, &env);
-        out.potential += Self::value(&piece.potential, &env);
+        out.kinetic += value(&piece.kinetic)?;
+        out.potential += value(&piece.potential)?;
+        Ok(())
     }
 
-    fn state_error(&self, q: &SVector<f64, N>) -> Option<String> {
-        self.eom.regions.as_ref()?;
-        let zeros = SVector::<f64, N>::zeros();
-        let inputs = vec![0.0; self.inputs.len()];
-        let env = self.lookup(q, &zeros, &inputs);
+    fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
+        if self.eom.regions.is_none() {
+            return Ok(());
+        }
+        let env = self.lookup(q, None, None);
         self.element(&env).1
     }
 
     fn generalized_forces(
         &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
+        q: &Vector<D>,
+        qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut SVector<f64, N>,
-    ) {
-        let env = self.lookup(q, qd, inputs);
-        for i in 0..N {
-            out[i] = self.eom.forces.get(i).map_or(0.0, |f| Self::value(f, &env));
+        out: &mut Vector<D>,
+    ) -> Result<(), EvalError> {
+        self.check_inputs(inputs)?;
+        let env = self.lookup(q, Some(qd), Some(inputs));
+        for i in 0..self.coordinates.len() {
+            out[i] = match self.eom.forces.get(i) {
+                Some(f) => f.eval(&env)?,
+                None => 0.0,
+            };
         }
+        Ok(())
     }
 
-    fn eval_outputs(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
-        let zeros = vec![0.0; self.inputs.len()];
-        let env = self.lookup(q, qd, &zeros);
+    fn eval_outputs(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        if out.len() != self.outputs.len() {
+            return Err(EvalError::OutputCount {
+                expected: self.outputs.len(),
+                got: out.len(),
+            });
+        }
+        let env = self.lookup(q, Some(qd), None);
         for (o, (_, e)) in out.iter_mut().zip(&self.eom.outputs) {
-            *o = Self::value(e, &env);
+            *o = e.eval(&env)?;
         }
+        Ok(())
     }
 }
 
-macro_rules! boxed {
-    ($eom:expr, $($variant:ident = $n:literal),*) => {
-        match $eom.coordinate_names().len() {
-            $($n => DerivedModel::<$n>::new($eom).map(|m| AnyModel::$variant(Box::new(m))),)*
-            _ => None,
-        }
-    };
-}
-
-/// Wraps derived equations for the reference evaluation at their dimension.
-fn derived_model(eom: EquationsOfMotion) -> Result<AnyModel, String> {
-    let n = eom.coordinate_names().len();
-    with_dimensions!(boxed, eom).ok_or_else(|| {
-        format!("the model has {n} coordinates; simulate supports {SUPPORTED_DIMENSIONS}")
-    })
-}
-
-/// Derives a model file and wraps it for the reference evaluation.
-pub fn load_derived(path: &std::path::Path, text: &str) -> Result<LoadedModel, String> {
-    let eom = EquationsOfMotion::from_source(text)
-        .map_err(|d| d.render(&path.display().to_string(), text))?;
+/// Derives a model file and wraps it for the reference evaluation, at run-time dimension.
+pub fn load_derived(path: &std::path::Path, text: &str) -> Result<LoadedModel, LoadError> {
+    let eom = EquationsOfMotion::from_source(text).map_err(|d| LoadError::derive(path, text, d))?;
+    let model = DerivedModel::<Dyn>::new(eom)?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, reference term-by-term evaluation".into(),
-        model: derived_model(eom)?,
+        model: AnyModel::new(model),
     })
 }

@@ -1,7 +1,7 @@
 //! Hand-written models with known physics, shared by the runtime's integration tests.
 #![allow(dead_code)]
 
-use flexlink::model::{Evaluation, Model, ModelError};
+use flexlink::model::{Const, EvalError, Evaluation, Model, ModelError};
 use nalgebra::{SMatrix, SVector};
 
 fn names(list: &[&str]) -> Vec<String> {
@@ -37,7 +37,7 @@ impl Pendulum {
     }
 }
 
-impl Model<1> for Pendulum {
+impl Model<Const<1>> for Pendulum {
     fn name(&self) -> &str {
         "pendulum"
     }
@@ -53,13 +53,20 @@ impl Model<1> for Pendulum {
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         set("pendulum", &mut self.p, values)
     }
-    fn eval(&self, q: &SVector<f64, 1>, qd: &SVector<f64, 1>, u: &[f64], out: &mut Evaluation<1>) {
+    fn eval(
+        &self,
+        q: &SVector<f64, 1>,
+        qd: &SVector<f64, 1>,
+        u: &[f64],
+        out: &mut Evaluation<Const<1>>,
+    ) -> Result<(), EvalError> {
         let [m, l, g] = self.p;
         out.mass[(0, 0)] = m * l * l;
         out.stiffness[(0, 0)] = 0.0;
         out.rhs[0] = -m * g * l * q[0].sin() + u[0];
         out.kinetic = 0.5 * m * l * l * qd[0] * qd[0];
         out.potential = -m * g * l * q[0].cos();
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -67,8 +74,9 @@ impl Model<1> for Pendulum {
         _: &SVector<f64, 1>,
         u: &[f64],
         out: &mut SVector<f64, 1>,
-    ) {
+    ) -> Result<(), EvalError> {
         out[0] = u[0];
+        Ok(())
     }
 }
 
@@ -100,7 +108,7 @@ impl Chain {
     }
 }
 
-impl Model<2> for Chain {
+impl Model<Const<2>> for Chain {
     fn name(&self) -> &str {
         "chain"
     }
@@ -116,13 +124,20 @@ impl Model<2> for Chain {
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         set("chain", &mut self.p, values)
     }
-    fn eval(&self, q: &SVector<f64, 2>, qd: &SVector<f64, 2>, u: &[f64], out: &mut Evaluation<2>) {
+    fn eval(
+        &self,
+        q: &SVector<f64, 2>,
+        qd: &SVector<f64, 2>,
+        u: &[f64],
+        out: &mut Evaluation<Const<2>>,
+    ) -> Result<(), EvalError> {
         let (m, k) = self.mass_stiffness();
         out.mass = m;
         out.stiffness = k;
         out.rhs = SVector::<f64, 2>::new(0.0, u[0]);
         out.kinetic = 0.5 * (qd.transpose() * m * qd)[0];
         out.potential = 0.5 * (q.transpose() * k * q)[0];
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -130,8 +145,9 @@ impl Model<2> for Chain {
         _: &SVector<f64, 2>,
         u: &[f64],
         out: &mut SVector<f64, 2>,
-    ) {
+    ) -> Result<(), EvalError> {
         *out = SVector::<f64, 2>::new(0.0, u[0]);
+        Ok(())
     }
 }
 
@@ -158,7 +174,7 @@ impl BeadBar {
     }
 }
 
-impl Model<2> for BeadBar {
+impl Model<Const<2>> for BeadBar {
     fn name(&self) -> &str {
         "bead_bar"
     }
@@ -177,7 +193,13 @@ impl Model<2> for BeadBar {
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         set("bead_bar", &mut self.p, values)
     }
-    fn eval(&self, q: &SVector<f64, 2>, qd: &SVector<f64, 2>, x: &[f64], out: &mut Evaluation<2>) {
+    fn eval(
+        &self,
+        q: &SVector<f64, 2>,
+        qd: &SVector<f64, 2>,
+        x: &[f64],
+        out: &mut Evaluation<Const<2>>,
+    ) -> Result<(), EvalError> {
         let [i, m] = self.p;
         let (u, ud, thd) = (q[0], qd[0], qd[1]);
         out.mass = SMatrix::<f64, 2, 2>::new(m, 0.0, 0.0, i + m * u * u);
@@ -185,6 +207,7 @@ impl Model<2> for BeadBar {
         out.rhs = SVector::<f64, 2>::new(m * u * thd * thd + x[1], -2.0 * m * u * ud * thd + x[0]);
         out.kinetic = 0.5 * m * ud * ud + 0.5 * (i + m * u * u) * thd * thd;
         out.potential = 0.0;
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -192,12 +215,19 @@ impl Model<2> for BeadBar {
         _: &SVector<f64, 2>,
         x: &[f64],
         out: &mut SVector<f64, 2>,
-    ) {
+    ) -> Result<(), EvalError> {
         *out = SVector::<f64, 2>::new(x[1], x[0]);
+        Ok(())
     }
-    fn eval_outputs(&self, q: &SVector<f64, 2>, _: &SVector<f64, 2>, out: &mut [f64]) {
+    fn eval_outputs(
+        &self,
+        q: &SVector<f64, 2>,
+        _: &SVector<f64, 2>,
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
         out[0] = q[0] * q[1].cos();
         out[1] = q[0] * q[1].sin();
+        Ok(())
     }
 }
 
@@ -230,7 +260,7 @@ impl Cantilever {
     }
 }
 
-impl Model<2> for Cantilever {
+impl Model<Const<2>> for Cantilever {
     fn name(&self) -> &str {
         "cantilever"
     }
@@ -246,13 +276,20 @@ impl Model<2> for Cantilever {
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         set("cantilever", &mut self.p, values)
     }
-    fn eval(&self, q: &SVector<f64, 2>, qd: &SVector<f64, 2>, _: &[f64], out: &mut Evaluation<2>) {
+    fn eval(
+        &self,
+        q: &SVector<f64, 2>,
+        qd: &SVector<f64, 2>,
+        _: &[f64],
+        out: &mut Evaluation<Const<2>>,
+    ) -> Result<(), EvalError> {
         let (m, k) = self.mass_stiffness();
         out.mass = m;
         out.stiffness = k;
         out.rhs = SVector::zeros();
         out.kinetic = 0.5 * (qd.transpose() * m * qd)[0];
         out.potential = 0.5 * (q.transpose() * k * q)[0];
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -260,8 +297,9 @@ impl Model<2> for Cantilever {
         _: &SVector<f64, 2>,
         _: &[f64],
         out: &mut SVector<f64, 2>,
-    ) {
+    ) -> Result<(), EvalError> {
         *out = SVector::zeros();
+        Ok(())
     }
 }
 
@@ -278,7 +316,7 @@ impl Blowup {
     }
 }
 
-impl Model<1> for Blowup {
+impl Model<Const<1>> for Blowup {
     fn name(&self) -> &str {
         "blowup"
     }
@@ -294,11 +332,18 @@ impl Model<1> for Blowup {
     fn set_parameters(&mut self, _: &[f64]) -> Result<(), ModelError> {
         Ok(())
     }
-    fn eval(&self, q: &SVector<f64, 1>, qd: &SVector<f64, 1>, _: &[f64], out: &mut Evaluation<1>) {
+    fn eval(
+        &self,
+        q: &SVector<f64, 1>,
+        qd: &SVector<f64, 1>,
+        _: &[f64],
+        out: &mut Evaluation<Const<1>>,
+    ) -> Result<(), EvalError> {
         out.mass[(0, 0)] = 1.0;
         out.rhs[0] = 2.0 * q[0].powi(3);
         out.kinetic = 0.5 * qd[0] * qd[0];
         out.potential = -0.5 * q[0].powi(4);
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -306,8 +351,9 @@ impl Model<1> for Blowup {
         _: &SVector<f64, 1>,
         _: &[f64],
         out: &mut SVector<f64, 1>,
-    ) {
+    ) -> Result<(), EvalError> {
         out[0] = 0.0;
+        Ok(())
     }
 }
 
@@ -357,7 +403,7 @@ impl<const N: usize> ChainN<N> {
     }
 }
 
-impl<const N: usize> Model<N> for ChainN<N> {
+impl<const N: usize> Model<Const<N>> for ChainN<N> {
     fn name(&self) -> &str {
         "chain_n"
     }
@@ -373,13 +419,20 @@ impl<const N: usize> Model<N> for ChainN<N> {
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         set("chain_n", &mut self.p, values)
     }
-    fn eval(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, _: &[f64], out: &mut Evaluation<N>) {
+    fn eval(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        _: &[f64],
+        out: &mut Evaluation<Const<N>>,
+    ) -> Result<(), EvalError> {
         let m = self.p[0];
         out.mass = SMatrix::identity() * m;
         out.stiffness = self.stiffness();
         out.rhs = SVector::zeros();
         out.kinetic = 0.5 * m * qd.norm_squared();
         out.potential = 0.5 * (q.transpose() * out.stiffness * q)[0];
+        Ok(())
     }
     fn generalized_forces(
         &self,
@@ -387,7 +440,8 @@ impl<const N: usize> Model<N> for ChainN<N> {
         _: &SVector<f64, N>,
         _: &[f64],
         out: &mut SVector<f64, N>,
-    ) {
+    ) -> Result<(), EvalError> {
         *out = SVector::zeros();
+        Ok(())
     }
 }

@@ -1,0 +1,171 @@
+//! The interface between emitted dynamics kernels and the runtime that integrates them.
+//!
+//! Every generated module implements [`Kernel`] once (`pub struct Kernel;` plus
+//! `impl ::flexlink_kernel_api::Kernel<N> for Kernel`), so a single generic adapter
+//! (`flexlink::Compiled`) turns any of them into a runtime model: the checked-in kernels,
+//! those expanded by `model!` in a user's crate, or those written by `flexlink generate`.
+//!
+//! The crate depends on `core` only and allocates nothing, like the kernels themselves.
+#![no_std]
+#![forbid(unsafe_code)]
+
+use core::fmt;
+
+/// Everything one full evaluation of a kernel produces, for `M(q) q'' + K q = r(q, q', u)`.
+///
+/// Matrices are row-major (`mass[i][j]` is row `i`, column `j`) and indexed by the kernel's
+/// coordinate order; both are symmetric.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation<const N: usize> {
+    /// Mass matrix `M(q)`.
+    pub mass: [[f64; N]; N],
+    /// Constant elastic stiffness `K`.
+    pub stiffness: [[f64; N]; N],
+    /// Right-hand side `r(q, q', inputs)`, including the generalized input forces.
+    pub rhs: [f64; N],
+    /// Kinetic energy `T`.
+    pub kinetic: f64,
+    /// Potential energy `V` (elastic plus gravity).
+    pub potential: f64,
+}
+
+impl<const N: usize> Evaluation<N> {
+    /// All zeros, a buffer to evaluate into.
+    pub const ZERO: Evaluation<N> = Evaluation {
+        mass: [[0.0; N]; N],
+        stiffness: [[0.0; N]; N],
+        rhs: [0.0; N],
+        kinetic: 0.0,
+        potential: 0.0,
+    };
+}
+
+impl<const N: usize> Default for Evaluation<N> {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+
+/// Why a kernel call was refused; the kernel itself cannot fail, only be called with slices
+/// of the wrong length.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KernelError {
+    /// The input slice does not have one value per input; usually a caller that sized its
+    /// buffer for another model.
+    InputLength {
+        /// The number of inputs the kernel declares.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// The output slice does not have one entry per named output.
+    OutputLength {
+        /// The number of outputs the kernel declares.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+}
+
+impl fmt::Display for KernelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KernelError::InputLength { expected, got } => {
+                write!(f, "the kernel takes {expected} input(s), got {got}")
+            }
+            KernelError::OutputLength { expected, got } => {
+                write!(f, "the kernel has {expected} output(s), got room for {got}")
+            }
+        }
+    }
+}
+
+impl core::error::Error for KernelError {}
+
+/// The input slice as the fixed array a kernel takes, or [`KernelError::InputLength`].
+pub fn inputs<const NU: usize>(inputs: &[f64]) -> Result<&[f64; NU], KernelError> {
+    inputs.try_into().map_err(|_| KernelError::InputLength {
+        expected: NU,
+        got: inputs.len(),
+    })
+}
+
+/// The output slice as the fixed array a kernel fills, or [`KernelError::OutputLength`].
+pub fn outputs<const NO: usize>(outputs: &mut [f64]) -> Result<&mut [f64; NO], KernelError> {
+    let got = outputs.len();
+    outputs
+        .try_into()
+        .map_err(|_| KernelError::OutputLength { expected: NO, got })
+}
+
+/// A generated kernel of a model with `N` coordinates: its names, its parameters and the
+/// straight-line functions the runtime calls in every step.
+///
+/// Every function is allocation-free and panic-free; the only failure is a slice of the wrong
+/// length, reported as [`KernelError`].
+pub trait Kernel<const N: usize> {
+    /// The parameter struct (one `f64` per entry of [`Kernel::PARAMETERS`]).
+    type Params: Clone + fmt::Debug;
+
+    /// The model's name, e.g. `beam_particle`.
+    const NAME: &'static str;
+    /// Coordinate names in state order; velocities are `<name>_dot`.
+    const COORDINATES: [&'static str; N];
+    /// Parameter names, in the order [`Kernel::params_from_slice`] reads them.
+    const PARAMETERS: &'static [&'static str];
+    /// Input names, in the order the `inputs` slices hold them.
+    const INPUTS: &'static [&'static str];
+    /// Names of the extra outputs, in the order [`Kernel::outputs`] writes them.
+    const OUTPUTS: &'static [&'static str];
+    /// On a mesh, the coordinate that selects the element whose terms apply (a particle's
+    /// position along the beam); `None` without a mesh.
+    const ELEMENT_COORDINATE: Option<usize>;
+
+    /// The parameters from values in [`Kernel::PARAMETERS`] order; `None` on a wrong length.
+    fn params_from_slice(values: &[f64]) -> Option<Self::Params>;
+
+    /// Evaluates `M`, `K`, `r` and the energies at one state.
+    fn eval(
+        p: &Self::Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut Evaluation<N>,
+    ) -> Result<(), KernelError>;
+
+    /// `M` and `r` alone, what a time step needs besides the constant `K` (row-major,
+    /// symmetric `mass`).
+    fn mass_and_rhs(
+        p: &Self::Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> Result<(), KernelError>;
+
+    /// The generalized forces `Q` of the inputs (the part of `r` they contribute).
+    fn generalized_forces(
+        p: &Self::Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut [f64; N],
+    ) -> Result<(), KernelError>;
+
+    /// The named outputs at one state (inputs held at zero), into a slice of
+    /// [`Kernel::OUTPUTS`]`.len()` entries.
+    fn outputs(
+        p: &Self::Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        out: &mut [f64],
+    ) -> Result<(), KernelError>;
+
+    /// The mesh element that holds [`Kernel::ELEMENT_COORDINATE`], or `None` outside the
+    /// mesh (where the kernels extrapolate with the end element); `Some(0)` without a mesh.
+    fn element_of(p: &Self::Params, q: &[f64; N]) -> Option<usize>;
+
+    /// The first and last mesh node, the interval the selecting coordinate must stay in.
+    fn mesh_bounds(p: &Self::Params) -> (f64, f64);
+}
