@@ -4,7 +4,9 @@
 //! The same model evaluated four ways, side by side: the generated kernel (what `simulate` runs
 //! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the DAG
 //! interpreter (what runs for any other model file) and the term-by-term reference evaluation
-//! of the derivation; and, for scale, a hand-written two-degree-of-freedom bead on a rigid bar.
+//! of the derivation; the interpreter on a beam of ten elements with the particle (22
+//! coordinates, derived at set-up, run at a dimension chosen at run time); and, for scale, a
+//! hand-written two-degree-of-freedom bead on a rigid bar.
 //! Run: `cargo bench --bench throughput`.
 
 #[path = "sympy_baseline/handwritten_beam_particle.rs"]
@@ -18,9 +20,9 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::integrate::{Rk4, State, Stepper};
-use flexlink::model::{Const, EvalError, Evaluation, Model, ModelError};
+use flexlink::model::{Const, Dyn, EvalError, Evaluation, Model, ModelError};
 use flexlink::simulate::DerivedModel;
-use nalgebra::{SMatrix, SVector, Vector4};
+use nalgebra::{DVector, SMatrix, SVector, Vector4};
 
 /// The hand-written beam-particle kernel as a [`Model`]: `K` is the constant element stiffness,
 /// `T = qd^T M qd / 2` (no explicit time dependence), `V` elastic plus gravity.
@@ -207,6 +209,7 @@ fn throughput(c: &mut Criterion) {
             }
         }
     }
+    interpreted_beam_of_ten_elements(c);
     let bar = models::BeadBar::new(0.05, 0.2);
     let bar_law = |_: f64, q: &SVector<f64, 2>, _: &SVector<f64, 2>, out: &mut [f64]| {
         out[0] = 0.1;
@@ -225,6 +228,80 @@ fn throughput(c: &mut Criterion) {
         b.iter(|| {
             sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
                 .ok()
+        })
+    });
+    g.finish();
+}
+
+/// A slewing beam of ten cubic Hermite elements carrying a sliding particle: 22 coordinates,
+/// `u`, `theta` and the twenty node deflections and slopes.
+const BEAM_10: &str = "
+model beam_10;
+param rho_a: \"kg/m\";
+param ei: \"N m^2\";
+param l: \"m\";
+param m: \"kg\";
+param g: \"m/s^2\";
+coord u: \"m\";
+coord theta: \"rad\";
+input tau: \"N m\" -> theta;
+input f: \"N\" -> u;
+space x in 0..l elements 10;
+field w = hermite(x, q);
+let p = rot(theta) * [x, w];
+let particle = at(p, x, u);
+kinetic = integral(1/2*rho_a*dot(dt(p), dt(p))) + 1/2*m*dot(dt(particle), dt(particle));
+potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];
+output tip_deflection: \"m\" = at(w, x, l);
+";
+
+/// The same right-hand-side and RK4 measurements on a model of 22 coordinates that is not
+/// compiled in: derived from its text here, at set-up, and run by the interpreter at `Dyn`.
+fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
+    let eom = match flexlink::codegen::EquationsOfMotion::from_source(BEAM_10) {
+        Ok(eom) => eom,
+        Err(d) => panic!("{}", d.render("beam_10", BEAM_10)),
+    };
+    let mut model = match flexlink::kernels::InterpretedModel::<Dyn>::new(&eom) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    if let Err(e) = model.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]) {
+        panic!("{e}");
+    }
+    let n = model.coordinates().len();
+    assert_eq!(n, 22);
+    let index = |name: &str| model.coordinates().iter().position(|c| c == name);
+    let (Some(iu), Some(it)) = (index("u"), index("theta")) else {
+        panic!("the beam has `u` and `theta`")
+    };
+    let law = move |t: f64, q: &DVector<f64>, qd: &DVector<f64>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[it]) - 0.6 * qd[it] + 0.1 * t.sin();
+        out[1] = -3.0 * (q[iu] - 0.6) - 0.5 * qd[iu];
+    };
+    let mut q = DVector::zeros(n);
+    let mut qd = DVector::zeros(n);
+    (q[iu], q[it], qd[iu], qd[it]) = (0.3, 0.1, 0.2, 0.5);
+    let s = State::new(0.0, q, qd);
+    let mut sys = Dynamics::new(&model, law);
+    let steps = 20;
+    let mut g = c.benchmark_group("beam_10_particle/interpreted");
+    g.throughput(Throughput::Elements(1));
+    let mut qdd = DVector::zeros(n);
+    g.bench_function("rhs_evaluation", |b| {
+        b.iter(|| {
+            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
+                .ok()
+        })
+    });
+    g.throughput(Throughput::Elements(steps));
+    g.bench_function(format!("rk4_{steps}_steps"), |b| {
+        b.iter(|| {
+            let mut rk = Rk4::new(black_box(s.clone()), 1e-4).ok()?;
+            for _ in 0..steps {
+                rk.step(&mut sys, f64::INFINITY).ok()?;
+            }
+            Some(rk.state().q[0])
         })
     });
     g.finish();

@@ -63,3 +63,58 @@ fn bad_freeze_and_missing_names_are_reported() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn coordinates_and_velocities_not_given_are_zero_and_listed() {
+    // Only `u` is given: the deflections and the hub angle start at zero, every velocity too.
+    let out = flexlink(&[
+        "eigen",
+        "model/beam_particle.flex",
+        "--param",
+        "rho_a=1,ei=1,l=1,m=0,g=0",
+        "--q",
+        "u=0.5",
+        "--freeze",
+        "u,theta",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        v["defaulted"],
+        serde_json::json!([
+            "q1",
+            "q2",
+            "theta",
+            "q1_dot",
+            "q2_dot",
+            "u_dot",
+            "theta_dot"
+        ])
+    );
+    // The same modes as with every coordinate spelled out.
+    let mut args = vec!["eigen", "model/beam_particle.flex"];
+    args.extend(BEAM);
+    args.push("--json");
+    let full: serde_json::Value = serde_json::from_slice(&flexlink(&args).stdout).unwrap();
+    assert_eq!(v["modes"], full["modes"]);
+    assert_eq!(
+        full["defaulted"],
+        serde_json::json!(["q1_dot", "q2_dot", "u_dot", "theta_dot"])
+    );
+    // `eval` keeps requiring every coordinate.
+    let out = flexlink(&[
+        "eval",
+        "model/beam_particle.flex",
+        "--param",
+        "rho_a=1,ei=1,l=1,m=0,g=0",
+        "--q",
+        "u=0.5",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--q: missing"));
+}

@@ -2,15 +2,14 @@
 //! interpreter allocate nothing per call. This binary holds a single test so that no other
 //! test thread allocates while it counts.
 
-use flexlink::model::Const;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use flexlink::kernels::{BeamParticle, InterpretedModel};
-use flexlink::model::{Evaluation, Model};
+use flexlink::model::{Const, Dyn, Evaluation, Model};
 use flexlink_codegen::EquationsOfMotion;
 use flexlink_kernels::beam_particle as k;
-use nalgebra::SVector;
+use nalgebra::{DVector, SVector};
 
 struct Counting;
 
@@ -86,6 +85,32 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     });
     assert!(checksum.is_finite());
     assert_eq!(n, 0, "{n} heap allocations in 1000 evaluations");
+    // The same interpreter at a dimension chosen at run time, on heap buffers sized once.
+    let mut dynamic = match InterpretedModel::<Dyn>::new(&eom) {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    assert!(dynamic.set_parameters(&values).is_ok());
+    let mut eval = Evaluation::with_dimension(Dyn(4));
+    let mut q = DVector::from_vec(vec![0.01, 0.02, 0.5, 0.3]);
+    let qd = DVector::from_vec(vec![0.1, -0.2, 0.3, 1.0]);
+    let mut f = DVector::zeros(4);
+    let n = allocations_during(|| {
+        for step in 0..1000 {
+            q[2] = 0.1 + 0.001 * step as f64;
+            dynamic.eval(&q, &qd, &[1.0, -0.5], &mut eval).unwrap();
+            dynamic
+                .eval_dynamics(&q, &qd, &[1.0, -0.5], &mut eval)
+                .unwrap();
+            dynamic
+                .generalized_forces(&q, &qd, &[1.0, -0.5], &mut f)
+                .unwrap();
+            dynamic.eval_outputs(&q, &qd, &mut o).unwrap();
+            checksum += eval.mass[(2, 2)] + f[3] + o[1];
+        }
+    });
+    assert!(checksum.is_finite());
+    assert_eq!(n, 0, "{n} heap allocations in 1000 evaluations at Dyn");
     // The counter works: building a model allocates.
     assert!(allocations_during(|| drop(InterpretedModel::<Const<4>>::new(&eom))) > 0);
 }

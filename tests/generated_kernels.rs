@@ -7,8 +7,7 @@
 //! of 1e-13 relative to it, so cancellation between large terms cannot hide or fake an error.
 
 use flexlink::kernels::{BeamParticle, BeamParticleMacro, InterpretedModel};
-use flexlink::model::Const;
-use flexlink::model::{Evaluation, Model};
+use flexlink::model::{Const, Evaluation, Model};
 use flexlink_codegen::{EquationsOfMotion, Expr};
 use nalgebra::SVector;
 
@@ -442,7 +441,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
 }
 
 /// Beyond either end the kernels extrapolate with the end element (finite numbers for an
-/// integrator's trial stage) while `element_of` and `state_error` report the state.
+/// integrator's trial stage) while `element_of` and `check_state` report the state.
 #[test]
 fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     use flexlink::kernels::BeamParticle8;

@@ -6,8 +6,7 @@ mod models;
 
 use flexlink::dynamics::{Dynamics, DynamicsError, SecondOrderSystem, ZeroInputs};
 use flexlink::integrate::{Dopri5, Hht, IntegrateError, Rk4, State, Stepper};
-use flexlink::model::Const;
-use flexlink::model::Model;
+use flexlink::model::{Const, Model};
 use models::{BeadBar, Blowup, Cantilever, Chain, ChainN, Pendulum};
 use nalgebra::{SVector, Vector1, Vector2};
 

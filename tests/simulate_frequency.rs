@@ -8,12 +8,11 @@
 //! particle at `u`. Started in the first eigenvector at a tiny amplitude, the simulated
 //! period must equal `2 pi / w1`.
 
-use flexlink::model::Const;
 use std::path::Path;
 
 use flexlink::dynamics::{Dynamics, ZeroInputs};
 use flexlink::integrate::{Dopri5, State, Stepper};
-use flexlink::model::{Evaluation, Model};
+use flexlink::model::{Const, Evaluation, Model};
 use flexlink::simulate;
 use nalgebra::{DMatrix, SVector, SymmetricEigen};
 

@@ -2,9 +2,9 @@
 //! one compiled in, the interpreter for any other text; both, and the term-by-term reference
 //! evaluation of the derivation, give the same trajectory.
 
-use flexlink::model::Const;
 use std::path::Path;
 
+use flexlink::model::Const;
 use flexlink::simulate::{self, AnyModel, LoadError, LoadedModel, Report, Scenario};
 
 fn root() -> &'static Path {

@@ -2,8 +2,7 @@
 //! moving particle, against the independent SymPy/mpmath reference values in `tests/data/`.
 
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
-use flexlink::model::Const;
-use flexlink::model::Model;
+use flexlink::model::{Const, Model};
 use flexlink::simulate::DerivedModel;
 use nalgebra::SVector;
 use serde_json::Value;

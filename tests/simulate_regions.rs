@@ -3,12 +3,11 @@
 //! particle crosses element nodes, and a particle that leaves the mesh ends the run with a clear
 //! error and the rows so far.
 
-use flexlink::model::Const;
 use std::path::{Path, PathBuf};
 
 use flexlink::codegen::EquationsOfMotion;
 use flexlink::dynamics::cholesky_solve;
-use flexlink::model::{Evaluation, Model};
+use flexlink::model::{Const, Evaluation, Model};
 use flexlink::simulate::{self, DerivedModel, Report, Scenario};
 use nalgebra::{DMatrix, DVector, SVector};
 

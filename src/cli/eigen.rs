@@ -16,10 +16,12 @@ pub struct Args {
     /// Parameter values, `NAME=V,...` (all of them).
     #[arg(long, default_value = "")]
     pub param: String,
-    /// The configuration, `NAME=V,...` (all coordinates).
+    /// The configuration, `NAME=V,...`; coordinates not named are zero (and listed as
+    /// defaulted).
     #[arg(long, default_value = "")]
     pub q: String,
-    /// Velocities held during the motion, e.g. a steady hub rate `theta=5`; others are zero.
+    /// Velocities held during the motion by coordinate name, e.g. a steady hub rate `theta=5`;
+    /// others are zero (and listed as defaulted).
     #[arg(long, default_value = "")]
     pub qd: String,
     /// Constant input values; unnamed inputs are zero.
@@ -58,9 +60,26 @@ pub fn run(args: Args) -> Result<(), Failure> {
         &parse_assignments("param", &args.param)?,
         &eom.parameter_names(),
     )?;
-    let q = ordered("q", &parse_assignments("q", &args.q)?, &coordinates)?;
+    let q = parse_assignments("q", &args.q)?;
+    subset("q", &q, &coordinates)?;
     let qd = parse_assignments("qd", &args.qd)?;
     subset("qd", &qd, &coordinates)?;
+    // Coordinates and velocities not given are zero; the output says which.
+    let mut defaulted: Vec<String> = coordinates
+        .iter()
+        .filter(|c| !q.contains_key(**c))
+        .map(|c| c.to_string())
+        .collect();
+    defaulted.extend(
+        coordinates
+            .iter()
+            .filter(|c| !qd.contains_key(**c))
+            .map(|c| format!("{c}_dot")),
+    );
+    let q: Vec<f64> = coordinates
+        .iter()
+        .map(|c| q.get(*c).copied().unwrap_or(0.0))
+        .collect();
     let inputs = parse_assignments("input", &args.input)?;
     subset("input", &inputs, &eom.input_names())?;
     let mut env: BTreeMap<String, f64> = BTreeMap::new();
@@ -108,6 +127,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
             "equilibrium_residual": result.equilibrium_residual,
             "asymmetry": result.asymmetry,
             "damping_norm": result.damping_norm,
+            "defaulted": defaulted,
         });
         println!("{out}");
         return Ok(());
@@ -122,6 +142,9 @@ pub fn run(args: Args) -> Result<(), Failure> {
             result.frozen.join(", ")
         }
     );
+    if !defaulted.is_empty() {
+        println!("zero by default: {}", defaulted.join(", "));
+    }
     println!(
         "{:>4} {:>16} {:>14}  shape",
         "mode", "omega [rad/s]", "f [Hz]"

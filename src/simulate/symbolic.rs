@@ -9,7 +9,7 @@
 //! On a mesh (a particle on a multi-element beam) it adds the terms of the element that holds
 //! the selecting coordinate, chosen as `EquationsOfMotion::evaluate` chooses it; outside the
 //! mesh it extrapolates with the end element (trial stages of a step may overshoot) and reports
-//! the state through [`Model::state_error`].
+//! the state through [`Model::check_state`].
 
 use flexlink_codegen::{AlgebraError, EquationsOfMotion, Expr};
 
