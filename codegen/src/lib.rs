@@ -23,6 +23,11 @@ pub use algebra::trig::{
 pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
 pub use emit::error::EmitError;
 pub use emit::items::{kernel_items, kernel_items_split};
+pub use emit::source::{
+    expand_model, kernel_file_from_path, kernel_file_from_source, kernel_items_from_source,
+    Expansion,
+};
+pub use emit::stub::{minimal_stub_items, stub_items};
 pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};
 pub use lang::ast::{Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span};
 pub use lang::diagnostic::{Diagnostic, Diagnostics};

@@ -1,10 +1,12 @@
 //! `flexlink_macros::model!("model/x.flex")`: the kernels of a model file, expanded in place.
 //!
-//! A thin shim over `flexlink_codegen::kernel_items`, the same function `flexlink generate` uses,
-//! so the expansion and the checked-in `generated/` module are the same code. The path is
-//! relative to the calling crate's `CARGO_MANIFEST_DIR`; the file is also `include_bytes!`-ed so
-//! cargo rebuilds when it changes. A model error becomes one `compile_error!` at the literal,
-//! next to stub items, so that the mistake is reported once instead of cascading.
+//! A thin shim over `flexlink_codegen::expand_model`, which emits with the same function as
+//! `flexlink generate`, so the expansion and the checked-in `generated/` module are the same
+//! code. The path is relative to the calling crate's `CARGO_MANIFEST_DIR`; the file is also
+//! `include_bytes!`-ed so cargo rebuilds when it changes. A model error becomes one
+//! `compile_error!` at the literal, with the text `flexlink derive` prints for the same file,
+//! next to stub items matching the model's declarations, so that the mistake is reported once
+//! instead of cascading.
 #![forbid(unsafe_code)]
 
 use std::path::PathBuf;
@@ -60,39 +62,39 @@ impl Parse for Args {
     }
 }
 
+/// The expansion for the path literal: the kernel items and the file dependency, or one
+/// `compile_error!` at the literal with the message `flexlink derive` prints for the same file,
+/// next to stub items that keep code using the module from failing too.
 fn expand(lit: &LitStr, max_operations: usize) -> TokenStream2 {
     let relative = lit.value();
     let Ok(dir) = std::env::var("CARGO_MANIFEST_DIR") else {
-        return failure(
-            lit,
-            "`CARGO_MANIFEST_DIR` is not set; build with cargo",
-            None,
-        );
+        let message = "`CARGO_MANIFEST_DIR` is not set; build with cargo";
+        return failure(lit, message, None, flexlink_codegen::minimal_stub_items());
     };
     let path = PathBuf::from(dir).join(&relative);
     let text = match std::fs::read_to_string(&path) {
         Ok(text) => text,
         Err(e) => {
             let message = format!("cannot read model `{relative}`: {e}");
-            return failure(lit, &message, None);
+            return failure(lit, &message, None, flexlink_codegen::minimal_stub_items());
         }
     };
     let absolute = path.to_string_lossy().into_owned();
-    let eom = match flexlink_codegen::EquationsOfMotion::from_source(&text) {
-        Ok(eom) => eom,
-        Err(d) => return failure(lit, &d.render(&relative, &text), Some(&absolute)),
-    };
-    match flexlink_codegen::kernel_items_split(&eom, max_operations) {
-        Ok(items) => quote! {
-            const _: &[u8] = include_bytes!(#absolute);
-            #items
-        },
-        Err(e) => failure(lit, &e.to_string(), Some(&absolute)),
+    let expansion = flexlink_codegen::expand_model(&relative, &text, max_operations);
+    match &expansion.error {
+        None => {
+            let items = &expansion.items;
+            quote! {
+                const _: &[u8] = include_bytes!(#absolute);
+                #items
+            }
+        }
+        Some(message) => failure(lit, message, Some(&absolute), expansion.items),
     }
 }
 
-/// `compile_error!` at the literal plus stubs of the public items, still depending on the file.
-fn failure(lit: &LitStr, message: &str, file: Option<&str>) -> TokenStream2 {
+/// `compile_error!` at the literal, the dependency on the file (when it exists) and the stubs.
+fn failure(lit: &LitStr, message: &str, file: Option<&str>, stubs: TokenStream2) -> TokenStream2 {
     let error = syn::Error::new(lit.span(), message).to_compile_error();
     let dependency = file.map(|f| {
         quote!(
@@ -102,28 +104,7 @@ fn failure(lit: &LitStr, message: &str, file: Option<&str>) -> TokenStream2 {
     quote! {
         #error
         #dependency
-        /// Stub: the model did not compile.
-        #[derive(Clone, Copy, Debug, Default, PartialEq)]
-        pub struct Params {}
-        /// Stub: the model did not compile.
-        #[derive(Clone, Copy, Debug, Default, PartialEq)]
-        pub struct Output {}
-        /// Stub: the model did not compile.
-        pub const N: usize = 0;
-        /// Stub: the model did not compile.
-        pub const NP: usize = 0;
-        /// Stub: the model did not compile.
-        pub const NU: usize = 0;
-        /// Stub: the model did not compile.
-        pub const NO: usize = 0;
-        /// Stub: the model did not compile.
-        pub const COORDINATES: [&str; 0] = [];
-        /// Stub: the model did not compile.
-        pub const PARAMETERS: [&str; 0] = [];
-        /// Stub: the model did not compile.
-        pub const INPUTS: [&str; 0] = [];
-        /// Stub: the model did not compile.
-        pub const OUTPUTS: [&str; 0] = [];
+        #stubs
     }
 }
 

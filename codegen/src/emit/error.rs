@@ -27,6 +27,14 @@ pub enum EmitError {
         /// The parser's message.
         message: String,
     },
+    /// One of the errors above, in the model file `file` (the path as the user wrote it).
+    #[error("{file}: error: {error}")]
+    InFile {
+        /// The model file.
+        file: String,
+        /// What went wrong in it.
+        error: Box<EmitError>,
+    },
     /// A model file could not be read or has errors; the message is fully rendered.
     #[error("{message}")]
     Model {

@@ -10,6 +10,9 @@
 //! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
 //! - [`items`]: every item of a model's kernel module, composed from the above.
 //! - [`workspace`]: the files `flexlink generate` writes.
+//! - [`source`]: a model file named as the user wrote it, to kernel items, a file or the
+//!   macro's expansion, diagnostics rendered against that name.
+//! - [`stub`]: the items of a model with errors, declarations only, so one mistake is one error.
 
 pub(crate) mod body;
 pub(crate) mod error;
@@ -17,5 +20,7 @@ pub(crate) mod functions;
 pub(crate) mod items;
 pub(crate) mod mesh;
 pub(crate) mod module;
+pub(crate) mod source;
+pub(crate) mod stub;
 pub(crate) mod tokens;
 pub(crate) mod workspace;

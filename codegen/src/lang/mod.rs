@@ -4,6 +4,7 @@
 //!   a scenario and inside the macro), and numeric evaluation of a tree.
 //! - [`text`]: reading canonical polynomials back from their printed form.
 //! - [`parse`]: the model file grammar, recovering at `;` so every broken item is reported.
+//! - [`positions`]: real line and column numbers for text parsed inside the macro.
 //! - [`sema`]: semantic analysis, from parsed items to a [`sema::Model`] of exact energies.
 //! - [`diagnostic`]: errors with `file:line:col` spans and their rendering.
 //! - [`latex`]: LaTeX printing of symbols and polynomials.
@@ -14,5 +15,6 @@ pub(crate) mod diagnostic;
 pub(crate) mod latex;
 pub(crate) mod numeric;
 pub(crate) mod parse;
+pub(crate) mod positions;
 pub(crate) mod sema;
 pub(crate) mod text;

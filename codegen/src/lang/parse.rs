@@ -24,6 +24,7 @@ use syn::{Attribute, Ident, LitInt, LitStr, Token};
 
 use crate::lang::ast::{parse_expr, Ast, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
+use crate::lang::positions::with_source_positions;
 
 /// A name with its location.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,24 +90,35 @@ pub struct ModelFile {
 impl ModelFile {
     /// Parses a model's text, collecting every syntax error.
     pub fn parse(text: &str) -> Result<ModelFile, Diagnostics> {
-        let tokens: TokenStream = text
-            .parse()
-            .map_err(|e: proc_macro2::LexError| Diagnostics {
-                items: vec![Diagnostic::new(
-                    Span::of(e.span()),
-                    format!("cannot read the text: {e}"),
-                )],
-            })?;
-        let mut errors = Vec::new();
-        let parser = |input: ParseStream| parse_file(input, &mut errors);
-        match parser.parse2(tokens) {
-            Ok(file) if errors.is_empty() => Ok(file),
-            Ok(_) => Err(Diagnostics { items: errors }),
-            Err(e) => {
-                errors.push(Diagnostic::new(Span::of(e.span()), e.to_string()));
-                Err(Diagnostics { items: errors })
-            }
+        match ModelFile::parse_recovering(text) {
+            (Some(file), errors) if errors.is_empty() => Ok(file),
+            (_, errors) => Err(Diagnostics { items: errors }),
         }
+    }
+
+    /// The items that parse and every syntax error; no file when the text is not even a
+    /// sequence of tokens (an unclosed bracket or string). Positions are real ones inside the
+    /// macro too ([`with_source_positions`]).
+    pub(crate) fn parse_recovering(text: &str) -> (Option<ModelFile>, Vec<Diagnostic>) {
+        with_source_positions(|| {
+            let tokens: TokenStream = match text.parse() {
+                Ok(tokens) => tokens,
+                Err(e) => {
+                    let e: proc_macro2::LexError = e;
+                    let message = format!("cannot read the text: {e}");
+                    return (None, vec![Diagnostic::new(Span::of(e.span()), message)]);
+                }
+            };
+            let mut errors = Vec::new();
+            let parser = |input: ParseStream| parse_file(input, &mut errors);
+            match parser.parse2(tokens) {
+                Ok(file) => (Some(file), errors),
+                Err(e) => {
+                    errors.push(Diagnostic::new(Span::of(e.span()), e.to_string()));
+                    (None, errors)
+                }
+            }
+        })
     }
 }
 

@@ -7,12 +7,14 @@
 //! - [`linearize`]: tangent stiffness and damping about a state.
 //! - [`mesh`]: which element holds a coordinate; the one rule every consumer of a mesh follows.
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
+//! - [`outline`]: the declarations-only equations of a model that does not check.
 
 pub(crate) mod evaluate;
 pub mod jacobian;
 pub(crate) mod lagrange;
 pub(crate) mod linearize;
 pub(crate) mod mesh;
+pub(crate) mod outline;
 pub(crate) mod solve;
 
 use crate::algebra::calculus::TimeCoordinate;

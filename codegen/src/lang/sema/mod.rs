@@ -8,11 +8,13 @@
 //! - [`value`]: values (scalars, vectors, matrices, piecewise on a mesh) and their algebra as
 //!   pure functions;
 //! - [`call`]: the built-in functions (`sin`, `rot`, `dot`, `dt`, `d`, `at`, `integral`);
-//! - [`mesh`]: `space ... elements N`, Hermite fields and per-element energy terms.
+//! - [`mesh`]: `space ... elements N`, Hermite fields and per-element energy terms;
+//! - [`outline`]: the declarations of a model that does not check, for stub items.
 
 mod call;
 mod declare;
 mod mesh;
+mod outline;
 mod value;
 
 use std::collections::BTreeMap;
