@@ -1,8 +1,36 @@
-//! What users see when they misuse `flexlink_macros::model!`: one message at the literal.
+//! What users see when `flexlink_macros::model!` meets a broken model or is misused: one
+//! message at the literal, the model's diagnostic exactly as `flexlink derive` renders it, and
+//! no further error from the code using the module.
+
+use std::path::Path;
+
+/// The model files the cases expand, relative to this package and to the crate trybuild builds
+/// them in.
+const MODELS: [&str; 2] = ["tests/ui/arm_misspelt.flex", "tests/ui/arm_syntax.flex"];
+
+/// trybuild builds the cases as a crate of its own in `<target>/tests/trybuild/flexlink/`, the
+/// `CARGO_MANIFEST_DIR` that `model!` resolves paths against; the models are copied there under
+/// the same relative paths, so the cases name them as a user's crate would name its own.
+fn place_models() {
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .expect("the temporary directory is inside the target directory");
+    let crate_dir = target.join("tests/trybuild/flexlink");
+    for model in MODELS {
+        let to = crate_dir.join(model);
+        let dir = to.parent().expect("a file has a directory");
+        std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        let from = Path::new(env!("CARGO_MANIFEST_DIR")).join(model);
+        std::fs::copy(&from, &to).unwrap_or_else(|e| panic!("{}: {e}", from.display()));
+    }
+}
 
 #[test]
 fn macro_misuse_reports_one_error_at_the_literal() {
+    place_models();
     let t = trybuild::TestCases::new();
+    t.compile_fail("tests/ui/misspelt_name.rs");
+    t.compile_fail("tests/ui/syntax_error.rs");
     t.compile_fail("tests/ui/missing_model.rs");
     t.compile_fail("tests/ui/not_a_string.rs");
 }

@@ -110,26 +110,93 @@ fn failure(lit: &LitStr, message: &str, file: Option<&str>, stubs: TokenStream2)
 
 #[cfg(test)]
 mod tests {
+    use proc_macro2::TokenTree;
+
     use super::*;
 
-    fn expand_path(path: &str) -> String {
+    fn expand_path(path: &str) -> TokenStream2 {
         let lit = LitStr::new(path, proc_macro2::Span::call_site());
-        expand(&lit, flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION).to_string()
+        expand(&lit, flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION)
+    }
+
+    /// The messages of every `compile_error!` in an expansion.
+    fn compile_errors(tokens: TokenStream2) -> Vec<String> {
+        let trees: Vec<TokenTree> = tokens.into_iter().collect();
+        let mut messages = Vec::new();
+        for (i, tree) in trees.iter().enumerate() {
+            if let (TokenTree::Ident(name), Some(TokenTree::Group(args))) = (tree, trees.get(i + 2))
+            {
+                if name == "compile_error" {
+                    let lit: LitStr = syn::parse2(args.stream()).expect("a string argument");
+                    messages.push(lit.value());
+                }
+            }
+        }
+        messages
+    }
+
+    /// The directory of the failing models as this crate names it.
+    const FAIL: &str = "../../model/fail";
+
+    #[test]
+    fn every_failing_model_reports_what_the_command_line_reports() {
+        let dir = format!("{}/{FAIL}", env!("CARGO_MANIFEST_DIR"));
+        let mut stems: Vec<String> = std::fs::read_dir(&dir)
+            .expect("model/fail exists")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "flex"))
+            .filter_map(|p| Some(p.file_stem()?.to_str()?.to_string()))
+            .collect();
+        stems.sort();
+        assert!(stems.len() >= 5, "{stems:?}");
+        for stem in stems {
+            let out = expand_path(&format!("{FAIL}/{stem}.flex"));
+            let messages = compile_errors(out.clone());
+            assert_eq!(messages.len(), 1, "{stem}: {messages:?}");
+            // The committed rendering of `flexlink derive model/fail/<stem>.flex`, with the
+            // path as this crate writes it.
+            let stderr = std::fs::read_to_string(format!("{dir}/{stem}.stderr"))
+                .unwrap_or_else(|e| panic!("{stem}.stderr: {e}"));
+            let expected = stderr.replace("model/fail/", &format!("{FAIL}/"));
+            assert_eq!(format!("{}\n", messages[0]), expected, "{stem}");
+            assert!(out.to_string().contains("include_bytes"), "{stem}");
+        }
     }
 
     #[test]
-    fn a_model_error_is_one_compile_error_with_stubs_and_the_file_dependency() {
-        let out = expand_path("../../tests/ui/broken_model.flex");
-        assert_eq!(out.matches("compile_error").count(), 1, "{out}");
-        assert!(out.contains("../../tests/ui/broken_model.flex:7:"), "{out}");
-        assert!(out.contains("thta_dot"), "{out}");
-        assert!(out.contains("include_bytes"), "{out}");
-        assert!(out.contains("pub const N : usize = 0"), "{out}");
+    fn a_model_error_comes_with_stubs_of_its_declarations() {
+        let path = "../../tests/ui/broken_model.flex";
+        let out = expand_path(path);
+        let text = out.to_string();
+        assert_eq!(compile_errors(out).len(), 1, "{text}");
+        assert!(text.contains("../../tests/ui/broken_model.flex:7:17:"), "{text}");
+        assert!(text.contains("thta_dot"), "{text}");
+        assert!(text.contains("include_bytes"), "{text}");
+        let source = std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR")))
+            .expect("the model exists");
+        assert!(text.ends_with(&flexlink_codegen::stub_items(&source).to_string()));
+        assert!(text.contains("pub m : f64"), "{text}");
+        assert!(text.contains("pub const THETA : usize = 0"), "{text}");
+        assert!(text.contains("pub const N : usize = 1"), "{text}");
+    }
+
+    #[test]
+    fn a_missing_file_is_one_error_with_the_minimal_stubs_and_no_dependency() {
+        let out = expand_path("model/no_such_model.flex");
+        let text = out.to_string();
+        let messages = compile_errors(out);
+        assert_eq!(messages.len(), 1, "{text}");
+        assert!(
+            messages[0].starts_with("cannot read model `model/no_such_model.flex`: "),
+            "{messages:?}"
+        );
+        assert!(!text.contains("include_bytes"), "{text}");
+        assert!(text.ends_with(&flexlink_codegen::minimal_stub_items().to_string()));
     }
 
     #[test]
     fn a_good_model_expands_to_the_kernel_items_and_its_file_dependency() {
-        let out = expand_path("../../model/beam_particle.flex");
+        let out = expand_path("../../model/beam_particle.flex").to_string();
         assert!(!out.contains("compile_error"), "{out}");
         assert!(out.contains("include_bytes"));
         assert!(out.contains("pub fn eval"));
@@ -139,7 +206,7 @@ mod tests {
     #[test]
     fn a_mesh_model_expands_to_what_generate_writes_with_one_function_per_element() {
         let relative = "../../tests/ui/mesh_model.flex";
-        let out = expand_path(relative);
+        let out = expand_path(relative).to_string();
         let path = format!("{}/{relative}", env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
         let eom = flexlink_codegen::EquationsOfMotion::from_source(&text)
