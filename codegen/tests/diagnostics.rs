@@ -39,3 +39,60 @@ fn failing_models_render_their_committed_diagnostics() {
         stale.join("\n")
     );
 }
+
+/// `flexlink generate --model` and build scripts go through `kernel_file_from_path`: the same
+/// rendering, against the path exactly as the caller wrote it (here relative to `codegen/`).
+#[test]
+fn generating_a_failing_model_renders_its_diagnostics_against_the_path_as_given() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../model/fail");
+    for stem in ["syntax", "unknown_names", "shapes"] {
+        let given = format!("../model/fail/{stem}.flex");
+        let message = match flexlink_codegen::kernel_file_from_path(std::path::Path::new(&given)) {
+            Ok(_) => panic!("{given} must not generate"),
+            Err(e) => e.to_string(),
+        };
+        let stderr = std::fs::read_to_string(dir.join(format!("{stem}.stderr"))).unwrap();
+        let expected = stderr.replace("model/fail/", "../model/fail/");
+        assert_eq!(message + "\n", expected, "{given}");
+        let text = std::fs::read_to_string(dir.join(format!("{stem}.flex"))).unwrap();
+        let items = flexlink_codegen::kernel_items_from_source(&given, &text, 100);
+        assert_eq!(
+            items.map(|_| ()).map_err(|e| e.to_string() + "\n"),
+            Err(expected)
+        );
+    }
+    let missing = flexlink_codegen::kernel_file_from_path(std::path::Path::new("model/none.flex"));
+    let message = missing.map(|_| ()).map_err(|e| e.to_string());
+    assert!(
+        message
+            .as_ref()
+            .is_err_and(|m| m.starts_with("cannot read model `model/none.flex`: ")),
+        "{message:?}"
+    );
+}
+
+#[test]
+fn a_model_file_generates_with_the_path_as_given_in_its_header() {
+    let file = flexlink_codegen::kernel_file_from_path(std::path::Path::new(
+        "../tests/ui/mesh_model.flex",
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(file.starts_with(
+        "// @generated from ../tests/ui/mesh_model.flex by flexlink generate; do not edit.\n"
+    ));
+}
+
+/// An error of emission (not of the model language) names the file it comes from.
+#[test]
+fn an_emission_error_names_the_model_file() {
+    let text = "model clash; coord n; potential = 1/2*n^2;";
+    let e = flexlink_codegen::kernel_file_from_source("model/clash.flex", text)
+        .map(|_| ())
+        .map_err(|e| e.to_string());
+    assert_eq!(
+        e,
+        Err("model/clash.flex: error: generated name `N` is used twice; rename the declaration that produces it".into())
+    );
+    let expansion = flexlink_codegen::expand_model("model/clash.flex", text, 100);
+    assert_eq!(expansion.error, e.err());
+}

@@ -169,7 +169,10 @@ mod tests {
         let out = expand_path(path);
         let text = out.to_string();
         assert_eq!(compile_errors(out).len(), 1, "{text}");
-        assert!(text.contains("../../tests/ui/broken_model.flex:7:17:"), "{text}");
+        assert!(
+            text.contains("../../tests/ui/broken_model.flex:7:17:"),
+            "{text}"
+        );
         assert!(text.contains("thta_dot"), "{text}");
         assert!(text.contains("include_bytes"), "{text}");
         let source = std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR")))
