@@ -101,10 +101,9 @@ impl ModelFile {
     /// macro too ([`with_source_positions`]).
     pub(crate) fn parse_recovering(text: &str) -> (Option<ModelFile>, Vec<Diagnostic>) {
         with_source_positions(|| {
-            let tokens: TokenStream = match text.parse() {
+            let tokens = match text.parse::<TokenStream>() {
                 Ok(tokens) => tokens,
                 Err(e) => {
-                    let e: proc_macro2::LexError = e;
                     let message = format!("cannot read the text: {e}");
                     return (None, vec![Diagnostic::new(Span::of(e.span()), message)]);
                 }
