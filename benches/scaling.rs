@@ -1,7 +1,7 @@
 //! How generation cost grows with the number of beam elements: derivation, common
 //! subexpressions and emission of the rotating beam with a particle on N Hermite elements.
 //! The operation counts and rustc's cost of the emitted files are reported by
-//! `cargo test --release --test generated_scaling -- --ignored --nocapture` (docs/mesh.md).
+//! `cargo test --release --test it generated::scaling -- --ignored --nocapture` (docs/mesh.md).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexlink_codegen::{EquationsOfMotion, Kernels};

@@ -11,7 +11,7 @@
 
 #[path = "sympy_baseline/handwritten_beam_particle.rs"]
 mod handwritten;
-#[path = "../tests/simulate/models.rs"]
+#[path = "../tests/it/simulate/models.rs"]
 mod models;
 
 use std::hint::black_box;

@@ -2,7 +2,7 @@
 //! each method advances hand-written models (the allocator counts this thread only, so the
 //! test harness's own threads cannot disturb it).
 
-#[path = "simulate/models.rs"]
+#[path = "it/simulate/models.rs"]
 mod models;
 
 use std::alloc::{GlobalAlloc, Layout, System};

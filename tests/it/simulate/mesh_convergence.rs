@@ -127,7 +127,7 @@ fn a_payload_lowers_the_frequencies() {
 }
 
 #[test]
-#[ignore = "convergence table: cargo test --release --test mesh_convergence -- --ignored --nocapture"]
+#[ignore = "convergence table: cargo test --release --test it mesh_convergence -- --ignored --nocapture"]
 fn convergence_table() {
     let exact: Vec<f64> = (1..=3).map(|k| clamped_free_beta_l(k).powi(2)).collect();
     println!("| N | omega_1 | error | omega_2 | error | omega_3 | error |");

@@ -4,6 +4,19 @@
 
 use flexlink_codegen::{kernel_file, EquationsOfMotion};
 
+/// Asserts a snapshot stored as `tests/snapshots/generated_snapshots__NAME.snap`, the name the
+/// files had before the tests were grouped into one binary.
+macro_rules! assert_generated_snapshot {
+    ($name:literal, $value:expr) => {
+        insta::with_settings!({
+            snapshot_path => "../../snapshots",
+            prepend_module_to_snapshot => false,
+        }, {
+            insta::assert_snapshot!(concat!("generated_snapshots__", $name), $value);
+        })
+    };
+}
+
 fn emitted(file: &str) -> String {
     let source = format!("model/{file}");
     let path = format!("{}/{source}", env!("CARGO_MANIFEST_DIR"));
@@ -15,17 +28,17 @@ fn emitted(file: &str) -> String {
 
 #[test]
 fn beam_particle_kernel() {
-    insta::assert_snapshot!("beam_particle", emitted("beam_particle.flex"));
+    assert_generated_snapshot!("beam_particle", emitted("beam_particle.flex"));
 }
 
 #[test]
 fn beam_particle_seed_kernel() {
-    insta::assert_snapshot!("beam_particle_seed", emitted("beam_particle_seed.flex"));
+    assert_generated_snapshot!("beam_particle_seed", emitted("beam_particle_seed.flex"));
 }
 
 #[test]
 fn flexible_link_kernel() {
-    insta::assert_snapshot!("flexible_link", emitted("flexible_link.flex"));
+    assert_generated_snapshot!("flexible_link", emitted("flexible_link.flex"));
 }
 
 /// The eight-element model's file is too long to review as a snapshot (`generated/` and its
@@ -35,5 +48,5 @@ fn flexible_link_kernel() {
 fn beam_particle_8_header() {
     let text = emitted("beam_particle_8.flex");
     let header: Vec<&str> = text.lines().take_while(|l| l.starts_with("// ")).collect();
-    insta::assert_snapshot!("beam_particle_8_header", header.join("\n"));
+    assert_generated_snapshot!("beam_particle_8_header", header.join("\n"));
 }

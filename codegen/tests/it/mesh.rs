@@ -203,7 +203,7 @@ fn mesh_errors_are_reported() {
 }
 
 #[test]
-#[ignore = "timing report: cargo test --release -p flexlink-codegen --test mesh -- --ignored --nocapture"]
+#[ignore = "timing report: cargo test --release -p flexlink-codegen --test it mesh:: -- --ignored --nocapture"]
 fn derivation_time_by_mesh_size() {
     for n in [1usize, 2, 4, 8, 16, 32, 64] {
         let text = beam_particle(n, true);

@@ -2,8 +2,7 @@
 //! energy balance, dense-output sampling, and every bad input ending in a located error (or,
 //! during a run, in an error with the rows so far kept).
 
-#[path = "simulate/models.rs"]
-mod models;
+use super::models;
 
 use std::path::{Path, PathBuf};
 

@@ -1,8 +1,7 @@
 //! The integrators against independent physics: analytic solutions, conserved quantities,
 //! convergence orders on step halving, and vibration frequencies from the eigenvalues of (K, M).
 
-#[path = "simulate/models.rs"]
-mod models;
+use super::models;
 
 use flexlink::dynamics::{Dynamics, DynamicsError, SecondOrderSystem, ZeroInputs};
 use flexlink::integrate::{Dopri5, Hht, IntegrateError, Rk4, State, Stepper};

@@ -2,7 +2,7 @@
 //! and emission time, operation counts of the shared terms and of each element, and what rustc
 //! needs for the emitted file. The report is ignored in normal runs (it derives up to 64
 //! elements); run it with
-//! `cargo test --release --test generated_scaling -- --ignored --nocapture`.
+//! `cargo test --release --test it generated::scaling -- --ignored --nocapture`.
 //! The small cases are checked in every run: the operations of one evaluation must grow at
 //! most linearly in `N`.
 
@@ -96,7 +96,7 @@ fn rustc_cost(path: &std::path::Path, out_dir: &std::path::Path) -> Option<(f64,
 }
 
 #[test]
-#[ignore = "timing report: cargo test --release --test generated_scaling -- --ignored --nocapture"]
+#[ignore = "timing report: cargo test --release --test it generated::scaling -- --ignored --nocapture"]
 fn scaling_report() {
     let dir = std::env::temp_dir().join("flexlink_scaling");
     std::fs::create_dir_all(&dir).expect("temporary directory");

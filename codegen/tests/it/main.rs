@@ -1,0 +1,11 @@
+//! The generator's tests, one binary: exact identities and property tests of the algebra,
+//! derivations checked against hand results, meshes, Jacobians, diagnostics and stubs.
+
+mod diagnostics;
+mod identities;
+mod jacobian;
+mod mechanics;
+mod mesh;
+mod properties;
+mod stubs;
+mod trig;

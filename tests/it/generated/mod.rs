@@ -1,0 +1,9 @@
+//! The emitted kernels: agreement with the exact expressions, snapshots, the macro, the
+//! `generate` command and the staleness check of `generated/`.
+
+mod cli;
+mod kernels;
+mod macro_ui;
+mod scaling;
+mod snapshots;
+mod up_to_date;

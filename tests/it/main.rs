@@ -1,0 +1,8 @@
+//! The integration tests of the `flexlink` crate and CLI, one binary grouped by subject (one
+//! link step instead of one per file). The counting-allocator tests are separate binaries
+//! (`tests/alloc_steps.rs`, `tests/generated_alloc.rs`): a global allocator owns its binary.
+
+mod analysis;
+mod generated;
+mod link;
+mod simulate;

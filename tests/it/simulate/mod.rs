@@ -1,0 +1,13 @@
+//! Integrators, the simulation driver, scenarios and the `simulate` command.
+
+mod any_size;
+mod cli;
+mod driver;
+mod frequency;
+mod integrators;
+mod loader;
+mod mesh_convergence;
+pub(crate) mod models;
+mod reference;
+mod regions;
+mod scenarios;
