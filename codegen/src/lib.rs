@@ -31,13 +31,16 @@ pub use lang::numeric::{
     numeric_function, numeric_function_names, NumericFunction, NUMERIC_FUNCTIONS,
 };
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
-pub use lang::sema::{Model, Regions};
+pub use lang::sema::{
+    local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
+};
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use lower::kernel::{ElementKernels, Kernel, Kernels, Slot};
+pub use mechanics::element::Evaluator;
 pub use mechanics::evaluate::{ExactEquations, NumericEquations};
 pub use mechanics::jacobian;
 pub use mechanics::linearize::Linearization;
 pub use mechanics::mesh::locate;
 pub use mechanics::solve::solve_positive_definite;
-pub use mechanics::{EquationsOfMotion, PieceEquations, RegionEquations};
+pub use mechanics::{ElementEquations, EquationsOfMotion, PieceEquations, RegionEquations};

@@ -6,8 +6,10 @@
 //! - [`evaluate`]: every expression at one state, one algorithm over any [`evaluate::Scalar`].
 //! - [`linearize`]: tangent stiffness and damping about a state.
 //! - [`mesh`]: which element holds a coordinate; the one rule every consumer of a mesh follows.
+//! - [`element`]: the terms of one generic mesh element and their assembly over the mesh.
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
 
+pub(crate) mod element;
 pub(crate) mod evaluate;
 pub mod jacobian;
 pub(crate) mod lagrange;
@@ -21,6 +23,7 @@ use crate::lang::diagnostic::Diagnostics;
 use crate::lang::parse::Declaration;
 use crate::lang::sema::Model;
 
+pub use element::ElementEquations;
 use lagrange::lagrange;
 
 /// The derived equations of motion of one model; immutable.
@@ -55,6 +58,9 @@ pub struct EquationsOfMotion {
     /// Extra terms that hold while a coordinate lies in one mesh element (a particle on a
     /// multi-element beam): the full equations there are these plus the ones above.
     pub regions: Option<RegionEquations>,
+    /// On a mesh, the same equations as the terms of one generic element, the particle's terms
+    /// on its element and the terms outside the elements, with their assembly rule.
+    pub elements: Option<ElementEquations>,
 }
 
 /// The per-element parts of a model whose energy depends on the element holding a coordinate.
@@ -133,6 +139,7 @@ impl EquationsOfMotion {
             outputs: model.outputs.clone(),
             truncation: model.truncation.clone(),
             regions,
+            elements: ElementEquations::derive(model),
         }
     }
 

@@ -135,6 +135,13 @@ impl Context {
             Value::Piecewise(p) if p.var == x => integrate_mesh(&p, &x, &lo, &hi, span),
             v => v.map_at(span, &mut |e| e.integrate(&x, &lo, &hi)),
         };
+        let result = match &self.element {
+            // Marks the terms of one element's integral, apart from the rest of the energy.
+            Some(_) => {
+                result.and_then(|v| v.map_at(span, &mut |e| Ok(e * &super::element::marker())))
+            }
+            None => result,
+        };
         self.report(result)
     }
 

@@ -25,6 +25,7 @@ impl Context {
             outputs: Vec::new(),
             truncation: None,
             regions: None,
+            element: None,
         };
         self.count_elements(file);
         self.declare_items(file, &mut model);
@@ -166,6 +167,7 @@ impl Context {
                     _ => {}
                 }
             }
+            Item::Output(..) if self.element.is_some() => {}
             Item::Output(d, e) => {
                 if let Some(value) = self.scalar(e) {
                     self.check_no_space(&value, e.span, "an output");

@@ -37,6 +37,14 @@ impl Context {
                     .map(|k| &a + &step.scale(&Rational::integer(k)))
                     .collect();
                 self.mesh = Some(nodes);
+                if let Some(element) = &mut self.element {
+                    // One generic element in place of the mesh: its nodes are symbols.
+                    let (start, end) = element.bounds();
+                    element.mesh = Some((a, step));
+                    self.mesh = Some(vec![start.clone(), end.clone()]);
+                    self.space = Some((n.name.clone(), start, end));
+                    return;
+                }
             }
             self.space = Some((n.name.clone(), a, b));
         }
@@ -55,6 +63,24 @@ impl Context {
             );
             return;
         };
+        if let Some(element) = &mut self.element {
+            element.fields.push(prefix.name.clone());
+            for name in super::element::local_names(&prefix.name) {
+                self.declare_coordinate(&name, prefix.span);
+                model.coordinates.push(Declaration {
+                    name: Named {
+                        name,
+                        span: prefix.span,
+                    },
+                    unit: None,
+                    doc: None,
+                });
+            }
+            self.later_lets
+                .entry(w.name.clone())
+                .or_insert(w.span.start);
+            return;
+        }
         for k in 1..=2 * n {
             let name = format!("{}{k}", prefix.name);
             let what = if k % 2 == 1 { "deflection" } else { "slope" };
@@ -99,8 +125,14 @@ impl Context {
         }
         let nodes = self.mesh.clone()?;
         let xs = Expr::symbol(&space);
+        let local = self
+            .element
+            .is_some()
+            .then(|| super::element::local_names(&prefix.name));
         let node = |k: usize| -> (Expr, Expr) {
-            if k == 0 {
+            if let Some(names) = &local {
+                (Expr::symbol(&names[2 * k]), Expr::symbol(&names[2 * k + 1]))
+            } else if k == 0 {
                 (Expr::zero(), Expr::zero())
             } else {
                 (

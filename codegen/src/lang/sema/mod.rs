@@ -12,6 +12,7 @@
 
 mod call;
 mod declare;
+mod element;
 mod mesh;
 mod value;
 
@@ -23,6 +24,7 @@ use crate::lang::ast::{Ast, AstKind, Pos, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
+pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
 use value::{Checked, Value};
 
 /// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
@@ -51,6 +53,9 @@ pub struct Model {
     /// Energy terms that hold only while a coordinate lies in one element of the mesh (a
     /// particle at `x = u` on a multi-element beam), added to `kinetic` and `potential`.
     pub regions: Option<Regions>,
+    /// The energy of one generic mesh element in its local coordinates, when the model's
+    /// energy is a sum over elements (see [`ElementModel`]).
+    pub element: Option<ElementModel>,
 }
 
 /// Energies that depend on which mesh element holds a coordinate.
@@ -87,8 +92,9 @@ impl Model {
     /// Checks a parsed file, collecting every error.
     pub fn from_file(file: &ModelFile) -> Result<Model, Diagnostics> {
         let mut cx = Context::default();
-        let model = cx.build(file);
+        let mut model = cx.build(file);
         if cx.errors.is_empty() {
+            model.element = ElementModel::of(file, &model);
             Ok(model)
         } else {
             Err(Diagnostics { items: cx.errors })
@@ -118,6 +124,8 @@ struct Context {
     mesh: Option<Vec<Expr>>,
     /// Elements declared on the space item (known in the first pass).
     elements: Option<i64>,
+    /// Set while analysing one generic element in place of the mesh.
+    element: Option<element::ElementMode>,
 }
 
 impl Context {

@@ -1,0 +1,204 @@
+//! One generic mesh element: the model analysed again with the mesh of its `space` replaced by
+//! a single element from `x_e` to `x_e + h_e` whose four node coordinates are free, so that
+//! the energy of every element is one expression in `x_e`, `h_e` and the element's own
+//! coordinates (the finite-element practice of one kernel per element type).
+//!
+//! The analysis marks what `integral(f)` contributes; that part is the element's and the rest
+//! of the energy (a hub inertia, say) is kept apart, written over the model's coordinates. The
+//! energy of whatever sits at a coordinate on the mesh (a particle at `x = u`) on the element
+//! holding it is kept apart too. Summing the element's energy over the mesh with its node
+//! coordinates substituted gives back the model's energy exactly.
+
+use crate::algebra::poly::Expr;
+use crate::lang::parse::{Item, ModelFile};
+
+use super::{Context, Model};
+
+/// The symbol of the element's first node.
+pub const ELEMENT_START: &str = "x_e";
+/// The symbol of the element's length.
+pub const ELEMENT_LENGTH: &str = "h_e";
+/// The symbol that marks the terms of an element integral while analysing.
+const MARKER: &str = "__element";
+
+/// The four local coordinates of a field with coordinate prefix `prefix` on one element:
+/// deflection and slope of its first node, then of its second.
+pub fn local_names(prefix: &str) -> [String; 4] {
+    [1, 2, 3, 4].map(|k| format!("{prefix}_e{k}"))
+}
+
+/// The marker symbol multiplying every element integral during the element analysis.
+pub(super) fn marker() -> Expr {
+    Expr::symbol(MARKER)
+}
+
+/// What [`Context`] records while analysing the generic element.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ElementMode {
+    /// The first node and the element length of the real mesh.
+    pub(super) mesh: Option<(Expr, Expr)>,
+    /// The coordinate prefixes of the fields declared on the element.
+    pub(super) fields: Vec<String>,
+}
+
+impl ElementMode {
+    /// The generic element's nodes, `x_e` and `x_e + h_e`.
+    pub(super) fn bounds(&self) -> (Expr, Expr) {
+        let start = Expr::symbol(ELEMENT_START);
+        let end = &start + &Expr::symbol(ELEMENT_LENGTH);
+        (start, end)
+    }
+}
+
+/// The energy of a selecting coordinate's terms (a particle) on the element that holds it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParticleTerms {
+    /// Index of the selecting coordinate among the element's coordinates.
+    pub coordinate: usize,
+    /// Its kinetic energy on the element.
+    pub kinetic: Expr,
+    /// Its potential energy on the element.
+    pub potential: Expr,
+}
+
+/// A mesh model as one generic element plus the terms outside the elements.
+///
+/// On element `e` the model's energy holds `kinetic` and `potential` with `x_e = lower + e
+/// step`, `h_e = step` and the element's four local coordinates replaced by those of nodes `e`
+/// and `e + 1` (zero at the clamped node 0); the model's energy is their sum over the elements
+/// plus `rest_kinetic` and `rest_potential`, plus the particle's terms on its element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElementModel {
+    /// The coordinate prefix of the field (`q` for `q1`, `q2`, ...).
+    pub field: String,
+    /// The element's coordinates: its four local ones first, then the model's coordinates
+    /// that are not the field's, in declaration order.
+    pub coordinates: Vec<String>,
+    /// For each element coordinate after the four local ones, its index in the model.
+    pub global: Vec<usize>,
+    /// Index in the model of the field's first coordinate; the field's coordinates follow it.
+    pub field_start: usize,
+    /// The number of elements.
+    pub elements: usize,
+    /// The first node of the mesh.
+    pub lower: Expr,
+    /// The element length.
+    pub step: Expr,
+    /// One element's kinetic energy, over `x_e`, `h_e` and the element's coordinates.
+    pub kinetic: Expr,
+    /// One element's potential energy.
+    pub potential: Expr,
+    /// The particle's terms on the element that holds it.
+    pub particle: Option<ParticleTerms>,
+    /// Kinetic energy outside every element integral, over the model's coordinates.
+    pub rest_kinetic: Expr,
+    /// Potential energy outside every element integral.
+    pub rest_potential: Expr,
+}
+
+impl ElementModel {
+    /// The element form of a checked model, or `None` when the model has no mesh or its
+    /// energy is not a sum of element terms (one field on one mesh, integrals entering
+    /// linearly, nothing else reading the field's coordinates).
+    pub(super) fn of(file: &ModelFile, model: &Model) -> Option<ElementModel> {
+        let meshed = file
+            .items
+            .iter()
+            .any(|i| matches!(i, Item::Space(_, _, _, Some(_))));
+        if !meshed {
+            return None;
+        }
+        let mut cx = Context {
+            element: Some(ElementMode::default()),
+            ..Context::default()
+        };
+        let local = cx.build(file);
+        let mode = cx.element.take()?;
+        if !cx.errors.is_empty() || mode.fields.len() != 1 {
+            return None;
+        }
+        let (lower, step) = mode.mesh?;
+        let field = mode.fields[0].clone();
+        let names = local_names(&field);
+        let model_names: Vec<&str> = model
+            .coordinates
+            .iter()
+            .map(|d| d.name.name.as_str())
+            .collect();
+        let field_start = model_names.iter().position(|n| *n == format!("{field}1"))?;
+        let elements = model.regions_or_field_len(&field)? / 2;
+        let mut coordinates: Vec<String> = names.to_vec();
+        let mut global = Vec::new();
+        for d in &local.coordinates {
+            if !names.contains(&d.name.name) {
+                global.push(model_names.iter().position(|n| *n == d.name.name)?);
+                coordinates.push(d.name.name.clone());
+            }
+        }
+        let split = |e: &Expr| -> Option<(Expr, Expr)> {
+            let degree_ok = e.terms().all(|(m, _)| m.degree_in(MARKER) <= 1);
+            degree_ok.then(|| (e.coefficient(MARKER, 1), e.coefficient(MARKER, 0)))
+        };
+        let (kinetic, rest_kinetic) = split(&local.kinetic)?;
+        let (potential, rest_potential) = split(&local.potential)?;
+        let element_symbols: Vec<&str> = names
+            .iter()
+            .map(String::as_str)
+            .chain([ELEMENT_START, ELEMENT_LENGTH])
+            .collect();
+        let rest_is_global = [&rest_kinetic, &rest_potential]
+            .iter()
+            .all(|e| element_symbols.iter().all(|s| !e.depends_on(s)));
+        if !rest_is_global {
+            return None;
+        }
+        let particle = match &local.regions {
+            None => None,
+            Some(r) => {
+                let name = &local.coordinates.get(r.coordinate)?.name.name;
+                let unmarked = |e: &Expr| e.terms().all(|(m, _)| !m.mentions(MARKER));
+                if r.kinetic.len() != 1 || !unmarked(&r.kinetic[0]) || !unmarked(&r.potential[0]) {
+                    return None;
+                }
+                Some(ParticleTerms {
+                    coordinate: coordinates.iter().position(|c| c == name)?,
+                    kinetic: r.kinetic[0].clone(),
+                    potential: r.potential[0].clone(),
+                })
+            }
+        };
+        Some(ElementModel {
+            field,
+            coordinates,
+            global,
+            field_start,
+            elements,
+            lower,
+            step,
+            kinetic,
+            potential,
+            particle,
+            rest_kinetic,
+            rest_potential,
+        })
+    }
+}
+
+impl Model {
+    /// How many coordinates the field with prefix `field` declares, when they are consecutive.
+    fn regions_or_field_len(&self, field: &str) -> Option<usize> {
+        let start = self
+            .coordinates
+            .iter()
+            .position(|d| d.name.name == format!("{field}1"))?;
+        let mut count = 0;
+        while self
+            .coordinates
+            .get(start + count)
+            .is_some_and(|d| d.name.name == format!("{field}{}", count + 1))
+        {
+            count += 1;
+        }
+        (count % 2 == 0 && count > 0).then_some(count)
+    }
+}

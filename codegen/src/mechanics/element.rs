@@ -1,0 +1,240 @@
+//! Element equations: the Euler-Lagrange terms of one generic mesh element, derived once in the
+//! element's own coordinates, and their assembly over the mesh.
+//!
+//! The Euler-Lagrange operator is linear in the Lagrangian and the element's coordinates are
+//! a selection of the model's (node `e` and `e + 1` of the field, zero at the clamped node 0,
+//! and the coordinates that are not the field's), so the model's M, K and r are the sums over
+//! the elements of the element's terms scattered to the model's rows and columns, plus the terms
+//! outside the elements, plus the particle's terms on the element that holds it.
+
+use crate::algebra::calculus::TimeCoordinate;
+use crate::algebra::poly::{AlgebraError, Expr};
+use crate::lang::sema::{ElementModel, Model, ELEMENT_LENGTH, ELEMENT_START};
+
+use super::evaluate::NumericEquations;
+use super::lagrange::lagrange;
+use super::mesh::locate;
+use super::PieceEquations;
+
+/// The number of local field coordinates of a cubic Hermite element: deflection and slope of
+/// its two nodes.
+pub(crate) const LOCAL: usize = 4;
+
+/// How [`ElementEquations::assemble_by`] evaluates one expression.
+pub type Evaluator<'a> =
+    dyn Fn(&Expr, &dyn Fn(&str) -> Option<f64>) -> Result<f64, AlgebraError> + 'a;
+
+/// A mesh model's equations as element terms and an assembly rule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElementEquations {
+    /// The element's coordinates: [`LOCAL`] field coordinates, then the model's others.
+    pub coordinates: Vec<String>,
+    /// For each element coordinate after the local ones, its index among the model's.
+    pub global: Vec<usize>,
+    /// Index in the model of the field's first coordinate; the others follow it.
+    pub field_start: usize,
+    /// The number of elements.
+    pub elements: usize,
+    /// The mesh's first node.
+    pub lower: Expr,
+    /// The element length.
+    pub step: Expr,
+    /// One element's M, K, r, T and V over `x_e`, `h_e` and the element's coordinates.
+    pub beam: PieceEquations,
+    /// The selecting coordinate's element index and its terms on the element holding it.
+    pub particle: Option<(usize, PieceEquations)>,
+    /// The terms outside every element (with the generalized forces), over the model's
+    /// coordinates.
+    pub rest: PieceEquations,
+}
+
+impl ElementEquations {
+    /// Derives the element equations of a model with an element form.
+    pub(crate) fn derive(model: &Model) -> Option<ElementEquations> {
+        let form: &ElementModel = model.element.as_ref()?;
+        let coords: Vec<TimeCoordinate> = form
+            .coordinates
+            .iter()
+            .map(|c| TimeCoordinate::named(c))
+            .collect();
+        let local_truncation = match &model.truncation {
+            None => None,
+            Some((names, order)) => {
+                let field = |n: &str| {
+                    n.strip_prefix(form.field.as_str())
+                        .is_some_and(|k| k.parse::<usize>().is_ok())
+                };
+                let fields = names.iter().filter(|n| field(n)).count();
+                if fields != 0 && fields != 2 * form.elements {
+                    return None;
+                }
+                let mut local: Vec<String> = names.iter().filter(|n| !field(n)).cloned().collect();
+                if fields != 0 {
+                    local.extend(form.coordinates[..LOCAL].iter().cloned());
+                }
+                Some((local, *order))
+            }
+        };
+        let truncation = local_truncation
+            .as_ref()
+            .map(|(names, order)| (names.as_slice(), *order));
+        let no_force = vec![Expr::zero(); coords.len()];
+        let beam = lagrange(
+            &coords,
+            &form.kinetic,
+            &form.potential,
+            &no_force,
+            truncation,
+        );
+        let particle = form.particle.as_ref().map(|p| {
+            let terms = lagrange(&coords, &p.kinetic, &p.potential, &no_force, truncation);
+            (p.coordinate, terms)
+        });
+        let global = model.time_coordinates();
+        let model_truncation = model
+            .truncation
+            .as_ref()
+            .map(|(names, order)| (names.as_slice(), *order));
+        let rest = lagrange(
+            &global,
+            &form.rest_kinetic,
+            &form.rest_potential,
+            &model.forces,
+            model_truncation,
+        );
+        Some(ElementEquations {
+            coordinates: form.coordinates.clone(),
+            global: form.global.clone(),
+            field_start: form.field_start,
+            elements: form.elements,
+            lower: form.lower.clone(),
+            step: form.step.clone(),
+            beam,
+            particle,
+            rest,
+        })
+    }
+
+    /// The model coordinate of element `e`'s coordinate `i`; `None` at the clamped node.
+    pub fn dof(&self, e: usize, i: usize) -> Option<usize> {
+        if i < LOCAL {
+            let node = e + i / 2;
+            (node > 0).then(|| self.field_start + 2 * (node - 1) + i % 2)
+        } else {
+            self.global.get(i - LOCAL).copied()
+        }
+    }
+
+    /// The element of the selecting coordinate (the lower one at a shared node, the end ones
+    /// outside the mesh), whether it lies on the mesh, and its model index.
+    pub fn particle_element(
+        &self,
+        env: &dyn Fn(&str) -> Option<f64>,
+        coordinate_names: &[&str],
+    ) -> Result<Option<(usize, bool)>, AlgebraError> {
+        let Some((c, _)) = &self.particle else {
+            return Ok(None);
+        };
+        let Some(name) = self.dof(0, *c).and_then(|g| coordinate_names.get(g)) else {
+            return Ok(None);
+        };
+        let x = env(name).ok_or_else(|| AlgebraError::Unbound {
+            name: name.to_string(),
+        })?;
+        let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
+        let nodes: Vec<f64> = (0..=self.elements)
+            .map(|k| lower + k as f64 * step)
+            .collect();
+        Ok(Some(locate(&nodes, &x)))
+    }
+
+    /// M, K, r, T and V at one state, assembled in `f64` from the element terms: the reference
+    /// of the emitted assembly. `names` are the model's coordinate names.
+    pub fn assemble(
+        &self,
+        names: &[&str],
+        env: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<NumericEquations, AlgebraError> {
+        self.assemble_by(names, env, &|e, env| e.eval(env))
+    }
+
+    /// [`ElementEquations::assemble`] with each expression's value given by `value` (such as
+    /// the sum of its terms' magnitudes, the scale of its rounding errors).
+    pub fn assemble_by(
+        &self,
+        names: &[&str],
+        env: &dyn Fn(&str) -> Option<f64>,
+        value: &Evaluator<'_>,
+    ) -> Result<NumericEquations, AlgebraError> {
+        let n = names.len();
+        let mut out = NumericEquations {
+            mass: vec![vec![0.0; n]; n],
+            stiffness: vec![vec![0.0; n]; n],
+            rhs: vec![0.0; n],
+            kinetic: 0.0,
+            potential: 0.0,
+            outputs: Vec::new(),
+        };
+        add_terms(&mut out, &self.rest, &|i| Some(i), env, value)?;
+        let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
+        let particle = self.particle_element(env, names)?;
+        for e in 0..self.elements {
+            let x_e = lower + e as f64 * step;
+            let local = |name: &str| -> Option<f64> {
+                match name {
+                    ELEMENT_START => return Some(x_e),
+                    ELEMENT_LENGTH => return Some(step),
+                    _ => {}
+                }
+                let (base, velocity) = match name.strip_suffix("_dot") {
+                    Some(b) => (b, true),
+                    None => (name, false),
+                };
+                match self.coordinates[..LOCAL].iter().position(|c| c == base) {
+                    None => env(name),
+                    Some(i) => match self.dof(e, i) {
+                        None => Some(0.0),
+                        Some(g) if velocity => env(&format!("{}_dot", names[g])),
+                        Some(g) => env(names[g]),
+                    },
+                }
+            };
+            let map = |i: usize| self.dof(e, i);
+            add_terms(&mut out, &self.beam, &map, &local, value)?;
+            if let (Some((_, terms)), Some((pe, _))) = (&self.particle, particle) {
+                if pe == e {
+                    add_terms(&mut out, terms, &map, &local, value)?;
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// Adds one set of terms, its rows and columns mapped to the model's by `map` (`None`: a
+/// clamped coordinate, dropped).
+fn add_terms(
+    out: &mut NumericEquations,
+    terms: &PieceEquations,
+    map: &dyn Fn(usize) -> Option<usize>,
+    env: &dyn Fn(&str) -> Option<f64>,
+    value: &Evaluator<'_>,
+) -> Result<(), AlgebraError> {
+    for (i, row) in terms.mass.iter().enumerate() {
+        let Some(gi) = map(i) else { continue };
+        for (j, m) in row.iter().enumerate() {
+            let Some(gj) = map(j) else { continue };
+            if !m.is_zero() {
+                out.mass[gi][gj] += value(m, env)?;
+            }
+            let k = &terms.stiffness[i][j];
+            if !k.is_zero() {
+                out.stiffness[gi][gj] += value(k, env)?;
+            }
+        }
+        out.rhs[gi] += value(&terms.rhs[i], env)?;
+    }
+    out.kinetic += value(&terms.kinetic, env)?;
+    out.potential += value(&terms.potential, env)?;
+    Ok(())
+}
