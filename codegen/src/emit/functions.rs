@@ -88,7 +88,7 @@ pub(crate) enum Destination {
 
 impl Destination {
     /// The output parameters, names and types.
-    fn outputs(self) -> Vec<(&'static str, TokenStream)> {
+    pub(crate) fn outputs(self) -> Vec<(&'static str, TokenStream)> {
         match self {
             Destination::Output => vec![("out", quote!(&mut Output))],
             Destination::MassAndRhs => vec![
@@ -102,7 +102,7 @@ impl Destination {
 
     /// The places one output is written to: both mirror entries of a symmetric matrix, none
     /// for a slot this function does not hold.
-    fn targets(self, slot: Slot, names: &Names) -> Vec<TokenStream> {
+    pub(crate) fn targets(self, slot: Slot, names: &Names) -> Vec<TokenStream> {
         let coordinate = |i: usize| &names.coordinates[i];
         match (self, slot) {
             (Destination::Output, Slot::Mass(i, j)) => names.mirrored(quote!(out.mass), i, j),

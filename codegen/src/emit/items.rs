@@ -14,7 +14,11 @@ use quote::quote;
 
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::error::EmitError;
-use crate::emit::functions::{emit_function, kernel_functions, Emitted, Names};
+use crate::emit::element::{element_functions, element_mesh_items};
+use crate::emit::functions::{
+    emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names, Reads,
+};
+use crate::lower::element::MeshKernels;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
 use crate::lower::kernel::Kernels;
@@ -44,6 +48,9 @@ pub(crate) fn items(
     let limit = limit.max(1);
     check_names(eom)?;
     let names = Names::of(eom);
+    if let Some(mesh) = &kernels.mesh {
+        return element_items(eom, &kernels.forces, mesh, &names, limit);
+    }
     let (mesh, select) = match &kernels.mass.elements {
         Some(el) => {
             let selecting = &names.coordinates[el.coordinate];
@@ -57,6 +64,43 @@ pub(crate) fn items(
         .map(|f| emit_function(f, &names, limit, select.as_ref()))
         .collect();
     let module = module_items(eom, mesh);
+    let items = functions.iter().map(|f| &f.item);
+    let helpers = functions.iter().flat_map(|f| &f.helpers);
+    let shims = trig_shims(
+        functions.iter().any(|f| f.uses_sin),
+        functions.iter().any(|f| f.uses_cos),
+    );
+    Ok(quote! {
+        #module
+        #(#items)*
+        #(#helpers)*
+        #shims
+    })
+}
+
+/// The items of a mesh model: element kernels and the assembly over the mesh.
+fn element_items(
+    eom: &EquationsOfMotion,
+    forces: &crate::lower::kernel::Kernel,
+    mesh: &MeshKernels,
+    names: &Names,
+    limit: usize,
+) -> Result<TokenStream, EmitError> {
+    let el = eom.elements.as_ref().ok_or_else(|| EmitError::MovingMesh {
+        model: eom.name.clone(),
+    })?;
+    let consts = element_mesh_items(eom, el, names, limit)?;
+    let mut functions = element_functions(eom, el, mesh, names, limit);
+    let forces = KernelFunction {
+        name: "generalized_forces",
+        kernel: forces,
+        reads: Reads::State,
+        destination: Destination::Forces,
+        doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
+            .into(),
+    };
+    functions.push(emit_function(&forces, names, limit, None));
+    let module = module_items(eom, consts);
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);
     let shims = trig_shims(

@@ -64,7 +64,7 @@ pub(crate) fn mesh_items(
 
 /// `element_of` and `locate`: [`crate::mechanics::mesh::locate`] as emitted code over `nn`
 /// nodes, the inside test public and the element index private.
-fn locate_items(selecting: &Ident, nn: &Literal) -> TokenStream {
+pub(crate) fn locate_items(selecting: &Ident, nn: &dyn quote::ToTokens) -> TokenStream {
     quote! {
         /// The element that holds the selecting coordinate (the lower one at a shared node), or
         /// `None` outside the mesh, where the kernels extrapolate with the end element.

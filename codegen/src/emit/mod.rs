@@ -12,6 +12,7 @@
 //! - [`workspace`]: the files `flexlink generate` writes.
 
 pub(crate) mod body;
+pub(crate) mod element;
 pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;

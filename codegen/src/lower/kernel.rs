@@ -4,6 +4,7 @@
 use crate::algebra::poly::Expr;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
+use crate::lower::element::MeshKernels;
 use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
 
@@ -18,16 +19,38 @@ pub struct Kernels {
     pub mass_rhs: Kernel,
     /// The generalized forces Q.
     pub forces: Kernel,
+    /// On a mesh with element equations, the element kernels; the four kernels above then
+    /// hold only the terms outside the elements.
+    pub mesh: Option<MeshKernels>,
 }
 
 impl Kernels {
-    /// Builds all four kernels of a model.
+    /// Builds all four kernels of a model: on a mesh, element kernels and the terms outside
+    /// the elements, whatever the number of elements.
     pub fn new(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
+        if let Some(mesh) = MeshKernels::new(eom)? {
+            let [fused, mass_rhs, mass, forces] = mesh.rest.clone();
+            return Ok(Kernels {
+                fused,
+                mass,
+                mass_rhs,
+                forces,
+                mesh: Some(mesh),
+            });
+        }
+        Kernels::term_by_term(eom)
+    }
+
+    /// The kernels of the whole model with one program per mesh element for the terms that
+    /// depend on the element holding a coordinate: the reference the element kernels are
+    /// checked against, and what the interpreter evaluates.
+    pub fn term_by_term(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
         Ok(Kernels {
             fused: Kernel::fused(eom)?,
             mass: Kernel::mass(eom)?,
             mass_rhs: Kernel::mass_rhs(eom)?,
             forces: Kernel::forces(eom)?,
+            mesh: None,
         })
     }
 }

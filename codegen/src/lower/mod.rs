@@ -7,7 +7,9 @@
 //!   factoring (Horner, rational roots), trying several orders and keeping the cheapest.
 //! - [`kernel`]: what each kernel of a model computes (M, K, r, energies, outputs, forces) as
 //!   DAGs with the meaning of every input and output, per mesh element where there is one.
+//! - [`element`]: the kernels of one generic mesh element and of the terms outside the elements.
 
 pub(crate) mod cse;
 pub(crate) mod dag;
+pub(crate) mod element;
 pub(crate) mod kernel;

@@ -1,0 +1,178 @@
+//! Element kernels: the DAGs of one generic mesh element (and of the particle on the element
+//! that holds it) over the element's own inputs, and of the terms outside the elements over
+//! the model's state. Their number and size do not depend on the number of elements: the
+//! assembly loop over the mesh is ordinary code around them.
+
+use crate::algebra::poly::Expr;
+use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START};
+use crate::lower::cse;
+use crate::lower::dag::{CseError, InputClass};
+use crate::lower::kernel::{Kernel, Slot};
+use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations};
+
+/// The kernels of one set of element terms: fused (M, K, r, T, V), M and r, M alone.
+#[derive(Clone, Debug)]
+pub struct ElementKernelSet {
+    /// M, K, r, T and V of the element, over `p`, `x_e`, `h_e` and its coordinates.
+    pub fused: Kernel,
+    /// M and r.
+    pub mass_rhs: Kernel,
+    /// M alone, over the parameters, `x_e`, `h_e` and the element's coordinates.
+    pub mass: Kernel,
+}
+
+/// The kernels of a mesh model: the element, the particle on its element and the rest.
+#[derive(Clone, Debug)]
+pub struct MeshKernels {
+    /// The beam element's terms.
+    pub element: ElementKernelSet,
+    /// The particle's terms on the element that holds it.
+    pub particle: Option<ElementKernelSet>,
+    /// The terms outside the elements over the model's state (only the slots that are not
+    /// zero): fused with the named outputs, M and r, M alone, and the generalized forces.
+    pub rest: [Kernel; 4],
+}
+
+impl MeshKernels {
+    /// The kernels of a model with element equations; `None` without them.
+    pub fn new(eom: &EquationsOfMotion) -> Result<Option<MeshKernels>, CseError> {
+        let Some(el) = &eom.elements else {
+            return Ok(None);
+        };
+        let element = ElementKernelSet::new(eom, el, &el.beam)?;
+        let particle = match &el.particle {
+            Some((_, terms)) => Some(ElementKernelSet::new(eom, el, terms)?),
+            None => None,
+        };
+        let n = eom.coordinates.len();
+        let state = Kernel::state_inputs(eom);
+        let configuration: Vec<(String, InputClass)> = state
+            .iter()
+            .filter(|(_, c)| matches!(c, InputClass::Parameter | InputClass::Coordinate))
+            .cloned()
+            .collect();
+        let outputs = |k: usize| eom.outputs[k].1.clone();
+        let fused: Vec<Slot> = upper(n, Slot::Mass)
+            .chain(upper(n, Slot::Stiffness))
+            .chain((0..n).map(Slot::Rhs))
+            .chain([Slot::Kinetic, Slot::Potential])
+            .chain((0..eom.outputs.len()).map(Slot::Output))
+            .collect();
+        let mass_rhs: Vec<Slot> = upper(n, Slot::Mass).chain((0..n).map(Slot::Rhs)).collect();
+        let mass: Vec<Slot> = upper(n, Slot::Mass).collect();
+        let forces: Vec<Slot> = (0..n).map(Slot::Force).collect();
+        let rest = &el.rest;
+        let value = |s: Slot| match s {
+            Slot::Output(k) => outputs(k),
+            Slot::Force(i) => eom.forces[i].clone(),
+            s => piece_expr(rest, s),
+        };
+        Ok(Some(MeshKernels {
+            element,
+            particle,
+            rest: [
+                nonzero(state.clone(), fused, &value)?,
+                nonzero(state.clone(), mass_rhs, &value)?,
+                nonzero(configuration, mass, &value)?,
+                nonzero(state, forces, &value)?,
+            ],
+        }))
+    }
+}
+
+impl ElementKernelSet {
+    fn new(
+        eom: &EquationsOfMotion,
+        el: &ElementEquations,
+        terms: &PieceEquations,
+    ) -> Result<ElementKernelSet, CseError> {
+        let ne = el.coordinates.len();
+        let inputs = element_inputs(eom, el);
+        let configuration: Vec<(String, InputClass)> = inputs
+            .iter()
+            .filter(|(_, c)| *c != InputClass::Velocity)
+            .cloned()
+            .collect();
+        let fused = upper(ne, Slot::Mass)
+            .chain(upper(ne, Slot::Stiffness))
+            .chain((0..ne).map(Slot::Rhs))
+            .chain([Slot::Kinetic, Slot::Potential])
+            .collect();
+        let mass_rhs = upper(ne, Slot::Mass).chain((0..ne).map(Slot::Rhs)).collect();
+        let mass = upper(ne, Slot::Mass).collect();
+        let build = |inputs: Vec<(String, InputClass)>, slots: Vec<Slot>| {
+            let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(terms, *s)).collect();
+            let dag = cse::optimise(&inputs, &exprs)?;
+            Ok::<Kernel, CseError>(Kernel {
+                inputs,
+                slots,
+                dag,
+                elements: None,
+            })
+        };
+        Ok(ElementKernelSet {
+            fused: build(inputs.clone(), fused)?,
+            mass_rhs: build(inputs, mass_rhs)?,
+            mass: build(configuration, mass)?,
+        })
+    }
+}
+
+/// The inputs of an element kernel: parameters, `x_e` and `h_e` (as parameters), the element's
+/// coordinates and their velocities.
+pub fn element_inputs(eom: &EquationsOfMotion, el: &ElementEquations) -> Vec<(String, InputClass)> {
+    let mut v: Vec<(String, InputClass)> = eom
+        .parameter_names()
+        .into_iter()
+        .chain([ELEMENT_START, ELEMENT_LENGTH])
+        .map(|n| (n.to_string(), InputClass::Parameter))
+        .collect();
+    v.extend(
+        el.coordinates
+            .iter()
+            .map(|c| (c.clone(), InputClass::Coordinate)),
+    );
+    v.extend(
+        el.coordinates
+            .iter()
+            .map(|c| (format!("{c}_dot"), InputClass::Velocity)),
+    );
+    v
+}
+
+/// The kernel of the slots of `slots` whose expression is not zero.
+fn nonzero(
+    inputs: Vec<(String, InputClass)>,
+    slots: Vec<Slot>,
+    value: &dyn Fn(Slot) -> Expr,
+) -> Result<Kernel, CseError> {
+    let (slots, exprs): (Vec<Slot>, Vec<Expr>) = slots
+        .into_iter()
+        .map(|s| (s, value(s)))
+        .filter(|(_, e)| !e.is_zero())
+        .unzip();
+    let dag = cse::optimise(&inputs, &exprs)?;
+    Ok(Kernel {
+        inputs,
+        slots,
+        dag,
+        elements: None,
+    })
+}
+
+/// The slots of the upper triangle of an `n x n` matrix, row by row.
+fn upper(n: usize, slot: fn(usize, usize) -> Slot) -> impl Iterator<Item = Slot> {
+    (0..n).flat_map(move |i| (i..n).map(move |j| slot(i, j)))
+}
+
+/// The expression of a slot among one set of terms; forces and outputs have none.
+fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
+    match slot {
+        Slot::Mass(i, j) => piece.mass[i][j].clone(),
+        Slot::Stiffness(i, j) => piece.stiffness[i][j].clone(),
+        Slot::Rhs(i) => piece.rhs[i].clone(),
+        Slot::Kinetic => piece.kinetic.clone(),
+        Slot::Potential => piece.potential.clone(),
+        Slot::Output(_) | Slot::Force(_) => Expr::zero(),
+    }
+}
