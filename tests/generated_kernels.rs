@@ -299,9 +299,26 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
 
 /// `M`, `K`, `r`, `T`, `V` of a model on a mesh at one state: the shared terms plus those of
 /// the element `eom.evaluate` selects, each with the scale of both parts.
+///
+/// The compiled kernels assemble element terms whose sum is the reference; the scale of their
+/// rounding errors is the size of those terms (`sizes`, the element terms' magnitudes
+/// assembled the same way) as well as that of the reference's.
 struct Reference<'a> {
     eom: &'a EquationsOfMotion,
     piece: &'a flexlink_codegen::PieceEquations,
+    sizes: flexlink_codegen::NumericEquations,
+}
+
+/// The magnitudes of the element terms of a mesh model, assembled at one state.
+fn element_sizes(
+    eom: &EquationsOfMotion,
+    env: &dyn Fn(&str) -> Option<f64>,
+) -> flexlink_codegen::NumericEquations {
+    let el = eom.elements.as_ref().expect("the model has element equations");
+    match el.assemble_by(&eom.coordinate_names(), env, &|e, env| Ok(scale(e, env))) {
+        Ok(sizes) => sizes,
+        Err(err) => panic!("element terms do not evaluate: {err}"),
+    }
 }
 
 impl Reference<'_> {
@@ -310,6 +327,7 @@ impl Reference<'_> {
         what: &str,
         base: &Expr,
         piece: &Expr,
+        extra: f64,
         env: &dyn Fn(&str) -> Option<f64>,
         got: &[f64],
     ) {
@@ -318,7 +336,7 @@ impl Reference<'_> {
             Err(err) => panic!("{what} does not evaluate: {err}"),
         };
         let want = value(base) + value(piece);
-        let s = scale(base, env) + scale(piece, env);
+        let s = scale(base, env) + scale(piece, env) + extra;
         for (k, got) in got.iter().enumerate() {
             assert!(
                 (got - want).abs() <= TOL * s || (s == 0.0 && *got == 0.0),
@@ -372,6 +390,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         let r = Reference {
             eom: &eom,
             piece: &regions.pieces[element],
+            sizes: element_sizes(&eom, &env),
         };
         let p = k::Params::from_array(std::array::from_fn(|i| s.params[i]));
         let q: [f64; k::N] = std::array::from_fn(|i| s.q[i]);
@@ -405,22 +424,25 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
                     ae.mass[(i, j)],
                 ];
                 let (bm, pm) = (&eom.mass[i][j], &r.piece.mass[i][j]);
-                r.check(&format!("M[{i}][{j}]"), bm, pm, &env, &m);
+                let extra = r.sizes.mass[i][j];
+                r.check(&format!("M[{i}][{j}]"), bm, pm, extra, &env, &m);
                 let (bk, pk) = (&eom.stiffness[i][j], &r.piece.stiffness[i][j]);
                 let k2 = [out.stiffness[i][j], ie.stiffness[(i, j)]];
-                r.check(&format!("K[{i}][{j}]"), bk, pk, &env, &k2);
+                let extra = r.sizes.stiffness[i][j];
+                r.check(&format!("K[{i}][{j}]"), bk, pk, extra, &env, &k2);
             }
             let (br, pr) = (&eom.rhs[i], &r.piece.rhs[i]);
             let rr = [out.rhs[i], r2[i], ie.rhs[i], ae.rhs[i]];
-            r.check(&format!("r[{i}]"), br, pr, &env, &rr);
+            r.check(&format!("r[{i}]"), br, pr, r.sizes.rhs[i], &env, &rr);
         }
         let (t, v) = (&r.piece.kinetic, &r.piece.potential);
-        r.check("T", &eom.kinetic, t, &env, &[out.kinetic, ie.kinetic]);
-        r.check("V", &eom.potential, v, &env, &[out.potential, ie.potential]);
+        let (st, sv) = (r.sizes.kinetic, r.sizes.potential);
+        r.check("T", &eom.kinetic, t, st, &env, &[out.kinetic, ie.kinetic]);
+        r.check("V", &eom.potential, v, sv, &env, &[out.potential, ie.potential]);
         // The reference's own evaluation, element selection included, agrees as well.
         let numeric = eom.evaluate(&env).expect("on the mesh");
         for i in 0..k::N {
-            let s = scale(&eom.rhs[i], &env) + scale(&r.piece.rhs[i], &env);
+            let s = scale(&eom.rhs[i], &env) + scale(&r.piece.rhs[i], &env) + r.sizes.rhs[i];
             let (want, got) = (numeric.rhs[i], out.rhs[i]);
             assert!(
                 (want - got).abs() <= TOL * s,
@@ -482,18 +504,21 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
         let r = Reference {
             eom: &eom,
             piece: &regions.pieces[end],
+            sizes: element_sizes(&eom, &env),
         };
         let mut ie = Evaluation::<18>::zeros();
         interpreted.eval(&sq, &SVector::from(qd), &[0.0; 2], &mut ie);
         for i in 0..k::N {
             for j in 0..k::N {
                 let m = [out.mass[i][j], ie.mass[(i, j)]];
-                r.check("M", &eom.mass[i][j], &r.piece.mass[i][j], &env, &m);
+                let extra = r.sizes.mass[i][j];
+                r.check("M", &eom.mass[i][j], &r.piece.mass[i][j], extra, &env, &m);
             }
             r.check(
                 "r",
                 &eom.rhs[i],
                 &r.piece.rhs[i],
+                r.sizes.rhs[i],
                 &env,
                 &[out.rhs[i], ie.rhs[i]],
             );

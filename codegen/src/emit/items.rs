@@ -208,12 +208,8 @@ mod tests {
         let eom = EquationsOfMotion::from_source(text).expect("model derives");
         let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
         assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
-        for name in [
-            "eval_element0_part0",
-            "eval_element1_part0",
-            "mass_matrix_element1",
-        ] {
-            assert!(split.iter().any(|(n, _)| n == name), "{name}: {split:?}");
+        for name in ["eval_particle_part0", "eval_element", "mass_matrix_particle"] {
+            assert!(split.iter().any(|(n, _)| n.starts_with(name)), "{name}: {split:?}");
         }
         // `sin` and `cos` have one definition per `cfg`; every other name is unique.
         let mut names: Vec<&String> = split
@@ -225,15 +221,13 @@ mod tests {
         let count = names.len();
         names.dedup();
         assert_eq!(names.len(), count);
-        // Unsplit, each element has one function holding all its operations.
+        // One element kernel whatever the number of elements: no function per element.
         let whole = operations_per_function(kernel_items(&eom).expect("emits"));
+        assert!(whole.iter().all(|(n, _)| !n.contains("_element0")), "{whole:?}");
         let kernels = Kernels::new(&eom).expect("kernels build");
-        let pieces = &kernels.fused.elements.as_ref().expect("elements").pieces;
-        for (e, piece) in pieces.iter().enumerate() {
-            let name = format!("eval_element{e}");
-            let lets = whole.iter().find(|(n, _)| *n == name).map(|(_, k)| *k);
-            assert_eq!(lets, Some(piece.temporaries()), "{name}");
-        }
+        let mesh = kernels.mesh.as_ref().expect("element kernels");
+        let lets = whole.iter().find(|(n, _)| n == "eval_element").map(|(_, k)| *k);
+        assert_eq!(lets, Some(mesh.element.fused.dag.temporaries()));
     }
 
     #[test]
