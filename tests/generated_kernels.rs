@@ -314,7 +314,10 @@ fn element_sizes(
     eom: &EquationsOfMotion,
     env: &dyn Fn(&str) -> Option<f64>,
 ) -> flexlink_codegen::NumericEquations {
-    let el = eom.elements.as_ref().expect("the model has element equations");
+    let el = eom
+        .elements
+        .as_ref()
+        .expect("the model has element equations");
     match el.assemble_by(&eom.coordinate_names(), env, &|e, env| Ok(scale(e, env))) {
         Ok(sizes) => sizes,
         Err(err) => panic!("element terms do not evaluate: {err}"),
@@ -438,7 +441,14 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         let (t, v) = (&r.piece.kinetic, &r.piece.potential);
         let (st, sv) = (r.sizes.kinetic, r.sizes.potential);
         r.check("T", &eom.kinetic, t, st, &env, &[out.kinetic, ie.kinetic]);
-        r.check("V", &eom.potential, v, sv, &env, &[out.potential, ie.potential]);
+        r.check(
+            "V",
+            &eom.potential,
+            v,
+            sv,
+            &env,
+            &[out.potential, ie.potential],
+        );
         // The reference's own evaluation, element selection included, agrees as well.
         let numeric = eom.evaluate(&env).expect("on the mesh");
         for i in 0..k::N {

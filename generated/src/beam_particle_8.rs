@@ -2,6 +2,12 @@
 // eval: 7 outputs, 25 temporaries, 6 adds, 17 multiplies, 0 divides, 2 calls
 // mass_and_rhs: 4 outputs, 18 temporaries, 5 adds, 11 multiplies, 0 divides, 2 calls
 // mass_matrix: 2 outputs, 2 temporaries, 0 adds, 2 multiplies, 0 divides, 0 calls
+// eval_element: 50 outputs, 239 temporaries, 65 adds, 171 multiplies, 1 divides, 2 calls
+// mass_and_rhs_element: 27 outputs, 148 temporaries, 38 adds, 108 multiplies, 0 divides, 2 calls
+// mass_matrix_element: 21 outputs, 66 temporaries, 16 adds, 50 multiplies, 0 divides, 0 calls
+// eval_particle: 50 outputs, 1616 temporaries, 519 adds, 1094 multiplies, 1 divides, 2 calls
+// mass_and_rhs_particle: 27 outputs, 1547 temporaries, 499 adds, 1045 multiplies, 1 divides, 2 calls
+// mass_matrix_particle: 21 outputs, 894 temporaries, 283 adds, 610 multiplies, 1 divides, 0 calls
 //! Kernels of the model `beam_particle_8`.
 //!
 //! Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact

@@ -38,7 +38,9 @@ pub(crate) fn element_mesh_items(
     limit: usize,
 ) -> Result<TokenStream, EmitError> {
     let inputs = Kernel::state_inputs(eom);
-    let span = el.step.scale(&crate::algebra::rational::Rational::integer(el.elements as i64));
+    let span = el.step.scale(&crate::algebra::rational::Rational::integer(
+        el.elements as i64,
+    ));
     let dag = cse::optimise(&inputs, &[el.lower.clone(), span])?;
     let kernel = Kernel {
         inputs,
@@ -60,7 +62,10 @@ pub(crate) fn element_mesh_items(
     let p = argument(b.reads[0], "p");
     let (lower, span) = (&b.operands[dag.outputs()[0]], &b.operands[dag.outputs()[1]]);
     let stmts = &b.statements;
-    let (c, _) = el.particle.as_ref().map_or((None, ()), |(c, _)| (el.dof(0, *c), ()));
+    let (c, _) = el
+        .particle
+        .as_ref()
+        .map_or((None, ()), |(c, _)| (el.dof(0, *c), ()));
     let selecting = c.map(|g| &names.coordinates[g]);
     let element_coordinate = match selecting {
         Some(s) => quote!(Some(#s)),
@@ -173,21 +178,45 @@ pub(crate) fn element_functions(
     limit: usize,
 ) -> Vec<Emitted> {
     let mut out = Vec::new();
-    let sets = [("element", Some(&kernels.element)), ("particle", kernels.particle.as_ref())];
+    let sets = [
+        ("element", Some(&kernels.element)),
+        ("particle", kernels.particle.as_ref()),
+    ];
     for (what, set) in sets {
         let Some(set) = set else { continue };
         for (name, kind, _) in ASSEMBLED {
-            out.push(element_kernel(set, kind, &format!("{name}_{what}"), what, limit));
+            out.push(element_kernel(
+                set,
+                kind,
+                &format!("{name}_{what}"),
+                what,
+                limit,
+            ));
         }
     }
     for (name, kind, destination) in ASSEMBLED {
-        out.push(assembled(eom, el, kernels, names, limit, name, kind, destination));
+        out.push(assembled(
+            eom,
+            el,
+            kernels,
+            names,
+            limit,
+            name,
+            kind,
+            destination,
+        ));
     }
     out
 }
 
 /// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)`, adding its terms.
-fn element_kernel(set: &ElementKernelSet, kind: usize, name: &str, what: &str, limit: usize) -> Emitted {
+fn element_kernel(
+    set: &ElementKernelSet,
+    kind: usize,
+    name: &str,
+    what: &str,
+    limit: usize,
+) -> Emitted {
     let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
     let refs: Vec<TokenStream> = kernel
         .inputs
@@ -347,7 +376,11 @@ fn assembled(
     }
     let kernel_of = |what: &str| format_ident!("{name}_{what}");
     let element = kernel_of("element");
-    let qd = if configuration { quote!(&[0.0; N]) } else { quote!(qd) };
+    let qd = if configuration {
+        quote!(&[0.0; N])
+    } else {
+        quote!(qd)
+    };
     let particle = match (&kernels.particle, &el.particle) {
         (Some(_), Some((c, _))) => {
             let call = kernel_of("particle");
@@ -455,7 +488,10 @@ fn scatter(destination: Destination) -> (TokenStream, TokenStream) {
         Destination::MassAndRhs => {
             let m = matrix(quote!(mass), quote!(t.mass));
             let r = vector(quote!(rhs), quote!(t.rhs));
-            (quote!(*mass = [[0.0; N]; N]; *rhs = [0.0; N];), quote!(#m #r))
+            (
+                quote!(*mass = [[0.0; N]; N]; *rhs = [0.0; N];),
+                quote!(#m #r),
+            )
         }
         _ => {
             let m = matrix(quote!(out), quote!(t.mass));

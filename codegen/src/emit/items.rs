@@ -13,14 +13,14 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
-use crate::emit::error::EmitError;
 use crate::emit::element::{element_functions, element_mesh_items};
+use crate::emit::error::EmitError;
 use crate::emit::functions::{
     emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names, Reads,
 };
-use crate::lower::element::MeshKernels;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
+use crate::lower::element::MeshKernels;
 use crate::lower::kernel::Kernels;
 use crate::mechanics::EquationsOfMotion;
 
@@ -208,8 +208,15 @@ mod tests {
         let eom = EquationsOfMotion::from_source(text).expect("model derives");
         let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
         assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
-        for name in ["eval_particle_part0", "eval_element", "mass_matrix_particle"] {
-            assert!(split.iter().any(|(n, _)| n.starts_with(name)), "{name}: {split:?}");
+        for name in [
+            "eval_particle_part0",
+            "eval_element",
+            "mass_matrix_particle",
+        ] {
+            assert!(
+                split.iter().any(|(n, _)| n.starts_with(name)),
+                "{name}: {split:?}"
+            );
         }
         // `sin` and `cos` have one definition per `cfg`; every other name is unique.
         let mut names: Vec<&String> = split
@@ -223,10 +230,16 @@ mod tests {
         assert_eq!(names.len(), count);
         // One element kernel whatever the number of elements: no function per element.
         let whole = operations_per_function(kernel_items(&eom).expect("emits"));
-        assert!(whole.iter().all(|(n, _)| !n.contains("_element0")), "{whole:?}");
+        assert!(
+            whole.iter().all(|(n, _)| !n.contains("_element0")),
+            "{whole:?}"
+        );
         let kernels = Kernels::new(&eom).expect("kernels build");
         let mesh = kernels.mesh.as_ref().expect("element kernels");
-        let lets = whole.iter().find(|(n, _)| n == "eval_element").map(|(_, k)| *k);
+        let lets = whole
+            .iter()
+            .find(|(n, _)| n == "eval_element")
+            .map(|(_, k)| *k);
         assert_eq!(lets, Some(mesh.element.fused.dag.temporaries()));
     }
 

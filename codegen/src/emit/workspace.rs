@@ -64,6 +64,22 @@ impl Kernels {
                 );
             }
         }
+        if let Some(mesh) = &self.mesh {
+            let sets = [
+                ("element", Some(&mesh.element)),
+                ("particle", mesh.particle.as_ref()),
+            ];
+            for (what, set) in sets {
+                let Some(set) = set else { continue };
+                for (name, k) in [
+                    ("eval", &set.fused),
+                    ("mass_and_rhs", &set.mass_rhs),
+                    ("mass_matrix", &set.mass),
+                ] {
+                    let _ = write!(text, "\n// {}", one(&format!("{name}_{what}"), k));
+                }
+            }
+        }
         if let Some(el) = &self.mass.elements {
             let _ = write!(
                 text,

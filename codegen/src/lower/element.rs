@@ -98,7 +98,9 @@ impl ElementKernelSet {
             .chain((0..ne).map(Slot::Rhs))
             .chain([Slot::Kinetic, Slot::Potential])
             .collect();
-        let mass_rhs = upper(ne, Slot::Mass).chain((0..ne).map(Slot::Rhs)).collect();
+        let mass_rhs = upper(ne, Slot::Mass)
+            .chain((0..ne).map(Slot::Rhs))
+            .collect();
         let mass = upper(ne, Slot::Mass).collect();
         let build = |inputs: Vec<(String, InputClass)>, slots: Vec<Slot>| {
             let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(terms, *s)).collect();
