@@ -13,10 +13,14 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
+use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::error::EmitError;
-use crate::emit::functions::{emit_function, kernel_functions, Emitted, Names};
+use crate::emit::functions::{
+    emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names, Reads,
+};
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
+use crate::lower::element::MeshKernels;
 use crate::lower::kernel::Kernels;
 use crate::mechanics::EquationsOfMotion;
 
@@ -44,6 +48,9 @@ pub(crate) fn items(
     let limit = limit.max(1);
     check_names(eom)?;
     let names = Names::of(eom);
+    if let Some(mesh) = &kernels.mesh {
+        return element_items(eom, &kernels.forces, mesh, &names, limit);
+    }
     let (mesh, select) = match &kernels.mass.elements {
         Some(el) => {
             let selecting = &names.coordinates[el.coordinate];
@@ -57,6 +64,43 @@ pub(crate) fn items(
         .map(|f| emit_function(f, &names, limit, select.as_ref()))
         .collect();
     let module = module_items(eom, mesh);
+    let items = functions.iter().map(|f| &f.item);
+    let helpers = functions.iter().flat_map(|f| &f.helpers);
+    let shims = trig_shims(
+        functions.iter().any(|f| f.uses_sin),
+        functions.iter().any(|f| f.uses_cos),
+    );
+    Ok(quote! {
+        #module
+        #(#items)*
+        #(#helpers)*
+        #shims
+    })
+}
+
+/// The items of a mesh model: element kernels and the assembly over the mesh.
+fn element_items(
+    eom: &EquationsOfMotion,
+    forces: &crate::lower::kernel::Kernel,
+    mesh: &MeshKernels,
+    names: &Names,
+    limit: usize,
+) -> Result<TokenStream, EmitError> {
+    let el = eom.elements.as_ref().ok_or_else(|| EmitError::MovingMesh {
+        model: eom.name.clone(),
+    })?;
+    let consts = element_mesh_items(eom, el, names, limit)?;
+    let mut functions = element_functions(eom, el, mesh, names, limit);
+    let forces = KernelFunction {
+        name: "generalized_forces",
+        kernel: forces,
+        reads: Reads::State,
+        destination: Destination::Forces,
+        doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
+            .into(),
+    };
+    functions.push(emit_function(&forces, names, limit, None));
+    let module = module_items(eom, consts);
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);
     let shims = trig_shims(
@@ -165,11 +209,14 @@ mod tests {
         let split = operations_per_function(kernel_items_split(&eom, 60).expect("emits"));
         assert!(split.iter().all(|(_, k)| *k <= 60), "{split:?}");
         for name in [
-            "eval_element0_part0",
-            "eval_element1_part0",
-            "mass_matrix_element1",
+            "eval_particle_part0",
+            "eval_element",
+            "mass_matrix_particle",
         ] {
-            assert!(split.iter().any(|(n, _)| n == name), "{name}: {split:?}");
+            assert!(
+                split.iter().any(|(n, _)| n.starts_with(name)),
+                "{name}: {split:?}"
+            );
         }
         // `sin` and `cos` have one definition per `cfg`; every other name is unique.
         let mut names: Vec<&String> = split
@@ -181,15 +228,19 @@ mod tests {
         let count = names.len();
         names.dedup();
         assert_eq!(names.len(), count);
-        // Unsplit, each element has one function holding all its operations.
+        // One element kernel whatever the number of elements: no function per element.
         let whole = operations_per_function(kernel_items(&eom).expect("emits"));
+        assert!(
+            whole.iter().all(|(n, _)| !n.contains("_element0")),
+            "{whole:?}"
+        );
         let kernels = Kernels::new(&eom).expect("kernels build");
-        let pieces = &kernels.fused.elements.as_ref().expect("elements").pieces;
-        for (e, piece) in pieces.iter().enumerate() {
-            let name = format!("eval_element{e}");
-            let lets = whole.iter().find(|(n, _)| *n == name).map(|(_, k)| *k);
-            assert_eq!(lets, Some(piece.temporaries()), "{name}");
-        }
+        let mesh = kernels.mesh.as_ref().expect("element kernels");
+        let lets = whole
+            .iter()
+            .find(|(n, _)| n == "eval_element")
+            .map(|(_, k)| *k);
+        assert_eq!(lets, Some(mesh.element.fused.dag.temporaries()));
     }
 
     #[test]

@@ -15,6 +15,7 @@
 //! - [`stub`]: the items of a model with errors, declarations only, so one mistake is one error.
 
 pub(crate) mod body;
+pub(crate) mod element;
 pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;
