@@ -2,6 +2,7 @@
 //! derivations checked against hand results, meshes, Jacobians, diagnostics and stubs.
 
 mod diagnostics;
+mod element_equations;
 mod identities;
 mod jacobian;
 mod mechanics;
