@@ -163,6 +163,157 @@ fn plus(a: &[Vec<Expr>], b: Option<&[Vec<Expr>]>) -> Vec<Vec<Expr>> {
     }
 }
 
+/// Indices of the coordinates not in `freeze`, every frozen name checked.
+fn free_coordinates(names: &[&str], freeze: &[String]) -> Result<Vec<usize>, LinearizeError> {
+    for f in freeze {
+        if !names.contains(&f.as_str()) {
+            return Err(LinearizeError::UnknownCoordinate {
+                name: f.clone(),
+                expected: listed(names),
+            });
+        }
+    }
+    let free: Vec<usize> = (0..names.len())
+        .filter(|&i| !freeze.iter().any(|f| f == names[i]))
+        .collect();
+    if free.is_empty() {
+        return Err(LinearizeError::NothingFree);
+    }
+    Ok(free)
+}
+
+/// M, K and `r - K q` with the terms of the element holding the state added.
+struct Equations {
+    mass: Vec<Vec<Expr>>,
+    stiffness: Vec<Vec<Expr>>,
+    force: Vec<Expr>,
+}
+
+fn equations_on(eom: &EquationsOfMotion, element: Option<usize>) -> Equations {
+    let coords = eom.time_coordinates();
+    let piece = element.and_then(|e| eom.regions.as_ref().map(|r| &r.pieces[e]));
+    let mass = plus(&eom.mass, piece.map(|p| p.mass.as_slice()));
+    let stiffness = plus(&eom.stiffness, piece.map(|p| p.stiffness.as_slice()));
+    let rhs: Vec<Expr> = match piece {
+        None => eom.rhs.clone(),
+        Some(p) => eom.rhs.iter().zip(&p.rhs).map(|(a, b)| a + b).collect(),
+    };
+    // r - K q as one expression, so that its cancellation happens in the chosen arithmetic.
+    let force: Vec<Expr> = (0..coords.len())
+        .map(|i| {
+            let mut f = rhs[i].clone();
+            for (j, c) in coords.iter().enumerate() {
+                f -= &(&stiffness[i][j] * &Expr::symbol(&c.position));
+            }
+            f
+        })
+        .collect();
+    Equations {
+        mass,
+        stiffness,
+        force,
+    }
+}
+
+/// The derivatives of `M q'' + K q - r` over the free rows and columns, as expressions in the
+/// state and the accelerations: `dr/dq - K - (dM/dq) q''`, `dr/dq'` and `dr/du`.
+struct Derivatives {
+    position: Vec<Vec<Expr>>,
+    velocity: Vec<Vec<Expr>>,
+    input: Vec<Vec<Expr>>,
+}
+
+fn derivatives_on(
+    eom: &EquationsOfMotion,
+    element: Option<usize>,
+    stiffness: &[Vec<Expr>],
+    free: &[usize],
+) -> Derivatives {
+    let base = eom.jacobian_block();
+    let extra = element.and_then(|e| eom.element_jacobian_block(e));
+    let dr_dq = plus(
+        &base.rhs_position,
+        extra.as_ref().map(|b| b.rhs_position.as_slice()),
+    );
+    let dr_dv = plus(
+        &base.rhs_velocity,
+        extra.as_ref().map(|b| b.rhs_velocity.as_slice()),
+    );
+    let dr_du = plus(
+        &base.rhs_input,
+        extra.as_ref().map(|b| b.rhs_input.as_slice()),
+    );
+    let dm = plus(
+        &base.mass_position,
+        extra.as_ref().map(|b| b.mass_position.as_slice()),
+    );
+    Derivatives {
+        position: free
+            .iter()
+            .map(|&i| {
+                free.iter()
+                    .map(|&j| &(&dr_dq[i][j] - &stiffness[i][j]) - &dm[i][j])
+                    .collect()
+            })
+            .collect(),
+        velocity: free
+            .iter()
+            .map(|&i| free.iter().map(|&j| dr_dv[i][j].clone()).collect())
+            .collect(),
+        input: free.iter().map(|&i| dr_du[i].clone()).collect(),
+    }
+}
+
+/// `A = [[0, I], [Aq, Av]]` and `B = [[0], [Bu]]` from the solved blocks.
+fn first_order(
+    aq: &DMatrix<f64>,
+    av: &DMatrix<f64>,
+    bu: &DMatrix<f64>,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let (n, m_in) = (aq.nrows(), bu.ncols());
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    let mut b = DMatrix::zeros(2 * n, m_in);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..n {
+            a[(n + i, j)] = aq[(i, j)];
+            a[(n + i, n + j)] = av[(i, j)];
+        }
+        for k in 0..m_in {
+            b[(n + i, k)] = bu[(i, k)];
+        }
+    }
+    (a, b)
+}
+
+/// C and D: a named output's derivatives, or a unit row for a coordinate.
+fn output_matrices(
+    eom: &EquationsOfMotion,
+    eval: &Evaluator,
+    outputs: &[OutputRow],
+    free: &[usize],
+) -> Result<(DMatrix<f64>, DMatrix<f64>), LinearizeError> {
+    let (n, m_in) = (free.len(), eom.input_names().len());
+    let out_jac = eom.output_jacobians();
+    let mut c = DMatrix::zeros(outputs.len(), 2 * n);
+    let mut d = DMatrix::zeros(outputs.len(), m_in);
+    for (row, out) in outputs.iter().enumerate() {
+        match out {
+            OutputRow::Coordinate(k) => c[(row, *k)] = 1.0,
+            OutputRow::Named(o) => {
+                for (k, &j) in free.iter().enumerate() {
+                    c[(row, k)] = eval.value(&out_jac.position[*o][j])?;
+                    c[(row, n + k)] = eval.value(&out_jac.velocity[*o][j])?;
+                }
+                for k in 0..m_in {
+                    d[(row, k)] = eval.value(&out_jac.input[*o][k])?;
+                }
+            }
+        }
+    }
+    Ok((c, d))
+}
+
 /// Linearizes `eom` about the state in `env` (parameters, coordinates, `<coord>_dot`
 /// velocities and inputs, every one bound).
 pub fn linearize(
@@ -171,20 +322,7 @@ pub fn linearize(
     options: &Options,
 ) -> Result<StateSpace, LinearizeError> {
     let names = eom.coordinate_names();
-    for f in &options.freeze {
-        if !names.contains(&f.as_str()) {
-            return Err(LinearizeError::UnknownCoordinate {
-                name: f.clone(),
-                expected: listed(&names),
-            });
-        }
-    }
-    let free: Vec<usize> = (0..names.len())
-        .filter(|&i| !options.freeze.iter().any(|f| f == names[i]))
-        .collect();
-    if free.is_empty() {
-        return Err(LinearizeError::NothingFree);
-    }
+    let free = free_coordinates(&names, &options.freeze)?;
     let outputs = output_rows(eom, &free, options)?;
     let coords = eom.time_coordinates();
     let n = free.len();
@@ -196,23 +334,11 @@ pub fn linearize(
         Some(regions) => Some(eom.element(regions, env)?),
         None => None,
     };
-    let piece = element.and_then(|e| eom.regions.as_ref().map(|r| &r.pieces[e]));
-    let mass = plus(&eom.mass, piece.map(|p| p.mass.as_slice()));
-    let stiffness = plus(&eom.stiffness, piece.map(|p| p.stiffness.as_slice()));
-    let rhs: Vec<Expr> = match piece {
-        None => eom.rhs.clone(),
-        Some(p) => eom.rhs.iter().zip(&p.rhs).map(|(a, b)| a + b).collect(),
-    };
-    // r - K q as one expression, so that its cancellation happens in the chosen arithmetic.
-    let force: Vec<Expr> = (0..names.len())
-        .map(|i| {
-            let mut f = rhs[i].clone();
-            for (j, c) in coords.iter().enumerate() {
-                f -= &(&stiffness[i][j] * &Expr::symbol(&c.position));
-            }
-            f
-        })
-        .collect();
+    let Equations {
+        mass,
+        stiffness,
+        force,
+    } = equations_on(eom, element);
     let eval = Evaluator {
         env,
         arithmetic: options.arithmetic,
@@ -252,76 +378,15 @@ pub fn linearize(
         env: &with_acc,
         arithmetic: options.arithmetic,
     };
-    let base = eom.jacobian_block();
-    let extra = element.and_then(|e| eom.element_jacobian_block(e));
-    let dr_dq = plus(
-        &base.rhs_position,
-        extra.as_ref().map(|b| b.rhs_position.as_slice()),
-    );
-    let dr_dv = plus(
-        &base.rhs_velocity,
-        extra.as_ref().map(|b| b.rhs_velocity.as_slice()),
-    );
-    let dr_du = plus(
-        &base.rhs_input,
-        extra.as_ref().map(|b| b.rhs_input.as_slice()),
-    );
-    let dm = plus(
-        &base.mass_position,
-        extra.as_ref().map(|b| b.mass_position.as_slice()),
-    );
-    // dr/dq - K - (dM/dq) q'' as one expression per entry, over the free rows and columns.
-    let position: Vec<Vec<Expr>> = free
-        .iter()
-        .map(|&i| {
-            free.iter()
-                .map(|&j| &(&dr_dq[i][j] - &stiffness[i][j]) - &dm[i][j])
-                .collect()
-        })
-        .collect();
-    let velocity: Vec<Vec<Expr>> = free
-        .iter()
-        .map(|&i| free.iter().map(|&j| dr_dv[i][j].clone()).collect())
-        .collect();
-    let input: Vec<Vec<Expr>> = free.iter().map(|&i| dr_du[i].clone()).collect();
+    let derivatives = derivatives_on(eom, element, &stiffness, &free);
     let to_matrix =
         |rows: Vec<Vec<f64>>, cols: usize| DMatrix::from_fn(rows.len(), cols, |i, j| rows[i][j]);
-    let aq = chol.solve(&to_matrix(eval.matrix(&position)?, n));
-    let av = chol.solve(&to_matrix(eval.matrix(&velocity)?, n));
-    let bu = chol.solve(&to_matrix(eval.matrix(&input)?, m_in));
+    let aq = chol.solve(&to_matrix(eval.matrix(&derivatives.position)?, n));
+    let av = chol.solve(&to_matrix(eval.matrix(&derivatives.velocity)?, n));
+    let bu = chol.solve(&to_matrix(eval.matrix(&derivatives.input)?, m_in));
+    let (a, b) = first_order(&aq, &av, &bu);
 
-    let mut a = DMatrix::zeros(2 * n, 2 * n);
-    let mut b = DMatrix::zeros(2 * n, m_in);
-    for i in 0..n {
-        a[(i, n + i)] = 1.0;
-        for j in 0..n {
-            a[(n + i, j)] = aq[(i, j)];
-            a[(n + i, n + j)] = av[(i, j)];
-        }
-        for k in 0..m_in {
-            b[(n + i, k)] = bu[(i, k)];
-        }
-    }
-
-    // Outputs: a named output's derivatives, or a unit row for a coordinate.
-    let out_jac = eom.output_jacobians();
-    let p = outputs.len();
-    let mut c = DMatrix::zeros(p, 2 * n);
-    let mut d = DMatrix::zeros(p, m_in);
-    for (row, out) in outputs.iter().enumerate() {
-        match out {
-            OutputRow::Coordinate(k) => c[(row, *k)] = 1.0,
-            OutputRow::Named(o) => {
-                for (k, &j) in free.iter().enumerate() {
-                    c[(row, k)] = eval.value(&out_jac.position[*o][j])?;
-                    c[(row, n + k)] = eval.value(&out_jac.velocity[*o][j])?;
-                }
-                for k in 0..m_in {
-                    d[(row, k)] = eval.value(&out_jac.input[*o][k])?;
-                }
-            }
-        }
-    }
+    let (c, d) = output_matrices(eom, &eval, &outputs, &free)?;
     let state = free
         .iter()
         .map(|&i| names[i].to_string())

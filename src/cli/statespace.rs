@@ -65,8 +65,33 @@ fn fmt_complex(c: &Complex<f64>) -> String {
     }
 }
 
+/// Everything the subcommand reports, computed once for both printers.
+struct Report {
+    link: Link,
+    model: AssumedModes,
+    ss: LinkStateSpace,
+    state: Vec<String>,
+    zeros: Vec<(Output, crate::link::ZeroSet)>,
+    frequencies: Vec<f64>,
+    interlacing: usize,
+    thresholds: Vec<Option<f64>>,
+    hub_freq: Vec<f64>,
+    strain_to_tip: f64,
+    high_freq_gain_yr: f64,
+}
+
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<(), String> {
+    let report = analyse(&args)?;
+    if args.json {
+        print_json(&args, &report);
+    } else {
+        print_text(&args, &report);
+    }
+    Ok(())
+}
+
+fn analyse(args: &Args) -> Result<Report, String> {
     let err = |e: crate::link::LinkError| e.to_string();
     let link = Link::new(args.length, args.ei, args.rho_a).map_err(err)?;
     let model = AssumedModes::new(&link, args.hub_inertia, args.modes).map_err(err)?;
@@ -89,8 +114,7 @@ pub fn run(args: Args) -> Result<(), String> {
     }
     let frequencies = model.natural_frequencies();
     let yr_vector = ss.output_vector(Output::ReflectedTip);
-    let yr_zeros = &zeros[3].1;
-    let interlacing = interlacing_modes(yr_zeros, &frequencies);
+    let interlacing = interlacing_modes(&zeros[3].1, &frequencies);
     let thresholds = passivity_thresholds(&model, &yr_vector).map_err(err)?;
     let hub = hub_modes(&link, args.hub_inertia, args.modes).map_err(err)?;
     let hub_freq: Vec<f64> = hub.iter().map(|m| m.omega(&link)).collect();
@@ -98,61 +122,103 @@ pub fn run(args: Args) -> Result<(), String> {
     let strain_to_tip = first.phi(link.length) / (args.c * first.derivative(args.gauge, 2));
     let high_freq_gain_yr = yr_vector.dot(&model.input_direction());
 
-    if args.json {
-        let mut zero_obj = serde_json::Map::new();
-        let mut mp_obj = serde_json::Map::new();
-        for (out, z) in &zeros {
-            zero_obj.insert(out.name().into(), complex_list(&z.s));
-            mp_obj.insert(out.name().into(), Value::from(z.minimum_phase()));
-        }
-        let poles: Vec<Complex<f64>> = ss
-            .poles()
-            .iter()
-            .map(|&(re, im)| Complex::new(re, im))
-            .collect();
-        let thr: Vec<Value> = thresholds
-            .iter()
-            .enumerate()
-            .map(|(k, t)| {
-                json!({
-                    "modes": k + 1,
-                    "max_hub_inertia": t.filter(|x| x.is_finite()),
-                    "unbounded": t.is_some_and(|x| x.is_infinite()),
-                })
-            })
-            .collect();
-        let out = json!({
-            "parameters": {
-                "length": link.length, "ei": link.ei, "rho_a": link.rho_a,
-                "hub_inertia": args.hub_inertia, "modes": args.modes,
-                "gauge": args.gauge, "c": args.c,
-            },
-            "state": state,
-            "input": "tau",
-            "outputs": Output::ALL.iter().map(|o| o.name()).collect::<Vec<_>>(),
-            "a": matrix(&ss.a),
-            "b": matrix(&ss.b),
-            "c": matrix(&ss.c),
-            "d": matrix(&ss.d),
-            "poles": complex_list(&poles),
-            "natural_frequencies": frequencies,
-            "zeros": zero_obj,
-            "minimum_phase": mp_obj,
-            "y_r_interlacing_modes": interlacing,
-            "y_r_high_frequency_gain": high_freq_gain_yr,
-            "y_r_passivity_hub_inertia": thr,
-            "inertia": {
-                "beam": link.beam_inertia(),
-                "effective": model.effective_inertia(),
-                "seed_denominator": args.hub_inertia,
-            },
-            "seed_closed_form_frequencies": model.seed_frequencies(),
-            "hub_mode_frequencies": hub_freq,
-            "one_mode_strain_to_tip": strain_to_tip,
-        });
-        println!("{out}");
-        return Ok(());
+    Ok(Report {
+        link,
+        model,
+        ss,
+        state,
+        zeros,
+        frequencies,
+        interlacing,
+        thresholds,
+        hub_freq,
+        strain_to_tip,
+        high_freq_gain_yr,
+    })
+}
+
+fn print_json(args: &Args, report: &Report) {
+    let Report {
+        link,
+        model,
+        ss,
+        state,
+        zeros,
+        frequencies,
+        interlacing,
+        thresholds,
+        hub_freq,
+        strain_to_tip,
+        high_freq_gain_yr,
+    } = report;
+    let mut zero_obj = serde_json::Map::new();
+    let mut mp_obj = serde_json::Map::new();
+    for (out, z) in zeros {
+        zero_obj.insert(out.name().into(), complex_list(&z.s));
+        mp_obj.insert(out.name().into(), Value::from(z.minimum_phase()));
     }
+    let poles: Vec<Complex<f64>> = ss
+        .poles()
+        .iter()
+        .map(|&(re, im)| Complex::new(re, im))
+        .collect();
+    let thr: Vec<Value> = thresholds
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            json!({
+                "modes": k + 1,
+                "max_hub_inertia": t.filter(|x| x.is_finite()),
+                "unbounded": t.is_some_and(|x| x.is_infinite()),
+            })
+        })
+        .collect();
+    let out = json!({
+        "parameters": {
+            "length": link.length, "ei": link.ei, "rho_a": link.rho_a,
+            "hub_inertia": args.hub_inertia, "modes": args.modes,
+            "gauge": args.gauge, "c": args.c,
+        },
+        "state": state,
+        "input": "tau",
+        "outputs": Output::ALL.iter().map(|o| o.name()).collect::<Vec<_>>(),
+        "a": matrix(&ss.a),
+        "b": matrix(&ss.b),
+        "c": matrix(&ss.c),
+        "d": matrix(&ss.d),
+        "poles": complex_list(&poles),
+        "natural_frequencies": frequencies,
+        "zeros": zero_obj,
+        "minimum_phase": mp_obj,
+        "y_r_interlacing_modes": interlacing,
+        "y_r_high_frequency_gain": high_freq_gain_yr,
+        "y_r_passivity_hub_inertia": thr,
+        "inertia": {
+            "beam": link.beam_inertia(),
+            "effective": model.effective_inertia(),
+            "seed_denominator": args.hub_inertia,
+        },
+        "seed_closed_form_frequencies": model.seed_frequencies(),
+        "hub_mode_frequencies": hub_freq,
+        "one_mode_strain_to_tip": strain_to_tip,
+    });
+    println!("{out}");
+}
+
+fn print_text(args: &Args, report: &Report) {
+    let Report {
+        link,
+        model,
+        ss,
+        state,
+        zeros,
+        frequencies,
+        interlacing,
+        thresholds,
+        hub_freq,
+        strain_to_tip,
+        ..
+    } = report;
 
     println!(
         "flexible link: l = {} m, EI = {} N m^2, rho A = {} kg/m, I_h = {} kg m^2, {} modes, gauge at a = {} m, c = {} m",
@@ -195,7 +261,7 @@ pub fn run(args: Args) -> Result<(), String> {
         println!("(the seed's form divides by I_h = 0: no frequencies, shown as inf)");
     }
     println!("poles: 0 (double), +-i omega_k above");
-    for (out, z) in &zeros {
+    for (out, z) in zeros {
         let list: Vec<String> = z.s.iter().map(fmt_complex).collect();
         println!(
             "zeros tau -> {:<6} [{}] {}",
@@ -224,5 +290,4 @@ pub fn run(args: Args) -> Result<(), String> {
         println!("  first {} mode(s): {text}", k + 1);
     }
     println!("one-mode tip: y = l q1 + {strain_to_tip:.6e} eps(a)");
-    Ok(())
 }
