@@ -6,7 +6,7 @@ use std::collections::BTreeSet;
 use crate::algebra::poly::Expr;
 use crate::lang::parse::{Declaration, Item, ModelFile};
 
-use super::{Context, Model, Regions};
+use super::{Context, ElementModel, Model, ParticleTerms, Regions};
 
 impl Model {
     /// The declarations of a model's text as far as they can be read, with every energy,
@@ -63,6 +63,20 @@ impl Model {
                 potential: zero,
             })
         });
+        // The generic element, when the file's mesh has one, so that the element kernels and the
+        // assembly exist too; every energy zero.
+        let element = ElementModel::of(file, &checked).map(|e| ElementModel {
+            kinetic: Expr::zero(),
+            potential: Expr::zero(),
+            particle: e.particle.map(|p| ParticleTerms {
+                kinetic: Expr::zero(),
+                potential: Expr::zero(),
+                ..p
+            }),
+            rest_kinetic: Expr::zero(),
+            rest_potential: Expr::zero(),
+            ..e
+        });
         Model {
             parameters: first_of_each(&checked.parameters),
             forces: vec![Expr::zero(); coordinates.len()],
@@ -73,6 +87,7 @@ impl Model {
             outputs,
             truncation: None,
             regions,
+            element,
             ..checked
         }
     }
