@@ -8,6 +8,7 @@
 
 use std::fmt::Write as _;
 
+use crate::jacobian::{newton_matrix, ExactJacobian};
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
 };
@@ -75,6 +76,25 @@ where
         s
     }
 
+    /// Newton's matrix of an implicit step, `d/dx [M(q) x - F(t, q, q')]` where `q` and `q'`
+    /// move with the trial acceleration `x` as `dq/dx = c_q I`, `dq'/dx = c_v I`, from exact
+    /// derivatives, into `out`; `Ok(false)` when the system has none (the default), and the
+    /// caller takes finite differences instead. See [`crate::jacobian`].
+    #[allow(clippy::too_many_arguments)]
+    fn newton_matrix(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        c_q: f64,
+        c_v: f64,
+        out: &mut Matrix<D>,
+    ) -> Result<bool, DynamicsError> {
+        let _ = (t, q, qd, x, c_q, c_v, out);
+        Ok(false)
+    }
+
     /// The acceleration `q'' = M^-1 F` into `out`, solved by `L D L^T` in a workspace the
     /// system owns (no allocation); fails on a non-finite state or acceleration and on a mass
     /// matrix that is not positive definite.
@@ -132,6 +152,7 @@ where
     force: Vector<D>,
     ldl: Ldl<D>,
     evaluations: u64,
+    exact: ExactJacobian<D>,
 }
 
 impl<'m, M: Model<D> + ?Sized, L: InputLaw<D>, D: Dim> Dynamics<'m, M, L, D>
@@ -151,7 +172,15 @@ where
             force: Vector::zeros_generic(dim, Const::<1>),
             ldl: Ldl::new(dim),
             evaluations: 0,
+            exact: ExactJacobian::new(dim, model.inputs().len()),
         }
+    }
+
+    /// Whether [`SecondOrderSystem::newton_matrix`] may use the model's exact Jacobians
+    /// (`true` by default); `false` makes implicit methods take finite differences, to compare.
+    pub fn with_exact_jacobians(mut self, on: bool) -> Self {
+        self.exact.enabled = on;
+        self
     }
 
     /// The model.
@@ -247,6 +276,43 @@ where
 
     fn describe_state(&self, q: &Vector<D>, qd: &Vector<D>) -> String {
         describe_named(self.model.coordinates(), q, qd)
+    }
+
+    fn newton_matrix(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        c_q: f64,
+        c_v: f64,
+        out: &mut Matrix<D>,
+    ) -> Result<bool, DynamicsError> {
+        if !self.exact.enabled {
+            return Ok(false);
+        }
+        self.evaluate_force(t, q, qd)?;
+        let filled = self
+            .model
+            .eval_jacobians(q, qd, &self.inputs, x, &mut self.exact.jacobians)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
+        if !filled {
+            self.exact.enabled = false;
+            return Ok(false);
+        }
+        newton_matrix(
+            &self.eval.mass,
+            &self.eval.stiffness,
+            &self.exact.jacobians,
+            c_q,
+            c_v,
+            out,
+        );
+        if !self.inputs.is_empty() {
+            self.exact
+                .add_input_law(&mut self.law, t, q, qd, &self.inputs, c_q, c_v, out);
+        }
+        Ok(true)
     }
 
     fn acceleration(

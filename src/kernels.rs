@@ -6,7 +6,10 @@
 //! The kernel adapter only hands nalgebra's static storage to the kernels' plain arrays, so a
 //! call allocates nothing and costs little more than the kernel itself.
 
+mod jacobian;
 mod shipped;
+
+use jacobian::InterpretedJacobians;
 
 use std::cell::RefCell;
 
@@ -15,8 +18,8 @@ use flexlink_kernel_api::Kernel;
 use nalgebra::SMatrix;
 
 use crate::model::{
-    Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError,
-    StateError, Vector,
+    Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
+    ModelError, StateError, Vector,
 };
 
 /// The kernel of `model/beam_particle.flex` expanded in place by the proc macro; a test checks
@@ -261,6 +264,30 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         K::outputs(&self.params, array(q), array(qd), out)?;
         Ok(())
     }
+
+    fn eval_jacobians(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        inputs: &[f64],
+        qdd: &Vector<Const<N>>,
+        out: &mut Jacobians<Const<N>>,
+    ) -> Result<bool, EvalError> {
+        let mut j = flexlink_kernel_api::Jacobians::<N>::ZERO;
+        let filled = K::jacobians(
+            &self.params,
+            array(q),
+            array(qd),
+            inputs,
+            array(qdd),
+            &mut j,
+            &mut out.rhs_input,
+        )?;
+        if filled {
+            out.copy_from_kernel(&j);
+        }
+        Ok(filled)
+    }
 }
 
 /// Buffers of the interpreter, reused by every call.
@@ -287,6 +314,7 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     dim: D,
     fused: Program,
     forces: Program,
+    jacobians: InterpretedJacobians,
     names: Names,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
@@ -359,6 +387,7 @@ impl<D: Dim> InterpretedModel<D> {
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
+            jacobians: InterpretedJacobians::new(eom)?,
             buffers: RefCell::new(buffers),
         })
     }
@@ -469,7 +498,7 @@ where
                 Slot::Rhs(i) => out.rhs[i] = *v,
                 Slot::Kinetic => out.kinetic = *v,
                 Slot::Potential => out.potential = *v,
-                Slot::Output(_) | Slot::Force(_) => {}
+                Slot::Output(_) | Slot::Force(_) | Slot::Derivative(..) => {}
             }
         }
         Ok(())
@@ -539,6 +568,19 @@ where
             lower: nodes.first().copied().unwrap_or(f64::NAN),
             upper: nodes.last().copied().unwrap_or(f64::NAN),
         })
+    }
+
+    fn eval_jacobians(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        inputs: &[f64],
+        qdd: &Vector<D>,
+        out: &mut Jacobians<D>,
+    ) -> Result<bool, EvalError> {
+        self.check_inputs(inputs)?;
+        self.jacobians.eval(&self.params, q, qd, inputs, qdd, out)?;
+        Ok(true)
     }
 
     fn eval_outputs(

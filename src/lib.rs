@@ -9,6 +9,7 @@ pub mod cli;
 pub mod dynamics;
 pub mod eigen;
 pub mod integrate;
+pub mod jacobian;
 pub mod kernels;
 pub mod linearize;
 pub mod link;

@@ -12,6 +12,8 @@ pub use nalgebra::allocator::Allocator;
 pub use nalgebra::{Const, DefaultAllocator, Dim, Dyn};
 use nalgebra::{OMatrix, OVector};
 
+pub use crate::jacobian::Jacobians;
+
 /// A vector of `D` coordinates (or velocities, accelerations, forces).
 pub type Vector<D> = OVector<f64, D>;
 
@@ -240,6 +242,22 @@ where
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
         let _ = q;
         Ok(())
+    }
+
+    /// The exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at one state, input
+    /// and acceleration `qdd` into `out` (sized by [`Jacobians::with_dimension`] for this
+    /// model); `Ok(false)` when the model has none (the default), and callers fall back to
+    /// finite differences. Must not allocate.
+    fn eval_jacobians(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        inputs: &[f64],
+        qdd: &Vector<D>,
+        out: &mut Jacobians<D>,
+    ) -> Result<bool, EvalError> {
+        let _ = (q, qd, inputs, qdd, out);
+        Ok(false)
     }
 
     /// Evaluates the named outputs into `out` (length [`Model::outputs`]`.len()`).

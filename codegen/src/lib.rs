@@ -42,7 +42,7 @@ pub use lang::sema::{
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use lower::element::{element_inputs, ElementKernelSet, MeshKernels};
-pub use lower::kernel::{ElementKernels, Kernel, Kernels, Slot};
+pub use lower::kernel::{Block, ElementKernels, Kernel, Kernels, Slot};
 pub use mechanics::element::Evaluator;
 pub use mechanics::evaluate::{ExactEquations, NumericEquations};
 pub use mechanics::jacobian;

@@ -151,6 +151,36 @@ impl Default for Output {
         Output::ZERO
     }
 }
+/// The exact derivatives [`jacobians`] computes at one state and acceleration `qdd`;
+/// rows are equations, columns coordinates (or inputs), all indexed by the constants.
+///
+/// With `f = M^-1 (r - K q)`: `df/dq = M^-1 (rhs_position - K - mass_position)`,
+/// `df/dq' = M^-1 rhs_velocity`, `df/du = M^-1 rhs_input`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jacobians {
+    /// `dr_i/dq_j`.
+    pub rhs_position: [[f64; N]; N],
+    /// `dr_i/dq'_j`.
+    pub rhs_velocity: [[f64; N]; N],
+    /// `dr_i/du_k`.
+    pub rhs_input: [[f64; NU]; N],
+    /// `sum_k dM_ik/dq_j qdd_k`.
+    pub mass_position: [[f64; N]; N],
+}
+impl Jacobians {
+    /// All zeros, a buffer to evaluate into.
+    pub const ZERO: Jacobians = Jacobians {
+        rhs_position: [[0.0; N]; N],
+        rhs_velocity: [[0.0; N]; N],
+        rhs_input: [[0.0; NU]; N],
+        mass_position: [[0.0; N]; N],
+    };
+}
+impl Default for Jacobians {
+    fn default() -> Jacobians {
+        Jacobians::ZERO
+    }
+}
 /// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (38 operations: 9 adds, 29 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
@@ -287,4 +317,45 @@ pub fn generalized_forces(
     out[Q1] = inputs[IN_TAU];
     out[Q2] = 0.0;
     out[Q3] = 0.0;
+}
+/// Evaluates the exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at one state and acceleration `qdd`, what Newton's method and linearization need (0 operations: 0 adds, 0 multiplies, 0 divides, 0 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn jacobians(
+    _p: &Params,
+    _q: &[f64; N],
+    _qd: &[f64; N],
+    _inputs: &[f64; NU],
+    _qdd: &[f64; N],
+    out: &mut Jacobians,
+) {
+    out.rhs_position[Q1][Q1] = 0.0;
+    out.rhs_position[Q1][Q2] = 0.0;
+    out.rhs_position[Q1][Q3] = 0.0;
+    out.rhs_position[Q2][Q1] = 0.0;
+    out.rhs_position[Q2][Q2] = 0.0;
+    out.rhs_position[Q2][Q3] = 0.0;
+    out.rhs_position[Q3][Q1] = 0.0;
+    out.rhs_position[Q3][Q2] = 0.0;
+    out.rhs_position[Q3][Q3] = 0.0;
+    out.rhs_velocity[Q1][Q1] = 0.0;
+    out.rhs_velocity[Q1][Q2] = 0.0;
+    out.rhs_velocity[Q1][Q3] = 0.0;
+    out.rhs_velocity[Q2][Q1] = 0.0;
+    out.rhs_velocity[Q2][Q2] = 0.0;
+    out.rhs_velocity[Q2][Q3] = 0.0;
+    out.rhs_velocity[Q3][Q1] = 0.0;
+    out.rhs_velocity[Q3][Q2] = 0.0;
+    out.rhs_velocity[Q3][Q3] = 0.0;
+    out.rhs_input[Q1][IN_TAU] = 1.0;
+    out.rhs_input[Q2][IN_TAU] = 0.0;
+    out.rhs_input[Q3][IN_TAU] = 0.0;
+    out.mass_position[Q1][Q1] = 0.0;
+    out.mass_position[Q1][Q2] = 0.0;
+    out.mass_position[Q1][Q3] = 0.0;
+    out.mass_position[Q2][Q1] = 0.0;
+    out.mass_position[Q2][Q2] = 0.0;
+    out.mass_position[Q2][Q3] = 0.0;
+    out.mass_position[Q3][Q1] = 0.0;
+    out.mass_position[Q3][Q2] = 0.0;
+    out.mass_position[Q3][Q3] = 0.0;
 }

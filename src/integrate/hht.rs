@@ -187,14 +187,37 @@ where
         Ok(())
     }
 
-    /// Builds and factors Newton's Jacobian by forward differences about `work.x`, whose
-    /// residual is in `work.r0`; `false` when it is singular.
+    /// Builds and factors Newton's Jacobian about `work.x`, whose residual is in `work.r0`:
+    /// exact where the system has derivatives, else by forward differences; `false` when it is
+    /// singular.
     fn build_jacobian<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         t1: f64,
         h: f64,
     ) -> Result<bool, DynamicsError> {
+        self.predict(h, Trial::Iterate);
+        let c_q = (1.0 + self.alpha) * self.beta * h * h;
+        let c_v = (1.0 + self.alpha) * self.gamma * h;
+        let w = &self.work;
+        if sys.newton_matrix(t1, &w.q1, &w.v1, &w.x, c_q, c_v, &mut self.jacobian.lu)? {
+            self.stats.evaluations += 1;
+            self.stats.jacobians += 1;
+            let ok = self.jacobian.factor();
+            self.jacobian_step = ok.then_some(h);
+            return Ok(ok);
+        }
+        self.finite_difference_jacobian(sys, t1, h)
+    }
+
+    /// Newton's Jacobian by forward differences (one evaluation per coordinate), factored.
+    fn finite_difference_jacobian<S: SecondOrderSystem<D>>(
+        &mut self,
+        sys: &mut S,
+        t1: f64,
+        h: f64,
+    ) -> Result<bool, DynamicsError> {
+        self.stats.jacobians += 1;
         let scale = self.work.x.amax().max(self.acc.amax()).max(1e-8);
         for j in 0..self.work.x.len() {
             let delta = f64::EPSILON.sqrt() * self.work.x[j].abs().max(scale);

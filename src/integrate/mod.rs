@@ -72,6 +72,8 @@ pub struct Stats {
     pub evaluations: u64,
     /// Newton iterations (implicit methods only).
     pub newton_iterations: u64,
+    /// Newton matrices built (implicit methods only), exact or by finite differences.
+    pub jacobians: u64,
 }
 
 /// Why integration stopped early.

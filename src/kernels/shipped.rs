@@ -6,10 +6,45 @@
 //! The shape is the same for every module: constants copied, every function forwarding to the
 //! module's function of the same name, slices checked for length by the API crate's helpers.
 
-use flexlink_kernel_api::{Evaluation, Kernel, KernelError};
+use flexlink_kernel_api::{Evaluation, Jacobians, Kernel, KernelError};
+
+/// The `jacobians` method of a module that emits `jacobians` (every model but those on a mesh
+/// of element kernels), inside the impl of [`forward!`].
+macro_rules! jacobians {
+    () => {
+        fn jacobians(
+            p: &k::Params,
+            q: &[f64; k::N],
+            qd: &[f64; k::N],
+            inputs: &[f64],
+            qdd: &[f64; k::N],
+            out: &mut Jacobians<{ k::N }>,
+            rhs_input: &mut [f64],
+        ) -> Result<bool, KernelError> {
+            let inputs = flexlink_kernel_api::inputs::<{ k::NU }>(inputs)?;
+            if rhs_input.len() != k::N * k::NU {
+                return Err(KernelError::OutputLength {
+                    expected: k::N * k::NU,
+                    got: rhs_input.len(),
+                });
+            }
+            let mut j = k::Jacobians::ZERO;
+            k::jacobians(p, q, qd, inputs, qdd, &mut j);
+            out.rhs_position = j.rhs_position;
+            out.rhs_velocity = j.rhs_velocity;
+            out.mass_position = j.mass_position;
+            for (i, row) in j.rhs_input.iter().enumerate() {
+                for (c, v) in row.iter().enumerate() {
+                    rhs_input[c * k::N + i] = *v;
+                }
+            }
+            Ok(true)
+        }
+    };
+}
 
 macro_rules! forward {
-    ($unit:ident, $name:literal, $($module:ident)::+) => {
+    ($unit:ident, $name:literal, $($module:ident)::+ $(, $jacobians:ident)?) => {
         #[doc = concat!("The kernel of `", $name, "` (`", stringify!($($module)::+), "`).")]
         #[derive(Clone, Copy, Debug, Default)]
         pub struct $unit;
@@ -94,6 +129,8 @@ macro_rules! forward {
                     let nodes = k::mesh_nodes(p);
                     (nodes[0], nodes[k::ELEMENTS])
                 }
+
+                $($jacobians!();)?
             }
         };
     };
@@ -102,12 +139,14 @@ macro_rules! forward {
 forward!(
     BeamParticle,
     "beam_particle",
-    flexlink_kernels::beam_particle
+    flexlink_kernels::beam_particle,
+    jacobians
 );
 forward!(
     BeamParticleSeed,
     "beam_particle_seed",
-    flexlink_kernels::beam_particle_seed
+    flexlink_kernels::beam_particle_seed,
+    jacobians
 );
 forward!(
     BeamParticle8,
@@ -117,10 +156,12 @@ forward!(
 forward!(
     FlexibleLink,
     "flexible_link",
-    flexlink_kernels::flexible_link
+    flexlink_kernels::flexible_link,
+    jacobians
 );
 forward!(
     BeamParticleMacro,
     "beam_particle",
-    crate::kernels::beam_particle_macro
+    crate::kernels::beam_particle_macro,
+    jacobians
 );

@@ -346,8 +346,8 @@ where
         }
     };
     let model: &M = model;
-    let mut sys = Dynamics::new(model, law);
     let spec = &scenario.integrator;
+    let mut sys = Dynamics::new(model, law).with_exact_jacobians(!spec.finite_differences);
     let start = State::new(0.0, q0, qd0);
     let default_step = (scenario.output_interval / 10.0).min(scenario.t_end / 100.0);
     let ctx = Context {

@@ -186,6 +186,8 @@ pub fn json(report: &Report) -> serde_json::Value {
         "steps": report.stats.accepted,
         "rejected": report.stats.rejected,
         "evaluations": report.stats.evaluations,
+        "newton_iterations": report.stats.newton_iterations,
+        "jacobians": report.stats.jacobians,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,
         "input_work": report.input_work,

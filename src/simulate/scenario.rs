@@ -12,7 +12,8 @@
 //! [initial]           # coordinates (missing ones start at 0)
 //! [initial_velocity]  # velocities (missing ones start at 0)
 //! [inputs]            # expressions of t, coordinates, `<coord>_dot` and parameters
-//! [integrator]        # method = "rk4" | "dopri5" | "hht"; rtol, atol, step, alpha, max_step
+//! [integrator]        # method = "rk4" | "dopri5" | "hht"; rtol, atol, step, alpha, max_step,
+//!                     # jacobian = "exact" | "finite-differences" (hht's Newton matrix)
 //! [record]            # extra CSV columns: name = expression (may also use inputs, outputs,
 //!                     # `kinetic`, `potential`, `energy`)
 //! ```
@@ -94,6 +95,9 @@ pub struct IntegratorSpec {
     pub alpha: Option<f64>,
     /// Largest step dopri5 may take.
     pub max_step: Option<f64>,
+    /// HHT-alpha's Newton matrix by finite differences even where the model has exact
+    /// Jacobians (`jacobian = "finite-differences"`; the default is `"exact"`), to compare.
+    pub finite_differences: bool,
 }
 
 /// A named number with its location.
@@ -321,6 +325,7 @@ impl Scenario {
                 step: None,
                 alpha: None,
                 max_step: None,
+                finite_differences: false,
             },
             t_end: f64::NAN,
             output_interval: f64::NAN,
@@ -404,6 +409,7 @@ impl Scenario {
             step: None,
             alpha: None,
             max_step: None,
+            finite_differences: false,
         };
         for (k, v) in r.table(v, "integrator")?.iter() {
             let name = k.get_ref().as_ref();
@@ -441,11 +447,24 @@ impl Scenario {
                     }
                     spec.alpha = Some(a);
                 }
+                "jacobian" => {
+                    spec.finite_differences = match r.string(v, &key)?.as_str() {
+                        "exact" => false,
+                        "finite-differences" => true,
+                        other => {
+                            return Err(r.err(
+                                v.span(),
+                                &key,
+                                format!("unknown jacobian `{other}`; known: `exact`, `finite-differences`"),
+                            ))
+                        }
+                    }
+                }
                 other => {
                     return Err(r.err(
                         k.span(),
                         &key,
-                        format!("unknown integrator setting `{other}`; known: method, rtol, atol, step, alpha, max_step"),
+                        format!("unknown integrator setting `{other}`; known: method, rtol, atol, step, alpha, max_step, jacobian"),
                     ))
                 }
             }

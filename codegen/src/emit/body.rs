@@ -14,7 +14,7 @@ pub(crate) struct Body {
     pub(crate) helpers: Vec<TokenStream>,
     pub(crate) uses_sin: bool,
     pub(crate) uses_cos: bool,
-    pub(crate) reads: [bool; 4],
+    pub(crate) reads: [bool; 5],
 }
 
 /// How a split function's parts are declared and called.
@@ -87,7 +87,7 @@ pub(crate) fn body(
     parts: &Parts,
 ) -> Body {
     let nodes = dag.nodes();
-    let mut reads = [false; 4];
+    let mut reads = [false; 5];
     // Leaves are named the same everywhere: inputs by reference, constants as literals.
     let mut leaf: Vec<Option<TokenStream>> = vec![None; nodes.len()];
     let mut temp = vec![0usize; nodes.len()];
@@ -100,6 +100,7 @@ pub(crate) fn body(
                     InputClass::Coordinate => 1,
                     InputClass::Velocity => 2,
                     InputClass::Input => 3,
+                    InputClass::Acceleration => 4,
                 }] = true;
                 leaf[i] = Some(refs[k].clone());
             }
@@ -218,6 +219,6 @@ pub(crate) fn body(
         helpers,
         uses_sin: trig.0,
         uses_cos: trig.1,
-        reads: [true; 4],
+        reads: [true; 5],
     }
 }

@@ -310,6 +310,8 @@ fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> TokenStream {
             let i = index(name.strip_suffix("_dot").unwrap_or(name));
             quote!(qde[#i])
         }
+        // Element kernels read no accelerations.
+        InputClass::Acceleration => quote!(0.0),
     }
 }
 
@@ -333,7 +335,7 @@ fn local_targets(slot: Slot) -> Vec<TokenStream> {
         }
         Slot::Kinetic => vec![quote!(out.kinetic)],
         Slot::Potential => vec![quote!(out.potential)],
-        Slot::Output(_) | Slot::Force(_) => Vec::new(),
+        Slot::Output(_) | Slot::Force(_) | Slot::Derivative(..) => Vec::new(),
     }
 }
 

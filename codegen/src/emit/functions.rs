@@ -13,11 +13,11 @@ use quote::quote;
 use crate::emit::body::{body, Body, Parts};
 use crate::emit::tokens::{argument, coordinate_const, doc, ident, input_const, output_const};
 use crate::lower::dag::{Dag, InputClass, Node};
-use crate::lower::kernel::{Kernel, Kernels, Slot};
+use crate::lower::kernel::{Block, Kernel, Kernels, Slot};
 use crate::mechanics::EquationsOfMotion;
 
 /// The argument names of every kernel function, in order.
-const ARGUMENTS: [&str; 4] = ["p", "q", "qd", "inputs"];
+const ARGUMENTS: [&str; 5] = ["p", "q", "qd", "inputs", "qdd"];
 
 /// What a kernel function reads besides its outputs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,6 +26,8 @@ pub(crate) enum Reads {
     State,
     /// `p, q`: parameters and coordinates only.
     Configuration,
+    /// `p, q, qd, inputs, qdd`: the state, the inputs and the accelerations.
+    StateAndAcceleration,
 }
 
 impl Reads {
@@ -34,17 +36,19 @@ impl Reads {
         match self {
             Reads::State => 4,
             Reads::Configuration => 2,
+            Reads::StateAndAcceleration => 5,
         }
     }
 
     /// The parameter list, e.g. `p: &Params, q: &[f64; N]`; an argument whose `used` entry is
     /// false is `_`-prefixed.
-    pub(crate) fn params(self, used: [bool; 4]) -> TokenStream {
+    pub(crate) fn params(self, used: [bool; 5]) -> TokenStream {
         let types = [
             quote!(&Params),
             quote!(&[f64; N]),
             quote!(&[f64; N]),
             quote!(&[f64; NU]),
+            quote!(&[f64; N]),
         ];
         let params = (0..self.count()).map(|i| {
             let name = argument(used[i], ARGUMENTS[i]);
@@ -67,7 +71,7 @@ impl Reads {
     fn parts(self, name: &str) -> Parts {
         Parts {
             name: name.into(),
-            params: self.params([true; 4]),
+            params: self.params([true; 5]),
             args: self.args(&[]),
         }
     }
@@ -84,6 +88,8 @@ pub(crate) enum Destination {
     Mass,
     /// `out: &mut [f64; N]`, the generalized forces.
     Forces,
+    /// `out: &mut Jacobians`, the exact derivatives.
+    Jacobians,
 }
 
 impl Destination {
@@ -97,6 +103,7 @@ impl Destination {
             ],
             Destination::Mass => vec![("out", quote!(&mut [[f64; N]; N]))],
             Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
+            Destination::Jacobians => vec![("out", quote!(&mut Jacobians))],
         }
     }
 
@@ -129,6 +136,20 @@ impl Destination {
                 let c = coordinate(i);
                 vec![quote!(out[#c])]
             }
+            (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
+                let row = coordinate(i);
+                let field = match block {
+                    Block::RhsPosition => quote!(rhs_position),
+                    Block::RhsVelocity => quote!(rhs_velocity),
+                    Block::MassPosition => quote!(mass_position),
+                    Block::RhsInput => {
+                        let k = &names.inputs[j];
+                        return vec![quote!(out.rhs_input[#row][#k])];
+                    }
+                };
+                let col = coordinate(j);
+                vec![quote!(out.#field[#row][#col])]
+            }
             _ => Vec::new(),
         }
     }
@@ -149,8 +170,8 @@ pub(crate) struct KernelFunction<'a> {
 }
 
 /// Every kernel function of a model, in the order they are emitted.
-pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 4] {
-    [
+pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
+    let mut functions = vec![
         KernelFunction {
             name: "eval",
             kernel: &kernels.fused,
@@ -191,7 +212,22 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 4] {
             doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
                 .into(),
         },
-    ]
+    ];
+    if let Some(jacobians) = &kernels.jacobians {
+        functions.push(KernelFunction {
+            name: "jacobians",
+            kernel: jacobians,
+            reads: Reads::StateAndAcceleration,
+            destination: Destination::Jacobians,
+            doc: format!(
+                "Evaluates the exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at \
+                 one state and acceleration `qdd`, what Newton's method and linearization need \
+                 ({}).",
+                jacobians.dag.op_count()
+            ),
+        });
+    }
+    functions
 }
 
 /// The index constants the kernel code writes through.
@@ -200,6 +236,8 @@ pub(crate) struct Names {
     pub(crate) coordinates: Vec<Ident>,
     /// One per named output, e.g. `OUT_TIP`.
     pub(crate) outputs: Vec<Ident>,
+    /// One per input, e.g. `TAU`.
+    pub(crate) inputs: Vec<Ident>,
 }
 
 impl Names {
@@ -216,6 +254,7 @@ impl Names {
                 .iter()
                 .map(|(d, _)| output_const(&d.name.name))
                 .collect(),
+            inputs: eom.input_names().iter().map(|n| input_const(n)).collect(),
         }
     }
 
@@ -283,7 +322,7 @@ pub(crate) fn emit_function(
             }
         }
         base.statements.push(quote!(match #select { #(#arms)* }));
-        base.reads = [true; 4];
+        base.reads = [true; 5];
     }
     let doc = doc(&f.doc);
     let lints = lints();
@@ -329,6 +368,10 @@ pub(crate) fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
             InputClass::Input => {
                 let c = input_const(name);
                 quote!(inputs[#c])
+            }
+            InputClass::Acceleration => {
+                let c = coordinate_const(name.strip_suffix("_ddot").unwrap_or(name));
+                quote!(qdd[#c])
             }
         })
         .collect()

@@ -18,6 +18,7 @@ use crate::emit::error::EmitError;
 use crate::emit::functions::{
     emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names, Reads,
 };
+use crate::emit::jacobian::jacobians_struct;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
 use crate::lower::element::MeshKernels;
@@ -64,6 +65,7 @@ pub(crate) fn items(
         .map(|f| emit_function(f, &names, limit, select.as_ref()))
         .collect();
     let module = module_items(eom, mesh);
+    let jacobians = kernels.jacobians.as_ref().map(|_| jacobians_struct());
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);
     let shims = trig_shims(
@@ -72,6 +74,7 @@ pub(crate) fn items(
     );
     Ok(quote! {
         #module
+        #jacobians
         #(#items)*
         #(#helpers)*
         #shims

@@ -19,6 +19,7 @@ pub(crate) mod element;
 pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;
+pub(crate) mod jacobian;
 pub(crate) mod mesh;
 pub(crate) mod module;
 pub(crate) mod source;

@@ -266,4 +266,7 @@ pub enum InputClass {
     Velocity,
     /// An external input (force or torque).
     Input,
+    /// A generalized acceleration `<coord>_ddot`, read only by the Jacobian kernel (the
+    /// `(dM/dq) q''` term).
+    Acceleration,
 }

@@ -175,6 +175,6 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) => Expr::zero(),
+        Slot::Output(_) | Slot::Force(_) | Slot::Derivative(..) => Expr::zero(),
     }
 }

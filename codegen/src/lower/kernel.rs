@@ -5,6 +5,7 @@ use crate::algebra::poly::Expr;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::lower::element::MeshKernels;
+use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
 
@@ -22,6 +23,10 @@ pub struct Kernels {
     /// On a mesh with element equations, the element kernels; the four kernels above then
     /// hold only the terms outside the elements.
     pub mesh: Option<MeshKernels>,
+    /// The exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''`
+    /// ([`Kernel::jacobians`]); `None` on a mesh with element kernels, whose runtime falls
+    /// back to finite differences.
+    pub jacobians: Option<Kernel>,
 }
 
 impl Kernels {
@@ -36,6 +41,7 @@ impl Kernels {
                 mass_rhs,
                 forces,
                 mesh: Some(mesh),
+                jacobians: None,
             });
         }
         Kernels::term_by_term(eom)
@@ -51,6 +57,7 @@ impl Kernels {
             mass_rhs: Kernel::mass_rhs(eom)?,
             forces: Kernel::forces(eom)?,
             mesh: None,
+            jacobians: Some(Kernel::jacobians(eom)?),
         })
     }
 }
@@ -72,6 +79,22 @@ pub enum Slot {
     Output(usize),
     /// The generalized force `Q[i]` of the inputs and `force` items.
     Force(usize),
+    /// Entry `(i, j)` of one block of the exact derivatives (all entries, not a triangle).
+    Derivative(Block, usize, usize),
+}
+
+/// The blocks of the exact derivatives a [`Slot::Derivative`] belongs to
+/// ([`crate::mechanics::jacobian::JacobianBlock`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Block {
+    /// `dr_i/dq_j`.
+    RhsPosition,
+    /// `dr_i/dq'_j`.
+    RhsVelocity,
+    /// `dr_i/du_k`.
+    RhsInput,
+    /// `sum_k dM_ik/dq_j q_k''`.
+    MassPosition,
 }
 
 /// A DAG together with what its inputs and outputs mean.
@@ -171,6 +194,52 @@ impl Kernel {
         })
     }
 
+    /// The exact derivatives of the right-hand side and of the mass matrix contracted with the
+    /// accelerations, over the state, the inputs and the accelerations `<coord>_ddot`: every
+    /// entry of `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''`, block by block, row-major,
+    /// sharing one DAG (on a mesh, one program per element as for the other kernels).
+    pub fn jacobians(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
+        let n = eom.coordinates.len();
+        let nu = eom.inputs.len();
+        let mut inputs = Kernel::state_inputs(eom);
+        inputs.extend(
+            eom.time_coordinates()
+                .into_iter()
+                .map(|c| (c.acceleration.to_string(), InputClass::Acceleration)),
+        );
+        let square =
+            |b: Block| (0..n).flat_map(move |i| (0..n).map(move |j| Slot::Derivative(b, i, j)));
+        let slots: Vec<Slot> = square(Block::RhsPosition)
+            .chain(square(Block::RhsVelocity))
+            .chain(
+                (0..n).flat_map(|i| (0..nu).map(move |k| Slot::Derivative(Block::RhsInput, i, k))),
+            )
+            .chain(square(Block::MassPosition))
+            .collect();
+        let pick = |block: &JacobianBlock| -> Vec<Expr> {
+            slots
+                .iter()
+                .map(|s| match *s {
+                    Slot::Derivative(Block::RhsPosition, i, j) => block.rhs_position[i][j].clone(),
+                    Slot::Derivative(Block::RhsVelocity, i, j) => block.rhs_velocity[i][j].clone(),
+                    Slot::Derivative(Block::RhsInput, i, k) => block.rhs_input[i][k].clone(),
+                    Slot::Derivative(Block::MassPosition, i, j) => {
+                        block.mass_position[i][j].clone()
+                    }
+                    _ => Expr::zero(),
+                })
+                .collect()
+        };
+        let base = pick(&eom.jacobian_block());
+        let pieces = eom.regions.as_ref().map(|r| {
+            (0..r.pieces.len())
+                .filter_map(|e| eom.element_jacobian_block(e))
+                .map(|b| pick(&b))
+                .collect::<Vec<_>>()
+        });
+        Kernel::from_exprs(eom, inputs, slots, base, pieces)
+    }
+
     /// The kernel of `slots` over `inputs`, with per-element programs on a mesh.
     fn new(
         eom: &EquationsOfMotion,
@@ -178,10 +247,28 @@ impl Kernel {
         slots: Vec<Slot>,
     ) -> Result<Kernel, CseError> {
         let exprs: Vec<Expr> = slots.iter().map(|s| base_expr(eom, *s)).collect();
+        let pieces = eom.regions.as_ref().map(|regions| {
+            regions
+                .pieces
+                .iter()
+                .map(|piece| slots.iter().map(|s| piece_expr(piece, *s)).collect())
+                .collect()
+        });
+        Kernel::from_exprs(eom, inputs, slots, exprs, pieces)
+    }
+
+    /// The kernel of `slots` holding `exprs` over `inputs`, plus on a mesh one program per
+    /// element of `pieces` (each with one expression per slot).
+    fn from_exprs(
+        eom: &EquationsOfMotion,
+        inputs: Vec<(String, InputClass)>,
+        slots: Vec<Slot>,
+        exprs: Vec<Expr>,
+        pieces: Option<Vec<Vec<Expr>>>,
+    ) -> Result<Kernel, CseError> {
         let dag = cse::optimise(&inputs, &exprs)?;
-        let elements = match &eom.regions {
-            None => None,
-            Some(regions) => {
+        let elements = match (&eom.regions, pieces) {
+            (Some(regions), Some(piece_exprs)) => {
                 let name = eom
                     .coordinates
                     .get(regions.coordinate)
@@ -194,10 +281,9 @@ impl Kernel {
                 // Elements past the first have the same shape (four free node coordinates,
                 // shifted), so the factoring that wins on the second serves all the others;
                 // the first, clamped at the hub, gets its own search.
-                let mut pieces = Vec::with_capacity(regions.pieces.len());
+                let mut pieces = Vec::with_capacity(piece_exprs.len());
                 let mut choice = None;
-                for (e, piece) in regions.pieces.iter().enumerate() {
-                    let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(piece, *s)).collect();
+                for (e, exprs) in piece_exprs.into_iter().enumerate() {
                     let dag = match choice {
                         Some(c) => cse::build_with(&inputs, &exprs, c)?,
                         None => {
@@ -217,6 +303,7 @@ impl Kernel {
                     pieces,
                 })
             }
+            _ => None,
         };
         Ok(Kernel {
             inputs,
@@ -318,6 +405,7 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
         Slot::Potential => eom.potential.clone(),
         Slot::Output(k) => eom.outputs[k].1.clone(),
         Slot::Force(i) => eom.forces[i].clone(),
+        Slot::Derivative(..) => Expr::zero(),
     }
 }
 
@@ -329,7 +417,7 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) => Expr::zero(),
+        Slot::Output(_) | Slot::Force(_) | Slot::Derivative(..) => Expr::zero(),
     }
 }
 

@@ -46,6 +46,33 @@ impl<const N: usize> Default for Evaluation<N> {
     }
 }
 
+/// The exact derivatives of `r` and of `M(q) qdd` at one state and acceleration, from a
+/// kernel's [`Kernel::jacobians`]; row-major (`rhs_position[i][j]` is `dr_i/dq_j`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jacobians<const N: usize> {
+    /// `dr_i/dq_j`.
+    pub rhs_position: [[f64; N]; N],
+    /// `dr_i/dq'_j`.
+    pub rhs_velocity: [[f64; N]; N],
+    /// `sum_k dM_ik/dq_j qdd_k`.
+    pub mass_position: [[f64; N]; N],
+}
+
+impl<const N: usize> Jacobians<N> {
+    /// All zeros, a buffer to evaluate into.
+    pub const ZERO: Jacobians<N> = Jacobians {
+        rhs_position: [[0.0; N]; N],
+        rhs_velocity: [[0.0; N]; N],
+        mass_position: [[0.0; N]; N],
+    };
+}
+
+impl<const N: usize> Default for Jacobians<N> {
+    fn default() -> Self {
+        Self::ZERO
+    }
+}
+
 /// Why a kernel call was refused; the kernel itself cannot fail, only be called with slices
 /// of the wrong length.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -168,4 +195,21 @@ pub trait Kernel<const N: usize> {
 
     /// The first and last mesh node, the interval the selecting coordinate must stay in.
     fn mesh_bounds(p: &Self::Params) -> (f64, f64);
+
+    /// The exact derivatives at one state and acceleration `qdd` into `out`, and `dr/du` into
+    /// `rhs_input` (`N * INPUTS.len()` entries, column-major: entry `k * N + i` is
+    /// `dr_i/du_k`); `Ok(false)`, leaving both untouched, for a kernel without them (the
+    /// default), whose users fall back to finite differences.
+    fn jacobians(
+        p: &Self::Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &[f64; N],
+        out: &mut Jacobians<N>,
+        rhs_input: &mut [f64],
+    ) -> Result<bool, KernelError> {
+        let _ = (p, q, qd, inputs, qdd, out, rhs_input);
+        Ok(false)
+    }
 }

@@ -2,6 +2,7 @@
 //! `generate` command and the staleness check of `generated/`.
 
 mod cli;
+mod jacobians;
 mod kernels;
 mod macro_ui;
 mod scaling;

@@ -100,7 +100,7 @@ pub(super) fn rank(v: Var, inputs: &[(String, InputClass)], strategy: Strategy) 
     let o = strategy.order;
     match v {
         Var::Input(i) => match class(i) {
-            InputClass::Velocity | InputClass::Input => o[0],
+            InputClass::Velocity | InputClass::Input | InputClass::Acceleration => o[0],
             InputClass::Coordinate => o[1],
             InputClass::Parameter => o[2],
         },

@@ -1,0 +1,165 @@
+//! Exact Jacobians at run time: the buffer a [`Model`](crate::model::Model) fills with the
+//! derivatives of its equations, and Newton's matrix of an implicit step formed from them.
+//!
+//! With `M(q) q'' + K q = r(q, q', u)` and `F = r - K q`, the residual of an implicit step
+//! `R(x) = M(q(x)) x - F(t, q(x), q'(x))`, where the step's formulas give `q` and `q'` as affine
+//! functions of the trial acceleration `x` (`dq/dx = c_q I`, `dq'/dx = c_v I`), has the Jacobian
+//!
+//! ```text
+//! dR/dx = M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'
+//! ```
+//!
+//! which [`newton_matrix`] assembles from the blocks; an input law that reads the state adds
+//! `-dr/du (c_q du/dq + c_v du/dq')`.
+
+use crate::dynamics::InputLaw;
+use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
+
+/// The exact derivatives of a model at one state and acceleration, sized once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jacobians<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// `dr_i/dq_j`.
+    pub rhs_position: Matrix<D>,
+    /// `dr_i/dq'_j`.
+    pub rhs_velocity: Matrix<D>,
+    /// `sum_k dM_ik/dq_j qdd_k`.
+    pub mass_position: Matrix<D>,
+    /// `dr_i/du_k`, column-major: entry `k * n + i` for `n` coordinates.
+    pub rhs_input: Vec<f64>,
+}
+
+impl<D: Dim> Jacobians<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// All zeros for `dim` coordinates and `inputs` inputs, as a buffer to evaluate into
+    /// (allocates, once).
+    pub fn with_dimension(dim: D, inputs: usize) -> Self {
+        Jacobians {
+            rhs_position: Matrix::zeros_generic(dim, dim),
+            rhs_velocity: Matrix::zeros_generic(dim, dim),
+            mass_position: Matrix::zeros_generic(dim, dim),
+            rhs_input: vec![0.0; dim.value() * inputs],
+        }
+    }
+}
+
+impl<const N: usize> Jacobians<Const<N>> {
+    /// Copies a kernel's row-major blocks into the runtime's matrices.
+    pub fn copy_from_kernel(&mut self, j: &flexlink_kernel_api::Jacobians<N>) {
+        for i in 0..N {
+            for c in 0..N {
+                self.rhs_position[(i, c)] = j.rhs_position[i][c];
+                self.rhs_velocity[(i, c)] = j.rhs_velocity[i][c];
+                self.mass_position[(i, c)] = j.mass_position[i][c];
+            }
+        }
+    }
+}
+
+/// Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` of an implicit step into
+/// `out`, from the mass matrix, the stiffness and the blocks evaluated at the trial
+/// acceleration `x`.
+pub fn newton_matrix<D: Dim>(
+    mass: &Matrix<D>,
+    stiffness: &Matrix<D>,
+    j: &Jacobians<D>,
+    c_q: f64,
+    c_v: f64,
+    out: &mut Matrix<D>,
+) where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let n = mass.nrows();
+    for c in 0..n {
+        for i in 0..n {
+            out[(i, c)] = mass[(i, c)]
+                + c_q * (j.mass_position[(i, c)] - j.rhs_position[(i, c)] + stiffness[(i, c)])
+                - c_v * j.rhs_velocity[(i, c)];
+        }
+    }
+}
+
+/// What a [`crate::dynamics::Dynamics`] needs to form Newton's matrix exactly: the model's
+/// derivatives and the buffers of the input law's, all sized once.
+#[derive(Clone, Debug)]
+pub(crate) struct ExactJacobian<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Whether to use them (off when asked, or once the model says it has none).
+    pub(crate) enabled: bool,
+    /// The model's derivatives at the last state.
+    pub(crate) jacobians: Jacobians<D>,
+    /// A perturbed coordinate or velocity vector.
+    shifted: Vector<D>,
+    /// The inputs at the perturbed state.
+    inputs: Vec<f64>,
+    /// `du/dq_j` or `du/dq'_j` for one `j`.
+    slope: Vec<f64>,
+}
+
+impl<D: Dim> ExactJacobian<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Buffers for `dim` coordinates and `inputs` inputs.
+    pub(crate) fn new(dim: D, inputs: usize) -> Self {
+        ExactJacobian {
+            enabled: true,
+            jacobians: Jacobians::with_dimension(dim, inputs),
+            shifted: Vector::zeros_generic(dim, Const::<1>),
+            inputs: vec![0.0; inputs],
+            slope: vec![0.0; inputs],
+        }
+    }
+
+    /// Adds `-dr/du (c_q du/dq + c_v du/dq')` to `out`, the part of Newton's matrix an input
+    /// law that reads the state contributes; the law's own derivatives by forward differences
+    /// (it is cheap next to the model), `dr/du` exact. `u0` are the inputs at `(t, q, q')`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn add_input_law<L: InputLaw<D>>(
+        &mut self,
+        law: &mut L,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        u0: &[f64],
+        c_q: f64,
+        c_v: f64,
+        out: &mut Matrix<D>,
+    ) {
+        let n = q.len();
+        for (velocity, c) in [(false, c_q), (true, c_v)] {
+            for j in 0..n {
+                let base = if velocity { qd[j] } else { q[j] };
+                let delta = f64::EPSILON.sqrt() * base.abs().max(1.0);
+                self.shifted.copy_from(if velocity { qd } else { q });
+                self.shifted[j] = base + delta;
+                if velocity {
+                    law.inputs(t, q, &self.shifted, &mut self.inputs);
+                } else {
+                    law.inputs(t, &self.shifted, qd, &mut self.inputs);
+                }
+                let mut any = false;
+                for ((s, u), u0) in self.slope.iter_mut().zip(&self.inputs).zip(u0) {
+                    *s = (u - u0) / delta;
+                    any |= *s != 0.0;
+                }
+                if !any {
+                    continue;
+                }
+                for i in 0..n {
+                    let mut v = 0.0;
+                    for (k, s) in self.slope.iter().enumerate() {
+                        v += self.jacobians.rhs_input[k * n + i] * s;
+                    }
+                    out[(i, j)] -= c * v;
+                }
+            }
+        }
+    }
+}
