@@ -1,5 +1,6 @@
 //! Evaluation cost of the beam-with-particle equations: the generated kernel, the same DAG
-//! interpreted, the hand-written function, and a full acceleration (M, r, Cholesky solve).
+//! interpreted, the hand-written function, a full acceleration (M, r, Cholesky solve), and the
+//! exact Jacobians (`beam_particle/jacobians` against `beam_particle/generated`, `mass_and_rhs`).
 //!
 //! The states cycle through the same 16-entry table as the SymPy-C harness
 //! (`benches/sympy_baseline/harness.c`), with the angle nudged on every call, so the numbers
@@ -70,6 +71,24 @@ fn bench(c: &mut Criterion) {
                 &mut r,
             );
             black_box((&m, &r));
+        })
+    });
+
+    g.bench_function("jacobians", |b| {
+        let mut out = k::Jacobians::ZERO;
+        let qdd = [0.3, -0.2, 0.1, 0.5];
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            k::jacobians(
+                black_box(&p),
+                black_box(&q),
+                black_box(&qd),
+                black_box(&u),
+                black_box(&qdd),
+                &mut out,
+            );
+            black_box(&out);
         })
     });
 
