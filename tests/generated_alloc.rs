@@ -1,10 +1,11 @@
 //! A counting global allocator proves that the kernels, their runtime adapters and the DAG
-//! interpreter allocate nothing per call. This binary holds a single test so that no other
+//! interpreter allocate nothing per call, Jacobian kernels included. This binary holds a single test so that no other
 //! test thread allocates while it counts.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use flexlink::jacobian::Jacobians;
 use flexlink::kernels::{BeamParticle, InterpretedModel};
 use flexlink::model::{Const, Dyn, Evaluation, Model};
 use flexlink_codegen::EquationsOfMotion;
@@ -64,11 +65,16 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     let qd = SVector::<f64, 4>::new(0.1, -0.2, 0.3, 1.0);
     let mut f = SVector::<f64, 4>::zeros();
     let mut o = [0.0; 2];
+    let mut jac = k::Jacobians::ZERO;
+    let mut model_jac = Jacobians::<Const<4>>::with_dimension(Const::<4>, 2);
+    let qdd = SVector::<f64, 4>::new(0.3, -0.1, 0.2, 0.5);
     let mut checksum = 0.0;
     let n = allocations_during(|| {
         for step in 0..1000 {
             q[2] = 0.1 + 0.001 * step as f64;
             let qa: [f64; 4] = q.into();
+            k::jacobians(&p, &qa, &qd.into(), &[1.0, -0.5], &qdd.into(), &mut jac);
+            checksum += jac.rhs_position[3][2] + jac.mass_position[3][2];
             k::eval(&p, &qa, &qd.into(), &[1.0, -0.5], &mut out);
             k::mass_matrix(&p, &qa, &mut mass);
             k::generalized_forces(&p, &qa, &qd.into(), &[1.0, -0.5], &mut forces);
@@ -78,7 +84,10 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
                     .generalized_forces(&q, &qd, &[1.0, -0.5], &mut f)
                     .unwrap();
                 model.eval_outputs(&q, &qd, &mut o).unwrap();
-                checksum += eval.mass[(2, 2)] + f[3] + o[1];
+                assert!(model
+                    .eval_jacobians(&q, &qd, &[1.0, -0.5], &qdd, &mut model_jac)
+                    .unwrap());
+                checksum += eval.mass[(2, 2)] + f[3] + o[1] + model_jac.rhs_velocity[(3, 3)];
             }
             checksum += out.rhs[0] + mass[3][3] + forces[3];
         }
