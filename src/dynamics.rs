@@ -8,6 +8,7 @@
 
 use std::fmt::Write as _;
 
+use crate::arrow::MassSolver;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
 };
@@ -130,7 +131,7 @@ where
     inputs: Vec<f64>,
     forces: Vector<D>,
     force: Vector<D>,
-    ldl: Ldl<D>,
+    solver: MassSolver<D>,
     evaluations: u64,
 }
 
@@ -149,7 +150,7 @@ where
             inputs: vec![0.0; model.inputs().len()],
             forces: Vector::zeros_generic(dim, Const::<1>),
             force: Vector::zeros_generic(dim, Const::<1>),
-            ldl: Ldl::new(dim),
+            solver: MassSolver::new(dim, model.mass_structure()),
             evaluations: 0,
         }
     }
@@ -264,14 +265,14 @@ where
             });
         }
         self.evaluate_force(t, q, qd)?;
-        if !self.ldl.factor(&self.eval.mass) {
+        if !self.solver.factor(&self.eval.mass) {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
                 state: self.describe_state(q, qd),
             });
         }
         out.copy_from(&self.force);
-        self.ldl.solve_in_place(out);
+        self.solver.solve_in_place(out);
         if !out.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
                 what: "acceleration".into(),

@@ -14,6 +14,7 @@ use flexlink_codegen::{CseError, EquationsOfMotion, Kernel as Program, Slot};
 use flexlink_kernel_api::Kernel;
 use nalgebra::SMatrix;
 
+use crate::arrow::ArrowShape;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError,
     StateError, Vector,
@@ -290,6 +291,7 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     names: Names,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
+    structure: Option<ArrowShape>,
 }
 
 /// Why a derived model cannot be interpreted at the requested dimension.
@@ -360,6 +362,11 @@ impl<D: Dim> InterpretedModel<D> {
             fused,
             forces,
             buffers: RefCell::new(buffers),
+            structure: eom
+                .elements
+                .as_ref()
+                .map(|el| ArrowShape::hermite(n, el.field_start, el.elements))
+                .filter(ArrowShape::is_valid),
         })
     }
 
@@ -414,6 +421,10 @@ where
 
     fn coordinates(&self) -> &[String] {
         &self.names.coordinates
+    }
+
+    fn mass_structure(&self) -> Option<ArrowShape> {
+        self.structure.clone()
     }
 
     fn dimension(&self) -> D {

@@ -5,6 +5,8 @@
 //! models, integrators, modal analysis, state space, strain-gauge estimation and the CLI.
 #![forbid(unsafe_code)]
 
+pub mod arrow;
+pub mod assembly;
 pub mod cli;
 pub mod dynamics;
 pub mod eigen;

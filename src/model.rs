@@ -183,6 +183,13 @@ where
         D::from_usize(self.coordinates().len())
     }
 
+    /// The sparsity of the mass matrix, when it is an arrow matrix (a mesh model: the field's
+    /// banded block and dense rows for the other coordinates); the runtime then factors it in
+    /// O(N) ([`crate::arrow`]). `None` by default: a dense factorisation.
+    fn mass_structure(&self) -> Option<crate::arrow::ArrowShape> {
+        None
+    }
+
     /// Parameter names, in the order [`Model::set_parameters`] expects them.
     fn parameters(&self) -> &[String];
 

@@ -1,0 +1,126 @@
+//! The rotating beam with a sliding particle (`model/beam_particle_8.flex`) on any number of
+//! elements, assembled at run time from the element kernels of the eight-element model: the
+//! element kernels take `x_e` and `h_e` and do not depend on the number of elements. Shared by
+//! `benches/mesh.rs` and the assembly test.
+
+use flexlink::arrow::{ArrowLdl, ArrowMatrix};
+use flexlink::assembly::HermiteMesh;
+use flexlink_kernels::beam_particle_8 as k;
+
+/// `u`, `theta` after the field.
+const OTHERS: usize = 2;
+
+/// One right-hand side's workspace: M and r in arrow storage, the factors, the element
+/// stiffness (constant, evaluated once).
+pub struct MeshBeam {
+    pub mesh: HermiteMesh,
+    pub p: k::Params,
+    pub mass: ArrowMatrix,
+    pub rhs: Vec<f64>,
+    pub ldl: ArrowLdl,
+    stiffness: Vec<[[f64; k::NE]; k::NE]>,
+}
+
+impl MeshBeam {
+    pub fn new(elements: usize, p: k::Params) -> MeshBeam {
+        let mesh = HermiteMesh::field_first(elements, 0.0, p.l, OTHERS);
+        let shape = mesh.shape();
+        // K is constant: one element's stiffness per element, from the full element kernel.
+        let stiffness = (0..elements)
+            .map(|e| {
+                let mut t = k::ElementTerms::ZERO;
+                k::eval_element(
+                    &p,
+                    mesh.node(e),
+                    mesh.step,
+                    &[0.0; k::NE],
+                    &[0.0; k::NE],
+                    &mut t,
+                );
+                t.stiffness
+            })
+            .collect();
+        MeshBeam {
+            rhs: vec![0.0; mesh.dimension],
+            mass: ArrowMatrix::new(&shape),
+            ldl: ArrowLdl::new(&shape),
+            mesh,
+            p,
+            stiffness,
+        }
+    }
+
+    /// The number of coordinates.
+    pub fn dimension(&self) -> usize {
+        self.mesh.dimension
+    }
+
+    /// Assembles M and `F = r - K q` at a state (`inputs` = `[tau, f]`).
+    pub fn assemble(&mut self, q: &[f64], qd: &[f64], inputs: &[f64; 2]) {
+        let (p, n) = (&self.p, self.mesh.dimension);
+        let (iu, it) = (n - 2, n - 1);
+        self.mass.clear();
+        self.rhs.iter_mut().for_each(|x| *x = 0.0);
+        // The terms outside the elements (the particle's rigid motion along the axis), as in
+        // the emitted `mass_and_rhs` of the eight-element model.
+        let (u, theta, ud, thd) = (q[iu], q[it], qd[iu], qd[it]);
+        self.mass.add(iu, iu, p.m);
+        self.mass.add(it, it, p.m * u * u);
+        self.rhs[iu] = p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1];
+        self.rhs[it] = inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud);
+        let holder = self.mesh.locate(u);
+        for e in 0..self.mesh.elements {
+            let (qe, qde) = self.mesh.gather::<{ k::NE }>(q, qd, e);
+            let mut t = k::ElementTerms::ZERO;
+            let x_e = self.mesh.node(e);
+            k::mass_and_rhs_element(p, x_e, self.mesh.step, &qe, &qde, &mut t);
+            if e == holder {
+                k::mass_and_rhs_particle(p, x_e, self.mesh.step, &qe, &qde, &mut t);
+            }
+            let ke = &self.stiffness[e];
+            for i in 0..k::NE {
+                let kq: f64 = (0..k::NE).map(|j| ke[i][j] * qe[j]).sum();
+                t.rhs[i] -= kq;
+            }
+            self.mesh
+                .scatter(e, &t.mass, &t.rhs, &mut self.mass, &mut self.rhs);
+        }
+    }
+
+    /// One right-hand side: assemble, factor, solve the accelerations into `out`; `false`
+    /// when M is not positive definite.
+    pub fn accelerations(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64; 2],
+        out: &mut [f64],
+    ) -> bool {
+        self.assemble(q, qd, inputs);
+        if !self.ldl.factor(&self.mass) {
+            return false;
+        }
+        out.copy_from_slice(&self.rhs);
+        self.ldl.solve_in_place(out);
+        true
+    }
+}
+
+/// A smooth state of the beam: a bent beam, the particle at `u`, the hub at `theta`.
+pub fn state(n: usize, u: f64, theta: f64) -> (Vec<f64>, Vec<f64>) {
+    let elements = (n - 2) / 2;
+    let mut q = vec![0.0; n];
+    let mut qd = vec![0.0; n];
+    for k in 0..elements {
+        let x = (k + 1) as f64 / elements as f64;
+        q[2 * k] = 0.02 * x * x;
+        q[2 * k + 1] = 0.04 * x;
+        qd[2 * k] = -0.1 * x * x;
+        qd[2 * k + 1] = -0.2 * x;
+    }
+    q[n - 2] = u;
+    q[n - 1] = theta;
+    qd[n - 2] = 0.3;
+    qd[n - 1] = 0.7;
+    (q, qd)
+}

@@ -1,0 +1,552 @@
+//! The mass matrix of a mesh model as an arrow matrix, and its `L D L^T` in O(N).
+//!
+//! On a beam of cubic Hermite elements each node (deflection and slope) couples only to its
+//! neighbours, so the field's block of `M` is banded with half-bandwidth 3; the coordinates
+//! that are not the field's (the hub angle, the particle) couple to every node and add dense
+//! rows and columns: ordered last, they form the border of an arrow matrix
+//!
+//! ```text
+//!     [ B   C^T ]      B: banded (field), C: border rows against the field,
+//!     [ C   E   ]      E: the border's own dense corner.
+//! ```
+//!
+//! With the band first and the border last, `L D L^T` fills in nothing outside that pattern:
+//! `B = L_B D_B L_B^T` banded, the border rows of `L` by a banded forward solve, and the
+//! corner by the factorisation of the Schur complement `E - C B^-1 C^T`. The pivots are those
+//! of the symmetric factorisation of `M` in this ordering, so a non-positive one means exactly
+//! that `M` is not positive definite. Storage and factors are sized once; assembling,
+//! factoring and solving allocate nothing.
+
+use crate::dynamics::Ldl;
+use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
+
+/// Where the band and the border of an arrow matrix lie among the model's coordinates.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ArrowShape {
+    /// The number of coordinates.
+    pub dimension: usize,
+    /// The first coordinate of the banded block (the field's first coordinate).
+    pub band_start: usize,
+    /// The number of coordinates in the banded block (the field's).
+    pub band_len: usize,
+    /// The half-bandwidth of the banded block: `B[i][j] = 0` for `|i - j| > bandwidth`.
+    pub bandwidth: usize,
+}
+
+impl ArrowShape {
+    /// The shape of a beam of `elements` cubic Hermite elements whose `2 * elements` field
+    /// coordinates start at `field_start` among `dimension` coordinates (half-bandwidth 3).
+    pub fn hermite(dimension: usize, field_start: usize, elements: usize) -> ArrowShape {
+        ArrowShape {
+            dimension,
+            band_start: field_start,
+            band_len: 2 * elements,
+            bandwidth: 3,
+        }
+    }
+
+    /// Whether the band lies inside the dimension.
+    pub fn is_valid(&self) -> bool {
+        self.band_start + self.band_len <= self.dimension
+    }
+
+    fn border(&self) -> Vec<usize> {
+        (0..self.dimension)
+            .filter(|&i| !(self.band_start..self.band_start + self.band_len).contains(&i))
+            .collect()
+    }
+}
+
+/// Where one model coordinate sits in the arrow ordering.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Slot {
+    Band(usize),
+    Border(usize),
+}
+
+/// A symmetric arrow matrix stored by its lower triangle: the band, the border rows against
+/// the band, and the border's corner.
+#[derive(Clone, Debug)]
+pub struct ArrowMatrix {
+    shape: ArrowShape,
+    slots: Vec<Slot>,
+    /// Model index of each border position.
+    border: Vec<usize>,
+    /// `band[i * (bw + 1) + k] = B[i][i - k]`, `k = 0..=bw`.
+    band: Vec<f64>,
+    /// `cross[r * nb + j] = C[r][j]`.
+    cross: Vec<f64>,
+    /// `corner[r * nr + c] = E[r][c]`, `c <= r`.
+    corner: Vec<f64>,
+    /// Whether an entry outside the pattern was added (and dropped).
+    outside: bool,
+}
+
+impl ArrowMatrix {
+    /// A zero matrix of `shape`; the only allocation.
+    pub fn new(shape: &ArrowShape) -> ArrowMatrix {
+        let border = shape.border();
+        let mut slots = vec![Slot::Border(0); shape.dimension];
+        for (k, s) in slots
+            .iter_mut()
+            .enumerate()
+            .skip(shape.band_start)
+            .take(shape.band_len)
+        {
+            *s = Slot::Band(k - shape.band_start);
+        }
+        for (r, &g) in border.iter().enumerate() {
+            slots[g] = Slot::Border(r);
+        }
+        let (nb, nr) = (shape.band_len, border.len());
+        ArrowMatrix {
+            shape: shape.clone(),
+            slots,
+            border,
+            band: vec![0.0; nb * (shape.bandwidth + 1)],
+            cross: vec![0.0; nr * nb],
+            corner: vec![0.0; nr * nr],
+            outside: false,
+        }
+    }
+
+    /// The shape.
+    pub fn shape(&self) -> &ArrowShape {
+        &self.shape
+    }
+
+    /// Sets every entry to zero.
+    pub fn clear(&mut self) {
+        self.band.iter_mut().for_each(|x| *x = 0.0);
+        self.cross.iter_mut().for_each(|x| *x = 0.0);
+        self.corner.iter_mut().for_each(|x| *x = 0.0);
+        self.outside = false;
+    }
+
+    /// Adds `v` to entry `(i, j)` (model indices) if it lies in the stored lower triangle;
+    /// an entry of the upper triangle is ignored (its mirror is the one stored), so a full
+    /// symmetric element matrix is scattered entry by entry. A nonzero outside the pattern is
+    /// dropped and reported by [`ArrowMatrix::has_outside`].
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let bw = self.shape.bandwidth;
+        let nb = self.shape.band_len;
+        let nr = self.border.len();
+        match (self.slots[i], self.slots[j]) {
+            (Slot::Band(a), Slot::Band(b)) => {
+                if a >= b {
+                    if a - b <= bw {
+                        self.band[a * (bw + 1) + (a - b)] += v;
+                    } else if v != 0.0 {
+                        self.outside = true;
+                    }
+                }
+            }
+            (Slot::Border(r), Slot::Band(b)) => self.cross[r * nb + b] += v,
+            (Slot::Band(_), Slot::Border(_)) => {}
+            (Slot::Border(r), Slot::Border(c)) => {
+                if r >= c {
+                    self.corner[r * nr + c] += v;
+                }
+            }
+        }
+    }
+
+    /// Adds `v` to entries `(i, j)` and `(j, i)` of the symmetric matrix (once on the
+    /// diagonal): the lower triangle of one element matrix scattered entry by entry.
+    #[inline]
+    pub fn add_symmetric(&mut self, i: usize, j: usize, v: f64) {
+        let order = |s: Slot| match s {
+            Slot::Band(a) => a,
+            Slot::Border(r) => self.shape.band_len + r,
+        };
+        if order(self.slots[i]) >= order(self.slots[j]) {
+            self.add(i, j, v);
+        } else {
+            self.add(j, i, v);
+        }
+    }
+
+    /// Whether a nonzero entry outside the arrow pattern was added since the last clear.
+    pub fn has_outside(&self) -> bool {
+        self.outside
+    }
+
+    /// Loads the pattern from a symmetric matrix given entry by entry (model indices, read in
+    /// its lower triangle).
+    pub fn load(&mut self, get: impl Fn(usize, usize) -> f64) {
+        self.clear();
+        let (start, nb, bw) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+        );
+        for a in 0..nb {
+            for k in 0..=bw.min(a) {
+                self.band[a * (bw + 1) + k] = get(start + a, start + a - k);
+            }
+        }
+        let nr = self.border.len();
+        for r in 0..nr {
+            let g = self.border[r];
+            for b in 0..nb {
+                self.cross[r * nb + b] = get(g.max(start + b), g.min(start + b));
+            }
+            for c in 0..=r {
+                let h = self.border[c];
+                self.corner[r * nr + c] = get(g.max(h), g.min(h));
+            }
+        }
+    }
+
+    /// Entry `(i, j)` (model indices) of the symmetric matrix; zero outside the pattern.
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        let bw = self.shape.bandwidth;
+        let nb = self.shape.band_len;
+        let nr = self.border.len();
+        match (self.slots[i], self.slots[j]) {
+            (Slot::Band(a), Slot::Band(b)) => {
+                let (a, b) = (a.max(b), a.min(b));
+                if a - b <= bw {
+                    self.band[a * (bw + 1) + (a - b)]
+                } else {
+                    0.0
+                }
+            }
+            (Slot::Border(r), Slot::Band(b)) | (Slot::Band(b), Slot::Border(r)) => {
+                self.cross[r * nb + b]
+            }
+            (Slot::Border(r), Slot::Border(c)) => self.corner[r.max(c) * nr + r.min(c)],
+        }
+    }
+}
+
+/// The `L D L^T` factors of an [`ArrowMatrix`] in a workspace sized once.
+#[derive(Clone, Debug)]
+pub struct ArrowLdl {
+    shape: ArrowShape,
+    border: Vec<usize>,
+    /// `l_band[i * bw + k - 1] = L[i][i - k]`, `k = 1..=bw`.
+    l_band: Vec<f64>,
+    /// The band's pivots.
+    d: Vec<f64>,
+    /// `l_cross[r * nb + j] = L[nb + r][j]`.
+    l_cross: Vec<f64>,
+    /// The Schur complement's factors: strictly lower part `L`, diagonal `D`.
+    s: Vec<f64>,
+    /// The corner's pivots.
+    d_corner: Vec<f64>,
+    /// The right-hand side in arrow order.
+    work: Vec<f64>,
+}
+
+impl ArrowLdl {
+    /// A workspace for matrices of `shape`; the only allocation.
+    pub fn new(shape: &ArrowShape) -> ArrowLdl {
+        let border = shape.border();
+        let (nb, nr, bw) = (shape.band_len, border.len(), shape.bandwidth);
+        ArrowLdl {
+            shape: shape.clone(),
+            border,
+            l_band: vec![0.0; nb * bw],
+            d: vec![0.0; nb],
+            l_cross: vec![0.0; nr * nb],
+            s: vec![0.0; nr * nr],
+            d_corner: vec![0.0; nr],
+            work: vec![0.0; shape.dimension],
+        }
+    }
+
+    /// Factors `a`; `false` when a pivot is not positive (or not finite), which is exactly
+    /// when `a` is not positive definite. O(N) for a fixed bandwidth and border.
+    pub fn factor(&mut self, a: &ArrowMatrix) -> bool {
+        let (nb, bw, nr) = (self.shape.band_len, self.shape.bandwidth, self.border.len());
+        let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
+        // The band: B = L D L^T.
+        for j in 0..nb {
+            let lo = j.saturating_sub(bw);
+            let mut dj = a.band[j * (bw + 1)];
+            for k in lo..j {
+                let l = self.l_band[j * bw + (j - k) - 1];
+                dj -= l * l * self.d[k];
+            }
+            if !pivot_ok(dj) {
+                return false;
+            }
+            self.d[j] = dj;
+            for i in j + 1..nb.min(j + bw + 1) {
+                let mut v = a.band[i * (bw + 1) + (i - j)];
+                for k in i.saturating_sub(bw)..j {
+                    v -= self.l_band[i * bw + (i - k) - 1]
+                        * self.l_band[j * bw + (j - k) - 1]
+                        * self.d[k];
+                }
+                self.l_band[i * bw + (i - j) - 1] = v / dj;
+            }
+        }
+        // The border rows: L_C = C L_B^-T D^-1, a banded forward solve per row.
+        for r in 0..nr {
+            for j in 0..nb {
+                let mut v = a.cross[r * nb + j];
+                for k in j.saturating_sub(bw)..j {
+                    v -= self.l_cross[r * nb + k] * self.l_band[j * bw + (j - k) - 1] * self.d[k];
+                }
+                self.l_cross[r * nb + j] = v / self.d[j];
+            }
+        }
+        // The corner: the Schur complement E - L_C D L_C^T, factored densely.
+        for r in 0..nr {
+            for c in 0..=r {
+                let mut v = a.corner[r * nr + c];
+                let (lr, lc) = (&self.l_cross[r * nb..][..nb], &self.l_cross[c * nb..][..nb]);
+                for k in 0..nb {
+                    v -= lr[k] * lc[k] * self.d[k];
+                }
+                self.s[r * nr + c] = v;
+            }
+        }
+        for j in 0..nr {
+            let mut dj = self.s[j * nr + j];
+            for k in 0..j {
+                let l = self.s[j * nr + k];
+                dj -= l * l * self.d_corner[k];
+            }
+            if !pivot_ok(dj) {
+                return false;
+            }
+            self.d_corner[j] = dj;
+            for i in j + 1..nr {
+                let mut v = self.s[i * nr + j];
+                for k in 0..j {
+                    v -= self.s[i * nr + k] * self.s[j * nr + k] * self.d_corner[k];
+                }
+                self.s[i * nr + j] = v / dj;
+            }
+        }
+        true
+    }
+
+    /// Solves `A x = b` in place (model order) with the factors of the last successful
+    /// [`ArrowLdl::factor`].
+    pub fn solve_in_place(&mut self, b: &mut [f64]) {
+        let (start, nb, bw, nr) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+            self.border.len(),
+        );
+        let y = &mut self.work;
+        y[..nb].copy_from_slice(&b[start..start + nb]);
+        for (r, &g) in self.border.iter().enumerate() {
+            y[nb + r] = b[g];
+        }
+        // L y = b.
+        for i in 0..nb {
+            let mut v = y[i];
+            for k in i.saturating_sub(bw)..i {
+                v -= self.l_band[i * bw + (i - k) - 1] * y[k];
+            }
+            y[i] = v;
+        }
+        for r in 0..nr {
+            let mut v = y[nb + r];
+            let lr = &self.l_cross[r * nb..][..nb];
+            for k in 0..nb {
+                v -= lr[k] * y[k];
+            }
+            for c in 0..r {
+                v -= self.s[r * nr + c] * y[nb + c];
+            }
+            y[nb + r] = v;
+        }
+        // D z = y.
+        for i in 0..nb {
+            y[i] /= self.d[i];
+        }
+        for r in 0..nr {
+            y[nb + r] /= self.d_corner[r];
+        }
+        // L^T x = z.
+        for r in (0..nr).rev() {
+            let mut v = y[nb + r];
+            for c in r + 1..nr {
+                v -= self.s[c * nr + r] * y[nb + c];
+            }
+            y[nb + r] = v;
+        }
+        for i in (0..nb).rev() {
+            let mut v = y[i];
+            for k in i + 1..nb.min(i + bw + 1) {
+                v -= self.l_band[k * bw + (k - i) - 1] * y[k];
+            }
+            for r in 0..nr {
+                v -= self.l_cross[r * nb + i] * y[nb + r];
+            }
+            y[i] = v;
+        }
+        b[start..start + nb].copy_from_slice(&y[..nb]);
+        for (r, &g) in self.border.iter().enumerate() {
+            b[g] = y[nb + r];
+        }
+    }
+}
+
+/// The factorisation of `M` a [`crate::dynamics::Dynamics`] uses: dense [`Ldl`], or the arrow
+/// factorisation when the model reports its [`crate::model::Model::mass_structure`].
+#[derive(Clone, Debug)]
+pub enum MassSolver<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Dense `L D L^T`.
+    Dense(Ldl<D>),
+    /// Banded block with a bordered Schur complement.
+    Arrow {
+        /// The pattern of `M`, loaded from the dense evaluation.
+        matrix: ArrowMatrix,
+        /// Its factors.
+        ldl: ArrowLdl,
+    },
+}
+
+impl<D: Dim> MassSolver<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// A workspace for dimension `dim`, structured when `shape` fits it.
+    pub fn new(dim: D, shape: Option<ArrowShape>) -> Self {
+        match shape.filter(|s| s.dimension == dim.value() && s.is_valid()) {
+            Some(s) => MassSolver::Arrow {
+                matrix: ArrowMatrix::new(&s),
+                ldl: ArrowLdl::new(&s),
+            },
+            None => MassSolver::Dense(Ldl::new(dim)),
+        }
+    }
+
+    /// Factors `m`; `false` exactly when it is not positive definite.
+    pub fn factor(&mut self, m: &Matrix<D>) -> bool {
+        match self {
+            MassSolver::Dense(ldl) => ldl.factor(m),
+            MassSolver::Arrow { matrix, ldl } => {
+                matrix.load(|i, j| m[(i, j)]);
+                ldl.factor(matrix)
+            }
+        }
+    }
+
+    /// Solves `M x = b` in place with the last successful factors.
+    pub fn solve_in_place(&mut self, b: &mut Vector<D>) {
+        match self {
+            MassSolver::Dense(ldl) => ldl.solve_in_place(b),
+            MassSolver::Arrow { ldl, .. } => ldl.solve_in_place(b.as_mut_slice()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::cholesky_solve;
+    use nalgebra::{DMatrix, DVector};
+
+    fn random(seed: &mut u64) -> f64 {
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    }
+
+    /// A random SPD arrow matrix: a sum of random element matrices on neighbouring nodes
+    /// (coupled to the border) plus a diagonal shift.
+    fn arrow_spd(shape: &ArrowShape, seed: &mut u64) -> DMatrix<f64> {
+        let n = shape.dimension;
+        let mut m = DMatrix::<f64>::identity(n, n) * 0.5;
+        let border = shape.border();
+        let elements = shape.band_len / 2;
+        for e in 0..elements {
+            let mut dofs: Vec<usize> = (0..4)
+                .filter_map(|i| {
+                    let node = e + i / 2;
+                    (node > 0).then(|| shape.band_start + 2 * (node - 1) + i % 2)
+                })
+                .collect();
+            dofs.extend(&border);
+            let k = dofs.len();
+            let g = DMatrix::from_fn(k, k, |_, _| random(seed));
+            let local = g.transpose() * g;
+            for (a, &i) in dofs.iter().enumerate() {
+                for (b, &j) in dofs.iter().enumerate() {
+                    m[(i, j)] += local[(a, b)];
+                }
+            }
+        }
+        m
+    }
+
+    #[test]
+    fn arrow_solve_agrees_with_the_dense_solve() {
+        let mut seed = 7u64;
+        for (elements, start, dimension) in
+            [(1, 0, 4), (2, 0, 6), (3, 1, 8), (8, 0, 18), (17, 2, 36)]
+        {
+            let shape = ArrowShape::hermite(dimension, start, elements);
+            let m = arrow_spd(&shape, &mut seed);
+            let b = DVector::from_fn(dimension, |_, _| random(&mut seed));
+            let mut a = ArrowMatrix::new(&shape);
+            for i in 0..dimension {
+                for j in 0..dimension {
+                    a.add(i, j, m[(i, j)]);
+                }
+            }
+            assert!(!a.has_outside());
+            let mut loaded = ArrowMatrix::new(&shape);
+            loaded.load(|i, j| m[(i, j)]);
+            for i in 0..dimension {
+                for j in 0..dimension {
+                    assert_eq!(a.get(i, j), m[(i, j)]);
+                    assert_eq!(loaded.get(i, j), m[(i, j)]);
+                }
+            }
+            let mut ldl = ArrowLdl::new(&shape);
+            assert!(ldl.factor(&a));
+            let mut x = b.clone();
+            ldl.solve_in_place(x.as_mut_slice());
+            let y = cholesky_solve(&m, &b).expect("positive definite");
+            assert!((&x - &y).amax() < 1e-10 * (1.0 + y.amax()), "{x} vs {y}");
+            assert!((&m * &x - &b).amax() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn a_matrix_that_is_not_positive_definite_fails_to_factor() {
+        let shape = ArrowShape::hermite(6, 0, 2);
+        let mut seed = 3u64;
+        let m = arrow_spd(&shape, &mut seed);
+        for bad in [0, 3, 4, 5] {
+            let mut a = ArrowMatrix::new(&shape);
+            a.load(|i, j| {
+                if i == bad && j == bad {
+                    -1e3
+                } else {
+                    m[(i, j)]
+                }
+            });
+            assert!(!ArrowLdl::new(&shape).factor(&a), "pivot {bad}");
+        }
+        let mut a = ArrowMatrix::new(&shape);
+        a.load(|i, j| {
+            if i == 1 && j == 1 {
+                f64::NAN
+            } else {
+                m[(i, j)]
+            }
+        });
+        assert!(!ArrowLdl::new(&shape).factor(&a));
+        let mut a = ArrowMatrix::new(&ArrowShape::hermite(8, 0, 3));
+        a.add(6, 0, 1.0);
+        assert!(!a.has_outside(), "a border entry");
+        a.add(5, 0, 1.0);
+        assert!(a.has_outside(), "outside the band");
+    }
+}

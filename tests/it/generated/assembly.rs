@@ -1,0 +1,81 @@
+//! The run-time assembly of the eight-element model's element kernels into arrow storage
+//! (`benches/common/mesh_beam.rs`, what `benches/mesh.rs` measures) equals the emitted dense
+//! `eval` at eight elements, and its O(N) solve equals the dense solve at every size.
+
+use flexlink::dynamics::cholesky_solve;
+use flexlink_kernels::beam_particle_8 as k;
+use nalgebra::{DMatrix, DVector};
+
+#[path = "../../../benches/common/mesh_beam.rs"]
+#[allow(dead_code)]
+mod mesh_beam;
+
+use mesh_beam::{state, MeshBeam};
+
+const PARAMS: [f64; 5] = [0.5, 20.0, 1.0, 0.1, 9.81];
+
+#[test]
+fn run_time_assembly_of_eight_elements_equals_the_emitted_kernel() {
+    let p = k::Params::from_array(PARAMS);
+    let mut beam = MeshBeam::new(k::ELEMENTS, p);
+    // The particle inside elements 0, 3 and 7, and on the node between elements 4 and 5.
+    for u in [0.07, 0.4, 0.625, 0.93] {
+        let (q, qd) = state(k::N, u, 0.3);
+        let inputs = [0.4, -0.2];
+        beam.assemble(&q, &qd, &inputs);
+        assert!(!beam.mass.has_outside());
+        let (qa, qda): ([f64; k::N], [f64; k::N]) = (
+            q.clone().try_into().unwrap(),
+            qd.clone().try_into().unwrap(),
+        );
+        let mut dense = k::Output::ZERO;
+        k::eval(&p, &qa, &qda, &inputs, &mut dense);
+        let scale = dense
+            .mass
+            .iter()
+            .flatten()
+            .fold(0.0f64, |a, x| a.max(x.abs()));
+        for i in 0..k::N {
+            for j in 0..k::N {
+                let d = (beam.mass.get(i, j) - dense.mass[i][j]).abs();
+                assert!(
+                    d <= 1e-13 * scale,
+                    "u = {u}: M[{i}][{j}] {} vs {}",
+                    beam.mass.get(i, j),
+                    dense.mass[i][j]
+                );
+            }
+            let f = dense.rhs[i] - (0..k::N).map(|j| dense.stiffness[i][j] * q[j]).sum::<f64>();
+            let scale = f.abs().max(1.0);
+            assert!(
+                (beam.rhs[i] - f).abs() <= 1e-12 * scale,
+                "u = {u}: F[{i}] {} vs {f}",
+                beam.rhs[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn arrow_solve_of_the_assembled_beam_equals_the_dense_solve() {
+    let p = k::Params::from_array(PARAMS);
+    for elements in [1, 3, 8, 64] {
+        let mut beam = MeshBeam::new(elements, p);
+        let n = beam.dimension();
+        let (q, qd) = state(n, 0.61, 0.3);
+        let mut acc = vec![0.0; n];
+        assert!(beam.accelerations(&q, &qd, &[0.4, -0.2], &mut acc));
+        let m = DMatrix::from_fn(n, n, |i, j| beam.mass.get(i, j));
+        let f = DVector::from_column_slice(&beam.rhs);
+        let dense = cholesky_solve(&m, &f).expect("positive definite");
+        let scale = dense.amax().max(1.0);
+        for i in 0..n {
+            assert!(
+                (acc[i] - dense[i]).abs() <= 1e-9 * scale,
+                "N = {elements}: {i}: {} vs {}",
+                acc[i],
+                dense[i]
+            );
+        }
+    }
+}
