@@ -328,6 +328,7 @@ impl ArrowLdl {
 
     /// Solves `A x = b` in place (model order) with the factors of the last successful
     /// [`ArrowLdl::factor`].
+    #[allow(clippy::needless_range_loop)] // the index arithmetic is the band's
     pub fn solve_in_place(&mut self, b: &mut [f64]) {
         let (start, nb, bw, nr) = (
             self.shape.band_start,
@@ -394,6 +395,7 @@ impl ArrowLdl {
 /// The factorisation of `M` a [`crate::dynamics::Dynamics`] uses: dense [`Ldl`], or the arrow
 /// factorisation when the model reports its [`crate::model::Model::mass_structure`].
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // made once per simulation, never moved in a step
 pub enum MassSolver<D: Dim>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,

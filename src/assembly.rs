@@ -89,6 +89,7 @@ impl HermiteMesh {
 
     /// Adds an element's symmetric matrix and vector to the model's.
     #[inline]
+    #[allow(clippy::needless_range_loop)]
     pub fn scatter<const NE: usize>(
         &self,
         e: usize,

@@ -77,10 +77,8 @@ impl MeshBeam {
             if e == holder {
                 k::mass_and_rhs_particle(p, x_e, self.mesh.step, &qe, &qde, &mut t);
             }
-            let ke = &self.stiffness[e];
-            for i in 0..k::NE {
-                let kq: f64 = (0..k::NE).map(|j| ke[i][j] * qe[j]).sum();
-                t.rhs[i] -= kq;
+            for (r, row) in t.rhs.iter_mut().zip(&self.stiffness[e]) {
+                *r -= row.iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
             }
             self.mesh
                 .scatter(e, &t.mass, &t.rhs, &mut self.mass, &mut self.rhs);
