@@ -207,7 +207,7 @@ mod tests {
     }
 
     #[test]
-    fn a_mesh_model_expands_to_what_generate_writes_with_one_function_per_element() {
+    fn a_mesh_model_expands_to_what_generate_writes_with_its_element_kernels() {
         let relative = "../../tests/ui/mesh_model.flex";
         let out = expand_path(relative).to_string();
         let path = format!("{}/{relative}", env!("CARGO_MANIFEST_DIR"));
@@ -217,9 +217,10 @@ mod tests {
         let items = flexlink_codegen::kernel_items(&eom).unwrap_or_else(|e| panic!("{e}"));
         assert!(out.ends_with(&items.to_string()), "{out}");
         for f in [
-            "eval_element1",
-            "mass_and_rhs_element1",
-            "mass_matrix_element1",
+            "eval_element",
+            "mass_and_rhs_element",
+            "mass_matrix_element",
+            "mass_and_rhs_particle",
         ] {
             assert!(out.contains(&format!("fn {f}")), "{f} missing");
         }
