@@ -206,6 +206,12 @@ kernel_model!(
     "flexible_link"
 );
 kernel_model!(
+    /// The planar arm of two flexible links, `model/two_link_flexible.flex`.
+    TwoLinkFlexible,
+    flexlink_kernels::two_link_flexible,
+    "two_link_flexible"
+);
+kernel_model!(
     /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
     BeamParticleMacro,
     crate::kernels::beam_particle_macro,
@@ -379,7 +385,7 @@ impl<const N: usize> Model<N> for InterpretedModel<N> {
                 Slot::Rhs(i) => out.rhs[i] = *v,
                 Slot::Kinetic => out.kinetic = *v,
                 Slot::Potential => out.potential = *v,
-                Slot::Output(_) | Slot::Force(_) => {}
+                Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower => {}
             }
         }
     }

@@ -97,8 +97,15 @@ fn check(what: &str, e: &Expr, env: &dyn Fn(&str) -> Option<f64>, got: f64) {
     );
 }
 
+/// The kernel of a damped beam (Kelvin-Voigt and joint friction), expanded in place.
+#[allow(unexpected_cfgs, missing_docs)]
+mod damped_beam {
+    flexlink_macros::model!("tests/data/damped_beam.flex");
+}
+
 fn source(file: &str) -> EquationsOfMotion {
-    let path = format!("{}/model/{file}", env!("CARGO_MANIFEST_DIR"));
+    let dir = if file.contains('/') { "" } else { "model/" };
+    let path = format!("{}/{dir}{file}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     EquationsOfMotion::from_source(&text).unwrap_or_else(|d| panic!("{}", d.render(file, &text)))
 }
@@ -107,7 +114,9 @@ macro_rules! agreement_test {
     ($test:ident, $module:ident, $file:literal) => {
         #[test]
         fn $test() {
-            use flexlink_kernels::$module as k;
+            #[allow(unused_imports)]
+            use flexlink_kernels::*;
+            use $module as k;
             let eom = source($file);
             assert_eq!(eom.coordinates.len(), k::N);
             let mut rng = Rng(0x2545_f491_4f6c_dd1d);
@@ -126,6 +135,8 @@ macro_rules! agreement_test {
                 k::mass_and_rhs(&p, &q, &qd, &u, &mut m2, &mut r2);
                 let mut forces = [0.0; k::N];
                 k::generalized_forces(&p, &q, &qd, &u, &mut forces);
+                let mut power = f64::NAN;
+                k::dissipated_power(&p, &q, &qd, &mut power);
                 for i in 0..k::N {
                     for j in 0..k::N {
                         check(
@@ -161,6 +172,8 @@ macro_rules! agreement_test {
                 }
                 check("T", &eom.kinetic, &env, out.kinetic);
                 check("V", &eom.potential, &env, out.potential);
+                check("P", &eom.dissipated_power, &env, out.dissipated_power);
+                check("dissipated_power", &eom.dissipated_power, &env, power);
                 for (k, (d, e)) in eom.outputs.iter().enumerate() {
                     check(&d.name.name, e, &env, out.outputs[k]);
                 }
@@ -178,6 +191,16 @@ agreement_test!(
     beam_particle_seed_agrees_with_the_exact_expressions,
     beam_particle_seed,
     "beam_particle_seed.flex"
+);
+agreement_test!(
+    two_link_flexible_agrees_with_the_exact_expressions,
+    two_link_flexible,
+    "two_link_flexible.flex"
+);
+agreement_test!(
+    damped_beam_agrees_with_the_exact_expressions,
+    damped_beam,
+    "tests/data/damped_beam.flex"
 );
 agreement_test!(
     flexible_link_agrees_with_the_exact_expressions,

@@ -28,6 +28,11 @@ fn flexible_link_kernel() {
     insta::assert_snapshot!("flexible_link", emitted("flexible_link.flex"));
 }
 
+#[test]
+fn two_link_flexible_kernel() {
+    insta::assert_snapshot!("two_link_flexible", emitted("two_link_flexible.flex"));
+}
+
 /// The eight-element model's file is too long to review as a snapshot (`generated/` and its
 /// up-to-date test pin it); its header with the operation counts of the shared part and of
 /// each element is what a change of the generator shows here.

@@ -90,7 +90,7 @@ fn bad_input_is_an_error_not_a_panic() {
     for bad in [
         "x/(x + 1)",
         "x^y",
-        "sin(2*x)",
+        "sin(x/2)",
         "1/0",
         "x^0.5",
         "foo(x)",
@@ -104,8 +104,8 @@ fn bad_input_is_an_error_not_a_panic() {
     }
     let msg = Expr::parse("x/(x + 1)").unwrap_err().to_string();
     assert!(msg.contains("`x + 1`") && msg.starts_with("1:4:"), "{msg}");
-    let msg = Expr::parse("y + sin(2*x)").unwrap_err().to_string();
-    assert!(msg.contains("sin(2*x)") && msg.contains("1:5"), "{msg}");
+    let msg = Expr::parse("y + sin(x/2)").unwrap_err().to_string();
+    assert!(msg.contains("sin(1/2*x)") && msg.contains("1:5"), "{msg}");
 }
 
 #[test]

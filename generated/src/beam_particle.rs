@@ -1,5 +1,5 @@
 // @generated from model/beam_particle.flex by flexlink generate; do not edit.
-// eval: 28 outputs, 391 temporaries, 89 adds, 299 multiplies, 1 divides, 2 calls
+// eval: 29 outputs, 391 temporaries, 89 adds, 299 multiplies, 1 divides, 2 calls
 // mass_and_rhs: 14 outputs, 314 temporaries, 72 adds, 239 multiplies, 1 divides, 2 calls
 // mass_matrix: 10 outputs, 106 temporaries, 22 adds, 83 multiplies, 1 divides, 0 calls
 //! Kernels of the model `beam_particle`.
@@ -100,6 +100,8 @@ pub struct Output {
     pub kinetic: f64,
     /// Potential energy V.
     pub potential: f64,
+    /// Power `q' . dD/dq'` taken out by the dissipation function D.
+    pub dissipated_power: f64,
     /// The named outputs.
     pub outputs: [f64; NO],
 }
@@ -111,6 +113,7 @@ impl Output {
         rhs: [0.0; N],
         kinetic: 0.0,
         potential: 0.0,
+        dissipated_power: 0.0,
         outputs: [0.0; NO],
     };
 }
@@ -119,7 +122,7 @@ impl Default for Output {
         Output::ZERO
     }
 }
-/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (391 operations: 89 adds, 299 multiplies, 1 divides, 2 calls).
+/// Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, sharing every temporary (391 operations: 89 adds, 299 multiplies, 1 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
     p: &Params,
@@ -557,6 +560,7 @@ pub fn eval(
     out.rhs[THETA] = t321;
     out.kinetic = t355;
     out.potential = t383;
+    out.dissipated_power = 0.0;
     out.outputs[OUT_TIP_DEFLECTION] = q[Q1];
     out.outputs[OUT_PARTICLE_DEFLECTION] = t390;
 }
@@ -1044,6 +1048,11 @@ pub fn generalized_forces(
     out[Q2] = 0.0;
     out[U] = inputs[IN_F];
     out[THETA] = inputs[IN_TAU];
+}
+/// Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
+    *out = 0.0;
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

@@ -1,5 +1,5 @@
 // @generated from model/beam_particle_8.flex by flexlink generate; do not edit.
-// eval: 363 outputs, 620 temporaries, 245 adds, 372 multiplies, 1 divides, 2 calls
+// eval: 364 outputs, 620 temporaries, 245 adds, 372 multiplies, 1 divides, 2 calls
 // mass_and_rhs: 189 outputs, 409 temporaries, 132 adds, 275 multiplies, 0 divides, 2 calls
 // mass_matrix: 171 outputs, 121 temporaries, 46 adds, 75 multiplies, 0 divides, 0 calls
 // eval_element0..7: 317, 870, 870, 871, 868, 874, 871, 871 operations each
@@ -166,6 +166,8 @@ pub struct Output {
     pub kinetic: f64,
     /// Potential energy V.
     pub potential: f64,
+    /// Power `q' . dD/dq'` taken out by the dissipation function D.
+    pub dissipated_power: f64,
     /// The named outputs.
     pub outputs: [f64; NO],
 }
@@ -177,6 +179,7 @@ impl Output {
         rhs: [0.0; N],
         kinetic: 0.0,
         potential: 0.0,
+        dissipated_power: 0.0,
         outputs: [0.0; NO],
     };
 }
@@ -185,7 +188,7 @@ impl Default for Output {
         Output::ZERO
     }
 }
-/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (620 operations: 245 adds, 372 multiplies, 1 divides, 2 calls).
+/// Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, sharing every temporary (620 operations: 245 adds, 372 multiplies, 1 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
     p: &Params,
@@ -1482,6 +1485,7 @@ pub fn eval(
     out.rhs[THETA] = t425;
     out.kinetic = t556;
     out.potential = t619;
+    out.dissipated_power = 0.0;
     out.outputs[OUT_TIP_DEFLECTION] = q[Q15];
     match locate(&mesh_nodes(p), q[U]) {
         0 => eval_element0(p, q, qd, inputs, out),
@@ -2752,6 +2756,11 @@ pub fn generalized_forces(
     out[Q16] = 0.0;
     out[U] = inputs[IN_F];
     out[THETA] = inputs[IN_TAU];
+}
+/// Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
+    *out = 0.0;
 }
 /// The terms of element 0 alone, added to the shared ones (317 operations: 59 adds, 255 multiplies, 1 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]

@@ -1,5 +1,5 @@
 // @generated from model/beam_particle_seed.flex by flexlink generate; do not edit.
-// eval: 28 outputs, 307 temporaries, 72 adds, 232 multiplies, 1 divides, 2 calls
+// eval: 29 outputs, 307 temporaries, 72 adds, 232 multiplies, 1 divides, 2 calls
 // mass_and_rhs: 14 outputs, 247 temporaries, 58 adds, 186 multiplies, 1 divides, 2 calls
 // mass_matrix: 10 outputs, 69 temporaries, 15 adds, 53 multiplies, 1 divides, 0 calls
 //! Kernels of the model `beam_particle_seed`.
@@ -100,6 +100,8 @@ pub struct Output {
     pub kinetic: f64,
     /// Potential energy V.
     pub potential: f64,
+    /// Power `q' . dD/dq'` taken out by the dissipation function D.
+    pub dissipated_power: f64,
     /// The named outputs.
     pub outputs: [f64; NO],
 }
@@ -111,6 +113,7 @@ impl Output {
         rhs: [0.0; N],
         kinetic: 0.0,
         potential: 0.0,
+        dissipated_power: 0.0,
         outputs: [0.0; NO],
     };
 }
@@ -119,7 +122,7 @@ impl Default for Output {
         Output::ZERO
     }
 }
-/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (307 operations: 72 adds, 232 multiplies, 1 divides, 2 calls).
+/// Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, sharing every temporary (307 operations: 72 adds, 232 multiplies, 1 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
     p: &Params,
@@ -473,6 +476,7 @@ pub fn eval(
     out.rhs[THETA] = t255;
     out.kinetic = t278;
     out.potential = t306;
+    out.dissipated_power = 0.0;
     out.outputs[OUT_TIP_DEFLECTION] = q[Q1];
     out.outputs[OUT_PARTICLE_DEFLECTION] = t50;
 }
@@ -856,6 +860,11 @@ pub fn generalized_forces(
     out[Q2] = 0.0;
     out[U] = inputs[IN_F];
     out[THETA] = inputs[IN_TAU];
+}
+/// Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
+    *out = 0.0;
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

@@ -1,5 +1,5 @@
 // @generated from model/flexible_link.flex by flexlink generate; do not edit.
-// eval: 20 outputs, 38 temporaries, 9 adds, 29 multiplies, 0 divides, 0 calls
+// eval: 21 outputs, 38 temporaries, 9 adds, 29 multiplies, 0 divides, 0 calls
 // mass_and_rhs: 9 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 // mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 //! Kernels of the model `flexible_link`.
@@ -132,6 +132,8 @@ pub struct Output {
     pub kinetic: f64,
     /// Potential energy V.
     pub potential: f64,
+    /// Power `q' . dD/dq'` taken out by the dissipation function D.
+    pub dissipated_power: f64,
     /// The named outputs.
     pub outputs: [f64; NO],
 }
@@ -143,6 +145,7 @@ impl Output {
         rhs: [0.0; N],
         kinetic: 0.0,
         potential: 0.0,
+        dissipated_power: 0.0,
         outputs: [0.0; NO],
     };
 }
@@ -151,7 +154,7 @@ impl Default for Output {
         Output::ZERO
     }
 }
-/// Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary (38 operations: 9 adds, 29 multiplies, 0 divides, 0 calls).
+/// Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, sharing every temporary (38 operations: 9 adds, 29 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
     p: &Params,
@@ -221,6 +224,7 @@ pub fn eval(
     out.rhs[Q3] = 0.0;
     out.kinetic = t24;
     out.potential = t31;
+    out.dissipated_power = 0.0;
     out.outputs[OUT_TIP_DEFLECTION] = t34;
     out.outputs[OUT_TIP_POSITION] = t36;
     out.outputs[OUT_REFLECTED_TIP] = t37;
@@ -287,4 +291,9 @@ pub fn generalized_forces(
     out[Q1] = inputs[IN_TAU];
     out[Q2] = 0.0;
     out[Q3] = 0.0;
+}
+/// Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
+    *out = 0.0;
 }

@@ -26,3 +26,6 @@ pub mod beam_particle_seed;
 /// clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
 #[rustfmt::skip]
 pub mod flexible_link;
+/// Planar arm of two flexible links, a motor at each joint and a payload (exact kinematics).
+#[rustfmt::skip]
+pub mod two_link_flexible;

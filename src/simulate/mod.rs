@@ -94,7 +94,7 @@ pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, String>;
 
 /// The model files compiled into the binary, with the exact text their kernels were generated
 /// from (a test of the generated kernels keeps them in step with these files).
-const COMPILED: [(&str, &str); 4] = [
+const COMPILED: [(&str, &str); 5] = [
     (
         "beam_particle",
         include_str!("../../model/beam_particle.flex"),
@@ -111,12 +111,18 @@ const COMPILED: [(&str, &str); 4] = [
         "flexible_link",
         include_str!("../../model/flexible_link.flex"),
     ),
+    (
+        "two_link_flexible",
+        include_str!("../../model/two_link_flexible.flex"),
+    ),
 ];
 
 /// The compiled kernel for a model text, when the text is one the binary was built from
 /// (trailing spaces and line endings aside).
 pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
-    use crate::kernels::{BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink};
+    use crate::kernels::{
+        BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, TwoLinkFlexible,
+    };
     let same = |a: &str, b: &str| {
         a.lines()
             .map(str::trim_end)
@@ -129,6 +135,9 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
         "beam_particle_8" => AnyModel::D18(Box::new(BeamParticle8::new(Default::default()))),
         "beam_particle_seed" => AnyModel::D4(Box::new(BeamParticleSeed::new(Default::default()))),
         "flexible_link" => AnyModel::D3(Box::new(FlexibleLink::new(Default::default()))),
+        "two_link_flexible" => {
+            AnyModel::D10(Box::new(TwoLinkFlexible::new(Default::default())))
+        }
         _ => return None,
     };
     Some(LoadedModel {

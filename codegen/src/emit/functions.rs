@@ -24,6 +24,8 @@ const ARGUMENTS: [&str; 4] = ["p", "q", "qd", "inputs"];
 pub(crate) enum Reads {
     /// `p, q, qd, inputs`: parameters, the full state and the inputs.
     State,
+    /// `p, q, qd`: parameters and the state, no inputs.
+    Motion,
     /// `p, q`: parameters and coordinates only.
     Configuration,
 }
@@ -33,6 +35,7 @@ impl Reads {
     fn count(self) -> usize {
         match self {
             Reads::State => 4,
+            Reads::Motion => 3,
             Reads::Configuration => 2,
         }
     }
@@ -84,6 +87,8 @@ pub(crate) enum Destination {
     Mass,
     /// `out: &mut [f64; N]`, the generalized forces.
     Forces,
+    /// `out: &mut f64`, the dissipated power.
+    Power,
 }
 
 impl Destination {
@@ -97,6 +102,7 @@ impl Destination {
             ],
             Destination::Mass => vec![("out", quote!(&mut [[f64; N]; N]))],
             Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
+            Destination::Power => vec![("out", quote!(&mut f64))],
         }
     }
 
@@ -115,6 +121,7 @@ impl Destination {
             }
             (Destination::Output, Slot::Kinetic) => vec![quote!(out.kinetic)],
             (Destination::Output, Slot::Potential) => vec![quote!(out.potential)],
+            (Destination::Output, Slot::DissipatedPower) => vec![quote!(out.dissipated_power)],
             (Destination::Output, Slot::Output(k)) => {
                 let c = &names.outputs[k];
                 vec![quote!(out.outputs[#c])]
@@ -129,6 +136,7 @@ impl Destination {
                 let c = coordinate(i);
                 vec![quote!(out[#c])]
             }
+            (Destination::Power, Slot::DissipatedPower) => vec![quote!(*out)],
             _ => Vec::new(),
         }
     }
@@ -149,7 +157,7 @@ pub(crate) struct KernelFunction<'a> {
 }
 
 /// Every kernel function of a model, in the order they are emitted.
-pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 4] {
+pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 5] {
     [
         KernelFunction {
             name: "eval",
@@ -157,8 +165,8 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 4] {
             reads: Reads::State,
             destination: Destination::Output,
             doc: format!(
-                "Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary \
-                 ({}).",
+                "Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, \
+                 sharing every temporary ({}).",
                 kernels.fused.dag.op_count()
             ),
         },
@@ -189,6 +197,16 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 4] {
             reads: Reads::State,
             destination: Destination::Forces,
             doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
+                .into(),
+        },
+        KernelFunction {
+            name: "dissipated_power",
+            kernel: &kernels.dissipation,
+            reads: Reads::Motion,
+            destination: Destination::Power,
+            doc: "Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of \
+                  the system (zero without `dissipation` items), so that \
+                  `d(T + V)/dt = Q . q' - P`."
                 .into(),
         },
     ]

@@ -144,6 +144,8 @@ pub(crate) fn module_items(eom: &EquationsOfMotion, mesh_consts: TokenStream) ->
             pub kinetic: f64,
             /// Potential energy V.
             pub potential: f64,
+            /// Power `q' . dD/dq'` taken out by the dissipation function D.
+            pub dissipated_power: f64,
             /// The named outputs.
             pub outputs: [f64; NO],
         }
@@ -156,6 +158,7 @@ pub(crate) fn module_items(eom: &EquationsOfMotion, mesh_consts: TokenStream) ->
                 rhs: [0.0; N],
                 kinetic: 0.0,
                 potential: 0.0,
+                dissipated_power: 0.0,
                 outputs: [0.0; NO],
             };
         }

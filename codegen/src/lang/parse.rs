@@ -11,7 +11,8 @@
 //! field w = hermite(x, q);
 //! let w = (3*(x/l)^2 - 2*(x/l)^3) * q1;
 //! kinetic = integral(1/2*rho_a*dot(dt(p), dt(p)));
-//! potential = integral(1/2*ei*d(w, x, 2)^2);
+//! potential = integral(1/2*ei*d(w, x, 2)^2, x);
+//! dissipation = 1/2*b*theta_dot^2;
 //! force theta = -c*theta_dot;
 //! output tip: "m" = at(w, x, l);
 //! truncate q1, q2 above 1;
@@ -69,6 +70,9 @@ pub enum Item {
     Kinetic(Ast),
     /// `potential = EXPR;` (several add up)
     Potential(Ast),
+    /// `dissipation = EXPR;` a Rayleigh dissipation function `D(q, q')` whose generalized
+    /// forces are `-dD/dq'` (several add up)
+    Dissipation(Ast),
     /// `force COORD = EXPR;` a further generalized force (damping, a spring to ground)
     Force(Named, Ast),
     /// `output NAME: "unit" = EXPR;`
@@ -188,7 +192,7 @@ fn declaration(input: ParseStream, attrs: &[Attribute]) -> syn::Result<Declarati
     })
 }
 
-const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `field`, `let`, `kinetic`, `potential`, `force`, `output` or `truncate`";
+const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `field`, `let`, `kinetic`, `potential`, `dissipation`, `force`, `output` or `truncate`";
 
 fn parse_item(input: ParseStream) -> syn::Result<Item> {
     let attrs = Attribute::parse_outer(input)?;
@@ -250,13 +254,13 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
                 }
                 Item::Field(name, space, coords)
             }
-            "kinetic" | "potential" => {
+            "kinetic" | "potential" | "dissipation" => {
                 input.parse::<Token![=]>()?;
                 let value = parse_expr(input)?;
-                if keyword == "kinetic" {
-                    Item::Kinetic(value)
-                } else {
-                    Item::Potential(value)
+                match keyword.to_string().as_str() {
+                    "kinetic" => Item::Kinetic(value),
+                    "potential" => Item::Potential(value),
+                    _ => Item::Dissipation(value),
                 }
             }
             "force" => {

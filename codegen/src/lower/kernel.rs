@@ -7,7 +7,7 @@ use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
 
-/// The four kernels of a model: fused, mass alone, mass and right-hand side, forces.
+/// The kernels of a model: fused, mass alone, mass and right-hand side, forces, dissipation.
 #[derive(Clone, Debug)]
 pub struct Kernels {
     /// M, K, r, T, V and the outputs.
@@ -18,16 +18,19 @@ pub struct Kernels {
     pub mass_rhs: Kernel,
     /// The generalized forces Q.
     pub forces: Kernel,
+    /// The dissipated power `q' . dD/dq'`.
+    pub dissipation: Kernel,
 }
 
 impl Kernels {
-    /// Builds all four kernels of a model.
+    /// Builds all kernels of a model.
     pub fn new(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
         Ok(Kernels {
             fused: Kernel::fused(eom)?,
             mass: Kernel::mass(eom)?,
             mass_rhs: Kernel::mass_rhs(eom)?,
             forces: Kernel::forces(eom)?,
+            dissipation: Kernel::dissipation(eom)?,
         })
     }
 }
@@ -49,6 +52,8 @@ pub enum Slot {
     Output(usize),
     /// The generalized force `Q[i]` of the inputs and `force` items.
     Force(usize),
+    /// The power `q' . dD/dq'` the dissipation function takes out of the system.
+    DissipatedPower,
 }
 
 /// A DAG together with what its inputs and outputs mean.
@@ -105,13 +110,14 @@ impl Kernel {
         v
     }
 
-    /// M (upper triangle), K (upper triangle), r, T, V and the named outputs, sharing one DAG.
+    /// M (upper triangle), K (upper triangle), r, T, V, the dissipated power and the named
+    /// outputs, sharing one DAG.
     pub fn fused(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
         let n = eom.coordinates.len();
         let slots = upper(n, Slot::Mass)
             .chain(upper(n, Slot::Stiffness))
             .chain((0..n).map(Slot::Rhs))
-            .chain([Slot::Kinetic, Slot::Potential])
+            .chain([Slot::Kinetic, Slot::Potential, Slot::DissipatedPower])
             .chain((0..eom.outputs.len()).map(Slot::Output))
             .collect();
         Kernel::new(eom, Kernel::state_inputs(eom), slots)
@@ -143,6 +149,22 @@ impl Kernel {
         Ok(Kernel {
             inputs,
             slots,
+            dag,
+            elements: None,
+        })
+    }
+
+    /// The dissipated power `q' . dD/dq'`, over the parameters, coordinates and velocities.
+    pub fn dissipation(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
+        // The per-element energies carry no dissipation, so this kernel needs no elements.
+        let inputs: Vec<(String, InputClass)> = Kernel::state_inputs(eom)
+            .into_iter()
+            .filter(|(_, c)| *c != InputClass::Input)
+            .collect();
+        let dag = cse::optimise(&inputs, std::slice::from_ref(&eom.dissipated_power))?;
+        Ok(Kernel {
+            inputs,
+            slots: vec![Slot::DissipatedPower],
             dag,
             elements: None,
         })
@@ -295,10 +317,12 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
         Slot::Potential => eom.potential.clone(),
         Slot::Output(k) => eom.outputs[k].1.clone(),
         Slot::Force(i) => eom.forces[i].clone(),
+        Slot::DissipatedPower => eom.dissipated_power.clone(),
     }
 }
 
-/// The expression a slot holds in one element's terms; forces and outputs have none.
+/// The expression a slot holds in one element's terms; forces, dissipation and outputs have
+/// none.
 fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
     match slot {
         Slot::Mass(i, j) => piece.mass[i][j].clone(),
@@ -306,7 +330,7 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) => Expr::zero(),
+        Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower => Expr::zero(),
     }
 }
 

@@ -48,6 +48,11 @@ pub struct EquationsOfMotion {
     pub potential: Expr,
     /// Generalized forces Q (inputs and `force` items), already part of `rhs`.
     pub forces: Vec<Expr>,
+    /// The Rayleigh dissipation function `D(q, q')`; its forces `-dD/dq'` are part of `rhs`.
+    pub dissipation: Expr,
+    /// The power the dissipation takes out, `P = sum_i q_i' dD/dq_i'` (`2 D` when `D` is
+    /// quadratic in the velocities), so that `d(T + V)/dt = Q . q' - P`.
+    pub dissipated_power: Expr,
     /// Named outputs.
     pub outputs: Vec<(Declaration, Expr)>,
     /// The truncation applied to M and r, if any.
@@ -96,11 +101,21 @@ impl EquationsOfMotion {
             .truncation
             .as_ref()
             .map(|(names, order)| (names.as_slice(), *order));
+        let damping: Vec<Expr> = coords
+            .iter()
+            .map(|c| model.dissipation.diff(&c.velocity))
+            .collect();
+        let forces: Vec<Expr> = model.forces.iter().zip(&damping).map(|(q, d)| q - d).collect();
+        let dissipated_power = coords
+            .iter()
+            .zip(&damping)
+            .map(|(c, d)| &Expr::symbol(&c.velocity) * d)
+            .sum();
         let base = lagrange(
             &coords,
             &model.kinetic,
             &model.potential,
-            &model.forces,
+            &forces,
             truncation,
         );
         // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
@@ -130,6 +145,8 @@ impl EquationsOfMotion {
             kinetic: base.kinetic,
             potential: base.potential,
             forces: model.forces.clone(),
+            dissipation: model.dissipation.clone(),
+            dissipated_power,
             outputs: model.outputs.clone(),
             truncation: model.truncation.clone(),
             regions,

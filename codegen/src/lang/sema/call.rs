@@ -44,18 +44,22 @@ impl Context {
             ("d", [a, var]) | ("d", [a, var, _]) => self.derivative(a, var, args.get(2), span),
             ("d", _) => arity(self, "an expression, a symbol and an optional order"),
             ("at", [a, var, value]) => self.at(a, var, value, span),
-            ("integral", [a]) => self.integral_over_space(a, span),
+            ("integral", [a]) => self.integral_over_space(a, None, span),
+            ("integral", [a, x]) => self.integral_over_space(a, Some(x), span),
             ("integral", [a, var, lo, hi]) => {
                 let v = self.eval(a)?;
                 let var = self.symbol_arg(var, "integral")?;
                 let (lo, hi) = (self.scalar(lo)?, self.scalar(hi)?);
                 if matches!(&v, Value::Piecewise(p) if p.var == var) {
-                    self.error(span, format!("integrate a field on the mesh of `{var}` with `integral(f)` over the whole mesh"));
+                    self.error(span, format!("integrate a field on the mesh of `{var}` with `integral(f, {var})` over the whole mesh"));
                     return None;
                 }
                 self.report(v.map_at(span, &mut |e| e.integrate(&var, &lo, &hi)))
             }
-            ("integral", _) => arity(self, "1 argument (over the `space` range) or 4: f, x, a, b"),
+            ("integral", _) => arity(
+                self,
+                "1 argument (over the one `space`), 2 (f and a space variable) or 4: f, x, a, b",
+            ),
             ("sin" | "cos" | "rot" | "dt", _) => arity(self, "1 argument"),
             ("dot", _) => arity(self, "2 arguments"),
             ("at", _) => arity(self, "3 arguments: an expression, a symbol and its value"),
@@ -125,14 +129,36 @@ impl Context {
         self.report(result)
     }
 
-    /// `integral(a)` over the `space` range, element by element on a mesh.
-    fn integral_over_space(&mut self, a: &Ast, span: Span) -> Option<Value> {
-        let Some((x, lo, hi)) = self.space.clone() else {
-            self.error(span, "`integral(f)` needs a `space NAME in A..B;` declaration (or write `integral(f, x, a, b)`)");
-            return None;
+    /// `integral(a, x)` over the range of the space variable `x`, element by element on its
+    /// mesh; `integral(a)` over the model's one space.
+    fn integral_over_space(&mut self, a: &Ast, x: Option<&Ast>, span: Span) -> Option<Value> {
+        let space = match x {
+            Some(x) => {
+                let name = self.symbol_arg(x, "integral")?;
+                self.report(self.space_named(&name, x.span))?
+            }
+            None => match self.spaces.as_slice() {
+                [one] => one.clone(),
+                [] => {
+                    self.error(span, "`integral(f)` needs a `space NAME in A..B;` declaration (or write `integral(f, x, a, b)`)");
+                    return None;
+                }
+                several => {
+                    let names: Vec<String> =
+                        several.iter().map(|s| format!("`{}`", s.name)).collect();
+                    let first = &several[0].name;
+                    self.error(span, format!("`integral(f)` is ambiguous: the model has the spaces {}; name one, e.g. `integral(f, {first})`", names.join(", ")));
+                    return None;
+                }
+            },
         };
+        let (x, lo, hi) = (space.name, space.lower, space.upper);
         let result = match self.eval(a)? {
             Value::Piecewise(p) if p.var == x => integrate_mesh(&p, &x, &lo, &hi, span),
+            Value::Piecewise(p) if self.spaces.iter().any(|s| s.name == p.var) => {
+                self.error(span, format!("the integrand is a field on the mesh of `{}`; integrate it with `integral(f, {})`", p.var, p.var));
+                return None;
+            }
             v => v.map_at(span, &mut |e| e.integrate(&x, &lo, &hi)),
         };
         self.report(result)

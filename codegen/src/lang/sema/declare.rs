@@ -1,6 +1,6 @@
 //! The passes over a model file's items: sizes first, then declarations (so an expression may
-//! use a symbol declared anywhere in the file), then inputs and the space, then definitions,
-//! energies, forces, outputs and truncation; and the checks on what each item may depend on.
+//! use a symbol declared anywhere in the file), then inputs and the spaces, then definitions,
+//! energies, dissipation, forces, outputs and truncation; and the checks on what each item may depend on.
 
 use crate::algebra::poly::Expr;
 use crate::lang::ast::Span;
@@ -22,6 +22,7 @@ impl Context {
             kinetic: Expr::zero(),
             potential: Expr::zero(),
             forces: Vec::new(),
+            dissipation: Expr::zero(),
             outputs: Vec::new(),
             truncation: None,
             regions: None,
@@ -45,12 +46,12 @@ impl Context {
         model
     }
 
-    /// The mesh size of `space ... elements N`, needed before fields declare coordinates.
+    /// The mesh size of each `space ... elements N`, needed before fields declare coordinates.
     fn count_elements(&mut self, file: &ModelFile) {
         for item in &file.items {
-            if let Item::Space(_, _, _, Some((n, span))) = item {
+            if let Item::Space(x, _, _, Some((n, span))) = item {
                 if (1..=MAX_ELEMENTS).contains(n) {
-                    self.elements = Some(*n);
+                    self.elements.entry(x.name.clone()).or_insert(*n);
                 } else {
                     self.error(
                         *span,
@@ -79,7 +80,7 @@ impl Context {
                     self.declare_coordinate(&d.name.name, d.name.span);
                     model.coordinates.push(d.clone());
                 }
-                Item::Field(w, _, prefix) => self.declare_field(w, prefix, model),
+                Item::Field(w, x, prefix) => self.declare_field(w, x, prefix, model),
                 Item::Let(n, _) => {
                     self.later_lets
                         .entry(n.name.clone())
@@ -158,6 +159,11 @@ impl Context {
                     }
                 }
             }
+            Item::Dissipation(e) => {
+                if let Some(d) = self.dissipation(e) {
+                    model.dissipation += &d;
+                }
+            }
             Item::Force(on, e) => {
                 let value = self.scalar(e);
                 match (self.coordinate_index(on), value) {
@@ -220,12 +226,10 @@ impl Context {
     }
 
     pub(super) fn check_no_space(&mut self, value: &Expr, span: Span, what: &str) -> bool {
-        if let Some((x, _, _)) = &self.space {
-            if value.depends_on(x) {
-                let x = x.clone();
-                self.error(span, format!("{what} still depends on `{x}`: integrate it over the beam with `integral(...)` or evaluate it with `at(..., {x}, value)`"));
-                return false;
-            }
+        let space = self.spaces.iter().find(|s| value.depends_on(&s.name));
+        if let Some(x) = space.map(|s| s.name.clone()) {
+            self.error(span, format!("{what} still depends on `{x}`: integrate it over the beam with `integral(..., {x})` or evaluate it with `at(..., {x}, value)`"));
+            return false;
         }
         true
     }

@@ -9,11 +9,12 @@ use crate::lang::ast::{Ast, Span};
 use crate::lang::parse::{Declaration, Named};
 
 use super::value::{fail, plain_add, Checked, Piecewise, Value};
-use super::{Context, Model, Regions, SymbolKind};
+use super::{Context, Model, Regions, Space, SymbolKind};
 
 impl Context {
-    /// `space x in lower..upper [elements N]`: the space variable and, with `N`, its mesh
-    /// nodes; `elements` locates the `elements N` text.
+    /// `space x in lower..upper [elements N]`: a space variable and, with `N`, its mesh
+    /// nodes; `elements` locates the `elements N` text. A model may have several (one per
+    /// beam), each with its own mesh.
     pub(super) fn declare_space(
         &mut self,
         n: &Named,
@@ -21,14 +22,15 @@ impl Context {
         upper: &Ast,
         elements: Option<Span>,
     ) {
-        if self.space.is_some() {
-            self.error(n.span, "a model has one `space` variable");
+        if self.symbols.contains_key(&n.name) {
+            self.declare(n, SymbolKind::Space); // reports the second declaration
             return;
         }
         self.declare(n, SymbolKind::Space);
         let bounds = (self.scalar(lower), self.scalar(upper));
         if let (Some(a), Some(b)) = bounds {
-            if let (Some(count), Some(span)) = (self.elements, elements) {
+            let mut mesh = None;
+            if let (Some(&count), Some(span)) = (self.elements.get(&n.name), elements) {
                 let step = (&b - &a).scale(&Rational::new(1, count).unwrap_or(Rational::ONE));
                 if step.reciprocal().is_err() {
                     self.error(span, format!("the element length `{step}` must be a monomial such as `l/8` (it divides the local coordinate)"));
@@ -36,21 +38,32 @@ impl Context {
                 let nodes = (0..=count)
                     .map(|k| &a + &step.scale(&Rational::integer(k)))
                     .collect();
-                self.mesh = Some(nodes);
+                mesh = Some(nodes);
             }
-            self.space = Some((n.name.clone(), a, b));
+            self.spaces.push(Space {
+                name: n.name.clone(),
+                lower: a,
+                upper: b,
+                mesh,
+            });
         }
     }
 
     /// The coordinates of `field w = hermite(x, q)`: deflection `q(2k-1)` and slope `q(2k)` of
-    /// each free node `k`.
-    pub(super) fn declare_field(&mut self, w: &Named, prefix: &Named, model: &mut Model) {
-        let Some(n) = self.elements else {
+    /// each free node `k` of the mesh of `x`.
+    pub(super) fn declare_field(
+        &mut self,
+        w: &Named,
+        x: &Named,
+        prefix: &Named,
+        model: &mut Model,
+    ) {
+        let Some(&n) = self.elements.get(&x.name) else {
             self.error(
                 w.span,
                 format!(
-                    "field `{}` needs a mesh: `space x in a..b elements N;`",
-                    w.name
+                    "field `{}` needs a mesh: `space {} in a..b elements N;`",
+                    w.name, x.name
                 ),
             );
             return;
@@ -75,29 +88,32 @@ impl Context {
             .or_insert(w.span.start);
     }
 
+    /// The space variable named `x`, or its diagnostic listing the declared ones.
+    pub(super) fn space_named(&self, x: &str, span: Span) -> Checked<Space> {
+        if let Some(s) = self.spaces.iter().find(|s| s.name == x) {
+            return Ok(s.clone());
+        }
+        let declared: Vec<String> = self.spaces.iter().map(|s| format!("`{}`", s.name)).collect();
+        let declared = if declared.is_empty() {
+            "none (`space x in a..b;`)".to_string()
+        } else {
+            declared.join(", ")
+        };
+        fail(
+            span,
+            format!("unknown space variable `{x}`; declared: {declared}"),
+        )
+    }
+
     /// `hermite(x, q)`: on element `e` with nodes `x_e`, `x_e + h` and `s = (x - x_e)/h`,
     /// `w = H1 w_e + h H2 s_e + H3 w_e+1 + h H4 s_e+1` with the cubic Hermite polynomials
     /// `H1 = 1 - 3s^2 + 2s^3`, `H2 = s - 2s^2 + s^3`, `H3 = 3s^2 - 2s^3`, `H4 = s^3 - s^2`; node 0
     /// is clamped (`w_0 = s_0 = 0`) and node `k` carries `q(2k-1)`, `q(2k)`.
     pub(super) fn hermite_field(&mut self, w: &Named, x: &Named, prefix: &Named) -> Option<Value> {
-        let Some((space, _, _)) = self.space.clone() else {
-            self.error(
-                x.span,
-                format!(
-                    "field `{}` needs `space {} in a..b elements N;`",
-                    w.name, x.name
-                ),
-            );
-            return None;
-        };
-        if space != x.name {
-            self.error(
-                x.span,
-                format!("unknown space variable `{}`; declared: `{space}`", x.name),
-            );
-            return None;
-        }
-        let nodes = self.mesh.clone()?;
+        let space = self.report(self.space_named(&x.name, x.span))?;
+        // Without `elements N` the field's declaration already reported the missing mesh.
+        let nodes = space.mesh?;
+        let space = space.name;
         let xs = Expr::symbol(&space);
         let node = |k: usize| -> (Expr, Expr) {
             if k == 0 {

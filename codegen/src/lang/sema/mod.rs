@@ -8,10 +8,13 @@
 //! - [`value`]: values (scalars, vectors, matrices, piecewise on a mesh) and their algebra as
 //!   pure functions;
 //! - [`call`]: the built-in functions (`sin`, `rot`, `dot`, `dt`, `d`, `at`, `integral`);
-//! - [`mesh`]: `space ... elements N`, Hermite fields and per-element energy terms.
+//! - [`mesh`]: `space ... elements N` (one per beam), Hermite fields and per-element energy
+//!   terms;
+//! - [`dissipation`]: the Rayleigh dissipation function of `dissipation = EXPR;`.
 
 mod call;
 mod declare;
+mod dissipation;
 mod mesh;
 mod value;
 
@@ -44,6 +47,9 @@ pub struct Model {
     pub potential: Expr,
     /// Generalized force on each coordinate (inputs and `force` items).
     pub forces: Vec<Expr>,
+    /// The Rayleigh dissipation function `D(q, q')` of the `dissipation` items (zero without
+    /// them); its generalized forces `-dD/dq'` act besides `forces`.
+    pub dissipation: Expr,
     /// Named outputs.
     pub outputs: Vec<(Declaration, Expr)>,
     /// Coordinates and the highest total degree in them kept in the equations.
@@ -113,11 +119,20 @@ struct Context {
     lets: BTreeMap<String, Option<Value>>,
     later_lets: BTreeMap<String, Pos>,
     coordinates: Vec<TimeCoordinate>,
-    space: Option<(String, Expr, Expr)>,
-    /// Mesh nodes of the space variable, when it has `elements N`.
+    /// The `space` variables in declaration order (one per beam).
+    spaces: Vec<Space>,
+    /// Elements declared on each `space` item, by space name (known in the first pass).
+    elements: BTreeMap<String, i64>,
+}
+
+/// One `space NAME in A..B [elements N];`: a beam's spatial variable and its mesh.
+#[derive(Clone, Debug)]
+struct Space {
+    name: String,
+    lower: Expr,
+    upper: Expr,
+    /// The mesh nodes, when it has `elements N`.
     mesh: Option<Vec<Expr>>,
-    /// Elements declared on the space item (known in the first pass).
-    elements: Option<i64>,
 }
 
 impl Context {
