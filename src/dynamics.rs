@@ -175,6 +175,11 @@ impl<'m, M: Model<N> + ?Sized, L: InputLaw<N>, const N: usize> Dynamics<'m, M, L
         self.forces.dot(qd)
     }
 
+    /// The power the model's dissipation takes out at a state.
+    pub fn dissipated_power(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
+        self.model.dissipated_power(q, qd)
+    }
+
     /// The current input values for a state (into the internal buffer).
     pub fn inputs_at(&mut self, t: f64, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> &[f64] {
         self.law.inputs(t, q, qd, &mut self.inputs);

@@ -150,6 +150,17 @@ macro_rules! kernel_model {
                 *out = SVector::from(f);
             }
 
+            fn dissipated_power(
+                &self,
+                q: &SVector<f64, { $($m)::+::N }>,
+                qd: &SVector<f64, { $($m)::+::N }>,
+            ) -> f64 {
+                use $($m)::+ as k;
+                let mut p = 0.0;
+                k::dissipated_power(&self.params, &(*q).into(), &(*qd).into(), &mut p);
+                p
+            }
+
             fn state_error(&self, q: &SVector<f64, { $($m)::+::N }>) -> Option<String> {
                 use $($m)::+ as k;
                 let c = k::ELEMENT_COORDINATE?;
@@ -226,6 +237,7 @@ struct Buffers {
     out: Vec<f64>,
     forces_scratch: Vec<f64>,
     forces_out: Vec<f64>,
+    power_scratch: Vec<f64>,
     nodes: Vec<f64>,
 }
 
@@ -238,6 +250,7 @@ pub struct InterpretedModel<const N: usize> {
     name: String,
     fused: Kernel,
     forces: Kernel,
+    dissipation: Kernel,
     coordinates: Vec<String>,
     parameters: Vec<String>,
     inputs: Vec<String>,
@@ -276,12 +289,14 @@ impl<const N: usize> InterpretedModel<N> {
         }
         let fused = Kernel::fused(eom)?;
         let forces = Kernel::forces(eom)?;
+        let dissipation = Kernel::dissipation(eom)?;
         let buffers = Buffers {
             inputs: vec![0.0; fused.inputs.len()],
             scratch: vec![0.0; fused.scratch_len()],
             out: vec![0.0; fused.slots.len()],
             forces_scratch: vec![0.0; forces.scratch_len()],
             forces_out: vec![0.0; forces.slots.len()],
+            power_scratch: vec![0.0; dissipation.scratch_len()],
             nodes: vec![
                 0.0;
                 fused
@@ -303,6 +318,7 @@ impl<const N: usize> InterpretedModel<N> {
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
+            dissipation,
             buffers: RefCell::new(buffers),
         })
     }
@@ -418,6 +434,23 @@ impl<const N: usize> Model<N> for InterpretedModel<N> {
             if let Slot::Force(i) = *slot {
                 out[i] = *v;
             }
+        }
+    }
+
+    fn dissipated_power(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
+        let mut guard = self.buffers.borrow_mut();
+        let b = &mut *guard;
+        self.load(b, q, qd, &[]);
+        // Its inputs (parameters, coordinates, velocities) lead the fused kernel's.
+        let n = self.dissipation.inputs.len().min(b.inputs.len());
+        let mut power = [0.0];
+        match self
+            .dissipation
+            .dag
+            .eval(&b.inputs[..n], &mut b.power_scratch, &mut power)
+        {
+            Ok(()) => power[0],
+            Err(_) => f64::NAN,
         }
     }
 

@@ -73,7 +73,7 @@ pub enum ModelError {
 /// A model of a mechanical system with `N` generalized coordinates.
 ///
 /// Implementations must not allocate in [`Model::eval`], [`Model::eval_dynamics`],
-/// [`Model::generalized_forces`] or [`Model::eval_outputs`]: the integrators call them inside
+/// [`Model::generalized_forces`], [`Model::dissipated_power`] or [`Model::eval_outputs`]: the integrators call them inside
 /// every step.
 pub trait Model<const N: usize> {
     /// The model's name, for summaries and error messages.
@@ -129,6 +129,14 @@ pub trait Model<const N: usize> {
         inputs: &[f64],
         out: &mut SVector<f64, N>,
     );
+
+    /// The power `P = q' . dD/dq'` the model's dissipation function `D` takes out at a state
+    /// (zero for a model without dissipation, the default), so that the energy balance reads
+    /// `E(t) - E(0) = int Q . q' dt - int P dt`.
+    fn dissipated_power(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
+        let _ = (q, qd);
+        0.0
+    }
 
     /// Why a state lies outside the model's domain, e.g. "coordinate `u` = 1.2 lies outside
     /// the mesh [0, 1]" for a particle past the last element of a multi-element beam; `None`

@@ -76,7 +76,7 @@ fn writes_csv_svg_and_a_summary() {
     }
     let csv = std::fs::read_to_string(dir.join("out/slew.csv")).unwrap();
     let header = csv.lines().next().unwrap();
-    assert!(header.starts_with("t,q1,q2,u,theta,q1_dot,q2_dot,u_dot,theta_dot,kinetic,potential,energy,input_work,energy_error,tau,f,tip_deflection"), "{header}");
+    assert!(header.starts_with("t,q1,q2,u,theta,q1_dot,q2_dot,u_dot,theta_dot,kinetic,potential,energy,input_work,dissipated,energy_error,tau,f,tip_deflection"), "{header}");
     assert_eq!(csv.lines().count(), 12);
     let svg = std::fs::read_to_string(dir.join("out/slew.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("theta"));

@@ -50,10 +50,19 @@ fn the_model_declares_the_names_other_tools_use() {
     assert_eq!(eom.input_names(), ["tau1", "tau2"]);
     let on: Vec<usize> = eom.inputs.iter().map(|(_, i)| *i).collect();
     assert_eq!(on, [0, 1]);
-    let outputs: Vec<&str> = eom.outputs.iter().map(|(d, _)| d.name.name.as_str()).collect();
+    let outputs: Vec<&str> = eom
+        .outputs
+        .iter()
+        .map(|(d, _)| d.name.name.as_str())
+        .collect();
     assert_eq!(
         outputs,
-        ["payload_x", "payload_y", "tip_deflection1", "tip_deflection2"]
+        [
+            "payload_x",
+            "payload_y",
+            "tip_deflection1",
+            "tip_deflection2"
+        ]
     );
     assert!(eom.regions.is_none());
 }
@@ -64,10 +73,7 @@ fn the_model_declares_the_names_other_tools_use() {
 fn link_frame_velocities_give_the_inertial_kinetic_energy() {
     let text = model_text("two_link_flexible.flex");
     let local = Model::from_source(&text).expect("model checks");
-    let kept: Vec<&str> = text
-        .lines()
-        .filter(|l| !l.starts_with("kinetic"))
-        .collect();
+    let kept: Vec<&str> = text.lines().filter(|l| !l.starts_with("kinetic")).collect();
     let inertial = kept.join("\n")
         + "
         let tip1 = at(p1, x1, l1);
@@ -99,7 +105,10 @@ fn rigid_limit_is_the_closed_form_two_link_arm() {
     assert_eq!(m(1, 0), e(m12));
     assert_eq!(m(1, 1), e(m22));
     // Gravity on the rigid arm: the weights of both links and both bodies.
-    let (c1, c12) = ("cos(theta1)", "(cos(theta1)*cos(theta2) - sin(theta1)*sin(theta2))");
+    let (c1, c12) = (
+        "cos(theta1)",
+        "(cos(theta1)*cos(theta2) - sin(theta1)*sin(theta2))",
+    );
     let g1 = format!(
         "-g*((1/2*rho_a1*l1^2 + (m_j + rho_a2*l2 + m_p)*l1)*{c1} + (1/2*rho_a2*l2^2 + m_p*l2)*{c12})"
     );
@@ -157,7 +166,10 @@ fn locked_joints_make_one_uniform_beam() {
         ["0", "0", "1", "l", "0", "0", "1", "0"],
         ["0", "0", "0", "1", "0", "0", "0", "1"],
     ];
-    let t: Vec<Vec<Expr>> = t.iter().map(|row| row.iter().map(|s| e(s)).collect()).collect();
+    let t: Vec<Vec<Expr>> = t
+        .iter()
+        .map(|row| row.iter().map(|s| e(s)).collect())
+        .collect();
     let congruent = |m: &[Vec<Expr>]| -> Vec<Vec<Expr>> {
         (0..8)
             .map(|i| {
@@ -219,7 +231,10 @@ fn one_link_alone_reproduces_the_beam_of_beam_particle() {
     for (i, &pi) in rows.iter().enumerate() {
         for (j, &pj) in rows.iter().enumerate() {
             assert_eq!(one.mass[i][j], subs(&particle.mass[pi][pj], &rename));
-            assert_eq!(one.stiffness[i][j], subs(&particle.stiffness[pi][pj], &rename));
+            assert_eq!(
+                one.stiffness[i][j],
+                subs(&particle.stiffness[pi][pj], &rename)
+            );
         }
         assert_eq!(one.rhs[i], subs(&particle.rhs[pi], &rename), "r[{i}]");
     }
@@ -277,7 +292,11 @@ fn dissipation_forces_enter_the_right_hand_side() {
     let k = &plain.stiffness;
     for name in ["a1", "a4", "b2"] {
         let i = index(&eom, name);
-        let link = if name.starts_with('a') { ("ei1", "c1") } else { ("ei2", "c2") };
+        let link = if name.starts_with('a') {
+            ("ei1", "c1")
+        } else {
+            ("ei2", "c2")
+        };
         let want: Expr = ELASTIC
             .iter()
             .map(|c| {

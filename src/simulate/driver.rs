@@ -56,7 +56,9 @@ pub struct Report {
     pub energy_final: f64,
     /// `int_0^t Q . q' dt`, the work done by the inputs.
     pub input_work: f64,
-    /// `E(t) - E(0) - int Q . q' dt`: zero for exact integration.
+    /// `int_0^t P dt`, the energy the dissipation function took out.
+    pub dissipated: f64,
+    /// `E(t) - E(0) - int Q . q' dt + int P dt`: zero for exact integration.
     pub energy_balance_error: f64,
     /// Stop events that fired.
     pub events: Vec<Event>,
@@ -287,6 +289,7 @@ pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
             "potential",
             "energy",
             "input_work",
+            "dissipated",
             "energy_error",
         ]
         .map(String::from),
@@ -296,12 +299,13 @@ pub fn simulate<const N: usize, M: Model<N> + ?Sized>(
     columns.extend(records.iter().map(|(n, _)| n.clone()));
     let mut plot = Vec::new();
     for v in &scenario.plot {
-        if !columns.contains(&v.value) {
+        // `x:y` draws column y against column x (a path), any other entry against time.
+        let mut parts = v.value.splitn(2, ':');
+        if let Some(bad) = parts.find(|c| !columns.iter().any(|k| k == c)) {
             return Err(ScenarioError {
                 location: v.at.clone(),
                 message: format!(
-                    "unknown column `{}` in `plot`; the columns: {}",
-                    v.value,
+                    "unknown column `{bad}` in `plot`; the columns: {}",
                     names_list(&columns)
                 ),
             });
@@ -414,7 +418,36 @@ struct Context<'a> {
     progress: &'a mut dyn FnMut(f64),
 }
 
-/// Simpson's rule for the input work over `[a, b]` from the dense output.
+/// Work integrals of a run: `int Q . q' dt` done by the inputs and `int P dt` taken out by
+/// the dissipation.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Work {
+    input: f64,
+    dissipated: f64,
+}
+
+impl std::ops::Add for Work {
+    type Output = Work;
+    fn add(self, o: Work) -> Work {
+        Work {
+            input: self.input + o.input,
+            dissipated: self.dissipated + o.dissipated,
+        }
+    }
+}
+
+/// The input and dissipated powers at a state.
+fn powers<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>>(
+    sys: &mut Dynamics<'_, M, L, N>,
+    s: &State<N>,
+) -> Work {
+    Work {
+        input: sys.input_power(s.t, &s.q, &s.qd),
+        dissipated: sys.dissipated_power(&s.q, &s.qd),
+    }
+}
+
+/// Simpson's rule for the input and dissipated work over `[a, b]` from the dense output.
 fn work_over<
     const N: usize,
     M: Model<N> + ?Sized,
@@ -424,17 +457,20 @@ fn work_over<
     st: &I,
     sys: &mut Dynamics<'_, M, L, N>,
     a: f64,
-    p_a: f64,
+    p_a: Work,
     b: f64,
-) -> (f64, f64) {
+) -> (Work, Work) {
     if b <= a {
-        return (0.0, p_a);
+        return (Work::default(), p_a);
     }
-    let m = st.interpolate(0.5 * (a + b));
-    let e = st.interpolate(b);
-    let p_m = sys.input_power(m.t, &m.q, &m.qd);
-    let p_b = sys.input_power(e.t, &e.q, &e.qd);
-    ((b - a) / 6.0 * (p_a + 4.0 * p_m + p_b), p_b)
+    let p_m = powers(sys, &st.interpolate(0.5 * (a + b)));
+    let p_b = powers(sys, &st.interpolate(b));
+    let simpson = |fa: f64, fm: f64, fb: f64| (b - a) / 6.0 * (fa + 4.0 * fm + fb);
+    let w = Work {
+        input: simpson(p_a.input, p_m.input, p_b.input),
+        dissipated: simpson(p_a.dissipated, p_m.dissipated, p_b.dissipated),
+    };
+    (w, p_b)
 }
 
 /// `t = ..: message`, with the likely cause added for a coordinate outside a mesh.
@@ -498,26 +534,27 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
                     slots: &mut [f64],
                     outputs: &mut [f64],
                     s: &State<N>,
-                    work: f64| {
+                    work: Work| {
         fill(sys, slots, outputs, s, true);
         let base = 1 + 2 * N + params.len();
-        let mut row = Vec::with_capacity(2 * N + 6 + n_inputs + n_outputs + records.len());
+        let mut row = Vec::with_capacity(2 * N + 7 + n_inputs + n_outputs + records.len());
         row.extend_from_slice(&slots[..1 + 2 * N]);
         let energy = slots[all - 1];
         row.extend_from_slice(&[
             slots[all - 3],
             slots[all - 2],
             energy,
-            work,
-            energy - e0 - work,
+            work.input,
+            work.dissipated,
+            energy - e0 - work.input + work.dissipated,
         ]);
         row.extend_from_slice(&slots[base..base + n_inputs + n_outputs]);
         row.extend(records.iter().map(|(_, f)| f(slots)));
         row
     };
 
-    let mut work = 0.0;
-    let mut p_prev = sys.input_power(state0.t, &state0.q, &state0.qd);
+    let mut work = Work::default();
+    let mut p_prev = powers(sys, &state0);
     let mut k: u64 = 0; // next sample index: t = k dt
     let holds_at = |sys: &mut Dynamics<'_, M, L, N>,
                     slots: &mut [f64],
@@ -538,7 +575,13 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
     }
     let mut done = !events.is_empty();
     if done {
-        rows.push(make_row(sys, &mut slots, &mut outputs, &state0, 0.0));
+        rows.push(make_row(
+            sys,
+            &mut slots,
+            &mut outputs,
+            &state0,
+            Work::default(),
+        ));
     } else if let Some(message) = sys.model().state_error(&state0.q) {
         error = Some(state_message(state0.t, &message));
         done = true;
@@ -613,7 +656,7 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
             k += 1;
         }
         let (w, p) = work_over(&st, sys, a, p_prev, until);
-        work += w;
+        work = work + w;
         p_prev = p;
         if let Some((t, condition)) = stop_at {
             let s = st.interpolate(t);
@@ -658,8 +701,9 @@ fn drive<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>, 
         stats: st.stats(),
         energy_initial: e0,
         energy_final: e1,
-        input_work: work,
-        energy_balance_error: e1 - e0 - work,
+        input_work: work.input,
+        dissipated: work.dissipated,
+        energy_balance_error: e1 - e0 - work.input + work.dissipated,
         events,
         error,
         wall_time: Duration::ZERO,

@@ -135,9 +135,7 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
         "beam_particle_8" => AnyModel::D18(Box::new(BeamParticle8::new(Default::default()))),
         "beam_particle_seed" => AnyModel::D4(Box::new(BeamParticleSeed::new(Default::default()))),
         "flexible_link" => AnyModel::D3(Box::new(FlexibleLink::new(Default::default()))),
-        "two_link_flexible" => {
-            AnyModel::D10(Box::new(TwoLinkFlexible::new(Default::default())))
-        }
+        "two_link_flexible" => AnyModel::D10(Box::new(TwoLinkFlexible::new(Default::default()))),
         _ => return None,
     };
     Some(LoadedModel {

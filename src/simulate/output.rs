@@ -32,7 +32,8 @@ pub fn write_csv(report: &Report, path: &Path) -> std::io::Result<()> {
     std::fs::write(path, s)
 }
 
-/// Draws one panel per plotted column against time.
+/// Draws one panel per plotted column against time, or per `x:y` entry column `y` against
+/// column `x` (a path, such as the payload's in the plane).
 pub fn write_svg(report: &Report, path: &Path) -> Result<(), String> {
     let panels = report.plot.len().max(1);
     let root = SVGBackend::new(path, (900, 220 * panels as u32)).into_drawing_area();
@@ -51,15 +52,32 @@ pub fn write_svg(report: &Report, path: &Path) -> Result<(), String> {
         RGBColor(148, 103, 189),
     ];
     for (i, (name, area)) in report.plot.iter().zip(areas.iter()).enumerate() {
-        let Some(col) = report.columns.iter().position(|c| c == name) else {
+        let column = |n: &str| report.columns.iter().position(|c| c == n);
+        let (x_name, y_name) = name.split_once(':').unwrap_or(("t", name.as_str()));
+        let (Some(xc), Some(col)) = (column(x_name).or(Some(0)), column(y_name)) else {
             continue;
         };
         let points: Vec<(f64, f64)> = report
             .rows
             .iter()
-            .map(|r| (r[0], r[col]))
-            .filter(|p| p.1.is_finite())
+            .map(|r| (r[xc], r[col]))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
             .collect();
+        let (x_lo, x_hi) = if xc == 0 {
+            (0.0, t_max)
+        } else {
+            let (lo, hi) = points
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p.0), hi.max(p.0))
+                });
+            let pad = 0.05 * (hi - lo).max(1e-12);
+            if lo.is_finite() && hi.is_finite() {
+                (lo - pad, hi + pad)
+            } else {
+                (-1.0, 1.0)
+            }
+        };
         let (mut lo, mut hi) = points
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
@@ -79,11 +97,15 @@ pub fn write_svg(report: &Report, path: &Path) -> Result<(), String> {
             .x_label_area_size(30)
             .y_label_area_size(70)
             .caption(name, ("sans-serif", 16))
-            .build_cartesian_2d(0.0..t_max, lo..hi)
+            .build_cartesian_2d(x_lo..x_hi, lo..hi)
             .map_err(|x| e(&x))?;
         chart
             .configure_mesh()
-            .x_desc(if i + 1 == panels { "t" } else { "" })
+            .x_desc(if i + 1 == panels || xc != 0 {
+                x_name
+            } else {
+                ""
+            })
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(|x| e(&x))?;
@@ -140,7 +162,8 @@ pub fn summary(report: &Report) -> String {
         .energy_initial
         .abs()
         .max(report.energy_final.abs())
-        .max(report.input_work.abs());
+        .max(report.input_work.abs())
+        .max(report.dissipated.abs());
     let rel = if scale > 0.0 {
         report.energy_balance_error / scale
     } else {
@@ -148,12 +171,12 @@ pub fn summary(report: &Report) -> String {
     };
     let _ = writeln!(
         s,
-        "energy       E(0) = {:.9e}, E(t) = {:.9e}, input work = {:.9e}",
-        report.energy_initial, report.energy_final, report.input_work
+        "energy       E(0) = {:.9e}, E(t) = {:.9e}, input work = {:.9e}, dissipated = {:.9e}",
+        report.energy_initial, report.energy_final, report.input_work, report.dissipated
     );
     let _ = writeln!(
         s,
-        "balance      E(t) - E(0) - int P dt = {:.3e} ({rel:.2e} relative)",
+        "balance      E(t) - E(0) - input work + dissipated = {:.3e} ({rel:.2e} relative)",
         report.energy_balance_error
     );
     for e in &report.events {
@@ -189,6 +212,7 @@ pub fn json(report: &Report) -> serde_json::Value {
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,
         "input_work": report.input_work,
+        "dissipated": report.dissipated,
         "energy_balance_error": report.energy_balance_error,
         "events": report.events.iter().map(|e| serde_json::json!({"condition": e.condition, "t": e.t})).collect::<Vec<_>>(),
         "model": report.model,

@@ -7,7 +7,7 @@
 //! t_end = 4.0
 //! output_interval = 0.01
 //! stop_when = ["u > l", "u < 0"]
-//! plot = ["q1", "theta", "u", "energy"]    # columns of the CSV, one panel each
+//! plot = ["q1", "theta", "u", "energy"]    # columns of the CSV, one panel each ("x:y": y vs x)
 //! [params]            # every model parameter, as numbers
 //! [initial]           # coordinates (missing ones start at 0)
 //! [initial_velocity]  # velocities (missing ones start at 0)

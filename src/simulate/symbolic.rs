@@ -195,6 +195,12 @@ impl<const N: usize> Model<N> for DerivedModel<N> {
         }
     }
 
+    fn dissipated_power(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
+        let inputs = vec![0.0; self.inputs.len()];
+        let env = self.lookup(q, qd, &inputs);
+        Self::value(&self.eom.dissipated_power, &env)
+    }
+
     fn eval_outputs(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, out: &mut [f64]) {
         let zeros = vec![0.0; self.inputs.len()];
         let env = self.lookup(q, qd, &zeros);

@@ -105,7 +105,12 @@ impl EquationsOfMotion {
             .iter()
             .map(|c| model.dissipation.diff(&c.velocity))
             .collect();
-        let forces: Vec<Expr> = model.forces.iter().zip(&damping).map(|(q, d)| q - d).collect();
+        let forces: Vec<Expr> = model
+            .forces
+            .iter()
+            .zip(&damping)
+            .map(|(q, d)| q - d)
+            .collect();
         let dissipated_power = coords
             .iter()
             .zip(&damping)

@@ -93,7 +93,11 @@ impl Context {
         if let Some(s) = self.spaces.iter().find(|s| s.name == x) {
             return Ok(s.clone());
         }
-        let declared: Vec<String> = self.spaces.iter().map(|s| format!("`{}`", s.name)).collect();
+        let declared: Vec<String> = self
+            .spaces
+            .iter()
+            .map(|s| format!("`{}`", s.name))
+            .collect();
         let declared = if declared.is_empty() {
             "none (`space x in a..b;`)".to_string()
         } else {
