@@ -5,7 +5,7 @@ use flexlink_codegen::EquationsOfMotion;
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("derive");
-    for model in ["beam_particle", "beam_particle_seed"] {
+    for model in ["beam_particle", "beam_particle_seed", "two_link_flexible"] {
         let path = format!("{}/model/{model}.flex", env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(&path).expect("model file");
         group.bench_function(model, |b| {

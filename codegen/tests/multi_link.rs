@@ -325,3 +325,25 @@ fn spaces_must_be_named_when_there_are_several() {
     );
     assert!(messages[1].contains("integral(f, x1)"), "{}", messages[1]);
 }
+
+/// The block of `docs/multi-link.md` that adds a third link, appended to the file as a user
+/// would: a 15-coordinate arm whose rigid limit keeps link 3 turning with `theta3`.
+#[test]
+fn third_link_from_the_documentation_derives() {
+    let doc = std::fs::read_to_string(format!(
+        "{}/../docs/multi-link.md",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .expect("docs/multi-link.md");
+    let start = doc.find("<!-- third-link -->\n```text\n").expect("block start");
+    let block = &doc[start..];
+    let block = &block[block.find("```text\n").unwrap() + 8..];
+    let block = &block[..block.find("```").expect("block end")];
+    let eom = derive(&(model_text("two_link_flexible.flex") + block));
+    assert_eq!(eom.coordinates.len(), 15);
+    assert_eq!(eom.input_names(), ["tau1", "tau2", "tau3"]);
+    let i = index(&eom, "theta3");
+    let mut zero: Vec<(&str, Expr)> = ELASTIC.iter().map(|c| (*c, Expr::zero())).collect();
+    zero.extend(["c1", "c2", "c3", "c4"].map(|c| (c, Expr::zero())));
+    assert_eq!(subs(&eom.mass[i][i], &zero), e("1/3*rho_a3*l3^3"));
+}
