@@ -335,7 +335,9 @@ fn third_link_from_the_documentation_derives() {
         env!("CARGO_MANIFEST_DIR")
     ))
     .expect("docs/multi-link.md");
-    let start = doc.find("<!-- third-link -->\n```text\n").expect("block start");
+    let start = doc
+        .find("<!-- third-link -->\n```text\n")
+        .expect("block start");
     let block = &doc[start..];
     let block = &block[block.find("```text\n").unwrap() + 8..];
     let block = &block[..block.find("```").expect("block end")];

@@ -9,6 +9,7 @@ use nalgebra::SVector;
 
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};
 use super::scenario::{Location, Method, Scenario, ScenarioError, Value};
+use super::work::{powers, work_over, Work};
 use crate::dynamics::Dynamics;
 use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
 use crate::model::Model;
@@ -416,61 +417,6 @@ struct Context<'a> {
     n_outputs: usize,
     all: usize,
     progress: &'a mut dyn FnMut(f64),
-}
-
-/// Work integrals of a run: `int Q . q' dt` done by the inputs and `int P dt` taken out by
-/// the dissipation.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Work {
-    input: f64,
-    dissipated: f64,
-}
-
-impl std::ops::Add for Work {
-    type Output = Work;
-    fn add(self, o: Work) -> Work {
-        Work {
-            input: self.input + o.input,
-            dissipated: self.dissipated + o.dissipated,
-        }
-    }
-}
-
-/// The input and dissipated powers at a state.
-fn powers<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>>(
-    sys: &mut Dynamics<'_, M, L, N>,
-    s: &State<N>,
-) -> Work {
-    Work {
-        input: sys.input_power(s.t, &s.q, &s.qd),
-        dissipated: sys.dissipated_power(&s.q, &s.qd),
-    }
-}
-
-/// Simpson's rule for the input and dissipated work over `[a, b]` from the dense output.
-fn work_over<
-    const N: usize,
-    M: Model<N> + ?Sized,
-    L: crate::dynamics::InputLaw<N>,
-    I: Stepper<N>,
->(
-    st: &I,
-    sys: &mut Dynamics<'_, M, L, N>,
-    a: f64,
-    p_a: Work,
-    b: f64,
-) -> (Work, Work) {
-    if b <= a {
-        return (Work::default(), p_a);
-    }
-    let p_m = powers(sys, &st.interpolate(0.5 * (a + b)));
-    let p_b = powers(sys, &st.interpolate(b));
-    let simpson = |fa: f64, fm: f64, fb: f64| (b - a) / 6.0 * (fa + 4.0 * fm + fb);
-    let w = Work {
-        input: simpson(p_a.input, p_m.input, p_b.input),
-        dissipated: simpson(p_a.dissipated, p_m.dissipated, p_b.dissipated),
-    };
-    (w, p_b)
 }
 
 /// `t = ..: message`, with the likely cause added for a coordinate outside a mesh.

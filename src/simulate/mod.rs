@@ -23,6 +23,7 @@ mod expr;
 mod output;
 mod scenario;
 mod symbolic;
+mod work;
 
 use std::path::{Path, PathBuf};
 
