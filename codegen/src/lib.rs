@@ -23,6 +23,11 @@ pub use algebra::trig::{
 pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
 pub use emit::error::EmitError;
 pub use emit::items::{kernel_items, kernel_items_split};
+pub use emit::source::{
+    expand_model, kernel_file_from_path, kernel_file_from_source, kernel_items_from_source,
+    Expansion,
+};
+pub use emit::stub::{minimal_stub_items, stub_items};
 pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};
 pub use lang::ast::{Ast, AstKind, BinOp, CmpOp, Condition, EvalError, ParseError, Pos, Span};
 pub use lang::diagnostic::{Diagnostic, Diagnostics};
@@ -31,13 +36,17 @@ pub use lang::numeric::{
     numeric_function, numeric_function_names, NumericFunction, NUMERIC_FUNCTIONS,
 };
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
-pub use lang::sema::{Model, Regions};
+pub use lang::sema::{
+    local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
+};
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
+pub use lower::element::{element_inputs, ElementKernelSet, MeshKernels};
 pub use lower::kernel::{ElementKernels, Kernel, Kernels, Slot};
+pub use mechanics::element::Evaluator;
 pub use mechanics::evaluate::{ExactEquations, NumericEquations};
 pub use mechanics::jacobian;
 pub use mechanics::linearize::Linearization;
 pub use mechanics::mesh::locate;
 pub use mechanics::solve::solve_positive_definite;
-pub use mechanics::{EquationsOfMotion, PieceEquations, RegionEquations};
+pub use mechanics::{ElementEquations, EquationsOfMotion, PieceEquations, RegionEquations};

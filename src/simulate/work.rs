@@ -2,17 +2,17 @@
 //! the dissipation takes out, so that `E(t) - E(0) - input + dissipated` is the integrator's
 //! energy balance error.
 
-use crate::dynamics::Dynamics;
+use crate::dynamics::{Dynamics, DynamicsError, InputLaw};
 use crate::integrate::{State, Stepper};
-use crate::model::Model;
+use crate::model::{Allocator, DefaultAllocator, Dim, Model};
 
-/// Work integrals of a run: `int Q . q' dt` done by the inputs and `int P dt` taken out by
-/// the dissipation.
+/// Work integrals (or powers) of a run: `int Q . q' dt` done by the inputs and `int P dt`
+/// taken out by the dissipation.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(super) struct Work {
-    /// `int Q . q' dt`.
+    /// `int Q . q' dt` (or the power `Q . q'`).
     pub(super) input: f64,
-    /// `int P dt`.
+    /// `int P dt` (or the power `P`).
     pub(super) dissipated: f64,
 }
 
@@ -26,39 +26,50 @@ impl std::ops::Add for Work {
     }
 }
 
-/// The input and dissipated powers at a state.
-pub(super) fn powers<const N: usize, M: Model<N> + ?Sized, L: crate::dynamics::InputLaw<N>>(
-    sys: &mut Dynamics<'_, M, L, N>,
-    s: &State<N>,
-) -> Work {
-    Work {
-        input: sys.input_power(s.t, &s.q, &s.qd),
-        dissipated: sys.dissipated_power(&s.q, &s.qd),
+impl std::ops::AddAssign for Work {
+    fn add_assign(&mut self, o: Work) {
+        *self = *self + o;
     }
 }
 
-/// Simpson's rule for the input and dissipated work over `[a, b]` from the dense output.
-pub(super) fn work_over<
-    const N: usize,
-    M: Model<N> + ?Sized,
-    L: crate::dynamics::InputLaw<N>,
-    I: Stepper<N>,
->(
+/// The input and dissipated powers at a state.
+pub(super) fn powers<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
+    sys: &mut Dynamics<'_, M, L, D>,
+    s: &State<D>,
+) -> Result<Work, DynamicsError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    Ok(Work {
+        input: sys.input_power(s.t, &s.q, &s.qd)?,
+        dissipated: sys.dissipated_power(s.t, &s.q, &s.qd)?,
+    })
+}
+
+/// Simpson's rule for the input and dissipated work over `[a, b]` from the dense output;
+/// `p_a` holds the powers at `a`. Returns the work and the powers at `b`.
+pub(super) fn work_over<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     st: &I,
-    sys: &mut Dynamics<'_, M, L, N>,
+    sys: &mut Dynamics<'_, M, L, D>,
+    scratch: &mut State<D>,
     a: f64,
     p_a: Work,
     b: f64,
-) -> (Work, Work) {
+) -> Result<(Work, Work), DynamicsError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
     if b <= a {
-        return (Work::default(), p_a);
+        return Ok((Work::default(), p_a));
     }
-    let p_m = powers(sys, &st.interpolate(0.5 * (a + b)));
-    let p_b = powers(sys, &st.interpolate(b));
+    st.interpolate_into(0.5 * (a + b), scratch);
+    let p_m = powers(sys, scratch)?;
+    st.interpolate_into(b, scratch);
+    let p_b = powers(sys, scratch)?;
     let simpson = |fa: f64, fm: f64, fb: f64| (b - a) / 6.0 * (fa + 4.0 * fm + fb);
     let w = Work {
         input: simpson(p_a.input, p_m.input, p_b.input),
         dissipated: simpson(p_a.dissipated, p_m.dissipated, p_b.dissipated),
     };
-    (w, p_b)
+    Ok((w, p_b))
 }

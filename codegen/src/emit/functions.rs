@@ -93,7 +93,7 @@ pub(crate) enum Destination {
 
 impl Destination {
     /// The output parameters, names and types.
-    fn outputs(self) -> Vec<(&'static str, TokenStream)> {
+    pub(crate) fn outputs(self) -> Vec<(&'static str, TokenStream)> {
         match self {
             Destination::Output => vec![("out", quote!(&mut Output))],
             Destination::MassAndRhs => vec![
@@ -108,7 +108,7 @@ impl Destination {
 
     /// The places one output is written to: both mirror entries of a symmetric matrix, none
     /// for a slot this function does not hold.
-    fn targets(self, slot: Slot, names: &Names) -> Vec<TokenStream> {
+    pub(crate) fn targets(self, slot: Slot, names: &Names) -> Vec<TokenStream> {
         let coordinate = |i: usize| &names.coordinates[i];
         match (self, slot) {
             (Destination::Output, Slot::Mass(i, j)) => names.mirrored(quote!(out.mass), i, j),
@@ -199,17 +199,21 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 5] {
             doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
                 .into(),
         },
-        KernelFunction {
-            name: "dissipated_power",
-            kernel: &kernels.dissipation,
-            reads: Reads::Motion,
-            destination: Destination::Power,
-            doc: "Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of \
-                  the system (zero without `dissipation` items), so that \
-                  `d(T + V)/dt = Q . q' - P`."
-                .into(),
-        },
+        dissipated_power(&kernels.dissipation),
     ]
+}
+
+/// The function of the dissipated power, emitted for every model (with or without a mesh).
+pub(crate) fn dissipated_power(kernel: &Kernel) -> KernelFunction<'_> {
+    KernelFunction {
+        name: "dissipated_power",
+        kernel,
+        reads: Reads::Motion,
+        destination: Destination::Power,
+        doc: "Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the \
+              system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`."
+            .into(),
+    }
 }
 
 /// The index constants the kernel code writes through.

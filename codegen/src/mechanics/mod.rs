@@ -6,13 +6,17 @@
 //! - [`evaluate`]: every expression at one state, one algorithm over any [`evaluate::Scalar`].
 //! - [`linearize`]: tangent stiffness and damping about a state.
 //! - [`mesh`]: which element holds a coordinate; the one rule every consumer of a mesh follows.
+//! - [`element`]: the terms of one generic mesh element and their assembly over the mesh.
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
+//! - [`outline`]: the declarations-only equations of a model that does not check.
 
+pub(crate) mod element;
 pub(crate) mod evaluate;
 pub mod jacobian;
 pub(crate) mod lagrange;
 pub(crate) mod linearize;
 pub(crate) mod mesh;
+pub(crate) mod outline;
 pub(crate) mod solve;
 
 use crate::algebra::calculus::TimeCoordinate;
@@ -21,6 +25,7 @@ use crate::lang::diagnostic::Diagnostics;
 use crate::lang::parse::Declaration;
 use crate::lang::sema::Model;
 
+pub use element::ElementEquations;
 use lagrange::lagrange;
 
 /// The derived equations of motion of one model; immutable.
@@ -60,6 +65,9 @@ pub struct EquationsOfMotion {
     /// Extra terms that hold while a coordinate lies in one mesh element (a particle on a
     /// multi-element beam): the full equations there are these plus the ones above.
     pub regions: Option<RegionEquations>,
+    /// On a mesh, the same equations as the terms of one generic element, the particle's terms
+    /// on its element and the terms outside the elements, with their assembly rule.
+    pub elements: Option<ElementEquations>,
 }
 
 /// The per-element parts of a model whose energy depends on the element holding a coordinate.
@@ -88,6 +96,27 @@ pub struct PieceEquations {
     pub potential: Expr,
 }
 
+/// The generalized forces `Q - dD/dq'` of a model's inputs, `force` items and dissipation
+/// function `D`, and the dissipated power `q' . dD/dq'`.
+pub(crate) fn damped_forces(model: &Model, coords: &[TimeCoordinate]) -> (Vec<Expr>, Expr) {
+    let damping: Vec<Expr> = coords
+        .iter()
+        .map(|c| model.dissipation.diff(&c.velocity))
+        .collect();
+    let forces = model
+        .forces
+        .iter()
+        .zip(&damping)
+        .map(|(q, d)| q - d)
+        .collect();
+    let power = coords
+        .iter()
+        .zip(&damping)
+        .map(|(c, d)| &Expr::symbol(&c.velocity) * d)
+        .sum();
+    (forces, power)
+}
+
 impl EquationsOfMotion {
     /// Parses, checks and derives a model from its text in one call.
     pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
@@ -101,21 +130,7 @@ impl EquationsOfMotion {
             .truncation
             .as_ref()
             .map(|(names, order)| (names.as_slice(), *order));
-        let damping: Vec<Expr> = coords
-            .iter()
-            .map(|c| model.dissipation.diff(&c.velocity))
-            .collect();
-        let forces: Vec<Expr> = model
-            .forces
-            .iter()
-            .zip(&damping)
-            .map(|(q, d)| q - d)
-            .collect();
-        let dissipated_power = coords
-            .iter()
-            .zip(&damping)
-            .map(|(c, d)| &Expr::symbol(&c.velocity) * d)
-            .sum();
+        let (forces, dissipated_power) = damped_forces(model, &coords);
         let base = lagrange(
             &coords,
             &model.kinetic,
@@ -155,6 +170,7 @@ impl EquationsOfMotion {
             outputs: model.outputs.clone(),
             truncation: model.truncation.clone(),
             regions,
+            elements: ElementEquations::derive(model),
         }
     }
 

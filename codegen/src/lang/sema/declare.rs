@@ -26,6 +26,7 @@ impl Context {
             outputs: Vec::new(),
             truncation: None,
             regions: None,
+            element: None,
         };
         self.count_elements(file);
         self.declare_items(file, &mut model);
@@ -172,6 +173,7 @@ impl Context {
                     _ => {}
                 }
             }
+            Item::Output(..) if self.element.is_some() => {}
             Item::Output(d, e) => {
                 if let Some(value) = self.scalar(e) {
                     self.check_no_space(&value, e.span, "an output");

@@ -39,6 +39,18 @@ impl Context {
                     .map(|k| &a + &step.scale(&Rational::integer(k)))
                     .collect();
                 mesh = Some(nodes);
+                if let Some(element) = &mut self.element {
+                    // One generic element in place of the mesh: its nodes are symbols.
+                    let (start, end) = element.bounds();
+                    element.mesh = Some((a, step));
+                    self.spaces.push(Space {
+                        name: n.name.clone(),
+                        lower: start.clone(),
+                        upper: end.clone(),
+                        mesh: Some(vec![start, end]),
+                    });
+                    return;
+                }
             }
             self.spaces.push(Space {
                 name: n.name.clone(),
@@ -68,6 +80,24 @@ impl Context {
             );
             return;
         };
+        if let Some(element) = &mut self.element {
+            element.fields.push(prefix.name.clone());
+            for name in super::element::local_names(&prefix.name) {
+                self.declare_coordinate(&name, prefix.span);
+                model.coordinates.push(Declaration {
+                    name: Named {
+                        name,
+                        span: prefix.span,
+                    },
+                    unit: None,
+                    doc: None,
+                });
+            }
+            self.later_lets
+                .entry(w.name.clone())
+                .or_insert(w.span.start);
+            return;
+        }
         for k in 1..=2 * n {
             let name = format!("{}{k}", prefix.name);
             let what = if k % 2 == 1 { "deflection" } else { "slope" };
@@ -119,8 +149,14 @@ impl Context {
         let nodes = space.mesh?;
         let space = space.name;
         let xs = Expr::symbol(&space);
+        let local = self
+            .element
+            .is_some()
+            .then(|| super::element::local_names(&prefix.name));
         let node = |k: usize| -> (Expr, Expr) {
-            if k == 0 {
+            if let Some(names) = &local {
+                (Expr::symbol(&names[2 * k]), Expr::symbol(&names[2 * k + 1]))
+            } else if k == 0 {
                 (Expr::zero(), Expr::zero())
             } else {
                 (

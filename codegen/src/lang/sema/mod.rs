@@ -10,12 +10,16 @@
 //! - [`call`]: the built-in functions (`sin`, `rot`, `dot`, `dt`, `d`, `at`, `integral`);
 //! - [`mesh`]: `space ... elements N` (one per beam), Hermite fields and per-element energy
 //!   terms;
-//! - [`dissipation`]: the Rayleigh dissipation function of `dissipation = EXPR;`.
+//! - [`element`]: one generic mesh element, for models of one field on one mesh;
+//! - [`dissipation`]: the Rayleigh dissipation function of `dissipation = EXPR;`;
+//! - [`outline`]: the declarations of a model that does not check, for stub items.
 
 mod call;
 mod declare;
 mod dissipation;
+mod element;
 mod mesh;
+mod outline;
 mod value;
 
 use std::collections::BTreeMap;
@@ -26,6 +30,7 @@ use crate::lang::ast::{Ast, AstKind, Pos, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
+pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
 use value::{Checked, Value};
 
 /// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
@@ -57,6 +62,9 @@ pub struct Model {
     /// Energy terms that hold only while a coordinate lies in one element of the mesh (a
     /// particle at `x = u` on a multi-element beam), added to `kinetic` and `potential`.
     pub regions: Option<Regions>,
+    /// The energy of one generic mesh element in its local coordinates, when the model's
+    /// energy is a sum over elements (see [`ElementModel`]).
+    pub element: Option<ElementModel>,
 }
 
 /// Energies that depend on which mesh element holds a coordinate.
@@ -93,8 +101,9 @@ impl Model {
     /// Checks a parsed file, collecting every error.
     pub fn from_file(file: &ModelFile) -> Result<Model, Diagnostics> {
         let mut cx = Context::default();
-        let model = cx.build(file);
+        let mut model = cx.build(file);
         if cx.errors.is_empty() {
+            model.element = ElementModel::of(file, &model);
             Ok(model)
         } else {
             Err(Diagnostics { items: cx.errors })
@@ -123,6 +132,8 @@ struct Context {
     spaces: Vec<Space>,
     /// Elements declared on each `space` item, by space name (known in the first pass).
     elements: BTreeMap<String, i64>,
+    /// Set while analysing one generic element in place of the mesh.
+    element: Option<element::ElementMode>,
 }
 
 /// One `space NAME in A..B [elements N];`: a beam's spatial variable and its mesh.

@@ -7,7 +7,7 @@
 //! of 1e-13 relative to it, so cancellation between large terms cannot hide or fake an error.
 
 use flexlink::kernels::{BeamParticle, BeamParticleMacro, InterpretedModel};
-use flexlink::model::{Evaluation, Model};
+use flexlink::model::{Const, Evaluation, Model};
 use flexlink_codegen::{EquationsOfMotion, Expr};
 use nalgebra::SVector;
 
@@ -272,12 +272,12 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
     let values = [1.2, 3.4, 1.1, 0.7, 9.81];
     let mut compiled = BeamParticle::new(Default::default());
     let mut expanded = BeamParticleMacro::new(Default::default());
-    let mut interpreted = match InterpretedModel::<4>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<4>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
     for model in [
-        &mut compiled as &mut dyn Model<4>,
+        &mut compiled as &mut dyn Model<Const<4>>,
         &mut expanded,
         &mut interpreted,
     ] {
@@ -296,13 +296,13 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
             inputs: u.to_vec(),
         };
         let env = s.env(&eom);
-        for model in [&compiled as &dyn Model<4>, &expanded, &interpreted] {
-            let mut e = Evaluation::<4>::zeros();
-            model.eval(&q, &qd, &u, &mut e);
+        for model in [&compiled as &dyn Model<Const<4>>, &expanded, &interpreted] {
+            let mut e = Evaluation::<Const<4>>::zeros();
+            model.eval(&q, &qd, &u, &mut e).unwrap();
             let mut f = SVector::<f64, 4>::zeros();
-            model.generalized_forces(&q, &qd, &u, &mut f);
+            model.generalized_forces(&q, &qd, &u, &mut f).unwrap();
             let mut o = [0.0; 2];
-            model.eval_outputs(&q, &qd, &mut o);
+            model.eval_outputs(&q, &qd, &mut o).unwrap();
             for i in 0..4 {
                 for j in 0..4 {
                     check("M", &eom.mass[i][j], &env, e.mass[(i, j)]);
@@ -322,9 +322,29 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
 
 /// `M`, `K`, `r`, `T`, `V` of a model on a mesh at one state: the shared terms plus those of
 /// the element `eom.evaluate` selects, each with the scale of both parts.
+///
+/// The compiled kernels assemble element terms whose sum is the reference; the scale of their
+/// rounding errors is the size of those terms (`sizes`, the element terms' magnitudes
+/// assembled the same way) as well as that of the reference's.
 struct Reference<'a> {
     eom: &'a EquationsOfMotion,
     piece: &'a flexlink_codegen::PieceEquations,
+    sizes: flexlink_codegen::NumericEquations,
+}
+
+/// The magnitudes of the element terms of a mesh model, assembled at one state.
+fn element_sizes(
+    eom: &EquationsOfMotion,
+    env: &dyn Fn(&str) -> Option<f64>,
+) -> flexlink_codegen::NumericEquations {
+    let el = eom
+        .elements
+        .as_ref()
+        .expect("the model has element equations");
+    match el.assemble_by(&eom.coordinate_names(), env, &|e, env| Ok(scale(e, env))) {
+        Ok(sizes) => sizes,
+        Err(err) => panic!("element terms do not evaluate: {err}"),
+    }
 }
 
 impl Reference<'_> {
@@ -333,6 +353,7 @@ impl Reference<'_> {
         what: &str,
         base: &Expr,
         piece: &Expr,
+        extra: f64,
         env: &dyn Fn(&str) -> Option<f64>,
         got: &[f64],
     ) {
@@ -341,7 +362,7 @@ impl Reference<'_> {
             Err(err) => panic!("{what} does not evaluate: {err}"),
         };
         let want = value(base) + value(piece);
-        let s = scale(base, env) + scale(piece, env);
+        let s = scale(base, env) + scale(piece, env) + extra;
         for (k, got) in got.iter().enumerate() {
             assert!(
                 (got - want).abs() <= TOL * s || (s == 0.0 && *got == 0.0),
@@ -366,7 +387,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         (18, 8, Some(k::U))
     );
     assert_eq!(regions.coordinate, k::U);
-    let mut interpreted = match InterpretedModel::<18>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<18>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
@@ -395,6 +416,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         let r = Reference {
             eom: &eom,
             piece: &regions.pieces[element],
+            sizes: element_sizes(&eom, &env),
         };
         let p = k::Params::from_array(std::array::from_fn(|i| s.params[i]));
         let q: [f64; k::N] = std::array::from_fn(|i| s.q[i]);
@@ -411,12 +433,12 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
         assert!(interpreted.set_parameters(&s.params).is_ok());
         assert!(adapter.set_parameters(&s.params).is_ok());
         let (sq, sqd) = (SVector::from(q), SVector::from(qd));
-        assert_eq!(adapter.state_error(&sq), None);
-        assert_eq!(interpreted.state_error(&sq), None);
-        let mut ie = Evaluation::<18>::zeros();
-        interpreted.eval(&sq, &sqd, &u, &mut ie);
-        let mut ae = Evaluation::<18>::zeros();
-        adapter.eval(&sq, &sqd, &u, &mut ae);
+        assert_eq!(adapter.check_state(&sq), Ok(()));
+        assert_eq!(interpreted.check_state(&sq), Ok(()));
+        let mut ie = Evaluation::<Const<18>>::zeros();
+        interpreted.eval(&sq, &sqd, &u, &mut ie).unwrap();
+        let mut ae = Evaluation::<Const<18>>::zeros();
+        adapter.eval(&sq, &sqd, &u, &mut ae).unwrap();
         for i in 0..k::N {
             for j in 0..k::N {
                 // eval, mass_matrix, mass_and_rhs, interpreter, adapter.
@@ -428,22 +450,32 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
                     ae.mass[(i, j)],
                 ];
                 let (bm, pm) = (&eom.mass[i][j], &r.piece.mass[i][j]);
-                r.check(&format!("M[{i}][{j}]"), bm, pm, &env, &m);
+                let extra = r.sizes.mass[i][j];
+                r.check(&format!("M[{i}][{j}]"), bm, pm, extra, &env, &m);
                 let (bk, pk) = (&eom.stiffness[i][j], &r.piece.stiffness[i][j]);
                 let k2 = [out.stiffness[i][j], ie.stiffness[(i, j)]];
-                r.check(&format!("K[{i}][{j}]"), bk, pk, &env, &k2);
+                let extra = r.sizes.stiffness[i][j];
+                r.check(&format!("K[{i}][{j}]"), bk, pk, extra, &env, &k2);
             }
             let (br, pr) = (&eom.rhs[i], &r.piece.rhs[i]);
             let rr = [out.rhs[i], r2[i], ie.rhs[i], ae.rhs[i]];
-            r.check(&format!("r[{i}]"), br, pr, &env, &rr);
+            r.check(&format!("r[{i}]"), br, pr, r.sizes.rhs[i], &env, &rr);
         }
         let (t, v) = (&r.piece.kinetic, &r.piece.potential);
-        r.check("T", &eom.kinetic, t, &env, &[out.kinetic, ie.kinetic]);
-        r.check("V", &eom.potential, v, &env, &[out.potential, ie.potential]);
+        let (st, sv) = (r.sizes.kinetic, r.sizes.potential);
+        r.check("T", &eom.kinetic, t, st, &env, &[out.kinetic, ie.kinetic]);
+        r.check(
+            "V",
+            &eom.potential,
+            v,
+            sv,
+            &env,
+            &[out.potential, ie.potential],
+        );
         // The reference's own evaluation, element selection included, agrees as well.
         let numeric = eom.evaluate(&env).expect("on the mesh");
         for i in 0..k::N {
-            let s = scale(&eom.rhs[i], &env) + scale(&r.piece.rhs[i], &env);
+            let s = scale(&eom.rhs[i], &env) + scale(&r.piece.rhs[i], &env) + r.sizes.rhs[i];
             let (want, got) = (numeric.rhs[i], out.rhs[i]);
             assert!(
                 (want - got).abs() <= TOL * s,
@@ -464,7 +496,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
 }
 
 /// Beyond either end the kernels extrapolate with the end element (finite numbers for an
-/// integrator's trial stage) while `element_of` and `state_error` report the state.
+/// integrator's trial stage) while `element_of` and `check_state` report the state.
 #[test]
 fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     use flexlink::kernels::BeamParticle8;
@@ -473,7 +505,7 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     let values = [1.2, 3.4, 1.1, 0.7, 9.81];
     let p = k::Params::from_array(values);
     let mut adapter = BeamParticle8::new(p);
-    let mut interpreted = match InterpretedModel::<18>::new(&eom) {
+    let mut interpreted = match InterpretedModel::<Const<18>>::new(&eom) {
         Ok(m) => m,
         Err(e) => panic!("{e}"),
     };
@@ -487,9 +519,20 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
         assert_eq!(k::element_of(&p, &q), None);
         let message = format!("coordinate `u` = {u} lies outside the mesh [0, 1.1]");
         let sq = SVector::from(q);
-        assert_eq!(adapter.state_error(&sq).as_deref(), Some(message.as_str()));
         assert_eq!(
-            interpreted.state_error(&sq).as_deref(),
+            adapter
+                .check_state(&sq)
+                .err()
+                .map(|e| e.to_string())
+                .as_deref(),
+            Some(message.as_str())
+        );
+        assert_eq!(
+            interpreted
+                .check_state(&sq)
+                .err()
+                .map(|e| e.to_string())
+                .as_deref(),
             Some(message.as_str())
         );
         let mut out = k::Output::ZERO;
@@ -505,18 +548,23 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
         let r = Reference {
             eom: &eom,
             piece: &regions.pieces[end],
+            sizes: element_sizes(&eom, &env),
         };
-        let mut ie = Evaluation::<18>::zeros();
-        interpreted.eval(&sq, &SVector::from(qd), &[0.0; 2], &mut ie);
+        let mut ie = Evaluation::<Const<18>>::zeros();
+        interpreted
+            .eval(&sq, &SVector::from(qd), &[0.0; 2], &mut ie)
+            .unwrap();
         for i in 0..k::N {
             for j in 0..k::N {
                 let m = [out.mass[i][j], ie.mass[(i, j)]];
-                r.check("M", &eom.mass[i][j], &r.piece.mass[i][j], &env, &m);
+                let extra = r.sizes.mass[i][j];
+                r.check("M", &eom.mass[i][j], &r.piece.mass[i][j], extra, &env, &m);
             }
             r.check(
                 "r",
                 &eom.rhs[i],
                 &r.piece.rhs[i],
+                r.sizes.rhs[i],
                 &env,
                 &[out.rhs[i], ie.rhs[i]],
             );
@@ -525,7 +573,7 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     // Models without a mesh accept every state.
     let compiled = BeamParticle::new(Default::default());
     assert_eq!(
-        compiled.state_error(&SVector::from([0.0, 0.0, 9.0, 0.0])),
-        None
+        compiled.check_state(&SVector::from([0.0, 0.0, 9.0, 0.0])),
+        Ok(())
     );
 }
