@@ -13,11 +13,11 @@ use quote::quote;
 use crate::emit::body::{body, Body, Parts};
 use crate::emit::tokens::{argument, coordinate_const, doc, ident, input_const, output_const};
 use crate::lower::dag::{Dag, InputClass, Node};
-use crate::lower::kernel::{Kernel, Kernels, Slot};
+use crate::lower::kernel::{Block, Kernel, Kernels, Slot};
 use crate::mechanics::EquationsOfMotion;
 
 /// The argument names of every kernel function, in order.
-const ARGUMENTS: [&str; 4] = ["p", "q", "qd", "inputs"];
+const ARGUMENTS: [&str; 5] = ["p", "q", "qd", "inputs", "qdd"];
 
 /// What a kernel function reads besides its outputs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,6 +28,8 @@ pub(crate) enum Reads {
     Motion,
     /// `p, q`: parameters and coordinates only.
     Configuration,
+    /// `p, q, qd, inputs, qdd`: the state, the inputs and the accelerations.
+    StateAndAcceleration,
 }
 
 impl Reads {
@@ -37,17 +39,19 @@ impl Reads {
             Reads::State => 4,
             Reads::Motion => 3,
             Reads::Configuration => 2,
+            Reads::StateAndAcceleration => 5,
         }
     }
 
     /// The parameter list, e.g. `p: &Params, q: &[f64; N]`; an argument whose `used` entry is
     /// false is `_`-prefixed.
-    pub(crate) fn params(self, used: [bool; 4]) -> TokenStream {
+    pub(crate) fn params(self, used: [bool; 5]) -> TokenStream {
         let types = [
             quote!(&Params),
             quote!(&[f64; N]),
             quote!(&[f64; N]),
             quote!(&[f64; NU]),
+            quote!(&[f64; N]),
         ];
         let params = (0..self.count()).map(|i| {
             let name = argument(used[i], ARGUMENTS[i]);
@@ -70,7 +74,7 @@ impl Reads {
     fn parts(self, name: &str) -> Parts {
         Parts {
             name: name.into(),
-            params: self.params([true; 4]),
+            params: self.params([true; 5]),
             args: self.args(&[]),
         }
     }
@@ -89,6 +93,8 @@ pub(crate) enum Destination {
     Forces,
     /// `out: &mut f64`, the dissipated power.
     Power,
+    /// `out: &mut Jacobians`, the exact derivatives.
+    Jacobians,
 }
 
 impl Destination {
@@ -103,6 +109,7 @@ impl Destination {
             Destination::Mass => vec![("out", quote!(&mut [[f64; N]; N]))],
             Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
             Destination::Power => vec![("out", quote!(&mut f64))],
+            Destination::Jacobians => vec![("out", quote!(&mut Jacobians))],
         }
     }
 
@@ -137,6 +144,20 @@ impl Destination {
                 vec![quote!(out[#c])]
             }
             (Destination::Power, Slot::DissipatedPower) => vec![quote!(*out)],
+            (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
+                let row = coordinate(i);
+                let field = match block {
+                    Block::RhsPosition => quote!(rhs_position),
+                    Block::RhsVelocity => quote!(rhs_velocity),
+                    Block::MassPosition => quote!(mass_position),
+                    Block::RhsInput => {
+                        let k = &names.inputs[j];
+                        return vec![quote!(out.rhs_input[#row][#k])];
+                    }
+                };
+                let col = coordinate(j);
+                vec![quote!(out.#field[#row][#col])]
+            }
             _ => Vec::new(),
         }
     }
@@ -157,8 +178,8 @@ pub(crate) struct KernelFunction<'a> {
 }
 
 /// Every kernel function of a model, in the order they are emitted.
-pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 5] {
-    [
+pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
+    let mut functions = vec![
         KernelFunction {
             name: "eval",
             kernel: &kernels.fused,
@@ -200,7 +221,22 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> [KernelFunction<'_>; 5] {
                 .into(),
         },
         dissipated_power(&kernels.dissipation),
-    ]
+    ];
+    if let Some(jacobians) = &kernels.jacobians {
+        functions.push(KernelFunction {
+            name: "jacobians",
+            kernel: jacobians,
+            reads: Reads::StateAndAcceleration,
+            destination: Destination::Jacobians,
+            doc: format!(
+                "Evaluates the exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at \
+                 one state and acceleration `qdd`, what Newton's method and linearization need \
+                 ({}).",
+                jacobians.dag.op_count()
+            ),
+        });
+    }
+    functions
 }
 
 /// The function of the dissipated power, emitted for every model (with or without a mesh).
@@ -222,6 +258,8 @@ pub(crate) struct Names {
     pub(crate) coordinates: Vec<Ident>,
     /// One per named output, e.g. `OUT_TIP`.
     pub(crate) outputs: Vec<Ident>,
+    /// One per input, e.g. `TAU`.
+    pub(crate) inputs: Vec<Ident>,
 }
 
 impl Names {
@@ -238,6 +276,7 @@ impl Names {
                 .iter()
                 .map(|(d, _)| output_const(&d.name.name))
                 .collect(),
+            inputs: eom.input_names().iter().map(|n| input_const(n)).collect(),
         }
     }
 
@@ -305,7 +344,7 @@ pub(crate) fn emit_function(
             }
         }
         base.statements.push(quote!(match #select { #(#arms)* }));
-        base.reads = [true; 4];
+        base.reads = [true; 5];
     }
     let doc = doc(&f.doc);
     let lints = lints();
@@ -351,6 +390,10 @@ pub(crate) fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
             InputClass::Input => {
                 let c = input_const(name);
                 quote!(inputs[#c])
+            }
+            InputClass::Acceleration => {
+                let c = coordinate_const(name.strip_suffix("_ddot").unwrap_or(name));
+                quote!(qdd[#c])
             }
         })
         .collect()
