@@ -224,6 +224,18 @@ where
         Ok(self.forces.dot(qd))
     }
 
+    /// The power the model's dissipation takes out at a state.
+    pub fn dissipated_power(
+        &self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+    ) -> Result<f64, DynamicsError> {
+        self.model
+            .dissipated_power(q, qd)
+            .map_err(|source| DynamicsError::Eval { t, source })
+    }
+
     /// The current input values for a state (into the internal buffer).
     pub fn inputs_at(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>) -> &[f64] {
         self.law.inputs(t, q, qd, &mut self.inputs);

@@ -40,6 +40,9 @@ pub type BeamParticleSeed =
 pub type BeamParticle8 = Compiled<shipped::BeamParticle8, { flexlink_kernels::beam_particle_8::N }>;
 /// The motor-driven flexible link in assumed modes, `model/flexible_link.flex`.
 pub type FlexibleLink = Compiled<shipped::FlexibleLink, { flexlink_kernels::flexible_link::N }>;
+/// The planar arm of two flexible links, `model/two_link_flexible.flex`.
+pub type TwoLinkFlexible =
+    Compiled<shipped::TwoLinkFlexible, { flexlink_kernels::two_link_flexible::N }>;
 /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
 pub type BeamParticleMacro = Compiled<shipped::BeamParticleMacro, { beam_particle_macro::N }>;
 
@@ -240,6 +243,14 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         Ok(())
     }
 
+    fn dissipated_power(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+    ) -> Result<f64, EvalError> {
+        Ok(K::dissipated_power(&self.params, array(q), array(qd)))
+    }
+
     fn check_state(&self, q: &Vector<Const<N>>) -> Result<(), StateError> {
         let Some(c) = K::ELEMENT_COORDINATE else {
             return Ok(());
@@ -299,6 +310,7 @@ struct Buffers {
     out: Vec<f64>,
     forces_scratch: Vec<f64>,
     forces_out: Vec<f64>,
+    power_scratch: Vec<f64>,
     nodes: Vec<f64>,
 }
 
@@ -315,6 +327,7 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     dim: D,
     fused: Program,
     forces: Program,
+    dissipation: Program,
     jacobians: InterpretedJacobians,
     names: Names,
     params: Vec<f64>,
@@ -359,12 +372,14 @@ impl<D: Dim> InterpretedModel<D> {
         })?;
         let fused = Program::fused(eom)?;
         let forces = Program::forces(eom)?;
+        let dissipation = Program::dissipation(eom)?;
         let buffers = Buffers {
             inputs: vec![0.0; fused.inputs.len()],
             scratch: vec![0.0; fused.scratch_len()],
             out: vec![0.0; fused.slots.len()],
             forces_scratch: vec![0.0; forces.scratch_len()],
             forces_out: vec![0.0; forces.slots.len()],
+            power_scratch: vec![0.0; dissipation.scratch_len()],
             nodes: vec![
                 0.0;
                 fused
@@ -389,6 +404,7 @@ impl<D: Dim> InterpretedModel<D> {
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
+            dissipation,
             jacobians: InterpretedJacobians::new(eom)?,
             buffers: RefCell::new(buffers),
             structure: eom
@@ -509,7 +525,8 @@ where
                 Slot::Rhs(i) => out.rhs[i] = *v,
                 Slot::Kinetic => out.kinetic = *v,
                 Slot::Potential => out.potential = *v,
-                Slot::Output(_) | Slot::Force(_) | Slot::Derivative(..) => {}
+                Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
+                }
             }
         }
         Ok(())
@@ -540,6 +557,19 @@ where
             }
         }
         Ok(())
+    }
+
+    fn dissipated_power(&self, q: &Vector<D>, qd: &Vector<D>) -> Result<f64, EvalError> {
+        let mut guard = self.buffers.borrow_mut();
+        let b = &mut *guard;
+        self.load(b, q, Some(qd), None);
+        // Its inputs (parameters, coordinates, velocities) lead the fused program's.
+        let n = self.dissipation.inputs.len().min(b.inputs.len());
+        let mut power = [0.0];
+        self.dissipation
+            .dag
+            .eval(&b.inputs[..n], &mut b.power_scratch, &mut power)?;
+        Ok(power[0])
     }
 
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {

@@ -167,7 +167,7 @@ pub enum StateError {
 /// A model of a mechanical system with `D` generalized coordinates.
 ///
 /// Implementations must not allocate in [`Model::eval`], [`Model::eval_dynamics`],
-/// [`Model::generalized_forces`] or [`Model::eval_outputs`]: the integrators call them inside
+/// [`Model::generalized_forces`], [`Model::dissipated_power`] or [`Model::eval_outputs`]: the integrators call them inside
 /// every step.
 pub trait Model<D: Dim>
 where
@@ -240,6 +240,14 @@ where
         inputs: &[f64],
         out: &mut Vector<D>,
     ) -> Result<(), EvalError>;
+
+    /// The power `P = q' . dD/dq'` the model's dissipation function `D` takes out at a state
+    /// (zero for a model without dissipation, the default), so that the energy balance reads
+    /// `E(t) - E(0) = int Q . q' dt - int P dt`.
+    fn dissipated_power(&self, q: &Vector<D>, qd: &Vector<D>) -> Result<f64, EvalError> {
+        let _ = (q, qd);
+        Ok(0.0)
+    }
 
     /// Whether a state lies inside the model's domain; the default accepts every state. A
     /// multi-element beam reports a particle past its last element as

@@ -225,6 +225,8 @@ pub struct Output {
     pub kinetic: f64,
     /// Potential energy V.
     pub potential: f64,
+    /// Power `q' . dD/dq'` taken out by the dissipation function D.
+    pub dissipated_power: f64,
     /// The named outputs.
     pub outputs: [f64; NO],
 }
@@ -236,6 +238,7 @@ impl Output {
         rhs: [0.0; N],
         kinetic: 0.0,
         potential: 0.0,
+        dissipated_power: 0.0,
         outputs: [0.0; NO],
     };
 }
@@ -5217,6 +5220,11 @@ pub fn generalized_forces(
 ) {
     out[U] = inputs[IN_F];
     out[THETA] = inputs[IN_TAU];
+}
+/// Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
+    *out = 0.0;
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

@@ -108,6 +108,11 @@ macro_rules! forward {
                     Ok(())
                 }
 
+                fn dissipated_power(p: &k::Params, q: &[f64; k::N], qd: &[f64; k::N]) -> f64 {
+                    let mut power = 0.0;
+                    k::dissipated_power(p, q, qd, &mut power);
+                    power
+                }
                 fn outputs(
                     p: &k::Params,
                     q: &[f64; k::N],
@@ -158,6 +163,11 @@ forward!(
     "flexible_link",
     flexlink_kernels::flexible_link,
     jacobians
+);
+forward!(
+    TwoLinkFlexible,
+    "two_link_flexible",
+    flexlink_kernels::two_link_flexible
 );
 forward!(
     BeamParticleMacro,

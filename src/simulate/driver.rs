@@ -8,6 +8,7 @@ use flexlink_codegen::{Ast, Condition};
 
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};
 use super::scenario::{Location, Method, Scenario, ScenarioError, Value};
+use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
 use crate::dynamics::{Dynamics, InputLaw};
 use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
@@ -56,7 +57,9 @@ pub struct Report {
     pub energy_final: f64,
     /// `int_0^t Q . q' dt`, the work done by the inputs.
     pub input_work: f64,
-    /// `E(t) - E(0) - int Q . q' dt`: zero for exact integration.
+    /// `int_0^t P dt`, the energy the dissipation function took out.
+    pub dissipated: f64,
+    /// `E(t) - E(0) - int Q . q' dt + int P dt`: zero for exact integration.
     pub energy_balance_error: f64,
     /// Stop events that fired.
     pub events: Vec<Event>,
@@ -294,6 +297,7 @@ where
             "potential",
             "energy",
             "input_work",
+            "dissipated",
             "energy_error",
         ]
         .map(String::from),
@@ -303,12 +307,13 @@ where
     columns.extend(records.iter().map(|(n, _)| n.clone()));
     let mut plot = Vec::new();
     for v in &scenario.plot {
-        if !columns.contains(&v.value) {
+        // `x:y` draws column y against column x (a path), any other entry against time.
+        let mut parts = v.value.splitn(2, ':');
+        if let Some(bad) = parts.find(|c| !columns.iter().any(|k| k == c)) {
             return Err(ScenarioError {
                 location: v.at.clone(),
                 message: format!(
-                    "unknown column `{}` in `plot`; the columns: {}",
-                    v.value,
+                    "unknown column `{bad}` in `plot`; the columns: {}",
                     names_list(&columns)
                 ),
             });
@@ -421,29 +426,6 @@ struct Context<'a> {
     progress: &'a mut dyn FnMut(f64),
 }
 
-/// Simpson's rule for the input work over `[a, b]` from the dense output; `p_a` is the power
-/// at `a`. Returns the work and the power at `b`.
-fn work_over<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
-    st: &I,
-    sys: &mut Dynamics<'_, M, L, D>,
-    scratch: &mut State<D>,
-    a: f64,
-    p_a: f64,
-    b: f64,
-) -> Result<(f64, f64), DynamicsError>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    if b <= a {
-        return Ok((0.0, p_a));
-    }
-    st.interpolate_into(0.5 * (a + b), scratch);
-    let p_m = sys.input_power(scratch.t, &scratch.q, &scratch.qd)?;
-    st.interpolate_into(b, scratch);
-    let p_b = sys.input_power(scratch.t, &scratch.q, &scratch.qd)?;
-    Ok(((b - a) / 6.0 * (p_a + 4.0 * p_m + p_b), p_b))
-}
-
 /// `t = ..: message`, with the likely cause added for a coordinate outside a mesh.
 fn state_message(t: f64, error: &StateError) -> String {
     match error {
@@ -503,12 +485,12 @@ impl Slots<'_> {
         Ok(())
     }
 
-    /// One CSV row at a state with the input work done so far.
+    /// One CSV row at a state with the input and dissipated work done so far.
     fn row<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
         &mut self,
         sys: &mut Dynamics<'_, M, L, D>,
         s: &State<D>,
-        work: f64,
+        work: Work,
     ) -> Result<Vec<f64>, DynamicsError>
     where
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
@@ -518,15 +500,16 @@ impl Slots<'_> {
         let slots = &self.values;
         let base = 1 + 2 * n + self.params.len();
         let mut row =
-            Vec::with_capacity(2 * n + 6 + self.n_inputs + self.n_outputs + self.records.len());
+            Vec::with_capacity(2 * n + 7 + self.n_inputs + self.n_outputs + self.records.len());
         row.extend_from_slice(&slots[..1 + 2 * n]);
         let energy = slots[all - 1];
         row.extend_from_slice(&[
             slots[all - 3],
             slots[all - 2],
             energy,
-            work,
-            energy - self.e0 - work,
+            work.input,
+            work.dissipated,
+            energy - self.e0 - work.input + work.dissipated,
         ]);
         row.extend_from_slice(&slots[base..base + self.n_inputs + self.n_outputs]);
         row.extend(self.records.iter().map(|(_, f)| f(slots)));
@@ -556,7 +539,7 @@ where
     rows: Vec<Vec<f64>>,
     events: Vec<Event>,
     error: Option<String>,
-    work: f64,
+    work: Work,
     /// The last state inside the model's domain, when the run left it.
     last_valid: Option<State<D>>,
 }
@@ -596,7 +579,7 @@ where
         rows: Vec::new(),
         events: Vec::new(),
         error: None,
-        work: 0.0,
+        work: Work::default(),
         last_valid: None,
     };
     if let Err(e) = drive_loop(
@@ -642,8 +625,9 @@ where
         stats: st.stats(),
         energy_initial: e0,
         energy_final: e1,
-        input_work: run.work,
-        energy_balance_error: e1 - e0 - run.work,
+        input_work: run.work.input,
+        dissipated: run.work.dissipated,
+        energy_balance_error: e1 - e0 - run.work.input + run.work.dissipated,
         events: run.events,
         error: run.error,
         wall_time: Duration::ZERO,
@@ -670,7 +654,7 @@ where
     let state0 = st.state().clone();
     slots.fill(sys, &state0, true)?;
     slots.e0 = slots.values[all - 1];
-    let mut p_prev = sys.input_power(state0.t, &state0.q, &state0.qd)?;
+    let mut p_prev = powers(sys, &state0)?;
     let mut k: u64 = 0; // next sample index: t = k dt
                         // Scratch states for the dense output, allocated once.
     let mut end = state0.clone();
@@ -685,7 +669,7 @@ where
         }
     }
     if !run.events.is_empty() {
-        let row = slots.row(sys, &state0, 0.0)?;
+        let row = slots.row(sys, &state0, Work::default())?;
         run.rows.push(row);
         return Ok(());
     }

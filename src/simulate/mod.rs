@@ -10,6 +10,7 @@ mod expr;
 mod output;
 mod scenario;
 mod symbolic;
+mod work;
 
 use std::path::{Path, PathBuf};
 
@@ -176,7 +177,7 @@ pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, LoadError>;
 
 /// The model files compiled into the binary, with the exact text their kernels were generated
 /// from (a test of the generated kernels keeps them in step with these files).
-const COMPILED: [(&str, &str); 4] = [
+const COMPILED: [(&str, &str); 5] = [
     (
         "beam_particle",
         include_str!("../../model/beam_particle.flex"),
@@ -193,12 +194,18 @@ const COMPILED: [(&str, &str); 4] = [
         "flexible_link",
         include_str!("../../model/flexible_link.flex"),
     ),
+    (
+        "two_link_flexible",
+        include_str!("../../model/two_link_flexible.flex"),
+    ),
 ];
 
 /// The compiled kernel for a model text, when the text is one the binary was built from
 /// (trailing spaces and line endings aside).
 pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
-    use crate::kernels::{BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink};
+    use crate::kernels::{
+        BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, TwoLinkFlexible,
+    };
     let same = |a: &str, b: &str| {
         a.lines()
             .map(str::trim_end)
@@ -210,6 +217,7 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
         "beam_particle_8" => AnyModel::new(BeamParticle8::new(Default::default())),
         "beam_particle_seed" => AnyModel::new(BeamParticleSeed::new(Default::default())),
         "flexible_link" => AnyModel::new(FlexibleLink::new(Default::default())),
+        "two_link_flexible" => AnyModel::new(TwoLinkFlexible::new(Default::default())),
         _ => return None,
     };
     Some(LoadedModel {

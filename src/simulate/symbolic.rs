@@ -266,6 +266,11 @@ where
         Ok(())
     }
 
+    fn dissipated_power(&self, q: &Vector<D>, qd: &Vector<D>) -> Result<f64, EvalError> {
+        let env = self.lookup(q, Some(qd), None);
+        Ok(self.eom.dissipated_power.eval(&env)?)
+    }
+
     fn eval_outputs(
         &self,
         q: &Vector<D>,

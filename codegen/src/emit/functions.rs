@@ -24,6 +24,8 @@ const ARGUMENTS: [&str; 5] = ["p", "q", "qd", "inputs", "qdd"];
 pub(crate) enum Reads {
     /// `p, q, qd, inputs`: parameters, the full state and the inputs.
     State,
+    /// `p, q, qd`: parameters and the state, no inputs.
+    Motion,
     /// `p, q`: parameters and coordinates only.
     Configuration,
     /// `p, q, qd, inputs, qdd`: the state, the inputs and the accelerations.
@@ -35,6 +37,7 @@ impl Reads {
     fn count(self) -> usize {
         match self {
             Reads::State => 4,
+            Reads::Motion => 3,
             Reads::Configuration => 2,
             Reads::StateAndAcceleration => 5,
         }
@@ -88,6 +91,8 @@ pub(crate) enum Destination {
     Mass,
     /// `out: &mut [f64; N]`, the generalized forces.
     Forces,
+    /// `out: &mut f64`, the dissipated power.
+    Power,
     /// `out: &mut Jacobians`, the exact derivatives.
     Jacobians,
 }
@@ -103,6 +108,7 @@ impl Destination {
             ],
             Destination::Mass => vec![("out", quote!(&mut [[f64; N]; N]))],
             Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
+            Destination::Power => vec![("out", quote!(&mut f64))],
             Destination::Jacobians => vec![("out", quote!(&mut Jacobians))],
         }
     }
@@ -122,6 +128,7 @@ impl Destination {
             }
             (Destination::Output, Slot::Kinetic) => vec![quote!(out.kinetic)],
             (Destination::Output, Slot::Potential) => vec![quote!(out.potential)],
+            (Destination::Output, Slot::DissipatedPower) => vec![quote!(out.dissipated_power)],
             (Destination::Output, Slot::Output(k)) => {
                 let c = &names.outputs[k];
                 vec![quote!(out.outputs[#c])]
@@ -136,6 +143,7 @@ impl Destination {
                 let c = coordinate(i);
                 vec![quote!(out[#c])]
             }
+            (Destination::Power, Slot::DissipatedPower) => vec![quote!(*out)],
             (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
                 let row = coordinate(i);
                 let field = match block {
@@ -178,8 +186,8 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
             reads: Reads::State,
             destination: Destination::Output,
             doc: format!(
-                "Evaluates M, K, r, T, V and the outputs at one state, sharing every temporary \
-                 ({}).",
+                "Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, \
+                 sharing every temporary ({}).",
                 kernels.fused.dag.op_count()
             ),
         },
@@ -212,6 +220,7 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
             doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
                 .into(),
         },
+        dissipated_power(&kernels.dissipation),
     ];
     if let Some(jacobians) = &kernels.jacobians {
         functions.push(KernelFunction {
@@ -228,6 +237,19 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
         });
     }
     functions
+}
+
+/// The function of the dissipated power, emitted for every model (with or without a mesh).
+pub(crate) fn dissipated_power(kernel: &Kernel) -> KernelFunction<'_> {
+    KernelFunction {
+        name: "dissipated_power",
+        kernel,
+        reads: Reads::Motion,
+        destination: Destination::Power,
+        doc: "Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the \
+              system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`."
+            .into(),
+    }
 }
 
 /// The index constants the kernel code writes through.

@@ -16,7 +16,8 @@ use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::error::EmitError;
 use crate::emit::functions::{
-    emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names, Reads,
+    dissipated_power, emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names,
+    Reads,
 };
 use crate::emit::jacobian::jacobians_struct;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
@@ -50,7 +51,7 @@ pub(crate) fn items(
     check_names(eom)?;
     let names = Names::of(eom);
     if let Some(mesh) = &kernels.mesh {
-        return element_items(eom, &kernels.forces, mesh, &names, limit);
+        return element_items(eom, kernels, mesh, &names, limit);
     }
     let (mesh, select) = match &kernels.mass.elements {
         Some(el) => {
@@ -84,7 +85,7 @@ pub(crate) fn items(
 /// The items of a mesh model: element kernels and the assembly over the mesh.
 fn element_items(
     eom: &EquationsOfMotion,
-    forces: &crate::lower::kernel::Kernel,
+    kernels: &Kernels,
     mesh: &MeshKernels,
     names: &Names,
     limit: usize,
@@ -96,13 +97,15 @@ fn element_items(
     let mut functions = element_functions(eom, el, mesh, names, limit);
     let forces = KernelFunction {
         name: "generalized_forces",
-        kernel: forces,
+        kernel: &kernels.forces,
         reads: Reads::State,
         destination: Destination::Forces,
         doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
             .into(),
     };
     functions.push(emit_function(&forces, names, limit, None));
+    let power = dissipated_power(&kernels.dissipation);
+    functions.push(emit_function(&power, names, limit, None));
     let module = module_items(eom, consts);
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);

@@ -55,7 +55,7 @@ impl MeshKernels {
         let fused: Vec<Slot> = upper(n, Slot::Mass)
             .chain(upper(n, Slot::Stiffness))
             .chain((0..n).map(Slot::Rhs))
-            .chain([Slot::Kinetic, Slot::Potential])
+            .chain([Slot::Kinetic, Slot::Potential, Slot::DissipatedPower])
             .chain((0..eom.outputs.len()).map(Slot::Output))
             .collect();
         let mass_rhs: Vec<Slot> = upper(n, Slot::Mass).chain((0..n).map(Slot::Rhs)).collect();
@@ -65,6 +65,8 @@ impl MeshKernels {
         let value = |s: Slot| match s {
             Slot::Output(k) => outputs(k),
             Slot::Force(i) => eom.forces[i].clone(),
+            // The dissipation is not split by element: all of it is outside the elements.
+            Slot::DissipatedPower => eom.dissipated_power.clone(),
             s => piece_expr(rest, s),
         };
         Ok(Some(MeshKernels {
@@ -175,6 +177,8 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) | Slot::Derivative(..) => Expr::zero(),
+        Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
+            Expr::zero()
+        }
     }
 }

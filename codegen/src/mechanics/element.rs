@@ -95,11 +95,12 @@ impl ElementEquations {
             .truncation
             .as_ref()
             .map(|(names, order)| (names.as_slice(), *order));
+        // The dissipation is not split by element: its forces act outside the elements.
         let rest = lagrange(
             &global,
             &form.rest_kinetic,
             &form.rest_potential,
-            &model.forces,
+            &super::damped_forces(model, &global).0,
             model_truncation,
         );
         Some(ElementEquations {

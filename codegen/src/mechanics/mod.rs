@@ -53,6 +53,11 @@ pub struct EquationsOfMotion {
     pub potential: Expr,
     /// Generalized forces Q (inputs and `force` items), already part of `rhs`.
     pub forces: Vec<Expr>,
+    /// The Rayleigh dissipation function `D(q, q')`; its forces `-dD/dq'` are part of `rhs`.
+    pub dissipation: Expr,
+    /// The power the dissipation takes out, `P = sum_i q_i' dD/dq_i'` (`2 D` when `D` is
+    /// quadratic in the velocities), so that `d(T + V)/dt = Q . q' - P`.
+    pub dissipated_power: Expr,
     /// Named outputs.
     pub outputs: Vec<(Declaration, Expr)>,
     /// The truncation applied to M and r, if any.
@@ -91,6 +96,27 @@ pub struct PieceEquations {
     pub potential: Expr,
 }
 
+/// The generalized forces `Q - dD/dq'` of a model's inputs, `force` items and dissipation
+/// function `D`, and the dissipated power `q' . dD/dq'`.
+pub(crate) fn damped_forces(model: &Model, coords: &[TimeCoordinate]) -> (Vec<Expr>, Expr) {
+    let damping: Vec<Expr> = coords
+        .iter()
+        .map(|c| model.dissipation.diff(&c.velocity))
+        .collect();
+    let forces = model
+        .forces
+        .iter()
+        .zip(&damping)
+        .map(|(q, d)| q - d)
+        .collect();
+    let power = coords
+        .iter()
+        .zip(&damping)
+        .map(|(c, d)| &Expr::symbol(&c.velocity) * d)
+        .sum();
+    (forces, power)
+}
+
 impl EquationsOfMotion {
     /// Parses, checks and derives a model from its text in one call.
     pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
@@ -104,11 +130,12 @@ impl EquationsOfMotion {
             .truncation
             .as_ref()
             .map(|(names, order)| (names.as_slice(), *order));
+        let (forces, dissipated_power) = damped_forces(model, &coords);
         let base = lagrange(
             &coords,
             &model.kinetic,
             &model.potential,
-            &model.forces,
+            &forces,
             truncation,
         );
         // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
@@ -138,6 +165,8 @@ impl EquationsOfMotion {
             kinetic: base.kinetic,
             potential: base.potential,
             forces: model.forces.clone(),
+            dissipation: model.dissipation.clone(),
+            dissipated_power,
             outputs: model.outputs.clone(),
             truncation: model.truncation.clone(),
             regions,

@@ -7,6 +7,7 @@ mod identities;
 mod jacobian;
 mod mechanics;
 mod mesh;
+mod multi_link;
 mod properties;
 mod stubs;
 mod trig;

@@ -180,6 +180,13 @@ pub trait Kernel<const N: usize> {
         out: &mut [f64; N],
     ) -> Result<(), KernelError>;
 
+    /// The power `q' . dD/dq'` the model's dissipation function takes out at a state; zero for
+    /// a model without `dissipation` items (the default).
+    fn dissipated_power(p: &Self::Params, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let _ = (p, q, qd);
+        0.0
+    }
+
     /// The named outputs at one state (inputs held at zero), into a slice of
     /// [`Kernel::OUTPUTS`]`.len()` entries.
     fn outputs(

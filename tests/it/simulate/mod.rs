@@ -11,3 +11,4 @@ pub(crate) mod models;
 mod reference;
 mod regions;
 mod scenarios;
+mod two_link;

@@ -97,15 +97,18 @@ pub struct ElementModel {
 }
 
 impl ElementModel {
-    /// The element form of a checked model, or `None` when the model has no mesh or its
+    /// The element form of a checked model, or `None` when the model has no mesh (or several)
+    /// or its
     /// energy is not a sum of element terms (one field on one mesh, integrals entering
     /// linearly, nothing else reading the field's coordinates).
     pub(super) fn of(file: &ModelFile, model: &Model) -> Option<ElementModel> {
-        let meshed = file
+        // One mesh only: an arm of several meshed links is derived whole.
+        let meshes = file
             .items
             .iter()
-            .any(|i| matches!(i, Item::Space(_, _, _, Some(_))));
-        if !meshed {
+            .filter(|i| matches!(i, Item::Space(_, _, _, Some(_))))
+            .count();
+        if meshes != 1 {
             return None;
         }
         let mut cx = Context {

@@ -8,11 +8,15 @@
 //! - [`value`]: values (scalars, vectors, matrices, piecewise on a mesh) and their algebra as
 //!   pure functions;
 //! - [`call`]: the built-in functions (`sin`, `rot`, `dot`, `dt`, `d`, `at`, `integral`);
-//! - [`mesh`]: `space ... elements N`, Hermite fields and per-element energy terms;
+//! - [`mesh`]: `space ... elements N` (one per beam), Hermite fields and per-element energy
+//!   terms;
+//! - [`element`]: one generic mesh element, for models of one field on one mesh;
+//! - [`dissipation`]: the Rayleigh dissipation function of `dissipation = EXPR;`;
 //! - [`outline`]: the declarations of a model that does not check, for stub items.
 
 mod call;
 mod declare;
+mod dissipation;
 mod element;
 mod mesh;
 mod outline;
@@ -48,6 +52,9 @@ pub struct Model {
     pub potential: Expr,
     /// Generalized force on each coordinate (inputs and `force` items).
     pub forces: Vec<Expr>,
+    /// The Rayleigh dissipation function `D(q, q')` of the `dissipation` items (zero without
+    /// them); its generalized forces `-dD/dq'` act besides `forces`.
+    pub dissipation: Expr,
     /// Named outputs.
     pub outputs: Vec<(Declaration, Expr)>,
     /// Coordinates and the highest total degree in them kept in the equations.
@@ -121,13 +128,22 @@ struct Context {
     lets: BTreeMap<String, Option<Value>>,
     later_lets: BTreeMap<String, Pos>,
     coordinates: Vec<TimeCoordinate>,
-    space: Option<(String, Expr, Expr)>,
-    /// Mesh nodes of the space variable, when it has `elements N`.
-    mesh: Option<Vec<Expr>>,
-    /// Elements declared on the space item (known in the first pass).
-    elements: Option<i64>,
+    /// The `space` variables in declaration order (one per beam).
+    spaces: Vec<Space>,
+    /// Elements declared on each `space` item, by space name (known in the first pass).
+    elements: BTreeMap<String, i64>,
     /// Set while analysing one generic element in place of the mesh.
     element: Option<element::ElementMode>,
+}
+
+/// One `space NAME in A..B [elements N];`: a beam's spatial variable and its mesh.
+#[derive(Clone, Debug)]
+struct Space {
+    name: String,
+    lower: Expr,
+    upper: Expr,
+    /// The mesh nodes, when it has `elements N`.
+    mesh: Option<Vec<Expr>>,
 }
 
 impl Context {
