@@ -1,4 +1,5 @@
 //! Cost of the whole derivation: model file text to M, K, r, T and V.
+#![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use flexlink_codegen::EquationsOfMotion;

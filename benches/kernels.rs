@@ -5,6 +5,7 @@
 //! The states cycle through the same 16-entry table as the SymPy-C harness
 //! (`benches/sympy_baseline/harness.c`), with the angle nudged on every call, so the numbers
 //! compare with `benches/sympy_baseline/run.sh` run on the same machine.
+#![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use std::hint::black_box;
 

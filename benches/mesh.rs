@@ -2,6 +2,7 @@
 //! M and r from the element kernels, factor M as an arrow matrix in O(N), solve the
 //! accelerations. The element kernels are those of the shipped eight-element model, assembled
 //! at run time for any number of elements (`benches/common/mesh_beam.rs`).
+#![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use std::hint::black_box;
 

@@ -2,6 +2,7 @@
 //! subexpressions and emission of the rotating beam with a particle on N Hermite elements.
 //! The operation counts and rustc's cost of the emitted files are reported by
 //! `cargo test --release --test it generated::scaling -- --ignored --nocapture` (docs/mesh.md).
+#![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use flexlink_codegen::{EquationsOfMotion, Kernels};

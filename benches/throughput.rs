@@ -8,6 +8,7 @@
 //! coordinates, derived at set-up, run at a dimension chosen at run time); and, for scale, a
 //! hand-written two-degree-of-freedom bead on a rigid bar.
 //! Run: `cargo bench --bench throughput`.
+#![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 #[path = "sympy_baseline/handwritten_beam_particle.rs"]
 mod handwritten;

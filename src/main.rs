@@ -1,3 +1,4 @@
+//! The `flexlink` command line: a thin binary over the library (`flexlink --help`).
 use std::process::ExitCode;
 
 fn main() -> ExitCode {

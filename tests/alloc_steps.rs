@@ -1,6 +1,8 @@
 //! No integrator allocates inside a step: a counting global allocator watches the heap while
 //! each method advances hand-written models (the allocator counts this thread only, so the
 //! test harness's own threads cannot disturb it).
+#![allow(missing_docs, unreachable_pub)] // test support code, not an API
+#![allow(unsafe_code)] // a counting GlobalAlloc is unsafe by definition; it only forwards to System
 
 #[path = "it/simulate/models.rs"]
 mod models;

@@ -1,6 +1,8 @@
 //! A counting global allocator proves that the kernels, their runtime adapters and the DAG
 //! interpreter allocate nothing per call, Jacobian kernels included. This binary holds a single test so that no other
 //! test thread allocates while it counts.
+#![allow(missing_docs, unreachable_pub)] // test support code, not an API
+#![allow(unsafe_code)] // a counting GlobalAlloc is unsafe by definition; it only forwards to System
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};

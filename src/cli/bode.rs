@@ -12,7 +12,7 @@ use crate::linearize::frequency::{bode, log_grid, write_svg, FrequencyError};
 
 /// Frequency response of one channel about a state.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     #[command(flatten)]
     pub point: Point,
     /// The input of the channel (may be left out when the model has one input).
@@ -39,7 +39,7 @@ pub struct Args {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), Failure> {
+pub(super) fn run(args: Args) -> Result<(), Failure> {
     let usage = |e: FrequencyError| match e {
         FrequencyError::Range { .. } | FrequencyError::Points { .. } => {
             Failure::usage(e.to_string())

@@ -9,7 +9,7 @@ use super::{load, Failure};
 
 /// How to print the equations.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Format {
+pub(super) enum Format {
     /// The math-like text form the model language reads.
     Text,
     /// LaTeX `align*` blocks to paste into a paper.
@@ -20,7 +20,7 @@ pub enum Format {
 
 /// Derive M, K, r, T and V of a model file and print them.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     /// The model file, e.g. model/beam_particle.flex.
     pub model: PathBuf,
     /// Output format.
@@ -29,7 +29,7 @@ pub struct Args {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), Failure> {
+pub(super) fn run(args: Args) -> Result<(), Failure> {
     let eom = load::equations(&args.model)?;
     let text = match args.format {
         Format::Text => text(&eom),

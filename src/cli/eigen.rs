@@ -10,7 +10,7 @@ use super::{load, Failure};
 
 /// Small-oscillation frequencies and mode shapes about a configuration.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     /// The model file.
     pub model: PathBuf,
     /// Parameter values, `NAME=V,...` (all of them).
@@ -52,7 +52,7 @@ fn subset(flag: &str, given: &BTreeMap<String, f64>, allowed: &[&str]) -> Result
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), Failure> {
+pub(super) fn run(args: Args) -> Result<(), Failure> {
     let eom = load::equations(&args.model)?;
     let coordinates = eom.coordinate_names();
     let params = ordered(

@@ -7,7 +7,7 @@ use crate::link::{estimate_modes, strain_matrix, LinkError};
 /// Least-squares modal coordinates from gauge strains.
 #[derive(Debug, clap::Args)]
 #[command(allow_negative_numbers = true)]
-pub struct Args {
+pub(super) struct Args {
     /// Link length l, m.
     #[arg(long)]
     pub length: f64,
@@ -45,7 +45,7 @@ pub struct Args {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), String> {
+pub(super) fn run(args: Args) -> Result<(), String> {
     let hint = |e: LinkError| match e {
         LinkError::GaugesMissing { .. } | LinkError::RankDeficient { .. } => {
             format!("{e}; pass `--min-norm` for the minimum-norm solution")

@@ -10,7 +10,7 @@ use super::{load, Failure};
 
 /// Evaluate M, K, r, the accelerations and the energies of a model at one state.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     /// The model file, e.g. model/beam_particle.flex.
     pub model: PathBuf,
     /// Parameter values, `NAME=V,...`.
@@ -31,7 +31,7 @@ pub struct Args {
 }
 
 /// Parses `a=1,b=2.5` into ordered pairs; a malformed entry is a usage error.
-pub fn parse_assignments(flag: &str, text: &str) -> Result<BTreeMap<String, f64>, Failure> {
+pub(super) fn parse_assignments(flag: &str, text: &str) -> Result<BTreeMap<String, f64>, Failure> {
     let mut out = BTreeMap::new();
     for entry in text.split(',').map(str::trim).filter(|e| !e.is_empty()) {
         let (name, value) = entry
@@ -73,7 +73,7 @@ fn exact_assignments(text: &str) -> BTreeMap<String, Rational> {
 }
 
 /// Checks that `given` names exactly `expected`, and returns the values in that order.
-pub fn ordered(
+pub(super) fn ordered(
     flag: &str,
     given: &BTreeMap<String, f64>,
     expected: &[&str],
@@ -129,7 +129,7 @@ fn matrix(name: &str, m: &[Vec<f64>]) -> Result<Value, Failure> {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), Failure> {
+pub(super) fn run(args: Args) -> Result<(), Failure> {
     let eom = load::equations(&args.model)?;
     let coordinates = eom.coordinate_names();
     let params = ordered(

@@ -10,14 +10,14 @@ use super::Failure;
 
 /// Regenerate `generated/src/` from `model/*.flex`, or check that it is up to date.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     /// Write nothing; fail naming the files that differ from a fresh generation.
     #[arg(long)]
     pub check: bool,
 }
 
 /// Generates (or checks) every kernel file relative to the current directory.
-pub fn run(args: Args) -> Result<(), Failure> {
+pub(super) fn run(args: Args) -> Result<(), Failure> {
     let root = Path::new(".");
     if !root.join("model").is_dir() || !root.join("generated").is_dir() {
         return Err(Failure::runtime(

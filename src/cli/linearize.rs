@@ -16,7 +16,7 @@ use crate::linearize::{linearize, Arithmetic, LinearizeError, Options, StateSpac
 /// The model and the state to linearize about (shared with `flexlink bode`).
 #[derive(Debug, clap::Args)]
 #[command(allow_negative_numbers = true)]
-pub struct Point {
+pub(super) struct Point {
     /// The model file, e.g. model/beam_particle.flex.
     pub model: PathBuf,
     /// Parameter values, `NAME=V,...` (all of them).
@@ -43,7 +43,7 @@ pub struct Point {
 
 /// Linearize a model about a state.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     #[command(flatten)]
     pub point: Point,
     /// Outputs, `NAME,...`: named outputs or coordinates (default: every named output, then
@@ -56,7 +56,7 @@ pub struct Args {
 }
 
 /// The state given on the command line, checked against the model.
-pub struct Given {
+pub(super) struct Given {
     /// The derived model.
     pub eom: EquationsOfMotion,
     /// Every symbol's value: parameters, coordinates, `<coord>_dot` velocities, inputs.
@@ -83,7 +83,7 @@ fn known(flag: &str, given: &BTreeMap<String, f64>, allowed: &[&str]) -> Result<
 
 impl Point {
     /// Reads the model and builds the state; unknown or missing names are usage errors.
-    pub fn load(&self) -> Result<Given, Failure> {
+    pub(super) fn load(&self) -> Result<Given, Failure> {
         let eom = load::equations(&self.model)?;
         let coordinates = eom.coordinate_names();
         let inputs = eom.input_names();
@@ -134,7 +134,7 @@ impl Point {
     }
 
     /// Linearizes the model about the state with the chosen outputs.
-    pub fn linearize(
+    pub(super) fn linearize(
         &self,
         given: &Given,
         outputs: Option<Vec<String>>,
@@ -160,7 +160,7 @@ impl Point {
 }
 
 /// A matrix as a list of rows.
-pub fn rows(m: &DMatrix<f64>) -> Value {
+pub(super) fn rows(m: &DMatrix<f64>) -> Value {
     Value::from(
         (0..m.nrows())
             .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<_>>())
@@ -169,12 +169,12 @@ pub fn rows(m: &DMatrix<f64>) -> Value {
 }
 
 /// Complex numbers as `[re, im]` pairs.
-pub fn pairs(v: &[Complex<f64>]) -> Value {
+pub(super) fn pairs(v: &[Complex<f64>]) -> Value {
     Value::from(v.iter().map(|c| vec![c.re, c.im]).collect::<Vec<_>>())
 }
 
 /// A complex number for people: `-1.5`, `+2i`, `-0.1+3i`.
-pub fn fmt_complex(c: &Complex<f64>) -> String {
+pub(super) fn fmt_complex(c: &Complex<f64>) -> String {
     if c.im == 0.0 {
         format!("{:.6e}", c.re)
     } else {
@@ -203,7 +203,7 @@ fn print_matrix(out: &mut String, name: &str, m: &DMatrix<f64>, rows: &[String],
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), Failure> {
+pub(super) fn run(args: Args) -> Result<(), Failure> {
     let given = args.point.load()?;
     let outputs = (!args.outputs.is_empty()).then(|| args.outputs.clone());
     let ss = args.point.linearize(&given, outputs)?;

@@ -7,7 +7,7 @@ use flexlink_codegen::EquationsOfMotion;
 use super::Failure;
 
 /// Reads and derives the model at `path`; every model error is reported with its location.
-pub fn equations(path: &Path) -> Result<EquationsOfMotion, Failure> {
+pub(super) fn equations(path: &Path) -> Result<EquationsOfMotion, Failure> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| Failure::runtime(format!("cannot read model `{}`: {e}", path.display())))?;
     EquationsOfMotion::from_source(&text)

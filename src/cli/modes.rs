@@ -7,7 +7,7 @@ use crate::link::{clamped_free_modes, hub_modes, Link};
 /// Modal data per mode: beta l, omega, gamma, phi(l), phi''(0).
 #[derive(Debug, clap::Args)]
 #[command(allow_negative_numbers = true)]
-pub struct Args {
+pub(super) struct Args {
     /// Link length l, m.
     #[arg(long)]
     pub length: f64,
@@ -41,7 +41,7 @@ struct Row {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), String> {
+pub(super) fn run(args: Args) -> Result<(), String> {
     let link = Link::new(args.length, args.ei, args.rho_a).map_err(|e| e.to_string())?;
     let l = link.length;
     let rows: Vec<Row> = match args.hub_inertia {

@@ -11,7 +11,7 @@ use crate::simulate::{self, Report};
 
 /// Simulate a scenario: integrate the model, write `<name>.csv` and `<name>.svg`, and summarise.
 #[derive(Debug, clap::Args)]
-pub struct Args {
+pub(super) struct Args {
     /// The scenario file (TOML); without it the built-in default runs (a hub slew of the
     /// flexible beam while a spring pushes the particle outward).
     pub scenario: Option<PathBuf>,
@@ -68,7 +68,7 @@ impl Progress {
 }
 
 /// Runs the subcommand; a failed run still writes its rows, then exits with code 1.
-pub fn run(args: Args) -> Result<(), String> {
+pub(super) fn run(args: Args) -> Result<(), String> {
     let scenario = simulate::read_scenario(args.scenario.as_deref()).map_err(|e| e.to_string())?;
     let mut progress = Progress::new();
     let result = simulate::run(&scenario, &simulate::load_model, &mut |f| {

@@ -12,7 +12,7 @@ use crate::link::{
 /// State space of the motor-driven flexible link.
 #[derive(Debug, clap::Args)]
 #[command(allow_negative_numbers = true)]
-pub struct Args {
+pub(super) struct Args {
     /// Link length l, m.
     #[arg(long)]
     pub length: f64,
@@ -81,7 +81,7 @@ struct Report {
 }
 
 /// Runs the subcommand.
-pub fn run(args: Args) -> Result<(), String> {
+pub(super) fn run(args: Args) -> Result<(), String> {
     let report = analyse(&args)?;
     if args.json {
         print_json(&args, &report);

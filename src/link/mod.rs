@@ -60,37 +60,74 @@ impl Link {
 pub enum LinkError {
     /// A length, stiffness, density or inertia was zero, negative, NaN or infinite.
     #[error("`{name}` must be positive and finite, got {value}")]
-    NotPositive { name: &'static str, value: f64 },
+    NotPositive {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A parameter that may be zero (hub inertia, noise) was negative or not finite.
     #[error("`{name}` must be non-negative and finite, got {value}")]
-    Negative { name: &'static str, value: f64 },
+    Negative {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A signed coefficient (the gauge's distance from the neutral axis) was zero or not finite.
     #[error("`{name}` must be nonzero and finite, got {value}")]
-    Zero { name: &'static str, value: f64 },
+    Zero {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A measured value or coefficient was NaN or infinite.
     #[error("`{name}` must be finite, got {value}")]
-    NotFinite { name: &'static str, value: f64 },
+    NotFinite {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// A mode or gauge count outside the supported range.
     #[error("`{name}` must be between {min} and {max}, got {value}")]
     Count {
+        /// The parameter.
         name: &'static str,
+        /// The smallest allowed.
         min: usize,
+        /// The largest allowed.
         max: usize,
+        /// The value given.
         value: usize,
     },
     /// A strain gauge placed beyond the ends of the link.
     #[error("gauge position `{value}` lies outside the link [0, {length}]")]
-    GaugeOutside { value: f64, length: f64 },
+    GaugeOutside {
+        /// The value given.
+        value: f64,
+        /// The link length.
+        length: f64,
+    },
     /// The strain list and the gauge list differ in length.
     #[error("`strains` has {strains} values but `gauges` has {gauges}: give one strain per gauge")]
-    StrainCount { strains: usize, gauges: usize },
+    StrainCount {
+        /// How many strains were given.
+        strains: usize,
+        /// How many gauges were given.
+        gauges: usize,
+    },
     /// Fewer gauges than modes: the modal coordinates are not determined.
     #[error(
         "{missing} gauge(s) missing: {modes} modes need at least {modes} gauges, got {gauges}"
     )]
     GaugesMissing {
+        /// How many gauges are missing.
         missing: usize,
+        /// How many modes are estimated.
         modes: usize,
+        /// How many gauges were given.
         gauges: usize,
     },
     /// Enough gauges, but placed so that some mode combination produces no strain
@@ -98,16 +135,26 @@ pub enum LinkError {
     #[error(
         "gauge positions do not determine the modes: the strain matrix has rank {rank} < {modes}"
     )]
-    RankDeficient { rank: usize, modes: usize },
+    RankDeficient {
+        /// The rank found.
+        rank: usize,
+        /// How many modes are estimated.
+        modes: usize,
+    },
     /// Root bracketing failed; indicates parameters far outside the physical range.
     #[error("no root of the `{equation}` frequency equation for mode {index}")]
     RootNotFound {
+        /// Which frequency equation.
         equation: &'static str,
+        /// The mode number.
         index: usize,
     },
     /// The output has no influence from the input at any order (identically zero transfer).
     #[error("output `{output}` does not respond to the torque: its transfer function is zero")]
-    ZeroTransfer { output: &'static str },
+    ZeroTransfer {
+        /// The output.
+        output: &'static str,
+    },
 }
 
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, LinkError> {
