@@ -6,8 +6,6 @@
 //! The kernel adapter only hands nalgebra's static storage to the kernels' plain arrays, so a
 //! call allocates nothing and costs little more than the kernel itself.
 
-mod shipped;
-
 use std::cell::RefCell;
 
 use flexlink_codegen::{CseError, EquationsOfMotion, Kernel as Program, Slot};
@@ -28,16 +26,21 @@ pub mod beam_particle_macro {
 }
 
 /// The exact beam with a sliding particle, `model/beam_particle.flex`, compiled.
-pub type BeamParticle = Compiled<shipped::BeamParticle, { flexlink_kernels::beam_particle::N }>;
+pub type BeamParticle =
+    Compiled<flexlink_kernels::beam_particle::Kernel, { flexlink_kernels::beam_particle::N }>;
 /// The beam with a particle in the seed's kinematics, `model/beam_particle_seed.flex`.
-pub type BeamParticleSeed =
-    Compiled<shipped::BeamParticleSeed, { flexlink_kernels::beam_particle_seed::N }>;
+pub type BeamParticleSeed = Compiled<
+    flexlink_kernels::beam_particle_seed::Kernel,
+    { flexlink_kernels::beam_particle_seed::N },
+>;
 /// The exact beam of eight elements with a sliding particle, `model/beam_particle_8.flex`.
-pub type BeamParticle8 = Compiled<shipped::BeamParticle8, { flexlink_kernels::beam_particle_8::N }>;
+pub type BeamParticle8 =
+    Compiled<flexlink_kernels::beam_particle_8::Kernel, { flexlink_kernels::beam_particle_8::N }>;
 /// The motor-driven flexible link in assumed modes, `model/flexible_link.flex`.
-pub type FlexibleLink = Compiled<shipped::FlexibleLink, { flexlink_kernels::flexible_link::N }>;
+pub type FlexibleLink =
+    Compiled<flexlink_kernels::flexible_link::Kernel, { flexlink_kernels::flexible_link::N }>;
 /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
-pub type BeamParticleMacro = Compiled<shipped::BeamParticleMacro, { beam_particle_macro::N }>;
+pub type BeamParticleMacro = Compiled<beam_particle_macro::Kernel, { beam_particle_macro::N }>;
 
 fn names(list: &[&str]) -> Vec<String> {
     list.iter().map(|s| s.to_string()).collect()

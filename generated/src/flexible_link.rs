@@ -288,3 +288,82 @@ pub fn generalized_forces(
     out[Q2] = 0.0;
     out[Q3] = 0.0;
 }
+/// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Kernel;
+impl ::flexlink_kernel_api::Kernel<N> for Kernel {
+    type Params = Params;
+    const NAME: &'static str = "flexible_link";
+    const COORDINATES: [&'static str; N] = COORDINATES;
+    const PARAMETERS: &'static [&'static str] = &PARAMETERS;
+    const INPUTS: &'static [&'static str] = &INPUTS;
+    const OUTPUTS: &'static [&'static str] = &OUTPUTS;
+    const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
+        match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
+            ::core::result::Result::Ok(values) => {
+                ::core::option::Option::Some(Params::from_array(values))
+            }
+            ::core::result::Result::Err(_) => ::core::option::Option::None,
+        }
+    }
+    fn eval(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Evaluation<N>,
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, inputs, &mut o);
+        out.mass = o.mass;
+        out.stiffness = o.stiffness;
+        out.rhs = o.rhs;
+        out.kinetic = o.kinetic;
+        out.potential = o.potential;
+        ::core::result::Result::Ok(())
+    }
+    fn mass_and_rhs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        mass_and_rhs(p, q, qd, inputs, mass, rhs);
+        ::core::result::Result::Ok(())
+    }
+    fn generalized_forces(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        generalized_forces(p, q, qd, inputs, out);
+        ::core::result::Result::Ok(())
+    }
+    fn outputs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NO>(out)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, &[0.0; NU], &mut o);
+        *out = o.outputs;
+        ::core::result::Result::Ok(())
+    }
+    fn element_of(p: &Params, q: &[f64; N]) -> ::core::option::Option<usize> {
+        element_of(p, q)
+    }
+    fn mesh_bounds(p: &Params) -> (f64, f64) {
+        let nodes = mesh_nodes(p);
+        (nodes[0], nodes[ELEMENTS])
+    }
+}

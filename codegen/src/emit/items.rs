@@ -1,6 +1,7 @@
 //! The items of a model's kernel module, composed from its parts: the model-level items
 //! ([`crate::emit::module`]), the mesh items ([`crate::emit::mesh`]), one function per
-//! [`crate::emit::functions::KernelFunction`] with its helpers, and the `sin`/`cos` shims.
+//! [`crate::emit::functions::KernelFunction`] with its helpers, the `Kernel` type and its
+//! trait impl ([`crate::emit::kernel_trait`]), and the `sin`/`cos` shims.
 //!
 //! The result is a token stream built with `quote!` (what the proc macro expands to);
 //! [`crate::emit::workspace`] formats it into a file (what `generated/` holds). The kernels use
@@ -15,6 +16,7 @@ use quote::quote;
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::error::EmitError;
 use crate::emit::functions::{emit_function, kernel_functions, Emitted, Names};
+use crate::emit::kernel_trait::kernel_trait_items;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
 use crate::lower::kernel::Kernels;
@@ -57,6 +59,7 @@ pub(crate) fn items(
         .map(|f| emit_function(f, &names, limit, select.as_ref()))
         .collect();
     let module = module_items(eom, mesh);
+    let kernel = kernel_trait_items(eom);
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);
     let shims = trig_shims(
@@ -66,6 +69,7 @@ pub(crate) fn items(
     Ok(quote! {
         #module
         #(#items)*
+        #kernel
         #(#helpers)*
         #shims
     })

@@ -8,6 +8,7 @@
 //! - [`functions`]: the kernel functions described as data, and their emitter.
 //! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
 //! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
+//! - [`kernel_trait`]: the `Kernel` type and its impl of `flexlink_kernel_api::Kernel`.
 //! - [`items`]: every item of a model's kernel module, composed from the above.
 //! - [`workspace`]: the files `flexlink generate` writes.
 //! - [`source`]: a model file named as the user wrote it, to kernel items, a file or the
@@ -18,6 +19,7 @@ pub(crate) mod body;
 pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;
+pub(crate) mod kernel_trait;
 pub(crate) mod mesh;
 pub(crate) mod module;
 pub(crate) mod source;
