@@ -96,3 +96,126 @@ fn generate_outside_a_workspace_root_fails_clearly() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn generate_model_writes_the_macro_expansion_to_any_path_the_same_every_time() {
+    let dir = scratch_dir("generate-model");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let setup = std::fs::create_dir_all(dir.join("model"))
+        .and_then(|()| std::fs::create_dir_all(dir.join("src")))
+        .and_then(|()| {
+            std::fs::copy(
+                root.join("model/beam_particle.flex"),
+                dir.join("model/arm.flex"),
+            )
+        });
+    if let Err(e) = setup {
+        panic!("cannot set up {}: {e}", dir.display());
+    }
+    let args = [
+        "generate",
+        "--model",
+        "model/arm.flex",
+        "--out",
+        "src/arm.rs",
+    ];
+    let first = flexlink(&dir, &args);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let written = std::fs::read(dir.join("src/arm.rs")).unwrap_or_default();
+    // The same text `model!("model/arm.flex")` expands to, formatted under the header that
+    // names the model as given (a unit test of the generator ties the two byte for byte).
+    let text = std::fs::read_to_string(dir.join("model/arm.flex")).unwrap_or_default();
+    let expected = flexlink::codegen::kernel_file_from_source("model/arm.flex", &text)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        written == expected.as_bytes(),
+        "bytes differ from the expansion"
+    );
+    assert!(expected
+        .starts_with("// @generated from model/arm.flex by flexlink generate; do not edit.\n"));
+    // Everything but the model's path matches the checked-in module of the same model.
+    let checked_in = std::fs::read_to_string(root.join("generated/src/beam_particle.rs"))
+        .unwrap_or_default()
+        .replacen("model/beam_particle.flex", "model/arm.flex", 1);
+    assert!(
+        checked_in == expected,
+        "differs from generated/src/beam_particle.rs"
+    );
+
+    let second = flexlink(&dir, &args);
+    assert!(second.status.success());
+    assert!(std::fs::read(dir.join("src/arm.rs")).unwrap_or_default() == written);
+    let check = flexlink(
+        &dir,
+        &[
+            "generate",
+            "--check",
+            "--model",
+            "model/arm.flex",
+            "--out",
+            "src/arm.rs",
+        ],
+    );
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn generate_model_reports_a_broken_model_once_and_writes_nothing() {
+    let dir = scratch_dir("generate-broken");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let setup = std::fs::create_dir_all(dir.join("model"))
+        .and_then(|()| {
+            std::fs::copy(
+                root.join("model/fail/shapes.flex"),
+                dir.join("model/shapes.flex"),
+            )
+        })
+        .and_then(|_| std::fs::write(dir.join("shapes.rs"), "// an earlier version\n"));
+    if let Err(e) = setup {
+        panic!("cannot set up {}: {e}", dir.display());
+    }
+    let out = flexlink(
+        &dir,
+        &[
+            "generate",
+            "--model",
+            "model/shapes.flex",
+            "--out",
+            "shapes.rs",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    // Exactly the committed rendering, the path as given.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let expected = std::fs::read_to_string(root.join("model/fail/shapes.stderr"))
+        .unwrap_or_default()
+        .replace("model/fail/", "model/");
+    assert_eq!(stderr, expected);
+    assert!(String::from_utf8_lossy(&out.stdout).is_empty());
+    let kept = std::fs::read_to_string(dir.join("shapes.rs")).unwrap_or_default();
+    assert_eq!(
+        kept, "// an earlier version\n",
+        "the old output must survive"
+    );
+
+    let missing = flexlink(
+        &dir,
+        &["generate", "--model", "model/none.flex", "--out", "none.rs"],
+    );
+    assert_eq!(missing.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&missing.stderr)
+        .starts_with("error: cannot read model `model/none.flex`: "));
+    assert!(!dir.join("none.rs").exists());
+    let alone = flexlink(&dir, &["generate", "--model", "model/shapes.flex"]);
+    assert_eq!(alone.status.code(), Some(2), "--model needs --out");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -519,3 +519,19 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
         Ok(())
     );
 }
+
+/// A generated file also works under `include!`, as a build script's output in `OUT_DIR` is
+/// used: it carries no inner attributes. (Private here, so the lints that spare a crate's
+/// exported API see it.)
+#[allow(unexpected_cfgs, dead_code, clippy::wrong_self_convention)]
+mod included {
+    include!("../generated/src/flexible_link.rs");
+}
+
+#[test]
+fn an_included_file_runs_through_the_one_adapter() {
+    use flexlink::model::Model;
+    let model = flexlink::Compiled::from_kernel(included::Kernel, included::Params::default());
+    assert_eq!(model.coordinates(), ["q1", "q2", "q3"]);
+    assert_eq!(model.name(), "flexible_link");
+}

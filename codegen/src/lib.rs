@@ -21,11 +21,11 @@ pub use algebra::trig::{
     sin_cos_multiple, Angle, AngleError, MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS,
 };
 pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
-pub use emit::error::EmitError;
+pub use emit::error::{EmitError, GenerateError};
 pub use emit::items::{kernel_items, kernel_items_split};
 pub use emit::source::{
-    expand_model, kernel_file_from_path, kernel_file_from_source, kernel_items_from_source,
-    Expansion,
+    expand_model, generate_file, kernel_file_from_path, kernel_file_from_source,
+    kernel_items_from_source, Expansion, Written,
 };
 pub use emit::stub::{minimal_stub_items, stub_items};
 pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};

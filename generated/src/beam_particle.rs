@@ -2,15 +2,15 @@
 // eval: 28 outputs, 391 temporaries, 89 adds, 299 multiplies, 1 divides, 2 calls
 // mass_and_rhs: 14 outputs, 314 temporaries, 72 adds, 239 multiplies, 1 divides, 2 calls
 // mass_matrix: 10 outputs, 106 temporaries, 22 adds, 83 multiplies, 1 divides, 0 calls
-//! Kernels of the model `beam_particle`.
-//!
-//! Rotating flexible beam carrying a sliding particle (exact kinematics).
-//!
-//! One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
-//! slope. The hub angle `theta` is measured from the horizontal and gravity points along the
-//! inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
-//! `m` sits at `P(u)` with `u` a free coordinate, so its velocity includes the convective term
-//! `w'(u) u'` of sliding along the deformed beam.
+// Kernels of the model `beam_particle`.
+//
+// Rotating flexible beam carrying a sliding particle (exact kinematics).
+//
+// One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
+// slope. The hub angle `theta` is measured from the horizontal and gravity points along the
+// inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
+// `m` sits at `P(u)` with `u` a free coordinate, so its velocity includes the convective term
+// `w'(u) u'` of sliding along the deformed beam.
 
 /// Parameters of the model `beam_particle`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

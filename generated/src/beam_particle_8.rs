@@ -6,17 +6,17 @@
 // mass_and_rhs_element0..7: 271, 812, 812, 813, 810, 816, 813, 813 operations each
 // mass_matrix_element0..7: 91, 382, 380, 380, 376, 385, 381, 380 operations each
 // mesh_nodes: 7 operations
-//! Kernels of the model `beam_particle_8`.
-//!
-//! Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact
-//! kinematics).
-//!
-//! The beam is clamped at the hub; `q(2k-1)` and `q(2k)` are the deflection and slope of node
-//! `k`, counted from the hub, so `q15` is the tip deflection. The hub angle `theta` is measured
-//! from the horizontal and gravity points along the inertial -y axis. A beam point sits at
-//! `P(x) = R(theta) [x, w(x, t)]`; the particle of mass `m` sits at `P(u)` with `u` a free
-//! coordinate, so its velocity includes the convective term `w'(u) u'` of sliding along the
-//! deformed beam. Its terms depend on the element that holds `u`; `u` must stay in `[0, l]`.
+// Kernels of the model `beam_particle_8`.
+//
+// Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact
+// kinematics).
+//
+// The beam is clamped at the hub; `q(2k-1)` and `q(2k)` are the deflection and slope of node
+// `k`, counted from the hub, so `q15` is the tip deflection. The hub angle `theta` is measured
+// from the horizontal and gravity points along the inertial -y axis. A beam point sits at
+// `P(x) = R(theta) [x, w(x, t)]`; the particle of mass `m` sits at `P(u)` with `u` a free
+// coordinate, so its velocity includes the convective term `w'(u) u'` of sliding along the
+// deformed beam. Its terms depend on the element that holds `u`; `u` must stay in `[0, l]`.
 
 /// Parameters of the model `beam_particle_8`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

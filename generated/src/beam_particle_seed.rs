@@ -2,15 +2,15 @@
 // eval: 28 outputs, 307 temporaries, 72 adds, 232 multiplies, 1 divides, 2 calls
 // mass_and_rhs: 14 outputs, 247 temporaries, 58 adds, 186 multiplies, 1 divides, 2 calls
 // mass_matrix: 10 outputs, 69 temporaries, 15 adds, 53 multiplies, 1 divides, 0 calls
-//! Kernels of the model `beam_particle_seed`.
-//!
-//! Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's printed matrices.
-//!
-//! One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
-//! slope. The hub angle `theta` is measured from the horizontal and gravity points along the
-//! inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
-//! `m` sits at `P(u)` with `u` a free coordinate. As in the seed, its velocity omits the
-//! convective term `w'(u) u'`: it slides along the undeformed axis, `v_p = (dP/dt at fixed x)(u) + R [u', 0]`.
+// Kernels of the model `beam_particle_seed`.
+//
+// Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's printed matrices.
+//
+// One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
+// slope. The hub angle `theta` is measured from the horizontal and gravity points along the
+// inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
+// `m` sits at `P(u)` with `u` a free coordinate. As in the seed, its velocity omits the
+// convective term `w'(u) u'`: it slides along the undeformed axis, `v_p = (dP/dt at fixed x)(u) + R [u', 0]`.
 
 /// Parameters of the model `beam_particle_seed`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

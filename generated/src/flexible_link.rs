@@ -2,17 +2,17 @@
 // eval: 20 outputs, 38 temporaries, 9 adds, 29 multiplies, 0 divides, 0 calls
 // mass_and_rhs: 9 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 // mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
-//! Kernels of the model `flexible_link`.
-//!
-//! Motor-driven single flexible link, assumed modes (the seed's middle section), with two
-//! flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
-//! clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
-//!
-//! The Lagrangian is the seed's
-//! `L = 1/2 (I_h + I_b) q1'^2 + rho_a/2 sum q_k'^2 + rho_a q1' sum gamma_k q_k' - rho_a/2 sum omega_k^2 q_k^2`
-//! with `gamma_k = int_0^l x phi_k dx`; `flexlink modes --length L --ei EI --rho-a RA --json`
-//! prints `omega`, `gamma` and `phi_tip` for each mode. For another number of modes, copy this
-//! file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
+// Kernels of the model `flexible_link`.
+//
+// Motor-driven single flexible link, assumed modes (the seed's middle section), with two
+// flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
+// clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
+//
+// The Lagrangian is the seed's
+// `L = 1/2 (I_h + I_b) q1'^2 + rho_a/2 sum q_k'^2 + rho_a q1' sum gamma_k q_k' - rho_a/2 sum omega_k^2 q_k^2`
+// with `gamma_k = int_0^l x phi_k dx`; `flexlink modes --length L --ei EI --rho-a RA --json`
+// prints `omega`, `gamma` and `phi_tip` for each mode. For another number of modes, copy this
+// file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
 
 /// Parameters of the model `flexible_link`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -11,18 +11,42 @@
 compile_error!("flexlink-kernels needs the `std` or the `libm` feature for sin and cos");
 
 /// Rotating flexible beam carrying a sliding particle (exact kinematics).
+///
+/// One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
+/// slope. The hub angle `theta` is measured from the horizontal and gravity points along the
+/// inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
+/// `m` sits at `P(u)` with `u` a free coordinate, so its velocity includes the convective term
+/// `w'(u) u'` of sliding along the deformed beam.
 #[rustfmt::skip]
 pub mod beam_particle;
 /// Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact
 /// kinematics).
+///
+/// The beam is clamped at the hub; `q(2k-1)` and `q(2k)` are the deflection and slope of node
+/// `k`, counted from the hub, so `q15` is the tip deflection. The hub angle `theta` is measured
+/// from the horizontal and gravity points along the inertial -y axis. A beam point sits at
+/// `P(x) = R(theta) [x, w(x, t)]`; the particle of mass `m` sits at `P(u)` with `u` a free
+/// coordinate, so its velocity includes the convective term `w'(u) u'` of sliding along the
+/// deformed beam. Its terms depend on the element that holds `u`; `u` must stay in `[0, l]`.
 #[rustfmt::skip]
 pub mod beam_particle_8;
-/// Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's
-/// printed matrices.
+/// Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's printed matrices.
+///
+/// One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
+/// slope. The hub angle `theta` is measured from the horizontal and gravity points along the
+/// inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
+/// `m` sits at `P(u)` with `u` a free coordinate. As in the seed, its velocity omits the
+/// convective term `w'(u) u'`: it slides along the undeformed axis, `v_p = (dP/dt at fixed x)(u) + R [u', 0]`.
 #[rustfmt::skip]
 pub mod beam_particle_seed;
 /// Motor-driven single flexible link, assumed modes (the seed's middle section), with two
 /// flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
 /// clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
+///
+/// The Lagrangian is the seed's
+/// `L = 1/2 (I_h + I_b) q1'^2 + rho_a/2 sum q_k'^2 + rho_a q1' sum gamma_k q_k' - rho_a/2 sum omega_k^2 q_k^2`
+/// with `gamma_k = int_0^l x phi_k dx`; `flexlink modes --length L --ei EI --rho-a RA --json`
+/// prints `omega`, `gamma` and `phi_tip` for each mode. For another number of modes, copy this
+/// file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
 #[rustfmt::skip]
 pub mod flexible_link;

@@ -1,27 +1,82 @@
-//! `flexlink generate`: emits the kernels of every `model/*.flex` into `generated/src/`.
+//! `flexlink generate`: emits the kernels of every `model/*.flex` into `generated/src/`, or
+//! those of one model file to any path (`--model FILE.flex --out FILE.rs`).
 //!
-//! Runs from the workspace root so that every path in the emitted headers is relative.
+//! The workspace form runs from the workspace root so that every path in the emitted headers
+//! is relative; the single-model form names the model in its header as given.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use flexlink_codegen::generate_workspace;
+use flexlink_codegen::{
+    generate_file, generate_workspace, kernel_file_from_source, GenerateError, Written,
+};
 
 use super::Failure;
 
-/// Regenerate `generated/src/` from `model/*.flex`, or check that it is up to date.
+/// Regenerate `generated/src/` from `model/*.flex`, or write the kernels of one model file.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Write nothing; fail naming the files that differ from a fresh generation.
     #[arg(long)]
     pub check: bool,
+    /// One model file to generate instead of the workspace's `model/*.flex`, e.g.
+    /// `model/arm.flex`; its header names it as given.
+    #[arg(long, requires = "out")]
+    pub model: Option<PathBuf>,
+    /// Where to write the kernels of `--model`, e.g. `src/arm.rs` (the same bytes `model!`
+    /// expands to, formatted); nothing is written when the model has errors.
+    #[arg(long, requires = "model")]
+    pub out: Option<PathBuf>,
 }
 
-/// Generates (or checks) every kernel file relative to the current directory.
+/// Generates (or checks) one model's file, or every kernel file relative to the current
+/// directory.
 pub fn run(args: Args) -> Result<(), Failure> {
+    match (&args.model, &args.out) {
+        (Some(model), Some(out)) => one_model(model, out, args.check),
+        _ => workspace(args.check),
+    }
+}
+
+/// `generate --model FILE --out FILE [--check]`.
+fn one_model(model: &Path, out: &Path, check: bool) -> Result<(), Failure> {
+    if check {
+        let text = std::fs::read_to_string(model).map_err(|e| {
+            Failure::runtime(format!("cannot read model `{}`: {e}", model.display()))
+        })?;
+        let contents = kernel_file_from_source(&model.display().to_string(), &text)
+            .map_err(|e| Failure::rendered(e.to_string()))?;
+        if std::fs::read_to_string(out).ok().as_deref() != Some(contents.as_str()) {
+            return Err(Failure::runtime(format!(
+                "`{}` is stale: run `flexlink generate --model {} --out {}`",
+                out.display(),
+                model.display(),
+                out.display()
+            )));
+        }
+        println!("{} is up to date", out.display());
+        return Ok(());
+    }
+    match generate_file(model, out) {
+        Ok(written) => {
+            let what = match written {
+                Written::Changed => "wrote",
+                Written::Unchanged => "unchanged:",
+            };
+            println!("{what} {}", out.display());
+            Ok(())
+        }
+        Err(e @ GenerateError::Emit(_)) => Err(Failure::rendered(e.to_string())),
+        Err(e) => Err(Failure::runtime(e.to_string())),
+    }
+}
+
+/// `generate [--check]` in the workspace root.
+fn workspace(check: bool) -> Result<(), Failure> {
     let root = Path::new(".");
     if !root.join("model").is_dir() || !root.join("generated").is_dir() {
         return Err(Failure::runtime(
-            "no `model/` and `generated/` here: run `flexlink generate` from the workspace root",
+            "no `model/` and `generated/` here: run `flexlink generate` from the workspace root, \
+             or give one model with `--model FILE.flex --out FILE.rs`",
         ));
     }
     let files = generate_workspace(root).map_err(|e| Failure::runtime(e.to_string()))?;
@@ -33,18 +88,18 @@ pub fn run(args: Args) -> Result<(), Failure> {
             continue;
         }
         stale.push(file.path.clone());
-        if !args.check {
+        if !check {
             std::fs::write(&path, &file.contents)
                 .map_err(|e| Failure::runtime(format!("cannot write `{}`: {e}", file.path)))?;
         }
     }
-    if args.check && !stale.is_empty() {
+    if check && !stale.is_empty() {
         return Err(Failure::runtime(format!(
             "generated/ is stale ({}): run `cargo run -- generate`",
             stale.join(", ")
         )));
     }
-    if args.check {
+    if check {
         println!("{} file(s) up to date", files.len());
     } else {
         println!(

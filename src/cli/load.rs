@@ -11,5 +11,5 @@ pub fn equations(path: &Path) -> Result<EquationsOfMotion, Failure> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| Failure::runtime(format!("cannot read model `{}`: {e}", path.display())))?;
     EquationsOfMotion::from_source(&text)
-        .map_err(|d| Failure::runtime(d.render(&path.display().to_string(), &text)))
+        .map_err(|d| Failure::rendered(d.render(&path.display().to_string(), &text)))
 }

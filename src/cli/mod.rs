@@ -41,7 +41,7 @@ enum Command {
     Linearize(linearize::Args),
     /// Frequency response, zeros and Bode plot of one input/output pair about a state.
     Bode(bode::Args),
-    /// Emit the kernels of every model/*.flex into generated/src/ (or --check them).
+    /// Emit the kernels of every model/*.flex into generated/src/, or of one --model to --out.
     Generate(generate::Args),
     /// Simulate a scenario and write CSV, SVG and a summary (or JSON).
     Simulate(simulate::Args),
@@ -63,6 +63,9 @@ pub struct Failure {
     pub code: u8,
     /// What went wrong, for stderr.
     pub message: String,
+    /// Whether `message` is complete as it stands (rendered model diagnostics, each line
+    /// already `file:line:col: error: ...`), printed without the `error: ` prefix.
+    pub rendered: bool,
 }
 
 impl Failure {
@@ -71,6 +74,16 @@ impl Failure {
         Failure {
             code: 1,
             message: message.into(),
+            rendered: false,
+        }
+    }
+
+    /// Rendered diagnostics of a model (exit code 1), printed exactly as rendered: the text
+    /// `model!` reports for the same file.
+    pub fn rendered(message: impl Into<String>) -> Failure {
+        Failure {
+            rendered: true,
+            ..Failure::runtime(message)
         }
     }
 
@@ -79,6 +92,7 @@ impl Failure {
         Failure {
             code: 2,
             message: message.into(),
+            rendered: false,
         }
     }
 }
@@ -107,6 +121,10 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(failure) if failure.rendered => {
+            eprintln!("{}", failure.message);
+            ExitCode::from(failure.code)
+        }
         Err(failure) => {
             eprintln!("error: {}", failure.message);
             ExitCode::from(failure.code)

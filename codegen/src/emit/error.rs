@@ -1,4 +1,6 @@
-//! Why a model could not be emitted.
+//! Why a model could not be emitted, and why a kernel file could not be generated.
+
+use std::path::PathBuf;
 
 use crate::lower::dag::CseError;
 
@@ -40,5 +42,32 @@ pub enum EmitError {
     Model {
         /// The rendered diagnostics, `model/x.flex:line:col: error: ...`.
         message: String,
+    },
+}
+
+/// Why [`crate::generate_file`] wrote nothing.
+#[derive(Debug, thiserror::Error)]
+pub enum GenerateError {
+    /// The model file could not be read; usually a path relative to another directory than
+    /// the current one (a build script runs in its package's root).
+    #[error("cannot read model `{}`: {source}", path.display())]
+    Read {
+        /// The model file, as given.
+        path: PathBuf,
+        /// The reason.
+        source: std::io::Error,
+    },
+    /// The model has errors, or its kernels could not be emitted; displayed as the rendered
+    /// diagnostics (`model/x.flex:line:col: error: ...` with the path as given, the source
+    /// line, carets and `found N errors`), the text `model!` reports for the same file.
+    #[error(transparent)]
+    Emit(#[from] EmitError),
+    /// The output file could not be written; usually a missing directory or no permission.
+    #[error("cannot write `{}`: {source}", path.display())]
+    Write {
+        /// The output file, as given.
+        path: PathBuf,
+        /// The reason.
+        source: std::io::Error,
     },
 }

@@ -2,12 +2,15 @@
 //! `flexlink generate` and build scripts call, so that all of them report a broken model the
 //! same way, `file:line:col: error: ...` with that path, the source line, carets and
 //! `found N errors`, exactly as `flexlink derive` does.
+//!
+//! [`generate_file`] is the one writer of a single model's kernel file: `flexlink generate
+//! --model` and build scripts call it.
 
 use std::path::Path;
 
 use proc_macro2::TokenStream;
 
-use crate::emit::error::EmitError;
+use crate::emit::error::{EmitError, GenerateError};
 use crate::emit::items::kernel_items_split;
 use crate::emit::stub::stub_items;
 use crate::emit::workspace::kernel_file;
@@ -59,6 +62,68 @@ pub fn kernel_file_from_path(path: &Path) -> Result<String, EmitError> {
     kernel_file_from_source(&file, &text)
 }
 
+/// What [`generate_file`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Written {
+    /// The output file was created or its contents replaced.
+    Changed,
+    /// The output file already held exactly these bytes and was left alone (its modification
+    /// time too, so nothing that depends on it rebuilds).
+    Unchanged,
+}
+
+/// Writes the kernels of the model file `model` to `out`: the bytes `model!` expands to,
+/// formatted by prettyplease under the `@generated` header that names `model` as given (so a
+/// relative path stays relative), for build scripts and for crates that prefer checked-in code
+/// to the proc macro.
+///
+/// The file has no inner attributes, so it works both as a module file (`mod arm;`) and under
+/// `include!`. It needs `flexlink-kernel-api` among the using crate's dependencies, and `libm`
+/// when that crate enables a `libm` feature for `no_std`.
+///
+/// On any error nothing is written and an existing `out` is left as it was; the error's
+/// `Display` is the rendered diagnostic of a broken model. A build script (which runs in its
+/// package's root, so relative paths work):
+///
+/// ```no_run
+/// // The body of `fn main` in build.rs, with `flexlink-codegen` in [build-dependencies]:
+/// println!("cargo::rerun-if-changed=model/arm.flex");
+/// let out = std::path::Path::new(&std::env::var("OUT_DIR").unwrap()).join("arm.rs");
+/// if let Err(e) = flexlink_codegen::generate_file("model/arm.flex", &out) {
+///     eprintln!("{e}"); // the rendered diagnostic, `model/arm.flex:7:17: error: ...`
+///     std::process::exit(1);
+/// }
+/// // And in src/lib.rs: `pub mod arm { include!(concat!(env!("OUT_DIR"), "/arm.rs")); }`
+/// ```
+pub fn generate_file(
+    model: impl AsRef<Path>,
+    out: impl AsRef<Path>,
+) -> Result<Written, GenerateError> {
+    let (model, out) = (model.as_ref(), out.as_ref());
+    let text = std::fs::read_to_string(model).map_err(|source| GenerateError::Read {
+        path: model.to_path_buf(),
+        source,
+    })?;
+    let contents = kernel_file_from_source(&model.display().to_string(), &text)?;
+    if std::fs::read(out).ok().as_deref() == Some(contents.as_bytes()) {
+        return Ok(Written::Unchanged);
+    }
+    // A sibling file renamed over the output: a failed write leaves `out` as it was.
+    let write_error = |source| GenerateError::Write {
+        path: out.to_path_buf(),
+        source,
+    };
+    let mut partial = out.as_os_str().to_owned();
+    partial.push(".partial");
+    let partial = std::path::PathBuf::from(partial);
+    std::fs::write(&partial, &contents).map_err(write_error)?;
+    std::fs::rename(&partial, out).map_err(|e| {
+        let _ = std::fs::remove_file(&partial);
+        write_error(e)
+    })?;
+    Ok(Written::Changed)
+}
+
 /// What `model!` expands to for a model's text: the kernel items, or stubs with the message.
 #[derive(Clone, Debug)]
 pub struct Expansion {
@@ -78,5 +143,84 @@ pub fn expand_model(file: &str, text: &str, max_operations: usize) -> Expansion 
             items: stub_items(text),
             error: Some(e.to_string()),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
+
+    /// A fresh directory under the system's temporary directory.
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("flexlink-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("scratch directory");
+        dir
+    }
+
+    #[test]
+    fn the_generated_file_is_the_macro_expansion_formatted_under_the_header() {
+        let dir = scratch("generate-file");
+        let model = dir.join("arm.flex");
+        let text = include_str!("../../../tests/ui/mesh_model.flex");
+        std::fs::write(&model, text).expect("model written");
+        let out = dir.join("arm.rs");
+        assert_eq!(generate_file(&model, &out).ok(), Some(Written::Changed));
+        let first = std::fs::read(&out).expect("file written");
+        assert_eq!(generate_file(&model, &out).ok(), Some(Written::Unchanged));
+        assert_eq!(std::fs::read(&out).expect("file kept"), first);
+
+        let file = String::from_utf8(first).expect("utf-8");
+        let given = model.display().to_string();
+        let header = format!("// @generated from {given} by flexlink generate; do not edit.\n");
+        assert!(file.starts_with(&header), "{file}");
+        let expansion = expand_model(&given, text, MAX_OPERATIONS_PER_FUNCTION);
+        assert!(expansion.error.is_none());
+        let items: syn::File = syn::parse2(expansion.items).expect("expansion parses");
+        assert!(file.ends_with(&prettyplease::unparse(&items)));
+        // Only comments before the items: the file works under `include!` too.
+        let parsed: syn::File = syn::parse_str(&file).expect("file parses");
+        assert!(parsed.attrs.is_empty(), "no inner attributes");
+        assert_eq!(parsed.items.len(), items.items.len());
+    }
+
+    #[test]
+    fn a_broken_model_writes_nothing_and_displays_the_rendered_diagnostic() {
+        let dir = scratch("generate-file-broken");
+        let model = dir.join("broken.flex");
+        let text = include_str!("../../../tests/ui/broken_model.flex");
+        std::fs::write(&model, text).expect("model written");
+        let out = dir.join("broken.rs");
+        std::fs::write(&out, "// kept\n").expect("existing output");
+        let error = generate_file(&model, &out).expect_err("the model has an error");
+        let given = model.display().to_string();
+        let expected = EquationsOfMotion::from_source(text)
+            .err()
+            .map(|d| d.render(&given, text));
+        assert_eq!(Some(error.to_string()), expected);
+        assert!(matches!(
+            error,
+            GenerateError::Emit(EmitError::Model { .. })
+        ));
+        assert_eq!(
+            std::fs::read_to_string(&out).ok().as_deref(),
+            Some("// kept\n")
+        );
+        assert!(!dir.join("broken.rs.partial").exists());
+
+        let missing = generate_file(dir.join("missing.flex"), dir.join("missing.rs"));
+        assert!(
+            matches!(missing, Err(GenerateError::Read { .. })),
+            "{missing:?}"
+        );
+        assert!(!dir.join("missing.rs").exists());
+        let good = dir.join("good.flex");
+        std::fs::write(&good, include_str!("../../../tests/ui/mesh_model.flex")).expect("model");
+        let unwritable = generate_file(&good, dir.join("no/such/dir/arm.rs"));
+        assert!(
+            matches!(unwritable, Err(GenerateError::Write { .. })),
+            "{unwritable:?}"
+        );
     }
 }

@@ -90,15 +90,16 @@ fn file_text(
         "// @generated from {source} by flexlink generate; do not edit."
     );
     let _ = writeln!(out, "// {}", kernels.figures());
-    let _ = writeln!(out, "//! Kernels of the model `{}`.", eom.name);
+    // Plain comments, no inner `//!` docs: the file must also work under `include!` (a build
+    // script's output in `OUT_DIR`), where inner attributes are not allowed.
+    let _ = writeln!(out, "// Kernels of the model `{}`.", eom.name);
     if let Some(doc) = &eom.doc {
-        let _ = writeln!(out, "//!");
-        for line in doc.lines() {
-            let line = line.strip_prefix(' ').unwrap_or(line);
+        let _ = writeln!(out, "//");
+        for line in doc_lines(doc) {
             if line.is_empty() {
-                let _ = writeln!(out, "//!");
+                let _ = writeln!(out, "//");
             } else {
-                let _ = writeln!(out, "//! {line}");
+                let _ = writeln!(out, "// {line}");
             }
         }
     }
@@ -171,29 +172,23 @@ fn lib_file(modules: &[(String, Option<String>)]) -> String {
     out.push_str("#[cfg(not(any(feature = \"std\", feature = \"libm\")))]\n");
     out.push_str("compile_error!(\"flexlink-kernels needs the `std` or the `libm` feature for sin and cos\");\n\n");
     for (stem, doc) in modules {
-        // The first paragraph of the model's documentation, rewrapped.
-        let summary: Vec<&str> = doc
-            .as_deref()
-            .unwrap_or("")
-            .lines()
-            .map(str::trim)
-            .take_while(|l| !l.is_empty())
-            .collect();
-        let mut line = String::from("///");
-        for word in summary.join(" ").split_whitespace() {
-            if line.len() + word.len() + 1 > 96 {
-                let _ = writeln!(out, "{line}");
-                line = String::from("///");
+        // The model's documentation, as the module's.
+        for line in doc_lines(doc.as_deref().unwrap_or("")) {
+            if line.is_empty() {
+                let _ = writeln!(out, "///");
+            } else {
+                let _ = writeln!(out, "/// {line}");
             }
-            line.push(' ');
-            line.push_str(word);
-        }
-        if line.len() > 3 {
-            let _ = writeln!(out, "{line}");
         }
         // Formatted by prettyplease, not rustfmt; `cargo fmt --check` must not fight it.
         let _ = writeln!(out, "#[rustfmt::skip]");
         let _ = writeln!(out, "pub mod {stem};");
     }
     out
+}
+
+/// The lines of a model's documentation without the one space after `//!`.
+fn doc_lines(doc: &str) -> impl Iterator<Item = &str> {
+    doc.lines()
+        .map(|line| line.strip_prefix(' ').unwrap_or(line))
 }
