@@ -72,7 +72,12 @@ fn rustc_cost(path: &std::path::Path, out_dir: &std::path::Path) -> Option<(f64,
     let output = std::process::Command::new("/usr/bin/time")
         .arg("-v")
         .args(["rustc", "--edition", "2021", "--crate-type", "lib"])
-        .args(["-C", "opt-level=3", "--out-dir"])
+        .args(["-C", "opt-level=3", "--extern"])
+        .arg(format!(
+            "flexlink_kernel_api={}",
+            out_dir.join("libflexlink_kernel_api.rlib").display()
+        ))
+        .arg("--out-dir")
         .arg(out_dir)
         .arg(path)
         .output()
@@ -100,6 +105,25 @@ fn rustc_cost(path: &std::path::Path, out_dir: &std::path::Path) -> Option<(f64,
 fn scaling_report() {
     let dir = std::env::temp_dir().join("flexlink_scaling");
     std::fs::create_dir_all(&dir).expect("temporary directory");
+    // The kernels implement the API crate's trait: build it once for every file to link to.
+    let api = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("generated/api/src/lib.rs");
+    let built = std::process::Command::new("rustc")
+        .args(["--edition", "2021", "--crate-type", "lib"])
+        .args([
+            "--crate-name",
+            "flexlink_kernel_api",
+            "-C",
+            "opt-level=3",
+            "--out-dir",
+        ])
+        .arg(&dir)
+        .arg(&api)
+        .status();
+    assert!(
+        built.is_ok_and(|s| s.success()),
+        "cannot build {}",
+        api.display()
+    );
     println!(
         "| N | coords | derive ms | CSE ms | emit ms | eval ops shared | eval ops per element | \
          mass_and_rhs ops shared + element | lines | rustc -O3 s | rustc peak MiB |"
