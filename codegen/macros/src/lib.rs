@@ -7,6 +7,10 @@
 //! `compile_error!` at the literal, with the text `flexlink derive` prints for the same file,
 //! next to stub items matching the model's declarations, so that the mistake is reported once
 //! instead of cascading.
+//!
+//! The expansion implements `flexlink_kernel_api::Kernel` for its `Kernel` type (naming it
+//! `::flexlink_kernel_api::...`), so a crate using `model!` needs `flexlink-kernel-api` among
+//! its dependencies; `flexlink::Compiled::from_kernel(arm::Kernel, params)` then runs it.
 #![forbid(unsafe_code)]
 
 use std::path::PathBuf;
