@@ -8,17 +8,17 @@
 // eval_particle: 50 outputs, 1616 temporaries, 519 adds, 1094 multiplies, 1 divides, 2 calls
 // mass_and_rhs_particle: 27 outputs, 1547 temporaries, 499 adds, 1045 multiplies, 1 divides, 2 calls
 // mass_matrix_particle: 21 outputs, 894 temporaries, 283 adds, 610 multiplies, 1 divides, 0 calls
-//! Kernels of the model `beam_particle_8`.
-//!
-//! Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact
-//! kinematics).
-//!
-//! The beam is clamped at the hub; `q(2k-1)` and `q(2k)` are the deflection and slope of node
-//! `k`, counted from the hub, so `q15` is the tip deflection. The hub angle `theta` is measured
-//! from the horizontal and gravity points along the inertial -y axis. A beam point sits at
-//! `P(x) = R(theta) [x, w(x, t)]`; the particle of mass `m` sits at `P(u)` with `u` a free
-//! coordinate, so its velocity includes the convective term `w'(u) u'` of sliding along the
-//! deformed beam. Its terms depend on the element that holds `u`; `u` must stay in `[0, l]`.
+// Kernels of the model `beam_particle_8`.
+//
+// Rotating flexible beam of eight cubic Hermite elements carrying a sliding particle (exact
+// kinematics).
+//
+// The beam is clamped at the hub; `q(2k-1)` and `q(2k)` are the deflection and slope of node
+// `k`, counted from the hub, so `q15` is the tip deflection. The hub angle `theta` is measured
+// from the horizontal and gravity points along the inertial -y axis. A beam point sits at
+// `P(x) = R(theta) [x, w(x, t)]`; the particle of mass `m` sits at `P(u)` with `u` a free
+// coordinate, so its velocity includes the convective term `w'(u) u'` of sliding along the
+// deformed beam. Its terms depend on the element that holds `u`; `u` must stay in `[0, l]`.
 
 /// Parameters of the model `beam_particle_8`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -5225,6 +5225,90 @@ pub fn generalized_forces(
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
     *out = 0.0;
+}
+/// The model `beam_particle_8` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Kernel;
+impl ::flexlink_kernel_api::Kernel<N> for Kernel {
+    type Params = Params;
+    const NAME: &'static str = "beam_particle_8";
+    const COORDINATES: [&'static str; N] = COORDINATES;
+    const PARAMETERS: &'static [&'static str] = &PARAMETERS;
+    const INPUTS: &'static [&'static str] = &INPUTS;
+    const OUTPUTS: &'static [&'static str] = &OUTPUTS;
+    const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
+        match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
+            ::core::result::Result::Ok(values) => {
+                ::core::option::Option::Some(Params::from_array(values))
+            }
+            ::core::result::Result::Err(_) => ::core::option::Option::None,
+        }
+    }
+    fn eval(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Evaluation<N>,
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, inputs, &mut o);
+        out.mass = o.mass;
+        out.stiffness = o.stiffness;
+        out.rhs = o.rhs;
+        out.kinetic = o.kinetic;
+        out.potential = o.potential;
+        ::core::result::Result::Ok(())
+    }
+    fn mass_and_rhs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        mass_and_rhs(p, q, qd, inputs, mass, rhs);
+        ::core::result::Result::Ok(())
+    }
+    fn generalized_forces(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        generalized_forces(p, q, qd, inputs, out);
+        ::core::result::Result::Ok(())
+    }
+    fn outputs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NO>(out)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, &[0.0; NU], &mut o);
+        *out = o.outputs;
+        ::core::result::Result::Ok(())
+    }
+    fn dissipated_power(p: &Params, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let mut power = 0.0;
+        dissipated_power(p, q, qd, &mut power);
+        power
+    }
+    fn element_of(p: &Params, q: &[f64; N]) -> ::core::option::Option<usize> {
+        element_of(p, q)
+    }
+    fn mesh_bounds(p: &Params) -> (f64, f64) {
+        let nodes = mesh_nodes(p);
+        (nodes[0], nodes[ELEMENTS])
+    }
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

@@ -2,15 +2,15 @@
 // eval: 29 outputs, 307 temporaries, 72 adds, 232 multiplies, 1 divides, 2 calls
 // mass_and_rhs: 14 outputs, 247 temporaries, 58 adds, 186 multiplies, 1 divides, 2 calls
 // mass_matrix: 10 outputs, 69 temporaries, 15 adds, 53 multiplies, 1 divides, 0 calls
-//! Kernels of the model `beam_particle_seed`.
-//!
-//! Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's printed matrices.
-//!
-//! One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
-//! slope. The hub angle `theta` is measured from the horizontal and gravity points along the
-//! inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
-//! `m` sits at `P(u)` with `u` a free coordinate. As in the seed, its velocity omits the
-//! convective term `w'(u) u'`: it slides along the undeformed axis, `v_p = (dP/dt at fixed x)(u) + R [u', 0]`.
+// Kernels of the model `beam_particle_seed`.
+//
+// Rotating flexible beam carrying a sliding particle, with the kinematics of the seed's printed matrices.
+//
+// One cubic Hermite element clamped at the hub: `q1` is the tip deflection and `q2` the tip
+// slope. The hub angle `theta` is measured from the horizontal and gravity points along the
+// inertial -y axis. A beam point sits at `P(x) = R(theta) [x, w(x, t)]`; the particle of mass
+// `m` sits at `P(u)` with `u` a free coordinate. As in the seed, its velocity omits the
+// convective term `w'(u) u'`: it slides along the undeformed axis, `v_p = (dP/dt at fixed x)(u) + R [u', 0]`.
 
 /// Parameters of the model `beam_particle_seed`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -1443,6 +1443,118 @@ pub fn jacobians(
     out.mass_position[THETA][Q2] = t465;
     out.mass_position[THETA][U] = t480;
     out.mass_position[THETA][THETA] = 0.0;
+}
+/// The model `beam_particle_seed` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Kernel;
+impl ::flexlink_kernel_api::Kernel<N> for Kernel {
+    type Params = Params;
+    const NAME: &'static str = "beam_particle_seed";
+    const COORDINATES: [&'static str; N] = COORDINATES;
+    const PARAMETERS: &'static [&'static str] = &PARAMETERS;
+    const INPUTS: &'static [&'static str] = &INPUTS;
+    const OUTPUTS: &'static [&'static str] = &OUTPUTS;
+    const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
+        match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
+            ::core::result::Result::Ok(values) => {
+                ::core::option::Option::Some(Params::from_array(values))
+            }
+            ::core::result::Result::Err(_) => ::core::option::Option::None,
+        }
+    }
+    fn eval(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Evaluation<N>,
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, inputs, &mut o);
+        out.mass = o.mass;
+        out.stiffness = o.stiffness;
+        out.rhs = o.rhs;
+        out.kinetic = o.kinetic;
+        out.potential = o.potential;
+        ::core::result::Result::Ok(())
+    }
+    fn mass_and_rhs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        mass_and_rhs(p, q, qd, inputs, mass, rhs);
+        ::core::result::Result::Ok(())
+    }
+    fn generalized_forces(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        generalized_forces(p, q, qd, inputs, out);
+        ::core::result::Result::Ok(())
+    }
+    fn outputs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NO>(out)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, &[0.0; NU], &mut o);
+        *out = o.outputs;
+        ::core::result::Result::Ok(())
+    }
+    fn dissipated_power(p: &Params, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let mut power = 0.0;
+        dissipated_power(p, q, qd, &mut power);
+        power
+    }
+    fn element_of(p: &Params, q: &[f64; N]) -> ::core::option::Option<usize> {
+        element_of(p, q)
+    }
+    fn mesh_bounds(p: &Params) -> (f64, f64) {
+        let nodes = mesh_nodes(p);
+        (nodes[0], nodes[ELEMENTS])
+    }
+    fn jacobians(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &[f64; N],
+        out: &mut ::flexlink_kernel_api::Jacobians<N>,
+        rhs_input: &mut [f64],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        if rhs_input.len() != N * NU {
+            return ::core::result::Result::Err(::flexlink_kernel_api::KernelError::OutputLength {
+                expected: N * NU,
+                got: rhs_input.len(),
+            });
+        }
+        let mut j = Jacobians::ZERO;
+        jacobians(p, q, qd, inputs, qdd, &mut j);
+        out.rhs_position = j.rhs_position;
+        out.rhs_velocity = j.rhs_velocity;
+        out.mass_position = j.mass_position;
+        for (i, row) in j.rhs_input.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                rhs_input[c * N + i] = *v;
+            }
+        }
+        ::core::result::Result::Ok(true)
+    }
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

@@ -2,17 +2,17 @@
 // eval: 21 outputs, 38 temporaries, 9 adds, 29 multiplies, 0 divides, 0 calls
 // mass_and_rhs: 9 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
 // mass_matrix: 6 outputs, 7 temporaries, 1 adds, 6 multiplies, 0 divides, 0 calls
-//! Kernels of the model `flexible_link`.
-//!
-//! Motor-driven single flexible link, assumed modes (the seed's middle section), with two
-//! flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
-//! clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
-//!
-//! The Lagrangian is the seed's
-//! `L = 1/2 (I_h + I_b) q1'^2 + rho_a/2 sum q_k'^2 + rho_a q1' sum gamma_k q_k' - rho_a/2 sum omega_k^2 q_k^2`
-//! with `gamma_k = int_0^l x phi_k dx`; `flexlink modes --length L --ei EI --rho-a RA --json`
-//! prints `omega`, `gamma` and `phi_tip` for each mode. For another number of modes, copy this
-//! file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
+// Kernels of the model `flexible_link`.
+//
+// Motor-driven single flexible link, assumed modes (the seed's middle section), with two
+// flexible modes: `q1` is the hub angle and `q2`, `q3` the amplitudes of the first two
+// clamped-free modes `phi_k`, normalised so that `int_0^l phi_k^2 dx = 1`.
+//
+// The Lagrangian is the seed's
+// `L = 1/2 (I_h + I_b) q1'^2 + rho_a/2 sum q_k'^2 + rho_a q1' sum gamma_k q_k' - rho_a/2 sum omega_k^2 q_k^2`
+// with `gamma_k = int_0^l x phi_k dx`; `flexlink modes --length L --ei EI --rho-a RA --json`
+// prints `omega`, `gamma` and `phi_tip` for each mode. For another number of modes, copy this
+// file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
 
 /// Parameters of the model `flexible_link`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -367,4 +367,116 @@ pub fn jacobians(
     out.mass_position[Q3][Q1] = 0.0;
     out.mass_position[Q3][Q2] = 0.0;
     out.mass_position[Q3][Q3] = 0.0;
+}
+/// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Kernel;
+impl ::flexlink_kernel_api::Kernel<N> for Kernel {
+    type Params = Params;
+    const NAME: &'static str = "flexible_link";
+    const COORDINATES: [&'static str; N] = COORDINATES;
+    const PARAMETERS: &'static [&'static str] = &PARAMETERS;
+    const INPUTS: &'static [&'static str] = &INPUTS;
+    const OUTPUTS: &'static [&'static str] = &OUTPUTS;
+    const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
+        match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
+            ::core::result::Result::Ok(values) => {
+                ::core::option::Option::Some(Params::from_array(values))
+            }
+            ::core::result::Result::Err(_) => ::core::option::Option::None,
+        }
+    }
+    fn eval(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Evaluation<N>,
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, inputs, &mut o);
+        out.mass = o.mass;
+        out.stiffness = o.stiffness;
+        out.rhs = o.rhs;
+        out.kinetic = o.kinetic;
+        out.potential = o.potential;
+        ::core::result::Result::Ok(())
+    }
+    fn mass_and_rhs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        mass_and_rhs(p, q, qd, inputs, mass, rhs);
+        ::core::result::Result::Ok(())
+    }
+    fn generalized_forces(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        generalized_forces(p, q, qd, inputs, out);
+        ::core::result::Result::Ok(())
+    }
+    fn outputs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NO>(out)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, &[0.0; NU], &mut o);
+        *out = o.outputs;
+        ::core::result::Result::Ok(())
+    }
+    fn dissipated_power(p: &Params, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let mut power = 0.0;
+        dissipated_power(p, q, qd, &mut power);
+        power
+    }
+    fn element_of(p: &Params, q: &[f64; N]) -> ::core::option::Option<usize> {
+        element_of(p, q)
+    }
+    fn mesh_bounds(p: &Params) -> (f64, f64) {
+        let nodes = mesh_nodes(p);
+        (nodes[0], nodes[ELEMENTS])
+    }
+    fn jacobians(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &[f64; N],
+        out: &mut ::flexlink_kernel_api::Jacobians<N>,
+        rhs_input: &mut [f64],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        if rhs_input.len() != N * NU {
+            return ::core::result::Result::Err(::flexlink_kernel_api::KernelError::OutputLength {
+                expected: N * NU,
+                got: rhs_input.len(),
+            });
+        }
+        let mut j = Jacobians::ZERO;
+        jacobians(p, q, qd, inputs, qdd, &mut j);
+        out.rhs_position = j.rhs_position;
+        out.rhs_velocity = j.rhs_velocity;
+        out.mass_position = j.mass_position;
+        for (i, row) in j.rhs_input.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                rhs_input[c * N + i] = *v;
+            }
+        }
+        ::core::result::Result::Ok(true)
+    }
 }

@@ -2,18 +2,18 @@
 // eval: 127 outputs, 976 temporaries, 307 adds, 661 multiplies, 2 divides, 6 calls
 // mass_and_rhs: 65 outputs, 733 temporaries, 238 adds, 489 multiplies, 0 divides, 6 calls
 // mass_matrix: 55 outputs, 297 temporaries, 96 adds, 197 multiplies, 0 divides, 4 calls
-//! Kernels of the model `two_link_flexible`.
-//!
-//! Planar arm of two flexible links, a motor at each joint and a payload (exact kinematics).
-//!
-//! Each link is a beam of two cubic Hermite elements clamped in its own base frame: link 1's
-//! nodes carry `a1..a4` (deflection and slope of nodes 1 and 2), link 2's `b1..b4`. The hub
-//! angle `theta1` is measured from the horizontal; the joint angle `theta2` from the tangent of
-//! link 1 at its tip, so link 2's base frame turns by `theta1 + a4 + theta2` (`a4` is link 1's
-//! tip slope). The joint-2 motor is a body of mass `m_j` and inertia `j_j` fixed to link 1's
-//! deformed tip and turning with its tangent; the payload `m_p`, `j_p` is fixed to link 2's
-//! deformed tip and turns with its tangent. Gravity points along the inertial -y axis. Axial
-//! stretching and the foreshortening of the bent links are neglected (docs/multi-link.md).
+// Kernels of the model `two_link_flexible`.
+//
+// Planar arm of two flexible links, a motor at each joint and a payload (exact kinematics).
+//
+// Each link is a beam of two cubic Hermite elements clamped in its own base frame: link 1's
+// nodes carry `a1..a4` (deflection and slope of nodes 1 and 2), link 2's `b1..b4`. The hub
+// angle `theta1` is measured from the horizontal; the joint angle `theta2` from the tangent of
+// link 1 at its tip, so link 2's base frame turns by `theta1 + a4 + theta2` (`a4` is link 1's
+// tip slope). The joint-2 motor is a body of mass `m_j` and inertia `j_j` fixed to link 1's
+// deformed tip and turning with its tangent; the payload `m_p`, `j_p` is fixed to link 2's
+// deformed tip and turns with its tangent. Gravity points along the inertial -y axis. Axial
+// stretching and the foreshortening of the bent links are neglected (docs/multi-link.md).
 
 /// Parameters of the model `two_link_flexible`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -4160,6 +4160,118 @@ pub fn jacobians(
     out.mass_position[B4][B2] = 0.0;
     out.mass_position[B4][B3] = 0.0;
     out.mass_position[B4][B4] = 0.0;
+}
+/// The model `two_link_flexible` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Kernel;
+impl ::flexlink_kernel_api::Kernel<N> for Kernel {
+    type Params = Params;
+    const NAME: &'static str = "two_link_flexible";
+    const COORDINATES: [&'static str; N] = COORDINATES;
+    const PARAMETERS: &'static [&'static str] = &PARAMETERS;
+    const INPUTS: &'static [&'static str] = &INPUTS;
+    const OUTPUTS: &'static [&'static str] = &OUTPUTS;
+    const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
+        match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
+            ::core::result::Result::Ok(values) => {
+                ::core::option::Option::Some(Params::from_array(values))
+            }
+            ::core::result::Result::Err(_) => ::core::option::Option::None,
+        }
+    }
+    fn eval(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Evaluation<N>,
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, inputs, &mut o);
+        out.mass = o.mass;
+        out.stiffness = o.stiffness;
+        out.rhs = o.rhs;
+        out.kinetic = o.kinetic;
+        out.potential = o.potential;
+        ::core::result::Result::Ok(())
+    }
+    fn mass_and_rhs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        mass_and_rhs(p, q, qd, inputs, mass, rhs);
+        ::core::result::Result::Ok(())
+    }
+    fn generalized_forces(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        generalized_forces(p, q, qd, inputs, out);
+        ::core::result::Result::Ok(())
+    }
+    fn outputs(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NO>(out)?;
+        let mut o = Output::ZERO;
+        eval(p, q, qd, &[0.0; NU], &mut o);
+        *out = o.outputs;
+        ::core::result::Result::Ok(())
+    }
+    fn dissipated_power(p: &Params, q: &[f64; N], qd: &[f64; N]) -> f64 {
+        let mut power = 0.0;
+        dissipated_power(p, q, qd, &mut power);
+        power
+    }
+    fn element_of(p: &Params, q: &[f64; N]) -> ::core::option::Option<usize> {
+        element_of(p, q)
+    }
+    fn mesh_bounds(p: &Params) -> (f64, f64) {
+        let nodes = mesh_nodes(p);
+        (nodes[0], nodes[ELEMENTS])
+    }
+    fn jacobians(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &[f64; N],
+        out: &mut ::flexlink_kernel_api::Jacobians<N>,
+        rhs_input: &mut [f64],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        if rhs_input.len() != N * NU {
+            return ::core::result::Result::Err(::flexlink_kernel_api::KernelError::OutputLength {
+                expected: N * NU,
+                got: rhs_input.len(),
+            });
+        }
+        let mut j = Jacobians::ZERO;
+        jacobians(p, q, qd, inputs, qdd, &mut j);
+        out.rhs_position = j.rhs_position;
+        out.rhs_velocity = j.rhs_velocity;
+        out.mass_position = j.mass_position;
+        for (i, row) in j.rhs_input.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                rhs_input[c * N + i] = *v;
+            }
+        }
+        ::core::result::Result::Ok(true)
+    }
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

@@ -1,6 +1,7 @@
 //! The items of a model's kernel module, composed from its parts: the model-level items
 //! ([`crate::emit::module`]), the mesh items ([`crate::emit::mesh`]), one function per
-//! [`crate::emit::functions::KernelFunction`] with its helpers, and the `sin`/`cos` shims.
+//! [`crate::emit::functions::KernelFunction`] with its helpers, the `Kernel` type and its
+//! trait impl ([`crate::emit::kernel_trait`]), and the `sin`/`cos` shims.
 //!
 //! The result is a token stream built with `quote!` (what the proc macro expands to);
 //! [`crate::emit::workspace`] formats it into a file (what `generated/` holds). The kernels use
@@ -20,6 +21,7 @@ use crate::emit::functions::{
     Reads,
 };
 use crate::emit::jacobian::jacobians_struct;
+use crate::emit::kernel_trait::kernel_trait_items;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
 use crate::lower::element::MeshKernels;
@@ -73,10 +75,12 @@ pub(crate) fn items(
         functions.iter().any(|f| f.uses_sin),
         functions.iter().any(|f| f.uses_cos),
     );
+    let kernel = kernel_trait_items(eom, kernels);
     Ok(quote! {
         #module
         #jacobians
         #(#items)*
+        #kernel
         #(#helpers)*
         #shims
     })
@@ -107,6 +111,7 @@ fn element_items(
     let power = dissipated_power(&kernels.dissipation);
     functions.push(emit_function(&power, names, limit, None));
     let module = module_items(eom, consts);
+    let kernel = kernel_trait_items(eom, kernels);
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);
     let shims = trig_shims(
@@ -116,6 +121,7 @@ fn element_items(
     Ok(quote! {
         #module
         #(#items)*
+        #kernel
         #(#helpers)*
         #shims
     })
