@@ -66,40 +66,34 @@ pub fn compile(ast: &Ast, slot: &dyn Fn(&str) -> Option<usize>) -> Result<Compil
             for a in args {
                 compiled.push(compile(a, slot)?);
             }
-            let unknown = || {
-                CompileError {
-                pos: here,
-                message: format!(
-                    "unknown function `{name}` with {} argument(s); known: sin, cos, tan, sqrt, exp, ln, abs, sign, min, max",
-                    args.len()
-                ),
+            // One table of numeric functions for the whole project (the generator's).
+            let function = flexlink_codegen::numeric_function(name, compiled.len()).ok_or_else(
+                || CompileError {
+                    pos: here,
+                    message: format!(
+                        "unknown function `{name}` with {} argument(s); known: {}",
+                        args.len(),
+                        flexlink_codegen::numeric_function_names()
+                    ),
+                },
+            )?;
+            match (function, compiled.as_slice()) {
+                (flexlink_codegen::NumericFunction::Unary(f), [_]) => {
+                    let a = compiled.remove(0);
+                    Box::new(move |s| f(a(s)))
+                }
+                (flexlink_codegen::NumericFunction::Binary(f), [_, _]) => {
+                    let b = compiled.remove(1);
+                    let a = compiled.remove(0);
+                    Box::new(move |s| f(a(s), b(s)))
+                }
+                _ => {
+                    return Err(CompileError {
+                        pos: here,
+                        message: format!("`{name}` takes {} argument(s)", function.arity()),
+                    })
+                }
             }
-            };
-            if compiled.len() == 2 {
-                let b = compiled.pop().ok_or_else(unknown)?;
-                let a = compiled.pop().ok_or_else(unknown)?;
-                return match name.as_str() {
-                    "min" => Ok(Box::new(move |s| a(s).min(b(s)))),
-                    "max" => Ok(Box::new(move |s| a(s).max(b(s)))),
-                    _ => Err(unknown()),
-                };
-            }
-            if compiled.len() != 1 {
-                return Err(unknown());
-            }
-            let a = compiled.pop().ok_or_else(unknown)?;
-            let f: fn(f64) -> f64 = match name.as_str() {
-                "sin" => f64::sin,
-                "cos" => f64::cos,
-                "tan" => f64::tan,
-                "sqrt" => f64::sqrt,
-                "exp" => f64::exp,
-                "ln" => f64::ln,
-                "abs" => f64::abs,
-                "sign" => |x| if x == 0.0 { 0.0 } else { x.signum() },
-                _ => return Err(unknown()),
-            };
-            Box::new(move |s| f(a(s)))
         }
         AstKind::Vector(_) => {
             return Err(CompileError {
