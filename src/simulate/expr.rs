@@ -67,16 +67,17 @@ pub fn compile(ast: &Ast, slot: &dyn Fn(&str) -> Option<usize>) -> Result<Compil
                 compiled.push(compile(a, slot)?);
             }
             // One table of numeric functions for the whole project (the generator's).
-            let function = flexlink_codegen::numeric_function(name, compiled.len()).ok_or_else(
-                || CompileError {
-                    pos: here,
-                    message: format!(
-                        "unknown function `{name}` with {} argument(s); known: {}",
-                        args.len(),
-                        flexlink_codegen::numeric_function_names()
-                    ),
-                },
-            )?;
+            let function =
+                flexlink_codegen::numeric_function(name, compiled.len()).ok_or_else(|| {
+                    CompileError {
+                        pos: here,
+                        message: format!(
+                            "unknown function `{name}` with {} argument(s); known: {}",
+                            args.len(),
+                            flexlink_codegen::numeric_function_names()
+                        ),
+                    }
+                })?;
             match (function, compiled.as_slice()) {
                 (flexlink_codegen::NumericFunction::Unary(f), [_]) => {
                     let a = compiled.remove(0);

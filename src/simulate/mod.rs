@@ -9,6 +9,7 @@ mod driver;
 mod expr;
 mod output;
 mod scenario;
+mod setup;
 mod symbolic;
 mod work;
 
