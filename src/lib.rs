@@ -7,7 +7,6 @@
 
 pub mod arrow;
 pub mod assembly;
-pub mod cli;
 pub mod dynamics;
 pub mod eigen;
 pub mod integrate;

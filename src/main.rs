@@ -1,6 +1,8 @@
 //! The `flexlink` command line: a thin binary over the library (`flexlink --help`).
+mod cli;
+
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    flexlink::cli::main()
+    cli::main()
 }

@@ -8,7 +8,7 @@ use serde_json::json;
 
 use super::linearize::{fmt_complex, pairs, Point};
 use super::Failure;
-use crate::linearize::frequency::{bode, log_grid, write_svg, FrequencyError};
+use flexlink::linearize::frequency::{bode, log_grid, write_svg, FrequencyError};
 
 /// Frequency response of one channel about a state.
 #[derive(Debug, clap::Args)]

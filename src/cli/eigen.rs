@@ -97,7 +97,7 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
     for i in eom.input_names() {
         env.insert(i.to_string(), inputs.get(i).copied().unwrap_or(0.0));
     }
-    let result = crate::eigen::small_oscillations(&eom, &|n| env.get(n).copied(), &args.freeze)
+    let result = flexlink::eigen::small_oscillations(&eom, &|n| env.get(n).copied(), &args.freeze)
         .map_err(|e| Failure::runtime(e.to_string()))?;
     if args.json {
         let modes: Vec<_> = result

@@ -2,7 +2,7 @@
 
 use serde_json::json;
 
-use crate::link::{estimate_modes, strain_matrix, LinkError};
+use flexlink::link::{estimate_modes, strain_matrix, LinkError};
 
 /// Least-squares modal coordinates from gauge strains.
 #[derive(Debug, clap::Args)]

@@ -11,7 +11,7 @@ use serde_json::{json, Value};
 
 use super::eval::{ordered, parse_assignments};
 use super::{load, Failure};
-use crate::linearize::{linearize, Arithmetic, LinearizeError, Options, StateSpace};
+use flexlink::linearize::{linearize, Arithmetic, LinearizeError, Options, StateSpace};
 
 /// The model and the state to linearize about (shared with `flexlink bode`).
 #[derive(Debug, clap::Args)]

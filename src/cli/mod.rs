@@ -58,7 +58,7 @@ enum Command {
 
 /// Why a subcommand stopped, and with which exit code.
 #[derive(Debug)]
-pub struct Failure {
+pub(crate) struct Failure {
     /// 1 for failures of the work itself, 2 for usage errors.
     pub code: u8,
     /// What went wrong, for stderr.
@@ -70,7 +70,7 @@ pub struct Failure {
 
 impl Failure {
     /// A failure of the work itself (exit code 1).
-    pub fn runtime(message: impl Into<String>) -> Failure {
+    pub(crate) fn runtime(message: impl Into<String>) -> Failure {
         Failure {
             code: 1,
             message: message.into(),
@@ -80,7 +80,7 @@ impl Failure {
 
     /// Rendered diagnostics of a model (exit code 1), printed exactly as rendered: the text
     /// `model!` reports for the same file.
-    pub fn rendered(message: impl Into<String>) -> Failure {
+    pub(crate) fn rendered(message: impl Into<String>) -> Failure {
         Failure {
             rendered: true,
             ..Failure::runtime(message)
@@ -88,7 +88,7 @@ impl Failure {
     }
 
     /// A usage error (exit code 2).
-    pub fn usage(message: impl Into<String>) -> Failure {
+    pub(crate) fn usage(message: impl Into<String>) -> Failure {
         Failure {
             code: 2,
             message: message.into(),
@@ -104,7 +104,7 @@ impl From<String> for Failure {
 }
 
 /// Runs the command line and returns the process exit code.
-pub fn main() -> ExitCode {
+pub(crate) fn main() -> ExitCode {
     let cli = Cli::parse();
     // `flexlink derive m.flex | head` closes stdout early; `println!` then panics. That is the
     // reader's choice, not an error: end quietly, as other command-line tools do.

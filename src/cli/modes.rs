@@ -2,7 +2,7 @@
 
 use serde_json::json;
 
-use crate::link::{clamped_free_modes, hub_modes, Link};
+use flexlink::link::{clamped_free_modes, hub_modes, Link};
 
 /// Modal data per mode: beta l, omega, gamma, phi(l), phi''(0).
 #[derive(Debug, clap::Args)]

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::simulate::{self, Report};
+use flexlink::simulate::{self, Report};
 
 /// Simulate a scenario: integrate the model, write `<name>.csv` and `<name>.svg`, and summarise.
 #[derive(Debug, clap::Args)]

@@ -4,7 +4,7 @@
 use nalgebra::{Complex, DMatrix};
 use serde_json::{json, Value};
 
-use crate::link::{
+use flexlink::link::{
     hub_modes, interlacing_modes, passivity_thresholds, position_output_zeros, AssumedModes,
     ClampedFreeMode, Link, LinkStateSpace, Output,
 };
@@ -71,7 +71,7 @@ struct Report {
     model: AssumedModes,
     ss: LinkStateSpace,
     state: Vec<String>,
-    zeros: Vec<(Output, crate::link::ZeroSet)>,
+    zeros: Vec<(Output, flexlink::link::ZeroSet)>,
     frequencies: Vec<f64>,
     interlacing: usize,
     thresholds: Vec<Option<f64>>,
@@ -92,7 +92,7 @@ pub(super) fn run(args: Args) -> Result<(), String> {
 }
 
 fn analyse(args: &Args) -> Result<Report, String> {
-    let err = |e: crate::link::LinkError| e.to_string();
+    let err = |e: flexlink::link::LinkError| e.to_string();
     let link = Link::new(args.length, args.ei, args.rho_a).map_err(err)?;
     let model = AssumedModes::new(&link, args.hub_inertia, args.modes).map_err(err)?;
     let ss = LinkStateSpace::new(model.clone(), args.gauge, args.c).map_err(err)?;
@@ -105,8 +105,8 @@ fn analyse(args: &Args) -> Result<Report, String> {
     let mut zeros = Vec::new();
     for out in Output::ALL {
         let z = position_output_zeros(&model, &ss.output_vector(out)).map_err(|e| match e {
-            crate::link::LinkError::ZeroTransfer { .. } => {
-                crate::link::LinkError::ZeroTransfer { output: out.name() }.to_string()
+            flexlink::link::LinkError::ZeroTransfer { .. } => {
+                flexlink::link::LinkError::ZeroTransfer { output: out.name() }.to_string()
             }
             other => other.to_string(),
         })?;
