@@ -13,8 +13,9 @@ use quote::{format_ident, quote};
 
 use crate::emit::body::{body, Body, Parts};
 use crate::emit::error::EmitError;
-use crate::emit::functions::{dag_body, lints, Destination, Emitted, Names};
+use crate::emit::functions::{dag_body, dag_program, lints, Destination, Emitted, Names};
 use crate::emit::mesh::locate_items;
+use crate::emit::program::{lower, Index, Operand, Place, Program};
 use crate::emit::tokens::{argument, doc, ident};
 use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START};
 use crate::lower::cse;
@@ -66,18 +67,18 @@ pub(crate) fn element_mesh_items(
         .particle
         .as_ref()
         .map_or((None, ()), |(c, _)| (el.dof(0, *c), ()));
-    let selecting = c.map(|g| &names.coordinates[g]);
-    let element_coordinate = match selecting {
+    let selecting = c.map(|g| names.coordinate(g));
+    let element_coordinate = match &selecting {
         Some(s) => quote!(Some(#s)),
         None => quote!(None),
     };
     let ne = Literal::usize_unsuffixed(el.coordinates.len());
     let nelements = Literal::usize_unsuffixed(el.elements);
-    let field = &names.coordinates[el.field_start];
-    let others = el.global.iter().map(|g| &names.coordinates[*g]);
+    let field = names.coordinate(el.field_start);
+    let others = el.global.iter().map(|g| names.coordinate(*g));
     let others_len = Literal::usize_unsuffixed(el.global.len());
     let locate = match selecting {
-        Some(s) => locate_items(s, &quote!(ELEMENTS + 1)),
+        Some(s) => locate_items(&s, &quote!(ELEMENTS + 1)),
         None => quote! {
             /// Nothing selects an element: every element's terms apply.
             pub fn element_of(_p: &Params, _q: &[f64; N]) -> Option<usize> {
@@ -218,27 +219,12 @@ fn element_kernel(
     limit: usize,
 ) -> Emitted {
     let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
-    let refs: Vec<TokenStream> = kernel
-        .inputs
-        .iter()
-        .map(|(n, class)| element_ref(n, *class, kernel))
-        .collect();
-    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
     let parts = Parts {
         name: name.into(),
         params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE]),
         args: quote!(p, x_e, h_e, qe, qde),
     };
-    let mut b: Body = body(&kernel.dag, &refs, &classes, limit, &parts);
-    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
-        if matches!(kernel.dag.nodes()[node], Node::Const(c) if c == 0.0) {
-            continue;
-        }
-        let value = b.operands[node].clone();
-        for target in local_targets(*slot) {
-            b.statements.push(quote!(#target += #value;));
-        }
-    }
+    let b: Body = body(&element_program(kernel, limit), &parts);
     let used = read_inputs(&kernel.dag, &kernel.inputs);
     let p = argument(used.0 || !b.helpers.is_empty(), "p");
     let x_e = argument(used.1 || !b.helpers.is_empty(), "x_e");
@@ -284,8 +270,23 @@ fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool)
     used
 }
 
+/// The program of an element kernel with its terms added to `out: &mut ElementTerms`; shared
+/// by the Rust and the C printers.
+pub(crate) fn element_program(kernel: &Kernel, limit: usize) -> Program {
+    let refs: Vec<Operand> = kernel
+        .inputs
+        .iter()
+        .map(|(n, class)| element_ref(n, *class, kernel))
+        .collect();
+    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
+    let mut program = lower(&kernel.dag, &refs, &classes, limit);
+    let slots = &kernel.slots;
+    program.write_outputs(&kernel.dag, &mut |k| local_targets(slots[k]), true);
+    program
+}
+
 /// How an element kernel refers to one of its inputs.
-fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> TokenStream {
+fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> Operand {
     let index = |n: &str| {
         let i = kernel
             .inputs
@@ -293,52 +294,59 @@ fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> TokenStream {
             .filter(|(_, c)| *c == InputClass::Coordinate)
             .position(|(c, _)| c == n)
             .unwrap_or(0);
-        Literal::usize_unsuffixed(i)
+        vec![Index::Literal(i)]
     };
-    match class {
-        _ if name == ELEMENT_START => quote!(x_e),
-        _ if name == ELEMENT_LENGTH => quote!(h_e),
-        InputClass::Parameter | InputClass::Input => {
-            let f = ident(name);
-            quote!(p.#f)
-        }
-        InputClass::Coordinate => {
-            let i = index(name);
-            quote!(qe[#i])
-        }
-        InputClass::Velocity => {
-            let i = index(name.strip_suffix("_dot").unwrap_or(name));
-            quote!(qde[#i])
-        }
+    Operand::Place(match class {
+        _ if name == ELEMENT_START => Place::var("x_e"),
+        _ if name == ELEMENT_LENGTH => Place::var("h_e"),
+        InputClass::Parameter | InputClass::Input => Place::field("p", name, vec![]),
+        InputClass::Coordinate => Place::at("qe", index(name)),
+        InputClass::Velocity => Place::at("qde", index(name.strip_suffix("_dot").unwrap_or(name))),
         // Element kernels read no accelerations.
-        InputClass::Acceleration => quote!(0.0),
-    }
+        InputClass::Acceleration => return Operand::Const(0.0),
+    })
 }
 
 /// Where an element kernel's slot goes in `out: &mut ElementTerms`.
-fn local_targets(slot: Slot) -> Vec<TokenStream> {
-    let lit = Literal::usize_unsuffixed;
-    let mirrored = |m: TokenStream, i: usize, j: usize| {
-        let (a, b) = (lit(i), lit(j));
+fn local_targets(slot: Slot) -> Vec<Place> {
+    let lit = Index::Literal;
+    let mirrored = |m: &str, i: usize, j: usize| {
         if i == j {
-            vec![quote!(#m[#a][#b])]
+            vec![Place::field("out", m, vec![lit(i), lit(j)])]
         } else {
-            vec![quote!(#m[#a][#b]), quote!(#m[#b][#a])]
+            vec![
+                Place::field("out", m, vec![lit(i), lit(j)]),
+                Place::field("out", m, vec![lit(j), lit(i)]),
+            ]
         }
     };
     match slot {
-        Slot::Mass(i, j) => mirrored(quote!(out.mass), i, j),
-        Slot::Stiffness(i, j) => mirrored(quote!(out.stiffness), i, j),
-        Slot::Rhs(i) => {
-            let i = lit(i);
-            vec![quote!(out.rhs[#i])]
-        }
-        Slot::Kinetic => vec![quote!(out.kinetic)],
-        Slot::Potential => vec![quote!(out.potential)],
+        Slot::Mass(i, j) => mirrored("mass", i, j),
+        Slot::Stiffness(i, j) => mirrored("stiffness", i, j),
+        Slot::Rhs(i) => vec![Place::field("out", "rhs", vec![lit(i)])],
+        Slot::Kinetic => vec![Place::field("out", "kinetic", vec![])],
+        Slot::Potential => vec![Place::field("out", "potential", vec![])],
         Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
             Vec::new()
         }
     }
+}
+
+/// The program of the terms outside the elements, assigned to `destination`.
+pub(crate) fn rest_program(
+    rest: &Kernel,
+    destination: Destination,
+    names: &Names,
+    limit: usize,
+) -> Program {
+    let mut program = dag_program(rest, &rest.dag, limit);
+    let slots = &rest.slots;
+    program.write_outputs(
+        &rest.dag,
+        &mut |k| destination.targets(slots[k], names),
+        false,
+    );
+    program
 }
 
 /// An assembled function: zero the outputs, the terms outside the elements, then each
@@ -371,13 +379,7 @@ fn assembled(
         params: params.clone(),
         args,
     };
-    let mut b = dag_body(rest, &rest.dag, limit, &parts);
-    for (slot, &node) in rest.slots.iter().zip(rest.dag.outputs()) {
-        let value = b.operands[node].clone();
-        for target in destination.targets(*slot, names) {
-            b.statements.push(quote!(#target = #value;));
-        }
-    }
+    let b = body(&rest_program(rest, destination, names, limit), &parts);
     let kernel_of = |what: &str| format_ident!("{name}_{what}");
     let element = kernel_of("element");
     let qd = if configuration {
@@ -388,7 +390,7 @@ fn assembled(
     let particle = match (&kernels.particle, &el.particle) {
         (Some(_), Some((c, _))) => {
             let call = kernel_of("particle");
-            let u = &names.coordinates[el.dof(0, *c).unwrap_or(0)];
+            let u = names.coordinate(el.dof(0, *c).unwrap_or(0));
             quote! {
                 if e == locate(&nodes, q[#u]) {
                     #call(p, nodes[e], h_e, &qe, &qde, &mut t);

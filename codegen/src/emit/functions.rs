@@ -11,8 +11,9 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::{body, Body, Parts};
-use crate::emit::tokens::{argument, coordinate_const, doc, ident, input_const, output_const};
-use crate::lower::dag::{Dag, InputClass, Node};
+use crate::emit::program::{lower, Index, Operand, Place, Program};
+use crate::emit::tokens::{argument, coordinate_const, doc, ident};
+use crate::lower::dag::{Dag, InputClass};
 use crate::lower::kernel::{Block, Kernel, Kernels, Slot};
 use crate::mechanics::EquationsOfMotion;
 
@@ -115,48 +116,37 @@ impl Destination {
 
     /// The places one output is written to: both mirror entries of a symmetric matrix, none
     /// for a slot this function does not hold.
-    pub(crate) fn targets(self, slot: Slot, names: &Names) -> Vec<TokenStream> {
-        let coordinate = |i: usize| &names.coordinates[i];
+    pub(crate) fn targets(self, slot: Slot, names: &Names) -> Vec<Place> {
+        let coordinate = |i: usize| Index::Coordinate(names.coordinates[i].clone());
+        let out = |field: &str, index| vec![Place::field("out", field, index)];
         match (self, slot) {
-            (Destination::Output, Slot::Mass(i, j)) => names.mirrored(quote!(out.mass), i, j),
+            (Destination::Output, Slot::Mass(i, j)) => names.mirrored("out", Some("mass"), i, j),
             (Destination::Output, Slot::Stiffness(i, j)) => {
-                names.mirrored(quote!(out.stiffness), i, j)
+                names.mirrored("out", Some("stiffness"), i, j)
             }
-            (Destination::Output, Slot::Rhs(i) | Slot::Force(i)) => {
-                let c = coordinate(i);
-                vec![quote!(out.rhs[#c])]
-            }
-            (Destination::Output, Slot::Kinetic) => vec![quote!(out.kinetic)],
-            (Destination::Output, Slot::Potential) => vec![quote!(out.potential)],
-            (Destination::Output, Slot::DissipatedPower) => vec![quote!(out.dissipated_power)],
+            (Destination::Output, Slot::Rhs(i) | Slot::Force(i)) => out("rhs", vec![coordinate(i)]),
+            (Destination::Output, Slot::Kinetic) => out("kinetic", vec![]),
+            (Destination::Output, Slot::Potential) => out("potential", vec![]),
+            (Destination::Output, Slot::DissipatedPower) => out("dissipated_power", vec![]),
             (Destination::Output, Slot::Output(k)) => {
-                let c = &names.outputs[k];
-                vec![quote!(out.outputs[#c])]
+                out("outputs", vec![Index::Output(names.outputs[k].clone())])
             }
-            (Destination::MassAndRhs, Slot::Mass(i, j)) => names.mirrored(quote!(mass), i, j),
-            (Destination::MassAndRhs, Slot::Rhs(i)) => {
-                let c = coordinate(i);
-                vec![quote!(rhs[#c])]
-            }
-            (Destination::Mass, Slot::Mass(i, j)) => names.mirrored(quote!(out), i, j),
-            (Destination::Forces, Slot::Force(i)) => {
-                let c = coordinate(i);
-                vec![quote!(out[#c])]
-            }
-            (Destination::Power, Slot::DissipatedPower) => vec![quote!(*out)],
+            (Destination::MassAndRhs, Slot::Mass(i, j)) => names.mirrored("mass", None, i, j),
+            (Destination::MassAndRhs, Slot::Rhs(i)) => vec![Place::at("rhs", vec![coordinate(i)])],
+            (Destination::Mass, Slot::Mass(i, j)) => names.mirrored("out", None, i, j),
+            (Destination::Forces, Slot::Force(i)) => vec![Place::at("out", vec![coordinate(i)])],
+            (Destination::Power, Slot::DissipatedPower) => vec![Place::deref("out")],
             (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
-                let row = coordinate(i);
                 let field = match block {
-                    Block::RhsPosition => quote!(rhs_position),
-                    Block::RhsVelocity => quote!(rhs_velocity),
-                    Block::MassPosition => quote!(mass_position),
+                    Block::RhsPosition => "rhs_position",
+                    Block::RhsVelocity => "rhs_velocity",
+                    Block::MassPosition => "mass_position",
                     Block::RhsInput => {
-                        let k = &names.inputs[j];
-                        return vec![quote!(out.rhs_input[#row][#k])];
+                        let k = Index::Input(names.inputs[j].clone());
+                        return out("rhs_input", vec![coordinate(i), k]);
                     }
                 };
-                let col = coordinate(j);
-                vec![quote!(out.#field[#row][#col])]
+                out(field, vec![coordinate(i), coordinate(j)])
             }
             _ => Vec::new(),
         }
@@ -252,41 +242,55 @@ pub(crate) fn dissipated_power(kernel: &Kernel) -> KernelFunction<'_> {
     }
 }
 
-/// The index constants the kernel code writes through.
+/// The names the kernel code indexes with, as declared (each syntax spells its constants).
 pub(crate) struct Names {
-    /// One per coordinate, e.g. `THETA`.
-    pub(crate) coordinates: Vec<Ident>,
-    /// One per named output, e.g. `OUT_TIP`.
-    pub(crate) outputs: Vec<Ident>,
-    /// One per input, e.g. `TAU`.
-    pub(crate) inputs: Vec<Ident>,
+    /// One per coordinate, e.g. `theta`.
+    pub(crate) coordinates: Vec<String>,
+    /// One per named output, e.g. `tip`.
+    pub(crate) outputs: Vec<String>,
+    /// One per input, e.g. `tau`.
+    pub(crate) inputs: Vec<String>,
 }
 
 impl Names {
-    /// The constants of a model.
+    /// The names of a model.
     pub(crate) fn of(eom: &EquationsOfMotion) -> Names {
         Names {
             coordinates: eom
                 .coordinate_names()
                 .iter()
-                .map(|c| coordinate_const(c))
+                .map(|c| c.to_string())
                 .collect(),
             outputs: eom
                 .outputs
                 .iter()
-                .map(|(d, _)| output_const(&d.name.name))
+                .map(|(d, _)| d.name.name.clone())
                 .collect(),
-            inputs: eom.input_names().iter().map(|n| input_const(n)).collect(),
+            inputs: eom.input_names().iter().map(|n| n.to_string()).collect(),
         }
     }
 
-    /// `target[i][j]`, and `target[j][i]` off the diagonal.
-    fn mirrored(&self, target: TokenStream, i: usize, j: usize) -> Vec<TokenStream> {
-        let (a, b) = (&self.coordinates[i], &self.coordinates[j]);
+    /// The Rust index constant of coordinate `i`, e.g. `THETA`.
+    pub(crate) fn coordinate(&self, i: usize) -> Ident {
+        coordinate_const(&self.coordinates[i])
+    }
+
+    /// `root.field[i][j]`, and `[j][i]` off the diagonal.
+    fn mirrored(&self, root: &'static str, field: Option<&str>, i: usize, j: usize) -> Vec<Place> {
+        let at = |a: usize, b: usize| {
+            let index = vec![
+                Index::Coordinate(self.coordinates[a].clone()),
+                Index::Coordinate(self.coordinates[b].clone()),
+            ];
+            match field {
+                Some(f) => Place::field(root, f, index),
+                None => Place::at(root, index),
+            }
+        };
         if i == j {
-            vec![quote!(#target[#a][#b])]
+            vec![at(i, j)]
         } else {
-            vec![quote!(#target[#a][#b]), quote!(#target[#b][#a])]
+            vec![at(i, j), at(j, i)]
         }
     }
 }
@@ -321,9 +325,8 @@ pub(crate) fn emit_function(
     limit: usize,
     select: Option<&TokenStream>,
 ) -> Emitted {
-    let mut base = function_body(f.kernel, limit, f.reads.parts(f.name), |slot| {
-        f.destination.targets(slot, names)
-    });
+    let program = function_program(f, &f.kernel.dag, limit, names, false).0;
+    let mut base = body(&program, &f.reads.parts(f.name));
     if let (Some(el), Some(select)) = (&f.kernel.elements, select) {
         let outputs = f.destination.outputs();
         let mut arms = Vec::new();
@@ -370,57 +373,50 @@ pub(crate) fn emit_function(
 }
 
 /// How the kernel code refers to one input of a DAG.
-pub(crate) fn input_refs(kernel: &Kernel) -> Vec<TokenStream> {
+pub(crate) fn input_refs(kernel: &Kernel) -> Vec<Operand> {
     kernel
         .inputs
         .iter()
-        .map(|(name, class)| match class {
-            InputClass::Parameter => {
-                let f = ident(name);
-                quote!(p.#f)
-            }
-            InputClass::Coordinate => {
-                let c = coordinate_const(name);
-                quote!(q[#c])
-            }
-            InputClass::Velocity => {
-                let c = coordinate_const(name.strip_suffix("_dot").unwrap_or(name));
-                quote!(qd[#c])
-            }
-            InputClass::Input => {
-                let c = input_const(name);
-                quote!(inputs[#c])
-            }
-            InputClass::Acceleration => {
-                let c = coordinate_const(name.strip_suffix("_ddot").unwrap_or(name));
-                quote!(qdd[#c])
-            }
+        .map(|(name, class)| {
+            let strip = |suffix: &str| name.strip_suffix(suffix).unwrap_or(name).to_string();
+            Operand::Place(match class {
+                InputClass::Parameter => Place::field("p", name, vec![]),
+                InputClass::Coordinate => Place::at("q", vec![Index::Coordinate(name.clone())]),
+                InputClass::Velocity => Place::at("qd", vec![Index::Coordinate(strip("_dot"))]),
+                InputClass::Input => Place::at("inputs", vec![Index::Input(name.clone())]),
+                InputClass::Acceleration => {
+                    Place::at("qdd", vec![Index::Coordinate(strip("_ddot"))])
+                }
+            })
         })
         .collect()
 }
 
-/// The statements of `dag` over the kernel's inputs.
-pub(crate) fn dag_body(kernel: &Kernel, dag: &Dag, limit: usize, parts: &Parts) -> Body {
+/// The program of `dag` over the kernel's inputs.
+pub(crate) fn dag_program(kernel: &Kernel, dag: &Dag, limit: usize) -> Program {
     let refs = input_refs(kernel);
     let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
-    body(dag, &refs, &classes, limit, parts)
+    lower(dag, &refs, &classes, limit)
 }
 
-/// The shared program of a kernel with every output assigned to its targets.
-fn function_body(
-    kernel: &Kernel,
+/// The Rust statements of `dag` over the kernel's inputs.
+pub(crate) fn dag_body(kernel: &Kernel, dag: &Dag, limit: usize, parts: &Parts) -> Body {
+    body(&dag_program(kernel, dag, limit), parts)
+}
+
+/// The program of one of a function's DAGs (its own or an element's) with every output
+/// assigned to its targets, or added to them with `add`; and whether it writes anything.
+pub(crate) fn function_program(
+    f: &KernelFunction<'_>,
+    dag: &Dag,
     limit: usize,
-    parts: Parts,
-    targets: impl Fn(Slot) -> Vec<TokenStream>,
-) -> Body {
-    let mut b = dag_body(kernel, &kernel.dag, limit, &parts);
-    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
-        let value = b.operands[node].clone();
-        for target in targets(*slot) {
-            b.statements.push(quote!(#target = #value;));
-        }
-    }
-    b
+    names: &Names,
+    add: bool,
+) -> (Program, bool) {
+    let mut program = dag_program(f.kernel, dag, limit);
+    let slots = &f.kernel.slots;
+    let writes = program.write_outputs(dag, &mut |k| f.destination.targets(slots[k], names), add);
+    (program, writes)
 }
 
 /// One element's function: its own shared temporaries, then its terms added to the outputs.
@@ -433,18 +429,8 @@ fn element_function(
     names: &Names,
     element: usize,
 ) -> (TokenStream, Body) {
-    let mut b = dag_body(f.kernel, piece, limit, &f.reads.parts(name));
-    let mut writes = false;
-    for (slot, &node) in f.kernel.slots.iter().zip(piece.outputs()) {
-        if matches!(piece.nodes()[node], Node::Const(c) if c == 0.0) {
-            continue;
-        }
-        let value = b.operands[node].clone();
-        for target in f.destination.targets(*slot, names) {
-            writes = true;
-            b.statements.push(quote!(#target += #value;));
-        }
-    }
+    let (program, writes) = function_program(f, piece, limit, names, true);
+    let b = body(&program, &f.reads.parts(name));
     let params = f.reads.params(b.reads);
     // An element that adds nothing leaves its outputs untouched.
     let outputs = outputs.iter().map(|(n, ty)| {

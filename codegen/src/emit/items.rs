@@ -57,7 +57,7 @@ pub(crate) fn items(
     }
     let (mesh, select) = match &kernels.mass.elements {
         Some(el) => {
-            let selecting = &names.coordinates[el.coordinate];
+            let selecting = &names.coordinate(el.coordinate);
             let items = mesh_items(eom, el, &kernels.mass, limit, selecting)?;
             (items, Some(select(selecting)))
         }

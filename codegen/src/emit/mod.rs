@@ -2,7 +2,9 @@
 //! formatted by prettyplease. The top layer; uses [`crate::lower`], [`crate::mechanics`] and the
 //! language's declarations for documentation.
 //!
-//! - [`body`]: the statements of one DAG, split into parts when a function would grow too large.
+//! - [`program`]: the one lowering every printer reads: a DAG's statements over named places,
+//!   split into parts when a function would grow too large.
+//! - [`body`]: the Rust printer of a program.
 //! - [`error`]: why a model could not be emitted.
 //! - [`tokens`]: identifiers, index constants, literals and doc attributes.
 //! - [`functions`]: the kernel functions described as data, and their emitter.
@@ -24,6 +26,7 @@ pub(crate) mod jacobian;
 pub(crate) mod kernel_trait;
 pub(crate) mod mesh;
 pub(crate) mod module;
+pub(crate) mod program;
 pub(crate) mod source;
 pub(crate) mod stub;
 pub(crate) mod tokens;
