@@ -4,7 +4,7 @@
 //! Layers, each using only the ones above it in this list:
 //! `algebra` (exact rationals, canonical polynomials, calculus), `lang` (the model language:
 //! parser, semantic analysis, diagnostics), `mechanics` (Euler-Lagrange, meshes), `lower` (one
-//! DAG of everything a kernel computes, built by CSE and factoring) and `emit` (Rust printing).
+//! DAG of everything a kernel computes, built by CSE and factoring) and `emit` (Rust and C99 printing).
 //! The public names are re-exported here; `docs/architecture.md` draws the pipeline.
 #![forbid(unsafe_code)]
 
@@ -21,11 +21,12 @@ pub use algebra::trig::{
     sin_cos_multiple, Angle, AngleError, MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS,
 };
 pub use emit::body::MAX_OPERATIONS_PER_FUNCTION;
+pub use emit::c::{c_files, CFiles};
 pub use emit::error::{EmitError, GenerateError};
 pub use emit::items::{kernel_items, kernel_items_split};
 pub use emit::source::{
-    expand_model, generate_file, kernel_file_from_path, kernel_file_from_source,
-    kernel_items_from_source, Expansion, Written,
+    c_files_from_source, expand_model, generate_c_files, generate_file, kernel_file_from_path,
+    kernel_file_from_source, kernel_items_from_source, Expansion, Written, WrittenC,
 };
 pub use emit::stub::{minimal_stub_items, stub_items};
 pub use emit::workspace::{generate_workspace, kernel_file, GeneratedFile};

@@ -1,5 +1,6 @@
 //! `flexlink generate`: emits the kernels of every `model/*.flex` into `generated/src/`, or
-//! those of one model file to any path (`--model FILE.flex --out FILE.rs`).
+//! those of one model file to any path (`--model FILE.flex --out FILE.rs`), or as C99 into a
+//! directory (`--model FILE.flex --lang c --out DIR`: `NAME.h` and `NAME.c`).
 //!
 //! The workspace form runs from the workspace root so that every path in the emitted headers
 //! is relative; the single-model form names the model in its header as given.
@@ -7,7 +8,8 @@
 use std::path::{Path, PathBuf};
 
 use flexlink_codegen::{
-    generate_file, generate_workspace, kernel_file_from_source, GenerateError, Written,
+    c_files_from_source, generate_c_files, generate_file, generate_workspace,
+    kernel_file_from_source, GenerateError, Written,
 };
 
 use super::Failure;
@@ -23,15 +25,29 @@ pub(super) struct Args {
     #[arg(long, requires = "out")]
     pub model: Option<PathBuf>,
     /// Where to write the kernels of `--model`, e.g. `src/arm.rs` (the same bytes `model!`
-    /// expands to, formatted); nothing is written when the model has errors.
+    /// expands to, formatted), or with `--lang c` the directory for `NAME.h` and `NAME.c`;
+    /// nothing is written when the model has errors.
     #[arg(long, requires = "model")]
     pub out: Option<PathBuf>,
+    /// The language of the kernels of `--model`.
+    #[arg(long, value_enum, default_value_t = Lang::Rust, requires = "model")]
+    pub lang: Lang,
+}
+
+/// The languages `generate --model` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(super) enum Lang {
+    /// One Rust module file.
+    Rust,
+    /// A C99 header and source file in a directory.
+    C,
 }
 
 /// Generates (or checks) one model's file, or every kernel file relative to the current
 /// directory.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
     match (&args.model, &args.out) {
+        (Some(model), Some(out)) if args.lang == Lang::C => c_model(model, out, args.check),
         (Some(model), Some(out)) => one_model(model, out, args.check),
         _ => workspace(args.check),
     }
@@ -63,6 +79,53 @@ fn one_model(model: &Path, out: &Path, check: bool) -> Result<(), Failure> {
                 Written::Unchanged => "unchanged:",
             };
             println!("{what} {}", out.display());
+            Ok(())
+        }
+        Err(e @ GenerateError::Emit(_)) => Err(Failure::rendered(e.to_string())),
+        Err(e) => Err(Failure::runtime(e.to_string())),
+    }
+}
+
+/// `generate --model FILE --lang c --out DIR [--check]`.
+fn c_model(model: &Path, dir: &Path, check: bool) -> Result<(), Failure> {
+    if !dir.is_dir() {
+        return Err(Failure::runtime(format!(
+            "`{}` is not a directory: `--lang c --out` names the directory for the header and \
+             the source file",
+            dir.display()
+        )));
+    }
+    if check {
+        let text = std::fs::read_to_string(model).map_err(|e| {
+            Failure::runtime(format!("cannot read model `{}`: {e}", model.display()))
+        })?;
+        let files = c_files_from_source(&model.display().to_string(), &text)
+            .map_err(|e| Failure::rendered(e.to_string()))?;
+        for (ext, contents) in [("h", &files.header), ("c", &files.source)] {
+            let path = dir.join(format!("{}.{ext}", files.name));
+            if std::fs::read_to_string(&path).ok().as_deref() != Some(contents.as_str()) {
+                return Err(Failure::runtime(format!(
+                    "`{}` is stale: run `flexlink generate --model {} --lang c --out {}`",
+                    path.display(),
+                    model.display(),
+                    dir.display()
+                )));
+            }
+        }
+        println!(
+            "{} and {}.c are up to date",
+            dir.join(format!("{}.h", files.name)).display(),
+            files.name
+        );
+        return Ok(());
+    }
+    match generate_c_files(model, dir) {
+        Ok(w) => {
+            let what = match w.written {
+                Written::Changed => "wrote",
+                Written::Unchanged => "unchanged:",
+            };
+            println!("{what} {} {}", w.header.display(), w.source.display());
             Ok(())
         }
         Err(e @ GenerateError::Emit(_)) => Err(Failure::rendered(e.to_string())),

@@ -23,6 +23,12 @@ pub enum EmitError {
         /// The model.
         model: String,
     },
+    /// C reserves the word as a keyword, so the C kernels cannot use it as a name.
+    #[error("`{name}` is a C keyword; rename it to emit C kernels")]
+    CKeyword {
+        /// The model or parameter name.
+        name: String,
+    },
     /// The emitted tokens did not parse as a Rust file (a defect of the emitter).
     #[error("emitted code does not parse: {message}")]
     Syntax {

@@ -18,7 +18,7 @@ use crate::lower::kernel::{Block, Kernel, Kernels, Slot};
 use crate::mechanics::EquationsOfMotion;
 
 /// The argument names of every kernel function, in order.
-const ARGUMENTS: [&str; 5] = ["p", "q", "qd", "inputs", "qdd"];
+pub(crate) const ARGUMENTS: [&str; 5] = ["p", "q", "qd", "inputs", "qdd"];
 
 /// What a kernel function reads besides its outputs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,7 +35,7 @@ pub(crate) enum Reads {
 
 impl Reads {
     /// How many of [`ARGUMENTS`] the function takes.
-    fn count(self) -> usize {
+    pub(crate) fn count(self) -> usize {
         match self {
             Reads::State => 4,
             Reads::Motion => 3,

@@ -1,10 +1,11 @@
-//! Emission: printers of the lowered DAGs as Rust, token streams built with `quote!` and files
-//! formatted by prettyplease. The top layer; uses [`crate::lower`], [`crate::mechanics`] and the
+//! Emission: printers of the lowered DAGs as Rust (token streams built with `quote!`, files
+//! formatted by prettyplease) and as C99. The top layer; uses [`crate::lower`], [`crate::mechanics`] and the
 //! language's declarations for documentation.
 //!
 //! - [`program`]: the one lowering every printer reads: a DAG's statements over named places,
 //!   split into parts when a function would grow too large.
 //! - [`body`]: the Rust printer of a program.
+//! - [`c`]: the C99 printer of the same programs: a header and a source file per model.
 //! - [`error`]: why a model could not be emitted.
 //! - [`tokens`]: identifiers, index constants, literals and doc attributes.
 //! - [`functions`]: the kernel functions described as data, and their emitter.
@@ -18,6 +19,7 @@
 //! - [`stub`]: the items of a model with errors, declarations only, so one mistake is one error.
 
 pub(crate) mod body;
+pub(crate) mod c;
 pub(crate) mod element;
 pub(crate) mod error;
 pub(crate) mod functions;

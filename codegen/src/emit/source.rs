@@ -3,13 +3,14 @@
 //! same way, `file:line:col: error: ...` with that path, the source line, carets and
 //! `found N errors`, exactly as `flexlink derive` does.
 //!
-//! [`generate_file`] is the one writer of a single model's kernel file: `flexlink generate
-//! --model` and build scripts call it.
+//! [`generate_file`] is the one writer of a single model's kernel file, [`generate_c_files`] of
+//! its C kernels: `flexlink generate --model [--lang c]` and build scripts call them.
 
 use std::path::Path;
 
 use proc_macro2::TokenStream;
 
+use crate::emit::c::{c_files, CFiles};
 use crate::emit::error::{EmitError, GenerateError};
 use crate::emit::items::kernel_items_split;
 use crate::emit::stub::stub_items;
@@ -105,10 +106,15 @@ pub fn generate_file(
         source,
     })?;
     let contents = kernel_file_from_source(&model.display().to_string(), &text)?;
+    write_atomically(out, &contents)
+}
+
+/// Writes `contents` to `out` through a sibling file renamed over it, so a failed write leaves
+/// `out` as it was; a file that already holds these bytes is left alone.
+fn write_atomically(out: &Path, contents: &str) -> Result<Written, GenerateError> {
     if std::fs::read(out).ok().as_deref() == Some(contents.as_bytes()) {
         return Ok(Written::Unchanged);
     }
-    // A sibling file renamed over the output: a failed write leaves `out` as it was.
     let write_error = |source| GenerateError::Write {
         path: out.to_path_buf(),
         source,
@@ -116,12 +122,73 @@ pub fn generate_file(
     let mut partial = out.as_os_str().to_owned();
     partial.push(".partial");
     let partial = std::path::PathBuf::from(partial);
-    std::fs::write(&partial, &contents).map_err(write_error)?;
+    std::fs::write(&partial, contents).map_err(write_error)?;
     std::fs::rename(&partial, out).map_err(|e| {
         let _ = std::fs::remove_file(&partial);
         write_error(e)
     })?;
     Ok(Written::Changed)
+}
+
+/// The C kernels of the model text read from `file` (named as given in messages and in the
+/// `@generated` line).
+pub fn c_files_from_source(file: &str, text: &str) -> Result<CFiles, EmitError> {
+    let eom = equations(file, text)?;
+    c_files(&eom, file).map_err(|e| in_file(file, e))
+}
+
+/// Writes the C kernels of the model file `model` into the directory `dir`: `NAME.h` and
+/// `NAME.c`, `NAME` the model's name; returns the two paths and whether either changed.
+///
+/// Nothing is written when the model has errors, and each file is replaced atomically, so an
+/// existing file is either left as it was or holds the new text. A build script of a C or
+/// mixed project (`cc` crate, CMake) calls it the way [`generate_file`] is called for Rust:
+///
+/// ```no_run
+/// let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
+/// match flexlink_codegen::generate_c_files("model/arm.flex", &out) {
+///     Ok(files) => println!("cargo::rerun-if-changed=model/arm.flex ({})", files.source.display()),
+///     Err(e) => {
+///         eprintln!("{e}");
+///         std::process::exit(1);
+///     }
+/// }
+/// ```
+pub fn generate_c_files(
+    model: impl AsRef<Path>,
+    dir: impl AsRef<Path>,
+) -> Result<WrittenC, GenerateError> {
+    let (model, dir) = (model.as_ref(), dir.as_ref());
+    let text = std::fs::read_to_string(model).map_err(|source| GenerateError::Read {
+        path: model.to_path_buf(),
+        source,
+    })?;
+    let files = c_files_from_source(&model.display().to_string(), &text)?;
+    let header = dir.join(format!("{}.h", files.name));
+    let source = dir.join(format!("{}.c", files.name));
+    let h = write_atomically(&header, &files.header)?;
+    let c = write_atomically(&source, &files.source)?;
+    let written = if h == Written::Unchanged && c == Written::Unchanged {
+        Written::Unchanged
+    } else {
+        Written::Changed
+    };
+    Ok(WrittenC {
+        header,
+        source,
+        written,
+    })
+}
+
+/// What [`generate_c_files`] wrote.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct WrittenC {
+    /// The path of `NAME.h`.
+    pub header: std::path::PathBuf,
+    /// The path of `NAME.c`.
+    pub source: std::path::PathBuf,
+    /// Whether either file changed.
+    pub written: Written,
 }
 
 /// What `model!` expands to for a model's text: the kernel items, or stubs with the message.

@@ -100,6 +100,15 @@ fn file_text(
     let file: syn::File = syn::parse2(tokens).map_err(|e| EmitError::Syntax {
         message: e.to_string(),
     })?;
+    let mut out = preamble(eom, kernels, source);
+    out.push('\n');
+    out.push_str(&prettyplease::unparse(&file));
+    Ok(out)
+}
+
+/// The `//` comment lines every emitted file of a model starts with, Rust or C: the
+/// `@generated` line naming `source`, the figures and the model's documentation.
+pub(crate) fn preamble(eom: &EquationsOfMotion, kernels: &Kernels, source: &str) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -119,9 +128,7 @@ fn file_text(
             }
         }
     }
-    out.push('\n');
-    out.push_str(&prettyplease::unparse(&file));
-    Ok(out)
+    out
 }
 
 /// One emitted file, its path relative to the workspace root and its contents.
