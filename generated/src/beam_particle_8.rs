@@ -5218,6 +5218,22 @@ pub fn generalized_forces(
     inputs: &[f64; NU],
     out: &mut [f64; N],
 ) {
+    out[Q1] = 0.0;
+    out[Q2] = 0.0;
+    out[Q3] = 0.0;
+    out[Q4] = 0.0;
+    out[Q5] = 0.0;
+    out[Q6] = 0.0;
+    out[Q7] = 0.0;
+    out[Q8] = 0.0;
+    out[Q9] = 0.0;
+    out[Q10] = 0.0;
+    out[Q11] = 0.0;
+    out[Q12] = 0.0;
+    out[Q13] = 0.0;
+    out[Q14] = 0.0;
+    out[Q15] = 0.0;
+    out[Q16] = 0.0;
     out[U] = inputs[IN_F];
     out[THETA] = inputs[IN_TAU];
 }

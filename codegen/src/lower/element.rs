@@ -29,7 +29,8 @@ pub struct MeshKernels {
     /// The particle's terms on the element that holds it.
     pub particle: Option<ElementKernelSet>,
     /// The terms outside the elements over the model's state (only the slots that are not
-    /// zero): fused with the named outputs, M and r, M alone, and the generalized forces.
+    /// zero): fused with the named outputs, M and r, M alone; and the generalized forces, every
+    /// entry, as the emitted `generalized_forces` writes its whole output.
     pub rest: [Kernel; 4],
 }
 
@@ -76,7 +77,13 @@ impl MeshKernels {
                 nonzero(state.clone(), fused, &value)?,
                 nonzero(state.clone(), mass_rhs, &value)?,
                 nonzero(configuration, mass, &value)?,
-                nonzero(state, forces, &value)?,
+                // Every entry of Q, zeros too: `generalized_forces` writes its whole output.
+                Kernel {
+                    dag: cse::optimise(&state, &eom.forces)?,
+                    inputs: state,
+                    slots: forces,
+                    elements: None,
+                },
             ],
         }))
     }

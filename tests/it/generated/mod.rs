@@ -1,7 +1,8 @@
-//! The emitted kernels: agreement with the exact expressions, snapshots, the macro, the
-//! `generate` command and the staleness check of `generated/`.
+//! The emitted kernels: agreement with the exact expressions, the C kernels against the Rust
+//! ones, snapshots, the macro, the `generate` command and the staleness check of `generated/`.
 
 mod assembly;
+mod c_kernels;
 mod cli;
 mod jacobians;
 mod kernels;
