@@ -55,3 +55,16 @@ fn beam_particle_8_header() {
     let header: Vec<&str> = text.lines().take_while(|l| l.starts_with("// ")).collect();
     assert_generated_snapshot!("beam_particle_8_header", header.join("\n"));
 }
+
+/// The C header of `beam_particle` (`generate --model ... --lang c`): macros with units,
+/// structs and prototypes with the Rust module's documentation. The source file holds the same
+/// statements as the Rust module, which the snapshot above shows; the C test compares values.
+#[test]
+fn beam_particle_c_header() {
+    let source = "model/beam_particle.flex";
+    let path = format!("{}/{source}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let files = flexlink_codegen::c_files_from_source(source, &text)
+        .unwrap_or_else(|e| panic!("{source}: {e}"));
+    assert_generated_snapshot!("beam_particle_c_header", files.header);
+}
