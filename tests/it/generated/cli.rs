@@ -219,3 +219,109 @@ fn generate_model_reports_a_broken_model_once_and_writes_nothing() {
     assert_eq!(alone.status.code(), Some(2), "--model needs --out");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn generate_model_lang_c_writes_a_header_and_a_source_that_check_accepts() {
+    let dir = scratch_dir("generate-c");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let setup = std::fs::create_dir_all(dir.join("model"))
+        .and_then(|()| std::fs::create_dir_all(dir.join("out")))
+        .and_then(|()| {
+            std::fs::copy(
+                root.join("model/beam_particle.flex"),
+                dir.join("model/beam_particle.flex"),
+            )
+        });
+    if let Err(e) = setup {
+        panic!("cannot set up {}: {e}", dir.display());
+    }
+    let args = [
+        "generate",
+        "--model",
+        "model/beam_particle.flex",
+        "--lang",
+        "c",
+        "--out",
+        "out",
+    ];
+    let first = flexlink(&dir, &args);
+    assert!(first.status.success(), "{first:?}");
+    assert!(String::from_utf8_lossy(&first.stdout).starts_with("wrote "));
+    let header = std::fs::read_to_string(dir.join("out/beam_particle.h")).unwrap_or_default();
+    let source = std::fs::read_to_string(dir.join("out/beam_particle.c")).unwrap_or_default();
+    let text = std::fs::read_to_string(root.join("model/beam_particle.flex")).unwrap_or_default();
+    let files = flexlink_codegen::c_files_from_source("model/beam_particle.flex", &text)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((&header, &source), (&files.header, &files.source));
+    for file in [&header, &source] {
+        assert!(file.starts_with(
+            "// @generated from model/beam_particle.flex by flexlink generate; do not edit.\n"
+        ));
+    }
+    let again = flexlink(&dir, &args);
+    assert!(String::from_utf8_lossy(&again.stdout).starts_with("unchanged: "));
+    let mut check_args = args.to_vec();
+    check_args.push("--check");
+    assert!(flexlink(&dir, &check_args).status.success());
+    let edited = std::fs::write(dir.join("out/beam_particle.c"), source.replace("t0", "t1"));
+    assert!(edited.is_ok());
+    let stale = flexlink(&dir, &check_args);
+    assert_eq!(stale.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&stale.stderr).contains("beam_particle.c` is stale"));
+
+    let not_a_dir = flexlink(
+        &dir,
+        &[
+            "generate",
+            "--model",
+            "model/beam_particle.flex",
+            "--lang",
+            "c",
+            "--out",
+            "out/beam_particle.h",
+        ],
+    );
+    assert_eq!(not_a_dir.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&not_a_dir.stderr).contains("is not a directory"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn generate_model_lang_c_reports_a_broken_model_and_writes_nothing() {
+    let dir = scratch_dir("generate-c-broken");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let setup = std::fs::create_dir_all(dir.join("model"))
+        .and_then(|()| std::fs::create_dir_all(dir.join("out")))
+        .and_then(|()| {
+            std::fs::copy(
+                root.join("model/fail/shapes.flex"),
+                dir.join("model/shapes.flex"),
+            )
+        })
+        .and_then(|_| std::fs::write(dir.join("out/shapes.h"), "/* an earlier version */\n"));
+    if let Err(e) = setup {
+        panic!("cannot set up {}: {e}", dir.display());
+    }
+    let out = flexlink(
+        &dir,
+        &[
+            "generate",
+            "--model",
+            "model/shapes.flex",
+            "--lang",
+            "c",
+            "--out",
+            "out",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let expected = std::fs::read_to_string(root.join("model/fail/shapes.stderr"))
+        .unwrap_or_default()
+        .replace("model/fail/", "model/");
+    assert_eq!(stderr, expected);
+    let kept = std::fs::read_to_string(dir.join("out/shapes.h")).unwrap_or_default();
+    assert_eq!(kept, "/* an earlier version */\n");
+    assert!(!dir.join("out/shapes.c").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
