@@ -1,11 +1,12 @@
-/* Timing harness for the SymPy-C baseline kernels of the beam with a moving particle.
+/* Timing harness for the SymPy-C baseline kernels of the beam with a moving particle, the
+ * generated C kernel (flexlink_c.c) and the generated Rust kernel (rust_kernel.rs).
  *
- * First checks both kernels against the mpmath reference cases (ref_cases.h), then times
- * 10^7 calls of each. The inputs cycle through a 16-entry table and the angle is nudged on
+ * First checks every kernel against the mpmath reference cases (ref_cases.h), then times
+ * 10^7 calls of each and prints the ratios to the generated C kernel. The inputs cycle through a 16-entry table and the angle is nudged on
  * every call, the kernels live in their own translation units (no LTO), and every output is
  * accumulated into a sink that is printed, so the compiler can neither hoist nor drop calls.
  *
- * Build: gcc -O3 -march=native harness.c kernel_expanded.c kernel_pow.c -lm
+ * Build: see run.sh
  * Usage: ./harness [calls] [repeats]
  */
 #include <math.h>
@@ -22,6 +23,12 @@ void beam_particle_expanded(const double *, const double *, const double *, cons
                             double *, double *);
 void beam_particle_pow(const double *, const double *, const double *, const double *, double *,
                        double *);
+void beam_particle_flexlink(const double *, const double *, const double *, const double *,
+                            double *, double *);
+void beam_particle_rust(const double *, const double *, const double *, const double *, double *,
+                        double *);
+
+#define KERNELS 4
 
 #define TABLE 16
 
@@ -88,26 +95,33 @@ int main(int argc, char **argv) {
         fprintf(stderr, "usage: harness [calls > 0] [1 <= repeats <= 64]\n");
         return 2;
     }
-    const char *names[2] = {"expanded", "pow"};
-    kernel_fn kernels[2] = {beam_particle_expanded, beam_particle_pow};
-    double sink = 0.0;
+    const char *names[KERNELS] = {"expanded", "pow", "flexlink-c", "rust"};
+    kernel_fn kernels[KERNELS] = {beam_particle_expanded, beam_particle_pow,
+                                  beam_particle_flexlink, beam_particle_rust};
+    double sink = 0.0, median[KERNELS];
     int failed = 0;
-    for (int v = 0; v < 2; v++) {
+    for (int v = 0; v < KERNELS; v++) {
         double err = check(kernels[v]);
-        printf("%-8s max rel. error vs reference: %.2e\n", names[v], err);
+        printf("%-10s max rel. error vs reference: %.2e\n", names[v], err);
         if (!(err < 1e-12)) failed = 1;
     }
     if (failed) {
         fprintf(stderr, "kernel disagrees with the reference values\n");
         return 1;
     }
-    for (int v = 0; v < 2; v++) {
-        double ns[64];
-        for (int k = 0; k < repeats; k++) ns[k] = time_kernel(kernels[v], calls, &sink);
-        qsort(ns, (size_t)repeats, sizeof ns[0], cmp);
-        printf("%-8s %ld calls x %d: median %.1f ns/call, min %.1f ns/call\n", names[v], calls,
-               repeats, ns[repeats / 2], ns[0]);
+    /* Interleaved repeats, so a change of the machine's load affects every kernel alike. */
+    double ns[KERNELS][64];
+    for (int k = 0; k < repeats; k++)
+        for (int v = 0; v < KERNELS; v++) ns[v][k] = time_kernel(kernels[v], calls, &sink);
+    for (int v = 0; v < KERNELS; v++) {
+        qsort(ns[v], (size_t)repeats, sizeof ns[v][0], cmp);
+        median[v] = ns[v][repeats / 2];
+        printf("%-10s %ld calls x %d: median %.1f ns/call, min %.1f ns/call\n", names[v], calls,
+               repeats, median[v], ns[v][0]);
     }
+    printf("SymPy-C expanded / flexlink-c: %.2f\n", median[0] / median[2]);
+    printf("SymPy-C pow      / flexlink-c: %.2f\n", median[1] / median[2]);
+    printf("rust             / flexlink-c: %.2f\n", median[3] / median[2]);
     printf("(sink %g)\n", sink);
     return 0;
 }
