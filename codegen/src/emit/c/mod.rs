@@ -222,3 +222,118 @@ fn files(
         source: c,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::process::Command;
+
+    const CFLAGS: [&str; 5] = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"];
+
+    fn model(text: &str) -> EquationsOfMotion {
+        EquationsOfMotion::from_source(text).expect("model derives")
+    }
+
+    /// Compiles `files` with a driver printing `eval` at one state; its output, or `None` with
+    /// a message when there is no C compiler.
+    fn eval_in_c(files: &CFiles, tag: &str) -> Option<String> {
+        let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+        if Command::new(&cc).arg("--version").output().is_err() {
+            eprintln!("skipping: no C compiler `{cc}` on this machine");
+            return None;
+        }
+        let dir = std::env::temp_dir().join(format!("flexlink-c-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("scratch directory");
+        let name = &files.name;
+        let upper = name.to_uppercase();
+        std::fs::write(dir.join(format!("{name}.h")), &files.header).expect("header");
+        std::fs::write(dir.join(format!("{name}.c")), &files.source).expect("source");
+        let driver = format!(
+            "#include <stdio.h>\n#include \"{name}.h\"\nint main(void) {{\n\
+             double a[{upper}_NP], q[{upper}_N], qd[{upper}_N], u[{upper}_NU];\n\
+             for (int i = 0; i < {upper}_NP; i++) a[i] = 0.7 + 0.1 * i;\n\
+             for (int i = 0; i < {upper}_N; i++) {{ q[i] = 0.3 - 0.05 * i; qd[i] = 0.2 * i - 0.4; }}\n\
+             for (int i = 0; i < {upper}_NU; i++) u[i] = 0.5 * i - 0.3;\n\
+             {name}_params p = {name}_params_from_array(a);\n{name}_output o;\n\
+             {name}_eval(&p, q, qd, u, &o);\n\
+             for (int i = 0; i < {upper}_N; i++) for (int j = 0; j < {upper}_N; j++) printf(\"%a %a \", o.mass[i][j], o.stiffness[i][j]);\n\
+             for (int i = 0; i < {upper}_N; i++) printf(\"%a \", o.rhs[i]);\n\
+             printf(\"%a %a\\n\", o.kinetic, o.potential);\n}}\n"
+        );
+        std::fs::write(dir.join("driver.c"), driver).expect("driver");
+        let exe = dir.join("driver");
+        let build = Command::new(&cc)
+            .args(CFLAGS)
+            .arg(dir.join("driver.c"))
+            .arg(dir.join(format!("{name}.c")))
+            .args(["-lm", "-o"])
+            .arg(&exe)
+            .output()
+            .expect("the compiler runs");
+        assert!(
+            build.status.success(),
+            "{}",
+            String::from_utf8_lossy(&build.stderr)
+        );
+        let run = Command::new(&exe).output().expect("the driver runs");
+        Some(String::from_utf8_lossy(&run.stdout).into_owned())
+    }
+
+    #[test]
+    fn split_kernels_compute_the_same_bits_as_whole_ones() {
+        for (tag, text) in [
+            (
+                "split-beam",
+                include_str!("../../../../model/beam_particle.flex"),
+            ),
+            (
+                "split-mesh",
+                include_str!("../../../../tests/ui/mesh_model.flex"),
+            ),
+        ] {
+            let eom = model(text);
+            let kernels = Kernels::new(&eom).expect("kernels build");
+            let whole = files(&eom, &kernels, "m.flex", MAX_OPERATIONS_PER_FUNCTION).expect("C");
+            let split = files(&eom, &kernels, "m.flex", 60).expect("C");
+            assert!(!whole.source.contains("_part0("), "{tag}");
+            assert!(
+                split.source.contains("_eval_part0(")
+                    || split.source.contains("_eval_particle_part0("),
+                "{tag}"
+            );
+            assert!(split.source.contains("_part1("), "{tag}");
+            let Some(a) = eval_in_c(&whole, &format!("{tag}-whole")) else {
+                return;
+            };
+            let b = eval_in_c(&split, &format!("{tag}-parts")).unwrap_or_default();
+            assert!(a.split_whitespace().count() > 10, "{a}");
+            assert_eq!(a, b, "{tag}");
+        }
+    }
+
+    #[test]
+    fn the_files_are_deterministic_and_name_the_model_as_given() {
+        let eom = model(include_str!("../../../../model/flexible_link.flex"));
+        let a = c_files(&eom, "model/flexible_link.flex").expect("C");
+        assert_eq!(a, c_files(&eom, "model/flexible_link.flex").expect("C"));
+        let first =
+            "// @generated from model/flexible_link.flex by flexlink generate; do not edit.\n";
+        assert!(a.header.starts_with(first) && a.source.starts_with(first));
+        assert!(a.source.contains("#include \"flexible_link.h\""));
+        // No allocation, no globals: nothing but functions at file scope.
+        for banned in ["malloc", "static double", "static const double"] {
+            assert!(!a.source.contains(banned), "{banned}");
+        }
+    }
+
+    #[test]
+    fn a_parameter_named_as_a_c_keyword_is_a_clear_error() {
+        let eom = model("model k; param long; coord x; kinetic = 1/2*long*dt(x)^2; potential = 0;");
+        let error = c_files(&eom, "k.flex").expect_err("`long` is a C keyword");
+        assert_eq!(
+            error.to_string(),
+            "`long` is a C keyword; rename it to emit C kernels"
+        );
+    }
+}
