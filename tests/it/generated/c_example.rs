@@ -11,7 +11,9 @@ use super::c_kernels::{c_compiler, compile, scratch};
 
 const N: usize = k::N;
 
-/// `derivative` of the example in Rust: M q'' = r - K q by the same Cholesky.
+/// `derivative` of the example in Rust: M q'' = r - K q by the same Cholesky, its loops
+/// written as the C program's so the arithmetic is in the same order.
+#[allow(clippy::needless_range_loop)]
 fn derivative(p: &k::Params, x: &[f64; 2 * N]) -> [f64; 2 * N] {
     let (q, qd): ([f64; N], [f64; N]) =
         (x[..N].try_into().expect("N"), x[N..].try_into().expect("N"));
@@ -53,6 +55,7 @@ fn derivative(p: &k::Params, x: &[f64; 2 * N]) -> [f64; 2 * N] {
 }
 
 /// The example's 200 RK4 steps of 1 ms from `u = 0.5`, at rest.
+#[allow(clippy::needless_range_loop)]
 fn trajectory() -> [f64; 2 * N] {
     let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
     let mut x = [0.0; 2 * N];
