@@ -164,10 +164,11 @@ impl Program {
     }
 }
 
-/// The operation of one node, its operands named by `operand`.
-fn operation(dag: &Dag, node: Node, operand: &dyn Fn(usize) -> Operand) -> Op {
-    match node {
-        Node::Input(_) | Node::Const(_) => Op::Add(Operand::Const(0.0), Operand::Const(0.0)),
+/// The operation of one node, its operands named by `operand`; `None` for a leaf (an input or a
+/// constant), which is an operand and computes nothing.
+fn operation(dag: &Dag, node: Node, operand: &dyn Fn(usize) -> Operand) -> Option<Op> {
+    Some(match node {
+        Node::Input(_) | Node::Const(_) => return None,
         Node::Add(a, b) => Op::Add(operand(a), operand(b)),
         Node::Sub(a, b) => Op::Sub(operand(a), operand(b)),
         Node::Mul(a, b) => {
@@ -183,7 +184,7 @@ fn operation(dag: &Dag, node: Node, operand: &dyn Fn(usize) -> Operand) -> Op {
         Node::Neg(a) => Op::Neg(operand(a)),
         Node::Sin(a) => Op::Sin(operand(a)),
         Node::Cos(a) => Op::Cos(operand(a)),
-    }
+    })
 }
 
 /// The index of an input class in [`Program::reads`].
@@ -228,8 +229,7 @@ pub(crate) fn lower(dag: &Dag, refs: &[Operand], classes: &[InputClass], limit: 
         let statements = nodes
             .iter()
             .enumerate()
-            .filter(|(i, _)| leaf[*i].is_none())
-            .map(|(i, node)| Stmt::Let(temp[i], operation(dag, *node, &local)))
+            .filter_map(|(i, node)| Some(Stmt::Let(temp[i], operation(dag, *node, &local)?)))
             .collect();
         return Program {
             statements,
@@ -276,8 +276,11 @@ pub(crate) fn lower(dag: &Dag, refs: &[Operand], classes: &[InputClass], limit: 
         };
         let mut stmts = Vec::new();
         for (i, node) in nodes.iter().enumerate() {
-            if leaf[i].is_none() && part(i) == k {
-                stmts.push(Stmt::Let(temp[i], operation(dag, *node, &operand)));
+            if part(i) != k {
+                continue;
+            }
+            if let Some(op) = operation(dag, *node, &operand) {
+                stmts.push(Stmt::Let(temp[i], op));
                 if exported[i] {
                     stmts.push(Stmt::Store(slot[i], temp[i]));
                 }

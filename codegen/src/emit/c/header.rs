@@ -4,7 +4,7 @@
 
 use std::fmt::Write as _;
 
-use crate::emit::c::syntax::{comment, line, CNames, Function, Param, C, RESTRICT};
+use crate::emit::c::syntax::{block, comment, line, CNames, Function, Param, C, RESTRICT};
 use crate::emit::tokens::{coordinate_const, describe, input_const, output_const};
 use crate::mechanics::EquationsOfMotion;
 
@@ -248,9 +248,9 @@ pub(crate) fn params_functions(eom: &EquationsOfMotion, cn: &CNames) -> Vec<Func
 
 /// The statements that set every entry of `n x n` matrix `m` to zero.
 pub(crate) fn zero_matrix(m: &str, n: &str) -> C {
-    crate::emit::c::syntax::block(
+    block(
         format!("for (int i = 0; i < {n}; i++)"),
-        vec![crate::emit::c::syntax::block(
+        vec![block(
             format!("for (int j = 0; j < {n}; j++)"),
             vec![line(format!("{m}[i][j] = 0.0;"))],
         )],

@@ -5,7 +5,7 @@
 use crate::emit::c::header::{record, zero_matrix};
 use crate::emit::c::kernels::{locate_functions, output_params, read_params};
 use crate::emit::c::syntax::{
-    block, line, list, roots, unused, CNames, Function, Param, C, RESTRICT,
+    args, block, line, list, roots, unused, CNames, Function, Param, C, RESTRICT,
 };
 use crate::emit::element::{element_program, rest_program};
 use crate::emit::error::EmitError;
@@ -411,12 +411,8 @@ fn assembled(
     };
     let mut params = read_params(reads, cn);
     let program = rest_program(rest, destination, names, limit);
-    let (stmts, mut functions) = cn.program(
-        &program,
-        &format!("{name}_rest"),
-        &params,
-        &crate::emit::c::syntax::args(&params),
-    );
+    let (stmts, mut functions) =
+        cn.program(&program, &format!("{name}_rest"), &params, &args(&params));
     params.extend(output_params(destination, cn));
     let (zero, scatter) = zero_and_scatter(destination, cn);
     let mut body = Vec::new();

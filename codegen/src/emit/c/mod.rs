@@ -65,6 +65,8 @@ impl Kernels {
 /// the mesh types.
 type Items = (Vec<Function>, Vec<(String, String, String)>, String);
 
+/// The functions of the model in the order the source defines them (a static function before
+/// its caller), with the mesh macros and types: the same kernel functions the Rust module has.
 fn items(
     eom: &EquationsOfMotion,
     kernels: &Kernels,
