@@ -38,6 +38,7 @@ pub use lang::numeric::{
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{
     local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
+    PARTICLE_LOCAL,
 };
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};

@@ -16,7 +16,7 @@ use crate::emit::error::EmitError;
 use crate::emit::functions::{dag_body, lints, Destination, Emitted, Names};
 use crate::emit::mesh::locate_items;
 use crate::emit::tokens::{argument, doc, ident};
-use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START};
+use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 use crate::lower::cse;
 use crate::lower::dag::{Dag, InputClass, Node};
 use crate::lower::element::{ElementKernelSet, MeshKernels};
@@ -178,6 +178,7 @@ pub(crate) fn element_functions(
     limit: usize,
 ) -> Vec<Emitted> {
     let mut out = Vec::new();
+    let at = el.particle.as_ref().map_or(0, |(c, _)| *c);
     let sets = [
         ("element", Some(&kernels.element)),
         ("particle", kernels.particle.as_ref()),
@@ -190,6 +191,7 @@ pub(crate) fn element_functions(
                 kind,
                 &format!("{name}_{what}"),
                 what,
+                at,
                 limit,
             ));
         }
@@ -209,12 +211,14 @@ pub(crate) fn element_functions(
     out
 }
 
-/// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)`, adding its terms.
+/// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)`, adding its terms;
+/// `at` is the element coordinate of the particle (what `s_e` is computed from).
 fn element_kernel(
     set: &ElementKernelSet,
     kind: usize,
     name: &str,
     what: &str,
+    at: usize,
     limit: usize,
 ) -> Emitted {
     let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
@@ -240,10 +244,14 @@ fn element_kernel(
         }
     }
     let used = read_inputs(&kernel.dag, &kernel.inputs);
+    if used.3 {
+        let at = Literal::usize_unsuffixed(at);
+        b.statements.insert(0, quote!(let s_e = (qe[#at] - x_e) / h_e;));
+    }
     let p = argument(used.0 || !b.helpers.is_empty(), "p");
-    let x_e = argument(used.1 || !b.helpers.is_empty(), "x_e");
-    let h_e = argument(used.2 || !b.helpers.is_empty(), "h_e");
-    let qe = argument(b.reads[1] || !b.helpers.is_empty(), "qe");
+    let x_e = argument(used.1 || used.3 || !b.helpers.is_empty(), "x_e");
+    let h_e = argument(used.2 || used.3 || !b.helpers.is_empty(), "h_e");
+    let qe = argument(b.reads[1] || used.3 || !b.helpers.is_empty(), "qe");
     let qde = argument(b.reads[2] || !b.helpers.is_empty(), "qde");
     let f = ident(name);
     let lints = lints();
@@ -268,14 +276,15 @@ fn element_kernel(
     }
 }
 
-/// Whether a DAG reads any parameter, `x_e`, `h_e`.
-fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool) {
-    let mut used = (false, false, false);
+/// Whether a DAG reads any parameter, `x_e`, `h_e`, `s_e`.
+fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool, bool) {
+    let mut used = (false, false, false, false);
     for node in dag.nodes() {
         if let Node::Input(k) = node {
             match inputs[*k].0.as_str() {
                 ELEMENT_START => used.1 = true,
                 ELEMENT_LENGTH => used.2 = true,
+                PARTICLE_LOCAL => used.3 = true,
                 _ if inputs[*k].1 == InputClass::Parameter => used.0 = true,
                 _ => {}
             }
@@ -284,7 +293,7 @@ fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool)
     used
 }
 
-/// How an element kernel refers to one of its inputs.
+/// How an element kernel refers to one of its inputs (`s_e` is bound at the top of the kernel).
 fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> TokenStream {
     let index = |n: &str| {
         let i = kernel
@@ -298,6 +307,7 @@ fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> TokenStream {
     match class {
         _ if name == ELEMENT_START => quote!(x_e),
         _ if name == ELEMENT_LENGTH => quote!(h_e),
+        _ if name == PARTICLE_LOCAL => quote!(s_e),
         InputClass::Parameter | InputClass::Input => {
             let f = ident(name);
             quote!(p.#f)

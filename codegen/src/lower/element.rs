@@ -4,7 +4,7 @@
 //! assembly loop over the mesh is ordinary code around them.
 
 use crate::algebra::poly::Expr;
-use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START};
+use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 use crate::lower::cse;
 use crate::lower::dag::{CseError, InputClass};
 use crate::lower::kernel::{Kernel, Slot};
@@ -122,13 +122,13 @@ impl ElementKernelSet {
     }
 }
 
-/// The inputs of an element kernel: parameters, `x_e` and `h_e` (as parameters), the element's
-/// coordinates and their velocities.
+/// The inputs of an element kernel: parameters, `x_e`, `h_e` and the particle's `s_e` (as
+/// parameters), the element's coordinates and their velocities.
 pub fn element_inputs(eom: &EquationsOfMotion, el: &ElementEquations) -> Vec<(String, InputClass)> {
     let mut v: Vec<(String, InputClass)> = eom
         .parameter_names()
         .into_iter()
-        .chain([ELEMENT_START, ELEMENT_LENGTH])
+        .chain([ELEMENT_START, ELEMENT_LENGTH, PARTICLE_LOCAL])
         .map(|n| (n.to_string(), InputClass::Parameter))
         .collect();
     v.extend(

@@ -9,7 +9,7 @@
 
 use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::{AlgebraError, Expr};
-use crate::lang::sema::{ElementModel, Model, ELEMENT_LENGTH, ELEMENT_START};
+use crate::lang::sema::{ElementModel, Model, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 
 use super::evaluate::NumericEquations;
 use super::lagrange::lagrange;
@@ -88,7 +88,11 @@ impl ElementEquations {
         );
         let particle = form.particle.as_ref().map(|p| {
             let terms = lagrange(&coords, &p.kinetic, &p.potential, &no_force, truncation);
-            (p.coordinate, terms)
+            let at = &form.coordinates[p.coordinate];
+            (
+                p.coordinate,
+                in_particle_coordinate(&terms, at).unwrap_or(terms),
+            )
         });
         let global = model.time_coordinates();
         let model_truncation = model
@@ -179,12 +183,18 @@ impl ElementEquations {
         add_terms(&mut out, &self.rest, &|i| Some(i), env, value)?;
         let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
         let particle = self.particle_element(env, names)?;
+        let particle_name = self
+            .particle
+            .as_ref()
+            .and_then(|(c, _)| self.dof(0, *c))
+            .map(|g| names[g]);
         for e in 0..self.elements {
             let x_e = lower + e as f64 * step;
             let local = |name: &str| -> Option<f64> {
                 match name {
                     ELEMENT_START => return Some(x_e),
                     ELEMENT_LENGTH => return Some(step),
+                    PARTICLE_LOCAL => return Some((env(particle_name?)? - x_e) / step),
                     _ => {}
                 }
                 let (base, velocity) = match name.strip_suffix("_dot") {
@@ -210,6 +220,26 @@ impl ElementEquations {
         }
         Ok(out)
     }
+}
+
+/// The particle's terms with the element's first node written as `x_e = u - h_e s_e`: the
+/// expansions in `u` and `x_e` of the shape functions at the particle collapse to polynomials
+/// in `s_e`. `None` where an expression does not allow it (then the terms stay as derived).
+fn in_particle_coordinate(terms: &PieceEquations, u: &str) -> Option<PieceEquations> {
+    let start = &Expr::symbol(u) - &(&Expr::symbol(ELEMENT_LENGTH) * &Expr::symbol(PARTICLE_LOCAL));
+    let at = |e: &Expr| e.subs(ELEMENT_START, &start).ok();
+    let rows = |m: &Vec<Vec<Expr>>| -> Option<Vec<Vec<Expr>>> {
+        m.iter()
+            .map(|row| row.iter().map(at).collect::<Option<Vec<Expr>>>())
+            .collect()
+    };
+    Some(PieceEquations {
+        mass: rows(&terms.mass)?,
+        stiffness: rows(&terms.stiffness)?,
+        rhs: terms.rhs.iter().map(at).collect::<Option<Vec<Expr>>>()?,
+        kinetic: at(&terms.kinetic)?,
+        potential: at(&terms.potential)?,
+    })
 }
 
 /// Adds one set of terms, its rows and columns mapped to the model's by `map` (`None`: a

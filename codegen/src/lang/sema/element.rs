@@ -18,6 +18,11 @@ use super::{Context, Model};
 pub const ELEMENT_START: &str = "x_e";
 /// The symbol of the element's length.
 pub const ELEMENT_LENGTH: &str = "h_e";
+/// The symbol of the particle's local coordinate on the element holding it,
+/// `s_e = (u - x_e) / h_e` in [0, 1]: the particle's terms are written in it, so that the shape
+/// functions at the particle are polynomials in one bounded variable instead of expansions in
+/// `u` and `x_e`.
+pub const PARTICLE_LOCAL: &str = "s_e";
 /// The symbol that marks the terms of an element integral while analysing.
 const MARKER: &str = "__element";
 

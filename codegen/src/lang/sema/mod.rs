@@ -30,7 +30,9 @@ use crate::lang::ast::{Ast, AstKind, Pos, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
-pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
+pub use element::{
+    local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
+};
 use value::{Checked, Value};
 
 /// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
