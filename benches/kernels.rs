@@ -1,5 +1,6 @@
 //! Evaluation cost of the beam-with-particle equations: the generated kernel, the same DAG
-//! interpreted, the hand-written function, a full acceleration (M, r, Cholesky solve), and the
+//! interpreted, the hand-written function, the fused accelerations (M, r and the emitted
+//! straight-line L D L^T solve, `beam_particle/accel`), and the
 //! exact Jacobians (`beam_particle/jacobians` against `beam_particle/generated`, `mass_and_rhs`).
 //!
 //! The states cycle through the same 16-entry table as the SymPy-C harness
@@ -12,7 +13,6 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, Criterion};
 use flexlink_codegen::{EquationsOfMotion, Kernel};
 use flexlink_kernels::beam_particle as k;
-use nalgebra::{Cholesky, SMatrix, SVector};
 
 #[path = "sympy_baseline/handwritten_beam_particle.rs"]
 #[allow(dead_code)]
@@ -152,22 +152,18 @@ fn bench(c: &mut Criterion) {
     });
 
     g.bench_function("accel", |b| {
-        let mut out = k::Output::ZERO;
+        let mut qdd = [0.0; 4];
         b.iter(|| {
             n = n.wrapping_add(1);
             let (q, qd, u) = state(&table, n);
-            k::eval(
+            let ok = k::accelerations(
                 black_box(&p),
                 black_box(&q),
                 black_box(&qd),
                 black_box(&u),
-                &mut out,
+                &mut qdd,
             );
-            let mass = SMatrix::<f64, 4, 4>::from_fn(|i, j| out.mass[i][j]);
-            let stiffness = SMatrix::<f64, 4, 4>::from_fn(|i, j| out.stiffness[i][j]);
-            let force = SVector::<f64, 4>::from(out.rhs) - stiffness * SVector::from(q);
-            let qdd = Cholesky::new(mass).map(|ch| ch.solve(&force));
-            black_box(qdd);
+            black_box((ok.is_ok(), &qdd));
         })
     });
     g.finish();

@@ -242,13 +242,8 @@ where
         &self.inputs
     }
 
-    /// Inputs, model evaluation and `F = r - K q` into the internal buffers.
-    fn evaluate_force(
-        &mut self,
-        t: f64,
-        q: &Vector<D>,
-        qd: &Vector<D>,
-    ) -> Result<(), DynamicsError> {
+    /// The input law at a state into the internal buffer; a non-finite input is an error.
+    fn apply_law(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>) -> Result<(), DynamicsError> {
         self.law.inputs(t, q, qd, &mut self.inputs);
         if let Some(i) = self.inputs.iter().position(|x| !x.is_finite()) {
             let name = self.model.inputs().get(i).map_or("?", |s| s.as_str());
@@ -258,6 +253,22 @@ where
                 state: self.describe_state(q, qd),
             });
         }
+        Ok(())
+    }
+
+    /// Inputs, model evaluation and `F = r - K q` into the internal buffers.
+    fn evaluate_force(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+    ) -> Result<(), DynamicsError> {
+        self.apply_law(t, q, qd)?;
+        self.model_force(t, q, qd)
+    }
+
+    /// Model evaluation and `F = r - K q` at the inputs already in the buffer.
+    fn model_force(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>) -> Result<(), DynamicsError> {
         self.model
             .eval_dynamics(q, qd, &self.inputs, &mut self.eval)
             .map_err(|source| DynamicsError::Eval { t, source })?;
@@ -265,6 +276,27 @@ where
         // F = r - K q, with K q summed first as `K * q` would.
         self.force.gemv(1.0, &self.eval.stiffness, q, 0.0);
         self.force.zip_apply(&self.eval.rhs, |f, r| *f = r - *f);
+        Ok(())
+    }
+
+    /// `M` and `F` from the model (inputs already applied), `L D L^T` of `M`, `x = M^-1 F`
+    /// into `out`: the path of models without a fused kernel.
+    fn factor_and_solve(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<(), DynamicsError> {
+        self.model_force(t, q, qd)?;
+        if !self.solver.factor(&self.eval.mass) {
+            return Err(DynamicsError::NotPositiveDefinite {
+                t,
+                state: self.describe_state(q, qd),
+            });
+        }
+        out.copy_from(&self.force);
+        self.solver.solve_in_place(out);
         Ok(())
     }
 }
@@ -342,15 +374,19 @@ where
                 state: self.describe_state(q, qd),
             });
         }
-        self.evaluate_force(t, q, qd)?;
-        if !self.solver.factor(&self.eval.mass) {
-            return Err(DynamicsError::NotPositiveDefinite {
-                t,
-                state: self.describe_state(q, qd),
-            });
+        self.apply_law(t, q, qd)?;
+        // The model's fused kernel writes straight into `out`; without one, M is factored here.
+        match self.model.accelerations(q, qd, &self.inputs, out) {
+            Ok(true) => self.evaluations += 1,
+            Ok(false) => self.factor_and_solve(t, q, qd, out)?,
+            Err(EvalError::NotPositiveDefinite { .. }) => {
+                return Err(DynamicsError::NotPositiveDefinite {
+                    t,
+                    state: self.describe_state(q, qd),
+                })
+            }
+            Err(source) => return Err(DynamicsError::Eval { t, source }),
         }
-        out.copy_from(&self.force);
-        self.solver.solve_in_place(out);
         if !out.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
                 what: "acceleration".into(),

@@ -98,8 +98,9 @@ struct Names {
 /// assert_eq!(model.coordinates(), ["q1", "q2", "u", "theta"]);
 /// ```
 ///
-/// The constant stiffness `K` is evaluated once per parameter set, so a time step runs the
-/// kernel's fused `mass_and_rhs` alone.
+/// A time step runs the kernel's fused `accelerations` (M, r and the solve in one function)
+/// where the module has one, straight on the integrator's vectors; otherwise (mesh models)
+/// `mass_and_rhs` alone, the constant stiffness `K` being evaluated once per parameter set.
 #[derive(Clone, Debug)]
 pub struct Compiled<K: Kernel<N>, const N: usize> {
     params: K::Params,
@@ -230,6 +231,23 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         )?;
         out.stiffness = self.stiffness;
         Ok(())
+    }
+
+    fn accelerations(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        inputs: &[f64],
+        out: &mut Vector<Const<N>>,
+    ) -> Result<bool, EvalError> {
+        // Straight into the caller's storage: the kernel's `qdd` array is the vector's column.
+        Ok(K::accelerations(
+            &self.params,
+            array(q),
+            array(qd),
+            inputs,
+            &mut out.data.0[0],
+        )?)
     }
 
     fn generalized_forces(
@@ -531,8 +549,12 @@ where
                 Slot::Rhs(i) => out.rhs[i] = *v,
                 Slot::Kinetic => out.kinetic = *v,
                 Slot::Potential => out.potential = *v,
-                Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
-                }
+                Slot::Output(_)
+                | Slot::Force(_)
+                | Slot::DissipatedPower
+                | Slot::Derivative(..)
+                | Slot::Pivot(_)
+                | Slot::Acceleration(_) => {}
             }
         }
         Ok(())

@@ -121,6 +121,16 @@ pub enum EvalError {
     /// they are sized from the program itself.
     #[error("the interpreter cannot evaluate the model: {0}")]
     Interpreter(#[from] flexlink_codegen::CseError),
+    /// The fused solve of a kernel met a pivot of `M = L D L^T` that is not positive: the
+    /// mass matrix is not positive definite at the state (a truncated model driven far outside
+    /// its validity, a mass parameter at zero).
+    #[error("the mass matrix is not positive definite: pivot {pivot} is {value}")]
+    NotPositiveDefinite {
+        /// The coordinate index of the first pivot that is not positive.
+        pivot: usize,
+        /// Its value.
+        value: f64,
+    },
     /// An expression of the reference evaluation has no value (a symbol without one, a
     /// division by zero).
     #[error("cannot evaluate the model's expressions: {0}")]
@@ -133,6 +143,10 @@ impl From<flexlink_kernel_api::KernelError> for EvalError {
         match e {
             KernelError::InputLength { expected, got } => EvalError::InputCount { expected, got },
             KernelError::OutputLength { expected, got } => EvalError::OutputCount { expected, got },
+            KernelError::NotPositiveDefinite(e) => EvalError::NotPositiveDefinite {
+                pivot: e.pivot,
+                value: e.value,
+            },
         }
     }
 }
@@ -167,7 +181,7 @@ pub enum StateError {
 /// A model of a mechanical system with `D` generalized coordinates.
 ///
 /// Implementations must not allocate in [`Model::eval`], [`Model::eval_dynamics`],
-/// [`Model::generalized_forces`], [`Model::dissipated_power`] or [`Model::eval_outputs`]: the integrators call them inside
+/// [`Model::accelerations`], [`Model::generalized_forces`], [`Model::dissipated_power`] or [`Model::eval_outputs`]: the integrators call them inside
 /// every step.
 pub trait Model<D: Dim>
 where
@@ -228,6 +242,22 @@ where
         out: &mut Evaluation<D>,
     ) -> Result<(), EvalError> {
         self.eval(q, qd, inputs, out)
+    }
+
+    /// The accelerations `q'' = M^-1 (r - K q)` straight into `out` from a fused kernel (M, r
+    /// and the `L D L^T` solve in one straight-line function), the fast path of every explicit
+    /// step; `Ok(false)`, leaving `out` untouched, when the model has none (the default), and
+    /// the caller evaluates [`Model::eval_dynamics`] and factors `M` itself. A mass matrix
+    /// that is not positive definite is [`EvalError::NotPositiveDefinite`]. Must not allocate.
+    fn accelerations(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        inputs: &[f64],
+        out: &mut Vector<D>,
+    ) -> Result<bool, EvalError> {
+        let _ = (q, qd, inputs, out);
+        Ok(false)
     }
 
     /// The generalized forces `Q` of the inputs alone (the part of `r` they contribute), so that

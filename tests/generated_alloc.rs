@@ -1,6 +1,6 @@
 //! A counting global allocator proves that the kernels, their runtime adapters and the DAG
-//! interpreter allocate nothing per call, Jacobian kernels included. This binary holds a single test so that no other
-//! test thread allocates while it counts.
+//! interpreter allocate nothing per call, Jacobian kernels and fused accelerations included.
+//! This binary holds a single test so that no other test thread allocates while it counts.
 #![allow(missing_docs, unreachable_pub)] // test support code, not an API
 #![allow(unsafe_code)] // a counting GlobalAlloc is unsafe by definition; it only forwards to System
 
@@ -80,6 +80,9 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
             k::eval(&p, &qa, &qd.into(), &[1.0, -0.5], &mut out);
             k::mass_matrix(&p, &qa, &mut mass);
             k::generalized_forces(&p, &qa, &qd.into(), &[1.0, -0.5], &mut forces);
+            let mut acc = [0.0; k::N];
+            assert!(k::accelerations(&p, &qa, &qd.into(), &[1.0, -0.5], &mut acc).is_ok());
+            checksum += acc[3];
             for model in [&compiled as &dyn Model<Const<4>>, &interpreted] {
                 model.eval(&q, &qd, &[1.0, -0.5], &mut eval).unwrap();
                 model
@@ -90,6 +93,9 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
                     .eval_jacobians(&q, &qd, &[1.0, -0.5], &qdd, &mut model_jac)
                     .unwrap());
                 checksum += eval.mass[(2, 2)] + f[3] + o[1] + model_jac.rhs_velocity[(3, 3)];
+                if model.accelerations(&q, &qd, &[1.0, -0.5], &mut f).unwrap() {
+                    checksum += f[2];
+                }
             }
             checksum += out.rhs[0] + mass[3][3] + forces[3];
         }

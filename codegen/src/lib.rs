@@ -40,6 +40,7 @@ pub use lang::sema::{
     local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
 };
 pub use lang::text::ExprError;
+pub use lower::accelerations::Accelerations;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use lower::element::{element_inputs, ElementKernelSet, MeshKernels};
 pub use lower::kernel::{Block, ElementKernels, Kernel, Kernels, Slot};

@@ -1856,6 +1856,443 @@ pub fn jacobians(
     out.mass_position[THETA][U] = t704;
     out.mass_position[THETA][THETA] = 0.0;
 }
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 0 identically zero entries of M's upper triangle (393 operations: 98 adds, 288 multiplies, 5 divides, 2 calls, 6 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::too_many_lines,
+    clippy::neg_cmp_op_on_partial_ord
+)]
+pub fn accelerations(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    qdd: &mut [f64; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
+    let t0 = 1.0 / p.l;
+    let t1 = q[U] * t0;
+    let t2 = 1.5 - t1;
+    let t3 = t2 * t2;
+    let t4 = t1 * t1;
+    let t5 = t4 * t4;
+    let t6 = t3 * t5;
+    let t7 = t6 * p.m;
+    let t8 = p.l * p.rho_a;
+    let t9 = 0.09285714285714286 * t8;
+    let t10 = t7 + t9;
+    let t11 = 4.0 * t10;
+    let t12 = 1.0 - t1;
+    let t13 = t2 * t12;
+    let t14 = t1 * t4;
+    let t15 = t13 * t14;
+    let t16 = p.m * t15;
+    let t17 = q[U] * t16;
+    let t18 = p.l * p.l;
+    let t19 = p.rho_a * t18;
+    let t20 = 0.02619047619047619 * t19;
+    let t21 = t17 + t20;
+    let t22 = -2.0 * t21;
+    let t23 = t0 * t13;
+    let t24 = t23 * q[Q1];
+    let t25 = 0.6666666666666666 - t1;
+    let t26 = t2 * t25;
+    let t27 = t26 * q[Q2];
+    let t28 = 0.5 * t27;
+    let t29 = t28 - t24;
+    let t30 = t14 * t29;
+    let t31 = p.m * t30;
+    let t32 = -12.0 * t31;
+    let t33 = t2 * t4;
+    let t34 = p.m * t33;
+    let t35 = q[U] * t34;
+    let t36 = 0.175 * t19;
+    let t37 = t35 + t36;
+    let t38 = 2.0 * t37;
+    let t39 = t12 * t12;
+    let t40 = t4 * t39;
+    let t41 = p.m * t40;
+    let t42 = q[U] * q[U];
+    let t43 = t41 * t42;
+    let t44 = p.l * t18;
+    let t45 = p.rho_a * t44;
+    let t46 = 0.009523809523809525 * t45;
+    let t47 = t43 + t46;
+    let t48 = t12 * t25;
+    let t49 = q[Q2] * t48;
+    let t50 = q[U] * t49;
+    let t51 = q[Q1] * t39;
+    let t52 = t1 * t51;
+    let t53 = 2.0 * t52;
+    let t54 = t53 - t50;
+    let t55 = t4 * t54;
+    let t56 = p.m * t55;
+    let t57 = -3.0 * t56;
+    let t58 = t1 * t12;
+    let t59 = p.m * t58;
+    let t60 = t42 * t59;
+    let t61 = 0.05 * t45;
+    let t62 = t60 + t61;
+    let t63 = -t62;
+    let t64 = t0 * t39;
+    let t65 = q[Q1] * t64;
+    let t66 = t49 - t65;
+    let t67 = t0 * t66;
+    let t68 = t4 * t67;
+    let t69 = q[Q1] * t68;
+    let t70 = t25 * t25;
+    let t71 = t4 * t70;
+    let t72 = q[Q2] * q[Q2];
+    let t73 = t71 * t72;
+    let t74 = t73 + 0.1111111111111111;
+    let t75 = 0.25 * t74;
+    let t76 = t75 - t69;
+    let t77 = p.m * t76;
+    let t78 = 36.0 * t77;
+    let t79 = 0.5 - t1;
+    let t80 = q[Q2] * t79;
+    let t81 = q[U] * t80;
+    let t82 = 0.75 - t1;
+    let t83 = q[Q1] * t82;
+    let t84 = t1 * t83;
+    let t85 = 2.0 * t84;
+    let t86 = t85 - t81;
+    let t87 = t1 * t86;
+    let t88 = p.m * t87;
+    let t89 = 2.0 * t88;
+    let t90 = t10 * q[Q1];
+    let t91 = t21 * q[Q2];
+    let t92 = t91 - t90;
+    let t93 = q[Q1] * t92;
+    let t94 = t40 * t72;
+    let t95 = 1.0 + t94;
+    let t96 = p.m * t95;
+    let t97 = t42 * t96;
+    let t98 = t72 + 35.0;
+    let t99 = t44 * t98;
+    let t100 = p.rho_a * t99;
+    let t101 = 0.009523809523809525 * t100;
+    let t102 = t97 + t101;
+    let t103 = 0.25 * t102;
+    let t104 = t103 - t93;
+    let t105 = 4.0 * t104;
+    let t106 = t2 * t79;
+    let t107 = t0 * t106;
+    let t108 = q[Q1] * t107;
+    let t109 = 0.3333333333333333 - t1;
+    let t110 = t2 * t109;
+    let t111 = q[Q2] * t110;
+    let t112 = 0.5 * t111;
+    let t113 = t112 - t108;
+    let t114 = t0 * t113;
+    let t115 = t114 * qd[U];
+    let t116 = t1 * t23;
+    let t117 = t116 * qd[Q1];
+    let t118 = t1 * t26;
+    let t119 = t118 * qd[Q2];
+    let t120 = t2 * qd[THETA];
+    let t121 = 0.3333333333333333 * t120;
+    let t122 = t119 - t121;
+    let t123 = 0.5 * t122;
+    let t124 = t117 - t123;
+    let t125 = t124 - t115;
+    let t126 = t4 * t125;
+    let t127 = p.m * t126;
+    let t128 = qd[U] * t127;
+    let t129 = 0.5 * t91;
+    let t130 = t129 - t90;
+    let t131 = qd[THETA] * qd[THETA];
+    let t132 = t130 * t131;
+    let t133 = t0 * t0;
+    let t134 = t0 * t133;
+    let t135 = p.ei * t134;
+    let t136 = q[Q1] * t135;
+    let t137 = p.ei * t133;
+    let t138 = q[Q2] * t137;
+    let t139 = 0.25 * t8;
+    let t140 = t34 + t139;
+    let t141 = cos(q[THETA]);
+    let t142 = t140 * t141;
+    let t143 = t142 * p.g;
+    let t144 = 0.3333333333333333 * t143;
+    let t145 = t144 - t138;
+    let t146 = 0.5 * t145;
+    let t147 = t136 + t146;
+    let t148 = 3.0 * t147;
+    let t149 = t132 + t148;
+    let t150 = 0.16666666666666666 * t149;
+    let t151 = t128 + t150;
+    let t152 = -24.0 * t151;
+    let t153 = t12 * t79;
+    let t154 = t0 * t153;
+    let t155 = q[Q1] * t154;
+    let t156 = t12 * t109;
+    let t157 = q[Q2] * t156;
+    let t158 = 0.5 * t157;
+    let t159 = t158 - t155;
+    let t160 = t1 * t159;
+    let t161 = qd[U] * t160;
+    let t162 = t40 * qd[Q1];
+    let t163 = t1 * t48;
+    let t164 = qd[Q2] * t163;
+    let t165 = t12 * qd[THETA];
+    let t166 = 0.3333333333333333 * t165;
+    let t167 = t164 - t166;
+    let t168 = q[U] * t167;
+    let t169 = 0.5 * t168;
+    let t170 = t169 - t162;
+    let t171 = t161 + t170;
+    let t172 = t1 * t171;
+    let t173 = p.m * t172;
+    let t174 = qd[U] * t173;
+    let t175 = q[Q2] * t39;
+    let t176 = q[U] * t175;
+    let t177 = t13 * q[Q1];
+    let t178 = t1 * t177;
+    let t179 = 2.0 * t178;
+    let t180 = t179 - t176;
+    let t181 = t4 * t180;
+    let t182 = p.m * t181;
+    let t183 = q[U] * t182;
+    let t184 = p.l * q[Q2];
+    let t185 = 0.18181818181818182 * t184;
+    let t186 = t185 - q[Q1];
+    let t187 = t18 * t186;
+    let t188 = p.rho_a * t187;
+    let t189 = 0.05238095238095238 * t188;
+    let t190 = t189 - t183;
+    let t191 = t131 * t190;
+    let t192 = t12 * t141;
+    let t193 = p.g * t192;
+    let t194 = t1 * t193;
+    let t195 = p.m * t194;
+    let t196 = q[U] * t195;
+    let t197 = q[Q1] * t137;
+    let t198 = t0 * p.ei;
+    let t199 = q[Q2] * t198;
+    let t200 = t141 * p.g;
+    let t201 = t18 * t200;
+    let t202 = p.rho_a * t201;
+    let t203 = 0.020833333333333332 * t202;
+    let t204 = t203 - t199;
+    let t205 = 0.6666666666666666 * t204;
+    let t206 = t197 + t205;
+    let t207 = 6.0 * t206;
+    let t208 = t196 + t207;
+    let t209 = t191 + t208;
+    let t210 = 0.08333333333333333 * t209;
+    let t211 = t210 - t174;
+    let t212 = 12.0 * t211;
+    let t213 = 1.25 - t1;
+    let t214 = t1 * t213;
+    let t215 = 0.3333333333333333 - t214;
+    let t216 = q[Q2] * t215;
+    let t217 = t216 - t155;
+    let t218 = t0 * t217;
+    let t219 = q[Q1] * t218;
+    let t220 = t25 * t109;
+    let t221 = t72 * t220;
+    let t222 = 0.25 * t221;
+    let t223 = t222 - t219;
+    let t224 = t0 * t223;
+    let t225 = qd[U] * t224;
+    let t226 = 0.5 * t49;
+    let t227 = t226 - t65;
+    let t228 = t0 * t227;
+    let t229 = qd[Q1] * t228;
+    let t230 = t0 * t48;
+    let t231 = q[Q1] * t230;
+    let t232 = q[Q2] * t70;
+    let t233 = 0.5 * t232;
+    let t234 = t233 - t231;
+    let t235 = qd[Q2] * t234;
+    let t236 = 0.5 * t235;
+    let t237 = t236 - t229;
+    let t238 = t1 * t237;
+    let t239 = t225 + t238;
+    let t240 = t1 * t239;
+    let t241 = p.m * t240;
+    let t242 = qd[U] * t241;
+    let t243 = 1.3333333333333333 - t1;
+    let t244 = t82 * t243;
+    let t245 = q[Q2] * t244;
+    let t246 = t245 - t24;
+    let t247 = t14 * t246;
+    let t248 = q[Q1] * t247;
+    let t249 = t4 * t48;
+    let t250 = t72 * t249;
+    let t251 = 0.3333333333333333 + t250;
+    let t252 = q[U] * t251;
+    let t253 = 0.25 * t252;
+    let t254 = t253 - t248;
+    let t255 = qd[THETA] * t254;
+    let t256 = t1 * t2;
+    let t257 = qd[Q1] * t256;
+    let t258 = t12 * qd[Q2];
+    let t259 = q[U] * t258;
+    let t260 = 0.5 * t259;
+    let t261 = t257 - t260;
+    let t262 = t1 * t261;
+    let t263 = 0.3333333333333333 * t262;
+    let t264 = t255 + t263;
+    let t265 = p.m * t264;
+    let t266 = qd[THETA] * t265;
+    let t267 = t0 * t192;
+    let t268 = t1 * t267;
+    let t269 = q[Q1] * t268;
+    let t270 = t25 * t141;
+    let t271 = t1 * t270;
+    let t272 = q[Q2] * t271;
+    let t273 = sin(q[THETA]);
+    let t274 = 0.3333333333333333 * t273;
+    let t275 = t272 - t274;
+    let t276 = 0.5 * t275;
+    let t277 = t269 - t276;
+    let t278 = p.g * t277;
+    let t279 = p.m * t278;
+    let t280 = 6.0 * t279;
+    let t281 = t280 - inputs[IN_F];
+    let t282 = 0.08333333333333333 * t281;
+    let t283 = t282 - t266;
+    let t284 = 0.16666666666666666 * t283;
+    let t285 = t242 + t284;
+    let t286 = -72.0 * t285;
+    let t287 = p.m * t254;
+    let t288 = qd[U] * t287;
+    let t289 = qd[Q1] * t130;
+    let t290 = qd[Q2] * t190;
+    let t291 = 0.25 * t290;
+    let t292 = t291 - t289;
+    let t293 = 0.3333333333333333 * t292;
+    let t294 = t288 + t293;
+    let t295 = qd[THETA] * t294;
+    let t296 = t0 * t79;
+    let t297 = q[Q1] * t296;
+    let t298 = q[Q2] * t109;
+    let t299 = 0.5 * t298;
+    let t300 = t299 - t297;
+    let t301 = qd[U] * t300;
+    let t302 = t58 * qd[Q1];
+    let t303 = t25 * qd[Q2];
+    let t304 = q[U] * t303;
+    let t305 = 0.5 * t304;
+    let t306 = t302 - t305;
+    let t307 = t306 - t301;
+    let t308 = t1 * t307;
+    let t309 = p.m * t308;
+    let t310 = qd[U] * t309;
+    let t311 = t12 * t273;
+    let t312 = t1 * t311;
+    let t313 = q[Q2] * t312;
+    let t314 = t141 + t313;
+    let t315 = p.m * t314;
+    let t316 = q[U] * t315;
+    let t317 = t140 * t273;
+    let t318 = q[Q1] * t317;
+    let t319 = q[Q2] * t273;
+    let t320 = 6.0 * t141;
+    let t321 = t319 + t320;
+    let t322 = t18 * t321;
+    let t323 = p.rho_a * t322;
+    let t324 = 0.041666666666666664 * t323;
+    let t325 = t318 - t324;
+    let t326 = 2.0 * t325;
+    let t327 = t316 - t326;
+    let t328 = p.g * t327;
+    let t329 = t328 - inputs[IN_TAU];
+    let t330 = 0.08333333333333333 * t329;
+    let t331 = t310 + t330;
+    let t332 = 0.5 * t331;
+    let t333 = t295 + t332;
+    let t334 = -24.0 * t333;
+    let t335 = 1.0 / t11;
+    let t336 = t22 * t335;
+    let t337 = t32 * t335;
+    let t338 = t38 * t335;
+    let t339 = t22 * t336;
+    let t340 = t47 - t339;
+    let t341 = 1.0 / t340;
+    let t342 = t22 * t337;
+    let t343 = t57 - t342;
+    let t344 = t341 * t343;
+    let t345 = t22 * t338;
+    let t346 = t63 - t345;
+    let t347 = t341 * t346;
+    let t348 = t32 * t337;
+    let t349 = t78 - t348;
+    let t350 = t343 * t344;
+    let t351 = t349 - t350;
+    let t352 = 1.0 / t351;
+    let t353 = t32 * t338;
+    let t354 = t89 - t353;
+    let t355 = t343 * t347;
+    let t356 = t354 - t355;
+    let t357 = t352 * t356;
+    let t358 = t38 * t338;
+    let t359 = t105 - t358;
+    let t360 = t346 * t347;
+    let t361 = t359 - t360;
+    let t362 = t356 * t357;
+    let t363 = t361 - t362;
+    let t364 = 1.0 / t363;
+    let t365 = t152 * t336;
+    let t366 = t212 - t365;
+    let t367 = t152 * t337;
+    let t368 = t286 - t367;
+    let t369 = t344 * t366;
+    let t370 = t368 - t369;
+    let t371 = t152 * t338;
+    let t372 = t334 - t371;
+    let t373 = t347 * t366;
+    let t374 = t372 - t373;
+    let t375 = t357 * t370;
+    let t376 = t374 - t375;
+    let t377 = t364 * t376;
+    let t378 = t352 * t370;
+    let t379 = t357 * t377;
+    let t380 = t378 - t379;
+    let t381 = t341 * t366;
+    let t382 = t344 * t380;
+    let t383 = t381 - t382;
+    let t384 = t347 * t377;
+    let t385 = t383 - t384;
+    let t386 = t152 * t335;
+    let t387 = t336 * t385;
+    let t388 = t386 - t387;
+    let t389 = t337 * t380;
+    let t390 = t388 - t389;
+    let t391 = t338 * t377;
+    let t392 = t390 - t391;
+    if !(t11 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q1,
+            value: t11,
+        });
+    }
+    if !(t340 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q2,
+            value: t340,
+        });
+    }
+    if !(t351 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: U,
+            value: t351,
+        });
+    }
+    if !(t363 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: THETA,
+            value: t363,
+        });
+    }
+    qdd[Q1] = t392;
+    qdd[Q2] = t385;
+    qdd[U] = t380;
+    qdd[THETA] = t377;
+    ::core::result::Result::Ok(())
+}
 /// The model `beam_particle` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
@@ -1938,6 +2375,17 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     fn mesh_bounds(p: &Params) -> (f64, f64) {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
+    }
+    fn accelerations(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        accelerations(p, q, qd, inputs, qdd)?;
+        ::core::result::Result::Ok(true)
     }
     fn jacobians(
         p: &Params,

@@ -1444,6 +1444,357 @@ pub fn jacobians(
     out.mass_position[THETA][U] = t480;
     out.mass_position[THETA][THETA] = 0.0;
 }
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 2 identically zero entries of M's upper triangle (307 operations: 75 adds, 225 multiplies, 5 divides, 2 calls, 4 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::too_many_lines,
+    clippy::neg_cmp_op_on_partial_ord
+)]
+pub fn accelerations(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    qdd: &mut [f64; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
+    let t0 = 1.0 / p.l;
+    let t1 = q[U] * t0;
+    let t2 = 1.5 - t1;
+    let t3 = t2 * t2;
+    let t4 = t1 * t1;
+    let t5 = t4 * t4;
+    let t6 = t3 * t5;
+    let t7 = t6 * p.m;
+    let t8 = p.l * p.rho_a;
+    let t9 = 0.09285714285714286 * t8;
+    let t10 = t7 + t9;
+    let t11 = 4.0 * t10;
+    let t12 = 1.0 - t1;
+    let t13 = t2 * t12;
+    let t14 = t1 * t4;
+    let t15 = t13 * t14;
+    let t16 = p.m * t15;
+    let t17 = q[U] * t16;
+    let t18 = p.l * p.l;
+    let t19 = p.rho_a * t18;
+    let t20 = 0.02619047619047619 * t19;
+    let t21 = t17 + t20;
+    let t22 = -2.0 * t21;
+    let t23 = t2 * t4;
+    let t24 = p.m * t23;
+    let t25 = q[U] * t24;
+    let t26 = 0.175 * t19;
+    let t27 = t25 + t26;
+    let t28 = 2.0 * t27;
+    let t29 = t12 * t12;
+    let t30 = t4 * t29;
+    let t31 = p.m * t30;
+    let t32 = q[U] * q[U];
+    let t33 = t31 * t32;
+    let t34 = p.l * t18;
+    let t35 = p.rho_a * t34;
+    let t36 = 0.009523809523809525 * t35;
+    let t37 = t33 + t36;
+    let t38 = t1 * t12;
+    let t39 = p.m * t38;
+    let t40 = t32 * t39;
+    let t41 = 0.05 * t35;
+    let t42 = t40 + t41;
+    let t43 = -t42;
+    let t44 = t12 * q[Q2];
+    let t45 = q[U] * t44;
+    let t46 = t2 * q[Q1];
+    let t47 = t1 * t46;
+    let t48 = 2.0 * t47;
+    let t49 = t48 - t45;
+    let t50 = t1 * t49;
+    let t51 = p.m * t50;
+    let t52 = -t51;
+    let t53 = t10 * q[Q1];
+    let t54 = t21 * q[Q2];
+    let t55 = t54 - t53;
+    let t56 = q[Q1] * t55;
+    let t57 = q[Q2] * q[Q2];
+    let t58 = t30 * t57;
+    let t59 = 1.0 + t58;
+    let t60 = p.m * t59;
+    let t61 = t32 * t60;
+    let t62 = t57 + 35.0;
+    let t63 = t34 * t62;
+    let t64 = p.rho_a * t63;
+    let t65 = 0.009523809523809525 * t64;
+    let t66 = t61 + t65;
+    let t67 = 0.25 * t66;
+    let t68 = t67 - t56;
+    let t69 = 4.0 * t68;
+    let t70 = 0.5 * t54;
+    let t71 = t70 - t53;
+    let t72 = t71 * qd[THETA];
+    let t73 = 1.2 - t1;
+    let t74 = t73 * qd[U];
+    let t75 = t4 * t74;
+    let t76 = p.m * t75;
+    let t77 = 2.5 * t76;
+    let t78 = t72 + t77;
+    let t79 = qd[THETA] * t78;
+    let t80 = t0 * t13;
+    let t81 = t80 * qd[Q1];
+    let t82 = 0.75 - t1;
+    let t83 = 1.3333333333333333 - t1;
+    let t84 = t82 * t83;
+    let t85 = t84 * qd[Q2];
+    let t86 = 0.5 * t85;
+    let t87 = t86 - t81;
+    let t88 = t14 * t87;
+    let t89 = p.m * t88;
+    let t90 = qd[U] * t89;
+    let t91 = t0 * t0;
+    let t92 = t0 * t91;
+    let t93 = t92 * p.ei;
+    let t94 = q[Q1] * t93;
+    let t95 = t91 * p.ei;
+    let t96 = q[Q2] * t95;
+    let t97 = 0.25 * t8;
+    let t98 = t24 + t97;
+    let t99 = cos(q[THETA]);
+    let t100 = t98 * t99;
+    let t101 = t100 * p.g;
+    let t102 = 0.3333333333333333 * t101;
+    let t103 = t102 - t96;
+    let t104 = 0.5 * t103;
+    let t105 = t94 + t104;
+    let t106 = 0.5 * t105;
+    let t107 = t106 - t90;
+    let t108 = 6.0 * t107;
+    let t109 = t79 + t108;
+    let t110 = -4.0 * t109;
+    let t111 = t29 * q[Q2];
+    let t112 = q[U] * t111;
+    let t113 = t13 * q[Q1];
+    let t114 = t1 * t113;
+    let t115 = 2.0 * t114;
+    let t116 = t115 - t112;
+    let t117 = t4 * t116;
+    let t118 = p.m * t117;
+    let t119 = q[U] * t118;
+    let t120 = p.l * q[Q2];
+    let t121 = 0.18181818181818182 * t120;
+    let t122 = t121 - q[Q1];
+    let t123 = t18 * t122;
+    let t124 = p.rho_a * t123;
+    let t125 = 0.05238095238095238 * t124;
+    let t126 = t125 - t119;
+    let t127 = qd[THETA] * t126;
+    let t128 = 0.8 - t1;
+    let t129 = qd[U] * t128;
+    let t130 = q[U] * t129;
+    let t131 = t1 * t130;
+    let t132 = p.m * t131;
+    let t133 = 5.0 * t132;
+    let t134 = t127 + t133;
+    let t135 = qd[THETA] * t134;
+    let t136 = t1 * t84;
+    let t137 = qd[Q1] * t136;
+    let t138 = 0.6666666666666666 - t1;
+    let t139 = t12 * t138;
+    let t140 = qd[Q2] * t139;
+    let t141 = q[U] * t140;
+    let t142 = 0.5 * t141;
+    let t143 = t137 - t142;
+    let t144 = t4 * t143;
+    let t145 = p.m * t144;
+    let t146 = qd[U] * t145;
+    let t147 = t12 * t99;
+    let t148 = p.g * t147;
+    let t149 = t1 * t148;
+    let t150 = p.m * t149;
+    let t151 = q[U] * t150;
+    let t152 = q[Q1] * t95;
+    let t153 = t0 * p.ei;
+    let t154 = q[Q2] * t153;
+    let t155 = t99 * p.g;
+    let t156 = t18 * t155;
+    let t157 = p.rho_a * t156;
+    let t158 = 0.020833333333333332 * t157;
+    let t159 = t158 - t154;
+    let t160 = 0.6666666666666666 * t159;
+    let t161 = t152 + t160;
+    let t162 = 6.0 * t161;
+    let t163 = t151 + t162;
+    let t164 = 0.08333333333333333 * t163;
+    let t165 = t146 + t164;
+    let t166 = 12.0 * t165;
+    let t167 = t135 + t166;
+    let t168 = q[Q1] * t80;
+    let t169 = q[Q2] * t84;
+    let t170 = t169 - t168;
+    let t171 = t14 * t170;
+    let t172 = q[Q1] * t171;
+    let t173 = t4 * t139;
+    let t174 = t57 * t173;
+    let t175 = 0.3333333333333333 + t174;
+    let t176 = q[U] * t175;
+    let t177 = 0.25 * t176;
+    let t178 = t177 - t172;
+    let t179 = qd[THETA] * t178;
+    let t180 = t1 * t73;
+    let t181 = qd[Q1] * t180;
+    let t182 = qd[Q2] * t128;
+    let t183 = q[U] * t182;
+    let t184 = 0.5 * t183;
+    let t185 = t181 - t184;
+    let t186 = t1 * t185;
+    let t187 = 0.8333333333333334 * t186;
+    let t188 = t179 + t187;
+    let t189 = p.m * t188;
+    let t190 = qd[THETA] * t189;
+    let t191 = t85 - t81;
+    let t192 = t14 * t191;
+    let t193 = p.m * t192;
+    let t194 = qd[Q1] * t193;
+    let t195 = q[U] * t139;
+    let t196 = t4 * t195;
+    let t197 = p.m * t196;
+    let t198 = qd[Q2] * qd[Q2];
+    let t199 = t197 * t198;
+    let t200 = t0 * t147;
+    let t201 = t1 * t200;
+    let t202 = q[Q1] * t201;
+    let t203 = t99 * t138;
+    let t204 = t1 * t203;
+    let t205 = q[Q2] * t204;
+    let t206 = sin(q[THETA]);
+    let t207 = 0.3333333333333333 * t206;
+    let t208 = t205 - t207;
+    let t209 = 0.5 * t208;
+    let t210 = t202 - t209;
+    let t211 = p.g * t210;
+    let t212 = p.m * t211;
+    let t213 = 6.0 * t212;
+    let t214 = t213 - inputs[IN_F];
+    let t215 = 0.3333333333333333 * t214;
+    let t216 = t215 - t199;
+    let t217 = 0.25 * t216;
+    let t218 = t194 + t217;
+    let t219 = t218 - t190;
+    let t220 = -12.0 * t219;
+    let t221 = p.m * t178;
+    let t222 = qd[U] * t221;
+    let t223 = t71 * qd[Q1];
+    let t224 = qd[Q2] * t126;
+    let t225 = 0.25 * t224;
+    let t226 = t225 - t223;
+    let t227 = 0.3333333333333333 * t226;
+    let t228 = t222 + t227;
+    let t229 = qd[THETA] * t228;
+    let t230 = t0 * t12;
+    let t231 = q[Q1] * t230;
+    let t232 = q[Q2] * t138;
+    let t233 = 0.5 * t232;
+    let t234 = t233 - t231;
+    let t235 = qd[U] * t234;
+    let t236 = t38 * qd[Q1];
+    let t237 = qd[Q2] * t138;
+    let t238 = q[U] * t237;
+    let t239 = 0.5 * t238;
+    let t240 = t236 - t239;
+    let t241 = t235 + t240;
+    let t242 = t1 * t241;
+    let t243 = p.m * t242;
+    let t244 = qd[U] * t243;
+    let t245 = t12 * t206;
+    let t246 = t1 * t245;
+    let t247 = q[Q2] * t246;
+    let t248 = t99 + t247;
+    let t249 = p.m * t248;
+    let t250 = q[U] * t249;
+    let t251 = t98 * t206;
+    let t252 = q[Q1] * t251;
+    let t253 = q[Q2] * t206;
+    let t254 = 6.0 * t99;
+    let t255 = t253 + t254;
+    let t256 = t18 * t255;
+    let t257 = p.rho_a * t256;
+    let t258 = 0.041666666666666664 * t257;
+    let t259 = t252 - t258;
+    let t260 = 2.0 * t259;
+    let t261 = t250 - t260;
+    let t262 = p.g * t261;
+    let t263 = t262 - inputs[IN_TAU];
+    let t264 = 0.16666666666666666 * t263;
+    let t265 = t244 + t264;
+    let t266 = 0.25 * t265;
+    let t267 = t229 + t266;
+    let t268 = -24.0 * t267;
+    let t269 = 1.0 / t11;
+    let t270 = t22 * t269;
+    let t271 = t28 * t269;
+    let t272 = t22 * t270;
+    let t273 = t37 - t272;
+    let t274 = 1.0 / t273;
+    let t275 = t22 * t271;
+    let t276 = t43 - t275;
+    let t277 = t274 * t276;
+    let t278 = 1.0 / p.m;
+    let t279 = t52 * t278;
+    let t280 = t28 * t271;
+    let t281 = t69 - t280;
+    let t282 = t276 * t277;
+    let t283 = t281 - t282;
+    let t284 = t52 * t279;
+    let t285 = t283 - t284;
+    let t286 = 1.0 / t285;
+    let t287 = t110 * t270;
+    let t288 = t167 - t287;
+    let t289 = t110 * t271;
+    let t290 = t268 - t289;
+    let t291 = t277 * t288;
+    let t292 = t290 - t291;
+    let t293 = t220 * t279;
+    let t294 = t292 - t293;
+    let t295 = t286 * t294;
+    let t296 = t220 * t278;
+    let t297 = t279 * t295;
+    let t298 = t296 - t297;
+    let t299 = t274 * t288;
+    let t300 = t277 * t295;
+    let t301 = t299 - t300;
+    let t302 = t110 * t269;
+    let t303 = t270 * t301;
+    let t304 = t302 - t303;
+    let t305 = t271 * t295;
+    let t306 = t304 - t305;
+    if !(t11 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q1,
+            value: t11,
+        });
+    }
+    if !(t273 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q2,
+            value: t273,
+        });
+    }
+    if !(p.m > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: U,
+            value: p.m,
+        });
+    }
+    if !(t285 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: THETA,
+            value: t285,
+        });
+    }
+    qdd[Q1] = t306;
+    qdd[Q2] = t301;
+    qdd[U] = t298;
+    qdd[THETA] = t295;
+    ::core::result::Result::Ok(())
+}
 /// The model `beam_particle_seed` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
@@ -1526,6 +1877,17 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     fn mesh_bounds(p: &Params) -> (f64, f64) {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
+    }
+    fn accelerations(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        accelerations(p, q, qd, inputs, qdd)?;
+        ::core::result::Result::Ok(true)
     }
     fn jacobians(
         p: &Params,

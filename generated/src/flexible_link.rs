@@ -368,6 +368,87 @@ pub fn jacobians(
     out.mass_position[Q3][Q2] = 0.0;
     out.mass_position[Q3][Q3] = 0.0;
 }
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (44 operations: 13 adds, 28 multiplies, 3 divides, 0 calls, 3 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::too_many_lines,
+    clippy::neg_cmp_op_on_partial_ord
+)]
+pub fn accelerations(
+    p: &Params,
+    q: &[f64; N],
+    _qd: &[f64; N],
+    inputs: &[f64; NU],
+    qdd: &mut [f64; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
+    let t0 = p.l * p.l;
+    let t1 = p.l * t0;
+    let t2 = t1 * p.rho_a;
+    let t3 = 0.3333333333333333 * t2;
+    let t4 = p.i_h + t3;
+    let t5 = p.rho_a * p.gamma2;
+    let t6 = p.rho_a * p.gamma3;
+    let t7 = p.omega2 * p.omega2;
+    let t8 = q[Q2] * t7;
+    let t9 = p.rho_a * t8;
+    let t10 = -t9;
+    let t11 = p.omega3 * p.omega3;
+    let t12 = q[Q3] * t11;
+    let t13 = p.rho_a * t12;
+    let t14 = -t13;
+    let t15 = 1.0 / t4;
+    let t16 = t5 * t15;
+    let t17 = t6 * t15;
+    let t18 = t5 * t16;
+    let t19 = p.rho_a - t18;
+    let t20 = 1.0 / t19;
+    let t21 = t5 * t17;
+    let t22 = -t21;
+    let t23 = t20 * t22;
+    let t24 = t6 * t17;
+    let t25 = p.rho_a - t24;
+    let t26 = t22 * t23;
+    let t27 = t25 - t26;
+    let t28 = 1.0 / t27;
+    let t29 = inputs[IN_TAU] * t16;
+    let t30 = t10 - t29;
+    let t31 = inputs[IN_TAU] * t17;
+    let t32 = t14 - t31;
+    let t33 = t23 * t30;
+    let t34 = t32 - t33;
+    let t35 = t28 * t34;
+    let t36 = t20 * t30;
+    let t37 = t23 * t35;
+    let t38 = t36 - t37;
+    let t39 = inputs[IN_TAU] * t15;
+    let t40 = t16 * t38;
+    let t41 = t39 - t40;
+    let t42 = t17 * t35;
+    let t43 = t41 - t42;
+    if !(t4 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q1,
+            value: t4,
+        });
+    }
+    if !(t19 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q2,
+            value: t19,
+        });
+    }
+    if !(t27 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q3,
+            value: t27,
+        });
+    }
+    qdd[Q1] = t43;
+    qdd[Q2] = t38;
+    qdd[Q3] = t35;
+    ::core::result::Result::Ok(())
+}
 /// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
@@ -450,6 +531,17 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     fn mesh_bounds(p: &Params) -> (f64, f64) {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
+    }
+    fn accelerations(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        accelerations(p, q, qd, inputs, qdd)?;
+        ::core::result::Result::Ok(true)
     }
     fn jacobians(
         p: &Params,

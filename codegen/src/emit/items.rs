@@ -1,6 +1,7 @@
 //! The items of a model's kernel module, composed from its parts: the model-level items
 //! ([`crate::emit::module`]), the mesh items ([`crate::emit::mesh`]), one function per
-//! [`crate::emit::functions::KernelFunction`] with its helpers, the `Kernel` type and its
+//! [`crate::emit::functions::KernelFunction`] with its helpers, the fused accelerations
+//! ([`crate::emit::accelerations`]), the `Kernel` type and its
 //! trait impl ([`crate::emit::kernel_trait`]), and the `sin`/`cos` shims.
 //!
 //! The result is a token stream built with `quote!` (what the proc macro expands to);
@@ -13,6 +14,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
+use crate::emit::accelerations::accelerations_function;
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::error::EmitError;
@@ -63,10 +65,13 @@ pub(crate) fn items(
         }
         None => (no_mesh_items(eom), None),
     };
-    let functions: Vec<Emitted> = kernel_functions(kernels)
+    let mut functions: Vec<Emitted> = kernel_functions(kernels)
         .iter()
         .map(|f| emit_function(f, &names, limit, select.as_ref()))
         .collect();
+    if let Some(acc) = &kernels.accelerations {
+        functions.push(accelerations_function(acc, &names, limit));
+    }
     let module = module_items(eom, mesh);
     let jacobians = kernels.jacobians.as_ref().map(|_| jacobians_struct());
     let items = functions.iter().map(|f| &f.item);

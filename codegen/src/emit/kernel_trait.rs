@@ -54,6 +54,23 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
             }
         }
     });
+    // The fused accelerations where the module emits them (every model without a mesh); mesh
+    // models keep the trait's default and their runtime solves with the arrow structure.
+    let accelerations = kernels.accelerations.as_ref().map(|_| {
+        quote! {
+            fn accelerations(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64],
+                qdd: &mut [f64; N],
+            ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                accelerations(p, q, qd, inputs, qdd)?;
+                ::core::result::Result::Ok(true)
+            }
+        }
+    });
     let struct_doc = doc(&format!(
         "The model `{name}` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`."
     ));
@@ -150,6 +167,8 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
                 let nodes = mesh_nodes(p);
                 (nodes[0], nodes[ELEMENTS])
             }
+
+            #accelerations
 
             #jacobians
         }

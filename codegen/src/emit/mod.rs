@@ -6,6 +6,7 @@
 //! - [`error`]: why a model could not be emitted.
 //! - [`tokens`]: identifiers, index constants, literals and doc attributes.
 //! - [`functions`]: the kernel functions described as data, and their emitter.
+//! - [`accelerations`]: the fused accelerations, the solve's pivot checks and `q''` writes.
 //! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
 //! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
 //! - [`kernel_trait`]: the `Kernel` type and its impl of `flexlink_kernel_api::Kernel`.
@@ -15,6 +16,7 @@
 //!   macro's expansion, diagnostics rendered against that name.
 //! - [`stub`]: the items of a model with errors, declarations only, so one mistake is one error.
 
+pub(crate) mod accelerations;
 pub(crate) mod body;
 pub(crate) mod element;
 pub(crate) mod error;

@@ -216,6 +216,12 @@ impl Dag {
         Ok(())
     }
 
+    /// The nodes, outputs and input count, to extend the program (the fused accelerations
+    /// append their solve to the DAG of M and `r - K q`) and [`Dag::compact`] it again.
+    pub(crate) fn into_parts(self) -> (Vec<Node>, Vec<usize>, usize) {
+        (self.nodes, self.outputs, self.inputs)
+    }
+
     /// Keeps only the nodes some output needs, renumbered in the same order.
     pub(crate) fn compact(nodes: Vec<Node>, outputs: Vec<usize>, inputs: usize) -> Dag {
         let mut live = vec![false; nodes.len()];

@@ -2,6 +2,7 @@
 //! with what each input and output means.
 
 use crate::algebra::poly::Expr;
+use crate::lower::accelerations::Accelerations;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::lower::element::MeshKernels;
@@ -29,6 +30,9 @@ pub struct Kernels {
     /// ([`Kernel::jacobians`]); `None` on a mesh with element kernels, whose runtime falls
     /// back to finite differences.
     pub jacobians: Option<Kernel>,
+    /// The fused accelerations (M, `r - K q` and the straight-line `L D L^T` solve); `None`
+    /// on a mesh, whose runtime assembles M and solves with its arrow structure.
+    pub accelerations: Option<Accelerations>,
 }
 
 impl Kernels {
@@ -45,6 +49,7 @@ impl Kernels {
                 dissipation: Kernel::dissipation(eom)?,
                 mesh: Some(mesh),
                 jacobians: None,
+                accelerations: None,
             });
         }
         Kernels::term_by_term(eom)
@@ -62,6 +67,10 @@ impl Kernels {
             dissipation: Kernel::dissipation(eom)?,
             mesh: None,
             jacobians: Some(Kernel::jacobians(eom)?),
+            accelerations: match eom.regions {
+                None => Some(Accelerations::new(eom)?),
+                Some(_) => None,
+            },
         })
     }
 }
@@ -87,6 +96,10 @@ pub enum Slot {
     DissipatedPower,
     /// Entry `(i, j)` of one block of the exact derivatives (all entries, not a triangle).
     Derivative(Block, usize, usize),
+    /// Pivot `d_k` of the fused solve's `M = L D L^T` (it must be positive).
+    Pivot(usize),
+    /// The acceleration `q''_i` of the fused solve.
+    Acceleration(usize),
 }
 
 /// The blocks of the exact derivatives a [`Slot::Derivative`] belongs to
@@ -429,7 +442,7 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
         Slot::Output(k) => eom.outputs[k].1.clone(),
         Slot::Force(i) => eom.forces[i].clone(),
         Slot::DissipatedPower => eom.dissipated_power.clone(),
-        Slot::Derivative(..) => Expr::zero(),
+        Slot::Derivative(..) | Slot::Pivot(_) | Slot::Acceleration(_) => Expr::zero(),
     }
 }
 
@@ -442,9 +455,12 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
-            Expr::zero()
-        }
+        Slot::Output(_)
+        | Slot::Force(_)
+        | Slot::DissipatedPower
+        | Slot::Derivative(..)
+        | Slot::Pivot(_)
+        | Slot::Acceleration(_) => Expr::zero(),
     }
 }
 

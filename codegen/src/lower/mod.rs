@@ -7,8 +7,11 @@
 //!   factoring (Horner, rational roots), trying several orders and keeping the cheapest.
 //! - [`kernel`]: what each kernel of a model computes (M, K, r, energies, outputs, forces) as
 //!   DAGs with the meaning of every input and output, per mesh element where there is one.
+//! - [`accelerations`]: the fused accelerations, M and `r - K q` followed by a straight-line
+//!   `L D L^T` solve over the structural nonzeros of M, lowered into the same DAG.
 //! - [`element`]: the kernels of one generic mesh element and of the terms outside the elements.
 
+pub(crate) mod accelerations;
 pub(crate) mod cse;
 pub(crate) mod dag;
 pub(crate) mod element;

@@ -73,9 +73,33 @@ impl<const N: usize> Default for Jacobians<N> {
     }
 }
 
-/// Why a kernel call was refused; the kernel itself cannot fail, only be called with slices
-/// of the wrong length.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A pivot of the factorization `M = L D L^T` that is not positive: the mass matrix is not
+/// positive definite at the state (a truncated model driven far outside its validity, a mass
+/// parameter set to zero) or holds NaN. What the fused accelerations return instead of
+/// panicking.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotPositiveDefinite {
+    /// The index of the first pivot that is not positive, a coordinate index.
+    pub pivot: usize,
+    /// Its value: zero or negative, or NaN.
+    pub value: f64,
+}
+
+impl fmt::Display for NotPositiveDefinite {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the mass matrix is not positive definite: pivot {} is {}",
+            self.pivot, self.value
+        )
+    }
+}
+
+impl core::error::Error for NotPositiveDefinite {}
+
+/// Why a kernel call was refused: a slice of the wrong length, or (from
+/// [`Kernel::accelerations`] alone) a mass matrix that is not positive definite.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum KernelError {
     /// The input slice does not have one value per input; usually a caller that sized its
     /// buffer for another model.
@@ -92,6 +116,14 @@ pub enum KernelError {
         /// The length given.
         got: usize,
     },
+    /// The fused solve met a pivot of `M` that is not positive.
+    NotPositiveDefinite(NotPositiveDefinite),
+}
+
+impl From<NotPositiveDefinite> for KernelError {
+    fn from(e: NotPositiveDefinite) -> Self {
+        KernelError::NotPositiveDefinite(e)
+    }
 }
 
 impl fmt::Display for KernelError {
@@ -103,6 +135,7 @@ impl fmt::Display for KernelError {
             KernelError::OutputLength { expected, got } => {
                 write!(f, "the kernel has {expected} output(s), got room for {got}")
             }
+            KernelError::NotPositiveDefinite(e) => e.fmt(f),
         }
     }
 }
@@ -128,8 +161,9 @@ pub fn outputs<const NO: usize>(outputs: &mut [f64]) -> Result<&mut [f64; NO], K
 /// A generated kernel of a model with `N` coordinates: its names, its parameters and the
 /// straight-line functions the runtime calls in every step.
 ///
-/// Every function is allocation-free and panic-free; the only failure is a slice of the wrong
-/// length, reported as [`KernelError`].
+/// Every function is allocation-free and panic-free; the failures are a slice of the wrong
+/// length and, for [`Kernel::accelerations`], a mass matrix that is not positive definite,
+/// reported as [`KernelError`].
 pub trait Kernel<const N: usize> {
     /// The parameter struct (one `f64` per entry of [`Kernel::PARAMETERS`]).
     type Params: Clone + fmt::Debug;
@@ -202,6 +236,22 @@ pub trait Kernel<const N: usize> {
 
     /// The first and last mesh node, the interval the selecting coordinate must stay in.
     fn mesh_bounds(p: &Self::Params) -> (f64, f64);
+
+    /// The accelerations `qdd = M^-1 (r - K q)` at one state from the fused kernel: `M`, `r`
+    /// and a straight-line `L D L^T` solve for the model's size and the zeros of its `M`.
+    /// `Ok(false)`, leaving `qdd` untouched, for a kernel without one (the default, and mesh
+    /// models of element kernels, whose runtime assembles `M` and uses its arrow structure);
+    /// [`KernelError::NotPositiveDefinite`] on a pivot that is not positive, `qdd` untouched.
+    fn accelerations(
+        p: &Self::Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> Result<bool, KernelError> {
+        let _ = (p, q, qd, inputs, qdd);
+        Ok(false)
+    }
 
     /// The exact derivatives at one state and acceleration `qdd` into `out`, and `dr/du` into
     /// `rhs_input` (`N * INPUTS.len()` entries, column-major: entry `k * N + i` is

@@ -1,6 +1,7 @@
 //! The emitted kernels: agreement with the exact expressions, snapshots, the macro, the
 //! `generate` command and the staleness check of `generated/`.
 
+mod accelerations;
 mod assembly;
 mod cli;
 mod jacobians;

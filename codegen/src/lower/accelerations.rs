@@ -1,0 +1,278 @@
+//! The fused accelerations `q'' = M^-1 (r - K q)` of a model as one straight-line program:
+//! M (upper triangle) and `F = r - K q` share one CSE, then the square-root-free Cholesky
+//! factorization `M = L D L^T` and the two triangular solves are appended as plain nodes,
+//! unrolled for the model's size over the structural nonzeros of M only.
+//!
+//! An entry of M that is identically zero is never loaded or multiplied, and neither is any
+//! entry of L it leaves zero (fill-in is tracked symbolically). The program's outputs are the
+//! pivots `d_k` that need a run-time sign check, then the accelerations; the printers emit the
+//! check (the first pivot that is not positive is the failure value) before writing `q''`.
+//! A pivot that is identically zero or a constant that is not positive makes the solve fail
+//! at every state ([`Accelerations::singular`]).
+
+use std::collections::HashMap;
+
+use crate::algebra::poly::Expr;
+use crate::lower::cse;
+use crate::lower::dag::{CseError, Dag, Node};
+use crate::lower::kernel::{Kernel, Slot};
+use crate::mechanics::EquationsOfMotion;
+
+/// The fused accelerations of a model without a mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Accelerations {
+    /// The program over the state inputs; its slots are [`Slot::Pivot`] for each pivot that
+    /// needs a run-time check, in factorization order, then [`Slot::Acceleration`] for every
+    /// coordinate.
+    pub kernel: Kernel,
+    /// The first pivot that is identically zero or a non-positive constant, with its value:
+    /// the solve fails there at every state (a coordinate that carries no inertia), and the
+    /// program is empty.
+    pub singular: Option<(usize, f64)>,
+    /// Entries of the upper triangle of M that are identically zero, never loaded.
+    pub zero_entries: usize,
+    /// Entries of the strict lower triangle of L that are structurally nonzero, fill-in
+    /// included.
+    pub factor_entries: usize,
+}
+
+impl Accelerations {
+    /// Lowers the fused accelerations of `eom`: one CSE over M and `r - K q`, then the
+    /// factorization and solves over their structural nonzeros.
+    pub fn new(eom: &EquationsOfMotion) -> Result<Accelerations, CseError> {
+        let n = eom.coordinates.len();
+        let names = eom.coordinate_names();
+        let mut exprs: Vec<Expr> = Vec::with_capacity(n * (n + 3) / 2);
+        for i in 0..n {
+            for j in i..n {
+                exprs.push(eom.mass[i][j].clone());
+            }
+        }
+        for i in 0..n {
+            let mut f = eom.rhs[i].clone();
+            for (j, name) in names.iter().enumerate() {
+                if !eom.stiffness[i][j].is_zero() {
+                    f -= &(&eom.stiffness[i][j] * &Expr::symbol(name));
+                }
+            }
+            exprs.push(f);
+        }
+        let inputs = Kernel::state_inputs(eom);
+        let dag = cse::optimise(&inputs, &exprs)?;
+        let zero = exprs.iter().map(Expr::is_zero).collect::<Vec<_>>();
+        let (nodes, outputs, input_len) = dag.into_parts();
+        let mut p = Program::new(nodes);
+        // M in full, symmetric, and F: `None` where identically zero. Row `a` of the upper
+        // triangle starts at `a (2n - a + 1) / 2`.
+        let value: Vec<Option<usize>> = outputs
+            .iter()
+            .zip(&zero)
+            .map(|(&o, &z)| (!z).then_some(o))
+            .collect();
+        let at = |i: usize, j: usize| {
+            let (a, b) = (i.min(j), i.max(j));
+            value[a * (2 * n - a + 1) / 2 + b - a]
+        };
+        let m: Vec<Vec<Option<usize>>> =
+            (0..n).map(|i| (0..n).map(|j| at(i, j)).collect()).collect();
+        let f = &value[n * (n + 1) / 2..];
+        let zero_entries = zero.iter().take(n * (n + 1) / 2).filter(|z| **z).count();
+        let solved = p.solve(&m, f);
+        let (slots, outs, singular, factor_entries) = match solved {
+            Solve::Singular { pivot, value } => (Vec::new(), Vec::new(), Some((pivot, value)), 0),
+            Solve::Solved {
+                pivots,
+                x,
+                factor_entries,
+            } => {
+                let mut slots: Vec<Slot> = pivots.iter().map(|(k, _)| Slot::Pivot(*k)).collect();
+                let mut outs: Vec<usize> = pivots.iter().map(|(_, d)| *d).collect();
+                for (i, xi) in x.into_iter().enumerate() {
+                    slots.push(Slot::Acceleration(i));
+                    outs.push(xi.unwrap_or_else(|| p.push(Node::Const(0.0))));
+                }
+                (slots, outs, None, factor_entries)
+            }
+        };
+        Ok(Accelerations {
+            kernel: Kernel {
+                inputs,
+                slots,
+                dag: Dag::compact(p.nodes, outs, input_len),
+                elements: None,
+            },
+            singular,
+            zero_entries,
+            factor_entries,
+        })
+    }
+}
+
+/// What the factorization of the structural pattern found.
+enum Solve {
+    /// Pivot `pivot` is identically zero or a constant that is not positive.
+    Singular { pivot: usize, value: f64 },
+    /// The nodes of the pivots to check and of the accelerations (`None`: identically zero).
+    Solved {
+        pivots: Vec<(usize, usize)>,
+        x: Vec<Option<usize>>,
+        factor_entries: usize,
+    },
+}
+
+/// Nodes being appended to a DAG, hash-consed against every node already there. The map is
+/// only looked up, never iterated, so the result is deterministic.
+struct Program {
+    nodes: Vec<Node>,
+    index: HashMap<(u8, u64, u64), usize>,
+}
+
+impl Program {
+    fn new(nodes: Vec<Node>) -> Program {
+        let index = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.key(), i))
+            .collect();
+        Program { nodes, index }
+    }
+
+    /// The node `n`, shared if it exists; commutative operands are ordered first.
+    fn push(&mut self, n: Node) -> usize {
+        let n = match n {
+            Node::Mul(a, b) if b < a => Node::Mul(b, a),
+            Node::Add(a, b) if b < a => Node::Add(b, a),
+            n => n,
+        };
+        if let Some(&i) = self.index.get(&n.key()) {
+            return i;
+        }
+        self.nodes.push(n);
+        self.index.insert(n.key(), self.nodes.len() - 1);
+        self.nodes.len() - 1
+    }
+
+    /// `base - sum a_k b_k` over the products whose factors are both structurally nonzero;
+    /// `None` when nothing is left.
+    fn minus_products(
+        &mut self,
+        base: Option<usize>,
+        products: impl Iterator<Item = (Option<usize>, Option<usize>)>,
+    ) -> Option<usize> {
+        let mut acc = base;
+        for (a, b) in products {
+            let (Some(a), Some(b)) = (a, b) else {
+                continue;
+            };
+            let ab = self.push(Node::Mul(a, b));
+            acc = Some(match acc {
+                Some(x) => self.push(Node::Sub(x, ab)),
+                None => self.push(Node::Neg(ab)),
+            });
+        }
+        acc
+    }
+
+    /// `M = L D L^T` (with `W = L D` kept to save the scaling), `L y = F`, `z = D^-1 y`,
+    /// `L^T x = z`, over the structural nonzeros of `m` and `f`.
+    fn solve(&mut self, m: &[Vec<Option<usize>>], f: &[Option<usize>]) -> Solve {
+        let n = f.len();
+        let one = self.push(Node::Const(1.0));
+        // Strict lower triangles: `w[i][k] = L_ik d_k`, `l[i][k] = L_ik`.
+        let mut w = vec![vec![None; n]; n];
+        let mut l = vec![vec![None; n]; n];
+        let mut inv = vec![one; n];
+        let mut pivots = Vec::new();
+        let mut factor_entries = 0;
+        for j in 0..n {
+            let terms: Vec<_> = (0..j).map(|k| (l[j][k], w[j][k])).collect();
+            let Some(d) = self.minus_products(m[j][j], terms.into_iter()) else {
+                return Solve::Singular {
+                    pivot: j,
+                    value: 0.0,
+                };
+            };
+            match self.nodes[d] {
+                Node::Const(c) if c > 0.0 => {}
+                Node::Const(c) => return Solve::Singular { pivot: j, value: c },
+                _ => pivots.push((j, d)),
+            }
+            inv[j] = self.push(Node::Div(one, d));
+            for i in j + 1..n {
+                let terms: Vec<_> = (0..j).map(|k| (l[i][k], w[j][k])).collect();
+                let v = self.minus_products(m[i][j], terms.into_iter());
+                w[i][j] = v;
+                l[i][j] = v.map(|v| self.push(Node::Mul(v, inv[j])));
+                factor_entries += usize::from(v.is_some());
+            }
+        }
+        let mut y: Vec<Option<usize>> = vec![None; n];
+        for i in 0..n {
+            let terms: Vec<_> = (0..i).map(|k| (l[i][k], y[k])).collect();
+            y[i] = self.minus_products(f[i], terms.into_iter());
+        }
+        let mut x: Vec<Option<usize>> = vec![None; n];
+        for i in (0..n).rev() {
+            let z = y[i].map(|y| self.push(Node::Mul(y, inv[i])));
+            let terms: Vec<_> = (i + 1..n).map(|k| (l[k][i], x[k])).collect();
+            x[i] = self.minus_products(z, terms.into_iter());
+        }
+        Solve::Solved {
+            pivots,
+            x,
+            factor_entries,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two carts on one spring, `x` heavy and `y` light, driven by `f` on `x`: M is diagonal.
+    const CARTS: &str = "model carts; param m1; param m2; param k; coord x; coord y;
+        input f -> x;
+        kinetic = 1/2*m1*x_dot^2 + 1/2*m2*y_dot^2;
+        potential = 1/2*k*(x - y)^2;";
+
+    /// The same carts where `y` carries no inertia: M is singular at every state.
+    const MASSLESS: &str = "model massless; param m1; param k; coord x; coord y;
+        kinetic = 1/2*m1*x_dot^2;
+        potential = 1/2*k*(x - y)^2;";
+
+    #[test]
+    fn a_diagonal_mass_matrix_needs_no_factor_entries_and_solves_exactly() {
+        let eom = EquationsOfMotion::from_source(CARTS).expect("model derives");
+        let acc = Accelerations::new(&eom).expect("lowers");
+        assert_eq!((acc.zero_entries, acc.factor_entries), (1, 0));
+        assert_eq!(acc.singular, None);
+        assert_eq!(
+            acc.kernel.slots,
+            [
+                Slot::Pivot(0),
+                Slot::Pivot(1),
+                Slot::Acceleration(0),
+                Slot::Acceleration(1)
+            ]
+        );
+        // Inputs: m1, m2, k, x, y, x_dot, y_dot, f.
+        let x = [2.0, 0.5, 3.0, 0.25, -0.5, 1.0, 2.0, 4.0];
+        let mut scratch = vec![0.0; acc.kernel.dag.scratch_len()];
+        let mut out = [0.0; 4];
+        acc.kernel.dag.eval(&x, &mut scratch, &mut out).expect("lengths match");
+        // x'' = (f - k (x - y)) / m1, y'' = k (x - y) / m2, exactly representable here.
+        assert_eq!(out, [2.0, 0.5, (4.0 - 2.25) / 2.0, 2.25 / 0.5]);
+        // Two pivots, each one division and one scaling: nothing else beyond M and F.
+        let ops = acc.kernel.dag.op_count();
+        assert_eq!(ops.divs, 2, "{ops}");
+    }
+
+    #[test]
+    fn a_coordinate_without_inertia_is_singular_at_every_state() {
+        let eom = EquationsOfMotion::from_source(MASSLESS).expect("model derives");
+        let acc = Accelerations::new(&eom).expect("lowers");
+        assert_eq!(acc.singular, Some((1, 0.0)));
+        assert!(acc.kernel.slots.is_empty());
+        assert_eq!(acc.kernel.dag.op_count().total(), 0);
+    }
+}
