@@ -109,6 +109,39 @@ fn steps_do_not_allocate() {
     );
     assert_eq!(n, 0, "hht on the cantilever allocated {n} times");
 
+    // The compiled beam with a particle: every explicit stage through its fused
+    // `accelerations` kernel, straight into the stepper's vectors.
+    let mut kernel = flexlink::kernels::BeamParticle::new(Default::default());
+    kernel.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]).unwrap();
+    let law = |t: f64, q: &SVector<f64, 4>, qd: &SVector<f64, 4>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[3]) - 0.6 * qd[3] + 0.1 * t.sin();
+        out[1] = -3.0 * (q[2] - 0.6) - 0.5 * qd[2];
+    };
+    let start = State::new(
+        0.0,
+        SVector::<f64, 4>::new(-0.03, -0.04, 0.3, 0.1),
+        SVector::<f64, 4>::new(0.01, 0.0, 0.2, 0.5),
+    );
+    let mut qdd = SVector::<f64, 4>::zeros();
+    assert!(kernel
+        .accelerations(&start.q, &start.qd, &[0.0, 0.0], &mut qdd)
+        .unwrap());
+    let mut sys = Dynamics::new(&kernel, law);
+    let (n, steps) = count(&mut Rk4::new(start, 1e-3).unwrap(), &mut sys, 0.5);
+    assert!(steps > 400);
+    assert_eq!(
+        n, 0,
+        "rk4 on the fused kernel allocated {n} times in {steps} steps"
+    );
+    let mut dp = Dopri5::new(start, 1e-9, 1e-12, None).unwrap();
+    let (n, steps) = count(&mut dp, &mut sys, 0.5);
+    assert!(steps > 5);
+    assert_eq!(
+        n, 0,
+        "dopri5 on the fused kernel allocated {n} times in {steps} steps"
+    );
+    assert!(sys.evaluations() > 2000);
+
     // The counter does see allocations (the test can fail).
     let before = allocations();
     let v: Vec<u64> = (0..64).collect();

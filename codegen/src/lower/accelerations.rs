@@ -259,7 +259,10 @@ mod tests {
         let x = [2.0, 0.5, 3.0, 0.25, -0.5, 1.0, 2.0, 4.0];
         let mut scratch = vec![0.0; acc.kernel.dag.scratch_len()];
         let mut out = [0.0; 4];
-        acc.kernel.dag.eval(&x, &mut scratch, &mut out).expect("lengths match");
+        acc.kernel
+            .dag
+            .eval(&x, &mut scratch, &mut out)
+            .expect("lengths match");
         // x'' = (f - k (x - y)) / m1, y'' = k (x - y) / m2, exactly representable here.
         assert_eq!(out, [2.0, 0.5, (4.0 - 2.25) / 2.0, 2.25 / 0.5]);
         // Two pivots, each one division and one scaling: nothing else beyond M and F.
