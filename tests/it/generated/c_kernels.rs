@@ -73,8 +73,14 @@ pub(crate) fn compile(cc: &str, dir: &Path, sources: &[&str], name: &str) -> Pat
 }
 
 /// A driver for any model: reads states, prints every kernel's values, one state a line.
-fn driver(name: &str, jacobians: bool) -> String {
+fn driver(name: &str, jacobians: bool, accelerations: bool) -> String {
     let upper = name.to_uppercase();
+    let acc = if accelerations {
+        "    double acc[M(N)] = {0.0};\n    printf(\"%d \", K(accelerations)(&p, q, qd, u, acc));\n    \
+         put(acc, M(N));\n"
+    } else {
+        ""
+    };
     let jac = if jacobians {
         "    K(derivatives) j;\n    K(jacobians)(&p, q, qd, u, qdd, &j);\n    \
          put(&j.rhs_position[0][0], M(N) * M(N));\n    put(&j.rhs_velocity[0][0], M(N) * M(N));\n    \
@@ -96,14 +102,14 @@ fn driver(name: &str, jacobians: bool) -> String {
          K(mass_matrix)(&p, q, mass);\n    put(&mass[0][0], M(N) * M(N));\n\
          K(generalized_forces)(&p, q, qd, u, forces);\n    put(forces, M(N));\n\
          K(dissipated_power)(&p, q, qd, &power);\n    put(&power, 1);\n\
-         {jac}    printf(\"%d \", K(element_of)(&p, q));\n\
+         {jac}{acc}    printf(\"%d \", K(element_of)(&p, q));\n\
          K(mesh_nodes)(&p, nodes);\n    put(nodes, M(ELEMENTS) + 1);\n    printf(\"\\n\");\n  }}\n}}\n"
     )
 }
 
 /// The Rust kernels' values in the driver's order for one state `(p, q, qd, u, qdd)`.
 macro_rules! rust_values {
-    ($k:path, $($jacobians:ident)?) => {{
+    ($k:path, [$($jacobians:ident)?], [$($accelerations:ident)?]) => {{
         use $k as k;
         |s: &[Vec<f64>; 5]| -> Vec<f64> {
             let p = k::Params::from_array(s[0].clone().try_into().expect("NP values"));
@@ -137,6 +143,12 @@ macro_rules! rust_values {
                 v.extend(j.rhs_velocity.iter().flatten());
                 v.extend(j.rhs_input.iter().flatten());
                 v.extend(j.mass_position.iter().flatten());
+            )?
+            $(
+                let mut a = [0.0; k::N];
+                let status = k::$accelerations(&p, &q, &qd, &u, &mut a);
+                v.push(status.map_or_else(|e| 1.0 + e.pivot as f64, |()| 0.0));
+                v.extend(a);
             )?
             v.push(k::element_of(&p, &q).map_or(-1.0, |e| e as f64));
             v.extend(k::mesh_nodes(&p));
@@ -185,7 +197,7 @@ fn check(
     cc: &str,
     path: &str,
     sizes: [usize; 3],
-    jacobians: bool,
+    [jacobians, accelerations]: [bool; 2],
     rust: impl Fn(&[Vec<f64>; 5]) -> Vec<f64>,
 ) {
     let text = std::fs::read_to_string(path).expect("model file");
@@ -195,10 +207,19 @@ fn check(
         jacobians,
         "{path}: the C kernels have jacobians exactly where the Rust kernels do"
     );
+    assert_eq!(
+        files.header.contains("HAS_ACCELERATIONS"),
+        accelerations,
+        "{path}: the C kernels have the fused accelerations exactly where the Rust kernels do"
+    );
     let dir = scratch(&files.name);
     std::fs::write(dir.join(format!("{}.h", files.name)), &files.header).expect("header");
     std::fs::write(dir.join(format!("{}.c", files.name)), &files.source).expect("source");
-    std::fs::write(dir.join("driver.c"), driver(&files.name, jacobians)).expect("driver");
+    std::fs::write(
+        dir.join("driver.c"),
+        driver(&files.name, jacobians, accelerations),
+    )
+    .expect("driver");
     let source = format!("{}.c", files.name);
     let exe = compile(cc, &dir, &["driver.c", &source], "driver");
     let states = states(sizes, 0x9e37_79b9_7f4a_7c15 ^ path.len() as u64);
@@ -255,8 +276,8 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             g::beam_particle::N,
             g::beam_particle::NU,
         ),
-        true,
-        rust_values!(g::beam_particle, jacobians),
+        [true, true],
+        rust_values!(g::beam_particle, [jacobians], [accelerations]),
     );
     check(
         &cc,
@@ -266,8 +287,8 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             g::beam_particle_8::N,
             g::beam_particle_8::NU,
         ),
-        false,
-        rust_values!(g::beam_particle_8,),
+        [false, false],
+        rust_values!(g::beam_particle_8, [], []),
     );
     check(
         &cc,
@@ -277,8 +298,8 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             g::beam_particle_seed::N,
             g::beam_particle_seed::NU,
         ),
-        true,
-        rust_values!(g::beam_particle_seed, jacobians),
+        [true, true],
+        rust_values!(g::beam_particle_seed, [jacobians], [accelerations]),
     );
     check(
         &cc,
@@ -288,8 +309,8 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             g::flexible_link::N,
             g::flexible_link::NU,
         ),
-        true,
-        rust_values!(g::flexible_link, jacobians),
+        [true, true],
+        rust_values!(g::flexible_link, [jacobians], [accelerations]),
     );
     check(
         &cc,
@@ -299,22 +320,22 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             g::two_link_flexible::N,
             g::two_link_flexible::NU,
         ),
-        true,
-        rust_values!(g::two_link_flexible, jacobians),
+        [true, true],
+        rust_values!(g::two_link_flexible, [jacobians], [accelerations]),
     );
     check(
         &cc,
         "tests/data/piecewise_mesh.flex",
         size(piecewise_mesh::NP, piecewise_mesh::N, piecewise_mesh::NU),
-        true,
-        rust_values!(piecewise_mesh, jacobians),
+        [true, false],
+        rust_values!(piecewise_mesh, [jacobians], []),
     );
     check(
         &cc,
         "tests/ui/mesh_model.flex",
         size(mesh_model::NP, mesh_model::N, mesh_model::NU),
-        false,
-        rust_values!(mesh_model,),
+        [false, false],
+        rust_values!(mesh_model, [], []),
     );
     // Every shipped model is among the ones above.
     let mut shipped: Vec<String> = std::fs::read_dir("model")

@@ -1,6 +1,7 @@
 //! The emitted kernels: agreement with the exact expressions, the C kernels against the Rust
 //! ones, snapshots, the macro, the `generate` command and the staleness check of `generated/`.
 
+mod accelerations;
 mod assembly;
 mod c_example;
 mod c_kernels;

@@ -115,6 +115,7 @@ pub(crate) fn mesh_model(
             is_static: false,
         }),
     }
+    let at = el.particle.as_ref().map_or(0, |(c, _)| *c);
     let sets = [
         ("element", Some(&kernels.element)),
         ("particle", kernels.particle.as_ref()),
@@ -127,6 +128,7 @@ pub(crate) fn mesh_model(
                 kind,
                 &format!("{name}_{what}"),
                 what,
+                at,
                 cn,
                 limit,
             ));
@@ -285,12 +287,14 @@ fn element_params(cn: &CNames) -> Vec<Param> {
     ]
 }
 
-/// One element kernel, adding its terms to `out`, after its parts.
+/// One element kernel, adding its terms to `out`, after its parts; `at` is the element
+/// coordinate of the particle (what `s_e` is computed from).
 fn element_kernel(
     set: &ElementKernelSet,
     kind: usize,
     name: &str,
     what: &str,
+    at: usize,
     cn: &CNames,
     limit: usize,
 ) -> Vec<Function> {
@@ -298,9 +302,22 @@ fn element_kernel(
     let program = element_program(kernel, limit);
     let params = element_params(cn);
     let (stmts, mut functions) = cn.program(&program, name, &params[..5], "p, x_e, h_e, qe, qde");
+    // The particle's local coordinate on its element, as the Rust kernel binds it, in every
+    // function that reads it (a part has the kernel's arguments, not its locals).
+    let local = line(format!("const double s_e = (qe[{at}] - x_e) / h_e;"));
+    for (part, f) in program.parts.iter().zip(functions.iter_mut()) {
+        if roots(part).contains("s_e") {
+            f.body.insert(0, local.clone());
+        }
+    }
+    let mut used = roots(&program.statements);
     let mut body = Vec::new();
+    if used.contains("s_e") {
+        used.extend(["x_e", "h_e", "qe"]);
+        body.push(local);
+    }
     if program.parts.is_empty() {
-        body.extend(unused(&params, &roots(&program.statements)));
+        body.splice(0..0, unused(&params, &used));
     }
     body.extend(stmts);
     functions.push(Function {

@@ -9,7 +9,9 @@
 //! - [`kernels`]: the kernel functions of [`crate::emit::functions::kernel_functions`], and the
 //!   mesh functions of a model with piecewise terms.
 //! - [`mesh`]: element kernels and the assembly loops of a model with element equations.
+//! - [`accelerations`]: the fused accelerations with their pivot checks.
 
+pub(crate) mod accelerations;
 pub(crate) mod header;
 pub(crate) mod kernels;
 pub(crate) mod mesh;
@@ -18,6 +20,7 @@ pub(crate) mod syntax;
 use std::fmt::Write as _;
 
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
+use crate::emit::c::accelerations::accelerations_function;
 use crate::emit::c::header::{macros, params_functions, types};
 use crate::emit::c::kernels::{kernel_function, no_mesh, piecewise_mesh};
 use crate::emit::c::mesh::mesh_model;
@@ -142,6 +145,9 @@ fn items(
         functions.extend(helpers);
         functions.push(function);
     }
+    if let Some(acc) = &kernels.accelerations {
+        functions.extend(accelerations_function(acc, names, cn, limit));
+    }
     Ok((functions, mesh_macros, String::new()))
 }
 
@@ -171,6 +177,13 @@ fn files(
     let names = Names::of(eom);
     let cn = CNames::new(&eom.name, !eom.outputs.is_empty());
     let (functions, mut mesh_macros, mesh_types) = items(eom, kernels, &names, &cn, limit)?;
+    if kernels.accelerations.is_some() {
+        mesh_macros.push((
+            "HAS_ACCELERATIONS".into(),
+            "Defined when the model has the fused `accelerations` (not on a mesh).".into(),
+            "1".into(),
+        ));
+    }
     if kernels.jacobians.is_some() {
         mesh_macros.push((
             "HAS_JACOBIANS".into(),
