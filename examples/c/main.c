@@ -1,29 +1,15 @@
-/* The rotating beam with a sliding particle in C: accelerations from the generated kernel
- * (M q'' = r - K q, solved by Cholesky), then RK4. Build: see examples/c/README.md. */
-#include <math.h>
+/* The rotating beam with a sliding particle in C: the generated fused accelerations
+ * (M, r - K q and an L D L^T solve in one function), then RK4. Build: examples/c/README.md. */
 #include <stdio.h>
 #include "beam_particle.h"
 
 enum { N = BEAM_PARTICLE_N };
 
-static void derivative(const beam_particle_params *p, const double *x, double *dx) {
-    const double u[BEAM_PARTICLE_NU] = {0.2, 0.0}, *q = x, *qd = x + N; /* tau, f */
-    beam_particle_output o;
-    beam_particle_eval(p, q, qd, u, &o);
-    double (*m)[N] = o.mass, *b = dx + N;
-    for (int i = 0; i < N; i++) {
-        b[i] = o.rhs[i];
-        for (int j = 0; j < N; j++) b[i] -= o.stiffness[i][j] * q[j];
-        for (int k = 0; k < i; k++) m[i][i] -= m[i][k] * m[i][k];
-        m[i][i] = sqrt(m[i][i]); /* column i of L below the diagonal: */
-        for (int r = i + 1; r < N; r++) {
-            for (int k = 0; k < i; k++) m[r][i] -= m[r][k] * m[i][k];
-            m[r][i] /= m[i][i];
-        }
-    }
-    for (int i = 0; i < N; i++) { for (int k = 0; k < i; k++) b[i] -= m[i][k] * b[k]; b[i] /= m[i][i]; }
-    for (int i = N - 1; i >= 0; i--) { for (int k = i + 1; k < N; k++) b[i] -= m[k][i] * b[k]; b[i] /= m[i][i]; }
-    for (int i = 0; i < N; i++) dx[i] = qd[i];
+/* x = (q, q'), dx = (q', q''); nonzero when the mass matrix is not positive definite. */
+static int derivative(const beam_particle_params *p, const double *x, double *dx) {
+    const double u[BEAM_PARTICLE_NU] = {0.2, 0.0}; /* hub torque tau, axial force f */
+    for (int i = 0; i < N; i++) dx[i] = x[N + i];
+    return beam_particle_accelerations(p, x, x + N, u, dx + N);
 }
 
 int main(void) {
@@ -34,7 +20,7 @@ int main(void) {
     for (int step = 0; step < 200; step++) {
         for (int s = 0; s < 4; s++) {
             for (int i = 0; i < 2 * N; i++) y[i] = s == 0 ? x[i] : x[i] + c[s] * h * k[s - 1][i];
-            derivative(&p, y, k[s]);
+            if (derivative(&p, y, k[s]) != 0) return 1;
         }
         for (int i = 0; i < 2 * N; i++) x[i] += h / 6.0 * (k[0][i] + 2.0 * (k[1][i] + k[2][i]) + k[3][i]);
     }

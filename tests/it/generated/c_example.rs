@@ -1,6 +1,7 @@
 //! `examples/c/main.c`: built against the generated C kernels of `beam_particle` with warnings
 //! as errors, run, and its RK4 trajectory compared with the same steps taken in Rust with the
-//! Rust kernel (the same arithmetic in the same order, so to 1e-14 relative).
+//! Rust kernel's fused accelerations (the same arithmetic in the same order, so to 1e-14
+//! relative).
 
 use std::process::Command;
 
@@ -11,46 +12,15 @@ use super::c_kernels::{c_compiler, compile, scratch};
 
 const N: usize = k::N;
 
-/// `derivative` of the example in Rust: M q'' = r - K q by the same Cholesky, its loops
-/// written as the C program's so the arithmetic is in the same order.
-#[allow(clippy::needless_range_loop)]
+/// `derivative` of the example in Rust: the fused accelerations of the Rust kernel.
 fn derivative(p: &k::Params, x: &[f64; 2 * N]) -> [f64; 2 * N] {
     let (q, qd): ([f64; N], [f64; N]) =
         (x[..N].try_into().expect("N"), x[N..].try_into().expect("N"));
-    let mut o = k::Output::ZERO;
-    k::eval(p, &q, &qd, &[0.2, 0.0], &mut o);
-    let (m, mut b) = (&mut o.mass, [0.0; N]);
-    for i in 0..N {
-        b[i] = o.rhs[i];
-        for j in 0..N {
-            b[i] -= o.stiffness[i][j] * q[j];
-        }
-        for c in 0..i {
-            m[i][i] -= m[i][c] * m[i][c];
-        }
-        m[i][i] = m[i][i].sqrt();
-        for r in i + 1..N {
-            for c in 0..i {
-                m[r][i] -= m[r][c] * m[i][c];
-            }
-            m[r][i] /= m[i][i];
-        }
-    }
-    for i in 0..N {
-        for c in 0..i {
-            b[i] -= m[i][c] * b[c];
-        }
-        b[i] /= m[i][i];
-    }
-    for i in (0..N).rev() {
-        for c in i + 1..N {
-            b[i] -= m[c][i] * b[c];
-        }
-        b[i] /= m[i][i];
-    }
     let mut dx = [0.0; 2 * N];
     dx[..N].copy_from_slice(&qd);
-    dx[N..].copy_from_slice(&b);
+    let mut qdd = [0.0; N];
+    k::accelerations(p, &q, &qd, &[0.2, 0.0], &mut qdd).expect("M is positive definite");
+    dx[N..].copy_from_slice(&qdd);
     dx
 }
 
