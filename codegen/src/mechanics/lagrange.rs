@@ -19,10 +19,23 @@ pub(super) fn lagrange(
     truncation: Option<(&[String], i32)>,
 ) -> PieceEquations {
     let n = coords.len();
+    // A coordinate the Lagrangian does not mention has zero rows and columns: a particle's
+    // terms on one element touch six of a mesh's hundreds of coordinates, so the work stays
+    // proportional to the coordinates involved instead of their square.
+    let mentioned: std::collections::BTreeSet<_> = kinetic
+        .symbols()
+        .union(&potential.symbols())
+        .cloned()
+        .collect();
+    let active: Vec<usize> = (0..n)
+        .filter(|&i| {
+            mentioned.contains(&coords[i].position) || mentioned.contains(&coords[i].velocity)
+        })
+        .collect();
     let momenta: Vec<Expr> = coords.iter().map(|c| kinetic.diff(&c.velocity)).collect();
     let mut mass = vec![vec![Expr::zero(); n]; n];
-    for i in 0..n {
-        for j in i..n {
+    for (a, &i) in active.iter().enumerate() {
+        for &j in &active[a..] {
             let mij = momenta[i].diff(&coords[j].velocity);
             mass[j][i] = mij.clone();
             mass[i][j] = mij;
@@ -34,29 +47,27 @@ pub(super) fn lagrange(
             .iter()
             .any(|c| m.mentions(&c.position) || m.mentions(&c.velocity))
     };
-    let stiffness: Vec<Vec<Expr>> = gradient
-        .iter()
-        .map(|g| {
-            coords
-                .iter()
-                .map(|c| g.diff(&c.position).filter_terms(|m| !depends_on_state(m)))
-                .collect()
-        })
-        .collect();
-    let mut rhs: Vec<Expr> = (0..n)
-        .map(|i| {
-            let mut r = forces[i].clone();
-            for c in coords {
-                r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
-            }
-            r += &kinetic.diff(&coords[i].position);
-            r -= &gradient[i];
-            for (j, c) in coords.iter().enumerate() {
-                r += &(&stiffness[i][j] * &Expr::symbol(&c.position));
-            }
-            r
-        })
-        .collect();
+    let mut stiffness = vec![vec![Expr::zero(); n]; n];
+    for &i in &active {
+        for &j in &active {
+            stiffness[i][j] = gradient[i]
+                .diff(&coords[j].position)
+                .filter_terms(|m| !depends_on_state(m));
+        }
+    }
+    let mut rhs: Vec<Expr> = forces.to_vec();
+    for &i in &active {
+        let r = &mut rhs[i];
+        for &k in &active {
+            let c = &coords[k];
+            *r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
+        }
+        *r += &kinetic.diff(&coords[i].position);
+        *r -= &gradient[i];
+        for &j in &active {
+            *r += &(&stiffness[i][j] * &Expr::symbol(&coords[j].position));
+        }
+    }
     if let Some((names, order)) = truncation {
         let small: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
         mass = mass
