@@ -15,6 +15,7 @@ pub mod kernels;
 pub mod linearize;
 pub mod link;
 pub mod model;
+pub mod rheonomic;
 pub mod simulate;
 pub use flexlink_codegen as codegen;
 pub use kernels::Compiled;

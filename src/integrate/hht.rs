@@ -13,6 +13,11 @@
 //! differences (one evaluation per coordinate), which keeps the method usable on any model
 //! without derivative code; it is kept across steps while Newton converges quickly (modified
 //! Newton) and rebuilt when it does not.
+//!
+//! With [`Hht::with_error_control`] the step adapts to a local error estimate (see
+//! [`Hht::local_error`]): steps whose estimate exceeds `rtol`/`atol` are rejected and retried
+//! shorter, and the step grows when the estimate allows, in jumps large enough that Newton's
+//! kept Jacobian survives most steps.
 
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::{DynamicsError, Ldl, SecondOrderSystem};
@@ -21,6 +26,20 @@ use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 const MAX_ITERATIONS: u32 = 12;
 /// Iterations above which the kept Jacobian is rebuilt for the next step.
 const SLOW_CONVERGENCE: u32 = 4;
+/// Step control: safety factor, bounds of the step ratio, and the smallest ratio worth
+/// growing by (smaller ones keep the step, and with it Newton's Jacobian).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 5.0;
+const GROW_MIN: f64 = 1.25;
+
+/// Tolerances of the local error, and the largest step.
+#[derive(Clone, Copy, Debug)]
+struct Control {
+    rtol: f64,
+    atol: f64,
+    h_max: f64,
+}
 
 /// Buffers of one step, sized once.
 #[derive(Clone, Debug)]
@@ -70,6 +89,8 @@ where
     jacobian: Lu<D>,
     jacobian_step: Option<f64>,
     successes: u32,
+    /// Error control (`None`: the nominal fixed step).
+    control: Option<Control>,
     work: Work<D>,
     stats: Stats,
 }
@@ -130,6 +151,7 @@ where
             jacobian: Lu::new(dim),
             jacobian_step: None,
             successes: 0,
+            control: None,
             work: Work {
                 x: zero.clone(),
                 xp: zero.clone(),
@@ -145,6 +167,65 @@ where
             },
             stats: Stats::default(),
         })
+    }
+
+    /// Adapts the step to the local error (`h` of [`Hht::new`] becomes the first step):
+    /// positive finite `rtol`, `atol` on `q` and `q'`, and the largest step `h_max`.
+    pub fn with_error_control(
+        mut self,
+        rtol: f64,
+        atol: f64,
+        h_max: f64,
+    ) -> Result<Self, IntegrateError> {
+        for (name, value) in [("rtol", rtol), ("atol", atol)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(IntegrateError::InvalidSetting {
+                    name,
+                    value,
+                    rule: "must be positive and finite",
+                });
+            }
+        }
+        if h_max.is_nan() || h_max <= 0.0 {
+            return Err(IntegrateError::InvalidSetting {
+                name: "max_step",
+                value: h_max,
+                rule: "must be positive",
+            });
+        }
+        self.control = Some(Control { rtol, atol, h_max });
+        self.h = self.h.min(h_max);
+        Ok(self)
+    }
+
+    /// The local error of a converged step of size `h` (the new state in `work.q1`,
+    /// `work.v1`, its acceleration in `work.x`), relative to the tolerances (RMS; at most 1
+    /// passes). From Taylor expansion of this scheme with `a_n = x_n + alpha h x'`:
+    /// `q` errs by `h^3 x' (beta + alpha/2 - 1/6)` (the Zienkiewicz-Xie estimate, here with
+    /// `x' ~ (x1 - x0) / h`) and `q'` by `h^3 x'' (1/12 - alpha/2 - alpha^2)`, `x''` from
+    /// the divided differences of the last three accelerations (left out on the first step).
+    fn local_error(&self, h: f64, c: Control) -> f64 {
+        let w = &self.work;
+        let alpha = self.alpha;
+        let c_q = (self.beta + 0.5 * alpha - 1.0 / 6.0) * h * h;
+        let c_v = (1.0 / 12.0 - 0.5 * alpha - alpha * alpha) * h * h * h;
+        let h_prev = self.state.t - self.prev.t;
+        let second = self.stats.accepted > 0 && h_prev > 0.0;
+        let (q0, v0) = (&self.state.q, &self.state.qd);
+        let mut sum = 0.0;
+        for i in 0..w.x.len() {
+            let slope = (w.x[i] - self.acc[i]) / h;
+            let e_q = c_q * (w.x[i] - self.acc[i]);
+            let sq = c.atol + c.rtol * q0[i].abs().max(w.q1[i].abs());
+            sum += (e_q / sq).powi(2);
+            if second {
+                let curvature =
+                    2.0 * (slope - (self.acc[i] - self.prev_acc[i]) / h_prev) / (h + h_prev);
+                let sv = c.atol + c.rtol * v0[i].abs().max(w.v1[i].abs());
+                sum += (c_v * curvature / sv).powi(2);
+            }
+        }
+        (sum / (2 * w.x.len()).max(1) as f64).sqrt()
     }
 
     /// The algorithmic acceleration, coordinates and velocities for the trial acceleration
@@ -335,6 +416,22 @@ where
             match self.solve(sys, t1, h)? {
                 Some(iterations) => {
                     self.predict(h, Trial::Iterate);
+                    if let Some(c) = self.control {
+                        let err = self.local_error(h, c);
+                        let factor = if err > 0.0 {
+                            (SAFETY * err.powf(-1.0 / 3.0)).clamp(FAC_MIN, FAC_MAX)
+                        } else {
+                            FAC_MAX
+                        };
+                        if err.is_nan() || err > 1.0 {
+                            self.stats.rejected += 1;
+                            self.h = h * factor.min(SAFETY);
+                            continue;
+                        }
+                        if factor >= GROW_MIN {
+                            self.h = (h * factor).min(c.h_max).max(self.h);
+                        }
+                    }
                     let w = &mut self.work;
                     sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
                     self.stats.evaluations += 1;
@@ -357,7 +454,7 @@ where
                         self.jacobian_step = None;
                     }
                     self.successes += 1;
-                    if self.h < self.h_nominal && self.successes >= 4 {
+                    if self.control.is_none() && self.h < self.h_nominal && self.successes >= 4 {
                         self.h = (2.0 * self.h).min(self.h_nominal);
                         self.successes = 0;
                     }

@@ -8,6 +8,7 @@
 mod dopri5;
 mod hht;
 mod rk4;
+pub mod root;
 
 pub use dopri5::Dopri5;
 pub use hht::Hht;

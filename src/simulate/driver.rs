@@ -1,30 +1,34 @@
 //! The simulation loop: binds a scenario to a model, integrates, samples the dense output at
-//! the output interval, integrates the input power, watches the stop events, and keeps every
-//! row computed even when the run fails.
+//! the output interval, integrates the input power, watches the events inside every step, and
+//! keeps every row computed even when the run fails.
 
 use std::time::{Duration, Instant};
 
-use super::expr::{Compiled, CompiledCondition};
+use super::events::{scan, Watch};
+use super::expr::Compiled;
+use super::prescribed::prescription;
 use super::scenario::{Location, Method, Scenario, ScenarioError};
 use super::setup::{
     by_name, check_rows, column_names, input_laws, parameter_values, plot_columns, recorded,
-    stop_conditions, Layout,
+    watches, Layout,
 };
+use super::slots::{Slots, System};
 use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
 use crate::dynamics::{Dynamics, InputLaw};
 use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
+use crate::rheonomic::Rheonomic;
 
 /// Most rows a run may produce (keeps a mistyped `output_interval` from exhausting memory).
 pub const MAX_ROWS: f64 = 1e7;
 
-/// A stop event that ended the run.
+/// An event: a stop event that ended the run, or a `record_when` condition becoming true.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Event {
     /// The condition as written (`u > l`).
     pub condition: String,
-    /// When it first held (located by bisection on the dense output).
+    /// When it first held (located by a root finder on the dense output).
     pub t: f64,
 }
 
@@ -65,6 +69,8 @@ pub struct Report {
     pub energy_balance_error: f64,
     /// Stop events that fired.
     pub events: Vec<Event>,
+    /// `record_when` events, in time order.
+    pub recorded: Vec<Event>,
     /// Why the run ended early, if it did.
     pub error: Option<String>,
     /// Wall-clock time of the integration.
@@ -89,15 +95,12 @@ where
     let params: Vec<String> = model.parameters().to_vec();
     let input_names: Vec<String> = model.inputs().to_vec();
     let output_names: Vec<String> = model.outputs().to_vec();
-    let layout = Layout::new(&coords, &params, &input_names, &output_names);
-    let all = layout.names.len();
 
     let param_values = parameter_values(model, scenario, &params)?;
     let q0 = by_name(&scenario.initial, &coords, "initial", "coordinate")?;
-    let vel_names: Vec<String> = coords.clone();
     let qd0 = by_name(
         &scenario.initial_velocity,
-        &vel_names,
+        &coords,
         "initial_velocity",
         "coordinate",
     )?;
@@ -105,11 +108,15 @@ where
         Vector::from_iterator_generic(dim, Const::<1>, q0.into_iter().map(|v| v.unwrap_or(0.0)));
     let qd0 =
         Vector::from_iterator_generic(dim, Const::<1>, qd0.into_iter().map(|v| v.unwrap_or(0.0)));
+    let motion = prescription(&*model, scenario, &params, &param_values, (&q0, &qd0))?;
+    let prescribed = motion.names.clone();
+    let layout = Layout::new(&coords, &params, &input_names, &prescribed, &output_names);
+    let all = layout.names.len();
 
     let laws = input_laws(scenario, &input_names, &layout)?;
-    let conditions = stop_conditions(scenario, &layout)?;
+    let watches = watches(scenario, &layout)?;
     let records = recorded(scenario, &layout)?;
-    let columns = column_names(&coords, &input_names, &output_names, &records);
+    let columns = column_names(&coords, &input_names, &prescribed, &output_names, &records);
     let plot = plot_columns(scenario, &columns, &coords)?;
     check_rows(scenario)?;
 
@@ -126,16 +133,18 @@ where
     };
     let model: &M = model;
     let spec = &scenario.integrator;
-    let mut sys = Dynamics::new(model, law).with_exact_jacobians(!spec.finite_differences);
-    let start = State::new(0.0, q0, qd0);
+    let dynamics = Dynamics::new(model, law).with_exact_jacobians(!spec.finite_differences);
+    let index = motion.index.clone();
+    let mut sys = Rheonomic::new(dynamics, motion, index, dim, model.mass_structure());
+    let mut start = State::new(0.0, q0, qd0);
+    sys.impose(&mut start);
     let default_step = (scenario.output_interval / 10.0).min(scenario.t_end / 100.0);
     let ctx = Context {
         scenario,
-        conditions: &conditions,
+        watches: &watches,
         records: &records,
         params: &param_values,
-        n_inputs: input_names.len(),
-        n_outputs: output_names.len(),
+        sizes: (input_names.len(), prescribed.len(), output_names.len()),
         all,
         progress,
     };
@@ -166,14 +175,7 @@ where
             drive(st, &mut sys, ctx)
         }
         Method::Hht => {
-            let st = Hht::new(
-                start,
-                spec.step.unwrap_or(default_step),
-                spec.alpha.unwrap_or(-0.05),
-                spec.rtol.unwrap_or(1e-10),
-                spec.atol.unwrap_or(1e-12),
-            )
-            .map_err(setup_error)?;
+            let st = hht(start, spec, default_step).map_err(setup_error)?;
             drive(st, &mut sys, ctx)
         }
     };
@@ -187,15 +189,47 @@ where
     Ok(out)
 }
 
-type Conditions = [(String, CompiledCondition, bool)];
+/// HHT-alpha as the scenario asks for it: with `rtol` its step adapts to the local error
+/// (Newton then defaults to a hundredth of the tolerances), without it the step is fixed.
+fn hht<D: Dim>(
+    start: State<D>,
+    spec: &super::scenario::IntegratorSpec,
+    default_step: f64,
+) -> Result<Hht<D>, crate::integrate::IntegrateError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let alpha = spec.alpha.unwrap_or(-0.05);
+    let step = spec.step.unwrap_or(default_step);
+    match spec.rtol {
+        Some(rtol) => {
+            let atol = spec.atol.unwrap_or(1e-2 * rtol);
+            Hht::new(
+                start,
+                step,
+                alpha,
+                spec.newton_rtol.unwrap_or(1e-2 * rtol),
+                spec.newton_atol.unwrap_or(1e-2 * atol),
+            )?
+            .with_error_control(rtol, atol, spec.max_step.unwrap_or(f64::INFINITY))
+        }
+        None => Hht::new(
+            start,
+            step,
+            alpha,
+            spec.newton_rtol.unwrap_or(1e-10),
+            spec.newton_atol.unwrap_or(1e-12),
+        ),
+    }
+}
 
 struct Context<'a> {
     scenario: &'a Scenario,
-    conditions: &'a Conditions,
+    watches: &'a [Watch],
     records: &'a [(String, Compiled)],
     params: &'a [f64],
-    n_inputs: usize,
-    n_outputs: usize,
+    /// Inputs, prescribed coordinates, outputs.
+    sizes: (usize, usize, usize),
     all: usize,
     progress: &'a mut dyn FnMut(f64),
 }
@@ -210,101 +244,6 @@ fn state_message(t: f64, error: &StateError) -> String {
     }
 }
 
-/// The slot array of the expression environment at one state, and the row builder.
-struct Slots<'a> {
-    values: Vec<f64>,
-    outputs: Vec<f64>,
-    n: usize,
-    params: &'a [f64],
-    n_inputs: usize,
-    n_outputs: usize,
-    records: &'a [(String, Compiled)],
-    e0: f64,
-}
-
-impl Slots<'_> {
-    fn all(&self) -> usize {
-        self.values.len()
-    }
-
-    /// Fills the slots at a state; `full` also evaluates the model for the derived slots.
-    fn fill<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
-        &mut self,
-        sys: &mut Dynamics<'_, M, L, D>,
-        s: &State<D>,
-        full: bool,
-    ) -> Result<(), DynamicsError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        let (n, all) = (self.n, self.all());
-        let slots = &mut self.values;
-        slots[0] = s.t;
-        slots[1..1 + n].copy_from_slice(s.q.as_slice());
-        slots[1 + n..1 + 2 * n].copy_from_slice(s.qd.as_slice());
-        if full {
-            let base = 1 + 2 * n + self.params.len();
-            let (ev, inputs) = sys.evaluate(s.t, &s.q, &s.qd)?;
-            let (kin, pot) = (ev.kinetic, ev.potential);
-            slots[base..base + self.n_inputs].copy_from_slice(inputs);
-            sys.model()
-                .eval_outputs(&s.q, &s.qd, &mut self.outputs)
-                .map_err(|source| DynamicsError::Eval { t: s.t, source })?;
-            slots[base + self.n_inputs..base + self.n_inputs + self.n_outputs]
-                .copy_from_slice(&self.outputs);
-            slots[all - 3] = kin;
-            slots[all - 2] = pot;
-            slots[all - 1] = kin + pot;
-        }
-        Ok(())
-    }
-
-    /// One CSV row at a state with the input and dissipated work done so far.
-    fn row<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
-        &mut self,
-        sys: &mut Dynamics<'_, M, L, D>,
-        s: &State<D>,
-        work: Work,
-    ) -> Result<Vec<f64>, DynamicsError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        self.fill(sys, s, true)?;
-        let (n, all) = (self.n, self.all());
-        let slots = &self.values;
-        let base = 1 + 2 * n + self.params.len();
-        let mut row =
-            Vec::with_capacity(2 * n + 7 + self.n_inputs + self.n_outputs + self.records.len());
-        row.extend_from_slice(&slots[..1 + 2 * n]);
-        let energy = slots[all - 1];
-        row.extend_from_slice(&[
-            slots[all - 3],
-            slots[all - 2],
-            energy,
-            work.input,
-            work.dissipated,
-            energy - self.e0 - work.input + work.dissipated,
-        ]);
-        row.extend_from_slice(&slots[base..base + self.n_inputs + self.n_outputs]);
-        row.extend(self.records.iter().map(|(_, f)| f(slots)));
-        Ok(row)
-    }
-
-    /// Whether a stop condition holds at a state.
-    fn holds<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
-        &mut self,
-        sys: &mut Dynamics<'_, M, L, D>,
-        s: &State<D>,
-        c: &(String, CompiledCondition, bool),
-    ) -> Result<bool, DynamicsError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        self.fill(sys, s, c.2)?;
-        Ok(c.1.holds(&self.values))
-    }
-}
-
 /// What the loop carries from step to step.
 struct Progress<D: Dim>
 where
@@ -312,15 +251,29 @@ where
 {
     rows: Vec<Vec<f64>>,
     events: Vec<Event>,
+    recorded: Vec<Event>,
     error: Option<String>,
     work: Work,
     /// The last state inside the model's domain, when the run left it.
     last_valid: Option<State<D>>,
 }
 
+/// The state at `t` on the last step's dense output, with the prescribed coordinates exact.
+fn sample<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
+    st: &I,
+    sys: &mut System<'_, M, L, D>,
+    t: f64,
+    out: &mut State<D>,
+) where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    st.interpolate_into(t, out);
+    sys.impose(out);
+}
+
 fn drive<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     mut st: I,
-    sys: &mut Dynamics<'_, M, L, D>,
+    sys: &mut System<'_, M, L, D>,
     ctx: Context<'_>,
 ) -> Report
 where
@@ -328,47 +281,38 @@ where
 {
     let Context {
         scenario,
-        conditions,
+        watches,
         records,
         params,
-        n_inputs,
-        n_outputs,
+        sizes,
         all,
         progress,
     } = ctx;
     let state0 = st.state().clone();
     let n = state0.q.len();
-    let mut slots = Slots {
-        values: vec![0.0; all],
-        outputs: vec![0.0; n_outputs],
-        n,
-        params,
-        n_inputs,
-        n_outputs,
-        records,
-        e0: 0.0,
-    };
-    slots.values[1 + 2 * n..1 + 2 * n + params.len()].copy_from_slice(params);
+    let mut slots = Slots::new(n, all, params, sizes, records);
     let mut run = Progress {
         rows: Vec::new(),
         events: Vec::new(),
+        recorded: Vec::new(),
         error: None,
         work: Work::default(),
         last_valid: None,
     };
     if let Err(e) = drive_loop(
-        &mut st, sys, scenario, conditions, &mut slots, &mut run, progress,
+        &mut st, sys, scenario, watches, &mut slots, &mut run, progress,
     ) {
         run.error = Some(e.to_string());
     }
     progress(1.0);
     // The final state: the event point, the end time, or the last good state before a failure.
-    let last = match (run.events.last(), run.last_valid.take()) {
+    let mut last = match (run.events.last(), run.last_valid.take()) {
         (Some(e), _) if e.t > state0.t => st.interpolate(e.t),
         (Some(_), _) => state0.clone(),
         (None, Some(s)) => s,
         (None, None) => st.state().clone(),
     };
+    sys.impose(&mut last);
     let mut finish = || -> Result<f64, DynamicsError> {
         if run.rows.last().is_none_or(|r| r[0] < last.t) {
             let row = slots.row(sys, &last, run.work)?;
@@ -403,6 +347,7 @@ where
         dissipated: run.work.dissipated,
         energy_balance_error: e1 - e0 - run.work.input + run.work.dissipated,
         events: run.events,
+        recorded: run.recorded,
         error: run.error,
         wall_time: Duration::ZERO,
     }
@@ -412,9 +357,9 @@ where
 /// failed step or a state outside the domain through `run.error`.
 fn drive_loop<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     st: &mut I,
-    sys: &mut Dynamics<'_, M, L, D>,
+    sys: &mut System<'_, M, L, D>,
     scenario: &Scenario,
-    conditions: &Conditions,
+    watches: &[Watch],
     slots: &mut Slots<'_>,
     run: &mut Progress<D>,
     progress: &mut dyn FnMut(f64),
@@ -433,11 +378,16 @@ where
                         // Scratch states for the dense output, allocated once.
     let mut end = state0.clone();
     let mut probe = state0.clone();
-    // An event already true at the start ends the run at once.
-    for c in conditions {
-        if slots.holds(sys, &state0, c)? {
+    // Each watch's value and truth at the start of the step; a stop event already true at the
+    // start ends the run at once (a `record_when` one is logged when it next becomes true).
+    let mut last = Vec::with_capacity(watches.len());
+    for w in watches {
+        slots.fill(sys, &state0, w.derived)?;
+        let holds = w.condition.holds(&slots.values);
+        last.push((w.condition.value(&slots.values), holds));
+        if holds && w.stops {
             run.events.push(Event {
-                condition: c.0.clone(),
+                condition: w.text.clone(),
                 t: state0.t,
             });
         }
@@ -447,10 +397,11 @@ where
         run.rows.push(row);
         return Ok(());
     }
-    if let Err(e) = sys.model().check_state(&state0.q) {
+    if let Err(e) = sys.inner().model().check_state(&state0.q) {
         run.error = Some(state_message(state0.t, &e));
         return Ok(());
     }
+    let mut found = Vec::new();
     let mut last_report = 0u64;
     loop {
         if let Err(e) = st.step(sys, t_end) {
@@ -459,39 +410,37 @@ where
         }
         let (a, b) = (st.previous_time(), st.state().t);
         end.copy_from(st.state());
-        // Earliest event in this step, located by bisection on the dense output.
-        let mut stop_at = None;
-        for c in conditions {
-            if slots.holds(sys, &end, c)? {
-                let (mut lo, mut hi) = (a, b);
-                for _ in 0..200 {
-                    if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
-                        break;
-                    }
-                    let mid = 0.5 * (lo + hi);
-                    st.interpolate_into(mid, &mut probe);
-                    if slots.holds(sys, &probe, c)? {
-                        hi = mid;
-                    } else {
-                        lo = mid;
-                    }
-                }
-                if stop_at.as_ref().is_none_or(|(t, _)| hi < *t) {
-                    stop_at = Some((hi, c.0.clone()));
-                }
-            }
-        }
+        sys.impose(&mut end);
+        // Crossings inside this step, from the dense output.
+        scan(
+            watches,
+            &mut last,
+            (a, b),
+            &mut found,
+            &mut |t, w: &Watch| {
+                sample(st, sys, t, &mut probe);
+                slots.fill(sys, &probe, w.derived)?;
+                Ok((
+                    w.condition.value(&slots.values),
+                    w.condition.holds(&slots.values),
+                ))
+            },
+        )?;
+        let mut stop_at = found
+            .iter()
+            .find(|(_, w)| watches[*w].stops)
+            .map(|&(t, w)| (t, watches[w].text.clone()));
         // A state outside the model's domain (a particle past the end of the mesh) ends the run
         // unless an event fired first; the step is cut where the domain was left.
-        if let Err(state_error) = sys.model().check_state(&end.q) {
+        if let Err(state_error) = sys.inner().model().check_state(&end.q) {
             let (mut lo, mut hi) = (a, b);
             for _ in 0..200 {
                 if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
                     break;
                 }
                 let mid = 0.5 * (lo + hi);
-                st.interpolate_into(mid, &mut probe);
-                if sys.model().check_state(&probe.q).is_err() {
+                sample(st, sys, mid, &mut probe);
+                if sys.inner().model().check_state(&probe.q).is_err() {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -500,7 +449,9 @@ where
             if stop_at.as_ref().is_none_or(|(t, _)| *t > hi) {
                 stop_at = None;
                 run.error = Some(state_message(end.t, &state_error));
-                run.last_valid = Some(st.interpolate(lo));
+                let mut valid = st.interpolate(lo);
+                sys.impose(&mut valid);
+                run.last_valid = Some(valid);
             }
         }
         let until = match (&stop_at, &run.last_valid) {
@@ -508,6 +459,14 @@ where
             (None, Some(s)) => s.t,
             (None, None) => b,
         };
+        for &(t, w) in &found {
+            if !watches[w].stops && t <= until {
+                run.recorded.push(Event {
+                    condition: watches[w].text.clone(),
+                    t,
+                });
+            }
+        }
         // Samples inside the step (those on or before the stop time).
         loop {
             let ts = k as f64 * dt;
@@ -517,7 +476,7 @@ where
             if k == 0 {
                 probe.copy_from(&state0);
             } else {
-                st.interpolate_into(ts, &mut probe);
+                sample(st, sys, ts, &mut probe);
             }
             let (w, _) = work_over(st, sys, &mut end, a, p_prev, ts)?;
             let row = slots.row(sys, &probe, run.work + w)?;
@@ -528,7 +487,7 @@ where
         run.work += w;
         p_prev = p;
         if let Some((t, condition)) = stop_at {
-            st.interpolate_into(t, &mut probe);
+            sample(st, sys, t, &mut probe);
             if run.rows.last().is_none_or(|r| r[0] < t) {
                 let row = slots.row(sys, &probe, run.work)?;
                 run.rows.push(row);

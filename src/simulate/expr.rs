@@ -130,6 +130,17 @@ impl CompiledCondition {
         })
     }
 
+    /// The condition as a root function: `lhs - rhs` for `>` and `>=`, `rhs - lhs` for `<`
+    /// and `<=`, so that it holds where the value is positive (or zero, for `>=`, `<=`) and a
+    /// crossing is a sign change.
+    pub fn value(&self, s: &[f64]) -> f64 {
+        let (a, b) = ((self.lhs)(s), (self.rhs)(s));
+        match self.op {
+            CmpOp::Gt | CmpOp::Ge => a - b,
+            CmpOp::Lt | CmpOp::Le => b - a,
+        }
+    }
+
     /// Whether the condition holds at the slot values.
     pub fn holds(&self, s: &[f64]) -> bool {
         let (a, b) = ((self.lhs)(s), (self.rhs)(s));

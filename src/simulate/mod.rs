@@ -1,21 +1,27 @@
-//! `flexlink simulate`: scenario files, input laws and events, the simulation loop, and its
-//! CSV, SVG and JSON output.
+//! `flexlink simulate`: scenario files, input laws, prescribed motion and events, the
+//! simulation loop, and its CSV, SVG and JSON output.
 //!
 //! The driver is generic over [`Model`]; which model implementation runs (a generated kernel
 //! compiled into the binary, or the interpreter of a freshly derived model) is decided by a
 //! [`ModelLoader`], so the loop itself never knows.
 
+mod derivative;
 mod driver;
+mod events;
 mod expr;
 mod output;
+mod prescribed;
 mod scenario;
 mod setup;
+mod slots;
 mod symbolic;
 mod work;
 
 use std::path::{Path, PathBuf};
 
+pub use derivative::derivative;
 pub use driver::{simulate, Event, Report, MAX_ROWS};
+pub use events::EVENT_SAMPLES;
 pub use expr::{compile, CompileError, Compiled, CompiledCondition};
 pub use output::{json, summary, write_csv, write_svg};
 pub use scenario::{line_column, IntegratorSpec, Location, Method, Scenario, ScenarioError, Value};

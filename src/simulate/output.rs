@@ -29,6 +29,9 @@ pub fn write_csv(report: &Report, path: &Path) -> std::io::Result<()> {
     for e in &report.events {
         let _ = writeln!(s, "# stopped: `{}` at t = {}", e.condition, e.t);
     }
+    for e in &report.recorded {
+        let _ = writeln!(s, "# event: `{}` at t = {}", e.condition, e.t);
+    }
     std::fs::write(path, s)
 }
 
@@ -182,6 +185,9 @@ pub fn summary(report: &Report) -> String {
     for e in &report.events {
         let _ = writeln!(s, "stopped      `{}` at t = {}", e.condition, e.t);
     }
+    for e in &report.recorded {
+        let _ = writeln!(s, "event        `{}` at t = {}", e.condition, e.t);
+    }
     let _ = writeln!(s, "rows         {}", report.rows.len());
     let _ = writeln!(s, "wall time    {:.3} s", report.wall_time.as_secs_f64());
     if let Some(e) = &report.error {
@@ -217,6 +223,7 @@ pub fn json(report: &Report) -> serde_json::Value {
         "dissipated": report.dissipated,
         "energy_balance_error": report.energy_balance_error,
         "events": report.events.iter().map(|e| serde_json::json!({"condition": e.condition, "t": e.t})).collect::<Vec<_>>(),
+        "recorded_events": report.recorded.iter().map(|e| serde_json::json!({"condition": e.condition, "t": e.t})).collect::<Vec<_>>(),
         "model": report.model,
         "evaluator": report.evaluator,
         "method": report.method.name(),

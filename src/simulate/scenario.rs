@@ -7,12 +7,15 @@
 //! t_end = 4.0
 //! output_interval = 0.01
 //! stop_when = ["u > l", "u < 0"]
+//! record_when = ["u > 0.5"]                # events logged without stopping the run
 //! plot = ["q1", "theta", "u", "energy"]    # columns of the CSV, one panel each ("x:y": y vs x)
 //! [params]            # every model parameter, as numbers
 //! [initial]           # coordinates (missing ones start at 0)
 //! [initial_velocity]  # velocities (missing ones start at 0)
 //! [inputs]            # expressions of t, coordinates, `<coord>_dot` and parameters
+//! [prescribed]        # coordinates that follow a law of t: theta = "0.5*t^2"
 //! [integrator]        # method = "rk4" | "dopri5" | "hht"; rtol, atol, step, alpha, max_step,
+//!                     # newton_rtol, newton_atol,
 //!                     # jacobian = "exact" | "finite-differences" (hht's Newton matrix)
 //! [record]            # extra CSV columns: name = expression (may also use inputs, outputs,
 //!                     # `kinetic`, `potential`, `energy`)
@@ -85,7 +88,7 @@ impl Method {
 pub struct IntegratorSpec {
     /// The method.
     pub method: Method,
-    /// Relative tolerance (error control for dopri5, Newton for hht).
+    /// Relative tolerance of the error control (dopri5; hht, which then adapts its step).
     pub rtol: Option<f64>,
     /// Absolute tolerance.
     pub atol: Option<f64>,
@@ -93,8 +96,12 @@ pub struct IntegratorSpec {
     pub step: Option<f64>,
     /// HHT-alpha's `alpha` in `[-1/3, 0]`.
     pub alpha: Option<f64>,
-    /// Largest step dopri5 may take.
+    /// Largest step dopri5 or adaptive hht may take.
     pub max_step: Option<f64>,
+    /// HHT-alpha's Newton tolerances on the increments of `q` and `q'` (relative, absolute).
+    pub newton_rtol: Option<f64>,
+    /// See `newton_rtol`.
+    pub newton_atol: Option<f64>,
     /// HHT-alpha's Newton matrix by finite differences even where the model has exact
     /// Jacobians (`jacobian = "finite-differences"`; the default is `"exact"`), to compare.
     pub finite_differences: bool,
@@ -130,6 +137,8 @@ pub struct Scenario {
     pub inputs: Vec<Value<String>>,
     /// `[record]`: extra columns.
     pub record: Vec<Value<String>>,
+    /// `[prescribed]`: coordinates that follow a law of time, `theta = "0.5*t^2"`.
+    pub prescribed: Vec<Value<String>>,
     /// `[integrator]`.
     pub integrator: IntegratorSpec,
     /// End time, positive.
@@ -138,6 +147,8 @@ pub struct Scenario {
     pub output_interval: f64,
     /// Events that end the run.
     pub stop_when: Vec<Value<String>>,
+    /// Events logged each time they become true, without stopping the run.
+    pub record_when: Vec<Value<String>>,
     /// Columns to plot.
     pub plot: Vec<Value<String>>,
     /// The scenario file's name for messages.
@@ -318,6 +329,7 @@ impl Scenario {
             initial_velocity: Vec::new(),
             inputs: Vec::new(),
             record: Vec::new(),
+            prescribed: Vec::new(),
             integrator: IntegratorSpec {
                 method: Method::Dopri5,
                 rtol: None,
@@ -325,11 +337,14 @@ impl Scenario {
                 step: None,
                 alpha: None,
                 max_step: None,
+                newton_rtol: None,
+                newton_atol: None,
                 finite_differences: false,
             },
             t_end: f64::NAN,
             output_interval: f64::NAN,
             stop_when: Vec::new(),
+            record_when: Vec::new(),
             plot: Vec::new(),
             file: file.to_string(),
         };
@@ -369,6 +384,8 @@ impl Scenario {
                 "inputs" => s.inputs = r.strings(v, key)?,
                 "record" => s.record = r.strings(v, key)?,
                 "stop_when" => s.stop_when = r.string_list(v, key)?,
+                "record_when" => s.record_when = r.string_list(v, key)?,
+                "prescribed" => s.prescribed = r.strings(v, key)?,
                 "plot" => s.plot = r.string_list(v, key)?,
                 "integrator" => s.integrator = Self::integrator(&r, v)?,
                 other => {
@@ -376,7 +393,7 @@ impl Scenario {
                         k.span(),
                         other,
                         format!(
-                            "unknown key `{other}`; known: model, t_end, output_interval, stop_when, plot, [params], [initial], [initial_velocity], [inputs], [integrator], [record]"
+                            "unknown key `{other}`; known: model, t_end, output_interval, stop_when, record_when, plot, [params], [initial], [initial_velocity], [inputs], [prescribed], [integrator], [record]"
                         ),
                     ))
                 }
@@ -409,6 +426,8 @@ impl Scenario {
             step: None,
             alpha: None,
             max_step: None,
+            newton_rtol: None,
+            newton_atol: None,
             finite_differences: false,
         };
         for (k, v) in r.table(v, "integrator")?.iter() {
@@ -440,6 +459,8 @@ impl Scenario {
                 "atol" => spec.atol = positive(r.number(v, &key)?)?,
                 "step" => spec.step = positive(r.number(v, &key)?)?,
                 "max_step" => spec.max_step = positive(r.number(v, &key)?)?,
+                "newton_rtol" => spec.newton_rtol = positive(r.number(v, &key)?)?,
+                "newton_atol" => spec.newton_atol = positive(r.number(v, &key)?)?,
                 "alpha" => {
                     let a = r.number(v, &key)?;
                     if !(-1.0 / 3.0..=0.0).contains(&a) {
@@ -464,7 +485,7 @@ impl Scenario {
                     return Err(r.err(
                         k.span(),
                         &key,
-                        format!("unknown integrator setting `{other}`; known: method, rtol, atol, step, alpha, max_step, jacobian"),
+                        format!("unknown integrator setting `{other}`; known: method, rtol, atol, step, alpha, max_step, newton_rtol, newton_atol, jacobian"),
                     ))
                 }
             }

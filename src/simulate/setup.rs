@@ -4,6 +4,7 @@
 use flexlink_codegen::{Ast, Condition};
 
 use super::driver::MAX_ROWS;
+use super::events::Watch;
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};
 use super::scenario::{Location, Scenario, ScenarioError, Value};
 use crate::model::{Allocator, DefaultAllocator, Dim, Model};
@@ -39,7 +40,8 @@ pub(super) fn parse_error(
 }
 
 /// Slot layout of the expression environment:
-/// `t, q.., q_dot.., params.., inputs.., outputs.., kinetic, potential, energy`.
+/// `t, q.., q_dot.., params.., inputs.., <prescribed>_force.., outputs.., kinetic, potential,
+/// energy`.
 pub(super) struct Layout {
     /// The name of every slot.
     pub(super) names: Vec<String>,
@@ -52,6 +54,7 @@ impl Layout {
         coords: &[String],
         params: &[String],
         inputs: &[String],
+        prescribed: &[String],
         outputs: &[String],
     ) -> Self {
         let mut names = vec!["t".to_string()];
@@ -60,6 +63,7 @@ impl Layout {
         names.extend(params.iter().cloned());
         let input_visible = names.len();
         names.extend(inputs.iter().cloned());
+        names.extend(prescribed.iter().map(|c| format!("{c}_force")));
         names.extend(outputs.iter().cloned());
         names.extend(["kinetic", "potential", "energy"].map(String::from));
         Layout {
@@ -190,14 +194,31 @@ pub(super) fn input_laws(
     Ok(laws)
 }
 
-/// The `stop_when` conditions, each with its text and whether it reads model outputs.
-pub(super) fn stop_conditions(
-    scenario: &Scenario,
+/// The `stop_when` and `record_when` conditions, each compiled with whether it reads more
+/// than `t`, the state and the parameters.
+pub(super) fn watches(scenario: &Scenario, layout: &Layout) -> Result<Vec<Watch>, ScenarioError> {
+    let mut out = Vec::new();
+    for (list, stops) in [(&scenario.stop_when, true), (&scenario.record_when, false)] {
+        for (text, condition, derived) in conditions(list, layout)? {
+            out.push(Watch {
+                text,
+                condition,
+                derived,
+                stops,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Conditions, each with its text and whether it reads model outputs.
+fn conditions(
+    list: &[Value<String>],
     layout: &Layout,
 ) -> Result<Vec<(String, CompiledCondition, bool)>, ScenarioError> {
     let all = layout.names.len();
     let mut conditions = Vec::new();
-    for v in &scenario.stop_when {
+    for v in list {
         let what = format!("`{}`", v.name);
         let c =
             Condition::parse_str(&v.value).map_err(|e| parse_error(v, e.pos, &e.message, &what))?;
@@ -236,10 +257,12 @@ pub(super) fn recorded(
     Ok(records)
 }
 
-/// The CSV columns: time, coordinates, velocities, energies, inputs, outputs, records.
+/// The CSV columns: time, coordinates, velocities, energies, inputs, the forces of the
+/// prescribed coordinates, outputs, records.
 pub(super) fn column_names(
     coords: &[String],
     input_names: &[String],
+    prescribed: &[String],
     output_names: &[String],
     records: &[(String, Compiled)],
 ) -> Vec<String> {
@@ -258,6 +281,7 @@ pub(super) fn column_names(
         .map(String::from),
     );
     columns.extend(input_names.iter().cloned());
+    columns.extend(prescribed.iter().map(|c| format!("{c}_force")));
     columns.extend(output_names.iter().cloned());
     columns.extend(records.iter().map(|(n, _)| n.clone()));
     columns

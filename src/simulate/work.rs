@@ -1,8 +1,9 @@
-//! The work integrals of a run, from the dense output: the work the inputs do and the energy
-//! the dissipation takes out, so that `E(t) - E(0) - input + dissipated` is the integrator's
-//! energy balance error.
+//! The work integrals of a run, from the dense output: the work the inputs and the forces of
+//! prescribed motion do and the energy the dissipation takes out, so that
+//! `E(t) - E(0) - input + dissipated` is the integrator's energy balance error.
 
-use crate::dynamics::{Dynamics, DynamicsError, InputLaw};
+use super::slots::System;
+use crate::dynamics::{DynamicsError, InputLaw};
 use crate::integrate::{State, Stepper};
 use crate::model::{Allocator, DefaultAllocator, Dim, Model};
 
@@ -10,7 +11,7 @@ use crate::model::{Allocator, DefaultAllocator, Dim, Model};
 /// taken out by the dissipation.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(super) struct Work {
-    /// `int Q . q' dt` (or the power `Q . q'`).
+    /// `int Q . q' dt` (or the power `Q . q'`), with the forces of prescribed motion in `Q`.
     pub(super) input: f64,
     /// `int P dt` (or the power `P`).
     pub(super) dissipated: f64,
@@ -32,25 +33,25 @@ impl std::ops::AddAssign for Work {
     }
 }
 
-/// The input and dissipated powers at a state.
+/// The input and dissipated powers at a state (its prescribed coordinates imposed): the
+/// input power counts the forces prescribed motion needs, `Q_p q'_p`.
 pub(super) fn powers<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>>(
-    sys: &mut Dynamics<'_, M, L, D>,
+    sys: &mut System<'_, M, L, D>,
     s: &State<D>,
 ) -> Result<Work, DynamicsError>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    Ok(Work {
-        input: sys.input_power(s.t, &s.q, &s.qd)?,
-        dissipated: sys.dissipated_power(s.t, &s.q, &s.qd)?,
-    })
+    let input = sys.inner().input_power(s.t, &s.q, &s.qd)? + sys.force_power(s.t, &s.q, &s.qd)?;
+    let dissipated = sys.inner().dissipated_power(s.t, &s.q, &s.qd)?;
+    Ok(Work { input, dissipated })
 }
 
 /// Simpson's rule for the input and dissipated work over `[a, b]` from the dense output;
 /// `p_a` holds the powers at `a`. Returns the work and the powers at `b`.
 pub(super) fn work_over<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     st: &I,
-    sys: &mut Dynamics<'_, M, L, D>,
+    sys: &mut System<'_, M, L, D>,
     scratch: &mut State<D>,
     a: f64,
     p_a: Work,
@@ -63,8 +64,10 @@ where
         return Ok((Work::default(), p_a));
     }
     st.interpolate_into(0.5 * (a + b), scratch);
+    sys.impose(scratch);
     let p_m = powers(sys, scratch)?;
     st.interpolate_into(b, scratch);
+    sys.impose(scratch);
     let p_b = powers(sys, scratch)?;
     let simpson = |fa: f64, fm: f64, fb: f64| (b - a) / 6.0 * (fa + 4.0 * fm + fb);
     let w = Work {

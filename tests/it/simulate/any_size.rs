@@ -67,7 +67,7 @@ fn slew(model: &str, particle: bool, t_end: f64, step: f64, rtol: f64) -> String
          [params]\nrho_a = 0.5\nei = 20.0\nl = 1.0\ng = 9.81\n{params}\
          [initial]\n{initial}\
          [inputs]\n{inputs}\
-         [integrator]\nmethod = \"hht\"\nstep = {step}\nalpha = -0.1\nrtol = {rtol:e}\natol = {atol:e}\n",
+         [integrator]\nmethod = \"hht\"\nstep = {step}\nalpha = -0.1\nnewton_rtol = {rtol:e}\nnewton_atol = {atol:e}\n",
         atol = rtol * 1e-2,
         interval = t_end / 20.0,
         stop = if particle { "\"u > l\", \"u < 0\"" } else { "" },

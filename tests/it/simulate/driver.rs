@@ -217,6 +217,10 @@ atol = 1e-14
     // error by about 16 (RK4) and 4 (HHT-alpha, second order).
     let balance = |method: &str, h: f64| {
         let s = scenario.replace("\"dopri5\"", &format!("\"{method}\"\nstep = {h}"));
+        // A fixed step: HHT-alpha's `rtol` would turn on its error control.
+        let s = s
+            .replace("\nrtol", "\nnewton_rtol")
+            .replace("\natol", "\nnewton_atol");
         let r = run("bead", &format!("driven-{method}-{h}"), &s);
         assert!(r.error.is_none(), "{:?}", r.error);
         r.energy_balance_error.abs()

@@ -79,6 +79,8 @@ fn hht_runs_the_stiff_five_element_beam_in_far_fewer_steps_than_dopri5() {
         step: None,
         alpha: None,
         max_step: None,
+        newton_rtol: None,
+        newton_atol: None,
         finite_differences: false,
     };
     let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
@@ -124,6 +126,8 @@ fn hht_follows_dopri5_on_the_eight_element_beam_in_far_fewer_steps() {
         step: None,
         alpha: None,
         max_step: None,
+        newton_rtol: None,
+        newton_atol: None,
         finite_differences: false,
     };
     let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
