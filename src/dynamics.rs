@@ -96,6 +96,12 @@ where
         Ok(false)
     }
 
+    /// The mesh element whose terms apply at `q` ([`Model::element`]); `None` by default.
+    fn element(&self, q: &Vector<D>) -> Option<usize> {
+        let _ = q;
+        None
+    }
+
     /// The acceleration `q'' = M^-1 F` into `out`, solved by `L D L^T` in a workspace the
     /// system owns (no allocation); fails on a non-finite state or acceleration and on a mass
     /// matrix that is not positive definite.
@@ -289,6 +295,10 @@ where
 
     fn describe_state(&self, q: &Vector<D>, qd: &Vector<D>) -> String {
         describe_named(self.model.coordinates(), q, qd)
+    }
+
+    fn element(&self, q: &Vector<D>) -> Option<usize> {
+        self.model.element(q)
     }
 
     fn newton_matrix(

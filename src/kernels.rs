@@ -257,6 +257,11 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         Ok(K::dissipated_power(&self.params, array(q), array(qd)))
     }
 
+    fn element(&self, q: &Vector<Const<N>>) -> Option<usize> {
+        K::ELEMENT_COORDINATE?;
+        K::element_of(&self.params, array(q))
+    }
+
     fn check_state(&self, q: &Vector<Const<N>>) -> Result<(), StateError> {
         let Some(c) = K::ELEMENT_COORDINATE else {
             return Ok(());
@@ -576,6 +581,20 @@ where
             .dag
             .eval(&b.inputs[..n], &mut b.power_scratch, &mut power)?;
         Ok(power[0])
+    }
+
+    fn element(&self, q: &Vector<D>) -> Option<usize> {
+        self.fused.elements.as_ref()?;
+        let mut guard = self.buffers.borrow_mut();
+        let b = &mut *guard;
+        self.load(b, q, None, None);
+        let Buffers {
+            inputs, scratch, ..
+        } = b;
+        match self.fused.element(inputs, scratch) {
+            Ok((e, true)) => Some(e),
+            _ => None,
+        }
     }
 
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {

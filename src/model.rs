@@ -259,6 +259,15 @@ where
         Ok(())
     }
 
+    /// The mesh element whose terms apply at `q` (`None` outside the mesh and, the default,
+    /// for a model without one). `r` may jump where it changes (a node), so an implicit step
+    /// that sees it change lands on the node instead of iterating across it. Must not
+    /// allocate.
+    fn element(&self, q: &Vector<D>) -> Option<usize> {
+        let _ = q;
+        None
+    }
+
     /// The exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at one state, input
     /// and acceleration `qdd` into `out` (sized by [`Jacobians::with_dimension`] for this
     /// model); `Ok(false)` when the model has none (the default), and callers fall back to

@@ -241,6 +241,10 @@ where
         self.inner.describe_state(q, qd)
     }
 
+    fn element(&self, q: &Vector<D>) -> Option<usize> {
+        self.inner.element(q)
+    }
+
     fn newton_matrix(
         &mut self,
         t: f64,

@@ -62,6 +62,9 @@ where
     m: Matrix<D>,
     f: Vector<D>,
     ldl: Ldl<D>,
+    /// The end of a trial step and a state on its dense output (for node crossings).
+    trial: State<D>,
+    probe: State<D>,
 }
 
 /// HHT-alpha with Newton iterations and a nominal fixed step, halved when Newton fails.
@@ -134,6 +137,7 @@ where
         }
         let dim = state.dimension();
         let zero = Vector::zeros_generic(dim, Const::<1>);
+        let (trial, probe) = (state.clone(), state.clone());
         Ok(Hht {
             h_nominal: h,
             h,
@@ -164,13 +168,15 @@ where
                 m: Matrix::zeros_generic(dim, dim),
                 f: zero,
                 ldl: Ldl::new(dim),
+                trial,
+                probe,
             },
             stats: Stats::default(),
         })
     }
 
     /// Adapts the step to the local error (`h` of [`Hht::new`] becomes the first step):
-    /// positive finite `rtol`, `atol` on `q` and `q'`, and the largest step `h_max`.
+    /// positive finite `rtol`, `atol` on `q`, and the largest step `h_max`.
     pub fn with_error_control(
         mut self,
         rtol: f64,
@@ -198,34 +204,54 @@ where
         Ok(self)
     }
 
-    /// The local error of a converged step of size `h` (the new state in `work.q1`,
-    /// `work.v1`, its acceleration in `work.x`), relative to the tolerances (RMS; at most 1
-    /// passes). From Taylor expansion of this scheme with `a_n = x_n + alpha h x'`:
-    /// `q` errs by `h^3 x' (beta + alpha/2 - 1/6)` (the Zienkiewicz-Xie estimate, here with
-    /// `x' ~ (x1 - x0) / h`) and `q'` by `h^3 x'' (1/12 - alpha/2 - alpha^2)`, `x''` from
-    /// the divided differences of the last three accelerations (left out on the first step).
+    /// The local error of a converged step of size `h` (the new state in `work.q1`, its
+    /// acceleration in `work.x`) relative to the tolerances, as a root mean square over the
+    /// coordinates like dopri5's (at most 1 passes). It is the Zienkiewicz-Xie estimate for
+    /// this form of the method: Taylor expansion with the algorithmic acceleration
+    /// `a_n = x_n + alpha h x'` gives `q` an error of `h^3 x' (beta + alpha/2 - 1/6)`, with
+    /// `x' ~ (x1 - x0) / h`. Only `q` is measured: the velocities of the fast elastic modes
+    /// this method exists to step over are unresolved by design, and measuring them would
+    /// force the step down to their periods.
     fn local_error(&self, h: f64, c: Control) -> f64 {
         let w = &self.work;
-        let alpha = self.alpha;
-        let c_q = (self.beta + 0.5 * alpha - 1.0 / 6.0) * h * h;
-        let c_v = (1.0 / 12.0 - 0.5 * alpha - alpha * alpha) * h * h * h;
-        let h_prev = self.state.t - self.prev.t;
-        let second = self.stats.accepted > 0 && h_prev > 0.0;
-        let (q0, v0) = (&self.state.q, &self.state.qd);
+        let c_q = (self.beta + 0.5 * self.alpha - 1.0 / 6.0) * h * h;
+        let q0 = &self.state.q;
         let mut sum = 0.0;
         for i in 0..w.x.len() {
-            let slope = (w.x[i] - self.acc[i]) / h;
-            let e_q = c_q * (w.x[i] - self.acc[i]);
-            let sq = c.atol + c.rtol * q0[i].abs().max(w.q1[i].abs());
-            sum += (e_q / sq).powi(2);
-            if second {
-                let curvature =
-                    2.0 * (slope - (self.acc[i] - self.prev_acc[i]) / h_prev) / (h + h_prev);
-                let sv = c.atol + c.rtol * v0[i].abs().max(w.v1[i].abs());
-                sum += (c_v * curvature / sv).powi(2);
+            let e = c_q * (w.x[i] - self.acc[i]);
+            let scale = c.atol + c.rtol * q0[i].abs().max(w.q1[i].abs());
+            sum += (e / scale).powi(2);
+        }
+        (sum / w.x.len().max(1) as f64).sqrt()
+    }
+
+    /// When the step of size `h` just solved (its end in `work.q1`, `work.v1`, `work.x`) ends
+    /// in another mesh element than it starts in, the shorter step that ends just before the
+    /// node (located on the step's dense output): `r` jumps at a node, and a step across it
+    /// would iterate on two different right-hand sides. `None` when the element does not
+    /// change, or changes within the step's first millionth (the step starts on the node).
+    fn landing<S: SecondOrderSystem<D>>(&mut self, sys: &S, h: f64) -> Option<f64> {
+        let start = sys.element(&self.state.q);
+        if sys.element(&self.work.q1) == start {
+            return None;
+        }
+        let w = &mut self.work;
+        let t0 = self.state.t;
+        w.trial.t = t0 + h;
+        w.trial.q.copy_from(&w.q1);
+        w.trial.qd.copy_from(&w.v1);
+        let (mut lo, mut hi) = (t0, t0 + h);
+        while hi - lo > 1e-9 * h {
+            let mid = 0.5 * (lo + hi);
+            interpolate_step(&self.state, &self.acc, &w.trial, &w.x, mid, &mut w.probe);
+            if sys.element(&w.probe.q) == start {
+                lo = mid;
+            } else {
+                hi = mid;
             }
         }
-        (sum / (2 * w.x.len()).max(1) as f64).sqrt()
+        let landing = lo - t0;
+        (landing > 1e-6 * h).then_some(landing)
     }
 
     /// The algorithmic acceleration, coordinates and velocities for the trial acceleration
@@ -399,8 +425,10 @@ where
             self.stats.evaluations += 1;
             self.started = true;
         }
+        // The step that ends on a mesh node, once one is found inside the step.
+        let mut landing = None;
         loop {
-            let mut h = self.h;
+            let mut h = landing.unwrap_or(self.h);
             // A remainder below a millionth of a step joins this step instead of trailing it.
             if t + h > t_max || t_max - (t + h) < min_step(t_max).max(1e-6 * h) {
                 h = t_max - t;
@@ -416,6 +444,12 @@ where
             match self.solve(sys, t1, h)? {
                 Some(iterations) => {
                     self.predict(h, Trial::Iterate);
+                    if landing.is_none() {
+                        if let Some(shorter) = self.landing(sys, h) {
+                            landing = Some(shorter);
+                            continue;
+                        }
+                    }
                     if let Some(c) = self.control {
                         let err = self.local_error(h, c);
                         let factor = if err > 0.0 {
@@ -425,6 +459,7 @@ where
                         };
                         if err.is_nan() || err > 1.0 {
                             self.stats.rejected += 1;
+                            landing = None;
                             self.h = h * factor.min(SAFETY);
                             continue;
                         }
@@ -450,6 +485,7 @@ where
                     self.acc.copy_from(&w.x);
                     self.alg.copy_from(&w.a1);
                     self.stats.accepted += 1;
+                    self.stats.landings += u64::from(landing.is_some());
                     if iterations > SLOW_CONVERGENCE {
                         self.jacobian_step = None;
                     }
@@ -462,6 +498,7 @@ where
                 }
                 None => {
                     self.stats.rejected += 1;
+                    landing = None;
                     self.jacobian_step = None;
                     self.successes = 0;
                     self.h = 0.5 * h;

@@ -75,6 +75,8 @@ pub struct Stats {
     pub newton_iterations: u64,
     /// Newton matrices built (implicit methods only), exact or by finite differences.
     pub jacobians: u64,
+    /// Steps shortened to end on a mesh node, where `r` jumps (HHT-alpha).
+    pub landings: u64,
 }
 
 /// Why integration stopped early.

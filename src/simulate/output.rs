@@ -159,6 +159,10 @@ pub fn summary(report: &Report) -> String {
             format!(", {} Newton iterations", st.newton_iterations)
         } else {
             String::new()
+        } + &if st.landings > 0 {
+            format!(", {} steps landed on mesh nodes", st.landings)
+        } else {
+            String::new()
         }
     );
     let scale = report
@@ -217,6 +221,7 @@ pub fn json(report: &Report) -> serde_json::Value {
         "evaluations": report.stats.evaluations,
         "newton_iterations": report.stats.newton_iterations,
         "jacobians": report.stats.jacobians,
+        "node_landings": report.stats.landings,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,
         "input_work": report.input_work,

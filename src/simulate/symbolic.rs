@@ -240,6 +240,15 @@ where
         Ok(())
     }
 
+    fn element(&self, q: &Vector<D>) -> Option<usize> {
+        self.eom.regions.as_ref()?;
+        let env = self.lookup(q, None, None);
+        match self.element(&env) {
+            (Some(e), Ok(())) => Some(e),
+            _ => None,
+        }
+    }
+
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
         if self.eom.regions.is_none() {
             return Ok(());
