@@ -8,6 +8,7 @@ mod integrators;
 mod loader;
 mod mesh_convergence;
 pub(crate) mod models;
+mod prescribed;
 mod reference;
 mod regions;
 mod scenarios;
