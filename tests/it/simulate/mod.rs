@@ -3,6 +3,7 @@
 mod any_size;
 mod cli;
 mod driver;
+mod events;
 mod frequency;
 mod integrators;
 mod loader;
