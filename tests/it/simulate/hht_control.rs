@@ -1,0 +1,94 @@
+//! HHT-alpha with error control on the eight-element slew (`scenarios/default_8_elements.toml`,
+//! a compiled kernel): against a tight dopri5 reference it reaches the requested tolerance,
+//! in fewer steps than the fixed step of the same accuracy.
+
+use flexlink::simulate::{self, IntegratorSpec, Method, Report, Scenario};
+
+fn slew(t_end: f64, integrator: IntegratorSpec) -> Report {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut s: Scenario =
+        simulate::read_scenario(Some(&dir.join("default_8_elements.toml"))).unwrap();
+    s.t_end = t_end;
+    s.integrator = integrator;
+    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    assert!(r.evaluator.contains("beam_particle_8"), "{}", r.evaluator);
+    r
+}
+
+fn spec(method: Method, rtol: Option<f64>, step: Option<f64>) -> IntegratorSpec {
+    IntegratorSpec {
+        method,
+        rtol,
+        atol: rtol.map(|r| 1e-2 * r),
+        step,
+        alpha: Some(-0.1),
+        max_step: None,
+        // The shipped scenario's Newton tolerances, for the fixed step.
+        newton_rtol: rtol.is_none().then_some(1e-8),
+        newton_atol: rtol.is_none().then_some(1e-10),
+        finite_differences: false,
+    }
+}
+
+/// The worst difference from the reference over the output grid, in the hub angle, the tip
+/// deflection and the particle's position.
+fn error(r: &Report, reference: &Report) -> f64 {
+    let col = |r: &Report, name: &str| r.columns.iter().position(|c| c == name).unwrap();
+    let mut worst: f64 = 0.0;
+    assert_eq!(r.rows.len(), reference.rows.len());
+    for name in ["theta", "tip_deflection", "u"] {
+        let (i, j) = (col(r, name), col(reference, name));
+        for (x, y) in r.rows.iter().zip(&reference.rows) {
+            worst = worst.max((x[i] - y[j]).abs());
+        }
+    }
+    worst
+}
+
+fn steps(r: &Report) -> u64 {
+    r.stats.accepted + r.stats.rejected
+}
+
+/// Heavy in a debug build (the dopri5 reference resolves modes near 2e4 rad/s, 121 000 steps;
+/// about 150 s unoptimised, 6 s optimised): `cargo test --release --test it
+/// simulate::hht_control -- --ignored`.
+#[test]
+#[ignore]
+fn hht_with_error_control_beats_the_fixed_step_of_equal_accuracy_on_the_eight_element_slew() {
+    // The first 0.2 s: the step torque rings the beam's modes, then the slew settles in.
+    let t_end = 0.2;
+    let reference = slew(t_end, spec(Method::Dopri5, Some(1e-11), None));
+    let rtol = 1e-5;
+    let adaptive = slew(t_end, spec(Method::Hht, Some(rtol), Some(1e-3)));
+    let e = error(&adaptive, &reference);
+    println!(
+        "adaptive, rtol {rtol:e}: {} steps, error {e:.2e}",
+        steps(&adaptive)
+    );
+    assert!(e < 10.0 * rtol, "error {e:e} at rtol {rtol:e}");
+    assert!(adaptive.stats.rejected > 0, "the step adapted");
+    // Fixed steps, halving: the error falls with the step, and the first one as accurate as
+    // the adaptive run takes more steps than it.
+    let mut previous = f64::INFINITY;
+    for h in [1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5] {
+        let fixed = slew(t_end, spec(Method::Hht, None, Some(h)));
+        let e_fixed = error(&fixed, &reference);
+        println!(
+            "fixed h = {h:e}: {} steps, error {e_fixed:.2e}",
+            steps(&fixed)
+        );
+        assert!(e_fixed < previous, "the error falls with the step");
+        previous = e_fixed;
+        if e_fixed <= e {
+            assert!(
+                steps(&fixed) > steps(&adaptive),
+                "fixed h = {h} is as accurate in {} steps, adaptive {}",
+                steps(&fixed),
+                steps(&adaptive)
+            );
+            return;
+        }
+    }
+    panic!("no fixed step tried is as accurate as the adaptive run");
+}

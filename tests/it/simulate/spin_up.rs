@@ -1,0 +1,69 @@
+//! `scenarios/spin_up.toml` and `spin_up_no_stiffening.toml`: a prescribed spin-up of a long
+//! beam with and without centrifugal stiffening (Kane, Ryan and Banerjee's test).
+
+use flexlink::simulate::{self, Report};
+
+fn run(file: &str) -> Report {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let s = simulate::read_scenario(Some(&dir.join(file))).unwrap();
+    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    assert!(r.error.is_none(), "{file}: {:?}", r.error);
+    assert!(r.evaluator.contains("interpreted"), "{}", r.evaluator);
+    r
+}
+
+fn column(r: &Report, name: &str) -> Vec<f64> {
+    let i = r.columns.iter().position(|c| c == name).unwrap();
+    r.rows.iter().map(|row| row[i]).collect()
+}
+
+#[test]
+fn the_stiffened_beam_settles_and_the_unstiffened_one_diverges_past_the_first_frequency() {
+    let stiff = run("spin_up.toml");
+    let soft = run("spin_up_no_stiffening.toml");
+    // The hub rate passes 3.8 rad/s where the law says: w/ts (t - ts/(2 pi) sin(2 pi t/ts)).
+    let rate = |t: f64| {
+        0.4 * (t - 15.0 / (2.0 * std::f64::consts::PI)
+            * (2.0 * std::f64::consts::PI * t / 15.0).sin())
+    };
+    let (mut lo, mut hi) = (0.0, 15.0);
+    while hi - lo > 1e-13 {
+        let mid = 0.5 * (lo + hi);
+        if rate(mid) > 3.8 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    for r in [&stiff, &soft] {
+        assert_eq!(r.recorded.len(), 1, "{:?}", r.recorded);
+        assert!(
+            (r.recorded[0].t - hi).abs() < 1e-10,
+            "{} vs {hi}",
+            r.recorded[0].t
+        );
+    }
+    // With stiffening: the tip lags during the ramp, then rings down about the steady spin.
+    let tip = column(&stiff, "tip_deflection");
+    let worst = tip.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    assert!(worst > 0.1 && worst < 1.0, "largest tip deflection {worst}");
+    assert!(tip.last().unwrap().abs() < 1e-2, "{}", tip.last().unwrap());
+    assert_eq!(stiff.t_final, 20.0);
+    let rel = stiff.energy_balance_error.abs() / stiff.input_work.abs();
+    assert!(rel < 1e-5, "balance {rel:e}");
+    // Without: the deflection exceeds the beam's length soon after the rate passes the first
+    // frequency, and ends the run.
+    assert_eq!(soft.events.len(), 1);
+    assert!(soft.t_final > hi && soft.t_final < 15.0, "{}", soft.t_final);
+    // While the spin is slow the two models agree.
+    let (t, soft_tip) = (column(&soft, "t"), column(&soft, "tip_deflection"));
+    for i in (0..t.len()).filter(|&i| t[i] <= 2.0) {
+        assert!(
+            (tip[i] - soft_tip[i]).abs() <= 1e-3 * tip[i].abs().max(1e-3),
+            "t = {}: {} vs {}",
+            t[i],
+            tip[i],
+            soft_tip[i]
+        );
+    }
+}
