@@ -188,3 +188,75 @@ fn compiled_input_laws_do_not_allocate() {
     assert!(steps > 20);
     assert_eq!(n, 0, "allocated {n} times in {steps} steps");
 }
+
+#[test]
+fn prescribed_coordinates_and_adaptive_hht_on_a_mesh_do_not_allocate() {
+    use flexlink::rheonomic::Rheonomic;
+    // The eight-element beam interpreted at `Dyn`, its hub angle following a law and the
+    // particle pushed outward across element nodes: the reduced system, the exact Newton
+    // matrix with prescribed rows, HHT-alpha's error control and its node landings.
+    let text = include_str!("../model/beam_particle_8.flex");
+    let eom = EquationsOfMotion::from_source(text)
+        .unwrap_or_else(|d| panic!("{}", d.render("model/beam_particle_8.flex", text)));
+    let mut model = InterpretedModel::<Dyn>::new(&eom).unwrap();
+    let values: Vec<f64> = model
+        .parameters()
+        .iter()
+        .map(|p| match p.as_str() {
+            "rho_a" => 0.5,
+            "ei" => 20.0,
+            "l" => 1.0,
+            "m" => 0.1,
+            "g" => 9.81,
+            other => panic!("parameter `{other}`"),
+        })
+        .collect();
+    model.set_parameters(&values).unwrap();
+    let coords = model.coordinates().to_vec();
+    let at = |name: &str| coords.iter().position(|c| c == name).unwrap();
+    let (theta, u) = (at("theta"), at("u"));
+    let inputs = model.inputs().to_vec();
+    let f = inputs.iter().position(|n| n == "f").unwrap();
+    let law = move |_: f64, q: &DVector<f64>, qd: &DVector<f64>, out: &mut [f64]| {
+        out.iter_mut().for_each(|x| *x = 0.0);
+        out[f] = -3.0 * (q[u] - 0.7) - 0.2 * qd[u];
+    };
+    let motion = |t: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]| {
+        q[0] = 0.4 * (1.0 - (3.0 * t).cos());
+        v[0] = 1.2 * (3.0 * t).sin();
+        a[0] = 3.6 * (3.0 * t).cos();
+    };
+    let n = coords.len();
+    let mut q0 = DVector::zeros(n);
+    q0[u] = 0.2;
+    let start = State::new(0.0, q0, DVector::zeros(n));
+    let dim = model.dimension();
+    let mut sys = Rheonomic::new(
+        Dynamics::new(&model, law),
+        motion,
+        vec![theta],
+        dim,
+        model.mass_structure(),
+    );
+    let (k, steps) = count(&mut Rk4::new(start.clone(), 1e-4).unwrap(), &mut sys, 0.05);
+    assert_eq!(k, 0, "rk4 allocated {k} times in {steps} steps");
+    let mut hht = Hht::new(start.clone(), 1e-3, -0.1, 1e-8, 1e-10).unwrap();
+    let (k, steps) = count(&mut hht, &mut sys, 0.3);
+    assert_eq!(k, 0, "hht allocated {k} times in {steps} steps");
+    let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10)
+        .unwrap()
+        .with_error_control(1e-5, 1e-7, f64::INFINITY)
+        .unwrap();
+    let (k, steps) = count(&mut hht, &mut sys, 1.0);
+    assert!(
+        hht.stats().rejected > 0 && hht.stats().landings > 0,
+        "{:?}",
+        hht.stats()
+    );
+    assert!(
+        hht.state().q[u] > 0.4,
+        "the particle crossed nodes: u = {}",
+        hht.state().q[u]
+    );
+    assert_eq!(k, 0, "adaptive hht allocated {k} times in {steps} steps");
+}
