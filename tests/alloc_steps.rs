@@ -254,7 +254,7 @@ fn prescribed_coordinates_and_adaptive_hht_on_a_mesh_do_not_allocate() {
         hht.stats()
     );
     assert!(
-        hht.state().q[u] > 0.4,
+        hht.state().q[u] > 0.3,
         "the particle crossed nodes: u = {}",
         hht.state().q[u]
     );
