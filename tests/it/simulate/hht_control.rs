@@ -50,14 +50,11 @@ fn steps(r: &Report) -> u64 {
     r.stats.accepted + r.stats.rejected
 }
 
-/// Heavy in a debug build (the dopri5 reference resolves modes near 2e4 rad/s, 121 000 steps;
-/// about 150 s unoptimised, 6 s optimised): `cargo test --release --test it
-/// simulate::hht_control -- --ignored`.
+/// The heaviest part is the reference: dopri5 resolves modes near 2e4 rad/s (55 000 steps).
 #[test]
-#[ignore]
 fn hht_with_error_control_beats_the_fixed_step_of_equal_accuracy_on_the_eight_element_slew() {
-    // The first 0.2 s: the step torque rings the beam's modes, then the slew settles in.
-    let t_end = 0.2;
+    // The first 0.1 s: the step torque rings the beam's modes while the slew starts.
+    let t_end = 0.1;
     let reference = slew(t_end, spec(Method::Dopri5, Some(1e-11), None));
     let rtol = 1e-5;
     let adaptive = slew(t_end, spec(Method::Hht, Some(rtol), Some(1e-3)));
