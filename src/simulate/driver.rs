@@ -16,6 +16,7 @@ use super::slots::{Slots, System};
 use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
 use crate::dynamics::{Dynamics, InputLaw};
+use crate::integrate::root::time_tolerance;
 use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
 use crate::rheonomic::Rheonomic;
@@ -446,7 +447,12 @@ where
                     lo = mid;
                 }
             }
-            if stop_at.as_ref().is_none_or(|(t, _)| *t > hi) {
+            // An event on the domain's boundary itself (`u > l`) is located to the same few
+            // units in the last place: it wins a tie.
+            if stop_at
+                .as_ref()
+                .is_none_or(|(t, _)| *t > hi + time_tolerance(hi))
+            {
                 stop_at = None;
                 run.error = Some(state_message(end.t, &state_error));
                 let mut valid = st.interpolate(lo);
