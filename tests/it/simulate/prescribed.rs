@@ -237,18 +237,30 @@ fn prescribing_the_compiled_beam_hub_closes_the_energy_balance() {
     law.name = "theta".into();
     law.value = "0.4*(1 - cos(3*t))".into();
     s.prescribed = vec![law];
-    s.integrator.rtol = Some(1e-10);
-    s.integrator.atol = Some(1e-12);
-    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
-    assert!(r.error.is_none(), "{:?}", r.error);
-    assert!(r.evaluator.contains("generated kernel"), "{}", r.evaluator);
-    let (t, theta) = (column(&r, "t"), column(&r, "theta"));
-    for (t, x) in t.iter().zip(&theta) {
-        assert!((x - 0.4 * (1.0 - (3.0 * t).cos())).abs() < 1e-15);
+    for (method, rtol, bound) in [
+        (simulate::Method::Dopri5, 1e-10, 1e-8),
+        // Second order, with exact Newton matrices through the prescribed rows.
+        (simulate::Method::Hht, 1e-8, 1e-6),
+    ] {
+        s.integrator.method = method;
+        s.integrator.rtol = Some(rtol);
+        s.integrator.atol = Some(1e-2 * rtol);
+        let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+        assert!(r.error.is_none(), "{:?}", r.error);
+        assert!(r.evaluator.contains("generated kernel"), "{}", r.evaluator);
+        let (t, theta) = (column(&r, "t"), column(&r, "theta"));
+        for (t, x) in t.iter().zip(&theta) {
+            assert!((x - 0.4 * (1.0 - (3.0 * t).cos())).abs() < 1e-15);
+        }
+        assert!(r.input_work.abs() > 1e-2, "{}", r.input_work);
+        let rel = r.energy_balance_error.abs() / r.input_work.abs();
+        println!(
+            "{}: balance {rel:.1e}, {} steps",
+            method.name(),
+            r.stats.accepted
+        );
+        assert!(rel < bound, "{}: balance {rel:e}", method.name());
     }
-    assert!(r.input_work.abs() > 1e-2, "{}", r.input_work);
-    let rel = r.energy_balance_error.abs() / r.input_work.abs();
-    assert!(rel < 1e-8, "balance {rel:e}");
 }
 
 #[test]
