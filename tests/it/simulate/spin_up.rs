@@ -43,6 +43,19 @@ fn the_stiffened_beam_settles_and_the_unstiffened_one_diverges_past_the_first_fr
             r.recorded[0].t
         );
     }
+    let json = simulate::json(&stiff);
+    assert_eq!(json["recorded_events"][0]["condition"], "theta_dot > 3.8");
+    assert_eq!(json["recorded_events"][0]["t"], stiff.recorded[0].t);
+    assert!(json["rejected"].as_u64().unwrap() > 0, "the step adapted");
+    let summary = simulate::summary(&soft);
+    assert!(
+        summary.contains("event        `theta_dot > 3.8` at t = 8.5"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("stopped      `abs(tip_deflection) > l` at t = "),
+        "{summary}"
+    );
     // With stiffening: the tip lags during the ramp, then rings down about the steady spin.
     let tip = column(&stiff, "tip_deflection");
     let worst = tip.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
