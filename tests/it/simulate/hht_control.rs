@@ -89,3 +89,66 @@ fn hht_with_error_control_beats_the_fixed_step_of_equal_accuracy_on_the_eight_el
     }
     panic!("no fixed step tried is as accurate as the adaptive run");
 }
+
+/// `x'' = -x` as the integrators see it.
+struct Oscillator;
+
+impl flexlink::dynamics::SecondOrderSystem<nalgebra::Const<1>> for Oscillator {
+    fn mass_and_force(
+        &mut self,
+        _: f64,
+        q: &nalgebra::Vector1<f64>,
+        _: &nalgebra::Vector1<f64>,
+        mass: &mut nalgebra::Matrix1<f64>,
+        force: &mut nalgebra::Vector1<f64>,
+    ) -> Result<(), flexlink::dynamics::DynamicsError> {
+        mass[0] = 1.0;
+        force[0] = -q[0];
+        Ok(())
+    }
+
+    fn acceleration(
+        &mut self,
+        _: f64,
+        q: &nalgebra::Vector1<f64>,
+        _: &nalgebra::Vector1<f64>,
+        out: &mut nalgebra::Vector1<f64>,
+    ) -> Result<(), flexlink::dynamics::DynamicsError> {
+        out[0] = -q[0];
+        Ok(())
+    }
+}
+
+#[test]
+fn hht_error_control_scales_with_the_tolerance_as_a_second_order_method() {
+    use flexlink::integrate::{Hht, State, Stepper};
+    use nalgebra::Vector1;
+    // With the local error of q held to the tolerance per step (O(h^3)), the global error of a
+    // second-order method goes as tol^(2/3) and the number of steps as tol^(-1/3): a hundred
+    // times tighter gives about 21.5 times the accuracy and 4.6 times the steps.
+    let mut results = Vec::new();
+    for rtol in [1e-4, 1e-6, 1e-8] {
+        let start = State::new(0.0, Vector1::new(1.0), Vector1::new(0.0));
+        let mut hht = Hht::new(start, 1e-3, -0.05, 1e-12, 1e-14)
+            .unwrap()
+            .with_error_control(rtol, rtol, f64::INFINITY)
+            .unwrap();
+        let mut worst: f64 = 0.0;
+        while hht.state().t < 20.0 {
+            hht.step(&mut Oscillator, 20.0).unwrap();
+            let s = hht.state();
+            worst = worst.max((s.q[0] - s.t.cos()).abs());
+        }
+        let steps = hht.stats().accepted + hht.stats().rejected;
+        println!("rtol {rtol:e}: {steps} steps, worst error {worst:.2e}");
+        results.push((steps as f64, worst));
+    }
+    for w in results.windows(2) {
+        let (accuracy, work) = (w[0].1 / w[1].1, w[1].0 / w[0].0);
+        assert!(
+            (10.0..50.0).contains(&accuracy),
+            "accuracy ratio {accuracy}"
+        );
+        assert!((3.0..7.0).contains(&work), "work ratio {work}");
+    }
+}
