@@ -13,6 +13,11 @@
 //! differences (one evaluation per coordinate), which keeps the method usable on any model
 //! without derivative code; it is kept across steps while Newton converges quickly (modified
 //! Newton) and rebuilt when it does not.
+//!
+//! With [`Hht::with_error_control`] the step adapts to a local error estimate (see
+//! [`Hht::local_error`]): steps whose estimate exceeds `rtol`/`atol` are rejected and retried
+//! shorter, and the step grows when the estimate allows, in jumps large enough that Newton's
+//! kept Jacobian survives most steps.
 
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::{DynamicsError, Ldl, SecondOrderSystem};
@@ -21,6 +26,20 @@ use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 const MAX_ITERATIONS: u32 = 12;
 /// Iterations above which the kept Jacobian is rebuilt for the next step.
 const SLOW_CONVERGENCE: u32 = 4;
+/// Step control: safety factor, bounds of the step ratio, and the smallest ratio worth
+/// growing by (smaller ones keep the step, and with it Newton's Jacobian).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 5.0;
+const GROW_MIN: f64 = 1.25;
+
+/// Tolerances of the local error, and the largest step.
+#[derive(Clone, Copy, Debug)]
+struct Control {
+    rtol: f64,
+    atol: f64,
+    h_max: f64,
+}
 
 /// Buffers of one step, sized once.
 #[derive(Clone, Debug)]
@@ -43,6 +62,9 @@ where
     m: Matrix<D>,
     f: Vector<D>,
     ldl: Ldl<D>,
+    /// The end of a trial step and a state on its dense output (for node crossings).
+    trial: State<D>,
+    probe: State<D>,
 }
 
 /// HHT-alpha with Newton iterations and a nominal fixed step, halved when Newton fails.
@@ -70,6 +92,8 @@ where
     jacobian: Lu<D>,
     jacobian_step: Option<f64>,
     successes: u32,
+    /// Error control (`None`: the nominal fixed step).
+    control: Option<Control>,
     work: Work<D>,
     stats: Stats,
 }
@@ -113,6 +137,7 @@ where
         }
         let dim = state.dimension();
         let zero = Vector::zeros_generic(dim, Const::<1>);
+        let (trial, probe) = (state.clone(), state.clone());
         Ok(Hht {
             h_nominal: h,
             h,
@@ -130,6 +155,7 @@ where
             jacobian: Lu::new(dim),
             jacobian_step: None,
             successes: 0,
+            control: None,
             work: Work {
                 x: zero.clone(),
                 xp: zero.clone(),
@@ -142,9 +168,90 @@ where
                 m: Matrix::zeros_generic(dim, dim),
                 f: zero,
                 ldl: Ldl::new(dim),
+                trial,
+                probe,
             },
             stats: Stats::default(),
         })
+    }
+
+    /// Adapts the step to the local error (`h` of [`Hht::new`] becomes the first step):
+    /// positive finite `rtol`, `atol` on `q`, and the largest step `h_max`.
+    pub fn with_error_control(
+        mut self,
+        rtol: f64,
+        atol: f64,
+        h_max: f64,
+    ) -> Result<Self, IntegrateError> {
+        for (name, value) in [("rtol", rtol), ("atol", atol)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(IntegrateError::InvalidSetting {
+                    name,
+                    value,
+                    rule: "must be positive and finite",
+                });
+            }
+        }
+        if h_max.is_nan() || h_max <= 0.0 {
+            return Err(IntegrateError::InvalidSetting {
+                name: "max_step",
+                value: h_max,
+                rule: "must be positive",
+            });
+        }
+        self.control = Some(Control { rtol, atol, h_max });
+        self.h = self.h.min(h_max);
+        Ok(self)
+    }
+
+    /// The local error of a converged step of size `h` (the new state in `work.q1`, its
+    /// acceleration in `work.x`) relative to the tolerances, as a root mean square over the
+    /// coordinates like dopri5's (at most 1 passes). It is the Zienkiewicz-Xie estimate for
+    /// this form of the method: Taylor expansion with the algorithmic acceleration
+    /// `a_n = x_n + alpha h x'` gives `q` an error of `h^3 x' (beta + alpha/2 - 1/6)`, with
+    /// `x' ~ (x1 - x0) / h`. Only `q` is measured: the velocities of the fast elastic modes
+    /// this method exists to step over are unresolved by design, and measuring them would
+    /// force the step down to their periods.
+    fn local_error(&self, h: f64, c: Control) -> f64 {
+        let w = &self.work;
+        let c_q = (self.beta + 0.5 * self.alpha - 1.0 / 6.0) * h * h;
+        let q0 = &self.state.q;
+        let mut sum = 0.0;
+        for i in 0..w.x.len() {
+            let e = c_q * (w.x[i] - self.acc[i]);
+            let scale = c.atol + c.rtol * q0[i].abs().max(w.q1[i].abs());
+            sum += (e / scale).powi(2);
+        }
+        (sum / w.x.len().max(1) as f64).sqrt()
+    }
+
+    /// When the step of size `h` just solved (its end in `work.q1`, `work.v1`, `work.x`) ends
+    /// in another mesh element than it starts in, the shorter step that ends just before the
+    /// node (located on the step's dense output): `r` jumps at a node, and a step across it
+    /// would iterate on two different right-hand sides. `None` when the element does not
+    /// change, or changes within the step's first millionth (the step starts on the node).
+    fn landing<S: SecondOrderSystem<D>>(&mut self, sys: &S, h: f64) -> Option<f64> {
+        let start = sys.element(&self.state.q);
+        if sys.element(&self.work.q1) == start {
+            return None;
+        }
+        let w = &mut self.work;
+        let t0 = self.state.t;
+        w.trial.t = t0 + h;
+        w.trial.q.copy_from(&w.q1);
+        w.trial.qd.copy_from(&w.v1);
+        let (mut lo, mut hi) = (t0, t0 + h);
+        while hi - lo > 1e-9 * h {
+            let mid = 0.5 * (lo + hi);
+            interpolate_step(&self.state, &self.acc, &w.trial, &w.x, mid, &mut w.probe);
+            if sys.element(&w.probe.q) == start {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let landing = lo - t0;
+        (landing > 1e-6 * h).then_some(landing)
     }
 
     /// The algorithmic acceleration, coordinates and velocities for the trial acceleration
@@ -318,8 +425,10 @@ where
             self.stats.evaluations += 1;
             self.started = true;
         }
+        // The step that ends on a mesh node, once one is found inside the step.
+        let mut landing = None;
         loop {
-            let mut h = self.h;
+            let mut h = landing.unwrap_or(self.h);
             // A remainder below a millionth of a step joins this step instead of trailing it.
             if t + h > t_max || t_max - (t + h) < min_step(t_max).max(1e-6 * h) {
                 h = t_max - t;
@@ -335,6 +444,29 @@ where
             match self.solve(sys, t1, h)? {
                 Some(iterations) => {
                     self.predict(h, Trial::Iterate);
+                    if landing.is_none() {
+                        if let Some(shorter) = self.landing(sys, h) {
+                            landing = Some(shorter);
+                            continue;
+                        }
+                    }
+                    if let Some(c) = self.control {
+                        let err = self.local_error(h, c);
+                        let factor = if err > 0.0 {
+                            (SAFETY * err.powf(-1.0 / 3.0)).clamp(FAC_MIN, FAC_MAX)
+                        } else {
+                            FAC_MAX
+                        };
+                        if err.is_nan() || err > 1.0 {
+                            self.stats.rejected += 1;
+                            landing = None;
+                            self.h = h * factor.min(SAFETY);
+                            continue;
+                        }
+                        if factor >= GROW_MIN {
+                            self.h = (h * factor).min(c.h_max).max(self.h);
+                        }
+                    }
                     let w = &mut self.work;
                     sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
                     self.stats.evaluations += 1;
@@ -353,11 +485,12 @@ where
                     self.acc.copy_from(&w.x);
                     self.alg.copy_from(&w.a1);
                     self.stats.accepted += 1;
+                    self.stats.landings += u64::from(landing.is_some());
                     if iterations > SLOW_CONVERGENCE {
                         self.jacobian_step = None;
                     }
                     self.successes += 1;
-                    if self.h < self.h_nominal && self.successes >= 4 {
+                    if self.control.is_none() && self.h < self.h_nominal && self.successes >= 4 {
                         self.h = (2.0 * self.h).min(self.h_nominal);
                         self.successes = 0;
                     }
@@ -365,6 +498,7 @@ where
                 }
                 None => {
                     self.stats.rejected += 1;
+                    landing = None;
                     self.jacobian_step = None;
                     self.successes = 0;
                     self.h = 0.5 * h;
