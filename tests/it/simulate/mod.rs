@@ -3,12 +3,16 @@
 mod any_size;
 mod cli;
 mod driver;
+mod events;
 mod frequency;
+mod hht_control;
 mod integrators;
 mod loader;
 mod mesh_convergence;
 pub(crate) mod models;
+mod prescribed;
 mod reference;
 mod regions;
 mod scenarios;
+mod spin_up;
 mod two_link;
