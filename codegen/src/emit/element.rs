@@ -223,13 +223,22 @@ fn element_kernel(
     limit: usize,
 ) -> Emitted {
     let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
-    let parts = Parts {
-        name: name.into(),
-        params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE]),
-        args: quote!(p, x_e, h_e, qe, qde),
+    let used = read_inputs(&kernel.dag, &kernel.inputs);
+    // The parts of a split kernel get `s_e` from the kernel that bound it.
+    let parts = if used.3 {
+        Parts {
+            name: name.into(),
+            params: quote!(p: &Params, x_e: f64, h_e: f64, s_e: f64, qe: &[f64; NE], qde: &[f64; NE]),
+            args: quote!(p, x_e, h_e, s_e, qe, qde),
+        }
+    } else {
+        Parts {
+            name: name.into(),
+            params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE]),
+            args: quote!(p, x_e, h_e, qe, qde),
+        }
     };
     let mut b: Body = body(&element_program(kernel, limit), &parts);
-    let used = read_inputs(&kernel.dag, &kernel.inputs);
     if used.3 {
         let at = Literal::usize_unsuffixed(at);
         b.statements

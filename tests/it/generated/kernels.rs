@@ -266,6 +266,37 @@ fn a_split_kernel_computes_exactly_what_the_whole_one_does() {
     }
 }
 
+/// The eight-element kernels split into parts: the particle's parts read `s_e` from their caller.
+#[allow(unexpected_cfgs)]
+mod split_mesh {
+    flexlink_macros::model!("model/beam_particle_8.flex", max_operations = 60);
+}
+
+#[test]
+fn a_split_element_kernel_computes_exactly_what_the_whole_one_does() {
+    use flexlink_kernels::beam_particle_8 as k;
+    let mut rng = Rng(17);
+    for _ in 0..50 {
+        let values = [
+            rng.range(0.5, 2.0),
+            rng.range(0.5, 2.0),
+            2.0,
+            rng.range(0.5, 2.0),
+            9.81,
+        ];
+        let mut q: [f64; k::N] = std::array::from_fn(|_| rng.range(-0.1, 0.1));
+        q[k::U] = rng.range(0.0, 2.0);
+        let qd: [f64; k::N] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
+        let u: [f64; k::NU] = std::array::from_fn(|_| rng.range(-5.0, 5.0));
+        let (mut a, mut b) = (k::Output::ZERO, split_mesh::Output::ZERO);
+        k::eval(&k::Params::from_array(values), &q, &qd, &u, &mut a);
+        split_mesh::eval(&split_mesh::Params::from_array(values), &q, &qd, &u, &mut b);
+        assert_eq!(a.mass, b.mass);
+        assert_eq!(a.rhs, b.rhs);
+        assert_eq!((a.kinetic, a.potential), (b.kinetic, b.potential));
+    }
+}
+
 #[test]
 fn adapters_and_interpreter_agree_with_the_kernel() {
     let eom = source("beam_particle.flex");
