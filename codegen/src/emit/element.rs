@@ -246,7 +246,8 @@ fn element_kernel(
     let used = read_inputs(&kernel.dag, &kernel.inputs);
     if used.3 {
         let at = Literal::usize_unsuffixed(at);
-        b.statements.insert(0, quote!(let s_e = (qe[#at] - x_e) / h_e;));
+        b.statements
+            .insert(0, quote!(let s_e = (qe[#at] - x_e) / h_e;));
     }
     let p = argument(used.0 || !b.helpers.is_empty(), "p");
     let x_e = argument(used.1 || used.3 || !b.helpers.is_empty(), "x_e");
