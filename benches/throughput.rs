@@ -1,5 +1,6 @@
-//! Throughput of the runtime: right-hand-side evaluations (model evaluation, `r - K q`,
-//! Cholesky solve) and RK4 steps per second on the rotating beam with a moving particle.
+//! Throughput of the runtime: right-hand-side evaluations (the input law, then the fused
+//! `accelerations` kernel where the model has one, else model evaluation, `r - K q` and the
+//! `L D L^T` solve) and RK4 steps per second on the rotating beam with a moving particle.
 //!
 //! The same model evaluated four ways, side by side: the generated kernel (what `simulate` runs
 //! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the DAG
