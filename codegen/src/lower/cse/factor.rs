@@ -20,9 +20,6 @@ pub(super) struct Builder {
     strategy: Strategy,
     factor_roots: bool,
     norm: Norm,
-    /// The rational roots `(variable, r)` found so far, in the order found: a multivariate
-    /// polynomial that vanishes at one of them has the shared factor `1 - x/r`.
-    roots: Vec<(usize, Rational)>,
 }
 
 impl Builder {
@@ -53,7 +50,6 @@ impl Builder {
             strategy,
             factor_roots,
             norm,
-            roots: Vec::new(),
         };
         let mut polys = Vec::with_capacity(exprs.len());
         for e in exprs {
@@ -144,9 +140,6 @@ impl Builder {
             if let Some(v) = self.build_univariate(p) {
                 return v;
             }
-            if let Some(v) = self.build_known_root(p) {
-                return v;
-            }
         }
         let x = self.choose(p);
         let d = p
@@ -217,11 +210,6 @@ impl Builder {
         if factors.is_empty() {
             return None;
         }
-        for r in &factors {
-            if !self.roots.iter().any(|(v, s)| *v == x && s == r) {
-                self.roots.push((x, r.clone()));
-            }
-        }
         // p = lead * prod (x - r) * rest = prod (1 - x/r) * rest', the constant term being 1.
         let mut value = Value::Const(Rational::ONE);
         factors.sort();
@@ -258,30 +246,6 @@ impl Builder {
         Some(self.graph.mul_values(value, rest))
     }
 
-    /// A multivariate polynomial that vanishes at a root already factored out elsewhere,
-    /// `x = r`, as `(1 - x/r)` (the shared node) times its quotient: the product of linear
-    /// forms that expansion hid. `None` when it vanishes at none.
-    fn build_known_root(&mut self, p: &Poly) -> Option<Value> {
-        // A binomial gains nothing, and the linear factor itself must not divide again.
-        if p.len() <= 2 {
-            return None;
-        }
-        let (x, r, quotient) = self
-            .roots
-            .iter()
-            .find_map(|(x, r)| divide_by_root(p, *x, r).map(|q| (*x, r.clone(), q)))?;
-        let inv = r.recip()?;
-        let linear: Poly = vec![(Vec::new(), Rational::ONE), (vec![(x, 1)], -&inv)];
-        let f = self.build(&linear);
-        // p = (x - r) q = (1 - x/r) (-r q).
-        let scaled: Poly = quotient
-            .iter()
-            .map(|(m, c)| (m.clone(), -&(c * &r)))
-            .collect();
-        let rest = self.build(&scaled);
-        Some(self.graph.mul_values(f, rest))
-    }
-
     /// The factoring variable of a polynomial with at least one non-constant term.
     fn choose(&self, p: &Poly) -> usize {
         let mut counts: BTreeMap<usize, usize> = BTreeMap::new();
@@ -307,49 +271,6 @@ impl Builder {
             .map(|(v, _)| *v)
             .unwrap_or(0)
     }
-}
-
-/// `p / (x - r)` when `p` vanishes at `x = r` and holds `x` at all, by synthetic division of
-/// the coefficient of every monomial in the other variables; `None` otherwise.
-fn divide_by_root(p: &Poly, x: usize, r: &Rational) -> Option<Poly> {
-    // Coefficients of x^k for every monomial of the other variables.
-    let mut groups: BTreeMap<Mono, BTreeMap<u32, Rational>> = BTreeMap::new();
-    for (m, c) in p {
-        let k = m.iter().find(|(v, _)| *v == x).map_or(0, |(_, e)| *e);
-        let rest: Mono = m.iter().filter(|(v, _)| *v != x).copied().collect();
-        groups.entry(rest).or_default().insert(k, c.clone());
-    }
-    if groups.values().all(|g| g.keys().all(|k| *k == 0)) {
-        return None;
-    }
-    let mut quotient: Poly = Vec::new();
-    for (rest, coef) in &groups {
-        let degree = *coef.keys().max()?;
-        if degree == 0 {
-            return None;
-        }
-        // Horner from the top: carry_k = c_k + r carry_{k+1}; the quotient's x^(k-1)
-        // coefficient is carry_k, and the remainder carry_0 must vanish.
-        let mut carry = Rational::ZERO;
-        for k in (0..=degree).rev() {
-            let c = coef.get(&k).cloned().unwrap_or(Rational::ZERO);
-            carry = &c + &(&carry * r);
-            if k == 0 {
-                if !carry.is_zero() {
-                    return None;
-                }
-            } else if !carry.is_zero() {
-                let mut m = rest.clone();
-                if k > 1 {
-                    m.push((x, k - 1));
-                    m.sort();
-                }
-                quotient.push((m, carry.clone()));
-            }
-        }
-    }
-    quotient.sort();
-    Some(quotient)
 }
 
 /// A rational root of the polynomial with these coefficients (lowest power first), by the
@@ -391,35 +312,5 @@ fn denominator(c: &Rational) -> Option<i64> {
     match c {
         Rational::Small(_, d) => Some(*d),
         Rational::Big(_) => None,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn q(n: i64) -> Rational {
-        Rational::integer(n)
-    }
-
-    #[test]
-    fn a_polynomial_vanishing_at_a_root_is_divided_by_it_exactly() {
-        // x = var 0, y = var 1: (x - 2)(x y + 3) = x^2 y - 2 x y + 3 x - 6.
-        let mut p: Poly = vec![
-            (vec![(0, 2), (1, 1)], q(1)),
-            (vec![(0, 1), (1, 1)], q(-2)),
-            (vec![(0, 1)], q(3)),
-            (vec![], q(-6)),
-        ];
-        p.sort();
-        let mut want: Poly = vec![(vec![(0, 1), (1, 1)], q(1)), (vec![], q(3))];
-        want.sort();
-        assert_eq!(divide_by_root(&p, 0, &q(2)), Some(want));
-        // It does not vanish at x = 3, nor at y = 2 (it has no factor in y).
-        assert_eq!(divide_by_root(&p, 0, &q(3)), None);
-        assert_eq!(divide_by_root(&p, 1, &q(2)), None);
-        // Without x at all there is nothing to divide.
-        let constant: Poly = vec![(vec![(1, 1)], q(1))];
-        assert_eq!(divide_by_root(&constant, 0, &q(0)), None);
     }
 }
