@@ -15,7 +15,9 @@ mod lower;
 mod mechanics;
 
 pub use algebra::calculus::TimeCoordinate;
-pub use algebra::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+pub use algebra::poly::{
+    work_done, AlgebraError, Atom, Expr, Monomial, Name, MAX_PRODUCTS, MAX_TERMS,
+};
 pub use algebra::rational::Rational;
 pub use algebra::trig::{
     sin_cos_multiple, Angle, AngleError, MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS,
@@ -37,7 +39,8 @@ pub use lang::numeric::{
 };
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{
-    local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
+    local_names, ElementModel, Limits, Model, ParticleTerms, Regions, ELEMENT_LENGTH,
+    ELEMENT_START, MAX_DERIVATION_WORK, MAX_WORK,
 };
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};

@@ -3,7 +3,7 @@
 
 use std::collections::BTreeMap;
 
-use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use super::poly::{AlgebraError, Atom, Expr, Monomial, Name, MAX_TERMS};
 use super::rational::Rational;
 
 /// A time-dependent coordinate with the symbols that stand for its first two derivatives.
@@ -102,15 +102,15 @@ impl Expr {
         let mut power = 0;
         for (n, coefficient) in by_power {
             while power < n + 1 {
-                upper_pow = &upper_pow * upper;
-                lower_pow = &lower_pow * lower;
+                upper_pow = upper_pow.checked_mul(upper)?;
+                lower_pow = lower_pow.checked_mul(lower)?;
                 power += 1;
             }
             let scale = Rational::new(1, n as i64 + 1).ok_or(AlgebraError::DivisionByZero)?;
             let bounds = (&upper_pow - &lower_pow).scale(&scale);
-            out += &(&coefficient * &bounds);
+            out += &coefficient.checked_mul(&bounds)?;
         }
-        Ok(out)
+        out.checked_size()
     }
 
     /// Replaces the symbol `name` by `replacement` everywhere.
@@ -138,7 +138,7 @@ impl Expr {
                         if !powers.contains_key(e) {
                             powers.insert(*e, replacement.pow(*e)?);
                         }
-                        term = &term * &powers[e];
+                        term = term.checked_mul(&powers[e])?;
                     }
                     (Atom::Sin(_), Some(n)) => {
                         rest = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), *e))
@@ -157,6 +157,9 @@ impl Expr {
                 }
             }
             out += &term.mul_term(&rest, &Rational::ONE);
+            if out.len() > MAX_TERMS {
+                return out.checked_size();
+            }
         }
         Ok(out)
     }

@@ -6,6 +6,7 @@
 //! `1 - sin(s)^2`, so `sin(t)^2 + cos(t)^2` is exactly `1`. Negative exponents exist only for
 //! plain symbols (parameters such as `1/l`); that is all a Lagrangian of beams needs.
 
+use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
@@ -14,6 +15,27 @@ use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;
+
+/// Most terms one canonical polynomial may hold. The largest energy of the models in `model/`
+/// has a few hundred terms, that of a 256-element mesh 3,600; a typo such as `w^99` for `w`
+/// reaches millions, and the limit turns that into an error instead of a computation that
+/// never ends.
+pub const MAX_TERMS: usize = 50_000;
+
+/// Most term products one multiplication may form (the product of the two term counts): the
+/// work of one product is bounded before it starts. The models in `model/` and the 256-element
+/// mesh form at most 6,889.
+pub const MAX_PRODUCTS: usize = 250_000;
+
+thread_local! {
+    static WORK: Cell<u64> = const { Cell::new(0) };
+}
+
+/// Term products formed by [`Expr::checked_mul`] on this thread so far. A derivation reads it
+/// before and during its work to bound the total, whatever the shape of the model.
+pub fn work_done() -> u64 {
+    WORK.with(Cell::get)
+}
 
 /// A factor of a monomial.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
@@ -239,6 +261,33 @@ pub enum AlgebraError {
         /// The last mesh node.
         upper: f64,
     },
+    /// A product or a power whose result would exceed [`MAX_TERMS`] or [`MAX_PRODUCTS`]:
+    /// usually a wrong exponent or a field multiplied into itself by mistake.
+    #[error("expression too large: {what}, above the limit of {limit} {unit}")]
+    TooLarge {
+        /// What exceeded the limit, e.g. `a product of a 4225-term and a 1296-term polynomial`.
+        what: String,
+        /// The limit.
+        limit: usize,
+        /// `terms` or `term products`.
+        unit: &'static str,
+    },
+    /// A negative power of a symbol whose value is zero: `l = 0` in `x/l`.
+    #[error("`{name}` = 0 makes a denominator zero (in the term `{term}`)")]
+    ZeroDenominator {
+        /// The symbol in the denominator.
+        name: String,
+        /// The term, printed.
+        term: String,
+    },
+    /// An exponent beyond the bound that keeps powers cheap.
+    #[error("exponent `{exponent}` is too large: exponents are integers from -{limit} to {limit}")]
+    ExponentTooLarge {
+        /// The exponent, printed.
+        exponent: String,
+        /// The largest magnitude allowed.
+        limit: u32,
+    },
     /// A symbol with no value at evaluation time.
     #[error("no value for symbol `{name}`")]
     Unbound {
@@ -409,14 +458,45 @@ impl Expr {
         let mut e = exponent as u32;
         while e > 0 {
             if e & 1 == 1 {
-                result = &result * &square;
+                result = result.checked_mul(&square)?;
             }
             e >>= 1;
             if e > 0 {
-                square = &square * &square;
+                square = square.checked_mul(&square)?;
             }
         }
         Ok(result)
+    }
+
+    /// `self * rhs`, refused before any work when it would form more than [`MAX_PRODUCTS`]
+    /// term products, or after when it holds more than [`MAX_TERMS`] terms.
+    pub fn checked_mul(&self, rhs: &Expr) -> Result<Expr, AlgebraError> {
+        let products = self.len().saturating_mul(rhs.len());
+        if products > MAX_PRODUCTS {
+            return Err(AlgebraError::TooLarge {
+                what: format!(
+                    "a product of a {}-term and a {}-term polynomial",
+                    self.len(),
+                    rhs.len()
+                ),
+                limit: MAX_PRODUCTS,
+                unit: "term products",
+            });
+        }
+        WORK.with(|w| w.set(w.get().saturating_add(products as u64)));
+        (self * rhs).checked_size()
+    }
+
+    /// The expression itself, or an error when it holds more than [`MAX_TERMS`] terms.
+    pub fn checked_size(self) -> Result<Expr, AlgebraError> {
+        if self.len() > MAX_TERMS {
+            return Err(AlgebraError::TooLarge {
+                what: format!("a polynomial of {} terms", self.len()),
+                limit: MAX_TERMS,
+                unit: "terms",
+            });
+        }
+        Ok(self)
     }
 
     /// `1 / self` for a non-zero monomial free of sin and cos.
@@ -498,6 +578,9 @@ impl Expr {
                     Atom::Sin(_) => x.sin(),
                     Atom::Cos(_) => x.cos(),
                 };
+                if base == 0.0 && *e < 0 {
+                    return Err(zero_denominator(name, m, c));
+                }
                 product *= base.powi(*e);
             }
             sum += product;
@@ -529,11 +612,20 @@ impl Expr {
                         Atom::Cos(_) => Rational::from_f64(x.to_f64().cos())
                             .ok_or(AlgebraError::DivisionByZero)?,
                     };
-                product = &product * &base.pow(*e).ok_or(AlgebraError::DivisionByZero)?;
+                let power = base.pow(*e).ok_or_else(|| zero_denominator(name, m, c))?;
+                product = &product * &power;
             }
             sum = &sum + &product;
         }
         Ok(sum)
+    }
+}
+
+/// The error of a zero symbol under a negative power, naming the symbol and the term.
+fn zero_denominator(name: &str, m: &Monomial, c: &Rational) -> AlgebraError {
+    AlgebraError::ZeroDenominator {
+        name: name.to_string(),
+        term: Expr::monomial(m.clone(), c.clone()).to_string(),
     }
 }
 

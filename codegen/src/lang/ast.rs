@@ -32,6 +32,13 @@ pub struct Span {
 }
 
 impl Span {
+    /// The file's first character (line 1, column 1), for what belongs to no one place, such
+    /// as a missing `model NAME;`.
+    pub fn file_start() -> Span {
+        let start = Pos { line: 1, column: 1 };
+        Span { start, end: start }
+    }
+
     /// The location of a token.
     pub(crate) fn of(span: TokenSpan) -> Span {
         let (start, end) = (span.start(), span.end());

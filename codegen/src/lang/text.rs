@@ -95,15 +95,25 @@ fn unreachable_pow() -> Expr {
     Expr::zero()
 }
 
+/// The largest exponent magnitude of a power: `x^1024` is one term, and a larger power of a sum
+/// is beyond the term limit anyway.
+pub(crate) const MAX_EXPONENT: u32 = 1024;
+
 /// The exponent as a small integer, or an error naming it.
 pub(crate) fn integer_exponent(exponent: &Expr) -> Result<i32, AlgebraError> {
-    exponent
-        .as_constant()
-        .and_then(|q| q.to_i64())
+    let not_integer = || AlgebraError::NonIntegerExponent {
+        exponent: exponent.to_string(),
+    };
+    let q = exponent.as_constant().ok_or_else(not_integer)?;
+    if !q.is_integer() {
+        return Err(not_integer());
+    }
+    q.to_i64()
         .and_then(|n| i32::try_from(n).ok())
-        .filter(|n| n.unsigned_abs() <= 1024)
-        .ok_or_else(|| AlgebraError::NonIntegerExponent {
+        .filter(|n| n.unsigned_abs() <= MAX_EXPONENT)
+        .ok_or_else(|| AlgebraError::ExponentTooLarge {
             exponent: exponent.to_string(),
+            limit: MAX_EXPONENT,
         })
 }
 

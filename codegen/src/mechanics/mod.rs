@@ -123,6 +123,16 @@ impl EquationsOfMotion {
         Ok(EquationsOfMotion::derive(&Model::from_source(text)?))
     }
 
+    /// [`EquationsOfMotion::from_source`] within other work limits than the defaults.
+    pub fn from_source_within(
+        text: &str,
+        limits: crate::lang::sema::Limits,
+    ) -> Result<EquationsOfMotion, Diagnostics> {
+        Ok(EquationsOfMotion::derive(&Model::from_source_within(
+            text, limits,
+        )?))
+    }
+
     /// Derives the equations of a checked model.
     pub fn derive(model: &Model) -> EquationsOfMotion {
         let coords = model.time_coordinates();

@@ -1,6 +1,8 @@
 //! The generator's tests, one binary: exact identities and property tests of the algebra,
-//! derivations checked against hand results, meshes, Jacobians, diagnostics and stubs.
+//! derivations checked against hand results, meshes, Jacobians, diagnostics, stubs and the
+//! limits that bound the work of hostile input.
 
+mod bounded;
 mod diagnostics;
 mod element_equations;
 mod identities;

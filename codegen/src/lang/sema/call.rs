@@ -38,6 +38,9 @@ impl Context {
             }
             ("dt", [a]) => {
                 let v = self.eval(a)?;
+                if !self.check_time_derivative(&v, span) {
+                    return None;
+                }
                 let coords = self.coordinates.clone();
                 self.report(v.map_at(span, &mut |e| Ok(e.time_derivative(&coords))))
             }

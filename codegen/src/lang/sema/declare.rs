@@ -28,14 +28,18 @@ impl Context {
             regions: None,
             element: None,
         };
-        self.count_elements(file);
+        // The mesh sizes decide how many coordinates there are: a size out of range is
+        // reported alone, before anything that depends on it.
+        if !self.count_elements(file) {
+            return model;
+        }
         self.declare_items(file, &mut model);
         if model.name.is_empty() {
-            self.error(Span::default(), "missing `model NAME;`");
+            self.error(Span::file_start(), "missing `model NAME;`");
         }
         if model.coordinates.is_empty() {
             self.error(
-                Span::default(),
+                Span::file_start(),
                 "the model declares no coordinates (`coord NAME;`)",
             );
         }
@@ -44,11 +48,20 @@ impl Context {
         for item in &file.items {
             self.define(item, &mut model);
         }
+        let energy = file.items.iter().find_map(|item| match item {
+            Item::Kinetic(e) | Item::Potential(e) | Item::Dissipation(e) => Some(e.span),
+            _ => None,
+        });
+        if let (Some(span), true) = (energy, self.errors.is_empty()) {
+            self.check_derivation_work(&model, span);
+        }
         model
     }
 
-    /// The mesh size of each `space ... elements N`, needed before fields declare coordinates.
-    fn count_elements(&mut self, file: &ModelFile) {
+    /// The mesh size of each `space ... elements N`, needed before fields declare coordinates;
+    /// false when one is out of range.
+    fn count_elements(&mut self, file: &ModelFile) -> bool {
+        let before = self.errors.len();
         for item in &file.items {
             if let Item::Space(x, _, _, Some((n, span))) = item {
                 if (1..=MAX_ELEMENTS).contains(n) {
@@ -61,6 +74,7 @@ impl Context {
                 }
             }
         }
+        self.errors.len() == before
     }
 
     /// The model's name, parameters and coordinates (those of fields too), and the names of

@@ -14,6 +14,7 @@
 //! - [`dissipation`]: the Rayleigh dissipation function of `dissipation = EXPR;`;
 //! - [`outline`]: the declarations of a model that does not check, for stub items.
 
+mod budget;
 mod call;
 mod declare;
 mod dissipation;
@@ -30,6 +31,7 @@ use crate::lang::ast::{Ast, AstKind, Pos, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
+pub use budget::{Limits, MAX_DERIVATION_WORK, MAX_WORK};
 pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
 use value::{Checked, Value};
 
@@ -98,9 +100,21 @@ impl Model {
         Model::from_file(&file)
     }
 
+    /// [`Model::from_source`] within other work limits than the defaults.
+    pub fn from_source_within(text: &str, limits: Limits) -> Result<Model, Diagnostics> {
+        let file = ModelFile::parse(text)?;
+        Model::from_file_within(&file, limits)
+    }
+
     /// Checks a parsed file, collecting every error.
     pub fn from_file(file: &ModelFile) -> Result<Model, Diagnostics> {
+        Model::from_file_within(file, Limits::default())
+    }
+
+    /// [`Model::from_file`] within other work limits than the defaults.
+    pub fn from_file_within(file: &ModelFile, limits: Limits) -> Result<Model, Diagnostics> {
         let mut cx = Context::default();
+        cx.budget.limits = limits;
         let mut model = cx.build(file);
         if cx.errors.is_empty() {
             model.element = ElementModel::of(file, &model);
@@ -134,6 +148,8 @@ struct Context {
     elements: BTreeMap<String, i64>,
     /// Set while analysing one generic element in place of the mesh.
     element: Option<element::ElementMode>,
+    /// The work done so far against the limit of one analysis.
+    budget: budget::Budget,
 }
 
 /// One `space NAME in A..B [elements N];`: a beam's spatial variable and its mesh.
@@ -169,7 +185,16 @@ impl Context {
         }
     }
 
+    /// The value of `ast`, within the limits of [`budget`].
     fn eval(&mut self, ast: &Ast) -> Option<Value> {
+        if self.out_of_work() {
+            return None;
+        }
+        let value = self.eval_node(ast)?;
+        self.within_limits(value, ast.span)
+    }
+
+    fn eval_node(&mut self, ast: &Ast) -> Option<Value> {
         match &ast.kind {
             AstKind::Number(q) => Some(Value::Scalar(Expr::constant(q.clone()))),
             AstKind::Name(n) => self.name(n, ast.span),

@@ -148,30 +148,24 @@ pub(super) fn binary(
                 .collect(),
         )),
         (BinOp::Mul, Scalar(s), other) | (BinOp::Mul, other, Scalar(s)) => {
-            other.map_at(span, &mut |e| Ok(s * e))
+            other.map_at(span, &mut |e| s.checked_mul(e))
         }
         (BinOp::Mul, Matrix(m), Vector(v)) if m.iter().all(|row| row.len() == v.len()) => {
-            Ok(Vector(
-                m.iter()
-                    .map(|row| row.iter().zip(v).map(|(a, b)| a * b).sum())
-                    .collect(),
-            ))
+            let rows = m.iter().map(|row| inner(row.iter().zip(v)));
+            algebra(span, rows.collect::<Result<_, _>>().map(Vector))
         }
         (BinOp::Mul, Matrix(a), Matrix(b)) if a.iter().all(|row| row.len() == b.len()) => {
             let cols = b.first().map_or(0, |r| r.len());
-            Ok(Matrix(
-                a.iter()
-                    .map(|row| {
-                        (0..cols)
-                            .map(|j| row.iter().zip(b).map(|(x, brow)| x * &brow[j]).sum())
-                            .collect()
-                    })
-                    .collect(),
-            ))
+            let rows = a.iter().map(|row| {
+                (0..cols)
+                    .map(|j| inner(row.iter().zip(b.iter().map(|brow| &brow[j]))))
+                    .collect::<Result<Vec<_>, _>>()
+            });
+            algebra(span, rows.collect::<Result<_, _>>().map(Matrix))
         }
         (BinOp::Div, other, Scalar(d)) => {
             let inverse = algebra(rhs_span, d.reciprocal())?;
-            other.map_at(span, &mut |e| Ok(e * &inverse))
+            other.map_at(span, &mut |e| e.checked_mul(&inverse))
         }
         (BinOp::Pow, Scalar(base), Scalar(exp)) => {
             let n = algebra(rhs_span, integer_exponent(exp))?;
@@ -333,11 +327,20 @@ pub(super) fn bilinear(
     }
 }
 
+/// `sum a_k b_k` within the size limits of one polynomial.
+fn inner<'a>(pairs: impl Iterator<Item = (&'a Expr, &'a Expr)>) -> Result<Expr, AlgebraError> {
+    let mut sum = Expr::zero();
+    for (a, b) in pairs {
+        sum += &a.checked_mul(b)?;
+    }
+    sum.checked_size()
+}
+
 /// `dot(x, y)` of two vectors of the same length, piecewise or not.
 pub(super) fn dot(x: Value, y: Value, span: Span) -> Checked<Value> {
     bilinear(x, y, span, &mut |x, y| match (x, y) {
         (Value::Vector(x), Value::Vector(y)) if x.len() == y.len() => {
-            Ok(Value::Scalar(x.iter().zip(&y).map(|(p, q)| p * q).sum()))
+            algebra(span, inner(x.iter().zip(&y)).map(Value::Scalar))
         }
         (x, y) => fail(
             span,
