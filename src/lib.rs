@@ -7,6 +7,7 @@
 
 pub mod arrow;
 pub mod assembly;
+pub mod assign;
 pub mod dynamics;
 pub mod eigen;
 pub mod integrate;

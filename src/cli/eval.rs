@@ -32,25 +32,7 @@ pub(super) struct Args {
 
 /// Parses `a=1,b=2.5` into ordered pairs; a malformed entry is a usage error.
 pub(super) fn parse_assignments(flag: &str, text: &str) -> Result<BTreeMap<String, f64>, Failure> {
-    let mut out = BTreeMap::new();
-    for entry in text.split(',').map(str::trim).filter(|e| !e.is_empty()) {
-        let (name, value) = entry
-            .split_once('=')
-            .ok_or_else(|| Failure::usage(format!("--{flag}: `{entry}` is not NAME=VALUE")))?;
-        let value: f64 = value.trim().parse().map_err(|_| {
-            Failure::usage(format!(
-                "--{flag}: value of `{}` is not a number: `{value}`",
-                name.trim()
-            ))
-        })?;
-        if out.insert(name.trim().to_string(), value).is_some() {
-            return Err(Failure::usage(format!(
-                "--{flag}: `{}` is given twice",
-                name.trim()
-            )));
-        }
-    }
-    Ok(out)
+    flexlink::assign::parse_assignments(text).map_err(|e| Failure::usage(format!("--{flag}: {e}")))
 }
 
 /// The exact values of `NAME=V,...` (already checked by [`parse_assignments`]): the decimal
@@ -86,8 +68,9 @@ pub(super) fn ordered(
             .join(", ")
     };
     if let Some(unknown) = given.keys().find(|k| !expected.contains(&k.as_str())) {
+        let hint = flexlink::assign::did_you_mean(unknown, expected);
         return Err(Failure::usage(format!(
-            "--{flag}: unknown name `{unknown}`; expected: {}",
+            "--{flag}: unknown name `{unknown}`; {hint}expected: {}",
             list()
         )));
     }

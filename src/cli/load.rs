@@ -6,10 +6,20 @@ use flexlink_codegen::EquationsOfMotion;
 
 use super::Failure;
 
-/// Reads and derives the model at `path`; every model error is reported with its location.
+/// Reads and derives the model at `path`; every model error is reported with its location,
+/// and every warning printed on stderr.
 pub(super) fn equations(path: &Path) -> Result<EquationsOfMotion, Failure> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| Failure::runtime(format!("cannot read model `{}`: {e}", path.display())))?;
-    EquationsOfMotion::from_source(&text)
-        .map_err(|d| Failure::rendered(d.render(&path.display().to_string(), &text)))
+    let file = path.display().to_string();
+    let eom = EquationsOfMotion::from_source(&text)
+        .map_err(|d| Failure::rendered(d.render(&file, &text)))?;
+    let items = eom.warnings();
+    if !items.is_empty() {
+        eprintln!(
+            "{}",
+            flexlink_codegen::Diagnostics { items }.render_as("warning", &file, &text)
+        );
+    }
+    Ok(eom)
 }

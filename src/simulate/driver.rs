@@ -16,8 +16,9 @@ use crate::dynamics::{Dynamics, InputLaw};
 use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
 
-/// Most rows a run may produce (keeps a mistyped `output_interval` from exhausting memory).
-pub const MAX_ROWS: f64 = 1e7;
+/// Most rows a run may produce: a mistyped `output_interval` is an error, not a run that
+/// exhausts memory (a million rows of twenty columns is 160 MB).
+pub const MAX_ROWS: f64 = 1e6;
 
 /// A stop event that ended the run.
 #[derive(Clone, Debug, PartialEq)]

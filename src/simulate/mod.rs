@@ -238,11 +238,30 @@ pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, LoadErr
     }
     let eom = flexlink_codegen::EquationsOfMotion::from_source(source_text)
         .map_err(|d| LoadError::derive(path, source_text, d))?;
+    refuse_warnings(path, source_text, &eom)?;
     let model = InterpretedModel::<Dyn>::new(&eom)?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, interpreted".into(),
         model: AnyModel::new(model),
     })
+}
+
+/// A model with warnings (a coordinate without inertia) derives but cannot be integrated: its
+/// warnings become the error, before any step.
+pub fn refuse_warnings(
+    path: &Path,
+    text: &str,
+    eom: &flexlink_codegen::EquationsOfMotion,
+) -> Result<(), LoadError> {
+    let items = eom.warnings();
+    if items.is_empty() {
+        return Ok(());
+    }
+    Err(LoadError::derive(
+        path,
+        text,
+        flexlink_codegen::Diagnostics { items },
+    ))
 }
 
 /// Why a simulation could not start.

@@ -25,6 +25,8 @@ use std::path::{Path, PathBuf};
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
+use super::driver::MAX_ROWS;
+
 /// A place in a scenario file: `file:line:column`, with the TOML key it belongs to.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Location {
@@ -143,6 +145,26 @@ pub struct Scenario {
     /// The scenario file's name for messages.
     pub file: String,
 }
+
+/// The top-level keys, for "did you mean" hints.
+const KEYS: &[&str] = &[
+    "model",
+    "t_end",
+    "output_interval",
+    "stop_when",
+    "plot",
+    "params",
+    "initial",
+    "initial_velocity",
+    "inputs",
+    "integrator",
+    "record",
+];
+
+/// The keys of `[integrator]`.
+const INTEGRATOR_KEYS: &[&str] = &[
+    "method", "rtol", "atol", "step", "alpha", "max_step", "jacobian",
+];
 
 /// 1-based line and column of a byte offset.
 pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
@@ -301,11 +323,17 @@ impl Scenario {
         };
         let doc = DeTable::parse(text).map_err(|e| {
             let span = e.span().unwrap_or(0..0);
-            r.err(
-                span,
-                "",
-                format!("invalid TOML: {}", e.message().trim_end_matches('\n')),
-            )
+            let message = e.message().trim_end_matches('\n');
+            let key = text.get(span.clone()).unwrap_or("").trim();
+            if message == "duplicate key" && !key.is_empty() {
+                let key = key.trim_matches(['"', '\'']);
+                return r.err(
+                    span,
+                    key,
+                    format!("duplicate key `{key}`: each key is given once"),
+                );
+            }
+            r.err(span, "", format!("invalid TOML: {message}"))
         })?;
         let whole = doc.span();
         let mut model = None;
@@ -334,16 +362,21 @@ impl Scenario {
             file: file.to_string(),
         };
         let mut seen_t_end = false;
+        let (mut t_end_at, mut interval_at) = (0..0, None);
         for (k, v) in doc.get_ref().iter() {
             let key = k.get_ref().as_ref();
             match key {
                 "model" => {
                     let path = r.string(v, key)?;
                     s.model_at = r.string_at(v, key);
+                    if path.trim().is_empty() {
+                        return Err(r.err(v.span(), key, "`model` is empty: give the model file's path"));
+                    }
                     let p = PathBuf::from(&path);
                     model = Some(if p.is_absolute() { p } else { base.join(p) });
                 }
                 "t_end" => {
+                    t_end_at = v.span();
                     s.t_end = r.number(v, key)?;
                     seen_t_end = true;
                     if s.t_end <= 0.0 {
@@ -351,6 +384,7 @@ impl Scenario {
                     }
                 }
                 "output_interval" => {
+                    interval_at = Some(v.span());
                     s.output_interval = r.number(v, key)?;
                     if s.output_interval <= 0.0 {
                         return Err(r.err(
@@ -376,7 +410,8 @@ impl Scenario {
                         k.span(),
                         other,
                         format!(
-                            "unknown key `{other}`; known: model, t_end, output_interval, stop_when, plot, [params], [initial], [initial_velocity], [inputs], [integrator], [record]"
+                            "unknown key `{other}`; {}known: model, t_end, output_interval, stop_when, plot, [params], [initial], [initial_velocity], [inputs], [integrator], [record]",
+                            crate::assign::did_you_mean(other, KEYS)
                         ),
                     ))
                 }
@@ -394,6 +429,11 @@ impl Scenario {
         }
         if s.output_interval.is_nan() {
             s.output_interval = s.t_end / 500.0;
+        }
+        let rows = s.t_end / s.output_interval;
+        if rows > MAX_ROWS {
+            let span = interval_at.unwrap_or(t_end_at);
+            return Err(r.err(span, "output_interval", format!("`t_end` = {:e} over `output_interval` = {:e} is {rows:.3e} rows, above the limit of {MAX_ROWS:e}: raise `output_interval` or shorten `t_end`", s.t_end, s.output_interval)));
         }
         Ok(s)
     }
@@ -464,7 +504,10 @@ impl Scenario {
                     return Err(r.err(
                         k.span(),
                         &key,
-                        format!("unknown integrator setting `{other}`; known: method, rtol, atol, step, alpha, max_step, jacobian"),
+                        format!(
+                            "unknown integrator setting `{other}`; {}known: method, rtol, atol, step, alpha, max_step, jacobian",
+                            crate::assign::did_you_mean(other, INTEGRATOR_KEYS)
+                        ),
                     ))
                 }
             }

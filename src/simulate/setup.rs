@@ -28,14 +28,12 @@ pub(super) fn parse_error(
     message: &str,
     what: &str,
 ) -> ScenarioError {
-    located(
-        v,
-        CompileError {
-            pos,
-            message: format!("malformed expression `{}`: {message}", v.value),
-        },
-        what,
-    )
+    let message = if v.value.trim().is_empty() {
+        "the expression is empty: write one, e.g. `0`".to_string()
+    } else {
+        format!("malformed expression `{}`: {message}", v.value)
+    };
+    located(v, CompileError { pos, message }, what)
 }
 
 /// Slot layout of the expression environment:
@@ -89,6 +87,12 @@ pub(super) fn with_known(mut e: ScenarioError, layout: &Layout, limit: usize) ->
     e
 }
 
+/// The "did you mean" hint for `name` among `names` (empty when none is close).
+fn hint(name: &str, names: &[String]) -> String {
+    let known: Vec<&str> = names.iter().map(String::as_str).collect();
+    crate::assign::did_you_mean(name, &known)
+}
+
 pub(super) fn names_list(names: &[String]) -> String {
     if names.is_empty() {
         return "none".into();
@@ -115,8 +119,9 @@ pub(super) fn by_name(
                 return Err(ScenarioError {
                     location: v.at.clone(),
                     message: format!(
-                        "unknown {what} `{}` in [{table}]; the model's {what}s: {}",
+                        "unknown {what} `{}` in [{table}]; {}the model's {what}s: {}",
                         v.name,
+                        hint(&v.name, names),
                         names_list(names)
                     ),
                 })
@@ -175,8 +180,9 @@ pub(super) fn input_laws(
             return Err(ScenarioError {
                 location: v.at.clone(),
                 message: format!(
-                    "unknown input `{}` in [inputs]; the model's inputs: {}",
+                    "unknown input `{}` in [inputs]; {}the model's inputs: {}",
                     v.name,
+                    hint(&v.name, input_names),
                     names_list(input_names)
                 ),
             });

@@ -294,6 +294,7 @@ where
 /// Derives a model file and wraps it for the reference evaluation, at run-time dimension.
 pub fn load_derived(path: &std::path::Path, text: &str) -> Result<LoadedModel, LoadError> {
     let eom = EquationsOfMotion::from_source(text).map_err(|d| LoadError::derive(path, text, d))?;
+    super::refuse_warnings(path, text, &eom)?;
     let model = DerivedModel::<Dyn>::new(eom)?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, reference term-by-term evaluation".into(),

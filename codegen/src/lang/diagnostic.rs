@@ -36,13 +36,20 @@ impl Diagnostics {
     /// Renders every diagnostic as `file:line:col: error: message`, the source line and a caret
     /// line, then a count.
     pub fn render(&self, file: &str, source: &str) -> String {
+        self.render_as("error", file, source)
+    }
+
+    /// [`Diagnostics::render`] with another label: `warning` for the warnings of a model that
+    /// derives.
+    pub fn render_as(&self, label: &str, file: &str, source: &str) -> String {
         let mut items = self.items.clone();
         items.sort_by_key(|d| (d.span.start, d.span.end));
         let lines: Vec<&str> = source.lines().collect();
         let mut out = String::new();
         for d in &items {
             let (line, col) = (d.span.start.line, d.span.start.column);
-            let _ = writeln!(out, "{file}:{line}:{col}: error: {}", d.message);
+            let (line, col) = (line.max(1), col.max(1));
+            let _ = writeln!(out, "{file}:{line}:{col}: {label}: {}", d.message);
             if let Some(text) = line.checked_sub(1).and_then(|i| lines.get(i)) {
                 let width = if d.span.end.line == line && d.span.end.column > col {
                     d.span.end.column - col
@@ -63,7 +70,7 @@ impl Diagnostics {
             }
         }
         let n = items.len();
-        let _ = write!(out, "found {n} error{}", if n == 1 { "" } else { "s" });
+        let _ = write!(out, "found {n} {label}{}", if n == 1 { "" } else { "s" });
         out
     }
 }

@@ -10,6 +10,7 @@
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
 //! - [`outline`]: the declarations-only equations of a model that does not check.
 
+mod check;
 pub(crate) mod element;
 pub(crate) mod evaluate;
 pub mod jacobian;

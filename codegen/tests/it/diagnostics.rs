@@ -1,7 +1,8 @@
 //! The diagnostics users see for broken models: every `model/fail/*.flex` is rendered and
 //! compared with its committed `.stderr` (set `UPDATE_DIAGNOSTICS=1` to rewrite them, then review).
+//! A file that derives must have warnings (a coordinate without inertia), rendered the same way.
 
-use flexlink_codegen::EquationsOfMotion;
+use flexlink_codegen::{Diagnostics, EquationsOfMotion};
 
 #[test]
 fn failing_models_render_their_committed_diagnostics() {
@@ -18,7 +19,11 @@ fn failing_models_render_their_committed_diagnostics() {
         let text = std::fs::read_to_string(&file).unwrap();
         let name = format!("model/fail/{}", file.file_name().unwrap().to_string_lossy());
         let rendered = match EquationsOfMotion::from_source(&text) {
-            Ok(_) => panic!("{name} must not derive"),
+            Ok(eom) => {
+                let items = eom.warnings();
+                assert!(!items.is_empty(), "{name} must not derive without warnings");
+                Diagnostics { items }.render_as("warning", &name, &text) + "\n"
+            }
             Err(d) => d.render(&name, &text) + "\n",
         };
         let expected_path = file.with_extension("stderr");
