@@ -77,12 +77,18 @@ pub fn parse_assignments(text: &str) -> Result<BTreeMap<String, f64>, AssignErro
     Ok(out)
 }
 
-/// The known names within two edits of `name`, for a "did you mean" hint.
+/// The known names closest to `name` within two edits, for a "did you mean" hint.
 pub fn similar<'a>(name: &str, known: &[&'a str]) -> Vec<&'a str> {
+    let most = 2.min(name.chars().count().max(1));
+    let distances: Vec<usize> = known.iter().map(|k| edit_distance(k, name)).collect();
+    let Some(&best) = distances.iter().filter(|d| **d <= most).min() else {
+        return Vec::new();
+    };
     known
         .iter()
-        .copied()
-        .filter(|k| edit_distance(k, name) <= 2.min(name.chars().count().max(1)))
+        .zip(&distances)
+        .filter(|(_, d)| **d == best)
+        .map(|(k, _)| *k)
         .collect()
 }
 

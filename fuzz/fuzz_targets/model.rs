@@ -10,8 +10,8 @@ fuzz_target!(|data: &[u8]| {
     };
     // Limits far below the defaults keep each input fast; the code paths are the same.
     let limits = Limits {
-        work: 200_000,
-        derivation_work: 200_000,
+        work: 50_000,
+        derivation_work: 50_000,
     };
     match EquationsOfMotion::from_source_within(text, limits) {
         Ok(eom) => {

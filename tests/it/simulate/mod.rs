@@ -4,6 +4,7 @@ mod any_size;
 mod cli;
 mod driver;
 mod frequency;
+mod hostile;
 mod integrators;
 mod loader;
 mod mesh_convergence;

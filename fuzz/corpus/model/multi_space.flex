@@ -1,0 +1,16 @@
+model multi_space;
+param rho_a;
+param ei;
+param c;
+coord theta;
+space x1 in 0..1 elements 2;
+field w1 = hermite(x1, a);
+space x2 in 0..1;
+field w2 = hermite(x2, b);
+space x1 in 0..2;
+kinetic = integral(1/2*rho_a*dt(w1)^2);
+kinetic = integral(1/2*rho_a*dt(w1)^2, theta);
+kinetic = integral(1/2*rho_a*dt(w1)^2, x2);
+potential = integral(1/2*ei*d(w1, x1, 2)^2, x1);
+dissipation = 1/2*c*theta^2;
+dissipation = 1/2*c*dt(w1)^2;
