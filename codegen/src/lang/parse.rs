@@ -23,7 +23,7 @@ use proc_macro2::TokenStream;
 use syn::parse::{ParseStream, Parser};
 use syn::{Attribute, Ident, LitInt, LitStr, Token};
 
-use crate::lang::ast::{parse_expr, Ast, Span};
+use crate::lang::ast::{parse_expr, Ast, Pos, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::positions::with_source_positions;
 
@@ -114,15 +114,33 @@ impl ModelFile {
             };
             let mut errors = Vec::new();
             let parser = |input: ParseStream| parse_file(input, &mut errors);
-            match parser.parse2(tokens) {
-                Ok(file) => (Some(file), errors),
+            let file = match parser.parse2(tokens) {
+                Ok(file) => Some(file),
                 Err(e) => {
                     errors.push(Diagnostic::new(Span::of(e.span()), e.to_string()));
-                    (None, errors)
+                    None
                 }
+            };
+            for d in &mut errors {
+                d.span = at_end_if_unplaced(d.span, text);
             }
+            (file, errors)
         })
     }
+}
+
+/// syn reports "unexpected end of input" at an empty span before the first character; the
+/// place to show is after the last one.
+fn at_end_if_unplaced(span: Span, text: &str) -> Span {
+    let unplaced = span.start == span.end && span.start.line <= 1 && span.start.column <= 1;
+    let trimmed = text.trim_end();
+    if !unplaced || trimmed.is_empty() {
+        return span;
+    }
+    let line = trimmed.lines().count().max(1);
+    let column = trimmed.lines().last().map_or(0, |l| l.chars().count()) + 1;
+    let end = Pos { line, column };
+    Span { start: end, end }
 }
 
 fn doc_of(attrs: &[Attribute]) -> Option<String> {
