@@ -453,6 +453,17 @@ impl Expr {
             let inverse = self.reciprocal()?;
             return inverse.pow(-exponent);
         }
+        let bound = power_terms_bound(self.len(), exponent as u32);
+        if bound > MAX_TERMS as u128 {
+            return Err(AlgebraError::TooLarge {
+                what: format!(
+                    "`^{exponent}` of a {}-term polynomial, up to {bound} distinct products of its terms",
+                    self.len()
+                ),
+                limit: MAX_TERMS,
+                unit: "terms",
+            });
+        }
         let mut result = Expr::int(1);
         let mut square = self.clone();
         let mut e = exponent as u32;
@@ -619,6 +630,24 @@ impl Expr {
         }
         Ok(sum)
     }
+}
+
+/// The most terms a `k`-term polynomial to the power `n` can have: the monomials of degree `n`
+/// in `k` variables, `C(n + k - 1, k - 1)` (saturating far above any limit).
+fn power_terms_bound(k: usize, n: u32) -> u128 {
+    if k <= 1 || n == 0 {
+        return 1;
+    }
+    let (n, r) = (u128::from(n), (k as u128 - 1).min(u128::from(n)));
+    let mut c: u128 = 1;
+    for i in 0..r {
+        // Exact at every step: c * (n + k - 1 - i) / (i + 1) is C(n + k - 1, i + 1).
+        c = c.saturating_mul(n + k as u128 - 1 - i) / (i + 1);
+        if c > u128::from(u64::MAX) {
+            return c;
+        }
+    }
+    c
 }
 
 /// The error of a zero symbol under a negative power, naming the symbol and the term.

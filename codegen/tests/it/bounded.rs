@@ -3,7 +3,9 @@
 
 use std::time::{Duration, Instant};
 
-use flexlink_codegen::{work_done, EquationsOfMotion, Limits, Model, MAX_WORK};
+use flexlink_codegen::{
+    work_done, EquationsOfMotion, Limits, Model, MAX_DERIVATION_WORK, MAX_WORK,
+};
 
 /// Most time a refused blow-up may take, in the unoptimised test build.
 const QUICK: Duration = Duration::from_secs(10);
@@ -35,7 +37,7 @@ fn a_power_of_a_field_in_an_output_fails_quickly_at_the_power() {
     let (message, elapsed) = refused(&text);
     assert!(elapsed < QUICK, "took {elapsed:?}");
     assert!(
-        message.starts_with("m.flex:5:22: error: expression too large: a product of a 1089-term and a 1089-term polynomial, above the limit of 250000 term products"),
+        message.starts_with("m.flex:5:22: error: expression too large: `^99` of a 4-term polynomial, up to 171700 distinct products of its terms, above the limit of 50000 terms"),
         "{message}"
     );
 }
@@ -46,7 +48,7 @@ fn a_power_of_a_long_sum_fails_quickly() {
 kinetic = 1/2*q_dot^2; potential = (a + b + c + d + e + q)^40;";
     let (message, elapsed) = refused(text);
     assert!(elapsed < QUICK, "took {elapsed:?}");
-    assert!(message.contains("2:37: error: expression too large: a product of a 1287-term and a 1287-term polynomial"), "{message}");
+    assert!(message.contains("2:37: error: expression too large: `^40` of a 6-term polynomial, up to 1221759 distinct"), "{message}");
 }
 
 #[test]
@@ -89,7 +91,7 @@ fn a_derivation_beyond_its_limit_is_refused_at_the_first_energy() {
     };
     let (message, _) = refused_within(&text, limits);
     assert!(
-        message.starts_with("m.flex:3:11: error: the energies are too large to derive: about 16 term operations over 2 coordinates, above the limit of 5"),
+        message.starts_with("m.flex:3:11: error: the energies are too large to derive: about 20 term operations over 2 coordinates, above the limit of 5"),
         "{message}"
     );
 }
@@ -110,10 +112,15 @@ fn the_models_and_the_256_element_mesh_are_far_inside_the_limits() {
     let mesh = texts[4].replace("elements 8;", "elements 256;");
     assert_ne!(mesh, texts[4]);
     texts.push(mesh);
+    // A fifth of each limit is enough for every one of them.
+    let fifth = Limits {
+        work: MAX_WORK / 5,
+        derivation_work: MAX_DERIVATION_WORK / 5,
+    };
     for text in &texts {
         let before = work_done();
-        let model =
-            Model::from_source(text).unwrap_or_else(|d| panic!("{}", d.render("m.flex", text)));
+        let model = Model::from_source_within(text, fifth)
+            .unwrap_or_else(|d| panic!("{}", d.render("m.flex", text)));
         let work = work_done() - before;
         assert!(
             work * 5 < MAX_WORK,

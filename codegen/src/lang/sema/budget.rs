@@ -15,9 +15,9 @@ use super::{Context, Model};
 pub const MAX_WORK: u64 = 10_000_000;
 
 /// Most term operations the Euler-Lagrange derivation of one model may need, estimated from
-/// the energies before it starts (terms times the coordinates each is differentiated by). The
-/// 256-element mesh of `model/beam_particle_8.flex` needs about 0.2 billion (a minute), the
-/// other models in `model/` under 0.2 million.
+/// the energies before it starts (terms times the coordinates each is differentiated by, plus
+/// the entries of every mass matrix). The 256-element mesh of `model/beam_particle_8.flex`
+/// needs about 0.26 billion (a minute), the other models in `model/` under 0.3 million.
 pub const MAX_DERIVATION_WORK: u64 = 2_000_000_000;
 
 impl Value {
@@ -121,7 +121,10 @@ impl Context {
             energies.extend(r.kinetic.iter().chain(&r.potential));
         }
         let terms: u64 = energies.iter().map(|e| state_terms(e, model)).sum();
-        let work = terms.saturating_mul(n);
+        // Every piece of the derivation is an n-by-n matrix, whatever its terms.
+        let pieces = 1 + model.regions.as_ref().map_or(0, |r| r.kinetic.len() as u64);
+        let entries = n.saturating_mul(n).saturating_mul(pieces);
+        let work = terms.saturating_mul(n).saturating_add(entries);
         let limit = self.budget.limits.derivation_work;
         if work > limit {
             self.error(span, format!("the energies are too large to derive: about {work} term operations over {n} coordinates, above the limit of {limit}"));
