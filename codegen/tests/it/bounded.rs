@@ -84,12 +84,11 @@ fn repeated_large_products_exhaust_the_work_limit_once() {
 
 #[test]
 fn a_derivation_beyond_its_limit_is_refused_at_the_first_energy() {
-    let text = format!("{BEAM}");
     let limits = Limits {
         derivation_work: 5,
         ..Limits::default()
     };
-    let (message, _) = refused_within(&text, limits);
+    let (message, _) = refused_within(BEAM, limits);
     assert!(
         message.starts_with("m.flex:3:11: error: the energies are too large to derive: about 20 term operations over 2 coordinates, above the limit of 5"),
         "{message}"
