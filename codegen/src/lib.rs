@@ -15,9 +15,8 @@ mod lower;
 mod mechanics;
 
 pub use algebra::calculus::TimeCoordinate;
-pub use algebra::poly::{
-    work_done, AlgebraError, Atom, Expr, Monomial, Name, MAX_PRODUCTS, MAX_TERMS,
-};
+pub use algebra::limits::{work_done, MAX_PRODUCTS, MAX_TERMS};
+pub use algebra::poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use algebra::rational::Rational;
 pub use algebra::trig::{
     sin_cos_multiple, Angle, AngleError, MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS,

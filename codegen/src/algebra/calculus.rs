@@ -3,7 +3,8 @@
 
 use std::collections::BTreeMap;
 
-use super::poly::{AlgebraError, Atom, Expr, Monomial, Name, MAX_TERMS};
+use super::limits::MAX_TERMS;
+use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
 use super::rational::Rational;
 
 /// A time-dependent coordinate with the symbols that stand for its first two derivatives.

@@ -3,12 +3,15 @@
 //! - [`rational`]: exact rationals, small (`i64` pairs) or big, always reduced.
 //! - [`poly`]: canonical sparse Laurent polynomials over atoms (symbols and `sin`/`cos` of
 //!   symbols), with their arithmetic and evaluation.
+//! - [`limits`]: the term and product limits of one polynomial operation and the count of
+//!   work done, which bound the work of hostile input.
 //! - [`calculus`]: `d/dx`, the total time derivative `d/dt` by the chain rule over
 //!   [`calculus::TimeCoordinate`]s, exact integrals, substitution and truncation.
 //! - [`trig`]: `sin` and `cos` of integer combinations of symbols, expanded into single-symbol
 //!   atoms.
 
 pub(crate) mod calculus;
+pub(crate) mod limits;
 pub(crate) mod poly;
 pub(crate) mod rational;
 pub(crate) mod trig;

@@ -6,36 +6,15 @@
 //! `1 - sin(s)^2`, so `sin(t)^2 + cos(t)^2` is exactly `1`. Negative exponents exist only for
 //! plain symbols (parameters such as `1/l`); that is all a Lagrangian of beams needs.
 
-use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 
+use super::limits::{power_terms_bound, MAX_TERMS};
 use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;
-
-/// Most terms one canonical polynomial may hold. The largest energy of the models in `model/`
-/// has a few hundred terms, that of a 256-element mesh 3,600; a typo such as `w^99` for `w`
-/// reaches millions, and the limit turns that into an error instead of a computation that
-/// never ends.
-pub const MAX_TERMS: usize = 50_000;
-
-/// Most term products one multiplication may form (the product of the two term counts): the
-/// work of one product is bounded before it starts. The models in `model/` and the 256-element
-/// mesh form at most 6,889.
-pub const MAX_PRODUCTS: usize = 250_000;
-
-thread_local! {
-    static WORK: Cell<u64> = const { Cell::new(0) };
-}
-
-/// Term products formed by [`Expr::checked_mul`] on this thread so far. A derivation reads it
-/// before and during its work to bound the total, whatever the shape of the model.
-pub fn work_done() -> u64 {
-    WORK.with(Cell::get)
-}
 
 /// A factor of a monomial.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
@@ -261,7 +240,7 @@ pub enum AlgebraError {
         /// The last mesh node.
         upper: f64,
     },
-    /// A product or a power whose result would exceed [`MAX_TERMS`] or [`MAX_PRODUCTS`]:
+    /// A product or a power whose result would exceed [`MAX_TERMS`] or [`super::limits::MAX_PRODUCTS`]:
     /// usually a wrong exponent or a field multiplied into itself by mistake.
     #[error("expression too large: {what}, above the limit of {limit} {unit}")]
     TooLarge {
@@ -479,37 +458,6 @@ impl Expr {
         Ok(result)
     }
 
-    /// `self * rhs`, refused before any work when it would form more than [`MAX_PRODUCTS`]
-    /// term products, or after when it holds more than [`MAX_TERMS`] terms.
-    pub fn checked_mul(&self, rhs: &Expr) -> Result<Expr, AlgebraError> {
-        let products = self.len().saturating_mul(rhs.len());
-        if products > MAX_PRODUCTS {
-            return Err(AlgebraError::TooLarge {
-                what: format!(
-                    "a product of a {}-term and a {}-term polynomial",
-                    self.len(),
-                    rhs.len()
-                ),
-                limit: MAX_PRODUCTS,
-                unit: "term products",
-            });
-        }
-        WORK.with(|w| w.set(w.get().saturating_add(products as u64)));
-        (self * rhs).checked_size()
-    }
-
-    /// The expression itself, or an error when it holds more than [`MAX_TERMS`] terms.
-    pub fn checked_size(self) -> Result<Expr, AlgebraError> {
-        if self.len() > MAX_TERMS {
-            return Err(AlgebraError::TooLarge {
-                what: format!("a polynomial of {} terms", self.len()),
-                limit: MAX_TERMS,
-                unit: "terms",
-            });
-        }
-        Ok(self)
-    }
-
     /// `1 / self` for a non-zero monomial free of sin and cos.
     pub fn reciprocal(&self) -> Result<Expr, AlgebraError> {
         if self.is_zero() {
@@ -630,24 +578,6 @@ impl Expr {
         }
         Ok(sum)
     }
-}
-
-/// The most terms a `k`-term polynomial to the power `n` can have: the monomials of degree `n`
-/// in `k` variables, `C(n + k - 1, k - 1)` (saturating far above any limit).
-fn power_terms_bound(k: usize, n: u32) -> u128 {
-    if k <= 1 || n == 0 {
-        return 1;
-    }
-    let (n, r) = (u128::from(n), (k as u128 - 1).min(u128::from(n)));
-    let mut c: u128 = 1;
-    for i in 0..r {
-        // Exact at every step: c * (n + k - 1 - i) / (i + 1) is C(n + k - 1, i + 1).
-        c = c.saturating_mul(n + k as u128 - 1 - i) / (i + 1);
-        if c > u128::from(u64::MAX) {
-            return c;
-        }
-    }
-    c
 }
 
 /// The error of a zero symbol under a negative power, naming the symbol and the term.

@@ -3,7 +3,8 @@
 //! that follows under [`MAX_DERIVATION_WORK`], each refused with an error at the expression
 //! that crossed it. No model file can make the generator run unbounded.
 
-use crate::algebra::poly::{work_done, Expr, MAX_TERMS};
+use crate::algebra::limits::{work_done, MAX_PRODUCTS, MAX_TERMS};
+use crate::algebra::poly::Expr;
 use crate::lang::ast::Span;
 
 use super::value::Value;
@@ -105,8 +106,8 @@ impl Context {
     /// that is more than one polynomial's worth of work.
     pub(super) fn check_time_derivative(&mut self, value: &Value, span: Span) -> bool {
         let work = value.largest().saturating_mul(2 * self.coordinates.len());
-        if work > crate::algebra::poly::MAX_PRODUCTS {
-            self.error(span, format!("expression too large: `dt` of a {}-term expression in {} coordinates is {work} term operations, above the limit of {}", value.largest(), self.coordinates.len(), crate::algebra::poly::MAX_PRODUCTS));
+        if work > MAX_PRODUCTS {
+            self.error(span, format!("expression too large: `dt` of a {}-term expression in {} coordinates is {work} term operations, above the limit of {}", value.largest(), self.coordinates.len(), MAX_PRODUCTS));
             return false;
         }
         true
