@@ -32,7 +32,9 @@ use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
 pub use budget::{Limits, MAX_DERIVATION_WORK, MAX_WORK};
-pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
+pub use element::{
+    local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
+};
 use value::{Checked, Value};
 
 /// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
