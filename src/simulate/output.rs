@@ -29,6 +29,9 @@ pub fn write_csv(report: &Report, path: &Path) -> std::io::Result<()> {
     for e in &report.events {
         let _ = writeln!(s, "# stopped: `{}` at t = {}", e.condition, e.t);
     }
+    for e in &report.recorded {
+        let _ = writeln!(s, "# event: `{}` at t = {}", e.condition, e.t);
+    }
     std::fs::write(path, s)
 }
 
@@ -156,6 +159,10 @@ pub fn summary(report: &Report) -> String {
             format!(", {} Newton iterations", st.newton_iterations)
         } else {
             String::new()
+        } + &if st.landings > 0 {
+            format!(", {} steps landed on mesh nodes", st.landings)
+        } else {
+            String::new()
         }
     );
     let scale = report
@@ -181,6 +188,9 @@ pub fn summary(report: &Report) -> String {
     );
     for e in &report.events {
         let _ = writeln!(s, "stopped      `{}` at t = {}", e.condition, e.t);
+    }
+    for e in &report.recorded {
+        let _ = writeln!(s, "event        `{}` at t = {}", e.condition, e.t);
     }
     let _ = writeln!(s, "rows         {}", report.rows.len());
     let _ = writeln!(s, "wall time    {:.3} s", report.wall_time.as_secs_f64());
@@ -211,12 +221,14 @@ pub fn json(report: &Report) -> serde_json::Value {
         "evaluations": report.stats.evaluations,
         "newton_iterations": report.stats.newton_iterations,
         "jacobians": report.stats.jacobians,
+        "node_landings": report.stats.landings,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,
         "input_work": report.input_work,
         "dissipated": report.dissipated,
         "energy_balance_error": report.energy_balance_error,
         "events": report.events.iter().map(|e| serde_json::json!({"condition": e.condition, "t": e.t})).collect::<Vec<_>>(),
+        "recorded_events": report.recorded.iter().map(|e| serde_json::json!({"condition": e.condition, "t": e.t})).collect::<Vec<_>>(),
         "model": report.model,
         "evaluator": report.evaluator,
         "method": report.method.name(),

@@ -33,7 +33,7 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
         let value = &b.operands[node];
         match *slot {
             Slot::Pivot(k) => {
-                let c = &names.coordinates[k];
+                let c = names.coordinate(k);
                 checks.push(quote! {
                     if !(#value > 0.0) {
                         return ::core::result::Result::Err(#error { pivot: #c, value: #value });
@@ -41,7 +41,7 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
                 });
             }
             Slot::Acceleration(i) => {
-                let c = &names.coordinates[i];
+                let c = names.coordinate(i);
                 writes.push(quote!(qdd[#c] = #value;));
             }
             _ => {}
@@ -49,7 +49,7 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     }
     let mut uses_qdd = !writes.is_empty();
     if let Some((k, value)) = acc.singular {
-        let c = &names.coordinates[k];
+        let c = names.coordinate(k);
         let value = literal(value);
         checks.push(quote! {
             return ::core::result::Result::Err(#error { pivot: #c, value: #value });

@@ -1,8 +1,10 @@
-//! The emitted kernels: agreement with the exact expressions, snapshots, the macro, the
-//! `generate` command and the staleness check of `generated/`.
+//! The emitted kernels: agreement with the exact expressions, the C kernels against the Rust
+//! ones, snapshots, the macro, the `generate` command and the staleness check of `generated/`.
 
 mod accelerations;
 mod assembly;
+mod c_example;
+mod c_kernels;
 mod cli;
 mod jacobians;
 mod kernels;
