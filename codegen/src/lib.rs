@@ -15,6 +15,7 @@ mod lower;
 mod mechanics;
 
 pub use algebra::calculus::TimeCoordinate;
+pub use algebra::limits::{work_done, MAX_PRODUCTS, MAX_TERMS};
 pub use algebra::poly::{AlgebraError, Atom, Expr, Monomial, Name};
 pub use algebra::rational::Rational;
 pub use algebra::trig::{
@@ -38,8 +39,8 @@ pub use lang::numeric::{
 };
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{
-    local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
-    PARTICLE_LOCAL,
+    local_names, ElementModel, Limits, Model, ParticleTerms, Regions, ELEMENT_LENGTH,
+    ELEMENT_START, MAX_DERIVATION_WORK, MAX_WORK, PARTICLE_LOCAL,
 };
 pub use lang::text::ExprError;
 pub use lower::accelerations::Accelerations;

@@ -10,6 +10,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 
+use super::limits::{power_terms_bound, MAX_TERMS};
 use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
@@ -239,6 +240,33 @@ pub enum AlgebraError {
         /// The last mesh node.
         upper: f64,
     },
+    /// A product or a power whose result would exceed [`MAX_TERMS`] or [`super::limits::MAX_PRODUCTS`]:
+    /// usually a wrong exponent or a field multiplied into itself by mistake.
+    #[error("expression too large: {what}, above the limit of {limit} {unit}")]
+    TooLarge {
+        /// What exceeded the limit, e.g. `a product of a 4225-term and a 1296-term polynomial`.
+        what: String,
+        /// The limit.
+        limit: usize,
+        /// `terms` or `term products`.
+        unit: &'static str,
+    },
+    /// A negative power of a symbol whose value is zero: `l = 0` in `x/l`.
+    #[error("`{name}` = 0 makes a denominator zero (in the term `{term}`)")]
+    ZeroDenominator {
+        /// The symbol in the denominator.
+        name: String,
+        /// The term, printed.
+        term: String,
+    },
+    /// An exponent beyond the bound that keeps powers cheap.
+    #[error("exponent `{exponent}` is too large: exponents are integers from -{limit} to {limit}")]
+    ExponentTooLarge {
+        /// The exponent, printed.
+        exponent: String,
+        /// The largest magnitude allowed.
+        limit: u32,
+    },
     /// A symbol with no value at evaluation time.
     #[error("no value for symbol `{name}`")]
     Unbound {
@@ -404,16 +432,27 @@ impl Expr {
             let inverse = self.reciprocal()?;
             return inverse.pow(-exponent);
         }
+        let bound = power_terms_bound(self.len(), exponent as u32);
+        if bound > MAX_TERMS as u128 {
+            return Err(AlgebraError::TooLarge {
+                what: format!(
+                    "`^{exponent}` of a {}-term polynomial, up to {bound} distinct products of its terms",
+                    self.len()
+                ),
+                limit: MAX_TERMS,
+                unit: "terms",
+            });
+        }
         let mut result = Expr::int(1);
         let mut square = self.clone();
         let mut e = exponent as u32;
         while e > 0 {
             if e & 1 == 1 {
-                result = &result * &square;
+                result = result.checked_mul(&square)?;
             }
             e >>= 1;
             if e > 0 {
-                square = &square * &square;
+                square = square.checked_mul(&square)?;
             }
         }
         Ok(result)
@@ -498,6 +537,9 @@ impl Expr {
                     Atom::Sin(_) => x.sin(),
                     Atom::Cos(_) => x.cos(),
                 };
+                if base == 0.0 && *e < 0 {
+                    return Err(zero_denominator(name, m, c));
+                }
                 product *= base.powi(*e);
             }
             sum += product;
@@ -529,11 +571,20 @@ impl Expr {
                         Atom::Cos(_) => Rational::from_f64(x.to_f64().cos())
                             .ok_or(AlgebraError::DivisionByZero)?,
                     };
-                product = &product * &base.pow(*e).ok_or(AlgebraError::DivisionByZero)?;
+                let power = base.pow(*e).ok_or_else(|| zero_denominator(name, m, c))?;
+                product = &product * &power;
             }
             sum = &sum + &product;
         }
         Ok(sum)
+    }
+}
+
+/// The error of a zero symbol under a negative power, naming the symbol and the term.
+fn zero_denominator(name: &str, m: &Monomial, c: &Rational) -> AlgebraError {
+    AlgebraError::ZeroDenominator {
+        name: name.to_string(),
+        term: Expr::monomial(m.clone(), c.clone()).to_string(),
     }
 }
 

@@ -10,6 +10,7 @@
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
 //! - [`outline`]: the declarations-only equations of a model that does not check.
 
+mod check;
 pub(crate) mod element;
 pub(crate) mod evaluate;
 pub mod jacobian;
@@ -121,6 +122,16 @@ impl EquationsOfMotion {
     /// Parses, checks and derives a model from its text in one call.
     pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
         Ok(EquationsOfMotion::derive(&Model::from_source(text)?))
+    }
+
+    /// [`EquationsOfMotion::from_source`] within other work limits than the defaults.
+    pub fn from_source_within(
+        text: &str,
+        limits: crate::lang::sema::Limits,
+    ) -> Result<EquationsOfMotion, Diagnostics> {
+        Ok(EquationsOfMotion::derive(&Model::from_source_within(
+            text, limits,
+        )?))
     }
 
     /// Derives the equations of a checked model.

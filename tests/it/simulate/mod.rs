@@ -6,6 +6,7 @@ mod driver;
 mod events;
 mod frequency;
 mod hht_control;
+mod hostile;
 mod integrators;
 mod loader;
 mod mesh_convergence;
