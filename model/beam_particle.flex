@@ -50,3 +50,8 @@ potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];
 output tip_deflection: "m" = at(w, x, l);
 /// Lateral deflection of the beam under the particle.
 output particle_deflection: "m" = at(w, x, u);
+
+/// The beam in the inertial plane, from the hub to the tip.
+shape beam = p over x;
+/// The particle.
+shape payload = particle;

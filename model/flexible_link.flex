@@ -50,3 +50,11 @@ output tip_deflection: "m" = phi2_tip*q2 + phi3_tip*q3;
 output tip_position: "m" = l*q1 + phi2_tip*q2 + phi3_tip*q3;
 /// Reflected tip output `y_r = l q1 - w(l)`.
 output reflected_tip: "m" = l*q1 - phi2_tip*q2 - phi3_tip*q3;
+
+// The link drawn in the inertial plane. The clamped-free modes are not polynomials, so the
+// picture interpolates the deflection along the link by the static cantilever curve through the
+// exact tip deflection `w(l)`: the tip is where the model puts it, the points between are a
+// sketch of the bending, not the modal shape.
+space x in 0..l;
+/// The link from the hub to the tip (tip exact, interior interpolated).
+shape link = rot(q1) * [x, (3*(x/l)^2 - (x/l)^3)/2*(phi2_tip*q2 + phi3_tip*q3)] over x;

@@ -19,7 +19,7 @@ use nalgebra::SMatrix;
 use crate::arrow::ArrowShape;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
-    ModelError, StateError, Vector,
+    ModelError, ShapeInfo, StateError, Units, Vector,
 };
 
 /// The kernel of `model/beam_particle.flex` expanded in place by the proc macro; a test checks
@@ -81,6 +81,8 @@ struct Names {
     parameters: Vec<String>,
     inputs: Vec<String>,
     outputs: Vec<String>,
+    units: Units,
+    shapes: Vec<ShapeInfo>,
 }
 
 /// Any generated kernel as a runtime [`Model`] at its static dimension `N`: the one adapter
@@ -118,6 +120,19 @@ impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
                 parameters: names(K::PARAMETERS),
                 inputs: names(K::INPUTS),
                 outputs: names(K::OUTPUTS),
+                units: Units {
+                    coordinates: names(&K::COORDINATE_UNITS),
+                    inputs: names(K::INPUT_UNITS),
+                    outputs: names(K::OUTPUT_UNITS),
+                },
+                shapes: K::SHAPES
+                    .iter()
+                    .map(|s| ShapeInfo {
+                        name: s.name.to_string(),
+                        curve: s.curve,
+                        points: s.points,
+                    })
+                    .collect(),
             },
         };
         model.cache_stiffness();
@@ -283,6 +298,19 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         Ok(())
     }
 
+    fn units(&self) -> Units {
+        self.names.units.clone()
+    }
+
+    fn shapes(&self) -> &[ShapeInfo] {
+        &self.names.shapes
+    }
+
+    fn eval_shapes(&self, q: &Vector<Const<N>>, out: &mut [f64]) -> Result<(), EvalError> {
+        K::shapes(&self.params, array(q), out)?;
+        Ok(())
+    }
+
     fn eval_jacobians(
         &self,
         q: &Vector<Const<N>>,
@@ -305,6 +333,16 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
             out.copy_from_kernel(&j);
         }
         Ok(filled)
+    }
+}
+
+/// The units a derived model declares.
+fn units_of(eom: &EquationsOfMotion) -> Units {
+    let unit = |d: &flexlink_codegen::Declaration| d.unit.clone().unwrap_or_default();
+    Units {
+        coordinates: eom.coordinates.iter().map(unit).collect(),
+        inputs: eom.inputs.iter().map(|(d, _)| unit(d)).collect(),
+        outputs: eom.outputs.iter().map(|(d, _)| unit(d)).collect(),
     }
 }
 
@@ -334,6 +372,7 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     fused: Program,
     forces: Program,
     dissipation: Program,
+    shapes: Program,
     jacobians: InterpretedJacobians,
     names: Names,
     params: Vec<f64>,
@@ -379,6 +418,7 @@ impl<D: Dim> InterpretedModel<D> {
         let fused = Program::fused(eom)?;
         let forces = Program::forces(eom)?;
         let dissipation = Program::dissipation(eom)?;
+        let shapes = Program::shapes(eom)?;
         let buffers = Buffers {
             inputs: vec![0.0; fused.inputs.len()],
             scratch: vec![0.0; fused.scratch_len()],
@@ -406,11 +446,22 @@ impl<D: Dim> InterpretedModel<D> {
                     .iter()
                     .map(|(d, _)| d.name.name.clone())
                     .collect(),
+                units: units_of(eom),
+                shapes: eom
+                    .shapes
+                    .iter()
+                    .map(|s| ShapeInfo {
+                        name: s.declaration.name.name.clone(),
+                        curve: s.over.is_some(),
+                        points: s.points.len(),
+                    })
+                    .collect(),
             },
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
             dissipation,
+            shapes,
             jacobians: InterpretedJacobians::new(eom)?,
             buffers: RefCell::new(buffers),
             structure: eom
@@ -531,8 +582,11 @@ where
                 Slot::Rhs(i) => out.rhs[i] = *v,
                 Slot::Kinetic => out.kinetic = *v,
                 Slot::Potential => out.potential = *v,
-                Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
-                }
+                Slot::Output(_)
+                | Slot::Force(_)
+                | Slot::DissipatedPower
+                | Slot::Derivative(..)
+                | Slot::Shape(_) => {}
             }
         }
         Ok(())
@@ -628,6 +682,28 @@ where
         self.check_inputs(inputs)?;
         self.jacobians.eval(&self.params, q, qd, inputs, qdd, out)?;
         Ok(true)
+    }
+
+    fn units(&self) -> Units {
+        self.names.units.clone()
+    }
+
+    fn shapes(&self) -> &[ShapeInfo] {
+        &self.names.shapes
+    }
+
+    fn eval_shapes(&self, q: &Vector<D>, out: &mut [f64]) -> Result<(), EvalError> {
+        if out.len() != self.shapes.slots.len() {
+            return Err(EvalError::OutputCount {
+                expected: self.shapes.slots.len(),
+                got: out.len(),
+            });
+        }
+        // Parameters then coordinates: the start of the fused program's inputs.
+        let inputs: Vec<f64> = self.params.iter().chain(q.iter()).copied().collect();
+        let mut scratch = vec![0.0; self.shapes.scratch_len()];
+        self.shapes.eval(&inputs, &mut scratch, out)?;
+        Ok(())
     }
 
     fn eval_outputs(

@@ -72,6 +72,30 @@ impl<const N: usize> Default for Evaluation<Const<N>> {
     }
 }
 
+/// The units a model file declares for its coordinates, inputs and outputs (`""` where it
+/// gives none), for labels and CSV headers.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Units {
+    /// One per coordinate.
+    pub coordinates: Vec<String>,
+    /// One per input.
+    pub inputs: Vec<String>,
+    /// One per output.
+    pub outputs: Vec<String>,
+}
+
+/// One `shape` item of a model: a curve (a beam from its hub end out) or a point (a payload),
+/// whose positions [`Model::eval_shapes`] writes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ShapeInfo {
+    /// Its name in the model file.
+    pub name: String,
+    /// A curve along a space variable, or a point.
+    pub curve: bool,
+    /// Its number of positions (one for a point).
+    pub points: usize,
+}
+
 /// Errors a model reports while being configured.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ModelError {
@@ -273,6 +297,32 @@ where
     ) -> Result<bool, EvalError> {
         let _ = (q, qd, inputs, qdd, out);
         Ok(false)
+    }
+
+    /// The units of the coordinates, inputs and outputs; none by default.
+    fn units(&self) -> Units {
+        Units::default()
+    }
+
+    /// The model's `shape` items, in the order [`Model::eval_shapes`] writes them; none by
+    /// default.
+    fn shapes(&self) -> &[ShapeInfo] {
+        &[]
+    }
+
+    /// The positions of every shape in the plane at configuration `q`: `x` then `y` of each
+    /// point, shape after shape, into `out` (twice the total number of points). For pictures,
+    /// not for time steps: it may allocate.
+    fn eval_shapes(&self, q: &Vector<D>, out: &mut [f64]) -> Result<(), EvalError> {
+        let _ = q;
+        if out.is_empty() {
+            Ok(())
+        } else {
+            Err(EvalError::OutputCount {
+                expected: 0,
+                got: out.len(),
+            })
+        }
     }
 
     /// Evaluates the named outputs into `out` (length [`Model::outputs`]`.len()`).

@@ -37,7 +37,8 @@ pub use lang::numeric::{
 };
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{
-    local_names, ElementModel, Model, ParticleTerms, Regions, ELEMENT_LENGTH, ELEMENT_START,
+    local_names, ElementModel, Model, ParticleTerms, Regions, Shape, ShapePieces, ELEMENT_LENGTH,
+    ELEMENT_START,
 };
 pub use lang::text::ExprError;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};

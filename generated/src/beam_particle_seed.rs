@@ -86,6 +86,15 @@ pub const PARAMETERS: [&str; NP] = ["rho_a", "ei", "l", "m", "g"];
 pub const INPUTS: [&str; NU] = ["tau", "f"];
 /// Output names in index order.
 pub const OUTPUTS: [&str; NO] = ["tip_deflection", "particle_deflection"];
+/// Units of the coordinates as the model declares them (`""` where it gives none).
+pub const COORDINATE_UNITS: [&str; N] = ["m", "rad", "m", "rad"];
+/// Units of the inputs.
+pub const INPUT_UNITS: [&str; NU] = ["N m", "N"];
+/// Units of the outputs.
+pub const OUTPUT_UNITS: [&str; NO] = ["m", "m"];
+/// Number of shape values [`shapes`] writes: `x` and `y` of every point of every
+/// `shape` item.
+pub const NS: usize = 36;
 /// Everything [`eval`] computes; matrices and vectors are indexed by the coordinate
 /// constants, `outputs` by the `OUT_` constants.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1444,6 +1453,212 @@ pub fn jacobians(
     out.mass_position[THETA][U] = t480;
     out.mass_position[THETA][THETA] = 0.0;
 }
+/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
+    let t0 = sin(q[THETA]);
+    let t1 = t0 * p.l;
+    let t2 = t1 * q[Q2];
+    let t3 = t0 * q[Q1];
+    let t4 = cos(q[THETA]);
+    let t5 = p.l * t4;
+    let t6 = 5.565217391304348 * t5;
+    let t7 = t6 - t3;
+    let t8 = 3.066666666666667 * t7;
+    let t9 = t2 + t8;
+    let t10 = 0.003662109375 * t9;
+    let t11 = q[Q2] * t5;
+    let t12 = q[Q1] * t4;
+    let t13 = 5.565217391304348 * t1;
+    let t14 = t12 + t13;
+    let t15 = 3.066666666666667 * t14;
+    let t16 = t11 - t15;
+    let t17 = -0.003662109375 * t16;
+    let t18 = 2.909090909090909 * t5;
+    let t19 = t18 - t3;
+    let t20 = 3.142857142857143 * t19;
+    let t21 = t2 + t20;
+    let t22 = 0.013671875 * t21;
+    let t23 = 2.909090909090909 * t1;
+    let t24 = t12 + t23;
+    let t25 = 3.142857142857143 * t24;
+    let t26 = t11 - t25;
+    let t27 = -0.013671875 * t26;
+    let t28 = 2.0317460317460316 * t5;
+    let t29 = t28 - t3;
+    let t30 = 3.230769230769231 * t29;
+    let t31 = t2 + t30;
+    let t32 = 0.028564453125 * t31;
+    let t33 = 2.0317460317460316 * t1;
+    let t34 = t12 + t33;
+    let t35 = 3.230769230769231 * t34;
+    let t36 = t11 - t35;
+    let t37 = -0.028564453125 * t36;
+    let t38 = 1.6 * t5;
+    let t39 = t38 - t3;
+    let t40 = 3.3333333333333335 * t39;
+    let t41 = t2 + t40;
+    let t42 = 0.046875 * t41;
+    let t43 = 1.6 * t1;
+    let t44 = t12 + t43;
+    let t45 = 3.3333333333333335 * t44;
+    let t46 = t11 - t45;
+    let t47 = -0.046875 * t46;
+    let t48 = 1.3473684210526315 * t5;
+    let t49 = t48 - t3;
+    let t50 = 3.4545454545454546 * t49;
+    let t51 = t2 + t50;
+    let t52 = 0.067138671875 * t51;
+    let t53 = 1.3473684210526315 * t1;
+    let t54 = t12 + t53;
+    let t55 = 3.4545454545454546 * t54;
+    let t56 = t11 - t55;
+    let t57 = -0.067138671875 * t56;
+    let t58 = 1.1851851851851851 * t5;
+    let t59 = t58 - t3;
+    let t60 = 3.6 * t59;
+    let t61 = t2 + t60;
+    let t62 = 0.087890625 * t61;
+    let t63 = 1.1851851851851851 * t1;
+    let t64 = t12 + t63;
+    let t65 = 3.6 * t64;
+    let t66 = t11 - t65;
+    let t67 = -0.087890625 * t66;
+    let t68 = 1.0756302521008403 * t5;
+    let t69 = t68 - t3;
+    let t70 = 3.7777777777777777 * t69;
+    let t71 = t2 + t70;
+    let t72 = 0.107666015625 * t71;
+    let t73 = 1.0756302521008403 * t1;
+    let t74 = t12 + t73;
+    let t75 = 3.7777777777777777 * t74;
+    let t76 = t11 - t75;
+    let t77 = -0.107666015625 * t76;
+    let t78 = t5 - t3;
+    let t79 = 4.0 * t78;
+    let t80 = t2 + t79;
+    let t81 = 0.125 * t80;
+    let t82 = t1 + t12;
+    let t83 = 4.0 * t82;
+    let t84 = t11 - t83;
+    let t85 = -0.125 * t84;
+    let t86 = 0.9481481481481482 * t5;
+    let t87 = t86 - t3;
+    let t88 = 4.285714285714286 * t87;
+    let t89 = t2 + t88;
+    let t90 = 0.138427734375 * t89;
+    let t91 = 0.9481481481481482 * t1;
+    let t92 = t12 + t91;
+    let t93 = 4.285714285714286 * t92;
+    let t94 = t11 - t93;
+    let t95 = -0.138427734375 * t94;
+    let t96 = 0.9142857142857143 * t5;
+    let t97 = t96 - t3;
+    let t98 = 4.666666666666667 * t97;
+    let t99 = t2 + t98;
+    let t100 = 0.146484375 * t99;
+    let t101 = 0.9142857142857143 * t1;
+    let t102 = t12 + t101;
+    let t103 = 4.666666666666667 * t102;
+    let t104 = t11 - t103;
+    let t105 = -0.146484375 * t104;
+    let t106 = 0.8951048951048951 * t5;
+    let t107 = t106 - t3;
+    let t108 = 5.2 * t107;
+    let t109 = t2 + t108;
+    let t110 = 0.147705078125 * t109;
+    let t111 = 0.8951048951048951 * t1;
+    let t112 = t12 + t111;
+    let t113 = 5.2 * t112;
+    let t114 = t11 - t113;
+    let t115 = -0.147705078125 * t114;
+    let t116 = 0.8888888888888888 * t5;
+    let t117 = t116 - t3;
+    let t118 = 6.0 * t117;
+    let t119 = t2 + t118;
+    let t120 = 0.140625 * t119;
+    let t121 = 0.8888888888888888 * t1;
+    let t122 = t12 + t121;
+    let t123 = 6.0 * t122;
+    let t124 = t11 - t123;
+    let t125 = -0.140625 * t124;
+    let t126 = 7.333333333333333 * t107;
+    let t127 = t2 + t126;
+    let t128 = 0.123779296875 * t127;
+    let t129 = 7.333333333333333 * t112;
+    let t130 = t11 - t129;
+    let t131 = -0.123779296875 * t130;
+    let t132 = 10.0 * t97;
+    let t133 = t2 + t132;
+    let t134 = 0.095703125 * t133;
+    let t135 = 10.0 * t102;
+    let t136 = t11 - t135;
+    let t137 = -0.095703125 * t136;
+    let t138 = 18.0 * t87;
+    let t139 = t2 + t138;
+    let t140 = 0.054931640625 * t139;
+    let t141 = 18.0 * t92;
+    let t142 = t11 - t141;
+    let t143 = -0.054931640625 * t142;
+    let t144 = q[U] / p.l;
+    let t145 = 1.0 - t144;
+    let t146 = t144 * t145;
+    let t147 = t0 * t146;
+    let t148 = q[Q2] * t147;
+    let t149 = t4 + t148;
+    let t150 = q[U] * t149;
+    let t151 = 1.5 - t144;
+    let t152 = t144 * t144;
+    let t153 = t151 * t152;
+    let t154 = q[Q1] * t153;
+    let t155 = t0 * t154;
+    let t156 = 2.0 * t155;
+    let t157 = t150 - t156;
+    let t158 = t4 * t146;
+    let t159 = q[Q2] * t158;
+    let t160 = t159 - t0;
+    let t161 = q[U] * t160;
+    let t162 = t4 * t154;
+    let t163 = 2.0 * t162;
+    let t164 = t161 - t163;
+    let t165 = -t164;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = t10;
+    out[3] = t17;
+    out[4] = t22;
+    out[5] = t27;
+    out[6] = t32;
+    out[7] = t37;
+    out[8] = t42;
+    out[9] = t47;
+    out[10] = t52;
+    out[11] = t57;
+    out[12] = t62;
+    out[13] = t67;
+    out[14] = t72;
+    out[15] = t77;
+    out[16] = t81;
+    out[17] = t85;
+    out[18] = t90;
+    out[19] = t95;
+    out[20] = t100;
+    out[21] = t105;
+    out[22] = t110;
+    out[23] = t115;
+    out[24] = t120;
+    out[25] = t125;
+    out[26] = t128;
+    out[27] = t131;
+    out[28] = t134;
+    out[29] = t137;
+    out[30] = t140;
+    out[31] = t143;
+    out[32] = t78;
+    out[33] = t82;
+    out[34] = t157;
+    out[35] = t165;
+}
 /// The model `beam_particle_seed` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
@@ -1455,6 +1670,21 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     const INPUTS: &'static [&'static str] = &INPUTS;
     const OUTPUTS: &'static [&'static str] = &OUTPUTS;
     const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    const COORDINATE_UNITS: [&'static str; N] = COORDINATE_UNITS;
+    const INPUT_UNITS: &'static [&'static str] = &INPUT_UNITS;
+    const OUTPUT_UNITS: &'static [&'static str] = &OUTPUT_UNITS;
+    const SHAPES: &'static [::flexlink_kernel_api::Shape] = &[
+        ::flexlink_kernel_api::Shape {
+            name: "beam",
+            curve: true,
+            points: 17,
+        },
+        ::flexlink_kernel_api::Shape {
+            name: "payload",
+            curve: false,
+            points: 1,
+        },
+    ];
     fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
         match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
             ::core::result::Result::Ok(values) => {
@@ -1513,6 +1743,15 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
         let mut o = Output::ZERO;
         eval(p, q, qd, &[0.0; NU], &mut o);
         *out = o.outputs;
+        ::core::result::Result::Ok(())
+    }
+    fn shapes(
+        p: &Params,
+        q: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NS>(out)?;
+        shapes(p, q, out);
         ::core::result::Result::Ok(())
     }
     fn dissipated_power(p: &Params, q: &[f64; N], qd: &[f64; N]) -> f64 {

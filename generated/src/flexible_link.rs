@@ -118,6 +118,15 @@ pub const PARAMETERS: [&str; NP] = [
 pub const INPUTS: [&str; NU] = ["tau"];
 /// Output names in index order.
 pub const OUTPUTS: [&str; NO] = ["tip_deflection", "tip_position", "reflected_tip"];
+/// Units of the coordinates as the model declares them (`""` where it gives none).
+pub const COORDINATE_UNITS: [&str; N] = ["rad", "m^(1/2)", "m^(1/2)"];
+/// Units of the inputs.
+pub const INPUT_UNITS: [&str; NU] = ["N m"];
+/// Units of the outputs.
+pub const OUTPUT_UNITS: [&str; NO] = ["m", "m", "m"];
+/// Number of shape values [`shapes`] writes: `x` and `y` of every point of every
+/// `shape` item.
+pub const NS: usize = 34;
 /// Everything [`eval`] computes; matrices and vectors are indexed by the coordinate
 /// constants, `outputs` by the `OUT_` constants.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -368,6 +377,145 @@ pub fn jacobians(
     out.mass_position[Q3][Q2] = 0.0;
     out.mass_position[Q3][Q3] = 0.0;
 }
+/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
+    let t0 = cos(q[Q1]);
+    let t1 = t0 * p.l;
+    let t2 = q[Q2] * p.phi2_tip;
+    let t3 = q[Q3] * p.phi3_tip;
+    let t4 = t2 + t3;
+    let t5 = sin(q[Q1]);
+    let t6 = t4 * t5;
+    let t7 = 0.091796875 * t6;
+    let t8 = t1 - t7;
+    let t9 = 0.0625 * t8;
+    let t10 = p.l * t5;
+    let t11 = t0 * t4;
+    let t12 = 0.091796875 * t11;
+    let t13 = t10 + t12;
+    let t14 = 0.0625 * t13;
+    let t15 = 0.1796875 * t6;
+    let t16 = t1 - t15;
+    let t17 = 0.125 * t16;
+    let t18 = 0.1796875 * t11;
+    let t19 = t10 + t18;
+    let t20 = 0.125 * t19;
+    let t21 = 0.263671875 * t6;
+    let t22 = t1 - t21;
+    let t23 = 0.1875 * t22;
+    let t24 = 0.263671875 * t11;
+    let t25 = t10 + t24;
+    let t26 = 0.1875 * t25;
+    let t27 = 0.34375 * t6;
+    let t28 = t1 - t27;
+    let t29 = 0.25 * t28;
+    let t30 = 0.34375 * t11;
+    let t31 = t10 + t30;
+    let t32 = 0.25 * t31;
+    let t33 = 0.419921875 * t6;
+    let t34 = t1 - t33;
+    let t35 = 0.3125 * t34;
+    let t36 = 0.419921875 * t11;
+    let t37 = t10 + t36;
+    let t38 = 0.3125 * t37;
+    let t39 = 0.4921875 * t6;
+    let t40 = t1 - t39;
+    let t41 = 0.375 * t40;
+    let t42 = 0.4921875 * t11;
+    let t43 = t10 + t42;
+    let t44 = 0.375 * t43;
+    let t45 = 0.560546875 * t6;
+    let t46 = t1 - t45;
+    let t47 = 0.4375 * t46;
+    let t48 = 0.560546875 * t11;
+    let t49 = t10 + t48;
+    let t50 = 0.4375 * t49;
+    let t51 = 0.625 * t6;
+    let t52 = t1 - t51;
+    let t53 = 0.5 * t52;
+    let t54 = 0.625 * t11;
+    let t55 = t10 + t54;
+    let t56 = 0.5 * t55;
+    let t57 = 0.685546875 * t6;
+    let t58 = t1 - t57;
+    let t59 = 0.5625 * t58;
+    let t60 = 0.685546875 * t11;
+    let t61 = t10 + t60;
+    let t62 = 0.5625 * t61;
+    let t63 = 0.7421875 * t6;
+    let t64 = t1 - t63;
+    let t65 = 0.625 * t64;
+    let t66 = 0.7421875 * t11;
+    let t67 = t10 + t66;
+    let t68 = 0.625 * t67;
+    let t69 = 0.794921875 * t6;
+    let t70 = t1 - t69;
+    let t71 = 0.6875 * t70;
+    let t72 = 0.794921875 * t11;
+    let t73 = t10 + t72;
+    let t74 = 0.6875 * t73;
+    let t75 = 0.84375 * t6;
+    let t76 = t1 - t75;
+    let t77 = 0.75 * t76;
+    let t78 = 0.84375 * t11;
+    let t79 = t10 + t78;
+    let t80 = 0.75 * t79;
+    let t81 = 0.888671875 * t6;
+    let t82 = t1 - t81;
+    let t83 = 0.8125 * t82;
+    let t84 = 0.888671875 * t11;
+    let t85 = t10 + t84;
+    let t86 = 0.8125 * t85;
+    let t87 = 0.9296875 * t6;
+    let t88 = t1 - t87;
+    let t89 = 0.875 * t88;
+    let t90 = 0.9296875 * t11;
+    let t91 = t10 + t90;
+    let t92 = 0.875 * t91;
+    let t93 = 0.966796875 * t6;
+    let t94 = t1 - t93;
+    let t95 = 0.9375 * t94;
+    let t96 = 0.966796875 * t11;
+    let t97 = t10 + t96;
+    let t98 = 0.9375 * t97;
+    let t99 = t1 - t6;
+    let t100 = t10 + t11;
+    out[0] = 0.0;
+    out[1] = 0.0;
+    out[2] = t9;
+    out[3] = t14;
+    out[4] = t17;
+    out[5] = t20;
+    out[6] = t23;
+    out[7] = t26;
+    out[8] = t29;
+    out[9] = t32;
+    out[10] = t35;
+    out[11] = t38;
+    out[12] = t41;
+    out[13] = t44;
+    out[14] = t47;
+    out[15] = t50;
+    out[16] = t53;
+    out[17] = t56;
+    out[18] = t59;
+    out[19] = t62;
+    out[20] = t65;
+    out[21] = t68;
+    out[22] = t71;
+    out[23] = t74;
+    out[24] = t77;
+    out[25] = t80;
+    out[26] = t83;
+    out[27] = t86;
+    out[28] = t89;
+    out[29] = t92;
+    out[30] = t95;
+    out[31] = t98;
+    out[32] = t99;
+    out[33] = t100;
+}
 /// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
@@ -379,6 +527,16 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     const INPUTS: &'static [&'static str] = &INPUTS;
     const OUTPUTS: &'static [&'static str] = &OUTPUTS;
     const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+    const COORDINATE_UNITS: [&'static str; N] = COORDINATE_UNITS;
+    const INPUT_UNITS: &'static [&'static str] = &INPUT_UNITS;
+    const OUTPUT_UNITS: &'static [&'static str] = &OUTPUT_UNITS;
+    const SHAPES: &'static [::flexlink_kernel_api::Shape] = &[
+        ::flexlink_kernel_api::Shape {
+            name: "link",
+            curve: true,
+            points: 17,
+        },
+    ];
     fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
         match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
             ::core::result::Result::Ok(values) => {
@@ -439,6 +597,15 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
         *out = o.outputs;
         ::core::result::Result::Ok(())
     }
+    fn shapes(
+        p: &Params,
+        q: &[f64; N],
+        out: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let out = ::flexlink_kernel_api::outputs::<NS>(out)?;
+        shapes(p, q, out);
+        ::core::result::Result::Ok(())
+    }
     fn dissipated_power(p: &Params, q: &[f64; N], qd: &[f64; N]) -> f64 {
         let mut power = 0.0;
         dissipated_power(p, q, qd, &mut power);
@@ -479,4 +646,28 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
         }
         ::core::result::Result::Ok(true)
     }
+}
+/// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
+#[cfg(feature = "libm")]
+#[inline(always)]
+fn sin(x: f64) -> f64 {
+    ::libm::sin(x)
+}
+/// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
+#[cfg(not(feature = "libm"))]
+#[inline(always)]
+fn sin(x: f64) -> f64 {
+    x.sin()
+}
+/// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
+#[cfg(feature = "libm")]
+#[inline(always)]
+fn cos(x: f64) -> f64 {
+    ::libm::cos(x)
+}
+/// `cos` through `libm` where the crate enables it (for `no_std`), else `f64::cos`.
+#[cfg(not(feature = "libm"))]
+#[inline(always)]
+fn cos(x: f64) -> f64 {
+    x.cos()
 }

@@ -335,9 +335,11 @@ fn local_targets(slot: Slot) -> Vec<TokenStream> {
         }
         Slot::Kinetic => vec![quote!(out.kinetic)],
         Slot::Potential => vec![quote!(out.potential)],
-        Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
-            Vec::new()
-        }
+        Slot::Output(_)
+        | Slot::Force(_)
+        | Slot::DissipatedPower
+        | Slot::Derivative(..)
+        | Slot::Shape(_) => Vec::new(),
     }
 }
 

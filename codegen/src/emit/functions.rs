@@ -95,6 +95,8 @@ pub(crate) enum Destination {
     Power,
     /// `out: &mut Jacobians`, the exact derivatives.
     Jacobians,
+    /// `out: &mut [f64; NS]`, the positions of the shapes.
+    Shapes,
 }
 
 impl Destination {
@@ -110,6 +112,7 @@ impl Destination {
             Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
             Destination::Power => vec![("out", quote!(&mut f64))],
             Destination::Jacobians => vec![("out", quote!(&mut Jacobians))],
+            Destination::Shapes => vec![("out", quote!(&mut [f64; NS]))],
         }
     }
 
@@ -144,6 +147,10 @@ impl Destination {
                 vec![quote!(out[#c])]
             }
             (Destination::Power, Slot::DissipatedPower) => vec![quote!(*out)],
+            (Destination::Shapes, Slot::Shape(k)) => {
+                let k = Literal::usize_unsuffixed(k);
+                vec![quote!(out[#k])]
+            }
             (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
                 let row = coordinate(i);
                 let field = match block {
@@ -236,7 +243,21 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
             ),
         });
     }
+    functions.push(shapes(&kernels.shapes));
     functions
+}
+
+/// The function of the shapes' positions, emitted for every model (with or without a mesh).
+pub(crate) fn shapes(kernel: &Kernel) -> KernelFunction<'_> {
+    KernelFunction {
+        name: "shapes",
+        kernel,
+        reads: Reads::Configuration,
+        destination: Destination::Shapes,
+        doc: "Evaluates the positions of the `shape` items in the plane (`x` then `y` of each \
+              point, shape after shape), what pictures of the arm draw."
+            .into(),
+    }
 }
 
 /// The function of the dissipated power, emitted for every model (with or without a mesh).

@@ -17,8 +17,8 @@ use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::error::EmitError;
 use crate::emit::functions::{
-    dissipated_power, emit_function, kernel_functions, Destination, Emitted, KernelFunction, Names,
-    Reads,
+    dissipated_power, emit_function, kernel_functions, shapes, Destination, Emitted,
+    KernelFunction, Names, Reads,
 };
 use crate::emit::jacobian::jacobians_struct;
 use crate::emit::kernel_trait::kernel_trait_items;
@@ -110,6 +110,18 @@ fn element_items(
     functions.push(emit_function(&forces, names, limit, None));
     let power = dissipated_power(&kernels.dissipation);
     functions.push(emit_function(&power, names, limit, None));
+    // A point at a coordinate (a particle) selects its element as the term-by-term kernels do.
+    let selecting = kernels
+        .shapes
+        .elements
+        .as_ref()
+        .map(|el| select(&names.coordinates[el.coordinate]));
+    functions.push(emit_function(
+        &shapes(&kernels.shapes),
+        names,
+        limit,
+        selecting.as_ref(),
+    ));
     let module = module_items(eom, consts);
     let kernel = kernel_trait_items(eom, kernels);
     let items = functions.iter().map(|f| &f.item);

@@ -54,6 +54,12 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
             }
         }
     });
+    let shapes = eom.shapes.iter().map(|s| {
+        let name = &s.declaration.name.name;
+        let curve = s.over.is_some();
+        let points = proc_macro2::Literal::usize_unsuffixed(s.points.len());
+        quote!(::flexlink_kernel_api::Shape { name: #name, curve: #curve, points: #points })
+    });
     let struct_doc = doc(&format!(
         "The model `{name}` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`."
     ));
@@ -70,6 +76,10 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
             const INPUTS: &'static [&'static str] = &INPUTS;
             const OUTPUTS: &'static [&'static str] = &OUTPUTS;
             const ELEMENT_COORDINATE: ::core::option::Option<usize> = ELEMENT_COORDINATE;
+            const COORDINATE_UNITS: [&'static str; N] = COORDINATE_UNITS;
+            const INPUT_UNITS: &'static [&'static str] = &INPUT_UNITS;
+            const OUTPUT_UNITS: &'static [&'static str] = &OUTPUT_UNITS;
+            const SHAPES: &'static [::flexlink_kernel_api::Shape] = &[#(#shapes),*];
 
             fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
                 match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
@@ -133,6 +143,16 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
                 let mut o = Output::ZERO;
                 eval(p, q, qd, &[0.0; NU], &mut o);
                 *out = o.outputs;
+                ::core::result::Result::Ok(())
+            }
+
+            fn shapes(
+                p: &Params,
+                q: &[f64; N],
+                out: &mut [f64],
+            ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+                let out = ::flexlink_kernel_api::outputs::<NS>(out)?;
+                shapes(p, q, out);
                 ::core::result::Result::Ok(())
             }
 

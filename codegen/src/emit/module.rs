@@ -6,6 +6,7 @@ use quote::quote;
 
 use crate::emit::error::EmitError;
 use crate::emit::tokens::{coordinate_const, describe, doc, ident, input_const, output_const};
+use crate::lang::parse::Declaration;
 use crate::mechanics::EquationsOfMotion;
 
 /// Constant names must be unique: a coordinate `n` and the count `N` would clash.
@@ -89,6 +90,12 @@ pub(crate) fn module_items(eom: &EquationsOfMotion, mesh_consts: TokenStream) ->
         Literal::usize_unsuffixed(no),
     );
 
+    let unit = |d: &Declaration| d.unit.clone().unwrap_or_default();
+    let coord_units = eom.coordinates.iter().map(unit);
+    let input_units = eom.inputs.iter().map(|(d, _)| unit(d));
+    let output_units = eom.outputs.iter().map(|(d, _)| unit(d));
+    let ns: usize = eom.shapes.iter().map(|s| 2 * s.points.len()).sum();
+    let ns_lit = Literal::usize_unsuffixed(ns);
     let model_doc = doc(&format!("Parameters of the model `{}`.", eom.name));
     quote! {
         #model_doc
@@ -129,6 +136,15 @@ pub(crate) fn module_items(eom: &EquationsOfMotion, mesh_consts: TokenStream) ->
         pub const INPUTS: [&str; NU] = [#(#input_names),*];
         /// Output names in index order.
         pub const OUTPUTS: [&str; NO] = [#(#output_names),*];
+        /// Units of the coordinates as the model declares them (`""` where it gives none).
+        pub const COORDINATE_UNITS: [&str; N] = [#(#coord_units),*];
+        /// Units of the inputs.
+        pub const INPUT_UNITS: [&str; NU] = [#(#input_units),*];
+        /// Units of the outputs.
+        pub const OUTPUT_UNITS: [&str; NO] = [#(#output_units),*];
+        /// Number of shape values [`shapes`] writes: `x` and `y` of every point of every
+        /// `shape` item.
+        pub const NS: usize = #ns_lit;
 
         /// Everything [`eval`] computes; matrices and vectors are indexed by the coordinate
         /// constants, `outputs` by the `OUT_` constants.

@@ -15,6 +15,8 @@
 //! dissipation = 1/2*b*theta_dot^2;
 //! force theta = -c*theta_dot;
 //! output tip: "m" = at(w, x, l);
+//! shape beam = p over x;
+//! shape payload = at(p, x, u);
 //! truncate q1, q2 above 1;
 //! ```
 //! A syntax error skips to the next `;`, so one run reports every broken item.
@@ -78,6 +80,9 @@ pub enum Item {
     Force(Named, Ast),
     /// `output NAME: "unit" = EXPR;`
     Output(Declaration, Ast),
+    /// `shape NAME = EXPR over X;` a curve in the plane parameterised by the space variable
+    /// `X`, or `shape NAME = EXPR;` a point: the geometry pictures of the arm draw.
+    Shape(Declaration, Ast, Option<Named>),
     /// `truncate A, B above K;` drop equation terms of total degree above K in A, B.
     Truncate(Vec<Named>, i32, Span),
 }
@@ -203,7 +208,7 @@ fn declaration(input: ParseStream, attrs: &[Attribute]) -> syn::Result<Declarati
     })
 }
 
-const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `field`, `let`, `kinetic`, `potential`, `dissipation`, `force`, `output` or `truncate`";
+const KEYWORDS: &str = "`model`, `param`, `coord`, `input`, `space`, `field`, `let`, `kinetic`, `potential`, `dissipation`, `force`, `output`, `shape` or `truncate`";
 
 fn parse_item(input: ParseStream) -> syn::Result<Item> {
     let attrs = Attribute::parse_outer(input)?;
@@ -283,6 +288,24 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
                 let decl = declaration(input, &attrs)?;
                 input.parse::<Token![=]>()?;
                 Item::Output(decl, parse_expr(input)?)
+            }
+            "shape" => {
+                let decl = declaration(input, &attrs)?;
+                input.parse::<Token![=]>()?;
+                let value = parse_expr(input)?;
+                let over = if input.peek(Ident) {
+                    let word: Ident = input.parse()?;
+                    if word != "over" {
+                        return Err(syn::Error::new(
+                            word.span(),
+                            "expected `over X` (a curve along the space variable `X`) or `;`",
+                        ));
+                    }
+                    Some(named(input)?)
+                } else {
+                    None
+                };
+                Item::Shape(decl, value, over)
             }
             "truncate" => {
                 let mut names = vec![named(input)?];

@@ -177,8 +177,10 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
-            Expr::zero()
-        }
+        Slot::Output(_)
+        | Slot::Force(_)
+        | Slot::DissipatedPower
+        | Slot::Derivative(..)
+        | Slot::Shape(_) => Expr::zero(),
     }
 }

@@ -29,6 +29,8 @@ pub struct Kernels {
     /// ([`Kernel::jacobians`]); `None` on a mesh with element kernels, whose runtime falls
     /// back to finite differences.
     pub jacobians: Option<Kernel>,
+    /// The positions of the `shape` items, over the parameters and coordinates.
+    pub shapes: Kernel,
 }
 
 impl Kernels {
@@ -45,6 +47,7 @@ impl Kernels {
                 dissipation: Kernel::dissipation(eom)?,
                 mesh: Some(mesh),
                 jacobians: None,
+                shapes: Kernel::shapes(eom)?,
             });
         }
         Kernels::term_by_term(eom)
@@ -62,6 +65,7 @@ impl Kernels {
             dissipation: Kernel::dissipation(eom)?,
             mesh: None,
             jacobians: Some(Kernel::jacobians(eom)?),
+            shapes: Kernel::shapes(eom)?,
         })
     }
 }
@@ -87,6 +91,9 @@ pub enum Slot {
     DissipatedPower,
     /// Entry `(i, j)` of one block of the exact derivatives (all entries, not a triangle).
     Derivative(Block, usize, usize),
+    /// Entry `k` of the positions of every `shape` item, `x` then `y` of each point, shape
+    /// after shape.
+    Shape(usize),
 }
 
 /// The blocks of the exact derivatives a [`Slot::Derivative`] belongs to
@@ -215,6 +222,36 @@ impl Kernel {
             dag,
             elements: None,
         })
+    }
+
+    /// The positions of every `shape` item (`x` then `y` of each point, shape after shape),
+    /// over the parameters and coordinates; on a mesh, a point at a coordinate (a particle)
+    /// has one program per element.
+    pub fn shapes(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
+        let inputs: Vec<(String, InputClass)> = Kernel::state_inputs(eom)
+            .into_iter()
+            .filter(|(_, c)| matches!(c, InputClass::Parameter | InputClass::Coordinate))
+            .collect();
+        let flat =
+            |points: &[[Expr; 2]]| -> Vec<Expr> { points.iter().flatten().cloned().collect() };
+        let base: Vec<Expr> = eom.shapes.iter().flat_map(|s| flat(&s.points)).collect();
+        let slots = (0..base.len()).map(Slot::Shape).collect();
+        let pieces = eom.regions.as_ref().and_then(|r| {
+            eom.shapes.iter().any(|s| s.pieces.is_some()).then(|| {
+                (0..r.pieces.len())
+                    .map(|e| {
+                        eom.shapes
+                            .iter()
+                            .flat_map(|s| match s.pieces.as_ref().and_then(|p| p.points.get(e)) {
+                                Some(points) => flat(points),
+                                None => vec![Expr::zero(); 2 * s.points.len()],
+                            })
+                            .collect()
+                    })
+                    .collect()
+            })
+        });
+        Kernel::from_exprs(eom, inputs, slots, base, pieces)
     }
 
     /// The exact derivatives of the right-hand side and of the mass matrix contracted with the
@@ -429,6 +466,13 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
         Slot::Output(k) => eom.outputs[k].1.clone(),
         Slot::Force(i) => eom.forces[i].clone(),
         Slot::DissipatedPower => eom.dissipated_power.clone(),
+        Slot::Shape(k) => eom
+            .shapes
+            .iter()
+            .flat_map(|s| s.points.iter().flatten())
+            .nth(k)
+            .cloned()
+            .unwrap_or_else(Expr::zero),
         Slot::Derivative(..) => Expr::zero(),
     }
 }
@@ -442,9 +486,11 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_) | Slot::Force(_) | Slot::DissipatedPower | Slot::Derivative(..) => {
-            Expr::zero()
-        }
+        Slot::Output(_)
+        | Slot::Force(_)
+        | Slot::DissipatedPower
+        | Slot::Derivative(..)
+        | Slot::Shape(_) => Expr::zero(),
     }
 }
 

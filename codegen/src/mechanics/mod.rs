@@ -23,7 +23,7 @@ use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::Expr;
 use crate::lang::diagnostic::Diagnostics;
 use crate::lang::parse::Declaration;
-use crate::lang::sema::Model;
+use crate::lang::sema::{Model, Shape};
 
 pub use element::ElementEquations;
 use lagrange::lagrange;
@@ -60,6 +60,8 @@ pub struct EquationsOfMotion {
     pub dissipated_power: Expr,
     /// Named outputs.
     pub outputs: Vec<(Declaration, Expr)>,
+    /// The geometry of the arm in the plane (`shape` items), sampled at fixed points.
+    pub shapes: Vec<Shape>,
     /// The truncation applied to M and r, if any.
     pub truncation: Option<(Vec<String>, i32)>,
     /// Extra terms that hold while a coordinate lies in one mesh element (a particle on a
@@ -168,6 +170,7 @@ impl EquationsOfMotion {
             dissipation: model.dissipation.clone(),
             dissipated_power,
             outputs: model.outputs.clone(),
+            shapes: model.shapes.clone(),
             truncation: model.truncation.clone(),
             regions,
             elements: ElementEquations::derive(model),

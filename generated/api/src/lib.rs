@@ -73,6 +73,18 @@ impl<const N: usize> Default for Jacobians<N> {
     }
 }
 
+/// One `shape` item of a model: a curve (a beam, sampled from its hub end out) or a point (a
+/// payload), whose positions [`Kernel::shapes`] writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shape {
+    /// Its name in the model, e.g. `beam`.
+    pub name: &'static str,
+    /// Whether it is a curve (`over` a space variable) or a point.
+    pub curve: bool,
+    /// How many positions it has (one for a point).
+    pub points: usize,
+}
+
 /// Why a kernel call was refused; the kernel itself cannot fail, only be called with slices
 /// of the wrong length.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -144,6 +156,15 @@ pub trait Kernel<const N: usize> {
     const INPUTS: &'static [&'static str];
     /// Names of the extra outputs, in the order [`Kernel::outputs`] writes them.
     const OUTPUTS: &'static [&'static str];
+    /// Units of the coordinates, as the model declares them (`""` where it gives none).
+    const COORDINATE_UNITS: [&'static str; N] = [""; N];
+    /// Units of the inputs, in [`Kernel::INPUTS`] order.
+    const INPUT_UNITS: &'static [&'static str] = &[];
+    /// Units of the outputs, in [`Kernel::OUTPUTS`] order.
+    const OUTPUT_UNITS: &'static [&'static str] = &[];
+    /// The model's `shape` items, in the order [`Kernel::shapes`] writes them; none by
+    /// default.
+    const SHAPES: &'static [Shape] = &[];
     /// On a mesh, the coordinate that selects the element whose terms apply (a particle's
     /// position along the beam); `None` without a mesh.
     const ELEMENT_COORDINATE: Option<usize>;
@@ -195,6 +216,14 @@ pub trait Kernel<const N: usize> {
         qd: &[f64; N],
         out: &mut [f64],
     ) -> Result<(), KernelError>;
+
+    /// The positions of every shape in the plane at one configuration: `x` then `y` of each
+    /// point, shape after shape ([`Kernel::SHAPES`]), into a slice of twice their total
+    /// number of points.
+    fn shapes(p: &Self::Params, q: &[f64; N], out: &mut [f64]) -> Result<(), KernelError> {
+        let _ = (p, q);
+        outputs::<0>(out).map(|_| ())
+    }
 
     /// The mesh element that holds [`Kernel::ELEMENT_COORDINATE`], or `None` outside the
     /// mesh (where the kernels extrapolate with the end element); `Some(0)` without a mesh.

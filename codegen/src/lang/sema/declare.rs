@@ -1,6 +1,6 @@
 //! The passes over a model file's items: sizes first, then declarations (so an expression may
 //! use a symbol declared anywhere in the file), then inputs and the spaces, then definitions,
-//! energies, dissipation, forces, outputs and truncation; and the checks on what each item may depend on.
+//! energies, dissipation, forces, outputs, shapes and truncation; and the checks on what each item may depend on.
 
 use crate::algebra::poly::Expr;
 use crate::lang::ast::Span;
@@ -24,6 +24,7 @@ impl Context {
             forces: Vec::new(),
             dissipation: Expr::zero(),
             outputs: Vec::new(),
+            shapes: Vec::new(),
             truncation: None,
             regions: None,
             element: None,
@@ -41,9 +42,16 @@ impl Context {
         }
         model.forces = vec![Expr::zero(); model.coordinates.len()];
         self.declare_inputs_and_space(file, &mut model);
+        let mut shape_spans = Vec::new();
         for item in &file.items {
             self.define(item, &mut model);
+            if let Item::Shape(d, _, _) = item {
+                if model.shapes.len() > shape_spans.len() {
+                    shape_spans.push(d.name.span);
+                }
+            }
         }
+        self.check_shape_pieces(&model, &shape_spans);
         model
     }
 
@@ -178,6 +186,12 @@ impl Context {
                 if let Some(value) = self.scalar(e) {
                     self.check_no_space(&value, e.span, "an output");
                     model.outputs.push((d.clone(), value));
+                }
+            }
+            Item::Shape(..) if self.element.is_some() => {}
+            Item::Shape(d, e, over) => {
+                if let Some(shape) = self.shape(d, e, over.as_ref()) {
+                    model.shapes.push(shape);
                 }
             }
             Item::Truncate(names, order, span) => {

@@ -12,6 +12,7 @@
 //!   terms;
 //! - [`element`]: one generic mesh element, for models of one field on one mesh;
 //! - [`dissipation`]: the Rayleigh dissipation function of `dissipation = EXPR;`;
+//! - [`shape`]: `shape` items, the geometry pictures of the arm draw;
 //! - [`outline`]: the declarations of a model that does not check, for stub items.
 
 mod call;
@@ -20,6 +21,7 @@ mod dissipation;
 mod element;
 mod mesh;
 mod outline;
+mod shape;
 mod value;
 
 use std::collections::BTreeMap;
@@ -31,6 +33,7 @@ use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
 pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
+pub use shape::{Shape, ShapePieces};
 use value::{Checked, Value};
 
 /// A model with its energies and forces in exact form, ready for the Euler-Lagrange derivation.
@@ -57,6 +60,8 @@ pub struct Model {
     pub dissipation: Expr,
     /// Named outputs.
     pub outputs: Vec<(Declaration, Expr)>,
+    /// The geometry of the arm (`shape` items), for pictures.
+    pub shapes: Vec<Shape>,
     /// Coordinates and the highest total degree in them kept in the equations.
     pub truncation: Option<(Vec<String>, i32)>,
     /// Energy terms that hold only while a coordinate lies in one element of the mesh (a

@@ -85,6 +85,7 @@ impl Model {
             kinetic: Expr::zero(),
             potential: Expr::zero(),
             outputs,
+            shapes: checked.shapes.iter().map(|s| s.zeroed()).collect(),
             truncation: None,
             regions,
             element,

@@ -1,0 +1,227 @@
+//! `shape NAME = EXPR over X;` and `shape NAME = EXPR;`: the geometry of the arm in the
+//! inertial plane, what pictures of the arm draw. A curve is sampled at fixed values of its
+//! space variable (evenly within each mesh element, the nodes included), a point is one
+//! position; each sample is an exact expression of the parameters and coordinates, evaluated
+//! like an output.
+
+use crate::algebra::poly::Expr;
+use crate::algebra::rational::Rational;
+use crate::lang::ast::{Ast, Span};
+use crate::lang::parse::{Declaration, Named};
+
+use super::value::{fail, plain_add, Checked, Piecewise, Value};
+use super::{Context, Model, SymbolKind};
+
+/// Samples of a curve over its whole space (split evenly between the mesh elements), so that
+/// a beam of one cubic element is drawn as smoothly as one of eight.
+const CURVE_SEGMENTS: i64 = 16;
+
+/// The geometry of one `shape` item as exact positions in the plane.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shape {
+    /// Its name and `///` documentation.
+    pub declaration: Declaration,
+    /// The space variable of a curve; `None` for a point.
+    pub over: Option<String>,
+    /// The positions `[x, y]`, along a curve from the lower end of its space to the upper.
+    pub points: Vec<[Expr; 2]>,
+    /// Terms added to the positions while a coordinate lies in one mesh element (a particle at
+    /// `u` on a beam of several elements).
+    pub pieces: Option<ShapePieces>,
+}
+
+/// The element-dependent part of a [`Shape`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShapePieces {
+    /// The coordinate whose element selects the terms.
+    pub coordinate: String,
+    /// The mesh nodes, increasing.
+    pub breaks: Vec<Expr>,
+    /// `points[e][k]` is added to position `k` on element `e`.
+    pub points: Vec<Vec<[Expr; 2]>>,
+}
+
+impl Shape {
+    /// The same declaration with every position zero, for stub items.
+    pub(crate) fn zeroed(&self) -> Shape {
+        let zero = |p: &Vec<[Expr; 2]>| vec![[Expr::zero(), Expr::zero()]; p.len()];
+        Shape {
+            declaration: self.declaration.clone(),
+            over: self.over.clone(),
+            points: zero(&self.points),
+            pieces: None,
+        }
+    }
+}
+
+impl Context {
+    /// One `shape` item: its positions, checked to depend on the parameters and coordinates
+    /// only.
+    pub(super) fn shape(
+        &mut self,
+        d: &Declaration,
+        e: &Ast,
+        over: Option<&Named>,
+    ) -> Option<Shape> {
+        let value = self.eval(e)?;
+        let shape = match over {
+            Some(x) => {
+                let space = self.report(self.space_named(&x.name, x.span))?;
+                let (lo, hi) = (space.lower, space.upper);
+                self.report(curve(value, &x.name, &lo, &hi, e.span))?
+            }
+            None => self.report(point(value, e.span))?,
+        };
+        let (points, pieces) = shape;
+        for p in points
+            .iter()
+            .chain(pieces.iter().flat_map(|s| s.points.iter().flatten()))
+        {
+            for c in p {
+                if !self.check_no_space(c, e.span, "a shape")
+                    || !self.check_configuration(c, e.span)
+                {
+                    return None;
+                }
+            }
+        }
+        Some(Shape {
+            declaration: d.clone(),
+            over: over.map(|x| x.name.clone()),
+            points,
+            pieces,
+        })
+    }
+
+    /// Whether a position depends on the configuration only: no velocity, no input.
+    fn check_configuration(&mut self, value: &Expr, span: Span) -> bool {
+        let moving = self.symbols.iter().find(|(n, (k, _))| {
+            matches!(k, SymbolKind::Velocity | SymbolKind::Input) && value.depends_on(n)
+        });
+        if let Some((name, _)) = moving {
+            let name = name.clone();
+            self.error(span, format!("a shape depends on `{name}`: a position depends on the parameters and coordinates only"));
+            return false;
+        }
+        true
+    }
+
+    /// Checks, once every energy is known, that a shape which depends on the element holding
+    /// a coordinate uses the mesh the energies select by.
+    pub(super) fn check_shape_pieces(&mut self, model: &Model, spans: &[Span]) {
+        for (shape, span) in model.shapes.iter().zip(spans) {
+            let Some(p) = &shape.pieces else { continue };
+            let coordinate = model
+                .regions
+                .as_ref()
+                .and_then(|r| model.coordinates.get(r.coordinate).map(|c| (c, &r.breaks)));
+            match coordinate {
+                Some((c, breaks)) if c.name.name == p.coordinate && *breaks == p.breaks => {}
+                _ => self.error(*span, format!("the shape `{}` depends on the mesh element that holds `{}`, but the energies do not: evaluate it at a mesh node", shape.declaration.name.name, p.coordinate)),
+            }
+        }
+    }
+}
+
+type Sampled = (Vec<[Expr; 2]>, Option<ShapePieces>);
+
+/// The position of a vector value, or the diagnostic of another kind of value.
+fn position(v: Value, span: Span) -> Checked<[Expr; 2]> {
+    match v {
+        Value::Vector(c) if c.len() == 2 => {
+            let mut c = c.into_iter();
+            match (c.next(), c.next()) {
+                (Some(x), Some(y)) => Ok([x, y]),
+                _ => fail(span, "a shape is a position in the plane, `[x, y]`"),
+            }
+        }
+        Value::Vector(c) => fail(
+            span,
+            format!(
+                "a shape is a position in the plane, `[x, y]`; found a vector of {} components",
+                c.len()
+            ),
+        ),
+        other => fail(
+            span,
+            format!(
+                "a shape is a position in the plane, `[x, y]`; found {}",
+                other.kind()
+            ),
+        ),
+    }
+}
+
+/// A point shape: one position, piecewise when it sits at a coordinate on a mesh.
+fn point(value: Value, span: Span) -> Checked<Sampled> {
+    match value {
+        Value::Piecewise(p) => {
+            let Piecewise {
+                var,
+                breaks,
+                base,
+                pieces,
+            } = *p;
+            let base = position(base, span)?;
+            let pieces = pieces
+                .into_iter()
+                .map(|v| position(v, span).map(|p| vec![p]))
+                .collect::<Checked<Vec<_>>>()?;
+            Ok((
+                vec![base],
+                Some(ShapePieces {
+                    coordinate: var,
+                    breaks,
+                    points: pieces,
+                }),
+            ))
+        }
+        v => Ok((vec![position(v, span)?], None)),
+    }
+}
+
+/// A curve over `x` from `lo` to `hi`: positions at evenly spaced values of `x`, per element
+/// on a mesh.
+fn curve(value: Value, x: &str, lo: &Expr, hi: &Expr, span: Span) -> Checked<Sampled> {
+    let at = |v: &Value, at: &Expr| v.map_at(span, &mut |e| e.subs(x, at));
+    let mut points = Vec::new();
+    match value {
+        Value::Piecewise(p) if p.var == x => {
+            let elements = p.pieces.len() as i64;
+            let segments = (CURVE_SEGMENTS + elements - 1) / elements.max(1);
+            let segments = segments.max(2);
+            for (e, piece) in p.pieces.iter().enumerate() {
+                let (a, b) = (&p.breaks[e], &p.breaks[e + 1]);
+                for k in i64::from(e > 0)..=segments {
+                    let xk = between(a, b, k, segments);
+                    let value = plain_add(at(&p.base, &xk)?, at(piece, &xk)?, span)?;
+                    points.push(position(value, span)?);
+                }
+            }
+        }
+        Value::Piecewise(p) => {
+            return fail(
+                span,
+                format!(
+                    "a curve over `{x}` cannot depend on the mesh element that holds `{}`",
+                    p.var
+                ),
+            )
+        }
+        v => {
+            for k in 0..=CURVE_SEGMENTS {
+                points.push(position(
+                    at(&v, &between(lo, hi, k, CURVE_SEGMENTS))?,
+                    span,
+                )?);
+            }
+        }
+    }
+    Ok((points, None))
+}
+
+/// `a + (b - a) k / n`, exactly.
+fn between(a: &Expr, b: &Expr, k: i64, n: i64) -> Expr {
+    let fraction = Rational::new(k, n).unwrap_or(Rational::ONE);
+    a + &(b - a).scale(&fraction)
+}
