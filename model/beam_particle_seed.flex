@@ -52,6 +52,6 @@ output tip_deflection: "m" = at(w, x, l);
 output particle_deflection: "m" = at(w, x, u);
 
 /// The beam in the inertial plane, from the hub to the tip.
-shape beam = p over x;
+shape beam: "m" = p over x;
 /// The particle.
-shape payload = particle;
+shape payload: "m" = particle;

@@ -57,4 +57,4 @@ output reflected_tip: "m" = l*q1 - phi2_tip*q2 - phi3_tip*q3;
 // sketch of the bending, not the modal shape.
 space x in 0..l;
 /// The link from the hub to the tip (tip exact, interior interpolated).
-shape link = rot(q1) * [x, (3*(x/l)^2 - (x/l)^3)/2*(phi2_tip*q2 + phi3_tip*q3)] over x;
+shape link: "m" = rot(q1) * [x, (3*(x/l)^2 - (x/l)^3)/2*(phi2_tip*q2 + phi3_tip*q3)] over x;

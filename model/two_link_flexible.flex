@@ -81,10 +81,10 @@ output tip_deflection1: "m" = at(w1, x1, l1);
 output tip_deflection2: "m" = at(w2, x2, l2);
 
 /// Link 1 in the inertial plane, from the hub to its tip.
-shape link1 = p1 over x1;
+shape link1: "m" = p1 over x1;
 /// Link 2, from joint 2 to the payload.
-shape link2 = p2 over x2;
+shape link2: "m" = p2 over x2;
 /// The joint-2 motor at link 1's tip.
-shape motor = at(p1, x1, l1);
+shape motor: "m" = at(p1, x1, l1);
 /// The payload at link 2's tip.
-shape payload = at(p2, x2, l2);
+shape payload: "m" = at(p2, x2, l2);

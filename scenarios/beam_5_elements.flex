@@ -37,6 +37,6 @@ potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];
 output tip_deflection: "m" = at(w, x, l);
 
 /// The beam in the inertial plane, from the hub to the tip.
-shape beam = p over x;
+shape beam: "m" = p over x;
 /// The particle.
-shape payload = particle;
+shape payload: "m" = particle;

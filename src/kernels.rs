@@ -131,6 +131,7 @@ impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
                         name: s.name.to_string(),
                         curve: s.curve,
                         points: s.points,
+                        unit: s.unit.to_string(),
                     })
                     .collect(),
             },
@@ -454,6 +455,7 @@ impl<D: Dim> InterpretedModel<D> {
                         name: s.declaration.name.name.clone(),
                         curve: s.over.is_some(),
                         points: s.points.len(),
+                        unit: s.declaration.unit.clone().unwrap_or_default(),
                     })
                     .collect(),
             },

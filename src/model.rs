@@ -94,6 +94,8 @@ pub struct ShapeInfo {
     pub curve: bool,
     /// Its number of positions (one for a point).
     pub points: usize,
+    /// The unit of its positions (`""` where the model gives none).
+    pub unit: String,
 }
 
 /// Errors a model reports while being configured.

@@ -1678,11 +1678,13 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             name: "beam",
             curve: true,
             points: 17,
+            unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "payload",
             curve: false,
             points: 1,
+            unit: "m",
         },
     ];
     fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {

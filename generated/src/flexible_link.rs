@@ -535,6 +535,7 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             name: "link",
             curve: true,
             points: 17,
+            unit: "m",
         },
     ];
     fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {

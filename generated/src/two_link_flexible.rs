@@ -4843,21 +4843,25 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             name: "link1",
             curve: true,
             points: 17,
+            unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "link2",
             curve: true,
             points: 17,
+            unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "motor",
             curve: false,
             points: 1,
+            unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "payload",
             curve: false,
             points: 1,
+            unit: "m",
         },
     ];
     fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {

@@ -21,6 +21,13 @@ pub(super) struct Args {
     /// Print one JSON object instead of the summary.
     #[arg(long)]
     pub json: bool,
+    /// Also write PNG images next to the SVG files (`<name>.png`, `<name>-arm.png`).
+    #[arg(long)]
+    pub png: bool,
+    /// Also write `<name>-arm-animated.svg`, the arm moving in real time (a self-contained
+    /// SVG that any browser plays offline).
+    #[arg(long)]
+    pub animate: bool,
 }
 
 /// A progress bar that appears only on a terminal and only once a run has lasted a moment.
@@ -67,6 +74,40 @@ impl Progress {
     }
 }
 
+/// Writes the time plots and the pictures of the arm the flags ask for; returns what was
+/// written, keyed as in the JSON (`svg`, `arm_svg`, ...).
+fn write_pictures(
+    report: &Report,
+    args: &Args,
+    stem: &str,
+) -> Result<Vec<(&'static str, PathBuf)>, String> {
+    let mut written = Vec::new();
+    let path = |suffix: &str| args.out.join(format!("{stem}{suffix}"));
+    let svg = path(".svg");
+    simulate::write_svg(report, &svg)?;
+    written.push(("svg", svg));
+    let arm = path("-arm.svg");
+    if simulate::write_arm_svg(report, &arm)? {
+        written.push(("arm_svg", arm));
+    }
+    if args.png {
+        let png = path(".png");
+        simulate::write_png_plot(report, &png)?;
+        written.push(("png", png));
+        let arm = path("-arm.png");
+        if simulate::write_arm_png(report, &arm)? {
+            written.push(("arm_png", arm));
+        }
+    }
+    if args.animate {
+        let animated = path("-arm-animated.svg");
+        if simulate::write_arm_animation(report, &animated)? {
+            written.push(("arm_animated", animated));
+        }
+    }
+    Ok(written)
+}
+
 /// Runs the subcommand; a failed run still writes its rows, then exits with code 1.
 pub(super) fn run(args: Args) -> Result<(), String> {
     let scenario = simulate::read_scenario(args.scenario.as_deref()).map_err(|e| e.to_string())?;
@@ -87,23 +128,28 @@ pub(super) fn run(args: Args) -> Result<(), String> {
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create `{}`: {e}", args.out.display()))?;
     let csv = args.out.join(format!("{stem}.csv"));
-    let svg = args.out.join(format!("{stem}.svg"));
     simulate::write_csv(&report, &csv)
         .map_err(|e| format!("cannot write `{}`: {e}", csv.display()))?;
-    let svg_result = simulate::write_svg(&report, &svg);
+    let pictures = write_pictures(&report, &args, &stem);
+    let written = pictures.as_ref().map_or(&[][..], |w| w.as_slice());
     if args.json {
         let mut value = simulate::json(&report);
         value["csv"] = csv.display().to_string().into();
-        value["svg"] = svg.display().to_string().into();
+        for (key, path) in written {
+            value[*key] = path.display().to_string().into();
+        }
         println!("{value}");
     } else {
         print!("{}", simulate::summary(&report));
         println!("csv          {}", csv.display());
-        if svg_result.is_ok() {
-            println!("svg          {}", svg.display());
+        for (key, path) in written {
+            println!("{key:<13}{}", path.display());
+        }
+        if let Some(e) = &report.arm.error {
+            println!("arm          not drawn: {e}");
         }
     }
-    svg_result?;
+    pictures?;
     match report.error {
         // Errors that name their own time (a state outside the model's domain).
         Some(e) if e.starts_with("t = ") => Err(format!(

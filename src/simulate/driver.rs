@@ -4,11 +4,12 @@
 
 use std::time::{Duration, Instant};
 
+use super::arm::{arm_frames, ArmFrames};
 use super::expr::{Compiled, CompiledCondition};
 use super::scenario::{Location, Method, Scenario, ScenarioError};
 use super::setup::{
-    by_name, check_rows, column_names, input_laws, parameter_values, plot_columns, recorded,
-    stop_conditions, Layout,
+    by_name, check_rows, column_names, column_units, input_laws, parameter_values, plot_columns,
+    recorded, stop_conditions, Layout,
 };
 use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
@@ -33,6 +34,8 @@ pub struct Event {
 pub struct Report {
     /// The model's name.
     pub model: String,
+    /// The scenario file, as messages name it.
+    pub scenario: String,
     /// Which evaluation ran (generated kernel, interpreter, hand-written).
     pub evaluator: String,
     /// The integration method.
@@ -43,8 +46,12 @@ pub struct Report {
     pub rows: Vec<Vec<f64>>,
     /// Coordinate names.
     pub coordinates: Vec<String>,
-    /// Columns to plot.
-    pub plot: Vec<String>,
+    /// Panels to plot, each a list of columns (`x:y` is `y` against `x`).
+    pub plot: Vec<Vec<String>>,
+    /// The unit of each column (`""` where none is known), as the model declares them.
+    pub units: Vec<String>,
+    /// The arm at chosen instants, for pictures; empty for a model without `shape` items.
+    pub arm: ArmFrames,
     /// Time reached.
     pub t_final: f64,
     /// Final coordinates.
@@ -179,11 +186,20 @@ where
     };
     out.wall_time = wall.elapsed();
     out.model = model.name().to_string();
+    out.scenario = scenario.file.clone();
     out.evaluator = evaluator.to_string();
     out.method = spec.method;
     out.columns = columns;
-    out.coordinates = coords;
     out.plot = plot;
+    out.units = column_units(
+        &model.units(),
+        &out.columns,
+        &coords,
+        &input_names,
+        &output_names,
+    );
+    out.arm = arm_frames(model, &out.rows, &scenario.arm);
+    out.coordinates = coords;
     Ok(out)
 }
 
@@ -387,12 +403,15 @@ where
     let e0 = slots.e0;
     Report {
         model: String::new(),
+        scenario: String::new(),
         evaluator: String::new(),
         method: Method::Dopri5,
         columns: Vec::new(),
         rows: run.rows,
         coordinates: Vec::new(),
         plot: Vec::new(),
+        units: Vec::new(),
+        arm: ArmFrames::default(),
         t_final: last.t,
         q: last.q.iter().copied().collect(),
         qd: last.qd.iter().copied().collect(),

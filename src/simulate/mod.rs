@@ -5,9 +5,14 @@
 //! compiled into the binary, or the interpreter of a freshly derived model) is decided by a
 //! [`ModelLoader`], so the loop itself never knows.
 
+mod animate;
+mod arm;
 mod driver;
 mod expr;
 mod output;
+mod picture;
+mod plot;
+mod raster;
 mod scenario;
 mod setup;
 mod symbolic;
@@ -15,10 +20,17 @@ mod work;
 
 use std::path::{Path, PathBuf};
 
+pub use animate::{animation, write_arm_animation};
+pub use arm::{ArmFrames, Frame};
 pub use driver::{simulate, Event, Report, MAX_ROWS};
 pub use expr::{compile, CompileError, Compiled, CompiledCondition};
-pub use output::{json, summary, write_csv, write_svg};
-pub use scenario::{line_column, IntegratorSpec, Location, Method, Scenario, ScenarioError, Value};
+pub use output::{csv_header_comment, csv_number, json, summary, write_csv};
+pub use picture::{write_arm_png, write_arm_svg};
+pub use plot::{axis_label, label, write_png_plot, write_svg};
+pub use scenario::{
+    line_column, ArmSpec, Instants, IntegratorSpec, Location, Method, Scenario, ScenarioError,
+    Value,
+};
 pub use symbolic::{load_derived, DerivedModel};
 
 use crate::kernels::{InterpretError, InterpretedModel};

@@ -1,17 +1,57 @@
-//! What a run leaves behind: the CSV of sampled rows, an SVG with one panel per plotted
-//! column, the human summary and the one-object JSON.
+//! What a run leaves behind in text: the CSV of sampled rows, the human summary and the
+//! one-object JSON (the pictures are in `plot`, `picture` and `animate`).
 
 use std::fmt::Write as _;
 use std::path::Path;
 
-use plotters::prelude::*;
-
 use super::driver::Report;
 
-/// Writes the rows as CSV; when the run failed, the error is stated in a final `#` comment so
-/// that the rows already computed stay usable.
+/// A number as the CSV writes it: the shortest decimal that reads back as the same `f64`, in
+/// plain notation (`0.005`, `-12.5`, `0`, never `-0`) unless its magnitude is below `1e-5` or
+/// from `1e15` up, where it is scientific (`1.5e-7`, `2e20`).
+pub fn csv_number(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let scientific = format!("{v:e}");
+    let exponent: i32 = scientific
+        .rsplit_once('e')
+        .and_then(|(_, e)| e.parse().ok())
+        .unwrap_or(0);
+    if (-5..15).contains(&exponent) {
+        format!("{v}")
+    } else {
+        scientific
+    }
+}
+
+/// The comment line that opens the CSV: the model, the scenario and each column's unit.
+pub fn csv_header_comment(report: &Report) -> String {
+    let units: Vec<String> = report
+        .columns
+        .iter()
+        .zip(report.units.iter().chain(std::iter::repeat(&String::new())))
+        .map(|(c, u)| super::plot::label(c, u))
+        .collect();
+    format!(
+        "# model {} ({}), scenario {}; units: {}",
+        report.model,
+        report.evaluator,
+        report.scenario,
+        units.join(", ")
+    )
+}
+
+/// Writes the rows as CSV after one `#` comment line naming the model, the scenario and the
+/// units; when the run failed, the error is stated in a final `#` comment so that the rows
+/// already computed stay usable.
 pub fn write_csv(report: &Report, path: &Path) -> std::io::Result<()> {
     let mut s = String::with_capacity(report.rows.len() * report.columns.len() * 16 + 256);
+    s.push_str(&csv_header_comment(report).replace('\n', " "));
+    s.push('\n');
     s.push_str(&report.columns.join(","));
     s.push('\n');
     for row in &report.rows {
@@ -19,7 +59,7 @@ pub fn write_csv(report: &Report, path: &Path) -> std::io::Result<()> {
             if i > 0 {
                 s.push(',');
             }
-            let _ = write!(s, "{v:e}");
+            s.push_str(&csv_number(*v));
         }
         s.push('\n');
     }
@@ -30,94 +70,6 @@ pub fn write_csv(report: &Report, path: &Path) -> std::io::Result<()> {
         let _ = writeln!(s, "# stopped: `{}` at t = {}", e.condition, e.t);
     }
     std::fs::write(path, s)
-}
-
-/// Draws one panel per plotted column against time, or per `x:y` entry column `y` against
-/// column `x` (a path, such as the payload's in the plane).
-pub fn write_svg(report: &Report, path: &Path) -> Result<(), String> {
-    let panels = report.plot.len().max(1);
-    let root = SVGBackend::new(path, (900, 220 * panels as u32)).into_drawing_area();
-    let e = |e: &dyn std::fmt::Display| format!("cannot draw `{}`: {e}", path.display());
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let areas = root.split_evenly((panels, 1));
-    let t_max = report
-        .rows
-        .last()
-        .map_or(1.0, |r| r[0])
-        .max(f64::MIN_POSITIVE);
-    let colors = [
-        RGBColor(31, 119, 180),
-        RGBColor(214, 39, 40),
-        RGBColor(44, 160, 44),
-        RGBColor(148, 103, 189),
-    ];
-    for (i, (name, area)) in report.plot.iter().zip(areas.iter()).enumerate() {
-        let column = |n: &str| report.columns.iter().position(|c| c == n);
-        let (x_name, y_name) = name.split_once(':').unwrap_or(("t", name.as_str()));
-        let (Some(xc), Some(col)) = (column(x_name).or(Some(0)), column(y_name)) else {
-            continue;
-        };
-        let points: Vec<(f64, f64)> = report
-            .rows
-            .iter()
-            .map(|r| (r[xc], r[col]))
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .collect();
-        let (x_lo, x_hi) = if xc == 0 {
-            (0.0, t_max)
-        } else {
-            let (lo, hi) = points
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                    (lo.min(p.0), hi.max(p.0))
-                });
-            let pad = 0.05 * (hi - lo).max(1e-12);
-            if lo.is_finite() && hi.is_finite() {
-                (lo - pad, hi + pad)
-            } else {
-                (-1.0, 1.0)
-            }
-        };
-        let (mut lo, mut hi) = points
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                (lo.min(p.1), hi.max(p.1))
-            });
-        if !(lo.is_finite() && hi.is_finite()) {
-            (lo, hi) = (-1.0, 1.0);
-        }
-        let pad = if hi > lo {
-            0.05 * (hi - lo)
-        } else {
-            0.5 * lo.abs().max(1e-12)
-        };
-        let (lo, hi) = (lo - pad, hi + pad);
-        let mut chart = ChartBuilder::on(area)
-            .margin(8)
-            .x_label_area_size(30)
-            .y_label_area_size(70)
-            .caption(name, ("sans-serif", 16))
-            .build_cartesian_2d(x_lo..x_hi, lo..hi)
-            .map_err(|x| e(&x))?;
-        chart
-            .configure_mesh()
-            .x_desc(if i + 1 == panels || xc != 0 {
-                x_name
-            } else {
-                ""
-            })
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(|x| e(&x))?;
-        chart
-            .draw_series(LineSeries::new(
-                points,
-                ShapeStyle::from(&colors[i % colors.len()]).stroke_width(2),
-            ))
-            .map_err(|x| e(&x))?;
-    }
-    root.present().map_err(|x| e(&x))?;
-    Ok(())
 }
 
 fn fmt_state(names: &[String], values: &[f64], suffix: &str) -> String {

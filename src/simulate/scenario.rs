@@ -100,6 +100,34 @@ pub struct IntegratorSpec {
     pub finite_differences: bool,
 }
 
+/// `[arm]`: which instants the strobe picture of the arm shows, and how much its deflections
+/// are exaggerated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmSpec {
+    /// The instants drawn.
+    pub instants: Instants,
+    /// Deflections are drawn this many times their size (1: to scale).
+    pub exaggeration: f64,
+}
+
+impl Default for ArmSpec {
+    fn default() -> Self {
+        ArmSpec {
+            instants: Instants::Count(9),
+            exaggeration: 1.0,
+        }
+    }
+}
+
+/// The instants of the arm picture.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Instants {
+    /// This many, evenly spaced from the start to the end of the run.
+    Count(usize),
+    /// These times (those past the end of the run are left out).
+    Times(Vec<f64>),
+}
+
 /// A named number with its location.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Value<T> {
@@ -138,8 +166,10 @@ pub struct Scenario {
     pub output_interval: f64,
     /// Events that end the run.
     pub stop_when: Vec<Value<String>>,
-    /// Columns to plot.
-    pub plot: Vec<Value<String>>,
+    /// Panels to plot, each a list of columns (`x:y` draws `y` against `x`).
+    pub plot: Vec<Vec<Value<String>>>,
+    /// `[arm]`: the instants of the arm picture and its exaggeration of the deflections.
+    pub arm: ArmSpec,
     /// The scenario file's name for messages.
     pub file: String,
 }
@@ -291,6 +321,43 @@ impl Reader<'_> {
     }
 }
 
+impl Reader<'_> {
+    /// `plot = ["theta", ["q1", "q2"]]`: a string is a panel of one column, an array of
+    /// strings a panel of several.
+    fn panels(
+        &self,
+        v: &Spanned<DeValue<'_>>,
+        key: &str,
+    ) -> Result<Vec<Vec<Value<String>>>, ScenarioError> {
+        let DeValue::Array(items) = v.get_ref() else {
+            return Err(self.err(
+                v.span(),
+                key,
+                "expected an array of columns, e.g. `[\"theta\", [\"q1\", \"q2\"]]`",
+            ));
+        };
+        let mut out = Vec::new();
+        for (i, item) in items.iter().enumerate() {
+            let k = format!("{key}[{i}]");
+            match item.get_ref() {
+                DeValue::Array(_) => {
+                    let panel = self.string_list(item, &k)?;
+                    if panel.is_empty() {
+                        return Err(self.err(item.span(), &k, "a panel names at least one column"));
+                    }
+                    out.push(panel);
+                }
+                _ => out.push(vec![Value {
+                    name: k.clone(),
+                    value: self.string(item, &k)?,
+                    at: self.string_at(item, &k),
+                }]),
+            }
+        }
+        Ok(out)
+    }
+}
+
 impl Scenario {
     /// Parses a scenario. `file` names it in messages; `base` is the directory that a relative
     /// `model` path is resolved against.
@@ -331,6 +398,7 @@ impl Scenario {
             output_interval: f64::NAN,
             stop_when: Vec::new(),
             plot: Vec::new(),
+            arm: ArmSpec::default(),
             file: file.to_string(),
         };
         let mut seen_t_end = false;
@@ -369,14 +437,15 @@ impl Scenario {
                 "inputs" => s.inputs = r.strings(v, key)?,
                 "record" => s.record = r.strings(v, key)?,
                 "stop_when" => s.stop_when = r.string_list(v, key)?,
-                "plot" => s.plot = r.string_list(v, key)?,
+                "plot" => s.plot = r.panels(v, key)?,
+                "arm" => s.arm = Self::arm(&r, v)?,
                 "integrator" => s.integrator = Self::integrator(&r, v)?,
                 other => {
                     return Err(r.err(
                         k.span(),
                         other,
                         format!(
-                            "unknown key `{other}`; known: model, t_end, output_interval, stop_when, plot, [params], [initial], [initial_velocity], [inputs], [integrator], [record]"
+                            "unknown key `{other}`; known: model, t_end, output_interval, stop_when, plot, [params], [initial], [initial_velocity], [inputs], [integrator], [record], [arm]"
                         ),
                     ))
                 }
@@ -396,6 +465,61 @@ impl Scenario {
             s.output_interval = s.t_end / 500.0;
         }
         Ok(s)
+    }
+
+    fn arm(r: &Reader<'_>, v: &Spanned<DeValue<'_>>) -> Result<ArmSpec, ScenarioError> {
+        let mut spec = ArmSpec::default();
+        for (k, v) in r.table(v, "arm")?.iter() {
+            let name = k.get_ref().as_ref();
+            let key = format!("arm.{name}");
+            match name {
+                "instants" => {
+                    spec.instants = match v.get_ref() {
+                        DeValue::Array(items) => {
+                            let mut times = Vec::new();
+                            for (i, item) in items.iter().enumerate() {
+                                let t = r.number(item, &format!("{key}[{i}]"))?;
+                                if t < 0.0 {
+                                    return Err(r.err(
+                                        item.span(),
+                                        &key,
+                                        format!("the instant {t} must not be negative"),
+                                    ));
+                                }
+                                times.push(t);
+                            }
+                            Instants::Times(times)
+                        }
+                        _ => {
+                            let n = r.number(v, &key)?;
+                            if n.fract() != 0.0 || !(1.0..=1000.0).contains(&n) {
+                                return Err(r.err(v.span(), &key, format!("`{key}` = {n} must be a whole number of instants from 1 to 1000, or a list of times")));
+                            }
+                            Instants::Count(n as usize)
+                        }
+                    }
+                }
+                "exaggeration" => {
+                    let x = r.number(v, &key)?;
+                    if x <= 0.0 {
+                        return Err(r.err(
+                            v.span(),
+                            &key,
+                            format!("`{key}` = {x} must be positive"),
+                        ));
+                    }
+                    spec.exaggeration = x;
+                }
+                other => {
+                    return Err(r.err(
+                        k.span(),
+                        &key,
+                        format!("unknown arm setting `{other}`; known: instants, exaggeration"),
+                    ))
+                }
+            }
+        }
+        Ok(spec)
     }
 
     fn integrator(

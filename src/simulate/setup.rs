@@ -6,7 +6,7 @@ use flexlink_codegen::{Ast, Condition};
 use super::driver::MAX_ROWS;
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};
 use super::scenario::{Location, Scenario, ScenarioError, Value};
-use crate::model::{Allocator, DefaultAllocator, Dim, Model};
+use crate::model::{Allocator, DefaultAllocator, Dim, Model, Units};
 
 pub(super) fn located(v: &Value<String>, e: CompileError, what: &str) -> ScenarioError {
     let mut at: Location = v.at.clone();
@@ -263,30 +263,75 @@ pub(super) fn column_names(
     columns
 }
 
-/// The plotted columns (`x:y` is a path), checked against the columns.
+/// The unit of each CSV column: `s` for time, the model's units for coordinates, inputs and
+/// outputs, theirs per second for velocities, `J` for energies and work; `""` where nothing is
+/// known (a `[record]` column, a coordinate declared without a unit).
+pub(super) fn column_units(
+    units: &Units,
+    columns: &[String],
+    coords: &[String],
+    input_names: &[String],
+    output_names: &[String],
+) -> Vec<String> {
+    let of = |list: &[String], i: usize| list.get(i).cloned().unwrap_or_default();
+    let per_second = |u: String| match u.as_str() {
+        "" => "1/s".to_string(),
+        u if u.contains(' ') || u.contains('/') => format!("({u})/s"),
+        u => format!("{u}/s"),
+    };
+    let mut out = vec!["s".to_string()];
+    out.extend((0..coords.len()).map(|i| of(&units.coordinates, i)));
+    out.extend((0..coords.len()).map(|i| per_second(of(&units.coordinates, i))));
+    out.extend(std::iter::repeat_n("J".to_string(), 6));
+    out.extend((0..input_names.len()).map(|i| of(&units.inputs, i)));
+    out.extend((0..output_names.len()).map(|i| of(&units.outputs, i)));
+    out.resize(columns.len(), String::new());
+    out
+}
+
+/// The plotted panels, each a list of columns (`x:y` is a path), checked against the columns;
+/// the curves of one panel share their horizontal axis.
 pub(super) fn plot_columns(
     scenario: &Scenario,
     columns: &[String],
     coords: &[String],
-) -> Result<Vec<String>, ScenarioError> {
+) -> Result<Vec<Vec<String>>, ScenarioError> {
     let mut plot = Vec::new();
-    for v in &scenario.plot {
-        // `x:y` draws column y against column x (a path), any other entry against time.
-        let mut parts = v.value.splitn(2, ':');
-        if let Some(bad) = parts.find(|c| !columns.iter().any(|k| k == c)) {
-            return Err(ScenarioError {
-                location: v.at.clone(),
-                message: format!(
-                    "unknown column `{bad}` in `plot`; the columns: {}",
-                    names_list(columns)
-                ),
-            });
+    for panel in &scenario.plot {
+        let mut names: Vec<String> = Vec::new();
+        for v in panel {
+            // `x:y` draws column y against column x (a path), any other entry against time.
+            let mut parts = v.value.splitn(2, ':');
+            if let Some(bad) = parts.find(|c| !columns.iter().any(|k| k == c)) {
+                return Err(ScenarioError {
+                    location: v.at.clone(),
+                    message: format!(
+                        "unknown column `{bad}` in `plot`; the columns: {}",
+                        names_list(columns)
+                    ),
+                });
+            }
+            let x_of = |s: &str| s.split_once(':').map_or("t", |(x, _)| x).to_string();
+            if let Some(first) = names.first() {
+                if x_of(first) != x_of(&v.value) {
+                    return Err(ScenarioError {
+                        location: v.at.clone(),
+                        message: format!(
+                            "`{}` and `{first}` share a panel but not a horizontal axis (`{}` and `{}`); give each its own panel",
+                            v.value,
+                            x_of(&v.value),
+                            x_of(first)
+                        ),
+                    });
+                }
+            }
+            names.push(v.value.clone());
         }
-        plot.push(v.value.clone());
+        plot.push(names);
     }
     if plot.is_empty() {
-        plot.extend(coords.iter().cloned());
-        plot.push("energy".into());
+        plot.extend(coords.iter().map(|c| vec![c.clone()]));
+        plot.push(vec!["energy".into()]);
     }
     Ok(plot)
 }

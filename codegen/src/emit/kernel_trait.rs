@@ -58,7 +58,13 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
         let name = &s.declaration.name.name;
         let curve = s.over.is_some();
         let points = proc_macro2::Literal::usize_unsuffixed(s.points.len());
-        quote!(::flexlink_kernel_api::Shape { name: #name, curve: #curve, points: #points })
+        let unit = s.declaration.unit.clone().unwrap_or_default();
+        quote!(::flexlink_kernel_api::Shape {
+            name: #name,
+            curve: #curve,
+            points: #points,
+            unit: #unit,
+        })
     });
     let struct_doc = doc(&format!(
         "The model `{name}` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`."

@@ -83,6 +83,8 @@ pub struct Shape {
     pub curve: bool,
     /// How many positions it has (one for a point).
     pub points: usize,
+    /// The unit of its coordinates in the plane, as the model declares it (`""` where none).
+    pub unit: &'static str,
 }
 
 /// Why a kernel call was refused; the kernel itself cannot fail, only be called with slices

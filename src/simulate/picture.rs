@@ -1,0 +1,183 @@
+//! The strobe picture of the arm: its shapes in the inertial plane at the chosen instants,
+//! early ones pale and late ones dark, on equal axes, with the hub marked, the path of the
+//! payload, a time legend and the exaggeration of the deflections stated in the title.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::arm::ArmFrames;
+use super::driver::Report;
+use super::raster::{register_font, write_png, FAMILY};
+
+/// Width of the picture in pixels; the height follows the arm's extent.
+const WIDTH: u32 = 900;
+/// Room around the plotting area: margin, axis labels, title.
+const MARGIN: u32 = 10;
+const X_LABELS: u32 = 45;
+const Y_LABELS: u32 = 70;
+const TITLE: u32 = 36;
+
+/// The colour of instant `k` of `n`: from a pale to a dark blue.
+pub(super) fn fade(k: usize, n: usize) -> RGBColor {
+    let s = if n > 1 {
+        k as f64 / (n - 1) as f64
+    } else {
+        1.0
+    };
+    let mix = |pale: f64, dark: f64| (pale + (dark - pale) * s).round() as u8;
+    RGBColor(mix(170.0, 8.0), mix(200.0, 48.0), mix(235.0, 107.0))
+}
+
+/// The region the picture shows: every position of the strobe instants and paths and the hub,
+/// padded; `None` without positions.
+pub(super) fn extent(arm: &ArmFrames) -> Option<((f64, f64), (f64, f64))> {
+    let mut lo = [0.0f64, 0.0];
+    let mut hi = [0.0f64, 0.0];
+    let positions = arm
+        .strobe
+        .iter()
+        .chain(&arm.frames)
+        .flat_map(|f| f.shapes.iter().flatten())
+        .chain(arm.paths.iter().flat_map(|(_, p)| p));
+    let mut any = false;
+    for p in positions.filter(|p| p[0].is_finite() && p[1].is_finite()) {
+        any = true;
+        for i in 0..2 {
+            lo[i] = lo[i].min(p[i]);
+            hi[i] = hi[i].max(p[i]);
+        }
+    }
+    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
+    let pad = 0.06 * span;
+    any.then_some(((lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)))
+}
+
+/// The pixel size and axis ranges of a picture with equal scales on both axes.
+fn layout(arm: &ArmFrames) -> Option<((u32, u32), (f64, f64), (f64, f64))> {
+    let ((x0, x1), (y0, y1)) = extent(arm)?;
+    let plot_w = f64::from(WIDTH - 2 * MARGIN - Y_LABELS);
+    let per_pixel = (x1 - x0) / plot_w;
+    let plot_h = ((y1 - y0) / per_pixel).clamp(240.0, 900.0);
+    // A tall arm is shown narrower than the full width would allow: widen the x range.
+    let per_pixel = per_pixel.max((y1 - y0) / plot_h);
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let (hw, hh) = (plot_w * per_pixel / 2.0, plot_h * per_pixel / 2.0);
+    let height = plot_h.round() as u32 + 2 * MARGIN + X_LABELS + TITLE;
+    Some(((WIDTH, height), (cx - hw, cx + hw), (cy - hh, cy + hh)))
+}
+
+/// The title: the model, the instants and how deflections are drawn.
+pub(super) fn title(report: &Report) -> String {
+    let arm = &report.arm;
+    let scale = if arm.exaggeration == 1.0 {
+        "deflections to scale".to_string()
+    } else {
+        format!("deflections exaggerated {}\u{d7}", arm.exaggeration)
+    };
+    format!(
+        "{}: the arm at {} instants ({scale})",
+        report.model,
+        arm.strobe.len()
+    )
+}
+
+/// Writes the strobe picture as SVG; `Ok(false)` when the model has no shapes to draw.
+pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, String> {
+    let Some((size, xs, ys)) = layout(&report.arm) else {
+        return Ok(false);
+    };
+    register_font();
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    draw(&root, report, xs, ys).map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
+    root.present()
+        .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+    Ok(true)
+}
+
+/// Writes the strobe picture as PNG; `Ok(false)` when the model has no shapes to draw.
+pub fn write_arm_png(report: &Report, path: &Path) -> Result<bool, String> {
+    let Some((size, xs, ys)) = layout(&report.arm) else {
+        return Ok(false);
+    };
+    write_png(path, size, |root| {
+        draw(&root, report, xs, ys)
+            .map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
+        root.present().map_err(|e| e.to_string())
+    })?;
+    Ok(true)
+}
+
+/// Draws the picture on any backend.
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    report: &Report,
+    xs: (f64, f64),
+    ys: (f64, f64),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let arm = &report.arm;
+    root.fill(&WHITE)?;
+    let unit = arm.shapes.first().map_or("", |s| s.unit.as_str());
+    let axis = |n: &str| super::plot::label(n, unit);
+    let mut chart = ChartBuilder::on(root)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .caption(title(report), (FAMILY, 18))
+        .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)?;
+    chart
+        .configure_mesh()
+        .x_desc(axis("x"))
+        .y_desc(axis("y"))
+        .label_style((FAMILY, 12))
+        .axis_desc_style((FAMILY, 13))
+        .light_line_style(RGBColor(240, 240, 240))
+        .draw()?;
+    let grey = RGBColor(150, 150, 150);
+    for (k, (name, path)) in arm.paths.iter().enumerate() {
+        let series = chart.draw_series(LineSeries::new(path.iter().map(|p| (p[0], p[1])), grey))?;
+        if k == 0 {
+            series
+                .label(format!("path of {name}"))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], grey));
+        }
+    }
+    let n = arm.strobe.len();
+    for (k, frame) in arm.strobe.iter().enumerate() {
+        let color = fade(k, n);
+        let mut labelled = false;
+        for (shape, positions) in arm.shapes.iter().zip(&frame.shapes) {
+            let points = positions.iter().map(|p| (p[0], p[1]));
+            let series = if shape.curve {
+                chart.draw_series(LineSeries::new(
+                    points,
+                    ShapeStyle::from(&color).stroke_width(3),
+                ))?
+            } else {
+                chart.draw_series(points.map(|p| Circle::new(p, 5, color.filled())))?
+            };
+            if !labelled {
+                labelled = true;
+                series
+                    .label(format!("t = {:.2} s", frame.t))
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
+                    });
+            }
+        }
+    }
+    // The hub: the origin of the inertial frame, where the first link is clamped.
+    chart.draw_series([EmptyElement::at((0.0, 0.0))
+        + Circle::new((0, 0), 7, BLACK.filled())
+        + Circle::new((0, 0), 11, BLACK.stroke_width(2))
+        + Text::new("hub", (12, 8), (FAMILY, 13))])?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(200, 200, 200))
+        .label_font((FAMILY, 12))
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()?;
+    Ok(())
+}
