@@ -130,16 +130,24 @@ fn draw<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc(axis("x"))
         .y_desc(axis("y"))
+        .x_label_formatter(&super::plot::tick)
+        .y_label_formatter(&super::plot::tick)
         .label_style((FAMILY, 12))
         .axis_desc_style((FAMILY, 13))
         .light_line_style(RGBColor(240, 240, 240))
         .draw()?;
     let grey = RGBColor(150, 150, 150);
-    for (k, (name, path)) in arm.paths.iter().enumerate() {
+    let traced: Vec<&str> = arm.paths.iter().map(|(n, _)| n.as_str()).collect();
+    for (k, (_, path)) in arm.paths.iter().enumerate() {
         let series = chart.draw_series(LineSeries::new(path.iter().map(|p| (p[0], p[1])), grey))?;
         if k == 0 {
+            let what = if arm.shapes.iter().any(|s| !s.curve) {
+                traced.join(", ")
+            } else {
+                format!("the end of {}", traced.join(", "))
+            };
             series
-                .label(format!("path of {name}"))
+                .label(format!("path of {what}"))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], grey));
         }
     }

@@ -66,6 +66,16 @@ pub fn axis_label(names: &[&str], units: &[&str]) -> String {
     }
 }
 
+/// A tick label: at most six decimals, trailing zeros dropped, never `-0`.
+pub(super) fn tick(v: &f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    match s {
+        "-0" | "" => "0".to_string(),
+        s => s.to_string(),
+    }
+}
+
 /// The smallest interval holding `values`, padded by 5 % (or around a constant value).
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
@@ -139,6 +149,8 @@ fn draw_panels<DB: DrawingBackend>(
             .configure_mesh()
             .x_desc(label(&report.columns[xc], unit(xc)))
             .y_desc(axis_label(&y_names, &y_units))
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .label_style((FAMILY, 12))
             .axis_desc_style((FAMILY, 13))
             .light_line_style(RGBColor(235, 235, 235))

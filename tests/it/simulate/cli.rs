@@ -75,11 +75,27 @@ fn writes_csv_svg_and_a_summary() {
         assert!(stdout.contains(key), "missing `{key}` in\n{stdout}");
     }
     let csv = std::fs::read_to_string(dir.join("out/slew.csv")).unwrap();
-    let header = csv.lines().next().unwrap();
+    let comment = csv.lines().next().unwrap();
+    assert!(
+        comment.starts_with("# model beam_particle (")
+            && comment.contains(
+                "slew.toml; units: t [s], q1 [m], q2 [rad], u [m], theta [rad], q1_dot [m/s]"
+            )
+            && comment.contains("energy [J]")
+            && comment.contains("tau [N m], f [N], tip_deflection [m]"),
+        "{comment}"
+    );
+    let header = csv.lines().nth(1).unwrap();
     assert!(header.starts_with("t,q1,q2,u,theta,q1_dot,q2_dot,u_dot,theta_dot,kinetic,potential,energy,input_work,dissipated,energy_error,tau,f,tip_deflection"), "{header}");
-    assert_eq!(csv.lines().count(), 12);
+    assert_eq!(csv.lines().count(), 13);
+    // The first row: exact zeros print as `0`, never `0e0` or `-0`.
+    let first = csv.lines().nth(2).unwrap();
+    assert!(first.starts_with("0,") && !first.contains('e'), "{first}");
     let svg = std::fs::read_to_string(dir.join("out/slew.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("theta"));
+    assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("theta [rad]"));
+    let arm = std::fs::read_to_string(dir.join("out/slew-arm.svg")).unwrap();
+    assert!(arm.starts_with("<svg") && arm.contains("hub") && arm.contains("t = 0.00 s"));
+    assert!(stdout.contains("arm_svg"), "{stdout}");
 }
 
 #[test]

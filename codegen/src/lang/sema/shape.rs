@@ -78,6 +78,12 @@ impl Context {
             .chain(pieces.iter().flat_map(|s| s.points.iter().flatten()))
         {
             for c in p {
+                let space = self.spaces.iter().find(|s| c.depends_on(&s.name));
+                if let (None, Some(x)) = (over, space.map(|s| s.name.clone())) {
+                    let name = &d.name.name;
+                    self.error(e.span, format!("a point still depends on `{x}`: draw a curve with `shape {name} = ... over {x};` or evaluate it with `at(..., {x}, value)`"));
+                    return None;
+                }
                 if !self.check_no_space(c, e.span, "a shape")
                     || !self.check_configuration(c, e.span)
                 {

@@ -1,0 +1,14 @@
+model geometry;
+param l: "m";
+coord q1: "m";
+coord theta: "rad";
+space x in 0..l;
+let w = (x/l)^2*q1;
+let p = rot(theta) * [x, w];
+kinetic = integral(1/2*dot(dt(p), dt(p)));
+potential = integral(1/2*d(w, x, 2)^2);
+shape beam: "m" = p over s;
+shape tip = at(p, x, l)[0];
+shape trail = [x, 0];
+shape moving = dt(at(p, x, l));
+shape flat = [x, w, 0] over x;
