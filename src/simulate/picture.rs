@@ -54,18 +54,37 @@ pub(super) fn extent(arm: &ArmFrames) -> Option<((f64, f64), (f64, f64))> {
     any.then_some(((lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)))
 }
 
-/// The pixel size and axis ranges of a picture with equal scales on both axes.
-fn layout(arm: &ArmFrames) -> Option<((u32, u32), (f64, f64), (f64, f64))> {
-    let ((x0, x1), (y0, y1)) = extent(arm)?;
+/// A picture's pixel size and its x and y ranges.
+type Layout = ((u32, u32), (f64, f64), (f64, f64));
+
+/// The pixel size and axis ranges of a picture with equal scales on both axes: the plotting
+/// area is measured on a throwaway drawing of the same size and title, then the ranges are
+/// widened to its exact aspect.
+fn layout(report: &Report) -> Option<Layout> {
+    let ((x0, x1), (y0, y1)) = extent(&report.arm)?;
     let plot_w = f64::from(WIDTH - 2 * MARGIN - Y_LABELS);
-    let per_pixel = (x1 - x0) / plot_w;
-    let plot_h = ((y1 - y0) / per_pixel).clamp(240.0, 900.0);
-    // A tall arm is shown narrower than the full width would allow: widen the x range.
-    let per_pixel = per_pixel.max((y1 - y0) / plot_h);
+    let plot_h = ((y1 - y0) * plot_w / (x1 - x0)).clamp(240.0, 900.0);
+    let size = (WIDTH, plot_h.round() as u32 + 2 * MARGIN + X_LABELS + TITLE);
+    let (w, h) = plot_pixels(report, size)?;
+    let per_pixel = ((x1 - x0) / w).max((y1 - y0) / h);
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-    let (hw, hh) = (plot_w * per_pixel / 2.0, plot_h * per_pixel / 2.0);
-    let height = plot_h.round() as u32 + 2 * MARGIN + X_LABELS + TITLE;
-    Some(((WIDTH, height), (cx - hw, cx + hw), (cy - hh, cy + hh)))
+    let (hw, hh) = (w * per_pixel / 2.0, h * per_pixel / 2.0);
+    Some((size, (cx - hw, cx + hw), (cy - hh, cy + hh)))
+}
+
+/// The plotting area's width and height in pixels in a picture of `size`.
+fn plot_pixels(report: &Report, size: (u32, u32)) -> Option<(f64, f64)> {
+    let mut text = String::new();
+    let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
+    let chart = ChartBuilder::on(&root)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .caption(title(report), (FAMILY, 18))
+        .build_cartesian_2d(0.0..1.0, 0.0..1.0)
+        .ok()?;
+    let (w, h) = chart.plotting_area().dim_in_pixel();
+    (w > 0 && h > 0).then_some((f64::from(w), f64::from(h)))
 }
 
 /// The title: the model, the instants and how deflections are drawn.
@@ -85,10 +104,10 @@ pub(super) fn title(report: &Report) -> String {
 
 /// Writes the strobe picture as SVG; `Ok(false)` when the model has no shapes to draw.
 pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, String> {
-    let Some((size, xs, ys)) = layout(&report.arm) else {
+    register_font();
+    let Some((size, xs, ys)) = layout(report) else {
         return Ok(false);
     };
-    register_font();
     let root = SVGBackend::new(path, size).into_drawing_area();
     draw(&root, report, xs, ys).map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
     root.present()
@@ -98,7 +117,8 @@ pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, String> {
 
 /// Writes the strobe picture as PNG; `Ok(false)` when the model has no shapes to draw.
 pub fn write_arm_png(report: &Report, path: &Path) -> Result<bool, String> {
-    let Some((size, xs, ys)) = layout(&report.arm) else {
+    register_font();
+    let Some((size, xs, ys)) = layout(report) else {
         return Ok(false);
     };
     write_png(path, size, |root| {
