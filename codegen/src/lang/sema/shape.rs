@@ -231,3 +231,79 @@ fn between(a: &Expr, b: &Expr, k: i64, n: i64) -> Expr {
     let fraction = Rational::new(k, n).unwrap_or(Rational::ONE);
     a + &(b - a).scale(&fraction)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(text: &str) -> Model {
+        Model::from_source(text).unwrap_or_else(|d| panic!("{}", d.render("model", text)))
+    }
+
+    /// `R(theta) [a, b]` exactly.
+    fn rotated(theta: &str, a: &Expr, b: &Expr) -> [Expr; 2] {
+        let (s, c) = Expr::sin_cos_of(&Expr::symbol(theta)).unwrap();
+        [&(&c * a) - &(&s * b), &(&s * a) + &(&c * b)]
+    }
+
+    #[test]
+    fn the_beam_runs_from_the_hub_to_the_rotated_tip_deflection_exactly() {
+        let m = model(include_str!("../../../../model/beam_particle.flex"));
+        let names: Vec<&str> = m
+            .shapes
+            .iter()
+            .map(|s| s.declaration.name.name.as_str())
+            .collect();
+        assert_eq!(names, ["beam", "payload"]);
+        let beam = &m.shapes[0];
+        assert_eq!(beam.over.as_deref(), Some("x"));
+        assert_eq!(beam.points.len(), 17);
+        assert_eq!(beam.declaration.unit.as_deref(), Some("m"));
+        assert_eq!(beam.points[0], [Expr::zero(), Expr::zero()]);
+        let output = |n: &str| {
+            m.outputs
+                .iter()
+                .find(|(d, _)| d.name.name == n)
+                .map(|(_, e)| e.clone())
+                .unwrap()
+        };
+        let tip = rotated("theta", &Expr::symbol("l"), &output("tip_deflection"));
+        assert_eq!(beam.points[16], tip);
+        // The payload is the beam point at `u`, its lateral offset the output under it.
+        let payload = &m.shapes[1];
+        assert!(payload.over.is_none() && payload.pieces.is_none());
+        let under = rotated("theta", &Expr::symbol("u"), &output("particle_deflection"));
+        assert_eq!(payload.points, [under]);
+    }
+
+    #[test]
+    fn a_mesh_is_sampled_per_element_and_a_particle_on_it_per_element() {
+        let m = model(include_str!("../../../../model/beam_particle_8.flex"));
+        let beam = &m.shapes[0];
+        // Two segments in each of eight elements, nodes shared.
+        assert_eq!(beam.points.len(), 17);
+        let tip = rotated("theta", &Expr::symbol("l"), &m.outputs[0].1);
+        assert_eq!(beam.points[16], tip);
+        let pieces = m.shapes[1]
+            .pieces
+            .as_ref()
+            .expect("the particle depends on its element");
+        assert_eq!(pieces.coordinate, "u");
+        assert_eq!(pieces.points.len(), 8);
+        let regions = m.regions.as_ref().unwrap();
+        assert_eq!(pieces.breaks, regions.breaks);
+    }
+
+    #[test]
+    fn a_shape_at_a_coordinate_the_energies_do_not_select_by_is_refused() {
+        let text = "model m;\nparam l;\ncoord theta;\ncoord s;\nspace x in 0..l elements 2;\n\
+                    field w = hermite(x, q);\nlet p = rot(theta) * [x, w];\n\
+                    kinetic = integral(dot(dt(p), dt(p)));\npotential = integral(d(w, x, 2)^2);\n\
+                    shape bead = at(p, x, s);\n";
+        let e = Model::from_source(text).unwrap_err().render("m.flex", text);
+        assert!(
+            e.contains("the shape `bead` depends on the mesh element that holds `s`"),
+            "{e}"
+        );
+    }
+}
