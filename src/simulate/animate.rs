@@ -6,10 +6,11 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::driver::Report;
-use super::picture::{extent, fade, title};
+use super::picture::{extent, fade, scale_note};
 
-/// Pixel width of the animation; the height follows the arm's extent.
+/// Most pixels the arm takes across and down; the other extent follows at the same scale.
 const WIDTH: f64 = 800.0;
+const HEIGHT: f64 = 700.0;
 
 /// Writes the animation; `Ok(false)` when the model has no shapes to draw.
 pub fn write_arm_animation(report: &Report, path: &Path) -> Result<bool, String> {
@@ -25,15 +26,17 @@ pub fn animation(report: &Report) -> Option<String> {
     let arm = &report.arm;
     let ((x0, x1), (y0, y1)) = extent(arm)?;
     let (first, last) = (arm.frames.first()?, arm.frames.last()?);
-    let scale = WIDTH / (x1 - x0);
-    let height = ((y1 - y0) * scale).clamp(200.0, 1000.0);
+    // One scale for both axes: the arm fits WIDTH across and HEIGHT down.
+    let scale = (WIDTH / (x1 - x0)).min(HEIGHT / (y1 - y0));
+    // Wide enough for the title.
+    let (width, height) = (((x1 - x0) * scale).max(640.0), (y1 - y0) * scale);
     let top = 60.0;
-    let (w, h) = (WIDTH, height + top + 20.0);
-    // Plane coordinates to pixels, y up; centred vertically when the height was clamped.
-    let cy = (y0 + y1) / 2.0;
+    let (w, h) = (width, height + top + 20.0);
+    // Plane coordinates to pixels, y up, centred.
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
     let px = |p: [f64; 2]| {
         (
-            (p[0] - x0) * scale,
+            width / 2.0 + (p[0] - cx) * scale,
             top + height / 2.0 - (p[1] - cy) * scale,
         )
     };
@@ -58,8 +61,9 @@ pub fn animation(report: &Report) -> Option<String> {
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(
         s,
-        r#"<text x="10" y="22" font-size="16">{} (animated, plays in real time)</text>"#,
-        escape(&title(report))
+        r#"<text x="10" y="22" font-size="16">{}: the arm in motion, in real time ({})</text>"#,
+        escape(&report.model),
+        scale_note(report)
     );
     // Paths of the payload, faint, as in the strobe picture.
     for (_, path) in &arm.paths {

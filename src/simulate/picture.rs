@@ -87,18 +87,23 @@ fn plot_pixels(report: &Report, size: (u32, u32)) -> Option<(f64, f64)> {
     (w > 0 && h > 0).then_some((f64::from(w), f64::from(h)))
 }
 
-/// The title: the model, the instants and how deflections are drawn.
-pub(super) fn title(report: &Report) -> String {
-    let arm = &report.arm;
-    let scale = if arm.exaggeration == 1.0 {
+/// How deflections are drawn, for titles: `deflections to scale` or exaggerated `k` times.
+pub(super) fn scale_note(report: &Report) -> String {
+    let k = report.arm.exaggeration;
+    if k == 1.0 {
         "deflections to scale".to_string()
     } else {
-        format!("deflections exaggerated {}\u{d7}", arm.exaggeration)
-    };
+        format!("deflections exaggerated {k}\u{d7}")
+    }
+}
+
+/// The title: the model, the instants and how deflections are drawn.
+fn title(report: &Report) -> String {
     format!(
-        "{}: the arm at {} instants ({scale})",
+        "{}: the arm at {} instants ({})",
         report.model,
-        arm.strobe.len()
+        report.arm.strobe.len(),
+        scale_note(report)
     )
 }
 

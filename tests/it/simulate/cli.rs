@@ -285,3 +285,54 @@ fn a_particle_leaving_the_mesh_without_an_event_exits_1_with_the_rows_kept() {
         "{last}"
     );
 }
+
+#[test]
+fn png_and_animate_write_the_images_beside_the_svg_files() {
+    let dir = scratch("pictures");
+    let path = dir.join("slew.toml");
+    std::fs::write(
+        &path,
+        beam_scenario("[arm]\ninstants = 3\nexaggeration = 2\n"),
+    )
+    .unwrap();
+    let out = bin()
+        .args([
+            "simulate",
+            path.to_str().unwrap(),
+            "--png",
+            "--animate",
+            "--json",
+            "--out",
+        ])
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for (key, file) in [
+        ("svg", "slew.svg"),
+        ("arm_svg", "slew-arm.svg"),
+        ("png", "slew.png"),
+        ("arm_png", "slew-arm.png"),
+        ("arm_animated", "slew-arm-animated.svg"),
+    ] {
+        let written = summary[key]
+            .as_str()
+            .unwrap_or_else(|| panic!("no `{key}`"));
+        assert!(written.ends_with(file), "{key}: {written}");
+        let bytes = std::fs::read(dir.join("out").join(file)).unwrap();
+        if file.ends_with(".png") {
+            assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{file}");
+        } else {
+            assert!(bytes.starts_with(b"<svg"), "{file}");
+        }
+    }
+    let arm = std::fs::read_to_string(dir.join("out/slew-arm.svg")).unwrap();
+    assert!(arm.contains("the arm at 3 instants (deflections exaggerated 2"));
+    let animated = std::fs::read_to_string(dir.join("out/slew-arm-animated.svg")).unwrap();
+    assert!(animated.contains("<animate") && !animated.contains("<script"));
+}
