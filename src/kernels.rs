@@ -7,8 +7,10 @@
 //! call allocates nothing and costs little more than the kernel itself.
 
 mod jacobian;
+mod names;
 
 use jacobian::InterpretedJacobians;
+use names::Names;
 
 use std::cell::RefCell;
 
@@ -52,10 +54,6 @@ pub type TwoLinkFlexible = Compiled<
 /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
 pub type BeamParticleMacro = Compiled<beam_particle_macro::Kernel, { beam_particle_macro::N }>;
 
-fn names(list: &[&str]) -> Vec<String> {
-    list.iter().map(|s| s.to_string()).collect()
-}
-
 fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(), ModelError> {
     if values.len() != names.len() {
         return Err(ModelError::ParameterCount {
@@ -72,17 +70,6 @@ fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(),
         });
     }
     Ok(())
-}
-
-/// The names a model reports, owned once so that the [`Model`] accessors can lend them.
-#[derive(Clone, Debug)]
-struct Names {
-    coordinates: Vec<String>,
-    parameters: Vec<String>,
-    inputs: Vec<String>,
-    outputs: Vec<String>,
-    units: Units,
-    shapes: Vec<ShapeInfo>,
 }
 
 /// Any generated kernel as a runtime [`Model`] at its static dimension `N`: the one adapter
@@ -115,26 +102,7 @@ impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
         let mut model = Compiled {
             params,
             stiffness: SMatrix::zeros(),
-            names: Names {
-                coordinates: names(&K::COORDINATES),
-                parameters: names(K::PARAMETERS),
-                inputs: names(K::INPUTS),
-                outputs: names(K::OUTPUTS),
-                units: Units {
-                    coordinates: names(&K::COORDINATE_UNITS),
-                    inputs: names(K::INPUT_UNITS),
-                    outputs: names(K::OUTPUT_UNITS),
-                },
-                shapes: K::SHAPES
-                    .iter()
-                    .map(|s| ShapeInfo {
-                        name: s.name.to_string(),
-                        curve: s.curve,
-                        points: s.points,
-                        unit: s.unit.to_string(),
-                    })
-                    .collect(),
-            },
+            names: Names::of_kernel::<K, N>(),
         };
         model.cache_stiffness();
         model
@@ -337,16 +305,6 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
     }
 }
 
-/// The units a derived model declares.
-fn units_of(eom: &EquationsOfMotion) -> Units {
-    let unit = |d: &flexlink_codegen::Declaration| d.unit.clone().unwrap_or_default();
-    Units {
-        coordinates: eom.coordinates.iter().map(unit).collect(),
-        inputs: eom.inputs.iter().map(|(d, _)| unit(d)).collect(),
-        outputs: eom.outputs.iter().map(|(d, _)| unit(d)).collect(),
-    }
-}
-
 /// Buffers of the interpreter, reused by every call.
 #[derive(Clone, Debug)]
 struct Buffers {
@@ -438,27 +396,7 @@ impl<D: Dim> InterpretedModel<D> {
         Ok(InterpretedModel {
             name: eom.name.clone(),
             dim,
-            names: Names {
-                coordinates: names(&eom.coordinate_names()),
-                parameters: names(&eom.parameter_names()),
-                inputs: names(&eom.input_names()),
-                outputs: eom
-                    .outputs
-                    .iter()
-                    .map(|(d, _)| d.name.name.clone())
-                    .collect(),
-                units: units_of(eom),
-                shapes: eom
-                    .shapes
-                    .iter()
-                    .map(|s| ShapeInfo {
-                        name: s.declaration.name.name.clone(),
-                        curve: s.over.is_some(),
-                        points: s.points.len(),
-                        unit: s.declaration.unit.clone().unwrap_or_default(),
-                    })
-                    .collect(),
-            },
+            names: Names::of_equations(eom),
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
