@@ -87,8 +87,9 @@ fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(),
 /// assert_eq!(model.coordinates(), ["q1", "q2", "u", "theta"]);
 /// ```
 ///
-/// The constant stiffness `K` is evaluated once per parameter set, so a time step runs the
-/// kernel's fused `mass_and_rhs` alone.
+/// A time step runs the kernel's fused `accelerations` (M, r and the solve in one function)
+/// where the module has one, straight on the integrator's vectors; otherwise (mesh models)
+/// `mass_and_rhs` alone, the constant stiffness `K` being evaluated once per parameter set.
 #[derive(Clone, Debug)]
 pub struct Compiled<K: Kernel<N>, const N: usize> {
     params: K::Params,
@@ -214,6 +215,23 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         )?;
         out.stiffness = self.stiffness;
         Ok(())
+    }
+
+    fn accelerations(
+        &self,
+        q: &Vector<Const<N>>,
+        qd: &Vector<Const<N>>,
+        inputs: &[f64],
+        out: &mut Vector<Const<N>>,
+    ) -> Result<bool, EvalError> {
+        // Straight into the caller's storage: the kernel's `qdd` array is the vector's column.
+        Ok(K::accelerations(
+            &self.params,
+            array(q),
+            array(qd),
+            inputs,
+            &mut out.data.0[0],
+        )?)
     }
 
     fn generalized_forces(
@@ -526,7 +544,9 @@ where
                 | Slot::Force(_)
                 | Slot::DissipatedPower
                 | Slot::Derivative(..)
-                | Slot::Shape(_) => {}
+                | Slot::Shape(_)
+                | Slot::Pivot(_)
+                | Slot::Acceleration(_) => {}
             }
         }
         Ok(())

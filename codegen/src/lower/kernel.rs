@@ -2,6 +2,7 @@
 //! with what each input and output means.
 
 use crate::algebra::poly::Expr;
+use crate::lower::accelerations::Accelerations;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::lower::element::MeshKernels;
@@ -31,6 +32,9 @@ pub struct Kernels {
     pub jacobians: Option<Kernel>,
     /// The positions of the `shape` items, over the parameters and coordinates.
     pub shapes: Kernel,
+    /// The fused accelerations (M, `r - K q` and the straight-line `L D L^T` solve); `None`
+    /// on a mesh, whose runtime assembles M and solves with its arrow structure.
+    pub accelerations: Option<Accelerations>,
 }
 
 impl Kernels {
@@ -48,6 +52,7 @@ impl Kernels {
                 mesh: Some(mesh),
                 jacobians: None,
                 shapes: Kernel::shapes(eom)?,
+                accelerations: None,
             });
         }
         Kernels::term_by_term(eom)
@@ -66,6 +71,10 @@ impl Kernels {
             mesh: None,
             jacobians: Some(Kernel::jacobians(eom)?),
             shapes: Kernel::shapes(eom)?,
+            accelerations: match eom.regions {
+                None => Some(Accelerations::new(eom)?),
+                Some(_) => None,
+            },
         })
     }
 }
@@ -94,6 +103,10 @@ pub enum Slot {
     /// Entry `k` of the positions of every `shape` item, `x` then `y` of each point, shape
     /// after shape.
     Shape(usize),
+    /// Pivot `d_k` of the fused solve's `M = L D L^T` (it must be positive).
+    Pivot(usize),
+    /// The acceleration `q''_i` of the fused solve.
+    Acceleration(usize),
 }
 
 /// The blocks of the exact derivatives a [`Slot::Derivative`] belongs to
@@ -473,7 +486,7 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
             .nth(k)
             .cloned()
             .unwrap_or_else(Expr::zero),
-        Slot::Derivative(..) => Expr::zero(),
+        Slot::Derivative(..) | Slot::Pivot(_) | Slot::Acceleration(_) => Expr::zero(),
     }
 }
 
@@ -490,7 +503,9 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         | Slot::Force(_)
         | Slot::DissipatedPower
         | Slot::Derivative(..)
-        | Slot::Shape(_) => Expr::zero(),
+        | Slot::Shape(_)
+        | Slot::Pivot(_)
+        | Slot::Acceleration(_) => Expr::zero(),
     }
 }
 

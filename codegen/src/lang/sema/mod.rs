@@ -32,7 +32,9 @@ use crate::lang::ast::{Ast, AstKind, Pos, Span};
 use crate::lang::diagnostic::{Diagnostic, Diagnostics};
 use crate::lang::parse::{Declaration, ModelFile};
 
-pub use element::{local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START};
+pub use element::{
+    local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
+};
 pub use shape::{Shape, ShapePieces};
 use value::{Checked, Value};
 
