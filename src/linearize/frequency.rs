@@ -289,6 +289,7 @@ pub fn write_svg(bode: &Bode, model: &str, path: &Path) -> Result<(), FrequencyE
     let (Some(&w0), Some(&w1)) = (bode.omega.first(), bode.omega.last()) else {
         return Ok(());
     };
+    crate::simulate::register_font();
     let root = SVGBackend::new(path, (900, 640)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| err(&x))?;
     let title = format!("{model}: {} -> {} (Bode)", bode.input, bode.output);

@@ -27,6 +27,7 @@ pub use expr::{compile, CompileError, Compiled, CompiledCondition};
 pub use output::{csv_header_comment, csv_number, json, summary, write_csv};
 pub use picture::{write_arm_png, write_arm_svg};
 pub use plot::{axis_label, label, write_png_plot, write_svg};
+pub(crate) use raster::register_font;
 pub use scenario::{
     line_column, ArmSpec, Instants, IntegratorSpec, Location, Method, Scenario, ScenarioError,
     Value,

@@ -15,8 +15,9 @@ static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
 /// The family name pictures ask for.
 pub(super) const FAMILY: &str = "sans-serif";
 
-/// Registers the embedded font once; text is laid out with it in SVG and PNG alike.
-pub(super) fn register_font() {
+/// Registers the embedded font once; text is laid out with it in SVG and PNG alike, so every
+/// picture (simulate's and the Bode plot) calls this before drawing.
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         for style in [FontStyle::Normal, FontStyle::Bold] {
