@@ -7,8 +7,10 @@
 //! call allocates nothing and costs little more than the kernel itself.
 
 mod jacobian;
+mod names;
 
 use jacobian::InterpretedJacobians;
+use names::Names;
 
 use std::cell::RefCell;
 
@@ -19,7 +21,7 @@ use nalgebra::SMatrix;
 use crate::arrow::ArrowShape;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
-    ModelError, StateError, Vector,
+    ModelError, ShapeInfo, StateError, Units, Vector,
 };
 
 /// The kernel of `model/beam_particle.flex` expanded in place by the proc macro; a test checks
@@ -52,10 +54,6 @@ pub type TwoLinkFlexible = Compiled<
 /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
 pub type BeamParticleMacro = Compiled<beam_particle_macro::Kernel, { beam_particle_macro::N }>;
 
-fn names(list: &[&str]) -> Vec<String> {
-    list.iter().map(|s| s.to_string()).collect()
-}
-
 fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(), ModelError> {
     if values.len() != names.len() {
         return Err(ModelError::ParameterCount {
@@ -72,15 +70,6 @@ fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(),
         });
     }
     Ok(())
-}
-
-/// The names a model reports, owned once so that the [`Model`] accessors can lend them.
-#[derive(Clone, Debug)]
-struct Names {
-    coordinates: Vec<String>,
-    parameters: Vec<String>,
-    inputs: Vec<String>,
-    outputs: Vec<String>,
 }
 
 /// Any generated kernel as a runtime [`Model`] at its static dimension `N`: the one adapter
@@ -114,12 +103,7 @@ impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
         let mut model = Compiled {
             params,
             stiffness: SMatrix::zeros(),
-            names: Names {
-                coordinates: names(&K::COORDINATES),
-                parameters: names(K::PARAMETERS),
-                inputs: names(K::INPUTS),
-                outputs: names(K::OUTPUTS),
-            },
+            names: Names::of_kernel::<K, N>(),
         };
         model.cache_stiffness();
         model
@@ -306,6 +290,19 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         Ok(())
     }
 
+    fn units(&self) -> Units {
+        self.names.units.clone()
+    }
+
+    fn shapes(&self) -> &[ShapeInfo] {
+        &self.names.shapes
+    }
+
+    fn eval_shapes(&self, q: &Vector<Const<N>>, out: &mut [f64]) -> Result<(), EvalError> {
+        K::shapes(&self.params, array(q), out)?;
+        Ok(())
+    }
+
     fn eval_jacobians(
         &self,
         q: &Vector<Const<N>>,
@@ -357,6 +354,7 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     fused: Program,
     forces: Program,
     dissipation: Program,
+    shapes: Program,
     jacobians: InterpretedJacobians,
     names: Names,
     params: Vec<f64>,
@@ -402,6 +400,7 @@ impl<D: Dim> InterpretedModel<D> {
         let fused = Program::fused(eom)?;
         let forces = Program::forces(eom)?;
         let dissipation = Program::dissipation(eom)?;
+        let shapes = Program::shapes(eom)?;
         let buffers = Buffers {
             inputs: vec![0.0; fused.inputs.len()],
             scratch: vec![0.0; fused.scratch_len()],
@@ -420,20 +419,12 @@ impl<D: Dim> InterpretedModel<D> {
         Ok(InterpretedModel {
             name: eom.name.clone(),
             dim,
-            names: Names {
-                coordinates: names(&eom.coordinate_names()),
-                parameters: names(&eom.parameter_names()),
-                inputs: names(&eom.input_names()),
-                outputs: eom
-                    .outputs
-                    .iter()
-                    .map(|(d, _)| d.name.name.clone())
-                    .collect(),
-            },
+            names: Names::of_equations(eom),
             params: vec![0.0; eom.parameters.len()],
             fused,
             forces,
             dissipation,
+            shapes,
             jacobians: InterpretedJacobians::new(eom)?,
             buffers: RefCell::new(buffers),
             structure: eom
@@ -558,6 +549,7 @@ where
                 | Slot::Force(_)
                 | Slot::DissipatedPower
                 | Slot::Derivative(..)
+                | Slot::Shape(_)
                 | Slot::Pivot(_)
                 | Slot::Acceleration(_) => {}
             }
@@ -669,6 +661,28 @@ where
         self.check_inputs(inputs)?;
         self.jacobians.eval(&self.params, q, qd, inputs, qdd, out)?;
         Ok(true)
+    }
+
+    fn units(&self) -> Units {
+        self.names.units.clone()
+    }
+
+    fn shapes(&self) -> &[ShapeInfo] {
+        &self.names.shapes
+    }
+
+    fn eval_shapes(&self, q: &Vector<D>, out: &mut [f64]) -> Result<(), EvalError> {
+        if out.len() != self.shapes.slots.len() {
+            return Err(EvalError::OutputCount {
+                expected: self.shapes.slots.len(),
+                got: out.len(),
+            });
+        }
+        // Parameters then coordinates: the start of the fused program's inputs.
+        let inputs: Vec<f64> = self.params.iter().chain(q.iter()).copied().collect();
+        let mut scratch = vec![0.0; self.shapes.scratch_len()];
+        self.shapes.eval(&inputs, &mut scratch, out)?;
+        Ok(())
     }
 
     fn eval_outputs(

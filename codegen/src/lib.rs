@@ -39,8 +39,8 @@ pub use lang::numeric::{
 };
 pub use lang::parse::{Declaration, Item, ModelFile, Named};
 pub use lang::sema::{
-    local_names, ElementModel, Limits, Model, ParticleTerms, Regions, ELEMENT_LENGTH,
-    ELEMENT_START, MAX_DERIVATION_WORK, MAX_WORK, PARTICLE_LOCAL,
+    local_names, ElementModel, Limits, Model, ParticleTerms, Regions, Shape, ShapePieces,
+    ELEMENT_LENGTH, ELEMENT_START, MAX_DERIVATION_WORK, MAX_WORK, PARTICLE_LOCAL,
 };
 pub use lang::text::ExprError;
 pub use lower::accelerations::Accelerations;

@@ -350,6 +350,7 @@ fn local_targets(slot: Slot) -> Vec<Place> {
         | Slot::Force(_)
         | Slot::DissipatedPower
         | Slot::Derivative(..)
+        | Slot::Shape(_)
         | Slot::Pivot(_)
         | Slot::Acceleration(_) => Vec::new(),
     }

@@ -96,6 +96,8 @@ pub(crate) enum Destination {
     Power,
     /// `out: &mut Jacobians`, the exact derivatives.
     Jacobians,
+    /// `out: &mut [f64; NS]`, the positions of the shapes.
+    Shapes,
 }
 
 impl Destination {
@@ -111,6 +113,7 @@ impl Destination {
             Destination::Forces => vec![("out", quote!(&mut [f64; N]))],
             Destination::Power => vec![("out", quote!(&mut f64))],
             Destination::Jacobians => vec![("out", quote!(&mut Jacobians))],
+            Destination::Shapes => vec![("out", quote!(&mut [f64; NS]))],
         }
     }
 
@@ -136,6 +139,9 @@ impl Destination {
             (Destination::Mass, Slot::Mass(i, j)) => names.mirrored("out", None, i, j),
             (Destination::Forces, Slot::Force(i)) => vec![Place::at("out", vec![coordinate(i)])],
             (Destination::Power, Slot::DissipatedPower) => vec![Place::deref("out")],
+            (Destination::Shapes, Slot::Shape(k)) => {
+                vec![Place::at("out", vec![Index::Literal(k)])]
+            }
             (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
                 let field = match block {
                     Block::RhsPosition => "rhs_position",
@@ -226,7 +232,21 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
             ),
         });
     }
+    functions.push(shapes(&kernels.shapes));
     functions
+}
+
+/// The function of the shapes' positions, emitted for every model (with or without a mesh).
+pub(crate) fn shapes(kernel: &Kernel) -> KernelFunction<'_> {
+    KernelFunction {
+        name: "shapes",
+        kernel,
+        reads: Reads::Configuration,
+        destination: Destination::Shapes,
+        doc: "Evaluates the positions of the `shape` items in the plane (`x` then `y` of each \
+              point, shape after shape), what pictures of the arm draw."
+            .into(),
+    }
 }
 
 /// The function of the dissipated power, emitted for every model (with or without a mesh).

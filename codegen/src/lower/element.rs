@@ -188,6 +188,7 @@ fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         | Slot::Force(_)
         | Slot::DissipatedPower
         | Slot::Derivative(..)
+        | Slot::Shape(_)
         | Slot::Pivot(_)
         | Slot::Acceleration(_) => Expr::zero(),
     }

@@ -75,11 +75,27 @@ fn writes_csv_svg_and_a_summary() {
         assert!(stdout.contains(key), "missing `{key}` in\n{stdout}");
     }
     let csv = std::fs::read_to_string(dir.join("out/slew.csv")).unwrap();
-    let header = csv.lines().next().unwrap();
+    let comment = csv.lines().next().unwrap();
+    assert!(
+        comment.starts_with("# model beam_particle (")
+            && comment.contains(
+                "slew.toml; units: t [s], q1 [m], q2 [rad], u [m], theta [rad], q1_dot [m/s]"
+            )
+            && comment.contains("energy [J]")
+            && comment.contains("tau [N m], f [N], tip_deflection [m]"),
+        "{comment}"
+    );
+    let header = csv.lines().nth(1).unwrap();
     assert!(header.starts_with("t,q1,q2,u,theta,q1_dot,q2_dot,u_dot,theta_dot,kinetic,potential,energy,input_work,dissipated,energy_error,tau,f,tip_deflection"), "{header}");
-    assert_eq!(csv.lines().count(), 12);
+    assert_eq!(csv.lines().count(), 13);
+    // The first row: exact zeros print as `0`, never `0e0` or `-0`.
+    let first = csv.lines().nth(2).unwrap();
+    assert!(first.starts_with("0,") && !first.contains('e'), "{first}");
     let svg = std::fs::read_to_string(dir.join("out/slew.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("theta"));
+    assert!(svg.starts_with("<svg") && svg.contains("polyline") && svg.contains("theta [rad]"));
+    let arm = std::fs::read_to_string(dir.join("out/slew-arm.svg")).unwrap();
+    assert!(arm.starts_with("<svg") && arm.contains("hub") && arm.contains("t = 0.00 s"));
+    assert!(stdout.contains("arm_svg"), "{stdout}");
 }
 
 #[test]
@@ -268,4 +284,55 @@ fn a_particle_leaving_the_mesh_without_an_event_exits_1_with_the_rows_kept() {
         last.starts_with("# error: t = ") && last.contains("coordinate `u` = "),
         "{last}"
     );
+}
+
+#[test]
+fn png_and_animate_write_the_images_beside_the_svg_files() {
+    let dir = scratch("pictures");
+    let path = dir.join("slew.toml");
+    std::fs::write(
+        &path,
+        beam_scenario("[arm]\ninstants = 3\nexaggeration = 2\n"),
+    )
+    .unwrap();
+    let out = bin()
+        .args([
+            "simulate",
+            path.to_str().unwrap(),
+            "--png",
+            "--animate",
+            "--json",
+            "--out",
+        ])
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for (key, file) in [
+        ("svg", "slew.svg"),
+        ("arm_svg", "slew-arm.svg"),
+        ("png", "slew.png"),
+        ("arm_png", "slew-arm.png"),
+        ("arm_animated", "slew-arm-animated.svg"),
+    ] {
+        let written = summary[key]
+            .as_str()
+            .unwrap_or_else(|| panic!("no `{key}`"));
+        assert!(written.ends_with(file), "{key}: {written}");
+        let bytes = std::fs::read(dir.join("out").join(file)).unwrap();
+        if file.ends_with(".png") {
+            assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{file}");
+        } else {
+            assert!(bytes.starts_with(b"<svg"), "{file}");
+        }
+    }
+    let arm = std::fs::read_to_string(dir.join("out/slew-arm.svg")).unwrap();
+    assert!(arm.contains("the arm at 3 instants (deflections exaggerated 2"));
+    let animated = std::fs::read_to_string(dir.join("out/slew-arm-animated.svg")).unwrap();
+    assert!(animated.contains("<animate") && !animated.contains("<script"));
 }

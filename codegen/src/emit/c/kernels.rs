@@ -38,7 +38,7 @@ pub(crate) fn output_params(destination: Destination, cn: &CNames) -> Vec<Param>
         Destination::Output => vec![record("output")],
         Destination::MassAndRhs => vec![matrix("mass"), vector("rhs")],
         Destination::Mass => vec![matrix("out")],
-        Destination::Forces | Destination::Power => vec![vector("out")],
+        Destination::Forces | Destination::Power | Destination::Shapes => vec![vector("out")],
         Destination::Jacobians => vec![record("derivatives")],
     }
 }
