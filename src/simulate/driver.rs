@@ -289,6 +289,33 @@ fn sample<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     sys.impose(out);
 }
 
+/// Where the dense output of the step `(a, b)` leaves the model's domain: the last time found
+/// inside and the first outside, bisected to a few units in the last place.
+fn domain_exit<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
+    st: &I,
+    sys: &mut System<'_, M, L, D>,
+    (a, b): (f64, f64),
+    probe: &mut State<D>,
+) -> (f64, f64)
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let (mut lo, mut hi) = (a, b);
+    for _ in 0..200 {
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        sample(st, sys, mid, probe);
+        if sys.inner().model().check_state(&probe.q).is_err() {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (lo, hi)
+}
+
 fn drive<D: Dim, M: Model<D> + ?Sized, L: InputLaw<D>, I: Stepper<D>>(
     mut st: I,
     sys: &mut System<'_, M, L, D>,
@@ -454,19 +481,7 @@ where
         // A state outside the model's domain (a particle past the end of the mesh) ends the run
         // unless an event fired first; the step is cut where the domain was left.
         if let Err(state_error) = sys.inner().model().check_state(&end.q) {
-            let (mut lo, mut hi) = (a, b);
-            for _ in 0..200 {
-                if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
-                    break;
-                }
-                let mid = 0.5 * (lo + hi);
-                sample(st, sys, mid, &mut probe);
-                if sys.inner().model().check_state(&probe.q).is_err() {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
+            let (lo, hi) = domain_exit(st, sys, (a, b), &mut probe);
             // An event on the domain's boundary itself (`u > l`) is located to the same few
             // units in the last place: it wins a tie.
             if stop_at

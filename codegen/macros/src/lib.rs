@@ -88,12 +88,27 @@ fn expand(lit: &LitStr, max_operations: usize) -> TokenStream2 {
     match &expansion.error {
         None => {
             let items = &expansion.items;
+            let warning = expansion.warning.as_deref().map(|w| warning(lit, w));
             quote! {
                 const _: &[u8] = include_bytes!(#absolute);
+                #warning
                 #items
             }
         }
         Some(message) => failure(lit, message, Some(&absolute), expansion.items),
+    }
+}
+
+/// A model warning as a compiler warning at the literal: stable macros cannot emit warnings,
+/// but the use of a deprecated item can, and its note carries the rendered text.
+fn warning(lit: &LitStr, text: &str) -> TokenStream2 {
+    let note = format!("the model derives with a warning:\n{text}");
+    quote::quote_spanned! {lit.span()=>
+        const _: () = {
+            #[deprecated(note = #note)]
+            const MODEL_WARNING: () = ();
+            MODEL_WARNING
+        };
     }
 }
 
@@ -156,12 +171,28 @@ mod tests {
         for stem in stems {
             let out = expand_path(&format!("{FAIL}/{stem}.flex"));
             let messages = compile_errors(out.clone());
-            assert_eq!(messages.len(), 1, "{stem}: {messages:?}");
             // The committed rendering of `flexlink derive model/fail/<stem>.flex`, with the
             // path as this crate writes it.
             let stderr = std::fs::read_to_string(format!("{dir}/{stem}.stderr"))
                 .unwrap_or_else(|e| panic!("{stem}.stderr: {e}"));
             let expected = stderr.replace("model/fail/", &format!("{FAIL}/"));
+            if !expected.contains(": error: ") {
+                // A model that derives with warnings expands to its kernels and a
+                // deprecation warning carrying the same text.
+                assert!(messages.is_empty(), "{stem}: {messages:?}");
+                let text = out.to_string();
+                assert!(text.contains("deprecated"), "{stem}");
+                assert!(text.contains("fn mass_and_rhs"), "{stem}");
+                let warning = flexlink_codegen::expand_model(
+                    &format!("{FAIL}/{stem}.flex"),
+                    &std::fs::read_to_string(format!("{dir}/{stem}.flex")).expect("model"),
+                    flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION,
+                )
+                .warning;
+                assert_eq!(warning.map(|w| format!("{w}\n")), Some(expected), "{stem}");
+                continue;
+            }
+            assert_eq!(messages.len(), 1, "{stem}: {messages:?}");
             assert_eq!(format!("{}\n", messages[0]), expected, "{stem}");
             assert!(out.to_string().contains("include_bytes"), "{stem}");
         }

@@ -11,6 +11,7 @@
 //!   atoms.
 
 pub(crate) mod calculus;
+pub(crate) mod error;
 pub(crate) mod limits;
 pub(crate) mod poly;
 pub(crate) mod rational;

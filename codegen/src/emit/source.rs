@@ -198,17 +198,32 @@ pub struct Expansion {
     pub items: TokenStream,
     /// The rendered diagnostics when the model has errors, one message for all of them.
     pub error: Option<String>,
+    /// The rendered warnings of a model that derives (a coordinate without inertia), as
+    /// `flexlink derive` prints them.
+    pub warning: Option<String>,
 }
 
 /// The expansion of the model text read from `file` (the path as written in the macro):
 /// [`kernel_items_from_source`], or on error its rendered message and the stub items that
 /// keep code using the module from failing as well.
 pub fn expand_model(file: &str, text: &str, max_operations: usize) -> Expansion {
-    match kernel_items_from_source(file, text, max_operations) {
-        Ok(items) => Expansion { items, error: None },
+    let expanded = equations(file, text).and_then(|eom| {
+        let items = kernel_items_split(&eom, max_operations).map_err(|e| in_file(file, e))?;
+        Ok((items, eom.warnings()))
+    });
+    match expanded {
+        Ok((items, warnings)) => Expansion {
+            items,
+            error: None,
+            warning: (!warnings.is_empty()).then(|| {
+                crate::lang::diagnostic::Diagnostics { items: warnings }
+                    .render_as("warning", file, text)
+            }),
+        },
         Err(e) => Expansion {
             items: stub_items(text),
             error: Some(e.to_string()),
+            warning: None,
         },
     }
 }
