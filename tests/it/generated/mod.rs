@@ -8,7 +8,6 @@ mod c_kernels;
 mod cli;
 mod jacobians;
 mod kernels;
-mod macro_ui;
 mod scaling;
 mod snapshots;
 mod up_to_date;

@@ -8,14 +8,14 @@ use std::path::Path;
 /// them in.
 const MODELS: [&str; 2] = ["tests/ui/arm_misspelt.flex", "tests/ui/arm_syntax.flex"];
 
-/// trybuild builds the cases as a crate of its own in `<target>/tests/trybuild/flexlink/`, the
+/// trybuild builds the cases as a crate of its own in `<target>/tests/trybuild/flexlink-macros/`, the
 /// `CARGO_MANIFEST_DIR` that `model!` resolves paths against; the models are copied there under
 /// the same relative paths, so the cases name them as a user's crate would name its own.
 fn place_models() {
     let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
         .parent()
         .expect("the temporary directory is inside the target directory");
-    let crate_dir = target.join("tests/trybuild/flexlink");
+    let crate_dir = target.join("tests/trybuild/flexlink-macros");
     for model in MODELS {
         let to = crate_dir.join(model);
         let dir = to.parent().expect("a file has a directory");
