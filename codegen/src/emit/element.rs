@@ -20,8 +20,8 @@ use crate::emit::tokens::{argument, doc, ident};
 use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 use crate::lower::cse;
 use crate::lower::dag::{Dag, InputClass, Node};
-use crate::lower::element::{ElementKernelSet, MeshKernels};
-use crate::lower::kernel::{Kernel, Slot};
+use crate::lower::element::MeshKernels;
+use crate::lower::kernel::{Block, Kernel, Slot};
 use crate::mechanics::{ElementEquations, EquationsOfMotion};
 
 /// The three assembled functions: name, kernel index in [`MeshKernels::rest`], destination.
@@ -187,9 +187,11 @@ pub(crate) fn element_functions(
     for (what, set) in sets {
         let Some(set) = set else { continue };
         for (name, kind, _) in ASSEMBLED {
+            let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
+            let signature = ElementSignature::Terms(name);
             out.push(element_kernel(
-                set,
-                kind,
+                kernel,
+                signature,
                 &format!("{name}_{what}"),
                 what,
                 at,
@@ -212,30 +214,46 @@ pub(crate) fn element_functions(
     out
 }
 
-/// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)`, adding its terms;
-/// `at` is the element coordinate of the particle (what `s_e` is computed from).
-fn element_kernel(
-    set: &ElementKernelSet,
-    kind: usize,
+/// What an element kernel computes: the terms of one assembled function (its name) into
+/// `ElementTerms`, or the exact derivatives into `ElementJacobians` (reading `qdde` too).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum ElementSignature {
+    /// The terms of `eval`, `mass_and_rhs` or `mass_matrix`.
+    Terms(&'static str),
+    /// The derivatives of `jacobians`.
+    Jacobians,
+}
+
+/// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)` (with `qdde`
+/// before `out: &mut ElementJacobians` for the derivatives), adding its terms; `at` is the
+/// element coordinate of the particle (what `s_e` is computed from).
+pub(crate) fn element_kernel(
+    kernel: &Kernel,
+    signature: ElementSignature,
     name: &str,
     what: &str,
     at: usize,
     limit: usize,
 ) -> Emitted {
-    let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
     let used = read_inputs(&kernel.dag, &kernel.inputs);
+    let jacobians = matches!(signature, ElementSignature::Jacobians);
+    let (qdde_param, qdde_arg) = if jacobians {
+        (quote!(qdde: &[f64; NE],), quote!(qdde,))
+    } else {
+        (TokenStream::new(), TokenStream::new())
+    };
     // The parts of a split kernel get `s_e` from the kernel that bound it.
     let parts = if used.3 {
         Parts {
             name: name.into(),
-            params: quote!(p: &Params, x_e: f64, h_e: f64, s_e: f64, qe: &[f64; NE], qde: &[f64; NE]),
-            args: quote!(p, x_e, h_e, s_e, qe, qde),
+            params: quote!(p: &Params, x_e: f64, h_e: f64, s_e: f64, qe: &[f64; NE], qde: &[f64; NE], #qdde_param),
+            args: quote!(p, x_e, h_e, s_e, qe, qde, #qdde_arg),
         }
     } else {
         Parts {
             name: name.into(),
-            params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE]),
-            args: quote!(p, x_e, h_e, qe, qde),
+            params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE], #qdde_param),
+            args: quote!(p, x_e, h_e, qe, qde, #qdde_arg),
         }
     };
     let mut b: Body = body(&element_program(kernel, limit), &parts);
@@ -249,12 +267,22 @@ fn element_kernel(
     let h_e = argument(used.2 || used.3 || !b.helpers.is_empty(), "h_e");
     let qe = argument(b.reads[1] || used.3 || !b.helpers.is_empty(), "qe");
     let qde = argument(b.reads[2] || !b.helpers.is_empty(), "qde");
+    let (qdde, out_type, of) = match signature {
+        ElementSignature::Terms(of) => (TokenStream::new(), quote!(ElementTerms), of),
+        ElementSignature::Jacobians => {
+            let qdde = argument(b.reads[4] || !b.helpers.is_empty(), "qdde");
+            (
+                quote!(#qdde: &[f64; NE],),
+                quote!(ElementJacobians),
+                "jacobians",
+            )
+        }
+    };
     let f = ident(name);
     let lints = lints();
     let doc = doc(&format!(
-        "The {what}'s terms of `{}` on one element from `x_e` to `x_e + h_e`, added to `out` \
+        "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to `out` \
          ({}).",
-        ["eval", "mass_and_rhs", "mass_matrix"][kind],
         kernel.dag.op_count()
     ));
     let stmts = &b.statements;
@@ -262,7 +290,7 @@ fn element_kernel(
         item: quote! {
             #doc
             #lints
-            pub fn #f(#p: &Params, #x_e: f64, #h_e: f64, #qe: &[f64; NE], #qde: &[f64; NE], out: &mut ElementTerms) {
+            pub fn #f(#p: &Params, #x_e: f64, #h_e: f64, #qe: &[f64; NE], #qde: &[f64; NE], #qdde out: &mut #out_type) {
                 #(#stmts)*
             }
         },
@@ -273,7 +301,7 @@ fn element_kernel(
 }
 
 /// Whether a DAG reads any parameter, `x_e`, `h_e`, `s_e`.
-fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool, bool) {
+pub(crate) fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool, bool) {
     let mut used = (false, false, false, false);
     for node in dag.nodes() {
         if let Node::Input(k) = node {
@@ -322,8 +350,9 @@ fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> Operand {
         InputClass::Parameter | InputClass::Input => Place::field("p", name, vec![]),
         InputClass::Coordinate => Place::at("qe", index(name)),
         InputClass::Velocity => Place::at("qde", index(name.strip_suffix("_dot").unwrap_or(name))),
-        // Element kernels read no accelerations.
-        InputClass::Acceleration => return Operand::Const(0.0),
+        InputClass::Acceleration => {
+            Place::at("qdde", index(name.strip_suffix("_ddot").unwrap_or(name)))
+        }
     })
 }
 
@@ -346,10 +375,19 @@ fn local_targets(slot: Slot) -> Vec<Place> {
         Slot::Rhs(i) => vec![Place::field("out", "rhs", vec![lit(i)])],
         Slot::Kinetic => vec![Place::field("out", "kinetic", vec![])],
         Slot::Potential => vec![Place::field("out", "potential", vec![])],
+        Slot::Derivative(block, i, j) => {
+            let field = match block {
+                Block::RhsPosition => "rhs_position",
+                Block::RhsVelocity => "rhs_velocity",
+                Block::MassPosition => "mass_position",
+                // Element terms read no inputs.
+                Block::RhsInput => return Vec::new(),
+            };
+            vec![Place::field("out", field, vec![lit(i), lit(j)])]
+        }
         Slot::Output(_)
         | Slot::Force(_)
         | Slot::DissipatedPower
-        | Slot::Derivative(..)
         | Slot::Shape(_)
         | Slot::Pivot(_)
         | Slot::Acceleration(_) => Vec::new(),

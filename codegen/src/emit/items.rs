@@ -17,6 +17,7 @@ use quote::quote;
 use crate::emit::accelerations::accelerations_function;
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::element::{element_functions, element_mesh_items};
+use crate::emit::element_jacobian::{element_jacobian_functions, element_jacobians_struct};
 use crate::emit::error::EmitError;
 use crate::emit::functions::{
     dissipated_power, emit_function, kernel_functions, shapes, Destination, Emitted,
@@ -104,6 +105,8 @@ fn element_items(
     })?;
     let consts = element_mesh_items(eom, el, names, limit)?;
     let mut functions = element_functions(eom, el, mesh, names, limit);
+    functions.extend(element_jacobian_functions(el, mesh, names, limit));
+    let jacobians = [jacobians_struct(), element_jacobians_struct()];
     let forces = KernelFunction {
         name: "generalized_forces",
         kernel: &kernels.forces,
@@ -137,6 +140,7 @@ fn element_items(
     );
     Ok(quote! {
         #module
+        #(#jacobians)*
         #(#items)*
         #kernel
         #(#helpers)*

@@ -18,8 +18,8 @@ use crate::mechanics::EquationsOfMotion;
 /// `pub struct Kernel;` and `impl ::flexlink_kernel_api::Kernel<N> for Kernel`.
 pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> TokenStream {
     let name = &eom.name;
-    // The exact Jacobians where the module emits them (every model but a mesh of element
-    // kernels, which keeps the trait's default: not available).
+    // The exact Jacobians where the module emits them (every model; on a mesh assembled from
+    // element kernels).
     let jacobians = kernels.jacobians.as_ref().map(|_| {
         quote! {
             fn jacobians(

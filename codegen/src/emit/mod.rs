@@ -12,6 +12,7 @@
 //! - [`accelerations`]: the fused accelerations, the solve's pivot checks and `q''` writes.
 //! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
 //! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
+//! - [`element_jacobian`]: the exact Jacobians of a mesh model from element kernels.
 //! - [`kernel_trait`]: the `Kernel` type and its impl of `flexlink_kernel_api::Kernel`.
 //! - [`items`]: every item of a model's kernel module, composed from the above.
 //! - [`workspace`]: the files `flexlink generate` writes.
@@ -23,6 +24,7 @@ pub(crate) mod accelerations;
 pub(crate) mod body;
 pub(crate) mod c;
 pub(crate) mod element;
+pub(crate) mod element_jacobian;
 pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;

@@ -7,7 +7,8 @@ use crate::algebra::poly::Expr;
 use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 use crate::lower::cse;
 use crate::lower::dag::{CseError, InputClass};
-use crate::lower::kernel::{Kernel, Slot};
+use crate::lower::kernel::{Block, Kernel, Slot};
+use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations};
 
 /// The kernels of one set of element terms: fused (M, K, r, T, V), M and r, M alone.
@@ -19,6 +20,10 @@ pub struct ElementKernelSet {
     pub mass_rhs: Kernel,
     /// M alone, over the parameters, `x_e`, `h_e` and the element's coordinates.
     pub mass: Kernel,
+    /// The exact derivatives `dr/dq`, `dr/dq'` and `(dM/dq) q''` of the element's terms over
+    /// its coordinates (the entries that are not zero), over the element's inputs and its
+    /// accelerations `<c>_ddot`.
+    pub jacobians: Kernel,
 }
 
 /// The kernels of a mesh model: the element, the particle on its element and the rest.
@@ -32,6 +37,9 @@ pub struct MeshKernels {
     /// zero): fused with the named outputs, M and r, M alone; and the generalized forces, every
     /// entry, as the emitted `generalized_forces` writes its whole output.
     pub rest: [Kernel; 4],
+    /// The exact derivatives of the terms outside the elements (the entries that are not
+    /// zero), over the model's state, inputs and accelerations.
+    pub rest_jacobians: Kernel,
 }
 
 impl MeshKernels {
@@ -40,12 +48,14 @@ impl MeshKernels {
         let Some(el) = &eom.elements else {
             return Ok(None);
         };
-        let element = ElementKernelSet::new(eom, el, &el.beam)?;
-        let particle = match &el.particle {
-            Some((_, terms)) => Some(ElementKernelSet::new(eom, el, terms)?),
-            None => None,
+        let element = ElementKernelSet::new(eom, el, &el.beam, &el.element_jacobian())?;
+        let particle = match (&el.particle, el.particle_jacobian()) {
+            (Some((_, terms)), Some(jacobian)) => {
+                Some(ElementKernelSet::new(eom, el, terms, &jacobian)?)
+            }
+            _ => None,
         };
-        let n = eom.coordinates.len();
+        let (n, nu) = (eom.coordinates.len(), eom.inputs.len());
         let state = Kernel::state_inputs(eom);
         let configuration: Vec<(String, InputClass)> = state
             .iter()
@@ -70,9 +80,16 @@ impl MeshKernels {
             Slot::DissipatedPower => eom.dissipated_power.clone(),
             s => piece_expr(rest, s),
         };
+        let mut with_accelerations = state.clone();
+        with_accelerations.extend(accelerations(&eom.coordinate_names()));
+        let rest_jacobian = el.rest_jacobian(eom);
+        let rest_jacobians = nonzero(with_accelerations, derivative_slots(n, nu), &|s| {
+            block_expr(&rest_jacobian, s)
+        })?;
         Ok(Some(MeshKernels {
             element,
             particle,
+            rest_jacobians,
             rest: [
                 nonzero(state.clone(), fused, &value)?,
                 nonzero(state.clone(), mass_rhs, &value)?,
@@ -94,6 +111,7 @@ impl ElementKernelSet {
         eom: &EquationsOfMotion,
         el: &ElementEquations,
         terms: &PieceEquations,
+        jacobian: &JacobianBlock,
     ) -> Result<ElementKernelSet, CseError> {
         let ne = el.coordinates.len();
         let inputs = element_inputs(eom, el);
@@ -121,10 +139,16 @@ impl ElementKernelSet {
                 elements: None,
             })
         };
+        let mut with_accelerations = inputs.clone();
+        with_accelerations.extend(accelerations(&el.coordinates));
+        let jacobians = nonzero(with_accelerations, derivative_slots(ne, 0), &|s| {
+            block_expr(jacobian, s)
+        })?;
         Ok(ElementKernelSet {
             fused: build(inputs.clone(), fused)?,
             mass_rhs: build(inputs, mass_rhs)?,
             mass: build(configuration, mass)?,
+            jacobians,
         })
     }
 }
@@ -149,6 +173,37 @@ pub fn element_inputs(eom: &EquationsOfMotion, el: &ElementEquations) -> Vec<(St
             .map(|c| (format!("{c}_dot"), InputClass::Velocity)),
     );
     v
+}
+
+/// The accelerations `<c>_ddot` of the coordinates `names`, as kernel inputs.
+fn accelerations<S: AsRef<str>>(names: &[S]) -> Vec<(String, InputClass)> {
+    names
+        .iter()
+        .map(|c| (format!("{}_ddot", c.as_ref()), InputClass::Acceleration))
+        .collect()
+}
+
+/// Every entry of the derivative blocks of `n` coordinates and `nu` inputs, block by block,
+/// row-major, in the order of [`Kernel::jacobians`].
+pub(crate) fn derivative_slots(n: usize, nu: usize) -> Vec<Slot> {
+    let square =
+        |b: Block| (0..n).flat_map(move |i| (0..n).map(move |j| Slot::Derivative(b, i, j)));
+    square(Block::RhsPosition)
+        .chain(square(Block::RhsVelocity))
+        .chain((0..n).flat_map(|i| (0..nu).map(move |k| Slot::Derivative(Block::RhsInput, i, k))))
+        .chain(square(Block::MassPosition))
+        .collect()
+}
+
+/// The expression of a derivative slot in one block; other slots have none.
+pub(crate) fn block_expr(block: &JacobianBlock, slot: Slot) -> Expr {
+    match slot {
+        Slot::Derivative(Block::RhsPosition, i, j) => block.rhs_position[i][j].clone(),
+        Slot::Derivative(Block::RhsVelocity, i, j) => block.rhs_velocity[i][j].clone(),
+        Slot::Derivative(Block::RhsInput, i, k) => block.rhs_input[i][k].clone(),
+        Slot::Derivative(Block::MassPosition, i, j) => block.mass_position[i][j].clone(),
+        _ => Expr::zero(),
+    }
 }
 
 /// The kernel of the slots of `slots` whose expression is not zero.

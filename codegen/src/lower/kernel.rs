@@ -5,7 +5,7 @@ use crate::algebra::poly::Expr;
 use crate::lower::accelerations::Accelerations;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
-use crate::lower::element::MeshKernels;
+use crate::lower::element::{block_expr, derivative_slots, MeshKernels};
 use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations};
@@ -27,8 +27,8 @@ pub struct Kernels {
     /// hold only the terms outside the elements.
     pub mesh: Option<MeshKernels>,
     /// The exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''`
-    /// ([`Kernel::jacobians`]); `None` on a mesh with element kernels, whose runtime falls
-    /// back to finite differences.
+    /// ([`Kernel::jacobians`]); on a mesh with element kernels only the terms outside the
+    /// elements, as for the four kernels above (the elements' are in [`MeshKernels`]).
     pub jacobians: Option<Kernel>,
     /// The positions of the `shape` items, over the parameters and coordinates.
     pub shapes: Kernel,
@@ -49,8 +49,8 @@ impl Kernels {
                 mass_rhs,
                 forces,
                 dissipation: Kernel::dissipation(eom)?,
+                jacobians: Some(mesh.rest_jacobians.clone()),
                 mesh: Some(mesh),
-                jacobians: None,
                 shapes: Kernel::shapes(eom)?,
                 accelerations: None,
             });
@@ -280,28 +280,9 @@ impl Kernel {
                 .into_iter()
                 .map(|c| (c.acceleration.to_string(), InputClass::Acceleration)),
         );
-        let square =
-            |b: Block| (0..n).flat_map(move |i| (0..n).map(move |j| Slot::Derivative(b, i, j)));
-        let slots: Vec<Slot> = square(Block::RhsPosition)
-            .chain(square(Block::RhsVelocity))
-            .chain(
-                (0..n).flat_map(|i| (0..nu).map(move |k| Slot::Derivative(Block::RhsInput, i, k))),
-            )
-            .chain(square(Block::MassPosition))
-            .collect();
+        let slots = derivative_slots(n, nu);
         let pick = |block: &JacobianBlock| -> Vec<Expr> {
-            slots
-                .iter()
-                .map(|s| match *s {
-                    Slot::Derivative(Block::RhsPosition, i, j) => block.rhs_position[i][j].clone(),
-                    Slot::Derivative(Block::RhsVelocity, i, j) => block.rhs_velocity[i][j].clone(),
-                    Slot::Derivative(Block::RhsInput, i, k) => block.rhs_input[i][k].clone(),
-                    Slot::Derivative(Block::MassPosition, i, j) => {
-                        block.mass_position[i][j].clone()
-                    }
-                    _ => Expr::zero(),
-                })
-                .collect()
+            slots.iter().map(|s| block_expr(block, *s)).collect()
         };
         let base = pick(&eom.jacobian_block());
         let pieces = eom.regions.as_ref().map(|r| {

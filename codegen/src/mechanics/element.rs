@@ -12,9 +12,10 @@ use crate::algebra::poly::{AlgebraError, Expr};
 use crate::lang::sema::{ElementModel, Model, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 
 use super::evaluate::NumericEquations;
+use super::jacobian::{block_over, JacobianBlock};
 use super::lagrange::lagrange;
 use super::mesh::locate;
-use super::PieceEquations;
+use super::{EquationsOfMotion, PieceEquations};
 
 /// The number of local field coordinates of a cubic Hermite element: deflection and slope of
 /// its two nodes.
@@ -183,38 +184,142 @@ impl ElementEquations {
         add_terms(&mut out, &self.rest, &|i| Some(i), env, value)?;
         let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
         let particle = self.particle_element(env, names)?;
-        let particle_name = self
-            .particle
-            .as_ref()
-            .and_then(|(c, _)| self.dof(0, *c))
-            .map(|g| names[g]);
         for e in 0..self.elements {
             let x_e = lower + e as f64 * step;
-            let local = |name: &str| -> Option<f64> {
-                match name {
-                    ELEMENT_START => return Some(x_e),
-                    ELEMENT_LENGTH => return Some(step),
-                    PARTICLE_LOCAL => return Some((env(particle_name?)? - x_e) / step),
-                    _ => {}
-                }
-                let (base, velocity) = match name.strip_suffix("_dot") {
-                    Some(b) => (b, true),
-                    None => (name, false),
-                };
-                match self.coordinates[..LOCAL].iter().position(|c| c == base) {
-                    None => env(name),
-                    Some(i) => match self.dof(e, i) {
-                        None => Some(0.0),
-                        Some(g) if velocity => env(&format!("{}_dot", names[g])),
-                        Some(g) => env(names[g]),
-                    },
-                }
-            };
+            let local = |name: &str| self.local_value(names, env, e, (x_e, step), name);
             let map = |i: usize| self.dof(e, i);
             add_terms(&mut out, &self.beam, &map, &local, value)?;
             if let (Some((_, terms)), Some((pe, _))) = (&self.particle, particle) {
                 if pe == e {
                     add_terms(&mut out, terms, &map, &local, value)?;
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+impl ElementEquations {
+    /// The value of the element-local symbol `name` on element `e` from the model's values in
+    /// `env`: `x_e`, `h_e`, `s_e`, the local field coordinates and their rates (zero at the
+    /// clamped node), anything else as `env` has it.
+    fn local_value(
+        &self,
+        names: &[&str],
+        env: &dyn Fn(&str) -> Option<f64>,
+        e: usize,
+        (x_e, step): (f64, f64),
+        name: &str,
+    ) -> Option<f64> {
+        match name {
+            ELEMENT_START => return Some(x_e),
+            ELEMENT_LENGTH => return Some(step),
+            PARTICLE_LOCAL => {
+                let g = self.dof(0, self.particle.as_ref()?.0)?;
+                return Some((env(names[g])? - x_e) / step);
+            }
+            _ => {}
+        }
+        let (base, suffix) = ["_ddot", "_dot"]
+            .iter()
+            .find_map(|s| name.strip_suffix(s).map(|b| (b, *s)))
+            .unwrap_or((name, ""));
+        match self.coordinates[..LOCAL].iter().position(|c| c == base) {
+            None => env(name),
+            Some(i) => match self.dof(e, i) {
+                None => Some(0.0),
+                Some(g) => env(&format!("{}{suffix}", names[g])),
+            },
+        }
+    }
+
+    /// The element coordinates as time coordinates (`<c>_dot`, `<c>_ddot`).
+    fn element_coordinates(&self) -> Vec<TimeCoordinate> {
+        self.coordinates
+            .iter()
+            .map(|c| TimeCoordinate::named(c))
+            .collect()
+    }
+
+    /// The exact derivatives of the beam element's terms over its own coordinates: `dr/dq`,
+    /// `dr/dq'` and `(dM/dq) q''` in the element accelerations `<c>_ddot`; element terms read
+    /// no inputs, so `rhs_input` has no columns.
+    pub fn element_jacobian(&self) -> JacobianBlock {
+        let coords = self.element_coordinates();
+        block_over(&coords, &[], &self.beam.mass, &self.beam.rhs, &|e, q| {
+            e.diff(q)
+        })
+    }
+
+    /// The exact derivatives of the particle's terms on its element, over the element
+    /// coordinates; the particle's local coordinate `s_e = (u - x_e) / h_e` moves with `u`,
+    /// so `d/du` is `∂/∂u + (1/h_e) ∂/∂s_e`. `None` without a particle.
+    pub fn particle_jacobian(&self) -> Option<JacobianBlock> {
+        let (c, terms) = self.particle.as_ref()?;
+        let coords = self.element_coordinates();
+        let u = self.coordinates[*c].as_str();
+        let per_length = Expr::symbol(ELEMENT_LENGTH).pow(-1).ok()?;
+        let by_position = |e: &Expr, q: &str| {
+            if q == u {
+                &e.diff(q) + &(&e.diff(PARTICLE_LOCAL) * &per_length)
+            } else {
+                e.diff(q)
+            }
+        };
+        Some(block_over(
+            &coords,
+            &[],
+            &terms.mass,
+            &terms.rhs,
+            &by_position,
+        ))
+    }
+
+    /// The exact derivatives of the terms outside the elements (with the generalized forces),
+    /// over the model's coordinates, velocities, inputs and accelerations.
+    pub fn rest_jacobian(&self, eom: &EquationsOfMotion) -> JacobianBlock {
+        let coords = eom.time_coordinates();
+        block_over(
+            &coords,
+            &eom.input_names(),
+            &self.rest.mass,
+            &self.rest.rhs,
+            &|e, q| e.diff(q),
+        )
+    }
+
+    /// `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''` at one state, assembled in `f64` from the
+    /// element blocks as [`ElementEquations::assemble`] assembles M and r: the reference of
+    /// the emitted `jacobians` of a mesh model. `env` binds the accelerations `<c>_ddot` too.
+    pub fn assemble_jacobians(
+        &self,
+        eom: &EquationsOfMotion,
+        env: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<[Vec<Vec<f64>>; 4], AlgebraError> {
+        let names = eom.coordinate_names();
+        let mut out = self.rest_jacobian(eom).evaluate(env)?;
+        let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
+        let particle = self.particle_element(env, &names)?.map(|(e, _)| e);
+        let (element, on_particle) = (self.element_jacobian(), self.particle_jacobian());
+        for e in 0..self.elements {
+            let x_e = lower + e as f64 * step;
+            let local = |name: &str| self.local_value(&names, env, e, (x_e, step), name);
+            let mut blocks = vec![element.evaluate(&local)?];
+            if let (Some(b), Some(pe)) = (&on_particle, particle) {
+                if pe == e {
+                    blocks.push(b.evaluate(&local)?);
+                }
+            }
+            for values in &blocks {
+                for (k, block) in values.iter().enumerate() {
+                    for (i, row) in block.iter().enumerate() {
+                        let Some(gi) = self.dof(e, i) else { continue };
+                        for (j, v) in row.iter().enumerate() {
+                            if let Some(gj) = self.dof(e, j) {
+                                out[k][gi][gj] += v;
+                            }
+                        }
+                    }
                 }
             }
         }

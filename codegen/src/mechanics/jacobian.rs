@@ -14,6 +14,7 @@
 //! stiffness taken at rest leaves out. On a mesh the terms of the element that holds the
 //! selecting coordinate are added to the base terms, block by block, exactly as M and r are.
 
+use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::{AlgebraError, Expr};
 use crate::algebra::rational::Rational;
 use crate::mechanics::EquationsOfMotion;
@@ -75,9 +76,21 @@ fn jacobian(rows: &[Expr], by: &[&str]) -> Vec<Vec<Expr>> {
 
 fn block(eom: &EquationsOfMotion, mass: &[Vec<Expr>], rhs: &[Expr]) -> JacobianBlock {
     let coords = eom.time_coordinates();
+    block_over(&coords, &eom.input_names(), mass, rhs, &|e, q| e.diff(q))
+}
+
+/// The derivatives of the terms `mass` and `rhs` over `coords` and `inputs`; `by_position`
+/// differentiates by a coordinate (plain `diff`, or with a chain rule through a symbol that
+/// depends on it, such as the particle's local coordinate `s_e`).
+pub(crate) fn block_over(
+    coords: &[TimeCoordinate],
+    inputs: &[&str],
+    mass: &[Vec<Expr>],
+    rhs: &[Expr],
+    by_position: &dyn Fn(&Expr, &str) -> Expr,
+) -> JacobianBlock {
     let positions: Vec<&str> = coords.iter().map(|c| &*c.position).collect();
     let velocities: Vec<&str> = coords.iter().map(|c| &*c.velocity).collect();
-    let inputs = eom.input_names();
     let mass_position = mass
         .iter()
         .map(|row| {
@@ -85,17 +98,20 @@ fn block(eom: &EquationsOfMotion, mass: &[Vec<Expr>], rhs: &[Expr]) -> JacobianB
                 .iter()
                 .map(|q| {
                     row.iter()
-                        .zip(&coords)
-                        .map(|(m, c)| &m.diff(q) * &Expr::symbol(&c.acceleration))
+                        .zip(coords)
+                        .map(|(m, c)| &by_position(m, q) * &Expr::symbol(&c.acceleration))
                         .sum()
                 })
                 .collect()
         })
         .collect();
     JacobianBlock {
-        rhs_position: jacobian(rhs, &positions),
+        rhs_position: rhs
+            .iter()
+            .map(|e| positions.iter().map(|q| by_position(e, q)).collect())
+            .collect(),
         rhs_velocity: jacobian(rhs, &velocities),
-        rhs_input: jacobian(rhs, &inputs),
+        rhs_input: jacobian(rhs, inputs),
         mass_position,
     }
 }
@@ -104,6 +120,25 @@ impl EquationsOfMotion {
     /// The derivatives of the terms that hold everywhere (all of them without a mesh).
     pub fn jacobian_block(&self) -> JacobianBlock {
         block(self, &self.mass, &self.rhs)
+    }
+
+    /// The derivatives of the right-hand side alone, `dr/dq`, `dr/dq'` and `dr/du`, of the
+    /// terms that hold everywhere, or with `Some(e)` of element `e`'s extra terms on a mesh
+    /// (`None` for an element the model does not have); `mass_position` is left empty (no
+    /// rows): what a tangent about a configuration at rest needs, without differentiating M.
+    pub fn rhs_jacobian_block(&self, element: Option<usize>) -> Option<JacobianBlock> {
+        let rhs = match element {
+            None => &self.rhs,
+            Some(e) => &self.regions.as_ref()?.pieces.get(e)?.rhs,
+        };
+        let coords = self.time_coordinates();
+        Some(block_over(
+            &coords,
+            &self.input_names(),
+            &[],
+            rhs,
+            &|e, q| e.diff(q),
+        ))
     }
 
     /// The derivatives of element `e`'s extra terms on a mesh; `None` for a model without a
@@ -164,7 +199,11 @@ fn exact_matrix(
         .collect()
 }
 
-fn float_matrix(m: &[Vec<Expr>], env: &dyn Fn(&str) -> Option<f64>) -> Exact<Vec<Vec<f64>>> {
+/// The entries of `m` in `f64` at the values in `env`.
+pub(crate) fn float_matrix(
+    m: &[Vec<Expr>],
+    env: &dyn Fn(&str) -> Option<f64>,
+) -> Exact<Vec<Vec<f64>>> {
     m.iter()
         .map(|row| row.iter().map(|e| e.eval(env)).collect())
         .collect()

@@ -2,6 +2,7 @@
 
 use crate::algebra::poly::{AlgebraError, Expr};
 
+use super::jacobian::float_matrix;
 use super::EquationsOfMotion;
 
 /// The equations linearised about one state: what small oscillations see.
@@ -18,20 +19,37 @@ pub struct Linearization {
 }
 
 impl EquationsOfMotion {
-    /// Linearises `M q'' + K q - r = 0` about the state in `env`, exactly: the derivatives of r
-    /// are taken symbolically, then evaluated (with the element that holds the state, on a mesh).
+    /// Linearises `M q'' + K q - r = 0` about the state in `env`, exactly: `dr/dq` and `dr/dq'`
+    /// are the exact Jacobian blocks ([`EquationsOfMotion::rhs_jacobian_block`], with the
+    /// element that holds the state added on a mesh), evaluated at the state.
     pub fn linearize(
         &self,
         env: &dyn Fn(&str) -> Option<f64>,
     ) -> Result<Linearization, AlgebraError> {
         let coords = self.time_coordinates();
         let n = coords.len();
-        let piece = match &self.regions {
-            Some(regions) => Some(&regions.pieces[self.element(regions, env)?]),
+        let element = match &self.regions {
+            Some(regions) => Some(self.element(regions, env)?),
             None => None,
         };
+        let piece = element.and_then(|e| self.regions.as_ref().map(|r| &r.pieces[e]));
         let sum = |a: &Expr, b: Option<&Expr>| -> Result<f64, AlgebraError> {
             Ok(a.eval(env)? + b.map(|b| b.eval(env)).transpose()?.unwrap_or(0.0))
+        };
+        // dr/dq and dr/dq' from the exact Jacobian blocks, the element's added to the base's.
+        let tangent = |e: Option<usize>| -> Result<[Vec<Vec<f64>>; 2], AlgebraError> {
+            match self.rhs_jacobian_block(e) {
+                None => Ok([vec![vec![0.0; n]; n], vec![vec![0.0; n]; n]]),
+                Some(block) => Ok([
+                    float_matrix(&block.rhs_position, env)?,
+                    float_matrix(&block.rhs_velocity, env)?,
+                ]),
+            }
+        };
+        let [dr_dq, dr_dv] = tangent(None)?;
+        let [extra_dq, extra_dv] = match element {
+            Some(e) => tangent(Some(e))?,
+            None => [vec![vec![0.0; n]; n], vec![vec![0.0; n]; n]],
         };
         let mut out = Linearization {
             mass: vec![vec![0.0; n]; n],
@@ -45,16 +63,8 @@ impl EquationsOfMotion {
             for (j, c) in coords.iter().enumerate() {
                 let k = sum(&self.stiffness[i][j], piece.map(|p| &p.stiffness[i][j]))?;
                 out.mass[i][j] = sum(&self.mass[i][j], piece.map(|p| &p.mass[i][j]))?;
-                let dr_dq = sum(
-                    &self.rhs[i].diff(&c.position),
-                    rhs_piece.map(|r| r.diff(&c.position)).as_ref(),
-                )?;
-                let dr_dv = sum(
-                    &self.rhs[i].diff(&c.velocity),
-                    rhs_piece.map(|r| r.diff(&c.velocity)).as_ref(),
-                )?;
-                out.stiffness[i][j] = k - dr_dq;
-                out.damping[i][j] = -dr_dv;
+                out.stiffness[i][j] = k - (dr_dq[i][j] + extra_dq[i][j]);
+                out.damping[i][j] = -(dr_dv[i][j] + extra_dv[i][j]);
                 let q = env(&c.position).ok_or_else(|| AlgebraError::Unbound {
                     name: c.position.to_string(),
                 })?;

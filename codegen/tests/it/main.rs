@@ -5,6 +5,7 @@
 mod bounded;
 mod diagnostics;
 mod element_equations;
+mod element_jacobians;
 mod identities;
 mod jacobian;
 mod mechanics;

@@ -4,6 +4,7 @@
 
 use crate::emit::c::header::{record, zero_matrix};
 use crate::emit::c::kernels::{locate_functions, output_params, read_params};
+use crate::emit::c::mesh_jacobian::{element_jacobians_type, jacobian_functions};
 use crate::emit::c::syntax::{
     args, block, line, list, roots, unused, CNames, Function, Param, C, RESTRICT,
 };
@@ -12,7 +13,7 @@ use crate::emit::error::EmitError;
 use crate::emit::functions::{dag_program, Destination, Names, Reads};
 use crate::emit::tokens::coordinate_const;
 use crate::lower::cse;
-use crate::lower::element::{ElementKernelSet, MeshKernels};
+use crate::lower::element::MeshKernels;
 use crate::lower::kernel::Kernel;
 use crate::mechanics::{ElementEquations, EquationsOfMotion};
 
@@ -124,8 +125,8 @@ pub(crate) fn mesh_model(
         let Some(set) = set else { continue };
         for (name, kind, _) in ASSEMBLED {
             functions.extend(element_kernel(
-                set,
-                kind,
+                [&set.fused, &set.mass_rhs, &set.mass][kind],
+                name,
                 &format!("{name}_{what}"),
                 what,
                 at,
@@ -146,6 +147,15 @@ pub(crate) fn mesh_model(
             selecting.as_deref(),
         ));
     }
+    element_jacobians_type(&mut types, cn);
+    functions.extend(jacobian_functions(
+        el,
+        kernels,
+        names,
+        cn,
+        limit,
+        selecting.as_deref(),
+    ));
     Ok(MeshC {
         macros,
         types,
@@ -272,36 +282,50 @@ fn geometry(
     Ok(functions)
 }
 
-/// The parameters of an element kernel.
-fn element_params(cn: &CNames) -> Vec<Param> {
-    vec![
+/// The parameters of an element kernel; with `jacobians`, `qdde` before the element's
+/// `element_jacobians` output instead of `element_terms`.
+fn element_params(cn: &CNames, jacobians: bool) -> Vec<Param> {
+    let mut params = vec![
         Param::new("p", format!("const {} *{RESTRICT} p", cn.item("params"))),
         Param::new("x_e", "double x_e".into()),
         Param::new("h_e", "double h_e".into()),
         Param::new("qe", format!("const double *{RESTRICT} qe")),
         Param::new("qde", format!("const double *{RESTRICT} qde")),
-        Param::new(
-            "out",
-            format!("{} *{RESTRICT} out", cn.item("element_terms")),
-        ),
-    ]
+    ];
+    let out = if jacobians {
+        params.push(Param::new("qdde", format!("const double *{RESTRICT} qdde")));
+        "element_jacobians"
+    } else {
+        "element_terms"
+    };
+    params.push(Param::new(
+        "out",
+        format!("{} *{RESTRICT} out", cn.item(out)),
+    ));
+    params
 }
 
-/// One element kernel, adding its terms to `out`, after its parts; `at` is the element
-/// coordinate of the particle (what `s_e` is computed from).
-fn element_kernel(
-    set: &ElementKernelSet,
-    kind: usize,
+/// One element kernel computing the terms of `of` (an assembled function's name), adding
+/// them to `out`, after its parts; `at` is the element coordinate of the particle (what
+/// `s_e` is computed from). The kernel of `jacobians` also reads `qdde`.
+pub(crate) fn element_kernel(
+    kernel: &Kernel,
+    of: &str,
     name: &str,
     what: &str,
     at: usize,
     cn: &CNames,
     limit: usize,
 ) -> Vec<Function> {
-    let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
     let program = element_program(kernel, limit);
-    let params = element_params(cn);
-    let (stmts, mut functions) = cn.program(&program, name, &params[..5], "p, x_e, h_e, qe, qde");
+    let jacobians = of == "jacobians";
+    let params = element_params(cn, jacobians);
+    let (reads, args) = if jacobians {
+        (6, "p, x_e, h_e, qe, qde, qdde")
+    } else {
+        (5, "p, x_e, h_e, qe, qde")
+    };
+    let (stmts, mut functions) = cn.program(&program, name, &params[..reads], args);
     // The particle's local coordinate on its element, as the Rust kernel binds it, in every
     // function that reads it (a part has the kernel's arguments, not its locals).
     let local = line(format!("const double s_e = (qe[{at}] - x_e) / h_e;"));
@@ -322,9 +346,8 @@ fn element_kernel(
     body.extend(stmts);
     functions.push(Function {
         doc: format!(
-            "The {what}'s terms of `{}` on one element from `x_e` to `x_e + h_e`, added to `out` \
+            "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to `out` \
              ({}).",
-            ["eval", "mass_and_rhs", "mass_matrix"][kind],
             kernel.dag.op_count()
         ),
         signature: format!("void {}({})", cn.item(name), list(&params)),

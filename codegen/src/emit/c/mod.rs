@@ -9,12 +9,14 @@
 //! - [`kernels`]: the kernel functions of [`crate::emit::functions::kernel_functions`], and the
 //!   mesh functions of a model with piecewise terms.
 //! - [`mesh`]: element kernels and the assembly loops of a model with element equations.
+//! - [`mesh_jacobian`]: the element kernels of its exact derivatives and their assembly.
 //! - [`accelerations`]: the fused accelerations with their pivot checks.
 
 pub(crate) mod accelerations;
 pub(crate) mod header;
 pub(crate) mod kernels;
 pub(crate) mod mesh;
+pub(crate) mod mesh_jacobian;
 pub(crate) mod syntax;
 
 use std::fmt::Write as _;
@@ -187,9 +189,7 @@ fn files(
     if kernels.jacobians.is_some() {
         mesh_macros.push((
             "HAS_JACOBIANS".into(),
-            "Defined when the model has the exact derivatives `jacobians` (not on a mesh of \
-             element kernels)."
-                .into(),
+            "Defined when the model has the exact derivatives `jacobians`.".into(),
             "1".into(),
         ));
     }
