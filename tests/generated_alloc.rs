@@ -8,7 +8,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use flexlink::jacobian::Jacobians;
-use flexlink::kernels::{BeamParticle, InterpretedModel};
+use flexlink::kernels::{BeamParticle, BeamParticle8, InterpretedModel};
 use flexlink::model::{Const, Dyn, Evaluation, Model};
 use flexlink_codegen::EquationsOfMotion;
 use flexlink_kernels::beam_particle as k;
@@ -130,4 +130,36 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     assert_eq!(n, 0, "{n} heap allocations in 1000 evaluations at Dyn");
     // The counter works: building a model allocates.
     assert!(allocations_during(|| drop(InterpretedModel::<Const<4>>::new(&eom))) > 0);
+    mesh_jacobians_do_not_allocate();
 }
+
+/// The assembled Jacobians of the eight-element mesh, direct and through the adapter.
+fn mesh_jacobians_do_not_allocate() {
+    use flexlink_kernels::beam_particle_8 as k8;
+    let values = [0.5, 20.0, 1.0, 0.1, 9.81];
+    let p = k8::Params::from_array(values);
+    let mut compiled = BeamParticle8::new(p);
+    assert!(compiled.set_parameters(&values).is_ok());
+    let mut jac = k8::Jacobians::ZERO;
+    let mut model_jac = Jacobians::<Const<18>>::with_dimension(Const::<18>, 2);
+    let mut q = SVector::<f64, 18>::from_fn(|i, _| 0.01 * i as f64);
+    let qd = SVector::<f64, 18>::from_fn(|i, _| 0.1 - 0.01 * i as f64);
+    let qdd = SVector::<f64, 18>::from_fn(|i, _| 0.3 - 0.02 * i as f64);
+    let mut checksum = 0.0;
+    let n = allocations_during(|| {
+        for step in 0..1000 {
+            // The particle crosses every element.
+            q[k8::U] = 0.001 * step as f64;
+            let qa: [f64; 18] = q.into();
+            k8::jacobians(&p, &qa, &qd.into(), &[1.0, -0.5], &qdd.into(), &mut jac);
+            checksum += jac.rhs_position[k8::THETA][k8::U] + jac.mass_position[3][2];
+            assert!(compiled
+                .eval_jacobians(&q, &qd, &[1.0, -0.5], &qdd, &mut model_jac)
+                .unwrap());
+            checksum += model_jac.rhs_velocity[(17, 16)];
+        }
+    });
+    assert!(checksum.is_finite());
+    assert_eq!(n, 0, "{n} heap allocations in 1000 mesh Jacobians");
+}
+

@@ -238,7 +238,7 @@ pub(crate) fn element_kernel(
     let used = read_inputs(&kernel.dag, &kernel.inputs);
     let jacobians = matches!(signature, ElementSignature::Jacobians);
     let (qdde_param, qdde_arg) = if jacobians {
-        (quote!(qdde: &[f64; NE],), quote!(qdde,))
+        (quote!(, qdde: &[f64; NE]), quote!(, qdde))
     } else {
         (TokenStream::new(), TokenStream::new())
     };
@@ -246,14 +246,14 @@ pub(crate) fn element_kernel(
     let parts = if used.3 {
         Parts {
             name: name.into(),
-            params: quote!(p: &Params, x_e: f64, h_e: f64, s_e: f64, qe: &[f64; NE], qde: &[f64; NE], #qdde_param),
-            args: quote!(p, x_e, h_e, s_e, qe, qde, #qdde_arg),
+            params: quote!(p: &Params, x_e: f64, h_e: f64, s_e: f64, qe: &[f64; NE], qde: &[f64; NE] #qdde_param),
+            args: quote!(p, x_e, h_e, s_e, qe, qde #qdde_arg),
         }
     } else {
         Parts {
             name: name.into(),
-            params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE], #qdde_param),
-            args: quote!(p, x_e, h_e, qe, qde, #qdde_arg),
+            params: quote!(p: &Params, x_e: f64, h_e: f64, qe: &[f64; NE], qde: &[f64; NE] #qdde_param),
+            args: quote!(p, x_e, h_e, qe, qde #qdde_arg),
         }
     };
     let mut b: Body = body(&element_program(kernel, limit), &parts);

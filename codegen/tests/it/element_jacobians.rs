@@ -120,3 +120,4 @@ fn assembled_element_jacobians_equal_the_model_on_one_two_and_eight_elements() {
         check(n, 9 * n + 9);
     }
 }
+

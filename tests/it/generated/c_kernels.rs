@@ -287,8 +287,8 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             g::beam_particle_8::N,
             g::beam_particle_8::NU,
         ),
-        [false, false],
-        rust_values!(g::beam_particle_8, [], []),
+        [true, false],
+        rust_values!(g::beam_particle_8, [jacobians], []),
     );
     check(
         &cc,
@@ -334,8 +334,8 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
         &cc,
         "tests/ui/mesh_model.flex",
         size(mesh_model::NP, mesh_model::N, mesh_model::NU),
-        [false, false],
-        rust_values!(mesh_model, [], []),
+        [true, false],
+        rust_values!(mesh_model, [jacobians], []),
     );
     // Every shipped model is among the ones above.
     let mut shipped: Vec<String> = std::fs::read_dir("model")

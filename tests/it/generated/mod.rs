@@ -9,6 +9,7 @@ mod cli;
 mod jacobians;
 mod kernels;
 mod macro_ui;
+mod mesh_jacobians;
 mod scaling;
 mod snapshots;
 mod up_to_date;
