@@ -162,4 +162,3 @@ fn mesh_jacobians_do_not_allocate() {
     assert!(checksum.is_finite());
     assert_eq!(n, 0, "{n} heap allocations in 1000 mesh Jacobians");
 }
-

@@ -169,7 +169,7 @@ pub(crate) fn body(program: &Program, parts: &Parts) -> Body {
             ));
             quote! {
                 #doc
-                #[allow(unused_variables, clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+                #[allow(unused_variables, clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines, clippy::too_many_arguments)]
                 fn #f(#params, t: &mut [f64; #width]) {
                     #(#stmts)*
                 }

@@ -91,7 +91,10 @@ fn check(n: usize, states: usize) {
             2 => b.rhs_input.clone(),
             _ => b.mass_position.clone(),
         };
-        for (block, what) in ["dr/dq", "dr/dq'", "dr/du", "(dM/dq) qdd"].iter().enumerate() {
+        for (block, what) in ["dr/dq", "dr/dq'", "dr/du", "(dM/dq) qdd"]
+            .iter()
+            .enumerate()
+        {
             let (be, pe) = (exprs(&base, block), exprs(&pieces[e], block));
             for (i, row) in got[block].iter().enumerate() {
                 for (j, g) in row.iter().enumerate() {
@@ -110,7 +113,10 @@ fn check(n: usize, states: usize) {
             }
         }
     }
-    assert!(seen.iter().all(|&c| c > 0), "every element visited: {seen:?}");
+    assert!(
+        seen.iter().all(|&c| c > 0),
+        "every element visited: {seen:?}"
+    );
     eprintln!("N = {n}: worst error / scale {worst:e}");
 }
 
@@ -120,4 +126,3 @@ fn assembled_element_jacobians_equal_the_model_on_one_two_and_eight_elements() {
         check(n, 9 * n + 9);
     }
 }
-

@@ -87,7 +87,9 @@ impl State {
             q,
             qd: (0..n).map(|_| rng.range(-2.0, 2.0)).collect(),
             qdd: (0..n).map(|_| rng.range(-5.0, 5.0)).collect(),
-            inputs: (0..eom.inputs.len()).map(|_| rng.range(-5.0, 5.0)).collect(),
+            inputs: (0..eom.inputs.len())
+                .map(|_| rng.range(-5.0, 5.0))
+                .collect(),
         }
     }
 
@@ -115,6 +117,12 @@ impl State {
 /// The four blocks `[dr/dq, dr/dq', dr/du, (dM/dq) qdd]` of a kernel's `Jacobians` as rows.
 type Blocks = [Vec<Vec<f64>>; 4];
 
+/// `M qdd` or `M` (row-major) and `r` at one state.
+type Pair = (Vec<f64>, Vec<f64>);
+
+/// `M` (row-major) and `r` of a model at `(q, qd, inputs)`.
+type MassAndRhs<'a> = &'a dyn Fn(&[f64], &[f64], &[f64]) -> Pair;
+
 /// The model's term-by-term Jacobian blocks: the base terms and each element's.
 type Exact = (JacobianBlock, Vec<JacobianBlock>);
 
@@ -135,7 +143,7 @@ fn check(
     s: &State,
     iu: usize,
     jacobians: &Blocks,
-    mass_and_rhs: &dyn Fn(&[f64], &[f64], &[f64]) -> (Vec<f64>, Vec<f64>),
+    mass_and_rhs: MassAndRhs<'_>,
     worst: &mut [f64; 2],
 ) {
     let env = s.env(eom);
@@ -179,7 +187,7 @@ fn differences(
     s: &State,
     iu: usize,
     jacobians: &Blocks,
-    mass_and_rhs: &dyn Fn(&[f64], &[f64], &[f64]) -> (Vec<f64>, Vec<f64>),
+    mass_and_rhs: MassAndRhs<'_>,
     worst: &mut f64,
 ) {
     let n = eom.coordinates.len();
@@ -203,7 +211,7 @@ fn differences(
             .collect();
         (mq, r)
     };
-    let column = |c: usize, velocity: bool| -> (Vec<f64>, Vec<f64>) {
+    let column = |c: usize, velocity: bool| -> Pair {
         let shifted = |d: f64| {
             let (mut q, mut qd) = (s.q.clone(), s.qd.clone());
             if velocity {
@@ -214,13 +222,18 @@ fn differences(
             mqdd(&q, &qd, &s.inputs)
         };
         let stencil: &[(f64, f64)] = if !velocity && c == iu && on_node {
-            &[(0.0, 25.0), (-1.0, -48.0), (-2.0, 36.0), (-3.0, -16.0), (-4.0, 3.0)]
+            &[
+                (0.0, 25.0),
+                (-1.0, -48.0),
+                (-2.0, 36.0),
+                (-3.0, -16.0),
+                (-4.0, 3.0),
+            ]
         } else {
             &[(2.0, -1.0), (1.0, 8.0), (-1.0, -8.0), (-2.0, 1.0)]
         };
-        let values: Vec<(f64, (Vec<f64>, Vec<f64>))> =
-            stencil.iter().map(|(k, w)| (*w, shifted(k * h))).collect();
-        let diff = |f: &dyn Fn(&(Vec<f64>, Vec<f64>)) -> &Vec<f64>| -> Vec<f64> {
+        let values: Vec<(f64, Pair)> = stencil.iter().map(|(k, w)| (*w, shifted(k * h))).collect();
+        let diff = |f: &dyn Fn(&Pair) -> &Vec<f64>| -> Vec<f64> {
             (0..n)
                 .map(|i| values.iter().map(|(w, v)| w * f(v)[i]).sum::<f64>() / (12.0 * h))
                 .collect()
@@ -234,6 +247,7 @@ fn differences(
             "{what} on element {e}: emitted {got:e}, differences {want:e}"
         );
     };
+    #[allow(clippy::needless_range_loop)]
     for c in 0..n {
         let (dm, dr) = column(c, false);
         let (_, dv) = column(c, true);
@@ -333,7 +347,14 @@ fn the_compiled_adapter_forwards_the_mesh_jacobians() {
     let qdd: [f64; k::N] = std::array::from_fn(|i| 1.0 - 0.1 * i as f64);
     let u = [0.2, -0.1];
     let mut direct = k::Jacobians::ZERO;
-    k::jacobians(&k::Params::from_array(values), &q, &qd, &u, &qdd, &mut direct);
+    k::jacobians(
+        &k::Params::from_array(values),
+        &q,
+        &qd,
+        &u,
+        &qdd,
+        &mut direct,
+    );
     let mut j = Jacobians::with_dimension(Const::<18>, 2);
     let v = |a: [f64; 18]| flexlink::model::Vector::<Const<18>>::from_fn(|i, _| a[i]);
     assert!(model
@@ -387,10 +408,18 @@ fn interpreted_jacobians_on_sixty_four_elements_match_differences_and_the_elemen
         let env = s.env(&eom);
         let reference = el.assemble_jacobians(&eom, &env).expect("assembles");
         let blocks: Blocks = [
-            (0..n).map(|r| (0..n).map(|c| j.rhs_position[(r, c)]).collect()).collect(),
-            (0..n).map(|r| (0..n).map(|c| j.rhs_velocity[(r, c)]).collect()).collect(),
-            (0..n).map(|r| (0..2).map(|c| j.rhs_input[c * n + r]).collect()).collect(),
-            (0..n).map(|r| (0..n).map(|c| j.mass_position[(r, c)]).collect()).collect(),
+            (0..n)
+                .map(|r| (0..n).map(|c| j.rhs_position[(r, c)]).collect())
+                .collect(),
+            (0..n)
+                .map(|r| (0..n).map(|c| j.rhs_velocity[(r, c)]).collect())
+                .collect(),
+            (0..n)
+                .map(|r| (0..2).map(|c| j.rhs_input[c * n + r]).collect())
+                .collect(),
+            (0..n)
+                .map(|r| (0..n).map(|c| j.mass_position[(r, c)]).collect())
+                .collect(),
         ];
         // The interpreter evaluates the term-by-term expansions: `dr/dq` and `dr/dq'` agree
         // with the element assembly to the rounding of those terms' magnitudes.
@@ -420,7 +449,9 @@ fn interpreted_jacobians_on_sixty_four_elements_match_differences_and_the_elemen
         }
         let mass_and_rhs = |q: &[f64], qd: &[f64], u: &[f64]| {
             let mut e = Evaluation::<Dyn>::with_dimension(Dyn(n));
-            model.eval_dynamics(&v(q), &v(qd), u, &mut e).expect("evaluates");
+            model
+                .eval_dynamics(&v(q), &v(qd), u, &mut e)
+                .expect("evaluates");
             let m: Vec<f64> = (0..n * n).map(|k| e.mass[(k / n, k % n)]).collect();
             (m, e.rhs.iter().copied().collect())
         };
