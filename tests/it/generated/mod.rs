@@ -8,6 +8,7 @@ mod c_kernels;
 mod cli;
 mod jacobians;
 mod kernels;
+mod mesh_jacobians;
 mod scaling;
 mod snapshots;
 mod up_to_date;
