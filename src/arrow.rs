@@ -17,6 +17,10 @@
 //! that `M` is not positive definite. Storage and factors are sized once; assembling,
 //! factoring and solving allocate nothing.
 
+mod lu;
+
+pub use lu::{ArrowLu, ArrowLuError};
+
 use crate::dynamics::Ldl;
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
@@ -43,6 +47,21 @@ impl ArrowShape {
             band_len: 2 * elements,
             bandwidth: 3,
         }
+    }
+
+    /// The shape a generated kernel of `dimension` coordinates reports
+    /// ([`flexlink_kernel_api::Kernel::MASS_STRUCTURE`]); `None` when it does not fit them
+    /// (a band outside the dimension, a border that is not every coordinate outside the band).
+    pub fn from_kernel(
+        s: &flexlink_kernel_api::ArrowStructure,
+        dimension: usize,
+    ) -> Option<ArrowShape> {
+        s.fits(dimension).then(|| ArrowShape {
+            dimension,
+            band_start: s.band_start,
+            band_len: s.band_len,
+            bandwidth: s.bandwidth,
+        })
     }
 
     /// Whether the band lies inside the dimension.

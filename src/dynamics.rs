@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use crate::arrow::MassSolver;
+use crate::arrow::{ArrowShape, MassSolver};
 use crate::jacobian::{newton_matrix, ExactJacobian};
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
@@ -187,6 +187,14 @@ where
     /// (`true` by default); `false` makes implicit methods take finite differences, to compare.
     pub fn with_exact_jacobians(mut self, on: bool) -> Self {
         self.exact.enabled = on;
+        self
+    }
+
+    /// Factors `M` with the arrow structure `shape` instead of the model's own
+    /// [`Model::mass_structure`] (which [`Dynamics::new`] takes); `None` factors it densely, to
+    /// compare.
+    pub fn with_mass_structure(mut self, shape: Option<ArrowShape>) -> Self {
+        self.solver = MassSolver::new(self.model.dimension(), shape);
         self
     }
 

@@ -273,23 +273,57 @@ fn prescribed_coordinates_and_adaptive_hht_on_a_mesh_do_not_allocate() {
     );
     let (k, steps) = count(&mut Rk4::new(start.clone(), 1e-4).unwrap(), &mut sys, 0.05);
     assert_eq!(k, 0, "rk4 allocated {k} times in {steps} steps");
-    let mut hht = Hht::new(start.clone(), 1e-3, -0.1, 1e-8, 1e-10).unwrap();
+    // Newton's systems in the arrow pattern (the prescribed rows keep it).
+    let mut hht = Hht::new(start.clone(), 1e-3, -0.1, 1e-8, 1e-10)
+        .unwrap()
+        .with_structure(model.mass_structure());
     let (k, steps) = count(&mut hht, &mut sys, 0.3);
+    assert!(hht.last_solve_was_structured() && hht.stats().dense_newton == 0);
     assert_eq!(k, 0, "hht allocated {k} times in {steps} steps");
     let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10)
         .unwrap()
         .with_error_control(1e-5, 1e-7, f64::INFINITY)
-        .unwrap();
+        .unwrap()
+        .with_structure(model.mass_structure());
     let (k, steps) = count(&mut hht, &mut sys, 1.0);
     assert!(
         hht.stats().rejected > 0 && hht.stats().landings > 0,
         "{:?}",
         hht.stats()
     );
+    assert!(hht.is_structured() && hht.stats().dense_newton == 0);
     assert!(
         hht.state().q[u] > 0.3,
         "the particle crossed nodes: u = {}",
         hht.state().q[u]
     );
     assert_eq!(k, 0, "adaptive hht allocated {k} times in {steps} steps");
+}
+
+#[test]
+fn hht_on_a_compiled_mesh_kernel_with_its_arrow_structure_does_not_allocate() {
+    use flexlink::kernels::BeamParticle8;
+    use flexlink_kernels::beam_particle_8 as k;
+    // The compiled eight-element beam at `Const<18>`: M solved in the arrow pattern the kernel
+    // reports, Newton's matrix by finite differences factored in it too.
+    let model = BeamParticle8::new(k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]));
+    let law = |_: f64, q: &SVector<f64, 18>, qd: &SVector<f64, 18>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[k::THETA]) - 0.6 * qd[k::THETA];
+        out[1] = -3.0 * (q[k::U] - 0.6) - 0.5 * qd[k::U];
+    };
+    let mut sys = Dynamics::new(&model, law);
+    let mut q0 = SVector::<f64, 18>::zeros();
+    q0[k::U] = 0.2;
+    let start = State::new(0.0, q0, SVector::zeros());
+    let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10)
+        .unwrap()
+        .with_structure(model.mass_structure());
+    let (n, steps) = count(&mut hht, &mut sys, 0.1);
+    assert!(steps > 50);
+    assert!(hht.is_structured() && hht.last_solve_was_structured());
+    assert_eq!(hht.stats().dense_newton, 0);
+    assert_eq!(
+        n, 0,
+        "hht allocated {n} times in {steps} steps at Const<18>"
+    );
 }

@@ -3167,6 +3167,14 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             unit: "m",
         },
     ];
+    const MASS_STRUCTURE: ::core::option::Option<
+        ::flexlink_kernel_api::ArrowStructure,
+    > = ::core::option::Option::Some(::flexlink_kernel_api::ArrowStructure {
+        band_start: FIELD_START,
+        band_len: 2 * ELEMENTS,
+        bandwidth: 3,
+        border: &[U, THETA],
+    });
     fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
         match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
             ::core::result::Result::Ok(values) => {

@@ -19,8 +19,10 @@
 //! shorter, and the step grows when the estimate allows, in jumps large enough that Newton's
 //! kept Jacobian survives most steps.
 
+use super::newton::{NewtonSolver, Singular};
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
-use crate::dynamics::{DynamicsError, Ldl, SecondOrderSystem};
+use crate::arrow::{ArrowShape, MassSolver};
+use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 const MAX_ITERATIONS: u32 = 12;
@@ -61,7 +63,8 @@ where
     /// Mass matrix and force at the new time.
     m: Matrix<D>,
     f: Vector<D>,
-    ldl: Ldl<D>,
+    /// The factorisation of `M` that checks it is positive definite at an accepted step.
+    mass: MassSolver<D>,
     /// The end of a trial step and a state on its dense output (for node crossings).
     trial: State<D>,
     probe: State<D>,
@@ -89,8 +92,10 @@ where
     alg: Vector<D>,
     started: bool,
     /// Newton's Jacobian, factored, and the step it was built for (`None`: none kept).
-    jacobian: Lu<D>,
+    jacobian: NewtonSolver<D>,
     jacobian_step: Option<f64>,
+    /// The last Newton matrix found singular, until a step is accepted.
+    singular: Option<Singular>,
     successes: u32,
     /// Error control (`None`: the nominal fixed step).
     control: Option<Control>,
@@ -152,8 +157,9 @@ where
             prev_acc: zero.clone(),
             alg: zero.clone(),
             started: false,
-            jacobian: Lu::new(dim),
+            jacobian: NewtonSolver::new(dim, None),
             jacobian_step: None,
+            singular: None,
             successes: 0,
             control: None,
             work: Work {
@@ -167,7 +173,7 @@ where
                 v1: zero.clone(),
                 m: Matrix::zeros_generic(dim, dim),
                 f: zero,
-                ldl: Ldl::new(dim),
+                mass: MassSolver::new(dim, None),
                 trial,
                 probe,
             },
@@ -202,6 +208,31 @@ where
         self.control = Some(Control { rtol, atol, h_max });
         self.h = self.h.min(h_max);
         Ok(self)
+    }
+
+    /// Solves Newton's systems, and checks `M` at accepted steps, in O(N) with the arrow
+    /// structure `shape` of the model's mass matrix ([`crate::model::Model::mass_structure`],
+    /// which Newton's matrix shares; see [`crate::arrow::ArrowLu`]); `None`, or a shape of
+    /// another dimension, keeps the dense factorisations. A Newton matrix the pattern does not
+    /// hold (an input law reading a field coordinate) is factored densely instead.
+    pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {
+        let dim = self.state.dimension();
+        self.jacobian = NewtonSolver::new(dim, shape.as_ref());
+        self.work.mass = MassSolver::new(dim, shape);
+        self.jacobian_step = None;
+        self
+    }
+
+    /// Whether Newton's systems are solved with an arrow structure
+    /// ([`Hht::with_structure`]).
+    pub fn is_structured(&self) -> bool {
+        self.jacobian.is_structured()
+    }
+
+    /// Whether the last Newton matrix factored was factored in the arrow pattern (`false`
+    /// before any, without a structure, or when the pattern did not hold).
+    pub fn last_solve_was_structured(&self) -> bool {
+        self.jacobian.last_was_structured()
     }
 
     /// The local error of a converged step of size `h` (the new state in `work.q1`, its
@@ -307,14 +338,22 @@ where
         let c_q = (1.0 + self.alpha) * self.beta * h * h;
         let c_v = (1.0 + self.alpha) * self.gamma * h;
         let w = &self.work;
-        if sys.newton_matrix(t1, &w.q1, &w.v1, &w.x, c_q, c_v, &mut self.jacobian.lu)? {
+        if sys.newton_matrix(t1, &w.q1, &w.v1, &w.x, c_q, c_v, self.jacobian.matrix())? {
             self.stats.evaluations += 1;
             self.stats.jacobians += 1;
-            let ok = self.jacobian.factor();
-            self.jacobian_step = ok.then_some(h);
-            return Ok(ok);
+            return Ok(self.factor_jacobian(h));
         }
         self.finite_difference_jacobian(sys, t1, h)
+    }
+
+    /// Factors the Newton matrix just formed for step `h`; `false` when it is singular.
+    fn factor_jacobian(&mut self, h: f64) -> bool {
+        let result = self.jacobian.factor();
+        self.stats.dense_newton +=
+            u64::from(self.jacobian.is_structured() && !self.jacobian.last_was_structured());
+        self.singular = result.err();
+        self.jacobian_step = result.is_ok().then_some(h);
+        result.is_ok()
     }
 
     /// Newton's Jacobian by forward differences (one evaluation per coordinate), factored.
@@ -332,14 +371,12 @@ where
             self.work.xp[j] += delta;
             self.residual(sys, t1, h, Trial::Perturbed)?;
             let w = &self.work;
-            let mut column = self.jacobian.lu.column_mut(j);
+            let mut column = self.jacobian.matrix().column_mut(j);
             for i in 0..w.rp.len() {
                 column[i] = (w.rp[i] - w.r0[i]) / delta;
             }
         }
-        let ok = self.jacobian.factor();
-        self.jacobian_step = ok.then_some(h);
-        Ok(ok)
+        Ok(self.factor_jacobian(h))
     }
 
     /// Newton iterations for one step of size `h` from `work.x = acc`; the converged
@@ -434,6 +471,13 @@ where
                 h = t_max - t;
             }
             if h < min_step(t) {
+                if let Some(Singular { coordinate, value }) = self.singular {
+                    return Err(IntegrateError::SingularNewtonMatrix {
+                        t,
+                        coordinate,
+                        value,
+                    });
+                }
                 return Err(IntegrateError::StepUnderflow {
                     t,
                     h,
@@ -470,7 +514,7 @@ where
                     let w = &mut self.work;
                     sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
                     self.stats.evaluations += 1;
-                    if !w.ldl.factor(&w.m) {
+                    if !w.mass.factor(&w.m) {
                         return Err(DynamicsError::NotPositiveDefinite {
                             t: t1,
                             state: sys.describe_state(&w.q1, &w.v1),
@@ -485,6 +529,7 @@ where
                     self.acc.copy_from(&w.x);
                     self.alg.copy_from(&w.a1);
                     self.stats.accepted += 1;
+                    self.singular = None;
                     self.stats.landings += u64::from(landing.is_some());
                     if iterations > SLOW_CONVERGENCE {
                         self.jacobian_step = None;
@@ -517,76 +562,5 @@ where
 
     fn stats(&self) -> Stats {
         self.stats
-    }
-}
-
-/// LU factors with partial pivoting, in place in a matrix sized once.
-#[derive(Clone, Debug)]
-struct Lu<D: Dim>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    lu: Matrix<D>,
-    perm: Vec<usize>,
-}
-
-impl<D: Dim> Lu<D>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    fn new(dim: D) -> Self {
-        Lu {
-            lu: Matrix::zeros_generic(dim, dim),
-            perm: vec![0; dim.value()],
-        }
-    }
-
-    /// Factors the matrix held in `lu`; `false` when a pivot vanishes (singular to working
-    /// precision).
-    fn factor(&mut self) -> bool {
-        let a = &mut self.lu;
-        let n = a.nrows();
-        let norm = a.amax();
-        for k in 0..n {
-            let mut p = k;
-            for i in k + 1..n {
-                if a[(i, k)].abs() > a[(p, k)].abs() {
-                    p = i;
-                }
-            }
-            let pivot = a[(p, k)];
-            if pivot.abs() <= norm * f64::EPSILON * n as f64 || !pivot.is_finite() {
-                return false;
-            }
-            self.perm[k] = p;
-            a.swap_rows(k, p);
-            for i in k + 1..n {
-                let l = a[(i, k)] / pivot;
-                a[(i, k)] = l;
-                for j in k + 1..n {
-                    a[(i, j)] -= l * a[(k, j)];
-                }
-            }
-        }
-        true
-    }
-
-    /// Solves `A x = b` in place.
-    fn solve_in_place(&self, x: &mut Vector<D>) {
-        let n = x.len();
-        for k in 0..n {
-            x.swap_rows(k, self.perm[k]);
-        }
-        for i in 0..n {
-            for j in 0..i {
-                x[i] -= self.lu[(i, j)] * x[j];
-            }
-        }
-        for i in (0..n).rev() {
-            for j in i + 1..n {
-                x[i] -= self.lu[(i, j)] * x[j];
-            }
-            x[i] /= self.lu[(i, i)];
-        }
     }
 }

@@ -7,6 +7,7 @@
 
 mod dopri5;
 mod hht;
+mod newton;
 mod rk4;
 pub mod root;
 
@@ -77,6 +78,10 @@ pub struct Stats {
     pub jacobians: u64,
     /// Steps shortened to end on a mesh node, where `r` jumps (HHT-alpha).
     pub landings: u64,
+    /// Newton matrices factored densely although the system has an arrow structure (an entry
+    /// outside the pattern, or a pivot the band cannot take); zero when the structured solve
+    /// took every one (HHT-alpha).
+    pub dense_newton: u64,
 }
 
 /// Why integration stopped early.
@@ -95,6 +100,20 @@ pub enum IntegrateError {
         h: f64,
         /// The smallest step allowed at `t`.
         h_min: f64,
+    },
+    /// Newton's matrix stayed singular down to the smallest step: usually a coordinate without
+    /// inertia or stiffness (a mass parameter set to zero), or a state that is not finite.
+    #[error(
+        "newton's matrix is singular at t = {t}: the pivot of coordinate {coordinate} is {value:e} \
+         at every step size down to the smallest"
+    )]
+    SingularNewtonMatrix {
+        /// Time reached.
+        t: f64,
+        /// The coordinate index whose pivot vanished (in the dense factorisation).
+        coordinate: usize,
+        /// The pivot.
+        value: f64,
     },
     /// A setting that cannot work (non-positive step or tolerance).
     #[error("invalid integrator setting `{name}` = {value}: {rule}")]

@@ -142,9 +142,12 @@ where
     };
     let model: &M = model;
     let spec = &scenario.integrator;
-    let dynamics = Dynamics::new(model, law).with_exact_jacobians(!spec.finite_differences);
+    let structure = model.mass_structure().filter(|_| !spec.dense_solve);
+    let dynamics = Dynamics::new(model, law)
+        .with_exact_jacobians(!spec.finite_differences)
+        .with_mass_structure(structure.clone());
     let index = motion.index.clone();
-    let mut sys = Rheonomic::new(dynamics, motion, index, dim, model.mass_structure());
+    let mut sys = Rheonomic::new(dynamics, motion, index, dim, structure.clone());
     let mut start = State::new(0.0, q0, qd0);
     sys.impose(&mut start);
     let default_step = (scenario.output_interval / 10.0).min(scenario.t_end / 100.0);
@@ -184,7 +187,9 @@ where
             drive(st, &mut sys, ctx)
         }
         Method::Hht => {
-            let st = hht(start, spec, default_step).map_err(setup_error)?;
+            let st = hht(start, spec, default_step)
+                .map_err(setup_error)?
+                .with_structure(structure);
             drive(st, &mut sys, ctx)
         }
     };

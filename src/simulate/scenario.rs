@@ -107,6 +107,9 @@ pub struct IntegratorSpec {
     /// HHT-alpha's Newton matrix by finite differences even where the model has exact
     /// Jacobians (`jacobian = "finite-differences"`; the default is `"exact"`), to compare.
     pub finite_differences: bool,
+    /// Dense factorisations of `M` and of Newton's matrix even where the model reports an
+    /// arrow structure (`linear_solve = "dense"`; the default is `"structured"`), to compare.
+    pub dense_solve: bool,
 }
 
 /// `[arm]`: which instants the strobe picture of the arm shows, and how much its deflections
@@ -216,6 +219,7 @@ const INTEGRATOR_KEYS: &[&str] = &[
     "newton_rtol",
     "newton_atol",
     "jacobian",
+    "linear_solve",
 ];
 
 /// 1-based line and column of a byte offset.
@@ -446,6 +450,7 @@ impl Scenario {
                 newton_rtol: None,
                 newton_atol: None,
                 finite_differences: false,
+                dense_solve: false,
             },
             t_end: f64::NAN,
             output_interval: f64::NAN,
@@ -604,6 +609,7 @@ impl Scenario {
             newton_rtol: None,
             newton_atol: None,
             finite_differences: false,
+            dense_solve: false,
         };
         for (k, v) in r.table(v, "integrator")?.iter() {
             let name = k.get_ref().as_ref();
@@ -643,6 +649,19 @@ impl Scenario {
                     }
                     spec.alpha = Some(a);
                 }
+                "linear_solve" => {
+                    spec.dense_solve = match r.string(v, &key)?.as_str() {
+                        "structured" => false,
+                        "dense" => true,
+                        other => {
+                            return Err(r.err(
+                                v.span(),
+                                &key,
+                                format!("unknown linear_solve `{other}`; known: `structured`, `dense`"),
+                            ))
+                        }
+                    }
+                }
                 "jacobian" => {
                     spec.finite_differences = match r.string(v, &key)?.as_str() {
                         "exact" => false,
@@ -661,7 +680,7 @@ impl Scenario {
                         k.span(),
                         &key,
                         format!(
-                            "unknown integrator setting `{other}`; {}known: method, rtol, atol, step, alpha, max_step, newton_rtol, newton_atol, jacobian",
+                            "unknown integrator setting `{other}`; {}known: method, rtol, atol, step, alpha, max_step, newton_rtol, newton_atol, jacobian, linear_solve",
                             crate::assign::did_you_mean(other, INTEGRATOR_KEYS)
                         ),
                     ))

@@ -11,7 +11,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::emit::tokens::doc;
+use crate::emit::tokens::{coordinate_const, doc};
 use crate::lower::kernel::Kernels;
 use crate::mechanics::EquationsOfMotion;
 
@@ -83,6 +83,7 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
             }
         }
     });
+    let structure = mass_structure(eom);
     let struct_doc = doc(&format!(
         "The model `{name}` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`."
     ));
@@ -103,6 +104,7 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
             const INPUT_UNITS: &'static [&'static str] = &INPUT_UNITS;
             const OUTPUT_UNITS: &'static [&'static str] = &OUTPUT_UNITS;
             const SHAPES: &'static [::flexlink_kernel_api::Shape] = &[#(#shapes),*];
+            #structure
 
             fn params_from_slice(values: &[f64]) -> ::core::option::Option<Params> {
                 match <[f64; NP] as ::core::convert::TryFrom<&[f64]>>::try_from(values) {
@@ -199,4 +201,29 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
             #jacobians
         }
     }
+}
+
+/// `const MASS_STRUCTURE` of a mesh model: the field's coordinates (`FIELD_START`, two per
+/// node) are the banded block, of half-bandwidth 3 (an element's four field coordinates span
+/// two neighbouring nodes), and every other coordinate borders it. Nothing for a model without
+/// a mesh, which keeps the trait's default `None`.
+fn mass_structure(eom: &EquationsOfMotion) -> Option<TokenStream> {
+    let el = eom.elements.as_ref()?;
+    let band = el.field_start..el.field_start + 2 * el.elements;
+    let border = eom
+        .coordinate_names()
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !band.contains(i))
+        .map(|(_, name)| coordinate_const(name))
+        .collect::<Vec<_>>();
+    Some(quote! {
+        const MASS_STRUCTURE: ::core::option::Option<::flexlink_kernel_api::ArrowStructure> =
+            ::core::option::Option::Some(::flexlink_kernel_api::ArrowStructure {
+                band_start: FIELD_START,
+                band_len: 2 * ELEMENTS,
+                bandwidth: 3,
+                border: &[#(#border),*],
+            });
+    })
 }

@@ -87,6 +87,47 @@ pub struct Shape {
     pub unit: &'static str,
 }
 
+/// Where the nonzeros of a mesh model's mass matrix lie: an arrow matrix whose field block is
+/// banded and whose other coordinates border it with dense rows and columns.
+///
+/// ```text
+///     [ B   C^T ]      B: the field's coordinates band_start .. band_start + band_len,
+///     [ C   E   ]         zero outside |i - j| <= bandwidth; C, E: the border's rows.
+/// ```
+///
+/// Cubic Hermite elements couple a node (deflection and slope) to its neighbours only, so the
+/// field block has half-bandwidth 3; the coordinates outside the field (a hub angle, a
+/// particle) couple to every node. Where every term of the model is an element's (over one
+/// element's field coordinates and the border) or the border's alone, `K`, the derivatives of
+/// `r` and Newton's matrix of an implicit step have the same pattern. The runtime factors such
+/// a matrix in O(N) instead of O(N^3) (and checks the pattern, falling back to a dense
+/// factorisation when an entry outside it is not zero); [`Kernel::MASS_STRUCTURE`] is `None`
+/// for a model without a mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArrowStructure {
+    /// The model index of the field's first coordinate, where the banded block starts.
+    pub band_start: usize,
+    /// The number of field coordinates (two per node of the mesh), the banded block's size.
+    pub band_len: usize,
+    /// The half-bandwidth of the banded block: entry `(i, j)` of the block is zero for
+    /// `|i - j| > bandwidth`.
+    pub bandwidth: usize,
+    /// The coordinates that border the band (every coordinate outside it), in model order.
+    pub border: &'static [usize],
+}
+
+impl ArrowStructure {
+    /// Whether the structure describes a matrix of `n` coordinates: the band inside it and the
+    /// border exactly the coordinates outside the band, increasing.
+    pub fn fits(&self, n: usize) -> bool {
+        let band = self.band_start..self.band_start.saturating_add(self.band_len);
+        let mut outside = (0..n).filter(|i| !band.contains(i));
+        band.end <= n
+            && self.border.iter().all(|b| outside.next() == Some(*b))
+            && outside.next().is_none()
+    }
+}
+
 /// A pivot of the factorization `M = L D L^T` that is not positive: the mass matrix is not
 /// positive definite at the state (a truncated model driven far outside its validity, a mass
 /// parameter set to zero) or holds NaN. What the fused accelerations return instead of
@@ -201,6 +242,10 @@ pub trait Kernel<const N: usize> {
     /// The model's `shape` items, in the order [`Kernel::shapes`] writes them; none by
     /// default.
     const SHAPES: &'static [Shape] = &[];
+    /// On a mesh, where the banded block of the mass matrix lies and which coordinates border
+    /// it ([`ArrowStructure`]), so that the runtime factors it in O(N); `None` (the default)
+    /// for a model without a mesh, whose mass matrix is factored densely.
+    const MASS_STRUCTURE: Option<ArrowStructure> = None;
     /// On a mesh, the coordinate that selects the element whose terms apply (a particle's
     /// position along the beam); `None` without a mesh.
     const ELEMENT_COORDINATE: Option<usize>;

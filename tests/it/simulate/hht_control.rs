@@ -28,6 +28,7 @@ fn spec(method: Method, rtol: Option<f64>, step: Option<f64>) -> IntegratorSpec 
         newton_rtol: rtol.is_none().then_some(1e-8),
         newton_atol: rtol.is_none().then_some(1e-10),
         finite_differences: false,
+        dense_solve: false,
     }
 }
 

@@ -18,4 +18,5 @@ mod reference;
 mod regions;
 mod scenarios;
 mod spin_up;
+mod structured_newton;
 mod two_link;

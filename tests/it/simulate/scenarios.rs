@@ -82,6 +82,7 @@ fn hht_runs_the_stiff_five_element_beam_in_far_fewer_steps_than_dopri5() {
         newton_rtol: None,
         newton_atol: None,
         finite_differences: false,
+        dense_solve: false,
     };
     let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
     let b = simulate::run(&dp, &simulate::load_model, &mut |_| {}).unwrap();
@@ -129,6 +130,7 @@ fn hht_follows_dopri5_on_the_eight_element_beam_in_far_fewer_steps() {
         newton_rtol: None,
         newton_atol: None,
         finite_differences: false,
+        dense_solve: false,
     };
     let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
     let b = simulate::run(&dp, &simulate::load_model, &mut |_| {}).unwrap();
