@@ -56,7 +56,7 @@ impl ArrowShape {
         s: &flexlink_kernel_api::ArrowStructure,
         dimension: usize,
     ) -> Option<ArrowShape> {
-        s.fits(dimension).then(|| ArrowShape {
+        s.fits(dimension).then_some(ArrowShape {
             dimension,
             band_start: s.band_start,
             band_len: s.band_len,

@@ -8,7 +8,7 @@ use nalgebra::{DMatrix, DVector};
 
 #[path = "../../../benches/common/mesh_beam.rs"]
 #[allow(dead_code)]
-mod mesh_beam;
+pub(crate) mod mesh_beam;
 
 use mesh_beam::{state, MeshBeam};
 

@@ -2,7 +2,7 @@
 //! ones, snapshots, the macro, the `generate` command and the staleness check of `generated/`.
 
 mod accelerations;
-mod assembly;
+pub(crate) mod assembly;
 mod c_example;
 mod c_kernels;
 mod cli;

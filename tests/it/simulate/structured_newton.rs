@@ -11,9 +11,7 @@ use flexlink::model::{Dyn, Model};
 use flexlink_kernels::beam_particle_8 as k;
 use nalgebra::{DMatrix, DVector, SVector};
 
-#[path = "../../../benches/common/mesh_beam.rs"]
-#[allow(dead_code)]
-mod mesh_beam;
+use crate::generated::assembly::mesh_beam;
 
 const PARAMS: [f64; 5] = [0.5, 20.0, 1.0, 0.1, 9.81];
 
