@@ -18,71 +18,9 @@ use crate::mechanics::EquationsOfMotion;
 /// `pub struct Kernel;` and `impl ::flexlink_kernel_api::Kernel<N> for Kernel`.
 pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> TokenStream {
     let name = &eom.name;
-    // The exact Jacobians where the module emits them (every model; on a mesh assembled from
-    // element kernels).
-    let jacobians = kernels.jacobians.as_ref().map(|_| {
-        quote! {
-            fn jacobians(
-                p: &Params,
-                q: &[f64; N],
-                qd: &[f64; N],
-                inputs: &[f64],
-                qdd: &[f64; N],
-                out: &mut ::flexlink_kernel_api::Jacobians<N>,
-                rhs_input: &mut [f64],
-            ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
-                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
-                if rhs_input.len() != N * NU {
-                    return ::core::result::Result::Err(
-                        ::flexlink_kernel_api::KernelError::OutputLength {
-                            expected: N * NU,
-                            got: rhs_input.len(),
-                        },
-                    );
-                }
-                let mut j = Jacobians::ZERO;
-                jacobians(p, q, qd, inputs, qdd, &mut j);
-                out.rhs_position = j.rhs_position;
-                out.rhs_velocity = j.rhs_velocity;
-                out.mass_position = j.mass_position;
-                for (i, row) in j.rhs_input.iter().enumerate() {
-                    for (c, v) in row.iter().enumerate() {
-                        rhs_input[c * N + i] = *v;
-                    }
-                }
-                ::core::result::Result::Ok(true)
-            }
-        }
-    });
-    let shapes = eom.shapes.iter().map(|s| {
-        let name = &s.declaration.name.name;
-        let curve = s.over.is_some();
-        let points = proc_macro2::Literal::usize_unsuffixed(s.points.len());
-        let unit = s.declaration.unit.clone().unwrap_or_default();
-        quote!(::flexlink_kernel_api::Shape {
-            name: #name,
-            curve: #curve,
-            points: #points,
-            unit: #unit,
-        })
-    });
-    // The fused accelerations where the module emits them (every model without a mesh); mesh
-    // models keep the trait's default and their runtime solves with the arrow structure.
-    let accelerations = kernels.accelerations.as_ref().map(|_| {
-        quote! {
-            fn accelerations(
-                p: &Params,
-                q: &[f64; N],
-                qd: &[f64; N],
-                inputs: &[f64],
-                qdd: &mut [f64; N],
-            ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
-                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
-                accelerations(p, q, qd, inputs, qdd)?;
-                ::core::result::Result::Ok(true)
-            }
-        }
-    });
+    let jacobians = jacobians_forwarder(kernels);
+    let shapes = shape_items(eom);
+    let accelerations = accelerations_forwarder(kernels);
     let structure = mass_structure(eom);
     let struct_doc = doc(&format!(
         "The model `{name}` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`."
@@ -225,5 +163,84 @@ fn mass_structure(eom: &EquationsOfMotion) -> Option<TokenStream> {
                 bandwidth: 3,
                 border: &[#(#border),*],
             });
+    })
+}
+
+/// The trait's `jacobians` forwarding to the module's exact Jacobians, where the module
+/// emits them (every model; on a mesh assembled from element kernels).
+fn jacobians_forwarder(kernels: &Kernels) -> Option<TokenStream> {
+    kernels.jacobians.as_ref().map(|_| {
+        quote! {
+            fn jacobians(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64],
+                qdd: &[f64; N],
+                out: &mut ::flexlink_kernel_api::Jacobians<N>,
+                rhs_input: &mut [f64],
+            ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                if rhs_input.len() != N * NU {
+                    return ::core::result::Result::Err(
+                        ::flexlink_kernel_api::KernelError::OutputLength {
+                            expected: N * NU,
+                            got: rhs_input.len(),
+                        },
+                    );
+                }
+                let mut j = Jacobians::ZERO;
+                jacobians(p, q, qd, inputs, qdd, &mut j);
+                out.rhs_position = j.rhs_position;
+                out.rhs_velocity = j.rhs_velocity;
+                out.mass_position = j.mass_position;
+                for (i, row) in j.rhs_input.iter().enumerate() {
+                    for (c, v) in row.iter().enumerate() {
+                        rhs_input[c * N + i] = *v;
+                    }
+                }
+                ::core::result::Result::Ok(true)
+            }
+        }
+    })
+}
+
+/// The `Shape` descriptions of the model's `shape` items, for the trait's `SHAPES`.
+fn shape_items(eom: &EquationsOfMotion) -> Vec<TokenStream> {
+    eom.shapes
+        .iter()
+        .map(|s| {
+            let name = &s.declaration.name.name;
+            let curve = s.over.is_some();
+            let points = proc_macro2::Literal::usize_unsuffixed(s.points.len());
+            let unit = s.declaration.unit.clone().unwrap_or_default();
+            quote!(::flexlink_kernel_api::Shape {
+                name: #name,
+                curve: #curve,
+                points: #points,
+                unit: #unit,
+            })
+        })
+        .collect()
+}
+
+/// The trait's `accelerations` forwarding to the fused kernel, where the module emits it
+/// (every model without a mesh); mesh models keep the trait's default and their runtime
+/// solves with the arrow structure.
+fn accelerations_forwarder(kernels: &Kernels) -> Option<TokenStream> {
+    kernels.accelerations.as_ref().map(|_| {
+        quote! {
+            fn accelerations(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64],
+                qdd: &mut [f64; N],
+            ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                accelerations(p, q, qd, inputs, qdd)?;
+                ::core::result::Result::Ok(true)
+            }
+        }
     })
 }

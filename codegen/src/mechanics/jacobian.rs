@@ -91,16 +91,29 @@ pub(crate) fn block_over(
 ) -> JacobianBlock {
     let positions: Vec<&str> = coords.iter().map(|c| &*c.position).collect();
     let velocities: Vec<&str> = coords.iter().map(|c| &*c.velocity).collect();
+    // A mesh's M is mostly zeros, and most entries depend on few coordinates: skip both
+    // before multiplying (the sum is O(N^3) products otherwise).
+    let accelerations: Vec<Expr> = coords
+        .iter()
+        .map(|c| Expr::symbol(&c.acceleration))
+        .collect();
     let mass_position = mass
         .iter()
         .map(|row| {
             positions
                 .iter()
                 .map(|q| {
-                    row.iter()
-                        .zip(coords)
-                        .map(|(m, c)| &by_position(m, q) * &Expr::symbol(&c.acceleration))
-                        .sum()
+                    let mut total = Expr::zero();
+                    for (m, a) in row.iter().zip(&accelerations) {
+                        if m.is_zero() {
+                            continue;
+                        }
+                        let d = by_position(m, q);
+                        if !d.is_zero() {
+                            total += &(&d * a);
+                        }
+                    }
+                    total
                 })
                 .collect()
         })
