@@ -290,9 +290,9 @@ fn rational_root(coef: &[Rational]) -> Option<Rational> {
     if a0 == 0 || an == 0 || a0 > 100_000 || an > 100_000 {
         return None;
     }
-    let divisors = |n: u64| (1..=n).filter(move |d| n % d == 0);
-    for q in divisors(an) {
-        for p in divisors(a0) {
+    let (leading, constant) = (divisors(an), divisors(a0));
+    for &q in &leading {
+        for &p in &constant {
             for sign in [1i64, -1] {
                 let r = Rational::new(sign * p as i64, q as i64)?;
                 let mut acc = Rational::ZERO;
@@ -308,9 +308,42 @@ fn rational_root(coef: &[Rational]) -> Option<Rational> {
     None
 }
 
+/// The divisors of `n > 0` in increasing order, by trial division up to `sqrt(n)`.
+fn divisors(n: u64) -> Vec<u64> {
+    let (mut small, mut large) = (Vec::new(), Vec::new());
+    let mut d = 1;
+    while d * d <= n {
+        if n % d == 0 {
+            small.push(d);
+            if d != n / d {
+                large.push(n / d);
+            }
+        }
+        d += 1;
+    }
+    small.extend(large.into_iter().rev());
+    small
+}
+
 fn denominator(c: &Rational) -> Option<i64> {
     match c {
         Rational::Small(_, d) => Some(*d),
         Rational::Big(_) => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::divisors;
+
+    #[test]
+    fn divisors_are_those_of_trial_division_in_increasing_order() {
+        assert_eq!(divisors(1), vec![1]);
+        assert_eq!(divisors(36), vec![1, 2, 3, 4, 6, 9, 12, 18, 36]);
+        assert_eq!(divisors(97), vec![1, 97]);
+        for n in 1..3000u64 {
+            let all: Vec<u64> = (1..=n).filter(|d| n % d == 0).collect();
+            assert_eq!(divisors(n), all, "{n}");
+        }
     }
 }
