@@ -427,6 +427,11 @@ where
         matrix: ArrowMatrix,
         /// Its factors.
         ldl: ArrowLdl,
+        /// The dense factors of an `M` with a nonzero outside the pattern (a model whose terms
+        /// outside the elements couple distant nodes), so that nothing is dropped.
+        dense: Ldl<D>,
+        /// Whether the last factorisation was the dense one.
+        dense_used: bool,
     },
 }
 
@@ -440,6 +445,8 @@ where
             Some(s) => MassSolver::Arrow {
                 matrix: ArrowMatrix::new(&s),
                 ldl: ArrowLdl::new(&s),
+                dense: Ldl::new(dim),
+                dense_used: false,
             },
             None => MassSolver::Dense(Ldl::new(dim)),
         }
@@ -449,20 +456,54 @@ where
     pub fn factor(&mut self, m: &Matrix<D>) -> bool {
         match self {
             MassSolver::Dense(ldl) => ldl.factor(m),
-            MassSolver::Arrow { matrix, ldl } => {
+            MassSolver::Arrow {
+                matrix,
+                ldl,
+                dense,
+                dense_used,
+            } => {
+                *dense_used = outside_band(matrix.shape(), |i, j| m[(i, j)]);
+                if *dense_used {
+                    return dense.factor(m);
+                }
                 matrix.load(|i, j| m[(i, j)]);
                 ldl.factor(matrix)
             }
         }
     }
 
+    /// Whether the last factorisation fell back to the dense one because `M` had a nonzero
+    /// outside the arrow pattern.
+    pub fn fell_back_to_dense(&self) -> bool {
+        matches!(
+            self,
+            MassSolver::Arrow {
+                dense_used: true,
+                ..
+            }
+        )
+    }
+
     /// Solves `M x = b` in place with the last successful factors.
     pub fn solve_in_place(&mut self, b: &mut Vector<D>) {
         match self {
             MassSolver::Dense(ldl) => ldl.solve_in_place(b),
+            MassSolver::Arrow {
+                dense,
+                dense_used: true,
+                ..
+            } => dense.solve_in_place(b),
             MassSolver::Arrow { ldl, .. } => ldl.solve_in_place(b.as_mut_slice()),
         }
     }
+}
+
+/// Whether the symmetric matrix given entry by entry has a nonzero in its field block beyond
+/// the bandwidth (the only entries [`ArrowMatrix::load`] does not read): O(N^2) reads, as many
+/// as the dense evaluation wrote.
+fn outside_band(shape: &ArrowShape, get: impl Fn(usize, usize) -> f64) -> bool {
+    let (start, bw) = (shape.band_start, shape.bandwidth);
+    (0..shape.band_len).any(|a| (0..a.saturating_sub(bw)).any(|b| get(start + a, start + b) != 0.0))
 }
 
 #[cfg(test)]
@@ -569,5 +610,27 @@ mod tests {
         assert!(!a.has_outside(), "a border entry");
         a.add(5, 0, 1.0);
         assert!(a.has_outside(), "outside the band");
+    }
+
+    #[test]
+    fn a_mass_matrix_outside_the_pattern_is_solved_densely_not_truncated() {
+        let shape = ArrowShape::hermite(18, 0, 8);
+        let mut seed = 11u64;
+        let mut m = arrow_spd(&shape, &mut seed);
+        let b = DVector::from_fn(18, |_, _| random(&mut seed));
+        let mut solver = MassSolver::new(nalgebra::Dyn(18), Some(shape.clone()));
+        assert!(solver.factor(&m));
+        assert!(!solver.fell_back_to_dense());
+        let mut x = b.clone();
+        solver.solve_in_place(&mut x);
+        assert!((&m * &x - &b).amax() < 1e-10);
+        // A spring between the first and the last node couples entries far outside the band.
+        m[(14, 0)] += 0.3;
+        m[(0, 14)] += 0.3;
+        assert!(solver.factor(&m));
+        assert!(solver.fell_back_to_dense());
+        let mut x = b.clone();
+        solver.solve_in_place(&mut x);
+        assert!((&m * &x - &b).amax() < 1e-10, "the coupling is kept");
     }
 }
