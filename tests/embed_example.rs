@@ -1,11 +1,9 @@
 //! `examples/embed` works from outside this repository: copied to a temporary directory with
-//! its path dependencies made absolute, it builds and runs in release, and its energy balance
-//! closes.
+//! its path dependencies made absolute, it builds and runs, and its energy balance closes.
 //!
-//! Slow on a cold cache (a release build of the runtime and the generator), so ignored by
-//! `cargo test`; `.ci/run` runs it with `cargo test --test embed_example -- --ignored`. Every run
-//! shares one target directory under this workspace's `target/`, so only the first builds the
-//! dependencies.
+//! It builds in this workspace's target directory with this workspace's profiles appended to
+//! its manifest, so the dependencies the workspace's own tests compiled (the runtime, the
+//! generator, nalgebra) are reused instead of built again.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -46,8 +44,24 @@ fn absolute_paths(manifest: &str, base: &Path) -> String {
     out
 }
 
+/// The `[profile...]` tables of a manifest, so that a crate built with them compiles its
+/// dependencies exactly as the workspace does.
+fn profiles(manifest: &str) -> String {
+    let mut out = String::from("\n");
+    let mut inside = false;
+    for line in manifest.lines() {
+        if line.starts_with('[') {
+            inside = line.starts_with("[profile.");
+        }
+        if inside {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out
+}
+
 #[test]
-#[ignore = "release build of a crate outside the workspace: run by .ci/run"]
 fn the_embed_example_builds_and_runs_outside_the_repository() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let example = root.join("examples/embed");
@@ -63,8 +77,18 @@ fn the_embed_example_builds_and_runs_outside_the_repository() {
         );
     }
     let manifest = std::fs::read_to_string(example.join("Cargo.toml")).unwrap_or_default();
-    let rewritten = absolute_paths(&manifest, &example);
+    let mut rewritten = absolute_paths(&manifest, &example);
     assert!(!rewritten.contains("\"../"), "{rewritten}");
+    // The features this workspace's own dependencies unify to (its dev-dependencies enable
+    // `serde/alloc` and `approx/std`): with them the example's graph compiles nalgebra and the
+    // generator exactly as the workspace did, and reuses them. Nothing of the example uses them.
+    rewritten = rewritten.replacen(
+        "[dependencies]\n",
+        "[dependencies]\napprox = \"0.5\"\nserde = { version = \"1\", features = [\"alloc\"] }\n",
+        1,
+    );
+    let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap_or_default();
+    rewritten.push_str(&profiles(&workspace));
     // The workspace's lock file pins the versions its own tests ran with.
     let written = std::fs::write(scratch.join("Cargo.toml"), &rewritten)
         .and_then(|()| std::fs::copy(root.join("Cargo.lock"), scratch.join("Cargo.lock")));
@@ -73,11 +97,13 @@ fn the_embed_example_builds_and_runs_outside_the_repository() {
     }
 
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("embed-target");
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .expect("the temporary directory is inside the target directory");
     let out = Command::new(cargo)
-        .args(["run", "--release", "--quiet"])
+        .args(["run", "--quiet"])
         .current_dir(&scratch)
-        .env("CARGO_TARGET_DIR", &target)
+        .env("CARGO_TARGET_DIR", target)
         .output();
     let out = match out {
         Ok(out) => out,
