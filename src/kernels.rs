@@ -8,10 +8,12 @@
 
 mod compiled;
 mod jacobian;
+mod mesh;
 mod names;
 
 pub use compiled::Compiled;
 use jacobian::InterpretedJacobians;
+use mesh::MeshAssembly;
 use names::Names;
 
 use std::cell::RefCell;
@@ -99,7 +101,11 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     forces: Program,
     dissipation: Program,
     shapes: Program,
-    jacobians: InterpretedJacobians,
+    /// The exact Jacobians of a model without element kernels.
+    jacobians: Option<InterpretedJacobians>,
+    /// On a mesh, the element programs assembled at every evaluation; `fused` then holds the
+    /// terms outside the elements.
+    mesh: Option<MeshAssembly>,
     names: Names,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
@@ -141,7 +147,16 @@ impl<D: Dim> InterpretedModel<D> {
             expected: D::try_to_usize().unwrap_or(n),
             got: n,
         })?;
-        let fused = Program::fused(eom)?;
+        // On a mesh the element programs, whose lowering does not grow with the number of
+        // elements, replace the model's own programs of M, r and their Jacobians.
+        let (fused, mesh) = match MeshAssembly::new(eom)? {
+            Some((mesh, rest)) => (rest, Some(mesh)),
+            None => (Program::fused(eom)?, None),
+        };
+        let jacobians = match mesh {
+            Some(_) => None,
+            None => Some(InterpretedJacobians::new(eom)?),
+        };
         let forces = Program::forces(eom)?;
         let dissipation = Program::dissipation(eom)?;
         let shapes = Program::shapes(eom)?;
@@ -169,7 +184,8 @@ impl<D: Dim> InterpretedModel<D> {
             forces,
             dissipation,
             shapes,
-            jacobians: InterpretedJacobians::new(eom)?,
+            jacobians,
+            mesh,
             buffers: RefCell::new(buffers),
             structure: eom
                 .elements
@@ -298,6 +314,10 @@ where
                 | Slot::Acceleration(_) => {}
             }
         }
+        drop(guard);
+        if let Some(mesh) = &self.mesh {
+            mesh.add_terms(&self.params, q, qd, out)?;
+        }
         Ok(())
     }
 
@@ -342,6 +362,12 @@ where
     }
 
     fn element(&self, q: &Vector<D>) -> Option<usize> {
+        if let Some(mesh) = &self.mesh {
+            return match mesh.holder(&self.params, q.as_slice()) {
+                Ok(Some(h)) if h.inside => Some(h.element),
+                _ => None,
+            };
+        }
         self.fused.elements.as_ref()?;
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
@@ -356,6 +382,28 @@ where
     }
 
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
+        if let Some(mesh) = &self.mesh {
+            let holder = mesh.holder(&self.params, q.as_slice());
+            return match holder {
+                Ok(None) => Ok(()),
+                Ok(Some(h)) if h.inside => Ok(()),
+                Ok(Some(h)) => Err(StateError::OutsideMesh {
+                    coordinate: self.names.coordinates[h.coordinate.0].clone(),
+                    value: h.coordinate.1,
+                    lower: h.ends.0,
+                    upper: h.ends.1,
+                }),
+                Err(e) => Err(StateError::Undetermined {
+                    coordinate: self
+                        .names
+                        .coordinates
+                        .get(mesh.selecting().unwrap_or(usize::MAX))
+                        .cloned()
+                        .unwrap_or_default(),
+                    reason: e.to_string(),
+                }),
+            };
+        }
         let Some(el) = self.fused.elements.as_ref() else {
             return Ok(());
         };
@@ -403,7 +451,11 @@ where
         out: &mut Jacobians<D>,
     ) -> Result<bool, EvalError> {
         self.check_inputs(inputs)?;
-        self.jacobians.eval(&self.params, q, qd, inputs, qdd, out)?;
+        match (&self.mesh, &self.jacobians) {
+            (Some(mesh), _) => mesh.jacobians(&self.params, (q, qd, inputs, qdd), out)?,
+            (None, Some(j)) => j.eval(&self.params, q, qd, inputs, qdd, out)?,
+            (None, None) => return Ok(false),
+        }
         Ok(true)
     }
 

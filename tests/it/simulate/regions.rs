@@ -279,13 +279,17 @@ fn a_start_outside_the_mesh_is_an_error() {
     assert_eq!(r.stats.accepted, 0);
 }
 
+/// The same fixed steps on both evaluators, so that the trajectories differ only by the
+/// evaluations' rounding: with step control, a difference of 1e-14 in `r` where the particle's
+/// force has a kink (the node) changes which trial steps are rejected, and the two step
+/// sequences then differ by the method's own error (1e-9 here at `rtol = 1e-10`).
 #[test]
 fn interpreter_and_reference_evaluation_agree_while_the_particle_crosses_a_node() {
     let s = scenario(
         "t_end = 0.08\noutput_interval = 0.01\n\
          [initial]\nu = 0.3\n[initial_velocity]\nu = 1.0\n\
          [inputs]\ntau = \"0.3*sin(20*t)\"\n\
-         [integrator]\nmethod = \"dopri5\"\nrtol = 1e-10\natol = 1e-12\n",
+         [integrator]\nmethod = \"rk4\"\nstep = 1e-4\n",
     );
     let fast = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
     let reference = simulate::run(&s, &simulate::load_derived, &mut |_| {}).unwrap();
@@ -298,5 +302,92 @@ fn interpreter_and_reference_evaluation_agree_while_the_particle_crosses_a_node(
         for (x, y) in a.iter().zip(b) {
             assert!((x - y).abs() < 1e-9 * y.abs().max(1.0), "{x} vs {y}");
         }
+    }
+}
+
+/// The interpreter assembles a mesh model from its element programs; at interior points of
+/// every element and at every node (both ends included) its M, K, r and energies equal the
+/// exact evaluation of the term-by-term derivation (rational arithmetic at the state's binary
+/// values: the `f64` reference itself loses digits where its expansions in `u` cancel), and it
+/// finds the element the reference does.
+#[test]
+fn the_interpreter_on_element_programs_equals_the_exact_equations_in_every_element_and_at_nodes() {
+    use flexlink::codegen::Rational;
+    use flexlink::kernels::InterpretedModel;
+    let eom = five_elements();
+    let names: Vec<String> = eom
+        .coordinate_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let iu = names.iter().position(|n| n == "u").unwrap();
+    let mut reference = DerivedModel::<Const<12>>::new(eom.clone()).unwrap();
+    let mut fast = InterpretedModel::<Const<12>>::new(&eom).unwrap();
+    let order: Vec<f64> = reference
+        .parameters()
+        .iter()
+        .map(|p| PARAMS.iter().find(|(n, _)| n == p).unwrap().1)
+        .collect();
+    reference.set_parameters(&order).unwrap();
+    fast.set_parameters(&order).unwrap();
+    let mut next = rng(11);
+    // Interior points, then the nodes `k / 5`: `r` jumps there (the curvature under the
+    // particle), so the exact side takes the node itself, not the binary value of `k / 5.0`
+    // just beside it, which would select the element above.
+    let mut us: Vec<(f64, Option<Rational>)> = (0..20)
+        .map(|k| ((k as f64 + 0.5 + next()) / 20.0, None))
+        .collect();
+    us.extend((0..=5).map(|k| (k as f64 / 5.0, Rational::new(k, 5))));
+    for &(u, ref node) in &us {
+        let mut q = SVector::<f64, 12>::from_fn(|_, _| 0.05 * next());
+        let qd = SVector::<f64, 12>::from_fn(|_, _| next());
+        q[iu] = u;
+        let inputs = [next(), next()];
+        let env = |name: &str| -> Option<Rational> {
+            if name == "u" && node.is_some() {
+                return node.clone();
+            }
+            let value = if let Some(i) = names.iter().position(|n| n == name) {
+                q[i]
+            } else if let Some(i) = names.iter().position(|n| format!("{n}_dot") == name) {
+                qd[i]
+            } else if let Some((_, v)) = PARAMS.iter().find(|(n, _)| *n == name) {
+                *v
+            } else {
+                inputs[["tau", "f"].iter().position(|n| *n == name)?]
+            };
+            Rational::from_f64(value)
+        };
+        let exact = eom.evaluate_exact(&env).unwrap();
+        let mut a = Evaluation::zeros();
+        fast.eval(&q, &qd, &inputs, &mut a).unwrap();
+        let expected = exact
+            .mass
+            .iter()
+            .flatten()
+            .chain(exact.stiffness.iter().flatten())
+            .chain(&exact.rhs)
+            .map(Rational::to_f64);
+        let got = a
+            .mass
+            .transpose()
+            .iter()
+            .chain(a.stiffness.transpose().iter())
+            .chain(a.rhs.iter())
+            .copied()
+            .collect::<Vec<f64>>();
+        let expected: Vec<f64> = expected.collect();
+        let scale = expected.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+        for (x, y) in got.iter().zip(&expected) {
+            assert!((x - y).abs() <= 1e-13 * scale, "u = {u}: {x} vs {y}");
+        }
+        for (x, y) in [(a.kinetic, &exact.kinetic), (a.potential, &exact.potential)] {
+            let y = y.to_f64();
+            assert!(
+                (x - y).abs() <= 1e-13 * y.abs().max(1.0),
+                "u = {u}: {x} vs {y}"
+            );
+        }
+        assert_eq!(fast.element(&q), reference.element(&q), "u = {u}");
     }
 }
