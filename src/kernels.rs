@@ -106,6 +106,8 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     /// On a mesh, the element programs assembled at every evaluation; `fused` then holds the
     /// terms outside the elements.
     mesh: Option<MeshAssembly>,
+    /// On a mesh, the constant K (column-major) for the current parameters, once evaluated.
+    stiffness: RefCell<(bool, Vec<f64>)>,
     names: Names,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
@@ -186,6 +188,7 @@ impl<D: Dim> InterpretedModel<D> {
             shapes,
             jacobians,
             mesh,
+            stiffness: RefCell::new((false, vec![0.0; n * n])),
             buffers: RefCell::new(buffers),
             structure: eom
                 .elements
@@ -271,6 +274,32 @@ where
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         check_parameters(&self.name, &self.names.parameters, values)?;
         self.params.copy_from_slice(values);
+        self.stiffness.get_mut().0 = false;
+        Ok(())
+    }
+
+    /// On a mesh, M and r from the element programs of M and r alone and the constant K kept
+    /// from the first evaluation at these parameters; otherwise [`Model::eval`].
+    fn eval_dynamics(
+        &self,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        inputs: &[f64],
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError> {
+        let Some(mesh) = &self.mesh else {
+            return self.eval(q, qd, inputs, out);
+        };
+        let mut cache = self.stiffness.borrow_mut();
+        if !cache.0 {
+            self.eval(q, qd, inputs, out)?;
+            cache.1.copy_from_slice(out.stiffness.as_slice());
+            cache.0 = true;
+            return Ok(());
+        }
+        self.check_inputs(inputs)?;
+        mesh.dynamics(&self.params, (q, qd, inputs), out)?;
+        out.stiffness.as_mut_slice().copy_from_slice(&cache.1);
         Ok(())
     }
 

@@ -24,6 +24,8 @@ const LOCAL: usize = 4;
 struct ElementPrograms {
     /// M, K, r, T and V over the element's inputs.
     fused: Program,
+    /// M and r alone, what a time step needs besides the constant K.
+    mass_rhs: Program,
     /// The exact derivatives over the element's inputs and accelerations.
     jacobians: Program,
 }
@@ -56,6 +58,8 @@ pub(crate) struct MeshAssembly {
     element: ElementPrograms,
     /// The particle's programs and the element index of the coordinate that selects them.
     particle: Option<(usize, ElementPrograms)>,
+    /// M and r of the terms outside the elements, over the model's state.
+    rest_mass_rhs: Program,
     /// The exact derivatives of the terms outside the elements, over the model's state, inputs
     /// and accelerations (only the entries that are not zero).
     rest_jacobians: Program,
@@ -84,9 +88,10 @@ impl MeshAssembly {
             rest,
             rest_jacobians,
         } = kernels;
-        let [rest_fused, ..] = rest;
+        let [rest_fused, rest_mass_rhs, ..] = rest;
         let programs = |set: ElementKernelSet| ElementPrograms {
             fused: set.fused,
+            mass_rhs: set.mass_rhs,
             jacobians: set.jacobians,
         };
         let particle = match (particle, &el.particle) {
@@ -96,14 +101,15 @@ impl MeshAssembly {
         let element = programs(element);
         let all = std::iter::once(&element).chain(particle.as_ref().map(|(_, p)| p));
         let (mut inputs, mut scratch, mut out) = (0, 0, 0);
-        for p in all.flat_map(|s| [&s.fused, &s.jacobians]) {
+        let rest_programs = [&rest_mass_rhs, &rest_jacobians];
+        for p in all
+            .flat_map(|s| [&s.fused, &s.mass_rhs, &s.jacobians])
+            .chain(rest_programs)
+        {
             inputs = inputs.max(p.inputs.len());
             scratch = scratch.max(p.scratch_len());
             out = out.max(p.slots.len());
         }
-        scratch = scratch.max(rest_jacobians.scratch_len());
-        out = out.max(rest_jacobians.slots.len());
-        inputs = inputs.max(rest_jacobians.inputs.len());
         let buffers = Buffers {
             inputs: vec![0.0; inputs],
             scratch: vec![0.0; scratch],
@@ -114,6 +120,7 @@ impl MeshAssembly {
             MeshAssembly {
                 element,
                 particle,
+                rest_mass_rhs,
                 rest_jacobians,
                 field_start: el.field_start,
                 global: el.global.clone(),
@@ -226,6 +233,59 @@ impl MeshAssembly {
     where
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
     {
+        self.add_element_terms(params, q, qd, &|set| &set.fused, out)
+    }
+
+    /// M and r at one state into `out` (the stiffness and the energies untouched): the terms
+    /// outside the elements and every element's, from the programs of M and r alone.
+    pub(crate) fn dynamics<D: Dim>(
+        &self,
+        params: &[f64],
+        (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        out.mass.fill(0.0);
+        out.rhs.fill(0.0);
+        {
+            let mut guard = self.buffers.borrow_mut();
+            let b = &mut *guard;
+            let p = &self.rest_mass_rhs;
+            let values = params.iter().chain(q.iter()).chain(qd.iter()).chain(inputs);
+            for (slot, v) in b.inputs.iter_mut().zip(values) {
+                *slot = *v;
+            }
+            let m = p.slots.len();
+            p.dag
+                .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..m])?;
+            for (slot, v) in p.slots.iter().zip(&b.out[..m]) {
+                match *slot {
+                    Slot::Mass(i, j) => {
+                        out.mass[(i, j)] = *v;
+                        out.mass[(j, i)] = *v;
+                    }
+                    Slot::Rhs(i) => out.rhs[i] = *v,
+                    _ => {}
+                }
+            }
+        }
+        self.add_element_terms(params, q, qd, &|set| &set.mass_rhs, out)
+    }
+
+    /// Adds the values of one program of every element (and the particle's on its element).
+    fn add_element_terms<D: Dim>(
+        &self,
+        params: &[f64],
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        program: &dyn Fn(&ElementPrograms) -> &Program,
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
         let holder = self.holder(params, q.as_slice())?.map(|h| h.element);
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
@@ -241,7 +301,7 @@ impl MeshAssembly {
                     .map(|(_, p)| p),
             );
             for set in sets {
-                let p = &set.fused;
+                let p = program(set);
                 let n = p.slots.len();
                 p.dag
                     .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;

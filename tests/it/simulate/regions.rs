@@ -306,8 +306,8 @@ fn interpreter_and_reference_evaluation_agree_while_the_particle_crosses_a_node(
 }
 
 /// The interpreter assembles a mesh model from its element programs; at interior points of
-/// every element and at every node (both ends included) its M, K, r and energies equal the
-/// exact evaluation of the term-by-term derivation (rational arithmetic at the state's binary
+/// every element and at every node (both ends included) its M, K, r and energies (and the
+/// M, K and r of a time step) equal the exact evaluation of the term-by-term derivation (rational arithmetic at the state's binary
 /// values: the `f64` reference itself loses digits where its expansions in `u` cancel), and it
 /// finds the element the reference does.
 #[test]
@@ -389,5 +389,16 @@ fn the_interpreter_on_element_programs_equals_the_exact_equations_in_every_eleme
             );
         }
         assert_eq!(fast.element(&q), reference.element(&q), "u = {u}");
+        // What a time step evaluates: M and r from their own element programs, K kept from the
+        // first evaluation at these parameters (so the second call takes the other path).
+        for _ in 0..2 {
+            let mut d = Evaluation::zeros();
+            fast.eval_dynamics(&q, &qd, &inputs, &mut d).unwrap();
+            let pairs = d.mass.iter().zip(a.mass.iter());
+            let pairs = pairs.chain(d.stiffness.iter().zip(a.stiffness.iter()));
+            for (x, y) in pairs.chain(d.rhs.iter().zip(a.rhs.iter())) {
+                assert!((x - y).abs() <= 1e-13 * scale, "u = {u}: {x} vs {y}");
+            }
+        }
     }
 }
