@@ -306,10 +306,10 @@ fn interpreter_and_reference_evaluation_agree_while_the_particle_crosses_a_node(
 }
 
 /// The interpreter assembles a mesh model from its element programs; at interior points of
-/// every element and at every node (both ends included) its M, K, r and energies (and the
-/// M, K and r of a time step) equal the exact evaluation of the term-by-term derivation (rational arithmetic at the state's binary
-/// values: the `f64` reference itself loses digits where its expansions in `u` cancel), and it
-/// finds the element the reference does.
+/// every element and at every node (both ends included) its M, K, r and energies (and the M,
+/// K and r of a time step) equal the exact evaluation of the term-by-term derivation
+/// (rational arithmetic at the state's binary values: the `f64` reference itself loses digits
+/// where its expansions in `u` cancel), and it finds the element the reference does.
 #[test]
 fn the_interpreter_on_element_programs_equals_the_exact_equations_in_every_element_and_at_nodes() {
     use flexlink::codegen::Rational;
