@@ -154,8 +154,6 @@ fn a_beam_of_64_elements_on_a_heavy_hub() {
 /// 128 elastic modes, `eps omega_max^2 |q|`, is far above the 1e-8 the coarser meshes use, and
 /// Newton would fail at every step size.
 #[test]
-#[ignore = "slow in a debug build (building the programs of 64 elements and the Jacobians of \
-            the first stiff steps take one to two minutes; 12 s with --release)"]
 fn a_beam_of_64_elements_with_the_particle() {
     beam_reaches_the_end(64, true, 0.004, 0.002, 1e-4);
 }

@@ -3,12 +3,6 @@
 
 use flexlink::simulate;
 
-/// Scenarios whose model is derived at start-up at a size that takes a debug build most of a
-/// minute (the 64-element beam: its start-up is measured in `docs/mesh.md`); a model of the
-/// same size runs in `any_size::a_beam_of_64_elements_on_a_heavy_hub`, and
-/// `the_64_element_scenario_runs` runs these in release.
-const RELEASE_ONLY: [&str; 1] = ["default_64_elements.toml"];
-
 #[test]
 fn every_shipped_scenario_runs() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
@@ -19,74 +13,56 @@ fn every_shipped_scenario_runs() {
             continue;
         }
         count += 1;
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-        if RELEASE_ONLY.contains(&name) {
-            continue;
-        }
-        runs_cleanly(&path);
+        let mut s = simulate::read_scenario(Some(&path)).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            s.model.exists(),
+            "{}: no model `{}`",
+            path.display(),
+            s.model.display()
+        );
+        s.t_end = s.t_end.min(0.3);
+        let r =
+            simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
+        assert!(r.error.is_none(), "{}: {:?}", path.display(), r.error);
+        // Models compiled into the binary run on their kernels, any other is interpreted.
+        let compiled = s.model.parent().is_some_and(|d| d.ends_with("model"));
+        let expected = if compiled {
+            "generated kernel"
+        } else {
+            "interpreted"
+        };
+        assert!(
+            r.evaluator.contains(expected),
+            "{}: {}",
+            path.display(),
+            r.evaluator
+        );
+        let scale = r
+            .energy_initial
+            .abs()
+            .max(r.energy_final.abs())
+            .max(r.input_work.abs());
+        // HHT-alpha steps over the fastest elastic modes of the multi-element beams. The inputs
+        // drive one of them (the hub torque starts as a step, and without hub inertia the mode
+        // of the hub turning inside the first element gets faster with every element), and the
+        // input work integrated from the dense output then differs from the work of the
+        // discrete steps: 1e-4 to 1e-3 of the scale over 0.3 s, the same for alpha = 0, -0.05,
+        // -0.1 and for half the step, so not the method's damping, and changing with the Newton
+        // tolerance as the step sequence does. Their accuracy is checked against dopri5
+        // trajectories instead (below, and `docs/mesh.md`). Every other run resolves its modes.
+        let unresolved = r.method == simulate::Method::Hht && r.coordinates.len() > 4;
+        assert!(
+            r.energy_balance_error.is_finite()
+                && (unresolved || r.energy_balance_error.abs() < 1e-4 * scale.max(1e-3)),
+            "{}: balance {:e}",
+            path.display(),
+            r.energy_balance_error
+        );
     }
     assert!(count >= 4, "found {count} scenarios");
     assert_eq!(
         std::fs::read_to_string(dir.join("default.toml")).unwrap(),
         simulate::DEFAULT_SCENARIO
-    );
-}
-
-#[test]
-#[ignore = "a minute in a debug build: cargo test --release --test it the_64_element_scenario_runs -- --ignored"]
-fn the_64_element_scenario_runs() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
-    for name in RELEASE_ONLY {
-        runs_cleanly(&dir.join(name));
-    }
-}
-
-/// The scenario at `path`, cut to 0.3 s, loads its model and runs with its energy balance
-/// closed.
-fn runs_cleanly(path: &std::path::Path) {
-    let mut s = simulate::read_scenario(Some(path)).unwrap_or_else(|e| panic!("{e}"));
-    assert!(
-        s.model.exists(),
-        "{}: no model `{}`",
-        path.display(),
-        s.model.display()
-    );
-    s.t_end = s.t_end.min(0.3);
-    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
-    assert!(r.error.is_none(), "{}: {:?}", path.display(), r.error);
-    // Models compiled into the binary run on their kernels, any other is interpreted.
-    let compiled = s.model.parent().is_some_and(|d| d.ends_with("model"));
-    let expected = if compiled {
-        "generated kernel"
-    } else {
-        "interpreted"
-    };
-    assert!(
-        r.evaluator.contains(expected),
-        "{}: {}",
-        path.display(),
-        r.evaluator
-    );
-    let scale = r
-        .energy_initial
-        .abs()
-        .max(r.energy_final.abs())
-        .max(r.input_work.abs());
-    // HHT-alpha steps over the fastest elastic modes of the multi-element beams. The inputs
-    // drive one of them (the hub torque starts as a step, and without hub inertia the mode
-    // of the hub turning inside the first element gets faster with every element), and the
-    // input work integrated from the dense output then differs from the work of the
-    // discrete steps: 1e-4 to 1e-3 of the scale over 0.3 s, the same for alpha = 0, -0.05,
-    // -0.1 and for half the step, so not the method's damping, and changing with the Newton
-    // tolerance as the step sequence does. Their accuracy is checked against dopri5
-    // trajectories instead (below, and `docs/mesh.md`). Every other run resolves its modes.
-    let unresolved = r.method == simulate::Method::Hht && r.coordinates.len() > 4;
-    assert!(
-        r.energy_balance_error.is_finite()
-            && (unresolved || r.energy_balance_error.abs() < 1e-4 * scale.max(1e-3)),
-        "{}: balance {:e}",
-        path.display(),
-        r.energy_balance_error
     );
 }
 
