@@ -2,8 +2,9 @@
 //! its path dependencies made absolute, it builds and runs, and its energy balance closes.
 //!
 //! It builds in this workspace's target directory with this workspace's profiles appended to
-//! its manifest, so the dependencies the workspace's own tests compiled (the runtime, the
-//! generator, nalgebra) are reused instead of built again.
+//! its manifest, so the registry crates the workspace's own tests compiled (nalgebra, syn and
+//! the rest) are reused instead of built again. This workspace's own crates do compile again
+//! (about two minutes on two cores): outside their workspace cargo gives them other metadata.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -80,8 +81,8 @@ fn the_embed_example_builds_and_runs_outside_the_repository() {
     let mut rewritten = absolute_paths(&manifest, &example);
     assert!(!rewritten.contains("\"../"), "{rewritten}");
     // The features this workspace's own dependencies unify to (its dev-dependencies enable
-    // `serde/alloc` and `approx/std`): with them the example's graph compiles nalgebra and the
-    // generator exactly as the workspace did, and reuses them. Nothing of the example uses them.
+    // `serde/alloc` and `approx/std`): with them the example's graph compiles serde, approx and
+    // nalgebra exactly as the workspace did, and reuses them. Nothing of the example uses them.
     rewritten = rewritten.replacen(
         "[dependencies]\n",
         "[dependencies]\napprox = \"0.5\"\nserde = { version = \"1\", features = [\"alloc\"] }\n",
