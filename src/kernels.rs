@@ -151,10 +151,14 @@ impl<D: Dim> InterpretedModel<D> {
         })?;
         // On a mesh the element programs, whose lowering does not grow with the number of
         // elements, replace the model's own programs of M, r and their Jacobians.
-        let (fused, mesh) = match MeshAssembly::new(eom)? {
+        let (fused, mut mesh) = match MeshAssembly::new(eom)? {
             Some((mesh, rest)) => (rest, Some(mesh)),
             None => (Program::fused(eom)?, None),
         };
+        // Parameters start at zero, the nodes with them.
+        if let Some(mesh) = &mut mesh {
+            mesh.set_parameters(&vec![0.0; eom.parameters.len()]);
+        }
         let jacobians = match mesh {
             Some(_) => None,
             None => Some(InterpretedJacobians::new(eom)?),
@@ -275,6 +279,9 @@ where
         check_parameters(&self.name, &self.names.parameters, values)?;
         self.params.copy_from_slice(values);
         self.stiffness.get_mut().0 = false;
+        if let Some(mesh) = &mut self.mesh {
+            mesh.set_parameters(values);
+        }
         Ok(())
     }
 
@@ -392,7 +399,7 @@ where
 
     fn element(&self, q: &Vector<D>) -> Option<usize> {
         if let Some(mesh) = &self.mesh {
-            return match mesh.holder(&self.params, q.as_slice()) {
+            return match mesh.holder(q.as_slice()) {
                 Ok(Some(h)) if h.inside => Some(h.element),
                 _ => None,
             };
@@ -412,7 +419,7 @@ where
 
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
         if let Some(mesh) = &self.mesh {
-            let holder = mesh.holder(&self.params, q.as_slice());
+            let holder = mesh.holder(q.as_slice());
             return match holder {
                 Ok(None) => Ok(()),
                 Ok(Some(h)) if h.inside => Ok(()),

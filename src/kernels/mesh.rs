@@ -10,9 +10,11 @@
 use std::cell::RefCell;
 
 use flexlink_codegen::{
-    locate, Block, CseError, ElementKernelSet, EquationsOfMotion, Expr, Kernel as Program,
+    AlgebraError, Block, CseError, ElementKernelSet, EquationsOfMotion, Expr, Kernel as Program,
     MeshKernels, Slot,
 };
+
+use crate::assembly::HermiteMesh;
 
 use crate::model::{Allocator, DefaultAllocator, Dim, EvalError, Evaluation, Jacobians, Vector};
 
@@ -36,7 +38,6 @@ struct Buffers {
     inputs: Vec<f64>,
     scratch: Vec<f64>,
     out: Vec<f64>,
-    nodes: Vec<f64>,
 }
 
 /// Where the selecting coordinate (a particle) is on the mesh.
@@ -63,11 +64,13 @@ pub(crate) struct MeshAssembly {
     /// The exact derivatives of the terms outside the elements, over the model's state, inputs
     /// and accelerations (only the entries that are not zero).
     rest_jacobians: Program,
-    field_start: usize,
-    global: Vec<usize>,
-    elements: usize,
+    /// Where element coordinates go, with the nodes of the current parameters.
+    layout: HermiteMesh,
+    /// The first node and the element length as expressions of the parameters.
     lower: Expr,
     step: Expr,
+    /// Why the nodes could not be evaluated at the current parameters, if so.
+    nodes_error: Option<AlgebraError>,
     parameter_names: Vec<String>,
     buffers: RefCell<Buffers>,
 }
@@ -75,7 +78,7 @@ pub(crate) struct MeshAssembly {
 impl MeshAssembly {
     /// The element programs of a model with element equations and the program of its terms
     /// outside the elements (M, K, r, T, V and the named outputs over the model's state);
-    /// `None` for a model without them.
+    /// `None` for a model without them. The nodes wait for [`MeshAssembly::set_parameters`].
     pub(crate) fn new(
         eom: &EquationsOfMotion,
     ) -> Result<Option<(MeshAssembly, Program)>, CseError> {
@@ -114,7 +117,14 @@ impl MeshAssembly {
             inputs: vec![0.0; inputs],
             scratch: vec![0.0; scratch],
             out: vec![0.0; out],
-            nodes: vec![0.0; el.elements + 1],
+        };
+        let layout = HermiteMesh {
+            elements: el.elements,
+            lower: f64::NAN,
+            step: f64::NAN,
+            field_start: el.field_start,
+            others: el.global.clone(),
+            dimension: eom.coordinates.len(),
         };
         Ok(Some((
             MeshAssembly {
@@ -122,11 +132,10 @@ impl MeshAssembly {
                 particle,
                 rest_mass_rhs,
                 rest_jacobians,
-                field_start: el.field_start,
-                global: el.global.clone(),
-                elements: el.elements,
+                layout,
                 lower: el.lower.clone(),
                 step: el.step.clone(),
+                nodes_error: None,
                 parameter_names: eom
                     .parameter_names()
                     .iter()
@@ -138,74 +147,66 @@ impl MeshAssembly {
         )))
     }
 
-    /// The model coordinate of element `e`'s coordinate `i`; `None` at the clamped node.
-    fn dof(&self, e: usize, i: usize) -> Option<usize> {
-        if i < LOCAL {
-            let node = e + i / 2;
-            (node > 0).then(|| self.field_start + 2 * (node - 1) + i % 2)
-        } else {
-            self.global.get(i - LOCAL).copied()
-        }
-    }
-
-    /// The model index of the coordinate that selects the particle's element.
-    pub(crate) fn selecting(&self) -> Option<usize> {
-        self.particle.as_ref().and_then(|(c, _)| self.dof(0, *c))
-    }
-
-    /// The mesh nodes at parameters `params` into `nodes`, and the element length.
-    fn nodes(&self, params: &[f64], nodes: &mut [f64]) -> Result<f64, EvalError> {
+    /// Places the nodes for the parameter values `params` (in the model's order).
+    pub(crate) fn set_parameters(&mut self, params: &[f64]) {
         let env = |name: &str| {
             self.parameter_names
                 .iter()
                 .position(|n| n == name)
                 .and_then(|k| params.get(k).copied())
         };
-        let lower = self.lower.eval(&env)?;
-        let step = self.step.eval(&env)?;
-        for (k, x) in nodes.iter_mut().enumerate() {
-            *x = lower + k as f64 * step;
+        match (self.lower.eval(&env), self.step.eval(&env)) {
+            (Ok(lower), Ok(step)) => {
+                (self.layout.lower, self.layout.step) = (lower, step);
+                self.nodes_error = None;
+            }
+            (Err(e), _) | (_, Err(e)) => self.nodes_error = Some(e),
         }
-        Ok(step)
+    }
+
+    /// The error of the last [`MeshAssembly::set_parameters`], if the nodes did not evaluate.
+    fn check_nodes(&self) -> Result<(), EvalError> {
+        match &self.nodes_error {
+            Some(e) => Err(e.clone().into()),
+            None => Ok(()),
+        }
+    }
+
+    /// The model index of the coordinate that selects the particle's element.
+    pub(crate) fn selecting(&self) -> Option<usize> {
+        self.particle
+            .as_ref()
+            .and_then(|(c, _)| self.layout.dof(0, *c))
     }
 
     /// The element holding the selecting coordinate at `q` and whether it lies on the mesh;
     /// `None` for a mesh without a particle.
-    pub(crate) fn holder(&self, params: &[f64], q: &[f64]) -> Result<Option<Holder>, EvalError> {
-        let Some((c, _)) = &self.particle else {
+    pub(crate) fn holder(&self, q: &[f64]) -> Result<Option<Holder>, EvalError> {
+        self.check_nodes()?;
+        let Some((g, x)) = self.selecting().and_then(|g| q.get(g).map(|x| (g, *x))) else {
             return Ok(None);
         };
-        let Some((g, x)) = self.dof(0, *c).and_then(|g| q.get(g).map(|x| (g, *x))) else {
-            return Ok(None);
-        };
-        let mut guard = self.buffers.borrow_mut();
-        let nodes = &mut guard.nodes;
-        self.nodes(params, nodes)?;
-        let (element, inside) = locate(nodes, &x);
+        let mesh = &self.layout;
+        let ends = (mesh.node(0), mesh.node(mesh.elements));
         Ok(Some(Holder {
-            element,
-            inside,
+            element: mesh.locate(x),
+            inside: x >= ends.0 && x <= ends.1,
             coordinate: (g, x),
-            ends: (nodes[0], nodes[nodes.len() - 1]),
+            ends,
         }))
     }
 
     /// Loads element `e`'s inputs: parameters, `x_e`, `h_e`, `s_e`, its coordinates, their
     /// velocities and (when given) accelerations.
-    fn load(
-        &self,
-        inputs: &mut [f64],
-        params: &[f64],
-        (x_e, h_e): (f64, f64),
-        e: usize,
-        motion: [Option<&[f64]>; 3],
-    ) {
+    fn load(&self, inputs: &mut [f64], params: &[f64], e: usize, motion: [Option<&[f64]>; 3]) {
+        let mesh = &self.layout;
+        let (x_e, h_e) = (mesh.node(e), mesh.step);
         let np = params.len();
         inputs[..np].copy_from_slice(params);
         inputs[np] = x_e;
         inputs[np + 1] = h_e;
-        let ne = LOCAL + self.global.len();
-        let value = |v: &[f64], i: usize| self.dof(e, i).and_then(|g| v.get(g)).copied();
+        let ne = LOCAL + mesh.others.len();
+        let value = |v: &[f64], i: usize| mesh.dof(e, i).and_then(|g| v.get(g)).copied();
         let mut at = np + 3;
         for v in motion.into_iter().flatten() {
             for i in 0..ne {
@@ -221,6 +222,59 @@ impl MeshAssembly {
         inputs[np + 2] = s_e;
     }
 
+    /// Runs one program of every element (and the particle's on the element holding it) and
+    /// hands each output, with its element, to `add`.
+    fn each_element(
+        &self,
+        params: &[f64],
+        motion: [Option<&[f64]>; 3],
+        program: &dyn Fn(&ElementPrograms) -> &Program,
+        add: &mut dyn FnMut(usize, Slot, f64),
+    ) -> Result<(), EvalError> {
+        let holder = match motion[0] {
+            Some(q) => self.holder(q)?.map(|h| h.element),
+            None => None,
+        };
+        let mut guard = self.buffers.borrow_mut();
+        let b = &mut *guard;
+        for e in 0..self.layout.elements {
+            self.load(&mut b.inputs, params, e, motion);
+            let particle = self.particle.as_ref().filter(|_| holder == Some(e));
+            for set in std::iter::once(&self.element).chain(particle.map(|(_, p)| p)) {
+                let p = program(set);
+                let n = p.slots.len();
+                p.dag
+                    .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;
+                for (slot, v) in p.slots.iter().zip(&b.out[..n]) {
+                    add(e, *slot, *v);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Runs a program of the terms outside the elements on the model's values `values` and
+    /// hands each output to `add`.
+    fn each_rest<'a>(
+        &self,
+        p: &Program,
+        values: impl Iterator<Item = &'a f64>,
+        add: &mut dyn FnMut(Slot, f64),
+    ) -> Result<(), EvalError> {
+        let mut guard = self.buffers.borrow_mut();
+        let b = &mut *guard;
+        for (slot, v) in b.inputs.iter_mut().zip(values) {
+            *slot = *v;
+        }
+        let m = p.slots.len();
+        p.dag
+            .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..m])?;
+        for (slot, v) in p.slots.iter().zip(&b.out[..m]) {
+            add(*slot, *v);
+        }
+        Ok(())
+    }
+
     /// Adds every element's M, K, r, T and V (and the particle's on its element) to `out`,
     /// which holds the terms outside the elements.
     pub(crate) fn add_terms<D: Dim>(
@@ -233,7 +287,10 @@ impl MeshAssembly {
     where
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
     {
-        self.add_element_terms(params, q, qd, &|set| &set.fused, out)
+        let motion = [Some(q.as_slice()), Some(qd.as_slice()), None];
+        self.each_element(params, motion, &|set| &set.fused, &mut |e, slot, v| {
+            self.scatter(e, slot, v, out)
+        })
     }
 
     /// M and r at one state into `out` (the stiffness and the energies untouched): the terms
@@ -249,68 +306,19 @@ impl MeshAssembly {
     {
         out.mass.fill(0.0);
         out.rhs.fill(0.0);
-        {
-            let mut guard = self.buffers.borrow_mut();
-            let b = &mut *guard;
-            let p = &self.rest_mass_rhs;
-            let values = params.iter().chain(q.iter()).chain(qd.iter()).chain(inputs);
-            for (slot, v) in b.inputs.iter_mut().zip(values) {
-                *slot = *v;
+        let values = params.iter().chain(q.iter()).chain(qd.iter()).chain(inputs);
+        self.each_rest(&self.rest_mass_rhs, values, &mut |slot, v| match slot {
+            Slot::Mass(i, j) => {
+                out.mass[(i, j)] = v;
+                out.mass[(j, i)] = v;
             }
-            let m = p.slots.len();
-            p.dag
-                .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..m])?;
-            for (slot, v) in p.slots.iter().zip(&b.out[..m]) {
-                match *slot {
-                    Slot::Mass(i, j) => {
-                        out.mass[(i, j)] = *v;
-                        out.mass[(j, i)] = *v;
-                    }
-                    Slot::Rhs(i) => out.rhs[i] = *v,
-                    _ => {}
-                }
-            }
-        }
-        self.add_element_terms(params, q, qd, &|set| &set.mass_rhs, out)
-    }
-
-    /// Adds the values of one program of every element (and the particle's on its element).
-    fn add_element_terms<D: Dim>(
-        &self,
-        params: &[f64],
-        q: &Vector<D>,
-        qd: &Vector<D>,
-        program: &dyn Fn(&ElementPrograms) -> &Program,
-        out: &mut Evaluation<D>,
-    ) -> Result<(), EvalError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        let holder = self.holder(params, q.as_slice())?.map(|h| h.element);
-        let mut guard = self.buffers.borrow_mut();
-        let b = &mut *guard;
-        let h_e = self.nodes(params, &mut b.nodes)?;
-        for e in 0..self.elements {
-            let x_e = b.nodes[e];
-            let motion = [Some(q.as_slice()), Some(qd.as_slice()), None];
-            self.load(&mut b.inputs, params, (x_e, h_e), e, motion);
-            let sets = std::iter::once(&self.element).chain(
-                self.particle
-                    .as_ref()
-                    .filter(|_| holder == Some(e))
-                    .map(|(_, p)| p),
-            );
-            for set in sets {
-                let p = program(set);
-                let n = p.slots.len();
-                p.dag
-                    .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;
-                for (slot, v) in p.slots.iter().zip(&b.out[..n]) {
-                    self.scatter(e, *slot, *v, out);
-                }
-            }
-        }
-        Ok(())
+            Slot::Rhs(i) => out.rhs[i] = v,
+            _ => {}
+        })?;
+        let motion = [Some(q.as_slice()), Some(qd.as_slice()), None];
+        self.each_element(params, motion, &|set| &set.mass_rhs, &mut |e, slot, v| {
+            self.scatter(e, slot, v, out)
+        })
     }
 
     /// Adds one element slot's value to the model's matrices.
@@ -318,7 +326,8 @@ impl MeshAssembly {
     where
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
     {
-        let pair = |i: usize, j: usize| Some((self.dof(e, i)?, self.dof(e, j)?));
+        let dof = |i: usize| self.layout.dof(e, i);
+        let pair = |i: usize, j: usize| Some((dof(i)?, dof(j)?));
         match slot {
             Slot::Mass(i, j) => {
                 if let Some((gi, gj)) = pair(i, j) {
@@ -337,7 +346,7 @@ impl MeshAssembly {
                 }
             }
             Slot::Rhs(i) => {
-                if let Some(gi) = self.dof(e, i) {
+                if let Some(gi) = dof(i) {
                     out.rhs[gi] += v;
                 }
             }
@@ -362,61 +371,31 @@ impl MeshAssembly {
         out.rhs_velocity.fill(0.0);
         out.rhs_input.fill(0.0);
         out.mass_position.fill(0.0);
-        let holder = self.holder(params, q.as_slice())?.map(|h| h.element);
-        let mut guard = self.buffers.borrow_mut();
-        let b = &mut *guard;
         let n = q.len();
-        // The terms outside the elements, over the model's state.
-        {
-            let p = &self.rest_jacobians;
-            let values = params
-                .iter()
-                .chain(q.iter())
-                .chain(qd.iter())
-                .chain(inputs)
-                .chain(qdd.iter());
-            for (slot, v) in b.inputs.iter_mut().zip(values) {
-                *slot = *v;
+        let values = params
+            .iter()
+            .chain(q.iter())
+            .chain(qd.iter())
+            .chain(inputs)
+            .chain(qdd.iter());
+        self.each_rest(&self.rest_jacobians, values, &mut |slot, v| {
+            if let Slot::Derivative(block, i, j) = slot {
+                add_derivative(out, block, (i, j), n, v);
             }
-            let m = p.slots.len();
-            p.dag
-                .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..m])?;
-            for (slot, v) in p.slots.iter().zip(&b.out[..m]) {
-                if let Slot::Derivative(block, i, j) = *slot {
-                    add_derivative(out, block, (i, j), n, *v);
+        })?;
+        let motion = [
+            Some(q.as_slice()),
+            Some(qd.as_slice()),
+            Some(qdd.as_slice()),
+        ];
+        let dof = |e: usize, i: usize| self.layout.dof(e, i);
+        self.each_element(params, motion, &|set| &set.jacobians, &mut |e, slot, v| {
+            if let Slot::Derivative(block, i, j) = slot {
+                if let (Some(gi), Some(gj)) = (dof(e, i), dof(e, j)) {
+                    add_derivative(out, block, (gi, gj), n, v);
                 }
             }
-        }
-        let h_e = self.nodes(params, &mut b.nodes)?;
-        for e in 0..self.elements {
-            let x_e = b.nodes[e];
-            let motion = [
-                Some(q.as_slice()),
-                Some(qd.as_slice()),
-                Some(qdd.as_slice()),
-            ];
-            self.load(&mut b.inputs, params, (x_e, h_e), e, motion);
-            let sets = std::iter::once(&self.element).chain(
-                self.particle
-                    .as_ref()
-                    .filter(|_| holder == Some(e))
-                    .map(|(_, p)| p),
-            );
-            for set in sets {
-                let p = &set.jacobians;
-                let m = p.slots.len();
-                p.dag
-                    .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..m])?;
-                for (slot, v) in p.slots.iter().zip(&b.out[..m]) {
-                    if let Slot::Derivative(block, i, j) = *slot {
-                        if let (Some(gi), Some(gj)) = (self.dof(e, i), self.dof(e, j)) {
-                            add_derivative(out, block, (gi, gj), n, *v);
-                        }
-                    }
-                }
-            }
-        }
-        Ok(())
+        })
     }
 }
 
