@@ -7,12 +7,15 @@
 //!   work done, which bound the work of hostile input.
 //! - [`calculus`]: `d/dx`, the total time derivative `d/dt` by the chain rule over
 //!   [`calculus::TimeCoordinate`]s, exact integrals, substitution and truncation.
+//! - [`point`]: values at a moving point (the field at a particle) kept as symbols, with the
+//!   chain rule through them and their expansion.
 //! - [`trig`]: `sin` and `cos` of integer combinations of symbols, expanded into single-symbol
 //!   atoms.
 
 pub(crate) mod calculus;
 pub(crate) mod error;
 pub(crate) mod limits;
+pub(crate) mod point;
 pub(crate) mod poly;
 pub(crate) mod rational;
 pub(crate) mod trig;

@@ -42,14 +42,17 @@ impl Accelerations {
     pub fn new(eom: &EquationsOfMotion) -> Result<Accelerations, CseError> {
         let n = eom.coordinates.len();
         let names = eom.coordinate_names();
+        // M and r over the values at the particle when the model has them.
+        let (mass, rhs, definitions) = match &eom.point {
+            Some(p) => (&p.terms.mass, &p.terms.rhs, p.definitions()),
+            None => (&eom.mass, &eom.rhs, Vec::new()),
+        };
         let mut exprs: Vec<Expr> = Vec::with_capacity(n * (n + 3) / 2);
-        for i in 0..n {
-            for j in i..n {
-                exprs.push(eom.mass[i][j].clone());
-            }
+        for (i, row) in mass.iter().enumerate() {
+            exprs.extend(row[i..].iter().cloned());
         }
-        for i in 0..n {
-            let mut f = eom.rhs[i].clone();
+        for (i, r) in rhs.iter().enumerate() {
+            let mut f = r.clone();
             for (j, name) in names.iter().enumerate() {
                 if !eom.stiffness[i][j].is_zero() {
                     f -= &(&eom.stiffness[i][j] * &Expr::symbol(name));
@@ -58,7 +61,7 @@ impl Accelerations {
             exprs.push(f);
         }
         let inputs = Kernel::state_inputs(eom);
-        let dag = cse::optimise(&inputs, &exprs)?;
+        let dag = cse::optimise_defined(&inputs, &definitions, &exprs)?;
         let zero = exprs.iter().map(Expr::is_zero).collect::<Vec<_>>();
         let (nodes, outputs, input_len) = dag.into_parts();
         let mut p = Program::new(nodes);

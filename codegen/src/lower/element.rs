@@ -48,10 +48,20 @@ impl MeshKernels {
         let Some(el) = &eom.elements else {
             return Ok(None);
         };
-        let element = ElementKernelSet::new(eom, el, &el.beam, &el.element_jacobian())?;
+        let element = ElementKernelSet::new(eom, el, (&el.beam, &[]), &el.element_jacobian())?;
         let particle = match (&el.particle, el.particle_jacobian()) {
             (Some((_, terms)), Some(jacobian)) => {
-                Some(ElementKernelSet::new(eom, el, terms, &jacobian)?)
+                // M, K, r, T and V over the values at the particle when they derive.
+                let (terms, definitions) = match &el.particle_point {
+                    Some(point) => (&point.terms, point.definitions()),
+                    None => (terms, Vec::new()),
+                };
+                Some(ElementKernelSet::new(
+                    eom,
+                    el,
+                    (terms, &definitions),
+                    &jacobian,
+                )?)
             }
             _ => None,
         };
@@ -110,7 +120,7 @@ impl ElementKernelSet {
     fn new(
         eom: &EquationsOfMotion,
         el: &ElementEquations,
-        terms: &PieceEquations,
+        (terms, definitions): (&PieceEquations, &[(String, Expr)]),
         jacobian: &JacobianBlock,
     ) -> Result<ElementKernelSet, CseError> {
         let ne = el.coordinates.len();
@@ -131,7 +141,7 @@ impl ElementKernelSet {
         let mass = upper(ne, Slot::Mass).collect();
         let build = |inputs: Vec<(String, InputClass)>, slots: Vec<Slot>| {
             let exprs: Vec<Expr> = slots.iter().map(|s| piece_expr(terms, *s)).collect();
-            let dag = cse::optimise(&inputs, &exprs)?;
+            let dag = cse::optimise_defined(&inputs, definitions, &exprs)?;
             Ok::<Kernel, CseError>(Kernel {
                 inputs,
                 slots,

@@ -8,7 +8,7 @@ use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::lower::element::{block_expr, derivative_slots, MeshKernels};
 use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::mesh::locate;
-use crate::mechanics::{EquationsOfMotion, PieceEquations};
+use crate::mechanics::{EquationsOfMotion, PieceEquations, PointEquations};
 
 /// The kernels of a model: fused, mass alone, mass and right-hand side, forces, dissipation.
 #[derive(Clone, Debug)]
@@ -264,7 +264,7 @@ impl Kernel {
                     .collect()
             })
         });
-        Kernel::from_exprs(eom, inputs, slots, base, pieces)
+        Kernel::from_exprs(eom, inputs, slots, (base, &[]), pieces)
     }
 
     /// The exact derivatives of the right-hand side and of the mass matrix contracted with the
@@ -291,7 +291,7 @@ impl Kernel {
                 .map(|b| pick(&b))
                 .collect::<Vec<_>>()
         });
-        Kernel::from_exprs(eom, inputs, slots, base, pieces)
+        Kernel::from_exprs(eom, inputs, slots, (base, &[]), pieces)
     }
 
     /// The kernel of `slots` over `inputs`, with per-element programs on a mesh.
@@ -300,7 +300,14 @@ impl Kernel {
         inputs: Vec<(String, InputClass)>,
         slots: Vec<Slot>,
     ) -> Result<Kernel, CseError> {
-        let exprs: Vec<Expr> = slots.iter().map(|s| base_expr(eom, *s)).collect();
+        // Without a mesh, M, r, T and V read the values at the particle, defined once.
+        let (exprs, definitions): (Vec<Expr>, _) = match &eom.point {
+            Some(point) => (
+                slots.iter().map(|s| point_expr(eom, point, *s)).collect(),
+                point.definitions(),
+            ),
+            None => (slots.iter().map(|s| base_expr(eom, *s)).collect(), vec![]),
+        };
         let pieces = eom.regions.as_ref().map(|regions| {
             regions
                 .pieces
@@ -308,19 +315,19 @@ impl Kernel {
                 .map(|piece| slots.iter().map(|s| piece_expr(piece, *s)).collect())
                 .collect()
         });
-        Kernel::from_exprs(eom, inputs, slots, exprs, pieces)
+        Kernel::from_exprs(eom, inputs, slots, (exprs, &definitions), pieces)
     }
 
-    /// The kernel of `slots` holding `exprs` over `inputs`, plus on a mesh one program per
-    /// element of `pieces` (each with one expression per slot).
+    /// The kernel of `slots` holding `exprs` (reading `definitions`) over `inputs`, plus on a
+    /// mesh one program per element of `pieces` (each with one expression per slot).
     fn from_exprs(
         eom: &EquationsOfMotion,
         inputs: Vec<(String, InputClass)>,
         slots: Vec<Slot>,
-        exprs: Vec<Expr>,
+        (exprs, definitions): (Vec<Expr>, &[(String, Expr)]),
         pieces: Option<Vec<Vec<Expr>>>,
     ) -> Result<Kernel, CseError> {
-        let dag = cse::optimise(&inputs, &exprs)?;
+        let dag = cse::optimise_defined(&inputs, definitions, &exprs)?;
         let elements = match (&eom.regions, pieces) {
             (Some(regions), Some(piece_exprs)) => {
                 let name = eom
@@ -339,9 +346,9 @@ impl Kernel {
                 let mut choice = None;
                 for (e, exprs) in piece_exprs.into_iter().enumerate() {
                     let dag = match choice {
-                        Some(c) => cse::build_with(&inputs, &exprs, c)?,
+                        Some(c) => cse::build_with(&inputs, &[], &exprs, c)?,
                         None => {
-                            let (dag, c) = cse::optimise_choice(&inputs, &exprs)?;
+                            let (dag, c) = cse::optimise_choice(&inputs, &[], &exprs)?;
                             if e == 1 {
                                 choice = Some(c);
                             }
@@ -471,6 +478,17 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
     }
 }
 
+/// The expression of a slot over the values at the particle: M, K, r, T and V from `point`,
+/// the others as [`base_expr`] has them.
+pub(crate) fn point_expr(eom: &EquationsOfMotion, point: &PointEquations, slot: Slot) -> Expr {
+    match slot {
+        Slot::Mass(..) | Slot::Stiffness(..) | Slot::Rhs(_) | Slot::Kinetic | Slot::Potential => {
+            piece_expr(&point.terms, slot)
+        }
+        _ => base_expr(eom, slot),
+    }
+}
+
 /// The expression a slot holds in one element's terms; forces, dissipation and outputs have
 /// none.
 fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
@@ -549,11 +567,26 @@ mod tests {
     }
 
     #[test]
-    fn upper_mass_and_rhs_need_at_most_350_operations() {
+    fn upper_mass_and_rhs_read_the_field_at_the_particle_once() {
+        // 314 operations when the particle's terms were expanded in `u`; about 180 by hand.
         let eom = EquationsOfMotion::from_source(EXACT).expect("model derives");
         let kernel = Kernel::mass_rhs(&eom).expect("kernel builds");
         let count = kernel.dag.op_count();
-        assert!(count.total() <= 350, "{count}");
+        assert!(count.total() <= 210, "{count}");
+    }
+
+    #[test]
+    fn the_particle_on_its_element_needs_at_most_300_operations() {
+        // 693 operations when its terms were expanded in `s_e`.
+        let eom =
+            EquationsOfMotion::from_source(include_str!("../../../model/beam_particle_8.flex"))
+                .expect("model derives");
+        let mesh = MeshKernels::new(&eom)
+            .expect("kernels build")
+            .expect("a mesh");
+        let particle = mesh.particle.expect("a particle");
+        let count = particle.mass_rhs.dag.op_count();
+        assert!(count.total() <= 300, "{count}");
     }
 
     /// A rotating beam of three elements carrying a particle (exact kinematics).

@@ -15,7 +15,7 @@ use super::evaluate::NumericEquations;
 use super::jacobian::{block_over, JacobianBlock};
 use super::lagrange::lagrange;
 use super::mesh::locate;
-use super::{EquationsOfMotion, PieceEquations};
+use super::{EquationsOfMotion, PieceEquations, PointEquations};
 
 /// The number of local field coordinates of a cubic Hermite element: deflection and slope of
 /// its two nodes.
@@ -47,6 +47,9 @@ pub struct ElementEquations {
     /// The terms outside every element (with the generalized forces), over the model's
     /// coordinates.
     pub rest: PieceEquations,
+    /// The particle's terms again with the values at the particle kept as symbols, in
+    /// `s_e` as `particle`'s, for the kernels.
+    pub(crate) particle_point: Option<PointEquations>,
 }
 
 impl ElementEquations {
@@ -87,13 +90,18 @@ impl ElementEquations {
             &no_force,
             truncation,
         );
+        let mut particle_point = None;
         let particle = form.particle.as_ref().map(|p| {
             let terms = lagrange(&coords, &p.kinetic, &p.potential, &no_force, truncation);
             let at = &form.coordinates[p.coordinate];
-            (
-                p.coordinate,
-                in_particle_coordinate(&terms, at).unwrap_or(terms),
-            )
+            let local = in_particle_coordinate(&terms, at);
+            particle_point = p
+                .point
+                .as_ref()
+                .and_then(|energy| PointEquations::derive(&coords, energy, &no_force, &terms))
+                .zip(local.as_ref())
+                .and_then(|(point, _)| point.map(&|e| in_local(e, at)).ok());
+            (p.coordinate, local.unwrap_or(terms))
         });
         let global = model.time_coordinates();
         let model_truncation = model
@@ -118,6 +126,7 @@ impl ElementEquations {
             beam,
             particle,
             rest,
+            particle_point,
         })
     }
 
@@ -331,8 +340,7 @@ impl ElementEquations {
 /// expansions in `u` and `x_e` of the shape functions at the particle collapse to polynomials
 /// in `s_e`. `None` where an expression does not allow it (then the terms stay as derived).
 fn in_particle_coordinate(terms: &PieceEquations, u: &str) -> Option<PieceEquations> {
-    let start = &Expr::symbol(u) - &(&Expr::symbol(ELEMENT_LENGTH) * &Expr::symbol(PARTICLE_LOCAL));
-    let at = |e: &Expr| e.subs(ELEMENT_START, &start).ok();
+    let at = |e: &Expr| in_local(e, u).ok();
     let rows = |m: &Vec<Vec<Expr>>| -> Option<Vec<Vec<Expr>>> {
         m.iter()
             .map(|row| row.iter().map(at).collect::<Option<Vec<Expr>>>())
@@ -345,6 +353,12 @@ fn in_particle_coordinate(terms: &PieceEquations, u: &str) -> Option<PieceEquati
         kinetic: at(&terms.kinetic)?,
         potential: at(&terms.potential)?,
     })
+}
+
+/// `e` with `x_e = u - h_e s_e`.
+fn in_local(e: &Expr, u: &str) -> Result<Expr, AlgebraError> {
+    let start = &Expr::symbol(u) - &(&Expr::symbol(ELEMENT_LENGTH) * &Expr::symbol(PARTICLE_LOCAL));
+    e.subs(ELEMENT_START, &start)
 }
 
 /// Adds one set of terms, its rows and columns mapped to the model's by `map` (`None`: a

@@ -7,6 +7,7 @@
 //! - [`linearize`]: tangent stiffness and damping about a state.
 //! - [`mesh`]: which element holds a coordinate; the one rule every consumer of a mesh follows.
 //! - [`element`]: the terms of one generic mesh element and their assembly over the mesh.
+//! - [`point`]: the same equations with the values at a particle kept as symbols.
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
 //! - [`outline`]: the declarations-only equations of a model that does not check.
 
@@ -18,6 +19,7 @@ pub(crate) mod lagrange;
 pub(crate) mod linearize;
 pub(crate) mod mesh;
 pub(crate) mod outline;
+pub(crate) mod point;
 pub(crate) mod solve;
 
 use crate::algebra::calculus::TimeCoordinate;
@@ -28,6 +30,7 @@ use crate::lang::sema::{Model, Shape};
 
 pub use element::ElementEquations;
 use lagrange::lagrange;
+pub(crate) use point::PointEquations;
 
 /// The derived equations of motion of one model; immutable.
 #[derive(Clone, Debug, PartialEq)]
@@ -71,6 +74,9 @@ pub struct EquationsOfMotion {
     /// On a mesh, the same equations as the terms of one generic element, the particle's terms
     /// on its element and the terms outside the elements, with their assembly rule.
     pub elements: Option<ElementEquations>,
+    /// M, K, r, T and V again with the values at the particle kept as symbols (a model
+    /// without a mesh whose energy reads a field at a coordinate), for the kernels.
+    pub(crate) point: Option<PointEquations>,
 }
 
 /// The per-element parts of a model whose energy depends on the element holding a coordinate.
@@ -172,11 +178,11 @@ impl EquationsOfMotion {
             parameters: model.parameters.clone(),
             coordinates: model.coordinates.clone(),
             inputs: model.inputs.clone(),
-            mass: base.mass,
-            stiffness: base.stiffness,
-            rhs: base.rhs,
-            kinetic: base.kinetic,
-            potential: base.potential,
+            mass: base.mass.clone(),
+            stiffness: base.stiffness.clone(),
+            rhs: base.rhs.clone(),
+            kinetic: base.kinetic.clone(),
+            potential: base.potential.clone(),
             forces: model.forces.clone(),
             dissipation: model.dissipation.clone(),
             dissipated_power,
@@ -185,6 +191,10 @@ impl EquationsOfMotion {
             truncation: model.truncation.clone(),
             regions,
             elements: ElementEquations::derive(model),
+            point: model
+                .point
+                .as_ref()
+                .and_then(|energy| PointEquations::derive(&coords, energy, &forces, &base)),
         }
     }
 

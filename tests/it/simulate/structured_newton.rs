@@ -187,10 +187,13 @@ fn the_arrow_lu_solves_the_newton_matrix_of_64_elements_as_the_dense_lu_does() {
         let a = finite_difference_newton(&mut residual, &x0);
         assert!(asymmetry(&a) > 1e-9, "u = {u}: symmetric?");
         // This matrix's condition number is 1.3e7: any two backward-stable solves differ by
-        // up to cond * eps = 3e-9 relative. Measured: arrow / dense 3.8e-12, and the dense LU
-        // with partial pivoting against nalgebra's with full pivoting 2.9e-12 to 3.5e-12, so
-        // 1e-12 between the arrow and the dense solve is below what two dense LUs achieve.
-        // The backward error (asserted in `structured_vs_dense`) is at round-off, 4e-17.
+        // up to cond * eps = 3e-9 relative, and how close they come depends on the rounding
+        // in the difference matrix itself. So the arrow solve is held to what two dense LUs
+        // achieve on the same matrix (partial against full pivoting), and to 1e-10, thirty
+        // times below the bound. Measured with the element programs: arrow / dense 1.1e-11,
+        // dense / dense 1.5e-11 at u = 0.61 (3.8e-12 and 3.5e-12 with the expanded particle
+        // programs, whose difference matrix rounds otherwise). The backward error (asserted
+        // in `structured_vs_dense`) is at round-off, 4e-17.
         let d = structured_vs_dense(&a, &shape);
         let pivots = {
             let b = DVector::from_fn(n, |i, _| (0.7 * i as f64 + 0.3).sin());
@@ -199,7 +202,7 @@ fn the_arrow_lu_solves_the_newton_matrix_of_64_elements_as_the_dense_lu_does() {
             (&y - &z).amax() / y.amax()
         };
         assert!(
-            d <= 1e-11 && d <= 4.0 * pivots.max(1e-13),
+            d <= 1e-10 && d <= 4.0 * pivots.max(1e-13),
             "u = {u}: {d:e}, dense LUs {pivots:e}"
         );
     }

@@ -42,6 +42,11 @@ impl Context {
                     return None;
                 }
                 let coords = self.coordinates.clone();
+                if let Some(point) = &mut self.point {
+                    // The values at a particle move with it: the chain rule through them.
+                    let r = v.map_at(span, &mut |e| Ok(point.time_derivative(e, &coords)));
+                    return self.report(r);
+                }
                 self.report(v.map_at(span, &mut |e| Ok(e.time_derivative(&coords))))
             }
             ("d", [a, var]) | ("d", [a, var, _]) => self.derivative(a, var, args.get(2), span),
@@ -112,6 +117,12 @@ impl Context {
             }
             None => 1,
         };
+        if let Some(point) = &mut self.point {
+            let r = v.map_at(span, &mut |e| {
+                Ok((0..order).fold(e.clone(), |acc, _| point.diff(&acc, &var)))
+            });
+            return self.report(r);
+        }
         self.report(v.map_at(span, &mut |e| {
             Ok((0..order).fold(e.clone(), |acc, _| acc.diff(&var)))
         }))
@@ -123,11 +134,26 @@ impl Context {
         let var = self.symbol_arg(var, "at")?;
         let value_span = value.span;
         let value = self.scalar(value)?;
-        let result = match v {
-            Value::Piecewise(p) if p.var == var => {
-                at_piecewise(*p, &value, &self.coordinates, value_span)
+        // At a coordinate (a particle), the values there are kept as symbols when asked for.
+        let moving = value
+            .as_symbol()
+            .filter(|n| self.coordinates.iter().any(|c| c.position == **n))
+            .cloned();
+        let coordinates = &self.coordinates;
+        let point = self.point.as_mut().zip(moving).map(|(p, at)| {
+            p.set_state(coordinates);
+            (p, at)
+        });
+        let result = match (v, point) {
+            (Value::Piecewise(p), point) if p.var == var => {
+                let mut at: Box<dyn FnMut(&Expr) -> _> = match point {
+                    Some((point, at)) => Box::new(move |e: &Expr| point.at(e, &var, &at)),
+                    None => Box::new(|e: &Expr| e.subs(&var, &value)),
+                };
+                at_piecewise(*p, &value, coordinates, value_span, &mut *at)
             }
-            v => v.map_at(span, &mut |e| e.subs(&var, &value)),
+            (v, Some((point, at))) => v.map_at(span, &mut |e| point.at(e, &var, &at)),
+            (v, None) => v.map_at(span, &mut |e| e.subs(&var, &value)),
         };
         self.report(result)
     }

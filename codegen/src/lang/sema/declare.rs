@@ -28,6 +28,7 @@ impl Context {
             truncation: None,
             regions: None,
             element: None,
+            point: None,
         };
         // The mesh sizes decide how many coordinates there are: a size out of range is
         // reported alone, before anything that depends on it.

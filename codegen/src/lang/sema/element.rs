@@ -9,6 +9,7 @@
 //! holding it is kept apart too. Summing the element's energy over the mesh with its node
 //! coordinates substituted gives back the model's energy exactly.
 
+use crate::algebra::point::PointValues;
 use crate::algebra::poly::Expr;
 use crate::lang::parse::{Item, ModelFile};
 
@@ -64,6 +65,8 @@ pub struct ParticleTerms {
     pub kinetic: Expr,
     /// Its potential energy on the element.
     pub potential: Expr,
+    /// The same energies with the values at the particle kept as symbols.
+    pub(crate) point: Option<super::PointEnergy>,
 }
 
 /// A mesh model as one generic element plus the terms outside the elements.
@@ -107,6 +110,17 @@ impl ElementModel {
     /// energy is not a sum of element terms (one field on one mesh, integrals entering
     /// linearly, nothing else reading the field's coordinates).
     pub(super) fn of(file: &ModelFile, model: &Model) -> Option<ElementModel> {
+        let with_point = model.truncation.is_none();
+        ElementModel::analyse(file, model, with_point).or_else(|| {
+            with_point
+                .then(|| ElementModel::analyse(file, model, false))
+                .flatten()
+        })
+    }
+
+    /// [`ElementModel::of`], with the particle's values kept as symbols when `with_point`
+    /// (`None` when anything but the particle's terms reads them).
+    fn analyse(file: &ModelFile, model: &Model, with_point: bool) -> Option<ElementModel> {
         // One mesh only: an arm of several meshed links is derived whole.
         let meshes = file
             .items
@@ -118,10 +132,12 @@ impl ElementModel {
         }
         let mut cx = Context {
             element: Some(ElementMode::default()),
+            point: with_point.then(PointValues::default),
             ..Context::default()
         };
         let local = cx.build(file);
         let mode = cx.element.take()?;
+        let values = cx.point.take().filter(|v| !v.is_unused());
         if !cx.errors.is_empty() || mode.fields.len() != 1 {
             return None;
         }
@@ -160,6 +176,12 @@ impl ElementModel {
         if !rest_is_global {
             return None;
         }
+        if let Some(values) = &values {
+            let beam = [&kinetic, &potential, &rest_kinetic, &rest_potential];
+            if beam.iter().any(|e| values.reads_any(e)) {
+                return None;
+            }
+        }
         let particle = match &local.regions {
             None => None,
             Some(r) => {
@@ -168,10 +190,21 @@ impl ElementModel {
                 if r.kinetic.len() != 1 || !unmarked(&r.kinetic[0]) || !unmarked(&r.potential[0]) {
                     return None;
                 }
+                let (kinetic, potential) = (&r.kinetic[0], &r.potential[0]);
+                let point = values.map(|values| super::PointEnergy {
+                    kinetic: kinetic.clone(),
+                    potential: potential.clone(),
+                    values,
+                });
+                let expand = |e: &Expr| match &point {
+                    Some(p) => p.values.expand(e).ok(),
+                    None => Some(e.clone()),
+                };
                 Some(ParticleTerms {
                     coordinate: coordinates.iter().position(|c| c == name)?,
-                    kinetic: r.kinetic[0].clone(),
-                    potential: r.potential[0].clone(),
+                    kinetic: expand(kinetic)?,
+                    potential: expand(potential)?,
+                    point,
                 })
             }
         };

@@ -3,7 +3,7 @@
 //! the per-element energy terms of the model.
 
 use crate::algebra::calculus::TimeCoordinate;
-use crate::algebra::poly::Expr;
+use crate::algebra::poly::{AlgebraError, Expr};
 use crate::algebra::rational::Rational;
 use crate::lang::ast::{Ast, Span};
 use crate::lang::parse::{Declaration, Named};
@@ -276,17 +276,23 @@ impl Context {
 
 /// `at(field, x, value)`: at a coordinate the result is piecewise in that coordinate (the
 /// element holding it is chosen at run time); at a mesh node it is that node's element.
+/// `at_coordinate` gives an expression's value at the coordinate (`e` with `p.var` replaced).
 pub(super) fn at_piecewise(
     p: Piecewise,
     value: &Expr,
     coordinates: &[TimeCoordinate],
     span: Span,
+    at_coordinate: &mut dyn FnMut(&Expr) -> Result<Expr, AlgebraError>,
 ) -> Checked<Value> {
     let subs = |v: &Value| v.map_at(span, &mut |e| e.subs(&p.var, value));
     if let Some(name) = value.as_symbol() {
         if coordinates.iter().any(|c| *c.position == **name) {
-            let base = subs(&p.base)?;
-            let pieces = p.pieces.iter().map(subs).collect::<Checked<Vec<_>>>()?;
+            let base = p.base.map_at(span, &mut *at_coordinate)?;
+            let pieces = p
+                .pieces
+                .iter()
+                .map(|piece| piece.map_at(span, &mut *at_coordinate))
+                .collect::<Checked<Vec<_>>>()?;
             return Ok(Value::Piecewise(Box::new(Piecewise {
                 var: name.to_string(),
                 breaks: p.breaks,

@@ -22,6 +22,7 @@ mod dissipation;
 mod element;
 mod mesh;
 mod outline;
+mod point;
 mod shape;
 mod value;
 
@@ -37,6 +38,7 @@ pub use budget::{Limits, MAX_DERIVATION_WORK, MAX_WORK};
 pub use element::{
     local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
 };
+pub(crate) use point::PointEnergy;
 pub use shape::{Shape, ShapePieces};
 use value::{Checked, Value};
 
@@ -74,6 +76,9 @@ pub struct Model {
     /// The energy of one generic mesh element in its local coordinates, when the model's
     /// energy is a sum over elements (see [`ElementModel`]).
     pub element: Option<ElementModel>,
+    /// The energies again with the values at the particle kept as symbols (a model without a
+    /// mesh whose energy reads a field at a coordinate).
+    pub(crate) point: Option<PointEnergy>,
 }
 
 /// Energies that depend on which mesh element holds a coordinate.
@@ -125,6 +130,7 @@ impl Model {
         let mut model = cx.build(file);
         if cx.errors.is_empty() {
             model.element = ElementModel::of(file, &model);
+            model.point = PointEnergy::of(file, &model, limits);
             Ok(model)
         } else {
             Err(Diagnostics { items: cx.errors })
@@ -155,6 +161,8 @@ struct Context {
     elements: BTreeMap<String, i64>,
     /// Set while analysing one generic element in place of the mesh.
     element: Option<element::ElementMode>,
+    /// Set while analysing with the values at a particle kept as symbols.
+    point: Option<crate::algebra::point::PointValues>,
     /// The work done so far against the limit of one analysis.
     budget: budget::Budget,
 }

@@ -23,9 +23,11 @@ pub(super) struct Builder {
 }
 
 impl Builder {
-    /// The DAG of `exprs` under one strategy.
+    /// The DAG of `exprs` under one strategy; `definitions` name expressions (over the inputs
+    /// and earlier definitions) that `exprs` read as symbols, each built once.
     pub(super) fn run(
         inputs: &[(String, InputClass)],
+        definitions: &[(String, Expr)],
         exprs: &[Expr],
         strategy: Strategy,
         factor_roots: bool,
@@ -33,8 +35,10 @@ impl Builder {
     ) -> Result<Dag, CseError> {
         let index_of: HashMap<&str, usize> = inputs
             .iter()
+            .map(|(n, _)| n)
+            .chain(definitions.iter().map(|(n, _)| n))
             .enumerate()
-            .map(|(i, (n, _))| (n.as_str(), i))
+            .map(|(i, n)| (n.as_str(), i))
             .collect();
         let lookup = |name: &str| {
             index_of
@@ -42,17 +46,22 @@ impl Builder {
                 .copied()
                 .ok_or_else(|| CseError::UnknownSymbol { name: name.into() })
         };
-        let ratios = choose_ratios(exprs, &lookup)?;
+        let all: Vec<Expr> = definitions
+            .iter()
+            .map(|(_, e)| e.clone())
+            .chain(exprs.iter().cloned())
+            .collect();
+        let ratios = choose_ratios(&all, &lookup)?;
         let mut b = Builder {
-            graph: Graph::new(inputs.len()),
+            graph: Graph::new(inputs.len(), definitions.len()),
             priority: Vec::new(),
             memo: HashMap::new(),
             strategy,
             factor_roots,
             norm,
         };
-        let mut polys = Vec::with_capacity(exprs.len());
-        for e in exprs {
+        let mut polys = Vec::with_capacity(all.len());
+        for e in &all {
             polys.push(rewrite(&mut b.graph, e, &ratios, &lookup)?);
         }
         b.priority = b
@@ -61,8 +70,13 @@ impl Builder {
             .iter()
             .map(|v| rank(*v, inputs, strategy))
             .collect();
+        let (defined, polys) = polys.split_at(definitions.len());
+        for (k, p) in defined.iter().enumerate() {
+            let v = b.build(p);
+            b.graph.defined[k] = Some(b.graph.materialize(v));
+        }
         let mut outputs = Vec::with_capacity(polys.len());
-        for p in &polys {
+        for p in polys {
             let v = b.build(p);
             outputs.push(b.graph.materialize(v));
         }

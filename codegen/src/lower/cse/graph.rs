@@ -38,14 +38,32 @@ pub(super) struct Graph {
     pows: HashMap<(usize, u32), usize>,
     /// Inputs whose inverse some term uses, so that ratios reuse it.
     pub(super) inverse_used: Vec<bool>,
+    /// The number of inputs; a variable index past them is a definition's.
+    inputs: usize,
+    /// The node of each definition, once built.
+    pub(super) defined: Vec<Option<usize>>,
 }
 
 impl Graph {
-    /// An empty table over `inputs` inputs.
-    pub(super) fn new(inputs: usize) -> Graph {
+    /// An empty table over `inputs` inputs and `definitions` definitions, which read as the
+    /// inputs numbered after them.
+    pub(super) fn new(inputs: usize, definitions: usize) -> Graph {
         Graph {
-            inverse_used: vec![false; inputs],
+            inverse_used: vec![false; inputs + definitions],
+            inputs,
+            defined: vec![None; definitions],
             ..Graph::default()
+        }
+    }
+
+    /// The node of input `i`, or of definition `i - inputs` (built before anything reads it).
+    fn input(&mut self, i: usize) -> usize {
+        match i.checked_sub(self.inputs) {
+            None => self.node(Node::Input(i)),
+            Some(k) => match self.defined[k] {
+                Some(n) => n,
+                None => self.node(Node::Const(f64::NAN)),
+            },
         }
     }
 
@@ -86,28 +104,28 @@ impl Graph {
             return n;
         }
         let n = match self.vars[v] {
-            Var::Input(i) => self.node(Node::Input(i)),
+            Var::Input(i) => self.input(i),
             Var::Sin(i) => {
-                let x = self.node(Node::Input(i));
+                let x = self.input(i);
                 self.node(Node::Sin(x))
             }
             Var::Cos(i) => {
-                let x = self.node(Node::Input(i));
+                let x = self.input(i);
                 self.node(Node::Cos(x))
             }
             Var::Inv(i) => {
                 let one = self.node(Node::Const(1.0));
-                let x = self.node(Node::Input(i));
+                let x = self.input(i);
                 self.node(Node::Div(one, x))
             }
             Var::Ratio(num, den) => {
-                let x = self.node(Node::Input(num));
+                let x = self.input(num);
                 if self.inverse_used[den] {
                     let inv = self.var(Var::Inv(den));
                     let inv = self.var_node(inv);
                     self.node(Node::Mul(x, inv))
                 } else {
-                    let y = self.node(Node::Input(den));
+                    let y = self.input(den);
                     self.node(Node::Div(x, y))
                 }
             }

@@ -13,7 +13,7 @@ mod factor;
 mod graph;
 mod rewrite;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;
@@ -27,7 +27,39 @@ type Poly = Vec<(Mono, Rational)>;
 /// Builds one DAG for all `exprs` at once over the named inputs; output `k` is `exprs[k]`.
 /// Several factoring orders are tried and the one with the fewest operations is kept.
 pub(crate) fn optimise(inputs: &[(String, InputClass)], exprs: &[Expr]) -> Result<Dag, CseError> {
-    Ok(optimise_choice(inputs, exprs)?.0)
+    Ok(optimise_choice(inputs, &[], exprs)?.0)
+}
+
+/// [`optimise`] with `definitions`: named expressions over the inputs and earlier
+/// definitions that `exprs` read as symbols (the values at a particle), each built once
+/// before the outputs; those no output reads are left out.
+pub(crate) fn optimise_defined(
+    inputs: &[(String, InputClass)],
+    definitions: &[(String, Expr)],
+    exprs: &[Expr],
+) -> Result<Dag, CseError> {
+    Ok(optimise_choice(inputs, definitions, exprs)?.0)
+}
+
+/// The definitions `exprs` read, directly or through other definitions, in their order.
+fn read_definitions(definitions: &[(String, Expr)], exprs: &[Expr]) -> Vec<(String, Expr)> {
+    let mut read: std::collections::BTreeSet<crate::algebra::poly::Name> = BTreeSet::new();
+    for e in exprs {
+        read.extend(e.symbols());
+    }
+    let mut keep = vec![false; definitions.len()];
+    for (k, (name, e)) in definitions.iter().enumerate().rev() {
+        if read.contains(name.as_str()) {
+            keep[k] = true;
+            read.extend(e.symbols());
+        }
+    }
+    definitions
+        .iter()
+        .zip(keep)
+        .filter(|(_, k)| *k)
+        .map(|(d, _)| d.clone())
+        .collect()
 }
 
 /// One way of factoring, as [`optimise`] tries them.
@@ -55,11 +87,13 @@ fn choices() -> impl Iterator<Item = Choice> {
 /// one mesh) can be built with it directly instead of searching again.
 pub(crate) fn optimise_choice(
     inputs: &[(String, InputClass)],
+    definitions: &[(String, Expr)],
     exprs: &[Expr],
 ) -> Result<(Dag, Choice), CseError> {
+    let definitions = read_definitions(definitions, exprs);
     let mut best: Option<(Dag, Choice)> = None;
     for choice in choices() {
-        let dag = build_with(inputs, exprs, choice)?;
+        let dag = build_with(inputs, &definitions, exprs, choice)?;
         if best
             .as_ref()
             .is_none_or(|(b, _)| dag.op_count().total() < b.op_count().total())
@@ -81,10 +115,18 @@ pub(crate) fn optimise_choice(
 /// The DAG of one factoring choice.
 pub(crate) fn build_with(
     inputs: &[(String, InputClass)],
+    definitions: &[(String, Expr)],
     exprs: &[Expr],
     choice: Choice,
 ) -> Result<Dag, CseError> {
-    factor::Builder::run(inputs, exprs, choice.strategy, choice.roots, choice.norm)
+    factor::Builder::run(
+        inputs,
+        definitions,
+        exprs,
+        choice.strategy,
+        choice.roots,
+        choice.norm,
+    )
 }
 
 /// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms

@@ -96,7 +96,8 @@ pub(super) fn choose_ratios(
 
 /// Rank of a variable (lower first) under a strategy's class order.
 pub(super) fn rank(v: Var, inputs: &[(String, InputClass)], strategy: Strategy) -> u32 {
-    let class = |i: usize| inputs.get(i).map_or(InputClass::Parameter, |(_, c)| *c);
+    // Past the inputs are the definitions: values that depend on the state.
+    let class = |i: usize| inputs.get(i).map_or(InputClass::Coordinate, |(_, c)| *c);
     let o = strategy.order;
     match v {
         Var::Input(i) => match class(i) {
