@@ -177,25 +177,46 @@ impl PointValues {
         out
     }
 
-    /// The total time derivative over `coordinates` by the chain rule through the values. A
-    /// value's rate is its rate at a fixed point (`w_t(u)`, a value) plus what the point's own
-    /// motion adds (`w_x(u) u'`), as the two are written by hand.
+    /// The total time derivative over `coordinates` by the chain rule through the values.
     pub(crate) fn time_derivative(&mut self, e: &Expr, coordinates: &[TimeCoordinate]) -> Expr {
-        let mut out = e.time_derivative(coordinates);
+        let mut out = self.rate(e, coordinates);
+        for c in coordinates {
+            let d = self.diff(e, &c.velocity);
+            if !d.is_zero() {
+                out += &(&d * &Expr::symbol(&c.acceleration));
+            }
+        }
+        out
+    }
+
+    /// `sum_k de/dq_k q_k'` (the time derivative without the accelerations) by the chain rule
+    /// through the values. A value's rate is its rate at a fixed point (`w_t(u)`, a value)
+    /// plus what the point's own motion adds (`w_x(u) u'`), as the two are written by hand.
+    pub(crate) fn rate(&mut self, e: &Expr, coordinates: &[TimeCoordinate]) -> Expr {
+        let mut out = Expr::zero();
+        for c in coordinates {
+            let d = e.diff(&c.position);
+            if !d.is_zero() {
+                out += &(&d * &Expr::symbol(&c.velocity));
+            }
+        }
         let u = self.coordinate.clone();
         for k in self.read_by(e) {
             let expanded = self.values[k].expanded.clone();
-            let (moving, fixed): (Vec<&TimeCoordinate>, Vec<&TimeCoordinate>) = coordinates
-                .iter()
-                .partition(|c| u.as_ref() == Some(&c.position));
-            let fixed: Vec<TimeCoordinate> = fixed.into_iter().cloned().collect();
-            let mut rate = self.value(&expanded.time_derivative(&fixed));
-            for c in moving {
-                let along = self.value(&expanded.diff(&c.position));
-                rate += &(&along * &Expr::symbol(&c.velocity));
-                let along = self.value(&expanded.diff(&c.velocity));
-                rate += &(&along * &Expr::symbol(&c.acceleration));
+            let mut fixed = Expr::zero();
+            let mut moving = Expr::zero();
+            for c in coordinates {
+                let d = expanded.diff(&c.position);
+                if d.is_zero() {
+                    continue;
+                }
+                if u.as_ref() == Some(&c.position) {
+                    moving += &(&self.value(&d) * &Expr::symbol(&c.velocity));
+                } else {
+                    fixed += &(&d * &Expr::symbol(&c.velocity));
+                }
             }
+            let rate = &self.value(&fixed) + &moving;
             if rate.is_zero() {
                 continue;
             }

@@ -572,7 +572,7 @@ mod tests {
         let eom = EquationsOfMotion::from_source(EXACT).expect("model derives");
         let kernel = Kernel::mass_rhs(&eom).expect("kernel builds");
         let count = kernel.dag.op_count();
-        assert!(count.total() <= 210, "{count}");
+        assert!(count.total() <= 190, "{count}");
     }
 
     #[test]

@@ -161,11 +161,8 @@ fn lagrange_at_point(
     }
     let mut rhs: Vec<Expr> = forces.to_vec();
     for &i in &active {
-        let mut r = rhs[i].clone();
-        for &k in &active {
-            let c = &coords[k];
-            r -= &(&values.diff(&momenta[i], &c.position) * &Expr::symbol(&c.velocity));
-        }
+        // `sum_k dp_i/dq_k q_k'` at once, so that the field's rates are the values `w_t(u)`.
+        let mut r = &rhs[i] - &values.rate(&momenta[i], coords);
         r += &values.diff(kinetic, &coords[i].position);
         r -= &values.diff(potential, &coords[i].position);
         for &j in &active {
