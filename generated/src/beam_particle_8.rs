@@ -3810,211 +3810,125 @@ pub fn generalized_forces(
 pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
     *out = 0.0;
 }
-/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw.
+/// The beam element's positions of `shapes` on one element from `x_e` to `x_e + h_e`, written to `out` (34 operations: 13 adds, 19 multiplies, 0 divides, 2 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn shapes_element(
+    _p: &Params,
+    x_e: f64,
+    h_e: f64,
+    qe: &[f64; NE],
+    _qde: &[f64; NE],
+    out: &mut [f64; 6],
+) {
+    let t0 = sin(qe[5]);
+    let t1 = t0 * qe[0];
+    let t2 = cos(qe[5]);
+    let t3 = t2 * x_e;
+    let t4 = t1 - t3;
+    let t5 = -t4;
+    let t6 = qe[0] * t2;
+    let t7 = t0 * x_e;
+    let t8 = t6 + t7;
+    let t9 = qe[1] - qe[3];
+    let t10 = t9 * h_e;
+    let t11 = qe[0] + qe[2];
+    let t12 = 4.0 * t11;
+    let t13 = t10 + t12;
+    let t14 = t0 * t13;
+    let t15 = 0.5 * h_e;
+    let t16 = x_e + t15;
+    let t17 = t2 * t16;
+    let t18 = 8.0 * t17;
+    let t19 = t14 - t18;
+    let t20 = -0.125 * t19;
+    let t21 = t2 * t13;
+    let t22 = t0 * t16;
+    let t23 = 8.0 * t22;
+    let t24 = t21 + t23;
+    let t25 = 0.125 * t24;
+    let t26 = x_e + h_e;
+    let t27 = t2 * t26;
+    let t28 = t0 * qe[2];
+    let t29 = t28 - t27;
+    let t30 = -t29;
+    let t31 = t0 * t26;
+    let t32 = t2 * qe[2];
+    let t33 = t31 + t32;
+    out[0] += t5;
+    out[1] += t8;
+    out[2] += t20;
+    out[3] += t25;
+    out[4] += t30;
+    out[5] += t33;
+}
+/// The particle's positions of `shapes` on one element from `x_e` to `x_e + h_e`, written to `out` (26 operations: 11 adds, 13 multiplies, 0 divides, 2 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn shapes_particle(
+    _p: &Params,
+    x_e: f64,
+    h_e: f64,
+    qe: &[f64; NE],
+    _qde: &[f64; NE],
+    out: &mut [f64; 2],
+) {
+    let s_e = (qe[4] - x_e) / h_e;
+    let t0 = 2.0 - s_e;
+    let t1 = t0 * qe[1];
+    let t2 = 1.0 - s_e;
+    let t3 = t2 * qe[3];
+    let t4 = t1 + t3;
+    let t5 = t4 * h_e;
+    let t6 = 1.5 - s_e;
+    let t7 = t6 * qe[0];
+    let t8 = t6 * qe[2];
+    let t9 = t8 - t7;
+    let t10 = 2.0 * t9;
+    let t11 = t10 - t5;
+    let t12 = s_e * t11;
+    let t13 = qe[1] * h_e;
+    let t14 = t12 + t13;
+    let t15 = s_e * t14;
+    let t16 = qe[0] + t15;
+    let t17 = sin(qe[5]);
+    let t18 = t16 * t17;
+    let t19 = cos(qe[5]);
+    let t20 = t19 * qe[4];
+    let t21 = t18 - t20;
+    let t22 = -t21;
+    let t23 = t16 * t19;
+    let t24 = t17 * qe[4];
+    let t25 = t23 + t24;
+    out[0] += t22;
+    out[1] += t25;
+}
+/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw. Assembled over the mesh from one element's samples (34 operations: 13 adds, 19 multiplies, 0 divides, 2 calls), the particle's points on its element (26 operations: 11 adds, 13 multiplies, 0 divides, 2 calls) and the points outside the mesh (0 operations: 0 adds, 0 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = sin(q[THETA]);
-    let t1 = t0 * q[Q2];
-    let t2 = cos(q[THETA]);
-    let t3 = 4.0 * t2;
-    let t4 = t1 + t3;
-    let t5 = t4 * p.l;
-    let t6 = t0 * q[Q1];
-    let t7 = 32.0 * t6;
-    let t8 = t5 - t7;
-    let t9 = 0.015625 * t8;
-    let t10 = q[Q2] * t2;
-    let t11 = 4.0 * t0;
-    let t12 = t10 - t11;
-    let t13 = p.l * t12;
-    let t14 = t2 * q[Q1];
-    let t15 = 32.0 * t14;
-    let t16 = t13 - t15;
-    let t17 = -0.015625 * t16;
-    let t18 = t2 * p.l;
-    let t19 = 0.125 * t18;
-    let t20 = t19 - t6;
-    let t21 = t0 * p.l;
-    let t22 = 0.125 * t21;
-    let t23 = t14 + t22;
-    let t24 = q[Q2] - q[Q4];
-    let t25 = p.l * t24;
-    let t26 = q[Q1] + q[Q3];
-    let t27 = 32.0 * t26;
-    let t28 = t25 + t27;
-    let t29 = t0 * t28;
-    let t30 = 12.0 * t18;
-    let t31 = t29 - t30;
-    let t32 = -0.015625 * t31;
-    let t33 = t2 * t28;
-    let t34 = 12.0 * t21;
-    let t35 = t33 + t34;
-    let t36 = 0.015625 * t35;
-    let t37 = t0 * q[Q3];
-    let t38 = 0.25 * t18;
-    let t39 = t38 - t37;
-    let t40 = t2 * q[Q3];
-    let t41 = 0.25 * t21;
-    let t42 = t40 + t41;
-    let t43 = q[Q4] - q[Q6];
-    let t44 = p.l * t43;
-    let t45 = q[Q3] + q[Q5];
-    let t46 = 32.0 * t45;
-    let t47 = t44 + t46;
-    let t48 = t0 * t47;
-    let t49 = 20.0 * t18;
-    let t50 = t48 - t49;
-    let t51 = -0.015625 * t50;
-    let t52 = t2 * t47;
-    let t53 = 20.0 * t21;
-    let t54 = t52 + t53;
-    let t55 = 0.015625 * t54;
-    let t56 = t0 * q[Q5];
-    let t57 = 0.375 * t18;
-    let t58 = t57 - t56;
-    let t59 = t2 * q[Q5];
-    let t60 = 0.375 * t21;
-    let t61 = t59 + t60;
-    let t62 = q[Q6] - q[Q8];
-    let t63 = p.l * t62;
-    let t64 = q[Q5] + q[Q7];
-    let t65 = 32.0 * t64;
-    let t66 = t63 + t65;
-    let t67 = t0 * t66;
-    let t68 = 28.0 * t18;
-    let t69 = t67 - t68;
-    let t70 = -0.015625 * t69;
-    let t71 = t2 * t66;
-    let t72 = 28.0 * t21;
-    let t73 = t71 + t72;
-    let t74 = 0.015625 * t73;
-    let t75 = t0 * q[Q7];
-    let t76 = 0.5 * t18;
-    let t77 = t76 - t75;
-    let t78 = t2 * q[Q7];
-    let t79 = 0.5 * t21;
-    let t80 = t78 + t79;
-    let t81 = q[Q8] - q[Q10];
-    let t82 = p.l * t81;
-    let t83 = q[Q7] + q[Q9];
-    let t84 = 32.0 * t83;
-    let t85 = t82 + t84;
-    let t86 = t0 * t85;
-    let t87 = 36.0 * t18;
-    let t88 = t86 - t87;
-    let t89 = -0.015625 * t88;
-    let t90 = t2 * t85;
-    let t91 = 36.0 * t21;
-    let t92 = t90 + t91;
-    let t93 = 0.015625 * t92;
-    let t94 = t0 * q[Q9];
-    let t95 = 0.625 * t18;
-    let t96 = t95 - t94;
-    let t97 = t2 * q[Q9];
-    let t98 = 0.625 * t21;
-    let t99 = t97 + t98;
-    let t100 = q[Q10] - q[Q12];
-    let t101 = p.l * t100;
-    let t102 = q[Q9] + q[Q11];
-    let t103 = 32.0 * t102;
-    let t104 = t101 + t103;
-    let t105 = t0 * t104;
-    let t106 = 44.0 * t18;
-    let t107 = t105 - t106;
-    let t108 = -0.015625 * t107;
-    let t109 = t2 * t104;
-    let t110 = 44.0 * t21;
-    let t111 = t109 + t110;
-    let t112 = 0.015625 * t111;
-    let t113 = t0 * q[Q11];
-    let t114 = 0.75 * t18;
-    let t115 = t114 - t113;
-    let t116 = t2 * q[Q11];
-    let t117 = 0.75 * t21;
-    let t118 = t116 + t117;
-    let t119 = q[Q12] - q[Q14];
-    let t120 = p.l * t119;
-    let t121 = q[Q11] + q[Q13];
-    let t122 = 32.0 * t121;
-    let t123 = t120 + t122;
-    let t124 = t0 * t123;
-    let t125 = 52.0 * t18;
-    let t126 = t124 - t125;
-    let t127 = -0.015625 * t126;
-    let t128 = t2 * t123;
-    let t129 = 52.0 * t21;
-    let t130 = t128 + t129;
-    let t131 = 0.015625 * t130;
-    let t132 = t0 * q[Q13];
-    let t133 = 0.875 * t18;
-    let t134 = t133 - t132;
-    let t135 = t2 * q[Q13];
-    let t136 = 0.875 * t21;
-    let t137 = t135 + t136;
-    let t138 = q[Q14] - q[Q16];
-    let t139 = p.l * t138;
-    let t140 = q[Q13] + q[Q15];
-    let t141 = 32.0 * t140;
-    let t142 = t139 + t141;
-    let t143 = t0 * t142;
-    let t144 = 60.0 * t18;
-    let t145 = t143 - t144;
-    let t146 = -0.015625 * t145;
-    let t147 = t2 * t142;
-    let t148 = 60.0 * t21;
-    let t149 = t147 + t148;
-    let t150 = 0.015625 * t149;
-    let t151 = t0 * q[Q15];
-    let t152 = t18 - t151;
-    let t153 = t2 * q[Q15];
-    let t154 = t21 + t153;
-    let t155 = t2 * q[U];
-    let t156 = t0 * q[U];
-    out[0] = 0.0;
-    out[1] = 0.0;
-    out[2] = t9;
-    out[3] = t17;
-    out[4] = t20;
-    out[5] = t23;
-    out[6] = t32;
-    out[7] = t36;
-    out[8] = t39;
-    out[9] = t42;
-    out[10] = t51;
-    out[11] = t55;
-    out[12] = t58;
-    out[13] = t61;
-    out[14] = t70;
-    out[15] = t74;
-    out[16] = t77;
-    out[17] = t80;
-    out[18] = t89;
-    out[19] = t93;
-    out[20] = t96;
-    out[21] = t99;
-    out[22] = t108;
-    out[23] = t112;
-    out[24] = t115;
-    out[25] = t118;
-    out[26] = t127;
-    out[27] = t131;
-    out[28] = t134;
-    out[29] = t137;
-    out[30] = t146;
-    out[31] = t150;
-    out[32] = t152;
-    out[33] = t154;
-    out[34] = t155;
-    out[35] = t156;
-    match locate(&mesh_nodes(p), q[U]) {
-        0 => shapes_element0(p, q, out),
-        1 => shapes_element1(p, q, out),
-        2 => shapes_element2(p, q, out),
-        3 => shapes_element3(p, q, out),
-        4 => shapes_element4(p, q, out),
-        5 => shapes_element5(p, q, out),
-        6 => shapes_element6(p, q, out),
-        _ => shapes_element7(p, q, out),
+    *out = [0.0; NS];
+    let nodes = mesh_nodes(p);
+    let h_e = element_length(p);
+    let curves: [usize; 1] = [0];
+    for (e, &x_e) in nodes[..ELEMENTS].iter().enumerate() {
+        let (qe, qde) = element_state(q, &[0.0; N], e);
+        let mut t = [0.0; 6];
+        shapes_element(p, x_e, h_e, &qe, &qde, &mut t);
+        for (c, &o) in curves.iter().enumerate() {
+            for k in usize::from(e > 0)..=2 {
+                let i = o + 2 * (e * 2 + k);
+                let j = c * 6 + 2 * k;
+                out[i] = t[j];
+                out[i + 1] = t[j + 1];
+            }
+        }
+    }
+    let e = locate(&nodes, q[U]);
+    let (qe, qde) = element_state(q, &[0.0; N], e);
+    let mut t = [0.0; 2];
+    shapes_particle(p, nodes[e], h_e, &qe, &qde, &mut t);
+    let offsets: [usize; 1] = [34];
+    for (j, &o) in offsets.iter().enumerate() {
+        out[o] = t[2 * j];
+        out[o + 1] = t[2 * j + 1];
     }
 }
 /// The model `beam_particle_8` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
@@ -4162,302 +4076,6 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
         }
         ::core::result::Result::Ok(true)
     }
-}
-/// The terms of element 0 alone, added to the shared ones (17 operations: 3 adds, 11 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element0(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 0.1875 - t0;
-    let t2 = t0 * t1;
-    let t3 = t2 * q[Q1];
-    let t4 = 0.125 - t0;
-    let t5 = q[U] * t4;
-    let t6 = t5 * q[Q2];
-    let t7 = 0.0625 * t6;
-    let t8 = t3 - t7;
-    let t9 = t0 * t8;
-    let t10 = sin(q[THETA]);
-    let t11 = t9 * t10;
-    let t12 = -1024.0 * t11;
-    let t13 = cos(q[THETA]);
-    let t14 = t8 * t13;
-    let t15 = t0 * t14;
-    let t16 = 1024.0 * t15;
-    out[34] += t12;
-    out[35] += t16;
-}
-/// The terms of element 1 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element1(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 0.625 - t0;
-    let t2 = t0 * t1;
-    let t3 = 0.125 - t2;
-    let t4 = t3 * q[Q2];
-    let t5 = 0.5 - t0;
-    let t6 = t0 * t5;
-    let t7 = 0.078125 - t6;
-    let t8 = t7 * q[Q4];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 0.5625 - t0;
-    let t12 = t0 * t11;
-    let t13 = 0.09375 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.00390625 - t14;
-    let t16 = t15 * q[Q1];
-    let t17 = 0.0048828125 - t14;
-    let t18 = t17 * q[Q3];
-    let t19 = 0.5 * q[Q4];
-    let t20 = q[Q2] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.00048828125 * t21;
-    let t23 = t22 - t18;
-    let t24 = t16 + t23;
-    let t25 = 16.0 * t24;
-    let t26 = t25 - t10;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = 64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = -64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
-}
-/// The terms of element 2 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element2(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 1.0 - t0;
-    let t2 = t0 * t1;
-    let t3 = 0.328125 - t2;
-    let t4 = t3 * q[Q4];
-    let t5 = 0.875 - t0;
-    let t6 = t0 * t5;
-    let t7 = 0.25 - t6;
-    let t8 = t7 * q[Q6];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 0.9375 - t0;
-    let t12 = t0 * t11;
-    let t13 = 0.28125 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.0263671875 - t14;
-    let t16 = t15 * q[Q3];
-    let t17 = 0.02734375 - t14;
-    let t18 = t17 * q[Q5];
-    let t19 = 0.6666666666666666 * q[Q6];
-    let t20 = q[Q4] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.002197265625 * t21;
-    let t23 = t22 - t18;
-    let t24 = t16 + t23;
-    let t25 = 16.0 * t24;
-    let t26 = t25 - t10;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = 64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = -64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
-}
-/// The terms of element 3 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element3(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 1.375 - t0;
-    let t2 = t0 * t1;
-    let t3 = 0.625 - t2;
-    let t4 = t3 * q[Q6];
-    let t5 = 1.25 - t0;
-    let t6 = t0 * t5;
-    let t7 = 0.515625 - t6;
-    let t8 = t7 * q[Q8];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 1.3125 - t0;
-    let t12 = t0 * t11;
-    let t13 = 0.5625 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.078125 - t14;
-    let t16 = t15 * q[Q5];
-    let t17 = 0.0791015625 - t14;
-    let t18 = t17 * q[Q7];
-    let t19 = 0.75 * q[Q8];
-    let t20 = q[Q6] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.005859375 * t21;
-    let t23 = t22 - t18;
-    let t24 = t16 + t23;
-    let t25 = 16.0 * t24;
-    let t26 = t25 - t10;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = 64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = -64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
-}
-/// The terms of element 4 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element4(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 1.625 - t0;
-    let t2 = t0 * t1;
-    let t3 = 0.875 - t2;
-    let t4 = t3 * q[Q10];
-    let t5 = 1.75 - t0;
-    let t6 = t0 * t5;
-    let t7 = 1.015625 - t6;
-    let t8 = t7 * q[Q8];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 1.6875 - t0;
-    let t12 = t0 * t11;
-    let t13 = 0.9375 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.1708984375 - t14;
-    let t16 = t15 * q[Q7];
-    let t17 = 0.171875 - t14;
-    let t18 = t17 * q[Q9];
-    let t19 = 1.25 * q[Q8];
-    let t20 = q[Q10] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.009765625 * t21;
-    let t23 = t22 - t18;
-    let t24 = t16 + t23;
-    let t25 = 16.0 * t24;
-    let t26 = t25 - t10;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = 64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = -64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
-}
-/// The terms of element 5 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element5(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 2.125 - t0;
-    let t2 = t0 * t1;
-    let t3 = 1.5 - t2;
-    let t4 = t3 * q[Q10];
-    let t5 = 2.0 - t0;
-    let t6 = t0 * t5;
-    let t7 = 1.328125 - t6;
-    let t8 = t7 * q[Q12];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 2.0625 - t0;
-    let t12 = t0 * t11;
-    let t13 = 1.40625 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.3173828125 - t14;
-    let t16 = t15 * q[Q11];
-    let t17 = 0.31640625 - t14;
-    let t18 = t17 * q[Q9];
-    let t19 = 0.8333333333333334 * q[Q12];
-    let t20 = q[Q10] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.02197265625 * t21;
-    let t23 = t18 + t22;
-    let t24 = t16 - t23;
-    let t25 = 16.0 * t24;
-    let t26 = t10 + t25;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = -64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = 64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
-}
-/// The terms of element 6 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element6(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 2.5 - t0;
-    let t2 = t0 * t1;
-    let t3 = 2.078125 - t2;
-    let t4 = t3 * q[Q12];
-    let t5 = 2.375 - t0;
-    let t6 = t0 * t5;
-    let t7 = 1.875 - t6;
-    let t8 = t7 * q[Q14];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 2.4375 - t0;
-    let t12 = t0 * t11;
-    let t13 = 1.96875 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.5263671875 - t14;
-    let t16 = t15 * q[Q11];
-    let t17 = 0.52734375 - t14;
-    let t18 = t17 * q[Q13];
-    let t19 = 0.8571428571428571 * q[Q14];
-    let t20 = q[Q12] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.035888671875 * t21;
-    let t23 = t22 - t18;
-    let t24 = t16 + t23;
-    let t25 = 16.0 * t24;
-    let t26 = t25 - t10;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = 64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = -64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
-}
-/// The terms of element 7 alone, added to the shared ones (33 operations: 13 adds, 17 multiplies, 1 divides, 2 calls).
-#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
-fn shapes_element7(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
-    let t0 = q[U] / p.l;
-    let t1 = 2.875 - t0;
-    let t2 = t0 * t1;
-    let t3 = 2.75 - t2;
-    let t4 = t3 * q[Q14];
-    let t5 = 2.75 - t0;
-    let t6 = t0 * t5;
-    let t7 = 2.515625 - t6;
-    let t8 = t7 * q[Q16];
-    let t9 = t4 + t8;
-    let t10 = q[U] * t9;
-    let t11 = 2.8125 - t0;
-    let t12 = t0 * t11;
-    let t13 = 2.625 - t12;
-    let t14 = t0 * t13;
-    let t15 = 0.8125 - t14;
-    let t16 = t15 * q[Q13];
-    let t17 = 0.8134765625 - t14;
-    let t18 = t17 * q[Q15];
-    let t19 = 0.875 * q[Q16];
-    let t20 = q[Q14] + t19;
-    let t21 = p.l * t20;
-    let t22 = 0.0546875 * t21;
-    let t23 = t22 - t18;
-    let t24 = t16 + t23;
-    let t25 = 16.0 * t24;
-    let t26 = t25 - t10;
-    let t27 = sin(q[THETA]);
-    let t28 = t26 * t27;
-    let t29 = 64.0 * t28;
-    let t30 = cos(q[THETA]);
-    let t31 = t26 * t30;
-    let t32 = -64.0 * t31;
-    out[34] += t29;
-    out[35] += t32;
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.
 #[cfg(feature = "libm")]

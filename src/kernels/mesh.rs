@@ -90,6 +90,7 @@ impl MeshAssembly {
             particle,
             rest,
             rest_jacobians,
+            ..
         } = kernels;
         let [rest_fused, rest_mass_rhs, ..] = rest;
         let programs = |set: ElementKernelSet| ElementPrograms {

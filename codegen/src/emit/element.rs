@@ -222,6 +222,8 @@ pub(crate) enum ElementSignature {
     Terms(&'static str),
     /// The derivatives of `jacobians`.
     Jacobians,
+    /// The `len` positions of `shapes` into `out: &mut [f64; len]`.
+    Shapes(usize),
 }
 
 /// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)` (with `qdde`
@@ -277,14 +279,25 @@ pub(crate) fn element_kernel(
                 "jacobians",
             )
         }
+        ElementSignature::Shapes(len) => {
+            let len = Literal::usize_unsuffixed(len);
+            (TokenStream::new(), quote!([f64; #len]), "shapes")
+        }
     };
     let f = ident(name);
     let lints = lints();
-    let doc = doc(&format!(
-        "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to `out` \
-         ({}).",
-        kernel.dag.op_count()
-    ));
+    let doc = doc(&match signature {
+        ElementSignature::Shapes(_) => format!(
+            "The {what}'s positions of `shapes` on one element from `x_e` to `x_e + h_e`, \
+             written to `out` ({}).",
+            kernel.dag.op_count()
+        ),
+        _ => format!(
+            "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to \
+             `out` ({}).",
+            kernel.dag.op_count()
+        ),
+    });
     let stmts = &b.statements;
     Emitted {
         item: quote! {
@@ -385,10 +398,10 @@ fn local_targets(slot: Slot) -> Vec<Place> {
             };
             vec![Place::field("out", field, vec![lit(i), lit(j)])]
         }
+        Slot::Shape(k) => vec![Place::at("out", vec![lit(k)])],
         Slot::Output(_)
         | Slot::Force(_)
         | Slot::DissipatedPower
-        | Slot::Shape(_)
         | Slot::Pivot(_)
         | Slot::Acceleration(_) => Vec::new(),
     }

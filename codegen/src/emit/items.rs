@@ -18,6 +18,7 @@ use crate::emit::accelerations::accelerations_function;
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::element_jacobian::{element_jacobian_functions, element_jacobians_struct};
+use crate::emit::element_shapes::shape_functions;
 use crate::emit::error::EmitError;
 use crate::emit::functions::{
     dissipated_power, emit_function, kernel_functions, shapes, Destination, Emitted,
@@ -118,18 +119,25 @@ fn element_items(
     functions.push(emit_function(&forces, names, limit, None));
     let power = dissipated_power(&kernels.dissipation);
     functions.push(emit_function(&power, names, limit, None));
-    // A point at a coordinate (a particle) selects its element as the term-by-term kernels do.
-    let selecting = kernels
-        .shapes
-        .elements
-        .as_ref()
-        .map(|el| select(&names.coordinate(el.coordinate)));
-    functions.push(emit_function(
-        &shapes(&kernels.shapes),
-        names,
-        limit,
-        selecting.as_ref(),
-    ));
+    match &mesh.shapes {
+        // Element kernels for the shapes when every shape has an element form.
+        Some(shapes) => functions.extend(shape_functions(el, shapes, names, limit)),
+        None => {
+            // A point at a coordinate (a particle) selects its element as the term-by-term
+            // kernels do.
+            let selecting = kernels
+                .shapes
+                .elements
+                .as_ref()
+                .map(|el| select(&names.coordinate(el.coordinate)));
+            functions.push(emit_function(
+                &shapes(&kernels.shapes),
+                names,
+                limit,
+                selecting.as_ref(),
+            ));
+        }
+    }
     let module = module_items(eom, consts);
     let kernel = kernel_trait_items(eom, kernels);
     let items = functions.iter().map(|f| &f.item);

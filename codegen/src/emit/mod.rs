@@ -25,6 +25,7 @@ pub(crate) mod body;
 pub(crate) mod c;
 pub(crate) mod element;
 pub(crate) mod element_jacobian;
+pub(crate) mod element_shapes;
 pub(crate) mod error;
 pub(crate) mod functions;
 pub(crate) mod items;

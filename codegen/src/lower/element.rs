@@ -4,7 +4,9 @@
 //! assembly loop over the mesh is ordinary code around them.
 
 use crate::algebra::poly::Expr;
-use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
+use crate::lang::sema::{
+    ElementShapes, ShapeSource, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
+};
 use crate::lower::cse;
 use crate::lower::dag::{CseError, InputClass};
 use crate::lower::kernel::{Block, Kernel, Slot};
@@ -40,6 +42,23 @@ pub struct MeshKernels {
     /// The exact derivatives of the terms outside the elements (the entries that are not
     /// zero), over the model's state, inputs and accelerations.
     pub rest_jacobians: Kernel,
+    /// The positions of the `shape` items by element, when every shape has an element form.
+    pub(crate) shapes: Option<ShapeKernels>,
+}
+
+/// The positions of the `shape` items of a mesh model: one element's samples, the particle's
+/// points on its element and the points outside the mesh, assembled as the terms are.
+#[derive(Clone, Debug)]
+pub(crate) struct ShapeKernels {
+    /// Where the positions come from, and how many samples each element has.
+    pub layout: ElementShapes,
+    /// The samples of every curve on one element ([`Slot::Shape`] `2 i` and `2 i + 1` for
+    /// `x` and `y` of sample `i`), over the parameters, `x_e`, `h_e` and its coordinates.
+    pub element: Kernel,
+    /// The particle's points on its element, over the same and `s_e`.
+    pub particle: Option<Kernel>,
+    /// The points outside the mesh, over the parameters and the model's coordinates.
+    pub rest: Kernel,
 }
 
 impl MeshKernels {
@@ -96,7 +115,12 @@ impl MeshKernels {
         let rest_jacobians = nonzero(with_accelerations, derivative_slots(n, nu), &|s| {
             block_expr(&rest_jacobian, s)
         })?;
+        let shapes = match &el.shapes {
+            Some(layout) => Some(ShapeKernels::new(eom, el, layout)?),
+            None => None,
+        };
         Ok(Some(MeshKernels {
+            shapes,
             element,
             particle,
             rest_jacobians,
@@ -160,6 +184,65 @@ impl ElementKernelSet {
             mass: build(configuration, mass)?,
             jacobians,
         })
+    }
+}
+
+impl ShapeKernels {
+    fn new(
+        eom: &EquationsOfMotion,
+        el: &ElementEquations,
+        layout: &ElementShapes,
+    ) -> Result<ShapeKernels, CseError> {
+        let local: Vec<(String, InputClass)> = element_inputs(eom, el)
+            .into_iter()
+            .filter(|(_, c)| *c != InputClass::Velocity)
+            .collect();
+        let global: Vec<(String, InputClass)> = Kernel::state_inputs(eom)
+            .into_iter()
+            .filter(|(_, c)| matches!(c, InputClass::Parameter | InputClass::Coordinate))
+            .collect();
+        let build = |inputs: &[(String, InputClass)], points: &[[Expr; 2]]| {
+            let exprs: Vec<Expr> = points.iter().flatten().cloned().collect();
+            Ok::<Kernel, CseError>(Kernel {
+                dag: cse::optimise(inputs, &exprs)?,
+                inputs: inputs.to_vec(),
+                slots: (0..exprs.len()).map(Slot::Shape).collect(),
+                elements: None,
+            })
+        };
+        let mut rest = build(&global, &layout.rest)?;
+        // The points outside the mesh are written where the model's vector has them.
+        let [_, _, at] = ShapeKernels::offsets(layout, el.elements);
+        rest.slots = at
+            .iter()
+            .flat_map(|&o| [Slot::Shape(o), Slot::Shape(o + 1)])
+            .collect();
+        Ok(ShapeKernels {
+            layout: layout.clone(),
+            element: build(&local, &layout.element)?,
+            particle: match layout.particle.is_empty() {
+                true => None,
+                false => Some(build(&local, &layout.particle)?),
+            },
+            rest,
+        })
+    }
+
+    /// Where each curve, each particle point and each point outside the mesh starts in the
+    /// model's vector of positions (`x` at the offset, `y` after it), on `elements` elements.
+    pub(crate) fn offsets(layout: &ElementShapes, elements: usize) -> [Vec<usize>; 3] {
+        let mut out = [Vec::new(), Vec::new(), Vec::new()];
+        let mut offset = 0;
+        for source in &layout.sources {
+            let (which, points) = match source {
+                ShapeSource::Curve => (0, 1 + elements * layout.segments),
+                ShapeSource::Particle => (1, 1),
+                ShapeSource::Rest => (2, 1),
+            };
+            out[which].push(offset);
+            offset += 2 * points;
+        }
+        out
     }
 }
 

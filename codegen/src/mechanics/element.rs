@@ -9,7 +9,9 @@
 
 use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::{AlgebraError, Expr};
-use crate::lang::sema::{ElementModel, Model, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
+use crate::lang::sema::{
+    ElementModel, ElementShapes, Model, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
+};
 
 use super::evaluate::NumericEquations;
 use super::jacobian::{block_over, JacobianBlock};
@@ -50,6 +52,9 @@ pub struct ElementEquations {
     /// The particle's terms again with the values at the particle kept as symbols, in
     /// `s_e` as `particle`'s, for the kernels.
     pub(crate) particle_point: Option<PointEquations>,
+    /// The `shape` items in element form (the particle's points in `s_e`), when every shape
+    /// has one.
+    pub(crate) shapes: Option<ElementShapes>,
 }
 
 impl ElementEquations {
@@ -116,7 +121,21 @@ impl ElementEquations {
             &super::damped_forces(model, &global).0,
             model_truncation,
         );
+        let shapes = form.shapes.as_ref().and_then(|shapes| {
+            let mut shapes = shapes.clone();
+            let u = &form.coordinates[form.particle.as_ref()?.coordinate];
+            for p in &mut shapes.particle {
+                *p = [in_local(&p[0], u).ok()?, in_local(&p[1], u).ok()?];
+            }
+            Some(shapes)
+        });
+        let shapes = shapes.or_else(|| {
+            form.shapes
+                .clone()
+                .filter(|s| s.particle.is_empty() && form.particle.is_none())
+        });
         Some(ElementEquations {
+            shapes,
             coordinates: form.coordinates.clone(),
             global: form.global.clone(),
             field_start: form.field_start,

@@ -1,6 +1,6 @@
 //! How the cost of a multi-element beam grows with the number of elements `N`: derivation, CSE
-//! and emission time, operation counts of the shared terms and of each element, and what rustc
-//! needs for the emitted file. The report is ignored in normal runs (it derives up to 64
+//! and emission time, operation counts of the element kernels and of the terms outside the
+//! elements, and what rustc needs for the emitted file. The report is ignored in normal runs (it derives up to 64
 //! elements); run it with
 //! `cargo test --release --test it generated::scaling -- --ignored --nocapture`.
 //! The small cases are checked in every run: the operations of one evaluation must grow at
@@ -66,6 +66,38 @@ fn operations_per_evaluation_grow_at_most_linearly() {
     );
 }
 
+/// The element kernels' operations of `mass_and_rhs`: beam element, particle on its element,
+/// terms outside the elements.
+fn element_operations(kernels: &Kernels) -> [usize; 3] {
+    let mesh = kernels.mesh.as_ref().expect("element kernels");
+    [
+        mesh.element.mass_rhs.dag.op_count().total(),
+        mesh.particle
+            .as_ref()
+            .map_or(0, |p| p.mass_rhs.dag.op_count().total()),
+        kernels.mass_rhs.dag.op_count().total(),
+    ]
+}
+
+/// The emitted module does not grow with the mesh: the element kernels are the same, and the
+/// file differs by the names of the coordinates.
+#[test]
+fn the_emitted_module_does_not_grow_with_the_number_of_elements() {
+    let emitted = |n: usize| {
+        let eom = derive(n);
+        let kernels = Kernels::new(&eom).expect("kernels build");
+        let file = kernels.file(&eom, "model/mesh.flex").expect("emits");
+        (element_operations(&kernels), file.lines().count())
+    };
+    let (ops2, lines2) = emitted(2);
+    let (ops8, lines8) = emitted(8);
+    assert_eq!(ops2[..2], ops8[..2], "element kernels at N = 2 and 8");
+    assert!(
+        10 * lines8 <= 11 * lines2,
+        "{lines2} lines at N = 2, {lines8} at N = 8"
+    );
+}
+
 /// Wall time and peak memory of `/usr/bin/time -v rustc` on one file, if both are available.
 fn rustc_cost(path: &std::path::Path, out_dir: &std::path::Path) -> Option<(f64, f64)> {
     let start = Instant::now();
@@ -125,17 +157,17 @@ fn scaling_report() {
         api.display()
     );
     println!(
-        "| N | coords | derive ms | CSE ms | emit ms | eval ops shared | eval ops per element | \
-         mass_and_rhs ops shared + element | lines | rustc -O3 s | rustc peak MiB |"
+        "| N | coords | derive ms | CSE ms | emit ms | mass_and_rhs ops: element + particle + \
+         outside | lines | rustc -O3 s | rustc peak MiB |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|");
     // `FLEXLINK_SCALING_N=8,16` runs only those sizes.
     let sizes: Vec<usize> = match std::env::var("FLEXLINK_SCALING_N") {
         Ok(list) => list
             .split(',')
             .filter_map(|s| s.trim().parse().ok())
             .collect(),
-        Err(_) => vec![1, 2, 4, 8, 16, 32, 64],
+        Err(_) => vec![1, 2, 4, 8, 16, 32, 64, 128, 256],
     };
     for n in sizes {
         let text = beam_particle(n);
@@ -148,14 +180,13 @@ fn scaling_report() {
         let start = Instant::now();
         let file = kernels.file(&eom, "model/mesh.flex").expect("emits");
         let emit_ms = start.elapsed().as_secs_f64() * 1e3;
-        let (fb, fe) = operations(&kernels.fused);
-        let (rb, re) = operations(&kernels.mass_rhs);
+        let [element, particle, outside] = element_operations(&kernels);
         let path = dir.join(format!("beam_particle_{n}.rs"));
         std::fs::write(&path, &file).expect("file written");
         let (rustc_s, rustc_mib) = rustc_cost(&path, &dir).unwrap_or((f64::NAN, f64::NAN));
         println!(
-            "| {n} | {} | {derive_ms:.1} | {cse_ms:.1} | {emit_ms:.1} | {fb} | {fe} | {rb} + {re} | \
-             {} | {rustc_s:.1} | {rustc_mib:.0} |",
+            "| {n} | {} | {derive_ms:.1} | {cse_ms:.1} | {emit_ms:.1} | {element} + {particle} + \
+             {outside} | {} | {rustc_s:.1} | {rustc_mib:.0} |",
             eom.coordinates.len(),
             file.lines().count()
         );

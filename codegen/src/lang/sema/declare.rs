@@ -203,7 +203,21 @@ impl Context {
                     model.outputs.push((d.clone(), value));
                 }
             }
-            Item::Shape(..) if self.element.is_some() => {}
+            Item::Shape(d, e, over) if self.element.is_some() => {
+                // On the generic element a shape is kept when it analyses; one that does not
+                // (a point at a node of the real mesh) leaves the shapes to the whole model.
+                let before = self.errors.len();
+                let shape = self.shape(d, e, over.as_ref());
+                match (shape, self.errors.len() == before) {
+                    (Some(shape), true) => model.shapes.push(shape),
+                    _ => {
+                        self.errors.truncate(before);
+                        if let Some(mode) = &mut self.element {
+                            mode.shapes_failed = true;
+                        }
+                    }
+                }
+            }
             Item::Shape(d, e, over) => {
                 if let Some(shape) = self.shape(d, e, over.as_ref()) {
                     model.shapes.push(shape);

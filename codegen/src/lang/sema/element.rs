@@ -45,6 +45,8 @@ pub(super) struct ElementMode {
     pub(super) mesh: Option<(Expr, Expr)>,
     /// The coordinate prefixes of the fields declared on the element.
     pub(super) fields: Vec<String>,
+    /// Set when a `shape` item does not analyse on the generic element.
+    pub(super) shapes_failed: bool,
 }
 
 impl ElementMode {
@@ -67,6 +69,100 @@ pub struct ParticleTerms {
     pub potential: Expr,
     /// The same energies with the values at the particle kept as symbols.
     pub(crate) point: Option<super::PointEnergy>,
+}
+
+/// Where one `shape` item's positions come from on a mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum ShapeSource {
+    /// A curve along the beam: `segments` samples on each element after its first node.
+    Curve,
+    /// A point at the particle, on the element that holds it.
+    Particle,
+    /// A point outside the mesh, over the model's coordinates.
+    Rest,
+}
+
+/// The `shape` items of a mesh model in element form: the samples of one generic element,
+/// the particle's points on its element and the points outside the mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct ElementShapes {
+    /// Samples of a curve on each element after its first node (the first element has one
+    /// more, at the hub): curve point `e * segments + k` is sample `k` of element `e`.
+    pub segments: usize,
+    /// Each shape's source, in the model's order.
+    pub sources: Vec<ShapeSource>,
+    /// Samples `k = 0..=segments` of every curve on the generic element, curve after curve.
+    pub element: Vec<[Expr; 2]>,
+    /// The particle's points on its element, over `x_e`, `h_e`, the particle's coordinate and
+    /// the element's coordinates.
+    pub particle: Vec<[Expr; 2]>,
+    /// The points outside the mesh, over the model's coordinates.
+    pub rest: Vec<[Expr; 2]>,
+}
+
+impl ElementShapes {
+    /// The element form of the generic element's `shapes` (checked against the model's), or
+    /// `None` when a shape is none of the three kinds.
+    fn of(
+        failed: bool,
+        shapes: &[super::Shape],
+        model: &Model,
+        elements: usize,
+        element_symbols: &[&str],
+        values: Option<&PointValues>,
+    ) -> Option<ElementShapes> {
+        let segments = super::shape::segments_per_element(elements as i64) as usize;
+        let expand = |p: &[Expr; 2]| -> Option<[Expr; 2]> {
+            match values {
+                Some(v) => Some([v.expand(&p[0]).ok()?, v.expand(&p[1]).ok()?]),
+                None => Some(p.clone()),
+            }
+        };
+        let mut out = ElementShapes {
+            segments,
+            sources: Vec::new(),
+            element: Vec::new(),
+            particle: Vec::new(),
+            rest: Vec::new(),
+        };
+        if failed || shapes.len() != model.shapes.len() {
+            return None;
+        }
+        for (local, whole) in shapes.iter().zip(&model.shapes) {
+            let source = match (&local.over, &local.pieces) {
+                (Some(_), None) if local.points.len() == segments + 1 => {
+                    if whole.points.len() != 1 + elements * segments {
+                        return None;
+                    }
+                    for p in &local.points {
+                        out.element.push(expand(p)?);
+                    }
+                    ShapeSource::Curve
+                }
+                (None, Some(pieces)) if pieces.points.len() == 1 && local.points.len() == 1 => {
+                    let piece = pieces.points[0].first()?;
+                    let base = &local.points[0];
+                    let sum = [&base[0] + &piece[0], &base[1] + &piece[1]];
+                    out.particle.push(expand(&sum)?);
+                    ShapeSource::Particle
+                }
+                (None, None) if local.points.len() == 1 => {
+                    let p = expand(&local.points[0])?;
+                    let local_free = p
+                        .iter()
+                        .all(|c| element_symbols.iter().all(|s| !c.depends_on(s)));
+                    if !local_free {
+                        return None;
+                    }
+                    out.rest.push(p);
+                    ShapeSource::Rest
+                }
+                _ => return None,
+            };
+            out.sources.push(source);
+        }
+        Some(out)
+    }
 }
 
 /// A mesh model as one generic element plus the terms outside the elements.
@@ -102,6 +198,9 @@ pub struct ElementModel {
     pub rest_kinetic: Expr,
     /// Potential energy outside every element integral.
     pub rest_potential: Expr,
+    /// The `shape` items in element form, when each is a curve along the beam, a point at
+    /// the particle or a point outside the mesh.
+    pub(crate) shapes: Option<ElementShapes>,
 }
 
 impl ElementModel {
@@ -182,6 +281,7 @@ impl ElementModel {
                 return None;
             }
         }
+        let values_for_shapes = values.clone();
         let particle = match &local.regions {
             None => None,
             Some(r) => {
@@ -208,7 +308,16 @@ impl ElementModel {
                 })
             }
         };
+        let shapes = ElementShapes::of(
+            mode.shapes_failed,
+            &local.shapes,
+            model,
+            elements,
+            &element_symbols,
+            values_for_shapes.as_ref(),
+        );
         Some(ElementModel {
+            shapes,
             field,
             coordinates,
             global,

@@ -38,6 +38,7 @@ pub use budget::{Limits, MAX_DERIVATION_WORK, MAX_WORK};
 pub use element::{
     local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
 };
+pub(crate) use element::{ElementShapes, ShapeSource};
 pub(crate) use point::PointEnergy;
 pub use shape::{Shape, ShapePieces};
 use value::{Checked, Value};

@@ -68,7 +68,12 @@ impl Context {
             Some(x) => {
                 let space = self.report(self.space_named(&x.name, x.span))?;
                 let (lo, hi) = (space.lower, space.upper);
-                self.report(curve(value, &x.name, &lo, &hi, e.span))?
+                // The generic element is sampled as each element of the real mesh is.
+                let elements = self
+                    .element
+                    .as_ref()
+                    .and_then(|_| self.elements.get(&x.name).copied());
+                self.report(curve(value, &x.name, (&lo, &hi), elements, e.span))?
             }
             None => self.report(point(value, e.span))?,
         };
@@ -186,16 +191,26 @@ fn point(value: Value, span: Span) -> Checked<Sampled> {
     }
 }
 
+/// The segments a curve has on each element of a mesh of `elements`: sixteen over the whole
+/// mesh, at least two per element.
+pub(crate) fn segments_per_element(elements: i64) -> i64 {
+    ((CURVE_SEGMENTS + elements - 1) / elements.max(1)).max(2)
+}
+
 /// A curve over `x` from `lo` to `hi`: positions at evenly spaced values of `x`, per element
-/// on a mesh.
-fn curve(value: Value, x: &str, lo: &Expr, hi: &Expr, span: Span) -> Checked<Sampled> {
+/// on a mesh (of `elements` when given: the generic element stands for them).
+fn curve(
+    value: Value,
+    x: &str,
+    (lo, hi): (&Expr, &Expr),
+    elements: Option<i64>,
+    span: Span,
+) -> Checked<Sampled> {
     let at = |v: &Value, at: &Expr| v.map_at(span, &mut |e| e.subs(x, at));
     let mut points = Vec::new();
     match value {
         Value::Piecewise(p) if p.var == x => {
-            let elements = p.pieces.len() as i64;
-            let segments = (CURVE_SEGMENTS + elements - 1) / elements.max(1);
-            let segments = segments.max(2);
+            let segments = segments_per_element(elements.unwrap_or(p.pieces.len() as i64));
             for (e, piece) in p.pieces.iter().enumerate() {
                 let (a, b) = (&p.breaks[e], &p.breaks[e + 1]);
                 for k in i64::from(e > 0)..=segments {
