@@ -1,6 +1,6 @@
 // @generated from model/beam_particle_8.flex by flexlink generate; do not edit.
-// eval: 7 outputs, 25 temporaries, 6 adds, 17 multiplies, 0 divides, 2 calls
-// mass_and_rhs: 4 outputs, 18 temporaries, 5 adds, 11 multiplies, 0 divides, 2 calls
+// eval: 7 outputs, 24 temporaries, 5 adds, 17 multiplies, 0 divides, 2 calls
+// mass_and_rhs: 4 outputs, 17 temporaries, 4 adds, 11 multiplies, 0 divides, 2 calls
 // mass_matrix: 2 outputs, 2 temporaries, 0 adds, 2 multiplies, 0 divides, 0 calls
 // eval_element: 50 outputs, 239 temporaries, 65 adds, 171 multiplies, 1 divides, 2 calls
 // mass_and_rhs_element: 27 outputs, 148 temporaries, 38 adds, 108 multiplies, 0 divides, 2 calls
@@ -1459,7 +1459,7 @@ pub fn mass_matrix_particle(
     out.mass[5][4] += t73;
     out.mass[5][5] += t75;
 }
-/// Evaluates M, K, r, T, V and the outputs at one state. Assembled over the mesh from one element kernel (239 operations: 65 adds, 171 multiplies, 1 divides, 2 calls per element, 167 operations: 47 adds, 117 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (25 operations: 6 adds, 17 multiplies, 0 divides, 2 calls).
+/// Evaluates M, K, r, T, V and the outputs at one state. Assembled over the mesh from one element kernel (239 operations: 65 adds, 171 multiplies, 1 divides, 2 calls per element, 167 operations: 47 adds, 117 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (24 operations: 5 adds, 17 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
     p: &Params,
@@ -1485,21 +1485,20 @@ pub fn eval(
     let t13 = t10 + t12;
     let t14 = q[U] * t13;
     let t15 = p.m * t14;
-    let t16 = t15 - inputs[IN_TAU];
-    let t17 = -t16;
-    let t18 = t0 * t4;
-    let t19 = qd[U] * qd[U];
-    let t20 = t18 + t19;
-    let t21 = p.m * t20;
-    let t22 = 0.5 * t21;
-    let t23 = q[U] * t3;
-    let t24 = p.m * t23;
+    let t16 = inputs[IN_TAU] - t15;
+    let t17 = t0 * t4;
+    let t18 = qd[U] * qd[U];
+    let t19 = t17 + t18;
+    let t20 = p.m * t19;
+    let t21 = 0.5 * t20;
+    let t22 = q[U] * t3;
+    let t23 = p.m * t22;
     out.mass[U][U] = p.m;
     out.mass[THETA][THETA] = t1;
     out.rhs[U] = t8;
-    out.rhs[THETA] = t17;
-    out.kinetic = t22;
-    out.potential = t24;
+    out.rhs[THETA] = t16;
+    out.kinetic = t21;
+    out.potential = t23;
     out.outputs[OUT_TIP_DEFLECTION] = q[Q15];
     let nodes = mesh_nodes(p);
     let h_e = element_length(p);
@@ -1535,7 +1534,7 @@ pub fn eval(
         out.potential += t.potential;
     }
 }
-/// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K. Assembled over the mesh from one element kernel (148 operations: 38 adds, 108 multiplies, 0 divides, 2 calls per element, 145 operations: 40 adds, 102 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (18 operations: 5 adds, 11 multiplies, 0 divides, 2 calls).
+/// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K. Assembled over the mesh from one element kernel (148 operations: 38 adds, 108 multiplies, 0 divides, 2 calls per element, 145 operations: 40 adds, 102 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (17 operations: 4 adds, 11 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn mass_and_rhs(
     p: &Params,
@@ -1563,12 +1562,11 @@ pub fn mass_and_rhs(
     let t13 = t10 + t12;
     let t14 = q[U] * t13;
     let t15 = p.m * t14;
-    let t16 = t15 - inputs[IN_TAU];
-    let t17 = -t16;
+    let t16 = inputs[IN_TAU] - t15;
     mass[U][U] = p.m;
     mass[THETA][THETA] = t1;
     rhs[U] = t8;
-    rhs[THETA] = t17;
+    rhs[THETA] = t16;
     let nodes = mesh_nodes(p);
     let h_e = element_length(p);
     for e in 0..ELEMENTS {
@@ -3810,7 +3808,7 @@ pub fn generalized_forces(
 pub fn dissipated_power(_p: &Params, _q: &[f64; N], _qd: &[f64; N], out: &mut f64) {
     *out = 0.0;
 }
-/// The beam element's positions of `shapes` on one element from `x_e` to `x_e + h_e`, written to `out` (34 operations: 13 adds, 19 multiplies, 0 divides, 2 calls).
+/// The beam element's positions of `shapes` on one element from `x_e` to `x_e + h_e`, written to `out` (32 operations: 11 adds, 19 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn shapes_element(
     _p: &Params,
@@ -3824,44 +3822,42 @@ pub fn shapes_element(
     let t1 = t0 * qe[0];
     let t2 = cos(qe[5]);
     let t3 = t2 * x_e;
-    let t4 = t1 - t3;
-    let t5 = -t4;
-    let t6 = qe[0] * t2;
-    let t7 = t0 * x_e;
-    let t8 = t6 + t7;
-    let t9 = qe[1] - qe[3];
-    let t10 = t9 * h_e;
-    let t11 = qe[0] + qe[2];
-    let t12 = 4.0 * t11;
-    let t13 = t10 + t12;
-    let t14 = t0 * t13;
-    let t15 = 0.5 * h_e;
-    let t16 = x_e + t15;
-    let t17 = t2 * t16;
-    let t18 = 8.0 * t17;
-    let t19 = t14 - t18;
-    let t20 = -0.125 * t19;
-    let t21 = t2 * t13;
-    let t22 = t0 * t16;
-    let t23 = 8.0 * t22;
-    let t24 = t21 + t23;
-    let t25 = 0.125 * t24;
-    let t26 = x_e + h_e;
-    let t27 = t2 * t26;
-    let t28 = t0 * qe[2];
-    let t29 = t28 - t27;
-    let t30 = -t29;
-    let t31 = t0 * t26;
-    let t32 = t2 * qe[2];
-    let t33 = t31 + t32;
-    out[0] += t5;
-    out[1] += t8;
-    out[2] += t20;
-    out[3] += t25;
-    out[4] += t30;
-    out[5] += t33;
+    let t4 = t3 - t1;
+    let t5 = qe[0] * t2;
+    let t6 = t0 * x_e;
+    let t7 = t5 + t6;
+    let t8 = qe[1] - qe[3];
+    let t9 = t8 * h_e;
+    let t10 = qe[0] + qe[2];
+    let t11 = 4.0 * t10;
+    let t12 = t9 + t11;
+    let t13 = t0 * t12;
+    let t14 = 0.5 * h_e;
+    let t15 = x_e + t14;
+    let t16 = t2 * t15;
+    let t17 = 8.0 * t16;
+    let t18 = t13 - t17;
+    let t19 = -0.125 * t18;
+    let t20 = t2 * t12;
+    let t21 = t0 * t15;
+    let t22 = 8.0 * t21;
+    let t23 = t20 + t22;
+    let t24 = 0.125 * t23;
+    let t25 = x_e + h_e;
+    let t26 = t2 * t25;
+    let t27 = t0 * qe[2];
+    let t28 = t26 - t27;
+    let t29 = t0 * t25;
+    let t30 = t2 * qe[2];
+    let t31 = t29 + t30;
+    out[0] += t4;
+    out[1] += t7;
+    out[2] += t19;
+    out[3] += t24;
+    out[4] += t28;
+    out[5] += t31;
 }
-/// The particle's positions of `shapes` on one element from `x_e` to `x_e + h_e`, written to `out` (26 operations: 11 adds, 13 multiplies, 0 divides, 2 calls).
+/// The particle's positions of `shapes` on one element from `x_e` to `x_e + h_e`, written to `out` (25 operations: 10 adds, 13 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn shapes_particle(
     _p: &Params,
@@ -3893,15 +3889,14 @@ pub fn shapes_particle(
     let t18 = t16 * t17;
     let t19 = cos(qe[5]);
     let t20 = t19 * qe[4];
-    let t21 = t18 - t20;
-    let t22 = -t21;
-    let t23 = t16 * t19;
-    let t24 = t17 * qe[4];
-    let t25 = t23 + t24;
-    out[0] += t22;
-    out[1] += t25;
+    let t21 = t20 - t18;
+    let t22 = t16 * t19;
+    let t23 = t17 * qe[4];
+    let t24 = t22 + t23;
+    out[0] += t21;
+    out[1] += t24;
 }
-/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw. Assembled over the mesh from one element's samples (34 operations: 13 adds, 19 multiplies, 0 divides, 2 calls), the particle's points on its element (26 operations: 11 adds, 13 multiplies, 0 divides, 2 calls) and the points outside the mesh (0 operations: 0 adds, 0 multiplies, 0 divides, 0 calls).
+/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw. Assembled over the mesh from one element's samples (32 operations: 11 adds, 19 multiplies, 0 divides, 2 calls), the particle's points on its element (25 operations: 10 adds, 13 multiplies, 0 divides, 2 calls) and the points outside the mesh (0 operations: 0 adds, 0 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     *out = [0.0; NS];

@@ -568,7 +568,7 @@ mod tests {
 
     #[test]
     fn upper_mass_and_rhs_read_the_field_at_the_particle_once() {
-        // 314 operations when the particle's terms were expanded in `u`; about 180 by hand.
+        // 314 operations when the particle's terms were expanded in `u`; about 172 by hand.
         let eom = EquationsOfMotion::from_source(EXACT).expect("model derives");
         let kernel = Kernel::mass_rhs(&eom).expect("kernel builds");
         let count = kernel.dag.op_count();

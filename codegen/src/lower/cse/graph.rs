@@ -281,7 +281,24 @@ impl Graph {
                 if c.is_one() {
                     n
                 } else if (-&c).is_one() {
-                    self.node(Node::Neg(n))
+                    // A negated difference is the difference the other way round, a negated
+                    // multiple the opposite multiple: exact, and one operation fewer.
+                    match self.nodes[n] {
+                        Node::Sub(a, b) => self.node(Node::Sub(b, a)),
+                        Node::Neg(a) => a,
+                        Node::Mul(a, b) => match (self.nodes[a], self.nodes[b]) {
+                            (Node::Const(v), _) => {
+                                let k = self.node(Node::Const(-v));
+                                self.node(Node::Mul(k, b))
+                            }
+                            (_, Node::Const(v)) => {
+                                let k = self.node(Node::Const(-v));
+                                self.node(Node::Mul(a, k))
+                            }
+                            _ => self.node(Node::Neg(n)),
+                        },
+                        _ => self.node(Node::Neg(n)),
+                    }
                 } else {
                     let k = self.constant(&c);
                     self.node(Node::Mul(k, n))
