@@ -249,6 +249,10 @@ pub struct ArrowLdl {
     l_band: Vec<f64>,
     /// The band's pivots.
     d: Vec<f64>,
+    /// Their inverses.
+    d_inverse: Vec<f64>,
+    /// `ld_band[i * bw + k - 1] = L[i][i - k] d[i - k]`, what the updates below it read.
+    ld_band: Vec<f64>,
     /// `l_cross[r * nb + j] = L[nb + r][j]`.
     l_cross: Vec<f64>,
     /// The Schur complement's factors: strictly lower part `L`, diagonal `D`.
@@ -269,6 +273,8 @@ impl ArrowLdl {
             border,
             l_band: vec![0.0; nb * bw],
             d: vec![0.0; nb],
+            d_inverse: vec![0.0; nb],
+            ld_band: vec![0.0; nb * bw],
             l_cross: vec![0.0; nr * nb],
             s: vec![0.0; nr * nr],
             d_corner: vec![0.0; nr],
@@ -281,36 +287,39 @@ impl ArrowLdl {
     pub fn factor(&mut self, a: &ArrowMatrix) -> bool {
         let (nb, bw, nr) = (self.shape.band_len, self.shape.bandwidth, self.border.len());
         let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
-        // The band: B = L D L^T.
+        // The band: B = L D L^T. Row `j` of `L D` is kept beside `L` (`ld_band`), so each
+        // update is one product, and each pivot is inverted once instead of divided by for
+        // every entry below it.
         for j in 0..nb {
             let lo = j.saturating_sub(bw);
             let mut dj = a.band[j * (bw + 1)];
             for k in lo..j {
-                let l = self.l_band[j * bw + (j - k) - 1];
-                dj -= l * l * self.d[k];
+                let at = j * bw + (j - k) - 1;
+                dj -= self.l_band[at] * self.ld_band[at];
             }
             if !pivot_ok(dj) {
                 return false;
             }
             self.d[j] = dj;
+            let inverse = 1.0 / dj;
             for i in j + 1..nb.min(j + bw + 1) {
                 let mut v = a.band[i * (bw + 1) + (i - j)];
                 for k in i.saturating_sub(bw)..j {
-                    v -= self.l_band[i * bw + (i - k) - 1]
-                        * self.l_band[j * bw + (j - k) - 1]
-                        * self.d[k];
+                    v -= self.l_band[i * bw + (i - k) - 1] * self.ld_band[j * bw + (j - k) - 1];
                 }
-                self.l_band[i * bw + (i - j) - 1] = v / dj;
+                self.ld_band[i * bw + (i - j) - 1] = v;
+                self.l_band[i * bw + (i - j) - 1] = v * inverse;
             }
+            self.d_inverse[j] = inverse;
         }
         // The border rows: L_C = C L_B^-T D^-1, a banded forward solve per row.
         for r in 0..nr {
             for j in 0..nb {
                 let mut v = a.cross[r * nb + j];
                 for k in j.saturating_sub(bw)..j {
-                    v -= self.l_cross[r * nb + k] * self.l_band[j * bw + (j - k) - 1] * self.d[k];
+                    v -= self.l_cross[r * nb + k] * self.ld_band[j * bw + (j - k) - 1];
                 }
-                self.l_cross[r * nb + j] = v / self.d[j];
+                self.l_cross[r * nb + j] = v * self.d_inverse[j];
             }
         }
         // The corner: the Schur complement E - L_C D L_C^T, factored densely.
@@ -381,7 +390,7 @@ impl ArrowLdl {
         }
         // D z = y.
         for i in 0..nb {
-            y[i] /= self.d[i];
+            y[i] *= self.d_inverse[i];
         }
         for r in 0..nr {
             y[nb + r] /= self.d_corner[r];
