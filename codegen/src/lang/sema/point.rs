@@ -4,7 +4,8 @@
 
 use crate::algebra::point::PointValues;
 use crate::algebra::poly::Expr;
-use crate::lang::parse::ModelFile;
+use crate::lang::ast::{Ast, AstKind};
+use crate::lang::parse::{Item, ModelFile};
 
 use super::{Context, Limits, Model};
 
@@ -24,7 +25,7 @@ impl PointEnergy {
     /// at its particle; `None` when it has no particle (or several), or when the second
     /// analysis does not give back the same energies.
     pub(super) fn of(file: &ModelFile, model: &Model, limits: Limits) -> Option<PointEnergy> {
-        if model.regions.is_some() || model.truncation.is_some() {
+        if model.regions.is_some() || model.truncation.is_some() || !reads_a_point(file, model) {
             return None;
         }
         let mut cx = Context {
@@ -48,5 +49,37 @@ impl PointEnergy {
             potential: local.potential,
             values,
         })
+    }
+}
+
+/// Whether the energies may read an expression at a coordinate: an `at(_, _, c)` naming a
+/// declared coordinate in a `let`, `kinetic` or `potential` item. Only then is the second
+/// analysis worth its time.
+fn reads_a_point(file: &ModelFile, model: &Model) -> bool {
+    let coordinates: Vec<&str> = model
+        .coordinates
+        .iter()
+        .map(|d| d.name.name.as_str())
+        .collect();
+    file.items.iter().any(|item| match item {
+        Item::Let(_, e) | Item::Kinetic(e) | Item::Potential(e) => at_coordinate(e, &coordinates),
+        _ => false,
+    })
+}
+
+/// Whether `ast` holds `at(_, _, c)` with `c` among `coordinates`.
+fn at_coordinate(ast: &Ast, coordinates: &[&str]) -> bool {
+    match &ast.kind {
+        AstKind::Call(name, args) => {
+            let at = name == "at"
+                && matches!(args.get(2).map(|a| &a.kind), Some(AstKind::Name(n)) if coordinates.contains(&n.as_str()));
+            at || args.iter().any(|a| at_coordinate(a, coordinates))
+        }
+        AstKind::Neg(a) => at_coordinate(a, coordinates),
+        AstKind::Binary(_, a, b) | AstKind::Index(a, b) => {
+            at_coordinate(a, coordinates) || at_coordinate(b, coordinates)
+        }
+        AstKind::Vector(items) => items.iter().any(|a| at_coordinate(a, coordinates)),
+        AstKind::Number(_) | AstKind::Name(_) => false,
     }
 }
