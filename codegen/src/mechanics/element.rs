@@ -359,19 +359,7 @@ impl ElementEquations {
 /// expansions in `u` and `x_e` of the shape functions at the particle collapse to polynomials
 /// in `s_e`. `None` where an expression does not allow it (then the terms stay as derived).
 fn in_particle_coordinate(terms: &PieceEquations, u: &str) -> Option<PieceEquations> {
-    let at = |e: &Expr| in_local(e, u).ok();
-    let rows = |m: &Vec<Vec<Expr>>| -> Option<Vec<Vec<Expr>>> {
-        m.iter()
-            .map(|row| row.iter().map(at).collect::<Option<Vec<Expr>>>())
-            .collect()
-    };
-    Some(PieceEquations {
-        mass: rows(&terms.mass)?,
-        stiffness: rows(&terms.stiffness)?,
-        rhs: terms.rhs.iter().map(at).collect::<Option<Vec<Expr>>>()?,
-        kinetic: at(&terms.kinetic)?,
-        potential: at(&terms.potential)?,
-    })
+    terms.try_map(&|e| in_local(e, u)).ok()
 }
 
 /// `e` with `x_e = u - h_e s_e`.

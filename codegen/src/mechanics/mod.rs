@@ -105,6 +105,25 @@ pub struct PieceEquations {
     pub potential: Expr,
 }
 
+impl PieceEquations {
+    /// `f` applied to every term (a change of variables); the first failure is returned.
+    pub(crate) fn try_map(
+        &self,
+        f: &dyn Fn(&Expr) -> Result<Expr, crate::algebra::poly::AlgebraError>,
+    ) -> Result<PieceEquations, crate::algebra::poly::AlgebraError> {
+        let rows = |m: &Vec<Vec<Expr>>| -> Result<Vec<Vec<Expr>>, _> {
+            m.iter().map(|row| row.iter().map(f).collect()).collect()
+        };
+        Ok(PieceEquations {
+            mass: rows(&self.mass)?,
+            stiffness: rows(&self.stiffness)?,
+            rhs: self.rhs.iter().map(f).collect::<Result<_, _>>()?,
+            kinetic: f(&self.kinetic)?,
+            potential: f(&self.potential)?,
+        })
+    }
+}
+
 /// The generalized forces `Q - dD/dq'` of a model's inputs, `force` items and dissipation
 /// function `D`, and the dissipated power `q' . dD/dq'`.
 pub(crate) fn damped_forces(model: &Model, coords: &[TimeCoordinate]) -> (Vec<Expr>, Expr) {

@@ -84,9 +84,6 @@ impl PointEquations {
         &self,
         f: &dyn Fn(&Expr) -> Result<Expr, AlgebraError>,
     ) -> Result<PointEquations, AlgebraError> {
-        let rows = |m: &Vec<Vec<Expr>>| -> Result<Vec<Vec<Expr>>, AlgebraError> {
-            m.iter().map(|row| row.iter().map(f).collect()).collect()
-        };
         let values = self
             .values
             .iter()
@@ -98,16 +95,9 @@ impl PointEquations {
                 })
             })
             .collect::<Result<Vec<_>, AlgebraError>>()?;
-        let t = &self.terms;
         Ok(PointEquations {
             values,
-            terms: PieceEquations {
-                mass: rows(&t.mass)?,
-                stiffness: rows(&t.stiffness)?,
-                rhs: t.rhs.iter().map(f).collect::<Result<_, _>>()?,
-                kinetic: f(&t.kinetic)?,
-                potential: f(&t.potential)?,
-            },
+            terms: self.terms.try_map(f)?,
         })
     }
 
