@@ -222,7 +222,9 @@ impl Dag {
         (self.nodes, self.outputs, self.inputs)
     }
 
-    /// Keeps only the nodes some output needs, renumbered in the same order.
+    /// Keeps only the nodes some output needs, renumbered in the same order except that the
+    /// calls on an input (`sin(theta)`) come first: every value live across a call is saved
+    /// and restored around it, and at the start only the inputs are live.
     pub(crate) fn compact(nodes: Vec<Node>, outputs: Vec<usize>, inputs: usize) -> Dag {
         let mut live = vec![false; nodes.len()];
         for &o in &outputs {
@@ -235,23 +237,30 @@ impl Dag {
                 }
             }
         }
+        let leaf = |n: usize| matches!(nodes[n], Node::Input(_) | Node::Const(_));
+        let early = |i: usize| match nodes[i] {
+            Node::Input(_) | Node::Const(_) => true,
+            Node::Sin(a) | Node::Cos(a) => leaf(a),
+            _ => false,
+        };
+        let order = (0..nodes.len())
+            .filter(|&i| live[i] && early(i))
+            .chain((0..nodes.len()).filter(|&i| live[i] && !early(i)));
         let mut map = vec![usize::MAX; nodes.len()];
         let mut kept = Vec::new();
-        for (i, node) in nodes.iter().enumerate() {
-            if live[i] {
-                map[i] = kept.len();
-                let m = |a: usize| map[a];
-                kept.push(match *node {
-                    Node::Add(a, b) => Node::Add(m(a), m(b)),
-                    Node::Sub(a, b) => Node::Sub(m(a), m(b)),
-                    Node::Mul(a, b) => Node::Mul(m(a), m(b)),
-                    Node::Div(a, b) => Node::Div(m(a), m(b)),
-                    Node::Neg(a) => Node::Neg(m(a)),
-                    Node::Sin(a) => Node::Sin(m(a)),
-                    Node::Cos(a) => Node::Cos(m(a)),
-                    leaf => leaf,
-                });
-            }
+        for i in order {
+            map[i] = kept.len();
+            let m = |a: usize| map[a];
+            kept.push(match nodes[i] {
+                Node::Add(a, b) => Node::Add(m(a), m(b)),
+                Node::Sub(a, b) => Node::Sub(m(a), m(b)),
+                Node::Mul(a, b) => Node::Mul(m(a), m(b)),
+                Node::Div(a, b) => Node::Div(m(a), m(b)),
+                Node::Neg(a) => Node::Neg(m(a)),
+                Node::Sin(a) => Node::Sin(m(a)),
+                Node::Cos(a) => Node::Cos(m(a)),
+                leaf => leaf,
+            });
         }
         Dag {
             nodes: kept,

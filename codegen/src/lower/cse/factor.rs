@@ -10,6 +10,7 @@ use crate::lower::dag::{CseError, Dag, InputClass};
 
 use super::graph::{scale, Graph, Value};
 use super::rewrite::{choose_ratios, rank, rewrite};
+use super::scale;
 use super::{gcd, Mono, Norm, Poly, Strategy};
 
 /// One factoring run: the node table and the choices that steer it.
@@ -80,6 +81,7 @@ impl Builder {
             let v = b.build(p);
             outputs.push(b.graph.materialize(v));
         }
+        let outputs = scale::push_constants(&mut b.graph, &outputs);
         Ok(Dag::compact(b.graph.nodes, outputs, inputs.len()))
     }
 

@@ -42,6 +42,9 @@ pub(super) struct Graph {
     inputs: usize,
     /// The node of each definition, once built.
     pub(super) defined: Vec<Option<usize>>,
+    /// The exact rational of each constant node made from one (the first, should two round to
+    /// the same `f64`).
+    exact: HashMap<usize, Rational>,
 }
 
 impl Graph {
@@ -158,7 +161,31 @@ impl Graph {
     }
 
     pub(super) fn constant(&mut self, c: &Rational) -> usize {
-        self.node(Node::Const(c.to_f64()))
+        let n = self.node(Node::Const(c.to_f64()));
+        self.exact.entry(n).or_insert_with(|| c.clone());
+        n
+    }
+
+    /// The exact value of a constant node: the rational it was made from, the negation of one
+    /// for a negated constant, or the `f64` itself when it is a small dyadic (1, 0, 1/2).
+    pub(super) fn exact_constant(&self, n: usize) -> Option<Rational> {
+        let Node::Const(v) = self.nodes[n] else {
+            return None;
+        };
+        if let Some(c) = self.exact.get(&n) {
+            return Some(c.clone());
+        }
+        let negated = self
+            .index
+            .get(&Node::Const(-v).key())
+            .and_then(|m| self.exact.get(m));
+        if let Some(c) = negated {
+            return Some(-c);
+        }
+        match Rational::from_f64(v)? {
+            small @ Rational::Small(..) => Some(small),
+            Rational::Big(_) => None,
+        }
     }
 
     /// `node * value`.

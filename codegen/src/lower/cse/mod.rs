@@ -12,6 +12,7 @@
 mod factor;
 mod graph;
 mod rewrite;
+mod scale;
 
 use std::collections::{BTreeMap, BTreeSet};
 
