@@ -186,6 +186,20 @@ impl ArrowMatrix {
         }
     }
 
+    /// The border position of model coordinate `i`, `None` for a coordinate of the band.
+    pub(crate) fn border_position(&self, i: usize) -> Option<usize> {
+        match self.slots.get(i)? {
+            Slot::Border(r) => Some(*r),
+            Slot::Band(_) => None,
+        }
+    }
+
+    /// The storage of the band, the border rows and the corner, for an assembly that knows
+    /// where each element's entries go (see [`ArrowMatrix`] for the layout).
+    pub(crate) fn parts_mut(&mut self) -> (&mut [f64], &mut [f64], &mut [f64]) {
+        (&mut self.band, &mut self.cross, &mut self.corner)
+    }
+
     /// Whether a nonzero entry outside the arrow pattern was added since the last clear.
     pub fn has_outside(&self) -> bool {
         self.outside
@@ -285,7 +299,16 @@ impl ArrowLdl {
     /// Factors `a`; `false` when a pivot is not positive (or not finite), which is exactly
     /// when `a` is not positive definite. O(N) for a fixed bandwidth and border.
     pub fn factor(&mut self, a: &ArrowMatrix) -> bool {
-        let (nb, bw, nr) = (self.shape.band_len, self.shape.bandwidth, self.border.len());
+        // The Hermite band (half-bandwidth 3) with the width known to the compiler.
+        match self.shape.bandwidth {
+            3 => self.factor_with(a, Fixed::<3>),
+            bw => self.factor_with(a, bw),
+        }
+    }
+
+    fn factor_with(&mut self, a: &ArrowMatrix, width: impl Width) -> bool {
+        let (nb, nr) = (self.shape.band_len, self.border.len());
+        let bw = width.get();
         let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
         // The band: B = L D L^T. Row `j` of `L D` is kept beside `L` (`ld_band`), so each
         // update is one product, and each pivot is inverted once instead of divided by for
@@ -312,25 +335,24 @@ impl ArrowLdl {
             }
             self.d_inverse[j] = inverse;
         }
-        // The border rows: L_C = C L_B^-T D^-1, a banded forward solve per row.
-        for r in 0..nr {
-            for j in 0..nb {
-                let mut v = a.cross[r * nb + j];
-                for k in j.saturating_sub(bw)..j {
-                    v -= self.l_cross[r * nb + k] * self.ld_band[j * bw + (j - k) - 1];
+        // The border rows: L_C = C L_B^-T D^-1, a banded forward solve per row, the rows side
+        // by side so that their recurrences overlap.
+        for j in 0..nb {
+            let lo = j.saturating_sub(bw);
+            for r in 0..nr {
+                let row = r * nb;
+                let mut v = a.cross[row + j];
+                for k in lo..j {
+                    v -= self.l_cross[row + k] * self.ld_band[j * bw + (j - k) - 1];
                 }
-                self.l_cross[r * nb + j] = v * self.d_inverse[j];
+                self.l_cross[row + j] = v * self.d_inverse[j];
             }
         }
         // The corner: the Schur complement E - L_C D L_C^T, factored densely.
         for r in 0..nr {
             for c in 0..=r {
-                let mut v = a.corner[r * nr + c];
                 let (lr, lc) = (&self.l_cross[r * nb..][..nb], &self.l_cross[c * nb..][..nb]);
-                for k in 0..nb {
-                    v -= lr[k] * lc[k] * self.d[k];
-                }
-                self.s[r * nr + c] = v;
+                self.s[r * nr + c] = a.corner[r * nr + c] - weighted_dot(lr, lc, &self.d);
             }
         }
         for j in 0..nr {
@@ -356,12 +378,19 @@ impl ArrowLdl {
 
     /// Solves `A x = b` in place (model order) with the factors of the last successful
     /// [`ArrowLdl::factor`].
-    #[allow(clippy::needless_range_loop)] // the index arithmetic is the band's
     pub fn solve_in_place(&mut self, b: &mut [f64]) {
+        match self.shape.bandwidth {
+            3 => self.solve_with(b, Fixed::<3>),
+            bw => self.solve_with(b, bw),
+        }
+    }
+
+    #[allow(clippy::needless_range_loop)] // the index arithmetic is the band's
+    fn solve_with(&mut self, b: &mut [f64], width: impl Width) {
         let (start, nb, bw, nr) = (
             self.shape.band_start,
             self.shape.band_len,
-            self.shape.bandwidth,
+            width.get(),
             self.border.len(),
         );
         let y = &mut self.work;
@@ -378,11 +407,8 @@ impl ArrowLdl {
             y[i] = v;
         }
         for r in 0..nr {
-            let mut v = y[nb + r];
-            let lr = &self.l_cross[r * nb..][..nb];
-            for k in 0..nb {
-                v -= lr[k] * y[k];
-            }
+            let (band, border) = y.split_at(nb);
+            let mut v = border[r] - dot(&self.l_cross[r * nb..][..nb], band);
             for c in 0..r {
                 v -= self.s[r * nr + c] * y[nb + c];
             }
@@ -418,6 +444,57 @@ impl ArrowLdl {
             b[g] = y[nb + r];
         }
     }
+}
+
+/// A bandwidth: a number known at run time, or one the compiler knows ([`Fixed`]) so that the
+/// loops over the band unroll.
+trait Width: Copy {
+    fn get(self) -> usize;
+}
+
+impl Width for usize {
+    fn get(self) -> usize {
+        self
+    }
+}
+
+/// A bandwidth fixed at compile time.
+#[derive(Clone, Copy)]
+struct Fixed<const W: usize>;
+
+impl<const W: usize> Width for Fixed<W> {
+    #[inline(always)]
+    fn get(self) -> usize {
+        W
+    }
+}
+
+/// `sum a[k] b[k]` in four interleaved sums, so that the additions do not wait on each other.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (a4.remainder(), b4.remainder());
+    for (x, y) in a4.zip(b4) {
+        for i in 0..4 {
+            acc[i] += x[i] * y[i];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// `sum a[k] b[k] w[k]` in four interleaved sums.
+fn weighted_dot(a: &[f64], b: &[f64], w: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let n = a.len().min(b.len()).min(w.len());
+    let whole = n - n % 4;
+    for k in (0..whole).step_by(4) {
+        for i in 0..4 {
+            acc[i] += a[k + i] * b[k + i] * w[k + i];
+        }
+    }
+    let tail: f64 = (whole..n).map(|k| a[k] * b[k] * w[k]).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// The factorisation of `M` a [`crate::dynamics::Dynamics`] uses: dense [`Ldl`], or the arrow
@@ -558,10 +635,22 @@ mod tests {
     #[test]
     fn arrow_solve_agrees_with_the_dense_solve() {
         let mut seed = 7u64;
-        for (elements, start, dimension) in
-            [(1, 0, 4), (2, 0, 6), (3, 1, 8), (8, 0, 18), (17, 2, 36)]
-        {
-            let shape = ArrowShape::hermite(dimension, start, elements);
+        // Half-bandwidth 3 (the Hermite band, unrolled) and wider bands holding the same
+        // matrices (the general loops).
+        let cases = [
+            (1, 0, 4, 3),
+            (2, 0, 6, 3),
+            (3, 1, 8, 3),
+            (8, 0, 18, 3),
+            (17, 2, 36, 3),
+        ]
+        .into_iter()
+        .chain([(8, 0, 18, 4), (8, 1, 19, 6), (17, 2, 36, 5)]);
+        for (elements, start, dimension, bandwidth) in cases {
+            let shape = ArrowShape {
+                bandwidth,
+                ..ArrowShape::hermite(dimension, start, elements)
+            };
             let m = arrow_spd(&shape, &mut seed);
             let b = DVector::from_fn(dimension, |_, _| random(&mut seed));
             let mut a = ArrowMatrix::new(&shape);

@@ -9,6 +9,9 @@
 
 use crate::arrow::{ArrowMatrix, ArrowShape};
 
+/// The field coordinates of a cubic Hermite element (two nodes, deflection and slope).
+const LOCAL: usize = 4;
+
 /// A uniform mesh of cubic Hermite elements and where the element coordinates go.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HermiteMesh {
@@ -78,19 +81,76 @@ impl HermiteMesh {
         e: usize,
     ) -> ([f64; NE], [f64; NE]) {
         let (mut qe, mut qde) = ([0.0; NE], [0.0; NE]);
-        for i in 0..NE {
-            if let Some(g) = self.dof(e, i) {
-                qe[i] = q[g];
-                qde[i] = qd[g];
-            }
+        // Local coordinate `i < 4` is model coordinate `field_start + 2 e + i - 2`.
+        let lo = if e == 0 { 2 } else { 0 };
+        let first = self.field_start + 2 * e;
+        for i in lo..LOCAL.min(NE) {
+            qe[i] = q[first + i - 2];
+            qde[i] = qd[first + i - 2];
+        }
+        for (i, &g) in (LOCAL..NE).zip(&self.others) {
+            qe[i] = q[g];
+            qde[i] = qd[g];
         }
         (qe, qde)
     }
 
-    /// Adds an element's symmetric matrix and vector to the model's.
+    /// Adds an element's symmetric matrix (read in its lower triangle) and vector to the
+    /// model's, straight into the band, border rows and corner of `out_mass` when it has this
+    /// mesh's pattern, entry by entry through [`ArrowMatrix::add_symmetric`] otherwise.
     #[inline]
-    #[allow(clippy::needless_range_loop)]
     pub fn scatter<const NE: usize>(
+        &self,
+        e: usize,
+        mass: &[[f64; NE]; NE],
+        rhs: &[f64; NE],
+        out_mass: &mut ArrowMatrix,
+        out_rhs: &mut [f64],
+    ) {
+        let shape = out_mass.shape();
+        let bw = shape.bandwidth;
+        let (nb, nr) = (shape.band_len, shape.dimension - shape.band_len);
+        let fits = shape.band_start == self.field_start
+            && nb == 2 * self.elements
+            && bw >= LOCAL - 1
+            && NE == LOCAL + self.others.len();
+        let mut border = [0usize; NE];
+        for (r, &g) in self.others.iter().enumerate() {
+            match out_mass.border_position(g) {
+                Some(p) if fits && r < NE => border[r] = p,
+                _ => return self.scatter_entries(e, mass, rhs, out_mass, out_rhs),
+            }
+        }
+        if !fits {
+            return self.scatter_entries(e, mass, rhs, out_mass, out_rhs);
+        }
+        let lo = if e == 0 { 2 } else { 0 };
+        // Local field coordinate `i` is band index `2 e + i - 2`.
+        let first = 2 * e;
+        let (band, cross, corner) = out_mass.parts_mut();
+        for i in lo..LOCAL {
+            let a = first + i - 2;
+            out_rhs[self.field_start + a] += rhs[i];
+            for j in lo..=i {
+                band[a * (bw + 1) + (i - j)] += mass[i][j];
+            }
+        }
+        for (r, &g) in self.others.iter().enumerate() {
+            let (row, p) = (LOCAL + r, border[r]);
+            out_rhs[g] += rhs[row];
+            let cross_row = &mut cross[p * nb..][..nb];
+            for j in lo..LOCAL {
+                cross_row[first + j - 2] += mass[row][j];
+            }
+            for (c, &pc) in border[..=r].iter().enumerate() {
+                corner[p.max(pc) * nr + p.min(pc)] += mass[row][LOCAL + c];
+            }
+        }
+    }
+
+    /// [`HermiteMesh::scatter`] entry by entry, for any pattern.
+    #[allow(clippy::needless_range_loop)]
+    fn scatter_entries<const NE: usize>(
         &self,
         e: usize,
         mass: &[[f64; NE]; NE],

@@ -39,7 +39,14 @@ impl MeshBeam {
                 );
                 t.stiffness
             })
-            .collect();
+            .collect::<Vec<_>>();
+        let field_only = stiffness
+            .iter()
+            .all(|k| (0..k::NE).all(|i| (0..k::NE).all(|j| (i < 4 && j < 4) || k[i][j] == 0.0)));
+        assert!(
+            field_only,
+            "the beam's stiffness couples the field coordinates only"
+        );
         MeshBeam {
             rhs: vec![0.0; mesh.dimension],
             mass: ArrowMatrix::new(&shape),
@@ -77,8 +84,9 @@ impl MeshBeam {
             if e == holder {
                 k::mass_and_rhs_particle(p, x_e, self.mesh.step, &qe, &qde, &mut t);
             }
-            for (r, row) in t.rhs.iter_mut().zip(&self.stiffness[e]) {
-                *r -= row.iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
+            // The stiffness couples the field coordinates only (the first four).
+            for (r, row) in t.rhs.iter_mut().zip(&self.stiffness[e]).take(4) {
+                *r -= row[..4].iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
             }
             self.mesh
                 .scatter(e, &t.mass, &t.rhs, &mut self.mass, &mut self.rhs);

@@ -6,11 +6,10 @@ use std::collections::{BTreeMap, HashMap};
 
 use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;
-use crate::lower::dag::{CseError, Dag, InputClass};
+use crate::lower::dag::{CseError, InputClass};
 
 use super::graph::{scale, Graph, Value};
 use super::rewrite::{choose_ratios, rank, rewrite};
-use super::scale;
 use super::{gcd, Mono, Norm, Poly, Strategy};
 
 /// One factoring run: the node table and the choices that steer it.
@@ -24,8 +23,9 @@ pub(super) struct Builder {
 }
 
 impl Builder {
-    /// The DAG of `exprs` under one strategy; `definitions` name expressions (over the inputs
-    /// and earlier definitions) that `exprs` read as symbols, each built once.
+    /// The node table of `exprs` under one strategy and the node of each output;
+    /// `definitions` name expressions (over the inputs and earlier definitions) that `exprs`
+    /// read as symbols, each built once.
     pub(super) fn run(
         inputs: &[(String, InputClass)],
         definitions: &[(String, Expr)],
@@ -33,7 +33,7 @@ impl Builder {
         strategy: Strategy,
         factor_roots: bool,
         norm: Norm,
-    ) -> Result<Dag, CseError> {
+    ) -> Result<(Graph, Vec<usize>), CseError> {
         let index_of: HashMap<&str, usize> = inputs
             .iter()
             .map(|(n, _)| n)
@@ -81,8 +81,7 @@ impl Builder {
             let v = b.build(p);
             outputs.push(b.graph.materialize(v));
         }
-        let outputs = scale::push_constants(&mut b.graph, &outputs);
-        Ok(Dag::compact(b.graph.nodes, outputs, inputs.len()))
+        Ok((b.graph, outputs))
     }
 
     /// Builds `p` as a scaled node: a constant is split off ([`Norm`]), so polynomials that

@@ -20,6 +20,8 @@ use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;
 use crate::lower::dag::{CseError, Dag, InputClass};
 
+use graph::Graph;
+
 /// A monomial over the shared variables: `(variable, exponent)`, sorted, exponents positive.
 type Mono = Vec<(usize, u32)>;
 /// A polynomial over the shared variables: `(monomial, coefficient)`, sorted.
@@ -85,16 +87,31 @@ fn choices() -> impl Iterator<Item = Choice> {
 }
 
 /// [`optimise`] and the choice that won, so that programs of the same shape (the elements of
-/// one mesh) can be built with it directly instead of searching again.
+/// one mesh) can be built with it directly instead of searching again. The choices are ranked
+/// by their factored operations; the constant factors are pushed down ([`scale`]) only in those
+/// within a few operations of the best, where the pass can change the order.
 pub(crate) fn optimise_choice(
     inputs: &[(String, InputClass)],
     definitions: &[(String, Expr)],
     exprs: &[Expr],
 ) -> Result<(Dag, Choice), CseError> {
     let definitions = read_definitions(definitions, exprs);
-    let mut best: Option<(Dag, Choice)> = None;
+    let mut candidates = Vec::new();
     for choice in choices() {
-        let dag = build_with(inputs, &definitions, exprs, choice)?;
+        let (graph, outputs) = factor(inputs, &definitions, exprs, choice)?;
+        let ops = Dag::compact(graph.nodes.clone(), outputs.clone(), inputs.len())
+            .op_count()
+            .total();
+        candidates.push((ops, graph, outputs, choice));
+    }
+    let least = candidates.iter().map(|c| c.0).min().unwrap_or(0);
+    let close = least + (least / 20).max(4);
+    let mut best: Option<(Dag, Choice)> = None;
+    for (ops, graph, outputs, choice) in candidates {
+        if ops > close {
+            continue;
+        }
+        let dag = finish(graph, &outputs, inputs.len());
         if best
             .as_ref()
             .is_none_or(|(b, _)| dag.op_count().total() < b.op_count().total())
@@ -120,6 +137,16 @@ pub(crate) fn build_with(
     exprs: &[Expr],
     choice: Choice,
 ) -> Result<Dag, CseError> {
+    let (graph, outputs) = factor(inputs, definitions, exprs, choice)?;
+    Ok(finish(graph, &outputs, inputs.len()))
+}
+
+fn factor(
+    inputs: &[(String, InputClass)],
+    definitions: &[(String, Expr)],
+    exprs: &[Expr],
+    choice: Choice,
+) -> Result<(Graph, Vec<usize>), CseError> {
     factor::Builder::run(
         inputs,
         definitions,
@@ -128,6 +155,12 @@ pub(crate) fn build_with(
         choice.roots,
         choice.norm,
     )
+}
+
+/// The factored nodes with the constant factors pushed down, as a DAG of what the outputs read.
+fn finish(mut graph: Graph, outputs: &[usize], inputs: usize) -> Dag {
+    let outputs = scale::push_constants(&mut graph, outputs);
+    Dag::compact(graph.nodes, outputs, inputs)
 }
 
 /// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms
