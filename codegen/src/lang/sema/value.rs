@@ -201,7 +201,10 @@ fn binary_piecewise(
 ) -> Checked<Value> {
     let mul = &mut |a, b| binary(BinOp::Mul, a, b, span, rhs_span);
     match op {
-        BinOp::Mul => bilinear(lhs, rhs, span, mul),
+        BinOp::Mul => {
+            let commutes = scalar_valued(&lhs) && scalar_valued(&rhs);
+            bilinear(lhs, rhs, span, commutes, mul)
+        }
         BinOp::Add | BinOp::Sub => match (lhs, rhs) {
             (Value::Piecewise(p), Value::Piecewise(q)) if p.same_mesh(&q) => {
                 let base = binary(op, p.base.clone(), q.base.clone(), span, rhs_span)?;
@@ -264,7 +267,8 @@ fn binary_piecewise(
             };
             let mut result = Value::Scalar(Expr::int(1));
             for _ in 0..n {
-                result = bilinear(result, lhs.clone(), span, mul)?;
+                let commutes = scalar_valued(&result) && scalar_valued(&lhs);
+                result = bilinear(result, lhs.clone(), span, commutes, mul)?;
             }
             Ok(result)
         }
@@ -287,6 +291,7 @@ pub(super) fn bilinear(
     lhs: Value,
     rhs: Value,
     span: Span,
+    commutes: bool,
     f: &mut dyn FnMut(Value, Value) -> Checked<Value>,
 ) -> Checked<Value> {
     match (lhs, rhs) {
@@ -294,13 +299,20 @@ pub(super) fn bilinear(
             if !p.same_mesh(&q) {
                 return different_meshes(&p, &q, span);
             }
+            // f(x, x) of a commuting f (a square, dot(v, v)): the two cross terms of each
+            // piece are one term twice.
+            let square = commutes && p == q;
             let base = f(p.base.clone(), q.base.clone())?;
             let mut pieces = Vec::new();
             for (pe, qe) in p.pieces.iter().zip(&q.pieces) {
                 let a = f(p.base.clone(), qe.clone())?;
-                let b = f(pe.clone(), q.base.clone())?;
+                let ab = if square {
+                    plain_add(a.clone(), a, span)?
+                } else {
+                    let b = f(pe.clone(), q.base.clone())?;
+                    plain_add(a, b, span)?
+                };
                 let c = f(pe.clone(), qe.clone())?;
-                let ab = plain_add(a, b, span)?;
                 pieces.push(plain_add(ab, c, span)?);
             }
             Ok(piecewise(&p, base, pieces))
@@ -336,9 +348,18 @@ fn inner<'a>(pairs: impl Iterator<Item = (&'a Expr, &'a Expr)>) -> Result<Expr, 
     sum.checked_size()
 }
 
+/// Whether a value is a scalar, piecewise or not: scalar products commute.
+fn scalar_valued(v: &Value) -> bool {
+    match v {
+        Value::Scalar(_) => true,
+        Value::Piecewise(p) => scalar_valued(&p.base),
+        _ => false,
+    }
+}
+
 /// `dot(x, y)` of two vectors of the same length, piecewise or not.
 pub(super) fn dot(x: Value, y: Value, span: Span) -> Checked<Value> {
-    bilinear(x, y, span, &mut |x, y| match (x, y) {
+    bilinear(x, y, span, true, &mut |x, y| match (x, y) {
         (Value::Vector(x), Value::Vector(y)) if x.len() == y.len() => {
             algebra(span, inner(x.iter().zip(&y)).map(Value::Scalar))
         }

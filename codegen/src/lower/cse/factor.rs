@@ -4,6 +4,8 @@
 
 use std::collections::{BTreeMap, HashMap};
 
+use super::fast_hash::FastMap;
+
 use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;
 use crate::lower::dag::{CseError, InputClass};
@@ -16,7 +18,7 @@ use super::{gcd, Mono, Norm, Poly, Strategy};
 pub(super) struct Builder {
     graph: Graph,
     priority: Vec<u32>,
-    memo: HashMap<Poly, Value>,
+    memo: FastMap<Poly, Value>,
     strategy: Strategy,
     factor_roots: bool,
     norm: Norm,
@@ -56,7 +58,7 @@ impl Builder {
         let mut b = Builder {
             graph: Graph::new(inputs.len(), definitions.len()),
             priority: Vec::new(),
-            memo: HashMap::new(),
+            memo: FastMap::default(),
             strategy,
             factor_roots,
             norm,

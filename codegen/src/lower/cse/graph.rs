@@ -1,7 +1,9 @@
 //! The hash-consed node table the factoring builds into, the shared variables it names, and
 //! sums of scaled nodes that stay unadded until a product or an output needs them as one node.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
+
+use super::fast_hash::FastMap;
 
 use crate::algebra::rational::Rational;
 use crate::lower::dag::Node;
@@ -31,11 +33,11 @@ pub(super) enum Value {
 #[derive(Default)]
 pub(super) struct Graph {
     pub(super) nodes: Vec<Node>,
-    index: HashMap<(u8, u64, u64), usize>,
+    index: FastMap<(u8, u64, u64), usize>,
     vars: Vec<Var>,
     var_ids: BTreeMap<Var, usize>,
     var_nodes: Vec<Option<usize>>,
-    pows: HashMap<(usize, u32), usize>,
+    pows: FastMap<(usize, u32), usize>,
     /// Inputs whose inverse some term uses, so that ratios reuse it.
     pub(super) inverse_used: Vec<bool>,
     /// The number of inputs; a variable index past them is a definition's.
@@ -44,7 +46,7 @@ pub(super) struct Graph {
     pub(super) defined: Vec<Option<usize>>,
     /// The exact rational of each constant node made from one (the first, should two round to
     /// the same `f64`).
-    exact: HashMap<usize, Rational>,
+    exact: FastMap<usize, Rational>,
 }
 
 impl Graph {

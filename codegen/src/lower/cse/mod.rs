@@ -10,6 +10,7 @@
 //! result is deterministic.
 
 mod factor;
+mod fast_hash;
 mod graph;
 mod rewrite;
 mod scale;
@@ -96,14 +97,7 @@ pub(crate) fn optimise_choice(
     exprs: &[Expr],
 ) -> Result<(Dag, Choice), CseError> {
     let definitions = read_definitions(definitions, exprs);
-    let mut candidates = Vec::new();
-    for choice in choices() {
-        let (graph, outputs) = factor(inputs, &definitions, exprs, choice)?;
-        let ops = Dag::compact(graph.nodes.clone(), outputs.clone(), inputs.len())
-            .op_count()
-            .total();
-        candidates.push((ops, graph, outputs, choice));
-    }
+    let candidates = factor_all(inputs, &definitions, exprs)?;
     let least = candidates.iter().map(|c| c.0).min().unwrap_or(0);
     let close = least + (least / 20).max(4);
     let mut best: Option<(Dag, Choice)> = None;
@@ -128,6 +122,56 @@ pub(crate) fn optimise_choice(
         };
         (Dag::compact(Vec::new(), Vec::new(), inputs.len()), fallback)
     }))
+}
+
+/// Every choice factored, in the order of [`choices`], with its operation count; the choices
+/// are independent, so they are shared out among the machine's threads.
+#[allow(clippy::type_complexity)]
+fn factor_all(
+    inputs: &[(String, InputClass)],
+    definitions: &[(String, Expr)],
+    exprs: &[Expr],
+) -> Result<Vec<(usize, Graph, Vec<usize>, Choice)>, CseError> {
+    let all: Vec<Choice> = choices().collect();
+    let one = |choice: Choice| {
+        factor(inputs, definitions, exprs, choice).map(|(graph, outputs)| {
+            let ops = Dag::compact(graph.nodes.clone(), outputs.clone(), inputs.len())
+                .op_count()
+                .total();
+            (ops, graph, outputs, choice)
+        })
+    };
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(4));
+    if threads < 2 {
+        return all.into_iter().map(one).collect();
+    }
+    // Thread `t` takes choices `t, t + threads, ...`; the results go back in order.
+    let mut slots: Vec<Option<Result<_, CseError>>> = (0..all.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let all = &all;
+                let one = &one;
+                scope.spawn(move || {
+                    (t..all.len())
+                        .step_by(threads)
+                        .map(|k| (k, one(all[k])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            match h.join() {
+                Ok(done) => {
+                    for (k, r) in done {
+                        slots[k] = Some(r);
+                    }
+                }
+                Err(panic) => std::panic::resume_unwind(panic),
+            }
+        }
+    });
+    slots.into_iter().flatten().collect()
 }
 
 /// The DAG of one factoring choice.

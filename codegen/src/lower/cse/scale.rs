@@ -10,11 +10,10 @@
 //! shared node that way when it saves operations. Constants are combined exactly, as rationals,
 //! and rounded once.
 
-use std::collections::HashMap;
-
 use crate::algebra::rational::Rational;
 use crate::lower::dag::Node;
 
+use super::fast_hash::FastMap;
 use super::graph::Graph;
 
 /// How `c * node` is built.
@@ -64,7 +63,7 @@ pub(super) fn push_constants(graph: &mut Graph, outputs: &[usize]) -> Vec<usize>
     }
     let mut pass = Pass {
         uses,
-        memo: HashMap::new(),
+        memo: FastMap::default(),
         map: vec![usize::MAX; n],
     };
     // Shared nodes (read twice or more, or outputs) in order, each rebuilt at scale one.
@@ -80,7 +79,7 @@ pub(super) fn push_constants(graph: &mut Graph, outputs: &[usize]) -> Vec<usize>
 struct Pass {
     uses: Vec<u32>,
     /// The cheapest plan and its cost for `(node, c)`, the node read once.
-    memo: HashMap<(usize, Rational), (u32, Plan)>,
+    memo: FastMap<(usize, Rational), (u32, Plan)>,
     /// The rebuilt node of each shared node.
     map: Vec<usize>,
 }
