@@ -72,27 +72,28 @@ impl HermiteMesh {
         (1..self.elements).take_while(|&k| x > self.node(k)).count()
     }
 
-    /// Element `e`'s coordinates and velocities (zero at the clamped node).
+    /// Element `e`'s coordinates and velocities (zero at the clamped node) into `qe` and
+    /// `qde`, which the element kernel then reads in place: built elsewhere and copied, arrays
+    /// written entry by entry are read back as wider loads that wait for the stores.
     #[inline]
     pub fn gather<const NE: usize>(
         &self,
-        q: &[f64],
-        qd: &[f64],
+        (q, qd): (&[f64], &[f64]),
         e: usize,
-    ) -> ([f64; NE], [f64; NE]) {
-        let (mut qe, mut qde) = ([0.0; NE], [0.0; NE]);
+        qe: &mut [f64; NE],
+        qde: &mut [f64; NE],
+    ) {
         // Local coordinate `i < 4` is model coordinate `field_start + 2 e + i - 2`.
         let lo = if e == 0 { 2 } else { 0 };
         let first = self.field_start + 2 * e;
-        for i in lo..LOCAL.min(NE) {
-            qe[i] = q[first + i - 2];
-            qde[i] = qd[first + i - 2];
+        let field = LOCAL.min(NE);
+        for (v, out) in [(q, qe), (qd, qde)] {
+            out[..lo].fill(0.0);
+            out[lo..field].copy_from_slice(&v[first + lo - 2..first + field - 2]);
+            for (x, &g) in out[field..].iter_mut().zip(&self.others) {
+                *x = v[g];
+            }
         }
-        for (i, &g) in (LOCAL..NE).zip(&self.others) {
-            qe[i] = q[g];
-            qde[i] = qd[g];
-        }
-        (qe, qde)
     }
 
     /// Adds an element's symmetric matrix (read in its lower triangle) and vector to the

@@ -76,8 +76,9 @@ impl MeshBeam {
         self.rhs[iu] = p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1];
         self.rhs[it] = inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud);
         let holder = self.mesh.locate(u);
+        let (mut qe, mut qde) = ([0.0; k::NE], [0.0; k::NE]);
         for e in 0..self.mesh.elements {
-            let (qe, qde) = self.mesh.gather::<{ k::NE }>(q, qd, e);
+            self.mesh.gather((q, qd), e, &mut qe, &mut qde);
             let mut t = k::ElementTerms::ZERO;
             let x_e = self.mesh.node(e);
             k::mass_and_rhs_element(p, x_e, self.mesh.step, &qe, &qde, &mut t);
