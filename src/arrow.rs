@@ -429,13 +429,15 @@ impl ArrowLdl {
             }
             y[nb + r] = v;
         }
+        // Each row waits on the row just solved: the border terms come first and the nearest
+        // band entry last, so that only one product and one difference are on that chain.
         for i in (0..nb).rev() {
             let mut v = y[i];
-            for k in i + 1..nb.min(i + bw + 1) {
-                v -= self.l_band[k * bw + (k - i) - 1] * y[k];
-            }
             for r in 0..nr {
                 v -= self.l_cross[r * nb + i] * y[nb + r];
+            }
+            for k in (i + 1..nb.min(i + bw + 1)).rev() {
+                v -= self.l_band[k * bw + (k - i) - 1] * y[k];
             }
             y[i] = v;
         }

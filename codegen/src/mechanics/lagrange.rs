@@ -33,15 +33,22 @@ pub(super) fn lagrange(
         })
         .collect();
     let momenta: Vec<Expr> = coords.iter().map(|c| kinetic.diff(&c.velocity)).collect();
+    // The symbols of each momentum and gradient: a derivative by one they do not mention is
+    // zero and is not taken (on a mesh each row mentions a few neighbours of hundreds).
+    let momentum_symbols: Vec<_> = momenta.iter().map(Expr::symbols).collect();
     let mut mass = vec![vec![Expr::zero(); n]; n];
     for (a, &i) in active.iter().enumerate() {
         for &j in &active[a..] {
+            if !momentum_symbols[i].contains(&coords[j].velocity) {
+                continue;
+            }
             let mij = momenta[i].diff(&coords[j].velocity);
             mass[j][i] = mij.clone();
             mass[i][j] = mij;
         }
     }
     let gradient: Vec<Expr> = coords.iter().map(|c| potential.diff(&c.position)).collect();
+    let gradient_symbols: Vec<_> = gradient.iter().map(Expr::symbols).collect();
     let depends_on_state = |m: &Monomial| {
         coords
             .iter()
@@ -50,6 +57,9 @@ pub(super) fn lagrange(
     let mut stiffness = vec![vec![Expr::zero(); n]; n];
     for &i in &active {
         for &j in &active {
+            if !gradient_symbols[i].contains(&coords[j].position) {
+                continue;
+            }
             stiffness[i][j] = gradient[i]
                 .diff(&coords[j].position)
                 .filter_terms(|m| !depends_on_state(m));
@@ -60,12 +70,16 @@ pub(super) fn lagrange(
         let r = &mut rhs[i];
         for &k in &active {
             let c = &coords[k];
-            *r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
+            if momentum_symbols[i].contains(&c.position) {
+                *r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
+            }
         }
         *r += &kinetic.diff(&coords[i].position);
         *r -= &gradient[i];
         for &j in &active {
-            *r += &(&stiffness[i][j] * &Expr::symbol(&coords[j].position));
+            if !stiffness[i][j].is_zero() {
+                *r += &(&stiffness[i][j] * &Expr::symbol(&coords[j].position));
+            }
         }
     }
     if let Some((names, order)) = truncation {
