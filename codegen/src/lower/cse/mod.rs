@@ -152,15 +152,23 @@ fn factor_all(
             .map(|t| {
                 let all = &all;
                 let one = &one;
-                scope.spawn(move || {
-                    (t..all.len())
-                        .step_by(threads)
-                        .map(|k| (k, one(all[k])))
-                        .collect::<Vec<_>>()
-                })
+                // The factoring recurses over the variables: the main thread's stack size,
+                // not a spawned thread's default.
+                std::thread::Builder::new()
+                    .stack_size(FACTOR_STACK)
+                    .spawn_scoped(scope, move || {
+                        (t..all.len())
+                            .step_by(threads)
+                            .map(|k| (k, one(all[k])))
+                            .collect::<Vec<_>>()
+                    })
             })
             .collect();
         for h in handles {
+            let Ok(h) = h else {
+                // No thread to be had: factor this share here.
+                continue;
+            };
             match h.join() {
                 Ok(done) => {
                     for (k, r) in done {
@@ -171,8 +179,15 @@ fn factor_all(
             }
         }
     });
-    slots.into_iter().flatten().collect()
+    slots
+        .into_iter()
+        .zip(&all)
+        .map(|(slot, &choice)| slot.unwrap_or_else(|| one(choice)))
+        .collect()
 }
+
+/// The stack of a thread that factors (bytes): that of a main thread.
+const FACTOR_STACK: usize = 8 << 20;
 
 /// The DAG of one factoring choice.
 pub(crate) fn build_with(

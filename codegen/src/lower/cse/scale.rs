@@ -16,6 +16,9 @@ use crate::lower::dag::Node;
 use super::fast_hash::FastMap;
 use super::graph::Graph;
 
+/// The longest chain of nodes read once that the pass walks (see [`push_constants`]).
+const MAX_DEPTH: u32 = 400;
+
 /// How `c * node` is built.
 #[derive(Clone, Debug)]
 enum Plan {
@@ -60,6 +63,23 @@ pub(super) fn push_constants(graph: &mut Graph, outputs: &[usize]) -> Vec<usize>
                 uses[c] += 1;
             }
         }
+    }
+    // The plans recurse along chains of nodes read once; a chain deeper than this (a sum of
+    // thousands of terms) is left as it is, so that no thread's stack is at risk.
+    let mut depth = vec![0u32; n];
+    for i in 0..n {
+        if live[i] {
+            let below = graph.nodes[i]
+                .children()
+                .filter(|&c| uses[c] == 1)
+                .map(|c| depth[c])
+                .max()
+                .unwrap_or(0);
+            depth[i] = below + 1;
+        }
+    }
+    if depth.iter().any(|&d| d > MAX_DEPTH) {
+        return outputs.to_vec();
     }
     let mut pass = Pass {
         uses,
@@ -357,6 +377,21 @@ mod tests {
         assert_eq!((ops_before, ops_after), (5, 3));
         assert_eq!(before, after);
         assert_eq!(after, vec![x[1] - x[0], -2.0 * x[0] * x[1]]);
+    }
+
+    #[test]
+    fn a_chain_deeper_than_the_limit_is_left_as_it_is() {
+        // 2 (a + a + ... + a) over more additions than the pass walks: the outputs come back
+        // unchanged (and nothing recursed that deep).
+        let mut g = Graph::new(1, 0);
+        let a = g.node(Node::Input(0));
+        let mut sum = a;
+        for _ in 0..MAX_DEPTH + 10 {
+            sum = g.node(Node::Add(sum, a));
+        }
+        let k2 = g.constant(&Rational::integer(2));
+        let out = g.node(Node::Mul(k2, sum));
+        assert_eq!(push_constants(&mut g, &[out]), vec![out]);
     }
 
     #[test]
