@@ -312,28 +312,24 @@ impl ArrowLdl {
         let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
         // The band: B = L D L^T. Row `j` of `L D` is kept beside `L` (`ld_band`), so each
         // update is one product, and each pivot is inverted once instead of divided by for
-        // every entry below it.
-        for j in 0..nb {
-            let lo = j.saturating_sub(bw);
-            let mut dj = a.band[j * (bw + 1)];
-            for k in lo..j {
-                let at = j * bw + (j - k) - 1;
-                dj -= self.l_band[at] * self.ld_band[at];
-            }
-            if !pivot_ok(dj) {
+        // every entry below it. Away from the ends of the band every row has `bw` entries to
+        // each side: those rows run with fixed trip counts (unrolled for a fixed width).
+        // Rows in order: the first `bw`, the inner ones, the last `bw`.
+        let (head, tail) = (bw.min(nb), nb.saturating_sub(bw).max(bw.min(nb)));
+        for j in 0..head {
+            if !self.band_row::<false>(a, j, bw) {
                 return false;
             }
-            self.d[j] = dj;
-            let inverse = 1.0 / dj;
-            for i in j + 1..nb.min(j + bw + 1) {
-                let mut v = a.band[i * (bw + 1) + (i - j)];
-                for k in i.saturating_sub(bw)..j {
-                    v -= self.l_band[i * bw + (i - k) - 1] * self.ld_band[j * bw + (j - k) - 1];
-                }
-                self.ld_band[i * bw + (i - j) - 1] = v;
-                self.l_band[i * bw + (i - j) - 1] = v * inverse;
+        }
+        for j in head..tail {
+            if !self.band_row::<true>(a, j, bw) {
+                return false;
             }
-            self.d_inverse[j] = inverse;
+        }
+        for j in tail..nb {
+            if !self.band_row::<false>(a, j, bw) {
+                return false;
+            }
         }
         // The border rows: L_C = C L_B^-T D^-1, a banded forward solve per row, the rows side
         // by side so that their recurrences overlap.
@@ -373,6 +369,40 @@ impl ArrowLdl {
                 self.s[i * nr + j] = v / dj;
             }
         }
+        true
+    }
+
+    /// Row `j` of the band's factors from the rows above it: its pivot, then the entries of
+    /// `L` and `L D` below it; `false` when the pivot is not positive. `INNER`: the row has
+    /// `bw` rows above and below it, so no bound is clamped.
+    #[inline(always)]
+    fn band_row<const INNER: bool>(&mut self, a: &ArrowMatrix, j: usize, bw: usize) -> bool {
+        let nb = self.shape.band_len;
+        let (lo, end) = if INNER {
+            (j - bw, j + bw + 1)
+        } else {
+            (j.saturating_sub(bw), nb.min(j + bw + 1))
+        };
+        let mut dj = a.band[j * (bw + 1)];
+        for k in lo..j {
+            let at = j * bw + (j - k) - 1;
+            dj -= self.l_band[at] * self.ld_band[at];
+        }
+        if !(dj > 0.0 && dj.is_finite()) {
+            return false;
+        }
+        self.d[j] = dj;
+        let inverse = 1.0 / dj;
+        for i in j + 1..end {
+            let mut v = a.band[i * (bw + 1) + (i - j)];
+            let first = if INNER { i - bw } else { i.saturating_sub(bw) };
+            for k in first..j {
+                v -= self.l_band[i * bw + (i - k) - 1] * self.ld_band[j * bw + (j - k) - 1];
+            }
+            self.ld_band[i * bw + (i - j) - 1] = v;
+            self.l_band[i * bw + (i - j) - 1] = v * inverse;
+        }
+        self.d_inverse[j] = inverse;
         true
     }
 
