@@ -232,7 +232,9 @@ pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
             ),
         });
     }
-    functions.push(shapes(&kernels.shapes));
+    if let Some(kernel) = &kernels.shapes {
+        functions.push(shapes(kernel));
+    }
     functions
 }
 

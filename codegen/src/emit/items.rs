@@ -123,19 +123,21 @@ fn element_items(
         // Element kernels for the shapes when every shape has an element form.
         Some(shapes) => functions.extend(shape_functions(el, shapes, names, limit)),
         None => {
+            // Without element kernels for the shapes, `Kernels::new` built the whole mesh's.
             // A point at a coordinate (a particle) selects its element as the term-by-term
             // kernels do.
-            let selecting = kernels
-                .shapes
-                .elements
-                .as_ref()
-                .map(|el| select(&names.coordinate(el.coordinate)));
-            functions.push(emit_function(
-                &shapes(&kernels.shapes),
-                names,
-                limit,
-                selecting.as_ref(),
-            ));
+            if let Some(kernel) = &kernels.shapes {
+                let selecting = kernel
+                    .elements
+                    .as_ref()
+                    .map(|el| select(&names.coordinate(el.coordinate)));
+                functions.push(emit_function(
+                    &shapes(kernel),
+                    names,
+                    limit,
+                    selecting.as_ref(),
+                ));
+            }
         }
     }
     let module = module_items(eom, consts);

@@ -30,8 +30,11 @@ pub struct Kernels {
     /// ([`Kernel::jacobians`]); on a mesh with element kernels only the terms outside the
     /// elements, as for the four kernels above (the elements' are in [`MeshKernels`]).
     pub jacobians: Option<Kernel>,
-    /// The positions of the `shape` items, over the parameters and coordinates.
-    pub shapes: Kernel,
+    /// The positions of the `shape` items, over the parameters and coordinates; `None` on a
+    /// mesh whose shapes are element kernels ([`MeshKernels`]), which is all that is emitted
+    /// for it (building this program of the whole mesh cost a tenth of a 64-element model's
+    /// generation).
+    pub shapes: Option<Kernel>,
     /// The fused accelerations (M, `r - K q` and the straight-line `L D L^T` solve); `None`
     /// on a mesh, whose runtime assembles M and solves with its arrow structure.
     pub accelerations: Option<Accelerations>,
@@ -50,8 +53,11 @@ impl Kernels {
                 forces,
                 dissipation: Kernel::dissipation(eom)?,
                 jacobians: Some(mesh.rest_jacobians.clone()),
+                shapes: match mesh.shapes {
+                    Some(_) => None,
+                    None => Some(Kernel::shapes(eom)?),
+                },
                 mesh: Some(mesh),
-                shapes: Kernel::shapes(eom)?,
                 accelerations: None,
             });
         }
@@ -70,7 +76,7 @@ impl Kernels {
             dissipation: Kernel::dissipation(eom)?,
             mesh: None,
             jacobians: Some(Kernel::jacobians(eom)?),
-            shapes: Kernel::shapes(eom)?,
+            shapes: Some(Kernel::shapes(eom)?),
             accelerations: match eom.regions {
                 None => Some(Accelerations::new(eom)?),
                 Some(_) => None,
