@@ -115,15 +115,16 @@ impl HermiteMesh {
             && nb == 2 * self.elements
             && bw >= LOCAL - 1
             && NE == LOCAL + self.others.len();
+        if !fits {
+            return self.scatter_entries(e, mass, rhs, out_mass, out_rhs);
+        }
+        // Where each coordinate after the field sits in the border (`fits`: at most `NE`).
         let mut border = [0usize; NE];
         for (r, &g) in self.others.iter().enumerate() {
             match out_mass.border_position(g) {
-                Some(p) if fits && r < NE => border[r] = p,
-                _ => return self.scatter_entries(e, mass, rhs, out_mass, out_rhs),
+                Some(p) => border[r] = p,
+                None => return self.scatter_entries(e, mass, rhs, out_mass, out_rhs),
             }
-        }
-        if !fits {
-            return self.scatter_entries(e, mass, rhs, out_mass, out_rhs);
         }
         let lo = if e == 0 { 2 } else { 0 };
         // Local field coordinate `i` is band index `2 e + i - 2`.

@@ -223,6 +223,11 @@ impl Pass {
             return times(graph, built, c);
         }
         let (_, plan) = self.cost(graph, n, c);
+        self.build_by(graph, n, c, plan)
+    }
+
+    /// Builds `c * n` by `plan`.
+    fn build_by(&mut self, graph: &mut Graph, n: usize, c: &Rational, plan: Plan) -> usize {
         match plan {
             Plan::Top => {
                 let node = graph.nodes[n];
@@ -234,7 +239,10 @@ impl Pass {
             Plan::Fold(x, ck) => self.build(graph, x, &ck),
             Plan::Unneg(a) => self.build(graph, a, &-c),
             Plan::Negate => {
-                let inner = self.build_raw(graph, n, &-c);
+                // The plan of `-c * n` that does not negate the whole, negated once.
+                let minus = -c;
+                let (_, plan) = self.raw(graph, n, &minus);
+                let inner = self.build_by(graph, n, &minus, plan);
                 graph.node(Node::Neg(inner))
             }
             Plan::Factor { first } => {
@@ -272,20 +280,6 @@ impl Pass {
                 }
             }
         }
-    }
-
-    /// [`Pass::build`] with the plan that does not negate the whole (what [`Plan::Negate`]
-    /// negates).
-    fn build_raw(&mut self, graph: &mut Graph, n: usize, c: &Rational) -> usize {
-        let (_, plan) = self.raw(graph, n, c);
-        let key = (n, c.clone());
-        let saved = self.memo.insert(key.clone(), (0, plan));
-        let r = self.build(graph, n, c);
-        match saved {
-            Some(v) => self.memo.insert(key, v),
-            None => self.memo.remove(&key),
-        };
-        r
     }
 
     /// The node with each child replaced by its rebuilt form at scale one.
