@@ -1,6 +1,7 @@
 //! One right-hand side of the rotating beam with a particle on 8, 64 and 256 elements: assemble
-//! M and r from the element kernels, factor M as an arrow matrix in O(N), solve the
-//! accelerations. The element kernels are those of the shipped eight-element model, assembled
+//! M and r from the element kernels and solve the accelerations, `rhs/N` with the fixed part
+//! of M factored once (only the corner and the particle's element change), `assembled/N` with
+//! M assembled whole and factored as an arrow matrix in O(N) at every call. The element kernels are those of the shipped eight-element model, assembled
 //! at run time for any number of elements (`benches/common/mesh_beam.rs`).
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
@@ -27,6 +28,14 @@ fn mesh(c: &mut Criterion) {
         group.bench_function(format!("rhs/{elements}"), |b| {
             b.iter(|| {
                 let ok = beam.accelerations(black_box(&q), black_box(&qd), &inputs, &mut out);
+                black_box((ok, out[n - 1]))
+            })
+        });
+        // The same right-hand side with M assembled whole and factored at every call.
+        group.bench_function(format!("assembled/{elements}"), |b| {
+            b.iter(|| {
+                let ok =
+                    beam.assembled_accelerations(black_box(&q), black_box(&qd), &inputs, &mut out);
                 black_box((ok, out[n - 1]))
             })
         });

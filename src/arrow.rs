@@ -19,9 +19,11 @@
 
 mod ldl;
 mod lu;
+mod window;
 
 pub use ldl::ArrowLdl;
 pub use lu::{ArrowLu, ArrowLuError};
+pub use window::{WindowError, WindowLdl};
 
 use crate::dynamics::Ldl;
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
@@ -357,7 +359,7 @@ mod tests {
     use crate::dynamics::cholesky_solve;
     use nalgebra::{DMatrix, DVector};
 
-    fn random(seed: &mut u64) -> f64 {
+    pub(super) fn random(seed: &mut u64) -> f64 {
         *seed = seed
             .wrapping_mul(6364136223846793005)
             .wrapping_add(1442695040888963407);
@@ -366,7 +368,7 @@ mod tests {
 
     /// A random SPD arrow matrix: a sum of random element matrices on neighbouring nodes
     /// (coupled to the border) plus a diagonal shift.
-    fn arrow_spd(shape: &ArrowShape, seed: &mut u64) -> DMatrix<f64> {
+    pub(super) fn arrow_spd(shape: &ArrowShape, seed: &mut u64) -> DMatrix<f64> {
         let n = shape.dimension;
         let mut m = DMatrix::<f64>::identity(n, n) * 0.5;
         let border = shape.border();

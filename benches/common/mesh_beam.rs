@@ -3,7 +3,7 @@
 //! element kernels take `x_e` and `h_e` and do not depend on the number of elements. Shared by
 //! `benches/mesh.rs` and the assembly test.
 
-use flexlink::arrow::{ArrowLdl, ArrowMatrix};
+use flexlink::arrow::{ArrowLdl, ArrowMatrix, WindowLdl};
 use flexlink::assembly::HermiteMesh;
 use flexlink_kernels::beam_particle_8 as k;
 
@@ -18,6 +18,11 @@ pub struct MeshBeam {
     pub mass: ArrowMatrix,
     pub rhs: Vec<f64>,
     pub ldl: ArrowLdl,
+    /// The factors of the fixed part of M, when the beam element's mass changes with the state
+    /// only in the corner (`k::ELEMENT_MASS_VARIES`): then only the corner and the particle's
+    /// element change, and each right-hand side factors a separator of the element's rows and
+    /// the border.
+    pub window: Option<WindowLdl>,
     stiffness: Vec<[[f64; k::NE]; k::NE]>,
 }
 
@@ -47,14 +52,48 @@ impl MeshBeam {
             field_only,
             "the beam's stiffness couples the field coordinates only"
         );
-        MeshBeam {
+        let mut beam = MeshBeam {
             rhs: vec![0.0; mesh.dimension],
             mass: ArrowMatrix::new(&shape),
             ldl: ArrowLdl::new(&shape),
+            window: None,
             mesh,
             p,
             stiffness,
+        };
+        beam.window = beam.fixed_part();
+        beam
+    }
+
+    /// The factors of the beam elements' fixed mass (band and border rows), `None` when an
+    /// entry outside the corner changes with the state.
+    fn fixed_part(&mut self) -> Option<WindowLdl> {
+        let corner_only = (0..k::NE)
+            .all(|i| (0..k::NE).all(|j| !k::ELEMENT_MASS_VARIES[i][j] || (i >= 4 && j >= 4)));
+        if !corner_only {
+            return None;
         }
+        self.mass.clear();
+        let (mut qe, mut qde) = ([0.0; k::NE], [0.0; k::NE]);
+        let zero = vec![0.0; self.mesh.dimension];
+        for e in 0..self.mesh.elements {
+            self.mesh.gather((&zero, &zero), e, &mut qe, &mut qde);
+            let mut t = k::ElementTerms::ZERO;
+            k::mass_matrix_element(
+                &self.p,
+                self.mesh.node(e),
+                self.mesh.step,
+                &qe,
+                &qde,
+                &mut t,
+            );
+            for row in &mut t.mass[4..] {
+                row[4..].fill(0.0);
+            }
+            self.mesh
+                .scatter(e, &t.mass, &t.rhs, &mut self.mass, &mut self.rhs);
+        }
+        WindowLdl::new(&self.mass, 4).ok()
     }
 
     /// The number of coordinates.
@@ -94,9 +133,82 @@ impl MeshBeam {
         }
     }
 
-    /// One right-hand side: assemble, factor, solve the accelerations into `out`; `false`
-    /// when M is not positive definite.
+    /// One right-hand side: the accelerations into `out` with the fixed part of M factored
+    /// once when there is one ([`MeshBeam::window`]), by [`MeshBeam::assembled_accelerations`]
+    /// otherwise; `false` when M is not positive definite.
     pub fn accelerations(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64; 2],
+        out: &mut [f64],
+    ) -> bool {
+        let Some(window) = self.window.as_mut() else {
+            return self.assembled_accelerations(q, qd, inputs, out);
+        };
+        let (p, n) = (&self.p, self.mesh.dimension);
+        let (iu, it) = (n - 2, n - 1);
+        let (bu, bt) = (
+            window.border_position(iu).unwrap_or(0),
+            window.border_position(it).unwrap_or(0),
+        );
+        let holder = self.mesh.locate(q[iu]);
+        // The holder's field coordinates are band rows `2 e - 2 .. 2 e + 2` (from 0 at the
+        // clamped node).
+        let first = (2 * holder).saturating_sub(2);
+        if window.begin(first..2 * holder + 2).is_err() {
+            return false;
+        }
+        out.iter_mut().for_each(|x| *x = 0.0);
+        let (u, theta, ud, thd) = (q[iu], q[it], qd[iu], qd[it]);
+        window.add_corner(bu, bu, p.m);
+        window.add_corner(bt, bt, p.m * u * u);
+        out[iu] = p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1];
+        out[it] = inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud);
+        let (mut qe, mut qde) = ([0.0; k::NE], [0.0; k::NE]);
+        for e in 0..self.mesh.elements {
+            self.mesh.gather((q, qd), e, &mut qe, &mut qde);
+            let mut t = k::ElementTerms::ZERO;
+            let x_e = self.mesh.node(e);
+            k::mass_and_rhs_element(p, x_e, self.mesh.step, &qe, &qde, &mut t);
+            for (r, row) in t.rhs.iter_mut().zip(&self.stiffness[e]).take(4) {
+                *r -= row[..4].iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
+            }
+            for (i, r) in t.rhs.iter().enumerate() {
+                if let Some(g) = self.mesh.dof(e, i) {
+                    out[g] += r;
+                }
+            }
+            // The beam's fixed entries are in the factors; its corner changes.
+            window.add_corner(bu, bu, t.mass[4][4]);
+            window.add_corner(bt.max(bu), bt.min(bu), t.mass[5][4]);
+            window.add_corner(bt, bt, t.mass[5][5]);
+            if e == holder {
+                let mut t = k::ElementTerms::ZERO;
+                k::mass_and_rhs_particle(p, x_e, self.mesh.step, &qe, &qde, &mut t);
+                for i in 0..k::NE {
+                    let Some(g) = self.mesh.dof(e, i) else {
+                        continue;
+                    };
+                    out[g] += t.rhs[i];
+                    for j in 0..=i {
+                        if let Some(h) = self.mesh.dof(e, j) {
+                            window.add_symmetric(g, h, t.mass[i][j]);
+                        }
+                    }
+                }
+            }
+        }
+        if !window.factor() {
+            return false;
+        }
+        window.solve_in_place(out);
+        true
+    }
+
+    /// One right-hand side: assemble M and F whole, factor, solve the accelerations into
+    /// `out`; `false` when M is not positive definite.
+    pub fn assembled_accelerations(
         &mut self,
         q: &[f64],
         qd: &[f64],

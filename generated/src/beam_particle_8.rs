@@ -112,6 +112,17 @@ pub const NE: usize = 6;
 pub const FIELD_START: usize = Q1;
 /// The model indices of the element coordinates after the four of the field.
 pub const ELEMENT_OTHERS: [usize; 2] = [U, THETA];
+/// Which entries of the beam element's mass matrix change with the state; the others
+/// are fixed by the parameters, `x_e` and `h_e`, so an assembly can keep them, and
+/// factors of them, from one evaluation to the next.
+pub const ELEMENT_MASS_VARIES: [[bool; NE]; NE] = [
+    [false, false, false, false, false, false],
+    [false, false, false, false, false, false],
+    [false, false, false, false, false, false],
+    [false, false, false, false, false, false],
+    [false, false, false, false, false, false],
+    [false, false, false, false, false, true],
+];
 /// The mesh nodes, increasing: element `e` spans `nodes[e] ..= nodes[e + 1]`.
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
 pub fn mesh_nodes(p: &Params) -> [f64; ELEMENTS + 1] {

@@ -6,18 +6,18 @@ use super::{ArrowMatrix, ArrowShape};
 /// The `L D L^T` factors of an [`ArrowMatrix`] in a workspace sized once.
 #[derive(Clone, Debug)]
 pub struct ArrowLdl {
-    shape: ArrowShape,
-    border: Vec<usize>,
+    pub(super) shape: ArrowShape,
+    pub(super) border: Vec<usize>,
     /// `l_band[i * bw + k - 1] = L[i][i - k]`, `k = 1..=bw`.
-    l_band: Vec<f64>,
+    pub(super) l_band: Vec<f64>,
     /// The band's pivots.
-    d: Vec<f64>,
+    pub(super) d: Vec<f64>,
     /// Their inverses.
-    d_inverse: Vec<f64>,
+    pub(super) d_inverse: Vec<f64>,
     /// `ld_band[i * bw + k - 1] = L[i][i - k] d[i - k]`, what the updates below it read.
-    ld_band: Vec<f64>,
+    pub(super) ld_band: Vec<f64>,
     /// `l_cross[r * nb + j] = L[nb + r][j]`.
-    l_cross: Vec<f64>,
+    pub(super) l_cross: Vec<f64>,
     /// The Schur complement's factors: strictly lower part `L`, diagonal `D`.
     s: Vec<f64>,
     /// The corner's pivots.
@@ -56,9 +56,21 @@ impl ArrowLdl {
     }
 
     fn factor_with(&mut self, a: &ArrowMatrix, width: impl Width) -> bool {
+        self.factor_band_with(a, width) && self.factor_corner(a)
+    }
+
+    /// Factors the band and the border rows of `a` (not its corner); `false` when a pivot of
+    /// the band is not positive.
+    pub(super) fn factor_band(&mut self, a: &ArrowMatrix) -> bool {
+        match self.shape.bandwidth {
+            3 => self.factor_band_with(a, Fixed::<3>),
+            bw => self.factor_band_with(a, bw),
+        }
+    }
+
+    fn factor_band_with(&mut self, a: &ArrowMatrix, width: impl Width) -> bool {
         let (nb, nr) = (self.shape.band_len, self.border.len());
         let bw = width.get();
-        let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
         // The band: B = L D L^T. Row `j` of `L D` is kept beside `L` (`ld_band`), so each
         // update is one product, and each pivot is inverted once instead of divided by for
         // every entry below it. Away from the ends of the band every row has `bw` entries to
@@ -93,7 +105,14 @@ impl ArrowLdl {
                 self.l_cross[row + j] = v * self.d_inverse[j];
             }
         }
-        // The corner: the Schur complement E - L_C D L_C^T, factored densely.
+        true
+    }
+
+    /// The corner from the factored band and border rows: the Schur complement
+    /// `E - L_C D L_C^T`, factored densely; `false` when a pivot is not positive.
+    fn factor_corner(&mut self, a: &ArrowMatrix) -> bool {
+        let (nb, nr) = (self.shape.band_len, self.border.len());
+        let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
         for r in 0..nr {
             for c in 0..=r {
                 let (lr, lc) = (&self.l_cross[r * nb..][..nb], &self.l_cross[c * nb..][..nb]);

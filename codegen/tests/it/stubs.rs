@@ -44,6 +44,11 @@ fn interface(items: proc_macro2::TokenStream) -> BTreeMap<String, String> {
                 s.fields.iter_mut().for_each(|f| no_docs(&mut f.attrs));
                 out.insert(s.ident.to_string(), s.to_token_stream().to_string());
             }
+            // Which element mass entries change with the state is known only after the
+            // derivation, which a stub does not have: that constant's type is compared.
+            syn::Item::Const(c) if public(&c.vis) && c.ident == "ELEMENT_MASS_VARIES" => {
+                out.insert(c.ident.to_string(), c.ty.to_token_stream().to_string());
+            }
             syn::Item::Const(mut c) if public(&c.vis) => {
                 no_docs(&mut c.attrs);
                 out.insert(c.ident.to_string(), c.to_token_stream().to_string());

@@ -57,25 +57,43 @@ fn run_time_assembly_of_eight_elements_equals_the_emitted_kernel() {
 }
 
 #[test]
-fn arrow_solve_of_the_assembled_beam_equals_the_dense_solve() {
+fn arrow_and_window_solves_of_the_assembled_beam_equal_the_dense_solve() {
     let p = k::Params::from_array(PARAMS);
-    for elements in [1, 3, 8, 64] {
+    for elements in [1, 2, 3, 8, 64] {
         let mut beam = MeshBeam::new(elements, p);
+        assert!(
+            beam.window.is_some(),
+            "the beam's mass is fixed outside the corner"
+        );
         let n = beam.dimension();
-        let (q, qd) = state(n, 0.61, 0.3);
-        let mut acc = vec![0.0; n];
-        assert!(beam.accelerations(&q, &qd, &[0.4, -0.2], &mut acc));
-        let m = DMatrix::from_fn(n, n, |i, j| beam.mass.get(i, j));
-        let f = DVector::from_column_slice(&beam.rhs);
-        let dense = cholesky_solve(&m, &f).expect("positive definite");
-        let scale = dense.amax().max(1.0);
-        for i in 0..n {
-            assert!(
-                (acc[i] - dense[i]).abs() <= 1e-9 * scale,
-                "N = {elements}: {i}: {} vs {}",
-                acc[i],
-                dense[i]
-            );
+        let step = 1.0 / elements as f64;
+        // Inside the first and the last element, at a node, inside a middle element.
+        for u in [
+            0.3 * step,
+            1.0 - 0.4 * step,
+            step * (elements / 2) as f64,
+            0.61,
+        ] {
+            let (q, qd) = state(n, u, 0.3);
+            let inputs = [0.4, -0.2];
+            let (mut arrow, mut window) = (vec![0.0; n], vec![0.0; n]);
+            assert!(beam.assembled_accelerations(&q, &qd, &inputs, &mut arrow));
+            assert!(beam.accelerations(&q, &qd, &inputs, &mut window));
+            beam.assemble(&q, &qd, &inputs);
+            let m = DMatrix::from_fn(n, n, |i, j| beam.mass.get(i, j));
+            let f = DVector::from_column_slice(&beam.rhs);
+            let dense = cholesky_solve(&m, &f).expect("positive definite");
+            let scale = dense.amax().max(1.0);
+            for i in 0..n {
+                for (name, x) in [("arrow", &arrow), ("window", &window)] {
+                    assert!(
+                        (x[i] - dense[i]).abs() <= 1e-12 * scale,
+                        "N = {elements}, u = {u}, {name}: {i}: {} vs {}",
+                        x[i],
+                        dense[i]
+                    );
+                }
+            }
         }
     }
 }

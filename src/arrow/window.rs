@@ -1,0 +1,601 @@
+//! The `L D L^T` of an arrow matrix whose band and border rows are fixed except in a window of
+//! consecutive band rows: the band's factors are computed once, and each factorization is that
+//! of a small dense separator.
+//!
+//! On a beam in a rotating frame the field's block of `M` and its coupling to the hub angle
+//! are the elements' constant mass matrices; what moves with the state is the corner (the hub's
+//! inertia grows with the deflection) and the rows of the element that carries a particle.
+//! With the window's rows and the border as a separator,
+//!
+//! ```text
+//!     [ T   0   Y_t ]     T: band rows before the window, fixed,
+//!     [ 0   U   Y_u ]     U: band rows after the window, fixed,
+//!     [ .   .   S   ]     S: the window's rows and the border (dense, small),
+//! ```
+//!
+//! `T` and `U` do not touch when the window is at least a bandwidth long. `T` is a leading block
+//! of the fixed band, whose factors are those of the whole band's first rows; `U` is a leading
+//! block of the band taken in reverse order, factored once the same way. Only the Schur
+//! complement of `S` is formed anew: its terms from `T` and `U` come from the few rows next to
+//! the window and from running sums over the border rows, so a factorization costs the same at
+//! every size, and a solve is one pass over each side. The pivots are those of a symmetric
+//! factorization of `M` in this ordering: the separator's are positive exactly when `M` is
+//! positive definite, the band's once for all.
+
+use std::ops::Range;
+
+use super::ldl::ArrowLdl;
+use super::{ArrowMatrix, ArrowShape, Slot};
+
+/// One side of the window: the fixed band in one direction, factored once.
+#[derive(Clone, Debug)]
+struct Side {
+    ldl: ArrowLdl,
+    /// `band[i * (bw + 1) + k]`: the fixed band in this side's order.
+    band: Vec<f64>,
+    /// `prefix[j * nr * nr + r * nr + c] = sum_{k < j} d_k l_r[k] l_c[k]`: the corner's terms
+    /// from the first `j` rows.
+    prefix: Vec<f64>,
+}
+
+impl Side {
+    /// The band and border rows of `a` read in this side's order (`reverse`: last row first),
+    /// factored; `None` when a pivot of the band is not positive.
+    fn new(a: &ArrowMatrix, reverse: bool) -> Option<Side> {
+        let (nb, nr, bw) = (a.shape.band_len, a.border.len(), a.shape.bandwidth);
+        let shape = ArrowShape {
+            dimension: nb + nr,
+            band_start: 0,
+            band_len: nb,
+            bandwidth: bw,
+        };
+        let mut ordered = ArrowMatrix::new(&shape);
+        let at = |i: usize| if reverse { nb - 1 - i } else { i };
+        for i in 0..nb {
+            for k in 0..=bw.min(i) {
+                // Entry (i, i - k) in this order is (at(i), at(i - k)) of `a`.
+                let (p, q) = (at(i).max(at(i - k)), at(i).min(at(i - k)));
+                ordered.band[i * (bw + 1) + k] = a.band[p * (bw + 1) + (p - q)];
+            }
+            for r in 0..nr {
+                ordered.cross[r * nb + i] = a.cross[r * nb + at(i)];
+            }
+        }
+        let mut ldl = ArrowLdl::new(&shape);
+        if !ldl.factor_band(&ordered) {
+            return None;
+        }
+        let mut prefix = vec![0.0; (nb + 1) * nr * nr];
+        for j in 0..nb {
+            for r in 0..nr {
+                for c in 0..nr {
+                    let term = ldl.d[j] * ldl.l_cross[r * nb + j] * ldl.l_cross[c * nb + j];
+                    prefix[(j + 1) * nr * nr + r * nr + c] =
+                        prefix[j * nr * nr + r * nr + c] + term;
+                }
+            }
+        }
+        Some(Side {
+            band: ordered.band,
+            ldl,
+            prefix,
+        })
+    }
+}
+
+/// Why a [`WindowLdl`] cannot be set up.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum WindowError {
+    /// The fixed band is not positive definite.
+    BandNotPositive,
+    /// A window row range outside the band, or longer than the setup allowed.
+    BadWindow,
+}
+
+impl std::fmt::Display for WindowError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            WindowError::BandNotPositive => write!(f, "the fixed band is not positive definite"),
+            WindowError::BadWindow => write!(f, "the window lies outside the band"),
+        }
+    }
+}
+
+impl std::error::Error for WindowError {}
+
+/// The factors of arrow matrices that equal one fixed matrix outside a window of band rows,
+/// the border's corner and the border's columns in the window; sized once, allocation-free.
+#[derive(Clone, Debug)]
+pub struct WindowLdl {
+    shape: ArrowShape,
+    slots: Vec<Slot>,
+    /// Model index of each border position.
+    border: Vec<usize>,
+    /// The fixed matrix's border rows, `cross[r * nb + j]`.
+    cross: Vec<f64>,
+    forward: Side,
+    backward: Side,
+    /// The longest window.
+    most: usize,
+    /// The window's band rows.
+    rows: Range<usize>,
+    /// The separator (the window's rows, then the border), dense by rows; its factors after
+    /// [`WindowLdl::factor`]: strictly lower `L`, pivots on the diagonal.
+    s: Vec<f64>,
+    /// `y_t[i * most + p]`: `L^-1` of the band against window column `p`, for the `bw` rows
+    /// before the window (`y_u` the same after it, in reverse order).
+    y_t: Vec<f64>,
+    y_u: Vec<f64>,
+    /// Whether a nonzero entry outside the window, its border columns and the corner was added.
+    outside: bool,
+    work: Vec<f64>,
+}
+
+impl WindowLdl {
+    /// Factors the band of `fixed` in both directions for windows of up to `most` rows (at
+    /// least the bandwidth, so that the rows before and after a window do not touch). The
+    /// corner of `fixed` is not read.
+    pub fn new(fixed: &ArrowMatrix, most: usize) -> Result<WindowLdl, WindowError> {
+        let shape = fixed.shape.clone();
+        let (nb, nr, bw) = (shape.band_len, fixed.border.len(), shape.bandwidth);
+        let most = most.max(bw).min(nb);
+        let forward = Side::new(fixed, false).ok_or(WindowError::BandNotPositive)?;
+        let backward = Side::new(fixed, true).ok_or(WindowError::BandNotPositive)?;
+        let ns = most + nr;
+        Ok(WindowLdl {
+            slots: fixed.slots.clone(),
+            border: fixed.border.clone(),
+            cross: fixed.cross.clone(),
+            forward,
+            backward,
+            most,
+            rows: 0..most,
+            s: vec![0.0; ns * ns],
+            y_t: vec![0.0; bw * most],
+            y_u: vec![0.0; bw * most],
+            outside: false,
+            work: vec![0.0; nb + most + nr],
+            shape,
+        })
+    }
+
+    /// Starts a matrix whose window is band rows `rows` (widened to a bandwidth when shorter):
+    /// the window's block and border columns from the fixed matrix, a zero corner.
+    pub fn begin(&mut self, rows: Range<usize>) -> Result<(), WindowError> {
+        let (nb, bw) = (self.shape.band_len, self.shape.bandwidth);
+        if rows.start > rows.end || rows.end > nb {
+            return Err(WindowError::BadWindow);
+        }
+        let (mut start, mut end) = (rows.start, rows.end);
+        while end - start < bw.min(nb) {
+            if end < nb {
+                end += 1;
+            } else {
+                start -= 1;
+            }
+        }
+        if end - start > self.most {
+            return Err(WindowError::BadWindow);
+        }
+        self.rows = start..end;
+        self.outside = false;
+        let (w, nr) = (end - start, self.border.len());
+        let ns = w + nr;
+        self.s[..ns * ns].iter_mut().for_each(|x| *x = 0.0);
+        let band = &self.forward.band;
+        for p in 0..w {
+            let i = start + p;
+            for q in p.saturating_sub(bw)..=p {
+                self.s[p * ns + q] = band[i * (bw + 1) + (p - q)];
+            }
+        }
+        for r in 0..nr {
+            for p in 0..w {
+                self.s[(w + r) * ns + p] = self.cross[r * nb + start + p];
+            }
+        }
+        Ok(())
+    }
+
+    /// The window's band rows.
+    pub fn rows(&self) -> Range<usize> {
+        self.rows.clone()
+    }
+
+    /// Adds `v` to entry `(i, j)` (model indices) of the matrix begun; read in the lower
+    /// triangle like [`ArrowMatrix::add`]. A nonzero outside the window's block, its border
+    /// columns and the corner is dropped and reported by [`WindowLdl::has_outside`].
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let w = self.rows.len();
+        let ns = w + self.border.len();
+        let position = |s: Slot| match s {
+            Slot::Band(a) => self.rows.contains(&a).then(|| a - self.rows.start),
+            Slot::Border(r) => Some(w + r),
+        };
+        let order = |s: Slot| match s {
+            Slot::Band(a) => a,
+            Slot::Border(r) => self.shape.band_len + r,
+        };
+        let (si, sj) = (self.slots[i], self.slots[j]);
+        if order(si) < order(sj) {
+            return;
+        }
+        match (position(si), position(sj)) {
+            (Some(p), Some(q)) => self.s[p * ns + q] += v,
+            _ if v != 0.0 => self.outside = true,
+            _ => {}
+        }
+    }
+
+    /// Adds `v` to entries `(i, j)` and `(j, i)` (model indices; once on the diagonal), like
+    /// [`ArrowMatrix::add_symmetric`].
+    #[inline]
+    pub fn add_symmetric(&mut self, i: usize, j: usize, v: f64) {
+        let order = |s: Slot| match s {
+            Slot::Band(a) => a,
+            Slot::Border(r) => self.shape.band_len + r,
+        };
+        if order(self.slots[i]) >= order(self.slots[j]) {
+            self.add(i, j, v);
+        } else {
+            self.add(j, i, v);
+        }
+    }
+
+    /// Adds `v` to the corner's entry of border positions `(r, c)`, `c <= r`.
+    #[inline]
+    pub fn add_corner(&mut self, r: usize, c: usize, v: f64) {
+        let w = self.rows.len();
+        let ns = w + self.border.len();
+        self.s[(w + r) * ns + w + c] += v;
+    }
+
+    /// The border position of model coordinate `i`, `None` for a coordinate of the band.
+    pub fn border_position(&self, i: usize) -> Option<usize> {
+        match self.slots.get(i)? {
+            Slot::Border(r) => Some(*r),
+            Slot::Band(_) => None,
+        }
+    }
+
+    /// Whether a nonzero entry outside the window was added since [`WindowLdl::begin`].
+    pub fn has_outside(&self) -> bool {
+        self.outside
+    }
+
+    /// Factors the matrix begun; `false` when it is not positive definite (or an entry
+    /// outside the window was added).
+    pub fn factor(&mut self) -> bool {
+        if self.outside {
+            return false;
+        }
+        let (nb, nr, bw) = (self.shape.band_len, self.border.len(), self.shape.bandwidth);
+        let (start, end) = (self.rows.start, self.rows.end);
+        let w = end - start;
+        let ns = w + nr;
+        // The rows before the window in forward order, those after it in reverse order: each
+        // side's terms of the separator's Schur complement.
+        let sides = [
+            (&self.forward, &mut self.y_t, start, false),
+            (&self.backward, &mut self.y_u, nb - end, true),
+        ];
+        for (side, y, cut, reverse) in sides {
+            let ldl = &side.ldl;
+            let window_column = |p: usize| if reverse { w - 1 - p } else { p };
+            let near = cut.saturating_sub(bw);
+            // y = L^-1 (the band against the window) on the rows `near..cut`.
+            for i in near..cut {
+                for p in 0..w {
+                    let j = cut + p;
+                    let mut v = if j - i <= bw {
+                        side.band[j * (bw + 1) + (j - i)]
+                    } else {
+                        0.0
+                    };
+                    for k in near.max(i.saturating_sub(bw))..i {
+                        v -= ldl.l_band[i * bw + (i - k) - 1] * y[(k - near) * w + p];
+                    }
+                    y[(i - near) * w + p] = v;
+                }
+            }
+            for p in 0..w {
+                let sp = window_column(p);
+                for q in 0..=p {
+                    let sq = window_column(q);
+                    let mut t = 0.0;
+                    for i in near..cut {
+                        t += y[(i - near) * w + p] * y[(i - near) * w + q] * ldl.d_inverse[i];
+                    }
+                    self.s[sp.max(sq) * ns + sp.min(sq)] -= t;
+                }
+                for r in 0..nr {
+                    let mut t = 0.0;
+                    for i in near..cut {
+                        t += y[(i - near) * w + p] * ldl.l_cross[r * nb + i];
+                    }
+                    self.s[(w + r) * ns + sp] -= t;
+                }
+            }
+            for r in 0..nr {
+                for c in 0..=r {
+                    self.s[(w + r) * ns + w + c] -= side.prefix[cut * nr * nr + r * nr + c];
+                }
+            }
+        }
+        dense_ldl(&mut self.s[..ns * ns], ns)
+    }
+
+    /// Solves `A x = b` in place (model order) with the factors of the last successful
+    /// [`WindowLdl::factor`].
+    pub fn solve_in_place(&mut self, b: &mut [f64]) {
+        let (start0, nb, nr) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.border.len(),
+        );
+        let (start, end) = (self.rows.start, self.rows.end);
+        let w = end - start;
+        let ns = w + nr;
+        let (z, g) = self.work.split_at_mut(nb);
+        z.copy_from_slice(&b[start0..start0 + nb]);
+        g[..w].copy_from_slice(&z[start..end]);
+        for (r, &m) in self.border.iter().enumerate() {
+            g[w + r] = b[m];
+        }
+        // Each side: z = L^-1 b on its rows (the rows after the window in reverse order),
+        // then its terms of the separator's right-hand side.
+        forward_side::<false>(&self.forward, start, &self.y_t, w, z, &mut g[..ns]);
+        forward_side::<true>(&self.backward, nb - end, &self.y_u, w, z, &mut g[..ns]);
+        // The separator: S x_s = g by its dense factors.
+        let (s, g) = (&self.s, &mut g[..ns]);
+        for i in 0..ns {
+            let mut v = g[i];
+            for k in 0..i {
+                v -= s[i * ns + k] * g[k];
+            }
+            g[i] = v;
+        }
+        for i in 0..ns {
+            g[i] /= s[i * ns + i];
+        }
+        for i in (0..ns).rev() {
+            let mut v = g[i];
+            for k in i + 1..ns {
+                v -= s[k * ns + i] * g[k];
+            }
+            g[i] = v;
+        }
+        // Each side: x = L^-T (D^-1 z - D^-1 Y x_s).
+        back_side::<false>(&self.forward, start, &self.y_t, w, z, g);
+        back_side::<true>(&self.backward, nb - end, &self.y_u, w, z, g);
+        z[start..end].copy_from_slice(&g[..w]);
+        b[start0..start0 + nb].copy_from_slice(z);
+        for (r, &m) in self.border.iter().enumerate() {
+            b[m] = g[w + r];
+        }
+    }
+}
+
+/// Band position of row `i` of a side's order.
+#[inline(always)]
+fn at<const REVERSE: bool>(i: usize, nb: usize) -> usize {
+    if REVERSE {
+        nb - 1 - i
+    } else {
+        i
+    }
+}
+
+/// The forward substitution over the `cut` rows of one side (`z` by band positions, read as
+/// `b` and left as `L^-1 b`) and that side's terms of the separator's right-hand side `g`
+/// (the window's `w` rows, then the border).
+fn forward_side<const REVERSE: bool>(
+    side: &Side,
+    cut: usize,
+    y: &[f64],
+    w: usize,
+    z: &mut [f64],
+    g: &mut [f64],
+) {
+    let ldl = &side.ldl;
+    let (nb, bw) = (z.len(), ldl.shape.bandwidth);
+    let nr = g.len() - w;
+    for i in 0..cut {
+        let mut v = z[at::<REVERSE>(i, nb)];
+        for k in i.saturating_sub(bw)..i {
+            v -= ldl.l_band[i * bw + (i - k) - 1] * z[at::<REVERSE>(k, nb)];
+        }
+        z[at::<REVERSE>(i, nb)] = v;
+    }
+    for r in 0..nr {
+        let l = &ldl.l_cross[r * nb..][..cut];
+        let mut t = 0.0;
+        for (i, li) in l.iter().enumerate() {
+            t += li * z[at::<REVERSE>(i, nb)];
+        }
+        g[w + r] -= t;
+    }
+    let near = cut.saturating_sub(bw);
+    for p in 0..w {
+        let sp = if REVERSE { w - 1 - p } else { p };
+        let mut t = 0.0;
+        for i in near..cut {
+            t += y[(i - near) * w + p] * z[at::<REVERSE>(i, nb)] * ldl.d_inverse[i];
+        }
+        g[sp] -= t;
+    }
+}
+
+/// The back substitution over the `cut` rows of one side, given the separator's solution `x`
+/// (the window's `w` rows, then the border): `z` from `L^-1 b` to the solution.
+fn back_side<const REVERSE: bool>(
+    side: &Side,
+    cut: usize,
+    y: &[f64],
+    w: usize,
+    z: &mut [f64],
+    x: &[f64],
+) {
+    let ldl = &side.ldl;
+    let (nb, bw) = (z.len(), ldl.shape.bandwidth);
+    let nr = x.len() - w;
+    let near = cut.saturating_sub(bw);
+    for i in (0..cut).rev() {
+        let mut v = z[at::<REVERSE>(i, nb)] * ldl.d_inverse[i];
+        for r in 0..nr {
+            v -= ldl.l_cross[r * nb + i] * x[w + r];
+        }
+        if i >= near {
+            let mut t = 0.0;
+            for p in 0..w {
+                let sp = if REVERSE { w - 1 - p } else { p };
+                t += y[(i - near) * w + p] * x[sp];
+            }
+            v -= t * ldl.d_inverse[i];
+        }
+        for k in (i + 1..cut.min(i + bw + 1)).rev() {
+            v -= ldl.l_band[k * bw + (k - i) - 1] * z[at::<REVERSE>(k, nb)];
+        }
+        z[at::<REVERSE>(i, nb)] = v;
+    }
+}
+
+/// `L D L^T` of the dense symmetric `a` (`n x n`, lower triangle by rows) in place: `L`
+/// strictly below the diagonal, `D` on it; `false` when a pivot is not positive.
+fn dense_ldl(a: &mut [f64], n: usize) -> bool {
+    for j in 0..n {
+        let mut dj = a[j * n + j];
+        for k in 0..j {
+            let l = a[j * n + k];
+            dj -= l * l * a[k * n + k];
+        }
+        if !(dj > 0.0 && dj.is_finite()) {
+            return false;
+        }
+        a[j * n + j] = dj;
+        for i in j + 1..n {
+            let mut v = a[i * n + j];
+            for k in 0..j {
+                v -= a[i * n + k] * a[j * n + k] * a[k * n + k];
+            }
+            a[i * n + j] = v / dj;
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::{arrow_spd, random};
+    use super::*;
+    use crate::dynamics::cholesky_solve;
+    use nalgebra::{DMatrix, DVector};
+
+    /// `fixed` plus two random rank-one terms on the window's rows and the border (which keep
+    /// it positive definite), as a dense matrix and begun in `ldl`.
+    fn moved(
+        fixed: &DMatrix<f64>,
+        shape: &ArrowShape,
+        ldl: &mut WindowLdl,
+        rows: Range<usize>,
+        seed: &mut u64,
+    ) -> DMatrix<f64> {
+        ldl.begin(rows).expect("a window inside the band");
+        let border = shape.border();
+        let mut support: Vec<usize> = ldl.rows().map(|a| shape.band_start + a).collect();
+        support.extend(&border);
+        let mut m = fixed.clone();
+        for _ in 0..2 {
+            let v: Vec<f64> = support.iter().map(|_| random(seed)).collect();
+            for (a, &i) in support.iter().enumerate() {
+                for (b, &j) in support.iter().enumerate() {
+                    m[(i, j)] += v[a] * v[b];
+                    ldl.add(i, j, v[a] * v[b]);
+                }
+            }
+        }
+        for (r, &i) in border.iter().enumerate() {
+            for (c, &j) in border.iter().enumerate().take(r + 1) {
+                ldl.add_corner(r, c, fixed[(i, j)]);
+            }
+        }
+        m
+    }
+
+    #[test]
+    fn every_window_solves_as_the_dense_matrix() {
+        let mut seed = 11u64;
+        // (elements, band start, dimension, bandwidth, window length)
+        let cases = [
+            (1, 0, 4, 3, 4),
+            (2, 0, 6, 3, 4),
+            (3, 1, 8, 3, 4),
+            (8, 0, 18, 3, 4),
+            (9, 2, 21, 3, 2),
+            (8, 0, 17, 5, 5),
+            (6, 1, 15, 4, 6),
+        ];
+        for (elements, start, dimension, bandwidth, len) in cases {
+            let shape = ArrowShape {
+                bandwidth,
+                ..ArrowShape::hermite(dimension, start, elements)
+            };
+            let fixed_dense = arrow_spd(&shape, &mut seed);
+            let mut fixed = ArrowMatrix::new(&shape);
+            fixed.load(|i, j| fixed_dense[(i, j)]);
+            let mut ldl = WindowLdl::new(&fixed, len.max(bandwidth)).expect("positive band");
+            let nb = shape.band_len;
+            for first in 0..nb {
+                let rows = first..(first + len).min(nb);
+                let m = moved(&fixed_dense, &shape, &mut ldl, rows.clone(), &mut seed);
+                assert!(!ldl.has_outside());
+                assert!(ldl.factor(), "window {rows:?}");
+                let b = DVector::from_fn(dimension, |_, _| random(&mut seed));
+                let mut x = b.clone();
+                ldl.solve_in_place(x.as_mut_slice());
+                let y = cholesky_solve(&m, &b).expect("positive definite");
+                let scale = 1.0 + y.amax();
+                assert!(
+                    (&x - &y).amax() < 1e-10 * scale,
+                    "window {rows:?}: {x} vs {y}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_corner_that_is_not_positive_fails_and_an_entry_outside_is_reported() {
+        let mut seed = 5u64;
+        let shape = ArrowShape::hermite(18, 0, 8);
+        let fixed_dense = arrow_spd(&shape, &mut seed);
+        let mut fixed = ArrowMatrix::new(&shape);
+        fixed.load(|i, j| fixed_dense[(i, j)]);
+        let mut ldl = WindowLdl::new(&fixed, 4).expect("positive band");
+        ldl.begin(6..10).expect("inside");
+        // The corner left at zero: the Schur complement's pivots are negative.
+        assert!(!ldl.factor());
+        ldl.begin(6..10).expect("inside");
+        ldl.add_corner(0, 0, 1e6);
+        ldl.add_corner(1, 1, 1e6);
+        assert!(ldl.factor());
+        ldl.add(0, 0, 1.0);
+        assert!(ldl.has_outside());
+        assert!(!ldl.factor());
+        assert_eq!(ldl.begin(10..20), Err(WindowError::BadWindow));
+        assert_eq!(ldl.begin(0..8), Err(WindowError::BadWindow));
+        let mut negative = fixed.clone();
+        negative.load(|i, j| {
+            if i == j && i == 3 {
+                -1.0
+            } else {
+                fixed_dense[(i, j)]
+            }
+        });
+        assert_eq!(
+            WindowLdl::new(&negative, 4).err(),
+            Some(WindowError::BandNotPositive)
+        );
+        let _ = DMatrix::<f64>::zeros(1, 1);
+    }
+}
