@@ -248,7 +248,7 @@ impl ArrowLdl {
 
 /// A bandwidth: a number known at run time, or one the compiler knows ([`Fixed`]) so that the
 /// loops over the band unroll.
-trait Width: Copy {
+pub(super) trait Width: Copy {
     fn get(self) -> usize;
 }
 
@@ -260,7 +260,7 @@ impl Width for usize {
 
 /// A bandwidth fixed at compile time.
 #[derive(Clone, Copy)]
-struct Fixed<const W: usize>;
+pub(super) struct Fixed<const W: usize>;
 
 impl<const W: usize> Width for Fixed<W> {
     #[inline(always)]
@@ -270,7 +270,7 @@ impl<const W: usize> Width for Fixed<W> {
 }
 
 /// `sum a[k] b[k]` in four interleaved sums, so that the additions do not wait on each other.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
     let (ra, rb) = (a4.remainder(), b4.remainder());

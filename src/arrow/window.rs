@@ -24,7 +24,7 @@
 
 use std::ops::Range;
 
-use super::ldl::ArrowLdl;
+use super::ldl::{dot, ArrowLdl, Fixed, Width};
 use super::{ArrowMatrix, ArrowShape, Slot};
 
 /// One side of the window: the fixed band in one direction, factored once.
@@ -154,7 +154,7 @@ impl WindowLdl {
             y_t: vec![0.0; bw * most],
             y_u: vec![0.0; bw * most],
             outside: false,
-            work: vec![0.0; nb + most + nr],
+            work: vec![0.0; 2 * nb + most + nr],
             shape,
         })
     }
@@ -329,26 +329,47 @@ impl WindowLdl {
     /// Solves `A x = b` in place (model order) with the factors of the last successful
     /// [`WindowLdl::factor`].
     pub fn solve_in_place(&mut self, b: &mut [f64]) {
+        match self.shape.bandwidth {
+            3 => self.solve_with(b, Fixed::<3>),
+            bw => self.solve_with(b, bw),
+        }
+    }
+
+    fn solve_with(&mut self, b: &mut [f64], width: impl Width) {
         let (start0, nb, nr) = (
             self.shape.band_start,
             self.shape.band_len,
             self.border.len(),
         );
         let (start, end) = (self.rows.start, self.rows.end);
-        let w = end - start;
+        let (w, cf, cb) = (end - start, start, nb - end);
         let ns = w + nr;
-        let (z, g) = self.work.split_at_mut(nb);
-        z.copy_from_slice(&b[start0..start0 + nb]);
-        g[..w].copy_from_slice(&z[start..end]);
+        // Each side's rows in its own order (the rows after the window last first), the
+        // separator's right-hand side after them.
+        let (zf, rest) = self.work.split_at_mut(nb);
+        let (zb, g) = rest.split_at_mut(nb);
+        let g = &mut g[..ns];
+        let band = &b[start0..start0 + nb];
+        zf[..cf].copy_from_slice(&band[..cf]);
+        for (z, x) in zb[..cb].iter_mut().zip(band[end..].iter().rev()) {
+            *z = *x;
+        }
+        g[..w].copy_from_slice(&band[start..end]);
         for (r, &m) in self.border.iter().enumerate() {
             g[w + r] = b[m];
         }
-        // Each side: z = L^-1 b on its rows (the rows after the window in reverse order),
-        // then its terms of the separator's right-hand side.
-        forward_side::<false>(&self.forward, start, &self.y_t, w, z, &mut g[..ns]);
-        forward_side::<true>(&self.backward, nb - end, &self.y_u, w, z, &mut g[..ns]);
+        let (f, u) = (&self.forward, &self.backward);
+        // z = L^-1 b on both sides at once: two independent chains of dependent rows.
+        chains(
+            width,
+            (&f.ldl.l_band, &mut zf[..cf]),
+            (&u.ldl.l_band, &mut zb[..cb]),
+            forward_row,
+        );
+        side_rhs(f, &self.y_t, w, false, &zf[..cf], g);
+        side_rhs(u, &self.y_u, w, true, &zb[..cb], g);
         // The separator: S x_s = g by its dense factors.
-        let (s, g) = (&self.s, &mut g[..ns]);
+        let s = &self.s;
         for i in 0..ns {
             let mut v = g[i];
             for k in 0..i {
@@ -366,98 +387,122 @@ impl WindowLdl {
             }
             g[i] = v;
         }
-        // Each side: x = L^-T (D^-1 z - D^-1 Y x_s).
-        back_side::<false>(&self.forward, start, &self.y_t, w, z, g);
-        back_side::<true>(&self.backward, nb - end, &self.y_u, w, z, g);
-        z[start..end].copy_from_slice(&g[..w]);
-        b[start0..start0 + nb].copy_from_slice(z);
+        // x = L^-T (D^-1 z - D^-1 Y x_s) on both sides: the terms of the separator first,
+        // then the two chains.
+        side_back_terms(f, &self.y_t, w, false, &mut zf[..cf], g);
+        side_back_terms(u, &self.y_u, w, true, &mut zb[..cb], g);
+        chains(
+            width,
+            (&f.ldl.l_band, &mut zf[..cf]),
+            (&u.ldl.l_band, &mut zb[..cb]),
+            back_row,
+        );
+        let out = &mut b[start0..start0 + nb];
+        out[..cf].copy_from_slice(&zf[..cf]);
+        out[start..end].copy_from_slice(&g[..w]);
+        for (x, z) in out[end..].iter_mut().rev().zip(&zb[..cb]) {
+            *x = *z;
+        }
         for (r, &m) in self.border.iter().enumerate() {
             b[m] = g[w + r];
         }
     }
 }
 
-/// Band position of row `i` of a side's order.
+/// One row of a chain: `(l_band, z, row, bandwidth, inner)`, `inner` when the row has a full
+/// bandwidth of neighbours on the side it reads.
+type Row = fn(&[f64], &mut [f64], usize, usize, bool);
+
+/// Runs `row` over the rows of two independent chains side by side (step `t` of each at
+/// once), so that their latencies overlap.
 #[inline(always)]
-fn at<const REVERSE: bool>(i: usize, nb: usize) -> usize {
-    if REVERSE {
-        nb - 1 - i
-    } else {
-        i
+fn chains(
+    width: impl Width,
+    (la, za): (&[f64], &mut [f64]),
+    (lb, zb): (&[f64], &mut [f64]),
+    row: Row,
+) {
+    let bw = width.get();
+    let (ca, cb) = (za.len(), zb.len());
+    let common = ca.min(cb);
+    for t in 0..common {
+        let inner = t >= bw;
+        row(la, za, t, bw, inner);
+        row(lb, zb, t, bw, inner);
+    }
+    for t in common..ca {
+        row(la, za, t, bw, t >= bw);
+    }
+    for t in common..cb {
+        row(lb, zb, t, bw, t >= bw);
     }
 }
 
-/// The forward substitution over the `cut` rows of one side (`z` by band positions, read as
-/// `b` and left as `L^-1 b`) and that side's terms of the separator's right-hand side `g`
-/// (the window's `w` rows, then the border).
-fn forward_side<const REVERSE: bool>(
-    side: &Side,
-    cut: usize,
-    y: &[f64],
-    w: usize,
-    z: &mut [f64],
-    g: &mut [f64],
-) {
-    let ldl = &side.ldl;
-    let (nb, bw) = (z.len(), ldl.shape.bandwidth);
-    let nr = g.len() - w;
-    for i in 0..cut {
-        let mut v = z[at::<REVERSE>(i, nb)];
-        for k in i.saturating_sub(bw)..i {
-            v -= ldl.l_band[i * bw + (i - k) - 1] * z[at::<REVERSE>(k, nb)];
-        }
-        z[at::<REVERSE>(i, nb)] = v;
+/// Step `t` of the forward substitution `z_i -= sum_k L[i][k] z_k` (row `i = t`), the
+/// farthest entry first.
+#[inline(always)]
+fn forward_row(l: &[f64], z: &mut [f64], i: usize, bw: usize, inner: bool) {
+    let lo = if inner { i - bw } else { i.saturating_sub(bw) };
+    let mut v = z[i];
+    for k in lo..i {
+        v -= l[i * bw + (i - k) - 1] * z[k];
     }
-    for r in 0..nr {
-        let l = &ldl.l_cross[r * nb..][..cut];
-        let mut t = 0.0;
-        for (i, li) in l.iter().enumerate() {
-            t += li * z[at::<REVERSE>(i, nb)];
-        }
-        g[w + r] -= t;
+    z[i] = v;
+}
+
+/// Step `t` of the back substitution `x_i -= sum_k L[k][i] x_k` (row `i = len - 1 - t`), the
+/// nearest entry last.
+#[inline(always)]
+fn back_row(l: &[f64], x: &mut [f64], t: usize, bw: usize, inner: bool) {
+    let c = x.len();
+    let i = c - 1 - t;
+    let hi = if inner { i + bw + 1 } else { c.min(i + bw + 1) };
+    let mut v = x[i];
+    for k in (i + 1..hi).rev() {
+        v -= l[k * bw + (k - i) - 1] * x[k];
+    }
+    x[i] = v;
+}
+
+/// One side's terms of the separator's right-hand side `g` (the window's `w` rows, then the
+/// border), from `z = L^-1 b` on its rows.
+fn side_rhs(side: &Side, y: &[f64], w: usize, reverse: bool, z: &[f64], g: &mut [f64]) {
+    let ldl = &side.ldl;
+    let (nb, bw, cut) = (ldl.d.len(), ldl.shape.bandwidth, z.len());
+    for r in 0..g.len() - w {
+        g[w + r] -= dot(&ldl.l_cross[r * nb..][..cut], z);
     }
     let near = cut.saturating_sub(bw);
     for p in 0..w {
-        let sp = if REVERSE { w - 1 - p } else { p };
+        let sp = if reverse { w - 1 - p } else { p };
         let mut t = 0.0;
         for i in near..cut {
-            t += y[(i - near) * w + p] * z[at::<REVERSE>(i, nb)] * ldl.d_inverse[i];
+            t += y[(i - near) * w + p] * z[i] * ldl.d_inverse[i];
         }
         g[sp] -= t;
     }
 }
 
-/// The back substitution over the `cut` rows of one side, given the separator's solution `x`
-/// (the window's `w` rows, then the border): `z` from `L^-1 b` to the solution.
-fn back_side<const REVERSE: bool>(
-    side: &Side,
-    cut: usize,
-    y: &[f64],
-    w: usize,
-    z: &mut [f64],
-    x: &[f64],
-) {
+/// One side's `D^-1 z - D^-1 Y x_s` in place of `z`, given the separator's solution `x`.
+fn side_back_terms(side: &Side, y: &[f64], w: usize, reverse: bool, z: &mut [f64], x: &[f64]) {
     let ldl = &side.ldl;
-    let (nb, bw) = (z.len(), ldl.shape.bandwidth);
-    let nr = x.len() - w;
+    let (nb, bw, cut) = (ldl.d.len(), ldl.shape.bandwidth, z.len());
+    for (v, d) in z.iter_mut().zip(&ldl.d_inverse) {
+        *v *= d;
+    }
+    for (r, xr) in x[w..].iter().enumerate() {
+        for (v, l) in z.iter_mut().zip(&ldl.l_cross[r * nb..][..cut]) {
+            *v -= l * xr;
+        }
+    }
     let near = cut.saturating_sub(bw);
-    for i in (0..cut).rev() {
-        let mut v = z[at::<REVERSE>(i, nb)] * ldl.d_inverse[i];
-        for r in 0..nr {
-            v -= ldl.l_cross[r * nb + i] * x[w + r];
+    for i in near..cut {
+        let mut t = 0.0;
+        for p in 0..w {
+            let sp = if reverse { w - 1 - p } else { p };
+            t += y[(i - near) * w + p] * x[sp];
         }
-        if i >= near {
-            let mut t = 0.0;
-            for p in 0..w {
-                let sp = if REVERSE { w - 1 - p } else { p };
-                t += y[(i - near) * w + p] * x[sp];
-            }
-            v -= t * ldl.d_inverse[i];
-        }
-        for k in (i + 1..cut.min(i + bw + 1)).rev() {
-            v -= ldl.l_band[k * bw + (k - i) - 1] * z[at::<REVERSE>(k, nb)];
-        }
-        z[at::<REVERSE>(i, nb)] = v;
+        z[i] -= t * ldl.d_inverse[i];
     }
 }
 
