@@ -68,9 +68,10 @@ impl MeshBeam {
     /// The factors of the beam elements' fixed mass (band and border rows), `None` when an
     /// entry outside the corner changes with the state.
     fn fixed_part(&mut self) -> Option<WindowLdl> {
-        let corner_only = (0..k::NE)
-            .all(|i| (0..k::NE).all(|j| !k::ELEMENT_MASS_VARIES[i][j] || (i >= 4 && j >= 4)));
-        if !corner_only {
+        if !k::ELEMENT_MASS_CHANGING
+            .iter()
+            .all(|&(i, j)| i >= 4 && j >= 4)
+        {
             return None;
         }
         self.mass.clear();
@@ -148,10 +149,6 @@ impl MeshBeam {
         };
         let (p, n) = (&self.p, self.mesh.dimension);
         let (iu, it) = (n - 2, n - 1);
-        let (bu, bt) = (
-            window.border_position(iu).unwrap_or(0),
-            window.border_position(it).unwrap_or(0),
-        );
         let holder = self.mesh.locate(q[iu]);
         // The holder's field coordinates are band rows `2 e - 2 .. 2 e + 2` (from 0 at the
         // clamped node).
@@ -161,28 +158,37 @@ impl MeshBeam {
         }
         out.iter_mut().for_each(|x| *x = 0.0);
         let (u, theta, ud, thd) = (q[iu], q[it], qd[iu], qd[it]);
-        window.add_corner(bu, bu, p.m);
-        window.add_corner(bt, bt, p.m * u * u);
+        window.add_symmetric(iu, iu, p.m);
+        window.add_symmetric(it, it, p.m * u * u);
         out[iu] = p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1];
         out[it] = inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud);
         let (mut qe, mut qde) = ([0.0; k::NE], [0.0; k::NE]);
+        // What every element shares (the hub angle's sine and cosine, ...), once.
+        self.mesh.gather((q, qd), 0, &mut qe, &mut qde);
+        let mut shared = [0.0; k::ELEMENT_SHARED];
+        k::element_shared(p, &qe, &qde, &mut shared);
+        // The border's rows and corner summed over the elements, added once.
+        let mut border_rhs = [0.0; 2];
+        let mut corner = [[0.0; 2]; 2];
+        let mut c = k::ElementChange::ZERO;
         for e in 0..self.mesh.elements {
             self.mesh.gather((q, qd), e, &mut qe, &mut qde);
-            let mut t = k::ElementTerms::ZERO;
             let x_e = self.mesh.node(e);
-            k::mass_and_rhs_element(p, x_e, self.mesh.step, &qe, &qde, &mut t);
-            for (r, row) in t.rhs.iter_mut().zip(&self.stiffness[e]).take(4) {
+            k::rhs_and_changing_mass_element(p, x_e, self.mesh.step, &qe, &qde, &shared, &mut c);
+            for (r, row) in c.rhs.iter_mut().zip(&self.stiffness[e]).take(4) {
                 *r -= row[..4].iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
             }
-            for (i, r) in t.rhs.iter().enumerate() {
-                if let Some(g) = self.mesh.dof(e, i) {
-                    out[g] += r;
-                }
+            // Local field coordinate `i` is model coordinate `2 e + i - 2`.
+            let lo = if e == 0 { 2 } else { 0 };
+            for (x, r) in out[2 * e + lo - 2..2 * e + 2].iter_mut().zip(&c.rhs[lo..4]) {
+                *x += r;
             }
+            border_rhs[0] += c.rhs[4];
+            border_rhs[1] += c.rhs[5];
             // The beam's fixed entries are in the factors; its corner changes.
-            window.add_corner(bu, bu, t.mass[4][4]);
-            window.add_corner(bt.max(bu), bt.min(bu), t.mass[5][4]);
-            window.add_corner(bt, bt, t.mass[5][5]);
+            for (&(i, j), v) in k::ELEMENT_MASS_CHANGING.iter().zip(&c.mass) {
+                corner[j - 4][i - 4] += v; // `i <= j`: the lower triangle at (j, i)
+            }
             if e == holder {
                 let mut t = k::ElementTerms::ZERO;
                 k::mass_and_rhs_particle(p, x_e, self.mesh.step, &qe, &qde, &mut t);
@@ -199,6 +205,11 @@ impl MeshBeam {
                 }
             }
         }
+        out[iu] += border_rhs[0];
+        out[it] += border_rhs[1];
+        window.add_symmetric(iu, iu, corner[0][0]);
+        window.add_symmetric(it, iu, corner[1][0]);
+        window.add_symmetric(it, it, corner[1][1]);
         if !window.factor() {
             return false;
         }

@@ -112,17 +112,6 @@ pub const NE: usize = 6;
 pub const FIELD_START: usize = Q1;
 /// The model indices of the element coordinates after the four of the field.
 pub const ELEMENT_OTHERS: [usize; 2] = [U, THETA];
-/// Which entries of the beam element's mass matrix change with the state; the others
-/// are fixed by the parameters, `x_e` and `h_e`, so an assembly can keep them, and
-/// factors of them, from one evaluation to the next.
-pub const ELEMENT_MASS_VARIES: [[bool; NE]; NE] = [
-    [false, false, false, false, false, false],
-    [false, false, false, false, false, false],
-    [false, false, false, false, false, false],
-    [false, false, false, false, false, false],
-    [false, false, false, false, false, false],
-    [false, false, false, false, false, true],
-];
 /// The mesh nodes, increasing: element `e` spans `nodes[e] ..= nodes[e + 1]`.
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
 pub fn mesh_nodes(p: &Params) -> [f64; ELEMENTS + 1] {
@@ -1453,6 +1442,180 @@ pub fn mass_matrix_particle(
     out.mass[4][5] += t74;
     out.mass[5][4] += t74;
     out.mass[5][5] += t72;
+}
+/// The number of values of [`element_shared`].
+pub const ELEMENT_SHARED: usize = 8;
+/// The number of entries of the beam element's mass matrix that change with the
+/// state (in its upper triangle).
+pub const ELEMENT_MASS_CHANGES: usize = 1;
+/// Those entries `(i, j)`, `i <= j`, in the order of [`ElementChange::mass`]: the
+/// others are fixed by the parameters, `x_e` and `h_e`.
+pub const ELEMENT_MASS_CHANGING: [(usize, usize); ELEMENT_MASS_CHANGES] = [(5, 5)];
+/// What changes in one beam element from one state to the next: its right-hand
+/// side and the entries of its mass matrix that are not fixed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ElementChange {
+    /// The element's right-hand side.
+    pub rhs: [f64; NE],
+    /// The entries of its mass matrix at [`ELEMENT_MASS_CHANGING`].
+    pub mass: [f64; ELEMENT_MASS_CHANGES],
+}
+impl ElementChange {
+    /// All zeros.
+    pub const ZERO: ElementChange = ElementChange {
+        rhs: [0.0; NE],
+        mass: [0.0; ELEMENT_MASS_CHANGES],
+    };
+}
+/// The values every element's `rhs_and_changing_mass_element` reads that depend only on the parameters and the coordinates all elements share (every element's `qe` holds the same values after the field's): computed once per state, written to `out` (9 operations: 0 adds, 7 multiplies, 0 divides, 2 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn element_shared(
+    p: &Params,
+    qe: &[f64; NE],
+    qde: &[f64; NE],
+    out: &mut [f64; ELEMENT_SHARED],
+) {
+    let t0 = cos(qe[5]);
+    let t1 = sin(qe[5]);
+    let t2 = qde[5] * qde[5];
+    let t3 = t0 * p.g;
+    let t4 = 9.545454545454545 * t3;
+    let t5 = 8.75 * t3;
+    let t6 = 16.153846153846153 * t3;
+    let t7 = 11.666666666666666 * t3;
+    let t8 = 6.0 * t0;
+    out[0] = t0;
+    out[1] = t1;
+    out[2] = t2;
+    out[3] = t4;
+    out[4] = t5;
+    out[5] = t6;
+    out[6] = t7;
+    out[7] = t8;
+}
+/// The beam element's right-hand side and the entries of its mass matrix that change with the state ([`ELEMENT_MASS_CHANGING`]) on one element from `x_e` to `x_e + h_e`, written to `out`; `shared` from [`element_shared`] at the same state (105 operations: 35 adds, 70 multiplies, 0 divides, 0 calls).
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+pub fn rhs_and_changing_mass_element(
+    p: &Params,
+    x_e: f64,
+    h_e: f64,
+    qe: &[f64; NE],
+    qde: &[f64; NE],
+    shared: &[f64; ELEMENT_SHARED],
+    out: &mut ElementChange,
+) {
+    let t0 = 0.5909090909090909 * qe[3];
+    let t1 = qe[1] - t0;
+    let t2 = t1 * h_e;
+    let t3 = 0.34615384615384615 * qe[2];
+    let t4 = qe[0] + t3;
+    let t5 = 7.090909090909091 * t4;
+    let t6 = t2 + t5;
+    let t7 = t6 * shared[2];
+    let t8 = shared[3] - t7;
+    let t9 = h_e * t8;
+    let t10 = t9 * p.rho_a;
+    let t11 = -0.05238095238095238 * t10;
+    let t12 = 0.75 * qe[3];
+    let t13 = qe[1] - t12;
+    let t14 = h_e * t13;
+    let t15 = 0.5909090909090909 * qe[2];
+    let t16 = qe[0] + t15;
+    let t17 = 5.5 * t16;
+    let t18 = t14 + t17;
+    let t19 = shared[2] * t18;
+    let t20 = shared[4] - t19;
+    let t21 = h_e * h_e;
+    let t22 = t20 * t21;
+    let t23 = p.rho_a * t22;
+    let t24 = -0.009523809523809525 * t23;
+    let t25 = 1.6923076923076923 * qe[3];
+    let t26 = qe[1] - t25;
+    let t27 = h_e * t26;
+    let t28 = 2.888888888888889 * qe[2];
+    let t29 = qe[0] + t28;
+    let t30 = 4.153846153846154 * t29;
+    let t31 = t27 + t30;
+    let t32 = shared[2] * t31;
+    let t33 = shared[5] - t32;
+    let t34 = h_e * t33;
+    let t35 = p.rho_a * t34;
+    let t36 = -0.030952380952380953 * t35;
+    let t37 = 1.3333333333333333 * qe[3];
+    let t38 = qe[1] - t37;
+    let t39 = h_e * t38;
+    let t40 = 1.6923076923076923 * qe[2];
+    let t41 = qe[0] + t40;
+    let t42 = 4.333333333333333 * t41;
+    let t43 = t39 + t42;
+    let t44 = shared[2] * t43;
+    let t45 = shared[6] - t44;
+    let t46 = t21 * t45;
+    let t47 = p.rho_a * t46;
+    let t48 = 0.007142857142857143 * t47;
+    let t49 = t6 * qde[0];
+    let t50 = t31 * qde[2];
+    let t51 = t18 * qde[1];
+    let t52 = t43 * qde[3];
+    let t53 = 0.75 * t52;
+    let t54 = t51 - t53;
+    let t55 = h_e * t54;
+    let t56 = 0.3076923076923077 * t55;
+    let t57 = t50 + t56;
+    let t58 = 0.5909090909090909 * t57;
+    let t59 = t49 + t58;
+    let t60 = qde[5] * t59;
+    let t61 = qe[1] * shared[1];
+    let t62 = qe[3] * shared[1];
+    let t63 = t62 + shared[7];
+    let t64 = t63 - t61;
+    let t65 = h_e * t64;
+    let t66 = shared[0] * x_e;
+    let t67 = qe[0] + qe[2];
+    let t68 = shared[1] * t67;
+    let t69 = 0.5 * t68;
+    let t70 = 1.5 * qe[3];
+    let t71 = qe[1] - t70;
+    let t72 = qe[1] * t71;
+    let t73 = qe[3] * qe[3];
+    let t74 = t73 + 35.0;
+    let t75 = t72 + t74;
+    let t76 = h_e * t75;
+    let t77 = t1 * qe[0];
+    let t78 = qe[2] * t26;
+    let t79 = 0.5909090909090909 * t78;
+    let t80 = t77 + t79;
+    let t81 = 0.10476190476190476 * t80;
+    let t82 = x_e + t81;
+    let t83 = x_e * x_e;
+    let t84 = 0.6923076923076923 * qe[2];
+    let t85 = qe[0] + t84;
+    let t86 = qe[0] * t85;
+    let t87 = qe[2] * qe[2];
+    let t88 = t86 + t87;
+    let t89 = 0.37142857142857144 * t88;
+    let t90 = t83 + t89;
+    let t91 = -0.10476190476190476 * t60;
+    let t92 = -0.08333333333333333 * t65;
+    let t93 = t69 - t66;
+    let t94 = t92 + t93;
+    let t95 = p.g * t94;
+    let t96 = t91 + t95;
+    let t97 = h_e * t96;
+    let t98 = p.rho_a * t97;
+    let t99 = 0.009523809523809525 * t76;
+    let t100 = t82 + t99;
+    let t101 = h_e * t100;
+    let t102 = t90 + t101;
+    let t103 = h_e * t102;
+    let t104 = p.rho_a * t103;
+    out.rhs[0] = t11;
+    out.rhs[1] = t24;
+    out.rhs[2] = t36;
+    out.rhs[3] = t48;
+    out.rhs[4] = 0.0;
+    out.rhs[5] = t98;
+    out.mass[0] = t104;
 }
 /// Evaluates M, K, r, T, V and the outputs at one state. Assembled over the mesh from one element kernel (236 operations: 65 adds, 168 multiplies, 1 divides, 2 calls per element, 163 operations: 45 adds, 115 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (24 operations: 5 adds, 17 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]

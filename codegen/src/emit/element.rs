@@ -12,6 +12,7 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::emit::body::{body, Body, Parts};
+use crate::emit::element_change::change_functions;
 use crate::emit::error::EmitError;
 use crate::emit::functions::{dag_body, dag_program, lints, Destination, Emitted, Names};
 use crate::emit::mesh::locate_items;
@@ -86,19 +87,6 @@ pub(crate) fn element_mesh_items(
             }
         },
     };
-    let fixed: Vec<&str> = eom
-        .parameters
-        .iter()
-        .map(|d| d.name.name.as_str())
-        .chain([ELEMENT_START, ELEMENT_LENGTH])
-        .collect();
-    let varies = el.beam.mass.iter().map(|row| {
-        let row = row.iter().map(|m| {
-            let v = m.symbols().iter().any(|s| !fixed.contains(&&**s));
-            quote!(#v)
-        });
-        quote!([#(#row),*])
-    });
     Ok(quote! {
         /// Number of mesh elements.
         pub const ELEMENTS: usize = #nelements;
@@ -112,10 +100,6 @@ pub(crate) fn element_mesh_items(
         pub const FIELD_START: usize = #field;
         /// The model indices of the element coordinates after the four of the field.
         pub const ELEMENT_OTHERS: [usize; #others_len] = [#(#others),*];
-        /// Which entries of the beam element's mass matrix change with the state; the others
-        /// are fixed by the parameters, `x_e` and `h_e`, so an assembly can keep them, and
-        /// factors of them, from one evaluation to the next.
-        pub const ELEMENT_MASS_VARIES: [[bool; NE]; NE] = [#(#varies),*];
         /// The mesh nodes, increasing: element `e` spans `nodes[e] ..= nodes[e + 1]`.
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         pub fn mesh_nodes(#p: &Params) -> [f64; ELEMENTS + 1] {
@@ -216,6 +200,7 @@ pub(crate) fn element_functions(
             ));
         }
     }
+    out.extend(change_functions(&kernels.change, limit));
     for (name, kind, destination) in ASSEMBLED {
         out.push(assembled(
             eom,
@@ -363,7 +348,7 @@ pub(crate) fn element_program(kernel: &Kernel, limit: usize) -> Program {
 }
 
 /// How an element kernel refers to one of its inputs (`s_e` is bound at the top of the kernel).
-fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> Operand {
+pub(crate) fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> Operand {
     let index = |n: &str| {
         let i = kernel
             .inputs

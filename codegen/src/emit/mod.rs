@@ -24,6 +24,7 @@ pub(crate) mod accelerations;
 pub(crate) mod body;
 pub(crate) mod c;
 pub(crate) mod element;
+pub(crate) mod element_change;
 pub(crate) mod element_jacobian;
 pub(crate) mod element_shapes;
 pub(crate) mod error;

@@ -9,6 +9,7 @@ use crate::lang::sema::{
 };
 use crate::lower::cse;
 use crate::lower::dag::{CseError, InputClass};
+use crate::lower::element_change::ChangeKernels;
 use crate::lower::kernel::{Block, Kernel, Slot};
 use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations};
@@ -44,6 +45,8 @@ pub struct MeshKernels {
     pub rest_jacobians: Kernel,
     /// The positions of the `shape` items by element, when every shape has an element form.
     pub(crate) shapes: Option<ShapeKernels>,
+    /// What changes in a beam element from one state to the next.
+    pub(crate) change: ChangeKernels,
 }
 
 /// The positions of the `shape` items of a mesh model: one element's samples, the particle's
@@ -120,6 +123,7 @@ impl MeshKernels {
             None => None,
         };
         Ok(Some(MeshKernels {
+            change: ChangeKernels::new(eom, el, &el.beam)?,
             shapes,
             element,
             particle,

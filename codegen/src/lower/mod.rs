@@ -15,4 +15,5 @@ pub(crate) mod accelerations;
 pub(crate) mod cse;
 pub(crate) mod dag;
 pub(crate) mod element;
+pub(crate) mod element_change;
 pub(crate) mod kernel;

@@ -44,9 +44,18 @@ fn interface(items: proc_macro2::TokenStream) -> BTreeMap<String, String> {
                 s.fields.iter_mut().for_each(|f| no_docs(&mut f.attrs));
                 out.insert(s.ident.to_string(), s.to_token_stream().to_string());
             }
-            // Which element mass entries change with the state is known only after the
-            // derivation, which a stub does not have: that constant's type is compared.
-            syn::Item::Const(c) if public(&c.vis) && c.ident == "ELEMENT_MASS_VARIES" => {
+            // How many values the element kernels share and which element mass entries change
+            // with the state are known only after the derivation, which a stub does not have:
+            // those constants' types are compared.
+            syn::Item::Const(c)
+                if public(&c.vis)
+                    && [
+                        "ELEMENT_SHARED",
+                        "ELEMENT_MASS_CHANGES",
+                        "ELEMENT_MASS_CHANGING",
+                    ]
+                    .contains(&c.ident.to_string().as_str()) =>
+            {
                 out.insert(c.ident.to_string(), c.ty.to_token_stream().to_string());
             }
             syn::Item::Const(mut c) if public(&c.vis) => {

@@ -97,3 +97,48 @@ fn arrow_and_window_solves_of_the_assembled_beam_equal_the_dense_solve() {
         }
     }
 }
+
+#[test]
+fn the_changing_part_of_an_element_equals_the_whole_element_kernel() {
+    let p = k::Params::from_array(PARAMS);
+    let mut seed = 3u64;
+    let mut random = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    // The hub angle's mass entry changes with the deflection; nothing else does.
+    assert_eq!(k::ELEMENT_MASS_CHANGING, [(5, 5)]);
+    for _ in 0..20 {
+        let (x_e, h_e) = (random() + 0.5, 0.1 + 0.2 * (random() + 0.5));
+        let qe: [f64; k::NE] = std::array::from_fn(|_| random());
+        let qde: [f64; k::NE] = std::array::from_fn(|_| random());
+        let mut whole = k::ElementTerms::ZERO;
+        k::mass_and_rhs_element(&p, x_e, h_e, &qe, &qde, &mut whole);
+        let mut shared = [0.0; k::ELEMENT_SHARED];
+        k::element_shared(&p, &qe, &qde, &mut shared);
+        // Written, not added: a buffer holding the last element's values is overwritten.
+        let mut change = k::ElementChange {
+            rhs: [1e3; k::NE],
+            mass: [1e3; k::ELEMENT_MASS_CHANGES],
+        };
+        k::rhs_and_changing_mass_element(&p, x_e, h_e, &qe, &qde, &shared, &mut change);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-13 * a.abs().max(b.abs()).max(1e-300);
+        for i in 0..k::NE {
+            assert!(
+                close(change.rhs[i], whole.rhs[i]),
+                "r[{i}] {} vs {}",
+                change.rhs[i],
+                whole.rhs[i]
+            );
+        }
+        for (&(i, j), v) in k::ELEMENT_MASS_CHANGING.iter().zip(&change.mass) {
+            assert!(
+                close(*v, whole.mass[i][j]),
+                "M[{i}][{j}] {v} vs {}",
+                whole.mass[i][j]
+            );
+        }
+    }
+}
