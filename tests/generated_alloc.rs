@@ -14,6 +14,10 @@ use flexlink_codegen::EquationsOfMotion;
 use flexlink_kernels::beam_particle as k;
 use nalgebra::{DVector, SVector};
 
+#[path = "../benches/common/mesh_beam.rs"]
+#[allow(dead_code)]
+mod mesh_beam;
+
 struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -131,6 +135,7 @@ fn kernels_adapters_and_interpreter_do_not_allocate() {
     // The counter works: building a model allocates.
     assert!(allocations_during(|| drop(InterpretedModel::<Const<4>>::new(&eom))) > 0);
     mesh_jacobians_do_not_allocate();
+    mesh_right_hand_sides_do_not_allocate();
 }
 
 /// The assembled Jacobians of the eight-element mesh, direct and through the adapter.
@@ -161,4 +166,32 @@ fn mesh_jacobians_do_not_allocate() {
     });
     assert!(checksum.is_finite());
     assert_eq!(n, 0, "{n} heap allocations in 1000 mesh Jacobians");
+}
+
+/// One right-hand side of a 64-element beam assembled from the element kernels, with the fixed
+/// part of M factored once (`WindowLdl`) and with M assembled whole (`ArrowLdl`).
+fn mesh_right_hand_sides_do_not_allocate() {
+    use flexlink_kernels::beam_particle_8 as k8;
+    let p = k8::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
+    let mut beam = mesh_beam::MeshBeam::new(64, p);
+    assert!(beam.window.is_some());
+    let n = beam.dimension();
+    let (mut q, qd) = mesh_beam::state(n, 0.61, 0.3);
+    let mut out = vec![0.0; n];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for step in 0..200 {
+            // The particle crosses every element.
+            q[n - 2] = 0.005 * step as f64;
+            assert!(beam.accelerations(&q, &qd, &[0.4, -0.2], &mut out));
+            checksum += out[n - 1];
+            assert!(beam.assembled_accelerations(&q, &qd, &[0.4, -0.2], &mut out));
+            checksum += out[n - 1];
+        }
+    });
+    assert!(checksum.is_finite());
+    assert_eq!(
+        count, 0,
+        "{count} heap allocations in 400 mesh right-hand sides"
+    );
 }
