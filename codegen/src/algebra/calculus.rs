@@ -1,7 +1,7 @@
 //! Exact calculus on canonical expressions: partial and total time derivatives, definite
 //! integrals over a spatial variable, substitution.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 
 use super::limits::MAX_TERMS;
 use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
@@ -35,35 +35,59 @@ impl Expr {
         let mut out = Expr::zero();
         for (m, c) in self.terms() {
             for (atom, e) in m.factors() {
-                if &**atom.name() != name {
-                    continue;
-                }
-                let rest = m.with_exponent(atom, e - 1);
-                match atom {
-                    Atom::Symbol(_) => out.add_term(rest, c * &Rational::integer(*e as i64)),
-                    Atom::Sin(n) => {
-                        // d/ds sin^e = e sin^(e-1) cos
-                        let with_cos = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), 1));
-                        out.add_term(with_cos, c * &Rational::integer(*e as i64));
-                    }
-                    Atom::Cos(n) => {
-                        // canonical cos powers are 1: d/ds cos = -sin
-                        let with_sin = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), 1));
-                        out.add_term(with_sin, -&(c * &Rational::integer(*e as i64)));
-                    }
+                if &**atom.name() == name {
+                    let (rest, coefficient) = factor_derivative(m, atom, *e, c);
+                    out.add_term(rest, coefficient);
                 }
             }
         }
         out
     }
 
+    /// The partial derivatives by each of `names`, equal to `names.iter().map(|n| self.diff(n))`
+    /// but in one pass over the terms: a mesh's energy has terms in hundreds of coordinates, and
+    /// a pass per coordinate made the derivation quadratic in the mesh size.
+    pub(crate) fn gradient(&self, names: &[&str]) -> Vec<Expr> {
+        let index = first_index(names);
+        let mut out = vec![Expr::zero(); names.len()];
+        for (m, c) in self.terms() {
+            for (atom, e) in m.factors() {
+                if let Some(&k) = index.get(&**atom.name()) {
+                    let (rest, coefficient) = factor_derivative(m, atom, *e, c);
+                    out[k].add_term(rest, coefficient);
+                }
+            }
+        }
+        for (k, name) in names.iter().enumerate() {
+            if index[name] != k {
+                out[k] = out[index[name]].clone();
+            }
+        }
+        out
+    }
+
     /// The total time derivative by the chain rule, `sum_i dE/dq_i q_i' + dE/dq_i' q_i''`, for
-    /// the given coordinates; every other symbol is constant in time.
+    /// the given coordinates; every other symbol is constant in time. One pass over the terms,
+    /// whatever the number of coordinates.
     pub fn time_derivative(&self, coordinates: &[TimeCoordinate]) -> Expr {
-        let mut out = Expr::zero();
+        // Each position and velocity symbol with the symbol its derivative is multiplied by.
+        let mut rate: HashMap<&str, Vec<&Name>> = HashMap::new();
         for c in coordinates {
-            out += &(&self.diff(&c.position) * &Expr::symbol(&c.velocity));
-            out += &(&self.diff(&c.velocity) * &Expr::symbol(&c.acceleration));
+            rate.entry(&c.position).or_default().push(&c.velocity);
+            rate.entry(&c.velocity).or_default().push(&c.acceleration);
+        }
+        let mut out = Expr::zero();
+        for (m, c) in self.terms() {
+            for (atom, e) in m.factors() {
+                let Some(rates) = rate.get(&**atom.name()) else {
+                    continue;
+                };
+                let (rest, coefficient) = factor_derivative(m, atom, *e, c);
+                for r in rates {
+                    let by = Monomial::atom(Atom::Symbol((*r).clone()), 1);
+                    out.add_term(rest.mul(&by), coefficient.clone());
+                }
+            }
         }
         out
     }
@@ -164,6 +188,32 @@ impl Expr {
         }
         Ok(out)
     }
+}
+
+/// The derivative of the term `c * m` through its factor `atom^e`, as a monomial and its
+/// coefficient (a `cos` power above one in the monomial is left to `Expr::add_term`).
+fn factor_derivative(m: &Monomial, atom: &Atom, e: i32, c: &Rational) -> (Monomial, Rational) {
+    let rest = m.with_exponent(atom, e - 1);
+    let times_e = c * &Rational::integer(e as i64);
+    match atom {
+        Atom::Symbol(_) => (rest, times_e),
+        // d/ds sin^e = e sin^(e-1) cos
+        Atom::Sin(n) => (rest.mul(&Monomial::atom(Atom::Cos(n.clone()), 1)), times_e),
+        // canonical cos powers are 1: d/ds cos = -sin
+        Atom::Cos(n) => (
+            rest.mul(&Monomial::atom(Atom::Sin(n.clone()), 1)),
+            -&times_e,
+        ),
+    }
+}
+
+/// Each name's first position in `names`.
+fn first_index<'a>(names: &[&'a str]) -> HashMap<&'a str, usize> {
+    let mut index = HashMap::with_capacity(names.len());
+    for (k, name) in names.iter().enumerate() {
+        index.entry(*name).or_insert(k);
+    }
+    index
 }
 
 #[cfg(test)]

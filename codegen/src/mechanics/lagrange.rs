@@ -32,49 +32,67 @@ pub(super) fn lagrange(
             mentioned.contains(&coords[i].position) || mentioned.contains(&coords[i].velocity)
         })
         .collect();
-    let momenta: Vec<Expr> = coords.iter().map(|c| kinetic.diff(&c.velocity)).collect();
+    let velocities: Vec<&str> = active.iter().map(|&i| &*coords[i].velocity).collect();
+    let positions: Vec<&str> = active.iter().map(|&i| &*coords[i].position).collect();
+    // Every derivative of one expression is taken in one pass over its terms (`gradient`),
+    // and only by the coordinates involved: the others are zero.
+    let scatter = |values: Vec<Expr>| {
+        let mut all = vec![Expr::zero(); n];
+        for (&i, v) in active.iter().zip(values) {
+            all[i] = v;
+        }
+        all
+    };
+    let momenta = scatter(kinetic.gradient(&velocities));
     // The symbols of each momentum and gradient: a derivative by one they do not mention is
     // zero and is not taken (on a mesh each row mentions a few neighbours of hundreds).
     let momentum_symbols: Vec<_> = momenta.iter().map(Expr::symbols).collect();
     let mut mass = vec![vec![Expr::zero(); n]; n];
     for (a, &i) in active.iter().enumerate() {
-        for &j in &active[a..] {
-            if !momentum_symbols[i].contains(&coords[j].velocity) {
-                continue;
-            }
-            let mij = momenta[i].diff(&coords[j].velocity);
+        let columns: Vec<usize> = active[a..]
+            .iter()
+            .copied()
+            .filter(|&j| momentum_symbols[i].contains(&coords[j].velocity))
+            .collect();
+        let names: Vec<&str> = columns.iter().map(|&j| &*coords[j].velocity).collect();
+        for (&j, mij) in columns.iter().zip(momenta[i].gradient(&names)) {
             mass[j][i] = mij.clone();
             mass[i][j] = mij;
         }
     }
-    let gradient: Vec<Expr> = coords.iter().map(|c| potential.diff(&c.position)).collect();
+    let gradient = scatter(potential.gradient(&positions));
     let gradient_symbols: Vec<_> = gradient.iter().map(Expr::symbols).collect();
-    let depends_on_state = |m: &Monomial| {
-        coords
+    let state: std::collections::HashSet<&str> = coords
+        .iter()
+        .flat_map(|c| [&*c.position, &*c.velocity])
+        .collect();
+    let depends_on_state =
+        |m: &Monomial| m.factors().iter().any(|(a, _)| state.contains(&**a.name()));
+    let mentioned_positions = |symbols: &std::collections::BTreeSet<_>| -> Vec<usize> {
+        active
             .iter()
-            .any(|c| m.mentions(&c.position) || m.mentions(&c.velocity))
+            .copied()
+            .filter(|&j| symbols.contains(&coords[j].position))
+            .collect()
     };
     let mut stiffness = vec![vec![Expr::zero(); n]; n];
     for &i in &active {
-        for &j in &active {
-            if !gradient_symbols[i].contains(&coords[j].position) {
-                continue;
-            }
-            stiffness[i][j] = gradient[i]
-                .diff(&coords[j].position)
-                .filter_terms(|m| !depends_on_state(m));
+        let columns = mentioned_positions(&gradient_symbols[i]);
+        let names: Vec<&str> = columns.iter().map(|&j| &*coords[j].position).collect();
+        for (&j, kij) in columns.iter().zip(gradient[i].gradient(&names)) {
+            stiffness[i][j] = kij.filter_terms(|m| !depends_on_state(m));
         }
     }
+    let kinetic_gradient = kinetic.gradient(&positions);
     let mut rhs: Vec<Expr> = forces.to_vec();
-    for &i in &active {
+    for (&i, dt_dqi) in active.iter().zip(&kinetic_gradient) {
         let r = &mut rhs[i];
-        for &k in &active {
-            let c = &coords[k];
-            if momentum_symbols[i].contains(&c.position) {
-                *r -= &(&momenta[i].diff(&c.position) * &Expr::symbol(&c.velocity));
-            }
+        let columns = mentioned_positions(&momentum_symbols[i]);
+        let names: Vec<&str> = columns.iter().map(|&k| &*coords[k].position).collect();
+        for (&k, dp) in columns.iter().zip(momenta[i].gradient(&names)) {
+            *r -= &(&dp * &Expr::symbol(&coords[k].velocity));
         }
-        *r += &kinetic.diff(&coords[i].position);
+        *r += dt_dqi;
         *r -= &gradient[i];
         for &j in &active {
             if !stiffness[i][j].is_zero() {
