@@ -4,7 +4,7 @@
 use std::collections::{BTreeMap, HashMap};
 
 use super::limits::MAX_TERMS;
-use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use super::poly::{intern, AlgebraError, Atom, Expr, Monomial, Name};
 use super::rational::Rational;
 
 /// A time-dependent coordinate with the symbols that stand for its first two derivatives.
@@ -22,9 +22,9 @@ impl TimeCoordinate {
     /// The coordinate `name` with velocity `name_dot` and acceleration `name_ddot`.
     pub fn named(name: &str) -> TimeCoordinate {
         TimeCoordinate {
-            position: name.into(),
-            velocity: format!("{name}_dot").into(),
-            acceleration: format!("{name}_ddot").into(),
+            position: intern(name),
+            velocity: intern(&format!("{name}_dot")),
+            acceleration: intern(&format!("{name}_ddot")),
         }
     }
 }
@@ -102,7 +102,7 @@ impl Expr {
         lower: &Expr,
         upper: &Expr,
     ) -> Result<Expr, AlgebraError> {
-        let atom = Atom::Symbol(variable.into());
+        let atom = Atom::Symbol(intern(variable));
         // Group by power of the variable so each antiderivative bound is computed once.
         let mut by_power: BTreeMap<i32, Expr> = BTreeMap::new();
         for (m, c) in self.terms() {

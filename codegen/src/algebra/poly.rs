@@ -6,9 +6,9 @@
 //! `1 - sin(s)^2`, so `sin(t)^2 + cos(t)^2` is exactly `1`. Negative exponents exist only for
 //! plain symbols (parameters such as `1/l`); that is all a Lagrangian of beams needs.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashSet};
 use std::fmt;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, OnceLock};
 
 pub use super::error::AlgebraError;
 use super::limits::{power_terms_bound, MAX_TERMS};
@@ -16,6 +16,23 @@ use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;
+
+/// The one shared copy of `name`: atoms made from the same text share their name, so that
+/// comparing monomials, which derivation and products do millions of times, finds equal names
+/// by their address instead of comparing the text.
+pub(crate) fn intern(name: &str) -> Name {
+    static NAMES: OnceLock<Mutex<HashSet<Name>>> = OnceLock::new();
+    let mut names = NAMES
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(shared) = names.get(name) {
+        return shared.clone();
+    }
+    let shared: Name = name.into();
+    names.insert(shared.clone());
+    shared
+}
 
 /// A factor of a monomial.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
@@ -52,9 +69,13 @@ impl Atom {
 
 impl Ord for Atom {
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.name()
-            .cmp(other.name())
-            .then(self.rank().cmp(&other.rank()))
+        let (a, b) = (self.name(), other.name());
+        let names = if Arc::ptr_eq(a, b) {
+            std::cmp::Ordering::Equal
+        } else {
+            a.cmp(b)
+        };
+        names.then(self.rank().cmp(&other.rank()))
     }
 }
 
@@ -206,17 +227,17 @@ impl Expr {
 
     /// A symbol.
     pub fn symbol(name: &str) -> Expr {
-        Expr::monomial(Monomial::atom(Atom::Symbol(name.into()), 1), Rational::ONE)
+        Expr::monomial(Monomial::atom(Atom::Symbol(intern(name)), 1), Rational::ONE)
     }
 
     /// `sin(name)`.
     pub fn sin(name: &str) -> Expr {
-        Expr::monomial(Monomial::atom(Atom::Sin(name.into()), 1), Rational::ONE)
+        Expr::monomial(Monomial::atom(Atom::Sin(intern(name)), 1), Rational::ONE)
     }
 
     /// `cos(name)`.
     pub fn cos(name: &str) -> Expr {
-        Expr::monomial(Monomial::atom(Atom::Cos(name.into()), 1), Rational::ONE)
+        Expr::monomial(Monomial::atom(Atom::Cos(intern(name)), 1), Rational::ONE)
     }
 
     /// `coefficient * monomial`, normalised.
@@ -412,7 +433,7 @@ impl Expr {
 
     /// The coefficient of `name^power`: the terms with exactly that power, with it divided out.
     pub fn coefficient(&self, name: &str, power: i32) -> Expr {
-        let atom = Atom::Symbol(name.into());
+        let atom = Atom::Symbol(intern(name));
         let mut out = Expr::zero();
         for (m, c) in &self.terms {
             if m.degree_in(name) == power {

@@ -212,7 +212,10 @@ impl std::ops::Neg for &Rational {
     type Output = Rational;
     fn neg(self) -> Rational {
         match self {
-            Rational::Small(n, d) => Rational::from_i128(-(*n as i128), *d as i128),
+            Rational::Small(n, d) => match n.checked_neg() {
+                Some(n) => Rational::Small(n, *d),
+                None => Rational::from_i128(-(*n as i128), *d as i128),
+            },
             Rational::Big(b) => Rational::from_big(-(**b).clone()),
         }
     }
@@ -229,6 +232,9 @@ impl std::ops::Add for &Rational {
     type Output = Rational;
     fn add(self, rhs: &Rational) -> Rational {
         match (self, rhs) {
+            (Rational::Small(a, 1), Rational::Small(c, 1)) if a.checked_add(*c).is_some() => {
+                Rational::Small(a + c, 1)
+            }
             (Rational::Small(a, b), Rational::Small(c, d)) => {
                 let (a, b, c, d) = (*a as i128, *b as i128, *c as i128, *d as i128);
                 if b == d {
@@ -253,11 +259,24 @@ impl std::ops::Mul for &Rational {
     type Output = Rational;
     fn mul(self, rhs: &Rational) -> Rational {
         match (self, rhs) {
-            (Rational::Small(a, b), Rational::Small(c, d)) => {
-                Rational::from_i128(*a as i128 * *c as i128, *b as i128 * *d as i128)
-            }
+            (Rational::Small(a, b), Rational::Small(c, d)) => small_product(*a, *b, *c, *d),
             _ => Rational::from_big(self.to_big() * rhs.to_big()),
         }
+    }
+}
+
+/// `(a / b) (c / d)` of two reduced fractions, cross-reduced in `i64` first: the common case of
+/// small coefficients needs neither `i128` arithmetic nor a reduction of the product.
+fn small_product(a: i64, b: i64, c: i64, d: i64) -> Rational {
+    if a == 0 || c == 0 {
+        return Rational::ZERO;
+    }
+    // Denominators are positive, so each gcd is at most a denominator and fits.
+    let (g1, g2) = (a.gcd(&d), c.gcd(&b));
+    let (n1, d2, n2, d1) = (a / g1, d / g1, c / g2, b / g2);
+    match (n1.checked_mul(n2), d1.checked_mul(d2)) {
+        (Some(n), Some(d)) => Rational::Small(n, d),
+        _ => Rational::from_i128(a as i128 * c as i128, b as i128 * d as i128),
     }
 }
 

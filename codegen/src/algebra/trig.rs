@@ -179,7 +179,7 @@ impl Angle {
 /// Built by the Chebyshev recursion `f((k + 1)s) = 2 cos(s) f(ks) - f((k - 1)s)`, which holds
 /// for `f = sin` and `f = cos` alike; negative `n` uses oddness of `sin` and evenness of `cos`.
 pub fn sin_cos_multiple(symbol: &str, n: i32) -> (Expr, Expr) {
-    let cos_s = Monomial::atom(Atom::Cos(symbol.into()), 1);
+    let cos_s = Monomial::atom(Atom::Cos(super::poly::intern(symbol)), 1);
     let two = Rational::integer(2);
     let (mut sin_prev, mut cos_prev) = (Expr::zero(), Expr::int(1));
     let (mut sin, mut cos) = (Expr::sin(symbol), Expr::cos(symbol));
