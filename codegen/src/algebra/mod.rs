@@ -3,6 +3,8 @@
 //! - [`rational`]: exact rationals, small (`i64` pairs) or big, always reduced.
 //! - [`poly`]: canonical sparse Laurent polynomials over atoms (symbols and `sin`/`cos` of
 //!   symbols), with their arithmetic and evaluation.
+//! - `product`: products of polynomials with many terms, summed by a hash of their factors.
+//! - [`fast_hash`]: the hash of those sums (and of the CSE's maps).
 //! - [`limits`]: the term and product limits of one polynomial operation and the count of
 //!   work done, which bound the work of hostile input.
 //! - [`calculus`]: `d/dx`, the total time derivative `d/dt` by the chain rule over
@@ -14,8 +16,10 @@
 
 pub(crate) mod calculus;
 pub(crate) mod error;
+pub(crate) mod fast_hash;
 pub(crate) mod limits;
 pub(crate) mod point;
 pub(crate) mod poly;
+mod product;
 pub(crate) mod rational;
 pub(crate) mod trig;

@@ -559,13 +559,18 @@ impl std::ops::Neg for &Expr {
 impl std::ops::Mul for &Expr {
     type Output = Expr;
     fn mul(self, rhs: &Expr) -> Expr {
-        let mut out = Expr::zero();
-        for (ma, ca) in &self.terms {
-            for (mb, cb) in &rhs.terms {
-                out.add_term(ma.mul(mb), ca * cb);
+        if self.len().min(rhs.len()) < 2 {
+            let mut out = Expr::zero();
+            for (ma, ca) in &self.terms {
+                for (mb, cb) in &rhs.terms {
+                    out.add_term(ma.mul(mb), ca * cb);
+                }
             }
+            return out;
         }
-        out
+        Expr {
+            terms: super::product::product_terms(&self.terms, &rhs.terms),
+        }
     }
 }
 

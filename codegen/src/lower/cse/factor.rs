@@ -4,7 +4,7 @@
 
 use std::collections::{BTreeMap, HashMap};
 
-use super::fast_hash::FastMap;
+use crate::algebra::fast_hash::FastMap;
 
 use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;

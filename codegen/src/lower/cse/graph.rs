@@ -3,7 +3,7 @@
 
 use std::collections::BTreeMap;
 
-use super::fast_hash::FastMap;
+use crate::algebra::fast_hash::FastMap;
 
 use crate::algebra::rational::Rational;
 use crate::lower::dag::Node;

@@ -10,7 +10,6 @@
 //! result is deterministic.
 
 mod factor;
-mod fast_hash;
 mod graph;
 mod rewrite;
 mod scale;

@@ -13,8 +13,8 @@
 use crate::algebra::rational::Rational;
 use crate::lower::dag::Node;
 
-use super::fast_hash::FastMap;
 use super::graph::Graph;
+use crate::algebra::fast_hash::FastMap;
 
 /// The longest chain of nodes read once that the pass walks (see [`push_constants`]).
 const MAX_DEPTH: u32 = 400;

@@ -1,17 +1,17 @@
-//! A multiply-rotate hasher for the CSE's maps, whose keys are small integers, node keys and
-//! polynomials: SipHash's resistance to chosen keys buys nothing here and cost a tenth of a
-//! mesh model's generation. The maps are only looked up, never iterated, so the hash does not
-//! reach the output.
+//! A multiply-rotate hasher for the maps of polynomial products and of the CSE, whose keys are
+//! monomials, small integers, node keys and polynomials: SipHash's resistance to chosen keys
+//! buys nothing here and cost a tenth of a mesh model's generation. The maps are only looked
+//! up, or drained and sorted, so the hash does not reach the output.
 
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// A [`HashMap`] with [`FastHasher`].
-pub(super) type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<FastHasher>>;
+pub(crate) type FastMap<K, V> = HashMap<K, V, BuildHasherDefault<FastHasher>>;
 
 /// The Fx hash of rustc: rotate, xor the word in, multiply.
 #[derive(Clone, Copy, Default)]
-pub(super) struct FastHasher(u64);
+pub(crate) struct FastHasher(u64);
 
 const SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
 
