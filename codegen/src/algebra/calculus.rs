@@ -3,7 +3,7 @@
 
 use std::collections::{BTreeMap, HashMap};
 
-use super::limits::MAX_TERMS;
+use super::limits::{add_work, MAX_TERMS};
 use super::poly::{intern, AlgebraError, Atom, Expr, Monomial, Name};
 use super::rational::Rational;
 
@@ -32,16 +32,15 @@ impl TimeCoordinate {
 impl Expr {
     /// The partial derivative with respect to the symbol `name`.
     pub fn diff(&self, name: &str) -> Expr {
-        let mut out = Expr::zero();
+        let mut out = Vec::new();
         for (m, c) in self.terms() {
             for (atom, e) in m.factors() {
                 if &**atom.name() == name {
-                    let (rest, coefficient) = factor_derivative(m, atom, *e, c);
-                    out.add_term(rest, coefficient);
+                    out.push(factor_derivative(m, atom, *e, c));
                 }
             }
         }
-        out
+        Expr::from_terms(out)
     }
 
     /// The partial derivatives by each of `names`, equal to `names.iter().map(|n| self.diff(n))`
@@ -49,15 +48,15 @@ impl Expr {
     /// a pass per coordinate made the derivation quadratic in the mesh size.
     pub(crate) fn gradient(&self, names: &[&str]) -> Vec<Expr> {
         let index = first_index(names);
-        let mut out = vec![Expr::zero(); names.len()];
+        let mut terms = vec![Vec::new(); names.len()];
         for (m, c) in self.terms() {
             for (atom, e) in m.factors() {
                 if let Some(&k) = index.get(&**atom.name()) {
-                    let (rest, coefficient) = factor_derivative(m, atom, *e, c);
-                    out[k].add_term(rest, coefficient);
+                    terms[k].push(factor_derivative(m, atom, *e, c));
                 }
             }
         }
+        let mut out: Vec<Expr> = terms.into_iter().map(Expr::from_terms).collect();
         for (k, name) in names.iter().enumerate() {
             if index[name] != k {
                 out[k] = out[index[name]].clone();
@@ -76,7 +75,7 @@ impl Expr {
             rate.entry(&c.position).or_default().push(&c.velocity);
             rate.entry(&c.velocity).or_default().push(&c.acceleration);
         }
-        let mut out = Expr::zero();
+        let mut out = Vec::new();
         for (m, c) in self.terms() {
             for (atom, e) in m.factors() {
                 let Some(rates) = rate.get(&**atom.name()) else {
@@ -85,11 +84,11 @@ impl Expr {
                 let (rest, coefficient) = factor_derivative(m, atom, *e, c);
                 for r in rates {
                     let by = Monomial::atom(Atom::Symbol((*r).clone()), 1);
-                    out.add_term(rest.mul(&by), coefficient.clone());
+                    out.push((rest.mul(&by), coefficient.clone()));
                 }
             }
         }
-        out
+        Expr::from_terms(out)
     }
 
     /// The exact definite integral over `variable` from `lower` to `upper`.
@@ -149,10 +148,14 @@ impl Expr {
         let renamed = replacement.as_symbol().cloned();
         let is_zero = replacement.is_zero();
         let mut powers: BTreeMap<i32, Expr> = BTreeMap::new();
-        let mut out = Expr::zero();
+        // The terms by the power of `name` they hold, with that power divided out and `name`
+        // renamed inside sin and cos: one product per power of the replacement instead of one
+        // per term (the same count of term products is recorded as work).
+        let mut by_power: BTreeMap<i32, Vec<(Monomial, Rational)>> = BTreeMap::new();
+        let mut work = 0u64;
         for (m, c) in self.terms() {
-            let mut term = Expr::monomial(Monomial::one(), c.clone());
             let mut rest = Monomial::one();
+            let (mut power, mut vanishes) = (0, false);
             for (atom, e) in m.factors() {
                 if &**atom.name() != name {
                     rest = rest.mul(&Monomial::atom(atom.clone(), *e));
@@ -163,7 +166,8 @@ impl Expr {
                         if !powers.contains_key(e) {
                             powers.insert(*e, replacement.pow(*e)?);
                         }
-                        term = term.checked_mul(&powers[e])?;
+                        work += powers[e].len() as u64;
+                        power = *e;
                     }
                     (Atom::Sin(_), Some(n)) => {
                         rest = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), *e))
@@ -171,7 +175,7 @@ impl Expr {
                     (Atom::Cos(_), Some(n)) => {
                         rest = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), *e))
                     }
-                    (Atom::Sin(_), None) if is_zero => term = Expr::zero(),
+                    (Atom::Sin(_), None) if is_zero => vanishes = true,
                     (Atom::Cos(_), None) if is_zero => {}
                     (_, None) => {
                         return Err(AlgebraError::SubstitutionIntoTrig {
@@ -181,7 +185,18 @@ impl Expr {
                     }
                 }
             }
-            out += &term.mul_term(&rest, &Rational::ONE);
+            if !vanishes {
+                by_power.entry(power).or_default().push((rest, c.clone()));
+            }
+        }
+        add_work(work);
+        let mut out = Expr::zero();
+        for (e, terms) in by_power {
+            let coefficient = Expr::from_terms(terms);
+            match powers.get(&e) {
+                Some(power) => out += &(&coefficient * power),
+                None => out += &coefficient,
+            }
             if out.len() > MAX_TERMS {
                 return out.checked_size();
             }

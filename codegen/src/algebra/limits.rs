@@ -27,6 +27,11 @@ pub fn work_done() -> u64 {
     WORK.with(Cell::get)
 }
 
+/// Records `products` term products formed outside [`Expr::checked_mul`].
+pub(crate) fn add_work(products: u64) {
+    WORK.with(|w| w.set(w.get().saturating_add(products)));
+}
+
 impl Expr {
     /// `self * rhs`, refused before any work when it would form more than [`MAX_PRODUCTS`]
     /// term products, or after when it holds more than [`MAX_TERMS`] terms.

@@ -17,6 +17,10 @@ use super::rational::Rational;
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;
 
+/// A set of names borrowed from an expression.
+pub(crate) type NameSet<'a> =
+    HashSet<&'a str, std::hash::BuildHasherDefault<super::fast_hash::FastHasher>>;
+
 /// The one shared copy of `name`: atoms made from the same text share their name, so that
 /// comparing monomials, which derivation and products do millions of times, finds equal names
 /// by their address instead of comparing the text.
@@ -73,7 +77,11 @@ impl Ord for Atom {
         let names = if Arc::ptr_eq(a, b) {
             std::cmp::Ordering::Equal
         } else {
-            a.cmp(b)
+            // Most names that differ differ in their first byte (`q3`, `theta`, `x`).
+            match (a.as_bytes().first(), b.as_bytes().first()) {
+                (Some(x), Some(y)) if x != y => x.cmp(y),
+                _ => a.cmp(b),
+            }
         };
         names.then(self.rank().cmp(&other.rank()))
     }
@@ -329,6 +337,66 @@ impl Expr {
         }
     }
 
+    /// The canonical sum of `terms` given in any order. Sorting them once and building the
+    /// map in bulk is several times faster than inserting term by term into a growing map,
+    /// which derivatives and sums of a mesh's energies otherwise do millions of times.
+    pub(crate) fn from_terms(terms: Vec<(Monomial, Rational)>) -> Expr {
+        let mut reduced = Vec::with_capacity(terms.len());
+        for (m, c) in terms {
+            push_reduced(&mut reduced, m, c);
+        }
+        reduced.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        let mut merged: Vec<(Monomial, Rational)> = Vec::with_capacity(reduced.len());
+        for (m, c) in reduced {
+            match merged.last_mut() {
+                Some((last, sum)) if *last == m => *sum = &*sum + &c,
+                _ => merged.push((m, c)),
+            }
+        }
+        Expr {
+            terms: merged.into_iter().filter(|(_, c)| !c.is_zero()).collect(),
+        }
+    }
+
+    /// `self + sign * rhs` by one merge of the two sorted maps when `rhs` is not much smaller
+    /// than `self` (inserting term by term when it is).
+    fn add_scaled(&mut self, rhs: &Expr, negate: bool) {
+        let signed = |c: &Rational| if negate { -c } else { c.clone() };
+        if rhs.len().saturating_mul(8) < self.len() {
+            for (m, c) in &rhs.terms {
+                self.add_term(m.clone(), signed(c));
+            }
+            return;
+        }
+        let mut out = Vec::with_capacity(self.len() + rhs.len());
+        let mut a = std::mem::take(&mut self.terms).into_iter().peekable();
+        let mut b = rhs.terms.iter().peekable();
+        loop {
+            let order = match (a.peek(), b.peek()) {
+                (Some((ma, _)), Some((mb, _))) => ma.cmp(mb),
+                (Some(_), None) => std::cmp::Ordering::Less,
+                (None, Some(_)) => std::cmp::Ordering::Greater,
+                (None, None) => break,
+            };
+            match order {
+                std::cmp::Ordering::Less => out.extend(a.next()),
+                std::cmp::Ordering::Greater => {
+                    out.extend(b.next().map(|(m, c)| (m.clone(), signed(c))));
+                }
+                std::cmp::Ordering::Equal => {
+                    let (Some((m, ca)), Some((_, cb))) = (a.next(), b.next()) else {
+                        break;
+                    };
+                    let sum = &ca + &signed(cb);
+                    if !sum.is_zero() {
+                        out.push((m, sum));
+                    }
+                }
+            }
+        }
+        self.terms = out.into_iter().collect();
+    }
+
     /// Every coefficient multiplied by `factor`.
     pub fn scale(&self, factor: &Rational) -> Expr {
         if factor.is_zero() {
@@ -345,11 +413,12 @@ impl Expr {
 
     /// Multiplication by one term.
     pub fn mul_term(&self, monomial: &Monomial, coefficient: &Rational) -> Expr {
-        let mut out = Expr::zero();
-        for (m, c) in &self.terms {
-            out.add_term(m.mul(monomial), c * coefficient);
-        }
-        out
+        let terms = self.terms.iter();
+        Expr::from_terms(
+            terms
+                .map(|(m, c)| (m.mul(monomial), c * coefficient))
+                .collect(),
+        )
     }
 
     /// `self ^ exponent`; negative exponents only for a monomial free of sin/cos.
@@ -412,6 +481,16 @@ impl Expr {
             .keys()
             .flat_map(|m| m.factors().iter().map(|(a, _)| a.name().clone()))
             .collect()
+    }
+
+    /// The names the expression depends on, unordered: for membership tests, which the
+    /// derivation makes for every coordinate of every row.
+    pub(crate) fn names(&self) -> NameSet<'_> {
+        let mut names = NameSet::default();
+        for m in self.terms.keys() {
+            names.extend(m.factors().iter().map(|(a, _)| &**a.name()));
+        }
+        names
     }
 
     /// True when any term depends on `name`.
@@ -514,6 +593,27 @@ fn zero_denominator(name: &str, m: &Monomial, c: &Rational) -> AlgebraError {
     }
 }
 
+/// Pushes `coefficient * monomial` with `cos^k`, `k >= 2`, rewritten through `1 - sin^2` as
+/// [`Expr::add_term`] does.
+fn push_reduced(out: &mut Vec<(Monomial, Rational)>, monomial: Monomial, coefficient: Rational) {
+    if coefficient.is_zero() {
+        return;
+    }
+    if let Some((atom, e)) = monomial
+        .factors()
+        .iter()
+        .find(|(a, e)| matches!(a, Atom::Cos(_)) && *e >= 2)
+    {
+        let lowered = monomial.with_exponent(atom, e - 2);
+        let sin = Atom::Sin(atom.name().clone());
+        let with_sin = lowered.mul(&Monomial::atom(sin, 2));
+        push_reduced(out, lowered, coefficient.clone());
+        push_reduced(out, with_sin, -coefficient);
+        return;
+    }
+    out.push((monomial, coefficient));
+}
+
 impl From<Rational> for Expr {
     fn from(value: Rational) -> Self {
         Expr::constant(value)
@@ -529,9 +629,7 @@ impl std::ops::Add for &Expr {
             (rhs, self)
         };
         let mut out = big.clone();
-        for (m, c) in &small.terms {
-            out.add_term(m.clone(), c.clone());
-        }
+        out.add_scaled(small, false);
         out
     }
 }
@@ -540,9 +638,7 @@ impl std::ops::Sub for &Expr {
     type Output = Expr;
     fn sub(self, rhs: &Expr) -> Expr {
         let mut out = self.clone();
-        for (m, c) in &rhs.terms {
-            out.add_term(m.clone(), -c);
-        }
+        out.add_scaled(rhs, true);
         out
     }
 }
@@ -560,13 +656,13 @@ impl std::ops::Mul for &Expr {
     type Output = Expr;
     fn mul(self, rhs: &Expr) -> Expr {
         if self.len().min(rhs.len()) < 2 {
-            let mut out = Expr::zero();
+            let mut terms = Vec::with_capacity(self.len() * rhs.len());
             for (ma, ca) in &self.terms {
                 for (mb, cb) in &rhs.terms {
-                    out.add_term(ma.mul(mb), ca * cb);
+                    terms.push((ma.mul(mb), ca * cb));
                 }
             }
-            return out;
+            return Expr::from_terms(terms);
         }
         Expr {
             terms: super::product::product_terms(&self.terms, &rhs.terms),
@@ -594,24 +690,27 @@ owned_ops!(Add add, Sub sub, Mul mul);
 
 impl std::ops::Neg for Expr {
     type Output = Expr;
-    fn neg(self) -> Expr {
-        -&self
+    fn neg(mut self) -> Expr {
+        for c in self.terms.values_mut() {
+            *c = -&*c;
+        }
+        self
     }
 }
 
 impl std::ops::AddAssign<&Expr> for Expr {
     fn add_assign(&mut self, rhs: &Expr) {
-        for (m, c) in &rhs.terms {
-            self.add_term(m.clone(), c.clone());
+        if self.is_zero() {
+            self.terms = rhs.terms.clone();
+            return;
         }
+        self.add_scaled(rhs, false);
     }
 }
 
 impl std::ops::SubAssign<&Expr> for Expr {
     fn sub_assign(&mut self, rhs: &Expr) {
-        for (m, c) in &rhs.terms {
-            self.add_term(m.clone(), -c);
-        }
+        self.add_scaled(rhs, true);
     }
 }
 

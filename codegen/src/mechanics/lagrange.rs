@@ -6,7 +6,7 @@
 //! rest, so that `d/dt p_i - dT/dq_i + dV/dq_i = Q_i` holds exactly.
 
 use crate::algebra::calculus::TimeCoordinate;
-use crate::algebra::poly::{Expr, Monomial};
+use crate::algebra::poly::{Expr, Monomial, NameSet};
 
 use super::PieceEquations;
 
@@ -22,14 +22,11 @@ pub(super) fn lagrange(
     // A coordinate the Lagrangian does not mention has zero rows and columns: a particle's
     // terms on one element touch six of a mesh's hundreds of coordinates, so the work stays
     // proportional to the coordinates involved instead of their square.
-    let mentioned: std::collections::BTreeSet<_> = kinetic
-        .symbols()
-        .union(&potential.symbols())
-        .cloned()
-        .collect();
+    let mut mentioned = kinetic.names();
+    mentioned.extend(potential.names());
     let active: Vec<usize> = (0..n)
         .filter(|&i| {
-            mentioned.contains(&coords[i].position) || mentioned.contains(&coords[i].velocity)
+            mentioned.contains(&*coords[i].position) || mentioned.contains(&*coords[i].velocity)
         })
         .collect();
     let velocities: Vec<&str> = active.iter().map(|&i| &*coords[i].velocity).collect();
@@ -46,13 +43,13 @@ pub(super) fn lagrange(
     let momenta = scatter(kinetic.gradient(&velocities));
     // The symbols of each momentum and gradient: a derivative by one they do not mention is
     // zero and is not taken (on a mesh each row mentions a few neighbours of hundreds).
-    let momentum_symbols: Vec<_> = momenta.iter().map(Expr::symbols).collect();
+    let momentum_symbols: Vec<_> = momenta.iter().map(Expr::names).collect();
     let mut mass = vec![vec![Expr::zero(); n]; n];
     for (a, &i) in active.iter().enumerate() {
         let columns: Vec<usize> = active[a..]
             .iter()
             .copied()
-            .filter(|&j| momentum_symbols[i].contains(&coords[j].velocity))
+            .filter(|&j| momentum_symbols[i].contains(&*coords[j].velocity))
             .collect();
         let names: Vec<&str> = columns.iter().map(|&j| &*coords[j].velocity).collect();
         for (&j, mij) in columns.iter().zip(momenta[i].gradient(&names)) {
@@ -61,18 +58,18 @@ pub(super) fn lagrange(
         }
     }
     let gradient = scatter(potential.gradient(&positions));
-    let gradient_symbols: Vec<_> = gradient.iter().map(Expr::symbols).collect();
+    let gradient_symbols: Vec<_> = gradient.iter().map(Expr::names).collect();
     let state: std::collections::HashSet<&str> = coords
         .iter()
         .flat_map(|c| [&*c.position, &*c.velocity])
         .collect();
     let depends_on_state =
         |m: &Monomial| m.factors().iter().any(|(a, _)| state.contains(&**a.name()));
-    let mentioned_positions = |symbols: &std::collections::BTreeSet<_>| -> Vec<usize> {
+    let mentioned_positions = |symbols: &NameSet| -> Vec<usize> {
         active
             .iter()
             .copied()
-            .filter(|&j| symbols.contains(&coords[j].position))
+            .filter(|&j| symbols.contains(&*coords[j].position))
             .collect()
     };
     let mut stiffness = vec![vec![Expr::zero(); n]; n];

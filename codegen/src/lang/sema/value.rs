@@ -137,10 +137,13 @@ pub(super) fn binary(
     if matches!(lhs, Piecewise(_)) || matches!(rhs, Piecewise(_)) {
         return binary_piecewise(op, lhs, rhs, span, rhs_span);
     }
-    match (op, &lhs, &rhs) {
+    let (lhs, rhs) = match (op, lhs, rhs) {
         (BinOp::Add | BinOp::Sub, Scalar(a), Scalar(b)) => {
-            Ok(Scalar(if op == BinOp::Add { a + b } else { a - b }))
+            return Ok(Scalar(add_in_place(op == BinOp::Sub, a, b)))
         }
+        (_, lhs, rhs) => (lhs, rhs),
+    };
+    match (op, &lhs, &rhs) {
         (BinOp::Add | BinOp::Sub, Vector(a), Vector(b)) if a.len() == b.len() => Ok(Vector(
             a.iter()
                 .zip(b)
@@ -188,6 +191,26 @@ pub(super) fn binary(
                 ),
             )
         }
+    }
+}
+
+/// `a + b`, or `a - b` when `subtract`, formed in place in the larger operand: a sum over a
+/// mesh's elements grows with every element, and copying it for each addition made the sum
+/// quadratic in the mesh size.
+fn add_in_place(subtract: bool, mut a: Expr, mut b: Expr) -> Expr {
+    if a.len() >= b.len() {
+        if subtract {
+            a -= &b;
+        } else {
+            a += &b;
+        }
+        a
+    } else {
+        if subtract {
+            b = -b;
+        }
+        b += &a;
+        b
     }
 }
 
