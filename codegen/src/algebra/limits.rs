@@ -36,6 +36,26 @@ impl Expr {
     /// `self * rhs`, refused before any work when it would form more than [`MAX_PRODUCTS`]
     /// term products, or after when it holds more than [`MAX_TERMS`] terms.
     pub fn checked_mul(&self, rhs: &Expr) -> Result<Expr, AlgebraError> {
+        self.count_product(rhs)?;
+        (self * rhs).checked_size()
+    }
+
+    /// `sum_k a_k b_k`, each product refused and counted as [`Expr::checked_mul`] does, all
+    /// summed in one accumulation (a dot product of a beam's velocities), the sum refused
+    /// when it holds more than [`MAX_TERMS`] terms.
+    pub(crate) fn checked_inner<'a>(
+        pairs: impl Iterator<Item = (&'a Expr, &'a Expr)>,
+    ) -> Result<Expr, AlgebraError> {
+        let pairs: Vec<_> = pairs.collect();
+        for (a, b) in &pairs {
+            a.count_product(b)?;
+        }
+        Expr::sum_of_products(&pairs).checked_size()
+    }
+
+    /// Refuses `self * rhs` when it would form more than [`MAX_PRODUCTS`] term products, and
+    /// records them as work otherwise.
+    fn count_product(&self, rhs: &Expr) -> Result<(), AlgebraError> {
         let products = self.len().saturating_mul(rhs.len());
         if products > MAX_PRODUCTS {
             return Err(AlgebraError::TooLarge {
@@ -49,7 +69,7 @@ impl Expr {
             });
         }
         WORK.with(|w| w.set(w.get().saturating_add(products as u64)));
-        (self * rhs).checked_size()
+        Ok(())
     }
 
     /// The expression itself, or an error when it holds more than [`MAX_TERMS`] terms.

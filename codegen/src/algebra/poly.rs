@@ -670,6 +670,16 @@ impl std::ops::Mul for &Expr {
     }
 }
 
+impl Expr {
+    /// `sum_k a_k b_k` with every term product summed in one map.
+    pub(crate) fn sum_of_products(pairs: &[(&Expr, &Expr)]) -> Expr {
+        let maps: Vec<_> = pairs.iter().map(|(a, b)| (&a.terms, &b.terms)).collect();
+        Expr {
+            terms: super::product::sum_of_products(&maps),
+        }
+    }
+}
+
 macro_rules! owned_ops {
     ($($trait:ident $method:ident),*) => {$(
         impl std::ops::$trait for Expr {

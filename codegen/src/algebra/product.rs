@@ -12,33 +12,55 @@ use super::fast_hash::{FastHasher, FastMap};
 use super::poly::{Atom, Monomial};
 use super::rational::Rational;
 
+/// The terms of a polynomial.
+type Terms = BTreeMap<Monomial, Rational>;
+
 /// The terms of `a * b` in canonical form (`cos` powers above one rewritten).
-pub(super) fn product_terms(
-    a: &BTreeMap<Monomial, Rational>,
-    b: &BTreeMap<Monomial, Rational>,
-) -> BTreeMap<Monomial, Rational> {
+pub(super) fn product_terms(a: &Terms, b: &Terms) -> Terms {
     let mut sums = Sums::with_capacity(a.len() + b.len());
-    if a == b {
-        // A square (`dot(v, v)`): each cross product once, doubled.
-        let two = Rational::integer(2);
-        let terms: Vec<_> = a.iter().collect();
-        for (i, (ma, ca)) in terms.iter().enumerate() {
-            sums.add_product(ma, ma, *ca * *ca);
-            for (mb, cb) in &terms[i + 1..] {
-                sums.add_product(ma, mb, &(*ca * *cb) * &two);
+    sums.add_products(a, b);
+    sums.into_terms()
+}
+
+/// The terms of `sum_k a_k b_k` in canonical form.
+pub(super) fn sum_of_products(pairs: &[(&Terms, &Terms)]) -> Terms {
+    let size = pairs.iter().map(|(a, b)| a.len() + b.len()).sum();
+    let mut sums = Sums::with_capacity(size);
+    for (a, b) in pairs {
+        sums.add_products(a, b);
+    }
+    sums.into_terms()
+}
+
+impl Sums {
+    /// Adds every term product of `a * b`.
+    fn add_products(&mut self, a: &Terms, b: &Terms) {
+        if a == b {
+            // A square (`dot(v, v)`): each cross product once, doubled.
+            let two = Rational::integer(2);
+            let terms: Vec<_> = a.iter().collect();
+            for (i, (ma, ca)) in terms.iter().enumerate() {
+                self.add_product(ma, ma, *ca * *ca);
+                for (mb, cb) in &terms[i + 1..] {
+                    self.add_product(ma, mb, &(*ca * *cb) * &two);
+                }
             }
-        }
-    } else {
-        for (ma, ca) in a {
-            for (mb, cb) in b {
-                sums.add_product(ma, mb, ca * cb);
+        } else {
+            for (ma, ca) in a {
+                for (mb, cb) in b {
+                    self.add_product(ma, mb, ca * cb);
+                }
             }
         }
     }
-    sums.entries
-        .into_iter()
-        .filter(|(_, c)| !c.is_zero())
-        .collect()
+
+    /// The canonical map of the sums, zeros dropped.
+    fn into_terms(self) -> Terms {
+        self.entries
+            .into_iter()
+            .filter(|(_, c)| !c.is_zero())
+            .collect()
+    }
 }
 
 /// The factors of the product of two monomials in canonical order, zero exponents dropped:

@@ -364,11 +364,7 @@ pub(super) fn bilinear(
 
 /// `sum a_k b_k` within the size limits of one polynomial.
 fn inner<'a>(pairs: impl Iterator<Item = (&'a Expr, &'a Expr)>) -> Result<Expr, AlgebraError> {
-    let mut sum = Expr::zero();
-    for (a, b) in pairs {
-        sum += &a.checked_mul(b)?;
-    }
-    sum.checked_size()
+    Expr::checked_inner(pairs)
 }
 
 /// Whether a value is a scalar, piecewise or not: scalar products commute.
