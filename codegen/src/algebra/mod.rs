@@ -2,7 +2,8 @@
 //!
 //! - [`rational`]: exact rationals, small (`i64` pairs) or big, always reduced.
 //! - [`poly`]: canonical sparse Laurent polynomials over atoms (symbols and `sin`/`cos` of
-//!   symbols), with their arithmetic and evaluation.
+//!   symbols), with their evaluation; `arith`, their arithmetic operators and the bulk
+//!   construction of their maps.
 //! - `product`: products of polynomials with many terms, summed by a hash of their factors.
 //! - [`fast_hash`]: the hash of those sums (and of the CSE's maps).
 //! - [`limits`]: the term and product limits of one polynomial operation and the count of
@@ -14,6 +15,7 @@
 //! - [`trig`]: `sin` and `cos` of integer combinations of symbols, expanded into single-symbol
 //!   atoms.
 
+mod arith;
 pub(crate) mod calculus;
 pub(crate) mod error;
 pub(crate) mod fast_hash;
