@@ -1,10 +1,10 @@
 //! Exact calculus on canonical expressions: partial and total time derivatives, definite
 //! integrals over a spatial variable, substitution.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 
-use super::limits::MAX_TERMS;
-use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use super::limits::{add_work, MAX_TERMS};
+use super::poly::{intern, AlgebraError, Atom, Expr, Monomial, Name};
 use super::rational::Rational;
 
 /// A time-dependent coordinate with the symbols that stand for its first two derivatives.
@@ -22,9 +22,9 @@ impl TimeCoordinate {
     /// The coordinate `name` with velocity `name_dot` and acceleration `name_ddot`.
     pub fn named(name: &str) -> TimeCoordinate {
         TimeCoordinate {
-            position: name.into(),
-            velocity: format!("{name}_dot").into(),
-            acceleration: format!("{name}_ddot").into(),
+            position: intern(name),
+            velocity: intern(&format!("{name}_dot")),
+            acceleration: intern(&format!("{name}_ddot")),
         }
     }
 }
@@ -32,40 +32,63 @@ impl TimeCoordinate {
 impl Expr {
     /// The partial derivative with respect to the symbol `name`.
     pub fn diff(&self, name: &str) -> Expr {
-        let mut out = Expr::zero();
+        let mut out = Vec::new();
         for (m, c) in self.terms() {
             for (atom, e) in m.factors() {
-                if &**atom.name() != name {
-                    continue;
+                if &**atom.name() == name {
+                    out.push(factor_derivative(m, atom, *e, c));
                 }
-                let rest = m.with_exponent(atom, e - 1);
-                match atom {
-                    Atom::Symbol(_) => out.add_term(rest, c * &Rational::integer(*e as i64)),
-                    Atom::Sin(n) => {
-                        // d/ds sin^e = e sin^(e-1) cos
-                        let with_cos = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), 1));
-                        out.add_term(with_cos, c * &Rational::integer(*e as i64));
-                    }
-                    Atom::Cos(n) => {
-                        // canonical cos powers are 1: d/ds cos = -sin
-                        let with_sin = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), 1));
-                        out.add_term(with_sin, -&(c * &Rational::integer(*e as i64)));
-                    }
+            }
+        }
+        Expr::from_terms(out)
+    }
+
+    /// The partial derivatives by each of `names`, equal to `names.iter().map(|n| self.diff(n))`
+    /// but in one pass over the terms: a mesh's energy has terms in hundreds of coordinates, and
+    /// a pass per coordinate made the derivation quadratic in the mesh size.
+    pub(crate) fn gradient(&self, names: &[&str]) -> Vec<Expr> {
+        let index = first_index(names);
+        let mut terms = vec![Vec::new(); names.len()];
+        for (m, c) in self.terms() {
+            for (atom, e) in m.factors() {
+                if let Some(&k) = index.get(&**atom.name()) {
+                    terms[k].push(factor_derivative(m, atom, *e, c));
                 }
+            }
+        }
+        let mut out: Vec<Expr> = terms.into_iter().map(Expr::from_terms).collect();
+        for (k, name) in names.iter().enumerate() {
+            if index[name] != k {
+                out[k] = out[index[name]].clone();
             }
         }
         out
     }
 
     /// The total time derivative by the chain rule, `sum_i dE/dq_i q_i' + dE/dq_i' q_i''`, for
-    /// the given coordinates; every other symbol is constant in time.
+    /// the given coordinates; every other symbol is constant in time. One pass over the terms,
+    /// whatever the number of coordinates.
     pub fn time_derivative(&self, coordinates: &[TimeCoordinate]) -> Expr {
-        let mut out = Expr::zero();
+        // Each position and velocity symbol with the symbol its derivative is multiplied by.
+        let mut rate: HashMap<&str, Vec<&Name>> = HashMap::new();
         for c in coordinates {
-            out += &(&self.diff(&c.position) * &Expr::symbol(&c.velocity));
-            out += &(&self.diff(&c.velocity) * &Expr::symbol(&c.acceleration));
+            rate.entry(&c.position).or_default().push(&c.velocity);
+            rate.entry(&c.velocity).or_default().push(&c.acceleration);
         }
-        out
+        let mut out = Vec::new();
+        for (m, c) in self.terms() {
+            for (atom, e) in m.factors() {
+                let Some(rates) = rate.get(&**atom.name()) else {
+                    continue;
+                };
+                let (rest, coefficient) = factor_derivative(m, atom, *e, c);
+                for r in rates {
+                    let by = Monomial::atom(Atom::Symbol((*r).clone()), 1);
+                    out.push((rest.mul(&by), coefficient.clone()));
+                }
+            }
+        }
+        Expr::from_terms(out)
     }
 
     /// The exact definite integral over `variable` from `lower` to `upper`.
@@ -78,7 +101,7 @@ impl Expr {
         lower: &Expr,
         upper: &Expr,
     ) -> Result<Expr, AlgebraError> {
-        let atom = Atom::Symbol(variable.into());
+        let atom = Atom::Symbol(intern(variable));
         // Group by power of the variable so each antiderivative bound is computed once.
         let mut by_power: BTreeMap<i32, Expr> = BTreeMap::new();
         for (m, c) in self.terms() {
@@ -125,10 +148,14 @@ impl Expr {
         let renamed = replacement.as_symbol().cloned();
         let is_zero = replacement.is_zero();
         let mut powers: BTreeMap<i32, Expr> = BTreeMap::new();
-        let mut out = Expr::zero();
+        // The terms by the power of `name` they hold, with that power divided out and `name`
+        // renamed inside sin and cos: one product per power of the replacement instead of one
+        // per term (the same count of term products is recorded as work).
+        let mut by_power: BTreeMap<i32, Vec<(Monomial, Rational)>> = BTreeMap::new();
+        let mut work = 0u64;
         for (m, c) in self.terms() {
-            let mut term = Expr::monomial(Monomial::one(), c.clone());
             let mut rest = Monomial::one();
+            let (mut power, mut vanishes) = (0, false);
             for (atom, e) in m.factors() {
                 if &**atom.name() != name {
                     rest = rest.mul(&Monomial::atom(atom.clone(), *e));
@@ -139,7 +166,8 @@ impl Expr {
                         if !powers.contains_key(e) {
                             powers.insert(*e, replacement.pow(*e)?);
                         }
-                        term = term.checked_mul(&powers[e])?;
+                        work += powers[e].len() as u64;
+                        power = *e;
                     }
                     (Atom::Sin(_), Some(n)) => {
                         rest = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), *e))
@@ -147,7 +175,7 @@ impl Expr {
                     (Atom::Cos(_), Some(n)) => {
                         rest = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), *e))
                     }
-                    (Atom::Sin(_), None) if is_zero => term = Expr::zero(),
+                    (Atom::Sin(_), None) if is_zero => vanishes = true,
                     (Atom::Cos(_), None) if is_zero => {}
                     (_, None) => {
                         return Err(AlgebraError::SubstitutionIntoTrig {
@@ -157,13 +185,50 @@ impl Expr {
                     }
                 }
             }
-            out += &term.mul_term(&rest, &Rational::ONE);
+            if !vanishes {
+                by_power.entry(power).or_default().push((rest, c.clone()));
+            }
+        }
+        add_work(work);
+        let mut out = Expr::zero();
+        for (e, terms) in by_power {
+            let coefficient = Expr::from_terms(terms);
+            match powers.get(&e) {
+                Some(power) => out += &(&coefficient * power),
+                None => out += &coefficient,
+            }
             if out.len() > MAX_TERMS {
                 return out.checked_size();
             }
         }
         Ok(out)
     }
+}
+
+/// The derivative of the term `c * m` through its factor `atom^e`, as a monomial and its
+/// coefficient (a `cos` power above one in the monomial is left to `Expr::add_term`).
+fn factor_derivative(m: &Monomial, atom: &Atom, e: i32, c: &Rational) -> (Monomial, Rational) {
+    let rest = m.with_exponent(atom, e - 1);
+    let times_e = c * &Rational::integer(e as i64);
+    match atom {
+        Atom::Symbol(_) => (rest, times_e),
+        // d/ds sin^e = e sin^(e-1) cos
+        Atom::Sin(n) => (rest.mul(&Monomial::atom(Atom::Cos(n.clone()), 1)), times_e),
+        // canonical cos powers are 1: d/ds cos = -sin
+        Atom::Cos(n) => (
+            rest.mul(&Monomial::atom(Atom::Sin(n.clone()), 1)),
+            -&times_e,
+        ),
+    }
+}
+
+/// Each name's first position in `names`.
+fn first_index<'a>(names: &[&'a str]) -> HashMap<&'a str, usize> {
+    let mut index = HashMap::with_capacity(names.len());
+    for (k, name) in names.iter().enumerate() {
+        index.entry(*name).or_insert(k);
+    }
+    index
 }
 
 #[cfg(test)]

@@ -6,9 +6,9 @@
 //! `1 - sin(s)^2`, so `sin(t)^2 + cos(t)^2` is exactly `1`. Negative exponents exist only for
 //! plain symbols (parameters such as `1/l`); that is all a Lagrangian of beams needs.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashSet};
 use std::fmt;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, OnceLock};
 
 pub use super::error::AlgebraError;
 use super::limits::{power_terms_bound, MAX_TERMS};
@@ -16,6 +16,27 @@ use super::rational::Rational;
 
 /// A shared, cheaply cloned name.
 pub type Name = Arc<str>;
+
+/// A set of names borrowed from an expression.
+pub(crate) type NameSet<'a> =
+    HashSet<&'a str, std::hash::BuildHasherDefault<super::fast_hash::FastHasher>>;
+
+/// The one shared copy of `name`: atoms made from the same text share their name, so that
+/// comparing monomials, which derivation and products do millions of times, finds equal names
+/// by their address instead of comparing the text.
+pub(crate) fn intern(name: &str) -> Name {
+    static NAMES: OnceLock<Mutex<HashSet<Name>>> = OnceLock::new();
+    let mut names = NAMES
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some(shared) = names.get(name) {
+        return shared.clone();
+    }
+    let shared: Name = name.into();
+    names.insert(shared.clone());
+    shared
+}
 
 /// A factor of a monomial.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
@@ -52,9 +73,17 @@ impl Atom {
 
 impl Ord for Atom {
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.name()
-            .cmp(other.name())
-            .then(self.rank().cmp(&other.rank()))
+        let (a, b) = (self.name(), other.name());
+        let names = if Arc::ptr_eq(a, b) {
+            std::cmp::Ordering::Equal
+        } else {
+            // Most names that differ differ in their first byte (`q3`, `theta`, `x`).
+            match (a.as_bytes().first(), b.as_bytes().first()) {
+                (Some(x), Some(y)) if x != y => x.cmp(y),
+                _ => a.cmp(b),
+            }
+        };
+        names.then(self.rank().cmp(&other.rank()))
     }
 }
 
@@ -183,7 +212,7 @@ impl Monomial {
 /// An exact expression in canonical form.
 #[derive(Clone, PartialEq, Eq, Hash, Default, PartialOrd, Ord)]
 pub struct Expr {
-    terms: BTreeMap<Monomial, Rational>,
+    pub(super) terms: BTreeMap<Monomial, Rational>,
 }
 
 impl Expr {
@@ -206,17 +235,17 @@ impl Expr {
 
     /// A symbol.
     pub fn symbol(name: &str) -> Expr {
-        Expr::monomial(Monomial::atom(Atom::Symbol(name.into()), 1), Rational::ONE)
+        Expr::monomial(Monomial::atom(Atom::Symbol(intern(name)), 1), Rational::ONE)
     }
 
     /// `sin(name)`.
     pub fn sin(name: &str) -> Expr {
-        Expr::monomial(Monomial::atom(Atom::Sin(name.into()), 1), Rational::ONE)
+        Expr::monomial(Monomial::atom(Atom::Sin(intern(name)), 1), Rational::ONE)
     }
 
     /// `cos(name)`.
     pub fn cos(name: &str) -> Expr {
-        Expr::monomial(Monomial::atom(Atom::Cos(name.into()), 1), Rational::ONE)
+        Expr::monomial(Monomial::atom(Atom::Cos(intern(name)), 1), Rational::ONE)
     }
 
     /// `coefficient * monomial`, normalised.
@@ -324,11 +353,12 @@ impl Expr {
 
     /// Multiplication by one term.
     pub fn mul_term(&self, monomial: &Monomial, coefficient: &Rational) -> Expr {
-        let mut out = Expr::zero();
-        for (m, c) in &self.terms {
-            out.add_term(m.mul(monomial), c * coefficient);
-        }
-        out
+        let terms = self.terms.iter();
+        Expr::from_terms(
+            terms
+                .map(|(m, c)| (m.mul(monomial), c * coefficient))
+                .collect(),
+        )
     }
 
     /// `self ^ exponent`; negative exponents only for a monomial free of sin/cos.
@@ -393,6 +423,16 @@ impl Expr {
             .collect()
     }
 
+    /// The names the expression depends on, unordered: for membership tests, which the
+    /// derivation makes for every coordinate of every row.
+    pub(crate) fn names(&self) -> NameSet<'_> {
+        let mut names = NameSet::default();
+        for m in self.terms.keys() {
+            names.extend(m.factors().iter().map(|(a, _)| &**a.name()));
+        }
+        names
+    }
+
     /// True when any term depends on `name`.
     pub fn depends_on(&self, name: &str) -> bool {
         self.terms.keys().any(|m| m.mentions(name))
@@ -412,7 +452,7 @@ impl Expr {
 
     /// The coefficient of `name^power`: the terms with exactly that power, with it divided out.
     pub fn coefficient(&self, name: &str, power: i32) -> Expr {
-        let atom = Atom::Symbol(name.into());
+        let atom = Atom::Symbol(intern(name));
         let mut out = Expr::zero();
         for (m, c) in &self.terms {
             if m.degree_in(name) == power {
@@ -496,106 +536,6 @@ fn zero_denominator(name: &str, m: &Monomial, c: &Rational) -> AlgebraError {
 impl From<Rational> for Expr {
     fn from(value: Rational) -> Self {
         Expr::constant(value)
-    }
-}
-
-impl std::ops::Add for &Expr {
-    type Output = Expr;
-    fn add(self, rhs: &Expr) -> Expr {
-        let (big, small) = if self.len() >= rhs.len() {
-            (self, rhs)
-        } else {
-            (rhs, self)
-        };
-        let mut out = big.clone();
-        for (m, c) in &small.terms {
-            out.add_term(m.clone(), c.clone());
-        }
-        out
-    }
-}
-
-impl std::ops::Sub for &Expr {
-    type Output = Expr;
-    fn sub(self, rhs: &Expr) -> Expr {
-        let mut out = self.clone();
-        for (m, c) in &rhs.terms {
-            out.add_term(m.clone(), -c);
-        }
-        out
-    }
-}
-
-impl std::ops::Neg for &Expr {
-    type Output = Expr;
-    fn neg(self) -> Expr {
-        Expr {
-            terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect(),
-        }
-    }
-}
-
-impl std::ops::Mul for &Expr {
-    type Output = Expr;
-    fn mul(self, rhs: &Expr) -> Expr {
-        let mut out = Expr::zero();
-        for (ma, ca) in &self.terms {
-            for (mb, cb) in &rhs.terms {
-                out.add_term(ma.mul(mb), ca * cb);
-            }
-        }
-        out
-    }
-}
-
-macro_rules! owned_ops {
-    ($($trait:ident $method:ident),*) => {$(
-        impl std::ops::$trait for Expr {
-            type Output = Expr;
-            fn $method(self, rhs: Expr) -> Expr {
-                std::ops::$trait::$method(&self, &rhs)
-            }
-        }
-        impl std::ops::$trait<&Expr> for Expr {
-            type Output = Expr;
-            fn $method(self, rhs: &Expr) -> Expr {
-                std::ops::$trait::$method(&self, rhs)
-            }
-        }
-    )*};
-}
-owned_ops!(Add add, Sub sub, Mul mul);
-
-impl std::ops::Neg for Expr {
-    type Output = Expr;
-    fn neg(self) -> Expr {
-        -&self
-    }
-}
-
-impl std::ops::AddAssign<&Expr> for Expr {
-    fn add_assign(&mut self, rhs: &Expr) {
-        for (m, c) in &rhs.terms {
-            self.add_term(m.clone(), c.clone());
-        }
-    }
-}
-
-impl std::ops::SubAssign<&Expr> for Expr {
-    fn sub_assign(&mut self, rhs: &Expr) {
-        for (m, c) in &rhs.terms {
-            self.add_term(m.clone(), -c);
-        }
-    }
-}
-
-impl std::iter::Sum for Expr {
-    fn sum<I: Iterator<Item = Expr>>(iter: I) -> Expr {
-        let mut total = Expr::zero();
-        for e in iter {
-            total += &e;
-        }
-        total
     }
 }
 
