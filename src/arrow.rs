@@ -87,6 +87,25 @@ enum Slot {
     Border(usize),
 }
 
+impl Slot {
+    /// The position in the arrow ordering (the band of `band_len` rows first, then the border):
+    /// an entry is stored in the lower triangle of that ordering.
+    fn order(self, band_len: usize) -> usize {
+        match self {
+            Slot::Band(a) => a,
+            Slot::Border(r) => band_len + r,
+        }
+    }
+
+    /// The border position of model coordinate `i` among `slots`, `None` for one of the band.
+    fn border_position(slots: &[Slot], i: usize) -> Option<usize> {
+        match slots.get(i)? {
+            Slot::Border(r) => Some(*r),
+            Slot::Band(_) => None,
+        }
+    }
+}
+
 /// A symmetric arrow matrix stored by its lower triangle: the band, the border rows against
 /// the band, and the border's corner.
 #[derive(Clone, Debug)]
@@ -179,11 +198,8 @@ impl ArrowMatrix {
     /// diagonal): the lower triangle of one element matrix scattered entry by entry.
     #[inline]
     pub fn add_symmetric(&mut self, i: usize, j: usize, v: f64) {
-        let order = |s: Slot| match s {
-            Slot::Band(a) => a,
-            Slot::Border(r) => self.shape.band_len + r,
-        };
-        if order(self.slots[i]) >= order(self.slots[j]) {
+        let nb = self.shape.band_len;
+        if self.slots[i].order(nb) >= self.slots[j].order(nb) {
             self.add(i, j, v);
         } else {
             self.add(j, i, v);
@@ -192,10 +208,7 @@ impl ArrowMatrix {
 
     /// The border position of model coordinate `i`, `None` for a coordinate of the band.
     pub(crate) fn border_position(&self, i: usize) -> Option<usize> {
-        match self.slots.get(i)? {
-            Slot::Border(r) => Some(*r),
-            Slot::Band(_) => None,
-        }
+        Slot::border_position(&self.slots, i)
     }
 
     /// The storage of the band, the border rows and the corner, for an assembly that knows

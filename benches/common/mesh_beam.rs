@@ -23,8 +23,11 @@ pub struct MeshBeam {
     /// element change, and each right-hand side factors a separator of the element's rows and
     /// the border.
     pub window: Option<WindowLdl>,
-    stiffness: Vec<[[f64; k::NE]; k::NE]>,
+    stiffness: Vec<Element>,
 }
+
+/// One element's matrix.
+type Element = [[f64; k::NE]; k::NE];
 
 impl MeshBeam {
     pub fn new(elements: usize, p: k::Params) -> MeshBeam {
@@ -102,20 +105,46 @@ impl MeshBeam {
         self.mesh.dimension
     }
 
+    /// The terms outside the elements (the particle's rigid motion along the axis), as in the
+    /// emitted `mass_and_rhs` of the eight-element model: `M[u][u]`, `M[theta][theta]` and
+    /// `r[u]`, `r[theta]`.
+    fn outside_terms(
+        p: &k::Params,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64; 2],
+    ) -> ([f64; 2], [f64; 2]) {
+        let n = q.len();
+        let (u, theta, ud, thd) = (q[n - 2], q[n - 1], qd[n - 2], qd[n - 1]);
+        (
+            [p.m, p.m * u * u],
+            [
+                p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1],
+                inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud),
+            ],
+        )
+    }
+
+    /// `r -= K q` on one element (the stiffness couples the field coordinates only, the first
+    /// four).
+    #[inline]
+    fn subtract_stiffness(stiffness: &Element, qe: &[f64; k::NE], rhs: &mut [f64; k::NE]) {
+        for (r, row) in rhs.iter_mut().zip(stiffness).take(4) {
+            *r -= row[..4].iter().zip(qe).map(|(a, b)| a * b).sum::<f64>();
+        }
+    }
+
     /// Assembles M and `F = r - K q` at a state (`inputs` = `[tau, f]`).
     pub fn assemble(&mut self, q: &[f64], qd: &[f64], inputs: &[f64; 2]) {
         let (p, n) = (&self.p, self.mesh.dimension);
         let (iu, it) = (n - 2, n - 1);
         self.mass.clear();
         self.rhs.iter_mut().for_each(|x| *x = 0.0);
-        // The terms outside the elements (the particle's rigid motion along the axis), as in
-        // the emitted `mass_and_rhs` of the eight-element model.
-        let (u, theta, ud, thd) = (q[iu], q[it], qd[iu], qd[it]);
-        self.mass.add(iu, iu, p.m);
-        self.mass.add(it, it, p.m * u * u);
-        self.rhs[iu] = p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1];
-        self.rhs[it] = inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud);
-        let holder = self.mesh.locate(u);
+        let ([m_uu, m_tt], [r_u, r_t]) = Self::outside_terms(&self.p, q, qd, inputs);
+        self.mass.add(iu, iu, m_uu);
+        self.mass.add(it, it, m_tt);
+        (self.rhs[iu], self.rhs[it]) = (r_u, r_t);
+        let holder = self.mesh.locate(q[iu]);
         let (mut qe, mut qde) = ([0.0; k::NE], [0.0; k::NE]);
         for e in 0..self.mesh.elements {
             self.mesh.gather((q, qd), e, &mut qe, &mut qde);
@@ -125,10 +154,7 @@ impl MeshBeam {
             if e == holder {
                 k::mass_and_rhs_particle(p, x_e, self.mesh.step, &qe, &qde, &mut t);
             }
-            // The stiffness couples the field coordinates only (the first four).
-            for (r, row) in t.rhs.iter_mut().zip(&self.stiffness[e]).take(4) {
-                *r -= row[..4].iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
-            }
+            Self::subtract_stiffness(&self.stiffness[e], &qe, &mut t.rhs);
             self.mesh
                 .scatter(e, &t.mass, &t.rhs, &mut self.mass, &mut self.rhs);
         }
@@ -157,11 +183,10 @@ impl MeshBeam {
             return false;
         }
         out.iter_mut().for_each(|x| *x = 0.0);
-        let (u, theta, ud, thd) = (q[iu], q[it], qd[iu], qd[it]);
-        window.add_symmetric(iu, iu, p.m);
-        window.add_symmetric(it, it, p.m * u * u);
-        out[iu] = p.m * (u * thd * thd - theta.sin() * p.g) + inputs[1];
-        out[it] = inputs[0] - p.m * u * (p.g * theta.cos() + 2.0 * thd * ud);
+        let ([m_uu, m_tt], [r_u, r_t]) = Self::outside_terms(&self.p, q, qd, inputs);
+        window.add_symmetric(iu, iu, m_uu);
+        window.add_symmetric(it, it, m_tt);
+        (out[iu], out[it]) = (r_u, r_t);
         let (mut qe, mut qde) = ([0.0; k::NE], [0.0; k::NE]);
         // What every element shares (the hub angle's sine and cosine, ...), once.
         self.mesh.gather((q, qd), 0, &mut qe, &mut qde);
@@ -175,9 +200,7 @@ impl MeshBeam {
             self.mesh.gather((q, qd), e, &mut qe, &mut qde);
             let x_e = self.mesh.node(e);
             k::rhs_and_changing_mass_element(p, x_e, self.mesh.step, &qe, &qde, &shared, &mut c);
-            for (r, row) in c.rhs.iter_mut().zip(&self.stiffness[e]).take(4) {
-                *r -= row[..4].iter().zip(&qe).map(|(a, b)| a * b).sum::<f64>();
-            }
+            Self::subtract_stiffness(&self.stiffness[e], &qe, &mut c.rhs);
             // Local field coordinate `i` is model coordinate `2 e + i - 2`.
             let lo = if e == 0 { 2 } else { 0 };
             for (x, r) in out[2 * e + lo - 2..2 * e + 2].iter_mut().zip(&c.rhs[lo..4]) {

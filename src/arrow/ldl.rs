@@ -18,10 +18,8 @@ pub struct ArrowLdl {
     pub(super) ld_band: Vec<f64>,
     /// `l_cross[r * nb + j] = L[nb + r][j]`.
     pub(super) l_cross: Vec<f64>,
-    /// The Schur complement's factors: strictly lower part `L`, diagonal `D`.
+    /// The Schur complement's factors: strictly lower part `L`, pivots on the diagonal.
     s: Vec<f64>,
-    /// The corner's pivots.
-    d_corner: Vec<f64>,
     /// The right-hand side in arrow order.
     work: Vec<f64>,
 }
@@ -40,7 +38,6 @@ impl ArrowLdl {
             ld_band: vec![0.0; nb * bw],
             l_cross: vec![0.0; nr * nb],
             s: vec![0.0; nr * nr],
-            d_corner: vec![0.0; nr],
             work: vec![0.0; shape.dimension],
         }
     }
@@ -112,32 +109,13 @@ impl ArrowLdl {
     /// `E - L_C D L_C^T`, factored densely; `false` when a pivot is not positive.
     fn factor_corner(&mut self, a: &ArrowMatrix) -> bool {
         let (nb, nr) = (self.shape.band_len, self.border.len());
-        let pivot_ok = |d: f64| d > 0.0 && d.is_finite();
         for r in 0..nr {
             for c in 0..=r {
                 let (lr, lc) = (&self.l_cross[r * nb..][..nb], &self.l_cross[c * nb..][..nb]);
                 self.s[r * nr + c] = a.corner[r * nr + c] - weighted_dot(lr, lc, &self.d);
             }
         }
-        for j in 0..nr {
-            let mut dj = self.s[j * nr + j];
-            for k in 0..j {
-                let l = self.s[j * nr + k];
-                dj -= l * l * self.d_corner[k];
-            }
-            if !pivot_ok(dj) {
-                return false;
-            }
-            self.d_corner[j] = dj;
-            for i in j + 1..nr {
-                let mut v = self.s[i * nr + j];
-                for k in 0..j {
-                    v -= self.s[i * nr + k] * self.s[j * nr + k] * self.d_corner[k];
-                }
-                self.s[i * nr + j] = v / dj;
-            }
-        }
-        true
+        dense_ldl(&mut self.s, nr)
     }
 
     /// Row `j` of the band's factors from the rows above it: its pivot, then the entries of
@@ -217,7 +195,7 @@ impl ArrowLdl {
             y[i] *= self.d_inverse[i];
         }
         for r in 0..nr {
-            y[nb + r] /= self.d_corner[r];
+            y[nb + r] /= self.s[r * nr + r];
         }
         // L^T x = z.
         for r in (0..nr).rev() {
@@ -295,4 +273,28 @@ fn weighted_dot(a: &[f64], b: &[f64], w: &[f64]) -> f64 {
     }
     let tail: f64 = (whole..n).map(|k| a[k] * b[k] * w[k]).sum();
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// `L D L^T` of the dense symmetric `a` (`n x n`, lower triangle by rows) in place: `L`
+/// strictly below the diagonal, `D` on it; `false` when a pivot is not positive.
+pub(super) fn dense_ldl(a: &mut [f64], n: usize) -> bool {
+    for j in 0..n {
+        let mut dj = a[j * n + j];
+        for k in 0..j {
+            let l = a[j * n + k];
+            dj -= l * l * a[k * n + k];
+        }
+        if !(dj > 0.0 && dj.is_finite()) {
+            return false;
+        }
+        a[j * n + j] = dj;
+        for i in j + 1..n {
+            let mut v = a[i * n + j];
+            for k in 0..j {
+                v -= a[i * n + k] * a[j * n + k] * a[k * n + k];
+            }
+            a[i * n + j] = v / dj;
+        }
+    }
+    true
 }

@@ -24,7 +24,7 @@
 
 use std::ops::Range;
 
-use super::ldl::{dot, ArrowLdl, Fixed, Width};
+use super::ldl::{dense_ldl, dot, ArrowLdl, Fixed, Width};
 use super::{ArrowMatrix, ArrowShape, Slot};
 
 /// One side of the window: the fixed band in one direction, factored once.
@@ -122,8 +122,9 @@ pub struct WindowLdl {
     /// The separator (the window's rows, then the border), dense by rows; its factors after
     /// [`WindowLdl::factor`]: strictly lower `L`, pivots on the diagonal.
     s: Vec<f64>,
-    /// `y_t[i * most + p]`: `L^-1` of the band against window column `p`, for the `bw` rows
-    /// before the window (`y_u` the same after it, in reverse order).
+    /// `y_t[k * w + p]`: `L^-1` of the band against window column `p` (of the `w` of the
+    /// window begun) on the `k`-th of the `bw` rows before the window (`y_u` the same after
+    /// it, in reverse order).
     y_t: Vec<f64>,
     y_u: Vec<f64>,
     /// Whether a nonzero entry outside the window, its border columns and the corner was added.
@@ -213,12 +214,8 @@ impl WindowLdl {
             Slot::Band(a) => self.rows.contains(&a).then(|| a - self.rows.start),
             Slot::Border(r) => Some(w + r),
         };
-        let order = |s: Slot| match s {
-            Slot::Band(a) => a,
-            Slot::Border(r) => self.shape.band_len + r,
-        };
         let (si, sj) = (self.slots[i], self.slots[j]);
-        if order(si) < order(sj) {
+        if si.order(self.shape.band_len) < sj.order(self.shape.band_len) {
             return;
         }
         match (position(si), position(sj)) {
@@ -232,11 +229,8 @@ impl WindowLdl {
     /// [`ArrowMatrix::add_symmetric`].
     #[inline]
     pub fn add_symmetric(&mut self, i: usize, j: usize, v: f64) {
-        let order = |s: Slot| match s {
-            Slot::Band(a) => a,
-            Slot::Border(r) => self.shape.band_len + r,
-        };
-        if order(self.slots[i]) >= order(self.slots[j]) {
+        let nb = self.shape.band_len;
+        if self.slots[i].order(nb) >= self.slots[j].order(nb) {
             self.add(i, j, v);
         } else {
             self.add(j, i, v);
@@ -253,10 +247,7 @@ impl WindowLdl {
 
     /// The border position of model coordinate `i`, `None` for a coordinate of the band.
     pub fn border_position(&self, i: usize) -> Option<usize> {
-        match self.slots.get(i)? {
-            Slot::Border(r) => Some(*r),
-            Slot::Band(_) => None,
-        }
+        Slot::border_position(&self.slots, i)
     }
 
     /// Whether a nonzero entry outside the window was added since [`WindowLdl::begin`].
@@ -504,30 +495,6 @@ fn side_back_terms(side: &Side, y: &[f64], w: usize, reverse: bool, z: &mut [f64
         }
         z[i] -= t * ldl.d_inverse[i];
     }
-}
-
-/// `L D L^T` of the dense symmetric `a` (`n x n`, lower triangle by rows) in place: `L`
-/// strictly below the diagonal, `D` on it; `false` when a pivot is not positive.
-fn dense_ldl(a: &mut [f64], n: usize) -> bool {
-    for j in 0..n {
-        let mut dj = a[j * n + j];
-        for k in 0..j {
-            let l = a[j * n + k];
-            dj -= l * l * a[k * n + k];
-        }
-        if !(dj > 0.0 && dj.is_finite()) {
-            return false;
-        }
-        a[j * n + j] = dj;
-        for i in j + 1..n {
-            let mut v = a[i * n + j];
-            for k in 0..j {
-                v -= a[i * n + k] * a[j * n + k] * a[k * n + k];
-            }
-            a[i * n + j] = v / dj;
-        }
-    }
-    true
 }
 
 #[cfg(test)]

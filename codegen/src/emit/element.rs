@@ -22,6 +22,7 @@ use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 use crate::lower::cse;
 use crate::lower::dag::{Dag, InputClass, Node};
 use crate::lower::element::MeshKernels;
+use crate::lower::element_change::SHARED_PREFIX;
 use crate::lower::kernel::{Block, Kernel, Slot};
 use crate::mechanics::{ElementEquations, EquationsOfMotion};
 
@@ -324,6 +325,7 @@ pub(crate) fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, 
                 ELEMENT_START => used.1 = true,
                 ELEMENT_LENGTH => used.2 = true,
                 PARTICLE_LOCAL => used.3 = true,
+                n if n.starts_with(SHARED_PREFIX) => {}
                 _ if inputs[*k].1 == InputClass::Parameter => used.0 = true,
                 _ => {}
             }
@@ -335,6 +337,17 @@ pub(crate) fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, 
 /// The program of an element kernel with its terms added to `out: &mut ElementTerms`; shared
 /// by the Rust and the C printers.
 pub(crate) fn element_program(kernel: &Kernel, limit: usize) -> Program {
+    let slots = &kernel.slots;
+    element_program_into(kernel, limit, &mut |k| local_targets(slots[k]), true)
+}
+
+/// The program of an element kernel with output `k` written (`add`: added) to `targets(k)`.
+pub(crate) fn element_program_into(
+    kernel: &Kernel,
+    limit: usize,
+    targets: &mut dyn FnMut(usize) -> Vec<Place>,
+    add: bool,
+) -> Program {
     let refs: Vec<Operand> = kernel
         .inputs
         .iter()
@@ -342,8 +355,7 @@ pub(crate) fn element_program(kernel: &Kernel, limit: usize) -> Program {
         .collect();
     let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
     let mut program = lower(&kernel.dag, &refs, &classes, limit);
-    let slots = &kernel.slots;
-    program.write_outputs(&kernel.dag, &mut |k| local_targets(slots[k]), true);
+    program.write_outputs(&kernel.dag, targets, add);
     program
 }
 
@@ -358,6 +370,13 @@ pub(crate) fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> Ope
             .unwrap_or(0);
         vec![Index::Literal(i)]
     };
+    // The values `element_shared` computed (`lower::element_change`).
+    if let Some(k) = name.strip_prefix(SHARED_PREFIX) {
+        return Operand::Place(Place::at(
+            "shared",
+            vec![Index::Literal(k.parse().unwrap_or(0))],
+        ));
+    }
     Operand::Place(match class {
         _ if name == ELEMENT_START => Place::var("x_e"),
         _ if name == ELEMENT_LENGTH => Place::var("h_e"),

@@ -6,52 +6,30 @@
 use proc_macro2::Literal;
 use quote::quote;
 
-use crate::emit::body::{body, Parts};
-use crate::emit::element::element_ref;
+use crate::emit::body::{body, Body, Parts};
+use crate::emit::element::{element_program_into, read_inputs};
 use crate::emit::functions::{lints, Emitted};
-use crate::emit::program::{lower, Index, Operand, Place, Program};
+use crate::emit::program::{Index, Place, Program};
 use crate::emit::tokens::{argument, doc};
-use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START};
-use crate::lower::dag::{InputClass, Node};
+use crate::lower::dag::Node;
 use crate::lower::element_change::{ChangeKernels, SHARED_PREFIX};
 use crate::lower::kernel::{Kernel, Slot};
 
-/// Which arguments a kernel's DAG reads: `p`, `x_e`, `h_e`, `qe`, `qde`, `shared`.
-fn reads(kernel: &Kernel) -> [bool; 6] {
-    let mut used = [false; 6];
-    for node in kernel.dag.nodes() {
-        let Node::Input(k) = node else { continue };
-        let (name, class) = &kernel.inputs[*k];
-        let at = match (name.as_str(), class) {
-            (n, _) if n.starts_with(SHARED_PREFIX) => 5,
-            (ELEMENT_START, _) => 1,
-            (ELEMENT_LENGTH, _) => 2,
-            (_, InputClass::Coordinate) => 3,
-            (_, InputClass::Velocity) => 4,
-            _ => 0,
-        };
-        used[at] = true;
-    }
-    used
+/// Which arguments the program of `kernel` reads: `p`, `x_e`, `h_e`, `qe`, `qde`, `shared`
+/// (`b` its body, which knows the coordinates and velocities read).
+fn reads(kernel: &Kernel, b: &Body) -> [bool; 6] {
+    let (p, x_e, h_e, _) = read_inputs(&kernel.dag, &kernel.inputs);
+    let shared = kernel
+        .dag
+        .nodes()
+        .iter()
+        .any(|n| matches!(n, Node::Input(k) if kernel.inputs[*k].0.starts_with(SHARED_PREFIX)));
+    [p, x_e, h_e, b.reads[1], b.reads[2], shared]
 }
 
 /// The program of `kernel` writing (not adding) each output to `targets` of its slot.
 fn program(kernel: &Kernel, limit: usize, targets: &dyn Fn(usize) -> Place) -> Program {
-    let refs: Vec<Operand> = kernel
-        .inputs
-        .iter()
-        .map(|(n, class)| match n.strip_prefix(SHARED_PREFIX) {
-            Some(k) => Operand::Place(Place::at(
-                "shared",
-                vec![Index::Literal(k.parse().unwrap_or(0))],
-            )),
-            None => element_ref(n, *class, kernel),
-        })
-        .collect();
-    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
-    let mut program = lower(&kernel.dag, &refs, &classes, limit);
-    program.write_outputs(&kernel.dag, &mut |k| vec![targets(k)], false);
-    program
+    element_program_into(kernel, limit, &mut |k| vec![targets(k)], false)
 }
 
 /// The constants and the output type, then the two kernels.
@@ -75,7 +53,7 @@ pub(crate) fn change_functions(change: &ChangeKernels, limit: usize) -> Vec<Emit
     };
     let b = body(&shared, &parts);
     let split = !b.helpers.is_empty();
-    let used = reads(&change.shared);
+    let used = reads(&change.shared, &b);
     let (p, qe, qde) = (
         argument(used[0] || split, "p"),
         argument(used[3] || split, "qe"),
@@ -142,7 +120,7 @@ pub(crate) fn change_functions(change: &ChangeKernels, limit: usize) -> Vec<Emit
     };
     let b = body(&prog, &parts);
     let split = !b.helpers.is_empty();
-    let used = reads(kernel);
+    let used = reads(kernel, &b);
     let names = ["p", "x_e", "h_e", "qe", "qde", "shared"];
     let [p, x_e, h_e, qe, qde, shared] =
         std::array::from_fn(|k| argument(used[k] || split, names[k]));
