@@ -12,7 +12,7 @@ use crate::lower::dag::{CseError, InputClass};
 use crate::lower::element_change::ChangeKernels;
 use crate::lower::kernel::{Block, Kernel, Slot};
 use crate::mechanics::jacobian::JacobianBlock;
-use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations};
+use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations, PointEquations};
 
 /// The kernels of one set of element terms: fused (M, K, r, T, V), M and r, M alone.
 #[derive(Clone, Debug)]
@@ -70,22 +70,30 @@ impl MeshKernels {
         let Some(el) = &eom.elements else {
             return Ok(None);
         };
-        let element = ElementKernelSet::new(eom, el, (&el.beam, &[]), &el.element_jacobian())?;
-        let particle = match (&el.particle, el.particle_jacobian()) {
-            (Some((_, terms)), Some(jacobian)) => {
-                // M, K, r, T and V over the values at the particle when they derive.
-                let (terms, definitions) = match &el.particle_point {
-                    Some(point) => (&point.terms, point.definitions()),
-                    None => (terms, Vec::new()),
+        let element =
+            ElementKernelSet::new(eom, el, (&el.beam, &[]), (&el.element_jacobian(), &[]))?;
+        // M, K, r, T and V, and their derivatives, over the values at the particle when they
+        // derive; the ordinary derivatives otherwise.
+        let point = el.particle_point.as_ref();
+        let definitions = point.map(PointEquations::definitions).unwrap_or_default();
+        let particle = match &el.particle {
+            None => None,
+            Some((_, ordinary)) => {
+                let terms = point.map_or(ordinary, |p| &p.terms);
+                let jacobian = match point.and_then(|p| p.jacobian.clone()) {
+                    Some(j) => Some((j, definitions.as_slice())),
+                    None => el.particle_jacobian().map(|j| (j, &[][..])),
                 };
-                Some(ElementKernelSet::new(
-                    eom,
-                    el,
-                    (terms, &definitions),
-                    &jacobian,
-                )?)
+                match jacobian {
+                    Some((j, read)) => Some(ElementKernelSet::new(
+                        eom,
+                        el,
+                        (terms, &definitions),
+                        (&j, read),
+                    )?),
+                    None => None,
+                }
             }
-            _ => None,
         };
         let (n, nu) = (eom.coordinates.len(), eom.inputs.len());
         let state = Kernel::state_inputs(eom);
@@ -115,7 +123,7 @@ impl MeshKernels {
         let mut with_accelerations = state.clone();
         with_accelerations.extend(accelerations(&eom.coordinate_names()));
         let rest_jacobian = el.rest_jacobian(eom);
-        let rest_jacobians = nonzero(with_accelerations, derivative_slots(n, nu), &|s| {
+        let rest_jacobians = nonzero(with_accelerations, &[], derivative_slots(n, nu), &|s| {
             block_expr(&rest_jacobian, s)
         })?;
         let shapes = match &el.shapes {
@@ -129,9 +137,9 @@ impl MeshKernels {
             particle,
             rest_jacobians,
             rest: [
-                nonzero(state.clone(), fused, &value)?,
-                nonzero(state.clone(), mass_rhs, &value)?,
-                nonzero(configuration, mass, &value)?,
+                nonzero(state.clone(), &[], fused, &value)?,
+                nonzero(state.clone(), &[], mass_rhs, &value)?,
+                nonzero(configuration, &[], mass, &value)?,
                 // Every entry of Q, zeros too: `generalized_forces` writes its whole output.
                 Kernel {
                     dag: cse::optimise(&state, &eom.forces)?,
@@ -149,7 +157,7 @@ impl ElementKernelSet {
         eom: &EquationsOfMotion,
         el: &ElementEquations,
         (terms, definitions): (&PieceEquations, &[(String, Expr)]),
-        jacobian: &JacobianBlock,
+        (jacobian, jacobian_definitions): (&JacobianBlock, &[(String, Expr)]),
     ) -> Result<ElementKernelSet, CseError> {
         let ne = el.coordinates.len();
         let inputs = element_inputs(eom, el);
@@ -179,9 +187,12 @@ impl ElementKernelSet {
         };
         let mut with_accelerations = inputs.clone();
         with_accelerations.extend(accelerations(&el.coordinates));
-        let jacobians = nonzero(with_accelerations, derivative_slots(ne, 0), &|s| {
-            block_expr(jacobian, s)
-        })?;
+        let jacobians = nonzero(
+            with_accelerations,
+            jacobian_definitions,
+            derivative_slots(ne, 0),
+            &|s| block_expr(jacobian, s),
+        )?;
         Ok(ElementKernelSet {
             fused: build(inputs.clone(), fused)?,
             mass_rhs: build(inputs, mass_rhs)?,
@@ -303,9 +314,11 @@ pub(crate) fn block_expr(block: &JacobianBlock, slot: Slot) -> Expr {
     }
 }
 
-/// The kernel of the slots of `slots` whose expression is not zero.
+/// The kernel of the slots of `slots` whose expression is not zero; the expressions may read
+/// `definitions` (the values at a particle).
 fn nonzero(
     inputs: Vec<(String, InputClass)>,
+    definitions: &[(String, Expr)],
     slots: Vec<Slot>,
     value: &dyn Fn(Slot) -> Expr,
 ) -> Result<Kernel, CseError> {
@@ -314,7 +327,7 @@ fn nonzero(
         .map(|s| (s, value(s)))
         .filter(|(_, e)| !e.is_zero())
         .unzip();
-    let dag = cse::optimise(&inputs, &exprs)?;
+    let dag = cse::optimise_defined(&inputs, definitions, &exprs)?;
     Ok(Kernel {
         inputs,
         slots,

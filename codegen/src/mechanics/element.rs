@@ -100,10 +100,15 @@ impl ElementEquations {
             let terms = lagrange(&coords, &p.kinetic, &p.potential, &no_force, truncation);
             let at = &form.coordinates[p.coordinate];
             let local = in_particle_coordinate(&terms, at);
+            // The kernels' derivatives come from the values too (Newton's matrix and the
+            // linearization evaluate them); the ordinary ones say which entries are zero.
+            let ordinary = block_over(&coords, &[], &terms.mass, &terms.rhs, &mut |e, q| e.diff(q));
             particle_point = p
                 .point
                 .as_ref()
-                .and_then(|energy| PointEquations::derive(&coords, energy, &no_force, &terms))
+                .and_then(|energy| {
+                    PointEquations::derive(&coords, energy, &no_force, &terms, Some(&ordinary))
+                })
                 .zip(local.as_ref())
                 .and_then(|(point, _)| point.map(&|e| in_local(e, at)).ok());
             (p.coordinate, local.unwrap_or(terms))
@@ -274,9 +279,13 @@ impl ElementEquations {
     /// no inputs, so `rhs_input` has no columns.
     pub fn element_jacobian(&self) -> JacobianBlock {
         let coords = self.element_coordinates();
-        block_over(&coords, &[], &self.beam.mass, &self.beam.rhs, &|e, q| {
-            e.diff(q)
-        })
+        block_over(
+            &coords,
+            &[],
+            &self.beam.mass,
+            &self.beam.rhs,
+            &mut |e, q| e.diff(q),
+        )
     }
 
     /// The exact derivatives of the particle's terms on its element, over the element
@@ -287,7 +296,7 @@ impl ElementEquations {
         let coords = self.element_coordinates();
         let u = self.coordinates[*c].as_str();
         let per_length = Expr::symbol(ELEMENT_LENGTH).pow(-1).ok()?;
-        let by_position = |e: &Expr, q: &str| {
+        let mut by_position = |e: &Expr, q: &str| {
             if q == u {
                 &e.diff(q) + &(&e.diff(PARTICLE_LOCAL) * &per_length)
             } else {
@@ -299,7 +308,7 @@ impl ElementEquations {
             &[],
             &terms.mass,
             &terms.rhs,
-            &by_position,
+            &mut by_position,
         ))
     }
 
@@ -312,7 +321,7 @@ impl ElementEquations {
             &eom.input_names(),
             &self.rest.mass,
             &self.rest.rhs,
-            &|e, q| e.diff(q),
+            &mut |e, q| e.diff(q),
         )
     }
 

@@ -68,6 +68,28 @@ pub struct ExactJacobianBlock {
     pub mass_position: Vec<Vec<Rational>>,
 }
 
+impl JacobianBlock {
+    /// `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''`, in that order.
+    pub(crate) fn blocks(&self) -> [&Vec<Vec<Expr>>; 4] {
+        [
+            &self.rhs_position,
+            &self.rhs_velocity,
+            &self.rhs_input,
+            &self.mass_position,
+        ]
+    }
+
+    /// The same blocks, to change in place.
+    pub(crate) fn blocks_mut(&mut self) -> [&mut Vec<Vec<Expr>>; 4] {
+        [
+            &mut self.rhs_position,
+            &mut self.rhs_velocity,
+            &mut self.rhs_input,
+            &mut self.mass_position,
+        ]
+    }
+}
+
 fn jacobian(rows: &[Expr], by: &[&str]) -> Vec<Vec<Expr>> {
     rows.iter()
         .map(|e| by.iter().map(|x| e.diff(x)).collect())
@@ -76,18 +98,20 @@ fn jacobian(rows: &[Expr], by: &[&str]) -> Vec<Vec<Expr>> {
 
 fn block(eom: &EquationsOfMotion, mass: &[Vec<Expr>], rhs: &[Expr]) -> JacobianBlock {
     let coords = eom.time_coordinates();
-    block_over(&coords, &eom.input_names(), mass, rhs, &|e, q| e.diff(q))
+    block_over(&coords, &eom.input_names(), mass, rhs, &mut |e, q| {
+        e.diff(q)
+    })
 }
 
-/// The derivatives of the terms `mass` and `rhs` over `coords` and `inputs`; `by_position`
-/// differentiates by a coordinate (plain `diff`, or with a chain rule through a symbol that
-/// depends on it, such as the particle's local coordinate `s_e`).
+/// The derivatives of the terms `mass` and `rhs` over `coords` and `inputs`; `derivative`
+/// differentiates by one symbol (plain `diff`, or with a chain rule through symbols that
+/// depend on it, such as the particle's local coordinate `s_e` or the values at the particle).
 pub(crate) fn block_over(
     coords: &[TimeCoordinate],
     inputs: &[&str],
     mass: &[Vec<Expr>],
     rhs: &[Expr],
-    by_position: &dyn Fn(&Expr, &str) -> Expr,
+    derivative: &mut dyn FnMut(&Expr, &str) -> Expr,
 ) -> JacobianBlock {
     let positions: Vec<&str> = coords.iter().map(|c| &*c.position).collect();
     let velocities: Vec<&str> = coords.iter().map(|c| &*c.velocity).collect();
@@ -108,7 +132,7 @@ pub(crate) fn block_over(
                         if m.is_zero() {
                             continue;
                         }
-                        let d = by_position(m, q);
+                        let d = derivative(m, q);
                         if !d.is_zero() {
                             total += &(&d * a);
                         }
@@ -118,13 +142,15 @@ pub(crate) fn block_over(
                 .collect()
         })
         .collect();
+    let mut rows = |by: &[&str]| -> Vec<Vec<Expr>> {
+        rhs.iter()
+            .map(|e| by.iter().map(|z| derivative(e, z)).collect())
+            .collect()
+    };
     JacobianBlock {
-        rhs_position: rhs
-            .iter()
-            .map(|e| positions.iter().map(|q| by_position(e, q)).collect())
-            .collect(),
-        rhs_velocity: jacobian(rhs, &velocities),
-        rhs_input: jacobian(rhs, inputs),
+        rhs_position: rows(&positions),
+        rhs_velocity: rows(&velocities),
+        rhs_input: rows(inputs),
         mass_position,
     }
 }
@@ -150,7 +176,7 @@ impl EquationsOfMotion {
             &self.input_names(),
             &[],
             rhs,
-            &|e, q| e.diff(q),
+            &mut |e, q| e.diff(q),
         ))
     }
 

@@ -213,7 +213,7 @@ impl EquationsOfMotion {
             point: model
                 .point
                 .as_ref()
-                .and_then(|energy| PointEquations::derive(&coords, energy, &forces, &base)),
+                .and_then(|energy| PointEquations::derive(&coords, energy, &forces, &base, None)),
         }
     }
 

@@ -2,13 +2,17 @@
 //! rule through the values ([`PointValues`]), so that a kernel computes the shape functions at
 //! the particle, the field there and its rates once and builds every entry from them, as an
 //! engineer writes these equations by hand. They are used only after expanding the values
-//! gives the ordinary derivation's M and r exactly.
+//! gives the ordinary derivation's M and r exactly. Their derivatives (what Newton's matrix and
+//! the linearization read) follow from them by the chain rule through the same values, so they
+//! are exact too; the ordinary derivatives say which entries are zero, and a test expands every
+//! entry to its ordinary one.
 
 use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::point::{PointValue, PointValues};
 use crate::algebra::poly::{AlgebraError, Expr};
 use crate::lang::sema::PointEnergy;
 
+use super::jacobian::{block_over, JacobianBlock};
 use super::PieceEquations;
 
 /// M, K, r, T and V over the model's symbols and the values at its particle.
@@ -18,6 +22,9 @@ pub(crate) struct PointEquations {
     pub(crate) values: Vec<PointValue>,
     /// The terms; K is the ordinary derivation's (constant, it reads no value).
     pub(crate) terms: PieceEquations,
+    /// The exact derivatives of M and r through the values, when they were asked for and
+    /// expand to the ordinary ones.
+    pub(crate) jacobian: Option<JacobianBlock>,
 }
 
 impl PointEquations {
@@ -25,11 +32,15 @@ impl PointEquations {
     /// and checks them against `expanded`, the ordinary derivation of the same energy: `None`
     /// unless every entry of M and r expands to it exactly. An entry that is zero there is zero
     /// here too, so the structure of M is the same.
+    ///
+    /// With `jacobian`, the ordinary derivatives of `expanded` (over `coords` and no inputs),
+    /// the derivatives are derived through the values too and kept when each expands to it.
     pub(crate) fn derive(
         coords: &[TimeCoordinate],
         energy: &PointEnergy,
         forces: &[Expr],
         expanded: &PieceEquations,
+        jacobian: Option<&JacobianBlock>,
     ) -> Option<PointEquations> {
         let mut values = energy.values.clone();
         let (mut mass, mut rhs) = lagrange_at_point(
@@ -59,7 +70,12 @@ impl PointEquations {
                 return None;
             }
         }
+        let jacobian = jacobian.and_then(|ordinary| {
+            let structured = block_over(coords, &[], &mass, &rhs, &mut |e, z| values.diff(e, z));
+            with_zeros_of(structured, ordinary)
+        });
         Some(PointEquations {
+            jacobian,
             values: values.values().to_vec(),
             terms: PieceEquations {
                 mass,
@@ -95,9 +111,22 @@ impl PointEquations {
                 })
             })
             .collect::<Result<Vec<_>, AlgebraError>>()?;
+        let jacobian = match &self.jacobian {
+            Some(j) => {
+                let mut mapped = j.clone();
+                for block in mapped.blocks_mut() {
+                    for entry in block.iter_mut().flatten() {
+                        *entry = f(entry)?;
+                    }
+                }
+                Some(mapped)
+            }
+            None => None,
+        };
         Ok(PointEquations {
             values,
             terms: self.terms.try_map(f)?,
+            jacobian,
         })
     }
 
@@ -112,6 +141,27 @@ impl PointEquations {
         }
         Ok(out)
     }
+}
+
+/// `structured` with the entries that are zero in `ordinary` (same shape) set to zero: an
+/// entry whose terms cancel only once the values are expanded is not written by a kernel.
+fn with_zeros_of(mut structured: JacobianBlock, ordinary: &JacobianBlock) -> Option<JacobianBlock> {
+    for (rows, expected) in structured.blocks_mut().into_iter().zip(ordinary.blocks()) {
+        if rows.len() != expected.len() {
+            return None;
+        }
+        for (row, expected) in rows.iter_mut().zip(expected.iter()) {
+            if row.len() != expected.len() {
+                return None;
+            }
+            for (entry, ordinary) in row.iter_mut().zip(expected) {
+                if ordinary.is_zero() {
+                    *entry = Expr::zero();
+                }
+            }
+        }
+    }
+    Some(structured)
 }
 
 /// M and r of `T - V` with forces `Q` as [`super::lagrange::lagrange`] derives them, every
@@ -213,6 +263,45 @@ mod tests {
         // In `s_e` the values no longer read the element's position.
         for v in &point.values {
             assert!(!v.expanded.depends_on("x_e"), "{}: {}", v.name, v.expanded);
+        }
+    }
+
+    #[test]
+    fn the_mesh_particle_derivatives_through_the_values_expand_to_the_ordinary_ones() {
+        let text = include_str!("../../../model/beam_particle_8.flex");
+        for elements in ["1", "3", "8"] {
+            let text = text.replace("elements 8", &format!("elements {elements}"));
+            let eom = derive(&text);
+            let el = eom.elements.as_ref().expect("element equations");
+            let point = el.particle_point.as_ref().expect("values at the particle");
+            let structured = point
+                .jacobian
+                .as_ref()
+                .expect("derivatives through the values");
+            // The ordinary derivatives, in `s_e` with `d/du = ∂/∂u + (1/h_e) ∂/∂s_e`.
+            let ordinary = el.particle_jacobian().expect("a particle");
+            let mut through_values = 0;
+            for (k, (block, expected)) in structured
+                .blocks()
+                .into_iter()
+                .zip(ordinary.blocks())
+                .enumerate()
+            {
+                assert_eq!(block.len(), expected.len());
+                for (i, (row, expected)) in block.iter().zip(expected).enumerate() {
+                    for (j, (entry, expected)) in row.iter().zip(expected).enumerate() {
+                        let expanded = point.expand(entry).unwrap();
+                        assert_eq!(
+                            &expanded, expected,
+                            "{elements} elements: block {k} ({i}, {j})"
+                        );
+                        through_values +=
+                            usize::from(entry.symbols().iter().any(|s| s.starts_with("__at")));
+                    }
+                }
+            }
+            // The derivatives read the values; they are not the expansions again.
+            assert!(through_values > 20, "{through_values} entries read a value");
         }
     }
 
