@@ -20,6 +20,7 @@ pub(crate) mod calculus;
 pub(crate) mod error;
 pub(crate) mod fast_hash;
 pub(crate) mod limits;
+pub(crate) mod parallel;
 pub(crate) mod point;
 pub(crate) mod poly;
 mod product;

@@ -178,19 +178,25 @@ impl EquationsOfMotion {
         );
         // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
         // energy gives extra terms derived on their own: no copy of the beam per element.
-        let regions = model.regions.as_ref().map(|r| {
-            let no_force = vec![Expr::zero(); coords.len()];
-            RegionEquations {
-                coordinate: r.coordinate,
-                breaks: r.breaks.clone(),
-                pieces: r
-                    .kinetic
-                    .iter()
-                    .zip(&r.potential)
-                    .map(|(t, v)| lagrange(&coords, t, v, &no_force, truncation))
-                    .collect(),
-            }
-        });
+        // They and the generic element's terms are independent of each other: on the
+        // machine's threads side by side.
+        let (elements, regions) =
+            crate::algebra::parallel::join(&|| ElementEquations::derive(model), || {
+                model.regions.as_ref().map(|r| {
+                    let no_force = vec![Expr::zero(); coords.len()];
+                    let energies: Vec<(&Expr, &Expr)> =
+                        r.kinetic.iter().zip(&r.potential).collect();
+                    RegionEquations {
+                        coordinate: r.coordinate,
+                        breaks: r.breaks.clone(),
+                        pieces: crate::algebra::parallel::map(
+                            &energies,
+                            crate::algebra::parallel::threads(),
+                            &|(t, v)| lagrange(&coords, t, v, &no_force, truncation),
+                        ),
+                    }
+                })
+            });
         EquationsOfMotion {
             name: model.name.clone(),
             doc: model.doc.clone(),
@@ -209,7 +215,7 @@ impl EquationsOfMotion {
             shapes: model.shapes.clone(),
             truncation: model.truncation.clone(),
             regions,
-            elements: ElementEquations::derive(model),
+            elements,
             point: model
                 .point
                 .as_ref()

@@ -5,6 +5,7 @@
 //! common part in `base`, so a beam's energy is not copied into every element when a particle
 //! term is added to it.
 
+use crate::algebra::parallel;
 use crate::algebra::poly::{AlgebraError, Expr};
 use crate::lang::ast::{BinOp, Span};
 use crate::lang::diagnostic::Diagnostic;
@@ -222,7 +223,7 @@ fn binary_piecewise(
     span: Span,
     rhs_span: Span,
 ) -> Checked<Value> {
-    let mul = &mut |a, b| binary(BinOp::Mul, a, b, span, rhs_span);
+    let mul = &|a, b| binary(BinOp::Mul, a, b, span, rhs_span);
     match op {
         BinOp::Mul => {
             let commutes = scalar_valued(&lhs) && scalar_valued(&rhs);
@@ -315,7 +316,7 @@ pub(super) fn bilinear(
     rhs: Value,
     span: Span,
     commutes: bool,
-    f: &mut dyn FnMut(Value, Value) -> Checked<Value>,
+    f: &(dyn Fn(Value, Value) -> Checked<Value> + Sync),
 ) -> Checked<Value> {
     match (lhs, rhs) {
         (Value::Piecewise(p), Value::Piecewise(q)) => {
@@ -326,40 +327,48 @@ pub(super) fn bilinear(
             // piece are one term twice.
             let square = commutes && p == q;
             let base = f(p.base.clone(), q.base.clone())?;
-            let mut pieces = Vec::new();
-            for (pe, qe) in p.pieces.iter().zip(&q.pieces) {
-                let a = f(p.base.clone(), qe.clone())?;
+            let pairs: Vec<(&Value, &Value)> = p.pieces.iter().zip(&q.pieces).collect();
+            let piece = |(pe, qe): &(&Value, &Value)| {
+                let a = f(p.base.clone(), (*qe).clone())?;
                 let ab = if square {
                     plain_add(a.clone(), a, span)?
                 } else {
-                    let b = f(pe.clone(), q.base.clone())?;
+                    let b = f((*pe).clone(), q.base.clone())?;
                     plain_add(a, b, span)?
                 };
-                let c = f(pe.clone(), qe.clone())?;
-                pieces.push(plain_add(ab, c, span)?);
-            }
+                let c = f((*pe).clone(), (*qe).clone())?;
+                plain_add(ab, c, span)
+            };
+            let pieces = each_piece(&pairs, &piece)?;
             Ok(piecewise(&p, base, pieces))
         }
         (Value::Piecewise(p), b) => {
             let base = f(p.base.clone(), b.clone())?;
-            let pieces = p
-                .pieces
-                .iter()
-                .map(|pe| f(pe.clone(), b.clone()))
-                .collect::<Checked<Vec<_>>>()?;
+            let pieces = each_piece(&p.pieces, &|pe| f(pe.clone(), b.clone()))?;
             Ok(piecewise(&p, base, pieces))
         }
         (a, Value::Piecewise(q)) => {
             let base = f(a.clone(), q.base.clone())?;
-            let pieces = q
-                .pieces
-                .iter()
-                .map(|qe| f(a.clone(), qe.clone()))
-                .collect::<Checked<Vec<_>>>()?;
+            let pieces = each_piece(&q.pieces, &|qe| f(a.clone(), qe.clone()))?;
             Ok(piecewise(&q, base, pieces))
         }
         (a, b) => f(a, b),
     }
+}
+
+/// `f` of every piece of a mesh, in order, on the machine's threads when the mesh has enough
+/// elements to pay for them; the first failure in element order is the one reported.
+fn each_piece<T: Sync>(
+    pieces: &[T],
+    f: &(dyn Fn(&T) -> Checked<Value> + Sync),
+) -> Checked<Vec<Value>> {
+    /// Fewer pieces than this are done on this thread.
+    const SHARED_FROM: usize = 8;
+    let threads = match pieces.len() >= SHARED_FROM {
+        true => parallel::threads(),
+        false => 1,
+    };
+    parallel::map(pieces, threads, f).into_iter().collect()
 }
 
 /// `sum a_k b_k` within the size limits of one polynomial.
@@ -378,7 +387,7 @@ fn scalar_valued(v: &Value) -> bool {
 
 /// `dot(x, y)` of two vectors of the same length, piecewise or not.
 pub(super) fn dot(x: Value, y: Value, span: Span) -> Checked<Value> {
-    bilinear(x, y, span, true, &mut |x, y| match (x, y) {
+    bilinear(x, y, span, true, &|x, y| match (x, y) {
         (Value::Vector(x), Value::Vector(y)) if x.len() == y.len() => {
             algebra(span, inner(x.iter().zip(&y)).map(Value::Scalar))
         }
