@@ -1,5 +1,7 @@
 //! How generation cost grows with the number of beam elements: derivation, common
-//! subexpressions and emission of the rotating beam with a particle on N Hermite elements.
+//! subexpressions and emission of the rotating beam with a particle on N Hermite elements, each
+//! on its own and all three in a row (`generate/N`, what `flexlink generate` does before it
+//! formats and writes the file).
 //! The operation counts and rustc's cost of the emitted files are reported by
 //! `cargo test --release --test it generated::scaling -- --ignored --nocapture` (docs/mesh.md).
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
@@ -24,7 +26,7 @@ fn model(n: usize) -> String {
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("scaling");
     group.sample_size(10);
-    for n in [1usize, 2, 4, 8] {
+    for n in [1usize, 2, 4, 8, 64] {
         let text = model(n);
         let eom = EquationsOfMotion::from_source(&text).expect("derives");
         let kernels = Kernels::new(&eom).expect("kernels build");
@@ -39,6 +41,14 @@ fn bench(c: &mut Criterion) {
                 kernels
                     .file(std::hint::black_box(eom), "model/mesh.flex")
                     .expect("emits")
+            })
+        });
+        group.bench_with_input(BenchmarkId::new("generate", n), &text, |b, text| {
+            b.iter(|| {
+                let eom =
+                    EquationsOfMotion::from_source(std::hint::black_box(text)).expect("derives");
+                let kernels = Kernels::new(&eom).expect("kernels build");
+                kernels.file(&eom, "model/mesh.flex").expect("emits")
             })
         });
     }

@@ -47,7 +47,7 @@ impl Context {
                     let r = v.map_at(span, &mut |e| Ok(point.time_derivative(e, &coords)));
                     return self.report(r);
                 }
-                self.report(v.map_at(span, &mut |e| Ok(e.time_derivative(&coords))))
+                self.report(v.map_shared(span, &|e| Ok(e.time_derivative(&coords))))
             }
             ("d", [a, var]) | ("d", [a, var, _]) => self.derivative(a, var, args.get(2), span),
             ("d", _) => arity(self, "an expression, a symbol and an optional order"),
@@ -123,7 +123,7 @@ impl Context {
             });
             return self.report(r);
         }
-        self.report(v.map_at(span, &mut |e| {
+        self.report(v.map_shared(span, &|e| {
             Ok((0..order).fold(e.clone(), |acc, _| acc.diff(&var)))
         }))
     }

@@ -8,7 +8,7 @@ use crate::algebra::rational::Rational;
 use crate::lang::ast::{Ast, Span};
 use crate::lang::parse::{Declaration, Named};
 
-use super::value::{fail, plain_add, Checked, Piecewise, Value};
+use super::value::{each_piece, fail, plain_add, Checked, Piecewise, Value};
 use super::{Context, Model, Regions, Space, SymbolKind};
 
 impl Context {
@@ -328,9 +328,12 @@ pub(super) fn integrate_mesh(
     span: Span,
 ) -> Checked<Value> {
     let mut total = p.base.map_at(span, &mut |e| e.integrate(x, lo, hi))?;
-    for (e, piece) in p.pieces.iter().enumerate() {
+    let elements: Vec<usize> = (0..p.pieces.len()).collect();
+    let parts = each_piece(&elements, &|&e| {
         let (a, b) = (&p.breaks[e], &p.breaks[e + 1]);
-        let part = piece.map_at(span, &mut |f| f.integrate(x, a, b))?;
+        p.pieces[e].map_at(span, &mut |f| f.integrate(x, a, b))
+    })?;
+    for part in parts {
         total = plain_add(total, part, span)?;
     }
     Ok(total)

@@ -86,6 +86,23 @@ impl Value {
         })
     }
 
+    /// [`Value::map_at`] of a function that can run on any thread: the pieces of a piecewise
+    /// value are mapped on the machine's threads.
+    pub(super) fn map_shared(
+        &self,
+        span: Span,
+        f: &(dyn Fn(&Expr) -> Result<Expr, AlgebraError> + Sync),
+    ) -> Checked<Value> {
+        match self {
+            Value::Piecewise(p) => {
+                let base = p.base.map_at(span, &mut |e| f(e))?;
+                let pieces = each_piece(&p.pieces, &|v| v.map_at(span, &mut |e| f(e)))?;
+                Ok(piecewise(p, base, pieces))
+            }
+            v => v.map_at(span, &mut |e| f(e)),
+        }
+    }
+
     /// [`Value::map`] with an algebra error reported at `span`.
     pub(super) fn map_at(
         &self,
@@ -358,7 +375,7 @@ pub(super) fn bilinear(
 
 /// `f` of every piece of a mesh, in order, on the machine's threads when the mesh has enough
 /// elements to pay for them; the first failure in element order is the one reported.
-fn each_piece<T: Sync>(
+pub(super) fn each_piece<T: Sync>(
     pieces: &[T],
     f: &(dyn Fn(&T) -> Checked<Value> + Sync),
 ) -> Checked<Vec<Value>> {
