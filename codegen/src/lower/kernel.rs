@@ -278,26 +278,25 @@ impl Kernel {
     /// entry of `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''`, block by block, row-major,
     /// sharing one DAG (on a mesh, one program per element as for the other kernels).
     pub fn jacobians(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
-        let n = eom.coordinates.len();
-        let nu = eom.inputs.len();
         let mut inputs = Kernel::state_inputs(eom);
         inputs.extend(
             eom.time_coordinates()
                 .into_iter()
                 .map(|c| (c.acceleration.to_string(), InputClass::Acceleration)),
         );
-        let slots = derivative_slots(n, nu);
+        let slots = derivative_slots(eom.coordinates.len(), eom.inputs.len());
         let pick = |block: &JacobianBlock| -> Vec<Expr> {
             slots.iter().map(|s| block_expr(block, *s)).collect()
         };
-        let base = pick(&eom.jacobian_block());
+        let (block, definitions) = eom.base_jacobian();
+        let base = pick(&block);
         let pieces = eom.regions.as_ref().map(|r| {
             (0..r.pieces.len())
                 .filter_map(|e| eom.element_jacobian_block(e))
                 .map(|b| pick(&b))
                 .collect::<Vec<_>>()
         });
-        Kernel::from_exprs(eom, inputs, slots, (base, &[]), pieces)
+        Kernel::from_exprs(eom, inputs, slots, (base, &definitions), pieces)
     }
 
     /// The kernel of `slots` over `inputs`, with per-element programs on a mesh.

@@ -107,7 +107,13 @@ impl ElementEquations {
                 .point
                 .as_ref()
                 .and_then(|energy| {
-                    PointEquations::derive(&coords, energy, &no_force, &terms, Some(&ordinary))
+                    PointEquations::derive(
+                        &coords,
+                        energy,
+                        &no_force,
+                        &terms,
+                        Some((&ordinary, &[])),
+                    )
                 })
                 .zip(local.as_ref())
                 .and_then(|(point, _)| point.map(&|e| in_local(e, at)).ok());

@@ -161,6 +161,15 @@ impl EquationsOfMotion {
         block(self, &self.mass, &self.rhs)
     }
 
+    /// [`EquationsOfMotion::jacobian_block`] for a kernel: without a mesh, derived through the
+    /// values at the particle when they derive, with the values' definitions.
+    pub(crate) fn base_jacobian(&self) -> (JacobianBlock, Vec<(String, Expr)>) {
+        self.point
+            .as_ref()
+            .and_then(|p| Some((p.jacobian.clone()?, p.definitions())))
+            .unwrap_or_else(|| (self.jacobian_block(), Vec::new()))
+    }
+
     /// The derivatives of the right-hand side alone, `dr/dq`, `dr/dq'` and `dr/du`, of the
     /// terms that hold everywhere, or with `Some(e)` of element `e`'s extra terms on a mesh
     /// (`None` for an element the model does not have); `mass_position` is left empty (no

@@ -216,10 +216,16 @@ impl EquationsOfMotion {
             truncation: model.truncation.clone(),
             regions,
             elements,
-            point: model
-                .point
-                .as_ref()
-                .and_then(|energy| PointEquations::derive(&coords, energy, &forces, &base, None)),
+            point: model.point.as_ref().and_then(|energy| {
+                // The derivatives through the values too: Newton's matrix and the
+                // linearization evaluate them.
+                let inputs: Vec<&str> = model.inputs.iter().map(|(d, _)| &*d.name.name).collect();
+                let ordinary =
+                    jacobian::block_over(&coords, &inputs, &base.mass, &base.rhs, &mut |e, q| {
+                        e.diff(q)
+                    });
+                PointEquations::derive(&coords, energy, &forces, &base, Some((&ordinary, &inputs)))
+            }),
         }
     }
 

@@ -33,14 +33,15 @@ impl PointEquations {
     /// unless every entry of M and r expands to it exactly. An entry that is zero there is zero
     /// here too, so the structure of M is the same.
     ///
-    /// With `jacobian`, the ordinary derivatives of `expanded` (over `coords` and no inputs),
-    /// the derivatives are derived through the values too and kept when each expands to it.
+    /// With `jacobian`, the ordinary derivatives of `expanded` over `coords` and the inputs
+    /// named beside them, the derivatives are derived through the values too (the ordinary
+    /// ones give only which entries are zero).
     pub(crate) fn derive(
         coords: &[TimeCoordinate],
         energy: &PointEnergy,
         forces: &[Expr],
         expanded: &PieceEquations,
-        jacobian: Option<&JacobianBlock>,
+        jacobian: Option<(&JacobianBlock, &[&str])>,
     ) -> Option<PointEquations> {
         let mut values = energy.values.clone();
         let (mut mass, mut rhs) = lagrange_at_point(
@@ -70,8 +71,8 @@ impl PointEquations {
                 return None;
             }
         }
-        let jacobian = jacobian.and_then(|ordinary| {
-            let structured = block_over(coords, &[], &mass, &rhs, &mut |e, z| values.diff(e, z));
+        let jacobian = jacobian.and_then(|(ordinary, inputs)| {
+            let structured = block_over(coords, inputs, &mass, &rhs, &mut |e, z| values.diff(e, z));
             with_zeros_of(structured, ordinary)
         });
         Some(PointEquations {
@@ -215,6 +216,7 @@ fn lagrange_at_point(
 
 #[cfg(test)]
 mod tests {
+    use crate::algebra::poly::Expr;
     use crate::mechanics::EquationsOfMotion;
 
     fn derive(text: &str) -> EquationsOfMotion {
@@ -240,6 +242,20 @@ mod tests {
                 assert_eq!(r, eom.rhs[i], "{} r[{i}]", eom.name);
             }
             assert!(point.values.len() >= 4, "{:?}", point.values);
+            // The derivatives through the values are the ordinary ones, inputs too.
+            let structured = point
+                .jacobian
+                .as_ref()
+                .expect("derivatives through the values");
+            let ordinary = eom.jacobian_block();
+            for (block, expected) in structured.blocks().into_iter().zip(ordinary.blocks()) {
+                for (row, expected) in block.iter().zip(expected) {
+                    for (entry, expected) in row.iter().zip(expected) {
+                        assert_eq!(&point.expand(entry).unwrap(), expected, "{}", eom.name);
+                    }
+                }
+            }
+            assert!(!structured.rhs_input.iter().flatten().all(Expr::is_zero));
         }
     }
 
