@@ -1,13 +1,14 @@
 //! How generation cost grows with the number of beam elements: derivation, common
 //! subexpressions and emission of the rotating beam with a particle on N Hermite elements, each
-//! on its own and all three in a row (`generate/N`, what `flexlink generate` does before it
-//! formats and writes the file).
+//! on its own and all three in a row as `flexlink generate` and `model!` run them
+//! (`generate/N`: text to the formatted module, the particle's terms on each element left to the
+//! element kernels).
 //! The operation counts and rustc's cost of the emitted files are reported by
 //! `cargo test --release --test it generated::scaling -- --ignored --nocapture` (docs/mesh.md).
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use flexlink_codegen::{EquationsOfMotion, Kernels};
+use flexlink_codegen::{kernel_file_from_source, EquationsOfMotion, Kernels};
 
 /// The exact-kinematics beam with a sliding particle on `n` elements.
 fn model(n: usize) -> String {
@@ -45,10 +46,8 @@ fn bench(c: &mut Criterion) {
         });
         group.bench_with_input(BenchmarkId::new("generate", n), &text, |b, text| {
             b.iter(|| {
-                let eom =
-                    EquationsOfMotion::from_source(std::hint::black_box(text)).expect("derives");
-                let kernels = Kernels::new(&eom).expect("kernels build");
-                kernels.file(&eom, "model/mesh.flex").expect("emits")
+                kernel_file_from_source("model/mesh.flex", std::hint::black_box(text))
+                    .expect("generates")
             })
         });
     }

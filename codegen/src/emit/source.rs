@@ -20,9 +20,12 @@ use crate::mechanics::EquationsOfMotion;
 /// The derived equations of the model text read from `file`; the diagnostics of a broken model
 /// are rendered against `file` as given ([`EmitError::Model`]).
 fn equations(file: &str, text: &str) -> Result<EquationsOfMotion, EmitError> {
-    EquationsOfMotion::from_source(text).map_err(|d| EmitError::Model {
-        message: d.render(file, text),
-    })
+    match crate::lang::sema::Model::from_source(text) {
+        Ok(model) => Ok(EquationsOfMotion::derive_for_kernels(&model)),
+        Err(d) => Err(EmitError::Model {
+            message: d.render(file, text),
+        }),
+    }
 }
 
 /// An error of emission named with its file, unless it already names it.
@@ -239,6 +242,43 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).expect("scratch directory");
         dir
+    }
+
+    #[test]
+    fn a_mesh_emits_the_same_files_without_the_particle_on_each_element() {
+        let text = include_str!("../../../model/beam_particle_8.flex");
+        for elements in ["1", "3", "8"] {
+            let text = text.replace("elements 8", &format!("elements {elements}"));
+            let model = crate::lang::sema::Model::from_source(&text).expect("checks");
+            let full = EquationsOfMotion::derive(&model);
+            let lean = EquationsOfMotion::derive_for_kernels(&model);
+            let lean_regions = lean.regions.as_ref().expect("mesh");
+            // Not vacuous: the pieces were skipped, and the full derivation has them.
+            assert!(lean_regions.pieces.is_empty());
+            let full_regions = full.regions.as_ref().expect("mesh");
+            assert_eq!(
+                full_regions.pieces.len(),
+                elements.parse::<usize>().unwrap()
+            );
+            assert_eq!(lean_regions.breaks, full_regions.breaks);
+            let rust = |eom: &EquationsOfMotion| crate::emit::workspace::kernel_file(eom, "m.flex");
+            assert_eq!(
+                rust(&lean).unwrap(),
+                rust(&full).unwrap(),
+                "{elements} elements"
+            );
+            let c = |eom: &EquationsOfMotion| crate::emit::c::c_files(eom, "m.flex").unwrap();
+            let (lean_c, full_c) = (c(&lean), c(&full));
+            assert_eq!(lean_c.header, full_c.header);
+            assert_eq!(lean_c.source, full_c.source);
+        }
+        // A model without a mesh derives the same either way.
+        let text = include_str!("../../../model/beam_particle.flex");
+        let model = crate::lang::sema::Model::from_source(text).expect("checks");
+        assert_eq!(
+            EquationsOfMotion::derive_for_kernels(&model),
+            EquationsOfMotion::derive(&model)
+        );
     }
 
     #[test]

@@ -163,6 +163,19 @@ impl EquationsOfMotion {
 
     /// Derives the equations of a checked model.
     pub fn derive(model: &Model) -> EquationsOfMotion {
+        EquationsOfMotion::derive_with(model, true)
+    }
+
+    /// [`EquationsOfMotion::derive`] for emission: on a mesh whose kernels are all element
+    /// kernels (the terms, their derivatives and the shapes), the particle's terms on each
+    /// element are not derived, as the emitted module assembles them from the element's. Its
+    /// `regions` then hold the mesh without pieces. A test checks the emitted files are the
+    /// same either way.
+    pub(crate) fn derive_for_kernels(model: &Model) -> EquationsOfMotion {
+        EquationsOfMotion::derive_with(model, false)
+    }
+
+    fn derive_with(model: &Model, every_piece: bool) -> EquationsOfMotion {
         let coords = model.time_coordinates();
         let truncation = model
             .truncation
@@ -180,23 +193,38 @@ impl EquationsOfMotion {
         // energy gives extra terms derived on their own: no copy of the beam per element.
         // They and the generic element's terms are independent of each other: on the
         // machine's threads side by side.
-        let (elements, regions) =
-            crate::algebra::parallel::join(&|| ElementEquations::derive(model), || {
-                model.regions.as_ref().map(|r| {
-                    let no_force = vec![Expr::zero(); coords.len()];
-                    let energies: Vec<(&Expr, &Expr)> =
-                        r.kinetic.iter().zip(&r.potential).collect();
-                    RegionEquations {
-                        coordinate: r.coordinate,
-                        breaks: r.breaks.clone(),
-                        pieces: crate::algebra::parallel::map(
-                            &energies,
-                            crate::algebra::parallel::threads(),
-                            &|(t, v)| lagrange(&coords, t, v, &no_force, truncation),
-                        ),
-                    }
-                })
-            });
+        let pieces = || {
+            model.regions.as_ref().map(|r| {
+                let no_force = vec![Expr::zero(); coords.len()];
+                let energies: Vec<(&Expr, &Expr)> = r.kinetic.iter().zip(&r.potential).collect();
+                RegionEquations {
+                    coordinate: r.coordinate,
+                    breaks: r.breaks.clone(),
+                    pieces: crate::algebra::parallel::map(
+                        &energies,
+                        crate::algebra::parallel::threads(),
+                        &|(t, v)| lagrange(&coords, t, v, &no_force, truncation),
+                    ),
+                }
+            })
+        };
+        let (elements, regions) = if every_piece {
+            crate::algebra::parallel::join(&|| ElementEquations::derive(model), pieces)
+        } else {
+            let elements = ElementEquations::derive(model);
+            let by_elements = elements
+                .as_ref()
+                .is_some_and(|el| el.shapes.is_some() || model.shapes.is_empty());
+            let regions = match by_elements {
+                true => model.regions.as_ref().map(|r| RegionEquations {
+                    coordinate: r.coordinate,
+                    breaks: r.breaks.clone(),
+                    pieces: Vec::new(),
+                }),
+                false => pieces(),
+            };
+            (elements, regions)
+        };
         EquationsOfMotion {
             name: model.name.clone(),
             doc: model.doc.clone(),

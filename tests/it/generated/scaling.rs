@@ -8,7 +8,7 @@
 
 use std::time::Instant;
 
-use flexlink_codegen::{EquationsOfMotion, Kernel, Kernels};
+use flexlink_codegen::{kernel_file_from_source, EquationsOfMotion, Kernel, Kernels};
 
 /// The rotating beam of `n` Hermite elements with a sliding particle, exact kinematics.
 fn beam_particle(n: usize) -> String {
@@ -157,10 +157,10 @@ fn scaling_report() {
         api.display()
     );
     println!(
-        "| N | coords | derive ms | CSE ms | emit ms | mass_and_rhs ops: element + particle + \
-         outside | lines | rustc -O3 s | rustc peak MiB |"
+        "| N | coords | derive ms | CSE ms | emit ms | generate ms | mass_and_rhs ops: element + \
+         particle + outside | lines | rustc -O3 s | rustc peak MiB |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     // `FLEXLINK_SCALING_N=8,16` runs only those sizes.
     let sizes: Vec<usize> = match std::env::var("FLEXLINK_SCALING_N") {
         Ok(list) => list
@@ -180,13 +180,19 @@ fn scaling_report() {
         let start = Instant::now();
         let file = kernels.file(&eom, "model/mesh.flex").expect("emits");
         let emit_ms = start.elapsed().as_secs_f64() * 1e3;
+        // What `flexlink generate` and `model!` run: the same file, the particle's terms on
+        // each element left to the element kernels.
+        let start = Instant::now();
+        let generated = kernel_file_from_source("model/mesh.flex", &text).expect("generates");
+        let generate_ms = start.elapsed().as_secs_f64() * 1e3;
+        assert_eq!(generated.lines().count(), file.lines().count());
         let [element, particle, outside] = element_operations(&kernels);
         let path = dir.join(format!("beam_particle_{n}.rs"));
         std::fs::write(&path, &file).expect("file written");
         let (rustc_s, rustc_mib) = rustc_cost(&path, &dir).unwrap_or((f64::NAN, f64::NAN));
         println!(
-            "| {n} | {} | {derive_ms:.1} | {cse_ms:.1} | {emit_ms:.1} | {element} + {particle} + \
-             {outside} | {} | {rustc_s:.1} | {rustc_mib:.0} |",
+            "| {n} | {} | {derive_ms:.1} | {cse_ms:.1} | {emit_ms:.1} | {generate_ms:.1} | \
+             {element} + {particle} + {outside} | {} | {rustc_s:.1} | {rustc_mib:.0} |",
             eom.coordinates.len(),
             file.lines().count()
         );
