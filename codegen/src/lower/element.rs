@@ -73,27 +73,20 @@ impl MeshKernels {
         let element =
             ElementKernelSet::new(eom, el, (&el.beam, &[]), (&el.element_jacobian(), &[]))?;
         // M, K, r, T and V, and their derivatives, over the values at the particle when they
-        // derive; the ordinary derivatives otherwise.
-        let point = el.particle_point.as_ref();
-        let definitions = point.map(PointEquations::definitions).unwrap_or_default();
-        let particle = match &el.particle {
-            None => None,
-            Some((_, ordinary)) => {
+        // derive; the ordinary ones otherwise.
+        let particle = match (&el.particle, el.particle_kernel_jacobian()) {
+            (Some((_, ordinary)), Some((jacobian, read))) => {
+                let point = el.particle_point.as_ref();
                 let terms = point.map_or(ordinary, |p| &p.terms);
-                let jacobian = match point.and_then(|p| p.jacobian.clone()) {
-                    Some(j) => Some((j, definitions.as_slice())),
-                    None => el.particle_jacobian().map(|j| (j, &[][..])),
-                };
-                match jacobian {
-                    Some((j, read)) => Some(ElementKernelSet::new(
-                        eom,
-                        el,
-                        (terms, &definitions),
-                        (&j, read),
-                    )?),
-                    None => None,
-                }
+                let definitions = point.map(PointEquations::definitions).unwrap_or_default();
+                Some(ElementKernelSet::new(
+                    eom,
+                    el,
+                    (terms, &definitions),
+                    (&jacobian, &read),
+                )?)
             }
+            _ => None,
         };
         let (n, nu) = (eom.coordinates.len(), eom.inputs.len());
         let state = Kernel::state_inputs(eom);

@@ -100,20 +100,16 @@ impl ElementEquations {
             let terms = lagrange(&coords, &p.kinetic, &p.potential, &no_force, truncation);
             let at = &form.coordinates[p.coordinate];
             let local = in_particle_coordinate(&terms, at);
-            // The kernels' derivatives come from the values too (Newton's matrix and the
-            // linearization evaluate them); the ordinary ones say which entries are zero.
-            let ordinary = block_over(&coords, &[], &terms.mass, &terms.rhs, &mut |e, q| e.diff(q));
             particle_point = p
                 .point
                 .as_ref()
                 .and_then(|energy| {
-                    PointEquations::derive(
-                        &coords,
-                        energy,
-                        &no_force,
-                        &terms,
-                        Some((&ordinary, &[])),
-                    )
+                    // The kernels' derivatives come from the values too (Newton's matrix and
+                    // the linearization evaluate them); the ordinary ones say which are zero.
+                    let ordinary =
+                        block_over(&coords, &[], &terms.mass, &terms.rhs, &mut |e, q| e.diff(q));
+                    let jacobian = Some((&ordinary, &[][..]));
+                    PointEquations::derive(&coords, energy, &no_force, &terms, jacobian)
                 })
                 .zip(local.as_ref())
                 .and_then(|(point, _)| point.map(&|e| in_local(e, at)).ok());
@@ -316,6 +312,15 @@ impl ElementEquations {
             &terms.rhs,
             &mut by_position,
         ))
+    }
+
+    /// [`ElementEquations::particle_jacobian`] for a kernel: derived through the values at the
+    /// particle when they derive, with the values' definitions. `None` without a particle.
+    pub(crate) fn particle_kernel_jacobian(&self) -> Option<(JacobianBlock, Vec<(String, Expr)>)> {
+        self.particle_point
+            .as_ref()
+            .and_then(|p| Some((p.jacobian.clone()?, p.definitions())))
+            .or_else(|| Some((self.particle_jacobian()?, Vec::new())))
     }
 
     /// The exact derivatives of the terms outside the elements (with the generalized forces),

@@ -79,6 +79,20 @@ impl JacobianBlock {
         ]
     }
 
+    /// `f` applied to every entry (a change of variables); the first failure is returned.
+    pub(crate) fn try_map(
+        &self,
+        f: &dyn Fn(&Expr) -> Result<Expr, AlgebraError>,
+    ) -> Result<JacobianBlock, AlgebraError> {
+        let mut mapped = self.clone();
+        for block in mapped.blocks_mut() {
+            for entry in block.iter_mut().flatten() {
+                *entry = f(entry)?;
+            }
+        }
+        Ok(mapped)
+    }
+
     /// The same blocks, to change in place.
     pub(crate) fn blocks_mut(&mut self) -> [&mut Vec<Vec<Expr>>; 4] {
         [

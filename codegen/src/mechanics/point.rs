@@ -22,8 +22,8 @@ pub(crate) struct PointEquations {
     pub(crate) values: Vec<PointValue>,
     /// The terms; K is the ordinary derivation's (constant, it reads no value).
     pub(crate) terms: PieceEquations,
-    /// The exact derivatives of M and r through the values, when they were asked for and
-    /// expand to the ordinary ones.
+    /// The exact derivatives of M and r through the values, when they were asked for; the
+    /// ordinary derivatives gave which entries are zero.
     pub(crate) jacobian: Option<JacobianBlock>,
 }
 
@@ -113,15 +113,7 @@ impl PointEquations {
             })
             .collect::<Result<Vec<_>, AlgebraError>>()?;
         let jacobian = match &self.jacobian {
-            Some(j) => {
-                let mut mapped = j.clone();
-                for block in mapped.blocks_mut() {
-                    for entry in block.iter_mut().flatten() {
-                        *entry = f(entry)?;
-                    }
-                }
-                Some(mapped)
-            }
+            Some(j) => Some(j.try_map(f)?),
             None => None,
         };
         Ok(PointEquations {
