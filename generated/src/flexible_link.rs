@@ -203,9 +203,9 @@ pub fn eval(
     out: &mut Output,
 ) {
     let t0 = p.l * p.l;
-    let t1 = p.l * t0;
-    let t2 = t1 * p.rho_a;
-    let t3 = 0.3333333333333333 * t2;
+    let t1 = p.l * p.rho_a;
+    let t2 = 0.3333333333333333 * t0;
+    let t3 = t1 * t2;
     let t4 = p.i_h + t3;
     let t5 = p.rho_a * p.gamma2;
     let t6 = p.rho_a * p.gamma3;
@@ -213,12 +213,12 @@ pub fn eval(
     let t8 = p.rho_a * t7;
     let t9 = p.omega3 * p.omega3;
     let t10 = p.rho_a * t9;
-    let t11 = t4 * qd[Q1];
+    let t11 = qd[Q1] * t4;
     let t12 = p.gamma2 * qd[Q2];
     let t13 = p.gamma3 * qd[Q3];
     let t14 = t12 + t13;
-    let t15 = p.rho_a * t14;
-    let t16 = 2.0 * t15;
+    let t15 = 2.0 * p.rho_a;
+    let t16 = t14 * t15;
     let t17 = t11 + t16;
     let t18 = qd[Q1] * t17;
     let t19 = qd[Q2] * qd[Q2];
@@ -232,8 +232,8 @@ pub fn eval(
     let t27 = q[Q3] * q[Q3];
     let t28 = t9 * t27;
     let t29 = t26 + t28;
-    let t30 = p.rho_a * t29;
-    let t31 = 0.5 * t30;
+    let t30 = 0.5 * p.rho_a;
+    let t31 = t29 * t30;
     let t32 = q[Q2] * p.phi2_tip;
     let t33 = q[Q3] * p.phi3_tip;
     let t34 = t32 + t33;
@@ -279,9 +279,9 @@ pub fn mass_and_rhs(
     rhs: &mut [f64; N],
 ) {
     let t0 = p.l * p.l;
-    let t1 = p.l * t0;
-    let t2 = t1 * p.rho_a;
-    let t3 = 0.3333333333333333 * t2;
+    let t1 = p.l * p.rho_a;
+    let t2 = 0.3333333333333333 * t0;
+    let t3 = t1 * t2;
     let t4 = p.i_h + t3;
     let t5 = p.rho_a * p.gamma2;
     let t6 = p.rho_a * p.gamma3;
@@ -302,9 +302,9 @@ pub fn mass_and_rhs(
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn mass_matrix(p: &Params, _q: &[f64; N], out: &mut [[f64; N]; N]) {
     let t0 = p.l * p.l;
-    let t1 = p.l * t0;
-    let t2 = t1 * p.rho_a;
-    let t3 = 0.3333333333333333 * t2;
+    let t1 = p.l * p.rho_a;
+    let t2 = 0.3333333333333333 * t0;
+    let t3 = t1 * t2;
     let t4 = p.i_h + t3;
     let t5 = p.rho_a * p.gamma2;
     let t6 = p.rho_a * p.gamma3;
@@ -386,7 +386,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     let t3 = q[Q2] * p.phi2_tip;
     let t4 = q[Q3] * p.phi3_tip;
     let t5 = t3 + t4;
-    let t6 = t5 * t1;
+    let t6 = t1 * t5;
     let t7 = 0.091796875 * t6;
     let t8 = t2 - t7;
     let t9 = 0.0625 * t8;
@@ -531,65 +531,65 @@ pub fn accelerations(
     qdd: &mut [f64; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
     let t0 = p.l * p.l;
-    let t1 = p.l * t0;
-    let t2 = t1 * p.rho_a;
-    let t3 = 0.3333333333333333 * t2;
+    let t1 = p.l * p.rho_a;
+    let t2 = 0.3333333333333333 * t0;
+    let t3 = t1 * t2;
     let t4 = p.i_h + t3;
     let t5 = p.rho_a * p.gamma2;
     let t6 = p.rho_a * p.gamma3;
-    let t7 = p.omega2 * p.omega2;
-    let t8 = q[Q2] * t7;
-    let t9 = p.rho_a * t8;
-    let t10 = -t9;
+    let t7 = p.rho_a * q[Q2];
+    let t8 = p.omega2 * p.omega2;
+    let t9 = t7 * t8;
+    let t10 = p.rho_a * q[Q3];
     let t11 = p.omega3 * p.omega3;
-    let t12 = q[Q3] * t11;
-    let t13 = p.rho_a * t12;
-    let t14 = -t13;
-    let t15 = 1.0 / t4;
-    let t16 = t5 * t15;
-    let t17 = t6 * t15;
-    let t18 = t5 * t16;
-    let t19 = p.rho_a - t18;
-    let t20 = 1.0 / t19;
-    let t21 = t5 * t17;
-    let t22 = -t21;
-    let t23 = t20 * t22;
-    let t24 = t6 * t17;
-    let t25 = p.rho_a - t24;
-    let t26 = t22 * t23;
-    let t27 = t25 - t26;
-    let t28 = 1.0 / t27;
-    let t29 = inputs[IN_TAU] * t16;
-    let t30 = t10 - t29;
-    let t31 = inputs[IN_TAU] * t17;
-    let t32 = t14 - t31;
-    let t33 = t23 * t30;
-    let t34 = t32 - t33;
-    let t35 = t28 * t34;
-    let t36 = t20 * t30;
-    let t37 = t23 * t35;
+    let t12 = t10 * t11;
+    let t13 = 1.0 / t4;
+    let t14 = t5 * t13;
+    let t15 = t6 * t13;
+    let t16 = t5 * t14;
+    let t17 = p.rho_a - t16;
+    let t18 = 1.0 / t17;
+    let t19 = t5 * t15;
+    let t20 = -t19;
+    let t21 = t18 * t20;
+    let t22 = t6 * t15;
+    let t23 = t20 * t21;
+    let t24 = p.rho_a - t22;
+    let t25 = t24 - t23;
+    let t26 = 1.0 / t25;
+    let t27 = inputs[IN_TAU] * t14;
+    let t28 = t9 + t27;
+    let t29 = -t28;
+    let t30 = inputs[IN_TAU] * t15;
+    let t31 = t21 * t29;
+    let t32 = t12 + t30;
+    let t33 = t31 + t32;
+    let t34 = -t33;
+    let t35 = t26 * t34;
+    let t36 = t18 * t29;
+    let t37 = t21 * t35;
     let t38 = t36 - t37;
-    let t39 = inputs[IN_TAU] * t15;
-    let t40 = t16 * t38;
-    let t41 = t39 - t40;
-    let t42 = t17 * t35;
-    let t43 = t41 - t42;
+    let t39 = inputs[IN_TAU] * t13;
+    let t40 = t14 * t38;
+    let t41 = t15 * t35;
+    let t42 = t39 - t41;
+    let t43 = t42 - t40;
     if !(t4 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q1,
             value: t4,
         });
     }
-    if !(t19 > 0.0) {
+    if !(t17 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q2,
-            value: t19,
+            value: t17,
         });
     }
-    if !(t27 > 0.0) {
+    if !(t25 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q3,
-            value: t27,
+            value: t25,
         });
     }
     qdd[Q1] = t43;

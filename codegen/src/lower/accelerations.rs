@@ -16,6 +16,7 @@ use crate::algebra::poly::Expr;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, Node};
 use crate::lower::kernel::{Kernel, Slot};
+use crate::lower::reassociate;
 use crate::mechanics::EquationsOfMotion;
 
 /// The fused accelerations of a model without a mesh.
@@ -101,7 +102,7 @@ impl Accelerations {
             kernel: Kernel {
                 inputs,
                 slots,
-                dag: Dag::compact(p.nodes, outs, input_len),
+                dag: reassociate::reassociate(Dag::compact(p.nodes, outs, input_len)),
                 elements: None,
             },
             singular,

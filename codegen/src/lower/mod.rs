@@ -9,6 +9,8 @@
 //!   DAGs with the meaning of every input and output, per mesh element where there is one.
 //! - [`accelerations`]: the fused accelerations, M and `r - K q` followed by a straight-line
 //!   `L D L^T` solve over the structural nonzeros of M, lowered into the same DAG.
+//! - [`reassociate`]: the chains of products and sums flattened, the pairs of operands several
+//!   of them hold built once, and each rebuilt to combine the operands ready first.
 //! - [`element`]: the kernels of one generic mesh element and of the terms outside the elements.
 
 pub(crate) mod accelerations;
@@ -17,3 +19,4 @@ pub(crate) mod dag;
 pub(crate) mod element;
 pub(crate) mod element_change;
 pub(crate) mod kernel;
+pub(crate) mod reassociate;

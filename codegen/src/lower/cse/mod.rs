@@ -19,6 +19,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;
 use crate::lower::dag::{CseError, Dag, InputClass};
+use crate::lower::reassociate;
 
 use graph::Graph;
 
@@ -215,10 +216,11 @@ fn factor(
     )
 }
 
-/// The factored nodes with the constant factors pushed down, as a DAG of what the outputs read.
+/// The factored nodes with the constant factors pushed down, as a DAG of what the outputs
+/// read, its chains reassociated.
 fn finish(mut graph: Graph, outputs: &[usize], inputs: usize) -> Dag {
     let outputs = scale::push_constants(&mut graph, outputs);
-    Dag::compact(graph.nodes, outputs, inputs)
+    reassociate::reassociate(Dag::compact(graph.nodes, outputs, inputs))
 }
 
 /// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms
