@@ -10,7 +10,7 @@
 
 use std::hint::black_box;
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use flexlink_codegen::{EquationsOfMotion, Kernel};
 use flexlink_kernels::beam_particle as k;
 
@@ -226,5 +226,69 @@ fn bench_mesh(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(kernels, bench, bench_mesh);
+/// The fused accelerations of `L` states at once (`accelerations_batch`) against one state at a
+/// time, in states per second: the harness's table in batches of `L` consecutive states.
+fn bench_batch(c: &mut Criterion) {
+    let table = states();
+    let p = k::Params::from_array(PARAMS);
+    let mut g = c.benchmark_group("beam_particle_batch");
+    g.throughput(Throughput::Elements(1));
+    let mut n = 0usize;
+    g.bench_function("scalar", |b| {
+        let mut qdd = [0.0; 4];
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table[n & (TABLE - 1)];
+            let ok = k::accelerations(
+                black_box(&p),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut qdd,
+            );
+            black_box((ok.is_ok(), &qdd));
+        })
+    });
+    bench_lanes::<4>(&mut g, &table, &p);
+    bench_lanes::<8>(&mut g, &table, &p);
+    g.finish();
+}
+
+/// Batches of `L` states, `lanes_L`.
+fn bench_lanes<const L: usize>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    table: &[([f64; 4], [f64; 4], [f64; 2])],
+    p: &k::Params,
+) {
+    type Batch<const L: usize> = ([[f64; L]; 4], [[f64; L]; 4], [[f64; L]; 2]);
+    let batches: Vec<Batch<L>> = (0..TABLE)
+        .map(|b| {
+            let s = |l: usize| &table[(b * L + l) % TABLE];
+            (
+                std::array::from_fn(|i| std::array::from_fn(|l| s(l).0[i])),
+                std::array::from_fn(|i| std::array::from_fn(|l| s(l).1[i])),
+                std::array::from_fn(|i| std::array::from_fn(|l| s(l).2[i])),
+            )
+        })
+        .collect();
+    g.throughput(Throughput::Elements(L as u64));
+    let mut n = 0usize;
+    g.bench_function(format!("lanes_{L}"), |b| {
+        let mut qdd = [[0.0; L]; 4];
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &batches[n & (TABLE - 1)];
+            let ok = k::accelerations_batch(
+                black_box(p),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut qdd,
+            );
+            black_box((ok.is_ok(), &qdd));
+        })
+    });
+}
+
+criterion_group!(kernels, bench, bench_mesh, bench_batch);
 criterion_main!(kernels);

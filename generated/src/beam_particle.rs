@@ -1682,6 +1682,316 @@ pub fn accelerations(
     qdd[THETA] = t220;
     ::core::result::Result::Ok(())
 }
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (236 operations: 76 adds, 153 multiplies, 5 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::too_many_lines,
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::useless_conversion
+)]
+pub fn accelerations_batch<const L: usize>(
+    p: &Params,
+    q: &[[f64; L]; N],
+    qd: &[[f64; L]; N],
+    inputs: &[[f64; L]; NU],
+    qdd: &mut [[f64; L]; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    #[inline(always)]
+    fn sin<X: ::flexlink_kernel_api::Lane>(x: X) -> X {
+        x.each(self::sin)
+    }
+    #[inline(always)]
+    fn cos<X: ::flexlink_kernel_api::Lane>(x: X) -> X {
+        x.each(self::cos)
+    }
+    let q = q.map(::flexlink_kernel_api::Lanes);
+    let qd = qd.map(::flexlink_kernel_api::Lanes);
+    let inputs = inputs.map(::flexlink_kernel_api::Lanes);
+    let t0 = cos(q[THETA]);
+    let t1 = sin(q[THETA]);
+    let t2 = 1.0 / p.l;
+    let t3 = q[U] * t2;
+    let t4 = 1.5 - t3;
+    let t5 = -2.0 * t3;
+    let t6 = t3 * t4;
+    let t7 = t5 * t6;
+    let t8 = 1.0 - t3;
+    let t9 = t3 * t8;
+    let t10 = q[U] * t9;
+    let t11 = q[Q1] * t7;
+    let t12 = q[Q2] * t10;
+    let t13 = t11 + t12;
+    let t14 = -6.0 * t2;
+    let t15 = t9 * t14;
+    let t16 = 0.6666666666666666 - t3;
+    let t17 = 3.0 * t3;
+    let t18 = t16 * t17;
+    let t19 = q[Q1] * t15;
+    let t20 = q[Q2] * t18;
+    let t21 = t19 + t20;
+    let t22 = qd[Q1] * t7;
+    let t23 = qd[Q2] * t10;
+    let t24 = t22 + t23;
+    let t25 = 0.5 - t3;
+    let t26 = t2 * t2;
+    let t27 = 0.3333333333333333 - t3;
+    let t28 = -12.0 * q[Q1];
+    let t29 = t26 * t28;
+    let t30 = t25 * t29;
+    let t31 = 6.0 * q[Q2];
+    let t32 = t2 * t31;
+    let t33 = t27 * t32;
+    let t34 = t30 + t33;
+    let t35 = qd[Q1] * t15;
+    let t36 = qd[Q2] * t18;
+    let t37 = t35 + t36;
+    let t38 = p.m * t7;
+    let t39 = t7 * t38;
+    let t40 = p.l * p.rho_a;
+    let t41 = 0.37142857142857144 * t40;
+    let t42 = t39 + t41;
+    let t43 = p.m * t10;
+    let t44 = t7 * t43;
+    let t45 = p.l * t40;
+    let t46 = 0.05238095238095238 * t45;
+    let t47 = t44 - t46;
+    let t48 = p.m * t21;
+    let t49 = t7 * t48;
+    let t50 = q[U] * p.m;
+    let t51 = t7 * t50;
+    let t52 = 0.35 * t45;
+    let t53 = t52 - t51;
+    let t54 = t10 * t43;
+    let t55 = p.l * t45;
+    let t56 = 0.009523809523809525 * t55;
+    let t57 = t10 * t48;
+    let t58 = q[U] * t43;
+    let t59 = t21 * t21;
+    let t60 = 1.0 + t59;
+    let t61 = p.m * t60;
+    let t62 = q[U] * t21;
+    let t63 = p.l * q[Q2];
+    let t64 = 0.09090909090909091 * t63;
+    let t65 = q[Q1] - t64;
+    let t66 = q[Q2] * t65;
+    let t67 = 3.1818181818181817 * p.l;
+    let t68 = t66 - t67;
+    let t69 = p.l * t68;
+    let t70 = q[Q1] * q[Q1];
+    let t71 = 3.5454545454545454 * t70;
+    let t72 = t69 - t71;
+    let t73 = q[U] * q[U];
+    let t74 = t13 * t13;
+    let t75 = t73 + t74;
+    let t76 = p.m * t75;
+    let t77 = qd[U] * t34;
+    let t78 = t37 - qd[THETA];
+    let t79 = 2.0 * t78;
+    let t80 = t77 + t79;
+    let t81 = qd[U] * t80;
+    let t82 = qd[THETA] * qd[THETA];
+    let t83 = t13 * t82;
+    let t84 = t0 * p.g;
+    let t85 = t83 + t84;
+    let t86 = t85 - t81;
+    let t87 = p.m * t86;
+    let t88 = t7 * t87;
+    let t89 = 0.14102564102564102 * t63;
+    let t90 = q[Q1] - t89;
+    let t91 = t82 * t90;
+    let t92 = 1.3461538461538463 * t84;
+    let t93 = t91 - t92;
+    let t94 = t40 * t93;
+    let t95 = q[Q1] * t2;
+    let t96 = 0.5 * q[Q2];
+    let t97 = t95 - t96;
+    let t98 = 32.30769230769231 * p.ei;
+    let t99 = t26 * t98;
+    let t100 = t97 * t99;
+    let t101 = t100 - t94;
+    let t102 = 0.37142857142857144 * t101;
+    let t103 = t88 - t102;
+    let t104 = t10 * t87;
+    let t105 = 0.18181818181818182 * t63;
+    let t106 = q[Q1] - t105;
+    let t107 = t82 * t106;
+    let t108 = 1.5909090909090908 * t84;
+    let t109 = t107 - t108;
+    let t110 = t45 * t109;
+    let t111 = 0.6666666666666666 * q[Q2];
+    let t112 = t95 - t111;
+    let t113 = 114.54545454545455 * p.ei;
+    let t114 = t2 * t113;
+    let t115 = t112 * t114;
+    let t116 = t115 - t110;
+    let t117 = 0.05238095238095238 * t116;
+    let t118 = 2.0 * t37;
+    let t119 = t77 + t118;
+    let t120 = qd[U] * t119;
+    let t121 = t85 - t120;
+    let t122 = t21 * t121;
+    let t123 = q[U] * qd[THETA];
+    let t124 = 2.0 * t24;
+    let t125 = t123 - t124;
+    let t126 = qd[THETA] * t125;
+    let t127 = p.g * t1;
+    let t128 = t126 - t127;
+    let t129 = t122 + t128;
+    let t130 = p.m * t129;
+    let t131 = qd[Q2] * t106;
+    let t132 = q[Q2] * qd[Q1];
+    let t133 = t131 + t132;
+    let t134 = p.l * t133;
+    let t135 = q[Q1] * qd[Q1];
+    let t136 = 7.090909090909091 * t135;
+    let t137 = t136 - t134;
+    let t138 = t40 * t137;
+    let t139 = t13 * t21;
+    let t140 = q[U] + t139;
+    let t141 = qd[U] * t140;
+    let t142 = t13 * t24;
+    let t143 = t141 + t142;
+    let t144 = 19.09090909090909 * p.m;
+    let t145 = t143 * t144;
+    let t146 = t138 + t145;
+    let t147 = q[Q2] * t1;
+    let t148 = 6.0 * t0;
+    let t149 = t147 + t148;
+    let t150 = p.l * t149;
+    let t151 = 6.0 * q[Q1];
+    let t152 = t1 * t151;
+    let t153 = t152 - t150;
+    let t154 = q[U] * t0;
+    let t155 = t1 * t13;
+    let t156 = t154 + t155;
+    let t157 = p.m * t156;
+    let t158 = t50 * t120;
+    let t159 = -0.05 * t55;
+    let t160 = t13 - t62;
+    let t161 = p.m * t160;
+    let t162 = -0.10476190476190476 * t40;
+    let t163 = t72 * t162;
+    let t164 = 0.08333333333333333 * t40;
+    let t165 = t153 * t164;
+    let t166 = t165 - t157;
+    let t167 = p.g * t166;
+    let t168 = -0.10476190476190476 * qd[THETA];
+    let t169 = t146 * t168;
+    let t170 = 1.0 / t42;
+    let t171 = t47 * t170;
+    let t172 = t49 * t170;
+    let t173 = t53 * t170;
+    let t174 = t47 * t171;
+    let t175 = t54 + t56;
+    let t176 = t175 - t174;
+    let t177 = 1.0 / t176;
+    let t178 = t47 * t172;
+    let t179 = t57 - t178;
+    let t180 = t177 * t179;
+    let t181 = t47 * t173;
+    let t182 = t159 - t58;
+    let t183 = t182 - t181;
+    let t184 = t177 * t183;
+    let t185 = t49 * t172;
+    let t186 = t179 * t180;
+    let t187 = t61 - t185;
+    let t188 = t187 - t186;
+    let t189 = 1.0 / t188;
+    let t190 = t49 * t173;
+    let t191 = t179 * t184;
+    let t192 = t161 - t190;
+    let t193 = t192 - t191;
+    let t194 = t189 * t193;
+    let t195 = t53 * t173;
+    let t196 = t183 * t184;
+    let t197 = t193 * t194;
+    let t198 = t76 + t163;
+    let t199 = t198 - t195;
+    let t200 = t199 - t196;
+    let t201 = t200 - t197;
+    let t202 = 1.0 / t201;
+    let t203 = t103 * t171;
+    let t204 = t104 + t117;
+    let t205 = t204 - t203;
+    let t206 = t103 * t172;
+    let t207 = t180 * t205;
+    let t208 = inputs[IN_F] + t130;
+    let t209 = t208 - t206;
+    let t210 = t209 - t207;
+    let t211 = t103 * t173;
+    let t212 = t184 * t205;
+    let t213 = t194 * t210;
+    let t214 = inputs[IN_TAU] + t158;
+    let t215 = t167 + t214;
+    let t216 = t169 + t215;
+    let t217 = t216 - t211;
+    let t218 = t217 - t212;
+    let t219 = t218 - t213;
+    let t220 = t202 * t219;
+    let t221 = t189 * t210;
+    let t222 = t194 * t220;
+    let t223 = t221 - t222;
+    let t224 = t177 * t205;
+    let t225 = t180 * t223;
+    let t226 = t184 * t220;
+    let t227 = t224 - t226;
+    let t228 = t227 - t225;
+    let t229 = t103 * t170;
+    let t230 = t171 * t228;
+    let t231 = t172 * t223;
+    let t232 = t173 * t220;
+    let t233 = t229 - t232;
+    let t234 = t233 - t231;
+    let t235 = t234 - t230;
+    for lane in 0..L {
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t42).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q1,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t176).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q2,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t188).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: U,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t201).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: THETA,
+                    value: d,
+                },
+            });
+        }
+    }
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t235).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t228).0;
+    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t223).0;
+    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t220).0;
+    ::core::result::Result::Ok(())
+}
 /// The model `beam_particle` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;

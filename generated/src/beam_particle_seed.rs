@@ -1599,6 +1599,292 @@ pub fn accelerations(
     qdd[THETA] = t200;
     ::core::result::Result::Ok(())
 }
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (212 operations: 71 adds, 134 multiplies, 5 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::too_many_lines,
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::useless_conversion
+)]
+pub fn accelerations_batch<const L: usize>(
+    p: &Params,
+    q: &[[f64; L]; N],
+    qd: &[[f64; L]; N],
+    inputs: &[[f64; L]; NU],
+    qdd: &mut [[f64; L]; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    #[inline(always)]
+    fn sin<X: ::flexlink_kernel_api::Lane>(x: X) -> X {
+        x.each(self::sin)
+    }
+    #[inline(always)]
+    fn cos<X: ::flexlink_kernel_api::Lane>(x: X) -> X {
+        x.each(self::cos)
+    }
+    let q = q.map(::flexlink_kernel_api::Lanes);
+    let qd = qd.map(::flexlink_kernel_api::Lanes);
+    let inputs = inputs.map(::flexlink_kernel_api::Lanes);
+    let t0 = cos(q[THETA]);
+    let t1 = sin(q[THETA]);
+    let t2 = 1.0 / p.l;
+    let t3 = q[U] * t2;
+    let t4 = 1.5 - t3;
+    let t5 = -2.0 * t3;
+    let t6 = t3 * t4;
+    let t7 = t5 * t6;
+    let t8 = 1.0 - t3;
+    let t9 = t3 * t8;
+    let t10 = q[U] * t9;
+    let t11 = q[Q1] * t7;
+    let t12 = q[Q2] * t10;
+    let t13 = t11 + t12;
+    let t14 = qd[Q1] * t7;
+    let t15 = qd[Q2] * t10;
+    let t16 = q[U] * qd[THETA];
+    let t17 = t14 + t15;
+    let t18 = t17 - t16;
+    let t19 = qd[THETA] * t13;
+    let t20 = -6.0 * t2;
+    let t21 = t9 * t20;
+    let t22 = 0.6666666666666666 - t3;
+    let t23 = 3.0 * t3;
+    let t24 = t22 * t23;
+    let t25 = qd[Q1] * t21;
+    let t26 = qd[Q2] * t24;
+    let t27 = t26 - qd[THETA];
+    let t28 = t25 + t27;
+    let t29 = qd[THETA] * t7;
+    let t30 = qd[THETA] * t10;
+    let t31 = q[Q1] * t21;
+    let t32 = q[Q2] * t24;
+    let t33 = t31 + t32;
+    let t34 = qd[THETA] * t33;
+    let t35 = qd[THETA] * t17;
+    let t36 = p.m * t7;
+    let t37 = t7 * t36;
+    let t38 = p.l * p.rho_a;
+    let t39 = 0.37142857142857144 * t38;
+    let t40 = t37 + t39;
+    let t41 = p.m * t10;
+    let t42 = t7 * t41;
+    let t43 = p.l * t38;
+    let t44 = 0.05238095238095238 * t43;
+    let t45 = t42 - t44;
+    let t46 = q[U] * t36;
+    let t47 = 0.35 * t43;
+    let t48 = t47 - t46;
+    let t49 = t10 * t41;
+    let t50 = p.l * t43;
+    let t51 = 0.009523809523809525 * t50;
+    let t52 = q[U] * t41;
+    let t53 = p.m * t13;
+    let t54 = p.l * q[Q2];
+    let t55 = 0.09090909090909091 * t54;
+    let t56 = q[Q1] - t55;
+    let t57 = q[Q2] * t56;
+    let t58 = 3.1818181818181817 * p.l;
+    let t59 = t57 - t58;
+    let t60 = p.l * t59;
+    let t61 = q[Q1] * q[Q1];
+    let t62 = 3.5454545454545454 * t61;
+    let t63 = t60 - t62;
+    let t64 = q[U] * q[U];
+    let t65 = t13 * t13;
+    let t66 = t64 + t65;
+    let t67 = p.m * t66;
+    let t68 = t7 * t28;
+    let t69 = t18 * t21;
+    let t70 = t68 - t29;
+    let t71 = t69 + t70;
+    let t72 = qd[U] * t71;
+    let t73 = t0 * p.g;
+    let t74 = t7 * t73;
+    let t75 = t19 * t29;
+    let t76 = t74 + t75;
+    let t77 = t72 - t76;
+    let t78 = p.m * t77;
+    let t79 = 0.14102564102564102 * t54;
+    let t80 = q[Q1] - t79;
+    let t81 = qd[THETA] * qd[THETA];
+    let t82 = t80 * t81;
+    let t83 = 1.3461538461538463 * t73;
+    let t84 = t82 - t83;
+    let t85 = t38 * t84;
+    let t86 = q[Q1] * t2;
+    let t87 = 0.5 * q[Q2];
+    let t88 = t86 - t87;
+    let t89 = p.ei * t2;
+    let t90 = 32.30769230769231 * t2;
+    let t91 = t89 * t90;
+    let t92 = t88 * t91;
+    let t93 = t85 - t92;
+    let t94 = 0.37142857142857144 * t93;
+    let t95 = t94 - t78;
+    let t96 = t10 * t28;
+    let t97 = t18 * t24;
+    let t98 = t10 * t73;
+    let t99 = t19 * t30;
+    let t100 = 0.18181818181818182 * t54;
+    let t101 = q[Q1] - t100;
+    let t102 = t81 * t101;
+    let t103 = 1.5909090909090908 * t73;
+    let t104 = t102 - t103;
+    let t105 = t43 * t104;
+    let t106 = 0.6666666666666666 * q[Q2];
+    let t107 = t86 - t106;
+    let t108 = 114.54545454545455 * t89;
+    let t109 = t107 * t108;
+    let t110 = t105 - t109;
+    let t111 = t0 * t33;
+    let t112 = t111 - t1;
+    let t113 = p.g * t112;
+    let t114 = t18 * t28;
+    let t115 = t19 * t34;
+    let t116 = t114 - t35;
+    let t117 = t113 + t115;
+    let t118 = t116 + t117;
+    let t119 = p.m * t118;
+    let t120 = inputs[IN_F] + t119;
+    let t121 = qd[U] + t19;
+    let t122 = t33 * t121;
+    let t123 = q[U] * t28;
+    let t124 = t13 * t34;
+    let t125 = t18 - t17;
+    let t126 = t123 - t124;
+    let t127 = t125 - t122;
+    let t128 = t126 + t127;
+    let t129 = qd[U] * t128;
+    let t130 = p.g * t1;
+    let t131 = t35 + t130;
+    let t132 = t13 * t131;
+    let t133 = q[U] * t73;
+    let t134 = t17 * t19;
+    let t135 = t133 + t134;
+    let t136 = t132 + t135;
+    let t137 = t129 - t136;
+    let t138 = p.m * t137;
+    let t139 = qd[Q2] * t101;
+    let t140 = q[Q2] * qd[Q1];
+    let t141 = t139 + t140;
+    let t142 = qd[THETA] * t141;
+    let t143 = q[Q2] * t1;
+    let t144 = 6.0 * t0;
+    let t145 = t143 + t144;
+    let t146 = 0.7954545454545454 * p.g;
+    let t147 = t145 * t146;
+    let t148 = t142 - t147;
+    let t149 = p.l * t148;
+    let t150 = qd[Q1] * qd[THETA];
+    let t151 = 0.6730769230769231 * t130;
+    let t152 = t150 - t151;
+    let t153 = 7.090909090909091 * q[Q1];
+    let t154 = t152 * t153;
+    let t155 = t154 - t149;
+    let t156 = -0.05 * t50;
+    let t157 = -0.10476190476190476 * t38;
+    let t158 = t63 * t157;
+    let t159 = t30 - t96;
+    let t160 = t159 - t97;
+    let t161 = qd[U] * t160;
+    let t162 = t98 + t99;
+    let t163 = t161 + t162;
+    let t164 = p.m * t163;
+    let t165 = -0.05238095238095238 * t110;
+    let t166 = 0.10476190476190476 * t38;
+    let t167 = t155 * t166;
+    let t168 = 1.0 / t40;
+    let t169 = t45 * t168;
+    let t170 = t48 * t168;
+    let t171 = t45 * t169;
+    let t172 = t49 + t51;
+    let t173 = t172 - t171;
+    let t174 = 1.0 / t173;
+    let t175 = t45 * t170;
+    let t176 = t156 - t52;
+    let t177 = t176 - t175;
+    let t178 = t174 * t177;
+    let t179 = 1.0 / p.m;
+    let t180 = t53 * t179;
+    let t181 = t48 * t170;
+    let t182 = t177 * t178;
+    let t183 = t53 * t180;
+    let t184 = t67 + t158;
+    let t185 = t184 - t183;
+    let t186 = t185 - t181;
+    let t187 = t186 - t182;
+    let t188 = 1.0 / t187;
+    let t189 = t95 * t169;
+    let t190 = t164 + t165;
+    let t191 = t190 - t189;
+    let t192 = t95 * t170;
+    let t193 = t178 * t191;
+    let t194 = t120 * t180;
+    let t195 = inputs[IN_TAU] - t167;
+    let t196 = t138 + t195;
+    let t197 = t192 + t194;
+    let t198 = t196 - t197;
+    let t199 = t198 - t193;
+    let t200 = t188 * t199;
+    let t201 = t120 * t179;
+    let t202 = t180 * t200;
+    let t203 = t201 - t202;
+    let t204 = t174 * t191;
+    let t205 = t178 * t200;
+    let t206 = t204 - t205;
+    let t207 = t95 * t168;
+    let t208 = t169 * t206;
+    let t209 = t170 * t200;
+    let t210 = t207 - t209;
+    let t211 = t210 - t208;
+    for lane in 0..L {
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t40).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q1,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t173).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q2,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(p.m).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: U,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t187).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: THETA,
+                    value: d,
+                },
+            });
+        }
+    }
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t211).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t206).0;
+    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t203).0;
+    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t200).0;
+    ::core::result::Result::Ok(())
+}
 /// The model `beam_particle_seed` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;

@@ -597,6 +597,104 @@ pub fn accelerations(
     qdd[Q3] = t35;
     ::core::result::Result::Ok(())
 }
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (44 operations: 13 adds, 28 multiplies, 3 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::too_many_lines,
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::useless_conversion
+)]
+pub fn accelerations_batch<const L: usize>(
+    p: &Params,
+    q: &[[f64; L]; N],
+    _qd: &[[f64; L]; N],
+    inputs: &[[f64; L]; NU],
+    qdd: &mut [[f64; L]; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    let q = q.map(::flexlink_kernel_api::Lanes);
+    let inputs = inputs.map(::flexlink_kernel_api::Lanes);
+    let t0 = p.l * p.l;
+    let t1 = p.l * p.rho_a;
+    let t2 = 0.3333333333333333 * t0;
+    let t3 = t1 * t2;
+    let t4 = p.i_h + t3;
+    let t5 = p.rho_a * p.gamma2;
+    let t6 = p.rho_a * p.gamma3;
+    let t7 = p.rho_a * q[Q2];
+    let t8 = p.omega2 * p.omega2;
+    let t9 = t7 * t8;
+    let t10 = p.rho_a * q[Q3];
+    let t11 = p.omega3 * p.omega3;
+    let t12 = t10 * t11;
+    let t13 = 1.0 / t4;
+    let t14 = t5 * t13;
+    let t15 = t6 * t13;
+    let t16 = t5 * t14;
+    let t17 = p.rho_a - t16;
+    let t18 = 1.0 / t17;
+    let t19 = t5 * t15;
+    let t20 = -t19;
+    let t21 = t18 * t20;
+    let t22 = t6 * t15;
+    let t23 = t20 * t21;
+    let t24 = p.rho_a - t22;
+    let t25 = t24 - t23;
+    let t26 = 1.0 / t25;
+    let t27 = inputs[IN_TAU] * t14;
+    let t28 = t9 + t27;
+    let t29 = -t28;
+    let t30 = inputs[IN_TAU] * t15;
+    let t31 = t21 * t29;
+    let t32 = t12 + t30;
+    let t33 = t31 + t32;
+    let t34 = -t33;
+    let t35 = t26 * t34;
+    let t36 = t18 * t29;
+    let t37 = t21 * t35;
+    let t38 = t36 - t37;
+    let t39 = inputs[IN_TAU] * t13;
+    let t40 = t14 * t38;
+    let t41 = t15 * t35;
+    let t42 = t39 - t41;
+    let t43 = t42 - t40;
+    for lane in 0..L {
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t4).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q1,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t17).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q2,
+                    value: d,
+                },
+            });
+        }
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t25).0[lane];
+        if !(d > 0.0) {
+            return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
+                lane,
+                error: ::flexlink_kernel_api::NotPositiveDefinite {
+                    pivot: Q3,
+                    value: d,
+                },
+            });
+        }
+    }
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t43).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t38).0;
+    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t35).0;
+    ::core::result::Result::Ok(())
+}
 /// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;

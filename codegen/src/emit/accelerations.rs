@@ -3,7 +3,9 @@
 //! pivot in factorization order and the writes of `q''`. The check is the only branch; a
 //! pivot that is not positive (or NaN) returns
 //! `Err(::flexlink_kernel_api::NotPositiveDefinite { pivot, value })` and leaves `qdd`
-//! untouched, so the function never panics.
+//! untouched, so the function never panics. Beside it, `accelerations_batch` runs the same
+//! program on `L` states at once (Monte Carlo runs, parameter sweeps), lane `k` bit for bit the
+//! scalar function on state `k`.
 
 use quote::quote;
 
@@ -98,4 +100,142 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
         uses_sin: b.uses_sin,
         uses_cos: b.uses_cos,
     }
+}
+
+/// The name of the emitted batch function.
+const BATCH: &str = "accelerations_batch";
+
+/// `pub fn accelerations_batch<const L: usize>(p, q, qd, inputs, qdd)`: the program of
+/// [`accelerations_function`] over `L` states at once, every state-dependent value a
+/// `Lanes<L>` (`flexlink_kernel_api`), so each operation is a loop over the lanes the compiler
+/// vectorises; lane `k` is the scalar kernel on state `k`, bit for bit. Every lane's pivots
+/// are checked before `qdd` is written: the first state that fails is the failure value.
+/// `None` when the program is split into parts (a shared array of `f64` between them).
+pub(crate) fn accelerations_batch_function(
+    acc: &Accelerations,
+    names: &Names,
+    limit: usize,
+) -> Option<Emitted> {
+    let kernel = &acc.kernel;
+    let parts = Parts {
+        name: BATCH.into(),
+        params: Reads::State.params([true; 5]),
+        args: quote!(p, q, qd, inputs),
+    };
+    let b = dag_body(kernel, &kernel.dag, limit, &parts);
+    if !b.helpers.is_empty() {
+        return None;
+    }
+    let api = quote!(::flexlink_kernel_api);
+    let lanes = quote!(#api::Lanes::<L>);
+    let mut checks = Vec::new();
+    let mut writes = Vec::new();
+    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
+        let value = &b.operands[node];
+        match *slot {
+            Slot::Pivot(k) => {
+                let c = names.coordinate(k);
+                checks.push(quote! {
+                    let d = #lanes::from(#value).0[lane];
+                    if !(d > 0.0) {
+                        return ::core::result::Result::Err(#api::LaneNotPositiveDefinite {
+                            lane,
+                            error: #api::NotPositiveDefinite { pivot: #c, value: d },
+                        });
+                    }
+                });
+            }
+            Slot::Acceleration(i) => {
+                let c = names.coordinate(i);
+                writes.push(quote!(qdd[#c] = #lanes::from(#value).0;));
+            }
+            _ => {}
+        }
+    }
+    let succeeds = acc.singular.is_none();
+    let reads = if succeeds { b.reads } else { [false; 5] };
+    let mut statements = Vec::new();
+    if b.uses_sin {
+        statements.push(quote!(
+            #[inline(always)]
+            fn sin<X: #api::Lane>(x: X) -> X {
+                x.each(self::sin)
+            }
+        ));
+    }
+    if b.uses_cos {
+        statements.push(quote!(
+            #[inline(always)]
+            fn cos<X: #api::Lane>(x: X) -> X {
+                x.each(self::cos)
+            }
+        ));
+    }
+    for (used, name) in reads[1..4].iter().zip(["q", "qd", "inputs"]) {
+        if *used {
+            let name = quote::format_ident!("{name}");
+            statements.push(quote!(let #name = #name.map(#api::Lanes);));
+        }
+    }
+    if let Some((k, value)) = acc.singular {
+        let c = names.coordinate(k);
+        let value = literal(value);
+        statements.push(quote! {
+            if L > 0 {
+                return ::core::result::Result::Err(#api::LaneNotPositiveDefinite {
+                    lane: 0,
+                    error: #api::NotPositiveDefinite { pivot: #c, value: #value },
+                });
+            }
+            ::core::result::Result::Ok(())
+        });
+    } else {
+        statements.extend(b.statements);
+        if !checks.is_empty() {
+            statements.push(quote!(for lane in 0..L { #(#checks)* }));
+        }
+        statements.extend(writes);
+        statements.push(quote!(::core::result::Result::Ok(())));
+    }
+    let doc = doc(&format!(
+        "[`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the \
+         same program ({}) on arrays of `L` values the compiler vectorises, with the values \
+         that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state \
+         `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first \
+         state whose mass matrix is not positive definite is the failure value, `qdd` untouched.",
+        kernel.dag.op_count()
+    ));
+    // `Lanes::from` also of a value that is a batch already: a value may or may not read the
+    // state, and the printer does not know which.
+    let lints = quote!(
+        #[allow(
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::too_many_lines,
+            clippy::neg_cmp_op_on_partial_ord,
+            clippy::useless_conversion
+        )]
+    );
+    let arg = |i: usize, name: &str| argument(reads[i], name);
+    let (p, q, qd, inputs) = (arg(0, "p"), arg(1, "q"), arg(2, "qd"), arg(3, "inputs"));
+    let qdd = argument(succeeds, "qdd");
+    let name = quote::format_ident!("{BATCH}");
+    Some(Emitted {
+        item: quote! {
+            #doc
+            #lints
+            pub fn #name<const L: usize>(
+                #p: &Params,
+                #q: &[[f64; L]; N],
+                #qd: &[[f64; L]; N],
+                #inputs: &[[f64; L]; NU],
+                #qdd: &mut [[f64; L]; N],
+            ) -> ::core::result::Result<(), #api::LaneNotPositiveDefinite> {
+                #(#statements)*
+            }
+        },
+        helpers: Vec::new(),
+        uses_sin: b.uses_sin,
+        uses_cos: b.uses_cos,
+    })
 }

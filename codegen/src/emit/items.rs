@@ -14,7 +14,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::emit::accelerations::accelerations_function;
+use crate::emit::accelerations::{accelerations_batch_function, accelerations_function};
 use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::element_jacobian::{element_jacobian_functions, element_jacobians_struct};
@@ -73,6 +73,7 @@ pub(crate) fn items(
         .collect();
     if let Some(acc) = &kernels.accelerations {
         functions.push(accelerations_function(acc, &names, limit));
+        functions.extend(accelerations_batch_function(acc, &names, limit));
     }
     let module = module_items(eom, mesh);
     let jacobians = kernels.jacobians.as_ref().map(|_| jacobians_struct());

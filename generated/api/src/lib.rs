@@ -11,6 +11,9 @@
 
 use core::fmt;
 
+mod lanes;
+pub use lanes::{Lane, LaneNotPositiveDefinite, Lanes};
+
 /// Everything one full evaluation of a kernel produces, for `M(q) q'' + K q = r(q, q', u)`.
 ///
 /// Matrices are row-major (`mass[i][j]` is row `i`, column `j`) and indexed by the kernel's

@@ -316,3 +316,120 @@ fn the_runtime_fast_path_agrees_with_factoring_the_mass_matrix() {
     }
     assert_eq!((a.evaluations(), b.evaluations()), (50, 50));
 }
+
+/// `accelerations_batch` against the scalar kernel, lane by lane and bit for bit, on batches of
+/// `L` random states (the failure value included: the first lane whose scalar solve fails).
+macro_rules! batch_test {
+    ($test:ident, $module:ident, $lanes:literal) => {
+        #[test]
+        fn $test() {
+            use flexlink_kernels::$module as k;
+            const L: usize = $lanes;
+            let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+            for _ in 0..12 {
+                let p = k::Params::from_array(std::array::from_fn(|_| rng.range(0.5, 2.0)));
+                let states: Vec<([f64; k::N], [f64; k::N], [f64; k::NU])> = (0..L)
+                    .map(|_| {
+                        (
+                            std::array::from_fn(|_| rng.range(-1.0, 1.0)),
+                            std::array::from_fn(|_| rng.range(-2.0, 2.0)),
+                            std::array::from_fn(|_| rng.range(-5.0, 5.0)),
+                        )
+                    })
+                    .collect();
+                let q: [[f64; L]; k::N] =
+                    std::array::from_fn(|i| std::array::from_fn(|l| states[l].0[i]));
+                let qd: [[f64; L]; k::N] =
+                    std::array::from_fn(|i| std::array::from_fn(|l| states[l].1[i]));
+                let u: [[f64; L]; k::NU] =
+                    std::array::from_fn(|i| std::array::from_fn(|l| states[l].2[i]));
+                let mut batch = [[7.0; L]; k::N];
+                let got = k::accelerations_batch(&p, &q, &qd, &u, &mut batch);
+                let scalar: Vec<_> = states
+                    .iter()
+                    .map(|(q, qd, u)| {
+                        let mut x = [0.0; k::N];
+                        k::accelerations(&p, q, qd, u, &mut x).map(|()| x)
+                    })
+                    .collect();
+                match scalar.iter().position(|r| r.is_err()) {
+                    None => {
+                        assert_eq!(got, Ok(()));
+                        for (lane, x) in scalar.iter().enumerate() {
+                            let x = x.as_ref().expect("solved");
+                            for i in 0..k::N {
+                                assert_eq!(
+                                    batch[i][lane].to_bits(),
+                                    x[i].to_bits(),
+                                    "lane {lane}, q''[{i}]"
+                                );
+                            }
+                        }
+                    }
+                    Some(lane) => {
+                        let Err(e) = scalar[lane] else { unreachable!() };
+                        let Err(b) = got else {
+                            panic!("batch solved where lane {lane} fails: {e}")
+                        };
+                        assert_eq!((b.lane, b.error.pivot), (lane, e.pivot));
+                        assert_eq!(b.error.value.to_bits(), e.value.to_bits());
+                        assert_eq!(batch, [[7.0; L]; k::N], "qdd untouched on failure");
+                    }
+                }
+            }
+        }
+    };
+}
+
+batch_test!(
+    beam_particle_batch_of_four_is_the_scalar_kernel_bit_for_bit,
+    beam_particle,
+    4
+);
+batch_test!(
+    beam_particle_batch_of_three_is_the_scalar_kernel_bit_for_bit,
+    beam_particle,
+    3
+);
+batch_test!(
+    beam_particle_seed_batch_is_the_scalar_kernel_bit_for_bit,
+    beam_particle_seed,
+    8
+);
+batch_test!(
+    flexible_link_batch_is_the_scalar_kernel_bit_for_bit,
+    flexible_link,
+    4
+);
+batch_test!(
+    two_link_flexible_batch_is_the_scalar_kernel_bit_for_bit,
+    two_link_flexible,
+    2
+);
+
+#[test]
+fn a_batch_reports_the_first_state_whose_mass_matrix_fails() {
+    use flexlink_kernels::beam_particle as k;
+    let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
+    // Lanes 0 and 1 are good states; lane 2 holds NaN; lane 3 is good again.
+    let mut states = [[0.01, 0.02, 0.5, 0.3]; 4];
+    states[2][1] = f64::NAN;
+    let q: [[f64; 4]; k::N] = std::array::from_fn(|i| std::array::from_fn(|l| states[l][i]));
+    let qd = [[0.1; 4]; k::N];
+    let u = [[0.0; 4]; k::NU];
+    let mut qdd = [[3.0; 4]; k::N];
+    let err = k::accelerations_batch(&p, &q, &qd, &u, &mut qdd).unwrap_err();
+    // The scalar kernel's failure at lane 2's state: the first pivot that reads `q2`.
+    let scalar = k::accelerations(
+        &p,
+        &states[2],
+        &[0.1; k::N],
+        &[0.0; k::NU],
+        &mut [0.0; k::N],
+    );
+    let pivot = scalar.expect_err("NaN fails").pivot;
+    assert_eq!((err.lane, err.error.pivot), (2, pivot));
+    assert!(err.error.value.is_nan(), "{err}");
+    assert_eq!(qdd, [[3.0; 4]; k::N], "qdd untouched on failure");
+    assert!(err.to_string().starts_with("state 2 of the batch"), "{err}");
+}
