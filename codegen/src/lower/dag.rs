@@ -45,6 +45,16 @@ impl Node {
         !matches!(self, Node::Input(_) | Node::Const(_))
     }
 
+    /// The node with the operands of an addition or multiplication in ascending order, so
+    /// that `a + b` and `b + a` hash-cons to one node.
+    pub(crate) fn commuted(self) -> Node {
+        match self {
+            Node::Mul(a, b) if b < a => Node::Mul(b, a),
+            Node::Add(a, b) if b < a => Node::Add(b, a),
+            n => n,
+        }
+    }
+
     /// A hashable identity, for hash-consing.
     pub(crate) fn key(&self) -> (u8, u64, u64) {
         match *self {

@@ -338,11 +338,7 @@ struct Rebuilt {
 
 impl Rebuilt {
     fn push(&mut self, n: Node) -> usize {
-        let n = match n {
-            Node::Mul(a, b) if b < a => Node::Mul(b, a),
-            Node::Add(a, b) if b < a => Node::Add(b, a),
-            n => n,
-        };
+        let n = n.commuted();
         if let Some(&i) = self.index.get(&n.key()) {
             return i;
         }

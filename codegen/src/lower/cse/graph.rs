@@ -89,11 +89,7 @@ impl Graph {
     }
 
     pub(super) fn node(&mut self, n: Node) -> usize {
-        let n = match n {
-            Node::Add(a, b) if b < a => Node::Add(b, a),
-            Node::Mul(a, b) if b < a => Node::Mul(b, a),
-            n => n,
-        };
+        let n = n.commuted();
         let key = n.key();
         if let Some(&i) = self.index.get(&key) {
             return i;
