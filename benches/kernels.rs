@@ -166,6 +166,22 @@ fn bench(c: &mut Criterion) {
             black_box((ok.is_ok(), &qdd));
         })
     });
+
+    // Each call's state from the last one's accelerations (a tiny explicit step), so calls
+    // cannot overlap: the kernel's latency, what an integrator's stages wait on.
+    g.bench_function("accel_dependent", |b| {
+        let (mut q, mut qd, u) = state(&table, 3);
+        let mut qdd = [0.0; 4];
+        b.iter(|| {
+            let ok = k::accelerations(&p, &q, &qd, &u, &mut qdd);
+            for i in 0..4 {
+                qd[i] += 1e-9 * qdd[i];
+                q[i] += 1e-12 * qd[i];
+            }
+            black_box(ok.is_ok())
+        });
+        black_box(&q);
+    });
     g.finish();
 }
 
