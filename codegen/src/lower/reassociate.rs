@@ -5,8 +5,10 @@
 //!    them, the pair held most often first (each saves one operation per holder but one),
 //!    until no pair is held twice. This finds what a careful hand writes as `m n1` once for
 //!    `m n1 n1`, `m n1 n2`, `m n1 u`, which factoring each output on its own cannot see.
-//! 2. Height: the kernels are latency-bound (a core retires three or four of their operations
-//!    per cycle but waits on chains of dependent ones), so each chain is built as the tree
+//!    Before that, a pair that an earlier chain of just those two computes is read from it.
+//! 2. Height: an integrator's stages wait on each kernel's result, and a core retires three or
+//!    four of a kernel's operations per cycle but waits on chains of dependent ones, so each
+//!    chain is built as the tree
 //!    that combines the two operands ready first, as a Huffman code merges the two lightest
 //!    weights. That tree is the shortest under the latency model below, and `k` operands take
 //!    `k - 1` operations whatever its shape.
