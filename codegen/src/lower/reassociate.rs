@@ -558,4 +558,85 @@ mod tests {
         let x = [0.25, -1.5, 2.0, 4.0];
         assert_eq!(eval(&after, &x), eval(&before, &x));
     }
+
+    /// A small deterministic generator (xorshift), so a failure reproduces.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn below(&mut self, n: usize) -> usize {
+            (self.next() % n as u64) as usize
+        }
+    }
+
+    /// `dag` evaluated with every value replaced by its magnitude and every difference by a
+    /// sum: the scale that bounds the rounding of any order of the same operations.
+    fn magnitudes(dag: &Dag, x: &[f64]) -> Vec<f64> {
+        let mut v: Vec<f64> = Vec::with_capacity(dag.nodes().len());
+        for n in dag.nodes() {
+            let m = match *n {
+                Node::Input(k) => x[k].abs(),
+                Node::Const(c) => c.abs(),
+                Node::Add(a, b) | Node::Sub(a, b) => v[a] + v[b],
+                Node::Mul(a, b) => v[a] * v[b],
+                Node::Neg(a) => v[a],
+                _ => unreachable!("the random programs hold no divisions or calls"),
+            };
+            v.push(m);
+        }
+        dag.outputs().iter().map(|&o| v[o]).collect()
+    }
+
+    #[test]
+    fn random_programs_keep_their_values_and_never_gain_operations() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        for case in 0..200 {
+            let inputs = 2 + rng.below(5);
+            let mut nodes: Vec<Node> = (0..inputs).map(Node::Input).collect();
+            nodes.push(Node::Const(0.5 + rng.below(7) as f64));
+            for _ in 0..10 + rng.below(60) {
+                // Operands mostly among the latest nodes, so that chains form.
+                let len = nodes.len();
+                let mut pick = |rng: &mut Rng| len - 1 - rng.below(len.min(6));
+                let (a, b) = (pick(&mut rng), pick(&mut rng));
+                nodes.push(match rng.below(7) {
+                    0 | 1 => Node::Mul(a, b),
+                    2 | 3 => Node::Add(a, b),
+                    4 | 5 => Node::Sub(a, b),
+                    _ => Node::Neg(a),
+                });
+            }
+            let outputs: Vec<usize> = (0..1 + rng.below(4))
+                .map(|_| inputs + rng.below(nodes.len() - inputs))
+                .collect();
+            let before = Dag::compact(nodes, outputs, inputs);
+            let after = reassociate(before.clone());
+            assert!(
+                after.op_count().total() <= before.op_count().total(),
+                "case {case}: {} -> {}",
+                before.op_count(),
+                after.op_count()
+            );
+            let x: Vec<f64> = (0..inputs)
+                .map(|_| (rng.below(2001) as f64 - 1000.0) / 400.0)
+                .collect();
+            let (b, a, m) = (eval(&before, &x), eval(&after, &x), magnitudes(&before, &x));
+            for k in 0..b.len() {
+                // Each of at most 70 operations rounds by half an ulp of a value below `m`.
+                let bound = 2.0 * 70.0 * f64::EPSILON * m[k];
+                assert!(
+                    (b[k] - a[k]).abs() <= bound,
+                    "case {case}, output {k}: {} vs {} (scale {})",
+                    b[k],
+                    a[k],
+                    m[k]
+                );
+            }
+        }
+    }
 }
