@@ -602,7 +602,7 @@ mod tests {
             for _ in 0..10 + rng.below(60) {
                 // Operands mostly among the latest nodes, so that chains form.
                 let len = nodes.len();
-                let mut pick = |rng: &mut Rng| len - 1 - rng.below(len.min(6));
+                let pick = |rng: &mut Rng| len - 1 - rng.below(len.min(6));
                 let (a, b) = (pick(&mut rng), pick(&mut rng));
                 nodes.push(match rng.below(7) {
                     0 | 1 => Node::Mul(a, b),
