@@ -3,7 +3,7 @@
 // mass_and_rhs: 4 outputs, 16 temporaries, 4 adds, 10 multiplies, 0 divides, 2 calls
 // mass_matrix: 2 outputs, 2 temporaries, 0 adds, 2 multiplies, 0 divides, 0 calls
 // eval_element: 50 outputs, 212 temporaries, 65 adds, 144 multiplies, 1 divides, 2 calls
-// mass_and_rhs_element: 27 outputs, 130 temporaries, 38 adds, 90 multiplies, 0 divides, 2 calls
+// mass_and_rhs_element: 27 outputs, 123 temporaries, 35 adds, 86 multiplies, 0 divides, 2 calls
 // mass_matrix_element: 21 outputs, 57 temporaries, 16 adds, 41 multiplies, 0 divides, 0 calls
 // eval_particle: 50 outputs, 157 temporaries, 45 adds, 109 multiplies, 1 divides, 2 calls
 // mass_and_rhs_particle: 27 outputs, 136 temporaries, 38 adds, 95 multiplies, 1 divides, 2 calls
@@ -595,7 +595,7 @@ pub fn eval_element(
     out.kinetic += t177;
     out.potential += t211;
 }
-/// The element's terms of `mass_and_rhs` on one element from `x_e` to `x_e + h_e`, added to `out` (130 operations: 38 adds, 90 multiplies, 0 divides, 2 calls).
+/// The element's terms of `mass_and_rhs` on one element from `x_e` to `x_e + h_e`, added to `out` (123 operations: 35 adds, 86 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn mass_and_rhs_element(
     p: &Params,
@@ -640,101 +640,94 @@ pub fn mass_and_rhs_element(
     let t32 = 0.4074074074074074 * h_e;
     let t33 = t31 * t32;
     let t34 = qe[2] + t33;
-    let t35 = 0.6923076923076923 * t34;
+    let t35 = 0.34615384615384615 * t34;
     let t36 = qe[0] + t35;
     let t37 = qe[0] * t36;
     let t38 = 1.6923076923076923 * qe[3];
     let t39 = qe[1] - t38;
-    let t40 = h_e * t39;
-    let t41 = 0.16666666666666666 * t40;
+    let t40 = 0.08333333333333333 * h_e;
+    let t41 = t39 * t40;
     let t42 = qe[2] + t41;
-    let t43 = qe[2] * t42;
-    let t44 = 1.5 * qe[3];
-    let t45 = qe[1] - t44;
-    let t46 = qe[1] * t4;
-    let t47 = t45 * t46;
-    let t48 = qe[3] * qe[3];
-    let t49 = t4 * t48;
-    let t50 = 3.0 * x_e;
-    let t51 = h_e + t50;
+    let t43 = 2.888888888888889 * t42;
+    let t44 = qe[0] + t43;
+    let t45 = 0.75 * qe[3];
+    let t46 = qe[1] - t45;
+    let t47 = 0.3076923076923077 * h_e;
+    let t48 = t46 * t47;
+    let t49 = qe[2] + t48;
+    let t50 = 0.5909090909090909 * t49;
+    let t51 = qe[0] + t50;
     let t52 = h_e * t51;
-    let t53 = x_e * t50;
-    let t54 = t52 + t53;
-    let t55 = 35.0 * t54;
-    let t56 = t47 + t49;
-    let t57 = t55 + t56;
-    let t58 = 0.02564102564102564 * t57;
-    let t59 = t37 + t43;
-    let t60 = t58 + t59;
-    let t61 = t3 * t60;
-    let t62 = 0.34615384615384615 * t34;
-    let t63 = qe[0] + t62;
-    let t64 = qde[5] * qde[5];
-    let t65 = t63 * t64;
-    let t66 = t0 * p.g;
-    let t67 = 1.3461538461538463 * t66;
-    let t68 = t65 - t67;
-    let t69 = t3 * t68;
-    let t70 = 0.75 * qe[3];
-    let t71 = qe[1] - t70;
-    let t72 = 0.3076923076923077 * h_e;
-    let t73 = t71 * t72;
-    let t74 = qe[2] + t73;
-    let t75 = 0.5909090909090909 * t74;
-    let t76 = qe[0] + t75;
-    let t77 = t64 * t76;
-    let t78 = 1.5909090909090908 * t66;
+    let t53 = 1.3333333333333333 * qe[3];
+    let t54 = qe[1] - t53;
+    let t55 = 0.13636363636363635 * h_e;
+    let t56 = t54 * t55;
+    let t57 = qe[2] + t56;
+    let t58 = 1.6923076923076923 * t57;
+    let t59 = qe[0] + t58;
+    let t60 = h_e * t59;
+    let t61 = x_e * x_e;
+    let t62 = 0.34615384615384615 * t44;
+    let t63 = qe[2] * t62;
+    let t64 = 0.14102564102564102 * t52;
+    let t65 = qe[1] * t64;
+    let t66 = 0.08333333333333333 * t60;
+    let t67 = qe[3] * t66;
+    let t68 = t37 + t63;
+    let t69 = t65 - t67;
+    let t70 = t68 + t69;
+    let t71 = qde[5] * qde[5];
+    let t72 = t36 * t71;
+    let t73 = t0 * p.g;
+    let t74 = 1.3461538461538463 * t73;
+    let t75 = t72 - t74;
+    let t76 = t3 * t75;
+    let t77 = t51 * t71;
+    let t78 = 1.5909090909090908 * t73;
     let t79 = t77 - t78;
     let t80 = t6 * t79;
-    let t81 = 0.08333333333333333 * t40;
-    let t82 = qe[2] + t81;
-    let t83 = 2.888888888888889 * t82;
-    let t84 = qe[0] + t83;
-    let t85 = t64 * t84;
-    let t86 = 3.888888888888889 * t66;
+    let t81 = t44 * t71;
+    let t82 = 3.888888888888889 * t73;
+    let t83 = t81 - t82;
+    let t84 = t7 * t83;
+    let t85 = t59 * t71;
+    let t86 = 2.6923076923076925 * t73;
     let t87 = t85 - t86;
-    let t88 = t7 * t87;
-    let t89 = 1.3333333333333333 * qe[3];
-    let t90 = qe[1] - t89;
-    let t91 = 0.13636363636363635 * h_e;
-    let t92 = t90 * t91;
-    let t93 = qe[2] + t92;
-    let t94 = 1.6923076923076923 * t93;
-    let t95 = qe[0] + t94;
-    let t96 = t64 * t95;
-    let t97 = 2.6923076923076925 * t66;
-    let t98 = t96 - t97;
-    let t99 = t8 * t98;
-    let t100 = qde[0] * t63;
-    let t101 = qde[2] * t84;
-    let t102 = qde[1] * t76;
-    let t103 = 0.5909090909090909 * qde[3];
-    let t104 = t95 * t103;
-    let t105 = t102 - t104;
-    let t106 = t32 * t105;
-    let t107 = t101 + t106;
-    let t108 = 0.34615384615384615 * t107;
-    let t109 = t100 + t108;
-    let t110 = qde[5] * t109;
-    let t111 = qe[0] * t1;
-    let t112 = qe[2] * t1;
-    let t113 = h_e * t1;
-    let t114 = qe[1] * t113;
-    let t115 = qe[3] * t113;
-    let t116 = 2.0 * x_e;
-    let t117 = h_e + t116;
-    let t118 = 6.0 * t117;
-    let t119 = t0 * t118;
-    let t120 = t114 - t119;
-    let t121 = t120 - t115;
-    let t122 = 0.16666666666666666 * t121;
-    let t123 = t111 + t112;
-    let t124 = t122 + t123;
-    let t125 = 0.6730769230769231 * p.g;
-    let t126 = t124 * t125;
-    let t127 = t110 - t126;
-    let t128 = -0.7428571428571429 * t2;
-    let t129 = t127 * t128;
+    let t88 = t8 * t87;
+    let t89 = qde[0] * t36;
+    let t90 = qde[2] * t62;
+    let t91 = qde[1] * t64;
+    let t92 = qde[3] * t66;
+    let t93 = t89 + t90;
+    let t94 = t91 - t92;
+    let t95 = t93 + t94;
+    let t96 = qde[5] * t95;
+    let t97 = qe[0] * t1;
+    let t98 = qe[2] * t1;
+    let t99 = h_e * t1;
+    let t100 = qe[1] * t99;
+    let t101 = qe[3] * t99;
+    let t102 = 2.0 * x_e;
+    let t103 = h_e + t102;
+    let t104 = 6.0 * t103;
+    let t105 = t0 * t104;
+    let t106 = t100 - t105;
+    let t107 = t106 - t101;
+    let t108 = 0.16666666666666666 * t107;
+    let t109 = t97 + t98;
+    let t110 = t108 + t109;
+    let t111 = 0.6730769230769231 * p.g;
+    let t112 = t110 * t111;
+    let t113 = t96 - t112;
+    let t114 = -0.7428571428571429 * t2;
+    let t115 = t113 * t114;
+    let t116 = 0.37142857142857144 * t70;
+    let t117 = 0.3333333333333333 * h_e;
+    let t118 = x_e + t117;
+    let t119 = h_e * t118;
+    let t120 = t61 + t119;
+    let t121 = t116 + t120;
+    let t122 = t2 * t121;
     out.mass[0][0] += t3;
     out.mass[0][1] += t6;
     out.mass[1][0] += t6;
@@ -759,12 +752,12 @@ pub fn mass_and_rhs_element(
     out.mass[3][3] += t14;
     out.mass[3][5] += t29;
     out.mass[5][3] += t29;
-    out.mass[5][5] += t61;
-    out.rhs[0] += t69;
+    out.mass[5][5] += t122;
+    out.rhs[0] += t76;
     out.rhs[1] += t80;
-    out.rhs[2] += t88;
-    out.rhs[3] += t99;
-    out.rhs[5] += t129;
+    out.rhs[2] += t84;
+    out.rhs[3] += t88;
+    out.rhs[5] += t115;
 }
 /// The element's terms of `mass_matrix` on one element from `x_e` to `x_e + h_e`, added to `out` (57 operations: 16 adds, 41 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
@@ -1381,7 +1374,7 @@ pub fn mass_matrix_particle(
     out.mass[5][5] += t67;
 }
 /// The number of values of [`element_shared`].
-pub const ELEMENT_SHARED: usize = 9;
+pub const ELEMENT_SHARED: usize = 8;
 /// The number of entries of the beam element's mass matrix that change with the
 /// state (in its upper triangle).
 pub const ELEMENT_MASS_CHANGES: usize = 1;
@@ -1404,7 +1397,7 @@ impl ElementChange {
         mass: [0.0; ELEMENT_MASS_CHANGES],
     };
 }
-/// The values every element's `rhs_and_changing_mass_element` reads that depend only on the parameters and the coordinates all elements share (every element's `qe` holds the same values after the field's): computed once per state, written to `out` (10 operations: 0 adds, 8 multiplies, 0 divides, 2 calls).
+/// The values every element's `rhs_and_changing_mass_element` reads that depend only on the parameters and the coordinates all elements share (every element's `qe` holds the same values after the field's): computed once per state, written to `out` (9 operations: 0 adds, 7 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn element_shared(
     p: &Params,
@@ -1416,12 +1409,11 @@ pub fn element_shared(
     let t1 = sin(qe[5]);
     let t2 = qde[5] * qde[5];
     let t3 = t0 * p.g;
-    let t4 = 9.545454545454545 * t3;
-    let t5 = 8.75 * t3;
-    let t6 = 16.153846153846153 * t3;
-    let t7 = 11.666666666666666 * t3;
-    let t8 = 6.0 * t0;
-    let t9 = -0.10476190476190476 * qde[5];
+    let t4 = 1.3461538461538463 * t3;
+    let t5 = 1.5909090909090908 * t3;
+    let t6 = 3.888888888888889 * t3;
+    let t7 = 2.6923076923076925 * t3;
+    let t8 = 0.6730769230769231 * p.g;
     out[0] = t0;
     out[1] = t1;
     out[2] = t2;
@@ -1430,9 +1422,8 @@ pub fn element_shared(
     out[5] = t6;
     out[6] = t7;
     out[7] = t8;
-    out[8] = t9;
 }
-/// The beam element's right-hand side and the entries of its mass matrix that change with the state ([`ELEMENT_MASS_CHANGING`]) on one element from `x_e` to `x_e + h_e`, written to `out`; `shared` from [`element_shared`] at the same state (99 operations: 35 adds, 64 multiplies, 0 divides, 0 calls).
+/// The beam element's right-hand side and the entries of its mass matrix that change with the state ([`ELEMENT_MASS_CHANGING`]) on one element from `x_e` to `x_e + h_e`, written to `out`; `shared` from [`element_shared`] at the same state (93 operations: 31 adds, 62 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn rhs_and_changing_mass_element(
     p: &Params,
@@ -1445,110 +1436,104 @@ pub fn rhs_and_changing_mass_element(
 ) {
     let t0 = 0.5909090909090909 * qe[3];
     let t1 = qe[1] - t0;
-    let t2 = h_e * t1;
-    let t3 = 0.34615384615384615 * qe[2];
-    let t4 = qe[0] + t3;
-    let t5 = 7.090909090909091 * t4;
-    let t6 = t2 + t5;
+    let t2 = 0.4074074074074074 * h_e;
+    let t3 = t1 * t2;
+    let t4 = qe[2] + t3;
+    let t5 = 0.34615384615384615 * t4;
+    let t6 = qe[0] + t5;
     let t7 = t6 * shared[2];
     let t8 = shared[3] - t7;
     let t9 = h_e * p.rho_a;
-    let t10 = -0.05238095238095238 * t9;
+    let t10 = -0.37142857142857144 * t9;
     let t11 = t8 * t10;
     let t12 = 0.75 * qe[3];
     let t13 = qe[1] - t12;
-    let t14 = h_e * t13;
-    let t15 = 0.5909090909090909 * qe[2];
-    let t16 = qe[0] + t15;
-    let t17 = 5.5 * t16;
-    let t18 = t14 + t17;
+    let t14 = 0.3076923076923077 * h_e;
+    let t15 = t13 * t14;
+    let t16 = qe[2] + t15;
+    let t17 = 0.5909090909090909 * t16;
+    let t18 = qe[0] + t17;
     let t19 = shared[2] * t18;
     let t20 = shared[4] - t19;
     let t21 = h_e * h_e;
     let t22 = p.rho_a * t21;
-    let t23 = -0.009523809523809525 * t22;
+    let t23 = -0.05238095238095238 * t22;
     let t24 = t20 * t23;
     let t25 = 1.6923076923076923 * qe[3];
     let t26 = qe[1] - t25;
-    let t27 = h_e * t26;
-    let t28 = 2.888888888888889 * qe[2];
-    let t29 = qe[0] + t28;
-    let t30 = 4.153846153846154 * t29;
-    let t31 = t27 + t30;
+    let t27 = 0.08333333333333333 * h_e;
+    let t28 = t26 * t27;
+    let t29 = qe[2] + t28;
+    let t30 = 2.888888888888889 * t29;
+    let t31 = qe[0] + t30;
     let t32 = shared[2] * t31;
     let t33 = shared[5] - t32;
-    let t34 = -0.030952380952380953 * t9;
+    let t34 = -0.12857142857142856 * t9;
     let t35 = t33 * t34;
     let t36 = 1.3333333333333333 * qe[3];
     let t37 = qe[1] - t36;
-    let t38 = h_e * t37;
-    let t39 = 1.6923076923076923 * qe[2];
-    let t40 = qe[0] + t39;
-    let t41 = 4.333333333333333 * t40;
-    let t42 = t38 + t41;
+    let t38 = 0.13636363636363635 * h_e;
+    let t39 = t37 * t38;
+    let t40 = qe[2] + t39;
+    let t41 = 1.6923076923076923 * t40;
+    let t42 = qe[0] + t41;
     let t43 = shared[2] * t42;
     let t44 = shared[6] - t43;
-    let t45 = 0.007142857142857143 * t22;
+    let t45 = 0.030952380952380953 * t22;
     let t46 = t44 * t45;
     let t47 = qde[0] * t6;
-    let t48 = qde[2] * t31;
-    let t49 = qde[1] * t18;
-    let t50 = 0.75 * qde[3];
-    let t51 = t42 * t50;
-    let t52 = t49 - t51;
-    let t53 = 0.3076923076923077 * h_e;
-    let t54 = t52 * t53;
-    let t55 = t48 + t54;
-    let t56 = 0.5909090909090909 * t55;
-    let t57 = t47 + t56;
-    let t58 = qe[1] * shared[1];
-    let t59 = qe[3] * shared[1];
-    let t60 = t59 - t58;
-    let t61 = shared[7] + t60;
-    let t62 = shared[0] * x_e;
-    let t63 = qe[0] + qe[2];
-    let t64 = 0.5 * t63;
-    let t65 = shared[1] * t64;
-    let t66 = 1.5 * qe[3];
-    let t67 = qe[1] - t66;
-    let t68 = qe[1] * t67;
-    let t69 = qe[3] * qe[3];
-    let t70 = 35.0 + t69;
-    let t71 = t68 + t70;
-    let t72 = qe[0] * t1;
-    let t73 = t15 * t26;
-    let t74 = t72 + t73;
-    let t75 = 0.10476190476190476 * t74;
-    let t76 = x_e * x_e;
-    let t77 = 0.6923076923076923 * qe[2];
-    let t78 = qe[0] + t77;
-    let t79 = qe[0] * t78;
-    let t80 = qe[2] * qe[2];
-    let t81 = t79 + t80;
-    let t82 = 0.37142857142857144 * t81;
-    let t83 = t57 * shared[8];
-    let t84 = -0.08333333333333333 * h_e;
-    let t85 = t61 * t84;
-    let t86 = t65 - t62;
-    let t87 = t85 + t86;
-    let t88 = p.g * t87;
-    let t89 = t83 + t88;
-    let t90 = t9 * t89;
-    let t91 = 0.009523809523809525 * h_e;
-    let t92 = t71 * t91;
-    let t93 = x_e + t75;
-    let t94 = t92 + t93;
-    let t95 = h_e * t94;
-    let t96 = t76 + t82;
-    let t97 = t95 + t96;
-    let t98 = t9 * t97;
+    let t48 = h_e * t18;
+    let t49 = h_e * t42;
+    let t50 = 0.34615384615384615 * t31;
+    let t51 = qde[2] * t50;
+    let t52 = 0.14102564102564102 * t48;
+    let t53 = qde[1] * t52;
+    let t54 = 0.08333333333333333 * t49;
+    let t55 = qde[3] * t54;
+    let t56 = t47 + t51;
+    let t57 = t53 - t55;
+    let t58 = t56 + t57;
+    let t59 = qde[5] * t58;
+    let t60 = qe[0] * shared[1];
+    let t61 = qe[2] * shared[1];
+    let t62 = h_e * shared[1];
+    let t63 = qe[1] * t62;
+    let t64 = qe[3] * t62;
+    let t65 = 2.0 * x_e;
+    let t66 = h_e + t65;
+    let t67 = 6.0 * t66;
+    let t68 = shared[0] * t67;
+    let t69 = t68 - t63;
+    let t70 = t64 + t69;
+    let t71 = 0.16666666666666666 * t70;
+    let t72 = t60 + t61;
+    let t73 = t71 - t72;
+    let t74 = t73 * shared[7];
+    let t75 = t59 + t74;
+    let t76 = -0.7428571428571429 * t9;
+    let t77 = t75 * t76;
+    let t78 = qe[0] * t6;
+    let t79 = x_e * x_e;
+    let t80 = qe[2] * t50;
+    let t81 = qe[1] * t52;
+    let t82 = qe[3] * t54;
+    let t83 = t78 + t80;
+    let t84 = t81 - t82;
+    let t85 = t83 + t84;
+    let t86 = 0.37142857142857144 * t85;
+    let t87 = 0.3333333333333333 * h_e;
+    let t88 = x_e + t87;
+    let t89 = h_e * t88;
+    let t90 = t79 + t89;
+    let t91 = t86 + t90;
+    let t92 = t9 * t91;
     out.rhs[0] = t11;
     out.rhs[1] = t24;
     out.rhs[2] = t35;
     out.rhs[3] = t46;
     out.rhs[4] = 0.0;
-    out.rhs[5] = t90;
-    out.mass[0] = t98;
+    out.rhs[5] = t77;
+    out.mass[0] = t92;
 }
 /// Evaluates M, K, r, T, V and the outputs at one state. Assembled over the mesh from one element kernel (212 operations: 65 adds, 144 multiplies, 1 divides, 2 calls per element, 157 operations: 45 adds, 109 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (23 operations: 5 adds, 16 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
@@ -1624,7 +1609,7 @@ pub fn eval(
         out.potential += t.potential;
     }
 }
-/// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K. Assembled over the mesh from one element kernel (130 operations: 38 adds, 90 multiplies, 0 divides, 2 calls per element, 136 operations: 38 adds, 95 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (16 operations: 4 adds, 10 multiplies, 0 divides, 2 calls).
+/// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K. Assembled over the mesh from one element kernel (123 operations: 35 adds, 86 multiplies, 0 divides, 2 calls per element, 136 operations: 38 adds, 95 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (16 operations: 4 adds, 10 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn mass_and_rhs(
     p: &Params,

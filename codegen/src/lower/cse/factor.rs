@@ -10,18 +10,34 @@ use crate::algebra::poly::Expr;
 use crate::algebra::rational::Rational;
 use crate::lower::dag::{CseError, InputClass};
 
-use super::graph::{scale, Graph, Value};
+use super::graph::{scale, Graph, Value, Var};
 use super::rewrite::{choose_ratios, rank, rewrite};
-use super::{gcd, Mono, Norm, Poly, Strategy};
+use super::{gcd, Choice, Forms, Mono, Norm, Poly, Strategy};
+
+/// What one factoring run built.
+pub(super) struct Factored {
+    /// The node table.
+    pub(super) graph: Graph,
+    /// The node of each output.
+    pub(super) outputs: Vec<usize>,
+    /// How many polynomials had a form the gradient split takes, split or not.
+    pub(super) forms: usize,
+}
 
 /// One factoring run: the node table and the choices that steer it.
 pub(super) struct Builder {
     graph: Graph,
     priority: Vec<u32>,
+    /// Each variable's class where it is a coordinate or a velocity, the classes whose
+    /// forms are split along their gradients ([`Builder::build_form`]).
+    class: Vec<Option<InputClass>>,
     memo: FastMap<Poly, Value>,
     strategy: Strategy,
     factor_roots: bool,
     norm: Norm,
+    forms: Forms,
+    /// Polynomials met with a form [`Builder::build_form`] takes.
+    forms_met: usize,
 }
 
 impl Builder {
@@ -32,10 +48,14 @@ impl Builder {
         inputs: &[(String, InputClass)],
         definitions: &[(String, Expr)],
         exprs: &[Expr],
-        strategy: Strategy,
-        factor_roots: bool,
-        norm: Norm,
-    ) -> Result<(Graph, Vec<usize>), CseError> {
+        choice: Choice,
+    ) -> Result<Factored, CseError> {
+        let Choice {
+            strategy,
+            roots: factor_roots,
+            norm,
+            forms,
+        } = choice;
         let index_of: HashMap<&str, usize> = inputs
             .iter()
             .map(|(n, _)| n)
@@ -58,10 +78,13 @@ impl Builder {
         let mut b = Builder {
             graph: Graph::new(inputs.len(), definitions.len()),
             priority: Vec::new(),
+            class: Vec::new(),
             memo: FastMap::default(),
             strategy,
             factor_roots,
             norm,
+            forms,
+            forms_met: 0,
         };
         let mut polys = Vec::with_capacity(all.len());
         for e in &all {
@@ -73,6 +96,18 @@ impl Builder {
             .iter()
             .map(|v| rank(*v, inputs, strategy))
             .collect();
+        b.class = b
+            .graph
+            .vars()
+            .iter()
+            .map(|v| match v {
+                Var::Input(i) => inputs
+                    .get(*i)
+                    .map(|(_, c)| *c)
+                    .filter(|c| matches!(c, InputClass::Coordinate | InputClass::Velocity)),
+                _ => None,
+            })
+            .collect();
         let (defined, polys) = polys.split_at(definitions.len());
         for (k, p) in defined.iter().enumerate() {
             let v = b.build(p);
@@ -83,7 +118,11 @@ impl Builder {
             let v = b.build(p);
             outputs.push(b.graph.materialize(v));
         }
-        Ok((b.graph, outputs))
+        Ok(Factored {
+            graph: b.graph,
+            outputs,
+            forms: b.forms_met,
+        })
     }
 
     /// Builds `p` as a scaled node: a constant is split off ([`Norm`]), so polynomials that
@@ -153,6 +192,9 @@ impl Builder {
             }
             return value;
         }
+        if let Some(v) = self.build_form(p) {
+            return v;
+        }
         if self.factor_roots {
             if let Some(v) = self.build_univariate(p) {
                 return v;
@@ -185,6 +227,102 @@ impl Builder {
         let product = self.graph.mul(power, inner);
         let rest = self.build(&without);
         self.graph.add(product, rest)
+    }
+
+    /// A form of the shapes Lagrange's equations give, split along its gradient (Euler's
+    /// theorem on homogeneous functions, `P = sum_i x_i dP/dx_i / d`), whose components are
+    /// the linear forms the generalized forces hold, so each is built once for the mass
+    /// matrix and the right-hand side:
+    /// - a quadratic form in the coordinates plus terms free of them, `P2 + P0`: the beam's
+    ///   `q^T E q` in the mass matrix beside its `E q` in the forces, where Horner's
+    ///   `x1 (a x1 + b x2) + c x2^2` shares nothing;
+    /// - a bilinear form in velocities and coordinates, `q'^T E q`, split along the
+    ///   velocities.
+    ///
+    /// `None` when `p` is neither or its form holds fewer than two variables.
+    fn build_form(&mut self, p: &Poly) -> Option<Value> {
+        let mut coordinates: Vec<usize> = Vec::new();
+        let mut velocities: Vec<usize> = Vec::new();
+        let mut degrees: Vec<(u32, u32)> = Vec::with_capacity(p.len());
+        for (m, _) in p {
+            let (mut of_coordinates, mut of_velocities) = (0, 0);
+            for (v, e) in m {
+                match self.class[*v] {
+                    Some(InputClass::Coordinate) => {
+                        of_coordinates += e;
+                        coordinates.push(*v);
+                    }
+                    Some(_) => {
+                        of_velocities += e;
+                        velocities.push(*v);
+                    }
+                    None => {}
+                }
+            }
+            degrees.push((of_coordinates, of_velocities));
+        }
+        let (vars, degree, in_form, split) = if degrees.iter().all(|(c, _)| *c == 0 || *c == 2) {
+            let in_form: Vec<bool> = degrees.iter().map(|(c, _)| *c == 2).collect();
+            (coordinates, 2, in_form, self.forms != Forms::Horner)
+        } else if degrees.iter().all(|d| *d == (1, 1)) {
+            let split = self.forms == Forms::QuadraticAndBilinear;
+            (velocities, 1, vec![true; p.len()], split)
+        } else {
+            return None;
+        };
+        let mut vars = vars;
+        vars.sort_unstable();
+        vars.dedup();
+        if vars.len() < 2 {
+            return None;
+        }
+        self.forms_met += 1;
+        if !split {
+            return None;
+        }
+        self.split_along(p, vars, degree, &in_form)
+    }
+
+    /// `p`'s terms marked `in_form`, homogeneous of `degree` in `vars` (sorted, distinct), as
+    /// `sum_x x (dP/dx) / degree`, plus the other terms.
+    fn split_along(
+        &mut self,
+        p: &Poly,
+        vars: Vec<usize>,
+        degree: u32,
+        in_form: &[bool],
+    ) -> Option<Value> {
+        let scale = Rational::new(1, i64::from(degree))?;
+        let mut value = Value::Zero;
+        for &x in &vars {
+            let mut gradient: Poly = Vec::new();
+            for ((m, c), _) in p.iter().zip(in_form).filter(|(_, f)| **f) {
+                let Some(pos) = m.iter().position(|(v, _)| *v == x) else {
+                    continue;
+                };
+                let mut m = m.clone();
+                let e = m[pos].1;
+                if e == 1 {
+                    m.remove(pos);
+                } else {
+                    m[pos].1 -= 1;
+                }
+                gradient.push((m, &(c * &Rational::integer(i64::from(e))) * &scale));
+            }
+            gradient.sort();
+            let inner = self.build(&gradient);
+            let x_node = self.graph.pow(x, 1);
+            let product = self.graph.mul(x_node, inner);
+            value = self.graph.add(value, product);
+        }
+        let rest: Poly = p
+            .iter()
+            .zip(in_form)
+            .filter(|(_, f)| !**f)
+            .map(|(t, _)| t.clone())
+            .collect();
+        let rest = self.build(&rest);
+        Some(self.graph.add(value, rest))
     }
 
     /// A polynomial in one variable with a constant term, as a product of its rational linear

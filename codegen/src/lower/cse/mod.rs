@@ -21,6 +21,7 @@ use crate::algebra::rational::Rational;
 use crate::lower::dag::{CseError, Dag, InputClass};
 use crate::lower::reassociate;
 
+use factor::Factored;
 use graph::Graph;
 
 /// A monomial over the shared variables: `(variable, exponent)`, sorted, exponents positive.
@@ -72,9 +73,22 @@ pub(crate) struct Choice {
     strategy: Strategy,
     roots: bool,
     norm: Norm,
+    forms: Forms,
 }
 
-/// Every candidate in the order tried; on ties the first wins.
+/// Which forms are split along their gradients before Horner sees them
+/// (`factor::Builder::build_form`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Forms {
+    /// None: Horner throughout.
+    Horner,
+    /// Quadratic forms in the coordinates.
+    Quadratic,
+    /// Those and bilinear forms in velocities and coordinates.
+    QuadraticAndBilinear,
+}
+
+/// Every Horner candidate in the order tried; on ties the first wins.
 fn choices() -> impl Iterator<Item = Choice> {
     Strategy::CANDIDATES.into_iter().flat_map(|strategy| {
         [true, false].into_iter().flat_map(move |roots| {
@@ -82,9 +96,18 @@ fn choices() -> impl Iterator<Item = Choice> {
                 strategy,
                 roots,
                 norm,
+                forms: Forms::Horner,
             })
         })
     })
+}
+
+/// How many of the best Horner choices the gradient split of forms is tried on.
+const SPLIT_TRIES: usize = 3;
+
+/// Operations within which a candidate is still worth finishing: a few above the least.
+fn close_to(least: usize) -> usize {
+    least + (least / 20).max(4)
 }
 
 /// [`optimise`] and the choice that won, so that programs of the same shape (the elements of
@@ -97,20 +120,33 @@ pub(crate) fn optimise_choice(
     exprs: &[Expr],
 ) -> Result<(Dag, Choice), CseError> {
     let definitions = read_definitions(definitions, exprs);
-    let candidates = factor_all(inputs, &definitions, exprs)?;
-    let least = candidates.iter().map(|c| c.0).min().unwrap_or(0);
-    let close = least + (least / 20).max(4);
+    let mut candidates = factor_all(inputs, &definitions, exprs, choices().collect())?;
+    // The gradient split of forms is tried on the few Horner choices that came out best and
+    // met a form, each after them, so it is kept only where it saves an operation.
+    let mut ranked: Vec<&Candidate> = candidates.iter().filter(|c| c.forms > 0).collect();
+    ranked.sort_by_key(|c| c.ops);
+    let split: Vec<Choice> = ranked
+        .iter()
+        .take(SPLIT_TRIES)
+        .flat_map(|c| {
+            [Forms::Quadratic, Forms::QuadraticAndBilinear]
+                .map(|forms| Choice { forms, ..c.choice })
+        })
+        .collect();
+    candidates.extend(factor_all(inputs, &definitions, exprs, split)?);
+    let least = candidates.iter().map(|c| c.ops).min().unwrap_or(0);
+    let close = close_to(least);
     let mut best: Option<(Dag, Choice)> = None;
-    for (ops, graph, outputs, choice) in candidates {
-        if ops > close {
+    for c in candidates {
+        if c.ops > close {
             continue;
         }
-        let dag = finish(graph, &outputs, inputs.len());
+        let dag = finish(c.factored.graph, &c.factored.outputs, inputs.len());
         if best
             .as_ref()
             .is_none_or(|(b, _)| dag.op_count().total() < b.op_count().total())
         {
-            best = Some((dag, choice));
+            best = Some((dag, c.choice));
         }
     }
     // There are candidates, so `best` is set; an empty DAG is the harmless fallback.
@@ -119,26 +155,41 @@ pub(crate) fn optimise_choice(
             strategy: Strategy::CANDIDATES[0],
             roots: true,
             norm: Norm::Lead,
+            forms: Forms::Horner,
         };
         (Dag::compact(Vec::new(), Vec::new(), inputs.len()), fallback)
     }))
 }
 
-/// Every choice factored, in the order of [`choices`], with its operation count; the choices
-/// are independent, so they are shared out among the machine's threads.
-#[allow(clippy::type_complexity)]
+/// One choice factored, with the operations of its DAG before the finishing passes.
+struct Candidate {
+    ops: usize,
+    factored: Factored,
+    choice: Choice,
+    /// How many polynomials of a form the gradient split takes were met.
+    forms: usize,
+}
+
+/// Every choice factored, in their order; the choices are independent, so they are shared
+/// out among the machine's threads.
 fn factor_all(
     inputs: &[(String, InputClass)],
     definitions: &[(String, Expr)],
     exprs: &[Expr],
-) -> Result<Vec<(usize, Graph, Vec<usize>, Choice)>, CseError> {
-    let all: Vec<Choice> = choices().collect();
+    all: Vec<Choice>,
+) -> Result<Vec<Candidate>, CseError> {
     let one = |choice: Choice| {
-        factor(inputs, definitions, exprs, choice).map(|(graph, outputs)| {
-            let ops = Dag::compact(graph.nodes.clone(), outputs.clone(), inputs.len())
+        factor::Builder::run(inputs, definitions, exprs, choice).map(|factored| {
+            let graph = &factored.graph;
+            let ops = Dag::compact(graph.nodes.clone(), factored.outputs.clone(), inputs.len())
                 .op_count()
                 .total();
-            (ops, graph, outputs, choice)
+            Candidate {
+                ops,
+                forms: factored.forms,
+                factored,
+                choice,
+            }
         })
     };
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(4));
@@ -196,24 +247,8 @@ pub(crate) fn build_with(
     exprs: &[Expr],
     choice: Choice,
 ) -> Result<Dag, CseError> {
-    let (graph, outputs) = factor(inputs, definitions, exprs, choice)?;
-    Ok(finish(graph, &outputs, inputs.len()))
-}
-
-fn factor(
-    inputs: &[(String, InputClass)],
-    definitions: &[(String, Expr)],
-    exprs: &[Expr],
-    choice: Choice,
-) -> Result<(Graph, Vec<usize>), CseError> {
-    factor::Builder::run(
-        inputs,
-        definitions,
-        exprs,
-        choice.strategy,
-        choice.roots,
-        choice.norm,
-    )
+    let factored = factor::Builder::run(inputs, definitions, exprs, choice)?;
+    Ok(finish(factored.graph, &factored.outputs, inputs.len()))
 }
 
 /// The factored nodes with the constant factors pushed down, as a DAG of what the outputs
@@ -306,5 +341,70 @@ fn gcd(a: i64, b: i64) -> i64 {
         a.abs()
     } else {
         gcd(b, a % b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn constant(n: i64, d: i64) -> Expr {
+        Expr::from(Rational::new(n, d).expect("non-zero denominator"))
+    }
+
+    /// A beam's `q^T E q` (in the mass matrix) and `theta'^2 E q` (in the forces) over the
+    /// element's consistent mass `E`, the shape Lagrange's equations give.
+    fn beam_forms() -> (Vec<(String, InputClass)>, Vec<Expr>) {
+        let inputs = vec![
+            ("l".to_string(), InputClass::Parameter),
+            ("x".to_string(), InputClass::Coordinate),
+            ("y".to_string(), InputClass::Coordinate),
+            ("w".to_string(), InputClass::Velocity),
+        ];
+        let [l, x, y, w] = ["l", "x", "y", "w"].map(Expr::symbol);
+        let l2 = &l * &l;
+        let e11 = &constant(13, 35) * &l;
+        let e12 = &constant(-11, 210) * &l2;
+        let e22 = &constant(1, 105) * &(&l2 * &l);
+        let eq1 = &(&e11 * &x) + &(&e12 * &y);
+        let eq2 = &(&e12 * &x) + &(&e22 * &y);
+        let quadratic = &(&x * &eq1) + &(&y * &eq2);
+        let w2 = &w * &w;
+        let exprs = vec![&quadratic + &(&l2 * &l), &w2 * &eq1, &w2 * &eq2];
+        (inputs, exprs)
+    }
+
+    #[test]
+    fn a_quadratic_form_reuses_the_linear_forms_of_its_gradient() {
+        let (inputs, exprs) = beam_forms();
+        let dag = optimise(&inputs, &exprs).expect("dag builds");
+        let horner = choices()
+            .map(|c| {
+                build_with(&inputs, &[], &exprs, c)
+                    .expect("dag builds")
+                    .op_count()
+                    .total()
+            })
+            .min()
+            .expect("there are choices");
+        assert!(
+            dag.op_count().total() < horner,
+            "{} operations with the gradient split, {horner} by Horner alone",
+            dag.op_count().total()
+        );
+        let mut scratch = vec![0.0; dag.scratch_len()];
+        let mut out = vec![0.0; exprs.len()];
+        for x in [[1.3, 0.2, -0.7, 2.1], [0.9, -1.5, 0.4, -0.3]] {
+            dag.eval(&x, &mut scratch, &mut out).expect("lengths match");
+            let names = ["l", "x", "y", "w"];
+            let env = |n: &str| names.iter().position(|m| *m == n).map(|i| x[i]);
+            for (e, got) in exprs.iter().zip(&out) {
+                let want = e.eval(&env).expect("every symbol bound");
+                assert!(
+                    (got - want).abs() <= 1e-14 * want.abs().max(1.0),
+                    "{got} vs {want}"
+                );
+            }
+        }
     }
 }
