@@ -10,11 +10,9 @@
 //! A pivot that is identically zero or a constant that is not positive makes the solve fail
 //! at every state ([`Accelerations::singular`]).
 
-use std::collections::HashMap;
-
 use crate::algebra::poly::Expr;
 use crate::lower::cse;
-use crate::lower::dag::{CseError, Dag, Node};
+use crate::lower::dag::{CseError, Dag, Node, NodeTable};
 use crate::lower::kernel::{Kernel, Slot};
 use crate::lower::reassociate;
 use crate::mechanics::EquationsOfMotion;
@@ -102,7 +100,7 @@ impl Accelerations {
             kernel: Kernel {
                 inputs,
                 slots,
-                dag: reassociate::reassociate(Dag::compact(p.nodes, outs, input_len)),
+                dag: reassociate::reassociate(Dag::compact(p.table.into_nodes(), outs, input_len)),
                 elements: None,
             },
             singular,
@@ -124,32 +122,21 @@ enum Solve {
     },
 }
 
-/// Nodes being appended to a DAG, hash-consed against every node already there. The map is
-/// only looked up, never iterated, so the result is deterministic.
+/// Nodes being appended to a DAG, hash-consed against every node already there.
 struct Program {
-    nodes: Vec<Node>,
-    index: HashMap<(u8, u64, u64), usize>,
+    table: NodeTable,
 }
 
 impl Program {
     fn new(nodes: Vec<Node>) -> Program {
-        let index = nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (n.key(), i))
-            .collect();
-        Program { nodes, index }
+        Program {
+            table: NodeTable::new(nodes),
+        }
     }
 
-    /// The node `n`, shared if it exists; commutative operands are ordered first.
+    /// The node `n`, shared if it exists.
     fn push(&mut self, n: Node) -> usize {
-        let n = n.commuted();
-        if let Some(&i) = self.index.get(&n.key()) {
-            return i;
-        }
-        self.nodes.push(n);
-        self.index.insert(n.key(), self.nodes.len() - 1);
-        self.nodes.len() - 1
+        self.table.push(n).0
     }
 
     /// `base - sum a_k b_k` over the products whose factors are both structurally nonzero;
@@ -192,7 +179,7 @@ impl Program {
                     value: 0.0,
                 };
             };
-            match self.nodes[d] {
+            match self.table[d] {
                 Node::Const(c) if c > 0.0 => {}
                 Node::Const(c) => return Solve::Singular { pivot: j, value: c },
                 _ => pivots.push((j, d)),

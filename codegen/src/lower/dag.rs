@@ -4,6 +4,8 @@
 
 use std::fmt;
 
+use crate::algebra::fast_hash::FastMap;
+
 /// One operation of the DAG; children are indices of earlier nodes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Node {
@@ -68,6 +70,68 @@ impl Node {
             Node::Sin(a) => (7, a as u64, 0),
             Node::Cos(a) => (8, a as u64, 0),
         }
+    }
+}
+
+/// Nodes hash-consed: each distinct node stored once, its commutative operands in ascending
+/// order ([`Node::commuted`]). The map is only looked up, never iterated, so whatever is built
+/// on it is deterministic. The CSE, the fused solve and the reassociation build on it.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct NodeTable {
+    nodes: Vec<Node>,
+    index: FastMap<(u8, u64, u64), usize>,
+}
+
+impl NodeTable {
+    /// A table holding `nodes`, each findable (the last of equal nodes).
+    pub(crate) fn new(nodes: Vec<Node>) -> NodeTable {
+        let index = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.key(), i))
+            .collect();
+        NodeTable { nodes, index }
+    }
+
+    /// The index of `n`, added if no equal node is there, and whether it was added.
+    pub(crate) fn push(&mut self, n: Node) -> (usize, bool) {
+        let n = n.commuted();
+        let key = n.key();
+        if let Some(&i) = self.index.get(&key) {
+            return (i, false);
+        }
+        let i = self.nodes.len();
+        self.nodes.push(n);
+        self.index.insert(key, i);
+        (i, true)
+    }
+
+    /// The index of a node equal to `n` (as [`NodeTable::push`] orders it), if there is one.
+    pub(crate) fn find(&self, n: Node) -> Option<usize> {
+        self.index.get(&n.commuted().key()).copied()
+    }
+
+    /// The nodes in the order they were added.
+    pub(crate) fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The number of nodes.
+    pub(crate) fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The nodes, the table given up.
+    pub(crate) fn into_nodes(self) -> Vec<Node> {
+        self.nodes
+    }
+}
+
+impl std::ops::Index<usize> for NodeTable {
+    type Output = Node;
+
+    fn index(&self, i: usize) -> &Node {
+        &self.nodes[i]
     }
 }
 
@@ -294,4 +358,29 @@ pub enum InputClass {
     /// A generalized acceleration `<coord>_ddot`, read only by the Jacobian kernel (the
     /// `(dM/dq) q''` term).
     Acceleration,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_node_table_stores_each_node_once_whatever_the_order_of_commutative_operands() {
+        let mut table = NodeTable::new(vec![Node::Input(0), Node::Input(1), Node::Sub(1, 0)]);
+        assert_eq!(table.find(Node::Sub(1, 0)), Some(2));
+        assert_eq!(
+            table.find(Node::Sub(0, 1)),
+            None,
+            "a difference does not commute"
+        );
+        assert_eq!(table.push(Node::Mul(1, 0)), (3, true));
+        assert_eq!(table.push(Node::Mul(0, 1)), (3, false));
+        assert_eq!(table.push(Node::Add(1, 3)), (4, true));
+        assert_eq!(table.find(Node::Add(3, 1)), Some(4));
+        assert_eq!(table.push(Node::Const(2.0)), (5, true));
+        assert_eq!(table.find(Node::Const(-2.0)), None);
+        assert_eq!(table.len(), 6);
+        assert_eq!(table[3], Node::Mul(0, 1));
+        assert_eq!(table.into_nodes()[4], Node::Add(1, 3));
+    }
 }

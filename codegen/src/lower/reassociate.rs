@@ -20,7 +20,7 @@
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
 
-use crate::lower::dag::{Dag, Node};
+use crate::lower::dag::{Dag, Node, NodeTable};
 
 /// Cycles from the operands to the result of an add, subtract, negate or multiply.
 const ARITHMETIC: u32 = 3;
@@ -140,7 +140,7 @@ pub(crate) fn reassociate(dag: Dag) -> Dag {
         };
     }
     let outputs = outputs.iter().map(|&o| map[o]).collect();
-    Dag::compact(out.nodes, outputs, inputs)
+    Dag::compact(out.table.into_nodes(), outputs, inputs)
 }
 
 /// One chain flattened: its kind and signed operands, each a node below `n` or a shared
@@ -333,22 +333,17 @@ fn sum_leaves(
 /// The nodes being rebuilt, hash-consed, with the cycle each is ready at.
 #[derive(Default)]
 struct Rebuilt {
-    nodes: Vec<Node>,
+    table: NodeTable,
     at: Vec<u32>,
-    index: HashMap<(u8, u64, u64), usize>,
 }
 
 impl Rebuilt {
     fn push(&mut self, n: Node) -> usize {
-        let n = n.commuted();
-        if let Some(&i) = self.index.get(&n.key()) {
-            return i;
+        let (i, added) = self.table.push(n);
+        if added {
+            self.at.push(ready(&self.table[i], &self.at));
         }
-        let t = ready(&n, &self.at);
-        self.nodes.push(n);
-        self.at.push(t);
-        self.index.insert(n.key(), self.nodes.len() - 1);
-        self.nodes.len() - 1
+        i
     }
 
     /// The node of operand `id`: a node of the old DAG through `map`, or a shared pair, built
@@ -381,7 +376,7 @@ impl Rebuilt {
             let Some(Reverse((_, b))) = heap.pop() else {
                 return a;
             };
-            let ab = match (self.nodes[a], self.nodes[b]) {
+            let ab = match (self.table[a], self.table[b]) {
                 (Node::Const(x), Node::Const(y)) => self.push(Node::Const(x * y)),
                 _ => self.push(Node::Mul(a, b)),
             };

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use crate::algebra::fast_hash::FastMap;
 
 use crate::algebra::rational::Rational;
-use crate::lower::dag::Node;
+use crate::lower::dag::{Node, NodeTable};
 
 /// A shared variable of the rewritten polynomials.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -32,8 +32,7 @@ pub(super) enum Value {
 /// Nodes so far, each stored once, and the shared variables and powers built from them.
 #[derive(Default)]
 pub(super) struct Graph {
-    pub(super) nodes: Vec<Node>,
-    index: FastMap<(u8, u64, u64), usize>,
+    pub(super) nodes: NodeTable,
     vars: Vec<Var>,
     var_ids: BTreeMap<Var, usize>,
     var_nodes: Vec<Option<usize>>,
@@ -89,15 +88,7 @@ impl Graph {
     }
 
     pub(super) fn node(&mut self, n: Node) -> usize {
-        let n = n.commuted();
-        let key = n.key();
-        if let Some(&i) = self.index.get(&key) {
-            return i;
-        }
-        let i = self.nodes.len();
-        self.nodes.push(n);
-        self.index.insert(key, i);
-        i
+        self.nodes.push(n).0
     }
 
     pub(super) fn var_node(&mut self, v: usize) -> usize {
@@ -174,9 +165,9 @@ impl Graph {
             return Some(c.clone());
         }
         let negated = self
-            .index
-            .get(&Node::Const(-v).key())
-            .and_then(|m| self.exact.get(m));
+            .nodes
+            .find(Node::Const(-v))
+            .and_then(|m| self.exact.get(&m));
         if let Some(c) = negated {
             return Some(-c);
         }

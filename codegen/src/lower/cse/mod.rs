@@ -181,9 +181,13 @@ fn factor_all(
     let one = |choice: Choice| {
         factor::Builder::run(inputs, definitions, exprs, choice).map(|factored| {
             let graph = &factored.graph;
-            let ops = Dag::compact(graph.nodes.clone(), factored.outputs.clone(), inputs.len())
-                .op_count()
-                .total();
+            let ops = Dag::compact(
+                graph.nodes.nodes().to_vec(),
+                factored.outputs.clone(),
+                inputs.len(),
+            )
+            .op_count()
+            .total();
             Candidate {
                 ops,
                 forms: factored.forms,
@@ -255,7 +259,7 @@ pub(crate) fn build_with(
 /// read, its chains reassociated.
 fn finish(mut graph: Graph, outputs: &[usize], inputs: usize) -> Dag {
     let outputs = scale::push_constants(&mut graph, outputs);
-    reassociate::reassociate(Dag::compact(graph.nodes, outputs, inputs))
+    reassociate::reassociate(Dag::compact(graph.nodes.into_nodes(), outputs, inputs))
 }
 
 /// How the factoring variable is chosen: by class rank first (`tiered`) or by how many terms

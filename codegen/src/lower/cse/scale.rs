@@ -323,8 +323,8 @@ mod tests {
     /// The DAG of `outputs` before and after the pass, and their values at `x`.
     fn both(mut graph: Graph, outputs: Vec<usize>, x: &[f64]) -> [(usize, Vec<f64>); 2] {
         let new = push_constants(&mut graph, &outputs);
-        let before = Dag::compact(graph.nodes.clone(), outputs, x.len());
-        let after = Dag::compact(graph.nodes, new, x.len());
+        let before = Dag::compact(graph.nodes.nodes().to_vec(), outputs, x.len());
+        let after = Dag::compact(graph.nodes.into_nodes(), new, x.len());
         [before, after].map(|dag| {
             let mut scratch = vec![0.0; dag.scratch_len()];
             let mut out = vec![0.0; dag.outputs().len()];
