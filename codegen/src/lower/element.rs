@@ -10,7 +10,7 @@ use crate::lang::sema::{
 use crate::lower::cse;
 use crate::lower::dag::{CseError, InputClass};
 use crate::lower::element_change::ChangeKernels;
-use crate::lower::kernel::{Block, Kernel, Slot};
+use crate::lower::kernel::{piece_expr, Block, Kernel, Slot};
 use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations, PointEquations};
 
@@ -332,22 +332,4 @@ fn nonzero(
 /// The slots of the upper triangle of an `n x n` matrix, row by row.
 fn upper(n: usize, slot: fn(usize, usize) -> Slot) -> impl Iterator<Item = Slot> {
     (0..n).flat_map(move |i| (i..n).map(move |j| slot(i, j)))
-}
-
-/// The expression of a slot among one set of terms; forces and outputs have none.
-fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
-    match slot {
-        Slot::Mass(i, j) => piece.mass[i][j].clone(),
-        Slot::Stiffness(i, j) => piece.stiffness[i][j].clone(),
-        Slot::Rhs(i) => piece.rhs[i].clone(),
-        Slot::Kinetic => piece.kinetic.clone(),
-        Slot::Potential => piece.potential.clone(),
-        Slot::Output(_)
-        | Slot::Force(_)
-        | Slot::DissipatedPower
-        | Slot::Derivative(..)
-        | Slot::Shape(_)
-        | Slot::Pivot(_)
-        | Slot::Acceleration(_) => Expr::zero(),
-    }
 }

@@ -496,7 +496,7 @@ pub(crate) fn point_expr(eom: &EquationsOfMotion, point: &PointEquations, slot: 
 
 /// The expression a slot holds in one element's terms; forces, dissipation and outputs have
 /// none.
-fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
+pub(crate) fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
     match slot {
         Slot::Mass(i, j) => piece.mass[i][j].clone(),
         Slot::Stiffness(i, j) => piece.stiffness[i][j].clone(),
