@@ -516,7 +516,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (44 operations: 13 adds, 28 multiplies, 3 divides, 0 calls, 3 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (48 operations: 13 adds, 32 multiplies, 3 divides, 0 calls, 3 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -540,64 +540,68 @@ pub fn accelerations(
     let t7 = p.rho_a * q[Q2];
     let t8 = p.omega2 * p.omega2;
     let t9 = t7 * t8;
-    let t10 = p.rho_a * q[Q3];
-    let t11 = p.omega3 * p.omega3;
-    let t12 = t10 * t11;
-    let t13 = 1.0 / t4;
-    let t14 = t5 * t13;
-    let t15 = t6 * t13;
-    let t16 = t5 * t14;
-    let t17 = p.rho_a - t16;
-    let t18 = 1.0 / t17;
-    let t19 = t5 * t15;
-    let t20 = -t19;
-    let t21 = t18 * t20;
-    let t22 = t6 * t15;
-    let t23 = t20 * t21;
-    let t24 = p.rho_a - t22;
-    let t25 = t24 - t23;
-    let t26 = 1.0 / t25;
-    let t27 = inputs[IN_TAU] * t14;
-    let t28 = t9 + t27;
-    let t29 = -t28;
-    let t30 = inputs[IN_TAU] * t15;
-    let t31 = t21 * t29;
-    let t32 = t12 + t30;
-    let t33 = t31 + t32;
-    let t34 = -t33;
-    let t35 = t26 * t34;
-    let t36 = t18 * t29;
-    let t37 = t21 * t35;
+    let t10 = -t9;
+    let t11 = p.rho_a * q[Q3];
+    let t12 = p.omega3 * p.omega3;
+    let t13 = t11 * t12;
+    let t14 = -t13;
+    let t15 = 1.0 / t4;
+    let t16 = t5 * t15;
+    let t17 = t6 * t15;
+    let t18 = t5 * t5;
+    let t19 = t15 * t18;
+    let t20 = p.rho_a - t19;
+    let t21 = 1.0 / t20;
+    let t22 = t5 * t6;
+    let t23 = t15 * t22;
+    let t24 = -t23;
+    let t25 = t21 * t24;
+    let t26 = t6 * t6;
+    let t27 = t15 * t26;
+    let t28 = p.rho_a - t27;
+    let t29 = t24 * t24;
+    let t30 = t21 * t29;
+    let t31 = t28 - t30;
+    let t32 = 1.0 / t31;
+    let t33 = inputs[IN_TAU] * t16;
+    let t34 = t10 - t33;
+    let t35 = inputs[IN_TAU] * t17;
+    let t36 = t14 - t35;
+    let t37 = t25 * t34;
     let t38 = t36 - t37;
-    let t39 = inputs[IN_TAU] * t13;
-    let t40 = t14 * t38;
-    let t41 = t15 * t35;
-    let t42 = t39 - t41;
-    let t43 = t42 - t40;
+    let t39 = t32 * t38;
+    let t40 = t21 * t34;
+    let t41 = t25 * t39;
+    let t42 = t40 - t41;
+    let t43 = inputs[IN_TAU] * t15;
+    let t44 = t16 * t42;
+    let t45 = t43 - t44;
+    let t46 = t17 * t39;
+    let t47 = t45 - t46;
     if !(t4 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q1,
             value: t4,
         });
     }
-    if !(t17 > 0.0) {
+    if !(t20 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q2,
-            value: t17,
+            value: t20,
         });
     }
-    if !(t25 > 0.0) {
+    if !(t31 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q3,
-            value: t25,
+            value: t31,
         });
     }
-    qdd[Q1] = t43;
-    qdd[Q2] = t38;
-    qdd[Q3] = t35;
+    qdd[Q1] = t47;
+    qdd[Q2] = t42;
+    qdd[Q3] = t39;
     ::core::result::Result::Ok(())
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (44 operations: 13 adds, 28 multiplies, 3 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (48 operations: 13 adds, 32 multiplies, 3 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -624,40 +628,44 @@ pub fn accelerations_batch<const L: usize>(
     let t7 = p.rho_a * q[Q2];
     let t8 = p.omega2 * p.omega2;
     let t9 = t7 * t8;
-    let t10 = p.rho_a * q[Q3];
-    let t11 = p.omega3 * p.omega3;
-    let t12 = t10 * t11;
-    let t13 = 1.0 / t4;
-    let t14 = t5 * t13;
-    let t15 = t6 * t13;
-    let t16 = t5 * t14;
-    let t17 = p.rho_a - t16;
-    let t18 = 1.0 / t17;
-    let t19 = t5 * t15;
-    let t20 = -t19;
-    let t21 = t18 * t20;
-    let t22 = t6 * t15;
-    let t23 = t20 * t21;
-    let t24 = p.rho_a - t22;
-    let t25 = t24 - t23;
-    let t26 = 1.0 / t25;
-    let t27 = inputs[IN_TAU] * t14;
-    let t28 = t9 + t27;
-    let t29 = -t28;
-    let t30 = inputs[IN_TAU] * t15;
-    let t31 = t21 * t29;
-    let t32 = t12 + t30;
-    let t33 = t31 + t32;
-    let t34 = -t33;
-    let t35 = t26 * t34;
-    let t36 = t18 * t29;
-    let t37 = t21 * t35;
+    let t10 = -t9;
+    let t11 = p.rho_a * q[Q3];
+    let t12 = p.omega3 * p.omega3;
+    let t13 = t11 * t12;
+    let t14 = -t13;
+    let t15 = 1.0 / t4;
+    let t16 = t5 * t15;
+    let t17 = t6 * t15;
+    let t18 = t5 * t5;
+    let t19 = t15 * t18;
+    let t20 = p.rho_a - t19;
+    let t21 = 1.0 / t20;
+    let t22 = t5 * t6;
+    let t23 = t15 * t22;
+    let t24 = -t23;
+    let t25 = t21 * t24;
+    let t26 = t6 * t6;
+    let t27 = t15 * t26;
+    let t28 = p.rho_a - t27;
+    let t29 = t24 * t24;
+    let t30 = t21 * t29;
+    let t31 = t28 - t30;
+    let t32 = 1.0 / t31;
+    let t33 = inputs[IN_TAU] * t16;
+    let t34 = t10 - t33;
+    let t35 = inputs[IN_TAU] * t17;
+    let t36 = t14 - t35;
+    let t37 = t25 * t34;
     let t38 = t36 - t37;
-    let t39 = inputs[IN_TAU] * t13;
-    let t40 = t14 * t38;
-    let t41 = t15 * t35;
-    let t42 = t39 - t41;
-    let t43 = t42 - t40;
+    let t39 = t32 * t38;
+    let t40 = t21 * t34;
+    let t41 = t25 * t39;
+    let t42 = t40 - t41;
+    let t43 = inputs[IN_TAU] * t15;
+    let t44 = t16 * t42;
+    let t45 = t43 - t44;
+    let t46 = t17 * t39;
+    let t47 = t45 - t46;
     for lane in 0..L {
         let d = ::flexlink_kernel_api::Lanes::<L>::from(t4).0[lane];
         if !(d > 0.0) {
@@ -669,7 +677,7 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t17).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t20).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
@@ -679,7 +687,7 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t25).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t31).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
@@ -690,9 +698,9 @@ pub fn accelerations_batch<const L: usize>(
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t43).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t38).0;
-    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t35).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t47).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t42).0;
+    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t39).0;
     ::core::result::Result::Ok(())
 }
 /// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.

@@ -39,6 +39,15 @@ impl Accelerations {
     /// Lowers the fused accelerations of `eom`: one CSE over M and `r - K q`, then the
     /// factorization and solves over their structural nonzeros.
     pub fn new(eom: &EquationsOfMotion) -> Result<Accelerations, CseError> {
+        Accelerations::lowered(eom, None)
+    }
+
+    /// [`Accelerations::new`] with the order of the factorization's updates chosen by the
+    /// latency model (`None`) or given: latency first (`Some(true)`) or fewest operations.
+    fn lowered(
+        eom: &EquationsOfMotion,
+        latency_first: Option<bool>,
+    ) -> Result<Accelerations, CseError> {
         let n = eom.coordinates.len();
         let names = eom.coordinate_names();
         // M and r over the values at the particle when the model has them.
@@ -63,7 +72,6 @@ impl Accelerations {
         let dag = cse::optimise_defined(&inputs, &definitions, &exprs)?;
         let zero = exprs.iter().map(Expr::is_zero).collect::<Vec<_>>();
         let (nodes, outputs, input_len) = dag.into_parts();
-        let mut p = Program::new(nodes);
         // M in full, symmetric, and F: `None` where identically zero. Row `a` of the upper
         // triangle starts at `a (2n - a + 1) / 2`.
         let value: Vec<Option<usize>> = outputs
@@ -79,35 +87,90 @@ impl Accelerations {
             (0..n).map(|i| (0..n).map(|j| at(i, j)).collect()).collect();
         let f = &value[n * (n + 1) / 2..];
         let zero_entries = zero.iter().take(n * (n + 1) / 2).filter(|z| **z).count();
-        let solved = p.solve(&m, f);
-        let (slots, outs, singular, factor_entries) = match solved {
-            Solve::Singular { pivot, value } => (Vec::new(), Vec::new(), Some((pivot, value)), 0),
-            Solve::Solved {
-                pivots,
-                x,
-                factor_entries,
-            } => {
-                let mut slots: Vec<Slot> = pivots.iter().map(|(k, _)| Slot::Pivot(*k)).collect();
-                let mut outs: Vec<usize> = pivots.iter().map(|(_, d)| *d).collect();
-                for (i, xi) in x.into_iter().enumerate() {
-                    slots.push(Slot::Acceleration(i));
-                    outs.push(xi.unwrap_or_else(|| p.push(Node::Const(0.0))));
+        // Both orders of the updates; the one a core finishes first is kept, on a tie the
+        // latency-first one (`beam_particle`: 241 operations against 230 and the same
+        // modelled path, 58.6 against 61.1 ns a call, min of 40 rounds out of line).
+        let lower = |first| lower_solve(Program::new(nodes.clone(), first), &m, f, input_len);
+        let lowered = match latency_first {
+            Some(first) => lower(first),
+            None => {
+                let [fewest, first] = [false, true].map(lower);
+                if estimated_cycles(&first.dag) <= estimated_cycles(&fewest.dag) {
+                    first
+                } else {
+                    fewest
                 }
-                (slots, outs, None, factor_entries)
             }
         };
         Ok(Accelerations {
             kernel: Kernel {
                 inputs,
-                slots,
-                dag: reassociate::reassociate(Dag::compact(p.table.into_nodes(), outs, input_len)),
+                slots: lowered.slots,
+                dag: lowered.dag,
                 elements: None,
             },
-            singular,
+            singular: lowered.singular,
             zero_entries,
-            factor_entries,
+            factor_entries: lowered.factor_entries,
         })
     }
+}
+
+/// The solve of one order lowered onto the DAG of M and F.
+struct Lowered {
+    slots: Vec<Slot>,
+    dag: Dag,
+    singular: Option<(usize, f64)>,
+    factor_entries: usize,
+}
+
+/// Appends the solve of `m x = f` to `p` and compacts it into the accelerations' DAG.
+fn lower_solve(
+    mut p: Program,
+    m: &[Vec<Option<usize>>],
+    f: &[Option<usize>],
+    input_len: usize,
+) -> Lowered {
+    let solved = p.solve(m, f);
+    let (slots, outs, singular, factor_entries) = match solved {
+        Solve::Singular { pivot, value } => (Vec::new(), Vec::new(), Some((pivot, value)), 0),
+        Solve::Solved {
+            pivots,
+            x,
+            factor_entries,
+        } => {
+            let mut slots: Vec<Slot> = pivots.iter().map(|(k, _)| Slot::Pivot(*k)).collect();
+            let mut outs: Vec<usize> = pivots.iter().map(|(_, d)| *d).collect();
+            for (i, xi) in x.into_iter().enumerate() {
+                slots.push(Slot::Acceleration(i));
+                outs.push(xi.unwrap_or_else(|| p.push(Node::Const(0.0))));
+            }
+            (slots, outs, None, factor_entries)
+        }
+    };
+    // M and F are reassociated by the CSE. Updates built latency first are kept as built
+    // (reassociating would read `L_ik w_jk` back); the others are reassociated with M and F.
+    let dag = Dag::compact(p.table.into_nodes(), outs, input_len);
+    Lowered {
+        slots,
+        dag: if p.latency_first {
+            dag
+        } else {
+            reassociate::reassociate(dag)
+        },
+        singular,
+        factor_entries,
+    }
+}
+
+/// Operations a core issues per cycle at best (two multiply and two add pipes).
+const ISSUE_WIDTH: usize = 4;
+
+/// The cycles one call takes at the least: its critical path under the latency model of
+/// [`reassociate`], or its operations at the full issue width where those take longer.
+fn estimated_cycles(dag: &Dag) -> u32 {
+    let ops = u32::try_from(dag.op_count().total().div_ceil(ISSUE_WIDTH)).unwrap_or(u32::MAX);
+    reassociate::critical_path(dag).max(ops)
 }
 
 /// What the factorization of the structural pattern found.
@@ -125,12 +188,22 @@ enum Solve {
 /// Nodes being appended to a DAG, hash-consed against every node already there.
 struct Program {
     table: NodeTable,
+    /// Whether the factorization's updates are built as `(w_ik w_jk) / d_k`, two entries
+    /// ready early before the pivot's inverse, rather than as `L_ik w_jk`, one operation
+    /// fewer but waiting on the inverse twice.
+    latency_first: bool,
+    /// The node of the constant one.
+    one: usize,
 }
 
 impl Program {
-    fn new(nodes: Vec<Node>) -> Program {
+    fn new(nodes: Vec<Node>, latency_first: bool) -> Program {
+        let mut table = NodeTable::new(nodes);
+        let (one, _) = table.push(Node::Const(1.0));
         Program {
-            table: NodeTable::new(nodes),
+            table,
+            latency_first,
+            one,
         }
     }
 
@@ -139,19 +212,23 @@ impl Program {
         self.table.push(n).0
     }
 
-    /// `base - sum a_k b_k` over the products whose factors are both structurally nonzero;
+    /// `base - sum a_k b_k s_k` over the products whose factors are both structurally
+    /// nonzero, each `(a_k b_k) s_k` (`s_k` a pivot's inverse, ready last, or one);
     /// `None` when nothing is left.
     fn minus_products(
         &mut self,
         base: Option<usize>,
-        products: impl Iterator<Item = (Option<usize>, Option<usize>)>,
+        products: impl Iterator<Item = (Option<usize>, Option<usize>, usize)>,
     ) -> Option<usize> {
         let mut acc = base;
-        for (a, b) in products {
+        for (a, b, s) in products {
             let (Some(a), Some(b)) = (a, b) else {
                 continue;
             };
-            let ab = self.push(Node::Mul(a, b));
+            let mut ab = self.push(Node::Mul(a, b));
+            if s != self.one {
+                ab = self.push(Node::Mul(ab, s));
+            }
             acc = Some(match acc {
                 Some(x) => self.push(Node::Sub(x, ab)),
                 None => self.push(Node::Neg(ab)),
@@ -160,11 +237,29 @@ impl Program {
         acc
     }
 
+    /// The factors of the update of entry `(i, j)` by column `k`, `L_ik L_jk d_k`.
+    #[allow(clippy::type_complexity)]
+    fn update(
+        &self,
+        w: &[Vec<Option<usize>>],
+        l: &[Vec<Option<usize>>],
+        inv: &[usize],
+        i: usize,
+        j: usize,
+        k: usize,
+    ) -> (Option<usize>, Option<usize>, usize) {
+        if self.latency_first {
+            (w[i][k], w[j][k], inv[k])
+        } else {
+            (l[i][k], w[j][k], self.one)
+        }
+    }
+
     /// `M = L D L^T` (with `W = L D` kept to save the scaling), `L y = F`, `z = D^-1 y`,
     /// `L^T x = z`, over the structural nonzeros of `m` and `f`.
     fn solve(&mut self, m: &[Vec<Option<usize>>], f: &[Option<usize>]) -> Solve {
         let n = f.len();
-        let one = self.push(Node::Const(1.0));
+        let one = self.one;
         // Strict lower triangles: `w[i][k] = L_ik d_k`, `l[i][k] = L_ik`.
         let mut w = vec![vec![None; n]; n];
         let mut l = vec![vec![None; n]; n];
@@ -172,7 +267,7 @@ impl Program {
         let mut pivots = Vec::new();
         let mut factor_entries = 0;
         for j in 0..n {
-            let terms: Vec<_> = (0..j).map(|k| (l[j][k], w[j][k])).collect();
+            let terms: Vec<_> = (0..j).map(|k| self.update(&w, &l, &inv, j, j, k)).collect();
             let Some(d) = self.minus_products(m[j][j], terms.into_iter()) else {
                 return Solve::Singular {
                     pivot: j,
@@ -186,7 +281,7 @@ impl Program {
             }
             inv[j] = self.push(Node::Div(one, d));
             for i in j + 1..n {
-                let terms: Vec<_> = (0..j).map(|k| (l[i][k], w[j][k])).collect();
+                let terms: Vec<_> = (0..j).map(|k| self.update(&w, &l, &inv, i, j, k)).collect();
                 let v = self.minus_products(m[i][j], terms.into_iter());
                 w[i][j] = v;
                 l[i][j] = v.map(|v| self.push(Node::Mul(v, inv[j])));
@@ -195,13 +290,13 @@ impl Program {
         }
         let mut y: Vec<Option<usize>> = vec![None; n];
         for i in 0..n {
-            let terms: Vec<_> = (0..i).map(|k| (l[i][k], y[k])).collect();
+            let terms: Vec<_> = (0..i).map(|k| (l[i][k], y[k], one)).collect();
             y[i] = self.minus_products(f[i], terms.into_iter());
         }
         let mut x: Vec<Option<usize>> = vec![None; n];
         for i in (0..n).rev() {
             let z = y[i].map(|y| self.push(Node::Mul(y, inv[i])));
-            let terms: Vec<_> = (i + 1..n).map(|k| (l[k][i], x[k])).collect();
+            let terms: Vec<_> = (i + 1..n).map(|k| (l[k][i], x[k], one)).collect();
             x[i] = self.minus_products(z, terms.into_iter());
         }
         Solve::Solved {
@@ -264,5 +359,61 @@ mod tests {
         assert_eq!(acc.singular, Some((1, 0.0)));
         assert!(acc.kernel.slots.is_empty());
         assert_eq!(acc.kernel.dag.op_count().total(), 0);
+    }
+
+    /// Three coordinates coupled through constant inertia: M is dense, `L` has three entries.
+    const COUPLED: &str = "model coupled; param a; param b; param c; coord x; coord y; coord z;
+        input f -> x;
+        kinetic = 1/2*a*x_dot^2 + b*x_dot*y_dot + 1/2*(a + c)*y_dot^2 + c*y_dot*z_dot
+            + 1/2*(a + b)*z_dot^2 + b*x_dot*z_dot;
+        potential = 1/2*c*(x - y)^2 + 1/2*a*z^2;";
+
+    #[test]
+    fn both_orders_of_the_updates_solve_alike_and_one_is_kept() {
+        let eom = EquationsOfMotion::from_source(COUPLED).expect("model derives");
+        let [fewest, first] =
+            [false, true].map(|o| Accelerations::lowered(&eom, Some(o)).expect("lowers"));
+        assert_eq!((fewest.factor_entries, first.factor_entries), (3, 3));
+        let (fewest_ops, first_ops) = (
+            fewest.kernel.dag.op_count().total(),
+            first.kernel.dag.op_count().total(),
+        );
+        assert!(first_ops > fewest_ops, "{first_ops} against {fewest_ops}");
+        let chosen = Accelerations::new(&eom).expect("lowers");
+        assert!([fewest_ops, first_ops].contains(&chosen.kernel.dag.op_count().total()));
+        // Inputs: a, b, c, x, y, z, x_dot, y_dot, z_dot, f.
+        for x in [
+            [2.0, 0.5, 1.5, 0.25, -0.5, 1.0, 2.0, -1.0, 0.5, 4.0],
+            [3.0, -0.7, 0.9, -1.25, 0.5, 2.0, -0.3, 1.0, 0.0, -2.0],
+        ] {
+            let eval = |acc: &Accelerations| {
+                let mut scratch = vec![0.0; acc.kernel.dag.scratch_len()];
+                let mut out = vec![0.0; acc.kernel.slots.len()];
+                acc.kernel
+                    .dag
+                    .eval(&x, &mut scratch, &mut out)
+                    .expect("lengths match");
+                out
+            };
+            let (u, v) = (eval(&fewest), eval(&first));
+            for (p, q) in u.iter().zip(&v) {
+                assert!(
+                    (p - q).abs() <= 1e-13 * p.abs().max(1.0),
+                    "{u:?} against {v:?}"
+                );
+            }
+            // M q'' + K q = r by the mass matrix itself: the last three outputs are q''.
+            let [a, b, c] = [x[0], x[1], x[2]];
+            let m = [[a, b, b], [b, a + c, c], [b, c, a + b]];
+            let qdd = &u[u.len() - 3..];
+            let force = [x[9] - c * (x[3] - x[4]), c * (x[3] - x[4]), -a * x[5]];
+            for (row, fi) in m.iter().zip(force) {
+                let lhs: f64 = row.iter().zip(qdd).map(|(mij, a)| mij * a).sum();
+                assert!(
+                    (lhs - fi).abs() <= 1e-12 * fi.abs().max(1.0),
+                    "{lhs} against {fi}"
+                );
+            }
+        }
     }
 }

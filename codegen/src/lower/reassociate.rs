@@ -45,8 +45,7 @@ fn ready(n: &Node, at: &[u32]) -> u32 {
 
 /// The critical path of `dag` under the latency model: the cycles until its last output is
 /// ready on a core with unlimited units.
-#[cfg(test)]
-fn critical_path(dag: &Dag) -> u32 {
+pub(crate) fn critical_path(dag: &Dag) -> u32 {
     let mut at = Vec::with_capacity(dag.nodes().len());
     for n in dag.nodes() {
         at.push(ready(n, &at));
