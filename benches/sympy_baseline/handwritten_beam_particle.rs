@@ -13,7 +13,10 @@
 //! `inputs = [tau, f]`. Equations `M qdd + K q = r` with the elastic stiffness `K` constant
 //! (`ei / l^3 * [[12, -6 l], [-6 l, 4 l^2]]` on `q1, q2`), so it is not computed here.
 
-/// Fills the full symmetric `m` (upper triangle computed, mirrored) and `r`.
+/// Fills the full symmetric `m` (upper triangle computed, mirrored) and `r`. `#[inline]` as
+/// the generated `mass_and_rhs` is, so that the benchmarks give both the same chance of being
+/// inlined into the calling loop.
+#[inline]
 pub fn mass_and_rhs(
     p: &[f64; 5],
     q: &[f64; 4],

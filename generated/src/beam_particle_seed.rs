@@ -442,6 +442,7 @@ pub fn eval(
 }
 /// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K (157 operations: 53 adds, 101 multiplies, 1 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+#[inline]
 pub fn mass_and_rhs(
     p: &Params,
     q: &[f64; N],
@@ -1343,6 +1344,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     clippy::too_many_lines,
     clippy::neg_cmp_op_on_partial_ord
 )]
+#[inline]
 pub fn accelerations(
     p: &Params,
     q: &[f64; N],

@@ -270,6 +270,7 @@ pub fn eval(
 }
 /// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K (7 operations: 1 adds, 6 multiplies, 0 divides, 0 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+#[inline]
 pub fn mass_and_rhs(
     p: &Params,
     _q: &[f64; N],
@@ -523,6 +524,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     clippy::too_many_lines,
     clippy::neg_cmp_op_on_partial_ord
 )]
+#[inline]
 pub fn accelerations(
     p: &Params,
     q: &[f64; N],

@@ -1352,6 +1352,7 @@ pub fn eval(
 }
 /// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K (635 operations: 223 adds, 406 multiplies, 0 divides, 6 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+#[inline]
 pub fn mass_and_rhs(
     p: &Params,
     q: &[f64; N],
@@ -4283,6 +4284,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     clippy::too_many_lines,
     clippy::neg_cmp_op_on_partial_ord
 )]
+#[inline]
 pub fn accelerations(
     p: &Params,
     q: &[f64; N],

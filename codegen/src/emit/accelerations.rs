@@ -85,10 +85,12 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     let params = reads.params(if succeeds { b.reads } else { [false; 5] });
     let qdd = argument(uses_qdd, "qdd");
     let stmts = &b.statements;
+    // What a time step calls may be inlined into a caller in another crate, as into its own.
     Emitted {
         item: quote! {
             #doc
             #lints
+            #[inline]
             pub fn #name(
                 #params,
                 #qdd: &mut [f64; N],

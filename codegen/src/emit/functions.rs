@@ -380,10 +380,13 @@ pub(crate) fn emit_function(
         quote!(#n: #ty)
     });
     let stmts = &base.statements;
+    // What a time step calls may be inlined into a caller in another crate, as into its own.
+    let inline = matches!(f.destination, Destination::MassAndRhs).then(|| quote!(#[inline]));
     Emitted {
         item: quote! {
             #doc
             #lints
+            #inline
             pub fn #name(#params, #(#outputs),*) {
                 #(#stmts)*
             }
