@@ -7,9 +7,10 @@
 //! program on `L` states at once (Monte Carlo runs, parameter sweeps), lane `k` bit for bit the
 //! scalar function on state `k`.
 
+use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
-use crate::emit::body::Parts;
+use crate::emit::body::{Body, Parts};
 use crate::emit::functions::{dag_body, Emitted, Names, Reads};
 use crate::emit::tokens::{argument, doc, literal};
 use crate::lower::accelerations::Accelerations;
@@ -29,26 +30,21 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     };
     let mut b = dag_body(kernel, &kernel.dag, limit, &parts);
     let error = quote!(::flexlink_kernel_api::NotPositiveDefinite);
-    let mut checks = Vec::new();
-    let mut writes = Vec::new();
-    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
-        let value = &b.operands[node];
-        match *slot {
-            Slot::Pivot(k) => {
-                let c = names.coordinate(k);
-                checks.push(quote! {
-                    if !(#value > 0.0) {
-                        return ::core::result::Result::Err(#error { pivot: #c, value: #value });
-                    }
-                });
+    let (pivots, accelerations) = pivots_and_accelerations(acc, &b, names);
+    let mut checks: Vec<TokenStream> = pivots
+        .iter()
+        .map(|(c, value)| {
+            quote! {
+                if !(#value > 0.0) {
+                    return ::core::result::Result::Err(#error { pivot: #c, value: #value });
+                }
             }
-            Slot::Acceleration(i) => {
-                let c = names.coordinate(i);
-                writes.push(quote!(qdd[#c] = #value;));
-            }
-            _ => {}
-        }
-    }
+        })
+        .collect();
+    let writes: Vec<TokenStream> = accelerations
+        .iter()
+        .map(|(c, value)| quote!(qdd[#c] = #value;))
+        .collect();
     let mut uses_qdd = !writes.is_empty();
     if let Some((k, value)) = acc.singular {
         let c = names.coordinate(k);
@@ -104,6 +100,29 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     }
 }
 
+/// A coordinate's index constant and a value of it.
+type Write = (Ident, TokenStream);
+
+/// The pivots to check and the accelerations to write, in the kernel's slot order, each as
+/// its coordinate's index constant and its operand in `b`.
+fn pivots_and_accelerations(
+    acc: &Accelerations,
+    b: &Body,
+    names: &Names,
+) -> (Vec<Write>, Vec<Write>) {
+    let (mut pivots, mut accelerations) = (Vec::new(), Vec::new());
+    let kernel = &acc.kernel;
+    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
+        let value = b.operands[node].clone();
+        match *slot {
+            Slot::Pivot(k) => pivots.push((names.coordinate(k), value)),
+            Slot::Acceleration(i) => accelerations.push((names.coordinate(i), value)),
+            _ => {}
+        }
+    }
+    (pivots, accelerations)
+}
+
 /// The name of the emitted batch function.
 const BATCH: &str = "accelerations_batch";
 
@@ -130,30 +149,21 @@ pub(crate) fn accelerations_batch_function(
     }
     let api = quote!(::flexlink_kernel_api);
     let lanes = quote!(#api::Lanes::<L>);
-    let mut checks = Vec::new();
-    let mut writes = Vec::new();
-    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
-        let value = &b.operands[node];
-        match *slot {
-            Slot::Pivot(k) => {
-                let c = names.coordinate(k);
-                checks.push(quote! {
-                    let d = #lanes::from(#value).0[lane];
-                    if !(d > 0.0) {
-                        return ::core::result::Result::Err(#api::LaneNotPositiveDefinite {
-                            lane,
-                            error: #api::NotPositiveDefinite { pivot: #c, value: d },
-                        });
-                    }
+    let (pivots, accelerations) = pivots_and_accelerations(acc, &b, names);
+    let checks = pivots.iter().map(|(c, value)| {
+        quote! {
+            let d = #lanes::from(#value).0[lane];
+            if !(d > 0.0) {
+                return ::core::result::Result::Err(#api::LaneNotPositiveDefinite {
+                    lane,
+                    error: #api::NotPositiveDefinite { pivot: #c, value: d },
                 });
             }
-            Slot::Acceleration(i) => {
-                let c = names.coordinate(i);
-                writes.push(quote!(qdd[#c] = #lanes::from(#value).0;));
-            }
-            _ => {}
         }
-    }
+    });
+    let writes = accelerations
+        .iter()
+        .map(|(c, value)| quote!(qdd[#c] = #lanes::from(#value).0;));
     let succeeds = acc.singular.is_none();
     let reads = if succeeds { b.reads } else { [false; 5] };
     let mut statements = Vec::new();
@@ -193,7 +203,7 @@ pub(crate) fn accelerations_batch_function(
         });
     } else {
         statements.extend(b.statements);
-        if !checks.is_empty() {
+        if !pivots.is_empty() {
             statements.push(quote!(for lane in 0..L { #(#checks)* }));
         }
         statements.extend(writes);
