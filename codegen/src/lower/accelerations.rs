@@ -185,6 +185,10 @@ enum Solve {
     },
 }
 
+/// A term `a b s` of an update: two factors, either structurally zero, and a scale (a
+/// pivot's inverse or one).
+type Update = (Option<usize>, Option<usize>, usize);
+
 /// Nodes being appended to a DAG, hash-consed against every node already there.
 struct Program {
     table: NodeTable,
@@ -218,7 +222,7 @@ impl Program {
     fn minus_products(
         &mut self,
         base: Option<usize>,
-        products: impl Iterator<Item = (Option<usize>, Option<usize>, usize)>,
+        products: impl Iterator<Item = Update>,
     ) -> Option<usize> {
         let mut acc = base;
         for (a, b, s) in products {
@@ -238,7 +242,6 @@ impl Program {
     }
 
     /// The factors of the update of entry `(i, j)` by column `k`, `L_ik L_jk d_k`.
-    #[allow(clippy::type_complexity)]
     fn update(
         &self,
         w: &[Vec<Option<usize>>],
@@ -247,7 +250,7 @@ impl Program {
         i: usize,
         j: usize,
         k: usize,
-    ) -> (Option<usize>, Option<usize>, usize) {
+    ) -> Update {
         if self.latency_first {
             (w[i][k], w[j][k], inv[k])
         } else {

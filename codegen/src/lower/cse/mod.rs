@@ -123,7 +123,7 @@ pub(crate) fn optimise_choice(
     let mut candidates = factor_all(inputs, &definitions, exprs, choices().collect())?;
     // The gradient split of forms is tried on the few Horner choices that came out best and
     // met a form, each after them, so it is kept only where it saves an operation.
-    let mut ranked: Vec<&Candidate> = candidates.iter().filter(|c| c.forms > 0).collect();
+    let mut ranked: Vec<&Candidate> = candidates.iter().filter(|c| c.factored.forms > 0).collect();
     ranked.sort_by_key(|c| c.ops);
     let split: Vec<Choice> = ranked
         .iter()
@@ -166,8 +166,6 @@ struct Candidate {
     ops: usize,
     factored: Factored,
     choice: Choice,
-    /// How many polynomials of a form the gradient split takes were met.
-    forms: usize,
 }
 
 /// Every choice factored, in their order; the choices are independent, so they are shared
@@ -190,7 +188,6 @@ fn factor_all(
             .total();
             Candidate {
                 ops,
-                forms: factored.forms,
                 factored,
                 choice,
             }
