@@ -100,10 +100,7 @@ pub(crate) fn reassociate(dag: Dag) -> Dag {
             continue;
         };
         let mut leaves = Vec::new();
-        match kind {
-            Chain::Product => product_leaves(&nodes, &inner, i, &mut leaves),
-            Chain::Sum => sum_leaves(&nodes, &inner, i, true, &mut leaves),
-        }
+        chain_leaves(&nodes, &inner, i, true, &mut leaves);
         chain_of[i] = chains.len();
         chains.push(Flat { kind, leaves });
         roots.push(i);
@@ -158,6 +155,21 @@ struct Pair {
     same: bool,
 }
 
+impl Pair {
+    /// The pair of the signed operands `x` and `y` of a chain of `kind`, and the sign of its
+    /// `a` there.
+    fn of(kind: Chain, x: (usize, bool), y: (usize, bool)) -> (Pair, bool) {
+        let ((a, sa), (b, sb)) = (x.min(y), x.max(y));
+        let pair = Pair {
+            product: kind == Chain::Product,
+            a,
+            b,
+            same: sa == sb,
+        };
+        (pair, sa)
+    }
+}
+
 /// Chains longer than this are not searched for pairs: their pairs grow with the square of
 /// their length, and such sums (assembly over many elements) rarely share pairs.
 const PAIR_SEARCH_LIMIT: usize = 48;
@@ -171,13 +183,7 @@ fn pairs_in(flat: &Flat) -> Vec<Pair> {
     let mut pairs = Vec::with_capacity(l.len() * l.len().saturating_sub(1) / 2);
     for x in 0..l.len() {
         for y in x + 1..l.len() {
-            let ((a, sa), (b, sb)) = (l[x].min(l[y]), l[x].max(l[y]));
-            pairs.push(Pair {
-                product: flat.kind == Chain::Product,
-                a,
-                b,
-                same: sa == sb,
-            });
+            pairs.push(Pair::of(flat.kind, l[x], l[y]).0);
         }
     }
     pairs.sort_unstable();
@@ -227,15 +233,9 @@ fn reuse_nodes(chains: &mut [Flat], roots: &[usize]) {
             }
             break;
         }
-        if let [(a, sa), (b, sb)] = chains[c].leaves[..] {
-            let ((a, sa), (b, sb)) = ((a, sa).min((b, sb)), (a, sa).max((b, sb)));
-            let pair = Pair {
-                product: chains[c].kind == Chain::Product,
-                a,
-                b,
-                same: sa == sb,
-            };
-            built.entry(pair).or_insert((root, sa));
+        if let [x, y] = chains[c].leaves[..] {
+            let (pair, sign) = Pair::of(chains[c].kind, x, y);
+            built.entry(pair).or_insert((root, sign));
         }
     }
 }
@@ -289,40 +289,24 @@ fn share_pairs(chains: &mut [Flat], n: usize) -> Vec<Pair> {
     pairs
 }
 
-/// The operands of the product rooted at `i`, each `true`: its children, through the inner
-/// products.
-fn product_leaves(nodes: &[Node], inner: &[bool], i: usize, leaves: &mut Vec<(usize, bool)>) {
-    if let Node::Mul(a, b) = nodes[i] {
-        for c in [a, b] {
-            if inner[c] {
-                product_leaves(nodes, inner, c, leaves);
-            } else {
-                leaves.push((c, true));
-            }
-        }
-    }
-}
-
-/// The signed terms of the sum rooted at `i` (`true`: added), through the inner sums.
-fn sum_leaves(
+/// The signed operands of the chain rooted at `i` (`true`: added; a product's are all
+/// `true`), through its inner nodes, which are of the same chain.
+fn chain_leaves(
     nodes: &[Node],
     inner: &[bool],
     i: usize,
     sign: bool,
     leaves: &mut Vec<(usize, bool)>,
 ) {
-    let terms = match nodes[i] {
-        Node::Add(a, b) => [(a, sign), (b, sign)],
-        Node::Sub(a, b) => [(a, sign), (b, !sign)],
-        Node::Neg(a) => [(a, !sign), (usize::MAX, false)],
+    let (first, second) = match nodes[i] {
+        Node::Mul(a, b) | Node::Add(a, b) => ((a, sign), Some((b, sign))),
+        Node::Sub(a, b) => ((a, sign), Some((b, !sign))),
+        Node::Neg(a) => ((a, !sign), None),
         _ => return,
     };
-    for (c, s) in terms {
-        if c == usize::MAX {
-            continue;
-        }
+    for (c, s) in std::iter::once(first).chain(second) {
         if inner[c] {
-            sum_leaves(nodes, inner, c, s, leaves);
+            chain_leaves(nodes, inner, c, s, leaves);
         } else {
             leaves.push((c, s));
         }
