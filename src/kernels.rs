@@ -347,6 +347,7 @@ where
                 | Slot::Derivative(..)
                 | Slot::Shape(_)
                 | Slot::Pivot(_)
+                | Slot::PivotScale(_)
                 | Slot::Acceleration(_) => {}
             }
         }

@@ -1387,7 +1387,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 0 identically zero entries of M's upper triangle (241 operations: 74 adds, 160 multiplies, 5 divides, 2 calls, 6 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 0 identically zero entries of M's upper triangle (247 operations: 76 adds, 166 multiplies, 3 divides, 2 calls, 4 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -1575,105 +1575,111 @@ pub fn accelerations(
     let t170 = inputs[IN_TAU] + t159;
     let t171 = t167 + t170;
     let t172 = t169 + t171;
-    let t173 = 1.0 / t42;
-    let t174 = t48 * t173;
-    let t175 = t50 * t173;
-    let t176 = t54 * t173;
-    let t177 = t48 * t48;
-    let t178 = t173 * t177;
-    let t179 = t58 - t178;
-    let t180 = 1.0 / t179;
-    let t181 = t48 * t50;
-    let t182 = t173 * t181;
-    let t183 = t59 - t182;
-    let t184 = t180 * t183;
-    let t185 = t48 * t54;
-    let t186 = t173 * t185;
-    let t187 = t161 - t186;
-    let t188 = t180 * t187;
-    let t189 = t50 * t50;
-    let t190 = t173 * t189;
-    let t191 = t63 - t190;
-    let t192 = t183 * t183;
-    let t193 = t180 * t192;
-    let t194 = t191 - t193;
-    let t195 = 1.0 / t194;
-    let t196 = t50 * t54;
-    let t197 = t173 * t196;
-    let t198 = t163 - t197;
-    let t199 = t183 * t187;
-    let t200 = t180 * t199;
-    let t201 = t198 - t200;
-    let t202 = t195 * t201;
-    let t203 = t54 * t54;
-    let t204 = t173 * t203;
-    let t205 = t81 - t204;
-    let t206 = t187 * t187;
-    let t207 = t180 * t206;
-    let t208 = t205 - t207;
-    let t209 = t201 * t201;
-    let t210 = t195 * t209;
-    let t211 = t208 - t210;
-    let t212 = 1.0 / t211;
-    let t213 = t106 * t174;
-    let t214 = t119 - t213;
-    let t215 = t106 * t175;
-    let t216 = t133 - t215;
-    let t217 = t184 * t214;
-    let t218 = t216 - t217;
-    let t219 = t106 * t176;
-    let t220 = t172 - t219;
-    let t221 = t188 * t214;
-    let t222 = t220 - t221;
-    let t223 = t202 * t218;
+    let t173 = t42 * t58;
+    let t174 = t48 * t48;
+    let t175 = t173 - t174;
+    let t176 = t50 * t58;
+    let t177 = t48 * t59;
+    let t178 = t176 - t177;
+    let t179 = t54 * t58;
+    let t180 = t48 * t161;
+    let t181 = t179 - t180;
+    let t182 = t42 * t59;
+    let t183 = t48 * t50;
+    let t184 = t182 - t183;
+    let t185 = t42 * t161;
+    let t186 = t48 * t54;
+    let t187 = t185 - t186;
+    let t188 = t63 * t175;
+    let t189 = t50 * t178;
+    let t190 = t188 - t189;
+    let t191 = t59 * t184;
+    let t192 = t190 - t191;
+    let t193 = t163 * t175;
+    let t194 = t50 * t181;
+    let t195 = t193 - t194;
+    let t196 = t59 * t187;
+    let t197 = t195 - t196;
+    let t198 = t81 * t175;
+    let t199 = t54 * t181;
+    let t200 = t198 - t199;
+    let t201 = t161 * t187;
+    let t202 = t200 - t201;
+    let t203 = t133 * t175;
+    let t204 = t106 * t178;
+    let t205 = t203 - t204;
+    let t206 = t119 * t184;
+    let t207 = t205 - t206;
+    let t208 = t172 * t175;
+    let t209 = t106 * t181;
+    let t210 = t208 - t209;
+    let t211 = t119 * t187;
+    let t212 = t210 - t211;
+    let t213 = t192 * t202;
+    let t214 = t197 * t197;
+    let t215 = t213 - t214;
+    let t216 = t175 * t192;
+    let t217 = 1.0 / t175;
+    let t218 = 1.0 / t215;
+    let t219 = t202 * t207;
+    let t220 = t197 * t212;
+    let t221 = t219 - t220;
+    let t222 = t192 * t212;
+    let t223 = t197 * t207;
     let t224 = t222 - t223;
-    let t225 = t212 * t224;
-    let t226 = t195 * t218;
-    let t227 = t202 * t225;
-    let t228 = t226 - t227;
-    let t229 = t180 * t214;
-    let t230 = t184 * t228;
-    let t231 = t229 - t230;
-    let t232 = t188 * t225;
-    let t233 = t231 - t232;
-    let t234 = t106 * t173;
-    let t235 = t174 * t233;
-    let t236 = t234 - t235;
-    let t237 = t175 * t228;
-    let t238 = t236 - t237;
-    let t239 = t176 * t225;
-    let t240 = t238 - t239;
+    let t225 = t218 * t221;
+    let t226 = t218 * t224;
+    let t227 = t58 * t106;
+    let t228 = t48 * t119;
+    let t229 = t227 - t228;
+    let t230 = t42 * t119;
+    let t231 = t48 * t106;
+    let t232 = t230 - t231;
+    let t233 = t217 * t229;
+    let t234 = t217 * t232;
+    let t235 = t178 * t217;
+    let t236 = t181 * t217;
+    let t237 = t184 * t217;
+    let t238 = t187 * t217;
+    let t239 = t225 * t235;
+    let t240 = t233 - t239;
+    let t241 = t226 * t236;
+    let t242 = t240 - t241;
+    let t243 = t225 * t237;
+    let t244 = t234 - t243;
+    let t245 = t226 * t238;
+    let t246 = t244 - t245;
     if !(t42 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q1,
             value: t42,
         });
     }
-    if !(t179 > 0.0) {
+    if !(t175 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q2,
-            value: t179,
+            value: t175 / t42,
         });
     }
-    if !(t194 > 0.0) {
+    if !(t192 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: U,
-            value: t194,
+            value: t192 / t175,
         });
     }
-    if !(t211 > 0.0) {
+    if !(t215 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: THETA,
-            value: t211,
+            value: t215 / t216,
         });
     }
-    qdd[Q1] = t240;
-    qdd[Q2] = t233;
-    qdd[U] = t228;
-    qdd[THETA] = t225;
+    qdd[Q1] = t242;
+    qdd[Q2] = t246;
+    qdd[U] = t225;
+    qdd[THETA] = t226;
     ::core::result::Result::Ok(())
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (241 operations: 74 adds, 160 multiplies, 5 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (247 operations: 76 adds, 166 multiplies, 3 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -1872,74 +1878,80 @@ pub fn accelerations_batch<const L: usize>(
     let t170 = inputs[IN_TAU] + t159;
     let t171 = t167 + t170;
     let t172 = t169 + t171;
-    let t173 = 1.0 / t42;
-    let t174 = t48 * t173;
-    let t175 = t50 * t173;
-    let t176 = t54 * t173;
-    let t177 = t48 * t48;
-    let t178 = t173 * t177;
-    let t179 = t58 - t178;
-    let t180 = 1.0 / t179;
-    let t181 = t48 * t50;
-    let t182 = t173 * t181;
-    let t183 = t59 - t182;
-    let t184 = t180 * t183;
-    let t185 = t48 * t54;
-    let t186 = t173 * t185;
-    let t187 = t161 - t186;
-    let t188 = t180 * t187;
-    let t189 = t50 * t50;
-    let t190 = t173 * t189;
-    let t191 = t63 - t190;
-    let t192 = t183 * t183;
-    let t193 = t180 * t192;
-    let t194 = t191 - t193;
-    let t195 = 1.0 / t194;
-    let t196 = t50 * t54;
-    let t197 = t173 * t196;
-    let t198 = t163 - t197;
-    let t199 = t183 * t187;
-    let t200 = t180 * t199;
-    let t201 = t198 - t200;
-    let t202 = t195 * t201;
-    let t203 = t54 * t54;
-    let t204 = t173 * t203;
-    let t205 = t81 - t204;
-    let t206 = t187 * t187;
-    let t207 = t180 * t206;
-    let t208 = t205 - t207;
-    let t209 = t201 * t201;
-    let t210 = t195 * t209;
-    let t211 = t208 - t210;
-    let t212 = 1.0 / t211;
-    let t213 = t106 * t174;
-    let t214 = t119 - t213;
-    let t215 = t106 * t175;
-    let t216 = t133 - t215;
-    let t217 = t184 * t214;
-    let t218 = t216 - t217;
-    let t219 = t106 * t176;
-    let t220 = t172 - t219;
-    let t221 = t188 * t214;
-    let t222 = t220 - t221;
-    let t223 = t202 * t218;
+    let t173 = t42 * t58;
+    let t174 = t48 * t48;
+    let t175 = t173 - t174;
+    let t176 = t50 * t58;
+    let t177 = t48 * t59;
+    let t178 = t176 - t177;
+    let t179 = t54 * t58;
+    let t180 = t48 * t161;
+    let t181 = t179 - t180;
+    let t182 = t42 * t59;
+    let t183 = t48 * t50;
+    let t184 = t182 - t183;
+    let t185 = t42 * t161;
+    let t186 = t48 * t54;
+    let t187 = t185 - t186;
+    let t188 = t63 * t175;
+    let t189 = t50 * t178;
+    let t190 = t188 - t189;
+    let t191 = t59 * t184;
+    let t192 = t190 - t191;
+    let t193 = t163 * t175;
+    let t194 = t50 * t181;
+    let t195 = t193 - t194;
+    let t196 = t59 * t187;
+    let t197 = t195 - t196;
+    let t198 = t81 * t175;
+    let t199 = t54 * t181;
+    let t200 = t198 - t199;
+    let t201 = t161 * t187;
+    let t202 = t200 - t201;
+    let t203 = t133 * t175;
+    let t204 = t106 * t178;
+    let t205 = t203 - t204;
+    let t206 = t119 * t184;
+    let t207 = t205 - t206;
+    let t208 = t172 * t175;
+    let t209 = t106 * t181;
+    let t210 = t208 - t209;
+    let t211 = t119 * t187;
+    let t212 = t210 - t211;
+    let t213 = t192 * t202;
+    let t214 = t197 * t197;
+    let t215 = t213 - t214;
+    let t216 = t175 * t192;
+    let t217 = 1.0 / t175;
+    let t218 = 1.0 / t215;
+    let t219 = t202 * t207;
+    let t220 = t197 * t212;
+    let t221 = t219 - t220;
+    let t222 = t192 * t212;
+    let t223 = t197 * t207;
     let t224 = t222 - t223;
-    let t225 = t212 * t224;
-    let t226 = t195 * t218;
-    let t227 = t202 * t225;
-    let t228 = t226 - t227;
-    let t229 = t180 * t214;
-    let t230 = t184 * t228;
-    let t231 = t229 - t230;
-    let t232 = t188 * t225;
-    let t233 = t231 - t232;
-    let t234 = t106 * t173;
-    let t235 = t174 * t233;
-    let t236 = t234 - t235;
-    let t237 = t175 * t228;
-    let t238 = t236 - t237;
-    let t239 = t176 * t225;
-    let t240 = t238 - t239;
+    let t225 = t218 * t221;
+    let t226 = t218 * t224;
+    let t227 = t58 * t106;
+    let t228 = t48 * t119;
+    let t229 = t227 - t228;
+    let t230 = t42 * t119;
+    let t231 = t48 * t106;
+    let t232 = t230 - t231;
+    let t233 = t217 * t229;
+    let t234 = t217 * t232;
+    let t235 = t178 * t217;
+    let t236 = t181 * t217;
+    let t237 = t184 * t217;
+    let t238 = t187 * t217;
+    let t239 = t225 * t235;
+    let t240 = t233 - t239;
+    let t241 = t226 * t236;
+    let t242 = t240 - t241;
+    let t243 = t225 * t237;
+    let t244 = t234 - t243;
+    let t245 = t226 * t238;
+    let t246 = t244 - t245;
     for lane in 0..L {
         let d = ::flexlink_kernel_api::Lanes::<L>::from(t42).0[lane];
         if !(d > 0.0) {
@@ -1951,41 +1963,41 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t179).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t175).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q2,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t42).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t194).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t192).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: U,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t175).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t211).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t215).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: THETA,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t216).0[lane],
                 },
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t240).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t233).0;
-    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t228).0;
-    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t225).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t242).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t246).0;
+    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t225).0;
+    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t226).0;
     ::core::result::Result::Ok(())
 }
 /// The model `beam_particle` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.

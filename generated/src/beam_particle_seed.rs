@@ -1337,7 +1337,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 2 identically zero entries of M's upper triangle (214 operations: 70 adds, 137 multiplies, 5 divides, 2 calls, 4 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 2 identically zero entries of M's upper triangle (221 operations: 71 adds, 145 multiplies, 3 divides, 2 calls, 2 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -1523,80 +1523,87 @@ pub fn accelerations(
     let t168 = t156 * t167;
     let t169 = inputs[IN_TAU] - t168;
     let t170 = t139 + t169;
-    let t171 = 1.0 / t40;
-    let t172 = t46 * t171;
-    let t173 = t50 * t171;
-    let t174 = t46 * t46;
-    let t175 = t171 * t174;
-    let t176 = t54 - t175;
-    let t177 = 1.0 / t176;
+    let t171 = t40 * t54;
+    let t172 = t46 * t46;
+    let t173 = t171 - t172;
+    let t174 = t50 * t54;
+    let t175 = t46 * t158;
+    let t176 = t174 - t175;
+    let t177 = t40 * t158;
     let t178 = t46 * t50;
-    let t179 = t171 * t178;
-    let t180 = t158 - t179;
-    let t181 = t177 * t180;
-    let t182 = 1.0 / p.m;
-    let t183 = t56 * t182;
-    let t184 = t50 * t50;
-    let t185 = t171 * t184;
-    let t186 = t72 - t185;
-    let t187 = t180 * t180;
-    let t188 = t177 * t187;
-    let t189 = t186 - t188;
-    let t190 = t56 * t56;
-    let t191 = t182 * t190;
-    let t192 = t189 - t191;
-    let t193 = 1.0 / t192;
-    let t194 = t98 * t172;
-    let t195 = t166 - t194;
-    let t196 = t98 * t173;
-    let t197 = t170 - t196;
-    let t198 = t181 * t195;
-    let t199 = t197 - t198;
-    let t200 = t121 * t183;
+    let t179 = t177 - t178;
+    let t180 = p.m * t173;
+    let t181 = t56 * t173;
+    let t182 = t72 * t173;
+    let t183 = t50 * t176;
+    let t184 = t182 - t183;
+    let t185 = t158 * t179;
+    let t186 = t184 - t185;
+    let t187 = t121 * t173;
+    let t188 = t170 * t173;
+    let t189 = t98 * t176;
+    let t190 = t188 - t189;
+    let t191 = t166 * t179;
+    let t192 = t190 - t191;
+    let t193 = t180 * t186;
+    let t194 = t181 * t181;
+    let t195 = t193 - t194;
+    let t196 = t173 * t180;
+    let t197 = 1.0 / t173;
+    let t198 = 1.0 / t195;
+    let t199 = t186 * t187;
+    let t200 = t181 * t192;
     let t201 = t199 - t200;
-    let t202 = t193 * t201;
-    let t203 = t121 * t182;
-    let t204 = t183 * t202;
-    let t205 = t203 - t204;
-    let t206 = t177 * t195;
-    let t207 = t181 * t202;
-    let t208 = t206 - t207;
-    let t209 = t98 * t171;
-    let t210 = t172 * t208;
-    let t211 = t209 - t210;
-    let t212 = t173 * t202;
-    let t213 = t211 - t212;
+    let t202 = t180 * t192;
+    let t203 = t181 * t187;
+    let t204 = t202 - t203;
+    let t205 = t198 * t201;
+    let t206 = t198 * t204;
+    let t207 = t54 * t98;
+    let t208 = t46 * t166;
+    let t209 = t207 - t208;
+    let t210 = t40 * t166;
+    let t211 = t46 * t98;
+    let t212 = t210 - t211;
+    let t213 = t197 * t209;
+    let t214 = t197 * t212;
+    let t215 = t176 * t197;
+    let t216 = t179 * t197;
+    let t217 = t206 * t215;
+    let t218 = t213 - t217;
+    let t219 = t206 * t216;
+    let t220 = t214 - t219;
     if !(t40 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q1,
             value: t40,
         });
     }
-    if !(t176 > 0.0) {
+    if !(t173 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q2,
-            value: t176,
+            value: t173 / t40,
         });
     }
-    if !(p.m > 0.0) {
+    if !(t180 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: U,
-            value: p.m,
+            value: t180 / t173,
         });
     }
-    if !(t192 > 0.0) {
+    if !(t195 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: THETA,
-            value: t192,
+            value: t195 / t196,
         });
     }
-    qdd[Q1] = t213;
-    qdd[Q2] = t208;
+    qdd[Q1] = t218;
+    qdd[Q2] = t220;
     qdd[U] = t205;
-    qdd[THETA] = t202;
+    qdd[THETA] = t206;
     ::core::result::Result::Ok(())
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (214 operations: 70 adds, 137 multiplies, 5 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (221 operations: 71 adds, 145 multiplies, 3 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -1793,49 +1800,56 @@ pub fn accelerations_batch<const L: usize>(
     let t168 = t156 * t167;
     let t169 = inputs[IN_TAU] - t168;
     let t170 = t139 + t169;
-    let t171 = 1.0 / t40;
-    let t172 = t46 * t171;
-    let t173 = t50 * t171;
-    let t174 = t46 * t46;
-    let t175 = t171 * t174;
-    let t176 = t54 - t175;
-    let t177 = 1.0 / t176;
+    let t171 = t40 * t54;
+    let t172 = t46 * t46;
+    let t173 = t171 - t172;
+    let t174 = t50 * t54;
+    let t175 = t46 * t158;
+    let t176 = t174 - t175;
+    let t177 = t40 * t158;
     let t178 = t46 * t50;
-    let t179 = t171 * t178;
-    let t180 = t158 - t179;
-    let t181 = t177 * t180;
-    let t182 = 1.0 / p.m;
-    let t183 = t56 * t182;
-    let t184 = t50 * t50;
-    let t185 = t171 * t184;
-    let t186 = t72 - t185;
-    let t187 = t180 * t180;
-    let t188 = t177 * t187;
-    let t189 = t186 - t188;
-    let t190 = t56 * t56;
-    let t191 = t182 * t190;
-    let t192 = t189 - t191;
-    let t193 = 1.0 / t192;
-    let t194 = t98 * t172;
-    let t195 = t166 - t194;
-    let t196 = t98 * t173;
-    let t197 = t170 - t196;
-    let t198 = t181 * t195;
-    let t199 = t197 - t198;
-    let t200 = t121 * t183;
+    let t179 = t177 - t178;
+    let t180 = p.m * t173;
+    let t181 = t56 * t173;
+    let t182 = t72 * t173;
+    let t183 = t50 * t176;
+    let t184 = t182 - t183;
+    let t185 = t158 * t179;
+    let t186 = t184 - t185;
+    let t187 = t121 * t173;
+    let t188 = t170 * t173;
+    let t189 = t98 * t176;
+    let t190 = t188 - t189;
+    let t191 = t166 * t179;
+    let t192 = t190 - t191;
+    let t193 = t180 * t186;
+    let t194 = t181 * t181;
+    let t195 = t193 - t194;
+    let t196 = t173 * t180;
+    let t197 = 1.0 / t173;
+    let t198 = 1.0 / t195;
+    let t199 = t186 * t187;
+    let t200 = t181 * t192;
     let t201 = t199 - t200;
-    let t202 = t193 * t201;
-    let t203 = t121 * t182;
-    let t204 = t183 * t202;
-    let t205 = t203 - t204;
-    let t206 = t177 * t195;
-    let t207 = t181 * t202;
-    let t208 = t206 - t207;
-    let t209 = t98 * t171;
-    let t210 = t172 * t208;
-    let t211 = t209 - t210;
-    let t212 = t173 * t202;
-    let t213 = t211 - t212;
+    let t202 = t180 * t192;
+    let t203 = t181 * t187;
+    let t204 = t202 - t203;
+    let t205 = t198 * t201;
+    let t206 = t198 * t204;
+    let t207 = t54 * t98;
+    let t208 = t46 * t166;
+    let t209 = t207 - t208;
+    let t210 = t40 * t166;
+    let t211 = t46 * t98;
+    let t212 = t210 - t211;
+    let t213 = t197 * t209;
+    let t214 = t197 * t212;
+    let t215 = t176 * t197;
+    let t216 = t179 * t197;
+    let t217 = t206 * t215;
+    let t218 = t213 - t217;
+    let t219 = t206 * t216;
+    let t220 = t214 - t219;
     for lane in 0..L {
         let d = ::flexlink_kernel_api::Lanes::<L>::from(t40).0[lane];
         if !(d > 0.0) {
@@ -1847,41 +1861,41 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t176).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t173).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q2,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t40).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(p.m).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t180).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: U,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t173).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t192).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t195).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: THETA,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t196).0[lane],
                 },
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t213).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t208).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t218).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t220).0;
     qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t205).0;
-    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t202).0;
+    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t206).0;
     ::core::result::Result::Ok(())
 }
 /// The model `beam_particle_seed` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.

@@ -517,7 +517,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line `L D L^T` solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (48 operations: 13 adds, 32 multiplies, 3 divides, 0 calls, 3 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (46 operations: 12 adds, 32 multiplies, 2 divides, 0 calls, 2 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -547,63 +547,61 @@ pub fn accelerations(
     let t12 = p.omega3 * p.omega3;
     let t13 = t11 * t12;
     let t14 = -t13;
-    let t15 = 1.0 / t4;
-    let t16 = t5 * t15;
-    let t17 = t6 * t15;
-    let t18 = t5 * t5;
-    let t19 = t15 * t18;
-    let t20 = p.rho_a - t19;
-    let t21 = 1.0 / t20;
-    let t22 = t5 * t6;
-    let t23 = t15 * t22;
-    let t24 = -t23;
-    let t25 = t21 * t24;
-    let t26 = t6 * t6;
-    let t27 = t15 * t26;
-    let t28 = p.rho_a - t27;
-    let t29 = t24 * t24;
-    let t30 = t21 * t29;
-    let t31 = t28 - t30;
-    let t32 = 1.0 / t31;
-    let t33 = inputs[IN_TAU] * t16;
-    let t34 = t10 - t33;
-    let t35 = inputs[IN_TAU] * t17;
-    let t36 = t14 - t35;
-    let t37 = t25 * t34;
-    let t38 = t36 - t37;
-    let t39 = t32 * t38;
-    let t40 = t21 * t34;
-    let t41 = t25 * t39;
-    let t42 = t40 - t41;
-    let t43 = inputs[IN_TAU] * t15;
-    let t44 = t16 * t42;
-    let t45 = t43 - t44;
-    let t46 = t17 * t39;
-    let t47 = t45 - t46;
+    let t15 = p.rho_a * t4;
+    let t16 = t5 * t5;
+    let t17 = t15 - t16;
+    let t18 = p.rho_a * t6;
+    let t19 = t5 * t6;
+    let t20 = -t19;
+    let t21 = p.rho_a * t17;
+    let t22 = t6 * t18;
+    let t23 = t21 - t22;
+    let t24 = t14 * t17;
+    let t25 = inputs[IN_TAU] * t18;
+    let t26 = t24 - t25;
+    let t27 = t10 * t20;
+    let t28 = t26 - t27;
+    let t29 = 1.0 / t17;
+    let t30 = 1.0 / t23;
+    let t31 = t28 * t30;
+    let t32 = p.rho_a * inputs[IN_TAU];
+    let t33 = t5 * t10;
+    let t34 = t32 - t33;
+    let t35 = t4 * t10;
+    let t36 = inputs[IN_TAU] * t5;
+    let t37 = t35 - t36;
+    let t38 = t29 * t34;
+    let t39 = t29 * t37;
+    let t40 = t18 * t29;
+    let t41 = t20 * t29;
+    let t42 = t31 * t40;
+    let t43 = t38 - t42;
+    let t44 = t31 * t41;
+    let t45 = t39 - t44;
     if !(t4 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q1,
             value: t4,
         });
     }
-    if !(t20 > 0.0) {
+    if !(t17 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q2,
-            value: t20,
+            value: t17 / t4,
         });
     }
-    if !(t31 > 0.0) {
+    if !(t23 > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q3,
-            value: t31,
+            value: t23 / t17,
         });
     }
-    qdd[Q1] = t47;
-    qdd[Q2] = t42;
-    qdd[Q3] = t39;
+    qdd[Q1] = t43;
+    qdd[Q2] = t45;
+    qdd[Q3] = t31;
     ::core::result::Result::Ok(())
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (48 operations: 13 adds, 32 multiplies, 3 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (46 operations: 12 adds, 32 multiplies, 2 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -635,39 +633,37 @@ pub fn accelerations_batch<const L: usize>(
     let t12 = p.omega3 * p.omega3;
     let t13 = t11 * t12;
     let t14 = -t13;
-    let t15 = 1.0 / t4;
-    let t16 = t5 * t15;
-    let t17 = t6 * t15;
-    let t18 = t5 * t5;
-    let t19 = t15 * t18;
-    let t20 = p.rho_a - t19;
-    let t21 = 1.0 / t20;
-    let t22 = t5 * t6;
-    let t23 = t15 * t22;
-    let t24 = -t23;
-    let t25 = t21 * t24;
-    let t26 = t6 * t6;
-    let t27 = t15 * t26;
-    let t28 = p.rho_a - t27;
-    let t29 = t24 * t24;
-    let t30 = t21 * t29;
-    let t31 = t28 - t30;
-    let t32 = 1.0 / t31;
-    let t33 = inputs[IN_TAU] * t16;
-    let t34 = t10 - t33;
-    let t35 = inputs[IN_TAU] * t17;
-    let t36 = t14 - t35;
-    let t37 = t25 * t34;
-    let t38 = t36 - t37;
-    let t39 = t32 * t38;
-    let t40 = t21 * t34;
-    let t41 = t25 * t39;
-    let t42 = t40 - t41;
-    let t43 = inputs[IN_TAU] * t15;
-    let t44 = t16 * t42;
-    let t45 = t43 - t44;
-    let t46 = t17 * t39;
-    let t47 = t45 - t46;
+    let t15 = p.rho_a * t4;
+    let t16 = t5 * t5;
+    let t17 = t15 - t16;
+    let t18 = p.rho_a * t6;
+    let t19 = t5 * t6;
+    let t20 = -t19;
+    let t21 = p.rho_a * t17;
+    let t22 = t6 * t18;
+    let t23 = t21 - t22;
+    let t24 = t14 * t17;
+    let t25 = inputs[IN_TAU] * t18;
+    let t26 = t24 - t25;
+    let t27 = t10 * t20;
+    let t28 = t26 - t27;
+    let t29 = 1.0 / t17;
+    let t30 = 1.0 / t23;
+    let t31 = t28 * t30;
+    let t32 = p.rho_a * inputs[IN_TAU];
+    let t33 = t5 * t10;
+    let t34 = t32 - t33;
+    let t35 = t4 * t10;
+    let t36 = inputs[IN_TAU] * t5;
+    let t37 = t35 - t36;
+    let t38 = t29 * t34;
+    let t39 = t29 * t37;
+    let t40 = t18 * t29;
+    let t41 = t20 * t29;
+    let t42 = t31 * t40;
+    let t43 = t38 - t42;
+    let t44 = t31 * t41;
+    let t45 = t39 - t44;
     for lane in 0..L {
         let d = ::flexlink_kernel_api::Lanes::<L>::from(t4).0[lane];
         if !(d > 0.0) {
@@ -679,30 +675,30 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t20).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t17).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q2,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t4).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t31).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t23).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q3,
-                    value: d,
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t17).0[lane],
                 },
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t47).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t42).0;
-    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t39).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t43).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t45).0;
+    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t31).0;
     ::core::result::Result::Ok(())
 }
 /// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.

@@ -1,6 +1,6 @@
 //! The fused `accelerations` function of a model: the lowered program of M, `r - K q` and the
-//! straight-line `L D L^T` solve ([`crate::lower::accelerations`]), then one sign check per
-//! pivot in factorization order and the writes of `q''`. The check is the only branch; a
+//! straight-line `L D L^T` solve, plain or in 2x2 blocks ([`crate::lower::accelerations`]),
+//! then one sign check per pivot in factorization order and the writes of `q''`. The check is the only branch; a
 //! pivot that is not positive (or NaN) returns
 //! `Err(::flexlink_kernel_api::NotPositiveDefinite { pivot, value })` and leaves `qdd`
 //! untouched, so the function never panics. Beside it, `accelerations_batch` runs the same
@@ -13,7 +13,7 @@ use quote::quote;
 use crate::emit::body::{Body, Parts};
 use crate::emit::functions::{dag_body, Emitted, Names, Reads};
 use crate::emit::tokens::{argument, doc, literal};
-use crate::lower::accelerations::Accelerations;
+use crate::lower::accelerations::{Accelerations, SolveForm};
 use crate::lower::kernel::Slot;
 
 /// The name of the emitted function, also the prefix of its parts.
@@ -33,10 +33,14 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     let (pivots, accelerations) = pivots_and_accelerations(acc, &b, names);
     let mut checks: Vec<TokenStream> = pivots
         .iter()
-        .map(|(c, value)| {
+        .map(|Check { c, value, scale }| {
+            let pivot = match scale {
+                Some(scale) => quote!(#value / #scale),
+                None => quote!(#value),
+            };
             quote! {
                 if !(#value > 0.0) {
-                    return ::core::result::Result::Err(#error { pivot: #c, value: #value });
+                    return ::core::result::Result::Err(#error { pivot: #c, value: #pivot });
                 }
             }
         })
@@ -63,10 +67,12 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     let ops = kernel.dag.op_count();
     let doc = doc(&format!(
         "The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line \
-         `L D L^T` solve for this model's size, skipping the {} identically zero entries of \
+         {} solve for this model's size, skipping the {} identically zero entries of \
          M's upper triangle ({ops}, {} entries of L). Returns the first pivot that is not \
          positive, leaving `qdd` untouched, when M is not positive definite.",
-        acc.zero_entries, acc.factor_entries
+        solve_name(acc.form),
+        acc.zero_entries,
+        acc.factor_entries
     ));
     // `!(d > 0.0)` on purpose: it is also true for NaN.
     let lints = quote!(
@@ -100,8 +106,24 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
     }
 }
 
+/// How the doc comments name a form of the solve.
+pub(crate) fn solve_name(form: SolveForm) -> &'static str {
+    match form {
+        SolveForm::Blocks => "block `L D L^T` (2x2 pivot blocks, adjugate form)",
+        SolveForm::LatencyFirst | SolveForm::Fewest => "`L D L^T`",
+    }
+}
+
 /// A coordinate's index constant and a value of it.
 type Write = (Ident, TokenStream);
+
+/// A pivot's check: its coordinate's index constant, the value whose sign is checked and the
+/// positive scale that value carries (the pivot is `value / scale`).
+struct Check {
+    c: Ident,
+    value: TokenStream,
+    scale: Option<TokenStream>,
+}
 
 /// The pivots to check and the accelerations to write, in the kernel's slot order, each as
 /// its coordinate's index constant and its operand in `b`.
@@ -109,13 +131,22 @@ fn pivots_and_accelerations(
     acc: &Accelerations,
     b: &Body,
     names: &Names,
-) -> (Vec<Write>, Vec<Write>) {
+) -> (Vec<Check>, Vec<Write>) {
     let (mut pivots, mut accelerations) = (Vec::new(), Vec::new());
     let kernel = &acc.kernel;
     for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
         let value = b.operands[node].clone();
         match *slot {
-            Slot::Pivot(k) => pivots.push((names.coordinate(k), value)),
+            Slot::Pivot(k) => pivots.push(Check {
+                c: names.coordinate(k),
+                value,
+                scale: None,
+            }),
+            Slot::PivotScale(_) => {
+                if let Some(check) = pivots.last_mut() {
+                    check.scale = Some(value);
+                }
+            }
             Slot::Acceleration(i) => accelerations.push((names.coordinate(i), value)),
             _ => {}
         }
@@ -150,13 +181,17 @@ pub(crate) fn accelerations_batch_function(
     let api = quote!(::flexlink_kernel_api);
     let lanes = quote!(#api::Lanes::<L>);
     let (pivots, accelerations) = pivots_and_accelerations(acc, &b, names);
-    let checks = pivots.iter().map(|(c, value)| {
+    let checks = pivots.iter().map(|Check { c, value, scale }| {
+        let pivot = match scale {
+            Some(scale) => quote!(d / #lanes::from(#scale).0[lane]),
+            None => quote!(d),
+        };
         quote! {
             let d = #lanes::from(#value).0[lane];
             if !(d > 0.0) {
                 return ::core::result::Result::Err(#api::LaneNotPositiveDefinite {
                     lane,
-                    error: #api::NotPositiveDefinite { pivot: #c, value: d },
+                    error: #api::NotPositiveDefinite { pivot: #c, value: #pivot },
                 });
             }
         }

@@ -424,6 +424,7 @@ fn local_targets(slot: Slot) -> Vec<Place> {
         | Slot::Force(_)
         | Slot::DissipatedPower
         | Slot::Pivot(_)
+        | Slot::PivotScale(_)
         | Slot::Acceleration(_) => Vec::new(),
     }
 }

@@ -33,6 +33,31 @@ pub struct Accelerations {
     /// Entries of the strict lower triangle of L that are structurally nonzero, fill-in
     /// included.
     pub factor_entries: usize,
+    /// How the solve is built.
+    pub form: SolveForm,
+}
+
+/// How the fused solve is built; all give `M^-1 F` and fail on the same states.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolveForm {
+    /// Block `L D L^T` with 2x2 pivot blocks in adjugate form, for two to four coordinates:
+    /// two reciprocals, neither waiting on the other.
+    Blocks,
+    /// `L D L^T` with the updates `(w_ik w_jk) / d_k`: two entries ready early, then the
+    /// pivot's inverse once.
+    LatencyFirst,
+    /// `L D L^T` with the updates `L_ik w_jk`: one operation fewer each, reassociated with M
+    /// and F.
+    Fewest,
+}
+
+impl SolveForm {
+    /// Every form; on a tie of the latency model the later is kept.
+    pub const ALL: [SolveForm; 3] = [
+        SolveForm::Fewest,
+        SolveForm::LatencyFirst,
+        SolveForm::Blocks,
+    ];
 }
 
 impl Accelerations {
@@ -42,11 +67,11 @@ impl Accelerations {
         Accelerations::lowered(eom, None)
     }
 
-    /// [`Accelerations::new`] with the order of the factorization's updates chosen by the
-    /// latency model (`None`) or given: latency first (`Some(true)`) or fewest operations.
+    /// [`Accelerations::new`] with the form of the solve chosen by the latency model (`None`)
+    /// or given.
     fn lowered(
         eom: &EquationsOfMotion,
-        latency_first: Option<bool>,
+        form: Option<SolveForm>,
     ) -> Result<Accelerations, CseError> {
         let n = eom.coordinates.len();
         let names = eom.coordinate_names();
@@ -87,21 +112,39 @@ impl Accelerations {
             (0..n).map(|i| (0..n).map(|j| at(i, j)).collect()).collect();
         let f = &value[n * (n + 1) / 2..];
         let zero_entries = zero.iter().take(n * (n + 1) / 2).filter(|z| **z).count();
-        // Both orders of the updates; the one a core finishes first is kept, on a tie the
-        // latency-first one (`beam_particle`: 241 operations against 230 and the same
-        // modelled path, 58.6 against 61.1 ns a call, min of 40 rounds out of line).
-        let lower = |first| lower_solve(Program::new(nodes.clone(), first), &m, f, input_len);
-        let lowered = match latency_first {
-            Some(first) => lower(first),
-            None => {
-                let [fewest, first] = [false, true].map(lower);
-                if estimated_cycles(&first.dag) <= estimated_cycles(&fewest.dag) {
-                    first
-                } else {
-                    fewest
+        // Every form that applies; the one a core finishes first is kept, on a tie the later in
+        // `SolveForm::ALL` (`beam_particle`: the latency-first updates took 241 operations
+        // against 230 with the same modelled path, 58.6 against 61.1 ns a call, min of 40
+        // rounds out of line; the blocks take three divisions off the path).
+        // The blocks where they apply, else the fewest-operations `L D L^T`.
+        let build = |form: SolveForm| {
+            let mut p = Program::new(nodes.clone(), form);
+            let solved = match form {
+                SolveForm::Blocks => p.solve_in_blocks(&m, f),
+                SolveForm::LatencyFirst | SolveForm::Fewest => None,
+            };
+            match solved {
+                Some(solved) => lower_solve(p, solved, input_len),
+                None => {
+                    if form == SolveForm::Blocks {
+                        p = Program::new(nodes.clone(), SolveForm::Fewest);
+                    }
+                    let solved = p.solve(&m, f);
+                    lower_solve(p, solved, input_len)
                 }
             }
         };
+        let forms = form.map_or(SolveForm::ALL.to_vec(), |form| vec![form]);
+        let mut lowered = build(forms[0]);
+        for &form in &forms[1..] {
+            let candidate = build(form);
+            // A form that does not apply is no candidate.
+            if candidate.form == form
+                && estimated_cycles(&candidate.dag) <= estimated_cycles(&lowered.dag)
+            {
+                lowered = candidate;
+            }
+        }
         Ok(Accelerations {
             kernel: Kernel {
                 inputs,
@@ -112,26 +155,23 @@ impl Accelerations {
             singular: lowered.singular,
             zero_entries,
             factor_entries: lowered.factor_entries,
+            form: lowered.form,
         })
     }
 }
 
-/// The solve of one order lowered onto the DAG of M and F.
+/// The solve of one form lowered onto the DAG of M and F.
 struct Lowered {
     slots: Vec<Slot>,
     dag: Dag,
     singular: Option<(usize, f64)>,
     factor_entries: usize,
+    form: SolveForm,
 }
 
-/// Appends the solve of `m x = f` to `p` and compacts it into the accelerations' DAG.
-fn lower_solve(
-    mut p: Program,
-    m: &[Vec<Option<usize>>],
-    f: &[Option<usize>],
-    input_len: usize,
-) -> Lowered {
-    let solved = p.solve(m, f);
+/// Compacts the solve `solved`, appended to `p` in `p`'s form, into the accelerations' DAG.
+fn lower_solve(mut p: Program, solved: Solve, input_len: usize) -> Lowered {
+    let form = p.form;
     let (slots, outs, singular, factor_entries) = match solved {
         Solve::Singular { pivot, value } => (Vec::new(), Vec::new(), Some((pivot, value)), 0),
         Solve::Solved {
@@ -139,8 +179,15 @@ fn lower_solve(
             x,
             factor_entries,
         } => {
-            let mut slots: Vec<Slot> = pivots.iter().map(|(k, _)| Slot::Pivot(*k)).collect();
-            let mut outs: Vec<usize> = pivots.iter().map(|(_, d)| *d).collect();
+            let (mut slots, mut outs) = (Vec::new(), Vec::new());
+            for pivot in pivots {
+                slots.push(Slot::Pivot(pivot.k));
+                outs.push(pivot.value);
+                if let Some(scale) = pivot.scale {
+                    slots.push(Slot::PivotScale(pivot.k));
+                    outs.push(scale);
+                }
+            }
             for (i, xi) in x.into_iter().enumerate() {
                 slots.push(Slot::Acceleration(i));
                 outs.push(xi.unwrap_or_else(|| p.push(Node::Const(0.0))));
@@ -148,18 +195,19 @@ fn lower_solve(
             (slots, outs, None, factor_entries)
         }
     };
-    // M and F are reassociated by the CSE. Updates built latency first are kept as built
-    // (reassociating would read `L_ik w_jk` back); the others are reassociated with M and F.
+    // M and F are reassociated by the CSE. The fewest-operations updates are reassociated with
+    // them; the other forms are kept as built (reassociating would undo what they are for).
     let dag = Dag::compact(p.table.into_nodes(), outs, input_len);
     Lowered {
         slots,
-        dag: if p.latency_first {
-            dag
-        } else {
+        dag: if form == SolveForm::Fewest {
             reassociate::reassociate(dag)
+        } else {
+            dag
         },
         singular,
         factor_entries,
+        form,
     }
 }
 
@@ -177,12 +225,21 @@ fn estimated_cycles(dag: &Dag) -> u32 {
 enum Solve {
     /// Pivot `pivot` is identically zero or a constant that is not positive.
     Singular { pivot: usize, value: f64 },
-    /// The nodes of the pivots to check and of the accelerations (`None`: identically zero).
+    /// The pivots to check and the nodes of the accelerations (`None`: identically zero).
     Solved {
-        pivots: Vec<(usize, usize)>,
+        pivots: Vec<Pivot>,
         x: Vec<Option<usize>>,
         factor_entries: usize,
     },
+}
+
+/// A pivot to check at run time: coordinate `k`, the node whose sign is the pivot's, and the
+/// positive scale it carries, if any (`d_k = value / scale`).
+#[derive(Clone, Copy)]
+struct Pivot {
+    k: usize,
+    value: usize,
+    scale: Option<usize>,
 }
 
 /// A term `a b s` of an update: two factors, either structurally zero, and a scale (a
@@ -192,23 +249,17 @@ type Update = (Option<usize>, Option<usize>, usize);
 /// Nodes being appended to a DAG, hash-consed against every node already there.
 struct Program {
     table: NodeTable,
-    /// Whether the factorization's updates are built as `(w_ik w_jk) / d_k`, two entries
-    /// ready early before the pivot's inverse, rather than as `L_ik w_jk`, one operation
-    /// fewer but waiting on the inverse twice.
-    latency_first: bool,
+    /// The form of the solve being built.
+    form: SolveForm,
     /// The node of the constant one.
     one: usize,
 }
 
 impl Program {
-    fn new(nodes: Vec<Node>, latency_first: bool) -> Program {
+    fn new(nodes: Vec<Node>, form: SolveForm) -> Program {
         let mut table = NodeTable::new(nodes);
         let (one, _) = table.push(Node::Const(1.0));
-        Program {
-            table,
-            latency_first,
-            one,
-        }
+        Program { table, form, one }
     }
 
     /// The node `n`, shared if it exists.
@@ -251,7 +302,7 @@ impl Program {
         j: usize,
         k: usize,
     ) -> Update {
-        if self.latency_first {
+        if self.form == SolveForm::LatencyFirst {
             (w[i][k], w[j][k], inv[k])
         } else {
             (l[i][k], w[j][k], self.one)
@@ -280,7 +331,11 @@ impl Program {
             match self.table[d] {
                 Node::Const(c) if c > 0.0 => {}
                 Node::Const(c) => return Solve::Singular { pivot: j, value: c },
-                _ => pivots.push((j, d)),
+                _ => pivots.push(Pivot {
+                    k: j,
+                    value: d,
+                    scale: None,
+                }),
             }
             inv[j] = self.push(Node::Div(one, d));
             for i in j + 1..n {
@@ -307,6 +362,126 @@ impl Program {
             x,
             factor_entries,
         }
+    }
+
+    /// `a b`, `None` when either factor is structurally zero.
+    fn mul(&mut self, a: Option<usize>, b: Option<usize>) -> Option<usize> {
+        Some(self.push(Node::Mul(a?, b?)))
+    }
+
+    /// `a b - c d`, over the structural nonzeros.
+    fn cross(
+        &mut self,
+        (a, b): (Option<usize>, Option<usize>),
+        (c, d): (Option<usize>, Option<usize>),
+    ) -> Option<usize> {
+        let ab = self.mul(a, b);
+        self.minus_products(ab, [(c, d, self.one)].into_iter())
+    }
+
+    /// The block `L D L^T` of `m x = f` with 2x2 pivot blocks, for two to four coordinates: `A`
+    /// the leading 2x2 block, `B` beside it, `C` the rest. Each block's inverse is its adjugate
+    /// over its determinant, and the Schur complement is kept times `det A`,
+    /// `S' = det(A) C - B^T P` with `P = adj(A) B`, so that
+    /// `x_C = adj(S') (det(A) f_C - P^T f_A) / det S'` and `x_A = (adj(A) f_A - P x_C) / det A`:
+    /// two reciprocals that do not wait on each other, where `L D L^T` has one per coordinate
+    /// in a row. The checks are the signs of the leading principal minors (Sylvester):
+    /// `a_00`, `det A = a_00 d_1`, `s'_00 = det(A) d_2` and `det S' = det(A) s'_00 d_3`.
+    /// `None` for other sizes, or where a leading minor is identically zero or a constant (the
+    /// `L D L^T` then decides).
+    fn solve_in_blocks(&mut self, m: &[Vec<Option<usize>>], f: &[Option<usize>]) -> Option<Solve> {
+        let n = f.len();
+        if !(2..=4).contains(&n) {
+            return None;
+        }
+        let (a00, a01, a11) = (m[0][0], m[0][1], m[1][1]);
+        let det_a = self.cross((a00, a11), (a01, a01));
+        // Column `j` of `P = adj(A) B` belongs to coordinate `2 + j`.
+        let rest: Vec<usize> = (2..n).collect();
+        let p0: Vec<_> = rest
+            .iter()
+            .map(|&j| self.cross((a11, m[0][j]), (a01, m[1][j])))
+            .collect();
+        let p1: Vec<_> = rest
+            .iter()
+            .map(|&j| self.cross((a00, m[1][j]), (a01, m[0][j])))
+            .collect();
+        let c = rest.len();
+        let mut s = vec![vec![None; c]; c];
+        for i in 0..c {
+            for j in i..c {
+                let base = self.mul(det_a, m[2 + i][2 + j]);
+                let terms = [
+                    (m[0][2 + i], p0[j], self.one),
+                    (m[1][2 + i], p1[j], self.one),
+                ];
+                s[i][j] = self.minus_products(base, terms.into_iter());
+                s[j][i] = s[i][j];
+            }
+        }
+        let g: Vec<_> = (0..c)
+            .map(|j| {
+                let base = self.mul(det_a, f[2 + j]);
+                let terms = [(p0[j], f[0], self.one), (p1[j], f[1], self.one)];
+                self.minus_products(base, terms.into_iter())
+            })
+            .collect();
+        let det_s = match c {
+            0 => None,
+            1 => s[0][0],
+            _ => self.cross((s[0][0], s[1][1]), (s[0][1], s[0][1])),
+        };
+        let mut minors = vec![(0, a00, None), (1, det_a, a00)];
+        if c > 0 {
+            minors.push((2, s[0][0], det_a));
+        }
+        if c > 1 {
+            let scale = self.mul(det_a, s[0][0]);
+            minors.push((3, det_s, scale));
+        }
+        let mut pivots = Vec::new();
+        for (k, value, scale) in minors {
+            match self.table[value?] {
+                Node::Const(v) if v > 0.0 => {}
+                Node::Const(_) => return None,
+                _ => pivots.push(Pivot {
+                    k,
+                    value: value?,
+                    scale: if k == 0 { None } else { Some(scale?) },
+                }),
+            }
+        }
+        let inv_a = self.push(Node::Div(self.one, det_a?));
+        let scaled =
+            |p: &mut Self, v: Option<usize>, by: usize| v.map(|v| p.push(Node::Mul(v, by)));
+        let mut x = vec![None; n];
+        if let Some(det_s) = det_s {
+            let inv_s = self.push(Node::Div(self.one, det_s));
+            if c == 1 {
+                x[2] = scaled(self, g[0], inv_s);
+            } else {
+                let x2 = self.cross((s[1][1], g[0]), (s[0][1], g[1]));
+                let x3 = self.cross((s[0][0], g[1]), (s[0][1], g[0]));
+                x[2] = scaled(self, x2, inv_s);
+                x[3] = scaled(self, x3, inv_s);
+            }
+        }
+        let u0 = self.cross((a11, f[0]), (a01, f[1]));
+        let u1 = self.cross((a00, f[1]), (a01, f[0]));
+        let (u0, u1) = (scaled(self, u0, inv_a), scaled(self, u1, inv_a));
+        let e0: Vec<_> = p0.iter().map(|&v| scaled(self, v, inv_a)).collect();
+        let e1: Vec<_> = p1.iter().map(|&v| scaled(self, v, inv_a)).collect();
+        let factor_entries = e0.iter().chain(&e1).filter(|e| e.is_some()).count();
+        let one = self.one;
+        let t0: Vec<_> = (0..c).map(|j| (e0[j], x[2 + j], one)).collect();
+        let t1: Vec<_> = (0..c).map(|j| (e1[j], x[2 + j], one)).collect();
+        x[0] = self.minus_products(u0, t0.into_iter());
+        x[1] = self.minus_products(u1, t1.into_iter());
+        Some(Solve::Solved {
+            pivots,
+            x,
+            factor_entries,
+        })
     }
 }
 
@@ -371,52 +546,107 @@ mod tests {
             + 1/2*(a + b)*z_dot^2 + b*x_dot*z_dot;
         potential = 1/2*c*(x - y)^2 + 1/2*a*z^2;";
 
+    /// The pivots `d_k` (a checked value over its scale where it has one) and the accelerations
+    /// a lowered solve gives at the inputs `x`.
+    fn pivots_and_accelerations(acc: &Accelerations, x: &[f64]) -> (Vec<(usize, f64)>, Vec<f64>) {
+        let mut scratch = vec![0.0; acc.kernel.dag.scratch_len()];
+        let mut out = vec![0.0; acc.kernel.slots.len()];
+        acc.kernel
+            .dag
+            .eval(x, &mut scratch, &mut out)
+            .expect("lengths match");
+        let (mut pivots, mut qdd): (Vec<(usize, f64)>, _) = (Vec::new(), Vec::new());
+        for (slot, v) in acc.kernel.slots.iter().zip(out) {
+            match *slot {
+                Slot::Pivot(k) => pivots.push((k, v)),
+                Slot::PivotScale(_) => pivots.last_mut().expect("after its pivot").1 /= v,
+                Slot::Acceleration(_) => qdd.push(v),
+                _ => {}
+            }
+        }
+        (pivots, qdd)
+    }
+
     #[test]
-    fn both_orders_of_the_updates_solve_alike_and_one_is_kept() {
+    fn every_form_of_the_solve_solves_alike_and_one_is_kept() {
         let eom = EquationsOfMotion::from_source(COUPLED).expect("model derives");
-        let [fewest, first] =
-            [false, true].map(|o| Accelerations::lowered(&eom, Some(o)).expect("lowers"));
-        assert_eq!((fewest.factor_entries, first.factor_entries), (3, 3));
-        let (fewest_ops, first_ops) = (
-            fewest.kernel.dag.op_count().total(),
-            first.kernel.dag.op_count().total(),
+        let forms = SolveForm::ALL.map(|o| Accelerations::lowered(&eom, Some(o)).expect("lowers"));
+        assert_eq!(forms.each_ref().map(|a| a.form), SolveForm::ALL);
+        let [fewest, first, blocks] = &forms;
+        // `L` below the diagonal: three entries, or the two of `A^-1 B` beside the 2x2 block.
+        assert_eq!(forms.each_ref().map(|a| a.factor_entries), [3, 3, 2]);
+        let ops = forms.each_ref().map(|a| a.kernel.dag.op_count());
+        assert!(
+            ops[1].total() > ops[0].total(),
+            "{} against {}",
+            ops[1],
+            ops[0]
         );
-        assert!(first_ops > fewest_ops, "{first_ops} against {fewest_ops}");
+        assert_eq!(ops.map(|o| o.divs), [3, 3, 2]);
         let chosen = Accelerations::new(&eom).expect("lowers");
-        assert!([fewest_ops, first_ops].contains(&chosen.kernel.dag.op_count().total()));
+        assert!(forms.contains(&chosen));
+        assert!(estimated_cycles(&blocks.kernel.dag) < estimated_cycles(&first.kernel.dag));
         // Inputs: a, b, c, x, y, z, x_dot, y_dot, z_dot, f.
         for x in [
             [2.0, 0.5, 1.5, 0.25, -0.5, 1.0, 2.0, -1.0, 0.5, 4.0],
             [3.0, -0.7, 0.9, -1.25, 0.5, 2.0, -0.3, 1.0, 0.0, -2.0],
         ] {
-            let eval = |acc: &Accelerations| {
-                let mut scratch = vec![0.0; acc.kernel.dag.scratch_len()];
-                let mut out = vec![0.0; acc.kernel.slots.len()];
-                acc.kernel
-                    .dag
-                    .eval(&x, &mut scratch, &mut out)
-                    .expect("lengths match");
-                out
-            };
-            let (u, v) = (eval(&fewest), eval(&first));
-            for (p, q) in u.iter().zip(&v) {
+            let (pivots, qdd) = pivots_and_accelerations(fewest, &x);
+            for other in [first, blocks] {
+                let (p, v) = pivots_and_accelerations(other, &x);
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-13 * a.abs().max(1.0);
                 assert!(
-                    (p - q).abs() <= 1e-13 * p.abs().max(1.0),
-                    "{u:?} against {v:?}"
+                    qdd.iter().zip(&v).all(|(a, b)| close(*a, *b)),
+                    "{qdd:?} against {v:?}"
+                );
+                assert!(
+                    pivots.len() == p.len()
+                        && pivots
+                            .iter()
+                            .zip(&p)
+                            .all(|(a, b)| a.0 == b.0 && close(a.1, b.1)),
+                    "{pivots:?} against {p:?}"
                 );
             }
-            // M q'' + K q = r by the mass matrix itself: the last three outputs are q''.
+            // M q'' + K q = r by the mass matrix itself.
             let [a, b, c] = [x[0], x[1], x[2]];
             let m = [[a, b, b], [b, a + c, c], [b, c, a + b]];
-            let qdd = &u[u.len() - 3..];
             let force = [x[9] - c * (x[3] - x[4]), c * (x[3] - x[4]), -a * x[5]];
             for (row, fi) in m.iter().zip(force) {
-                let lhs: f64 = row.iter().zip(qdd).map(|(mij, a)| mij * a).sum();
+                let lhs: f64 = row.iter().zip(&qdd).map(|(mij, a)| mij * a).sum();
                 assert!(
                     (lhs - fi).abs() <= 1e-12 * fi.abs().max(1.0),
                     "{lhs} against {fi}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_blocks_fail_at_the_pivot_and_with_the_value_of_the_factorization() {
+        let eom = EquationsOfMotion::from_source(COUPLED).expect("model derives");
+        let [fewest, blocks] = [SolveForm::Fewest, SolveForm::Blocks]
+            .map(|o| Accelerations::lowered(&eom, Some(o)).expect("lowers"));
+        // M = [[a, b, b], [b, a + c, c], [b, c, a + b]]: indefinite at the first, second and
+        // third pivot in turn (`d_1 = a + c - b^2/a`, `d_2 = a + b - b^2/a - (c - b^2/a)^2/d_1`).
+        for (abc, failing) in [
+            ([-1.0, 0.5, 1.0], 0),
+            ([1.0, 2.0, 1.5], 1),
+            ([1.0, 0.9, 3.0], 2),
+        ] {
+            let mut x = [0.3; 10];
+            x[..3].copy_from_slice(&abc);
+            let first_failure = |acc: &Accelerations| {
+                pivots_and_accelerations(acc, &x)
+                    .0
+                    .into_iter()
+                    .find(|(_, d)| d.is_nan() || *d <= 0.0)
+            };
+            let (k, d) = first_failure(&fewest).expect("M is indefinite");
+            assert_eq!(k, failing, "{abc:?}");
+            let (kb, db) = first_failure(&blocks).expect("M is indefinite");
+            assert_eq!(kb, k, "{abc:?}");
+            assert!((d - db).abs() <= 1e-13 * d.abs(), "{d} against {db}");
         }
     }
 }

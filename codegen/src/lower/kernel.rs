@@ -109,8 +109,11 @@ pub enum Slot {
     /// Entry `k` of the positions of every `shape` item, `x` then `y` of each point, shape
     /// after shape.
     Shape(usize),
-    /// Pivot `d_k` of the fused solve's `M = L D L^T` (it must be positive).
+    /// Pivot `d_k` of the fused solve's `M = L D L^T` (it must be positive), or a positive
+    /// multiple `v_k = s_k d_k` of it when a [`Slot::PivotScale`] follows.
     Pivot(usize),
+    /// The scale `s_k > 0` of the value checked for pivot `k`: `d_k = v_k / s_k`.
+    PivotScale(usize),
     /// The acceleration `q''_i` of the fused solve.
     Acceleration(usize),
 }
@@ -479,7 +482,9 @@ fn base_expr(eom: &EquationsOfMotion, slot: Slot) -> Expr {
             .nth(k)
             .cloned()
             .unwrap_or_else(Expr::zero),
-        Slot::Derivative(..) | Slot::Pivot(_) | Slot::Acceleration(_) => Expr::zero(),
+        Slot::Derivative(..) | Slot::Pivot(_) | Slot::PivotScale(_) | Slot::Acceleration(_) => {
+            Expr::zero()
+        }
     }
 }
 
@@ -503,13 +508,8 @@ pub(crate) fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
         Slot::Rhs(i) => piece.rhs[i].clone(),
         Slot::Kinetic => piece.kinetic.clone(),
         Slot::Potential => piece.potential.clone(),
-        Slot::Output(_)
-        | Slot::Force(_)
-        | Slot::DissipatedPower
-        | Slot::Derivative(..)
-        | Slot::Shape(_)
-        | Slot::Pivot(_)
-        | Slot::Acceleration(_) => Expr::zero(),
+        // Forces, dissipation, outputs and the values of the solve: none in a piece.
+        _ => Expr::zero(),
     }
 }
 

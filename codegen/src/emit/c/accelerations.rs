@@ -1,18 +1,20 @@
 //! The C form of the fused `accelerations` ([`crate::emit::accelerations`]): the same lowered
-//! program of M, `r - K q` and the straight-line `L D L^T` solve, one sign check per pivot in
-//! factorization order, then the writes of `q''`. C has no `Result`: the function returns 0, or
+//! program of M, `r - K q` and the straight-line `L D L^T` solve (plain or in 2x2 blocks), one
+//! sign check per pivot in factorization order, then the writes of `q''`. C has no `Result`: the function returns 0, or
 //! 1 + the coordinate index of the first pivot that is not positive (NaN included), leaving
 //! `qdd` untouched.
 
 use std::collections::BTreeSet;
 
+use crate::emit::accelerations::solve_name;
 use crate::emit::c::kernels::read_params;
 use crate::emit::c::syntax::{block, line, list, roots, unused, CNames, Function, Param, RESTRICT};
 use crate::emit::functions::{dag_program, Names, Reads};
 use crate::emit::program::Operand;
 use crate::emit::tokens::coordinate_const;
 use crate::lower::accelerations::Accelerations;
-use crate::lower::kernel::Slot;
+use crate::lower::dag::Dag;
+use crate::lower::kernel::{Kernel, Slot};
 
 /// `int NAME_accelerations(p, q, qd, inputs, qdd)` and the parts it calls.
 pub(crate) fn accelerations_function(
@@ -21,7 +23,21 @@ pub(crate) fn accelerations_function(
     cn: &CNames,
     limit: usize,
 ) -> Vec<Function> {
-    let kernel = &acc.kernel;
+    // C returns no pivot value, so the scales the value needs are not computed.
+    let (nodes, outputs, inputs) = acc.kernel.dag.clone().into_parts();
+    let (slots, outputs): (Vec<Slot>, Vec<usize>) = acc
+        .kernel
+        .slots
+        .iter()
+        .zip(outputs)
+        .filter(|(slot, _)| !matches!(slot, Slot::PivotScale(_)))
+        .map(|(slot, node)| (*slot, node))
+        .unzip();
+    let kernel = &Kernel {
+        slots,
+        dag: Dag::compact(nodes, outputs, inputs),
+        ..acc.kernel.clone()
+    };
     let program = dag_program(kernel, &kernel.dag, limit);
     let mut params = read_params(Reads::State, cn);
     let reads = params.clone();
@@ -65,10 +81,11 @@ pub(crate) fn accelerations_function(
     functions.push(Function {
         doc: format!(
             "The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line \
-             `L D L^T` solve for this model's size, skipping the {} identically zero entries of \
+             {} solve for this model's size, skipping the {} identically zero entries of \
              M's upper triangle ({}, {} entries of L). Returns 0, or 1 + the index of the first \
              pivot that is not positive (NaN included), leaving `qdd` untouched, when M is not \
              positive definite.",
+            solve_name(acc.form),
             acc.zero_entries,
             kernel.dag.op_count(),
             acc.factor_entries
