@@ -14,9 +14,22 @@ where
     q: Vector<D>,
     v: [Vector<D>; 3],
     a: [Vector<D>; 3],
-    /// The new state's increments.
-    dq: Vector<D>,
-    dv: Vector<D>,
+}
+
+/// A stage's state `(q + c v, qd + c a)` into `(q_out, v_out)`, in one pass.
+fn stage<D: Dim>(
+    q_out: &mut Vector<D>,
+    v_out: &mut Vector<D>,
+    (q, qd): (&Vector<D>, &Vector<D>),
+    c: f64,
+    (v, a): (&Vector<D>, &Vector<D>),
+) where
+    DefaultAllocator: Allocator<D>,
+{
+    for i in 0..q.len() {
+        q_out[i] = q[i] + c * v[i];
+        v_out[i] = qd[i] + c * a[i];
+    }
 }
 
 /// Fixed-step RK4 on `(q, q')`; the last step is shortened to land on `t_max`.
@@ -62,9 +75,7 @@ where
             work: Work {
                 q: zero.clone(),
                 v: [zero.clone(), zero.clone(), zero.clone()],
-                a: [zero.clone(), zero.clone(), zero.clone()],
-                dq: zero.clone(),
-                dv: zero,
+                a: [zero.clone(), zero.clone(), zero],
             },
             stats: Stats::default(),
         })
@@ -113,37 +124,26 @@ where
         let [v2, v3, v4] = &mut w.v;
         let [a2, a3, a4] = &mut w.a;
         // Stage 2: q + v1 h/2, qd + a1 h/2 (v1 = qd, a1 = the acceleration at the start).
-        w.q.copy_from(q);
-        w.q.axpy(half, qd, 1.0);
-        v2.copy_from(qd);
-        v2.axpy(half, &self.acc, 1.0);
+        stage(&mut w.q, v2, (q, qd), half, (qd, &self.acc));
         sys.acceleration(t + half, &w.q, v2, a2)?;
         // Stage 3.
-        w.q.copy_from(q);
-        w.q.axpy(half, v2, 1.0);
-        v3.copy_from(qd);
-        v3.axpy(half, a2, 1.0);
+        stage(&mut w.q, v3, (q, qd), half, (v2, a2));
         sys.acceleration(t + half, &w.q, v3, a3)?;
         // Stage 4.
-        w.q.copy_from(q);
-        w.q.axpy(h, v3, 1.0);
-        v4.copy_from(qd);
-        v4.axpy(h, a3, 1.0);
+        stage(&mut w.q, v4, (q, qd), h, (v3, a3));
         sys.acceleration(t + h, &w.q, v4, a4)?;
-        // (v1 + 2 (v2 + v3) + v4) h/6 and the same for the accelerations.
-        let sixth = h / 6.0;
-        for i in 0..q.len() {
-            w.dq[i] = (qd[i] + (v2[i] + v3[i]) * 2.0 + v4[i]) * sixth;
-            w.dv[i] = (self.acc[i] + (a2[i] + a3[i]) * 2.0 + a4[i]) * sixth;
-        }
         // Exactly t_max on the shortened last step, so the caller's end test is exact.
         let t_new = if h == t_max - t { t_max } else { t + h };
-        // The new state into the stage buffers first: a failed evaluation there leaves the
-        // stepper at the start of the step.
-        w.q.copy_from(q);
-        w.q += &w.dq;
-        v2.copy_from(qd);
-        *v2 += &w.dv;
+        // The new state, `+ (v1 + 2 (v2 + v3) + v4) h/6` and the same for the accelerations,
+        // into the stage buffers first: a failed evaluation there leaves the stepper at the
+        // start of the step.
+        let sixth = h / 6.0;
+        for i in 0..q.len() {
+            let dq = (qd[i] + (v2[i] + v3[i]) * 2.0 + v4[i]) * sixth;
+            let dv = (self.acc[i] + (a2[i] + a3[i]) * 2.0 + a4[i]) * sixth;
+            w.q[i] = q[i] + dq;
+            v2[i] = qd[i] + dv;
+        }
         sys.acceleration(t_new, &w.q, v2, a2)?;
         std::mem::swap(&mut self.prev, &mut self.state);
         std::mem::swap(&mut self.prev_acc, &mut self.acc);
