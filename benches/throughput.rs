@@ -131,7 +131,6 @@ fn start() -> State<Const<4>> {
 }
 
 fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, steps: u64) {
-    let law = law as fn(f64, &SVector<f64, 4>, &SVector<f64, 4>, &mut [f64]);
     let mut sys = Dynamics::new(model, law);
     let s = start();
     let mut g = c.benchmark_group(label);
