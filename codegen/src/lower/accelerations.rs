@@ -531,6 +531,30 @@ mod tests {
     }
 
     #[test]
+    fn two_coordinates_in_one_block_solve_exactly_and_check_the_leading_minors() {
+        let eom = EquationsOfMotion::from_source(CARTS).expect("model derives");
+        let blocks = Accelerations::lowered(&eom, Some(SolveForm::Blocks)).expect("lowers");
+        assert_eq!(blocks.form, SolveForm::Blocks);
+        // `m1`, then `det A = m1 m2` with its scale `m1`.
+        assert_eq!(
+            blocks.kernel.slots,
+            [
+                Slot::Pivot(0),
+                Slot::Pivot(1),
+                Slot::PivotScale(1),
+                Slot::Acceleration(0),
+                Slot::Acceleration(1)
+            ]
+        );
+        let x = [2.0, 0.5, 3.0, 0.25, -0.5, 1.0, 2.0, 4.0];
+        let (pivots, qdd) = pivots_and_accelerations(&blocks, &x);
+        assert_eq!(pivots, [(0, 2.0), (1, 0.5)]);
+        assert_eq!(qdd, [(4.0 - 2.25) / 2.0, 2.25 / 0.5]);
+        // One division, of `det A`.
+        assert_eq!(blocks.kernel.dag.op_count().divs, 1);
+    }
+
+    #[test]
     fn a_coordinate_without_inertia_is_singular_at_every_state() {
         let eom = EquationsOfMotion::from_source(MASSLESS).expect("model derives");
         let acc = Accelerations::new(&eom).expect("lowers");
