@@ -4,7 +4,8 @@
 //! this way in turn differ by what they do rather than by their neighbours; criterion's means
 //! are the figures to quote on a quiet host.
 //!
-//! Run: `cargo run --release --example rk4_rate -- [runs]` (2000 runs of 1000 steps by default, about a second).
+//! Run: `cargo run --release --example rk4_rate -- [runs]` (2000 runs of 1000 steps by
+//! default, about a second).
 
 use std::hint::black_box;
 use std::time::Instant;
