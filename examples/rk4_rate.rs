@@ -1,6 +1,7 @@
 //! RK4 right-hand sides per second on `beam_particle` through the runtime (`Dynamics` with the
-//! input law of `benches/throughput.rs`, the fused kernel, `Rk4`), as the fastest of many short
-//! runs. On a shared host the fastest run is the least disturbed one, so two builds measured
+//! input law of `benches/throughput.rs`, the fused kernel, `Rk4`), and the fused kernel alone,
+//! calls independent and each call's state from the last one's result (`beam_particle/accel`
+//! and `accel_dependent` of `benches/kernels.rs`), each as the fastest of many short runs. On a shared host the fastest run is the least disturbed one, so two builds measured
 //! this way in turn differ by what they do rather than by their neighbours; criterion's means
 //! are the figures to quote on a quiet host.
 //!
@@ -13,6 +14,7 @@ use std::time::Instant;
 use flexlink::dynamics::Dynamics;
 use flexlink::integrate::{Rk4, State, Stepper};
 use flexlink::model::{Const, Model};
+use flexlink_kernels::beam_particle as k;
 use nalgebra::{SVector, Vector4};
 
 /// Steps of one run.
@@ -42,6 +44,52 @@ fn run<M: Model<Const<4>>>(model: &M) -> Result<f64, String> {
     Ok(rk.state().q[0])
 }
 
+/// Calls of the fused kernel in one run.
+const CALLS: usize = 4000;
+
+/// `CALLS` calls of the fused kernel, each at a state of its own that no call's result feeds.
+fn independent(p: &k::Params) -> f64 {
+    let mut qdd = [0.0; 4];
+    let mut sum = 0.0;
+    for i in 0..CALLS {
+        // Opaque, as states read from memory are: nothing of the kernel folds to constants.
+        let (qd, u) = black_box(([0.1, 0.2, -0.3, 0.5], [0.3, -0.2]));
+        let q = [0.01, -0.02, 0.4, 0.3 + i as f64 * 1e-9];
+        if k::accelerations(p, &q, &qd, &u, &mut qdd).is_ok() {
+            sum += qdd[0];
+        }
+    }
+    sum
+}
+
+/// `CALLS` calls of the fused kernel, each call's state from the last one's accelerations (a
+/// tiny explicit step), so that calls cannot overlap.
+fn dependent(p: &k::Params) -> f64 {
+    let (mut q, mut qd) = ([0.01, -0.02, 0.4, 0.3], [0.1, 0.2, -0.3, 0.5]);
+    let mut qdd = [0.0; 4];
+    for _ in 0..CALLS {
+        if k::accelerations(p, &q, &qd, black_box(&[0.3, -0.2]), &mut qdd).is_err() {
+            break;
+        }
+        for i in 0..4 {
+            qd[i] += 1e-9 * qdd[i];
+            q[i] += 1e-12 * qd[i];
+        }
+    }
+    q[0]
+}
+
+/// The fastest of `runs` runs of `f`, in seconds.
+fn fastest(runs: usize, mut f: impl FnMut() -> Result<f64, String>) -> Result<f64, String> {
+    let mut best = f64::INFINITY;
+    for _ in 0..runs.max(1) {
+        let t = Instant::now();
+        black_box(f()?);
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    Ok(best)
+}
+
 fn main() -> Result<(), String> {
     let runs: usize = match std::env::args().nth(1) {
         Some(s) => s
@@ -53,20 +101,24 @@ fn main() -> Result<(), String> {
     model
         .set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81])
         .map_err(|e| e.to_string())?;
-    let mut fastest = f64::INFINITY;
-    let mut deflection = 0.0;
-    for _ in 0..runs.max(1) {
-        let t = Instant::now();
-        deflection = run(&model)?;
-        fastest = fastest.min(t.elapsed().as_secs_f64());
-    }
+    let rk4 = fastest(runs, || run(&model))?;
     let evaluations = (4 * STEPS) as f64;
     println!(
-        "fastest of {runs} runs of {STEPS} RK4 steps: {:.1} us, {:.2} ns a right-hand side, \
-         {:.2} million right-hand sides per second (final q1 {deflection:.6e})",
-        fastest * 1e6,
-        fastest * 1e9 / evaluations,
-        evaluations / fastest / 1e6
+        "RK4, fastest of {runs} runs of {STEPS} steps: {:.1} us, {:.2} ns a right-hand side, \
+         {:.2} million right-hand sides per second",
+        rk4 * 1e6,
+        rk4 * 1e9 / evaluations,
+        evaluations / rk4 / 1e6
+    );
+    let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
+    let calls = CALLS as f64;
+    let apart = fastest(runs, || Ok(independent(black_box(&p))))?;
+    let chained = fastest(runs, || Ok(dependent(black_box(&p))))?;
+    println!(
+        "fused accelerations, fastest of {runs} runs of {CALLS} calls: {:.2} ns a call \
+         independent, {:.2} ns each from the last one's result",
+        apart * 1e9 / calls,
+        chained * 1e9 / calls
     );
     Ok(())
 }
