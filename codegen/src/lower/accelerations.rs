@@ -116,35 +116,39 @@ impl Accelerations {
         // `SolveForm::ALL` (`beam_particle`: the latency-first updates took 241 operations
         // against 230 with the same modelled path, 58.6 against 61.1 ns a call, min of 40
         // rounds out of line; the blocks take three divisions off the path).
-        // The blocks where they apply, else the fewest-operations `L D L^T`.
-        let build = |form: SolveForm| {
+        let ldl = |form| {
             let mut p = Program::new(nodes.clone(), form);
-            let solved = match form {
-                SolveForm::Blocks => p.solve_in_blocks(&m, f),
-                SolveForm::LatencyFirst | SolveForm::Fewest => None,
-            };
-            match solved {
-                Some(solved) => lower_solve(p, solved, input_len),
-                None => {
-                    if form == SolveForm::Blocks {
-                        p = Program::new(nodes.clone(), SolveForm::Fewest);
-                    }
-                    let solved = p.solve(&m, f);
-                    lower_solve(p, solved, input_len)
-                }
-            }
+            let solved = p.solve(&m, f);
+            lower_solve(p, solved, input_len)
         };
-        let forms = form.map_or(SolveForm::ALL.to_vec(), |form| vec![form]);
-        let mut lowered = build(forms[0]);
-        for &form in &forms[1..] {
-            let candidate = build(form);
-            // A form that does not apply is no candidate.
-            if candidate.form == form
-                && estimated_cycles(&candidate.dag) <= estimated_cycles(&lowered.dag)
+        let build = |form| match form {
+            SolveForm::Blocks => {
+                let mut p = Program::new(nodes.clone(), form);
+                let solved = p.solve_in_blocks(&m, f)?;
+                Some(lower_solve(p, solved, input_len))
+            }
+            SolveForm::LatencyFirst | SolveForm::Fewest => Some(ldl(form)),
+        };
+        let given;
+        let forms: &[SolveForm] = match form {
+            Some(form) => {
+                given = [form];
+                &given
+            }
+            None => &SolveForm::ALL,
+        };
+        let mut kept: Option<Lowered> = None;
+        for candidate in forms.iter().filter_map(|&form| build(form)) {
+            let cycles = estimated_cycles(&candidate.dag);
+            if kept
+                .as_ref()
+                .is_none_or(|k| cycles <= estimated_cycles(&k.dag))
             {
-                lowered = candidate;
+                kept = Some(candidate);
             }
         }
+        // `L D L^T` applies to every size: only blocks asked for may not.
+        let lowered = kept.unwrap_or_else(|| ldl(SolveForm::Fewest));
         Ok(Accelerations {
             kernel: Kernel {
                 inputs,

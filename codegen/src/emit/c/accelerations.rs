@@ -34,9 +34,10 @@ pub(crate) fn accelerations_function(
         .map(|(slot, node)| (*slot, node))
         .unzip();
     let kernel = &Kernel {
+        inputs: acc.kernel.inputs.clone(),
         slots,
         dag: Dag::compact(nodes, outputs, inputs),
-        ..acc.kernel.clone()
+        elements: acc.kernel.elements.clone(),
     };
     let program = dag_program(kernel, &kernel.dag, limit);
     let mut params = read_params(Reads::State, cn);
