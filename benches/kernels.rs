@@ -1,6 +1,7 @@
 //! Evaluation cost of the beam-with-particle equations: the generated kernel, the same DAG
 //! interpreted, the hand-written function, the fused accelerations (M, r and the emitted
-//! straight-line L D L^T solve, `beam_particle/accel`), and the
+//! straight-line L D L^T solve, `beam_particle/accel`; `accel_prepared` on the parameters
+//! prepared once, as the runtime calls it), and the
 //! exact Jacobians (`beam_particle/jacobians` against `beam_particle/generated`, `mass_and_rhs`).
 //!
 //! The states cycle through the same 16-entry table as the SymPy-C harness
@@ -167,13 +168,32 @@ fn bench(c: &mut Criterion) {
         })
     });
 
+    // The parameters prepared once, as the runtime keeps them (`Compiled`).
+    let prepared = k::Prepared::new(&p);
+    g.bench_function("accel_prepared", |b| {
+        let mut qdd = [0.0; 4];
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            let ok = k::accelerations_prepared(
+                black_box(&prepared),
+                black_box(&q),
+                black_box(&qd),
+                black_box(&u),
+                &mut qdd,
+            );
+            black_box((ok.is_ok(), &qdd));
+        })
+    });
+
     // Each call's state from the last one's accelerations (a tiny explicit step), so calls
-    // cannot overlap: the kernel's latency, what an integrator's stages wait on.
+    // cannot overlap: the kernel's latency, what an integrator's stages wait on; on prepared
+    // parameters, as in the runtime.
     g.bench_function("accel_dependent", |b| {
         let (mut q, mut qd, u) = state(&table, 3);
         let mut qdd = [0.0; 4];
         b.iter(|| {
-            let ok = k::accelerations(&p, &q, &qd, &u, &mut qdd);
+            let ok = k::accelerations_prepared(black_box(&prepared), &q, &qd, &u, &mut qdd);
             for i in 0..4 {
                 qd[i] += 1e-9 * qdd[i];
                 q[i] += 1e-12 * qd[i];

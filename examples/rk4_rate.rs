@@ -47,28 +47,29 @@ fn run<M: Model<Const<4>>>(model: &M) -> Result<f64, String> {
 /// Calls of the fused kernel in one run.
 const CALLS: usize = 4000;
 
-/// `CALLS` calls of the fused kernel, each at a state of its own that no call's result feeds.
-fn independent(p: &k::Params) -> f64 {
+/// `CALLS` calls of the fused kernel on prepared parameters (what the runtime calls), each at a
+/// state of its own that no call's result feeds.
+fn independent(p: &k::Prepared) -> f64 {
     let mut qdd = [0.0; 4];
     let mut sum = 0.0;
     for i in 0..CALLS {
         // Opaque, as states read from memory are: nothing of the kernel folds to constants.
         let (qd, u) = black_box(([0.1, 0.2, -0.3, 0.5], [0.3, -0.2]));
         let q = [0.01, -0.02, 0.4, 0.3 + i as f64 * 1e-9];
-        if k::accelerations(p, &q, &qd, &u, &mut qdd).is_ok() {
+        if k::accelerations_prepared(p, &q, &qd, &u, &mut qdd).is_ok() {
             sum += qdd[0];
         }
     }
     sum
 }
 
-/// `CALLS` calls of the fused kernel, each call's state from the last one's accelerations (a
-/// tiny explicit step), so that calls cannot overlap.
-fn dependent(p: &k::Params) -> f64 {
+/// `CALLS` calls of the fused kernel on prepared parameters, each call's state from the last
+/// one's accelerations (a tiny explicit step), so that calls cannot overlap.
+fn dependent(p: &k::Prepared) -> f64 {
     let (mut q, mut qd) = ([0.01, -0.02, 0.4, 0.3], [0.1, 0.2, -0.3, 0.5]);
     let mut qdd = [0.0; 4];
     for _ in 0..CALLS {
-        if k::accelerations(p, &q, &qd, black_box(&[0.3, -0.2]), &mut qdd).is_err() {
+        if k::accelerations_prepared(p, &q, &qd, black_box(&[0.3, -0.2]), &mut qdd).is_err() {
             break;
         }
         for i in 0..4 {
@@ -110,12 +111,12 @@ fn main() -> Result<(), String> {
         rk4 * 1e9 / evaluations,
         evaluations / rk4 / 1e6
     );
-    let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
+    let p = k::Prepared::new(&k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]));
     let calls = CALLS as f64;
     let apart = fastest(runs, || Ok(independent(black_box(&p))))?;
     let chained = fastest(runs, || Ok(dependent(black_box(&p))))?;
     println!(
-        "fused accelerations, fastest of {runs} runs of {CALLS} calls: {:.2} ns a call \
+        "fused accelerations on prepared parameters, fastest of {runs} runs of {CALLS} calls: {:.2} ns a call \
          independent, {:.2} ns each from the last one's result",
         apart * 1e9 / calls,
         chained * 1e9 / calls

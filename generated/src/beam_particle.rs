@@ -1387,13 +1387,326 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 0 identically zero entries of M's upper triangle (247 operations: 76 adds, 166 multiplies, 3 divides, 2 calls, 4 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The parameters with the 15 values of the parameters alone that [`accelerations_prepared`] reads (19 operations: 0 adds, 18 multiplies, 1 divides, 0 calls), computed once per parameter set by [`Prepared::new`] so that a time step repeats none of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prepared {
+    params: Params,
+    values: [f64; 15],
+}
+impl Prepared {
+    /// The prepared values of the parameters `p`.
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::too_many_lines
+    )]
+    #[inline]
+    pub fn new(p: &Params) -> Prepared {
+        let t0 = 1.0 / p.l;
+        let t1 = -6.0 * t0;
+        let t2 = t0 * t0;
+        let t3 = p.l * p.rho_a;
+        let t4 = 0.37142857142857144 * t3;
+        let t5 = p.l * p.l;
+        let t6 = p.rho_a * t5;
+        let t7 = 0.05238095238095238 * t6;
+        let t8 = 0.35 * t6;
+        let t9 = p.l * t6;
+        let t10 = 0.009523809523809525 * t9;
+        let t11 = 0.3333333333333333 * t9;
+        let t12 = 32.30769230769231 * p.ei;
+        let t13 = t2 * t12;
+        let t14 = 114.54545454545455 * p.ei;
+        let t15 = t0 * t14;
+        let t16 = 2.6923076923076925 * p.m;
+        let t17 = -0.05 * t9;
+        let t18 = 0.08333333333333333 * t3;
+        Prepared {
+            params: *p,
+            values: [t0, t1, t2, t3, t4, t6, t7, t8, t10, t11, t13, t15, t16, t17, t18],
+        }
+    }
+    /// The parameters the values were computed from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+}
+/// [`accelerations`] with the values of the parameters alone read from `prepared` (228 operations: 76 adds, 148 multiplies, 2 divides, 2 calls; the other 19 run in [`Prepared::new`]).
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
     clippy::too_many_lines,
     clippy::neg_cmp_op_on_partial_ord
 )]
+#[inline]
+pub fn accelerations_prepared(
+    prepared: &Prepared,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    qdd: &mut [f64; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
+    let p = &prepared.params;
+    let c = &prepared.values;
+    let t0 = cos(q[THETA]);
+    let t1 = sin(q[THETA]);
+    let t2 = q[U] * c[0];
+    let t3 = 1.5 - t2;
+    let t4 = -2.0 * t2;
+    let t5 = t2 * t3;
+    let t6 = t4 * t5;
+    let t7 = 1.0 - t2;
+    let t8 = t2 * t7;
+    let t9 = q[U] * t8;
+    let t10 = q[Q1] * t6;
+    let t11 = q[Q2] * t9;
+    let t12 = t10 + t11;
+    let t13 = t8 * c[1];
+    let t14 = 0.6666666666666666 - t2;
+    let t15 = 3.0 * t2;
+    let t16 = t14 * t15;
+    let t17 = q[Q1] * t13;
+    let t18 = q[Q2] * t16;
+    let t19 = t17 + t18;
+    let t20 = qd[Q1] * t6;
+    let t21 = qd[Q2] * t9;
+    let t22 = t20 + t21;
+    let t23 = 0.5 - t2;
+    let t24 = 0.3333333333333333 - t2;
+    let t25 = -12.0 * q[Q1];
+    let t26 = c[2] * t25;
+    let t27 = t23 * t26;
+    let t28 = 6.0 * q[Q2];
+    let t29 = c[0] * t28;
+    let t30 = t24 * t29;
+    let t31 = t27 + t30;
+    let t32 = qd[Q1] * t13;
+    let t33 = qd[Q2] * t16;
+    let t34 = t32 + t33;
+    let t35 = p.m * t6;
+    let t36 = t6 * t35;
+    let t37 = t36 + c[4];
+    let t38 = p.m * t9;
+    let t39 = t6 * t38;
+    let t40 = t39 - c[6];
+    let t41 = p.m * t19;
+    let t42 = t6 * t41;
+    let t43 = q[U] * p.m;
+    let t44 = t6 * t43;
+    let t45 = c[7] - t44;
+    let t46 = t9 * t38;
+    let t47 = t46 + c[8];
+    let t48 = t9 * t41;
+    let t49 = q[U] * t38;
+    let t50 = t19 * t19;
+    let t51 = 1.0 + t50;
+    let t52 = p.m * t51;
+    let t53 = q[U] * t19;
+    let t54 = q[U] * t43;
+    let t55 = p.l * q[Q2];
+    let t56 = 0.14102564102564102 * t55;
+    let t57 = q[Q1] - t56;
+    let t58 = 0.18181818181818182 * t55;
+    let t59 = q[Q1] - t58;
+    let t60 = p.m * t12;
+    let t61 = t12 * t60;
+    let t62 = q[Q1] * c[4];
+    let t63 = t57 * t62;
+    let t64 = q[Q2] * c[6];
+    let t65 = t59 * t64;
+    let t66 = t54 + c[9];
+    let t67 = t63 - t65;
+    let t68 = t66 + t67;
+    let t69 = t61 + t68;
+    let t70 = qd[U] * t31;
+    let t71 = t34 - qd[THETA];
+    let t72 = 2.0 * t71;
+    let t73 = t70 + t72;
+    let t74 = qd[U] * t73;
+    let t75 = qd[THETA] * qd[THETA];
+    let t76 = t12 * t75;
+    let t77 = t0 * p.g;
+    let t78 = t76 + t77;
+    let t79 = t78 - t74;
+    let t80 = p.m * t79;
+    let t81 = t6 * t80;
+    let t82 = t57 * t75;
+    let t83 = 1.3461538461538463 * t77;
+    let t84 = t82 - t83;
+    let t85 = c[3] * t84;
+    let t86 = q[Q1] * c[0];
+    let t87 = 0.5 * q[Q2];
+    let t88 = t86 - t87;
+    let t89 = t88 * c[10];
+    let t90 = t89 - t85;
+    let t91 = 0.37142857142857144 * t90;
+    let t92 = t81 - t91;
+    let t93 = t9 * t80;
+    let t94 = t59 * t75;
+    let t95 = 1.5909090909090908 * t77;
+    let t96 = t94 - t95;
+    let t97 = c[5] * t96;
+    let t98 = 0.6666666666666666 * q[Q2];
+    let t99 = t86 - t98;
+    let t100 = t99 * c[11];
+    let t101 = t100 - t97;
+    let t102 = 0.05238095238095238 * t101;
+    let t103 = t93 + t102;
+    let t104 = 2.0 * t34;
+    let t105 = t70 + t104;
+    let t106 = qd[U] * t105;
+    let t107 = t78 - t106;
+    let t108 = t19 * t107;
+    let t109 = q[U] * qd[THETA];
+    let t110 = 2.0 * t22;
+    let t111 = t109 - t110;
+    let t112 = qd[THETA] * t111;
+    let t113 = p.g * t1;
+    let t114 = t112 - t113;
+    let t115 = t108 + t114;
+    let t116 = p.m * t115;
+    let t117 = inputs[IN_F] + t116;
+    let t118 = qd[Q1] * t57;
+    let t119 = p.l * qd[Q2];
+    let t120 = 0.14102564102564102 * t119;
+    let t121 = t59 * t120;
+    let t122 = t118 - t121;
+    let t123 = c[3] * t122;
+    let t124 = t12 * t19;
+    let t125 = q[U] + t124;
+    let t126 = qd[U] * t125;
+    let t127 = t12 * t22;
+    let t128 = t126 + t127;
+    let t129 = t128 * c[12];
+    let t130 = t123 + t129;
+    let t131 = q[Q2] * t1;
+    let t132 = 6.0 * t0;
+    let t133 = t131 + t132;
+    let t134 = p.l * t133;
+    let t135 = 6.0 * q[Q1];
+    let t136 = t1 * t135;
+    let t137 = t136 - t134;
+    let t138 = q[U] * t0;
+    let t139 = t1 * t12;
+    let t140 = t138 + t139;
+    let t141 = p.m * t140;
+    let t142 = t43 * t106;
+    let t143 = c[13] - t49;
+    let t144 = t12 - t53;
+    let t145 = p.m * t144;
+    let t146 = t137 * c[14];
+    let t147 = t146 - t141;
+    let t148 = p.g * t147;
+    let t149 = -0.7428571428571429 * qd[THETA];
+    let t150 = t130 * t149;
+    let t151 = inputs[IN_TAU] + t142;
+    let t152 = t148 + t151;
+    let t153 = t150 + t152;
+    let t154 = t37 * t47;
+    let t155 = t40 * t40;
+    let t156 = t154 - t155;
+    let t157 = t42 * t47;
+    let t158 = t40 * t48;
+    let t159 = t157 - t158;
+    let t160 = t45 * t47;
+    let t161 = t40 * t143;
+    let t162 = t160 - t161;
+    let t163 = t37 * t48;
+    let t164 = t40 * t42;
+    let t165 = t163 - t164;
+    let t166 = t37 * t143;
+    let t167 = t40 * t45;
+    let t168 = t166 - t167;
+    let t169 = t52 * t156;
+    let t170 = t42 * t159;
+    let t171 = t169 - t170;
+    let t172 = t48 * t165;
+    let t173 = t171 - t172;
+    let t174 = t145 * t156;
+    let t175 = t42 * t162;
+    let t176 = t174 - t175;
+    let t177 = t48 * t168;
+    let t178 = t176 - t177;
+    let t179 = t69 * t156;
+    let t180 = t45 * t162;
+    let t181 = t179 - t180;
+    let t182 = t143 * t168;
+    let t183 = t181 - t182;
+    let t184 = t117 * t156;
+    let t185 = t92 * t159;
+    let t186 = t184 - t185;
+    let t187 = t103 * t165;
+    let t188 = t186 - t187;
+    let t189 = t153 * t156;
+    let t190 = t92 * t162;
+    let t191 = t189 - t190;
+    let t192 = t103 * t168;
+    let t193 = t191 - t192;
+    let t194 = t173 * t183;
+    let t195 = t178 * t178;
+    let t196 = t194 - t195;
+    let t197 = t156 * t173;
+    let t198 = 1.0 / t156;
+    let t199 = 1.0 / t196;
+    let t200 = t183 * t188;
+    let t201 = t178 * t193;
+    let t202 = t200 - t201;
+    let t203 = t173 * t193;
+    let t204 = t178 * t188;
+    let t205 = t203 - t204;
+    let t206 = t199 * t202;
+    let t207 = t199 * t205;
+    let t208 = t47 * t92;
+    let t209 = t40 * t103;
+    let t210 = t208 - t209;
+    let t211 = t37 * t103;
+    let t212 = t40 * t92;
+    let t213 = t211 - t212;
+    let t214 = t198 * t210;
+    let t215 = t198 * t213;
+    let t216 = t159 * t198;
+    let t217 = t162 * t198;
+    let t218 = t165 * t198;
+    let t219 = t168 * t198;
+    let t220 = t206 * t216;
+    let t221 = t214 - t220;
+    let t222 = t207 * t217;
+    let t223 = t221 - t222;
+    let t224 = t206 * t218;
+    let t225 = t215 - t224;
+    let t226 = t207 * t219;
+    let t227 = t225 - t226;
+    if !(t37 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q1,
+            value: t37,
+        });
+    }
+    if !(t156 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q2,
+            value: t156 / t37,
+        });
+    }
+    if !(t173 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: U,
+            value: t173 / t156,
+        });
+    }
+    if !(t196 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: THETA,
+            value: t196 / t197,
+        });
+    }
+    qdd[Q1] = t223;
+    qdd[Q2] = t227;
+    qdd[U] = t206;
+    qdd[THETA] = t207;
+    ::core::result::Result::Ok(())
+}
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 0 identically zero entries of M's upper triangle (247 operations: 76 adds, 166 multiplies, 3 divides, 2 calls, 4 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite. The same as [`accelerations_prepared`] of [`Prepared::new`]`(p)`, bit for bit; a caller that keeps the parameters fixed prepares them once.
 #[inline]
 pub fn accelerations(
     p: &Params,
@@ -1402,284 +1715,9 @@ pub fn accelerations(
     inputs: &[f64; NU],
     qdd: &mut [f64; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
-    let t0 = cos(q[THETA]);
-    let t1 = sin(q[THETA]);
-    let t2 = 1.0 / p.l;
-    let t3 = q[U] * t2;
-    let t4 = 1.5 - t3;
-    let t5 = -2.0 * t3;
-    let t6 = t3 * t4;
-    let t7 = t5 * t6;
-    let t8 = 1.0 - t3;
-    let t9 = t3 * t8;
-    let t10 = q[U] * t9;
-    let t11 = q[Q1] * t7;
-    let t12 = q[Q2] * t10;
-    let t13 = t11 + t12;
-    let t14 = -6.0 * t2;
-    let t15 = t9 * t14;
-    let t16 = 0.6666666666666666 - t3;
-    let t17 = 3.0 * t3;
-    let t18 = t16 * t17;
-    let t19 = q[Q1] * t15;
-    let t20 = q[Q2] * t18;
-    let t21 = t19 + t20;
-    let t22 = qd[Q1] * t7;
-    let t23 = qd[Q2] * t10;
-    let t24 = t22 + t23;
-    let t25 = 0.5 - t3;
-    let t26 = t2 * t2;
-    let t27 = 0.3333333333333333 - t3;
-    let t28 = -12.0 * q[Q1];
-    let t29 = t26 * t28;
-    let t30 = t25 * t29;
-    let t31 = 6.0 * q[Q2];
-    let t32 = t2 * t31;
-    let t33 = t27 * t32;
-    let t34 = t30 + t33;
-    let t35 = qd[Q1] * t15;
-    let t36 = qd[Q2] * t18;
-    let t37 = t35 + t36;
-    let t38 = p.m * t7;
-    let t39 = t7 * t38;
-    let t40 = p.l * p.rho_a;
-    let t41 = 0.37142857142857144 * t40;
-    let t42 = t39 + t41;
-    let t43 = p.m * t10;
-    let t44 = t7 * t43;
-    let t45 = p.l * p.l;
-    let t46 = p.rho_a * t45;
-    let t47 = 0.05238095238095238 * t46;
-    let t48 = t44 - t47;
-    let t49 = p.m * t21;
-    let t50 = t7 * t49;
-    let t51 = q[U] * p.m;
-    let t52 = t7 * t51;
-    let t53 = 0.35 * t46;
-    let t54 = t53 - t52;
-    let t55 = t10 * t43;
-    let t56 = p.l * t46;
-    let t57 = 0.009523809523809525 * t56;
-    let t58 = t55 + t57;
-    let t59 = t10 * t49;
-    let t60 = q[U] * t43;
-    let t61 = t21 * t21;
-    let t62 = 1.0 + t61;
-    let t63 = p.m * t62;
-    let t64 = q[U] * t21;
-    let t65 = q[U] * t51;
-    let t66 = p.l * q[Q2];
-    let t67 = 0.14102564102564102 * t66;
-    let t68 = q[Q1] - t67;
-    let t69 = 0.18181818181818182 * t66;
-    let t70 = q[Q1] - t69;
-    let t71 = p.m * t13;
-    let t72 = t13 * t71;
-    let t73 = 0.3333333333333333 * t56;
-    let t74 = q[Q1] * t41;
-    let t75 = t68 * t74;
-    let t76 = q[Q2] * t47;
-    let t77 = t70 * t76;
-    let t78 = t65 + t73;
-    let t79 = t75 - t77;
-    let t80 = t78 + t79;
-    let t81 = t72 + t80;
-    let t82 = qd[U] * t34;
-    let t83 = t37 - qd[THETA];
-    let t84 = 2.0 * t83;
-    let t85 = t82 + t84;
-    let t86 = qd[U] * t85;
-    let t87 = qd[THETA] * qd[THETA];
-    let t88 = t13 * t87;
-    let t89 = t0 * p.g;
-    let t90 = t88 + t89;
-    let t91 = t90 - t86;
-    let t92 = p.m * t91;
-    let t93 = t7 * t92;
-    let t94 = t68 * t87;
-    let t95 = 1.3461538461538463 * t89;
-    let t96 = t94 - t95;
-    let t97 = t40 * t96;
-    let t98 = q[Q1] * t2;
-    let t99 = 0.5 * q[Q2];
-    let t100 = t98 - t99;
-    let t101 = 32.30769230769231 * p.ei;
-    let t102 = t26 * t101;
-    let t103 = t100 * t102;
-    let t104 = t103 - t97;
-    let t105 = 0.37142857142857144 * t104;
-    let t106 = t93 - t105;
-    let t107 = t10 * t92;
-    let t108 = t70 * t87;
-    let t109 = 1.5909090909090908 * t89;
-    let t110 = t108 - t109;
-    let t111 = t46 * t110;
-    let t112 = 0.6666666666666666 * q[Q2];
-    let t113 = t98 - t112;
-    let t114 = 114.54545454545455 * p.ei;
-    let t115 = t2 * t114;
-    let t116 = t113 * t115;
-    let t117 = t116 - t111;
-    let t118 = 0.05238095238095238 * t117;
-    let t119 = t107 + t118;
-    let t120 = 2.0 * t37;
-    let t121 = t82 + t120;
-    let t122 = qd[U] * t121;
-    let t123 = t90 - t122;
-    let t124 = t21 * t123;
-    let t125 = q[U] * qd[THETA];
-    let t126 = 2.0 * t24;
-    let t127 = t125 - t126;
-    let t128 = qd[THETA] * t127;
-    let t129 = p.g * t1;
-    let t130 = t128 - t129;
-    let t131 = t124 + t130;
-    let t132 = p.m * t131;
-    let t133 = inputs[IN_F] + t132;
-    let t134 = qd[Q1] * t68;
-    let t135 = p.l * qd[Q2];
-    let t136 = 0.14102564102564102 * t135;
-    let t137 = t70 * t136;
-    let t138 = t134 - t137;
-    let t139 = t40 * t138;
-    let t140 = t13 * t21;
-    let t141 = q[U] + t140;
-    let t142 = qd[U] * t141;
-    let t143 = t13 * t24;
-    let t144 = t142 + t143;
-    let t145 = 2.6923076923076925 * p.m;
-    let t146 = t144 * t145;
-    let t147 = t139 + t146;
-    let t148 = q[Q2] * t1;
-    let t149 = 6.0 * t0;
-    let t150 = t148 + t149;
-    let t151 = p.l * t150;
-    let t152 = 6.0 * q[Q1];
-    let t153 = t1 * t152;
-    let t154 = t153 - t151;
-    let t155 = q[U] * t0;
-    let t156 = t1 * t13;
-    let t157 = t155 + t156;
-    let t158 = p.m * t157;
-    let t159 = t51 * t122;
-    let t160 = -0.05 * t56;
-    let t161 = t160 - t60;
-    let t162 = t13 - t64;
-    let t163 = p.m * t162;
-    let t164 = 0.08333333333333333 * t40;
-    let t165 = t154 * t164;
-    let t166 = t165 - t158;
-    let t167 = p.g * t166;
-    let t168 = -0.7428571428571429 * qd[THETA];
-    let t169 = t147 * t168;
-    let t170 = inputs[IN_TAU] + t159;
-    let t171 = t167 + t170;
-    let t172 = t169 + t171;
-    let t173 = t42 * t58;
-    let t174 = t48 * t48;
-    let t175 = t173 - t174;
-    let t176 = t50 * t58;
-    let t177 = t48 * t59;
-    let t178 = t176 - t177;
-    let t179 = t54 * t58;
-    let t180 = t48 * t161;
-    let t181 = t179 - t180;
-    let t182 = t42 * t59;
-    let t183 = t48 * t50;
-    let t184 = t182 - t183;
-    let t185 = t42 * t161;
-    let t186 = t48 * t54;
-    let t187 = t185 - t186;
-    let t188 = t63 * t175;
-    let t189 = t50 * t178;
-    let t190 = t188 - t189;
-    let t191 = t59 * t184;
-    let t192 = t190 - t191;
-    let t193 = t163 * t175;
-    let t194 = t50 * t181;
-    let t195 = t193 - t194;
-    let t196 = t59 * t187;
-    let t197 = t195 - t196;
-    let t198 = t81 * t175;
-    let t199 = t54 * t181;
-    let t200 = t198 - t199;
-    let t201 = t161 * t187;
-    let t202 = t200 - t201;
-    let t203 = t133 * t175;
-    let t204 = t106 * t178;
-    let t205 = t203 - t204;
-    let t206 = t119 * t184;
-    let t207 = t205 - t206;
-    let t208 = t172 * t175;
-    let t209 = t106 * t181;
-    let t210 = t208 - t209;
-    let t211 = t119 * t187;
-    let t212 = t210 - t211;
-    let t213 = t192 * t202;
-    let t214 = t197 * t197;
-    let t215 = t213 - t214;
-    let t216 = t175 * t192;
-    let t217 = 1.0 / t175;
-    let t218 = 1.0 / t215;
-    let t219 = t202 * t207;
-    let t220 = t197 * t212;
-    let t221 = t219 - t220;
-    let t222 = t192 * t212;
-    let t223 = t197 * t207;
-    let t224 = t222 - t223;
-    let t225 = t218 * t221;
-    let t226 = t218 * t224;
-    let t227 = t58 * t106;
-    let t228 = t48 * t119;
-    let t229 = t227 - t228;
-    let t230 = t42 * t119;
-    let t231 = t48 * t106;
-    let t232 = t230 - t231;
-    let t233 = t217 * t229;
-    let t234 = t217 * t232;
-    let t235 = t178 * t217;
-    let t236 = t181 * t217;
-    let t237 = t184 * t217;
-    let t238 = t187 * t217;
-    let t239 = t225 * t235;
-    let t240 = t233 - t239;
-    let t241 = t226 * t236;
-    let t242 = t240 - t241;
-    let t243 = t225 * t237;
-    let t244 = t234 - t243;
-    let t245 = t226 * t238;
-    let t246 = t244 - t245;
-    if !(t42 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: Q1,
-            value: t42,
-        });
-    }
-    if !(t175 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: Q2,
-            value: t175 / t42,
-        });
-    }
-    if !(t192 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: U,
-            value: t192 / t175,
-        });
-    }
-    if !(t215 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: THETA,
-            value: t215 / t216,
-        });
-    }
-    qdd[Q1] = t242;
-    qdd[Q2] = t246;
-    qdd[U] = t225;
-    qdd[THETA] = t226;
-    ::core::result::Result::Ok(())
+    accelerations_prepared(&Prepared::new(p), q, qd, inputs, qdd)
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (247 operations: 76 adds, 166 multiplies, 3 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// [`accelerations_batch`] with the values of the parameters alone read from `prepared`.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -1687,13 +1725,15 @@ pub fn accelerations(
     clippy::neg_cmp_op_on_partial_ord,
     clippy::useless_conversion
 )]
-pub fn accelerations_batch<const L: usize>(
-    p: &Params,
+pub fn accelerations_batch_prepared<const L: usize>(
+    prepared: &Prepared,
     q: &[[f64; L]; N],
     qd: &[[f64; L]; N],
     inputs: &[[f64; L]; NU],
     qdd: &mut [[f64; L]; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    let p = &prepared.params;
+    let c = &prepared.values;
     #[inline(always)]
     fn sin<X: ::flexlink_kernel_api::Lane>(x: X) -> X {
         x.each(self::sin)
@@ -1707,253 +1747,234 @@ pub fn accelerations_batch<const L: usize>(
     let inputs = inputs.map(::flexlink_kernel_api::Lanes);
     let t0 = cos(q[THETA]);
     let t1 = sin(q[THETA]);
-    let t2 = 1.0 / p.l;
-    let t3 = q[U] * t2;
-    let t4 = 1.5 - t3;
-    let t5 = -2.0 * t3;
-    let t6 = t3 * t4;
-    let t7 = t5 * t6;
-    let t8 = 1.0 - t3;
-    let t9 = t3 * t8;
-    let t10 = q[U] * t9;
-    let t11 = q[Q1] * t7;
-    let t12 = q[Q2] * t10;
-    let t13 = t11 + t12;
-    let t14 = -6.0 * t2;
-    let t15 = t9 * t14;
-    let t16 = 0.6666666666666666 - t3;
-    let t17 = 3.0 * t3;
-    let t18 = t16 * t17;
-    let t19 = q[Q1] * t15;
-    let t20 = q[Q2] * t18;
-    let t21 = t19 + t20;
-    let t22 = qd[Q1] * t7;
-    let t23 = qd[Q2] * t10;
-    let t24 = t22 + t23;
-    let t25 = 0.5 - t3;
-    let t26 = t2 * t2;
-    let t27 = 0.3333333333333333 - t3;
-    let t28 = -12.0 * q[Q1];
-    let t29 = t26 * t28;
-    let t30 = t25 * t29;
-    let t31 = 6.0 * q[Q2];
-    let t32 = t2 * t31;
-    let t33 = t27 * t32;
-    let t34 = t30 + t33;
-    let t35 = qd[Q1] * t15;
-    let t36 = qd[Q2] * t18;
-    let t37 = t35 + t36;
-    let t38 = p.m * t7;
-    let t39 = t7 * t38;
-    let t40 = p.l * p.rho_a;
-    let t41 = 0.37142857142857144 * t40;
-    let t42 = t39 + t41;
-    let t43 = p.m * t10;
-    let t44 = t7 * t43;
-    let t45 = p.l * p.l;
-    let t46 = p.rho_a * t45;
-    let t47 = 0.05238095238095238 * t46;
-    let t48 = t44 - t47;
-    let t49 = p.m * t21;
-    let t50 = t7 * t49;
-    let t51 = q[U] * p.m;
-    let t52 = t7 * t51;
-    let t53 = 0.35 * t46;
-    let t54 = t53 - t52;
-    let t55 = t10 * t43;
-    let t56 = p.l * t46;
-    let t57 = 0.009523809523809525 * t56;
-    let t58 = t55 + t57;
-    let t59 = t10 * t49;
-    let t60 = q[U] * t43;
-    let t61 = t21 * t21;
-    let t62 = 1.0 + t61;
-    let t63 = p.m * t62;
-    let t64 = q[U] * t21;
-    let t65 = q[U] * t51;
-    let t66 = p.l * q[Q2];
-    let t67 = 0.14102564102564102 * t66;
-    let t68 = q[Q1] - t67;
-    let t69 = 0.18181818181818182 * t66;
-    let t70 = q[Q1] - t69;
-    let t71 = p.m * t13;
-    let t72 = t13 * t71;
-    let t73 = 0.3333333333333333 * t56;
-    let t74 = q[Q1] * t41;
-    let t75 = t68 * t74;
-    let t76 = q[Q2] * t47;
-    let t77 = t70 * t76;
-    let t78 = t65 + t73;
-    let t79 = t75 - t77;
-    let t80 = t78 + t79;
-    let t81 = t72 + t80;
-    let t82 = qd[U] * t34;
-    let t83 = t37 - qd[THETA];
-    let t84 = 2.0 * t83;
-    let t85 = t82 + t84;
-    let t86 = qd[U] * t85;
-    let t87 = qd[THETA] * qd[THETA];
-    let t88 = t13 * t87;
-    let t89 = t0 * p.g;
-    let t90 = t88 + t89;
-    let t91 = t90 - t86;
-    let t92 = p.m * t91;
-    let t93 = t7 * t92;
-    let t94 = t68 * t87;
-    let t95 = 1.3461538461538463 * t89;
+    let t2 = q[U] * c[0];
+    let t3 = 1.5 - t2;
+    let t4 = -2.0 * t2;
+    let t5 = t2 * t3;
+    let t6 = t4 * t5;
+    let t7 = 1.0 - t2;
+    let t8 = t2 * t7;
+    let t9 = q[U] * t8;
+    let t10 = q[Q1] * t6;
+    let t11 = q[Q2] * t9;
+    let t12 = t10 + t11;
+    let t13 = t8 * c[1];
+    let t14 = 0.6666666666666666 - t2;
+    let t15 = 3.0 * t2;
+    let t16 = t14 * t15;
+    let t17 = q[Q1] * t13;
+    let t18 = q[Q2] * t16;
+    let t19 = t17 + t18;
+    let t20 = qd[Q1] * t6;
+    let t21 = qd[Q2] * t9;
+    let t22 = t20 + t21;
+    let t23 = 0.5 - t2;
+    let t24 = 0.3333333333333333 - t2;
+    let t25 = -12.0 * q[Q1];
+    let t26 = c[2] * t25;
+    let t27 = t23 * t26;
+    let t28 = 6.0 * q[Q2];
+    let t29 = c[0] * t28;
+    let t30 = t24 * t29;
+    let t31 = t27 + t30;
+    let t32 = qd[Q1] * t13;
+    let t33 = qd[Q2] * t16;
+    let t34 = t32 + t33;
+    let t35 = p.m * t6;
+    let t36 = t6 * t35;
+    let t37 = t36 + c[4];
+    let t38 = p.m * t9;
+    let t39 = t6 * t38;
+    let t40 = t39 - c[6];
+    let t41 = p.m * t19;
+    let t42 = t6 * t41;
+    let t43 = q[U] * p.m;
+    let t44 = t6 * t43;
+    let t45 = c[7] - t44;
+    let t46 = t9 * t38;
+    let t47 = t46 + c[8];
+    let t48 = t9 * t41;
+    let t49 = q[U] * t38;
+    let t50 = t19 * t19;
+    let t51 = 1.0 + t50;
+    let t52 = p.m * t51;
+    let t53 = q[U] * t19;
+    let t54 = q[U] * t43;
+    let t55 = p.l * q[Q2];
+    let t56 = 0.14102564102564102 * t55;
+    let t57 = q[Q1] - t56;
+    let t58 = 0.18181818181818182 * t55;
+    let t59 = q[Q1] - t58;
+    let t60 = p.m * t12;
+    let t61 = t12 * t60;
+    let t62 = q[Q1] * c[4];
+    let t63 = t57 * t62;
+    let t64 = q[Q2] * c[6];
+    let t65 = t59 * t64;
+    let t66 = t54 + c[9];
+    let t67 = t63 - t65;
+    let t68 = t66 + t67;
+    let t69 = t61 + t68;
+    let t70 = qd[U] * t31;
+    let t71 = t34 - qd[THETA];
+    let t72 = 2.0 * t71;
+    let t73 = t70 + t72;
+    let t74 = qd[U] * t73;
+    let t75 = qd[THETA] * qd[THETA];
+    let t76 = t12 * t75;
+    let t77 = t0 * p.g;
+    let t78 = t76 + t77;
+    let t79 = t78 - t74;
+    let t80 = p.m * t79;
+    let t81 = t6 * t80;
+    let t82 = t57 * t75;
+    let t83 = 1.3461538461538463 * t77;
+    let t84 = t82 - t83;
+    let t85 = c[3] * t84;
+    let t86 = q[Q1] * c[0];
+    let t87 = 0.5 * q[Q2];
+    let t88 = t86 - t87;
+    let t89 = t88 * c[10];
+    let t90 = t89 - t85;
+    let t91 = 0.37142857142857144 * t90;
+    let t92 = t81 - t91;
+    let t93 = t9 * t80;
+    let t94 = t59 * t75;
+    let t95 = 1.5909090909090908 * t77;
     let t96 = t94 - t95;
-    let t97 = t40 * t96;
-    let t98 = q[Q1] * t2;
-    let t99 = 0.5 * q[Q2];
-    let t100 = t98 - t99;
-    let t101 = 32.30769230769231 * p.ei;
-    let t102 = t26 * t101;
-    let t103 = t100 * t102;
-    let t104 = t103 - t97;
-    let t105 = 0.37142857142857144 * t104;
-    let t106 = t93 - t105;
-    let t107 = t10 * t92;
-    let t108 = t70 * t87;
-    let t109 = 1.5909090909090908 * t89;
-    let t110 = t108 - t109;
-    let t111 = t46 * t110;
-    let t112 = 0.6666666666666666 * q[Q2];
-    let t113 = t98 - t112;
-    let t114 = 114.54545454545455 * p.ei;
-    let t115 = t2 * t114;
-    let t116 = t113 * t115;
-    let t117 = t116 - t111;
-    let t118 = 0.05238095238095238 * t117;
-    let t119 = t107 + t118;
-    let t120 = 2.0 * t37;
-    let t121 = t82 + t120;
-    let t122 = qd[U] * t121;
-    let t123 = t90 - t122;
-    let t124 = t21 * t123;
-    let t125 = q[U] * qd[THETA];
-    let t126 = 2.0 * t24;
-    let t127 = t125 - t126;
-    let t128 = qd[THETA] * t127;
-    let t129 = p.g * t1;
-    let t130 = t128 - t129;
-    let t131 = t124 + t130;
-    let t132 = p.m * t131;
-    let t133 = inputs[IN_F] + t132;
-    let t134 = qd[Q1] * t68;
-    let t135 = p.l * qd[Q2];
-    let t136 = 0.14102564102564102 * t135;
-    let t137 = t70 * t136;
-    let t138 = t134 - t137;
-    let t139 = t40 * t138;
-    let t140 = t13 * t21;
-    let t141 = q[U] + t140;
-    let t142 = qd[U] * t141;
-    let t143 = t13 * t24;
-    let t144 = t142 + t143;
-    let t145 = 2.6923076923076925 * p.m;
-    let t146 = t144 * t145;
-    let t147 = t139 + t146;
-    let t148 = q[Q2] * t1;
-    let t149 = 6.0 * t0;
-    let t150 = t148 + t149;
-    let t151 = p.l * t150;
-    let t152 = 6.0 * q[Q1];
-    let t153 = t1 * t152;
-    let t154 = t153 - t151;
-    let t155 = q[U] * t0;
-    let t156 = t1 * t13;
-    let t157 = t155 + t156;
-    let t158 = p.m * t157;
-    let t159 = t51 * t122;
-    let t160 = -0.05 * t56;
-    let t161 = t160 - t60;
-    let t162 = t13 - t64;
-    let t163 = p.m * t162;
-    let t164 = 0.08333333333333333 * t40;
-    let t165 = t154 * t164;
-    let t166 = t165 - t158;
-    let t167 = p.g * t166;
-    let t168 = -0.7428571428571429 * qd[THETA];
-    let t169 = t147 * t168;
-    let t170 = inputs[IN_TAU] + t159;
-    let t171 = t167 + t170;
-    let t172 = t169 + t171;
-    let t173 = t42 * t58;
-    let t174 = t48 * t48;
-    let t175 = t173 - t174;
-    let t176 = t50 * t58;
-    let t177 = t48 * t59;
+    let t97 = c[5] * t96;
+    let t98 = 0.6666666666666666 * q[Q2];
+    let t99 = t86 - t98;
+    let t100 = t99 * c[11];
+    let t101 = t100 - t97;
+    let t102 = 0.05238095238095238 * t101;
+    let t103 = t93 + t102;
+    let t104 = 2.0 * t34;
+    let t105 = t70 + t104;
+    let t106 = qd[U] * t105;
+    let t107 = t78 - t106;
+    let t108 = t19 * t107;
+    let t109 = q[U] * qd[THETA];
+    let t110 = 2.0 * t22;
+    let t111 = t109 - t110;
+    let t112 = qd[THETA] * t111;
+    let t113 = p.g * t1;
+    let t114 = t112 - t113;
+    let t115 = t108 + t114;
+    let t116 = p.m * t115;
+    let t117 = inputs[IN_F] + t116;
+    let t118 = qd[Q1] * t57;
+    let t119 = p.l * qd[Q2];
+    let t120 = 0.14102564102564102 * t119;
+    let t121 = t59 * t120;
+    let t122 = t118 - t121;
+    let t123 = c[3] * t122;
+    let t124 = t12 * t19;
+    let t125 = q[U] + t124;
+    let t126 = qd[U] * t125;
+    let t127 = t12 * t22;
+    let t128 = t126 + t127;
+    let t129 = t128 * c[12];
+    let t130 = t123 + t129;
+    let t131 = q[Q2] * t1;
+    let t132 = 6.0 * t0;
+    let t133 = t131 + t132;
+    let t134 = p.l * t133;
+    let t135 = 6.0 * q[Q1];
+    let t136 = t1 * t135;
+    let t137 = t136 - t134;
+    let t138 = q[U] * t0;
+    let t139 = t1 * t12;
+    let t140 = t138 + t139;
+    let t141 = p.m * t140;
+    let t142 = t43 * t106;
+    let t143 = c[13] - t49;
+    let t144 = t12 - t53;
+    let t145 = p.m * t144;
+    let t146 = t137 * c[14];
+    let t147 = t146 - t141;
+    let t148 = p.g * t147;
+    let t149 = -0.7428571428571429 * qd[THETA];
+    let t150 = t130 * t149;
+    let t151 = inputs[IN_TAU] + t142;
+    let t152 = t148 + t151;
+    let t153 = t150 + t152;
+    let t154 = t37 * t47;
+    let t155 = t40 * t40;
+    let t156 = t154 - t155;
+    let t157 = t42 * t47;
+    let t158 = t40 * t48;
+    let t159 = t157 - t158;
+    let t160 = t45 * t47;
+    let t161 = t40 * t143;
+    let t162 = t160 - t161;
+    let t163 = t37 * t48;
+    let t164 = t40 * t42;
+    let t165 = t163 - t164;
+    let t166 = t37 * t143;
+    let t167 = t40 * t45;
+    let t168 = t166 - t167;
+    let t169 = t52 * t156;
+    let t170 = t42 * t159;
+    let t171 = t169 - t170;
+    let t172 = t48 * t165;
+    let t173 = t171 - t172;
+    let t174 = t145 * t156;
+    let t175 = t42 * t162;
+    let t176 = t174 - t175;
+    let t177 = t48 * t168;
     let t178 = t176 - t177;
-    let t179 = t54 * t58;
-    let t180 = t48 * t161;
+    let t179 = t69 * t156;
+    let t180 = t45 * t162;
     let t181 = t179 - t180;
-    let t182 = t42 * t59;
-    let t183 = t48 * t50;
-    let t184 = t182 - t183;
-    let t185 = t42 * t161;
-    let t186 = t48 * t54;
-    let t187 = t185 - t186;
-    let t188 = t63 * t175;
-    let t189 = t50 * t178;
-    let t190 = t188 - t189;
-    let t191 = t59 * t184;
-    let t192 = t190 - t191;
-    let t193 = t163 * t175;
-    let t194 = t50 * t181;
-    let t195 = t193 - t194;
-    let t196 = t59 * t187;
-    let t197 = t195 - t196;
-    let t198 = t81 * t175;
-    let t199 = t54 * t181;
-    let t200 = t198 - t199;
-    let t201 = t161 * t187;
+    let t182 = t143 * t168;
+    let t183 = t181 - t182;
+    let t184 = t117 * t156;
+    let t185 = t92 * t159;
+    let t186 = t184 - t185;
+    let t187 = t103 * t165;
+    let t188 = t186 - t187;
+    let t189 = t153 * t156;
+    let t190 = t92 * t162;
+    let t191 = t189 - t190;
+    let t192 = t103 * t168;
+    let t193 = t191 - t192;
+    let t194 = t173 * t183;
+    let t195 = t178 * t178;
+    let t196 = t194 - t195;
+    let t197 = t156 * t173;
+    let t198 = 1.0 / t156;
+    let t199 = 1.0 / t196;
+    let t200 = t183 * t188;
+    let t201 = t178 * t193;
     let t202 = t200 - t201;
-    let t203 = t133 * t175;
-    let t204 = t106 * t178;
+    let t203 = t173 * t193;
+    let t204 = t178 * t188;
     let t205 = t203 - t204;
-    let t206 = t119 * t184;
-    let t207 = t205 - t206;
-    let t208 = t172 * t175;
-    let t209 = t106 * t181;
+    let t206 = t199 * t202;
+    let t207 = t199 * t205;
+    let t208 = t47 * t92;
+    let t209 = t40 * t103;
     let t210 = t208 - t209;
-    let t211 = t119 * t187;
-    let t212 = t210 - t211;
-    let t213 = t192 * t202;
-    let t214 = t197 * t197;
-    let t215 = t213 - t214;
-    let t216 = t175 * t192;
-    let t217 = 1.0 / t175;
-    let t218 = 1.0 / t215;
-    let t219 = t202 * t207;
-    let t220 = t197 * t212;
-    let t221 = t219 - t220;
-    let t222 = t192 * t212;
-    let t223 = t197 * t207;
-    let t224 = t222 - t223;
-    let t225 = t218 * t221;
-    let t226 = t218 * t224;
-    let t227 = t58 * t106;
-    let t228 = t48 * t119;
-    let t229 = t227 - t228;
-    let t230 = t42 * t119;
-    let t231 = t48 * t106;
-    let t232 = t230 - t231;
-    let t233 = t217 * t229;
-    let t234 = t217 * t232;
-    let t235 = t178 * t217;
-    let t236 = t181 * t217;
-    let t237 = t184 * t217;
-    let t238 = t187 * t217;
-    let t239 = t225 * t235;
-    let t240 = t233 - t239;
-    let t241 = t226 * t236;
-    let t242 = t240 - t241;
-    let t243 = t225 * t237;
-    let t244 = t234 - t243;
-    let t245 = t226 * t238;
-    let t246 = t244 - t245;
+    let t211 = t37 * t103;
+    let t212 = t40 * t92;
+    let t213 = t211 - t212;
+    let t214 = t198 * t210;
+    let t215 = t198 * t213;
+    let t216 = t159 * t198;
+    let t217 = t162 * t198;
+    let t218 = t165 * t198;
+    let t219 = t168 * t198;
+    let t220 = t206 * t216;
+    let t221 = t214 - t220;
+    let t222 = t207 * t217;
+    let t223 = t221 - t222;
+    let t224 = t206 * t218;
+    let t225 = t215 - t224;
+    let t226 = t207 * t219;
+    let t227 = t225 - t226;
     for lane in 0..L {
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t42).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t37).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
@@ -1963,48 +1984,59 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t175).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t156).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q2,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t42).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t37).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t192).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t173).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: U,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t175).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t156).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t215).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t196).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: THETA,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t216).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t197).0[lane],
                 },
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t242).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t246).0;
-    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t225).0;
-    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t226).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t223).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t227).0;
+    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t206).0;
+    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t207).0;
     ::core::result::Result::Ok(())
+}
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (247 operations: 76 adds, 166 multiplies, 3 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+pub fn accelerations_batch<const L: usize>(
+    p: &Params,
+    q: &[[f64; L]; N],
+    qd: &[[f64; L]; N],
+    inputs: &[[f64; L]; NU],
+    qdd: &mut [[f64; L]; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    accelerations_batch_prepared(&Prepared::new(p), q, qd, inputs, qdd)
 }
 /// The model `beam_particle` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
 impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     type Params = Params;
+    type Prepared = Prepared;
     const NAME: &'static str = "beam_particle";
     const COORDINATES: [&'static str; N] = COORDINATES;
     const PARAMETERS: &'static [&'static str] = &PARAMETERS;
@@ -2108,6 +2140,20 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     fn mesh_bounds(p: &Params) -> (f64, f64) {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
+    }
+    fn prepare(p: &Params) -> Prepared {
+        Prepared::new(p)
+    }
+    fn accelerations_prepared(
+        prepared: &Prepared,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        accelerations_prepared(prepared, q, qd, inputs, qdd)?;
+        ::core::result::Result::Ok(true)
     }
     fn accelerations(
         p: &Params,

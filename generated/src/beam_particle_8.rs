@@ -2707,6 +2707,7 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
 pub struct Kernel;
 impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     type Params = Params;
+    type Prepared = ();
     const NAME: &'static str = "beam_particle_8";
     const COORDINATES: [&'static str; N] = COORDINATES;
     const PARAMETERS: &'static [&'static str] = &PARAMETERS;
@@ -2819,6 +2820,7 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
     }
+    fn prepare(_: &Params) {}
     fn jacobians(
         p: &Params,
         q: &[f64; N],

@@ -1337,13 +1337,300 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 2 identically zero entries of M's upper triangle (221 operations: 71 adds, 145 multiplies, 3 divides, 2 calls, 2 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The parameters with the 14 values of the parameters alone that [`accelerations_prepared`] reads (18 operations: 0 adds, 17 multiplies, 1 divides, 0 calls), computed once per parameter set by [`Prepared::new`] so that a time step repeats none of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prepared {
+    params: Params,
+    values: [f64; 14],
+}
+impl Prepared {
+    /// The prepared values of the parameters `p`.
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::too_many_lines
+    )]
+    #[inline]
+    pub fn new(p: &Params) -> Prepared {
+        let t0 = 1.0 / p.l;
+        let t1 = -6.0 * t0;
+        let t2 = p.l * p.rho_a;
+        let t3 = 0.37142857142857144 * t2;
+        let t4 = p.l * p.l;
+        let t5 = p.rho_a * t4;
+        let t6 = 0.05238095238095238 * t5;
+        let t7 = 0.35 * t5;
+        let t8 = p.l * t5;
+        let t9 = 0.009523809523809525 * t8;
+        let t10 = 0.3333333333333333 * t8;
+        let t11 = p.ei * t0;
+        let t12 = 32.30769230769231 * t0;
+        let t13 = t11 * t12;
+        let t14 = 114.54545454545455 * t11;
+        let t15 = 0.7954545454545454 * p.g;
+        let t16 = -0.05 * t8;
+        let t17 = 0.10476190476190476 * t2;
+        Prepared {
+            params: *p,
+            values: [t0, t1, t2, t3, t5, t6, t7, t9, t10, t13, t14, t15, t16, t17],
+        }
+    }
+    /// The parameters the values were computed from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+}
+/// [`accelerations`] with the values of the parameters alone read from `prepared` (203 operations: 71 adds, 128 multiplies, 2 divides, 2 calls; the other 18 run in [`Prepared::new`]).
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
     clippy::too_many_lines,
     clippy::neg_cmp_op_on_partial_ord
 )]
+#[inline]
+pub fn accelerations_prepared(
+    prepared: &Prepared,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    qdd: &mut [f64; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
+    let p = &prepared.params;
+    let c = &prepared.values;
+    let t0 = cos(q[THETA]);
+    let t1 = sin(q[THETA]);
+    let t2 = q[U] * c[0];
+    let t3 = 1.5 - t2;
+    let t4 = -2.0 * t2;
+    let t5 = t2 * t3;
+    let t6 = t4 * t5;
+    let t7 = 1.0 - t2;
+    let t8 = t2 * t7;
+    let t9 = q[U] * t8;
+    let t10 = q[Q1] * t6;
+    let t11 = q[Q2] * t9;
+    let t12 = t10 + t11;
+    let t13 = qd[Q1] * t6;
+    let t14 = qd[Q2] * t9;
+    let t15 = q[U] * qd[THETA];
+    let t16 = t13 + t14;
+    let t17 = t16 - t15;
+    let t18 = qd[THETA] * t12;
+    let t19 = t8 * c[1];
+    let t20 = 0.6666666666666666 - t2;
+    let t21 = 3.0 * t2;
+    let t22 = t20 * t21;
+    let t23 = qd[Q1] * t19;
+    let t24 = qd[Q2] * t22;
+    let t25 = t24 - qd[THETA];
+    let t26 = t23 + t25;
+    let t27 = qd[THETA] * t6;
+    let t28 = qd[THETA] * t9;
+    let t29 = q[Q1] * t19;
+    let t30 = q[Q2] * t22;
+    let t31 = t29 + t30;
+    let t32 = qd[THETA] * t31;
+    let t33 = qd[THETA] * t16;
+    let t34 = p.m * t6;
+    let t35 = t6 * t34;
+    let t36 = t35 + c[3];
+    let t37 = p.m * t9;
+    let t38 = t6 * t37;
+    let t39 = t38 - c[5];
+    let t40 = q[U] * p.m;
+    let t41 = t6 * t40;
+    let t42 = c[6] - t41;
+    let t43 = t9 * t37;
+    let t44 = t43 + c[7];
+    let t45 = q[U] * t37;
+    let t46 = p.m * t12;
+    let t47 = q[U] * t40;
+    let t48 = p.l * q[Q2];
+    let t49 = 0.14102564102564102 * t48;
+    let t50 = q[Q1] - t49;
+    let t51 = 0.18181818181818182 * t48;
+    let t52 = q[Q1] - t51;
+    let t53 = t12 * t46;
+    let t54 = q[Q1] * c[3];
+    let t55 = t50 * t54;
+    let t56 = q[Q2] * c[5];
+    let t57 = t52 * t56;
+    let t58 = t47 + c[8];
+    let t59 = t55 - t57;
+    let t60 = t58 + t59;
+    let t61 = t53 + t60;
+    let t62 = t6 * t26;
+    let t63 = t17 * t19;
+    let t64 = t62 - t27;
+    let t65 = t63 + t64;
+    let t66 = qd[U] * t65;
+    let t67 = t0 * p.g;
+    let t68 = t6 * t67;
+    let t69 = t18 * t27;
+    let t70 = t68 + t69;
+    let t71 = t66 - t70;
+    let t72 = p.m * t71;
+    let t73 = qd[THETA] * qd[THETA];
+    let t74 = t50 * t73;
+    let t75 = 1.3461538461538463 * t67;
+    let t76 = t74 - t75;
+    let t77 = c[2] * t76;
+    let t78 = q[Q1] * c[0];
+    let t79 = 0.5 * q[Q2];
+    let t80 = t78 - t79;
+    let t81 = t80 * c[9];
+    let t82 = t77 - t81;
+    let t83 = 0.37142857142857144 * t82;
+    let t84 = t83 - t72;
+    let t85 = t9 * t26;
+    let t86 = t17 * t22;
+    let t87 = t9 * t67;
+    let t88 = t18 * t28;
+    let t89 = t52 * t73;
+    let t90 = 1.5909090909090908 * t67;
+    let t91 = t89 - t90;
+    let t92 = c[4] * t91;
+    let t93 = 0.6666666666666666 * q[Q2];
+    let t94 = t78 - t93;
+    let t95 = t94 * c[10];
+    let t96 = t92 - t95;
+    let t97 = t0 * t31;
+    let t98 = t97 - t1;
+    let t99 = p.g * t98;
+    let t100 = t17 * t26;
+    let t101 = t18 * t32;
+    let t102 = t100 - t33;
+    let t103 = t99 + t101;
+    let t104 = t102 + t103;
+    let t105 = p.m * t104;
+    let t106 = inputs[IN_F] + t105;
+    let t107 = qd[U] + t18;
+    let t108 = t31 * t107;
+    let t109 = q[U] * t26;
+    let t110 = t12 * t32;
+    let t111 = t17 - t16;
+    let t112 = t109 - t110;
+    let t113 = t111 - t108;
+    let t114 = t112 + t113;
+    let t115 = qd[U] * t114;
+    let t116 = p.g * t1;
+    let t117 = t33 + t116;
+    let t118 = t12 * t117;
+    let t119 = q[U] * t67;
+    let t120 = t16 * t18;
+    let t121 = t119 + t120;
+    let t122 = t118 + t121;
+    let t123 = t115 - t122;
+    let t124 = p.m * t123;
+    let t125 = qd[Q2] * t52;
+    let t126 = q[Q2] * qd[Q1];
+    let t127 = t125 + t126;
+    let t128 = qd[THETA] * t127;
+    let t129 = q[Q2] * t1;
+    let t130 = 6.0 * t0;
+    let t131 = t129 + t130;
+    let t132 = t131 * c[11];
+    let t133 = t128 - t132;
+    let t134 = p.l * t133;
+    let t135 = qd[Q1] * qd[THETA];
+    let t136 = 0.6730769230769231 * t116;
+    let t137 = t135 - t136;
+    let t138 = 7.090909090909091 * q[Q1];
+    let t139 = t137 * t138;
+    let t140 = t139 - t134;
+    let t141 = c[12] - t45;
+    let t142 = t28 - t85;
+    let t143 = t142 - t86;
+    let t144 = qd[U] * t143;
+    let t145 = t87 + t88;
+    let t146 = t144 + t145;
+    let t147 = p.m * t146;
+    let t148 = -0.05238095238095238 * t96;
+    let t149 = t147 + t148;
+    let t150 = t140 * c[13];
+    let t151 = inputs[IN_TAU] - t150;
+    let t152 = t124 + t151;
+    let t153 = t36 * t44;
+    let t154 = t39 * t39;
+    let t155 = t153 - t154;
+    let t156 = t42 * t44;
+    let t157 = t39 * t141;
+    let t158 = t156 - t157;
+    let t159 = t36 * t141;
+    let t160 = t39 * t42;
+    let t161 = t159 - t160;
+    let t162 = p.m * t155;
+    let t163 = t46 * t155;
+    let t164 = t61 * t155;
+    let t165 = t42 * t158;
+    let t166 = t164 - t165;
+    let t167 = t141 * t161;
+    let t168 = t166 - t167;
+    let t169 = t106 * t155;
+    let t170 = t152 * t155;
+    let t171 = t84 * t158;
+    let t172 = t170 - t171;
+    let t173 = t149 * t161;
+    let t174 = t172 - t173;
+    let t175 = t162 * t168;
+    let t176 = t163 * t163;
+    let t177 = t175 - t176;
+    let t178 = t155 * t162;
+    let t179 = 1.0 / t155;
+    let t180 = 1.0 / t177;
+    let t181 = t168 * t169;
+    let t182 = t163 * t174;
+    let t183 = t181 - t182;
+    let t184 = t162 * t174;
+    let t185 = t163 * t169;
+    let t186 = t184 - t185;
+    let t187 = t180 * t183;
+    let t188 = t180 * t186;
+    let t189 = t44 * t84;
+    let t190 = t39 * t149;
+    let t191 = t189 - t190;
+    let t192 = t36 * t149;
+    let t193 = t39 * t84;
+    let t194 = t192 - t193;
+    let t195 = t179 * t191;
+    let t196 = t179 * t194;
+    let t197 = t158 * t179;
+    let t198 = t161 * t179;
+    let t199 = t188 * t197;
+    let t200 = t195 - t199;
+    let t201 = t188 * t198;
+    let t202 = t196 - t201;
+    if !(t36 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q1,
+            value: t36,
+        });
+    }
+    if !(t155 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: Q2,
+            value: t155 / t36,
+        });
+    }
+    if !(t162 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: U,
+            value: t162 / t155,
+        });
+    }
+    if !(t177 > 0.0) {
+        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
+            pivot: THETA,
+            value: t177 / t178,
+        });
+    }
+    qdd[Q1] = t200;
+    qdd[Q2] = t202;
+    qdd[U] = t187;
+    qdd[THETA] = t188;
+    ::core::result::Result::Ok(())
+}
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 2 identically zero entries of M's upper triangle (221 operations: 71 adds, 145 multiplies, 3 divides, 2 calls, 2 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite. The same as [`accelerations_prepared`] of [`Prepared::new`]`(p)`, bit for bit; a caller that keeps the parameters fixed prepares them once.
 #[inline]
 pub fn accelerations(
     p: &Params,
@@ -1352,258 +1639,9 @@ pub fn accelerations(
     inputs: &[f64; NU],
     qdd: &mut [f64; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
-    let t0 = cos(q[THETA]);
-    let t1 = sin(q[THETA]);
-    let t2 = 1.0 / p.l;
-    let t3 = q[U] * t2;
-    let t4 = 1.5 - t3;
-    let t5 = -2.0 * t3;
-    let t6 = t3 * t4;
-    let t7 = t5 * t6;
-    let t8 = 1.0 - t3;
-    let t9 = t3 * t8;
-    let t10 = q[U] * t9;
-    let t11 = q[Q1] * t7;
-    let t12 = q[Q2] * t10;
-    let t13 = t11 + t12;
-    let t14 = qd[Q1] * t7;
-    let t15 = qd[Q2] * t10;
-    let t16 = q[U] * qd[THETA];
-    let t17 = t14 + t15;
-    let t18 = t17 - t16;
-    let t19 = qd[THETA] * t13;
-    let t20 = -6.0 * t2;
-    let t21 = t9 * t20;
-    let t22 = 0.6666666666666666 - t3;
-    let t23 = 3.0 * t3;
-    let t24 = t22 * t23;
-    let t25 = qd[Q1] * t21;
-    let t26 = qd[Q2] * t24;
-    let t27 = t26 - qd[THETA];
-    let t28 = t25 + t27;
-    let t29 = qd[THETA] * t7;
-    let t30 = qd[THETA] * t10;
-    let t31 = q[Q1] * t21;
-    let t32 = q[Q2] * t24;
-    let t33 = t31 + t32;
-    let t34 = qd[THETA] * t33;
-    let t35 = qd[THETA] * t17;
-    let t36 = p.m * t7;
-    let t37 = t7 * t36;
-    let t38 = p.l * p.rho_a;
-    let t39 = 0.37142857142857144 * t38;
-    let t40 = t37 + t39;
-    let t41 = p.m * t10;
-    let t42 = t7 * t41;
-    let t43 = p.l * p.l;
-    let t44 = p.rho_a * t43;
-    let t45 = 0.05238095238095238 * t44;
-    let t46 = t42 - t45;
-    let t47 = q[U] * p.m;
-    let t48 = t7 * t47;
-    let t49 = 0.35 * t44;
-    let t50 = t49 - t48;
-    let t51 = t10 * t41;
-    let t52 = p.l * t44;
-    let t53 = 0.009523809523809525 * t52;
-    let t54 = t51 + t53;
-    let t55 = q[U] * t41;
-    let t56 = p.m * t13;
-    let t57 = q[U] * t47;
-    let t58 = p.l * q[Q2];
-    let t59 = 0.14102564102564102 * t58;
-    let t60 = q[Q1] - t59;
-    let t61 = 0.18181818181818182 * t58;
-    let t62 = q[Q1] - t61;
-    let t63 = t13 * t56;
-    let t64 = 0.3333333333333333 * t52;
-    let t65 = q[Q1] * t39;
-    let t66 = t60 * t65;
-    let t67 = q[Q2] * t45;
-    let t68 = t62 * t67;
-    let t69 = t57 + t64;
-    let t70 = t66 - t68;
-    let t71 = t69 + t70;
-    let t72 = t63 + t71;
-    let t73 = t7 * t28;
-    let t74 = t18 * t21;
-    let t75 = t73 - t29;
-    let t76 = t74 + t75;
-    let t77 = qd[U] * t76;
-    let t78 = t0 * p.g;
-    let t79 = t7 * t78;
-    let t80 = t19 * t29;
-    let t81 = t79 + t80;
-    let t82 = t77 - t81;
-    let t83 = p.m * t82;
-    let t84 = qd[THETA] * qd[THETA];
-    let t85 = t60 * t84;
-    let t86 = 1.3461538461538463 * t78;
-    let t87 = t85 - t86;
-    let t88 = t38 * t87;
-    let t89 = q[Q1] * t2;
-    let t90 = 0.5 * q[Q2];
-    let t91 = t89 - t90;
-    let t92 = p.ei * t2;
-    let t93 = 32.30769230769231 * t2;
-    let t94 = t92 * t93;
-    let t95 = t91 * t94;
-    let t96 = t88 - t95;
-    let t97 = 0.37142857142857144 * t96;
-    let t98 = t97 - t83;
-    let t99 = t10 * t28;
-    let t100 = t18 * t24;
-    let t101 = t10 * t78;
-    let t102 = t19 * t30;
-    let t103 = t62 * t84;
-    let t104 = 1.5909090909090908 * t78;
-    let t105 = t103 - t104;
-    let t106 = t44 * t105;
-    let t107 = 0.6666666666666666 * q[Q2];
-    let t108 = t89 - t107;
-    let t109 = 114.54545454545455 * t92;
-    let t110 = t108 * t109;
-    let t111 = t106 - t110;
-    let t112 = t0 * t33;
-    let t113 = t112 - t1;
-    let t114 = p.g * t113;
-    let t115 = t18 * t28;
-    let t116 = t19 * t34;
-    let t117 = t115 - t35;
-    let t118 = t114 + t116;
-    let t119 = t117 + t118;
-    let t120 = p.m * t119;
-    let t121 = inputs[IN_F] + t120;
-    let t122 = qd[U] + t19;
-    let t123 = t33 * t122;
-    let t124 = q[U] * t28;
-    let t125 = t13 * t34;
-    let t126 = t18 - t17;
-    let t127 = t124 - t125;
-    let t128 = t126 - t123;
-    let t129 = t127 + t128;
-    let t130 = qd[U] * t129;
-    let t131 = p.g * t1;
-    let t132 = t35 + t131;
-    let t133 = t13 * t132;
-    let t134 = q[U] * t78;
-    let t135 = t17 * t19;
-    let t136 = t134 + t135;
-    let t137 = t133 + t136;
-    let t138 = t130 - t137;
-    let t139 = p.m * t138;
-    let t140 = qd[Q2] * t62;
-    let t141 = q[Q2] * qd[Q1];
-    let t142 = t140 + t141;
-    let t143 = qd[THETA] * t142;
-    let t144 = q[Q2] * t1;
-    let t145 = 6.0 * t0;
-    let t146 = t144 + t145;
-    let t147 = 0.7954545454545454 * p.g;
-    let t148 = t146 * t147;
-    let t149 = t143 - t148;
-    let t150 = p.l * t149;
-    let t151 = qd[Q1] * qd[THETA];
-    let t152 = 0.6730769230769231 * t131;
-    let t153 = t151 - t152;
-    let t154 = 7.090909090909091 * q[Q1];
-    let t155 = t153 * t154;
-    let t156 = t155 - t150;
-    let t157 = -0.05 * t52;
-    let t158 = t157 - t55;
-    let t159 = t30 - t99;
-    let t160 = t159 - t100;
-    let t161 = qd[U] * t160;
-    let t162 = t101 + t102;
-    let t163 = t161 + t162;
-    let t164 = p.m * t163;
-    let t165 = -0.05238095238095238 * t111;
-    let t166 = t164 + t165;
-    let t167 = 0.10476190476190476 * t38;
-    let t168 = t156 * t167;
-    let t169 = inputs[IN_TAU] - t168;
-    let t170 = t139 + t169;
-    let t171 = t40 * t54;
-    let t172 = t46 * t46;
-    let t173 = t171 - t172;
-    let t174 = t50 * t54;
-    let t175 = t46 * t158;
-    let t176 = t174 - t175;
-    let t177 = t40 * t158;
-    let t178 = t46 * t50;
-    let t179 = t177 - t178;
-    let t180 = p.m * t173;
-    let t181 = t56 * t173;
-    let t182 = t72 * t173;
-    let t183 = t50 * t176;
-    let t184 = t182 - t183;
-    let t185 = t158 * t179;
-    let t186 = t184 - t185;
-    let t187 = t121 * t173;
-    let t188 = t170 * t173;
-    let t189 = t98 * t176;
-    let t190 = t188 - t189;
-    let t191 = t166 * t179;
-    let t192 = t190 - t191;
-    let t193 = t180 * t186;
-    let t194 = t181 * t181;
-    let t195 = t193 - t194;
-    let t196 = t173 * t180;
-    let t197 = 1.0 / t173;
-    let t198 = 1.0 / t195;
-    let t199 = t186 * t187;
-    let t200 = t181 * t192;
-    let t201 = t199 - t200;
-    let t202 = t180 * t192;
-    let t203 = t181 * t187;
-    let t204 = t202 - t203;
-    let t205 = t198 * t201;
-    let t206 = t198 * t204;
-    let t207 = t54 * t98;
-    let t208 = t46 * t166;
-    let t209 = t207 - t208;
-    let t210 = t40 * t166;
-    let t211 = t46 * t98;
-    let t212 = t210 - t211;
-    let t213 = t197 * t209;
-    let t214 = t197 * t212;
-    let t215 = t176 * t197;
-    let t216 = t179 * t197;
-    let t217 = t206 * t215;
-    let t218 = t213 - t217;
-    let t219 = t206 * t216;
-    let t220 = t214 - t219;
-    if !(t40 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: Q1,
-            value: t40,
-        });
-    }
-    if !(t173 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: Q2,
-            value: t173 / t40,
-        });
-    }
-    if !(t180 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: U,
-            value: t180 / t173,
-        });
-    }
-    if !(t195 > 0.0) {
-        return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
-            pivot: THETA,
-            value: t195 / t196,
-        });
-    }
-    qdd[Q1] = t218;
-    qdd[Q2] = t220;
-    qdd[U] = t205;
-    qdd[THETA] = t206;
-    ::core::result::Result::Ok(())
+    accelerations_prepared(&Prepared::new(p), q, qd, inputs, qdd)
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (221 operations: 71 adds, 145 multiplies, 3 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// [`accelerations_batch`] with the values of the parameters alone read from `prepared`.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -1611,13 +1649,15 @@ pub fn accelerations(
     clippy::neg_cmp_op_on_partial_ord,
     clippy::useless_conversion
 )]
-pub fn accelerations_batch<const L: usize>(
-    p: &Params,
+pub fn accelerations_batch_prepared<const L: usize>(
+    prepared: &Prepared,
     q: &[[f64; L]; N],
     qd: &[[f64; L]; N],
     inputs: &[[f64; L]; NU],
     qdd: &mut [[f64; L]; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    let p = &prepared.params;
+    let c = &prepared.values;
     #[inline(always)]
     fn sin<X: ::flexlink_kernel_api::Lane>(x: X) -> X {
         x.each(self::sin)
@@ -1631,227 +1671,209 @@ pub fn accelerations_batch<const L: usize>(
     let inputs = inputs.map(::flexlink_kernel_api::Lanes);
     let t0 = cos(q[THETA]);
     let t1 = sin(q[THETA]);
-    let t2 = 1.0 / p.l;
-    let t3 = q[U] * t2;
-    let t4 = 1.5 - t3;
-    let t5 = -2.0 * t3;
-    let t6 = t3 * t4;
-    let t7 = t5 * t6;
-    let t8 = 1.0 - t3;
-    let t9 = t3 * t8;
-    let t10 = q[U] * t9;
-    let t11 = q[Q1] * t7;
-    let t12 = q[Q2] * t10;
-    let t13 = t11 + t12;
-    let t14 = qd[Q1] * t7;
-    let t15 = qd[Q2] * t10;
-    let t16 = q[U] * qd[THETA];
-    let t17 = t14 + t15;
-    let t18 = t17 - t16;
-    let t19 = qd[THETA] * t13;
-    let t20 = -6.0 * t2;
-    let t21 = t9 * t20;
-    let t22 = 0.6666666666666666 - t3;
-    let t23 = 3.0 * t3;
-    let t24 = t22 * t23;
-    let t25 = qd[Q1] * t21;
-    let t26 = qd[Q2] * t24;
-    let t27 = t26 - qd[THETA];
-    let t28 = t25 + t27;
-    let t29 = qd[THETA] * t7;
-    let t30 = qd[THETA] * t10;
-    let t31 = q[Q1] * t21;
-    let t32 = q[Q2] * t24;
-    let t33 = t31 + t32;
-    let t34 = qd[THETA] * t33;
-    let t35 = qd[THETA] * t17;
-    let t36 = p.m * t7;
-    let t37 = t7 * t36;
-    let t38 = p.l * p.rho_a;
-    let t39 = 0.37142857142857144 * t38;
-    let t40 = t37 + t39;
-    let t41 = p.m * t10;
-    let t42 = t7 * t41;
-    let t43 = p.l * p.l;
-    let t44 = p.rho_a * t43;
-    let t45 = 0.05238095238095238 * t44;
-    let t46 = t42 - t45;
-    let t47 = q[U] * p.m;
-    let t48 = t7 * t47;
-    let t49 = 0.35 * t44;
-    let t50 = t49 - t48;
-    let t51 = t10 * t41;
-    let t52 = p.l * t44;
-    let t53 = 0.009523809523809525 * t52;
-    let t54 = t51 + t53;
-    let t55 = q[U] * t41;
-    let t56 = p.m * t13;
-    let t57 = q[U] * t47;
-    let t58 = p.l * q[Q2];
-    let t59 = 0.14102564102564102 * t58;
-    let t60 = q[Q1] - t59;
-    let t61 = 0.18181818181818182 * t58;
-    let t62 = q[Q1] - t61;
-    let t63 = t13 * t56;
-    let t64 = 0.3333333333333333 * t52;
-    let t65 = q[Q1] * t39;
-    let t66 = t60 * t65;
-    let t67 = q[Q2] * t45;
-    let t68 = t62 * t67;
-    let t69 = t57 + t64;
-    let t70 = t66 - t68;
-    let t71 = t69 + t70;
-    let t72 = t63 + t71;
-    let t73 = t7 * t28;
-    let t74 = t18 * t21;
-    let t75 = t73 - t29;
-    let t76 = t74 + t75;
-    let t77 = qd[U] * t76;
-    let t78 = t0 * p.g;
-    let t79 = t7 * t78;
-    let t80 = t19 * t29;
-    let t81 = t79 + t80;
+    let t2 = q[U] * c[0];
+    let t3 = 1.5 - t2;
+    let t4 = -2.0 * t2;
+    let t5 = t2 * t3;
+    let t6 = t4 * t5;
+    let t7 = 1.0 - t2;
+    let t8 = t2 * t7;
+    let t9 = q[U] * t8;
+    let t10 = q[Q1] * t6;
+    let t11 = q[Q2] * t9;
+    let t12 = t10 + t11;
+    let t13 = qd[Q1] * t6;
+    let t14 = qd[Q2] * t9;
+    let t15 = q[U] * qd[THETA];
+    let t16 = t13 + t14;
+    let t17 = t16 - t15;
+    let t18 = qd[THETA] * t12;
+    let t19 = t8 * c[1];
+    let t20 = 0.6666666666666666 - t2;
+    let t21 = 3.0 * t2;
+    let t22 = t20 * t21;
+    let t23 = qd[Q1] * t19;
+    let t24 = qd[Q2] * t22;
+    let t25 = t24 - qd[THETA];
+    let t26 = t23 + t25;
+    let t27 = qd[THETA] * t6;
+    let t28 = qd[THETA] * t9;
+    let t29 = q[Q1] * t19;
+    let t30 = q[Q2] * t22;
+    let t31 = t29 + t30;
+    let t32 = qd[THETA] * t31;
+    let t33 = qd[THETA] * t16;
+    let t34 = p.m * t6;
+    let t35 = t6 * t34;
+    let t36 = t35 + c[3];
+    let t37 = p.m * t9;
+    let t38 = t6 * t37;
+    let t39 = t38 - c[5];
+    let t40 = q[U] * p.m;
+    let t41 = t6 * t40;
+    let t42 = c[6] - t41;
+    let t43 = t9 * t37;
+    let t44 = t43 + c[7];
+    let t45 = q[U] * t37;
+    let t46 = p.m * t12;
+    let t47 = q[U] * t40;
+    let t48 = p.l * q[Q2];
+    let t49 = 0.14102564102564102 * t48;
+    let t50 = q[Q1] - t49;
+    let t51 = 0.18181818181818182 * t48;
+    let t52 = q[Q1] - t51;
+    let t53 = t12 * t46;
+    let t54 = q[Q1] * c[3];
+    let t55 = t50 * t54;
+    let t56 = q[Q2] * c[5];
+    let t57 = t52 * t56;
+    let t58 = t47 + c[8];
+    let t59 = t55 - t57;
+    let t60 = t58 + t59;
+    let t61 = t53 + t60;
+    let t62 = t6 * t26;
+    let t63 = t17 * t19;
+    let t64 = t62 - t27;
+    let t65 = t63 + t64;
+    let t66 = qd[U] * t65;
+    let t67 = t0 * p.g;
+    let t68 = t6 * t67;
+    let t69 = t18 * t27;
+    let t70 = t68 + t69;
+    let t71 = t66 - t70;
+    let t72 = p.m * t71;
+    let t73 = qd[THETA] * qd[THETA];
+    let t74 = t50 * t73;
+    let t75 = 1.3461538461538463 * t67;
+    let t76 = t74 - t75;
+    let t77 = c[2] * t76;
+    let t78 = q[Q1] * c[0];
+    let t79 = 0.5 * q[Q2];
+    let t80 = t78 - t79;
+    let t81 = t80 * c[9];
     let t82 = t77 - t81;
-    let t83 = p.m * t82;
-    let t84 = qd[THETA] * qd[THETA];
-    let t85 = t60 * t84;
-    let t86 = 1.3461538461538463 * t78;
-    let t87 = t85 - t86;
-    let t88 = t38 * t87;
-    let t89 = q[Q1] * t2;
-    let t90 = 0.5 * q[Q2];
+    let t83 = 0.37142857142857144 * t82;
+    let t84 = t83 - t72;
+    let t85 = t9 * t26;
+    let t86 = t17 * t22;
+    let t87 = t9 * t67;
+    let t88 = t18 * t28;
+    let t89 = t52 * t73;
+    let t90 = 1.5909090909090908 * t67;
     let t91 = t89 - t90;
-    let t92 = p.ei * t2;
-    let t93 = 32.30769230769231 * t2;
-    let t94 = t92 * t93;
-    let t95 = t91 * t94;
-    let t96 = t88 - t95;
-    let t97 = 0.37142857142857144 * t96;
-    let t98 = t97 - t83;
-    let t99 = t10 * t28;
-    let t100 = t18 * t24;
-    let t101 = t10 * t78;
-    let t102 = t19 * t30;
-    let t103 = t62 * t84;
-    let t104 = 1.5909090909090908 * t78;
-    let t105 = t103 - t104;
-    let t106 = t44 * t105;
-    let t107 = 0.6666666666666666 * q[Q2];
-    let t108 = t89 - t107;
-    let t109 = 114.54545454545455 * t92;
-    let t110 = t108 * t109;
-    let t111 = t106 - t110;
-    let t112 = t0 * t33;
-    let t113 = t112 - t1;
-    let t114 = p.g * t113;
-    let t115 = t18 * t28;
-    let t116 = t19 * t34;
-    let t117 = t115 - t35;
-    let t118 = t114 + t116;
-    let t119 = t117 + t118;
-    let t120 = p.m * t119;
-    let t121 = inputs[IN_F] + t120;
-    let t122 = qd[U] + t19;
-    let t123 = t33 * t122;
-    let t124 = q[U] * t28;
-    let t125 = t13 * t34;
-    let t126 = t18 - t17;
-    let t127 = t124 - t125;
-    let t128 = t126 - t123;
-    let t129 = t127 + t128;
-    let t130 = qd[U] * t129;
-    let t131 = p.g * t1;
-    let t132 = t35 + t131;
-    let t133 = t13 * t132;
-    let t134 = q[U] * t78;
-    let t135 = t17 * t19;
-    let t136 = t134 + t135;
-    let t137 = t133 + t136;
-    let t138 = t130 - t137;
-    let t139 = p.m * t138;
-    let t140 = qd[Q2] * t62;
-    let t141 = q[Q2] * qd[Q1];
-    let t142 = t140 + t141;
-    let t143 = qd[THETA] * t142;
-    let t144 = q[Q2] * t1;
-    let t145 = 6.0 * t0;
+    let t92 = c[4] * t91;
+    let t93 = 0.6666666666666666 * q[Q2];
+    let t94 = t78 - t93;
+    let t95 = t94 * c[10];
+    let t96 = t92 - t95;
+    let t97 = t0 * t31;
+    let t98 = t97 - t1;
+    let t99 = p.g * t98;
+    let t100 = t17 * t26;
+    let t101 = t18 * t32;
+    let t102 = t100 - t33;
+    let t103 = t99 + t101;
+    let t104 = t102 + t103;
+    let t105 = p.m * t104;
+    let t106 = inputs[IN_F] + t105;
+    let t107 = qd[U] + t18;
+    let t108 = t31 * t107;
+    let t109 = q[U] * t26;
+    let t110 = t12 * t32;
+    let t111 = t17 - t16;
+    let t112 = t109 - t110;
+    let t113 = t111 - t108;
+    let t114 = t112 + t113;
+    let t115 = qd[U] * t114;
+    let t116 = p.g * t1;
+    let t117 = t33 + t116;
+    let t118 = t12 * t117;
+    let t119 = q[U] * t67;
+    let t120 = t16 * t18;
+    let t121 = t119 + t120;
+    let t122 = t118 + t121;
+    let t123 = t115 - t122;
+    let t124 = p.m * t123;
+    let t125 = qd[Q2] * t52;
+    let t126 = q[Q2] * qd[Q1];
+    let t127 = t125 + t126;
+    let t128 = qd[THETA] * t127;
+    let t129 = q[Q2] * t1;
+    let t130 = 6.0 * t0;
+    let t131 = t129 + t130;
+    let t132 = t131 * c[11];
+    let t133 = t128 - t132;
+    let t134 = p.l * t133;
+    let t135 = qd[Q1] * qd[THETA];
+    let t136 = 0.6730769230769231 * t116;
+    let t137 = t135 - t136;
+    let t138 = 7.090909090909091 * q[Q1];
+    let t139 = t137 * t138;
+    let t140 = t139 - t134;
+    let t141 = c[12] - t45;
+    let t142 = t28 - t85;
+    let t143 = t142 - t86;
+    let t144 = qd[U] * t143;
+    let t145 = t87 + t88;
     let t146 = t144 + t145;
-    let t147 = 0.7954545454545454 * p.g;
-    let t148 = t146 * t147;
-    let t149 = t143 - t148;
-    let t150 = p.l * t149;
-    let t151 = qd[Q1] * qd[THETA];
-    let t152 = 0.6730769230769231 * t131;
-    let t153 = t151 - t152;
-    let t154 = 7.090909090909091 * q[Q1];
-    let t155 = t153 * t154;
-    let t156 = t155 - t150;
-    let t157 = -0.05 * t52;
-    let t158 = t157 - t55;
-    let t159 = t30 - t99;
-    let t160 = t159 - t100;
-    let t161 = qd[U] * t160;
-    let t162 = t101 + t102;
-    let t163 = t161 + t162;
-    let t164 = p.m * t163;
-    let t165 = -0.05238095238095238 * t111;
-    let t166 = t164 + t165;
-    let t167 = 0.10476190476190476 * t38;
-    let t168 = t156 * t167;
-    let t169 = inputs[IN_TAU] - t168;
-    let t170 = t139 + t169;
-    let t171 = t40 * t54;
-    let t172 = t46 * t46;
-    let t173 = t171 - t172;
-    let t174 = t50 * t54;
-    let t175 = t46 * t158;
-    let t176 = t174 - t175;
-    let t177 = t40 * t158;
-    let t178 = t46 * t50;
-    let t179 = t177 - t178;
-    let t180 = p.m * t173;
-    let t181 = t56 * t173;
-    let t182 = t72 * t173;
-    let t183 = t50 * t176;
-    let t184 = t182 - t183;
-    let t185 = t158 * t179;
+    let t147 = p.m * t146;
+    let t148 = -0.05238095238095238 * t96;
+    let t149 = t147 + t148;
+    let t150 = t140 * c[13];
+    let t151 = inputs[IN_TAU] - t150;
+    let t152 = t124 + t151;
+    let t153 = t36 * t44;
+    let t154 = t39 * t39;
+    let t155 = t153 - t154;
+    let t156 = t42 * t44;
+    let t157 = t39 * t141;
+    let t158 = t156 - t157;
+    let t159 = t36 * t141;
+    let t160 = t39 * t42;
+    let t161 = t159 - t160;
+    let t162 = p.m * t155;
+    let t163 = t46 * t155;
+    let t164 = t61 * t155;
+    let t165 = t42 * t158;
+    let t166 = t164 - t165;
+    let t167 = t141 * t161;
+    let t168 = t166 - t167;
+    let t169 = t106 * t155;
+    let t170 = t152 * t155;
+    let t171 = t84 * t158;
+    let t172 = t170 - t171;
+    let t173 = t149 * t161;
+    let t174 = t172 - t173;
+    let t175 = t162 * t168;
+    let t176 = t163 * t163;
+    let t177 = t175 - t176;
+    let t178 = t155 * t162;
+    let t179 = 1.0 / t155;
+    let t180 = 1.0 / t177;
+    let t181 = t168 * t169;
+    let t182 = t163 * t174;
+    let t183 = t181 - t182;
+    let t184 = t162 * t174;
+    let t185 = t163 * t169;
     let t186 = t184 - t185;
-    let t187 = t121 * t173;
-    let t188 = t170 * t173;
-    let t189 = t98 * t176;
-    let t190 = t188 - t189;
-    let t191 = t166 * t179;
-    let t192 = t190 - t191;
-    let t193 = t180 * t186;
-    let t194 = t181 * t181;
-    let t195 = t193 - t194;
-    let t196 = t173 * t180;
-    let t197 = 1.0 / t173;
-    let t198 = 1.0 / t195;
-    let t199 = t186 * t187;
-    let t200 = t181 * t192;
-    let t201 = t199 - t200;
-    let t202 = t180 * t192;
-    let t203 = t181 * t187;
-    let t204 = t202 - t203;
-    let t205 = t198 * t201;
-    let t206 = t198 * t204;
-    let t207 = t54 * t98;
-    let t208 = t46 * t166;
-    let t209 = t207 - t208;
-    let t210 = t40 * t166;
-    let t211 = t46 * t98;
-    let t212 = t210 - t211;
-    let t213 = t197 * t209;
-    let t214 = t197 * t212;
-    let t215 = t176 * t197;
-    let t216 = t179 * t197;
-    let t217 = t206 * t215;
-    let t218 = t213 - t217;
-    let t219 = t206 * t216;
-    let t220 = t214 - t219;
+    let t187 = t180 * t183;
+    let t188 = t180 * t186;
+    let t189 = t44 * t84;
+    let t190 = t39 * t149;
+    let t191 = t189 - t190;
+    let t192 = t36 * t149;
+    let t193 = t39 * t84;
+    let t194 = t192 - t193;
+    let t195 = t179 * t191;
+    let t196 = t179 * t194;
+    let t197 = t158 * t179;
+    let t198 = t161 * t179;
+    let t199 = t188 * t197;
+    let t200 = t195 - t199;
+    let t201 = t188 * t198;
+    let t202 = t196 - t201;
     for lane in 0..L {
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t40).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t36).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
@@ -1861,48 +1883,59 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t173).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t155).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q2,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t40).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t36).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t180).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t162).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: U,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t173).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t155).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t195).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(t177).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: THETA,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t196).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t178).0[lane],
                 },
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t218).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t220).0;
-    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t205).0;
-    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t206).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t200).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t202).0;
+    qdd[U] = ::flexlink_kernel_api::Lanes::<L>::from(t187).0;
+    qdd[THETA] = ::flexlink_kernel_api::Lanes::<L>::from(t188).0;
     ::core::result::Result::Ok(())
+}
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (221 operations: 71 adds, 145 multiplies, 3 divides, 2 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+pub fn accelerations_batch<const L: usize>(
+    p: &Params,
+    q: &[[f64; L]; N],
+    qd: &[[f64; L]; N],
+    inputs: &[[f64; L]; NU],
+    qdd: &mut [[f64; L]; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    accelerations_batch_prepared(&Prepared::new(p), q, qd, inputs, qdd)
 }
 /// The model `beam_particle_seed` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
 impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     type Params = Params;
+    type Prepared = Prepared;
     const NAME: &'static str = "beam_particle_seed";
     const COORDINATES: [&'static str; N] = COORDINATES;
     const PARAMETERS: &'static [&'static str] = &PARAMETERS;
@@ -2006,6 +2039,20 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     fn mesh_bounds(p: &Params) -> (f64, f64) {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
+    }
+    fn prepare(p: &Params) -> Prepared {
+        Prepared::new(p)
+    }
+    fn accelerations_prepared(
+        prepared: &Prepared,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        accelerations_prepared(prepared, q, qd, inputs, qdd)?;
+        ::core::result::Result::Ok(true)
     }
     fn accelerations(
         p: &Params,

@@ -517,7 +517,54 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     out[0] = 0.0;
     out[1] = 0.0;
 }
-/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (46 operations: 12 adds, 32 multiplies, 2 divides, 0 calls, 2 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite.
+/// The parameters with the 12 values of the parameters alone that [`accelerations_prepared`] reads (22 operations: 4 adds, 16 multiplies, 2 divides, 0 calls), computed once per parameter set by [`Prepared::new`] so that a time step repeats none of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prepared {
+    params: Params,
+    values: [f64; 12],
+}
+impl Prepared {
+    /// The prepared values of the parameters `p`.
+    #[allow(
+        clippy::approx_constant,
+        clippy::excessive_precision,
+        clippy::too_many_lines
+    )]
+    #[inline]
+    pub fn new(p: &Params) -> Prepared {
+        let t0 = p.l * p.l;
+        let t1 = p.l * p.rho_a;
+        let t2 = 0.3333333333333333 * t0;
+        let t3 = t1 * t2;
+        let t4 = p.i_h + t3;
+        let t5 = p.rho_a * p.gamma2;
+        let t6 = p.rho_a * p.gamma3;
+        let t7 = p.omega2 * p.omega2;
+        let t8 = p.omega3 * p.omega3;
+        let t9 = p.rho_a * t4;
+        let t10 = t5 * t5;
+        let t11 = t9 - t10;
+        let t12 = p.rho_a * t6;
+        let t13 = t5 * t6;
+        let t14 = -t13;
+        let t15 = p.rho_a * t11;
+        let t16 = t6 * t12;
+        let t17 = t15 - t16;
+        let t18 = 1.0 / t11;
+        let t19 = 1.0 / t17;
+        let t20 = t12 * t18;
+        let t21 = t14 * t18;
+        Prepared {
+            params: *p,
+            values: [t4, t5, t7, t8, t11, t12, t14, t17, t18, t19, t20, t21],
+        }
+    }
+    /// The parameters the values were computed from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+}
+/// [`accelerations`] with the values of the parameters alone read from `prepared` (24 operations: 8 adds, 16 multiplies, 0 divides, 0 calls; the other 22 run in [`Prepared::new`]).
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -525,83 +572,74 @@ pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     clippy::neg_cmp_op_on_partial_ord
 )]
 #[inline]
-pub fn accelerations(
-    p: &Params,
+pub fn accelerations_prepared(
+    prepared: &Prepared,
     q: &[f64; N],
     _qd: &[f64; N],
     inputs: &[f64; NU],
     qdd: &mut [f64; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
-    let t0 = p.l * p.l;
-    let t1 = p.l * p.rho_a;
-    let t2 = 0.3333333333333333 * t0;
-    let t3 = t1 * t2;
-    let t4 = p.i_h + t3;
-    let t5 = p.rho_a * p.gamma2;
-    let t6 = p.rho_a * p.gamma3;
-    let t7 = p.rho_a * q[Q2];
-    let t8 = p.omega2 * p.omega2;
-    let t9 = t7 * t8;
-    let t10 = -t9;
-    let t11 = p.rho_a * q[Q3];
-    let t12 = p.omega3 * p.omega3;
-    let t13 = t11 * t12;
-    let t14 = -t13;
-    let t15 = p.rho_a * t4;
-    let t16 = t5 * t5;
+    let p = &prepared.params;
+    let c = &prepared.values;
+    let t0 = p.rho_a * q[Q2];
+    let t1 = t0 * c[2];
+    let t2 = -t1;
+    let t3 = p.rho_a * q[Q3];
+    let t4 = t3 * c[3];
+    let t5 = -t4;
+    let t6 = t5 * c[4];
+    let t7 = inputs[IN_TAU] * c[5];
+    let t8 = t6 - t7;
+    let t9 = t2 * c[6];
+    let t10 = t8 - t9;
+    let t11 = t10 * c[9];
+    let t12 = p.rho_a * inputs[IN_TAU];
+    let t13 = c[1] * t2;
+    let t14 = t12 - t13;
+    let t15 = c[0] * t2;
+    let t16 = inputs[IN_TAU] * c[1];
     let t17 = t15 - t16;
-    let t18 = p.rho_a * t6;
-    let t19 = t5 * t6;
-    let t20 = -t19;
-    let t21 = p.rho_a * t17;
-    let t22 = t6 * t18;
-    let t23 = t21 - t22;
-    let t24 = t14 * t17;
-    let t25 = inputs[IN_TAU] * t18;
-    let t26 = t24 - t25;
-    let t27 = t10 * t20;
-    let t28 = t26 - t27;
-    let t29 = 1.0 / t17;
-    let t30 = 1.0 / t23;
-    let t31 = t28 * t30;
-    let t32 = p.rho_a * inputs[IN_TAU];
-    let t33 = t5 * t10;
-    let t34 = t32 - t33;
-    let t35 = t4 * t10;
-    let t36 = inputs[IN_TAU] * t5;
-    let t37 = t35 - t36;
-    let t38 = t29 * t34;
-    let t39 = t29 * t37;
-    let t40 = t18 * t29;
-    let t41 = t20 * t29;
-    let t42 = t31 * t40;
-    let t43 = t38 - t42;
-    let t44 = t31 * t41;
-    let t45 = t39 - t44;
-    if !(t4 > 0.0) {
+    let t18 = c[8] * t14;
+    let t19 = c[8] * t17;
+    let t20 = t11 * c[10];
+    let t21 = t18 - t20;
+    let t22 = t11 * c[11];
+    let t23 = t19 - t22;
+    if !(c[0] > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q1,
-            value: t4,
+            value: c[0],
         });
     }
-    if !(t17 > 0.0) {
+    if !(c[4] > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q2,
-            value: t17 / t4,
+            value: c[4] / c[0],
         });
     }
-    if !(t23 > 0.0) {
+    if !(c[7] > 0.0) {
         return ::core::result::Result::Err(::flexlink_kernel_api::NotPositiveDefinite {
             pivot: Q3,
-            value: t23 / t17,
+            value: c[7] / c[4],
         });
     }
-    qdd[Q1] = t43;
-    qdd[Q2] = t45;
-    qdd[Q3] = t31;
+    qdd[Q1] = t21;
+    qdd[Q2] = t23;
+    qdd[Q3] = t11;
     ::core::result::Result::Ok(())
 }
-/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (46 operations: 12 adds, 32 multiplies, 2 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+/// The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line block `L D L^T` (2x2 pivot blocks, adjugate form) solve for this model's size, skipping the 1 identically zero entries of M's upper triangle (46 operations: 12 adds, 32 multiplies, 2 divides, 0 calls, 2 entries of L). Returns the first pivot that is not positive, leaving `qdd` untouched, when M is not positive definite. The same as [`accelerations_prepared`] of [`Prepared::new`]`(p)`, bit for bit; a caller that keeps the parameters fixed prepares them once.
+#[inline]
+pub fn accelerations(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    qdd: &mut [f64; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::NotPositiveDefinite> {
+    accelerations_prepared(&Prepared::new(p), q, qd, inputs, qdd)
+}
+/// [`accelerations_batch`] with the values of the parameters alone read from `prepared`.
 #[allow(
     clippy::approx_constant,
     clippy::excessive_precision,
@@ -609,63 +647,43 @@ pub fn accelerations(
     clippy::neg_cmp_op_on_partial_ord,
     clippy::useless_conversion
 )]
-pub fn accelerations_batch<const L: usize>(
-    p: &Params,
+pub fn accelerations_batch_prepared<const L: usize>(
+    prepared: &Prepared,
     q: &[[f64; L]; N],
     _qd: &[[f64; L]; N],
     inputs: &[[f64; L]; NU],
     qdd: &mut [[f64; L]; N],
 ) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    let p = &prepared.params;
+    let c = &prepared.values;
     let q = q.map(::flexlink_kernel_api::Lanes);
     let inputs = inputs.map(::flexlink_kernel_api::Lanes);
-    let t0 = p.l * p.l;
-    let t1 = p.l * p.rho_a;
-    let t2 = 0.3333333333333333 * t0;
-    let t3 = t1 * t2;
-    let t4 = p.i_h + t3;
-    let t5 = p.rho_a * p.gamma2;
-    let t6 = p.rho_a * p.gamma3;
-    let t7 = p.rho_a * q[Q2];
-    let t8 = p.omega2 * p.omega2;
-    let t9 = t7 * t8;
-    let t10 = -t9;
-    let t11 = p.rho_a * q[Q3];
-    let t12 = p.omega3 * p.omega3;
-    let t13 = t11 * t12;
-    let t14 = -t13;
-    let t15 = p.rho_a * t4;
-    let t16 = t5 * t5;
+    let t0 = p.rho_a * q[Q2];
+    let t1 = t0 * c[2];
+    let t2 = -t1;
+    let t3 = p.rho_a * q[Q3];
+    let t4 = t3 * c[3];
+    let t5 = -t4;
+    let t6 = t5 * c[4];
+    let t7 = inputs[IN_TAU] * c[5];
+    let t8 = t6 - t7;
+    let t9 = t2 * c[6];
+    let t10 = t8 - t9;
+    let t11 = t10 * c[9];
+    let t12 = p.rho_a * inputs[IN_TAU];
+    let t13 = c[1] * t2;
+    let t14 = t12 - t13;
+    let t15 = c[0] * t2;
+    let t16 = inputs[IN_TAU] * c[1];
     let t17 = t15 - t16;
-    let t18 = p.rho_a * t6;
-    let t19 = t5 * t6;
-    let t20 = -t19;
-    let t21 = p.rho_a * t17;
-    let t22 = t6 * t18;
-    let t23 = t21 - t22;
-    let t24 = t14 * t17;
-    let t25 = inputs[IN_TAU] * t18;
-    let t26 = t24 - t25;
-    let t27 = t10 * t20;
-    let t28 = t26 - t27;
-    let t29 = 1.0 / t17;
-    let t30 = 1.0 / t23;
-    let t31 = t28 * t30;
-    let t32 = p.rho_a * inputs[IN_TAU];
-    let t33 = t5 * t10;
-    let t34 = t32 - t33;
-    let t35 = t4 * t10;
-    let t36 = inputs[IN_TAU] * t5;
-    let t37 = t35 - t36;
-    let t38 = t29 * t34;
-    let t39 = t29 * t37;
-    let t40 = t18 * t29;
-    let t41 = t20 * t29;
-    let t42 = t31 * t40;
-    let t43 = t38 - t42;
-    let t44 = t31 * t41;
-    let t45 = t39 - t44;
+    let t18 = c[8] * t14;
+    let t19 = c[8] * t17;
+    let t20 = t11 * c[10];
+    let t21 = t18 - t20;
+    let t22 = t11 * c[11];
+    let t23 = t19 - t22;
     for lane in 0..L {
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t4).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(c[0]).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
@@ -675,37 +693,48 @@ pub fn accelerations_batch<const L: usize>(
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t17).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(c[4]).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q2,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t4).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(c[0]).0[lane],
                 },
             });
         }
-        let d = ::flexlink_kernel_api::Lanes::<L>::from(t23).0[lane];
+        let d = ::flexlink_kernel_api::Lanes::<L>::from(c[7]).0[lane];
         if !(d > 0.0) {
             return ::core::result::Result::Err(::flexlink_kernel_api::LaneNotPositiveDefinite {
                 lane,
                 error: ::flexlink_kernel_api::NotPositiveDefinite {
                     pivot: Q3,
-                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(t17).0[lane],
+                    value: d / ::flexlink_kernel_api::Lanes::<L>::from(c[4]).0[lane],
                 },
             });
         }
     }
-    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t43).0;
-    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t45).0;
-    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t31).0;
+    qdd[Q1] = ::flexlink_kernel_api::Lanes::<L>::from(t21).0;
+    qdd[Q2] = ::flexlink_kernel_api::Lanes::<L>::from(t23).0;
+    qdd[Q3] = ::flexlink_kernel_api::Lanes::<L>::from(t11).0;
     ::core::result::Result::Ok(())
+}
+/// [`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the same program (46 operations: 12 adds, 32 multiplies, 2 divides, 0 calls) on arrays of `L` values the compiler vectorises, with the values that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state `k`, bit for bit. Every state's pivots are checked before `qdd` is written; the first state whose mass matrix is not positive definite is the failure value, `qdd` untouched.
+pub fn accelerations_batch<const L: usize>(
+    p: &Params,
+    q: &[[f64; L]; N],
+    qd: &[[f64; L]; N],
+    inputs: &[[f64; L]; NU],
+    qdd: &mut [[f64; L]; N],
+) -> ::core::result::Result<(), ::flexlink_kernel_api::LaneNotPositiveDefinite> {
+    accelerations_batch_prepared(&Prepared::new(p), q, qd, inputs, qdd)
 }
 /// The model `flexible_link` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Kernel;
 impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     type Params = Params;
+    type Prepared = Prepared;
     const NAME: &'static str = "flexible_link";
     const COORDINATES: [&'static str; N] = COORDINATES;
     const PARAMETERS: &'static [&'static str] = &PARAMETERS;
@@ -803,6 +832,20 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
     fn mesh_bounds(p: &Params) -> (f64, f64) {
         let nodes = mesh_nodes(p);
         (nodes[0], nodes[ELEMENTS])
+    }
+    fn prepare(p: &Params) -> Prepared {
+        Prepared::new(p)
+    }
+    fn accelerations_prepared(
+        prepared: &Prepared,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        accelerations_prepared(prepared, q, qd, inputs, qdd)?;
+        ::core::result::Result::Ok(true)
     }
     fn accelerations(
         p: &Params,

@@ -31,6 +31,8 @@ use crate::model::{
 #[derive(Clone, Debug)]
 pub struct Compiled<K: Kernel<N>, const N: usize> {
     params: K::Params,
+    /// What the fused kernel reads of the parameters alone, made with every parameter set.
+    prepared: K::Prepared,
     stiffness: SMatrix<f64, N, N>,
     names: Names,
 }
@@ -39,11 +41,12 @@ impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
     /// The model with the given parameters.
     pub fn new(params: K::Params) -> Self {
         let mut model = Compiled {
+            prepared: K::prepare(&params),
             params,
             stiffness: SMatrix::zeros(),
             names: Names::of_kernel::<K, N>(),
         };
-        model.cache_stiffness();
+        model.cache_parameter_values();
         model
     }
 
@@ -60,8 +63,10 @@ impl<K: Kernel<N>, const N: usize> Compiled<K, N> {
         &self.params
     }
 
-    /// `K` at the current parameters (it depends on neither state nor inputs).
-    fn cache_stiffness(&mut self) {
+    /// `K` and the prepared values at the current parameters (they depend on neither state
+    /// nor inputs).
+    fn cache_parameter_values(&mut self) {
+        self.prepared = K::prepare(&self.params);
         let zero = [0.0; N];
         let inputs = vec![0.0; K::INPUTS.len()];
         let mut e = flexlink_kernel_api::Evaluation::<N>::ZERO;
@@ -115,7 +120,7 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
             expected: K::PARAMETERS.len(),
             got: values.len(),
         })?;
-        self.cache_stiffness();
+        self.cache_parameter_values();
         Ok(())
     }
 
@@ -169,8 +174,8 @@ impl<K: Kernel<N>, const N: usize> Model<Const<N>> for Compiled<K, N> {
         out: &mut Vector<Const<N>>,
     ) -> Result<bool, EvalError> {
         // Straight into the caller's storage: the kernel's `qdd` array is the vector's column.
-        Ok(K::accelerations(
-            &self.params,
+        Ok(K::accelerations_prepared(
+            &self.prepared,
             array(q),
             array(qd),
             inputs,

@@ -10,27 +10,32 @@
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
-use crate::emit::body::{Body, Parts};
-use crate::emit::functions::{dag_body, Emitted, Names, Reads};
+use crate::emit::body::Body;
+use crate::emit::functions::{Emitted, Names};
+use crate::emit::prepared::Split;
 use crate::emit::tokens::{argument, doc, literal};
 use crate::lower::accelerations::{Accelerations, SolveForm};
 use crate::lower::kernel::Slot;
 
-/// The name of the emitted function, also the prefix of its parts.
+/// The name of the emitted function.
 const NAME: &str = "accelerations";
 
-/// `pub fn accelerations(p, q, qd, inputs, qdd) -> Result<(), NotPositiveDefinite>`.
-pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: usize) -> Emitted {
+/// The name of the emitted function on prepared parameters, also the prefix of its parts.
+const PREPARED: &str = "accelerations_prepared";
+
+/// `pub fn accelerations_prepared(prepared, q, qd, inputs, qdd)`, the state program of the
+/// split, and `pub fn accelerations(p, q, qd, inputs, qdd)`, the same with the parameters
+/// prepared first; both `-> Result<(), NotPositiveDefinite>`.
+pub(crate) fn accelerations_function(
+    acc: &Accelerations,
+    split: &Split,
+    names: &Names,
+    limit: usize,
+) -> Emitted {
     let kernel = &acc.kernel;
-    let reads = Reads::State;
-    let parts = Parts {
-        name: NAME.into(),
-        params: reads.params([true; 5]),
-        args: quote!(p, q, qd, inputs),
-    };
-    let mut b = dag_body(kernel, &kernel.dag, limit, &parts);
+    let mut b = split.state_body(kernel, limit, PREPARED);
     let error = quote!(::flexlink_kernel_api::NotPositiveDefinite);
-    let (pivots, accelerations) = pivots_and_accelerations(acc, &b, names);
+    let (pivots, accelerations) = pivots_and_accelerations(acc, split, &b, names);
     let mut checks: Vec<TokenStream> = pivots
         .iter()
         .map(|Check { c, value, scale }| {
@@ -65,14 +70,22 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
         b.statements.push(quote!(::core::result::Result::Ok(())));
     }
     let ops = kernel.dag.op_count();
-    let doc = doc(&format!(
+    let whole_doc = doc(&format!(
         "The accelerations `qdd = M^-1 (r - K q)` at one state: M, r and a straight-line \
          {} solve for this model's size, skipping the {} identically zero entries of \
          M's upper triangle ({ops}, {} entries of L). Returns the first pivot that is not \
-         positive, leaving `qdd` untouched, when M is not positive definite.",
+         positive, leaving `qdd` untouched, when M is not positive definite. The same as \
+         [`accelerations_prepared`] of [`Prepared::new`]`(p)`, bit for bit; a caller that \
+         keeps the parameters fixed prepares them once.",
         solve_name(acc.form),
         acc.zero_entries,
         acc.factor_entries
+    ));
+    let prepared_doc = doc(&format!(
+        "[`accelerations`] with the values of the parameters alone read from `prepared` \
+         ({}; the other {} run in [`Prepared::new`]).",
+        split.prepared.state.op_count(),
+        split.prepared.prepare.op_count().total()
     ));
     // `!(d > 0.0)` on purpose: it is also true for NaN.
     let lints = quote!(
@@ -84,20 +97,45 @@ pub(crate) fn accelerations_function(acc: &Accelerations, names: &Names, limit: 
         )]
     );
     let name = quote::format_ident!("{NAME}");
-    let params = reads.params(if succeeds { b.reads } else { [false; 5] });
+    let prepared_name = quote::format_ident!("{PREPARED}");
+    let reads = if succeeds { b.reads } else { [false; 5] };
+    let bindings = if succeeds {
+        split.bindings(&b)
+    } else {
+        Vec::new()
+    };
+    let prepared = argument(!bindings.is_empty(), "prepared");
+    let arg = |i: usize, name: &str| argument(reads[i], name);
+    let (q, qd, inputs) = (arg(1, "q"), arg(2, "qd"), arg(3, "inputs"));
     let qdd = argument(uses_qdd, "qdd");
     let stmts = &b.statements;
     // What a time step calls may be inlined into a caller in another crate, as into its own.
     Emitted {
         item: quote! {
-            #doc
+            #prepared_doc
             #lints
             #[inline]
-            pub fn #name(
-                #params,
+            pub fn #prepared_name(
+                #prepared: &Prepared,
+                #q: &[f64; N],
+                #qd: &[f64; N],
+                #inputs: &[f64; NU],
                 #qdd: &mut [f64; N],
             ) -> ::core::result::Result<(), #error> {
+                #(#bindings)*
                 #(#stmts)*
+            }
+
+            #whole_doc
+            #[inline]
+            pub fn #name(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64; NU],
+                qdd: &mut [f64; N],
+            ) -> ::core::result::Result<(), #error> {
+                #prepared_name(&Prepared::new(p), q, qd, inputs, qdd)
             }
         },
         helpers: b.helpers,
@@ -126,15 +164,17 @@ struct Check {
 }
 
 /// The pivots to check and the accelerations to write, in the kernel's slot order, each as
-/// its coordinate's index constant and its operand in `b`.
+/// its coordinate's index constant and its operand in `b`, the body of the split's state
+/// program.
 fn pivots_and_accelerations(
     acc: &Accelerations,
+    split: &Split,
     b: &Body,
     names: &Names,
 ) -> (Vec<Check>, Vec<Write>) {
     let (mut pivots, mut accelerations) = (Vec::new(), Vec::new());
-    let kernel = &acc.kernel;
-    for (slot, &node) in kernel.slots.iter().zip(kernel.dag.outputs()) {
+    let outputs = split.prepared.state.outputs();
+    for (slot, &node) in acc.kernel.slots.iter().zip(outputs) {
         let value = b.operands[node].clone();
         match *slot {
             Slot::Pivot(k) => pivots.push(Check {
@@ -157,6 +197,9 @@ fn pivots_and_accelerations(
 /// The name of the emitted batch function.
 const BATCH: &str = "accelerations_batch";
 
+/// The name of the emitted batch function on prepared parameters.
+const BATCH_PREPARED: &str = "accelerations_batch_prepared";
+
 /// `pub fn accelerations_batch<const L: usize>(p, q, qd, inputs, qdd)`: the program of
 /// [`accelerations_function`] over `L` states at once, every state-dependent value a
 /// `Lanes<L>` (`flexlink_kernel_api`), so each operation is a loop over the lanes the compiler
@@ -165,22 +208,18 @@ const BATCH: &str = "accelerations_batch";
 /// `None` when the program is split into parts (a shared array of `f64` between them).
 pub(crate) fn accelerations_batch_function(
     acc: &Accelerations,
+    split: &Split,
     names: &Names,
     limit: usize,
 ) -> Option<Emitted> {
     let kernel = &acc.kernel;
-    let parts = Parts {
-        name: BATCH.into(),
-        params: Reads::State.params([true; 5]),
-        args: quote!(p, q, qd, inputs),
-    };
-    let b = dag_body(kernel, &kernel.dag, limit, &parts);
+    let b = split.state_body(kernel, limit, BATCH_PREPARED);
     if !b.helpers.is_empty() {
         return None;
     }
     let api = quote!(::flexlink_kernel_api);
     let lanes = quote!(#api::Lanes::<L>);
-    let (pivots, accelerations) = pivots_and_accelerations(acc, &b, names);
+    let (pivots, accelerations) = pivots_and_accelerations(acc, split, &b, names);
     let checks = pivots.iter().map(|Check { c, value, scale }| {
         let pivot = match scale {
             Some(scale) => quote!(d / #lanes::from(#scale).0[lane]),
@@ -201,7 +240,12 @@ pub(crate) fn accelerations_batch_function(
         .map(|(c, value)| quote!(qdd[#c] = #lanes::from(#value).0;));
     let succeeds = acc.singular.is_none();
     let reads = if succeeds { b.reads } else { [false; 5] };
-    let mut statements = Vec::new();
+    let mut statements = if succeeds {
+        split.bindings(&b)
+    } else {
+        Vec::new()
+    };
+    let prepared = argument(!statements.is_empty(), "prepared");
     if b.uses_sin {
         statements.push(quote!(
             #[inline(always)]
@@ -244,7 +288,7 @@ pub(crate) fn accelerations_batch_function(
         statements.extend(writes);
         statements.push(quote!(::core::result::Result::Ok(())));
     }
-    let doc = doc(&format!(
+    let whole_doc = doc(&format!(
         "[`accelerations`] of `L` states at once, state `k` in lane `k` of every argument: the \
          same program ({}) on arrays of `L` values the compiler vectorises, with the values \
          that read no state computed once. Lane `k` of `qdd` is [`accelerations`] of state \
@@ -263,22 +307,37 @@ pub(crate) fn accelerations_batch_function(
             clippy::useless_conversion
         )]
     );
+    let prepared_doc = doc(
+        "[`accelerations_batch`] with the values of the parameters alone read from `prepared`.",
+    );
     let arg = |i: usize, name: &str| argument(reads[i], name);
-    let (p, q, qd, inputs) = (arg(0, "p"), arg(1, "q"), arg(2, "qd"), arg(3, "inputs"));
+    let (q, qd, inputs) = (arg(1, "q"), arg(2, "qd"), arg(3, "inputs"));
     let qdd = argument(succeeds, "qdd");
     let name = quote::format_ident!("{BATCH}");
+    let prepared_name = quote::format_ident!("{BATCH_PREPARED}");
     Some(Emitted {
         item: quote! {
-            #doc
+            #prepared_doc
             #lints
-            pub fn #name<const L: usize>(
-                #p: &Params,
+            pub fn #prepared_name<const L: usize>(
+                #prepared: &Prepared,
                 #q: &[[f64; L]; N],
                 #qd: &[[f64; L]; N],
                 #inputs: &[[f64; L]; NU],
                 #qdd: &mut [[f64; L]; N],
             ) -> ::core::result::Result<(), #api::LaneNotPositiveDefinite> {
                 #(#statements)*
+            }
+
+            #whole_doc
+            pub fn #name<const L: usize>(
+                p: &Params,
+                q: &[[f64; L]; N],
+                qd: &[[f64; L]; N],
+                inputs: &[[f64; L]; NU],
+                qdd: &mut [[f64; L]; N],
+            ) -> ::core::result::Result<(), #api::LaneNotPositiveDefinite> {
+                #prepared_name(&Prepared::new(p), q, qd, inputs, qdd)
             }
         },
         helpers: Vec::new(),

@@ -28,6 +28,7 @@ use crate::emit::jacobian::jacobians_struct;
 use crate::emit::kernel_trait::kernel_trait_items;
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
+use crate::emit::prepared::{prepared_items, Split};
 use crate::lower::element::MeshKernels;
 use crate::lower::kernel::Kernels;
 use crate::mechanics::EquationsOfMotion;
@@ -72,8 +73,10 @@ pub(crate) fn items(
         .map(|f| emit_function(f, &names, limit, select.as_ref()))
         .collect();
     if let Some(acc) = &kernels.accelerations {
-        functions.push(accelerations_function(acc, &names, limit));
-        functions.extend(accelerations_batch_function(acc, &names, limit));
+        let split = Split::of(&acc.kernel);
+        functions.push(prepared_items(&acc.kernel, &split, limit));
+        functions.push(accelerations_function(acc, &split, &names, limit));
+        functions.extend(accelerations_batch_function(acc, &split, &names, limit));
     }
     let module = module_items(eom, mesh);
     let jacobians = kernels.jacobians.as_ref().map(|_| jacobians_struct());

@@ -21,6 +21,14 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
     let jacobians = jacobians_forwarder(kernels);
     let shapes = shape_items(eom);
     let accelerations = accelerations_forwarder(kernels);
+    let prepared_type = match kernels.accelerations {
+        Some(_) => quote!(
+            type Prepared = Prepared;
+        ),
+        None => quote!(
+            type Prepared = ();
+        ),
+    };
     let structure = mass_structure(eom);
     let struct_doc = doc(&format!(
         "The model `{name}` as a `flexlink_kernel_api::Kernel`, for `flexlink::Compiled`."
@@ -32,6 +40,7 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
 
         impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             type Params = Params;
+            #prepared_type
             const NAME: &'static str = #name;
             const COORDINATES: [&'static str; N] = COORDINATES;
             const PARAMETERS: &'static [&'static str] = &PARAMETERS;
@@ -224,12 +233,32 @@ fn shape_items(eom: &EquationsOfMotion) -> Vec<TokenStream> {
         .collect()
 }
 
-/// The trait's `accelerations` forwarding to the fused kernel, where the module emits it
-/// (every model without a mesh); mesh models keep the trait's default and their runtime
-/// solves with the arrow structure.
-fn accelerations_forwarder(kernels: &Kernels) -> Option<TokenStream> {
-    kernels.accelerations.as_ref().map(|_| {
-        quote! {
+/// The trait's `prepare`, `accelerations_prepared` and `accelerations` forwarding to the fused
+/// kernel, where the module emits it (every model without a mesh); mesh models prepare nothing,
+/// keep the trait's defaults and their runtime solves with the arrow structure.
+fn accelerations_forwarder(kernels: &Kernels) -> TokenStream {
+    let Some(_) = &kernels.accelerations else {
+        return quote! {
+            fn prepare(_: &Params) {}
+        };
+    };
+    quote! {
+            fn prepare(p: &Params) -> Prepared {
+                Prepared::new(p)
+            }
+
+            fn accelerations_prepared(
+                prepared: &Prepared,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64],
+                qdd: &mut [f64; N],
+            ) -> ::core::result::Result<bool, ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                accelerations_prepared(prepared, q, qd, inputs, qdd)?;
+                ::core::result::Result::Ok(true)
+            }
+
             fn accelerations(
                 p: &Params,
                 q: &[f64; N],
@@ -241,6 +270,5 @@ fn accelerations_forwarder(kernels: &Kernels) -> Option<TokenStream> {
                 accelerations(p, q, qd, inputs, qdd)?;
                 ::core::result::Result::Ok(true)
             }
-        }
-    })
+    }
 }

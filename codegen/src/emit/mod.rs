@@ -10,6 +10,7 @@
 //! - [`tokens`]: identifiers, index constants, literals and doc attributes.
 //! - [`functions`]: the kernel functions described as data, and their emitter.
 //! - [`accelerations`]: the fused accelerations, the solve's pivot checks and `q''` writes.
+//! - [`prepared`]: the `Prepared` struct, the fused kernel's values of the parameters alone.
 //! - [`module`]: `Params`, index constants, name arrays, the `Output` struct.
 //! - [`mesh`]: element count, mesh nodes and the emitted element lookup.
 //! - [`element_jacobian`]: the exact Jacobians of a mesh model from element kernels.
@@ -34,6 +35,7 @@ pub(crate) mod jacobian;
 pub(crate) mod kernel_trait;
 pub(crate) mod mesh;
 pub(crate) mod module;
+pub(crate) mod prepared;
 pub(crate) mod program;
 pub(crate) mod source;
 pub(crate) mod stub;

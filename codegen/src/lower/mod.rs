@@ -11,6 +11,8 @@
 //!   `L D L^T` solve over the structural nonzeros of M, lowered into the same DAG.
 //! - [`reassociate`]: the chains of products and sums flattened, the pairs of operands several
 //!   of them hold built once, and each rebuilt to combine the operands ready first.
+//! - [`prepared`]: a program split at its values of the parameters alone, computed once per
+//!   parameter set.
 //! - [`element`]: the kernels of one generic mesh element and of the terms outside the elements.
 
 pub(crate) mod accelerations;
@@ -19,4 +21,5 @@ pub(crate) mod dag;
 pub(crate) mod element;
 pub(crate) mod element_change;
 pub(crate) mod kernel;
+pub(crate) mod prepared;
 pub(crate) mod reassociate;

@@ -15,8 +15,9 @@ fn read(relative: &str) -> String {
 }
 
 /// The public interface of emitted items: each `pub` item by name, functions by their
-/// signature without parameter names (a stub that reads nothing names them `_p`), structs,
-/// constants and impl blocks' public signatures in full, doc comments left out.
+/// signature without parameter names (a stub that reads nothing names them `_p`), structs with
+/// their public fields, constants and impl blocks' public signatures in full, doc comments left
+/// out.
 fn interface(items: proc_macro2::TokenStream) -> BTreeMap<String, String> {
     let file: syn::File = syn::parse2(items).expect("emitted code parses");
     let public = |v: &syn::Visibility| matches!(v, syn::Visibility::Public(_));
@@ -41,6 +42,14 @@ fn interface(items: proc_macro2::TokenStream) -> BTreeMap<String, String> {
             }
             syn::Item::Struct(mut s) if public(&s.vis) => {
                 no_docs(&mut s.attrs);
+                // Private fields are no interface: `Prepared` holds as many values as the
+                // derivation finds, which a stub does not know.
+                if let syn::Fields::Named(named) = &mut s.fields {
+                    named.named = std::mem::take(&mut named.named)
+                        .into_iter()
+                        .filter(|f| public(&f.vis))
+                        .collect();
+                }
                 s.fields.iter_mut().for_each(|f| no_docs(&mut f.attrs));
                 out.insert(s.ident.to_string(), s.to_token_stream().to_string());
             }

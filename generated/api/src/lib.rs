@@ -225,6 +225,11 @@ pub fn outputs<const NO: usize>(outputs: &mut [f64]) -> Result<&mut [f64; NO], K
 pub trait Kernel<const N: usize> {
     /// The parameter struct (one `f64` per entry of [`Kernel::PARAMETERS`]).
     type Params: Clone + fmt::Debug;
+    /// The parameters with the values of the parameters alone that
+    /// [`Kernel::accelerations_prepared`] reads (`1 / l`, `EI / l^3`), from [`Kernel::prepare`]:
+    /// a caller that keeps the parameters fixed computes them once, not in every time step.
+    /// `()` for a kernel without a fused `accelerations`.
+    type Prepared: Clone + fmt::Debug;
 
     /// The model's name, e.g. `beam_particle`.
     const NAME: &'static str;
@@ -329,6 +334,23 @@ pub trait Kernel<const N: usize> {
         qdd: &mut [f64; N],
     ) -> Result<bool, KernelError> {
         let _ = (p, q, qd, inputs, qdd);
+        Ok(false)
+    }
+
+    /// The prepared values of the parameters `p`, for [`Kernel::accelerations_prepared`].
+    fn prepare(p: &Self::Params) -> Self::Prepared;
+
+    /// [`Kernel::accelerations`] at the parameters `prepared` was made from, bit for bit the
+    /// same result, without recomputing the values of the parameters alone; `Ok(false)`,
+    /// leaving `qdd` untouched, for a kernel without a fused `accelerations` (the default).
+    fn accelerations_prepared(
+        prepared: &Self::Prepared,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        qdd: &mut [f64; N],
+    ) -> Result<bool, KernelError> {
+        let _ = (prepared, q, qd, inputs, qdd);
         Ok(false)
     }
 

@@ -150,6 +150,14 @@ macro_rules! accelerations_test {
                 if trait_result == Ok(true) {
                     assert_eq!(x, y);
                 }
+                // Prepared once, as the runtime keeps them: the same result, bit for bit.
+                let prepared = <k::Kernel as Kernel<{ k::N }>>::prepare(&p);
+                assert_eq!(prepared.params(), &p);
+                let mut z = [f64::NAN; k::N];
+                let prepared_result =
+                    k::Kernel::accelerations_prepared(&prepared, &q, &qd, &u, &mut z);
+                assert_eq!(prepared_result, trait_result);
+                assert_eq!(x.map(f64::to_bits), z.map(f64::to_bits));
             }
             assert!(
                 solved >= $min_solved,
@@ -229,6 +237,40 @@ fn a_mass_matrix_without_mass_is_the_failure_value_and_a_runtime_error() {
 }
 
 #[test]
+fn new_parameters_reach_the_fused_kernel_through_the_prepared_values() {
+    use flexlink_kernels::beam_particle as k;
+    let (first, second) = ([0.5, 20.0, 1.0, 0.1, 9.81], [0.7, 12.0, 1.4, 0.3, 9.81]);
+    let mut model = BeamParticle::new(k::Params::from_array(first));
+    model.set_parameters(&second).expect("five parameters");
+    let fresh = BeamParticle::new(k::Params::from_array(second));
+    let old = BeamParticle::new(k::Params::from_array(first));
+    let q = SVector::from([0.01, -0.02, 0.6, 0.3]);
+    let qd = SVector::from([0.1, 0.2, -0.3, 0.5]);
+    let solve = |m: &BeamParticle| {
+        let mut out = SVector::<f64, 4>::zeros();
+        assert_eq!(m.accelerations(&q, &qd, &[0.3, -0.2], &mut out), Ok(true));
+        out
+    };
+    let (changed, expected, before) = (solve(&model), solve(&fresh), solve(&old));
+    assert_eq!(changed, expected);
+    // A length of 1.4 instead of 1: the prepared `1 / l` alone changes every acceleration.
+    assert!(
+        (0..4).all(|i| changed[i] != before[i]),
+        "{changed} vs {before}"
+    );
+    let mut direct = [0.0; 4];
+    k::accelerations(
+        &k::Params::from_array(second),
+        &q.into(),
+        &qd.into(),
+        &[0.3, -0.2],
+        &mut direct,
+    )
+    .expect("solves");
+    assert_eq!(direct, <[f64; 4]>::from(changed));
+}
+
+#[test]
 fn slices_of_the_wrong_length_are_refused_and_mesh_kernels_have_no_fused_solve() {
     use flexlink_kernels::{beam_particle as k, beam_particle_8 as k8};
     let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
@@ -245,6 +287,12 @@ fn slices_of_the_wrong_length_are_refused_and_mesh_kernels_have_no_fused_solve()
     let (q8, qd8) = ([0.0; k8::N], [0.0; k8::N]);
     assert_eq!(
         k8::Kernel::accelerations(&p8, &q8, &qd8, &[0.0, 0.0], &mut x8),
+        Ok(false)
+    );
+    // A mesh kernel prepares nothing and leaves the solve to the runtime.
+    let () = <k8::Kernel as Kernel<{ k8::N }>>::prepare(&p8);
+    assert_eq!(
+        k8::Kernel::accelerations_prepared(&(), &q8, &qd8, &[0.0, 0.0], &mut x8),
         Ok(false)
     );
 }
@@ -345,6 +393,19 @@ macro_rules! batch_test {
                     std::array::from_fn(|i| std::array::from_fn(|l| states[l].2[i]));
                 let mut batch = [[7.0; L]; k::N];
                 let got = k::accelerations_batch(&p, &q, &qd, &u, &mut batch);
+                let mut prepared = [[7.0; L]; k::N];
+                let prepared_got = k::accelerations_batch_prepared(
+                    &k::Prepared::new(&p),
+                    &q,
+                    &qd,
+                    &u,
+                    &mut prepared,
+                );
+                assert_eq!(prepared_got, got);
+                assert_eq!(
+                    prepared.map(|l| l.map(f64::to_bits)),
+                    batch.map(|l| l.map(f64::to_bits))
+                );
                 let scalar: Vec<_> = states
                     .iter()
                     .map(|(q, qd, u)| {
