@@ -8,7 +8,7 @@ use quote::quote;
 
 use crate::emit::body::{body, Body, Parts};
 use crate::emit::functions::{dag_program, input_refs, Emitted};
-use crate::emit::program::{lower, Index, Operand, Place};
+use crate::emit::program::{lower, Index, Operand, Place, Program};
 use crate::emit::tokens::doc;
 use crate::lower::dag::{InputClass, Node};
 use crate::lower::kernel::Kernel;
@@ -51,13 +51,7 @@ impl Split {
     /// The Rust statements of the state program: the kernel's own inputs as every kernel names
     /// them, the prepared values as `c[k]`; the parts of a split program take `p` and `c`.
     pub(crate) fn state_body(&self, kernel: &Kernel, limit: usize, name: &str) -> Body {
-        let mut refs = input_refs(kernel);
-        let mut classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
-        for k in 0..self.prepared.values() {
-            refs.push(Operand::Place(Place::at("c", vec![Index::Literal(k)])));
-            classes.push(InputClass::Parameter);
-        }
-        let program = lower(&self.prepared.state, &refs, &classes, limit);
+        let program = self.program(kernel, limit, Place::at("c", Vec::new()));
         let width = Literal::usize_unsuffixed(self.prepared.values());
         let parts = Parts {
             name: name.into(),
@@ -71,6 +65,25 @@ impl Split {
             args: quote!(p, c, q, qd, inputs),
         };
         body(&program, &parts)
+    }
+
+    /// The state program with the prepared values as `c->values[k]`, as C names them.
+    pub(crate) fn state_program(&self, kernel: &Kernel, limit: usize) -> Program {
+        self.program(kernel, limit, Place::field("c", "values", Vec::new()))
+    }
+
+    /// The state program over the kernel's inputs as every kernel names them and the prepared
+    /// values as entries of `values`.
+    fn program(&self, kernel: &Kernel, limit: usize, values: Place) -> Program {
+        let mut refs = input_refs(kernel);
+        let mut classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
+        for k in 0..self.prepared.values() {
+            let mut value = values.clone();
+            value.index.push(Index::Literal(k));
+            refs.push(Operand::Place(value));
+            classes.push(InputClass::Parameter);
+        }
+        lower(&self.prepared.state, &refs, &classes, limit)
     }
 
     /// `let p = &prepared.params; let c = &prepared.values;`, each where the body reads it.

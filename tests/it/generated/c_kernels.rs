@@ -77,7 +77,10 @@ fn driver(name: &str, jacobians: bool, accelerations: bool) -> String {
     let upper = name.to_uppercase();
     let acc = if accelerations {
         "    double acc[M(N)] = {0.0};\n    printf(\"%d \", K(accelerations)(&p, q, qd, u, acc));\n    \
-         put(acc, M(N));\n"
+         put(acc, M(N));\n    K(prepared) c;\n    K(prepare)(&p, &c);\n    \
+         double prepared[M(N)] = {0.0};\n    \
+         printf(\"%d \", K(accelerations_prepared)(&c, q, qd, u, prepared));\n    \
+         put(prepared, M(N));\n"
     } else {
         ""
     };
@@ -149,6 +152,11 @@ macro_rules! rust_values {
                 let status = k::$accelerations(&p, &q, &qd, &u, &mut a);
                 v.push(status.map_or_else(|e| 1.0 + e.pivot as f64, |()| 0.0));
                 v.extend(a);
+                // The C and Rust kernels on prepared parameters, in the same order.
+                let mut b = [0.0; k::N];
+                let status = k::accelerations_prepared(&k::Prepared::new(&p), &q, &qd, &u, &mut b);
+                v.push(status.map_or_else(|e| 1.0 + e.pivot as f64, |()| 0.0));
+                v.extend(b);
             )?
             v.push(k::element_of(&p, &q).map_or(-1.0, |e| e as f64));
             v.extend(k::mesh_nodes(&p));

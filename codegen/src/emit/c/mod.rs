@@ -10,7 +10,8 @@
 //!   mesh functions of a model with piecewise terms.
 //! - [`mesh`]: element kernels and the assembly loops of a model with element equations.
 //! - [`mesh_jacobian`]: the element kernels of its exact derivatives and their assembly.
-//! - [`accelerations`]: the fused accelerations with their pivot checks.
+//! - [`accelerations`]: the fused accelerations with their pivot checks, on prepared parameters
+//!   (`NAME_prepared`, `NAME_prepare`) and on the parameters themselves.
 
 pub(crate) mod accelerations;
 pub(crate) mod header;
@@ -147,10 +148,13 @@ fn items(
         functions.extend(helpers);
         functions.push(function);
     }
+    let mut types = String::new();
     if let Some(acc) = &kernels.accelerations {
-        functions.extend(accelerations_function(acc, names, cn, limit));
+        let (fused, prepared) = accelerations_function(acc, names, cn, limit);
+        functions.extend(fused);
+        types = prepared;
     }
-    Ok((functions, mesh_macros, String::new()))
+    Ok((functions, mesh_macros, types))
 }
 
 /// A clear error for a name C cannot take.
