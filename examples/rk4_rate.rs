@@ -1,9 +1,11 @@
 //! RK4 right-hand sides per second on `beam_particle` through the runtime (`Dynamics` with the
-//! input law of `benches/throughput.rs`, the fused kernel, `Rk4`), and the fused kernel alone,
-//! calls independent and each call's state from the last one's result (`beam_particle/accel`
-//! and `accel_dependent` of `benches/kernels.rs`), each as the fastest of many short runs. On a shared host the fastest run is the least disturbed one, so two builds measured
-//! this way in turn differ by what they do rather than by their neighbours; criterion's means
-//! are the figures to quote on a quiet host.
+//! input law of `benches/throughput.rs`, the fused kernel, `Rk4`), and the fused kernel alone on
+//! prepared parameters, as the runtime calls it, calls independent and each call's state from
+//! the last one's result (`beam_particle/accel_prepared` and `accel_dependent` of
+//! `benches/kernels.rs`), each as the fastest of many short runs. On a shared host the fastest
+//! run is the least disturbed one, so two builds measured this way in turn differ by what they
+//! do rather than by their neighbours; criterion's means are the figures to quote on a quiet
+//! host.
 //!
 //! Run: `cargo run --release --example rk4_rate -- [runs]` (2000 runs of 1000 steps by
 //! default, about a second).
