@@ -49,8 +49,7 @@ pub(crate) fn accelerations_function(
     let values = split.prepared.values();
     let mut functions = prepare_function(kernel, &split, cn, limit);
     functions.extend(prepared_function(acc, kernel, &split, names, cn, limit));
-    let p = read_params(Reads::State, cn);
-    let mut params = p.clone();
+    let mut params = read_params(Reads::State, cn);
     params.push(Param::new("qdd", format!("double *{RESTRICT} qdd")));
     functions.push(Function {
         doc: format!(
@@ -107,6 +106,7 @@ pub(crate) fn accelerations_function(
 /// `void NAME_prepare(p, out)`: the prepared values of the parameters `p`.
 fn prepare_function(kernel: &Kernel, split: &Split, cn: &CNames, limit: usize) -> Vec<Function> {
     let program = dag_program(kernel, &split.prepared.prepare, limit);
+    // `p` alone.
     let reads = read_params(Reads::Configuration, cn)[..1].to_vec();
     let (mut body, mut functions) = cn.program(&program, "prepare", &reads, "p");
     body.push(line("out->params = *p;"));
