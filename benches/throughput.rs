@@ -22,7 +22,9 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::integrate::{Rk4, State, Stepper};
-use flexlink::model::{Const, Dyn, EvalError, Evaluation, Model, ModelError};
+use flexlink::model::{
+    Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError,
+};
 use flexlink::simulate::DerivedModel;
 use nalgebra::{DVector, SMatrix, SVector, Vector4};
 
@@ -130,6 +132,26 @@ fn start() -> State<Const<4>> {
     )
 }
 
+/// `steps` RK4 steps of `h` from `start`; the first coordinate at the end. A failed step
+/// panics: a run that stopped early would be timed as a fast one.
+fn rk4_steps<D: Dim, S: SecondOrderSystem<D>>(
+    sys: &mut S,
+    start: State<D>,
+    h: f64,
+    steps: u64,
+) -> f64
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let mut rk = Rk4::new(start, h).unwrap_or_else(|e| panic!("RK4 start: {e}"));
+    for _ in 0..steps {
+        if let Err(e) = rk.step(sys, f64::INFINITY) {
+            panic!("RK4 step failed: {e}");
+        }
+    }
+    rk.state().q[0]
+}
+
 fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, steps: u64) {
     let mut sys = Dynamics::new(model, law);
     let s = start();
@@ -159,13 +181,7 @@ fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, st
     });
     g.throughput(Throughput::Elements(steps));
     g.bench_function(format!("rk4_{steps}_steps"), |b| {
-        b.iter(|| {
-            let mut rk = Rk4::new(black_box(s), 1e-4).ok()?;
-            for _ in 0..steps {
-                rk.step(&mut sys, f64::INFINITY).ok()?;
-            }
-            Some(rk.state().q[0])
-        })
+        b.iter(|| rk4_steps(&mut sys, black_box(s), 1e-4, steps))
     });
     g.finish();
 }
@@ -256,6 +272,11 @@ potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];
 output tip_deflection: \"m\" = at(w, x, l);
 ";
 
+/// The RK4 step of the ten-element beam: its stiffest mode (about 37 900 rad/s at the bench's
+/// parameters, `flexlink eigen` with `u` and `theta` frozen) times the step must stay inside
+/// RK4's stability limit of 2.83 on the imaginary axis; 1e-4 s (3.8) diverges in four steps.
+const STABLE_STEP: f64 = 5e-5;
+
 /// The same right-hand-side and RK4 measurements on a model of 22 coordinates that is not
 /// compiled in: derived from its text here, at set-up, and run by the interpreter at `Dyn`.
 fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
@@ -297,13 +318,7 @@ fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
     });
     g.throughput(Throughput::Elements(steps));
     g.bench_function(format!("rk4_{steps}_steps"), |b| {
-        b.iter(|| {
-            let mut rk = Rk4::new(black_box(s.clone()), 1e-4).ok()?;
-            for _ in 0..steps {
-                rk.step(&mut sys, f64::INFINITY).ok()?;
-            }
-            Some(rk.state().q[0])
-        })
+        b.iter(|| rk4_steps(&mut sys, black_box(s.clone()), STABLE_STEP, steps))
     });
     g.finish();
 }
