@@ -9,13 +9,17 @@ set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 criterion="--warm-up-time 1 --measurement-time 3"
+results="${CARGO_TARGET_DIR:-$root/target}/criterion"
+# No figure of an earlier run may stand in for a bench that did not run.
+rm -rf "$results/beam_particle/generated" "$results/beam_particle/handwritten" \
+    "$results/beam_particle/accel" "$results/beam_particle_generated/rk4_1000_steps"
 # shellcheck disable=SC2086
 cargo bench -q --bench kernels -- $criterion "beam_particle/(generated|handwritten|accel)$" >&2
 # shellcheck disable=SC2086
 cargo bench -q --bench throughput -- $criterion "beam_particle/generated/rk4_1000_steps" >&2
 harness=$(sh benches/sympy_baseline/run.sh "${1:-10000000}" "${2:-5}")
 printf '%s\n' "$harness" >&2
-HARNESS="$harness" python3 - "${CARGO_TARGET_DIR:-$root/target}/criterion" <<'EOF'
+HARNESS="$harness" python3 - "$results" <<'EOF'
 import json, os, re, sys
 
 root = sys.argv[1]

@@ -173,6 +173,10 @@ fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, st
         })
     });
     let mut qdd = s.q;
+    // An evaluation that failed would be timed as a fast one.
+    if let Err(e) = sys.acceleration(0.1, &s.q, &s.qd, &mut qdd) {
+        panic!("the bench's state does not evaluate: {e}");
+    }
     g.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
             sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
@@ -241,6 +245,10 @@ fn throughput(c: &mut Criterion) {
     let mut g = c.benchmark_group("bead_bar/handwritten");
     g.throughput(Throughput::Elements(1));
     let mut qdd = s.q;
+    // An evaluation that failed would be timed as a fast one.
+    if let Err(e) = sys.acceleration(0.1, &s.q, &s.qd, &mut qdd) {
+        panic!("the bench's state does not evaluate: {e}");
+    }
     g.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
             sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
@@ -310,6 +318,10 @@ fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
     let mut g = c.benchmark_group("beam_10_particle/interpreted");
     g.throughput(Throughput::Elements(1));
     let mut qdd = DVector::zeros(n);
+    // An evaluation that failed would be timed as a fast one.
+    if let Err(e) = sys.acceleration(0.1, &s.q, &s.qd, &mut qdd) {
+        panic!("the bench's state does not evaluate: {e}");
+    }
     g.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
             sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
