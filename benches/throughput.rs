@@ -6,8 +6,9 @@
 //! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the DAG
 //! interpreter (what runs for any other model file) and the term-by-term reference evaluation
 //! of the derivation; the interpreter on a beam of ten elements with the particle (22
-//! coordinates, derived at set-up, run at a dimension chosen at run time); and, for scale, a
-//! hand-written two-degree-of-freedom bead on a rigid bar.
+//! coordinates, derived at set-up, run at a dimension chosen at run time); the two-link flexible
+//! arm's compiled kernel (10 coordinates); and, for scale, a hand-written two-degree-of-freedom
+//! bead on a rigid bar.
 //! Run: `cargo bench --bench throughput`.
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
@@ -231,6 +232,7 @@ fn throughput(c: &mut Criterion) {
         }
     }
     interpreted_beam_of_ten_elements(c);
+    two_link_arm(c);
     let bar = models::BeadBar::new(0.05, 0.2);
     let bar_law = |_: f64, q: &SVector<f64, 2>, _: &SVector<f64, 2>, out: &mut [f64]| {
         out[0] = 0.1;
@@ -331,6 +333,47 @@ fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
     g.throughput(Throughput::Elements(steps));
     g.bench_function(format!("rk4_{steps}_steps"), |b| {
         b.iter(|| rk4_steps(&mut sys, black_box(s.clone()), STABLE_STEP, steps))
+    });
+    g.finish();
+}
+
+/// The two-link flexible arm (`model/two_link_flexible.flex`, 10 coordinates, its fused kernel
+/// compiled in) under a PD law on the joints with a gravity term: one right-hand side and RK4
+/// steps of 1e-4 s (its stiffest mode, about 1 600 rad/s with the joints held, is far inside
+/// RK4's limit), at the parameters of `scenarios/two_link_slew.toml`.
+fn two_link_arm(c: &mut Criterion) {
+    let mut model = flexlink::kernels::TwoLinkFlexible::new(Default::default());
+    let params = [
+        1.0, 20.0, 0.5, 0.5, 5.0, 0.5, 0.05, 0.5, 0.001, 0.2, 0.0005, 9.81,
+    ];
+    if let Err(e) = model.set_parameters(&params) {
+        panic!("{e}");
+    }
+    let law = |_: f64, q: &SVector<f64, 10>, qd: &SVector<f64, 10>, out: &mut [f64]| {
+        out[0] = 12.0 * (0.3 - q[0]) - 2.5 * qd[0] + 6.9 * q[0].cos();
+        out[1] = 4.0 * (0.9 - q[1]) - 0.6 * qd[1];
+    };
+    let mut q = SVector::<f64, 10>::zeros();
+    q[0] = -std::f64::consts::FRAC_PI_2;
+    let s = State::new(0.0, q, SVector::zeros());
+    let mut sys = Dynamics::new(&model, law);
+    let mut qdd = s.q;
+    let steps = 1000;
+    let mut g = c.benchmark_group("two_link_flexible/generated");
+    g.throughput(Throughput::Elements(1));
+    // An evaluation that failed would be timed as a fast one.
+    if let Err(e) = sys.acceleration(0.1, &s.q, &s.qd, &mut qdd) {
+        panic!("the bench's state does not evaluate: {e}");
+    }
+    g.bench_function("rhs_evaluation", |b| {
+        b.iter(|| {
+            sys.acceleration(black_box(0.1), black_box(&s.q), black_box(&s.qd), &mut qdd)
+                .ok()
+        })
+    });
+    g.throughput(Throughput::Elements(steps));
+    g.bench_function(format!("rk4_{steps}_steps"), |b| {
+        b.iter(|| rk4_steps(&mut sys, black_box(s), 1e-4, steps))
     });
     g.finish();
 }

@@ -22,10 +22,6 @@ use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
 use crate::rheonomic::Rheonomic;
 
-/// Most rows a run may produce: a mistyped `output_interval` is an error, not a run that
-/// exhausts memory (a million rows of twenty columns is 160 MB).
-pub const MAX_ROWS: f64 = 1e6;
-
 /// An event: a stop event that ended the run, or a `record_when` condition becoming true.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Event {

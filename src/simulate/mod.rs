@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 pub use animate::{animation, write_arm_animation};
 pub use arm::{ArmFrames, Frame};
 pub use derivative::derivative;
-pub use driver::{simulate, Event, Report, MAX_ROWS};
+pub use driver::{simulate, Event, Report};
 pub use events::EVENT_SAMPLES;
 pub use expr::{compile, CompileError, Compiled, CompiledCondition};
 pub use output::{csv_header_comment, csv_number, json, summary, write_csv};
@@ -36,7 +36,7 @@ pub use plot::{axis_label, label, write_png_plot, write_svg};
 pub(crate) use raster::register_font;
 pub use scenario::{
     line_column, ArmSpec, Instants, IntegratorSpec, Location, Method, Scenario, ScenarioError,
-    Value,
+    Value, MAX_ROWS,
 };
 pub use symbolic::{load_derived, DerivedModel};
 

@@ -28,7 +28,9 @@ use std::path::{Path, PathBuf};
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
 
-use super::driver::MAX_ROWS;
+/// Most rows a run may produce: a mistyped `output_interval` is an error, not a run that
+/// exhausts memory (a million rows of twenty columns is 160 MB).
+pub const MAX_ROWS: f64 = 1e6;
 
 /// A place in a scenario file: `file:line:column`, with the TOML key it belongs to.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -3,9 +3,9 @@
 
 use flexlink_codegen::{Ast, Condition};
 
-use super::driver::MAX_ROWS;
 use super::events::Watch;
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};
+use super::scenario::MAX_ROWS;
 use super::scenario::{Location, Scenario, ScenarioError, Value};
 use crate::model::{Allocator, DefaultAllocator, Dim, Model, Units};
 
