@@ -8,12 +8,13 @@ use super::arm::{arm_frames, ArmFrames};
 use super::events::{scan, Watch};
 use super::expr::Compiled;
 use super::prescribed::prescription;
+use super::prescribed::System;
 use super::scenario::{Location, Method, Scenario, ScenarioError};
 use super::setup::{
     by_name, check_rows, column_names, column_units, input_laws, parameter_values, plot_columns,
     recorded, watches, Layout,
 };
-use super::slots::{Slots, System};
+use super::slots::Slots;
 use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
 use crate::dynamics::{Dynamics, InputLaw};

@@ -9,8 +9,12 @@ use super::derivative::derivative;
 use super::expr::{compile, Compiled};
 use super::scenario::{Scenario, ScenarioError, Value};
 use super::setup::{located, names_list, parse_error};
+use crate::dynamics::Dynamics;
 use crate::model::{Allocator, DefaultAllocator, Dim, Model, Vector};
-use crate::rheonomic::Motion;
+use crate::rheonomic::{Motion, Rheonomic};
+
+/// What a run integrates: a model under its input laws, with the prescribed coordinates.
+pub(super) type System<'m, M, L, D> = Rheonomic<Dynamics<'m, M, L, D>, Prescription, D>;
 
 /// The compiled laws of the prescribed coordinates: value, velocity, acceleration of each,
 /// over the slots `t, params..`.

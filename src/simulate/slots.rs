@@ -2,15 +2,11 @@
 //! read) and the CSV row built from it.
 
 use super::expr::Compiled;
-use super::prescribed::Prescription;
+use super::prescribed::System;
 use super::work::Work;
-use crate::dynamics::{Dynamics, DynamicsError, InputLaw};
+use crate::dynamics::{DynamicsError, InputLaw};
 use crate::integrate::State;
 use crate::model::{Allocator, DefaultAllocator, Dim, Model};
-use crate::rheonomic::Rheonomic;
-
-/// What a run integrates: a model under its input laws, with the prescribed coordinates.
-pub(super) type System<'m, M, L, D> = Rheonomic<Dynamics<'m, M, L, D>, Prescription, D>;
 
 /// The slot array of the expression environment at one state, and the row builder.
 pub(super) struct Slots<'a> {

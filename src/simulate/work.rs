@@ -2,7 +2,7 @@
 //! prescribed motion do and the energy the dissipation takes out, so that
 //! `E(t) - E(0) - input + dissipated` is the integrator's energy balance error.
 
-use super::slots::System;
+use super::prescribed::System;
 use crate::dynamics::{DynamicsError, InputLaw};
 use crate::integrate::{State, Stepper};
 use crate::model::{Allocator, DefaultAllocator, Dim, Model};
