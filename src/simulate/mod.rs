@@ -255,7 +255,7 @@ pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, LoadErr
     if let Some(loaded) = compiled_kernel(source_text) {
         return Ok(loaded);
     }
-    let eom = flexlink_codegen::EquationsOfMotion::from_source(source_text)
+    let eom = flexlink_codegen::EquationsOfMotion::from_source_for_kernels(source_text)
         .map_err(|d| LoadError::derive(path, source_text, d))?;
     refuse_warnings(path, source_text, &eom)?;
     let model = InterpretedModel::<Dyn>::new(&eom)?;

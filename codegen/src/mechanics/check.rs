@@ -1,19 +1,40 @@
 //! Checks on derived equations that the model language cannot make: a coordinate without
 //! inertia derives, but its acceleration is undefined at every state.
 
+use crate::algebra::poly::Expr;
 use crate::lang::diagnostic::Diagnostic;
 
 use super::EquationsOfMotion;
 
 impl EquationsOfMotion {
     /// The indices of coordinates whose row of the mass matrix is zero for every state (also
-    /// in every element of a mesh): nothing in the kinetic energy moves them.
+    /// in every element of a mesh): nothing in the kinetic energy moves them. A mesh derived
+    /// for its kernels holds no pieces; its element terms say which coordinates they move.
     pub fn massless_coordinates(&self) -> Vec<usize> {
-        let zero_row = |m: &Vec<Vec<crate::algebra::poly::Expr>>, i: usize| {
+        let zero_row = |m: &Vec<Vec<Expr>>, i: usize| {
             m.get(i).is_none_or(|row| row.iter().all(|e| e.is_zero()))
         };
+        let mut moved_by_elements = vec![false; self.coordinates.len()];
+        if let Some(el) = self
+            .elements
+            .as_ref()
+            .filter(|_| self.regions.as_ref().is_some_and(|r| r.pieces.is_empty()))
+        {
+            let terms = std::iter::once(&el.beam).chain(el.particle.as_ref().map(|(_, p)| p));
+            for terms in terms {
+                let local = (0..el.coordinates.len()).filter(|&k| !zero_row(&terms.mass, k));
+                for k in local {
+                    for e in 0..el.elements {
+                        if let Some(moved) = el.dof(e, k).and_then(|i| moved_by_elements.get_mut(i))
+                        {
+                            *moved = true;
+                        }
+                    }
+                }
+            }
+        }
         (0..self.coordinates.len())
-            .filter(|&i| zero_row(&self.mass, i))
+            .filter(|&i| zero_row(&self.mass, i) && !moved_by_elements[i])
             .filter(|&i| {
                 self.regions
                     .as_ref()
@@ -38,5 +59,32 @@ impl EquationsOfMotion {
                 )
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::mechanics::EquationsOfMotion;
+
+    /// A beam of three elements with a bead that moves only with the beam's deflection: the
+    /// bead's coordinate `u` has inertia only in the terms on each element; `z` has none.
+    const BEAD: &str = "model bead; param rho_a; param m; param l; \
+        space x in 0..l elements 3; field w = hermite(x, q); coord u; coord z; \
+        let s = at(w, x, u); \
+        kinetic = integral(1/2*rho_a*dt(w)^2) + 1/2*m*dt(s)^2; \
+        potential = integral(1/2*d(w, x, 2)^2) + u^2 + z^2;";
+
+    #[test]
+    fn a_mesh_derived_for_its_kernels_finds_the_same_coordinates_without_inertia() {
+        let full = EquationsOfMotion::from_source(BEAD).expect("derives");
+        let lean = EquationsOfMotion::from_source_for_kernels(BEAD).expect("derives");
+        let pieces = |eom: &EquationsOfMotion| eom.regions.as_ref().map(|r| r.pieces.len());
+        assert_eq!((pieces(&full), pieces(&lean)), (Some(3), Some(0)));
+        let index = |name: &str| full.coordinates.iter().position(|c| c.name.name == name);
+        let (u, z) = (index("u").expect("u"), index("z").expect("z"));
+        // `u` moves only on the elements: the terms outside them leave its row zero.
+        assert!(full.mass[u].iter().all(|e| e.is_zero()));
+        assert_eq!(full.massless_coordinates(), vec![z]);
+        assert_eq!(lean.massless_coordinates(), vec![z]);
     }
 }

@@ -151,6 +151,18 @@ impl EquationsOfMotion {
         Ok(EquationsOfMotion::derive(&Model::from_source(text)?))
     }
 
+    /// [`EquationsOfMotion::from_source`] for running the model on its kernels (what the
+    /// interpreter of a model file does): on a mesh whose kernels are all element kernels, the
+    /// particle's terms on each element are not derived, as the kernels assemble them from the
+    /// element's. Such a mesh's `regions` hold no pieces; the dense per-element pieces of
+    /// [`EquationsOfMotion::from_source`] grow as the cube of the number of elements (3.4 GB at
+    /// 256 elements).
+    pub fn from_source_for_kernels(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
+        Ok(EquationsOfMotion::derive_for_kernels(&Model::from_source(
+            text,
+        )?))
+    }
+
     /// [`EquationsOfMotion::from_source`] within other work limits than the defaults.
     pub fn from_source_within(
         text: &str,

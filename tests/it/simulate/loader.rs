@@ -147,3 +147,57 @@ fn the_default_scenario_runs_without_the_source_tree() {
         "{e}"
     );
 }
+
+#[test]
+fn a_mesh_file_is_interpreted_from_the_derivation_without_pieces_bit_for_bit() {
+    use flexlink::codegen::EquationsOfMotion;
+    use flexlink::kernels::InterpretedModel;
+    use flexlink::model::{Dyn, Evaluation, Model};
+    use nalgebra::DVector;
+
+    let path = root().join("model/beam_particle_8.flex");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("model beam_particle_8;", "model beam_particle_8_copy;");
+    let loaded = simulate::load_model(&path, &text).unwrap();
+    assert!(
+        loaded.evaluator.contains("interpreted"),
+        "{}",
+        loaded.evaluator
+    );
+    // What the loader derives holds no dense per-element pieces; the full derivation does.
+    let full = EquationsOfMotion::from_source(&text).unwrap();
+    let lean = EquationsOfMotion::from_source_for_kernels(&text).unwrap();
+    let pieces = |eom: &EquationsOfMotion| eom.regions.as_ref().map(|r| r.pieces.len());
+    assert_eq!((pieces(&full), pieces(&lean)), (Some(8), Some(0)));
+    assert!(lean.massless_coordinates().is_empty());
+    let params = [0.5, 20.0, 1.0, 0.1, 9.81];
+    let mut models = [&full, &lean].map(|eom| InterpretedModel::<Dyn>::new(eom).unwrap());
+    for m in &mut models {
+        m.set_parameters(&params).unwrap();
+    }
+    let n = full.coordinates.len();
+    let iu = full
+        .coordinates
+        .iter()
+        .position(|c| c.name.name == "u")
+        .unwrap();
+    // The particle on every element, at its nodes too.
+    for k in 0..=32 {
+        let s = k as f64 / 32.0;
+        let q = DVector::from_fn(n, |i, _| {
+            if i == iu {
+                s
+            } else {
+                0.01 * ((i + 1) as f64 * (s + 0.3)).sin()
+            }
+        });
+        let qd = DVector::from_fn(n, |i, _| 0.1 * ((i + 2) as f64 * (s + 0.1)).cos());
+        let evaluations = models.each_ref().map(|m| {
+            let mut out = Evaluation::with_dimension(Dyn(n));
+            m.eval(&q, &qd, &[0.3, -0.2], &mut out).unwrap();
+            out
+        });
+        assert_eq!(evaluations[0], evaluations[1], "u = {s}");
+    }
+}
