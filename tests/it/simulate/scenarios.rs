@@ -111,8 +111,8 @@ fn hht_runs_the_stiff_five_element_beam_in_far_fewer_steps_than_dopri5() {
     assert!(worst < 1e-3, "theta differs by {worst}");
 }
 
-/// Heavy (dopri5 resolves modes near 2e4 rad/s): `cargo test --release --test
-/// simulate_scenarios -- --ignored`.
+/// Heavy (dopri5 resolves modes near 2e4 rad/s): `cargo test --release --test it
+/// hht_follows_dopri5 -- --ignored`.
 #[test]
 #[ignore]
 fn hht_follows_dopri5_on_the_eight_element_beam_in_far_fewer_steps() {
