@@ -7,8 +7,7 @@ use std::time::{Duration, Instant};
 use super::arm::{arm_frames, ArmFrames};
 use super::events::{scan, Watch};
 use super::expr::Compiled;
-use super::prescribed::prescription;
-use super::prescribed::System;
+use super::prescribed::{prescription, System};
 use super::scenario::{Location, Method, Scenario, ScenarioError};
 use super::setup::{
     by_name, check_rows, column_names, column_units, input_laws, parameter_values, plot_columns,
