@@ -11,7 +11,8 @@ use std::fmt::Write as _;
 use crate::arrow::{ArrowShape, MassSolver};
 use crate::jacobian::{newton_matrix, ExactJacobian};
 use crate::model::{
-    Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
+    copy_matrix, Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model,
+    Vector,
 };
 
 /// Why the right-hand side could not be evaluated.
@@ -328,7 +329,7 @@ where
         force: &mut Vector<D>,
     ) -> Result<(), DynamicsError> {
         self.evaluate_force(t, q, qd)?;
-        mass.copy_from(&self.eval.mass);
+        copy_matrix(mass, &self.eval.mass);
         force.copy_from(&self.force);
         Ok(())
     }

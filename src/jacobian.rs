@@ -73,13 +73,16 @@ pub fn newton_matrix<D: Dim>(
 ) where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    let n = mass.nrows();
-    for c in 0..n {
-        for i in 0..n {
-            out[(i, c)] = mass[(i, c)]
-                + c_q * (j.mass_position[(i, c)] - j.rhs_position[(i, c)] + stiffness[(i, c)])
-                - c_v * j.rhs_velocity[(i, c)];
-        }
+    // Entry by entry in storage order, without an index check per operand.
+    let columns = mass.as_slice().iter().zip(stiffness.as_slice());
+    let derivatives = j
+        .mass_position
+        .as_slice()
+        .iter()
+        .zip(j.rhs_position.as_slice());
+    let entries = columns.zip(derivatives).zip(j.rhs_velocity.as_slice());
+    for (o, (((m, k), (dm, dr)), dv)) in out.as_mut_slice().iter_mut().zip(entries) {
+        *o = m + c_q * (dm - dr + k) - c_v * dv;
     }
 }
 

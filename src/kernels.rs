@@ -22,8 +22,8 @@ use flexlink_codegen::{CseError, EquationsOfMotion, Kernel as Program, Slot};
 
 use crate::arrow::ArrowShape;
 use crate::model::{
-    Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model, ModelError,
-    ShapeInfo, StateError, Units, Vector,
+    zero_matrix, Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
+    ModelError, ShapeInfo, StateError, Units, Vector,
 };
 
 /// The kernel of `model/beam_particle.flex` expanded in place by the proc macro; a test checks
@@ -323,8 +323,8 @@ where
         self.load(b, q, Some(qd), Some(inputs));
         self.fused.eval(&b.inputs, &mut b.scratch, &mut b.out)?;
         // Entries the program does not name are zero; nothing of an earlier call survives.
-        out.mass.fill(0.0);
-        out.stiffness.fill(0.0);
+        zero_matrix(&mut out.mass);
+        zero_matrix(&mut out.stiffness);
         out.rhs.fill(0.0);
         out.kinetic = 0.0;
         out.potential = 0.0;

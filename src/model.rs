@@ -20,6 +20,24 @@ pub type Vector<D> = OVector<f64, D>;
 /// A `D` by `D` matrix (mass, stiffness, Jacobian).
 pub type Matrix<D> = OMatrix<f64, D, D>;
 
+/// Every entry of `m` set to zero in one pass over its storage: nalgebra's `fill` walks a
+/// matrix sized at run time entry by entry, several times slower on the large matrices of a
+/// mesh.
+pub(crate) fn zero_matrix<D: Dim>(m: &mut Matrix<D>)
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    m.as_mut_slice().fill(0.0);
+}
+
+/// `to = from` in one pass over the storage (see [`zero_matrix`]).
+pub(crate) fn copy_matrix<D: Dim>(to: &mut Matrix<D>, from: &Matrix<D>)
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    to.as_mut_slice().copy_from_slice(from.as_slice());
+}
+
 /// Everything one evaluation of a model produces, filled in place so that no call allocates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Evaluation<D: Dim>

@@ -20,7 +20,7 @@
 use crate::arrow::{ArrowShape, MassSolver};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::integrate::State;
-use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
+use crate::model::{copy_matrix, Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 /// The law of the prescribed coordinates: their values, velocities and accelerations at `t`,
 /// in the order the coordinates were given. Must not allocate.
@@ -135,7 +135,7 @@ where
         self.imposed(t, q, qd);
         self.inner
             .mass_and_force(t, &self.q, &self.qd, &mut self.mass, &mut self.force)?;
-        self.reduced.copy_from(&self.mass);
+        copy_matrix(&mut self.reduced, &self.mass);
         self.rhs.copy_from(&self.force);
         let n = self.rhs.len();
         for (k, &p) in self.index.iter().enumerate() {
@@ -232,7 +232,7 @@ where
             return self.inner.mass_and_force(t, q, qd, mass, force);
         }
         self.reduce(t, q, qd)?;
-        mass.copy_from(&self.reduced);
+        copy_matrix(mass, &self.reduced);
         force.copy_from(&self.rhs);
         Ok(())
     }

@@ -16,7 +16,9 @@ use flexlink_codegen::{
 
 use crate::assembly::HermiteMesh;
 
-use crate::model::{Allocator, DefaultAllocator, Dim, EvalError, Evaluation, Jacobians, Vector};
+use crate::model::{
+    zero_matrix, Allocator, DefaultAllocator, Dim, EvalError, Evaluation, Jacobians, Vector,
+};
 
 /// The local field coordinates of a cubic Hermite element.
 const LOCAL: usize = 4;
@@ -305,7 +307,7 @@ impl MeshAssembly {
     where
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
     {
-        out.mass.fill(0.0);
+        zero_matrix(&mut out.mass);
         out.rhs.fill(0.0);
         let values = params.iter().chain(q.iter()).chain(qd.iter()).chain(inputs);
         self.each_rest(&self.rest_mass_rhs, values, &mut |slot, v| match slot {
@@ -368,10 +370,10 @@ impl MeshAssembly {
     where
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
     {
-        out.rhs_position.fill(0.0);
-        out.rhs_velocity.fill(0.0);
+        zero_matrix(&mut out.rhs_position);
+        zero_matrix(&mut out.rhs_velocity);
         out.rhs_input.fill(0.0);
-        out.mass_position.fill(0.0);
+        zero_matrix(&mut out.mass_position);
         let n = q.len();
         let values = params
             .iter()
