@@ -14,27 +14,13 @@ impl EquationsOfMotion {
         let zero_row = |m: &Vec<Vec<Expr>>, i: usize| {
             m.get(i).is_none_or(|row| row.iter().all(|e| e.is_zero()))
         };
-        let mut moved_by_elements = vec![false; self.coordinates.len()];
-        if let Some(el) = self
-            .elements
-            .as_ref()
-            .filter(|_| self.regions.as_ref().is_some_and(|r| r.pieces.is_empty()))
-        {
-            let terms = std::iter::once(&el.beam).chain(el.particle.as_ref().map(|(_, p)| p));
-            for terms in terms {
-                let local = (0..el.coordinates.len()).filter(|&k| !zero_row(&terms.mass, k));
-                for k in local {
-                    for e in 0..el.elements {
-                        if let Some(moved) = el.dof(e, k).and_then(|i| moved_by_elements.get_mut(i))
-                        {
-                            *moved = true;
-                        }
-                    }
-                }
-            }
-        }
+        let without_pieces = self.regions.as_ref().is_some_and(|r| r.pieces.is_empty());
+        let moved_by_elements: Vec<usize> = match &self.elements {
+            Some(el) if without_pieces => el.moved_coordinates(),
+            _ => Vec::new(),
+        };
         (0..self.coordinates.len())
-            .filter(|&i| zero_row(&self.mass, i) && !moved_by_elements[i])
+            .filter(|&i| zero_row(&self.mass, i) && moved_by_elements.binary_search(&i).is_err())
             .filter(|&i| {
                 self.regions
                     .as_ref()

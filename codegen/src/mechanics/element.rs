@@ -156,6 +156,22 @@ impl ElementEquations {
         })
     }
 
+    /// The model coordinates that the beam's or the particle's terms give inertia on some
+    /// element (a nonzero row of the element's mass matrix), in increasing order.
+    pub(crate) fn moved_coordinates(&self) -> Vec<usize> {
+        let terms = std::iter::once(&self.beam).chain(self.particle.as_ref().map(|(_, p)| p));
+        let mut moved: Vec<usize> = terms
+            .flat_map(|t| {
+                let local = t.mass.iter().enumerate();
+                local.filter(|(_, row)| row.iter().any(|e| !e.is_zero()))
+            })
+            .flat_map(|(k, _)| (0..self.elements).filter_map(move |e| self.dof(e, k)))
+            .collect();
+        moved.sort_unstable();
+        moved.dedup();
+        moved
+    }
+
     /// The model coordinate of element `e`'s coordinate `i`; `None` at the clamped node.
     pub fn dof(&self, e: usize, i: usize) -> Option<usize> {
         if i < LOCAL {
