@@ -77,46 +77,19 @@ pub fn parse_assignments(text: &str) -> Result<BTreeMap<String, f64>, AssignErro
     Ok(out)
 }
 
-/// The known names closest to `name` within two edits, for a "did you mean" hint.
+/// The known names closest to `name` within two edits, for a "did you mean" hint (or the
+/// name it spells with look-alike letters of another script).
 pub fn similar<'a>(name: &str, known: &[&'a str]) -> Vec<&'a str> {
-    let most = 2.min(name.chars().count().max(1));
-    let distances: Vec<usize> = known.iter().map(|k| edit_distance(k, name)).collect();
-    let Some(&best) = distances.iter().filter(|d| **d <= most).min() else {
-        return Vec::new();
-    };
-    known
-        .iter()
-        .zip(&distances)
-        .filter(|(_, d)| **d == best)
-        .map(|(k, _)| *k)
-        .collect()
+    flexlink_codegen::spelling::similar(name, known)
 }
 
-/// `did you mean `a` or `b`? ` for the known names close to `name`, or nothing.
+/// `did you mean `a` or `b`? ` for the known names close to `name`, after a note on any
+/// non-ASCII look-alike letter in it, or nothing.
 pub fn did_you_mean(name: &str, known: &[&str]) -> String {
-    match similar(name, known).as_slice() {
-        [] => String::new(),
-        close => {
-            let close: Vec<String> = close.iter().map(|n| format!("`{n}`")).collect();
-            format!("did you mean {}? ", close.join(" or "))
-        }
+    match flexlink_codegen::spelling::hint(name, known) {
+        hint if hint.is_empty() => hint,
+        hint => format!("{hint} "),
     }
-}
-
-/// Levenshtein distance.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous + usize::from(ca != *cb);
-            previous = row[j + 1];
-            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
-        }
-    }
-    row[b.len()]
 }
 
 #[cfg(test)]

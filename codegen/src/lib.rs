@@ -42,6 +42,7 @@ pub use lang::sema::{
     local_names, ElementModel, Limits, Model, ParticleTerms, Regions, Shape, ShapePieces,
     ELEMENT_LENGTH, ELEMENT_START, MAX_DERIVATION_WORK, MAX_WORK, PARTICLE_LOCAL,
 };
+pub use lang::spelling;
 pub use lang::text::ExprError;
 pub use lower::accelerations::Accelerations;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};

@@ -85,10 +85,17 @@ impl Layout {
 
 /// Adds the list of known names to an unknown-name error.
 pub(super) fn with_known(mut e: ScenarioError, layout: &Layout, limit: usize) -> ScenarioError {
-    if e.message.starts_with("unknown name") {
-        e.message = format!("{}; known: {}", e.message, layout.known(limit));
+    if let Some(name) = unknown_name(&e.message) {
+        let known: Vec<&str> = layout.names[..limit].iter().map(String::as_str).collect();
+        let hint = crate::assign::did_you_mean(name, &known);
+        e.message = format!("{}; {hint}known: {}", e.message, layout.known(limit));
     }
     e
+}
+
+/// The name of an "unknown name `x`" message.
+fn unknown_name(message: &str) -> Option<&str> {
+    message.strip_prefix("unknown name `")?.split('`').next()
 }
 
 /// The "did you mean" hint for `name` among `names` (empty when none is close).

@@ -9,6 +9,7 @@
 //! - [`diagnostic`]: errors with `file:line:col` spans and their rendering.
 //! - [`latex`]: LaTeX printing of symbols and polynomials.
 //! - [`numeric`]: the table of numeric functions every `f64` evaluator of the language uses.
+//! - [`spelling`]: hints for misspelt names (close names, non-ASCII look-alike letters).
 
 pub(crate) mod ast;
 pub(crate) mod diagnostic;
@@ -17,4 +18,5 @@ pub(crate) mod numeric;
 pub(crate) mod parse;
 pub(crate) mod positions;
 pub(crate) mod sema;
+pub mod spelling;
 pub(crate) mod text;

@@ -350,8 +350,11 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             }
         }
     };
+    // A missing `;` is reported at the last token of the item it ends, not at whatever follows
+    // (the next item, or a doc comment above it).
+    let end = input.cursor().prev_span();
     input
         .parse::<Token![;]>()
-        .map_err(|e| syn::Error::new(e.span(), "expected `;` at the end of the item"))?;
+        .map_err(|_| syn::Error::new(end, "expected `;` at the end of this item"))?;
     Ok(item)
 }

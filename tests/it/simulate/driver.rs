@@ -280,8 +280,21 @@ tau = "0.1*t"
     let e = run_err("bead", "e-name", &base.replace("0.1*t", "0.1*thetta"));
     assert!(
         e.contains("scenario.toml:7:12")
-            && e.contains("unknown name `thetta`")
+            && e.contains("unknown name `thetta` in [inputs] `tau`; did you mean `theta`? known: ")
             && e.contains("`theta`"),
+        "{e}"
+    );
+    let e = run_err(
+        "bead",
+        "e-lookalike",
+        &base.replace("0.1*t", "0.1*thet\u{430}"),
+    );
+    assert!(
+        e.contains("scenario.toml:7:12")
+            && e.contains(
+                "unknown name `thet\u{430}` in [inputs] `tau`; `\u{430}` (U+0430 CYRILLIC SMALL \
+                 LETTER A) looks like `a`; did you mean `theta`? known: "
+            ),
         "{e}"
     );
     let e = run_err("bead", "e-syntax", &base.replace("0.1*t", "0.1*(t + "));

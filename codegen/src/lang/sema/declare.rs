@@ -260,10 +260,13 @@ impl Context {
             .iter()
             .map(|c| format!("`{}`", c.position))
             .collect();
+        let notes = crate::lang::spelling::lookalikes(&n.name)
+            .map(|notes| format!("{notes}; "))
+            .unwrap_or_default();
         self.error(
             n.span,
             format!(
-                "unknown coordinate `{}`; declared: {}",
+                "unknown coordinate `{}`; {notes}declared: {}",
                 n.name,
                 declared.join(", ")
             ),

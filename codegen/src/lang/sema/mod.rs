@@ -262,32 +262,28 @@ impl Context {
             .collect();
         let close: Vec<String> = known
             .iter()
-            .filter(|k| edit_distance(k, n) <= 2)
+            .filter(|k| crate::lang::spelling::edit_distance(k, n) <= 2)
             .map(|k| format!("`{k}`"))
             .collect();
-        let hint = if close.is_empty() {
+        let notes = crate::lang::spelling::lookalikes(n);
+        // A name typed with look-alike letters suggests the name it spells.
+        let spelt = notes
+            .as_ref()
+            .map(|_| crate::lang::spelling::similar(n, &known))
+            .unwrap_or_default();
+        let hint = if let [same] = spelt.as_slice() {
+            format!("did you mean `{same}`?")
+        } else if close.is_empty() {
             let all: Vec<String> = known.iter().map(|k| format!("`{k}`")).collect();
             format!("defined: {}", all.join(", "))
         } else {
             format!("did you mean {}?", close.join(" or "))
         };
+        let hint = match notes {
+            Some(notes) => format!("{notes}; {hint}"),
+            None => hint,
+        };
         self.error(span, format!("unknown name `{n}`; {hint}"));
         None
     }
-}
-
-/// Levenshtein distance, for "did you mean" hints.
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous + usize::from(ca != *cb);
-            previous = row[j + 1];
-            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
-        }
-    }
-    row[b.len()]
 }
