@@ -1,5 +1,6 @@
-//! Evaluation cost of the beam-with-particle equations: the generated kernel, the same DAG
-//! interpreted, the hand-written function, the fused accelerations (M, r and the emitted
+//! Evaluation cost of the beam-with-particle equations: the generated kernel, the runtime's
+//! interpreted model of the same DAG (what `flexlink simulate` runs for a model file it has no
+//! kernel of), the hand-written function, the fused accelerations (M, r and the emitted
 //! straight-line L D L^T solve, `beam_particle/accel`; `accel_prepared` on the parameters
 //! prepared once, as the runtime calls it), and the
 //! exact Jacobians (`beam_particle/jacobians` against `beam_particle/generated`, `mass_and_rhs`).
@@ -12,8 +13,11 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use flexlink_codegen::{EquationsOfMotion, Kernel};
+use flexlink::kernels::InterpretedModel;
+use flexlink::model::{Dyn, Evaluation, Model};
+use flexlink_codegen::EquationsOfMotion;
 use flexlink_kernels::beam_particle as k;
+use nalgebra::DVector;
 
 #[path = "sympy_baseline/handwritten_beam_particle.rs"]
 #[allow(dead_code)]
@@ -21,6 +25,16 @@ mod handwritten;
 
 const TABLE: usize = 16;
 const PARAMS: [f64; 5] = [0.5, 20.0, 1.0, 0.1, 9.81];
+
+/// The interpreted model `flexlink simulate` runs for a model file without a kernel compiled
+/// in (`flexlink::simulate::load_model`): derived for kernels and interpreted at `Dyn`, with
+/// the harness's parameters.
+fn interpreted_model(text: &str) -> InterpretedModel<Dyn> {
+    let eom = EquationsOfMotion::from_source_for_kernels(text).expect("the model derives");
+    let mut model = InterpretedModel::<Dyn>::new(&eom).expect("the model interprets");
+    model.set_parameters(&PARAMS).expect("the parameters fit");
+    model
+}
 
 /// The harness's table of states: `(q, qd, inputs)`.
 fn states() -> Vec<([f64; 4], [f64; 4], [f64; 2])> {
@@ -110,30 +124,22 @@ fn bench(c: &mut Criterion) {
         })
     });
 
-    let text = include_str!("../model/beam_particle.flex");
-    let kernel = EquationsOfMotion::from_source(text)
-        .ok()
-        .and_then(|eom| Kernel::mass_rhs(&eom).ok());
-    if let Some(kernel) = kernel {
-        g.bench_function("interpreted", |b| {
-            let mut inputs = vec![0.0; kernel.dag.input_len()];
-            let mut scratch = vec![0.0; kernel.dag.scratch_len()];
-            let mut out = vec![0.0; kernel.slots.len()];
-            b.iter(|| {
-                n = n.wrapping_add(1);
-                let (q, qd, u) = state(&table, n);
-                let values = PARAMS.iter().chain(&q).chain(&qd).chain(&u);
-                for (slot, v) in inputs.iter_mut().zip(values) {
-                    *slot = *v;
-                }
-                let ok = kernel
-                    .dag
-                    .eval(black_box(&inputs), &mut scratch, &mut out)
-                    .is_ok();
-                black_box((ok, &out));
-            })
-        });
-    }
+    // What `flexlink simulate` runs for a model file it has no kernel of.
+    let model = interpreted_model(include_str!("../model/beam_particle.flex"));
+    g.bench_function("interpreted", |b| {
+        let mut out = Evaluation::with_dimension(model.dimension());
+        let (mut qv, mut qdv) = (DVector::zeros(k::N), DVector::zeros(k::N));
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            qv.copy_from_slice(&q);
+            qdv.copy_from_slice(&qd);
+            let ok = model
+                .eval_dynamics(black_box(&qv), black_box(&qdv), black_box(&u), &mut out)
+                .is_ok();
+            black_box((ok, &out));
+        })
+    });
 
     g.bench_function("handwritten", |b| {
         let (mut m, mut r) = ([[0.0; 4]; 4], [0.0; 4]);
@@ -238,27 +244,23 @@ fn bench_mesh(c: &mut Criterion) {
             black_box((&m, &r));
         })
     });
-    let text = include_str!("../model/beam_particle_8.flex");
-    let kernel = EquationsOfMotion::from_source(text)
-        .ok()
-        .and_then(|eom| Kernel::mass_rhs(&eom).ok());
-    if let Some(kernel) = kernel {
-        g.bench_function("interpreted", |b| {
-            let mut inputs = vec![0.0; kernel.dag.input_len()];
-            let mut scratch = vec![0.0; kernel.scratch_len()];
-            let mut out = vec![0.0; kernel.slots.len()];
-            b.iter(|| {
-                n = n.wrapping_add(1);
-                let (q, qd, u) = &table[n & (TABLE - 1)];
-                let values = PARAMS.iter().chain(q).chain(qd).chain(u);
-                for (slot, v) in inputs.iter_mut().zip(values) {
-                    *slot = *v;
-                }
-                let element = kernel.eval(black_box(&inputs), &mut scratch, &mut out);
-                black_box((element.is_ok(), &out));
-            })
-        });
-    }
+    // What `flexlink simulate` runs for a mesh model file it has no kernel of: the element
+    // programs assembled, K kept from the first call.
+    let model = interpreted_model(include_str!("../model/beam_particle_8.flex"));
+    g.bench_function("interpreted", |b| {
+        let mut out = Evaluation::with_dimension(model.dimension());
+        let (mut qv, mut qdv) = (DVector::zeros(k8::N), DVector::zeros(k8::N));
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table[n & (TABLE - 1)];
+            qv.copy_from_slice(q);
+            qdv.copy_from_slice(qd);
+            let ok = model
+                .eval_dynamics(black_box(&qv), black_box(&qdv), black_box(u), &mut out)
+                .is_ok();
+            black_box((ok, &out));
+        })
+    });
     g.finish();
 }
 

@@ -6,4 +6,5 @@
 mod analysis;
 mod generated;
 mod link;
+mod readme_benches;
 mod simulate;

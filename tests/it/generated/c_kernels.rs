@@ -29,6 +29,8 @@ mod mesh_model {
 }
 
 /// The system C compiler (`$CC`, else `cc`), or `None` with a message when there is none.
+/// Under `CI=true` (as `.ci/run` sets it) a missing compiler fails the test instead: CI must
+/// not pass by skipping the C checks.
 pub(crate) fn c_compiler() -> Option<String> {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     let found = Command::new(&cc)
@@ -38,6 +40,10 @@ pub(crate) fn c_compiler() -> Option<String> {
         .status()
         .is_ok_and(|s| s.success());
     if !found {
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "no C compiler `{cc}` on this machine, and CI=true (set CC to use another)"
+        );
         eprintln!("skipping: no C compiler `{cc}` on this machine (set CC to use another)");
     }
     found.then_some(cc)

@@ -6,6 +6,7 @@ pub(crate) mod assembly;
 mod c_example;
 mod c_kernels;
 mod cli;
+mod derive_output;
 mod jacobians;
 mod kernels;
 mod mesh_jacobians;

@@ -1,6 +1,7 @@
 //! Integrators, the simulation driver, scenarios and the `simulate` command.
 
-mod any_size;
+#[path = "../../common/balance.rs"]
+pub(crate) mod balance;
 mod cli;
 mod driver;
 mod events;

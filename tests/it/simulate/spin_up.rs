@@ -3,9 +3,14 @@
 
 use flexlink::simulate::{self, Report};
 
+use super::balance;
+
+fn scenarios() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")
+}
+
 fn run(file: &str) -> Report {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
-    let s = simulate::read_scenario(Some(&dir.join(file))).unwrap();
+    let s = simulate::read_scenario(Some(&scenarios().join(file))).unwrap();
     let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
     assert!(r.error.is_none(), "{file}: {:?}", r.error);
     assert!(r.evaluator.contains("interpreted"), "{}", r.evaluator);
@@ -57,13 +62,34 @@ fn the_stiffened_beam_settles_and_the_unstiffened_one_diverges_past_the_first_fr
         "{summary}"
     );
     // With stiffening: the tip lags during the ramp, then rings down about the steady spin.
-    let tip = column(&stiff, "tip_deflection");
-    let worst = tip.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    assert!(worst > 0.1 && worst < 1.0, "largest tip deflection {worst}");
+    // Kane, Ryan and Banerjee (1987) publish the peak: -0.5723 m at 6.75 s. The run
+    // gives -0.5744 m at 6.76 s (0.4 % and 0.01 s off, on rows 0.02 s apart).
+    let (tip, times) = (column(&stiff, "tip_deflection"), column(&stiff, "t"));
+    let (peak, at) = tip.iter().zip(&times).fold(
+        (0.0_f64, 0.0),
+        |m, (&x, &t)| if x < m.0 { (x, t) } else { m },
+    );
+    assert!(
+        (peak - -0.5723).abs() <= 0.02 * 0.5723,
+        "peak tip deflection {peak} m, published -0.5723 m"
+    );
+    assert!(
+        (at - 6.75).abs() <= 0.3,
+        "peak at t = {at} s, published 6.75 s"
+    );
     assert!(tip.last().unwrap().abs() < 1e-2, "{}", tip.last().unwrap());
     assert_eq!(stiff.t_final, 20.0);
-    let rel = stiff.energy_balance_error.abs() / stiff.input_work.abs();
-    assert!(rel < 1e-5, "balance {rel:e}");
+    // The balance closes to the bound of HHT-alpha with error control, rtol per step
+    // (`tests/common/balance.rs`), for both runs.
+    for (r, file) in [
+        (&stiff, "spin_up.toml"),
+        (&soft, "spin_up_no_stiffening.toml"),
+    ] {
+        let s = simulate::read_scenario(Some(&scenarios().join(file))).unwrap();
+        let tol = balance::tolerance(&s.integrator, r).unwrap();
+        let used = balance::assert_closes(file, r, tol);
+        assert!(used < 0.2, "{file}: {used:.2} of the bound");
+    }
     // Without: the deflection exceeds the beam's length soon after the rate passes the first
     // frequency, and ends the run.
     assert_eq!(soft.events.len(), 1);

@@ -1,11 +1,14 @@
 //! Models of any number of coordinates run: beams of 6, 10, 31 and 64 cubic Hermite elements,
 //! with and without the sliding particle, derived at start-up from a model file and simulated
-//! from a scenario file (interpreted, at a dimension chosen at run time), and a chain of 600
-//! springs that at least takes steps.
+//! from a scenario file by `flexlink::simulate::load_model`, the loader `flexlink simulate`
+//! uses (interpreted, at a dimension chosen at run time), each closing its energy balance to
+//! the method's bound, and a chain of 600 springs that takes steps.
 
 use std::path::PathBuf;
 
-use flexlink::simulate::{self, Report};
+use flexlink::simulate::{self, IntegratorSpec, Report};
+
+use super::balance;
 
 /// A slewing beam of `elements` cubic Hermite elements: with a particle sliding along it
 /// (`2 elements + 2` coordinates), or with a heavy hub and no particle (`2 elements + 1`).
@@ -75,13 +78,13 @@ fn slew(model: &str, particle: bool, t_end: f64, step: f64, rtol: f64) -> String
 }
 
 /// Writes a model and a scenario into a scratch directory and runs the scenario the way
-/// `flexlink simulate` does.
+/// `flexlink simulate` does; returns the report and the integrator the scenario asked for.
 fn run_with(
     name: &str,
     model: &str,
     scenario: impl Fn(&str) -> String,
     loader: &simulate::ModelLoader,
-) -> Report {
+) -> (Report, IntegratorSpec) {
     let dir: PathBuf =
         std::env::temp_dir().join(format!("flexlink-size-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -91,18 +94,18 @@ fn run_with(
     let s = simulate::read_scenario(Some(&path)).unwrap();
     let report = simulate::run(&s, loader, &mut |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
     let _ = std::fs::remove_dir_all(&dir);
-    report
+    (report, s.integrator)
 }
 
 /// [`run_with`] the loader `flexlink simulate` uses: the interpreter for these models.
-fn run(name: &str, model: &str, scenario: impl Fn(&str) -> String) -> Report {
+fn run(name: &str, model: &str, scenario: impl Fn(&str) -> String) -> (Report, IntegratorSpec) {
     run_with(name, model, scenario, &simulate::load_model)
 }
 
 /// A beam run reaches `t_end` on the interpreter with the energy balance reported.
 fn beam_reaches_the_end(elements: usize, particle: bool, t_end: f64, step: f64, rtol: f64) {
     let name = format!("{elements}-{particle}");
-    let r = run(&name, &beam(elements, particle), |m| {
+    let (r, spec) = run(&name, &beam(elements, particle), |m| {
         slew(m, particle, t_end, step, rtol)
     });
     let n = 2 * elements + if particle { 2 } else { 1 };
@@ -116,24 +119,28 @@ fn beam_reaches_the_end(elements: usize, particle: bool, t_end: f64, step: f64, 
     assert!(r.events.is_empty(), "{name}: {:?}", r.events);
     assert_eq!(r.t_final, t_end, "{name}");
     assert!(r.stats.accepted > 0);
-    // HHT-alpha damps the unresolved modes, so the balance is small but not zero.
-    assert!(
-        r.energy_balance_error.is_finite()
-            && r.energy_balance_error.abs() < 0.05 * (1.0 + r.energy_initial.abs()),
-        "{name}: energy balance {} from E(0) = {}",
+    // HHT-alpha at a fixed step: the bound follows from `h / t` (`tests/common/balance.rs`).
+    let tol = balance::tolerance(&spec, &r).unwrap();
+    let used = balance::assert_closes(&name, &r, tol);
+    println!(
+        "{name}: balance {:.2e} of scale {:.2e}, {used:.3} of the bound {tol:.1e}",
         r.energy_balance_error,
-        r.energy_initial
+        balance::scale(&r)
     );
+    assert!(used < 0.2, "{name}: {used:.2} of the bound");
     let columns = ["energy", "input_work", "energy_error"];
     assert!(columns.iter().all(|c| r.columns.iter().any(|x| x == c)));
     assert!(r.q.iter().chain(&r.qd).all(|x| x.is_finite()));
 }
 
+// Each run takes 400 steps of 1 ms (40 ms of the slew were 2 to 50 steps before, too few for
+// a bound relative to the work): the bound of a fixed step is `10 h / t` = 0.025.
+
 #[test]
 fn beams_of_6_and_10_elements_with_and_without_the_particle() {
     for elements in [6, 10] {
         for particle in [false, true] {
-            beam_reaches_the_end(elements, particle, 0.1, 0.002, 1e-8);
+            beam_reaches_the_end(elements, particle, 0.4, 0.001, 1e-8);
         }
     }
 }
@@ -141,13 +148,13 @@ fn beams_of_6_and_10_elements_with_and_without_the_particle() {
 #[test]
 fn beams_of_31_elements_with_and_without_the_particle() {
     for particle in [false, true] {
-        beam_reaches_the_end(31, particle, 0.02, 0.002, 1e-8);
+        beam_reaches_the_end(31, particle, 0.4, 0.001, 1e-8);
     }
 }
 
 #[test]
 fn a_beam_of_64_elements_on_a_heavy_hub() {
-    beam_reaches_the_end(64, false, 0.004, 0.002, 1e-8);
+    beam_reaches_the_end(64, false, 0.4, 0.001, 1e-8);
 }
 
 /// Newton's increments stop at 1e-4 relative: the round-off in the residual of the fastest of
@@ -155,7 +162,7 @@ fn a_beam_of_64_elements_on_a_heavy_hub() {
 /// Newton would fail at every step size.
 #[test]
 fn a_beam_of_64_elements_with_the_particle() {
-    beam_reaches_the_end(64, true, 0.004, 0.002, 1e-4);
+    beam_reaches_the_end(64, true, 0.4, 0.001, 1e-4);
 }
 
 /// `n` unit masses in a line joined by unit springs, the first tied to a wall.
@@ -175,7 +182,7 @@ fn spring_chain(n: usize) -> String {
 
 /// Three RK4 steps of the chain, released with the last mass pulled out.
 fn chain_takes_steps(n: usize, loader: &simulate::ModelLoader) -> Report {
-    let r = run_with(
+    let (r, _) = run_with(
         "chain",
         &spring_chain(n),
         |m| {
@@ -195,11 +202,18 @@ fn chain_takes_steps(n: usize, loader: &simulate::ModelLoader) -> Report {
     let x = r.q[n - 1];
     assert!((x - 0.01 * 0.003f64.cos()).abs() < 1e-12, "{x}");
     assert!(r.q[n - 2] > 0.0 && r.q[n - 2] < 1e-7);
-    assert!(
-        r.energy_balance_error.abs() < 1e-15,
-        "{}",
-        r.energy_balance_error
+    // RK4 changes the energy of a mode of frequency `w` by `(w h)^6 / 72` a step; the chain's
+    // modes are below `w = 2` (unit masses and springs). The energy sums `2 n` terms, each
+    // rounded: `2 n eps` more.
+    let h = 0.001_f64;
+    let tol = 3.0 * (2.0 * h).powi(6) / 72.0 + 2.0 * n as f64 * f64::EPSILON;
+    let used = balance::assert_closes("chain", &r, tol);
+    println!(
+        "chain of {n}: balance {:.2e} of scale {:.2e}, {used:.3} of the bound {tol:.1e}",
+        r.energy_balance_error,
+        balance::scale(&r)
     );
+    assert!(used < 0.2, "chain: {used:.2} of the bound");
     r
 }
 
@@ -211,9 +225,9 @@ fn a_chain_of_600_springs_takes_steps() {
 }
 
 /// The same chain on the interpreter `flexlink simulate` picks.
+/// (The shared-subexpression program of 360 000 matrix entries takes about a minute to build
+/// in a debug build, 4 s in release.)
 #[test]
-#[ignore = "slow in a debug build (the shared-subexpression program of 360 000 matrix entries \
-            takes about a minute to build; 4 s with --release)"]
 fn a_chain_of_600_springs_takes_steps_on_the_interpreter() {
     let r = chain_takes_steps(600, &simulate::load_model);
     assert!(r.evaluator.contains("interpreted"), "{}", r.evaluator);
