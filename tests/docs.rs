@@ -64,6 +64,7 @@ const COMMAND_WORDS: &[&str] = &[
     "/usr/bin/time ",
     "valgrind ",
     "FLEXLINK_",
+    "mkdir ",
 ];
 
 /// The repository's directories a documented command may read.
@@ -90,23 +91,23 @@ fn repo() -> PathBuf {
 fn doc_files() -> Vec<String> {
     let root = repo();
     let mut files = vec!["README.md".to_owned(), "scenarios/README.md".to_owned()];
-    for (dir, pattern) in [("docs", None), ("examples", Some("README.md"))] {
-        let mut found: Vec<String> = std::fs::read_dir(root.join(dir))
+    let names = |dir: &str| -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(root.join(dir))
             .unwrap()
-            .filter_map(|e| e.ok())
-            .filter_map(|e| {
-                let path = e.path();
-                match pattern {
-                    None => (path.extension()? == "md")
-                        .then(|| format!("{dir}/{}", path.file_name()?.to_str()?)),
-                    Some(name) => path.join(name).is_file().then(|| {
-                        format!("{dir}/{}/{name}", path.file_name().unwrap().to_str().unwrap())
-                    }),
-                }
-            })
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
             .collect();
-        found.sort();
-        files.extend(found);
+        names.sort();
+        names
+    };
+    for name in names("docs") {
+        if name.ends_with(".md") {
+            files.push(format!("docs/{name}"));
+        }
+    }
+    for name in names("examples") {
+        if root.join("examples").join(&name).join("README.md").is_file() {
+            files.push(format!("examples/{name}/README.md"));
+        }
     }
     files
 }
