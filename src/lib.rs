@@ -10,6 +10,7 @@ pub mod assembly;
 pub mod assign;
 pub mod dynamics;
 pub mod eigen;
+pub mod fmu;
 pub mod integrate;
 pub mod jacobian;
 pub mod kernels;

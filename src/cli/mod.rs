@@ -12,6 +12,7 @@ mod derive;
 mod eigen;
 mod estimate;
 mod eval;
+mod fmu;
 mod generate;
 mod linearize;
 mod load;
@@ -45,6 +46,8 @@ enum Command {
     Generate(generate::Args),
     /// Simulate a scenario and write CSV, SVG and a summary (or JSON).
     Simulate(simulate::Args),
+    /// Export a model as a Functional Mock-up Unit (FMI 2.0 or 3.0, ME and CS).
+    Fmu(fmu::Args),
     /// Euler-Bernoulli modes of a uniform link (clamped-free, or on a hub with inertia).
     Modes(modes::Args),
     /// State space, poles and zeros of the motor-driven flexible link.
@@ -153,6 +156,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Modes(args) => modes::run(args).map_err(Failure::from),
         Command::Statespace(args) => statespace::run(args).map_err(Failure::from),
         Command::Simulate(args) => simulate::run(args).map_err(Failure::from),
+        Command::Fmu(args) => fmu::run(args),
         Command::Expand { expression } => flexlink_codegen::Expr::parse(&expression)
             .map(|e| println!("{e}"))
             .map_err(|e| Failure::runtime(e.to_string())),
