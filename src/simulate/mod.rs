@@ -220,19 +220,29 @@ const COMPILED: [(&str, &str); 5] = [
     ),
 ];
 
+/// The name of the kernel compiled into the binary from this model text (`beam_particle`,
+/// `two_link_flexible`, ...), when the text is one the binary was built from (trailing spaces
+/// and line endings aside); other front ends (the Python package) pick their own adapter by it.
+pub fn compiled_kernel_name(source_text: &str) -> Option<&'static str> {
+    let same = |a: &str, b: &str| {
+        a.lines()
+            .map(str::trim_end)
+            .eq(b.lines().map(str::trim_end))
+    };
+    COMPILED
+        .iter()
+        .find(|(_, text)| same(text, source_text))
+        .map(|(name, _)| *name)
+}
+
 /// The compiled kernel for a model text, when the text is one the binary was built from
 /// (trailing spaces and line endings aside).
 pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
     use crate::kernels::{
         BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, TwoLinkFlexible,
     };
-    let same = |a: &str, b: &str| {
-        a.lines()
-            .map(str::trim_end)
-            .eq(b.lines().map(str::trim_end))
-    };
-    let (name, _) = COMPILED.iter().find(|(_, text)| same(text, source_text))?;
-    let model = match *name {
+    let name = compiled_kernel_name(source_text)?;
+    let model = match name {
         "beam_particle" => AnyModel::new(BeamParticle::new(Default::default())),
         "beam_particle_8" => AnyModel::new(BeamParticle8::new(Default::default())),
         "beam_particle_seed" => AnyModel::new(BeamParticleSeed::new(Default::default())),

@@ -1,0 +1,226 @@
+//! The model behind a Python `Model`: one object-safe face over any [`Model`] of the runtime at
+//! its own dimension (a generated kernel at `Const<N>`, the interpreter at `Dyn`), and the one
+//! function that chooses which runs.
+
+use std::cell::RefCell;
+
+use flexlink::dynamics::{Dynamics, SecondOrderSystem};
+use flexlink::kernels::{
+    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, TwoLinkFlexible,
+};
+use flexlink::model::{Allocator, Const, DefaultAllocator, Dim, Dyn, Evaluation, Model, Vector};
+use flexlink::simulate::{Report, Scenario, ScenarioError};
+use flexlink_codegen::EquationsOfMotion;
+
+/// Which implementation a user asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Evaluator {
+    /// Compiled at run time; until the run-time compiler is in, the generated kernel compiled
+    /// into the package when the model text is one of those, the interpreter otherwise.
+    Jit,
+    /// The interpreter of the derived program.
+    Interpreter,
+}
+
+impl Evaluator {
+    /// Parses the `evaluator=` argument.
+    pub(crate) fn parse(name: &str) -> Result<Evaluator, String> {
+        match name {
+            "jit" => Ok(Evaluator::Jit),
+            "interpreter" => Ok(Evaluator::Interpreter),
+            other => Err(format!(
+                "unknown evaluator `{other}`; expected `jit` or `interpreter`"
+            )),
+        }
+    }
+}
+
+/// Everything one evaluation at a state gives, matrices row by row.
+pub(crate) struct Evaluated {
+    pub mass: Vec<f64>,
+    pub stiffness: Vec<f64>,
+    pub rhs: Vec<f64>,
+    pub qdd: Vec<f64>,
+    pub kinetic: f64,
+    pub potential: f64,
+    pub outputs: Vec<f64>,
+}
+
+/// A runnable model of any dimension, evaluated with slices.
+pub(crate) trait Engine: Send {
+    /// An independent copy (same parameters), for another thread.
+    fn fork(&self) -> Box<dyn Engine>;
+
+    /// Sets every parameter, in declaration order.
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), String>;
+
+    /// M, K, r, the energies, the outputs and the accelerations at one state.
+    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, String>;
+
+    /// The accelerations of `out.len() / n` states, state `k` at `q[k n..]`, `qd[k n..]` and
+    /// inputs `inputs[k stride..]` (stride 0: the same inputs for every state), each computed
+    /// exactly as a simulation's right-hand side computes it. The first failing state is the
+    /// error, with its index.
+    fn accelerations(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> Result<(), (usize, String)>;
+
+    /// Runs a scenario (its parameters replace the ones set).
+    fn simulate(&mut self, scenario: &Scenario, evaluator: &str) -> Result<Report, ScenarioError>;
+}
+
+struct Erased<M, D>(M, std::marker::PhantomData<fn() -> D>);
+
+fn vector<D: Dim>(dim: D, values: &[f64]) -> Vector<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    Vector::from_iterator_generic(dim, Const::<1>, values.iter().copied())
+}
+
+impl<D: Dim, M: Model<D> + Clone + Send + 'static> Engine for Erased<M, D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    fn fork(&self) -> Box<dyn Engine> {
+        Box::new(Erased::<M, D>(self.0.clone(), std::marker::PhantomData))
+    }
+
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), String> {
+        self.0.set_parameters(values).map_err(|e| e.to_string())
+    }
+
+    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, String> {
+        let dim = self.0.dimension();
+        let n = dim.value();
+        let (qv, qdv) = (vector(dim, q), vector(dim, qd));
+        let mut e = Evaluation::with_dimension(dim);
+        self.0
+            .eval(&qv, &qdv, inputs, &mut e)
+            .map_err(|e| e.to_string())?;
+        let mut outputs = vec![0.0; self.0.outputs().len()];
+        self.0
+            .eval_outputs(&qv, &qdv, &mut outputs)
+            .map_err(|e| e.to_string())?;
+        let mut qdd = vec![0.0; n];
+        self.accelerations(q, qd, inputs, 0, &mut qdd)
+            .map_err(|(_, e)| e)?;
+        let rows = |m: &flexlink::model::Matrix<D>| {
+            (0..n)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .map(|ij| m[ij])
+                .collect::<Vec<f64>>()
+        };
+        Ok(Evaluated {
+            mass: rows(&e.mass),
+            stiffness: rows(&e.stiffness),
+            rhs: e.rhs.iter().copied().collect(),
+            qdd,
+            kinetic: e.kinetic,
+            potential: e.potential,
+            outputs,
+        })
+    }
+
+    fn accelerations(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> Result<(), (usize, String)> {
+        let dim = self.0.dimension();
+        let n = dim.value();
+        let m = self.0.inputs().len();
+        // The inputs of the state at hand, read by the input law of the one `Dynamics` that
+        // serves every state (buffers sized once).
+        let current = RefCell::new(vec![0.0; m]);
+        let law = |_t: f64, _q: &Vector<D>, _qd: &Vector<D>, u: &mut [f64]| {
+            u.copy_from_slice(&current.borrow());
+        };
+        let mut dynamics = Dynamics::new(&self.0, law);
+        let mut qv = Vector::zeros_generic(dim, Const::<1>);
+        let mut qdv = Vector::zeros_generic(dim, Const::<1>);
+        let mut acc = Vector::zeros_generic(dim, Const::<1>);
+        if n == 0 {
+            return Ok(());
+        }
+        for (k, row) in out.chunks_exact_mut(n).enumerate() {
+            qv.as_mut_slice().copy_from_slice(&q[k * n..(k + 1) * n]);
+            qdv.as_mut_slice().copy_from_slice(&qd[k * n..(k + 1) * n]);
+            if m > 0 {
+                let at = k * stride;
+                current.borrow_mut().copy_from_slice(&inputs[at..at + m]);
+            }
+            dynamics
+                .acceleration(0.0, &qv, &qdv, &mut acc)
+                .map_err(|e| (k, e.to_string()))?;
+            row.copy_from_slice(acc.as_slice());
+        }
+        Ok(())
+    }
+
+    fn simulate(&mut self, scenario: &Scenario, evaluator: &str) -> Result<Report, ScenarioError> {
+        flexlink::simulate::simulate::<D, M>(&mut self.0, scenario, evaluator, &mut |_| {})
+    }
+}
+
+fn boxed<D: Dim, M: Model<D> + Clone + Send + 'static>(model: M) -> Box<dyn Engine>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    Box::new(Erased::<M, D>(model, std::marker::PhantomData))
+}
+
+/// What [`build`] made: the model and which implementation actually runs.
+pub(crate) struct Built {
+    pub engine: Box<dyn Engine>,
+    /// `compiled` or `interpreter`, for `Model.evaluator`.
+    pub evaluator: &'static str,
+    /// How a simulation's report names it (`generated kernel ...`, as the CLI's).
+    pub label: String,
+}
+
+/// Builds the model of a derived model file with the evaluator asked for: the one place that
+/// decides which implementation runs.
+///
+/// `Evaluator::Jit` runs the generated kernel compiled into the package when the model text is
+/// one of those (what `flexlink simulate` does), and the interpreter otherwise, until the
+/// run-time compiler is in.
+pub(crate) fn build(
+    eom: &EquationsOfMotion,
+    source: &str,
+    evaluator: Evaluator,
+) -> Result<Built, String> {
+    if evaluator == Evaluator::Jit {
+        if let Some(name) = flexlink::simulate::compiled_kernel_name(source) {
+            let engine = match name {
+                "beam_particle" => Some(boxed(BeamParticle::new(Default::default()))),
+                "beam_particle_8" => Some(boxed(BeamParticle8::new(Default::default()))),
+                "beam_particle_seed" => Some(boxed(BeamParticleSeed::new(Default::default()))),
+                "flexible_link" => Some(boxed(FlexibleLink::new(Default::default()))),
+                "two_link_flexible" => Some(boxed(TwoLinkFlexible::new(Default::default()))),
+                _ => None,
+            };
+            if let Some(engine) = engine {
+                return Ok(Built {
+                    engine,
+                    evaluator: "compiled",
+                    label: format!("generated kernel `flexlink_kernels::{name}`"),
+                });
+            }
+        }
+    }
+    let model = InterpretedModel::<Dyn>::new(eom).map_err(|e| e.to_string())?;
+    Ok(Built {
+        engine: boxed(model),
+        evaluator: "interpreter",
+        label: "derived at start-up, interpreted".into(),
+    })
+}

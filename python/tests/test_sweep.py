@@ -1,0 +1,36 @@
+"""The Dask sweep of python/examples/sweep.py: a LocalCluster of two worker processes gives
+the results of a serial loop."""
+
+import importlib.util
+import sys
+
+import pytest
+
+import flexlink
+from conftest import ROOT
+
+
+def load_example():
+    path = ROOT / "python" / "examples" / "sweep.py"
+    spec = importlib.util.spec_from_file_location("sweep", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["sweep"] = module
+    spec.loader.exec_module(module)
+    # The workers cannot import the example by name: its functions travel by value.
+    import cloudpickle
+
+    cloudpickle.register_pickle_by_value(module)
+    return module
+
+
+def test_a_dask_sweep_equals_a_serial_loop():
+    distributed = pytest.importorskip("dask.distributed")
+    sweep = load_example()
+    model = flexlink.load(sweep.MODEL)
+    sets = sweep.parameter_sets(1000)
+    t_end = 0.5
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            parallel = sweep.on_cluster(client, model, sets, t_end)
+    assert parallel == sweep.serial(model, sets, t_end)
+    assert len({r for r in parallel}) == len(sets)
