@@ -10,16 +10,14 @@ import flexlink
 from conftest import ROOT
 
 
+EXAMPLE = ROOT / "python" / "examples" / "sweep.py"
+
+
 def load_example():
-    path = ROOT / "python" / "examples" / "sweep.py"
-    spec = importlib.util.spec_from_file_location("sweep", path)
+    spec = importlib.util.spec_from_file_location("sweep", EXAMPLE)
     module = importlib.util.module_from_spec(spec)
     sys.modules["sweep"] = module
     spec.loader.exec_module(module)
-    # The workers cannot import the example by name: its functions travel by value.
-    import cloudpickle
-
-    cloudpickle.register_pickle_by_value(module)
     return module
 
 
@@ -31,6 +29,8 @@ def test_a_dask_sweep_equals_a_serial_loop():
     t_end = 0.5
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         with distributed.Client(cluster) as client:
+            # The workers import the example's functions by name, as a user's own module.
+            client.upload_file(str(EXAMPLE))
             parallel = sweep.on_cluster(client, model, sets, t_end)
     assert parallel == sweep.serial(model, sets, t_end)
     assert len({r for r in parallel}) == len(sets)
