@@ -26,7 +26,12 @@ import time
 
 import numpy as np
 
-import flexlink
+# This file sits next to the package's source directory (`python/flexlink`, without the built
+# extension): import the installed package, not that directory.
+_HERE = pathlib.Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if pathlib.Path(p or ".").resolve() != _HERE]
+
+import flexlink  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 PARAMS = dict(rho_a=0.5, ei=20.0, l=1.0, m=0.1, g=9.81)

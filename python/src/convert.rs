@@ -61,9 +61,10 @@ pub(crate) fn values(
         }
         return Ok(out);
     }
-    let out: Vec<f64> = match obj.extract::<numpy::PyReadonlyArray1<'_, f64>>() {
-        Ok(a) => a.as_array().to_vec(),
-        Err(_) => obj.extract::<Vec<f64>>().map_err(|_| {
+    let array = obj.cast::<numpy::PyArray1<f64>>().ok();
+    let out: Vec<f64> = match array.and_then(|a| a.to_vec().ok()) {
+        Some(v) => v,
+        None => obj.extract::<Vec<f64>>().map_err(|_| {
             PyTypeError::new_err(format!(
                 "{what} values must be a dict by name or a sequence of numbers in declaration order ({})",
                 listed(names)
@@ -106,16 +107,45 @@ fn finite(values: &[f64], names: &[String], what: &str) -> PyResult<()> {
     }
 }
 
-/// A float64 C-contiguous array of `obj`, converted by NumPy when it is anything else.
-pub(crate) fn array<'py>(obj: &Bound<'py, PyAny>) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
-    if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
-        if a.is_c_contiguous() {
-            return Ok(a.readonly());
+/// The numbers of an array argument, with its shape: a copy for one state (cheaper than a
+/// tracked borrow), a borrow for a batch (no copy, held while the GIL is released).
+pub(crate) enum Numbers<'py> {
+    Owned(Vec<f64>),
+    Borrowed(PyReadonlyArrayDyn<'py, f64>),
+}
+
+impl Numbers<'_> {
+    pub(crate) fn slice(&self) -> &[f64] {
+        match self {
+            Numbers::Owned(v) => v,
+            // `array` only borrows C-contiguous arrays.
+            Numbers::Borrowed(a) => a.as_slice().unwrap_or(&[]),
         }
     }
-    let numpy = obj.py().import("numpy")?;
-    let converted = numpy.call_method1("ascontiguousarray", (obj, "float64"))?;
-    Ok(converted.cast_into::<PyArrayDyn<f64>>()?.readonly())
+}
+
+/// `obj` as float64 numbers in C order with its shape, converted by NumPy when it is
+/// anything else (a list, integers, a strided view).
+pub(crate) fn array<'py>(obj: &Bound<'py, PyAny>) -> PyResult<(Numbers<'py>, Vec<usize>)> {
+    let converted;
+    let a = match obj.cast::<PyArrayDyn<f64>>() {
+        Ok(a) if a.is_c_contiguous() => a,
+        _ => {
+            let numpy = obj.py().import("numpy")?;
+            converted = numpy
+                .call_method1("ascontiguousarray", (obj, "float64"))?
+                .cast_into::<PyArrayDyn<f64>>()?;
+            &converted
+        }
+    };
+    let shape = a.shape().to_vec();
+    if shape.len() == 1 {
+        let v = a
+            .to_vec()
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        return Ok((Numbers::Owned(v), shape));
+    }
+    Ok((Numbers::Borrowed(a.try_readonly()?), shape))
 }
 
 /// Runs `f`, turning a panic into a `RuntimeError`: no panic crosses into Python.

@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -21,7 +21,7 @@ use flexlink::linearize::{linearize, Arithmetic, LinearizeError, Options};
 use flexlink::simulate::Scenario;
 use flexlink_codegen::{Diagnostics, EquationsOfMotion};
 
-use convert::{array, listed, shielded, toml_text, values};
+use convert::{array, listed, shielded, toml_text, values, Numbers};
 use engine::{build, Engine, Evaluator};
 
 create_exception!(
@@ -127,7 +127,11 @@ impl PyModel {
         Ok(self.full.get_or_init(|| eom))
     }
 
-    fn inputs_or_zero(&self, inputs: Option<&Bound<'_, PyAny>>, partial: bool) -> PyResult<Vec<f64>> {
+    fn inputs_or_zero(
+        &self,
+        inputs: Option<&Bound<'_, PyAny>>,
+        partial: bool,
+    ) -> PyResult<Vec<f64>> {
         match inputs {
             Some(u) if !u.is_none() => values(u, &self.inputs, "input", partial),
             _ if self.inputs.is_empty() || partial => Ok(vec![0.0; self.inputs.len()]),
@@ -163,8 +167,8 @@ impl PyModel {
 }
 
 fn matrix<'py>(py: Python<'py>, n: usize, m: usize, data: Vec<f64>) -> PyResult<Bound<'py, PyAny>> {
-    let a = Array2::from_shape_vec((n, m), data)
-        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    let a =
+        Array2::from_shape_vec((n, m), data).map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
     Ok(a.into_pyarray(py).into_any())
 }
 
@@ -181,7 +185,12 @@ impl PyModel {
     /// (`"jit"` or `"interpreter"`).
     #[new]
     #[pyo3(signature = (source, path=None, evaluator="jit"))]
-    fn new(py: Python<'_>, source: String, path: Option<String>, evaluator: &str) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        source: String,
+        path: Option<String>,
+        evaluator: &str,
+    ) -> PyResult<Self> {
         shielded(|| {
             let choice = Evaluator::parse(evaluator).map_err(PyValueError::new_err)?;
             let file = path.clone().unwrap_or_else(|| "<string>".into());
@@ -214,7 +223,11 @@ impl PyModel {
                 coordinates: names(eom.coordinate_names()),
                 parameters: names(eom.parameter_names()),
                 inputs: names(eom.input_names()),
-                outputs: eom.outputs.iter().map(|(d, _)| d.name.name.clone()).collect(),
+                outputs: eom
+                    .outputs
+                    .iter()
+                    .map(|(d, _)| d.name.name.clone())
+                    .collect(),
                 units,
                 source,
                 path,
@@ -353,13 +366,14 @@ impl PyModel {
             let n = self.coordinates.len();
             let m = self.inputs.len();
             // One state by name, or arrays of one state or a batch.
-            let state = |v: &Bound<'py, PyAny>, what: &str| -> PyResult<(Vec<f64>, Vec<usize>)> {
-                if v.is_instance_of::<PyDict>() {
-                    return Ok((values(v, &self.coordinates, what, false)?, vec![n]));
-                }
-                let a = array(v)?;
-                Ok((a.as_slice()?.to_vec(), a.shape().to_vec()))
-            };
+            let state =
+                |v: &Bound<'py, PyAny>, what: &str| -> PyResult<(Numbers<'py>, Vec<usize>)> {
+                    if v.is_instance_of::<PyDict>() {
+                        let v = values(v, &self.coordinates, what, false)?;
+                        return Ok((Numbers::Owned(v), vec![n]));
+                    }
+                    array(v)
+                };
             let (qs, q_shape) = state(q, "coordinate")?;
             let (qds, qd_shape) = state(qd, "velocity")?;
             if q_shape != qd_shape {
@@ -381,10 +395,10 @@ impl PyModel {
             // The inputs: one set for every state, or one row per state.
             let (u, stride): (Vec<f64>, usize) = match inputs {
                 Some(obj) if !obj.is_none() && !obj.is_instance_of::<PyDict>() => {
-                    let ua = array(obj)?;
-                    match ua.shape() {
-                        [k] if *k == m => (ua.as_slice()?.to_vec(), 0),
-                        [b, k] if *k == m && batch == Some(*b) => (ua.as_slice()?.to_vec(), m),
+                    let (ua, shape) = array(obj)?;
+                    match shape.as_slice() {
+                        [k] if *k == m => (ua.slice().to_vec(), 0),
+                        [b, k] if *k == m && batch == Some(*b) => (ua.slice().to_vec(), m),
                         other => {
                             return Err(PyValueError::new_err(format!(
                                 "`inputs` must have shape ({m},) or ({states}, {m}) for the inputs {}, got {other:?}",
@@ -402,7 +416,7 @@ impl PyModel {
                     u[i]
                 )));
             }
-            let (qs, qds) = (qs.as_slice(), qds.as_slice());
+            let (qs, qds) = (qs.slice(), qds.slice());
             let mut out = vec![0.0; states * n];
             let mut current = self.lock()?;
             current.ensure(&p)?;
@@ -419,7 +433,7 @@ impl PyModel {
                 Some(_) => PyValueError::new_err(format!("state {k}: {e}")),
             })?;
             match batch {
-                None => Ok(PyArray1::from_vec(py, out).into_any()),
+                None => Ok(PyArray1::from_slice(py, &out).into_any()),
                 Some(b) => matrix(py, b, n, out),
             }
         })
@@ -477,6 +491,7 @@ impl PyModel {
     /// A, B, C, D about a state as `flexlink linearize` computes them (exact arithmetic), as a
     /// dict of arrays and names.
     #[pyo3(signature = (params, q=None, qd=None, inputs=None, freeze=Vec::new(), outputs=Vec::new()))]
+    #[allow(clippy::too_many_arguments)] // the Python signature, keyword by keyword
     fn _linearize<'py>(
         &self,
         py: Python<'py>,
@@ -516,7 +531,10 @@ impl PyModel {
             out.set_item("inputs", &ss.inputs)?;
             out.set_item("outputs", &ss.outputs)?;
             out.set_item("frozen", &ss.frozen)?;
-            out.set_item("accelerations", PyArray1::from_vec(py, ss.accelerations.clone()))?;
+            out.set_item(
+                "accelerations",
+                PyArray1::from_vec(py, ss.accelerations.clone()),
+            )?;
             out.set_item("equilibrium_residual", ss.equilibrium_residual)?;
             Ok(out)
         })
@@ -578,7 +596,10 @@ impl PyModel {
                 "eigenvalues",
                 PyArray1::from_vec(py, result.modes.iter().map(|m| m.eigenvalue).collect()),
             )?;
-            out.set_item("shapes", matrix(py, result.modes.len(), result.free.len(), shapes)?)?;
+            out.set_item(
+                "shapes",
+                matrix(py, result.modes.len(), result.free.len(), shapes)?,
+            )?;
             out.set_item("modes", modes)?;
             out.set_item("free", &result.free)?;
             out.set_item("frozen", &result.frozen)?;
@@ -632,7 +653,10 @@ fn batch_accelerations(
             };
             for h in handles {
                 let r = h.join().unwrap_or_else(|_| {
-                    Err((0, "internal error in flexlink: a worker thread panicked".into()))
+                    Err((
+                        0,
+                        "internal error in flexlink: a worker thread panicked".into(),
+                    ))
                 });
                 // The first failing state in order, as a loop of single calls would report.
                 if let (Ok(()), Err(e)) = (&result, r) {
@@ -656,7 +680,12 @@ fn batch_accelerations(
 /// and `NAME.c`) into the directory `out`; returns the files written.
 #[pyfunction]
 #[pyo3(signature = (path, lang="rust", out=None))]
-fn generate(py: Python<'_>, path: PathBuf, lang: &str, out: Option<PathBuf>) -> PyResult<Vec<String>> {
+fn generate(
+    py: Python<'_>,
+    path: PathBuf,
+    lang: &str,
+    out: Option<PathBuf>,
+) -> PyResult<Vec<String>> {
     shielded(|| {
         let out = out.ok_or_else(|| {
             PyValueError::new_err("`out` is required: the Rust file, or the directory for C")
@@ -686,7 +715,10 @@ fn generate(py: Python<'_>, path: PathBuf, lang: &str, out: Option<PathBuf>) -> 
                 let w = py
                     .detach(|| flexlink_codegen::generate_c_files(&path, &out))
                     .map_err(generate_error)?;
-                Ok(vec![w.header.display().to_string(), w.source.display().to_string()])
+                Ok(vec![
+                    w.header.display().to_string(),
+                    w.source.display().to_string(),
+                ])
             }
             other => Err(PyValueError::new_err(format!(
                 "unknown lang `{other}`; expected `rust` or `c`"
