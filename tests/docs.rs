@@ -29,18 +29,39 @@ use std::process::Command;
 
 /// Commands not run, by the start of their text in the doc, and why.
 const SKIPPED: &[(&str, &str)] = &[
-    ("cargo test", "the test suite itself: this test is part of it"),
-    ("cargo bench", "criterion benches take minutes; they measure, there is nothing to compare"),
-    ("cargo +nightly fuzz", "needs a nightly toolchain and runs until stopped"),
+    (
+        "cargo test",
+        "the test suite itself: this test is part of it",
+    ),
+    (
+        "cargo bench",
+        "criterion benches take minutes; they measure, there is nothing to compare",
+    ),
+    (
+        "cargo +nightly fuzz",
+        "needs a nightly toolchain and runs until stopped",
+    ),
     (
         "cargo build --release; mkdir -p /tmp/m8",
         "the eight-element comparison: a dopri5 reference run of 5 million steps, minutes",
     ),
-    ("cargo run --release --example", "a measurement: the fastest of many timed runs"),
-    ("sh benches/", "benches: needs SymPy (`pip install sympy`) and takes minutes"),
-    ("python3 benches/", "the SymPy baseline: needs SymPy (`pip install sympy`)"),
+    (
+        "cargo run --release --example",
+        "a measurement: the fastest of many timed runs",
+    ),
+    (
+        "sh benches/",
+        "benches: needs SymPy (`pip install sympy`) and takes minutes",
+    ),
+    (
+        "python3 benches/",
+        "the SymPy baseline: needs SymPy (`pip install sympy`)",
+    ),
     ("valgrind", "a measurement of instructions, needs valgrind"),
-    ("FLEXLINK_SCALING_N=", "builds generated modules with rustc at -O3: minutes"),
+    (
+        "FLEXLINK_SCALING_N=",
+        "builds generated modules with rustc at -O3: minutes",
+    ),
     (
         "/usr/bin/time -v target/release/flexlink simulate scenarios/default_64_elements.toml",
         "a measurement of the release build, minutes in the test profile",
@@ -51,8 +72,14 @@ const SKIPPED: &[(&str, &str)] = &[
 /// step is left out.
 const BUILD_STEP: &str = "cargo build --release";
 
-/// Commands that need a C compiler: skipped when there is none, except under `CI=true`.
-const NEEDS_C_COMPILER: &[&str] = &["cc ", "/tmp/beam_particle_c"];
+/// Commands that need a tool besides `sh` and `flexlink`, by the start of their text, and the
+/// tool: skipped when it is not installed, except under `CI=true`, where every one must run.
+const NEEDS_TOOL: &[(&str, &str)] = &[
+    ("cc ", "cc"),
+    ("/tmp/beam_particle_c", "cc"),
+    ("python3 ", "python3"),
+    ("/usr/bin/time ", "/usr/bin/time"),
+];
 
 /// Words a command block may start with.
 const COMMAND_WORDS: &[&str] = &[
@@ -68,7 +95,14 @@ const COMMAND_WORDS: &[&str] = &[
 ];
 
 /// The repository's directories a documented command may read.
-const COPIED: &[&str] = &["model", "scenarios", "examples", "generated", "docs", "tests/data"];
+const COPIED: &[&str] = &[
+    "model",
+    "scenarios",
+    "examples",
+    "generated",
+    "docs",
+    "tests/data",
+];
 
 /// One documented command and what the doc says it prints.
 #[derive(Debug)]
@@ -105,7 +139,12 @@ fn doc_files() -> Vec<String> {
         }
     }
     for name in names("examples") {
-        if root.join("examples").join(&name).join("README.md").is_file() {
+        if root
+            .join("examples")
+            .join(&name)
+            .join("README.md")
+            .is_file()
+        {
             files.push(format!("examples/{name}/README.md"));
         }
     }
@@ -282,7 +321,9 @@ fn lines_match(expected: &[String], actual: &[&str]) -> Result<(), usize> {
                 }
                 a.is_empty()
             }
-            Some(line) if line.trim() == "..." => (0..=a.len()).any(|k| go(&e[1..], &a[k..], at + 1, worst)),
+            Some(line) if line.trim() == "..." => {
+                (0..=a.len()).any(|k| go(&e[1..], &a[k..], at + 1, worst))
+            }
             Some(line) => {
                 if a.first().is_some_and(|first| line_matches(line, first)) {
                     go(&e[1..], &a[1..], at + 1, worst)
@@ -333,16 +374,31 @@ fn workdir(name: &str) -> PathBuf {
     dir
 }
 
-/// Why a command (or script) is not run, if it is not: when one of its lines is skipped.
-fn skip_reason(text: &str, have_cc: bool, ci: bool) -> Option<String> {
+/// Why a command (or script) is not run, if it is not: when one of its lines is skipped, or
+/// needs a tool that is not installed (outside CI).
+fn skip_reason(text: &str, ci: bool) -> Option<String> {
     let lines: Vec<&str> = text.lines().map(str::trim).collect();
     for line in &lines {
         if let Some((_, why)) = SKIPPED.iter().find(|(start, _)| line.starts_with(start)) {
             return Some((*why).to_owned());
         }
+        for (start, tool) in NEEDS_TOOL {
+            if line.starts_with(start) && !ci && !installed(tool) {
+                return Some(format!(
+                    "needs `{tool}`, not installed here (CI=true runs it)"
+                ));
+            }
+        }
     }
-    let needs_cc = lines.iter().any(|l| NEEDS_C_COMPILER.iter().any(|s| l.starts_with(s)));
-    (needs_cc && !have_cc && !ci).then(|| "no C compiler here (CI=true runs it)".to_owned())
+    None
+}
+
+/// Whether `tool` runs (`--version` is answered by cc, python3 and GNU time alike).
+fn installed(tool: &str) -> bool {
+    Command::new(tool)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success())
 }
 
 /// The command line the shell runs for a documented one.
@@ -362,7 +418,7 @@ fn shell_text(text: &str, tmp: &Path) -> String {
 }
 
 /// Runs the commands of one doc file in order; returns the differences found.
-fn check_file(file: &str, have_cc: bool, ci: bool) -> (Vec<String>, usize, Vec<String>) {
+fn check_file(file: &str, ci: bool) -> (Vec<String>, usize, Vec<String>) {
     let text = std::fs::read_to_string(repo().join(file)).unwrap();
     let commands: Vec<DocCommand> = command_blocks(&text)
         .iter()
@@ -381,9 +437,12 @@ fn check_file(file: &str, have_cc: bool, ci: bool) -> (Vec<String>, usize, Vec<S
         std::env::var("PATH").unwrap_or_default()
     );
     for command in &commands {
-        if let Some(why) = skip_reason(&command.text, have_cc, ci) {
+        if let Some(why) = skip_reason(&command.text, ci) {
             let first = command.text.lines().next().unwrap_or("");
-            skipped.push(format!("{}:{}: `{first}`: {why}", command.file, command.line));
+            skipped.push(format!(
+                "{}:{}: `{first}`: {why}",
+                command.file, command.line
+            ));
             continue;
         }
         ran += 1;
@@ -412,7 +471,12 @@ fn check_file(file: &str, have_cc: bool, ci: bool) -> (Vec<String>, usize, Vec<S
             }
             shown = Some((*line, out));
         }
-        let shown_text = command.text.lines().map(str::trim).collect::<Vec<_>>().join(" ");
+        let shown_text = command
+            .text
+            .lines()
+            .map(str::trim)
+            .collect::<Vec<_>>()
+            .join(" ");
         let where_ = format!("{}:{}: `{shown_text}`", command.file, command.line);
         let status = output.status.code().unwrap_or(-1);
         if status != expected_status {
@@ -449,19 +513,14 @@ fn indent(s: &str) -> String {
     s.lines().map(|l| format!("    | {l}\n")).collect()
 }
 
-fn have_c_compiler() -> bool {
-    Command::new("cc").arg("--version").output().is_ok_and(|o| o.status.success())
-}
-
 #[test]
 fn every_documented_command_runs_and_prints_what_the_doc_shows() {
     let ci = std::env::var("CI").is_ok_and(|v| v == "true");
-    let have_cc = have_c_compiler();
     let files = doc_files();
     let results: Vec<(Vec<String>, usize, Vec<String>)> = std::thread::scope(|s| {
         let handles: Vec<_> = files
             .iter()
-            .map(|file| s.spawn(move || check_file(file, have_cc, ci)))
+            .map(|file| s.spawn(move || check_file(file, ci)))
             .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
@@ -472,12 +531,19 @@ fn every_documented_command_runs_and_prints_what_the_doc_shows() {
         }
     }
     let failures: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
-    assert!(ran >= 20, "only {ran} documented commands found: is the extraction broken?");
+    assert!(
+        ran >= 20,
+        "only {ran} documented commands found: is the extraction broken?"
+    );
     assert!(
         failures.is_empty(),
         "{} of {ran} documented commands disagree with their docs:\n\n{}",
         failures.len(),
-        failures.iter().map(|f| f.as_str()).collect::<Vec<_>>().join("\n")
+        failures
+            .iter()
+            .map(|f| f.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }
 
@@ -485,7 +551,10 @@ fn every_documented_command_runs_and_prints_what_the_doc_shows() {
 fn the_output_matcher_reads_the_markers() {
     let e = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
     assert!(line_matches("wall time ~0.54 s", "wall time 1.37 s"));
-    assert!(line_matches("steps ~4024, ~3 rejected", "steps 4100, 0 rejected"));
+    assert!(line_matches(
+        "steps ~4024, ~3 rejected",
+        "steps 4100, 0 rejected"
+    ));
     assert!(!line_matches("wall time 0.54 s", "wall time 1.37 s"));
     assert!(!line_matches("wall time ~0.54 s", "wall time fast s"));
     assert!(line_matches("a ~ b", "a ~ b"));
