@@ -30,6 +30,10 @@ use std::process::Command;
 /// Commands not run, by the start of their text in the doc, and why.
 const SKIPPED: &[(&str, &str)] = &[
     (
+        "cargo test --release --test it generated::scaling",
+        "the scaling report builds generated modules with rustc at -O3: minutes",
+    ),
+    (
         "cargo test",
         "the test suite itself: this test is part of it",
     ),
