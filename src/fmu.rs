@@ -139,7 +139,11 @@ pub fn guid(text: &str, params: &BTreeMap<String, f64>, version: FmiVersion) -> 
         feed(k.as_bytes());
         feed(&v.to_bits().to_le_bytes());
     }
-    feed(if version == FmiVersion::Two { b"2" } else { b"3" });
+    feed(if version == FmiVersion::Two {
+        b"2"
+    } else {
+        b"3"
+    });
     feed(env!("CARGO_PKG_VERSION").as_bytes());
     let hex = format!("{h:032x}");
     format!(
@@ -206,10 +210,7 @@ pub fn fmu_files(
         (format!("sources/{name}.h"), kernels.header.into_bytes()),
         (format!("sources/{name}.c"), kernels.source.into_bytes()),
         ("sources/flexlink_fmu.h".into(), FMU_H.as_bytes().to_vec()),
-        (
-            "sources/flexlink_fmu_model.h".into(),
-            model_h.into_bytes(),
-        ),
+        ("sources/flexlink_fmu_model.h".into(), model_h.into_bytes()),
         (
             format!("sources/{}", implementation.0),
             implementation.1.as_bytes().to_vec(),

@@ -32,8 +32,8 @@ pub(super) struct Args {
 /// Exports the FMU and prints what it wrote.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
     let started = Instant::now();
-    let params = parse_assignments(&args.param)
-        .map_err(|e| Failure::usage(format!("--param: {e}")))?;
+    let params =
+        parse_assignments(&args.param).map_err(|e| Failure::usage(format!("--param: {e}")))?;
     let version = if args.fmi == "3" {
         FmiVersion::Three
     } else {

@@ -125,10 +125,12 @@ pub fn shared_library(
             command.arg(file);
         }
         command.arg("-lm");
-        let output = command.output().map_err(|source| CompileError::NoCompiler {
-            compiler: cc.clone(),
-            source,
-        })?;
+        let output = command
+            .output()
+            .map_err(|source| CompileError::NoCompiler {
+                compiler: cc.clone(),
+                source,
+            })?;
         if !output.status.success() {
             return Err(CompileError::Failed {
                 compiler: cc,

@@ -42,7 +42,10 @@ pub fn model_header(name: &str, source: &str, guid: &str, vars: &Variables) -> S
         ("FMU_NU", format!("{upper}_NU")),
         ("FMU_NO", format!("{upper}_NO")),
         ("FMU_VR_Q0", vr(Kind::Coordinate(0)).to_string()),
-        ("FMU_VR_DER_QD0", vr(Kind::VelocityDerivative(0)).to_string()),
+        (
+            "FMU_VR_DER_QD0",
+            vr(Kind::VelocityDerivative(0)).to_string(),
+        ),
     ] {
         let _ = writeln!(h, "#define {macro_name} {value}");
     }

@@ -2,10 +2,12 @@
 
     check_fmu.py validate FMU...
         fmpy.validation.validate_fmu reports no problem for each FMU.
-    check_fmu.py simulate FMU CSV START INPUTS STOP INTERVAL
+    check_fmu.py simulate FMU CSV START INPUTS STOP INTERVAL [ME_INTERVAL]
         Model Exchange (CVode) and Co-Simulation runs with the start values START and the
         constant inputs INPUTS (`name=value,...`) equal the CSV of `flexlink simulate` at its rows,
         every column of the CSV the FMU has, within 1e-6 of the column's largest magnitude.
+        Co-Simulation communicates every INTERVAL, Model Exchange every ME_INTERVAL (default
+        INTERVAL; a stiff mesh needs more, since FMPy lets CVode take 500 steps per interval).
     check_fmu.py instances FMU PARAM VALUE_A VALUE_B
         Two instances with different values of PARAM step side by side in one process, and each
         gives what a run of its own gives.
@@ -71,7 +73,7 @@ def compare(label, result, reference, names):
     print(f"{label}: {len(names)} columns within {worst[0]:.2e} (worst `{worst[1]}`)")
 
 
-def simulate(path, csv, start, inputs, stop, interval):
+def simulate(path, csv, start, inputs, stop, interval, me_interval=None):
     reference = read_csv(csv)
     md = read_model_description(path)
     known = {v.name for v in md.modelVariables}
@@ -81,17 +83,18 @@ def simulate(path, csv, start, inputs, stop, interval):
     start_values = {**assignments(start), **assignments(inputs)}
     runs = [
         ("model exchange (CVode)", dict(fmi_type="ModelExchange", solver="CVode",
-                                        relative_tolerance=1e-12)),
+                                        relative_tolerance=1e-12,
+                                        output_interval=float(me_interval or interval))),
         ("co-simulation (Dopri5)", dict(fmi_type="CoSimulation",
                                         start_values={"cs.tolerance": 1e-11})),
         ("co-simulation (RK4)", dict(fmi_type="CoSimulation",
-                                     start_values={"cs.integrator": 1, "cs.max_step": 5e-5})),
+                                     start_values={"cs.integrator": 1, "cs.max_step": 1e-6})),
     ]
     for label, options in runs:
         values = {**start_values, **options.pop("start_values", {})}
-        result = simulate_fmu(path, start_time=0.0, stop_time=float(stop),
-                              output_interval=float(interval), start_values=values,
-                              output=names, **options)
+        step = options.pop("output_interval", float(interval))
+        result = simulate_fmu(path, start_time=0.0, stop_time=float(stop), output_interval=step,
+                              start_values=values, output=names, **options)
         compare(label, result, reference, names)
 
 

@@ -116,7 +116,14 @@ fn the_fmu_of_every_shipped_model_validates() {
 }
 
 /// `flexlink simulate` of `model/NAME.flex` with constant inputs; the CSV's path.
-fn simulate(dir: &Path, name: &str, params: &str, start: &str, inputs: &str, t_end: f64) -> PathBuf {
+fn simulate(
+    dir: &Path,
+    name: &str,
+    params: &str,
+    start: &str,
+    inputs: &str,
+    t_end: f64,
+) -> PathBuf {
     let table = |text: &str| -> String {
         assignments(text)
             .iter()
@@ -153,8 +160,16 @@ fn simulate(dir: &Path, name: &str, params: &str, start: &str, inputs: &str, t_e
     dir.join(format!("{name}.csv"))
 }
 
-/// FMI 2 and FMI 3, ME and CS of `name` against `simulate`.
-fn matches_simulate(name: &str, params: &str, start: &str, inputs: &str, t_end: f64) {
+/// FMI 2 and FMI 3, ME and CS of `name` against `simulate`; Model Exchange reports every
+/// `me_interval`.
+fn matches_simulate(
+    name: &str,
+    params: &str,
+    start: &str,
+    inputs: &str,
+    t_end: f64,
+    me_interval: f64,
+) {
     if !tools() {
         return;
     }
@@ -170,6 +185,7 @@ fn matches_simulate(name: &str, params: &str, start: &str, inputs: &str, t_end: 
             inputs,
             &t_end.to_string(),
             "0.01",
+            &me_interval.to_string(),
         ]);
     }
 }
@@ -185,6 +201,7 @@ fn the_default_slews_model_matches_simulate() {
         "q1=-0.031,q2=-0.041,u=0.2",
         "tau=2.7,f=0",
         1.0,
+        0.01,
     );
 }
 
@@ -197,17 +214,23 @@ fn the_two_link_arm_matches_simulate() {
         "theta1=-1.2,theta2=0.3",
         "tau1=0.5,tau2=0.1",
         1.0,
+        0.01,
     );
 }
 
 #[test]
 fn the_eight_element_mesh_matches_simulate() {
+    // From the beam's static sag (scenarios/default_8_elements.toml); the stiff element modes
+    // keep CVode's steps near 5 us at this tolerance, so 0.1 s and reports every 0.2 ms.
     matches_simulate(
         "beam_particle_8",
         BEAM,
-        "q15=-0.03,q16=-0.04,u=0.3",
+        "q1=-0.000881,q2=-0.013492,q3=-0.003233,q4=-0.023631,q5=-0.006669,q6=-0.030896,\
+         q7=-0.010857,q8=-0.035766,q9=-0.015530,q10=-0.038719,q11=-0.020477,q12=-0.040236,\
+         q13=-0.025549,q14=-0.040795,q15=-0.030656,q16=-0.040875,u=0.2",
         "tau=2.7,f=0",
-        1.0,
+        0.1,
+        2e-4,
     );
 }
 
@@ -271,6 +294,10 @@ fn an_export_error_leaves_no_fmu_behind() {
     assert!(leftovers.is_empty(), "{leftovers:?}");
     // The sources alone need no compiler.
     let sources = run(&["--source-only"], "/nonexistent/flexlink-cc");
-    assert!(sources.status.success(), "{}", String::from_utf8_lossy(&sources.stderr));
+    assert!(
+        sources.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sources.stderr)
+    );
     assert!(out.exists());
 }

@@ -237,9 +237,9 @@ static int fmu_solve(fmu_instance *c, const double *q, double *qdd) {
 
 /**
  * x' = f(x) at the instance's inputs and parameters; 0, or 1 + the failing pivot of M, or -1
- * when the derivatives are not finite. Logs the failure at time `t`.
+ * when the derivatives are not finite. Logs the failure at time `t` unless `quiet`.
  */
-static int fmu_rhs(fmu_instance *c, double t, const double *x, double *xdot) {
+static int fmu_rhs_checked(fmu_instance *c, double t, const double *x, double *xdot, int quiet) {
     int i, pivot;
     fmu_update_params(c);
     for (i = 0; i < FMU_N; i++) {
@@ -252,6 +252,7 @@ static int fmu_rhs(fmu_instance *c, double t, const double *x, double *xdot) {
     pivot = fmu_solve(c, x, xdot + FMU_N);
 #endif
     if (pivot != 0) {
+        if (quiet) return pivot;
         fmu_logf(c, 3, "logStatusError",
                  "%s: the mass matrix is not positive definite at t = %.17g (pivot %d fails), "
                  "so the accelerations are undefined",
@@ -260,6 +261,7 @@ static int fmu_rhs(fmu_instance *c, double t, const double *x, double *xdot) {
     }
     for (i = 0; i < FMU_N; i++) {
         if (!isfinite(xdot[FMU_N + i])) {
+            if (quiet) return -1;
             fmu_logf(c, 3, "logStatusError",
                      "%s: the acceleration of `%s` is not finite at t = %.17g", c->name,
                      fmu_variables[FMU_VR_DER_QD0 + i].name, t);
@@ -267,6 +269,11 @@ static int fmu_rhs(fmu_instance *c, double t, const double *x, double *xdot) {
         }
     }
     return 0;
+}
+
+/** `fmu_rhs_checked` that logs its failure. */
+static int fmu_rhs(fmu_instance *c, double t, const double *x, double *xdot) {
+    return fmu_rhs_checked(c, t, x, xdot, 0);
 }
 
 /** The derivatives at the current values, cached; 0 or the failure of `fmu_rhs`. */
@@ -439,32 +446,34 @@ static int fmu_dopri5(fmu_instance *c, double t_end) {
         c->fsal_valid = 1;
     }
     while (c->v.time < t_end) {
-        double t = c->v.time, step = h, err = 0.0, factor;
+        double t = c->v.time, step = h, err = 0.0, sum_sq = 0.0, factor;
         int last = 0;
         if (t + step >= t_end - 1e-14 * fabs(t_end)) {
             step = t_end - t;
             last = 1;
         }
-        for (s = 0; s < 6; s++) {
+        /* A stage where M fails or f is not finite rejects the step (a trial step too long
+           for a stiff beam can leave the mesh); only the accepted state's failure is an error. */
+        for (s = 0; s < 6 && err == 0.0; s++) {
             for (i = 0; i < FMU_NX; i++) {
                 double sum = 0.0;
                 for (j = 0; j <= s; j++) sum += fmu_dp_a[s][j] * c->k[j][i];
                 c->y_new[i] = x[i] + step * sum;
             }
-            if (s < 5) {
-                if ((j = fmu_rhs(c, t + fmu_dp_c[s] * step, c->y_new, c->k[s + 1])) != 0) return j;
+            if (fmu_rhs_checked(c, t + (s < 5 ? fmu_dp_c[s] : 1.0) * step, c->y_new, c->k[s + 1],
+                                1) != 0) {
+                err = HUGE_VAL;
             }
         }
-        if ((j = fmu_rhs(c, t + step, c->y_new, c->k[6])) != 0) return j;
-        for (i = 0; i < FMU_NX; i++) {
+        for (i = 0; i < FMU_NX && err == 0.0; i++) {
             double e = 0.0, scale;
             for (j = 0; j < 7; j++) e += fmu_dp_e[j] * c->k[j][i];
             scale = tol + tol * fmax(fabs(x[i]), fabs(c->y_new[i]));
             e *= step / scale;
-            err += e * e;
+            sum_sq += e * e;
         }
-        err = sqrt(err / FMU_NX);
-        factor = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
+        if (err == 0.0) err = sqrt(sum_sq / FMU_NX);
+        factor = err > 0.0 ? (isfinite(err) ? 0.9 * pow(err, -0.2) : 0.2) : 5.0;
         if (factor > 5.0) factor = 5.0;
         if (factor < 0.2) factor = 0.2;
         if (err <= 1.0) {
