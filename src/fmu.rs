@@ -156,15 +156,26 @@ pub fn guid(text: &str, params: &BTreeMap<String, f64>, version: FmiVersion) -> 
     )
 }
 
-/// The files of an FMU of `eom` (derived from `text`, read from `file`), paths inside the
-/// archive; the binary is not among them.
+/// The files of an FMU but its binary.
+#[derive(Clone, Debug)]
+pub struct FmuFiles {
+    /// Each file's path inside the archive and its contents.
+    pub files: Vec<(String, Vec<u8>)>,
+    /// The GUID or instantiation token.
+    pub guid: String,
+    /// The number of variables.
+    pub variables: usize,
+}
+
+/// The files of an FMU of `eom` (derived from `text`, read from `file`); the binary is not
+/// among them.
 pub fn fmu_files(
     eom: &EquationsOfMotion,
     file: &str,
     text: &str,
     params: &BTreeMap<String, f64>,
     version: FmiVersion,
-) -> Result<(Vec<(String, Vec<u8>)>, String, usize), FmuError> {
+) -> Result<FmuFiles, FmuError> {
     let known = eom.parameter_names();
     if let Some(name) = params.keys().find(|k| !known.contains(&k.as_str())) {
         return Err(FmuError::UnknownParameter {
@@ -216,7 +227,11 @@ pub fn fmu_files(
             implementation.1.as_bytes().to_vec(),
         ),
     ];
-    Ok((files, guid, vars.list.len()))
+    Ok(FmuFiles {
+        files,
+        guid,
+        variables: vars.list.len(),
+    })
 }
 
 /// Writes the FMU `options` describe: derives the model, emits the C, compiles it (unless
@@ -230,8 +245,11 @@ pub fn export(options: &ExportOptions) -> Result<Exported, FmuError> {
     let file = options.model.display().to_string();
     let eom = EquationsOfMotion::from_source_for_kernels(&text)
         .map_err(|d| FmuError::Model(d.render(&file, &text)))?;
-    let (mut files, guid, variables) =
-        fmu_files(&eom, &file, &text, &options.params, options.version)?;
+    let FmuFiles {
+        mut files,
+        guid,
+        variables,
+    } = fmu_files(&eom, &file, &text, &options.params, options.version)?;
     let mut binary = None;
     if !options.source_only {
         let sources: Vec<(String, &[u8])> = files

@@ -100,47 +100,55 @@ pub fn shared_library(
     platform: &Platform,
 ) -> Result<Vec<u8>, CompileError> {
     let dir = scratch_dir(name);
-    let scratch = |source| CompileError::Scratch {
-        path: dir.clone(),
-        source,
-    };
-    std::fs::create_dir_all(&dir).map_err(scratch)?;
-    let result = (|| {
-        for (file, data) in sources {
-            std::fs::write(dir.join(file), data).map_err(scratch)?;
-        }
-        let cc = compiler();
-        // `CC` may carry flags (`CC="gcc -m64"`): the first word is the program.
-        let mut words = cc.split_whitespace();
-        let program = words.next().unwrap_or("cc").to_string();
-        let library = dir.join(format!("{name}.{}", platform.extension));
-        let mut command = Command::new(&program);
-        command
-            .args(words)
-            .args(["-std=c99", "-O2", "-shared", "-fPIC", "-fvisibility=hidden"])
-            .arg("-o")
-            .arg(&library)
-            .current_dir(&dir);
-        for (file, _) in sources.iter().filter(|(f, _)| f.ends_with(".c")) {
-            command.arg(file);
-        }
-        command.arg("-lm");
-        let output = command
-            .output()
-            .map_err(|source| CompileError::NoCompiler {
-                compiler: cc.clone(),
-                source,
-            })?;
-        if !output.status.success() {
-            return Err(CompileError::Failed {
-                compiler: cc,
-                stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
-            });
-        }
-        std::fs::read(&library).map_err(scratch)
-    })();
+    let result = compile_in(&dir, name, sources, platform);
     let _ = std::fs::remove_dir_all(&dir);
     result
+}
+
+/// [`shared_library`] in the scratch directory `dir`.
+fn compile_in(
+    dir: &std::path::Path,
+    name: &str,
+    sources: &[(String, &[u8])],
+    platform: &Platform,
+) -> Result<Vec<u8>, CompileError> {
+    let scratch = |source| CompileError::Scratch {
+        path: dir.to_path_buf(),
+        source,
+    };
+    std::fs::create_dir_all(dir).map_err(scratch)?;
+    for (file, data) in sources {
+        std::fs::write(dir.join(file), data).map_err(scratch)?;
+    }
+    let cc = compiler();
+    // `CC` may carry flags (`CC="gcc -m64"`): the first word is the program.
+    let mut words = cc.split_whitespace();
+    let program = words.next().unwrap_or("cc").to_string();
+    let library = dir.join(format!("{name}.{}", platform.extension));
+    let mut command = Command::new(&program);
+    command
+        .args(words)
+        .args(["-std=c99", "-O2", "-shared", "-fPIC", "-fvisibility=hidden"])
+        .arg("-o")
+        .arg(&library)
+        .current_dir(dir);
+    for (file, _) in sources.iter().filter(|(f, _)| f.ends_with(".c")) {
+        command.arg(file);
+    }
+    command.arg("-lm");
+    let output = command
+        .output()
+        .map_err(|source| CompileError::NoCompiler {
+            compiler: cc.clone(),
+            source,
+        })?;
+    if !output.status.success() {
+        return Err(CompileError::Failed {
+            compiler: cc,
+            stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
+        });
+    }
+    std::fs::read(&library).map_err(scratch)
 }
 
 /// A fresh scratch directory for one compilation.

@@ -207,14 +207,16 @@ fn the_default_slews_model_matches_simulate() {
 
 #[test]
 fn the_two_link_arm_matches_simulate() {
+    // Released undeformed from rest, the links ring at their flexible modes: CVode takes steps
+    // of a few microseconds at this tolerance, so 0.3 s and reports every millisecond.
     matches_simulate(
         "two_link_flexible",
         "rho_a1=1,ei1=20,l1=0.5,rho_a2=0.5,ei2=5,l2=0.5,j_h=0.05,m_j=0.5,j_j=0.001,m_p=0.2,\
          j_p=0.0005,g=9.81",
         "theta1=-1.2,theta2=0.3",
         "tau1=0.5,tau2=0.1",
-        1.0,
-        0.01,
+        0.3,
+        1e-3,
     );
 }
 
