@@ -7,11 +7,11 @@
 //! `binaries/<platform>/NAME.<ext>` compiled from them. The description and the C table are
 //! both written from one [`variables::Variables`], so they cannot disagree.
 //!
-//! - [`variables`]: the variable table (names as `simulate`'s CSV columns, units, starts).
-//! - [`description`]: `modelDescription.xml`.
-//! - [`table`]: `flexlink_fmu_model.h`.
-//! - [`compile`]: the shared library, by the system C compiler.
-//! - [`zip`]: the archive.
+//! - [`variables`] holds the variable table (names as `simulate`'s CSV columns, units, starts).
+//! - [`description`] writes `modelDescription.xml`.
+//! - [`table`] writes `flexlink_fmu_model.h`.
+//! - [`compile`] builds the shared library with the system C compiler.
+//! - [`zip`] writes the archive.
 
 pub mod compile;
 pub mod description;
