@@ -151,10 +151,13 @@ where
         if n == 0 {
             return Ok(());
         }
+        if stride == 0 {
+            current.borrow_mut().copy_from_slice(&inputs[..m]);
+        }
         for (k, row) in out.chunks_exact_mut(n).enumerate() {
             qv.as_mut_slice().copy_from_slice(&q[k * n..(k + 1) * n]);
             qdv.as_mut_slice().copy_from_slice(&qd[k * n..(k + 1) * n]);
-            if m > 0 {
+            if m > 0 && stride > 0 {
                 let at = k * stride;
                 current.borrow_mut().copy_from_slice(&inputs[at..at + m]);
             }

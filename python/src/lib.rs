@@ -676,8 +676,9 @@ fn batch_accelerations(
     })
 }
 
-/// Emits the kernels of the model file at `path`: Rust into the file `out`, or C99 (`NAME.h`
-/// and `NAME.c`) into the directory `out`; returns the files written.
+/// Emits the kernels of the model file at `path`: Rust into the file `out` (or `NAME.rs` in the
+/// directory `out`), or C99 (`NAME.h` and `NAME.c`) into the directory `out`; returns the files
+/// written.
 #[pyfunction]
 #[pyo3(signature = (path, lang="rust", out=None))]
 fn generate(
@@ -694,13 +695,20 @@ fn generate(
             PyOSError::new_err(format!("cannot read model `{}`: {e}", path.display()))
         })?;
         let file = path.display().to_string();
-        EquationsOfMotion::from_source(&text).map_err(|d| model_error(py, &file, &text, &d))?;
+        let eom =
+            EquationsOfMotion::from_source(&text).map_err(|d| model_error(py, &file, &text, &d))?;
         let generate_error = |e: flexlink_codegen::GenerateError| match e {
             flexlink_codegen::GenerateError::Emit(e) => PyValueError::new_err(e.to_string()),
             other => PyOSError::new_err(other.to_string()),
         };
         match lang {
             "rust" => {
+                // A directory gets `NAME.rs`, as C gets `NAME.h` and `NAME.c`.
+                let out = if out.is_dir() {
+                    out.join(format!("{}.rs", eom.name))
+                } else {
+                    out
+                };
                 py.detach(|| flexlink_codegen::generate_file(&path, &out))
                     .map_err(generate_error)?;
                 Ok(vec![out.display().to_string()])

@@ -107,6 +107,11 @@ def test_generate_writes_what_the_cli_writes(cli, tmp_path, lang):
     assert names == sorted(p.name for p in theirs.iterdir()) and names
     for name in names:
         assert (ours / name).read_text() == (theirs / name).read_text()
+    if lang == "rust":
+        # A directory gets `NAME.rs`.
+        (into,) = flexlink.generate(ROOT / PATH, out=tmp_path)
+        assert into == str(tmp_path / "beam_particle.rs")
+        assert (tmp_path / "beam_particle.rs").read_text() == (theirs / "beam_particle.rs").read_text()
 
 
 def test_generate_rejects_a_broken_model(tmp_path):
