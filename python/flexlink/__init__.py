@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Callable, Dict, Iterable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Dict, Iterable, Mapping, Sequence, Union
 
 import numpy as np
 
@@ -28,6 +28,7 @@ __all__ = [
     "ModelError",
     "Simulation",
     "SimulationError",
+    "default_scenario",
     "generate",
     "load",
     "loads",
