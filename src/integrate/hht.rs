@@ -97,6 +97,9 @@ where
     /// The last Newton matrix found singular, until a step is accepted.
     singular: Option<Singular>,
     successes: u32,
+    /// `theta / (1 - theta)` of Newton's last converged iterations (`theta` their contraction
+    /// rate), which judges the first iteration of the next step.
+    eta: f64,
     /// Error control (`None`: the nominal fixed step).
     control: Option<Control>,
     work: Work<D>,
@@ -109,7 +112,10 @@ where
 {
     /// Starts at `state` with step `h`, `alpha` in `[-1/3, 0]` (0 is the trapezoidal rule,
     /// energy conserving for linear systems; -0.05 is a common mildly damped choice), and
-    /// Newton tolerances on the increments of `q` and `q'`.
+    /// Newton tolerances on the increments of `q` (relative `rtol`, absolute `atol`; the
+    /// velocity's absolute tolerance is `atol` scaled by how much farther `q'` moves than `q`
+    /// in one iteration). Newton stops once the increment, or the distance to the solution
+    /// its contraction rate predicts, is within them; see [`Hht::solve`].
     pub fn new(
         state: State<D>,
         h: f64,
@@ -161,6 +167,7 @@ where
             jacobian_step: None,
             singular: None,
             successes: 0,
+            eta: 1.0,
             control: None,
             work: Work {
                 x: zero.clone(),
@@ -349,6 +356,7 @@ where
     /// Factors the Newton matrix just formed for step `h`; `false` when it is singular.
     fn factor_jacobian(&mut self, h: f64) -> bool {
         let result = self.jacobian.factor();
+        self.stats.factorizations += 1;
         self.stats.dense_newton +=
             u64::from(self.jacobian.is_structured() && !self.jacobian.last_was_structured());
         self.singular = result.err();
@@ -381,6 +389,12 @@ where
 
     /// Newton iterations for one step of size `h` from `work.x = acc`; the converged
     /// acceleration is left in `work.x`. `Ok(None)` when they do not converge.
+    ///
+    /// Converged means the last increment, or the remaining distance `theta / (1 - theta)`
+    /// times it that the contraction rate `theta` of successive increments predicts (Hairer and
+    /// Wanner, IV.8), is within the tolerances; iterations whose increments stop shrinking end
+    /// at once. Judged this way the same default tolerances serve 2 coordinates and 130: the
+    /// iterations never chase increments below the residual's round-off.
     fn solve<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
@@ -398,6 +412,16 @@ where
         }
         let dq_scale = (1.0 + self.alpha) * self.beta * h * h;
         let dv_scale = (1.0 + self.alpha) * self.gamma * h;
+        // The velocity moves `dv_scale / dq_scale` times as far as the coordinate for the same
+        // increment of the acceleration: its absolute tolerance is the coordinate's scaled by
+        // that ratio, so both measure the same increment (an absolute tolerance in `q'` as small
+        // as the one in `q` sits below the round-off of the residual on a fine mesh).
+        let atol_v = self.atol * dv_scale / dq_scale;
+        // The contraction rate `theta` of the iterations, carried from the last step at the first
+        // iteration (Hairer and Wanner's `FACCON`): the distance to the solution after an
+        // increment `d` is about `theta / (1 - theta) d`.
+        let mut eta = self.eta.max(f64::EPSILON).powf(0.8);
+        let mut previous = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
             self.stats.newton_iterations += 1;
             self.residual(sys, t1, h, Trial::Iterate)?;
@@ -417,9 +441,19 @@ where
             for i in 0..w.x.len() {
                 worst = worst
                     .max((dq_scale * w.da[i]).abs() / (self.atol + self.rtol * w.q1[i].abs()))
-                    .max((dv_scale * w.da[i]).abs() / (self.atol + self.rtol * w.v1[i].abs()));
+                    .max((dv_scale * w.da[i]).abs() / (atol_v + self.rtol * w.v1[i].abs()));
             }
-            if worst <= 1.0 {
+            if iteration > 1 {
+                let theta = worst / previous;
+                if theta >= 1.0 {
+                    // Diverging, or the increments stopped shrinking: not worth more iterations.
+                    break;
+                }
+                eta = theta / (1.0 - theta);
+            }
+            previous = worst;
+            if worst <= 1.0 || eta * worst <= 1.0 {
+                self.eta = eta;
                 return Ok(Some(iteration));
             }
         }

@@ -1,18 +1,21 @@
 //! Time integrators for second-order systems over nalgebra vectors of any dimension.
 //!
-//! Three methods, one interface ([`Stepper`]): fixed-step [`Rk4`], adaptive [`Dopri5`] with PI
-//! step control and dense output, and implicit [`Hht`] (HHT-alpha, the Newmark family with
-//! numerical damping of high frequencies) for stiff many-element beams. None allocates inside a
+//! Four methods, one interface ([`Stepper`]): fixed-step [`Rk4`], adaptive [`Dopri5`] with PI
+//! step control and dense output, implicit [`Hht`] (HHT-alpha, the Newmark family with
+//! numerical damping of high frequencies) for stiff many-element beams, and implicit [`Radau`]
+//! (three-stage Radau IIA, order 5) for tight tolerances on stiff models. None allocates inside a
 //! step; a counting-allocator test holds them to it.
 
 mod dopri5;
 mod hht;
 mod newton;
+mod radau;
 mod rk4;
 pub mod root;
 
 pub use dopri5::Dopri5;
 pub use hht::Hht;
+pub use radau::Radau;
 pub use rk4::Rk4;
 
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
@@ -76,6 +79,9 @@ pub struct Stats {
     pub newton_iterations: u64,
     /// Newton matrices built (implicit methods only), exact or by finite differences.
     pub jacobians: u64,
+    /// Newton matrices factored (implicit methods only; Radau IIA factors a real and a complex
+    /// one per step size).
+    pub factorizations: u64,
     /// Steps shortened to end on a mesh node, where `r` jumps (HHT-alpha).
     pub landings: u64,
     /// Newton matrices factored densely although the system has an arrow structure (an entry

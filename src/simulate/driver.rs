@@ -18,7 +18,7 @@ use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
 use crate::dynamics::{Dynamics, InputLaw};
 use crate::integrate::root::time_tolerance;
-use crate::integrate::{Dopri5, Hht, Rk4, State, Stats, Stepper};
+use crate::integrate::{Dopri5, Hht, Radau, Rk4, State, Stats, Stepper};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
 use crate::rheonomic::Rheonomic;
 
@@ -182,6 +182,18 @@ where
             .with_max_step(spec.max_step.unwrap_or(f64::INFINITY));
             drive(st, &mut sys, ctx)
         }
+        Method::Radau => {
+            let st = Radau::new(
+                start,
+                spec.rtol.unwrap_or(1e-8),
+                spec.atol.unwrap_or(1e-10),
+                Some(spec.step.unwrap_or(default_step)),
+            )
+            .map_err(setup_error)?
+            .with_max_step(spec.max_step.unwrap_or(f64::INFINITY))
+            .with_structure(structure);
+            drive(st, &mut sys, ctx)
+        }
         Method::Hht => {
             let st = hht(start, spec, default_step)
                 .map_err(setup_error)?
@@ -209,7 +221,7 @@ where
 }
 
 /// HHT-alpha as the scenario asks for it: with `rtol` its step adapts to the local error
-/// (Newton then defaults to a hundredth of the tolerances), without it the step is fixed.
+/// (Newton then defaults to a tenth of the tolerances), without it the step is fixed.
 fn hht<D: Dim>(
     start: State<D>,
     spec: &super::scenario::IntegratorSpec,
@@ -227,8 +239,8 @@ where
                 start,
                 step,
                 alpha,
-                spec.newton_rtol.unwrap_or(1e-2 * rtol),
-                spec.newton_atol.unwrap_or(1e-2 * atol),
+                spec.newton_rtol.unwrap_or(0.1 * rtol),
+                spec.newton_atol.unwrap_or(0.1 * atol),
             )?
             .with_error_control(rtol, atol, spec.max_step.unwrap_or(f64::INFINITY))
         }

@@ -173,6 +173,7 @@ pub fn json(report: &Report) -> serde_json::Value {
         "evaluations": report.stats.evaluations,
         "newton_iterations": report.stats.newton_iterations,
         "jacobians": report.stats.jacobians,
+        "factorizations": report.stats.factorizations,
         "node_landings": report.stats.landings,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,

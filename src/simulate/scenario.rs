@@ -14,7 +14,8 @@
 //! [initial_velocity]  # velocities (missing ones start at 0)
 //! [inputs]            # expressions of t, coordinates, `<coord>_dot` and parameters
 //! [prescribed]        # coordinates that follow a law of t: theta = "0.5*t^2"
-//! [integrator]        # method = "rk4" | "dopri5" | "hht"; rtol, atol, step, alpha, max_step,
+//! [integrator]        # method = "rk4" | "dopri5" | "hht" | "radau"; rtol, atol, step, alpha,
+//!                     # max_step,
 //!                     # newton_rtol, newton_atol,
 //!                     # jacobian = "exact" | "finite-differences" (hht's Newton matrix)
 //! [record]            # extra CSV columns: name = expression (may also use inputs, outputs,
@@ -74,6 +75,8 @@ pub enum Method {
     Dopri5,
     /// Implicit HHT-alpha with Newton iterations, for stiff models.
     Hht,
+    /// Implicit three-stage Radau IIA (order 5), for tight tolerances on stiff models.
+    Radau,
 }
 
 impl Method {
@@ -83,6 +86,7 @@ impl Method {
             Method::Rk4 => "rk4",
             Method::Dopri5 => "dopri5",
             Method::Hht => "hht",
+            Method::Radau => "radau",
         }
     }
 }
@@ -96,11 +100,11 @@ pub struct IntegratorSpec {
     pub rtol: Option<f64>,
     /// Absolute tolerance.
     pub atol: Option<f64>,
-    /// Step size (rk4, hht) or first step (dopri5).
+    /// Step size (rk4, hht) or first step (dopri5, radau).
     pub step: Option<f64>,
     /// HHT-alpha's `alpha` in `[-1/3, 0]`.
     pub alpha: Option<f64>,
-    /// Largest step dopri5 or adaptive hht may take.
+    /// Largest step dopri5, radau or adaptive hht may take.
     pub max_step: Option<f64>,
     /// HHT-alpha's Newton tolerances on the increments of `q` and `q'` (relative, absolute).
     pub newton_rtol: Option<f64>,
@@ -629,6 +633,7 @@ impl Scenario {
                         "rk4" => Method::Rk4,
                         "dopri5" => Method::Dopri5,
                         "hht" | "hht-alpha" => Method::Hht,
+                        "radau" | "radau5" => Method::Radau,
                         other => {
                             return Err(r.err(
                                 v.span(),

@@ -14,6 +14,7 @@ mod mesh_convergence;
 pub(crate) mod models;
 mod pictures;
 mod prescribed;
+mod radau;
 mod reference;
 mod regions;
 mod scenarios;

@@ -1,0 +1,187 @@
+//! Radau IIA against independent physics: its order on a linear oscillator, its energy
+//! behaviour (never gaining energy on a conservative linear system, damping the unresolved
+//! modes), and its agreement with dopri5 on a shipped mesh model.
+
+use super::models::{Chain, ChainN, Pendulum};
+
+use std::path::Path;
+
+use flexlink::dynamics::{Dynamics, SecondOrderSystem, ZeroInputs};
+use flexlink::integrate::{IntegrateError, Radau, State, Stepper};
+use flexlink::model::{Const, Model};
+use flexlink::simulate;
+use nalgebra::{SVector, Vector1, Vector2};
+
+fn run<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
+    stepper: &mut I,
+    sys: &mut S,
+    t_end: f64,
+) -> Result<State<Const<N>>, IntegrateError> {
+    while stepper.state().t < t_end {
+        stepper.step(sys, t_end)?;
+    }
+    Ok(*stepper.state())
+}
+
+fn energy<const N: usize, M: Model<Const<N>>>(model: &M, s: &State<Const<N>>) -> f64 {
+    let mut e = flexlink::model::Evaluation::zeros();
+    model
+        .eval(&s.q, &s.qd, &vec![0.0; model.inputs().len()], &mut e)
+        .unwrap();
+    e.energy()
+}
+
+/// The angular frequency and mode shape of the slow mode of a 2x2 `(K, M)`.
+fn slow_mode(m: nalgebra::Matrix2<f64>, k: nalgebra::Matrix2<f64>) -> (f64, Vector2<f64>) {
+    let a = m.determinant();
+    let b = -(k[(0, 0)] * m[(1, 1)] + k[(1, 1)] * m[(0, 0)]
+        - k[(0, 1)] * m[(1, 0)]
+        - k[(1, 0)] * m[(0, 1)]);
+    let c = k.determinant();
+    let w2 = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    // (K - w^2 M) x = 0 from its first row.
+    let x = Vector2::new(-(k[(0, 1)] - w2 * m[(0, 1)]), k[(0, 0)] - w2 * m[(0, 0)]);
+    (w2.sqrt(), x / x.amax())
+}
+
+#[test]
+fn radau_converges_with_order_five_at_the_step_points() {
+    // The chain's slow mode, q(t) = q0 cos(w1 t): the stiffly accurate end point of the
+    // three-stage Radau IIA is of order 5, so halving the step divides the error by about 32.
+    let chain = Chain::new(1.0, 1.0, 1.0, 2.0);
+    let (m, k) = chain.mass_stiffness();
+    let (w1, mode) = slow_mode(m, k);
+    let t_end = 10.0;
+    let errors: Vec<f64> = [0.4, 0.2, 0.1]
+        .iter()
+        .map(|&h| {
+            let mut sys = Dynamics::new(&chain, ZeroInputs);
+            let start = State::new(0.0, mode * 0.1, Vector2::zeros());
+            let end = run(&mut Radau::fixed(start, h).unwrap(), &mut sys, t_end).unwrap();
+            (end.q - mode * (0.1 * (w1 * t_end).cos())).amax()
+        })
+        .collect();
+    let ratios: Vec<f64> = errors.windows(2).map(|w| w[0] / w[1]).collect();
+    eprintln!("errors {errors:?}, ratios {ratios:.2?}");
+    assert!(
+        ratios.iter().all(|&r| (26.0..40.0).contains(&r)),
+        "errors {errors:?}, ratios {ratios:?}"
+    );
+}
+
+#[test]
+fn radau_meets_its_tolerance_on_a_large_amplitude_pendulum() {
+    // Strongly nonlinear and conservative: the energy error follows the tolerance, and the
+    // end state agrees with a tight run.
+    let pendulum = Pendulum::new(0.8, 1.3, 9.81);
+    let start = State::new(0.0, Vector1::new(2.5), Vector1::new(0.0));
+    let e0 = energy(&pendulum, &start);
+    let mut sys = Dynamics::new(&pendulum, ZeroInputs);
+    let tight = run(
+        &mut Radau::new(start, 1e-12, 1e-14, None).unwrap(),
+        &mut sys,
+        10.0,
+    )
+    .unwrap();
+    let mut errors = Vec::new();
+    for rtol in [1e-6, 1e-8, 1e-10] {
+        let mut radau = Radau::new(start, rtol, 1e-2 * rtol, None).unwrap();
+        let end = run(&mut radau, &mut sys, 10.0).unwrap();
+        let drift = (energy(&pendulum, &end) - e0).abs() / e0.abs();
+        let error = (end.q - tight.q)
+            .amax()
+            .max((end.qd - tight.qd).amax() / 5.0);
+        let steps = radau.stats().accepted;
+        eprintln!("rtol {rtol:e}: {steps} steps, error {error:e}, energy drift {drift:e}");
+        // Four swings of a global error that the local tolerance only bounds per step.
+        assert!(
+            error < 100.0 * rtol && drift < 10.0 * rtol,
+            "rtol {rtol:e}: error {error:e}, drift {drift:e}"
+        );
+        errors.push(error);
+    }
+    // A hundredfold tighter tolerance buys at least twentyfold in the error.
+    assert!(
+        errors.windows(2).all(|w| w[1] * 20.0 < w[0]),
+        "errors {errors:?}"
+    );
+}
+
+#[test]
+fn radau_never_gains_energy_and_damps_the_modes_it_steps_over() {
+    // A stiff chain of twelve masses, undamped and linear: Radau IIA is algebraically stable,
+    // so the energy can only fall (to round-off), and being L-stable it removes the fastest
+    // mode at w h = 4 while the slow one (w h = 0.25) keeps its amplitude.
+    let chain = ChainN::<12>::new(1.0, 1e4);
+    let (w1, w12) = (chain.frequency(1), chain.frequency(12));
+    let h = 4.0 / w12;
+    let start = State::new(
+        0.0,
+        chain.mode(1) * 0.01 + chain.mode(12) * 1e-4,
+        SVector::zeros(),
+    );
+    let mut sys = Dynamics::new(&chain, ZeroInputs);
+    let mut radau = Radau::fixed(start, h).unwrap();
+    let period = 2.0 * std::f64::consts::PI / w1;
+    let mut last = energy(&chain, &start);
+    let e0 = last;
+    while radau.state().t < 5.0 * period {
+        radau.step(&mut sys, 5.0 * period).unwrap();
+        let e = energy(&chain, radau.state());
+        assert!(
+            e <= last * (1.0 + 1e-12),
+            "energy rose from {last:e} to {e:e} at t = {}",
+            radau.state().t
+        );
+        last = e;
+    }
+    let end = radau.state();
+    let fast = chain.mode(12).dot(&end.q) / chain.mode(12).dot(&chain.mode(12));
+    let slow = chain.mode(1).dot(&end.q) / chain.mode(1).dot(&chain.mode(1));
+    eprintln!(
+        "w1 h = {:.3}, energy {e0:e} -> {last:e}, fast {fast:e}, slow {slow:e}",
+        w1 * h
+    );
+    assert!(fast.abs() < 1e-8, "fast mode amplitude {fast:e}");
+    assert!(
+        (slow.abs() - 0.01).abs() < 1e-5,
+        "slow mode amplitude {slow:e}"
+    );
+}
+
+#[test]
+fn radau_agrees_with_dopri5_on_the_eight_element_slew() {
+    // The shipped eight-element beam with the particle, compiled: radau at rtol 1e-10 against
+    // dopri5 at 1e-12, on the CSV's points over the first 0.1 s.
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let text = std::fs::read_to_string(dir.join("default_8_elements.toml")).unwrap();
+    let with = |integrator: &str| {
+        let text = text
+            .replace("t_end = 4.0", "t_end = 0.1")
+            .split("[integrator]")
+            .next()
+            .unwrap()
+            .to_string()
+            + integrator
+            + "\n[record]\nparticle_x = \"u*cos(theta)\"\n";
+        let s = simulate::Scenario::parse(&text, "slew.toml", &dir).unwrap();
+        simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap()
+    };
+    let reference = with("[integrator]\nmethod = \"dopri5\"\nrtol = 1e-12\natol = 1e-14\n");
+    let radau = with("[integrator]\nmethod = \"radau\"\nrtol = 1e-10\natol = 1e-12\n");
+    assert!(radau.error.is_none(), "{:?}", radau.error);
+    assert_eq!(reference.rows.len(), radau.rows.len());
+    let n = reference.coordinates.len();
+    let mut worst: f64 = 0.0;
+    for (a, b) in reference.rows.iter().zip(&radau.rows) {
+        for c in 1..=n {
+            worst = worst.max((a[c] - b[c]).abs() / (1e-3 + a[c].abs()));
+        }
+    }
+    eprintln!(
+        "radau {} steps, dopri5 {}; worst relative difference {worst:e}",
+        radau.stats.accepted, reference.stats.accepted
+    );
+    assert!(worst < 1e-8, "worst relative difference {worst:e}");
+    assert!(radau.stats.accepted < reference.stats.accepted);
+}
