@@ -12,7 +12,7 @@ use std::cell::Cell;
 
 use flexlink::codegen::EquationsOfMotion;
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
-use flexlink::integrate::{Dopri5, Hht, Rk4, State, Stepper};
+use flexlink::integrate::{Dopri5, Hht, Radau, Rk4, State, Stepper};
 use flexlink::kernels::InterpretedModel;
 use flexlink::model::{Allocator, DefaultAllocator, Dim, Dyn, Model};
 use models::{BeadBar, Cantilever};
@@ -96,6 +96,11 @@ fn steps_do_not_allocate() {
     assert!(steps > 100);
     assert_eq!(n, 0, "hht allocated {n} times in {steps} steps");
 
+    let mut radau = Radau::new(start, 1e-8, 1e-10, None).unwrap();
+    let (n, steps) = count(&mut radau, &mut sys, 2.0);
+    assert!(steps > 20);
+    assert_eq!(n, 0, "radau allocated {n} times in {steps} steps");
+
     let beam = Cantilever::new(0.5, 20.0, 1.0);
     let mut sys = Dynamics::new(
         &beam,
@@ -176,6 +181,11 @@ fn steps_on_a_model_sized_at_run_time_do_not_allocate() {
     let (n, steps) = count(&mut dp, &mut sys, 0.3);
     assert!(steps > 5);
     assert_eq!(n, 0, "dopri5 allocated {n} times in {steps} steps at Dyn");
+
+    let mut radau = Radau::new(start.clone(), 1e-8, 1e-10, None).unwrap();
+    let (n, steps) = count(&mut radau, &mut sys, 0.3);
+    assert!(steps > 5);
+    assert_eq!(n, 0, "radau allocated {n} times in {steps} steps at Dyn");
 
     let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10).unwrap();
     let (n, steps) = count(&mut hht, &mut sys, 0.3);
