@@ -58,6 +58,8 @@ pub(crate) struct Tableau {
 }
 
 impl Tableau {
+    // RADAU5's transformation, digits as published.
+    #[allow(clippy::excessive_precision)]
     pub(crate) fn new() -> Tableau {
         let s6 = 6f64.sqrt();
         let a = [

@@ -638,7 +638,7 @@ impl Scenario {
                             return Err(r.err(
                                 v.span(),
                                 &key,
-                                format!("unknown method `{other}`; known: `rk4`, `dopri5`, `hht`"),
+                                format!("unknown method `{other}`; known: `rk4`, `dopri5`, `hht`, `radau`"),
                             ))
                         }
                     }
