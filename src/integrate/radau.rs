@@ -472,6 +472,7 @@ where
 
     /// The predictor: the stage accelerations from the last step's collocation polynomial,
     /// extrapolated (the start's acceleration before any step).
+    #[allow(clippy::needless_range_loop)] // one index across the polynomial's four vectors
     fn predict(&mut self, h: f64) {
         let w = &mut self.work;
         if !self.has_poly || self.first {
