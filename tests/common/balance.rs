@@ -13,6 +13,7 @@
 //!   slew the error is 5.5e-4 J after two steps and the same after 4 000, and it falls as `h^2`:
 //!   1.3e-4 J at `h / 2`, 2.1e-5 J at `h / 5`). A fraction of the work of those first steps, it
 //!   is a fraction `h / t` of the run's: `tol = 10 h / t`.
+//! - radau: error-controlled on `q` and `q'` like dopri5: `tol = 10 rtol`.
 //! - rk4 at a fixed step: fourth order, with an error that depends on the model's fastest mode;
 //!   a run that uses it states its own bound from that mode (the spring chain of `any_size`).
 
@@ -28,6 +29,9 @@ pub fn tolerance(spec: &IntegratorSpec, report: &Report) -> Option<f64> {
             (None, Some(h)) => Some(10.0 * h / report.t_final),
             (None, None) => None,
         },
+        // Error-controlled like dopri5, on q and q' alike; L-stable, so the modes it damps
+        // numerically are those its error control has already resolved.
+        Method::Radau => Some(10.0 * spec.rtol.unwrap_or(1e-8)),
         Method::Rk4 => None,
     }
 }
