@@ -8,11 +8,13 @@
 
 mod compiled;
 mod jacobian;
+mod jit;
 mod mesh;
 mod names;
 
 pub use compiled::Compiled;
 use jacobian::InterpretedJacobians;
+pub use jit::{JitModel, JitModelError};
 use mesh::MeshAssembly;
 use names::Names;
 

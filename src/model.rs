@@ -165,6 +165,10 @@ pub enum EvalError {
     /// they are sized from the program itself.
     #[error("the interpreter cannot evaluate the model: {0}")]
     Interpreter(#[from] flexlink_codegen::CseError),
+    /// A function compiled at run time refused its slices; a bug in the model's construction,
+    /// since they are sized from the programs themselves.
+    #[error("a compiled function cannot evaluate the model: {0}")]
+    Jit(#[from] flexlink_jit::CallError),
     /// The fused solve of a kernel met a pivot of `M = L D L^T` that is not positive: the
     /// mass matrix is not positive definite at the state (a truncated model driven far outside
     /// its validity, a mass parameter at zero).

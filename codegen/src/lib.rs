@@ -47,6 +47,7 @@ pub use lower::accelerations::Accelerations;
 pub use lower::dag::{CseError, Dag, InputClass, Node, OpCount};
 pub use lower::element::{element_inputs, ElementKernelSet, MeshKernels};
 pub use lower::kernel::{Block, ElementKernels, Kernel, Kernels, Slot};
+pub use lower::prepared::{split_at_parameters, Prepared};
 pub use mechanics::element::Evaluator;
 pub use mechanics::evaluate::{ExactEquations, NumericEquations};
 pub use mechanics::jacobian;

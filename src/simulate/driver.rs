@@ -40,6 +40,11 @@ pub struct Report {
     pub scenario: String,
     /// Which evaluation ran (generated kernel, interpreter, hand-written).
     pub evaluator: String,
+    /// Which of the loader's evaluators ran, when a loader chose it (the JSON key
+    /// `evaluator`).
+    pub evaluator_kind: Option<crate::Evaluator>,
+    /// Why the evaluator asked for is not the one that ran, in one line.
+    pub fallback: Option<String>,
     /// The integration method.
     pub method: Method,
     /// CSV column names.
@@ -379,6 +384,8 @@ where
         model: String::new(),
         scenario: String::new(),
         evaluator: String::new(),
+        evaluator_kind: None,
+        fallback: None,
         method: Method::Dopri5,
         columns: Vec::new(),
         rows: run.rows,

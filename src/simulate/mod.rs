@@ -40,7 +40,8 @@ pub use scenario::{
 };
 pub use symbolic::{load_derived, DerivedModel};
 
-use crate::kernels::{InterpretError, InterpretedModel};
+use crate::evaluator::{fallback_note, Evaluator};
+use crate::kernels::{InterpretError, InterpretedModel, JitModel};
 use crate::model::{Allocator, DefaultAllocator, Dim, Dyn, Model};
 
 /// The built-in default scenario: a hub slew of the flexible beam under a PD torque law while a
@@ -56,6 +57,11 @@ pub struct LoadedModel {
     pub evaluator: String,
     /// The model.
     pub model: AnyModel,
+    /// Which evaluator runs it, as the JSON key `evaluator` names it.
+    pub kind: Evaluator,
+    /// Why the evaluator asked for is not the one that runs (the run-time compiler refused
+    /// the model, or no kernel of it is compiled in), in one line.
+    pub fallback: Option<String>,
 }
 
 /// A model of any dimension behind one type: a compiled kernel keeps its static `Const<N>`
@@ -243,25 +249,74 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
     Some(LoadedModel {
         evaluator: format!("generated kernel `flexlink_kernels::{name}`"),
         model,
+        kind: Evaluator::Compiled,
+        fallback: None,
     })
 }
 
-/// The loader the CLI uses. A model file identical to one compiled into the binary runs on its
-/// generated kernel; any other, of any number of coordinates, is derived at start-up and run by
-/// the interpreter of the same shared-subexpression program the kernels are emitted from (on a
-/// mesh, the shared terms plus those of the element holding the particle; [`DerivedModel`] is
-/// the reference it is checked against).
+/// The loader the CLI uses by default: [`load_model_with`] and [`Evaluator::Compiled`], so a
+/// model file identical to one compiled into the binary runs on its generated kernel and any
+/// other is compiled at run time.
 pub fn load_model(path: &Path, source_text: &str) -> Result<LoadedModel, LoadError> {
-    if let Some(loaded) = compiled_kernel(source_text) {
-        return Ok(loaded);
+    load(path, source_text, Evaluator::Compiled, false)
+}
+
+/// Loads a model file for `evaluator`. `Compiled`: the generated kernel when the text is one
+/// the binary was built from, otherwise the model derived at start-up and compiled at run
+/// time. `Jit`: derived and compiled at run time ([`JitModel`]). `Interpreter`: derived and
+/// run by the interpreter of the same shared-subexpression program ([`InterpretedModel`]; on
+/// a mesh the element programs and their assembly). When the run-time compiler refuses the
+/// model (a mesh, a machine it does not support), the interpreter runs it and
+/// [`LoadedModel::fallback`] says why.
+pub fn load_model_with(
+    path: &Path,
+    source_text: &str,
+    evaluator: Evaluator,
+) -> Result<LoadedModel, LoadError> {
+    load(path, source_text, evaluator, true)
+}
+
+/// [`load_model_with`]; a `Compiled` request for a model without a generated kernel is noted
+/// in [`LoadedModel::fallback`] when `asked`.
+fn load(
+    path: &Path,
+    source_text: &str,
+    evaluator: Evaluator,
+    asked: bool,
+) -> Result<LoadedModel, LoadError> {
+    if evaluator == Evaluator::Compiled {
+        if let Some(loaded) = compiled_kernel(source_text) {
+            return Ok(loaded);
+        }
     }
     let eom = flexlink_codegen::EquationsOfMotion::from_source_for_kernels(source_text)
         .map_err(|d| LoadError::derive(path, source_text, d))?;
     refuse_warnings(path, source_text, &eom)?;
+    let mut fallback = (asked && evaluator == Evaluator::Compiled).then(|| {
+        format!(
+            "model `{}` has no kernel compiled into the binary; compiled at run time",
+            eom.name
+        )
+    });
+    if evaluator != Evaluator::Interpreter {
+        match JitModel::<Dyn>::new(&eom) {
+            Ok(model) => {
+                return Ok(LoadedModel {
+                    evaluator: "derived at start-up, compiled at run time".into(),
+                    model: AnyModel::new(model),
+                    kind: Evaluator::Jit,
+                    fallback,
+                })
+            }
+            Err(e) => fallback = Some(fallback_note(&e)),
+        }
+    }
     let model = InterpretedModel::<Dyn>::new(&eom)?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, interpreted".into(),
         model: AnyModel::new(model),
+        kind: Evaluator::Interpreter,
+        fallback,
     })
 }
 
@@ -374,7 +429,10 @@ pub fn run(
         path: path.clone(),
         source: Box::new(source),
     })?;
-    Ok(loaded
+    let mut report = loaded
         .model
-        .simulate(scenario, &loaded.evaluator, progress)?)
+        .simulate(scenario, &loaded.evaluator, progress)?;
+    report.evaluator_kind = Some(loaded.kind);
+    report.fallback = loaded.fallback;
+    Ok(report)
 }

@@ -308,5 +308,7 @@ pub fn load_derived(path: &std::path::Path, text: &str) -> Result<LoadedModel, L
     Ok(LoadedModel {
         evaluator: "derived at start-up, reference term-by-term evaluation".into(),
         model: AnyModel::new(model),
+        kind: crate::Evaluator::Interpreter,
+        fallback: None,
     })
 }

@@ -11,18 +11,18 @@ use crate::lower::dag::{Dag, Node};
 
 /// A program split at its values of the parameters alone.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct Prepared {
+pub struct Prepared {
     /// Over the original inputs (reading parameters only); its outputs are the values the
     /// state program reads, in the order of the state program's extra inputs.
-    pub(crate) prepare: Dag,
+    pub prepare: Dag,
     /// Over the original inputs followed by one input per output of `prepare`; the original
     /// outputs in their order.
-    pub(crate) state: Dag,
+    pub state: Dag,
 }
 
 impl Prepared {
     /// How many values `prepare` hands over.
-    pub(crate) fn values(&self) -> usize {
+    pub fn values(&self) -> usize {
         self.prepare.outputs().len()
     }
 }
@@ -30,7 +30,7 @@ impl Prepared {
 /// Splits `dag`, whose input `k` is a parameter when `parameter[k]`, into the operations on
 /// parameters alone and the rest. A value is handed over when an operation reading the state
 /// reads it, or when it is an output itself; inputs and constants stay where they are read.
-pub(crate) fn split_at_parameters(dag: &Dag, parameter: &[bool]) -> Prepared {
+pub fn split_at_parameters(dag: &Dag, parameter: &[bool]) -> Prepared {
     let nodes = dag.nodes();
     let mut fixed = vec![false; nodes.len()];
     for (i, node) in nodes.iter().enumerate() {

@@ -7,6 +7,7 @@ mod c_example;
 mod c_kernels;
 mod cli;
 mod jacobians;
+mod jit;
 mod kernels;
 mod mesh_jacobians;
 mod scaling;

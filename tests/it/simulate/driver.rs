@@ -37,6 +37,8 @@ fn loader(which: &'static str) -> impl Fn(&Path, &str) -> Result<LoadedModel, Lo
         Ok(LoadedModel {
             evaluator: "hand-written".into(),
             model,
+            kind: flexlink::Evaluator::Interpreter,
+            fallback: None,
         })
     }
 }

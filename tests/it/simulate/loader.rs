@@ -71,6 +71,8 @@ fn kernel_interpreter_and_reference_evaluation_agree_along_the_default_run() {
         Ok(LoadedModel {
             evaluator: "reference".into(),
             model: AnyModel::new(m),
+            kind: flexlink::Evaluator::Interpreter,
+            fallback: None,
         })
     });
     assert!(kernel.evaluator.contains("kernel") && interpreted.evaluator.contains("interpreted"));

@@ -1,0 +1,260 @@
+//! The kernels compiled at run time ([`JitModel`]) against the Rust kernels compiled into the
+//! binary, at random states: every function the runtime calls, on every shipped model without
+//! a mesh. Both run the same lowered programs with the same operations in the same order, so
+//! each entry agrees to 1e-13 relative (in practice bit for bit).
+
+use flexlink::kernels::{BeamParticle, BeamParticleSeed, FlexibleLink, JitModel, TwoLinkFlexible};
+use flexlink::model::{Const, Evaluation, Jacobians, Model};
+use flexlink_codegen::EquationsOfMotion;
+use nalgebra::SVector;
+
+const TOL: f64 = 1e-13;
+
+/// A small deterministic generator (xorshift), so a failure reproduces.
+struct Rng(u64);
+
+impl Rng {
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+fn model_file(name: &str) -> EquationsOfMotion {
+    let path = format!("{}/model/{name}.flex", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    EquationsOfMotion::from_source_for_kernels(&text)
+        .unwrap_or_else(|d| panic!("{}", d.render(&path, &text)))
+}
+
+fn same(what: &str, jit: &[f64], compiled: &[f64]) {
+    assert_eq!(jit.len(), compiled.len(), "{what}: lengths");
+    for (k, (a, b)) in jit.iter().zip(compiled).enumerate() {
+        let scale = a.abs().max(b.abs());
+        assert!(
+            (a - b).abs() <= TOL * scale || a == b,
+            "{what}[{k}]: jit {a:e}, compiled {b:e}"
+        );
+    }
+}
+
+/// Every kernel function of `jit` against `compiled` at 40 random states.
+fn agree<const N: usize>(jit: &mut JitModel<Const<N>>, compiled: &mut impl Model<Const<N>>) {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ N as u64);
+    let nu = compiled.inputs().len();
+    assert_eq!(jit.coordinates(), compiled.coordinates());
+    assert_eq!(jit.parameters(), compiled.parameters());
+    assert_eq!(jit.outputs(), compiled.outputs());
+    assert_eq!(jit.shapes(), compiled.shapes());
+    for round in 0..40 {
+        // Parameters in [0.5, 2] (a mass matrix positive definite), state in a box.
+        let params: Vec<f64> = (0..jit.parameters().len())
+            .map(|_| rng.range(0.5, 2.0))
+            .collect();
+        jit.set_parameters(&params).expect("parameters");
+        compiled.set_parameters(&params).expect("parameters");
+        let q = SVector::<f64, N>::from_fn(|_, _| rng.range(-0.5, 0.5));
+        let qd = SVector::<f64, N>::from_fn(|_, _| rng.range(-2.0, 2.0));
+        let qdd = SVector::<f64, N>::from_fn(|_, _| rng.range(-2.0, 2.0));
+        let u: Vec<f64> = (0..nu).map(|_| rng.range(-5.0, 5.0)).collect();
+        let what = |f: &str| format!("{} {f} (round {round})", jit.name());
+
+        let (mut a, mut b) = (Evaluation::zeros(), Evaluation::zeros());
+        jit.eval(&q, &qd, &u, &mut a).expect("eval");
+        compiled.eval(&q, &qd, &u, &mut b).expect("eval");
+        same(&what("mass"), a.mass.as_slice(), b.mass.as_slice());
+        same(
+            &what("stiffness"),
+            a.stiffness.as_slice(),
+            b.stiffness.as_slice(),
+        );
+        same(&what("rhs"), a.rhs.as_slice(), b.rhs.as_slice());
+        same(
+            &what("energies"),
+            &[a.kinetic, a.potential],
+            &[b.kinetic, b.potential],
+        );
+
+        let (mut a, mut b) = (Evaluation::zeros(), Evaluation::zeros());
+        jit.eval_dynamics(&q, &qd, &u, &mut a).expect("dynamics");
+        compiled
+            .eval_dynamics(&q, &qd, &u, &mut b)
+            .expect("dynamics");
+        same(
+            &what("mass_and_rhs M"),
+            a.mass.as_slice(),
+            b.mass.as_slice(),
+        );
+        same(&what("mass_and_rhs r"), a.rhs.as_slice(), b.rhs.as_slice());
+        same(
+            &what("cached K"),
+            a.stiffness.as_slice(),
+            b.stiffness.as_slice(),
+        );
+
+        let (mut a, mut b) = (SVector::<f64, N>::zeros(), SVector::<f64, N>::zeros());
+        let ra = jit.accelerations(&q, &qd, &u, &mut a);
+        let rb = compiled.accelerations(&q, &qd, &u, &mut b);
+        assert_eq!(
+            ra.is_ok(),
+            rb.is_ok(),
+            "{}: {ra:?} {rb:?}",
+            what("accelerations")
+        );
+        same(&what("accelerations"), a.as_slice(), b.as_slice());
+
+        let (mut a, mut b) = (SVector::<f64, N>::zeros(), SVector::<f64, N>::zeros());
+        jit.generalized_forces(&q, &qd, &u, &mut a).expect("forces");
+        compiled
+            .generalized_forces(&q, &qd, &u, &mut b)
+            .expect("forces");
+        same(&what("forces"), a.as_slice(), b.as_slice());
+
+        let pa = jit.dissipated_power(&q, &qd).expect("power");
+        let pb = compiled.dissipated_power(&q, &qd).expect("power");
+        same(&what("dissipated power"), &[pa], &[pb]);
+
+        let no = jit.outputs().len();
+        let (mut a, mut b) = (vec![0.0; no], vec![0.0; no]);
+        jit.eval_outputs(&q, &qd, &mut a).expect("outputs");
+        compiled.eval_outputs(&q, &qd, &mut b).expect("outputs");
+        same(&what("outputs"), &a, &b);
+
+        let ns: usize = 2 * jit.shapes().iter().map(|s| s.points).sum::<usize>();
+        let (mut a, mut b) = (vec![0.0; ns], vec![0.0; ns]);
+        jit.eval_shapes(&q, &mut a).expect("shapes");
+        compiled.eval_shapes(&q, &mut b).expect("shapes");
+        same(&what("shapes"), &a, &b);
+
+        let mut a = Jacobians::with_dimension(Const::<N>, nu);
+        let mut b = Jacobians::with_dimension(Const::<N>, nu);
+        assert!(jit
+            .eval_jacobians(&q, &qd, &u, &qdd, &mut a)
+            .expect("jacobians"));
+        assert!(compiled
+            .eval_jacobians(&q, &qd, &u, &qdd, &mut b)
+            .expect("jacobians"));
+        same(
+            &what("dr/dq"),
+            a.rhs_position.as_slice(),
+            b.rhs_position.as_slice(),
+        );
+        same(
+            &what("dr/dqd"),
+            a.rhs_velocity.as_slice(),
+            b.rhs_velocity.as_slice(),
+        );
+        same(
+            &what("(dM/dq) qdd"),
+            a.mass_position.as_slice(),
+            b.mass_position.as_slice(),
+        );
+        same(&what("dr/du"), &a.rhs_input, &b.rhs_input);
+    }
+}
+
+macro_rules! jit_agreement {
+    ($test:ident, $file:literal, $compiled:ty) => {
+        #[test]
+        fn $test() {
+            let eom = model_file($file);
+            let mut jit = JitModel::new(&eom).expect("the model compiles");
+            let mut compiled = <$compiled>::new(Default::default());
+            agree(&mut jit, &mut compiled);
+        }
+    };
+}
+
+jit_agreement!(
+    jit_beam_particle_equals_its_compiled_kernel,
+    "beam_particle",
+    BeamParticle
+);
+jit_agreement!(
+    jit_beam_particle_seed_equals_its_compiled_kernel,
+    "beam_particle_seed",
+    BeamParticleSeed
+);
+jit_agreement!(
+    jit_flexible_link_equals_its_compiled_kernel,
+    "flexible_link",
+    FlexibleLink
+);
+jit_agreement!(
+    jit_two_link_flexible_equals_its_compiled_kernel,
+    "two_link_flexible",
+    TwoLinkFlexible
+);
+
+#[test]
+fn a_mass_matrix_that_is_not_positive_definite_is_the_error_of_the_compiled_kernel() {
+    // Every parameter zero: M vanishes, the first pivot fails in both.
+    let eom = model_file("beam_particle");
+    let jit = JitModel::<Const<4>>::new(&eom).expect("the model compiles");
+    let compiled = BeamParticle::new(Default::default());
+    let q = SVector::<f64, 4>::zeros();
+    let (mut a, mut b) = (
+        SVector::<f64, 4>::repeat(7.0),
+        SVector::<f64, 4>::repeat(7.0),
+    );
+    let ea = jit.accelerations(&q, &q, &[0.0, 0.0], &mut a);
+    let mut compiled = compiled;
+    compiled
+        .set_parameters(&[0.0; 5])
+        .expect("zero parameters are accepted");
+    let eb = compiled.accelerations(&q, &q, &[0.0, 0.0], &mut b);
+    assert!(ea.is_err(), "{ea:?}");
+    assert_eq!(format!("{ea:?}"), format!("{eb:?}"));
+    assert_eq!(a, SVector::<f64, 4>::repeat(7.0), "qdd untouched");
+}
+
+#[test]
+fn a_model_on_a_mesh_is_refused_by_name() {
+    let eom = model_file("beam_particle_8");
+    let err = JitModel::<flexlink::model::Dyn>::new(&eom).unwrap_err();
+    assert!(err.to_string().contains("`beam_particle_8`"), "{err}");
+}
+
+#[test]
+fn wrong_input_lengths_are_errors_not_panics() {
+    let eom = model_file("beam_particle");
+    let jit = JitModel::<Const<4>>::new(&eom).expect("the model compiles");
+    let q = SVector::<f64, 4>::zeros();
+    let mut out = Evaluation::zeros();
+    assert!(jit.eval(&q, &q, &[0.0], &mut out).is_err());
+    assert!(jit.eval_outputs(&q, &q, &mut [0.0; 9]).is_err());
+    assert!(jit.eval_shapes(&q, &mut [0.0; 1]).is_err());
+}
+
+#[test]
+fn the_compiled_model_runs_on_several_threads_at_once() {
+    fn shared<T: Send + Sync>(_: &T) {}
+    let eom = model_file("two_link_flexible");
+    let mut jit = JitModel::<Const<10>>::new(&eom).expect("the model compiles");
+    jit.set_parameters(&vec![1.0; jit.parameters().len()])
+        .expect("parameters");
+    shared(&jit);
+    let q = SVector::<f64, 10>::repeat(0.1);
+    let u = vec![0.5; jit.inputs().len()];
+    let mut want = SVector::<f64, 10>::zeros();
+    jit.accelerations(&q, &q, &u, &mut want).expect("solves");
+    std::thread::scope(|s| {
+        for _ in 0..4 {
+            s.spawn(|| {
+                let mut got = SVector::<f64, 10>::zeros();
+                for _ in 0..1000 {
+                    jit.accelerations(&q, &q, &u, &mut got).expect("solves");
+                    assert_eq!(got, want);
+                }
+            });
+        }
+    });
+    // The code outlives the model it came from while a clone holds it.
+    let copy = jit.clone();
+    drop(jit);
+    let mut got = SVector::<f64, 10>::zeros();
+    copy.accelerations(&q, &q, &u, &mut got).expect("solves");
+    assert_eq!(got, want);
+}
