@@ -28,6 +28,12 @@ pub(super) struct Args {
     /// SVG that any browser plays offline).
     #[arg(long)]
     pub animate: bool,
+    /// How the model's kernels run: `jit` (compiled at run time), `interpreter` (the
+    /// reference) or `compiled` (the kernel built into the binary). By default a model file
+    /// built into the binary runs on its kernel and any other is compiled at run time; when
+    /// the run-time compiler refuses a model, the interpreter runs it and one line says why.
+    #[arg(long)]
+    pub evaluator: Option<flexlink::Evaluator>,
 }
 
 /// A progress bar that appears only on a terminal and only once a run has lasted a moment.
@@ -112,11 +118,17 @@ fn write_pictures(
 pub(super) fn run(args: Args) -> Result<(), String> {
     let scenario = simulate::read_scenario(args.scenario.as_deref()).map_err(|e| e.to_string())?;
     let mut progress = Progress::new();
-    let result = simulate::run(&scenario, &simulate::load_model, &mut |f| {
-        progress.update(f)
-    });
+    let evaluator = args.evaluator;
+    let loader = move |path: &std::path::Path, text: &str| match evaluator {
+        Some(e) => simulate::load_model_with(path, text, e),
+        None => simulate::load_model(path, text),
+    };
+    let result = simulate::run(&scenario, &loader, &mut |f| progress.update(f));
     progress.finish();
     let report: Report = result.map_err(|e| e.to_string())?;
+    if let (Some(note), false) = (&report.fallback, args.json) {
+        eprintln!("note: {note}");
+    }
     let stem = args
         .scenario
         .as_deref()

@@ -258,3 +258,75 @@ fn the_compiled_model_runs_on_several_threads_at_once() {
     copy.accelerations(&q, &q, &u, &mut got).expect("solves");
     assert_eq!(got, want);
 }
+
+#[test]
+fn the_loader_runs_each_evaluator_asked_for_and_falls_back_with_one_line() {
+    use flexlink::simulate::load_model_with;
+    use flexlink::Evaluator;
+    let read = |name: &str| {
+        let path = std::path::PathBuf::from(format!(
+            "{}/model/{name}.flex",
+            env!("CARGO_MANIFEST_DIR")
+        ));
+        let text = std::fs::read_to_string(&path).expect("model file");
+        (path, text)
+    };
+    let (path, text) = read("two_link_flexible");
+    for (asked, ran) in [
+        (Evaluator::Jit, Evaluator::Jit),
+        (Evaluator::Interpreter, Evaluator::Interpreter),
+        (Evaluator::Compiled, Evaluator::Compiled),
+    ] {
+        let loaded = load_model_with(&path, &text, asked).expect("loads");
+        assert_eq!((loaded.kind, loaded.fallback.as_deref()), (ran, None));
+        assert_eq!(loaded.model.dimension(), 10);
+    }
+    // A mesh is not compiled at run time: the interpreter runs it, and the note says why.
+    let (path, text) = read("beam_particle_8");
+    let text = format!("{text}\n// a comment: no longer the text the kernel was built from\n");
+    let loaded = load_model_with(&path, &text, Evaluator::Jit).expect("loads");
+    assert_eq!(loaded.kind, Evaluator::Interpreter);
+    let note = loaded.fallback.expect("a note");
+    assert!(note.contains("`beam_particle_8` is on a mesh") && !note.contains('\n'), "{note}");
+    // `compiled` for a model the binary was not built from: compiled at run time, noted.
+    let (path, text) = read("beam_particle");
+    let text = format!("{text}\n// edited\n");
+    let loaded = load_model_with(&path, &text, Evaluator::Compiled).expect("loads");
+    assert_eq!(loaded.kind, Evaluator::Jit);
+    assert!(loaded.fallback.is_some());
+    assert_eq!("jit".parse::<Evaluator>(), Ok(Evaluator::Jit));
+    assert_eq!(Evaluator::Interpreter.as_str(), "interpreter");
+    let err = "llvm".parse::<Evaluator>().unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "unknown evaluator `llvm`: expected `jit`, `interpreter` or `compiled`"
+    );
+}
+
+#[test]
+fn a_dynamic_model_is_built_for_each_evaluator() {
+    use flexlink::evaluator::{dynamic_model, DynamicModelError};
+    use flexlink::Evaluator;
+    let eom = model_file("beam_particle");
+    let mut jit = dynamic_model(&eom, Evaluator::Jit).expect("builds");
+    let mut interpreted = dynamic_model(&eom, Evaluator::Interpreter).expect("builds");
+    assert_eq!(
+        (jit.evaluator, interpreted.evaluator),
+        (Evaluator::Jit, Evaluator::Interpreter)
+    );
+    let p = [0.5, 20.0, 1.0, 0.1, 9.81];
+    jit.model.set_parameters(&p).expect("parameters");
+    interpreted.model.set_parameters(&p).expect("parameters");
+    let q = nalgebra::DVector::from_vec(vec![0.01, 0.02, 0.5, 0.3]);
+    let qd = nalgebra::DVector::from_vec(vec![0.1, -0.2, 0.3, 1.0]);
+    let dim = flexlink::model::Dyn(4);
+    let (mut a, mut b) = (Evaluation::with_dimension(dim), Evaluation::with_dimension(dim));
+    jit.model.eval(&q, &qd, &[1.0, 0.5], &mut a).expect("eval");
+    interpreted.model.eval(&q, &qd, &[1.0, 0.5], &mut b).expect("eval");
+    same("rhs", a.rhs.as_slice(), b.rhs.as_slice());
+    same("mass", a.mass.as_slice(), b.mass.as_slice());
+    assert!(matches!(
+        dynamic_model(&eom, Evaluator::Compiled),
+        Err(DynamicModelError::NotCompiledIn { .. })
+    ));
+}
