@@ -326,5 +326,178 @@ fn bench_lanes<const L: usize>(
     });
 }
 
-criterion_group!(kernels, bench, bench_mesh, bench_batch);
+/// The same kernels compiled at run time (`flexlink-jit`), next to the compiled ones in the
+/// same run: `beam_particle/jit` (M + r, the program `beam_particle/generated` is emitted
+/// from, into the same arrays), `beam_particle/jit_accel` (the fused accelerations on
+/// prepared parameters through `JitModel`, what the runtime calls, against
+/// `beam_particle/accel_prepared`), the group `two_link_flexible` with `accel` and
+/// `jit_accel`, and the compile time `jit_compile/*` (lowered programs to callable
+/// functions; derivation and lowering excluded).
+fn bench_jit(c: &mut Criterion) {
+    use flexlink::kernels::{JitModel, LoweredModel};
+    use flexlink::model::{Const, Model};
+    use flexlink_jit::{Function, Place, Store, StoreKind};
+    use nalgebra::SVector;
+
+    let table = states();
+    let text = include_str!("../model/beam_particle.flex");
+    let Ok(eom) = EquationsOfMotion::from_source_for_kernels(text) else {
+        return;
+    };
+    let Ok(kernel) = Kernel::mass_rhs(&eom) else {
+        return;
+    };
+    // M row-major into `[[f64; 4]; 4]` (both triangles) and r, as `mass_and_rhs` writes them.
+    let mut stores = Vec::new();
+    for (output, slot) in kernel.slots.iter().enumerate() {
+        let set = |place| Store {
+            output,
+            place,
+            kind: StoreKind::Set,
+        };
+        match *slot {
+            flexlink_codegen::Slot::Mass(i, j) => {
+                stores.push(set(Place::new(0, 4 * i + j)));
+                stores.push(set(Place::new(0, 4 * j + i)));
+            }
+            flexlink_codegen::Slot::Rhs(i) => stores.push(set(Place::new(1, i))),
+            _ => {}
+        }
+    }
+    let mut count = [0usize; 4];
+    let inputs = kernel
+        .inputs
+        .iter()
+        .map(|(_, class)| {
+            let a = match class {
+                flexlink_codegen::InputClass::Parameter => 0,
+                flexlink_codegen::InputClass::Coordinate => 1,
+                flexlink_codegen::InputClass::Velocity => 2,
+                _ => 3,
+            };
+            count[a] += 1;
+            Place::new(a, count[a] - 1)
+        })
+        .collect();
+    let function = Function {
+        name: "mass_and_rhs".into(),
+        dag: &kernel.dag,
+        inputs,
+        stores,
+        checks: Vec::new(),
+    };
+    let Ok(module) = flexlink_jit::compile(&[function]) else {
+        return;
+    };
+    let mass_rhs = &module.functions()[0];
+    let mut g = c.benchmark_group("beam_particle");
+    let mut n = 0usize;
+    g.bench_function("jit", |b| {
+        let (mut m, mut r) = ([0.0; 16], [0.0; 4]);
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = state(&table, n);
+            let ok = mass_rhs.call(
+                &[
+                    black_box(&PARAMS),
+                    black_box(&q),
+                    black_box(&qd),
+                    black_box(&u),
+                ],
+                &mut [&mut m, &mut r],
+            );
+            black_box((ok.is_ok(), &m, &r));
+        })
+    });
+    let lowered = LoweredModel::new(&eom).ok();
+    if let Some(Ok(mut model)) = lowered.as_ref().map(JitModel::<Const<4>>::from_lowered) {
+        let _ = model.set_parameters(&PARAMS);
+        g.bench_function("jit_accel", |b| {
+            let mut qdd = SVector::<f64, 4>::zeros();
+            b.iter(|| {
+                n = n.wrapping_add(1);
+                let (q, qd, u) = state(&table, n);
+                let (q, qd) = (SVector::from(q), SVector::from(qd));
+                let ok =
+                    model.accelerations(black_box(&q), black_box(&qd), black_box(&u), &mut qdd);
+                black_box((ok.is_ok(), &qdd));
+            })
+        });
+    }
+    g.finish();
+
+    // The two-link arm: ten coordinates, twelve parameters, the fused solve of 1198 operations.
+    use flexlink_kernels::two_link_flexible as k2;
+    let text2 = include_str!("../model/two_link_flexible.flex");
+    let Ok(eom2) = EquationsOfMotion::from_source_for_kernels(text2) else {
+        return;
+    };
+    let p2: Vec<f64> = (0..k2::NP).map(|i| 0.5 + 0.1 * i as f64).collect();
+    let table2: Vec<([f64; k2::N], [f64; k2::N], [f64; k2::NU])> = (0..TABLE)
+        .map(|i| {
+            let s = i as f64 / TABLE as f64;
+            (
+                std::array::from_fn(|j| 0.05 * ((j + 1) as f64 * s).sin()),
+                std::array::from_fn(|j| 0.3 * ((j + 2) as f64 * s).cos()),
+                [0.3 - s, 0.1 * s],
+            )
+        })
+        .collect();
+    let Some(params2) =
+        <k2::Kernel as flexlink_kernel_api::Kernel<{ k2::N }>>::params_from_slice(&p2)
+    else {
+        return;
+    };
+    let prepared2 = k2::Prepared::new(&params2);
+    let mut g = c.benchmark_group("two_link_flexible");
+    g.bench_function("accel", |b| {
+        let mut qdd = [0.0; k2::N];
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table2[n & (TABLE - 1)];
+            let ok = k2::accelerations_prepared(
+                black_box(&prepared2),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut qdd,
+            );
+            black_box((ok.is_ok(), &qdd));
+        })
+    });
+    let lowered2 = LoweredModel::new(&eom2).ok();
+    if let Some(Ok(mut model)) = lowered2
+        .as_ref()
+        .map(JitModel::<Const<{ k2::N }>>::from_lowered)
+    {
+        let _ = model.set_parameters(&p2);
+        g.bench_function("jit_accel", |b| {
+            let mut qdd = SVector::<f64, { k2::N }>::zeros();
+            b.iter(|| {
+                n = n.wrapping_add(1);
+                let (q, qd, u) = &table2[n & (TABLE - 1)];
+                let (q, qd) = (SVector::from(*q), SVector::from(*qd));
+                let ok = model.accelerations(black_box(&q), black_box(&qd), black_box(u), &mut qdd);
+                black_box((ok.is_ok(), &qdd));
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("jit_compile");
+    g.sample_size(10);
+    if let Some(lowered) = &lowered {
+        g.bench_function("beam_particle", |b| {
+            b.iter(|| black_box(JitModel::<flexlink::model::Dyn>::from_lowered(lowered).is_ok()))
+        });
+    }
+    if let Some(lowered) = &lowered2 {
+        g.bench_function("two_link_flexible", |b| {
+            b.iter(|| black_box(JitModel::<flexlink::model::Dyn>::from_lowered(lowered).is_ok()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(kernels, bench, bench_mesh, bench_batch, bench_jit);
 criterion_main!(kernels);

@@ -14,7 +14,7 @@ mod names;
 
 pub use compiled::Compiled;
 use jacobian::InterpretedJacobians;
-pub use jit::{JitModel, JitModelError};
+pub use jit::{JitModel, JitModelError, LoweredModel};
 use mesh::MeshAssembly;
 use names::Names;
 

@@ -135,8 +135,13 @@ pub struct JitModel<D: Dim = Dyn> {
     zero_inputs: Vec<f64>,
 }
 
-/// The lowered programs of a model without a mesh, what [`JitModel`] compiles.
-struct Programs {
+/// The lowered programs of a model without a mesh, what [`JitModel::from_lowered`] compiles
+/// (lowering is the expensive half of building a [`JitModel`]; compiling them the other).
+#[derive(Clone, Debug)]
+pub struct LoweredModel {
+    name: String,
+    n: usize,
+    names: Names,
     fused: Program,
     mass_rhs: Program,
     forces: Program,
@@ -146,21 +151,18 @@ struct Programs {
     accelerations: Accelerations,
 }
 
-impl<D: Dim> JitModel<D> {
-    /// Lowers and compiles every kernel of `eom`; parameters start at zero.
+impl LoweredModel {
+    /// Lowers every kernel of `eom`; a model on a mesh is refused.
     pub fn new(eom: &EquationsOfMotion) -> Result<Self, JitModelError> {
-        let n = eom.coordinates.len();
-        let dim = dimension_for::<D>(n).ok_or_else(|| JitModelError::Dimension {
-            model: eom.name.clone(),
-            expected: D::try_to_usize().unwrap_or(n),
-            got: n,
-        })?;
         if eom.regions.is_some() || eom.elements.is_some() {
             return Err(JitModelError::Mesh {
                 model: eom.name.clone(),
             });
         }
-        let p = Programs {
+        Ok(LoweredModel {
+            name: eom.name.clone(),
+            n: eom.coordinates.len(),
+            names: Names::of_equations(eom),
             fused: Program::fused(eom)?,
             mass_rhs: Program::mass_rhs(eom)?,
             forces: Program::forces(eom)?,
@@ -168,14 +170,32 @@ impl<D: Dim> JitModel<D> {
             shapes: Program::shapes(eom)?,
             jacobians: Program::jacobians(eom)?,
             accelerations: Accelerations::new(eom)?,
-        };
-        let mut model = JitModel::compile(eom, dim, &p)?;
+        })
+    }
+}
+
+impl<D: Dim> JitModel<D> {
+    /// Lowers and compiles every kernel of `eom`; parameters start at zero.
+    pub fn new(eom: &EquationsOfMotion) -> Result<Self, JitModelError> {
+        JitModel::from_lowered(&LoweredModel::new(eom)?)
+    }
+
+    /// Compiles lowered programs to native code; parameters start at zero.
+    pub fn from_lowered(p: &LoweredModel) -> Result<Self, JitModelError> {
+        let n = p.n;
+        let dim = dimension_for::<D>(n).ok_or_else(|| JitModelError::Dimension {
+            model: p.name.clone(),
+            expected: D::try_to_usize().unwrap_or(n),
+            got: n,
+        })?;
+        let mut model = JitModel::compile(dim, p)?;
         model.cache_parameter_values()?;
         Ok(model)
     }
 
-    fn compile(eom: &EquationsOfMotion, dim: D, p: &Programs) -> Result<Self, JitModelError> {
-        let n = eom.coordinates.len();
+    fn compile(dim: D, p: &LoweredModel) -> Result<Self, JitModelError> {
+        let n = p.n;
+        let eom = p;
         let f =
             |name: &str, kernel, stores| function(format!("{}::{name}", eom.name), kernel, stores);
         // eval: M, K, r into slices 0, 1, 2, T and V into slice 3.
@@ -317,8 +337,8 @@ impl<D: Dim> JitModel<D> {
         Ok(JitModel {
             name: eom.name.clone(),
             dim,
-            names: Names::of_equations(eom),
-            params: vec![0.0; eom.parameters.len()],
+            names: p.names.clone(),
+            params: vec![0.0; p.names.parameters.len()],
             prepared: vec![0.0; split.values()],
             stiffness: vec![0.0; n * n],
             eval,
@@ -333,9 +353,9 @@ impl<D: Dim> JitModel<D> {
                 None => Ok(accelerations),
             },
             prepare,
-            outputs_len: eom.outputs.len(),
+            outputs_len: p.names.outputs.len(),
             shapes_len: p.shapes.slots.len(),
-            zero_inputs: vec![0.0; eom.inputs.len()],
+            zero_inputs: vec![0.0; p.names.inputs.len()],
         })
     }
 

@@ -264,10 +264,8 @@ fn the_loader_runs_each_evaluator_asked_for_and_falls_back_with_one_line() {
     use flexlink::simulate::load_model_with;
     use flexlink::Evaluator;
     let read = |name: &str| {
-        let path = std::path::PathBuf::from(format!(
-            "{}/model/{name}.flex",
-            env!("CARGO_MANIFEST_DIR")
-        ));
+        let path =
+            std::path::PathBuf::from(format!("{}/model/{name}.flex", env!("CARGO_MANIFEST_DIR")));
         let text = std::fs::read_to_string(&path).expect("model file");
         (path, text)
     };
@@ -287,7 +285,10 @@ fn the_loader_runs_each_evaluator_asked_for_and_falls_back_with_one_line() {
     let loaded = load_model_with(&path, &text, Evaluator::Jit).expect("loads");
     assert_eq!(loaded.kind, Evaluator::Interpreter);
     let note = loaded.fallback.expect("a note");
-    assert!(note.contains("`beam_particle_8` is on a mesh") && !note.contains('\n'), "{note}");
+    assert!(
+        note.contains("`beam_particle_8` is on a mesh") && !note.contains('\n'),
+        "{note}"
+    );
     // `compiled` for a model the binary was not built from: compiled at run time, noted.
     let (path, text) = read("beam_particle");
     let text = format!("{text}\n// edited\n");
@@ -320,9 +321,15 @@ fn a_dynamic_model_is_built_for_each_evaluator() {
     let q = nalgebra::DVector::from_vec(vec![0.01, 0.02, 0.5, 0.3]);
     let qd = nalgebra::DVector::from_vec(vec![0.1, -0.2, 0.3, 1.0]);
     let dim = flexlink::model::Dyn(4);
-    let (mut a, mut b) = (Evaluation::with_dimension(dim), Evaluation::with_dimension(dim));
+    let (mut a, mut b) = (
+        Evaluation::with_dimension(dim),
+        Evaluation::with_dimension(dim),
+    );
     jit.model.eval(&q, &qd, &[1.0, 0.5], &mut a).expect("eval");
-    interpreted.model.eval(&q, &qd, &[1.0, 0.5], &mut b).expect("eval");
+    interpreted
+        .model
+        .eval(&q, &qd, &[1.0, 0.5], &mut b)
+        .expect("eval");
     same("rhs", a.rhs.as_slice(), b.rhs.as_slice());
     same("mass", a.mass.as_slice(), b.mass.as_slice());
     assert!(matches!(

@@ -94,7 +94,8 @@ fn run_with(
     report
 }
 
-/// [`run_with`] the loader `flexlink simulate` uses: the interpreter for these models.
+/// [`run_with`] the loader `flexlink simulate` uses: the interpreter for these models (on a
+/// mesh, which the run-time compiler leaves to it).
 fn run(name: &str, model: &str, scenario: impl Fn(&str) -> String) -> Report {
     run_with(name, model, scenario, &simulate::load_model)
 }
@@ -215,6 +216,8 @@ fn a_chain_of_600_springs_takes_steps() {
 #[ignore = "slow in a debug build (the shared-subexpression program of 360 000 matrix entries \
             takes about a minute to build; 4 s with --release)"]
 fn a_chain_of_600_springs_takes_steps_on_the_interpreter() {
-    let r = chain_takes_steps(600, &simulate::load_model);
+    let r = chain_takes_steps(600, &|p: &std::path::Path, text: &str| {
+        simulate::load_model_with(p, text, flexlink::Evaluator::Interpreter)
+    });
     assert!(r.evaluator.contains("interpreted"), "{}", r.evaluator);
 }

@@ -24,7 +24,7 @@ fn run_with(loader: &simulate::ModelLoader) -> Report {
 }
 
 #[test]
-fn the_compiled_model_runs_on_its_kernel_and_an_edited_one_is_interpreted() {
+fn the_compiled_model_runs_on_its_kernel_and_an_edited_one_is_compiled_at_run_time() {
     let path = root().join("model/beam_particle.flex");
     let text = std::fs::read_to_string(&path).unwrap();
     let kernel = simulate::load_model(&path, &text).unwrap();
@@ -35,11 +35,11 @@ fn the_compiled_model_runs_on_its_kernel_and_an_edited_one_is_interpreted() {
     );
     assert_eq!(kernel.model.dimension(), 4);
     let edited = text.replace("model beam_particle;", "model beam_particle_copy;");
-    let interpreted = simulate::load_model(&path, &edited).unwrap();
+    let jit = simulate::load_model(&path, &edited).unwrap();
     assert!(
-        interpreted.evaluator.contains("interpreted"),
+        jit.evaluator.contains("compiled at run time") && jit.fallback.is_none(),
         "{}",
-        interpreted.evaluator
+        jit.evaluator
     );
     let link = root().join("model/flexible_link.flex");
     let loaded = simulate::load_model(&link, &std::fs::read_to_string(&link).unwrap()).unwrap();
@@ -59,6 +59,13 @@ fn the_compiled_model_runs_on_its_kernel_and_an_edited_one_is_interpreted() {
 fn kernel_interpreter_and_reference_evaluation_agree_along_the_default_run() {
     let kernel = run_with(&simulate::load_model);
     let interpreted = run_with(&|p: &Path, text: &str| {
+        simulate::load_model_with(
+            p,
+            &text.replace("model beam_particle;", "model beam_particle_copy;"),
+            flexlink::Evaluator::Interpreter,
+        )
+    });
+    let jit = run_with(&|p: &Path, text: &str| {
         simulate::load_model(
             p,
             &text.replace("model beam_particle;", "model beam_particle_copy;"),
@@ -76,6 +83,9 @@ fn kernel_interpreter_and_reference_evaluation_agree_along_the_default_run() {
         })
     });
     assert!(kernel.evaluator.contains("kernel") && interpreted.evaluator.contains("interpreted"));
+    assert!(jit.evaluator.contains("compiled at run time"));
+    // The kernels compiled at run time run the kernel's operations in its order.
+    assert_eq!(kernel.rows, jit.rows);
     for other in [&interpreted, &reference] {
         assert_eq!(kernel.rows.len(), other.rows.len());
         let worst = kernel
