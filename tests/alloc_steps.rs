@@ -13,7 +13,7 @@ use std::cell::Cell;
 use flexlink::codegen::EquationsOfMotion;
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::integrate::{Dopri5, Hht, Rk4, State, Stepper};
-use flexlink::kernels::InterpretedModel;
+use flexlink::kernels::{InterpretedModel, JitModel};
 use flexlink::model::{Allocator, DefaultAllocator, Dim, Dyn, Model};
 use models::{BeadBar, Cantilever};
 use nalgebra::{DVector, SVector, Vector2};
@@ -181,6 +181,37 @@ fn steps_on_a_model_sized_at_run_time_do_not_allocate() {
     let (n, steps) = count(&mut hht, &mut sys, 0.3);
     assert!(steps > 100);
     assert_eq!(n, 0, "hht allocated {n} times in {steps} steps at Dyn");
+}
+
+/// The same model compiled at run time: no step of any method allocates either.
+#[test]
+fn steps_on_kernels_compiled_at_run_time_do_not_allocate() {
+    let text = include_str!("../model/beam_particle.flex");
+    let eom = EquationsOfMotion::from_source(text)
+        .unwrap_or_else(|d| panic!("{}", d.render("model/beam_particle.flex", text)));
+    let mut model = JitModel::<Dyn>::new(&eom).unwrap();
+    model.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]).unwrap();
+    let law = |t: f64, q: &DVector<f64>, qd: &DVector<f64>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[3]) - 0.6 * qd[3] + 0.1 * t.sin();
+        out[1] = -3.0 * (q[2] - 0.6) - 0.5 * qd[2];
+    };
+    let start = State::new(
+        0.0,
+        DVector::from_vec(vec![-0.03, -0.04, 0.3, 0.1]),
+        DVector::from_vec(vec![0.01, 0.0, 0.2, 0.5]),
+    );
+    let mut sys = Dynamics::new(&model, law);
+    let (n, steps) = count(&mut Rk4::new(start.clone(), 1e-3).unwrap(), &mut sys, 0.3);
+    assert!(steps > 100);
+    assert_eq!(n, 0, "rk4 allocated {n} times in {steps} steps on the jit");
+    let mut dp = Dopri5::new(start.clone(), 1e-9, 1e-12, None).unwrap();
+    let (n, steps) = count(&mut dp, &mut sys, 0.3);
+    assert!(steps > 5);
+    assert_eq!(n, 0, "dopri5 allocated {n} times in {steps} steps on the jit");
+    let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10).unwrap();
+    let (n, steps) = count(&mut hht, &mut sys, 0.3);
+    assert!(steps > 100);
+    assert_eq!(n, 0, "hht allocated {n} times in {steps} steps on the jit");
 }
 
 #[test]
