@@ -207,7 +207,10 @@ fn steps_on_kernels_compiled_at_run_time_do_not_allocate() {
     let mut dp = Dopri5::new(start.clone(), 1e-9, 1e-12, None).unwrap();
     let (n, steps) = count(&mut dp, &mut sys, 0.3);
     assert!(steps > 5);
-    assert_eq!(n, 0, "dopri5 allocated {n} times in {steps} steps on the jit");
+    assert_eq!(
+        n, 0,
+        "dopri5 allocated {n} times in {steps} steps on the jit"
+    );
     let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10).unwrap();
     let (n, steps) = count(&mut hht, &mut sys, 0.3);
     assert!(steps > 100);
