@@ -8,6 +8,7 @@ mod c_kernels;
 mod cli;
 mod derive_output;
 mod jacobians;
+mod jit;
 mod kernels;
 mod mesh_jacobians;
 mod scaling;
