@@ -338,6 +338,7 @@ fn bench_lanes<const L: usize>(
 fn bench_jit(c: &mut Criterion) {
     use flexlink::kernels::{JitModel, LoweredModel};
     use flexlink::model::{Const, Model};
+    use flexlink_codegen::Kernel;
     use flexlink_jit::{Function, Place, Store, StoreKind};
     use nalgebra::SVector;
 

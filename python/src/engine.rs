@@ -6,7 +6,8 @@ use std::cell::RefCell;
 
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::kernels::{
-    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, TwoLinkFlexible,
+    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
+    TwoLinkFlexible,
 };
 use flexlink::model::{Allocator, Const, DefaultAllocator, Dim, Dyn, Evaluation, Model, Vector};
 use flexlink::simulate::{Report, Scenario, ScenarioError};
@@ -184,18 +185,21 @@ where
 /// What [`build`] made: the model and which implementation actually runs.
 pub(crate) struct Built {
     pub engine: Box<dyn Engine>,
-    /// `compiled` or `interpreter`, for `Model.evaluator`.
+    /// `compiled`, `jit` or `interpreter`, for `Model.evaluator`.
     pub evaluator: &'static str,
     /// How a simulation's report names it (`generated kernel ...`, as the CLI's).
     pub label: String,
+    /// Why the interpreter runs although the run-time compiler was asked for.
+    pub fallback: Option<String>,
 }
 
 /// Builds the model of a derived model file with the evaluator asked for: the one place that
 /// decides which implementation runs.
 ///
 /// `Evaluator::Jit` runs the generated kernel compiled into the package when the model text is
-/// one of those (what `flexlink simulate` does), and the interpreter otherwise, until the
-/// run-time compiler is in.
+/// one of those, and any other model compiled at run time (what `flexlink simulate` does); a
+/// model the run-time compiler does not take (a mesh) runs on the interpreter, with the reason
+/// in `fallback`.
 pub(crate) fn build(
     eom: &EquationsOfMotion,
     source: &str,
@@ -216,7 +220,28 @@ pub(crate) fn build(
                     engine,
                     evaluator: "compiled",
                     label: format!("generated kernel `flexlink_kernels::{name}`"),
+                    fallback: None,
                 });
+            }
+        }
+    }
+    let mut fallback = None;
+    if evaluator == Evaluator::Jit {
+        // Any other model is compiled at run time, as `flexlink simulate` does; a model the
+        // run-time compiler does not take (a mesh) goes on with the interpreter, saying why.
+        match JitModel::<Dyn>::new(eom) {
+            Ok(model) => {
+                return Ok(Built {
+                    engine: boxed(model),
+                    evaluator: "jit",
+                    label: "derived at start-up, compiled at run time".into(),
+                    fallback: None,
+                })
+            }
+            Err(e) => {
+                fallback = Some(format!(
+                    "not compiled at run time ({e}); interpreted instead"
+                ))
             }
         }
     }
@@ -225,5 +250,6 @@ pub(crate) fn build(
         engine: boxed(model),
         evaluator: "interpreter",
         label: "derived at start-up, interpreted".into(),
+        fallback,
     })
 }

@@ -100,6 +100,7 @@ struct PyModel {
     path: Option<String>,
     requested: String,
     evaluator: &'static str,
+    fallback: Option<String>,
     label: String,
     current: Mutex<Current>,
     /// The equations with every piece derived (what `linearize` and `eigen` read), derived
@@ -233,6 +234,7 @@ impl PyModel {
                 path,
                 requested: evaluator.to_string(),
                 evaluator: built.evaluator,
+                fallback: built.fallback,
                 label: built.label,
                 current: Mutex::new(Current {
                     engine: built.engine,
@@ -283,11 +285,17 @@ impl PyModel {
         Ok(d)
     }
 
-    /// Which implementation runs: `"compiled"` (a generated kernel compiled into the package)
-    /// or `"interpreter"`.
+    /// Which implementation runs: `"compiled"` (a generated kernel compiled into the package),
+    /// `"jit"` (compiled at run time) or `"interpreter"`.
     #[getter]
     fn evaluator(&self) -> &str {
         self.evaluator
+    }
+
+    /// Why another evaluator runs than the one asked for (a mesh is interpreted), or `None`.
+    #[getter]
+    fn fallback(&self) -> Option<&str> {
+        self.fallback.as_deref()
     }
 
     /// The evaluator that was asked for (`"jit"` or `"interpreter"`).

@@ -35,9 +35,10 @@ def test_model_errors_carry_the_cli_rendering_and_their_location(cli, path):
 def test_loads_names_the_string(cli):
     with pytest.raises(flexlink.ModelError) as e:
         flexlink.loads("model broken\nparam a;\n")
-    assert e.value.path == "<string>" and (e.value.line, e.value.column) == (2, 1)
-    assert e.value.message == "expected `;` at the end of the item"
-    assert str(e.value).startswith("<string>:2:1: error: expected `;`")
+    # Reported at the last token of the item the `;` ends, `broken` on line 1.
+    assert e.value.path == "<string>" and (e.value.line, e.value.column) == (1, 7)
+    assert e.value.message == "expected `;` at the end of this item"
+    assert str(e.value).startswith("<string>:1:7: error: expected `;`")
 
 
 def test_a_failed_run_keeps_its_rows(beam):

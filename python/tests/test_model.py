@@ -28,8 +28,13 @@ def test_evaluator_reports_what_runs():
     text = (ROOT / "model" / "beam_particle.flex").read_text()
     assert flexlink.loads(text).evaluator == "compiled"
     assert flexlink.loads(text, evaluator="interpreter").evaluator == "interpreter"
-    # A model text not built into the package runs on the interpreter.
-    assert flexlink.loads(text + "\n// edited\n").evaluator == "interpreter"
+    # A model text not built into the package is compiled at run time.
+    edited = flexlink.loads(text + "\n// edited\n")
+    assert edited.evaluator == "jit" and edited.fallback is None
+    # A mesh is not compiled at run time: the interpreter runs it and says why.
+    mesh = flexlink.loads((ROOT / "model" / "beam_particle_8.flex").read_text() + "\n// edited\n")
+    assert mesh.evaluator == "interpreter"
+    assert "mesh" in mesh.fallback and "interpreted instead" in mesh.fallback
     with pytest.raises(ValueError, match="unknown evaluator `fast`"):
         flexlink.loads(text, evaluator="fast")
 

@@ -31,12 +31,16 @@ fn every_shipped_scenario_runs() {
         let r =
             simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
         assert!(r.error.is_none(), "{}: {:?}", path.display(), r.error);
-        // Models compiled into the binary run on their kernels, any other is interpreted.
+        // Models compiled into the binary run on their kernels, any other is compiled at run
+        // time, and a mesh, which the run-time compiler leaves alone, is interpreted and says so.
         let compiled = s.model.parent().is_some_and(|d| d.ends_with("model"));
-        let expected = if compiled {
-            "generated kernel"
-        } else {
-            "interpreted"
+        let expected = match (&r.fallback, compiled) {
+            (_, true) => "generated kernel",
+            (Some(why), false) => {
+                assert!(why.contains("mesh"), "{}: {why}", path.display());
+                "interpreted"
+            }
+            (None, false) => "compiled at run time",
         };
         assert!(
             r.evaluator.contains(expected),
