@@ -2,13 +2,13 @@
 //! `accelerations` kernel where the model has one, else model evaluation, `r - K q` and the
 //! `L D L^T` solve) and RK4 steps per second on the rotating beam with a moving particle.
 //!
-//! The same model evaluated four ways, side by side: the generated kernel (what `simulate` runs
-//! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the DAG
-//! interpreter (what runs for any other model file) and the term-by-term reference evaluation
-//! of the derivation; the interpreter on a beam of ten elements with the particle (22
-//! coordinates, derived at set-up, run at a dimension chosen at run time); the two-link flexible
-//! arm's compiled kernel (10 coordinates); and, for scale, a hand-written two-degree-of-freedom
-//! bead on a rigid bar.
+//! The same model evaluated five ways, side by side: the generated kernel (what `simulate` runs
+//! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the
+//! run-time compiler and the DAG interpreter as `simulate` loads any other model file (derived
+//! for kernels, boxed at `Dyn`), and the term-by-term reference evaluation of the derivation;
+//! a beam of ten elements with the particle (22 coordinates) loaded the same way; the
+//! two-link flexible arm's compiled kernel (10 coordinates); and, for scale, a hand-written
+//! two-degree-of-freedom bead on a rigid bar.
 //! Run: `cargo bench --bench throughput`.
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
@@ -22,9 +22,11 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
+use flexlink::evaluator::{dynamic_model, Evaluator};
 use flexlink::integrate::{Rk4, State, Stepper};
 use flexlink::model::{
     Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError,
+    Vector,
 };
 use flexlink::simulate::DerivedModel;
 use nalgebra::{DVector, SMatrix, SVector, Vector4};
@@ -120,7 +122,12 @@ impl Model<Const<4>> for HandBeam {
     }
 }
 
-fn law(t: f64, q: &SVector<f64, 4>, qd: &SVector<f64, 4>, out: &mut [f64]) {
+/// A PD law on the hub and a spring on the particle, at any dimension: `beam_particle`'s
+/// coordinates are `q1, q2, u, theta`, at `Const<4>` as compiled and at `Dyn` as loaded.
+fn law<D: Dim>(t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64])
+where
+    DefaultAllocator: Allocator<D>,
+{
     out[0] = 0.8 * (0.8 - q[3]) - 0.6 * qd[3] + 0.1 * t.sin();
     out[1] = -3.0 * (q[2] - 0.6) - 0.5 * qd[2];
 }
@@ -131,6 +138,42 @@ fn start() -> State<Const<4>> {
         Vector4::new(-0.03, -0.04, 0.3, 0.1),
         Vector4::new(0.01, 0.0, 0.2, 0.5),
     )
+}
+
+/// [`start`] at the dimension chosen at run time.
+fn start_dyn() -> State<Dyn> {
+    let s = start();
+    State::new(
+        0.0,
+        DVector::from_column_slice(s.q.as_slice()),
+        DVector::from_column_slice(s.qd.as_slice()),
+    )
+}
+
+/// The model `flexlink simulate`, `eval` and the Python package run for a model file that is
+/// not compiled in: derived for kernels and built by `evaluator` at `Dyn`, boxed. `None` when
+/// the evaluator that runs is not the one asked for (the run-time compiler refused the
+/// model), so that no row is timed under a name it does not run.
+fn loaded(
+    text: &str,
+    evaluator: Evaluator,
+    params: &[f64],
+) -> Option<Box<dyn Model<Dyn> + Send>> {
+    let eom = match flexlink::codegen::EquationsOfMotion::from_source_for_kernels(text) {
+        Ok(eom) => eom,
+        Err(d) => panic!("{}", d.render("bench model", text)),
+    };
+    let mut built = match dynamic_model(&eom, evaluator) {
+        Ok(built) => built,
+        Err(e) => panic!("{e}"),
+    };
+    if built.evaluator != evaluator {
+        return None;
+    }
+    if let Err(e) = built.model.set_parameters(params) {
+        panic!("{e}");
+    }
+    Some(built.model)
 }
 
 /// `steps` RK4 steps of `h` from `start`; the first coordinate at the end. A failed step
@@ -153,13 +196,20 @@ where
     rk.state().q[0]
 }
 
-fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, steps: u64) {
-    let mut sys = Dynamics::new(model, law);
-    let s = start();
+fn bench_model<D: Dim, M: Model<D> + ?Sized>(
+    c: &mut Criterion,
+    label: &str,
+    model: &M,
+    s: State<D>,
+    steps: u64,
+) where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    let mut sys = Dynamics::new(model, law::<D>);
     let mut g = c.benchmark_group(label);
     g.throughput(Throughput::Elements(1));
     // The model alone, to see what the input law, `r - K q` and the Cholesky solve add.
-    let mut e = Evaluation::zeros();
+    let mut e = Evaluation::with_dimension(model.dimension());
     g.bench_function("model_eval_dynamics", |b| {
         b.iter(|| {
             model
@@ -173,7 +223,7 @@ fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, st
             e.rhs[0]
         })
     });
-    let mut qdd = s.q;
+    let mut qdd = s.q.clone();
     // An evaluation that failed would be timed as a fast one.
     if let Err(e) = sys.acceleration(0.1, &s.q, &s.qd, &mut qdd) {
         panic!("the bench's state does not evaluate: {e}");
@@ -186,7 +236,7 @@ fn bench_model<M: Model<Const<4>>>(c: &mut Criterion, label: &str, model: &M, st
     });
     g.throughput(Throughput::Elements(steps));
     g.bench_function(format!("rk4_{steps}_steps"), |b| {
-        b.iter(|| rk4_steps(&mut sys, black_box(s), 1e-4, steps))
+        b.iter(|| rk4_steps(&mut sys, black_box(s.clone()), 1e-4, steps))
     });
     g.finish();
 }
@@ -195,7 +245,7 @@ fn throughput(c: &mut Criterion) {
     let params = [0.5, 20.0, 1.0, 0.1, 9.81];
     let mut kernel = flexlink::kernels::BeamParticle::new(Default::default());
     if kernel.set_parameters(&params).is_ok() {
-        bench_model(c, "beam_particle/generated", &kernel, 1000);
+        bench_model(c, "beam_particle/generated", &kernel, start(), 1000);
     }
     // The hand-written kernel must be the same model before its speed means anything.
     let hand = HandBeam::new();
@@ -211,27 +261,30 @@ fn throughput(c: &mut Criterion) {
             && close(a.potential, b.potential),
         "hand-written and generated kernels disagree: {a:?} vs {b:?}"
     );
-    bench_model(c, "beam_particle/handwritten", &hand, 1000);
+    bench_model(c, "beam_particle/handwritten", &hand, start(), 1000);
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/model/beam_particle.flex"
     ));
-    if let Some(eom) = text
-        .ok()
-        .and_then(|t| flexlink::codegen::EquationsOfMotion::from_source(&t).ok())
-    {
-        if let Ok(mut interpreted) = flexlink::kernels::InterpretedModel::<Const<4>>::new(&eom) {
-            if interpreted.set_parameters(&params).is_ok() {
-                bench_model(c, "beam_particle/interpreted", &interpreted, 200);
-            }
-        }
+    let text = match text {
+        Ok(text) => text,
+        Err(e) => panic!("model/beam_particle.flex: {e}"),
+    };
+    // What runs for the same text loaded as a file the binary was not built from.
+    if let Some(jit) = loaded(&text, Evaluator::Jit, &params) {
+        bench_model(c, "beam_particle/jit", jit.as_ref(), start_dyn(), 1000);
+    }
+    if let Some(interpreted) = loaded(&text, Evaluator::Interpreter, &params) {
+        bench_model(c, "beam_particle/interpreted", interpreted.as_ref(), start_dyn(), 200);
+    }
+    if let Ok(eom) = flexlink::codegen::EquationsOfMotion::from_source(&text) {
         if let Ok(mut derived) = DerivedModel::<Const<4>>::new(eom) {
             if derived.set_parameters(&params).is_ok() {
-                bench_model(c, "beam_particle/reference_evaluation", &derived, 20);
+                bench_model(c, "beam_particle/reference_evaluation", &derived, start(), 20);
             }
         }
     }
-    interpreted_beam_of_ten_elements(c);
+    beam_of_ten_elements(c);
     two_link_arm(c);
     let bar = models::BeadBar::new(0.05, 0.2);
     let bar_law = |_: f64, q: &SVector<f64, 2>, _: &SVector<f64, 2>, out: &mut [f64]| {
@@ -288,19 +341,19 @@ output tip_deflection: \"m\" = at(w, x, l);
 const STABLE_STEP: f64 = 5e-5;
 
 /// The same right-hand-side and RK4 measurements on a model of 22 coordinates that is not
-/// compiled in: derived from its text here, at set-up, and run by the interpreter at `Dyn`.
-fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
-    let eom = match flexlink::codegen::EquationsOfMotion::from_source(BEAM_10) {
-        Ok(eom) => eom,
-        Err(d) => panic!("{}", d.render("beam_10", BEAM_10)),
-    };
-    let mut model = match flexlink::kernels::InterpretedModel::<Dyn>::new(&eom) {
-        Ok(m) => m,
-        Err(e) => panic!("{e}"),
-    };
-    if let Err(e) = model.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]) {
-        panic!("{e}");
+/// compiled in, derived from its text here, at set-up, as `simulate` loads it: by the
+/// interpreter (the element programs assembled) and, where it compiles the mesh, by the
+/// run-time compiler.
+fn beam_of_ten_elements(c: &mut Criterion) {
+    for evaluator in [Evaluator::Interpreter, Evaluator::Jit] {
+        let Some(model) = loaded(BEAM_10, evaluator, &[0.5, 20.0, 1.0, 0.1, 9.81]) else {
+            continue;
+        };
+        beam_of_ten_elements_on(c, model.as_ref(), evaluator);
     }
+}
+
+fn beam_of_ten_elements_on(c: &mut Criterion, model: &dyn Model<Dyn>, evaluator: Evaluator) {
     let n = model.coordinates().len();
     assert_eq!(n, 22);
     let index = |name: &str| model.coordinates().iter().position(|c| c == name);
@@ -315,9 +368,9 @@ fn interpreted_beam_of_ten_elements(c: &mut Criterion) {
     let mut qd = DVector::zeros(n);
     (q[iu], q[it], qd[iu], qd[it]) = (0.3, 0.1, 0.2, 0.5);
     let s = State::new(0.0, q, qd);
-    let mut sys = Dynamics::new(&model, law);
+    let mut sys = Dynamics::new(model, law);
     let steps = 20;
-    let mut g = c.benchmark_group("beam_10_particle/interpreted");
+    let mut g = c.benchmark_group(format!("beam_10_particle/{evaluator}"));
     g.throughput(Throughput::Elements(1));
     let mut qdd = DVector::zeros(n);
     // An evaluation that failed would be timed as a fast one.

@@ -195,32 +195,14 @@ FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c) {
 
 FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                    fmi2Real value[]) {
-    fmu_instance *i = FMI2_INSTANCE(c);
-    size_t k;
     FMI2_REQUIRE(c);
-    if (nvr > 0 && (vr == NULL || value == NULL)) return fmi2Error;
-    for (k = 0; k < nvr; k++) {
-        if (fmu_check_vr(i, vr[k], 0) != 0 || fmu_get(i, (int)vr[k], &value[k]) != 0) {
-            return fmi2Error;
-        }
-    }
-    return fmi2OK;
+    return fmu_get_reals(FMI2_INSTANCE(c), vr, nvr, value, -1) == 0 ? fmi2OK : fmi2Error;
 }
 
 FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                       fmi2Integer value[]) {
-    fmu_instance *i = FMI2_INSTANCE(c);
-    size_t k;
     FMI2_REQUIRE(c);
-    if (nvr > 0 && (vr == NULL || value == NULL)) return fmi2Error;
-    for (k = 0; k < nvr; k++) {
-        double v;
-        if (fmu_check_vr(i, vr[k], 1) != 0 || fmu_get(i, (int)vr[k], &v) != 0) {
-            return fmi2Error;
-        }
-        value[k] = (fmi2Integer)v;
-    }
-    return fmi2OK;
+    return fmu_get_integers(FMI2_INSTANCE(c), vr, nvr, value) == 0 ? fmi2OK : fmi2Error;
 }
 
 /** The model has no Boolean or String variables: any value reference is unknown. */
@@ -248,30 +230,14 @@ FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference v
 
 FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                    const fmi2Real value[]) {
-    fmu_instance *i = FMI2_INSTANCE(c);
-    size_t k;
     FMI2_REQUIRE(c);
-    if (nvr > 0 && (vr == NULL || value == NULL)) return fmi2Error;
-    for (k = 0; k < nvr; k++) {
-        if (fmu_check_vr(i, vr[k], 0) != 0 || fmu_set(i, (int)vr[k], value[k]) != 0) {
-            return fmi2Error;
-        }
-    }
-    return fmi2OK;
+    return fmu_set_reals(FMI2_INSTANCE(c), vr, nvr, value) == 0 ? fmi2OK : fmi2Error;
 }
 
 FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                       const fmi2Integer value[]) {
-    fmu_instance *i = FMI2_INSTANCE(c);
-    size_t k;
     FMI2_REQUIRE(c);
-    if (nvr > 0 && (vr == NULL || value == NULL)) return fmi2Error;
-    for (k = 0; k < nvr; k++) {
-        if (fmu_check_vr(i, vr[k], 1) != 0 || fmu_set(i, (int)vr[k], (double)value[k]) != 0) {
-            return fmi2Error;
-        }
-    }
-    return fmi2OK;
+    return fmu_set_integers(FMI2_INSTANCE(c), vr, nvr, value) == 0 ? fmi2OK : fmi2Error;
 }
 
 FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,

@@ -236,65 +236,33 @@ static int fmi3_check_counts(fmu_instance *i, size_t nvr, size_t nValues) {
 FMI3_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference vr[],
                                       size_t nvr, fmi3Float64 values[], size_t nValues) {
     fmu_instance *i = FMI3_INSTANCE(instance);
-    size_t k;
     FMI3_REQUIRE(instance);
     if (fmi3_check_counts(i, nvr, nValues) != 0) return fmi3Error;
-    if (nvr > 0 && (vr == NULL || values == NULL)) return fmi3Error;
-    for (k = 0; k < nvr; k++) {
-        if (vr[k] == FMI3_VR_TIME) {
-            values[k] = i->v.time;
-            continue;
-        }
-        if (fmu_check_vr(i, vr[k], 0) != 0 || fmu_get(i, (int)vr[k], &values[k]) != 0) {
-            return fmi3Error;
-        }
-    }
-    return fmi3OK;
+    return fmu_get_reals(i, vr, nvr, values, (long)FMI3_VR_TIME) == 0 ? fmi3OK : fmi3Error;
 }
 
 FMI3_EXPORT fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference vr[],
                                       size_t nvr, const fmi3Float64 values[], size_t nValues) {
     fmu_instance *i = FMI3_INSTANCE(instance);
-    size_t k;
     FMI3_REQUIRE(instance);
     if (fmi3_check_counts(i, nvr, nValues) != 0) return fmi3Error;
-    if (nvr > 0 && (vr == NULL || values == NULL)) return fmi3Error;
-    for (k = 0; k < nvr; k++) {
-        if (fmu_check_vr(i, vr[k], 0) != 0 || fmu_set(i, (int)vr[k], values[k]) != 0) {
-            return fmi3Error;
-        }
-    }
-    return fmi3OK;
+    return fmu_set_reals(i, vr, nvr, values) == 0 ? fmi3OK : fmi3Error;
 }
 
 FMI3_EXPORT fmi3Status fmi3GetInt32(fmi3Instance instance, const fmi3ValueReference vr[],
                                     size_t nvr, fmi3Int32 values[], size_t nValues) {
     fmu_instance *i = FMI3_INSTANCE(instance);
-    size_t k;
     FMI3_REQUIRE(instance);
     if (fmi3_check_counts(i, nvr, nValues) != 0) return fmi3Error;
-    if (nvr > 0 && (vr == NULL || values == NULL)) return fmi3Error;
-    for (k = 0; k < nvr; k++) {
-        double v;
-        if (fmu_check_vr(i, vr[k], 1) != 0 || fmu_get(i, (int)vr[k], &v) != 0) return fmi3Error;
-        values[k] = (fmi3Int32)v;
-    }
-    return fmi3OK;
+    return fmu_get_integers(i, vr, nvr, values) == 0 ? fmi3OK : fmi3Error;
 }
 
 FMI3_EXPORT fmi3Status fmi3SetInt32(fmi3Instance instance, const fmi3ValueReference vr[],
                                     size_t nvr, const fmi3Int32 values[], size_t nValues) {
     fmu_instance *i = FMI3_INSTANCE(instance);
-    size_t k;
     FMI3_REQUIRE(instance);
     if (fmi3_check_counts(i, nvr, nValues) != 0) return fmi3Error;
-    if (nvr > 0 && (vr == NULL || values == NULL)) return fmi3Error;
-    for (k = 0; k < nvr; k++) {
-        if (fmu_check_vr(i, vr[k], 1) != 0 || fmu_set(i, (int)vr[k], (double)values[k]) != 0) {
-            return fmi3Error;
-        }
-    }
-    return fmi3OK;
+    return fmu_set_integers(i, vr, nvr, values) == 0 ? fmi3OK : fmi3Error;
 }
 
 /** The model has no variables of the other types: any value reference is unknown. */

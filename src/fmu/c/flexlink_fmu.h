@@ -393,6 +393,64 @@ static int fmu_check_vr(fmu_instance *c, unsigned int vr, int integer) {
     return 0;
 }
 
+/*
+ * The value loops of the Get and Set functions, shared by FMI 2 and FMI 3: their value
+ * references are 32-bit unsigned and their integers 32-bit signed on every target the FMU
+ * is built for. Each returns 0, or nonzero (logged) at the first reference it cannot serve.
+ */
+
+/** Reads the Real variables `vr` into `values`; `time_vr`, when not negative, is the reference
+ * that reads the instance's time (FMI 3's independent variable). */
+static int fmu_get_reals(fmu_instance *c, const unsigned int vr[], size_t nvr, double values[],
+                         long time_vr) {
+    size_t k;
+    if (nvr > 0 && (vr == NULL || values == NULL)) return 1;
+    for (k = 0; k < nvr; k++) {
+        if (time_vr >= 0 && vr[k] == (unsigned long)time_vr) {
+            values[k] = c->v.time;
+            continue;
+        }
+        if (fmu_check_vr(c, vr[k], 0) != 0 || fmu_get(c, (int)vr[k], &values[k]) != 0) return 1;
+    }
+    return 0;
+}
+
+/** Sets the Real variables `vr` from `values`. */
+static int fmu_set_reals(fmu_instance *c, const unsigned int vr[], size_t nvr,
+                         const double values[]) {
+    size_t k;
+    if (nvr > 0 && (vr == NULL || values == NULL)) return 1;
+    for (k = 0; k < nvr; k++) {
+        if (fmu_check_vr(c, vr[k], 0) != 0 || fmu_set(c, (int)vr[k], values[k]) != 0) return 1;
+    }
+    return 0;
+}
+
+/** Reads the Integer variables `vr` into `values`. */
+static int fmu_get_integers(fmu_instance *c, const unsigned int vr[], size_t nvr, int values[]) {
+    size_t k;
+    if (nvr > 0 && (vr == NULL || values == NULL)) return 1;
+    for (k = 0; k < nvr; k++) {
+        double v;
+        if (fmu_check_vr(c, vr[k], 1) != 0 || fmu_get(c, (int)vr[k], &v) != 0) return 1;
+        values[k] = (int)v;
+    }
+    return 0;
+}
+
+/** Sets the Integer variables `vr` from `values`. */
+static int fmu_set_integers(fmu_instance *c, const unsigned int vr[], size_t nvr,
+                            const int values[]) {
+    size_t k;
+    if (nvr > 0 && (vr == NULL || values == NULL)) return 1;
+    for (k = 0; k < nvr; k++) {
+        if (fmu_check_vr(c, vr[k], 1) != 0 || fmu_set(c, (int)vr[k], (double)values[k]) != 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /** One fixed RK4 step of size `h` from the instance's state; 0 or the failure of `fmu_rhs`. */
 static int fmu_rk4_step(fmu_instance *c, double h) {
     double *x = c->v.x, *y = c->y;
