@@ -25,8 +25,7 @@ use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::evaluator::{dynamic_model, Evaluator};
 use flexlink::integrate::{Rk4, State, Stepper};
 use flexlink::model::{
-    Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError,
-    Vector,
+    Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Model, ModelError, Vector,
 };
 use flexlink::simulate::DerivedModel;
 use nalgebra::{DVector, SMatrix, SVector, Vector4};
@@ -154,11 +153,7 @@ fn start_dyn() -> State<Dyn> {
 /// not compiled in: derived for kernels and built by `evaluator` at `Dyn`, boxed. `None` when
 /// the evaluator that runs is not the one asked for (the run-time compiler refused the
 /// model), so that no row is timed under a name it does not run.
-fn loaded(
-    text: &str,
-    evaluator: Evaluator,
-    params: &[f64],
-) -> Option<Box<dyn Model<Dyn> + Send>> {
+fn loaded(text: &str, evaluator: Evaluator, params: &[f64]) -> Option<Box<dyn Model<Dyn> + Send>> {
     let eom = match flexlink::codegen::EquationsOfMotion::from_source_for_kernels(text) {
         Ok(eom) => eom,
         Err(d) => panic!("{}", d.render("bench model", text)),
@@ -275,12 +270,24 @@ fn throughput(c: &mut Criterion) {
         bench_model(c, "beam_particle/jit", jit.as_ref(), start_dyn(), 1000);
     }
     if let Some(interpreted) = loaded(&text, Evaluator::Interpreter, &params) {
-        bench_model(c, "beam_particle/interpreted", interpreted.as_ref(), start_dyn(), 200);
+        bench_model(
+            c,
+            "beam_particle/interpreted",
+            interpreted.as_ref(),
+            start_dyn(),
+            200,
+        );
     }
     if let Ok(eom) = flexlink::codegen::EquationsOfMotion::from_source(&text) {
         if let Ok(mut derived) = DerivedModel::<Const<4>>::new(eom) {
             if derived.set_parameters(&params).is_ok() {
-                bench_model(c, "beam_particle/reference_evaluation", &derived, start(), 20);
+                bench_model(
+                    c,
+                    "beam_particle/reference_evaluation",
+                    &derived,
+                    start(),
+                    20,
+                );
             }
         }
     }

@@ -86,7 +86,7 @@ fn write_pictures(
     report: &Report,
     args: &Args,
     stem: &str,
-) -> Result<Vec<(&'static str, PathBuf)>, String> {
+) -> Result<Vec<(&'static str, PathBuf)>, simulate::FigureError> {
     let mut written = Vec::new();
     let path = |suffix: &str| args.out.join(format!("{stem}{suffix}"));
     let svg = path(".svg");
@@ -161,7 +161,7 @@ pub(super) fn run(args: Args) -> Result<(), String> {
             println!("arm          not drawn: {e}");
         }
     }
-    pictures?;
+    pictures.map_err(|e| e.to_string())?;
     match report.error {
         // Errors that name their own time (a state outside the model's domain).
         Some(e) if e.starts_with("t = ") => Err(format!(

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::driver::Report;
+use super::figure::FigureError;
 use super::picture::{extent, fade, scale_note};
 
 /// Most pixels the arm takes across and down; the other extent follows at the same scale.
@@ -13,11 +14,11 @@ const WIDTH: f64 = 800.0;
 const HEIGHT: f64 = 700.0;
 
 /// Writes the animation; `Ok(false)` when the model has no shapes to draw.
-pub fn write_arm_animation(report: &Report, path: &Path) -> Result<bool, String> {
+pub fn write_arm_animation(report: &Report, path: &Path) -> Result<bool, FigureError> {
     let Some(svg) = animation(report) else {
         return Ok(false);
     };
-    std::fs::write(path, svg).map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+    std::fs::write(path, svg).map_err(|e| FigureError::write(path, e))?;
     Ok(true)
 }
 

@@ -3,6 +3,7 @@
 //! exaggerated about the rigid arm (the same configuration with every elastic coordinate at
 //! zero), so that a stiff beam's bending shows; the factor is stated on the pictures.
 
+use super::figure::ShapeError;
 use super::scenario::{ArmSpec, Instants};
 use crate::model::{Allocator, DefaultAllocator, Dim, Evaluation, Model, ShapeInfo, Vector};
 
@@ -64,7 +65,7 @@ where
         elastic: &elastic,
         exaggeration: spec.exaggeration,
     };
-    let result = (|| -> Result<(), String> {
+    let result = (|| -> Result<(), ShapeError> {
         for i in strobe_rows(rows, &spec.instants) {
             arm.strobe.push(eval.frame(&rows[i])?);
         }
@@ -94,7 +95,7 @@ where
         Ok(())
     })();
     if let Err(e) = result {
-        arm.error = Some(e);
+        arm.error = Some(e.to_string());
         arm.strobe.clear();
         arm.frames.clear();
         arm.paths.clear();
@@ -189,20 +190,19 @@ struct Evaluator<'a, M: ?Sized> {
 
 impl<M: ?Sized> Evaluator<'_, M> {
     /// The shapes at one row: `rigid + k (actual - rigid)` for an exaggeration `k`.
-    fn frame<D: Dim>(&self, row: &[f64]) -> Result<Frame, String>
+    fn frame<D: Dim>(&self, row: &[f64]) -> Result<Frame, ShapeError>
     where
         M: Model<D>,
         DefaultAllocator: Allocator<D> + Allocator<D, D>,
     {
         let dim = self.model.dimension();
         let n = dim.value();
-        let coordinates = row.get(1..1 + n).ok_or("a row without its coordinates")?;
+        let coordinates = row.get(1..1 + n).ok_or(ShapeError::ShortRow)?;
         let q =
             Vector::from_iterator_generic(dim, nalgebra::Const::<1>, coordinates.iter().copied());
         let total: usize = self.shapes.iter().map(|s| 2 * s.points).sum();
         let mut values = vec![0.0; total];
-        let error = |e: crate::model::EvalError| format!("cannot evaluate the shapes: {e}");
-        self.model.eval_shapes(&q, &mut values).map_err(error)?;
+        self.model.eval_shapes(&q, &mut values)?;
         if self.exaggeration != 1.0 && self.elastic.iter().any(|e| *e) {
             let mut rigid = q.clone();
             for (r, e) in rigid.iter_mut().zip(self.elastic) {
@@ -211,7 +211,7 @@ impl<M: ?Sized> Evaluator<'_, M> {
                 }
             }
             let mut base = vec![0.0; total];
-            self.model.eval_shapes(&rigid, &mut base).map_err(error)?;
+            self.model.eval_shapes(&rigid, &mut base)?;
             for (v, b) in values.iter_mut().zip(&base) {
                 *v = b + self.exaggeration * (*v - b);
             }

@@ -9,6 +9,7 @@ use plotters::prelude::*;
 
 use super::arm::ArmFrames;
 use super::driver::Report;
+use super::figure::FigureError;
 use super::raster::{register_font, write_png, FAMILY};
 
 /// Width of the picture in pixels; the height follows the arm's extent.
@@ -108,28 +109,26 @@ fn title(report: &Report) -> String {
 }
 
 /// Writes the strobe picture as SVG; `Ok(false)` when the model has no shapes to draw.
-pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, String> {
+pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, FigureError> {
     register_font();
     let Some((size, xs, ys)) = layout(report) else {
         return Ok(false);
     };
     let root = SVGBackend::new(path, size).into_drawing_area();
-    draw(&root, report, xs, ys).map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
-    root.present()
-        .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+    draw(&root, report, xs, ys).map_err(|e| FigureError::draw(path, e))?;
+    root.present().map_err(|e| FigureError::draw(path, e))?;
     Ok(true)
 }
 
 /// Writes the strobe picture as PNG; `Ok(false)` when the model has no shapes to draw.
-pub fn write_arm_png(report: &Report, path: &Path) -> Result<bool, String> {
+pub fn write_arm_png(report: &Report, path: &Path) -> Result<bool, FigureError> {
     register_font();
     let Some((size, xs, ys)) = layout(report) else {
         return Ok(false);
     };
     write_png(path, size, |root| {
-        draw(&root, report, xs, ys)
-            .map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
-        root.present().map_err(|e| e.to_string())
+        draw(&root, report, xs, ys).map_err(|e| FigureError::draw(path, e))?;
+        root.present().map_err(|e| FigureError::draw(path, e))
     })?;
     Ok(true)
 }

@@ -8,6 +8,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::driver::Report;
+use super::figure::FigureError;
 use super::raster::{register_font, write_png, FAMILY};
 
 /// Colours of the curves of one panel, in order.
@@ -26,19 +27,18 @@ fn size(report: &Report) -> (u32, u32) {
 }
 
 /// Writes the time plots as SVG.
-pub fn write_svg(report: &Report, path: &Path) -> Result<(), String> {
+pub fn write_svg(report: &Report, path: &Path) -> Result<(), FigureError> {
     register_font();
     let root = SVGBackend::new(path, size(report)).into_drawing_area();
-    draw_panels(&root, report).map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
-    root.present()
-        .map_err(|e| format!("cannot write `{}`: {e}", path.display()))
+    draw_panels(&root, report).map_err(|e| FigureError::draw(path, e))?;
+    root.present().map_err(|e| FigureError::draw(path, e))
 }
 
 /// Writes the time plots as PNG.
-pub fn write_png_plot(report: &Report, path: &Path) -> Result<(), String> {
+pub fn write_png_plot(report: &Report, path: &Path) -> Result<(), FigureError> {
     write_png(path, size(report), |root| {
-        draw_panels(&root, report).map_err(|e| format!("cannot draw `{}`: {e}", path.display()))?;
-        root.present().map_err(|e| e.to_string())
+        draw_panels(&root, report).map_err(|e| FigureError::draw(path, e))?;
+        root.present().map_err(|e| FigureError::draw(path, e))
     })
 }
 

@@ -8,6 +8,8 @@ use std::sync::Once;
 use plotters::prelude::IntoDrawingArea;
 use plotters::style::FontStyle;
 
+use super::figure::FigureError;
+
 /// DejaVu Sans cut to the characters the pictures write (ASCII, `°`, `·`, `×`, `−`, `–`, `²`,
 /// `³`); its licence is `assets/DejaVuSans-LICENSE.txt`.
 static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
@@ -33,8 +35,8 @@ pub(super) fn write_png(
     size: (u32, u32),
     draw: impl FnOnce(
         plotters::drawing::DrawingArea<plotters::backend::BitMapBackend<'_>, plotters::coord::Shift>,
-    ) -> Result<(), String>,
-) -> Result<(), String> {
+    ) -> Result<(), FigureError>,
+) -> Result<(), FigureError> {
     register_font();
     let mut pixels = vec![255u8; size.0 as usize * size.1 as usize * 3];
     {
@@ -42,12 +44,12 @@ pub(super) fn write_png(
             plotters::backend::BitMapBackend::with_buffer(&mut pixels, size).into_drawing_area();
         draw(root)?;
     }
-    let e = |e: &dyn std::fmt::Display| format!("cannot write `{}`: {e}", path.display());
-    let file = std::fs::File::create(path).map_err(|x| e(&x))?;
+    let file = std::fs::File::create(path).map_err(|x| FigureError::write(path, x))?;
     let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), size.0, size.1);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header().map_err(|x| e(&x))?;
-    writer.write_image_data(&pixels).map_err(|x| e(&x))?;
-    writer.finish().map_err(|x| e(&x))
+    let encode = |x| FigureError::encode(path, x);
+    let mut writer = encoder.write_header().map_err(encode)?;
+    writer.write_image_data(&pixels).map_err(encode)?;
+    writer.finish().map_err(encode)
 }
