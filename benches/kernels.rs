@@ -338,7 +338,7 @@ fn bench_lanes<const L: usize>(
 fn bench_jit(c: &mut Criterion) {
     use flexlink::kernels::{JitModel, LoweredModel};
     use flexlink::model::{Const, Model};
-    use flexlink_codegen::Kernel;
+    use flexlink_codegen::ir::Kernel;
     use flexlink_jit::{Function, Place, Store, StoreKind};
     use nalgebra::SVector;
 
@@ -359,11 +359,11 @@ fn bench_jit(c: &mut Criterion) {
             kind: StoreKind::Set,
         };
         match *slot {
-            flexlink_codegen::Slot::Mass(i, j) => {
+            flexlink_codegen::ir::Slot::Mass(i, j) => {
                 stores.push(set(Place::new(0, 4 * i + j)));
                 stores.push(set(Place::new(0, 4 * j + i)));
             }
-            flexlink_codegen::Slot::Rhs(i) => stores.push(set(Place::new(1, i))),
+            flexlink_codegen::ir::Slot::Rhs(i) => stores.push(set(Place::new(1, i))),
             _ => {}
         }
     }
@@ -373,9 +373,9 @@ fn bench_jit(c: &mut Criterion) {
         .iter()
         .map(|(_, class)| {
             let a = match class {
-                flexlink_codegen::InputClass::Parameter => 0,
-                flexlink_codegen::InputClass::Coordinate => 1,
-                flexlink_codegen::InputClass::Velocity => 2,
+                flexlink_codegen::ir::InputClass::Parameter => 0,
+                flexlink_codegen::ir::InputClass::Coordinate => 1,
+                flexlink_codegen::ir::InputClass::Velocity => 2,
                 _ => 3,
             };
             count[a] += 1;

@@ -8,7 +8,7 @@
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use flexlink_codegen::{kernel_file_from_source, EquationsOfMotion, Kernels};
+use flexlink_codegen::{ir::Kernels, kernel_file_from_source, EquationsOfMotion};
 
 /// The exact-kinematics beam with a sliding particle on `n` elements.
 fn model(n: usize) -> String {

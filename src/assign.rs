@@ -80,13 +80,13 @@ pub fn parse_assignments(text: &str) -> Result<BTreeMap<String, f64>, AssignErro
 /// The known names closest to `name` within two edits, for a "did you mean" hint (or the
 /// name it spells with look-alike letters of another script).
 pub fn similar<'a>(name: &str, known: &[&'a str]) -> Vec<&'a str> {
-    flexlink_codegen::spelling::similar(name, known)
+    flexlink_codegen::language::spelling::similar(name, known)
 }
 
 /// `did you mean `a` or `b`? ` for the known names close to `name`, after a note on any
 /// non-ASCII look-alike letter in it, or nothing.
 pub fn did_you_mean(name: &str, known: &[&str]) -> String {
-    match flexlink_codegen::spelling::hint(name, known) {
+    match flexlink_codegen::language::spelling::hint(name, known) {
         hint if hint.is_empty() => hint,
         hint => format!("{hint} "),
     }

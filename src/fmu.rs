@@ -22,7 +22,7 @@ pub mod zip;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use flexlink_codegen::{c_files, EquationsOfMotion};
+use flexlink_codegen::{printers::c_files, EquationsOfMotion};
 
 use crate::assign::did_you_mean;
 use crate::fmu::compile::CompileError;

@@ -20,7 +20,7 @@ use names::Names;
 
 use std::cell::RefCell;
 
-use flexlink_codegen::{CseError, EquationsOfMotion, Kernel as Program, Slot};
+use flexlink_codegen::{ir::CseError, ir::Kernel as Program, ir::Slot, EquationsOfMotion};
 
 use crate::arrow::ArrowShape;
 use crate::model::{
@@ -88,7 +88,7 @@ struct Buffers {
     nodes: Vec<f64>,
 }
 
-/// Any derived model run by the DAG interpreter ([`flexlink_codegen::Dag::eval`]): the same
+/// Any derived model run by the DAG interpreter ([`flexlink_codegen::ir::Dag::eval`]): the same
 /// shared-subexpression program the kernels are emitted from, without compiling it.
 ///
 /// Runs at any dimension: `InterpretedModel<Dyn>` for a model file read at start-up (what

@@ -2,7 +2,7 @@
 //!
 //! The state is `x = [q, q']` (the free coordinates in model order, then their velocities) and
 //! `x' = f(x, u) = [q', M^-1 (r - K q)]`. With the exact derivatives of
-//! [`flexlink_codegen::jacobian`],
+//! [`flexlink_codegen::equations::jacobian`],
 //!
 //! ```text
 //! A = [[0, I], [M^-1 (dr/dq - K - (dM/dq) q''), M^-1 dr/dq']],   B = [[0], [M^-1 dr/du]]

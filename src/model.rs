@@ -164,7 +164,7 @@ pub enum EvalError {
     /// The interpreter's program refused its buffers; a bug in the model's construction, since
     /// they are sized from the program itself.
     #[error("the interpreter cannot evaluate the model: {0}")]
-    Interpreter(#[from] flexlink_codegen::CseError),
+    Interpreter(#[from] flexlink_codegen::ir::CseError),
     /// A function compiled at run time refused its slices; a bug in the model's construction,
     /// since they are sized from the programs themselves.
     #[error("a compiled function cannot evaluate the model: {0}")]

@@ -229,7 +229,7 @@ fn steps_on_kernels_compiled_at_run_time_do_not_allocate() {
 
 #[test]
 fn compiled_input_laws_do_not_allocate() {
-    use flexlink::codegen::Ast;
+    use flexlink::codegen::language::Ast;
     use flexlink::simulate::compile;
     // The scenario machinery's input laws: expressions compiled to closures over a slot array.
     let names = ["t", "u", "theta", "u_dot", "theta_dot", "i", "m"];

@@ -2,7 +2,7 @@
 //! densities of a rotating Hermite element and integrate them over the beam.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use flexlink_codegen::{Expr, TimeCoordinate};
+use flexlink_codegen::{symbolic::TimeCoordinate, Expr};
 
 fn e(text: &str) -> Expr {
     Expr::parse(text).expect("valid expression")

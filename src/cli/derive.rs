@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use flexlink_codegen::{latex_symbol, EquationsOfMotion, Expr, PieceEquations};
+use flexlink_codegen::{
+    equations::PieceEquations, language::latex_symbol, EquationsOfMotion, Expr,
+};
 use serde_json::json;
 
 use super::{load, Failure};

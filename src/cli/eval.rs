@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use flexlink_codegen::{solve_positive_definite, Rational};
+use flexlink_codegen::{equations::solve_positive_definite, Rational};
 use serde_json::{json, Value};
 
 use super::{load, Failure};

@@ -8,8 +8,8 @@
 use std::path::{Path, PathBuf};
 
 use flexlink_codegen::{
-    c_files_from_source, generate_c_files, generate_file, generate_workspace,
-    kernel_file_from_source, GenerateError, Written,
+    c_files_from_source, generate_c_files, generate_file, kernel_file_from_source,
+    printers::generate_workspace, GenerateError, Written,
 };
 
 use super::Failure;

@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use flexlink_codegen::{Declaration, EquationsOfMotion};
+use flexlink_codegen::{language::Declaration, EquationsOfMotion};
 
 /// What a variable stands for; the index counts within its kind.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,10 +1,12 @@
 //! The interpreter's exact Jacobians: the program of `dr/dq`, `dr/dq'`, `dr/du` and
-//! `(dM/dq) q''` ([`flexlink_codegen::Kernel::jacobians`]) run by the DAG interpreter, with its
+//! `(dM/dq) q''` ([`flexlink_codegen::ir::Kernel::jacobians`]) run by the DAG interpreter, with its
 //! buffers allocated once.
 
 use std::cell::RefCell;
 
-use flexlink_codegen::{Block, CseError, EquationsOfMotion, Kernel as Program, Slot};
+use flexlink_codegen::{
+    ir::Block, ir::CseError, ir::Kernel as Program, ir::Slot, EquationsOfMotion,
+};
 
 use crate::model::{Allocator, DefaultAllocator, Dim, EvalError, Jacobians, Vector};
 

@@ -9,8 +9,8 @@
 //! holds no mutable buffer: it is `Send + Sync`.
 
 use flexlink_codegen::{
-    split_at_parameters, Accelerations, Block, EquationsOfMotion, InputClass, Kernel as Program,
-    Slot,
+    ir::split_at_parameters, ir::Accelerations, ir::Block, ir::InputClass, ir::Kernel as Program,
+    ir::Slot, EquationsOfMotion,
 };
 use flexlink_jit::{Check, CompiledFunction, Function, JitError, Place, Store, StoreKind};
 
@@ -35,7 +35,7 @@ pub enum JitModelError {
     },
     /// The model's programs could not be lowered.
     #[error(transparent)]
-    Lower(#[from] flexlink_codegen::CseError),
+    Lower(#[from] flexlink_codegen::ir::CseError),
     /// The backend refused a function (named in the message).
     #[error(transparent)]
     Compile(#[from] JitError),

@@ -1,4 +1,4 @@
-//! The interpreter on a mesh: the element kernels ([`flexlink_codegen::MeshKernels`]) run by
+//! The interpreter on a mesh: the element kernels ([`flexlink_codegen::ir::MeshKernels`]) run by
 //! the DAG interpreter and assembled over the elements at run time, as the emitted code does.
 //!
 //! Lowering the element kernels costs the same whatever the number of elements, where the
@@ -10,8 +10,8 @@
 use std::cell::RefCell;
 
 use flexlink_codegen::{
-    AlgebraError, Block, CseError, ElementKernelSet, EquationsOfMotion, Expr, Kernel as Program,
-    MeshKernels, Slot,
+    ir::Block, ir::CseError, ir::ElementKernelSet, ir::Kernel as Program, ir::MeshKernels,
+    ir::Slot, AlgebraError, EquationsOfMotion, Expr,
 };
 
 use crate::assembly::HermiteMesh;

@@ -2,7 +2,7 @@
 //! accessors can lend them: read from a generated kernel's constants or from derived
 //! equations.
 
-use flexlink_codegen::{Declaration, EquationsOfMotion};
+use flexlink_codegen::{language::Declaration, EquationsOfMotion};
 use flexlink_kernel_api::Kernel;
 
 use crate::model::{ShapeInfo, Units};

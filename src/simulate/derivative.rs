@@ -3,7 +3,7 @@
 //! `sin(3*t)`, `sqrt`) lie outside the generator's polynomial algebra, so the chain rule is
 //! applied node by node, with exact rational constants and zero and one folded away.
 
-use flexlink_codegen::{Ast, AstKind, BinOp, Rational, Span};
+use flexlink_codegen::{language::Ast, language::AstKind, language::BinOp, Rational, Span};
 
 use super::expr::CompileError;
 

@@ -2,7 +2,9 @@
 //! into closures over a flat slot array, so that evaluating them inside a step resolves no
 //! names and allocates nothing.
 
-use flexlink_codegen::{Ast, AstKind, BinOp, CmpOp, Condition, Pos};
+use flexlink_codegen::{
+    language::Ast, language::AstKind, language::BinOp, language::CmpOp, language::Condition, Pos,
+};
 
 /// A compiled expression over the slot array.
 pub type Compiled = Box<dyn Fn(&[f64]) -> f64 + Send + Sync>;
@@ -67,23 +69,21 @@ pub fn compile(ast: &Ast, slot: &dyn Fn(&str) -> Option<usize>) -> Result<Compil
                 compiled.push(compile(a, slot)?);
             }
             // One table of numeric functions for the whole project (the generator's).
-            let function =
-                flexlink_codegen::numeric_function(name, compiled.len()).ok_or_else(|| {
-                    CompileError {
-                        pos: here,
-                        message: format!(
-                            "unknown function `{name}` with {} argument(s); known: {}",
-                            args.len(),
-                            flexlink_codegen::numeric_function_names()
-                        ),
-                    }
+            let function = flexlink_codegen::language::numeric_function(name, compiled.len())
+                .ok_or_else(|| CompileError {
+                    pos: here,
+                    message: format!(
+                        "unknown function `{name}` with {} argument(s); known: {}",
+                        args.len(),
+                        flexlink_codegen::language::numeric_function_names()
+                    ),
                 })?;
             match (function, compiled.as_slice()) {
-                (flexlink_codegen::NumericFunction::Unary(f), [_]) => {
+                (flexlink_codegen::language::NumericFunction::Unary(f), [_]) => {
                     let a = compiled.remove(0);
                     Box::new(move |s| f(a(s)))
                 }
-                (flexlink_codegen::NumericFunction::Binary(f), [_, _]) => {
+                (flexlink_codegen::language::NumericFunction::Binary(f), [_, _]) => {
                     let b = compiled.remove(1);
                     let a = compiled.remove(0);
                     Box::new(move |s| f(a(s), b(s)))

@@ -3,7 +3,7 @@
 //! expression ([`super::derivative`]), never by differences; the run itself is
 //! [`crate::rheonomic::Rheonomic`].
 
-use flexlink_codegen::Ast;
+use flexlink_codegen::language::Ast;
 
 use super::derivative::derivative;
 use super::expr::{compile, Compiled};

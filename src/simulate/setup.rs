@@ -1,7 +1,7 @@
 //! Setting up a run from a scenario: parameters, input laws, stop conditions, recorded
 //! expressions and the CSV columns, each checked against the model with a location.
 
-use flexlink_codegen::{Ast, Condition};
+use flexlink_codegen::{language::Ast, language::Condition};
 
 use super::events::Watch;
 use super::expr::{compile, CompileError, Compiled, CompiledCondition};

@@ -8,7 +8,7 @@ use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
 use cranelift_module::{default_libcall_names, FuncId, Linkage, Module as _};
-use flexlink_codegen::Node;
+use flexlink_codegen::ir::Node;
 
 use crate::function::{Function, StoreKind, MAX_ARGUMENTS};
 use crate::module::{Code, CompiledFunction, Entry, Module};

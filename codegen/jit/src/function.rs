@@ -1,7 +1,7 @@
 //! What a compiled function computes and where its values come from and go: a consumer of the
 //! lowered programs that knows nothing of models.
 
-use flexlink_codegen::{Dag, Node};
+use flexlink_codegen::{ir::Dag, ir::Node};
 
 /// The most argument slices a function reads, and the most it writes.
 pub const MAX_ARGUMENTS: usize = 8;

@@ -2,7 +2,7 @@
 //! model file loaded at run time runs at the speed of a kernel compiled into the binary, with no
 //! C compiler and no Rust toolchain at run time.
 //!
-//! The input is a [`Function`]: a straight-line [`flexlink_codegen::Dag`] together with where
+//! The input is a [`Function`]: a straight-line [`flexlink_codegen::ir::Dag`] together with where
 //! each of its inputs is read ([`Place`]: which argument slice, which entry), where each
 //! output goes ([`Store`]) and which outputs are checked before anything is written
 //! ([`Check`], the pivots of a fused `L D L^T` solve). [`compile`] turns a list of them into

@@ -39,7 +39,7 @@ struct Args {
 impl Parse for Args {
     fn parse(input: ParseStream) -> syn::Result<Args> {
         let path: LitStr = input.parse()?;
-        let mut max_operations = flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION;
+        let mut max_operations = flexlink_codegen::printers::MAX_OPERATIONS_PER_FUNCTION;
         if input.parse::<Option<Token![,]>>()?.is_some() && !input.is_empty() {
             let key: Ident = input.parse()?;
             if key != "max_operations" {
@@ -73,14 +73,24 @@ fn expand(lit: &LitStr, max_operations: usize) -> TokenStream2 {
     let relative = lit.value();
     let Ok(dir) = std::env::var("CARGO_MANIFEST_DIR") else {
         let message = "`CARGO_MANIFEST_DIR` is not set; build with cargo";
-        return failure(lit, message, None, flexlink_codegen::minimal_stub_items());
+        return failure(
+            lit,
+            message,
+            None,
+            flexlink_codegen::printers::minimal_stub_items(),
+        );
     };
     let path = PathBuf::from(dir).join(&relative);
     let text = match std::fs::read_to_string(&path) {
         Ok(text) => text,
         Err(e) => {
             let message = format!("cannot read model `{relative}`: {e}");
-            return failure(lit, &message, None, flexlink_codegen::minimal_stub_items());
+            return failure(
+                lit,
+                &message,
+                None,
+                flexlink_codegen::printers::minimal_stub_items(),
+            );
         }
     };
     let absolute = path.to_string_lossy().into_owned();
@@ -135,7 +145,10 @@ mod tests {
 
     fn expand_path(path: &str) -> TokenStream2 {
         let lit = LitStr::new(path, proc_macro2::Span::call_site());
-        expand(&lit, flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION)
+        expand(
+            &lit,
+            flexlink_codegen::printers::MAX_OPERATIONS_PER_FUNCTION,
+        )
     }
 
     /// The messages of every `compile_error!` in an expansion.
@@ -186,7 +199,7 @@ mod tests {
                 let warning = flexlink_codegen::expand_model(
                     &format!("{FAIL}/{stem}.flex"),
                     &std::fs::read_to_string(format!("{dir}/{stem}.flex")).expect("model"),
-                    flexlink_codegen::MAX_OPERATIONS_PER_FUNCTION,
+                    flexlink_codegen::printers::MAX_OPERATIONS_PER_FUNCTION,
                 )
                 .warning;
                 assert_eq!(warning.map(|w| format!("{w}\n")), Some(expected), "{stem}");
@@ -212,7 +225,7 @@ mod tests {
         assert!(text.contains("include_bytes"), "{text}");
         let source = std::fs::read_to_string(format!("{}/{path}", env!("CARGO_MANIFEST_DIR")))
             .expect("the model exists");
-        assert!(text.ends_with(&flexlink_codegen::stub_items(&source).to_string()));
+        assert!(text.ends_with(&flexlink_codegen::printers::stub_items(&source).to_string()));
         assert!(text.contains("pub m : f64"), "{text}");
         assert!(text.contains("pub const THETA : usize = 0"), "{text}");
         assert!(text.contains("pub const N : usize = 1"), "{text}");
@@ -229,7 +242,7 @@ mod tests {
             "{messages:?}"
         );
         assert!(!text.contains("include_bytes"), "{text}");
-        assert!(text.ends_with(&flexlink_codegen::minimal_stub_items().to_string()));
+        assert!(text.ends_with(&flexlink_codegen::printers::minimal_stub_items().to_string()));
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! The numeric functions of the expression language, one table for every numeric evaluator:
-//! [`crate::Ast::eval_f64`] here, and the compiled input laws and events of the runtime.
+//! [`crate::language::Ast::eval_f64`] here, and the compiled input laws and events of the runtime.
 
 /// A numeric function, by the number of arguments it takes.
 #[derive(Clone, Copy, Debug)]

@@ -4,7 +4,8 @@
 use std::time::{Duration, Instant};
 
 use flexlink_codegen::{
-    work_done, EquationsOfMotion, Limits, Model, MAX_DERIVATION_WORK, MAX_WORK,
+    language::MAX_DERIVATION_WORK, language::MAX_WORK, symbolic::work_done, EquationsOfMotion,
+    Limits, Model,
 };
 
 /// Most time a refused blow-up may take, in the unoptimised test build.

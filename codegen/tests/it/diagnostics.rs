@@ -52,21 +52,23 @@ fn generating_a_failing_model_renders_its_diagnostics_against_the_path_as_given(
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../model/fail");
     for stem in ["syntax", "unknown_names", "shapes"] {
         let given = format!("../model/fail/{stem}.flex");
-        let message = match flexlink_codegen::kernel_file_from_path(std::path::Path::new(&given)) {
-            Ok(_) => panic!("{given} must not generate"),
-            Err(e) => e.to_string(),
-        };
+        let message =
+            match flexlink_codegen::printers::kernel_file_from_path(std::path::Path::new(&given)) {
+                Ok(_) => panic!("{given} must not generate"),
+                Err(e) => e.to_string(),
+            };
         let stderr = std::fs::read_to_string(dir.join(format!("{stem}.stderr"))).unwrap();
         let expected = stderr.replace("model/fail/", "../model/fail/");
         assert_eq!(message + "\n", expected, "{given}");
         let text = std::fs::read_to_string(dir.join(format!("{stem}.flex"))).unwrap();
-        let items = flexlink_codegen::kernel_items_from_source(&given, &text, 100);
+        let items = flexlink_codegen::printers::kernel_items_from_source(&given, &text, 100);
         assert_eq!(
             items.map(|_| ()).map_err(|e| e.to_string() + "\n"),
             Err(expected)
         );
     }
-    let missing = flexlink_codegen::kernel_file_from_path(std::path::Path::new("model/none.flex"));
+    let missing =
+        flexlink_codegen::printers::kernel_file_from_path(std::path::Path::new("model/none.flex"));
     let message = missing.map(|_| ()).map_err(|e| e.to_string());
     assert!(
         message
@@ -78,7 +80,7 @@ fn generating_a_failing_model_renders_its_diagnostics_against_the_path_as_given(
 
 #[test]
 fn a_model_file_generates_with_the_path_as_given_in_its_header() {
-    let file = flexlink_codegen::kernel_file_from_path(std::path::Path::new(
+    let file = flexlink_codegen::printers::kernel_file_from_path(std::path::Path::new(
         "../tests/ui/mesh_model.flex",
     ))
     .unwrap_or_else(|e| panic!("{e}"));

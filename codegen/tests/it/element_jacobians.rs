@@ -85,7 +85,7 @@ fn check(n: usize, states: usize) {
         let got = el.assemble_jacobians(&eom, &env).expect("assembles");
         let want = base.evaluate(&env).expect("evaluates");
         let extra = pieces[e].evaluate(&env).expect("evaluates");
-        let exprs = |b: &flexlink_codegen::jacobian::JacobianBlock, k: usize| match k {
+        let exprs = |b: &flexlink_codegen::equations::jacobian::JacobianBlock, k: usize| match k {
             0 => b.rhs_position.clone(),
             1 => b.rhs_velocity.clone(),
             2 => b.rhs_input.clone(),

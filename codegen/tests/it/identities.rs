@@ -117,7 +117,7 @@ fn bad_input_is_an_error_not_a_panic() {
 
 #[test]
 fn exact_evaluation_loses_nothing_to_cancellation() {
-    use flexlink_codegen::solve_positive_definite;
+    use flexlink_codegen::equations::solve_positive_definite;
     // (x - y)^2 expanded: at x = 1e8 + 1, y = 1e8 the three terms cancel to 1.
     let f = e("x^2 - 2*x*y + y^2");
     let value = |name: &str| if name == "x" { 1e8 + 1.0 } else { 1e8 };

@@ -2,7 +2,7 @@
 //! central finite differences at random states on the beam with a particle (one element and a
 //! mesh of three), including the acceleration Jacobian `M^-1 (dr/dq - K - (dM/dq) q'')`.
 
-use flexlink_codegen::jacobian::JacobianBlock;
+use flexlink_codegen::equations::jacobian::JacobianBlock;
 use flexlink_codegen::{EquationsOfMotion, Expr, Rational};
 use nalgebra::{DMatrix, DVector};
 

@@ -1,6 +1,8 @@
 //! Property tests: the exact operations agree with numerics and with each other.
 
-use flexlink_codegen::{Atom, Expr, Monomial, Rational, TimeCoordinate};
+use flexlink_codegen::{
+    symbolic::Atom, symbolic::Monomial, symbolic::TimeCoordinate, Expr, Rational,
+};
 use proptest::prelude::*;
 
 const SYMBOLS: [&str; 3] = ["x", "y", "t"];

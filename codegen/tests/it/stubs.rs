@@ -5,7 +5,8 @@
 use std::collections::BTreeMap;
 
 use flexlink_codegen::{
-    kernel_items, minimal_stub_items, stub_items, Declaration, EquationsOfMotion, Expr,
+    kernel_items, language::Declaration, printers::minimal_stub_items, printers::stub_items,
+    EquationsOfMotion, Expr,
 };
 use quote::ToTokens;
 

@@ -3,7 +3,8 @@
 //! the chain rule.
 
 use flexlink_codegen::{
-    AlgebraError, AngleError, Atom, Expr, Rational, TimeCoordinate, MAX_ANGLE_COEFFICIENT,
+    symbolic::AngleError, symbolic::Atom, symbolic::TimeCoordinate,
+    symbolic::MAX_ANGLE_COEFFICIENT, AlgebraError, Expr, Rational,
 };
 use proptest::prelude::*;
 

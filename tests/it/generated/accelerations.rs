@@ -138,7 +138,11 @@ macro_rules! accelerations_test {
                         let exact = eom.evaluate_exact(&exact_env).expect("evaluates");
                         let zero = vec![Rational::ZERO; k::N];
                         assert!(
-                            flexlink_codegen::solve_positive_definite(&exact.mass, &zero).is_none(),
+                            flexlink_codegen::equations::solve_positive_definite(
+                                &exact.mass,
+                                &zero
+                            )
+                            .is_none(),
                             "{e} at {values:?}"
                         );
                         assert!(x.iter().all(|v| v.is_nan()), "qdd written on failure");

@@ -359,7 +359,7 @@ fn adapters_and_interpreter_agree_with_the_kernel() {
 /// assembled the same way) as well as that of the reference's.
 struct Reference<'a> {
     eom: &'a EquationsOfMotion,
-    piece: &'a flexlink_codegen::PieceEquations,
+    piece: &'a flexlink_codegen::equations::PieceEquations,
     sizes: flexlink_codegen::NumericEquations,
 }
 

@@ -6,7 +6,7 @@
 use flexlink::jacobian::Jacobians;
 use flexlink::kernels::{BeamParticle8, InterpretedModel};
 use flexlink::model::{Const, Dyn, Evaluation, Model};
-use flexlink_codegen::jacobian::JacobianBlock;
+use flexlink_codegen::equations::jacobian::JacobianBlock;
 use flexlink_codegen::{EquationsOfMotion, Expr};
 use nalgebra::DVector;
 

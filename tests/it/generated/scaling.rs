@@ -8,7 +8,7 @@
 
 use std::time::Instant;
 
-use flexlink_codegen::{kernel_file_from_source, EquationsOfMotion, Kernel, Kernels};
+use flexlink_codegen::{ir::Kernel, ir::Kernels, kernel_file_from_source, EquationsOfMotion};
 
 /// The rotating beam of `n` Hermite elements with a sliding particle, exact kinematics.
 fn beam_particle(n: usize) -> String {

@@ -2,7 +2,7 @@
 //! shows up in review as a diff (CI runs with `INSTA_UPDATE=no`: a changed or missing snapshot
 //! fails).
 
-use flexlink_codegen::{kernel_file, EquationsOfMotion};
+use flexlink_codegen::{printers::kernel_file, EquationsOfMotion};
 
 /// Asserts a snapshot stored as `tests/snapshots/generated_snapshots__NAME.snap`, the name the
 /// files had before the tests were grouped into one binary.

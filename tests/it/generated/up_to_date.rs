@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use flexlink::codegen::generate_workspace;
+use flexlink::codegen::printers::generate_workspace;
 
 #[test]
 fn generated_kernels_are_up_to_date() {

@@ -6,7 +6,7 @@ use super::models;
 
 use std::path::{Path, PathBuf};
 
-use flexlink::codegen::Ast;
+use flexlink::codegen::language::Ast;
 use flexlink::simulate::{
     self, compile, AnyModel, LoadError, LoadedModel, Report, Scenario, SimulateError,
 };
