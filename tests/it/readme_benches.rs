@@ -80,13 +80,16 @@ fn name_pieces(source: &str) -> Vec<String> {
         "benchmark_group(",
         "bench_function(",
         "bench_function(format!(",
+        "benchmark_group(format!(",
         "BenchmarkId::new(",
-        "bench_model(c, ",
+        "bench_model(",
     ];
     let mut pieces = Vec::new();
     for call in calls {
         for (i, _) in source.match_indices(call) {
-            let rest = &source[i + call.len()..];
+            // rustfmt may break the call over lines; a helper takes the `Criterion` first.
+            let rest = source[i + call.len()..].trim_start();
+            let rest = rest.strip_prefix("c,").map_or(rest, str::trim_start);
             let Some(literal) = rest.strip_prefix('"').and_then(|r| r.split('"').next()) else {
                 continue;
             };
