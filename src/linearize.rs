@@ -66,6 +66,24 @@ pub struct StateSpace {
     /// `|q''|` over the free coordinates: zero exactly at an equilibrium (or a steady motion
     /// of the frozen coordinates).
     pub equilibrium_residual: f64,
+    /// The residual below which the state is an equilibrium: what rounding leaves of the
+    /// forces that cancel there, [`equilibrium_tolerance`].
+    pub equilibrium_tolerance: f64,
+}
+
+/// `1000 eps (|M^-1 r| + |M^-1 K q| + |A_q| |q|)` over the free coordinates: the size of the
+/// forces that cancel at an equilibrium, and of the change a rounding of `q` makes (the
+/// tangent `A_q = M^-1 (dr/dq - K - (dM/dq) q'')`, Frobenius norm), times a thousand
+/// roundings. A residual `|q''|` at or below it is an equilibrium to working precision: a
+/// pendulum at `theta = pi` (where `sin` rounds to 1.2e-16) is one, a state a thousandth of a
+/// radian off it is not.
+pub fn equilibrium_tolerance(
+    solved_rhs: f64,
+    solved_stiffness_force: f64,
+    tangent: f64,
+    q: f64,
+) -> f64 {
+    1000.0 * f64::EPSILON * (solved_rhs + solved_stiffness_force + tangent * q)
 }
 
 /// Why a model could not be linearized.
@@ -186,6 +204,7 @@ fn free_coordinates(names: &[&str], freeze: &[String]) -> Result<Vec<usize>, Lin
 struct Equations {
     mass: Vec<Vec<Expr>>,
     stiffness: Vec<Vec<Expr>>,
+    rhs: Vec<Expr>,
     force: Vec<Expr>,
 }
 
@@ -211,6 +230,7 @@ fn equations_on(eom: &EquationsOfMotion, element: Option<usize>) -> Equations {
     Equations {
         mass,
         stiffness,
+        rhs,
         force,
     }
 }
@@ -337,6 +357,7 @@ pub fn linearize(
     let Equations {
         mass,
         stiffness,
+        rhs,
         force,
     } = equations_on(eom, element);
     let eval = Evaluator {
@@ -361,6 +382,20 @@ pub fn linearize(
             .collect::<Result<Vec<_>, _>>()?,
     );
     let qdd = chol.solve(&f_free);
+    // The forces' sizes, for the equilibrium tolerance.
+    let position = |name: &str| env(name).unwrap_or(0.0);
+    let q_free = DVector::from_iterator(n, free.iter().map(|&i| position(&coords[i].position)));
+    let r_free = DVector::from_vec(
+        free.iter()
+            .map(|&i| eval.value(&rhs[i]))
+            .collect::<Result<Vec<_>, _>>()?,
+    );
+    let mut kq = DVector::zeros(n);
+    for (k, &i) in free.iter().enumerate() {
+        for (j, c) in coords.iter().enumerate() {
+            kq[k] += Evaluator::value(&eval, &stiffness[i][j])? * position(&c.position);
+        }
+    }
 
     // The accelerations, frozen ones zero, bound for (dM/dq) q''.
     let mut acceleration = vec![0.0; names.len()];
@@ -405,6 +440,12 @@ pub fn linearize(
         c,
         d,
         equilibrium_residual: qdd.norm(),
+        equilibrium_tolerance: equilibrium_tolerance(
+            chol.solve(&r_free).norm(),
+            chol.solve(&kq).norm(),
+            aq.norm(),
+            q_free.norm(),
+        ),
         accelerations: qdd.iter().copied().collect(),
     })
 }

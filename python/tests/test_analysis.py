@@ -38,7 +38,7 @@ def test_linearize_equals_the_cli(cli, beam):
         np.testing.assert_allclose(getattr(lin, key), np.array(want[key]), rtol=1e-12, atol=1e-12, err_msg=key)
     assert lin.state == want["state"] and lin.inputs == want["inputs"] and lin.outputs == want["outputs"]
     assert lin.equilibrium_residual == pytest.approx(want["equilibrium_residual"], rel=1e-12, abs=1e-12)
-    want_poles = np.array([complex(re, im) for re, im in want["poles"]])
+    want_poles = np.array([complex(p["re"], p["im"]) for p in want["poles"]])
     np.testing.assert_allclose(lin.poles, want_poles, rtol=1e-12, atol=1e-12)
 
 
@@ -52,7 +52,7 @@ def test_to_control_poles_and_zeros_equal_linearize_and_bode(cli, beam):
         "linearize", PATH, "--param", assignments(BEAM_PARAMS), "--q", assignments(q), "--freeze", "u",
         "--outputs", "tip_deflection", "--json",
     )
-    want_poles = [complex(re, im) for re, im in want["poles"]]
+    want_poles = [complex(p["re"], p["im"]) for p in want["poles"]]
     assert_same_roots(sys.poles(), want_poles, lin.a)
     bode = cli.json(
         "bode", PATH, "--param", assignments(BEAM_PARAMS), "--q", assignments(q), "--freeze", "u",
@@ -60,7 +60,7 @@ def test_to_control_poles_and_zeros_equal_linearize_and_bode(cli, beam):
     )
     channel = control.ss(sys.A, sys.B[:, [0]], sys.C, sys.D[:, [0]])
     zeros = [z for z in channel.zeros() if np.isfinite(z)]
-    want_zeros = [complex(re, im) for re, im in bode["zeros"]]
+    want_zeros = [complex(z["re"], z["im"]) for z in bode["zeros"]]
     assert len(want_zeros) > 0
     assert_same_roots(zeros, want_zeros, lin.a)
     # The magnitude of the response at one frequency.

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use serde_json::json;
 
-use super::linearize::{fmt_complex, pairs, Point};
+use super::linearize::{complex_list, fmt_complex, Point};
 use super::Failure;
 use flexlink::linearize::frequency::{bode, log_grid, write_svg, FrequencyError};
 
@@ -90,10 +90,10 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             "omega": result.omega,
             "magnitude_db": result.magnitude_db,
             "phase_deg": result.phase_deg,
-            "zeros": pairs(&result.zeros),
-            "poles": pairs(&result.poles),
+            "zeros": complex_list(&result.zeros),
+            "poles": complex_list(&result.poles),
             "equilibrium_residual": ss.equilibrium_residual,
-            "defaulted": given.defaulted,
+            "defaulted": given.defaulted.json(),
         });
         println!("{out}");
         return Ok(());
@@ -131,6 +131,9 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
     }
     if let Some(path) = &args.svg {
         let _ = writeln!(out, "wrote {}", path.display());
+    }
+    if let Some(line) = given.defaulted.line() {
+        let _ = writeln!(out, "{line}");
     }
     print!("{out}");
     Ok(())

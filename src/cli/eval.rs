@@ -6,36 +6,23 @@ use std::path::PathBuf;
 use flexlink_codegen::{solve_positive_definite, Rational};
 use serde_json::{json, Value};
 
+use super::state::StateArgs;
 use super::{load, Failure};
 
 /// Evaluate M, K, r, the accelerations and the energies of a model at one state.
 #[derive(Debug, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub(super) struct Args {
     /// The model file, e.g. model/beam_particle.flex.
     pub model: PathBuf,
-    /// Parameter values, `NAME=V,...`.
-    #[arg(long, default_value = "")]
-    pub param: String,
-    /// Coordinate values, `NAME=V,...`.
-    #[arg(long, default_value = "")]
-    pub q: String,
-    /// Velocities by coordinate name, `NAME=V,...`.
-    #[arg(long, default_value = "")]
-    pub qd: String,
-    /// Input values, `NAME=V,...`.
-    #[arg(long, default_value = "")]
-    pub input: String,
+    #[command(flatten)]
+    pub state: StateArgs,
     /// Print one JSON object (the default output is also JSON; the flag is accepted for scripts).
     #[arg(long)]
     pub json: bool,
 }
 
-/// Parses `a=1,b=2.5` into ordered pairs; a malformed entry is a usage error.
-pub(super) fn parse_assignments(flag: &str, text: &str) -> Result<BTreeMap<String, f64>, Failure> {
-    flexlink::assign::parse_assignments(text).map_err(|e| Failure::usage(format!("--{flag}: {e}")))
-}
-
-/// The exact values of `NAME=V,...` (already checked by [`parse_assignments`]): the decimal
+/// The exact values of `NAME=V,...` (already checked by the state's parser): the decimal
 /// as written, or the parsed double's exact binary value for other spellings (`1e-3` is a
 /// decimal too; `inf` is rejected earlier).
 fn exact_assignments(text: &str) -> BTreeMap<String, Rational> {
@@ -52,41 +39,6 @@ fn exact_assignments(text: &str) -> BTreeMap<String, Rational> {
         }
     }
     out
-}
-
-/// Checks that `given` names exactly `expected`, and returns the values in that order.
-pub(super) fn ordered(
-    flag: &str,
-    given: &BTreeMap<String, f64>,
-    expected: &[&str],
-) -> Result<Vec<f64>, Failure> {
-    let list = || {
-        expected
-            .iter()
-            .map(|n| format!("`{n}`"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    if let Some(unknown) = given.keys().find(|k| !expected.contains(&k.as_str())) {
-        let hint = flexlink::assign::did_you_mean(unknown, expected);
-        return Err(Failure::usage(format!(
-            "--{flag}: unknown name `{unknown}`; {hint}expected: {}",
-            list()
-        )));
-    }
-    let missing: Vec<String> = expected
-        .iter()
-        .filter(|n| !given.contains_key(**n))
-        .map(|n| format!("`{n}`"))
-        .collect();
-    if !missing.is_empty() {
-        return Err(Failure::usage(format!(
-            "--{flag}: missing {}; expected: {}",
-            missing.join(", "),
-            list()
-        )));
-    }
-    Ok(expected.iter().map(|n| given[*n]).collect())
 }
 
 fn finite(name: &str, x: f64) -> Result<Value, Failure> {
@@ -115,45 +67,21 @@ fn matrix(name: &str, m: &[Vec<f64>]) -> Result<Value, Failure> {
 pub(super) fn run(args: Args) -> Result<(), Failure> {
     let eom = load::equations(&args.model)?;
     let coordinates = eom.coordinate_names();
-    let params = ordered(
-        "param",
-        &parse_assignments("param", &args.param)?,
-        &eom.parameter_names(),
-    )?;
-    let q = ordered("q", &parse_assignments("q", &args.q)?, &coordinates)?;
-    let qd = ordered("qd", &parse_assignments("qd", &args.qd)?, &coordinates)?;
-    let inputs = ordered(
-        "input",
-        &parse_assignments("input", &args.input)?,
-        &eom.input_names(),
-    )?;
-    let mut env: BTreeMap<String, f64> = BTreeMap::new();
-    let names = eom.parameter_names().into_iter().zip(params);
-    let names = names.chain(coordinates.iter().copied().zip(q.iter().copied()));
-    let velocities: Vec<String> = coordinates.iter().map(|c| format!("{c}_dot")).collect();
-    for (name, value) in names
-        .map(|(n, v)| (n.to_string(), v))
-        .chain(velocities.into_iter().zip(qd))
-    {
-        env.insert(name, value);
-    }
-    for (name, value) in eom.input_names().into_iter().zip(inputs) {
-        env.insert(name.to_string(), value);
-    }
+    let state = args.state.state(&eom)?;
+    let env = state.env(&eom);
     // Exact arithmetic: each value is taken as the decimal the user wrote (or its exact binary
     // value), so entries whose expanded terms cancel, and the solve for the accelerations, lose
     // nothing; only sin and cos are rounded, once, and every printed number once at the end.
-    let mut exact: BTreeMap<String, Rational> = BTreeMap::new();
-    exact.extend(exact_assignments(&args.param));
-    exact.extend(exact_assignments(&args.q));
-    exact.extend(exact_assignments(&args.input));
-    for (name, value) in exact_assignments(&args.qd) {
+    // Names not given are exactly zero.
+    let mut exact: BTreeMap<String, Rational> = env
+        .keys()
+        .map(|name| (name.clone(), Rational::ZERO))
+        .collect();
+    exact.extend(exact_assignments(&args.state.param));
+    exact.extend(exact_assignments(&args.state.q));
+    exact.extend(exact_assignments(&args.state.input));
+    for (name, value) in exact_assignments(&args.state.qd) {
         exact.insert(format!("{name}_dot"), value);
-    }
-    if let Some(missing) = env.keys().find(|k| !exact.contains_key(*k)) {
-        return Err(Failure::usage(format!(
-            "value of `{missing}` must be a finite number"
-        )));
     }
     let equations = eom
         .evaluate_exact(&|name| exact.get(name).cloned())
@@ -195,6 +123,7 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
         "qdd": qdd.iter().map(|x| finite("qdd", *x)).collect::<Result<Vec<_>, _>>()?,
         "kinetic_energy": finite("kinetic_energy", numeric.kinetic)?,
         "potential_energy": finite("potential_energy", numeric.potential)?,
+        "defaulted": state.defaulted.json(),
     });
     let _ = args.json;
     println!("{out}");

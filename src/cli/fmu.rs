@@ -61,7 +61,12 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             Ok(())
         }
         Err(FmuError::Model(rendered)) => Err(Failure::rendered(rendered)),
-        Err(e @ FmuError::UnknownParameter { .. }) => Err(Failure::usage(e.to_string())),
+        Err(
+            e @ (FmuError::UnknownParameter { .. }
+            | FmuError::Read { .. }
+            | FmuError::Emit(_)
+            | FmuError::ReservedName { .. }),
+        ) => Err(Failure::usage(e.to_string())),
         Err(e) => Err(Failure::runtime(e.to_string())),
     }
 }

@@ -56,9 +56,8 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
 /// `generate --model FILE --out FILE [--check]`.
 fn one_model(model: &Path, out: &Path, check: bool) -> Result<(), Failure> {
     if check {
-        let text = std::fs::read_to_string(model).map_err(|e| {
-            Failure::runtime(format!("cannot read model `{}`: {e}", model.display()))
-        })?;
+        let text = std::fs::read_to_string(model)
+            .map_err(|e| Failure::usage(format!("cannot read model `{}`: {e}", model.display())))?;
         let contents = kernel_file_from_source(&model.display().to_string(), &text)
             .map_err(|e| Failure::rendered(e.to_string()))?;
         if std::fs::read_to_string(out).ok().as_deref() != Some(contents.as_str()) {
@@ -82,6 +81,7 @@ fn one_model(model: &Path, out: &Path, check: bool) -> Result<(), Failure> {
             Ok(())
         }
         Err(e @ GenerateError::Emit(_)) => Err(Failure::rendered(e.to_string())),
+        Err(e @ GenerateError::Read { .. }) => Err(Failure::usage(e.to_string())),
         Err(e) => Err(Failure::runtime(e.to_string())),
     }
 }
@@ -89,16 +89,15 @@ fn one_model(model: &Path, out: &Path, check: bool) -> Result<(), Failure> {
 /// `generate --model FILE --lang c --out DIR [--check]`.
 fn c_model(model: &Path, dir: &Path, check: bool) -> Result<(), Failure> {
     if !dir.is_dir() {
-        return Err(Failure::runtime(format!(
+        return Err(Failure::usage(format!(
             "`{}` is not a directory: `--lang c --out` names the directory for the header and \
              the source file",
             dir.display()
         )));
     }
     if check {
-        let text = std::fs::read_to_string(model).map_err(|e| {
-            Failure::runtime(format!("cannot read model `{}`: {e}", model.display()))
-        })?;
+        let text = std::fs::read_to_string(model)
+            .map_err(|e| Failure::usage(format!("cannot read model `{}`: {e}", model.display())))?;
         let files = c_files_from_source(&model.display().to_string(), &text)
             .map_err(|e| Failure::rendered(e.to_string()))?;
         for (ext, contents) in [("h", &files.header), ("c", &files.source)] {
@@ -129,6 +128,7 @@ fn c_model(model: &Path, dir: &Path, check: bool) -> Result<(), Failure> {
             Ok(())
         }
         Err(e @ GenerateError::Emit(_)) => Err(Failure::rendered(e.to_string())),
+        Err(e @ GenerateError::Read { .. }) => Err(Failure::usage(e.to_string())),
         Err(e) => Err(Failure::runtime(e.to_string())),
     }
 }

@@ -9,28 +9,17 @@ use flexlink_codegen::EquationsOfMotion;
 use nalgebra::{Complex, DMatrix};
 use serde_json::{json, Value};
 
-use super::eval::{ordered, parse_assignments};
+use super::state::{Defaulted, StateArgs};
 use super::{load, Failure};
 use flexlink::linearize::{linearize, Arithmetic, LinearizeError, Options, StateSpace};
 
 /// The model and the state to linearize about (shared with `flexlink bode`).
 #[derive(Debug, clap::Args)]
-#[command(allow_negative_numbers = true)]
 pub(super) struct Point {
     /// The model file, e.g. model/beam_particle.flex.
     pub model: PathBuf,
-    /// Parameter values, `NAME=V,...` (all of them).
-    #[arg(long, default_value = "")]
-    pub param: String,
-    /// Coordinate values, `NAME=V,...`; coordinates not named are zero.
-    #[arg(long, default_value = "")]
-    pub q: String,
-    /// Velocities by coordinate name, `NAME=V,...`; velocities not named are zero.
-    #[arg(long, default_value = "")]
-    pub qd: String,
-    /// Input values at the operating point, `NAME=V,...`; inputs not named are zero.
-    #[arg(long, default_value = "")]
-    pub input: String,
+    #[command(flatten)]
+    pub state: StateArgs,
     /// Coordinates held at their values (and velocities), `NAME,...`: their rows and columns
     /// leave the state.
     #[arg(long, value_delimiter = ',')]
@@ -43,6 +32,7 @@ pub(super) struct Point {
 
 /// Linearize a model about a state.
 #[derive(Debug, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub(super) struct Args {
     #[command(flatten)]
     pub point: Point,
@@ -61,75 +51,19 @@ pub(super) struct Given {
     pub eom: EquationsOfMotion,
     /// Every symbol's value: parameters, coordinates, `<coord>_dot` velocities, inputs.
     pub env: BTreeMap<String, f64>,
-    /// Names left at zero, by flag.
-    pub defaulted: Value,
-}
-
-fn known(flag: &str, given: &BTreeMap<String, f64>, allowed: &[&str]) -> Result<(), Failure> {
-    match given.keys().find(|k| !allowed.contains(&k.as_str())) {
-        Some(k) => {
-            let list = allowed
-                .iter()
-                .map(|n| format!("`{n}`"))
-                .collect::<Vec<_>>()
-                .join(", ");
-            Err(Failure::usage(format!(
-                "--{flag}: unknown name `{k}`; expected: {list}"
-            )))
-        }
-        None => Ok(()),
-    }
+    /// Names left at zero.
+    pub defaulted: Defaulted,
 }
 
 impl Point {
     /// Reads the model and builds the state; unknown or missing names are usage errors.
     pub(super) fn load(&self) -> Result<Given, Failure> {
         let eom = load::equations(&self.model)?;
-        let coordinates = eom.coordinate_names();
-        let inputs = eom.input_names();
-        let params = ordered(
-            "param",
-            &parse_assignments("param", &self.param)?,
-            &eom.parameter_names(),
-        )?;
-        let q = parse_assignments("q", &self.q)?;
-        known("q", &q, &coordinates)?;
-        let qd = parse_assignments("qd", &self.qd)?;
-        known("qd", &qd, &coordinates)?;
-        let u = parse_assignments("input", &self.input)?;
-        known("input", &u, &inputs)?;
-        let mut env = BTreeMap::new();
-        for (name, value) in eom.parameter_names().iter().zip(params) {
-            env.insert(name.to_string(), value);
-        }
-        let missing = |given: &BTreeMap<String, f64>, names: &[&str]| -> Vec<String> {
-            names
-                .iter()
-                .filter(|n| !given.contains_key(**n))
-                .map(|n| n.to_string())
-                .collect()
-        };
-        let defaulted = json!({
-            "q": missing(&q, &coordinates),
-            "qd": missing(&qd, &coordinates),
-            "input": missing(&u, &inputs),
-        });
-        for c in &coordinates {
-            env.insert(c.to_string(), q.get(*c).copied().unwrap_or(0.0));
-            env.insert(format!("{c}_dot"), qd.get(*c).copied().unwrap_or(0.0));
-        }
-        for i in &inputs {
-            env.insert(i.to_string(), u.get(*i).copied().unwrap_or(0.0));
-        }
-        if let Some((name, _)) = env.iter().find(|(_, v)| !v.is_finite()) {
-            return Err(Failure::usage(format!(
-                "value of `{name}` must be a finite number"
-            )));
-        }
+        let state = self.state.state(&eom)?;
         Ok(Given {
+            env: state.env(&eom),
+            defaulted: state.defaulted,
             eom,
-            env,
-            defaulted,
         })
     }
 
@@ -168,9 +102,13 @@ pub(super) fn rows(m: &DMatrix<f64>) -> Value {
     )
 }
 
-/// Complex numbers as `[re, im]` pairs.
-pub(super) fn pairs(v: &[Complex<f64>]) -> Value {
-    Value::from(v.iter().map(|c| vec![c.re, c.im]).collect::<Vec<_>>())
+/// Complex numbers as `{"re": .., "im": ..}` objects, the one JSON form of every command.
+pub(super) fn complex_list(v: &[Complex<f64>]) -> Value {
+    Value::from(
+        v.iter()
+            .map(|c| json!({"re": c.re, "im": c.im}))
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// A complex number for people: `-1.5`, `+2i`, `-0.1+3i`.
@@ -219,8 +157,10 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             "c": rows(&ss.c),
             "d": rows(&ss.d),
             "equilibrium_residual": ss.equilibrium_residual,
-            "poles": pairs(&poles),
-            "defaulted": given.defaulted,
+            "equilibrium_tolerance": ss.equilibrium_tolerance,
+            "equilibrium": ss.equilibrium_residual <= ss.equilibrium_tolerance,
+            "poles": complex_list(&poles),
+            "defaulted": given.defaulted.json(),
         });
         println!("{out}");
         return Ok(());
@@ -252,25 +192,14 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
         out,
         "equilibrium residual |q''| = {:.3e}{}",
         ss.equilibrium_residual,
-        if ss.equilibrium_residual == 0.0 {
+        if ss.equilibrium_residual <= ss.equilibrium_tolerance {
             " (an equilibrium)"
         } else {
             ""
         }
     );
-    let defaulted: Vec<String> = ["q", "qd", "input"]
-        .iter()
-        .filter_map(|k| {
-            let names: Vec<&str> = given.defaulted[*k]
-                .as_array()?
-                .iter()
-                .filter_map(Value::as_str)
-                .collect();
-            (!names.is_empty()).then(|| format!("--{k} {}", names.join(",")))
-        })
-        .collect();
-    if !defaulted.is_empty() {
-        let _ = writeln!(out, "zero by default: {}", defaulted.join("; "));
+    if let Some(line) = given.defaulted.line() {
+        let _ = writeln!(out, "{line}");
     }
     print!("{out}");
     Ok(())

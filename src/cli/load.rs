@@ -10,7 +10,7 @@ use super::Failure;
 /// and every warning printed on stderr.
 pub(super) fn equations(path: &Path) -> Result<EquationsOfMotion, Failure> {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::runtime(format!("cannot read model `{}`: {e}", path.display())))?;
+        .map_err(|e| Failure::usage(format!("cannot read model `{}`: {e}", path.display())))?;
     let file = path.display().to_string();
     let eom = EquationsOfMotion::from_source(&text)
         .map_err(|d| Failure::rendered(d.render(&file, &text)))?;

@@ -1,7 +1,9 @@
 //! The `flexlink` command line: one module per subcommand, each with its own arguments.
 //!
-//! Every subcommand's `run` returns `Result<(), Failure>`; a `String` error converts to a
-//! runtime failure (exit code 1), usage errors exit with code 2.
+//! Every subcommand's `run` returns `Result<(), Failure>`. Exit codes, the same for every
+//! command: 0 when the work is done, 1 when it failed (a simulation that stopped early keeps
+//! the rows it wrote), 2 for bad input (a model file that does not read or derive, a scenario,
+//! flags); a `String` error converts to a failure of the work (1).
 
 use std::process::ExitCode;
 
@@ -18,6 +20,7 @@ mod linearize;
 mod load;
 mod modes;
 mod simulate;
+mod state;
 mod statespace;
 
 /// Exact equations of motion for flexible manipulators.
@@ -62,7 +65,7 @@ enum Command {
 /// Why a subcommand stopped, and with which exit code.
 #[derive(Debug)]
 pub(crate) struct Failure {
-    /// 1 for failures of the work itself, 2 for usage errors.
+    /// 1 for failures of the work itself, 2 for bad input.
     pub code: u8,
     /// What went wrong, for stderr.
     pub message: String,
@@ -81,16 +84,16 @@ impl Failure {
         }
     }
 
-    /// Rendered diagnostics of a model (exit code 1), printed exactly as rendered: the text
-    /// `model!` reports for the same file.
+    /// Rendered diagnostics of a model (bad input, exit code 2), printed exactly as rendered:
+    /// the text `model!` reports for the same file.
     pub(crate) fn rendered(message: impl Into<String>) -> Failure {
         Failure {
             rendered: true,
-            ..Failure::runtime(message)
+            ..Failure::usage(message)
         }
     }
 
-    /// A usage error (exit code 2).
+    /// Bad input: a usage error, a model or scenario that cannot be used (exit code 2).
     pub(crate) fn usage(message: impl Into<String>) -> Failure {
         Failure {
             code: 2,
@@ -152,13 +155,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Generate(args) => generate::run(args),
         Command::Linearize(args) => linearize::run(args),
         Command::Bode(args) => bode::run(args),
-        Command::Estimate(args) => estimate::run(args).map_err(Failure::from),
-        Command::Modes(args) => modes::run(args).map_err(Failure::from),
-        Command::Statespace(args) => statespace::run(args).map_err(Failure::from),
-        Command::Simulate(args) => simulate::run(args).map_err(Failure::from),
+        // The closed-form analyses of the single link fail only on the values given (a
+        // length that is not positive, gauges too few for the modes, an output that does not
+        // respond): bad input.
+        Command::Estimate(args) => estimate::run(args).map_err(Failure::usage),
+        Command::Modes(args) => modes::run(args).map_err(Failure::usage),
+        Command::Statespace(args) => statespace::run(args).map_err(Failure::usage),
+        Command::Simulate(args) => simulate::run(args),
         Command::Fmu(args) => fmu::run(args),
         Command::Expand { expression } => flexlink_codegen::Expr::parse(&expression)
             .map(|e| println!("{e}"))
-            .map_err(|e| Failure::runtime(e.to_string())),
+            .map_err(|e| Failure::usage(e.to_string())),
     }
 }

@@ -7,7 +7,9 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use flexlink::simulate::{self, Report};
+use flexlink::simulate::{self, Report, SimulateError};
+
+use super::Failure;
 
 /// Simulate a scenario: integrate the model, write `<name>.csv` and `<name>.svg`, and summarise.
 #[derive(Debug, clap::Args)]
@@ -114,9 +116,20 @@ fn write_pictures(
     Ok(written)
 }
 
+/// A scenario or model that cannot be used is bad input (exit code 2); a file that cannot be
+/// written is a failure of the run (1).
+fn failure(e: SimulateError) -> Failure {
+    match e {
+        SimulateError::Io {
+            action: "write", ..
+        } => Failure::runtime(e.to_string()),
+        _ => Failure::usage(e.to_string()),
+    }
+}
+
 /// Runs the subcommand; a failed run still writes its rows, then exits with code 1.
-pub(super) fn run(args: Args) -> Result<(), String> {
-    let scenario = simulate::read_scenario(args.scenario.as_deref()).map_err(|e| e.to_string())?;
+pub(super) fn run(args: Args) -> Result<(), Failure> {
+    let scenario = simulate::read_scenario(args.scenario.as_deref()).map_err(failure)?;
     let mut progress = Progress::new();
     let evaluator = args.evaluator;
     let loader = move |path: &std::path::Path, text: &str| match evaluator {
@@ -125,7 +138,7 @@ pub(super) fn run(args: Args) -> Result<(), String> {
     };
     let result = simulate::run(&scenario, &loader, &mut |f| progress.update(f));
     progress.finish();
-    let report: Report = result.map_err(|e| e.to_string())?;
+    let report: Report = result.map_err(failure)?;
     if let (Some(note), false) = (&report.fallback, args.json) {
         eprintln!("note: {note}");
     }
@@ -162,7 +175,7 @@ pub(super) fn run(args: Args) -> Result<(), String> {
         }
     }
     pictures?;
-    match report.error {
+    let stopped = match report.error {
         // Errors that name their own time (a state outside the model's domain).
         Some(e) if e.starts_with("t = ") => Err(format!(
             "simulation stopped: {e} (rows so far written to `{}`)",
@@ -174,5 +187,6 @@ pub(super) fn run(args: Args) -> Result<(), String> {
             csv.display()
         )),
         None => Ok(()),
-    }
+    };
+    stopped.map_err(Failure::runtime)
 }

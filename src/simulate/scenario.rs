@@ -38,9 +38,9 @@ pub const MAX_ROWS: f64 = 1e6;
 pub struct Location {
     /// The scenario file as given (or `<built-in default>`).
     pub file: String,
-    /// 1-based line.
+    /// 1-based line; 0 for the file as a whole (a key that is missing).
     pub line: usize,
-    /// 1-based column.
+    /// 1-based column (0 with line 0).
     pub column: usize,
     /// The TOML key path, e.g. `inputs.tau`.
     pub key: String,
@@ -48,7 +48,11 @@ pub struct Location {
 
 impl fmt::Display for Location {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}:{}", self.file, self.line, self.column)?;
+        if self.line == 0 {
+            f.write_str(&self.file)?;
+        } else {
+            write!(f, "{}:{}:{}", self.file, self.line, self.column)?;
+        }
         if !self.key.is_empty() {
             write!(f, " (`{}`)", self.key)?;
         }
@@ -256,6 +260,16 @@ impl Reader<'_> {
         }
     }
 
+    /// The file as a whole, for a key it lacks: there is no place to point at.
+    fn whole_file(&self, key: &str) -> Location {
+        Location {
+            file: self.file.clone(),
+            line: 0,
+            column: 0,
+            key: key.to_string(),
+        }
+    }
+
     fn err(&self, span: Range<usize>, key: &str, message: impl Into<String>) -> ScenarioError {
         ScenarioError {
             location: self.at(span, key),
@@ -434,13 +448,12 @@ impl Scenario {
             }
             r.err(span, "", format!("invalid TOML: {message}"))
         })?;
-        let whole = doc.span();
         let mut model = None;
         let mut s = Scenario {
             model: PathBuf::new(),
             model_at: r.at(0..0, "model"),
             params: Vec::new(),
-            params_at: r.at(0..0, "params"),
+            params_at: r.whole_file("params"),
             initial: Vec::new(),
             initial_velocity: Vec::new(),
             inputs: Vec::new(),
@@ -525,16 +538,23 @@ impl Scenario {
                 }
             }
         }
-        let end = whole.end.saturating_sub(1)..whole.end;
-        s.model = model
-            .ok_or_else(|| r.err(0..0, "model", "missing `model = \"path/to/model.flex\"`"))?;
-        if !seen_t_end {
-            return Err(r.err(
-                end.clone(),
-                "t_end",
-                "missing `t_end` (the end time, positive)",
-            ));
+        // Every key the file lacks, in one message about the file.
+        let mut missing = Vec::new();
+        if model.is_none() {
+            missing.push(("model", "`model = \"path/to/model.flex\"`"));
         }
+        if !seen_t_end {
+            missing.push(("t_end", "`t_end` (the end time, positive)"));
+        }
+        if !missing.is_empty() {
+            let keys: Vec<&str> = missing.iter().map(|(k, _)| *k).collect();
+            let what: Vec<&str> = missing.iter().map(|(_, w)| *w).collect();
+            return Err(ScenarioError {
+                location: r.whole_file(&keys.join(", ")),
+                message: format!("missing {}", what.join(" and ")),
+            });
+        }
+        s.model = model.unwrap_or_default();
         if s.output_interval.is_nan() {
             s.output_interval = s.t_end / 500.0;
         }

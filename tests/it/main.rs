@@ -4,6 +4,7 @@
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 mod analysis;
+mod cli;
 mod fmu;
 mod generated;
 mod link;

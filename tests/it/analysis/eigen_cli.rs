@@ -51,7 +51,7 @@ fn bad_freeze_and_missing_names_are_reported() {
         "--freeze",
         "phi",
     ]);
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot freeze `phi`"));
     let out = flexlink(&[
         "eigen",
@@ -86,15 +86,11 @@ fn coordinates_and_velocities_not_given_are_zero_and_listed() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(
         v["defaulted"],
-        serde_json::json!([
-            "q1",
-            "q2",
-            "theta",
-            "q1_dot",
-            "q2_dot",
-            "u_dot",
-            "theta_dot"
-        ])
+        serde_json::json!({
+            "q": ["q1", "q2", "theta"],
+            "qd": ["q1", "q2", "u", "theta"],
+            "input": ["tau", "f"],
+        })
     );
     // The same modes as with every coordinate spelled out.
     let mut args = vec!["eigen", "model/beam_particle.flex"];
@@ -104,17 +100,6 @@ fn coordinates_and_velocities_not_given_are_zero_and_listed() {
     assert_eq!(v["modes"], full["modes"]);
     assert_eq!(
         full["defaulted"],
-        serde_json::json!(["q1_dot", "q2_dot", "u_dot", "theta_dot"])
+        serde_json::json!({"q": [], "qd": ["q1", "q2", "u", "theta"], "input": ["tau", "f"]})
     );
-    // `eval` keeps requiring every coordinate.
-    let out = flexlink(&[
-        "eval",
-        "model/beam_particle.flex",
-        "--param",
-        "rho_a=1,ei=1,l=1,m=0,g=0",
-        "--q",
-        "u=0.5",
-    ]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--q: missing"));
 }

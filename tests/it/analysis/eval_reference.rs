@@ -144,7 +144,7 @@ fn a_broken_model_reports_its_location() {
         "--qd",
         "theta=0",
     ]);
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("broken.flex:3:15: error: unknown name `thta_dot`; did you mean `theta_dot`?"),

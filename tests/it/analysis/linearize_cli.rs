@@ -141,7 +141,7 @@ fn flexible_link_at_rest_is_the_statespace_of_the_closed_form() {
     assert_eq!(poles.len(), 6);
     for (k, w) in omega.iter().enumerate() {
         for (sign, pole) in [(-1.0, &poles[2 + 2 * k]), (1.0, &poles[3 + 2 * k])] {
-            let (re, im) = (pole[0].as_f64().unwrap(), pole[1].as_f64().unwrap());
+            let (re, im) = (pole["re"].as_f64().unwrap(), pole["im"].as_f64().unwrap());
             assert!(re.abs() < 1e-9 * w && (im - sign * w).abs() < 1e-10 * w);
         }
     }
@@ -181,7 +181,7 @@ fn hub_angle_zeros_are_the_clamped_free_frequencies() {
     assert_eq!(zeros.len(), 4);
     for (k, w) in omega.iter().enumerate() {
         for (sign, z) in [(-1.0, &zeros[2 * k]), (1.0, &zeros[2 * k + 1])] {
-            let (re, im) = (z[0].as_f64().unwrap(), z[1].as_f64().unwrap());
+            let (re, im) = (z["re"].as_f64().unwrap(), z["im"].as_f64().unwrap());
             assert!(re.abs() < 1e-9 * w, "zero {re} {im}");
             assert!(
                 (im - sign * w).abs() < 1e-10 * w,
@@ -267,7 +267,7 @@ fn tip_position_is_non_minimum_phase_and_the_plot_is_written() {
     // One zero in the right half plane per mode: the phase falls 180 at each pole and never
     // comes back.
     let zeros = out["zeros"].as_array().unwrap();
-    assert!(zeros.iter().any(|z| z[0].as_f64().unwrap() > 1.0));
+    assert!(zeros.iter().any(|z| z["re"].as_f64().unwrap() > 1.0));
     let phase = out["phase_deg"].as_array().unwrap();
     assert!((phase[0].as_f64().unwrap() + 180.0).abs() < 1e-6);
     assert!((phase[phase.len() - 1].as_f64().unwrap() + 540.0).abs() < 1e-6);

@@ -193,7 +193,7 @@ fn generate_model_reports_a_broken_model_once_and_writes_nothing() {
             "shapes.rs",
         ],
     );
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     // Exactly the committed rendering, the path as given.
     let stderr = String::from_utf8_lossy(&out.stderr);
     let expected = std::fs::read_to_string(root.join("model/fail/shapes.stderr"))
@@ -211,7 +211,7 @@ fn generate_model_reports_a_broken_model_once_and_writes_nothing() {
         &dir,
         &["generate", "--model", "model/none.flex", "--out", "none.rs"],
     );
-    assert_eq!(missing.status.code(), Some(1));
+    assert_eq!(missing.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&missing.stderr)
         .starts_with("error: cannot read model `model/none.flex`: "));
     assert!(!dir.join("none.rs").exists());
@@ -281,7 +281,7 @@ fn generate_model_lang_c_writes_a_header_and_a_source_that_check_accepts() {
             "out/beam_particle.h",
         ],
     );
-    assert_eq!(not_a_dir.status.code(), Some(1));
+    assert_eq!(not_a_dir.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&not_a_dir.stderr).contains("is not a directory"));
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -314,7 +314,7 @@ fn generate_model_lang_c_reports_a_broken_model_and_writes_nothing() {
             "out",
         ],
     );
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     let expected = std::fs::read_to_string(root.join("model/fail/shapes.stderr"))
         .unwrap_or_default()

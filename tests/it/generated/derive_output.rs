@@ -22,6 +22,20 @@ fn derive(model: &str, format: &str) -> String {
 }
 
 /// The three formats of one model, snapshot as `tests/snapshots/derive__MODEL_FORMAT.snap`.
+/// `v` with every object's keys in alphabetical order: the snapshot holds what the JSON says,
+/// whatever order the command prints its keys in.
+fn sorted(v: serde_json::Value) -> serde_json::Value {
+    match v {
+        serde_json::Value::Object(map) => {
+            let mut entries: Vec<(String, serde_json::Value)> = map.into_iter().collect();
+            entries.sort_by(|a, b| a.0.cmp(&b.0));
+            serde_json::Value::Object(entries.into_iter().map(|(k, v)| (k, sorted(v))).collect())
+        }
+        serde_json::Value::Array(items) => items.into_iter().map(sorted).collect(),
+        other => other,
+    }
+}
+
 fn snapshots(model: &str) {
     let settings = {
         let mut s = insta::Settings::clone_current();
@@ -34,7 +48,7 @@ fn snapshots(model: &str) {
         insta::assert_snapshot!(format!("derive__{model}_latex"), derive(model, "latex"));
         let json: serde_json::Value = serde_json::from_str(&derive(model, "json"))
             .unwrap_or_else(|e| panic!("{model}: not JSON: {e}"));
-        let pretty = serde_json::to_string_pretty(&json).unwrap();
+        let pretty = serde_json::to_string_pretty(&sorted(json)).unwrap();
         insta::assert_snapshot!(format!("derive__{model}_json"), pretty);
     });
 }

@@ -139,7 +139,7 @@ fn estimate_json_and_missing_gauges() {
         "--c",
         "0.0015",
     ]);
-    assert_eq!(code, 1);
+    assert_eq!(code, 2);
     assert!(err.contains("1 gauge(s) missing"), "{err}");
     assert!(err.contains("--min-norm"));
     let v = json(&[
@@ -161,9 +161,9 @@ fn estimate_json_and_missing_gauges() {
 }
 
 #[test]
-fn bad_values_exit_1_and_usage_errors_exit_2() {
+fn bad_values_and_usage_errors_exit_2() {
     let (code, _, err) = run(&["modes", "--length", "-1", "--ei", "1", "--rho-a", "1"]);
-    assert_eq!(code, 1);
+    assert_eq!(code, 2);
     assert!(err.contains("`length` must be positive"), "{err}");
     let (code, _, _) = run(&["modes", "--length", "1"]);
     assert_eq!(code, 2);
@@ -184,6 +184,6 @@ fn bad_values_exit_1_and_usage_errors_exit_2() {
         "--c",
         "0.001",
     ]);
-    assert_eq!(code, 1);
+    assert_eq!(code, 2);
     assert!(err.contains("outside the link"), "{err}");
 }

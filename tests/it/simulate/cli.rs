@@ -127,7 +127,7 @@ fn json_is_one_object_with_the_documented_keys() {
     }
     assert_eq!(
         v["q"].as_object().unwrap().keys().collect::<Vec<_>>(),
-        ["q1", "q2", "theta", "u"]
+        ["q1", "q2", "u", "theta"]
     );
     assert!(v["qd"]["u"].is_number());
     assert_eq!(v["steps"], 100);
@@ -153,7 +153,7 @@ fn json_is_one_object_with_the_documented_keys() {
 }
 
 #[test]
-fn bad_scenarios_exit_1_with_a_located_message() {
+fn bad_scenarios_exit_2_with_a_located_message() {
     let dir = scratch("bad");
     let path = dir.join("bad.toml");
     std::fs::write(
@@ -167,7 +167,7 @@ fn bad_scenarios_exit_1_with_a_located_message() {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(
         stderr.contains("bad.toml:22:19") && stderr.contains("unknown name `thetaa`"),
         "{stderr}"
@@ -177,7 +177,7 @@ fn bad_scenarios_exit_1_with_a_located_message() {
         .args(["simulate", "/nonexistent/x.toml"])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read `/nonexistent/x.toml`"));
 
     let out = bin().args(["simulate", "--no-such-flag"]).output().unwrap();
