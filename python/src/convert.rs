@@ -155,12 +155,17 @@ pub(crate) fn shielded<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
 
 /// The `RuntimeError` for a caught panic's payload.
 pub(crate) fn panic_error(payload: Box<dyn std::any::Any + Send>) -> PyErr {
+    PyRuntimeError::new_err(panic_text(payload))
+}
+
+/// `internal error in flexlink: MESSAGE` for a caught panic's payload.
+pub(crate) fn panic_text(payload: Box<dyn std::any::Any + Send>) -> String {
     let text = payload
         .downcast_ref::<String>()
         .map(String::as_str)
         .or_else(|| payload.downcast_ref::<&str>().copied())
         .unwrap_or("unknown cause");
-    PyRuntimeError::new_err(format!("internal error in flexlink: {text}"))
+    format!("internal error in flexlink: {text}")
 }
 
 /// A scenario dict as TOML text, for the scenario parser (which keeps every location).

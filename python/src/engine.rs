@@ -62,6 +62,11 @@ pub(crate) trait Engine: Send {
     /// inputs `inputs[k stride..]` (stride 0: the same inputs for every state), each computed
     /// exactly as a simulation's right-hand side computes it. The first failing state is the
     /// error, with its index.
+    ///
+    /// The numbers are checked once for the whole batch, and while every state runs cleanly
+    /// the model's fused kernel writes the rows directly: bit for bit what
+    /// [`Dynamics::acceleration`] returns, without its per-call set-up. From the first state
+    /// that does not (or for a model without a fused kernel) `Dynamics` runs, and reports.
     fn accelerations(
         &self,
         q: &[f64],
@@ -70,6 +75,18 @@ pub(crate) trait Engine: Send {
         stride: usize,
         out: &mut [f64],
     ) -> Result<(), (usize, String)>;
+
+    /// The fused kernel alone over the same rows, nothing checked: the baseline the bench
+    /// compares [`Engine::accelerations`] with. `false` when the model has no fused kernel
+    /// or a state fails it.
+    fn kernel_rows(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> bool;
 
     /// Runs a scenario (its parameters replace the ones set).
     fn simulate(&mut self, scenario: &Scenario, evaluator: &str) -> Result<Report, ScenarioError>;
@@ -82,6 +99,92 @@ where
     DefaultAllocator: Allocator<D>,
 {
     Vector::from_iterator_generic(dim, Const::<1>, values.iter().copied())
+}
+
+/// Whether every number is finite, without a branch per number (so that it vectorizes).
+fn finite(values: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    !values
+        .iter()
+        .fold(false, |any, x| any | (x.to_bits() & EXPONENT == EXPONENT))
+}
+
+impl<D: Dim, M: Model<D>> Erased<M, D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// The inputs of state `k`.
+    fn inputs_of(inputs: &[f64], stride: usize, m: usize, k: usize) -> &[f64] {
+        &inputs[k * stride..k * stride + m]
+    }
+
+    /// The model's fused kernel state by state straight into `out`, nothing checked; returns
+    /// how many rows it wrote (all of them, unless the model has no fused kernel or a state
+    /// fails it).
+    fn fused_rows(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> usize {
+        let dim = self.0.dimension();
+        let n = dim.value();
+        let m = self.0.inputs().len();
+        let mut qv = Vector::zeros_generic(dim, Const::<1>);
+        let mut qdv = Vector::zeros_generic(dim, Const::<1>);
+        let mut acc = Vector::zeros_generic(dim, Const::<1>);
+        for (k, row) in out.chunks_exact_mut(n).enumerate() {
+            qv.as_mut_slice().copy_from_slice(&q[k * n..(k + 1) * n]);
+            qdv.as_mut_slice().copy_from_slice(&qd[k * n..(k + 1) * n]);
+            let u = Self::inputs_of(inputs, stride, m, k);
+            match self.0.accelerations(&qv, &qdv, u, &mut acc) {
+                Ok(true) => row.copy_from_slice(acc.as_slice()),
+                _ => return k,
+            }
+        }
+        out.len() / n
+    }
+
+    /// The rows from `start` on, each through [`Dynamics::acceleration`] exactly as a
+    /// simulation's right-hand side (every check, the `L D L^T` solve where there is no fused
+    /// kernel); the first failing state is the error, with its index.
+    fn stepped_rows(
+        &self,
+        start: usize,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> Result<(), (usize, String)> {
+        let dim = self.0.dimension();
+        let n = dim.value();
+        let m = self.0.inputs().len();
+        // The inputs of the state at hand, read by the input law of the one `Dynamics` that
+        // serves every state (buffers sized once).
+        let current = RefCell::new(vec![0.0; m]);
+        let law = |_t: f64, _q: &Vector<D>, _qd: &Vector<D>, u: &mut [f64]| {
+            u.copy_from_slice(&current.borrow());
+        };
+        let mut dynamics = Dynamics::new(&self.0, law);
+        let mut qv = Vector::zeros_generic(dim, Const::<1>);
+        let mut qdv = Vector::zeros_generic(dim, Const::<1>);
+        let mut acc = Vector::zeros_generic(dim, Const::<1>);
+        for (k, row) in out.chunks_exact_mut(n).enumerate().skip(start) {
+            qv.as_mut_slice().copy_from_slice(&q[k * n..(k + 1) * n]);
+            qdv.as_mut_slice().copy_from_slice(&qd[k * n..(k + 1) * n]);
+            current
+                .borrow_mut()
+                .copy_from_slice(Self::inputs_of(inputs, stride, m, k));
+            dynamics
+                .acceleration(0.0, &qv, &qdv, &mut acc)
+                .map_err(|e| (k, e.to_string()))?;
+            row.copy_from_slice(acc.as_slice());
+        }
+        Ok(())
+    }
 }
 
 impl<D: Dim, M: Model<D> + Clone + Send + 'static> Engine for Erased<M, D>
@@ -136,38 +239,41 @@ where
         stride: usize,
         out: &mut [f64],
     ) -> Result<(), (usize, String)> {
-        let dim = self.0.dimension();
-        let n = dim.value();
-        let m = self.0.inputs().len();
-        // The inputs of the state at hand, read by the input law of the one `Dynamics` that
-        // serves every state (buffers sized once).
-        let current = RefCell::new(vec![0.0; m]);
-        let law = |_t: f64, _q: &Vector<D>, _qd: &Vector<D>, u: &mut [f64]| {
-            u.copy_from_slice(&current.borrow());
-        };
-        let mut dynamics = Dynamics::new(&self.0, law);
-        let mut qv = Vector::zeros_generic(dim, Const::<1>);
-        let mut qdv = Vector::zeros_generic(dim, Const::<1>);
-        let mut acc = Vector::zeros_generic(dim, Const::<1>);
+        let n = self.0.dimension().value();
         if n == 0 {
             return Ok(());
         }
-        if stride == 0 {
-            current.borrow_mut().copy_from_slice(&inputs[..m]);
+        let states = out.len() / n;
+        let m = self.0.inputs().len();
+        let used = if stride == 0 { m } else { states * stride };
+        // Where every number is finite the fused kernel's rows are the simulation step's own;
+        // from the first row it does not finish cleanly on, the step itself runs (and reports).
+        let clean =
+            finite(&q[..states * n]) && finite(&qd[..states * n]) && finite(&inputs[..used]);
+        let mut done = if clean {
+            self.fused_rows(q, qd, inputs, stride, out)
+        } else {
+            0
+        };
+        if let Some(bad) = out[..done * n].chunks_exact(n).position(|row| !finite(row)) {
+            done = bad;
         }
-        for (k, row) in out.chunks_exact_mut(n).enumerate() {
-            qv.as_mut_slice().copy_from_slice(&q[k * n..(k + 1) * n]);
-            qdv.as_mut_slice().copy_from_slice(&qd[k * n..(k + 1) * n]);
-            if m > 0 && stride > 0 {
-                let at = k * stride;
-                current.borrow_mut().copy_from_slice(&inputs[at..at + m]);
-            }
-            dynamics
-                .acceleration(0.0, &qv, &qdv, &mut acc)
-                .map_err(|e| (k, e.to_string()))?;
-            row.copy_from_slice(acc.as_slice());
+        if done < states {
+            self.stepped_rows(done, q, qd, inputs, stride, out)?;
         }
         Ok(())
+    }
+
+    fn kernel_rows(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> bool {
+        let n = self.0.dimension().value();
+        n == 0 || self.fused_rows(q, qd, inputs, stride, out) == out.len() / n
     }
 
     fn simulate(&mut self, scenario: &Scenario, evaluator: &str) -> Result<Report, ScenarioError> {
@@ -252,4 +358,79 @@ pub(crate) fn build(
         label: "derived at start-up, interpreted".into(),
         fallback,
     })
+}
+
+/// A model that panics: the test build's way to check that a panic inside the library reaches
+/// Python as a `RuntimeError` (compiled only with the `test-hooks` feature).
+#[cfg(feature = "test-hooks")]
+pub(crate) struct Panicking {
+    pub inner: Box<dyn Engine>,
+    /// A state whose first coordinate is this value panics.
+    pub trigger: f64,
+    /// The model's number of coordinates.
+    pub n: usize,
+}
+
+#[cfg(feature = "test-hooks")]
+impl Panicking {
+    fn check(&self, q: &[f64], rows: usize) {
+        let n = self.n;
+        if n > 0
+            && q[..rows * n]
+                .chunks_exact(n)
+                .any(|row| row[0] == self.trigger)
+        {
+            panic!(
+                "test hook: a state with the first coordinate {}",
+                self.trigger
+            );
+        }
+    }
+}
+
+#[cfg(feature = "test-hooks")]
+impl Engine for Panicking {
+    fn fork(&self) -> Box<dyn Engine> {
+        Box::new(Panicking {
+            inner: self.inner.fork(),
+            trigger: self.trigger,
+            n: self.n,
+        })
+    }
+
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), String> {
+        self.inner.set_parameters(values)
+    }
+
+    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, String> {
+        self.check(q, 1);
+        self.inner.evaluate(q, qd, inputs)
+    }
+
+    fn accelerations(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> Result<(), (usize, String)> {
+        self.check(q, out.len() / self.n.max(1));
+        self.inner.accelerations(q, qd, inputs, stride, out)
+    }
+
+    fn kernel_rows(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        stride: usize,
+        out: &mut [f64],
+    ) -> bool {
+        self.inner.kernel_rows(q, qd, inputs, stride, out)
+    }
+
+    fn simulate(&mut self, _: &Scenario, _: &str) -> Result<Report, ScenarioError> {
+        panic!("test hook: simulate");
+    }
 }

@@ -8,6 +8,7 @@ mod engine;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Mutex, OnceLock};
 
 use numpy::ndarray::Array2;
@@ -40,6 +41,9 @@ create_exception!(
 
 /// Batches at least this large are split over threads.
 const THREADED_BATCH: usize = 4096;
+
+/// How many states a thread of a split batch takes at a time.
+const SHARE: usize = 1024;
 
 /// The `ModelError` for the diagnostics of `source` (named `file` in the text).
 fn model_error(py: Python<'_>, file: &str, source: &str, d: &Diagnostics) -> PyErr {
@@ -84,6 +88,24 @@ impl Current {
             self.params = Some(params.to_vec());
         }
         Ok(())
+    }
+}
+
+/// The converted arguments of `accelerations`.
+struct StateArgs<'py> {
+    p: Vec<f64>,
+    q: Numbers<'py>,
+    qd: Numbers<'py>,
+    u: Numbers<'py>,
+    /// 0 when one set of inputs serves every state, else `m`.
+    stride: usize,
+    /// The number of states of a batch; `None` for one state of shape `(n,)`.
+    batch: Option<usize>,
+}
+
+impl StateArgs<'_> {
+    fn states(&self) -> usize {
+        self.batch.unwrap_or(1)
     }
 }
 
@@ -141,6 +163,76 @@ impl PyModel {
                 listed(&self.inputs)
             ))),
         }
+    }
+
+    /// The arguments of `accelerations`: parameters, one state or a batch of them, the
+    /// inputs shared or one row per state, every shape checked against the model.
+    fn state_args<'py>(
+        &self,
+        params: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        inputs: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<StateArgs<'py>> {
+        let p = values(params, &self.parameters, "parameter", false)?;
+        let n = self.coordinates.len();
+        let m = self.inputs.len();
+        // One state by name, or arrays of one state or a batch.
+        let state = |v: &Bound<'py, PyAny>, what: &str| -> PyResult<(Numbers<'py>, Vec<usize>)> {
+            if v.is_instance_of::<PyDict>() {
+                let v = values(v, &self.coordinates, what, false)?;
+                return Ok((Numbers::Owned(v), vec![n]));
+            }
+            array(v)
+        };
+        let (q, q_shape) = state(q, "coordinate")?;
+        let (qd, qd_shape) = state(qd, "velocity")?;
+        if q_shape != qd_shape {
+            return Err(PyValueError::new_err(format!(
+                "`q` and `qd` must have the same shape, got {q_shape:?} and {qd_shape:?}"
+            )));
+        }
+        let batch = match q_shape.as_slice() {
+            [k] if *k == n => None,
+            [b, k] if *k == n => Some(*b),
+            other => return Err(PyValueError::new_err(format!(
+                "`q` must have shape ({n},) or (batch, {n}) for the coordinates {}, got {other:?}",
+                listed(&self.coordinates)
+            ))),
+        };
+        let states = batch.unwrap_or(1);
+        // The inputs: one set for every state, or one row per state.
+        let (u, stride) = match inputs {
+            Some(obj) if !obj.is_none() && !obj.is_instance_of::<PyDict>() => {
+                let (ua, shape) = array(obj)?;
+                match shape.as_slice() {
+                    [k] if *k == m => (ua, 0),
+                    [b, k] if *k == m && batch == Some(*b) => (ua, m),
+                    other => {
+                        return Err(PyValueError::new_err(format!(
+                            "`inputs` must have shape ({m},) or ({states}, {m}) for the inputs {}, got {other:?}",
+                            listed(&self.inputs)
+                        )))
+                    }
+                }
+            }
+            other => (Numbers::Owned(self.inputs_or_zero(other, false)?), 0),
+        };
+        if let Some(i) = u.slice().iter().position(|x| !x.is_finite()) {
+            return Err(PyValueError::new_err(format!(
+                "input `{}` = {} must be finite",
+                self.inputs[i % m.max(1)],
+                u.slice()[i]
+            )));
+        }
+        Ok(StateArgs {
+            p,
+            q,
+            qd,
+            u,
+            stride,
+            batch,
+        })
     }
 
     /// Every symbol's value for the exact analyses: parameters, coordinates, `<c>_dot`, inputs.
@@ -370,81 +462,84 @@ impl PyModel {
         inputs: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         shielded(|| {
-            let p = values(params, &self.parameters, "parameter", false)?;
+            let args = self.state_args(params, q, qd, inputs)?;
             let n = self.coordinates.len();
-            let m = self.inputs.len();
-            // One state by name, or arrays of one state or a batch.
-            let state =
-                |v: &Bound<'py, PyAny>, what: &str| -> PyResult<(Numbers<'py>, Vec<usize>)> {
-                    if v.is_instance_of::<PyDict>() {
-                        let v = values(v, &self.coordinates, what, false)?;
-                        return Ok((Numbers::Owned(v), vec![n]));
-                    }
-                    array(v)
-                };
-            let (qs, q_shape) = state(q, "coordinate")?;
-            let (qds, qd_shape) = state(qd, "velocity")?;
-            if q_shape != qd_shape {
-                return Err(PyValueError::new_err(format!(
-                    "`q` and `qd` must have the same shape, got {q_shape:?} and {qd_shape:?}"
-                )));
-            }
-            let batch = match q_shape.as_slice() {
-                [k] if *k == n => None,
-                [b, k] if *k == n => Some(*b),
-                other => {
-                    return Err(PyValueError::new_err(format!(
-                        "`q` must have shape ({n},) or (batch, {n}) for the coordinates {}, got {other:?}",
-                        listed(&self.coordinates)
-                    )))
-                }
-            };
-            let states = batch.unwrap_or(1);
-            // The inputs: one set for every state, or one row per state.
-            let (u, stride): (Vec<f64>, usize) = match inputs {
-                Some(obj) if !obj.is_none() && !obj.is_instance_of::<PyDict>() => {
-                    let (ua, shape) = array(obj)?;
-                    match shape.as_slice() {
-                        [k] if *k == m => (ua.slice().to_vec(), 0),
-                        [b, k] if *k == m && batch == Some(*b) => (ua.slice().to_vec(), m),
-                        other => {
-                            return Err(PyValueError::new_err(format!(
-                                "`inputs` must have shape ({m},) or ({states}, {m}) for the inputs {}, got {other:?}",
-                                listed(&self.inputs)
-                            )))
-                        }
-                    }
-                }
-                other => (self.inputs_or_zero(other, false)?, 0),
-            };
-            if let Some(i) = u.iter().position(|x| !x.is_finite()) {
-                return Err(PyValueError::new_err(format!(
-                    "input `{}` = {} must be finite",
-                    self.inputs[i % m.max(1)],
-                    u[i]
-                )));
-            }
-            let (qs, qds) = (qs.slice(), qds.slice());
-            let mut out = vec![0.0; states * n];
+            let (qs, qds, u, stride) =
+                (args.q.slice(), args.qd.slice(), args.u.slice(), args.stride);
+            let mut out = vec![0.0; args.states() * n];
             let mut current = self.lock()?;
-            current.ensure(&p)?;
-            let result = match batch {
-                None => current.engine.accelerations(qs, qds, &u, stride, &mut out),
-                Some(b) => {
+            current.ensure(&args.p)?;
+            let result = match args.batch {
+                None => current.engine.accelerations(qs, qds, u, stride, &mut out),
+                Some(_) => {
                     let engine = &mut *current.engine;
-                    py.detach(|| batch_accelerations(engine, n, b, (qs, qds, &u, stride), &mut out))
+                    let rows: Rows<'_> = &|e, q, qd, u, s, out| e.accelerations(q, qd, u, s, out);
+                    py.detach(|| {
+                        batch_rows(engine, n, cores(), (qs, qds, u, stride), &mut out, rows)
+                    })
+                    .map_err(PyRuntimeError::new_err)?
                 }
             };
             drop(current);
-            result.map_err(|(k, e)| match batch {
+            result.map_err(|(k, e)| match args.batch {
                 None => PyValueError::new_err(e),
                 Some(_) => PyValueError::new_err(format!("state {k}: {e}")),
             })?;
-            match batch {
+            match args.batch {
                 None => Ok(PyArray1::from_slice(py, &out).into_any()),
                 Some(b) => matrix(py, b, n, out),
             }
         })
+    }
+
+    /// The model's fused kernel alone over a batch (the arguments of `accelerations`), on
+    /// `threads` threads split as `accelerations` splits them, nothing checked: the baseline
+    /// `bench.py` measures `accelerations` against. A `ValueError` for a model without a
+    /// fused kernel.
+    #[pyo3(signature = (params, q, qd, inputs=None, threads=1))]
+    fn _kernel_batch<'py>(
+        &self,
+        py: Python<'py>,
+        params: &Bound<'py, PyAny>,
+        q: &Bound<'py, PyAny>,
+        qd: &Bound<'py, PyAny>,
+        inputs: Option<&Bound<'py, PyAny>>,
+        threads: usize,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        shielded(|| {
+            let args = self.state_args(params, q, qd, inputs)?;
+            let n = self.coordinates.len();
+            let (qs, qds, u, stride) =
+                (args.q.slice(), args.qd.slice(), args.u.slice(), args.stride);
+            let mut out = vec![0.0; args.states() * n];
+            let mut current = self.lock()?;
+            current.ensure(&args.p)?;
+            let engine = &mut *current.engine;
+            let rows: Rows<'_> = &|e, q, qd, u, s, out| match e.kernel_rows(q, qd, u, s, out) {
+                true => Ok(()),
+                false => Err((0, "no fused kernel ran".into())),
+            };
+            py.detach(|| batch_rows(engine, n, threads, (qs, qds, u, stride), &mut out, rows))
+                .map_err(PyRuntimeError::new_err)?
+                .map_err(|(_, e)| PyValueError::new_err(e))?;
+            drop(current);
+            matrix(py, args.states(), n, out)
+        })
+    }
+
+    /// Test build only (feature `test-hooks`): from now on a state whose first coordinate is
+    /// `trigger` panics inside `eval` and `accelerations` (on whichever thread computes it),
+    /// and `simulate` panics, so the tests can check that no panic reaches Python.
+    #[cfg(feature = "test-hooks")]
+    fn _arm_panic(&self, trigger: f64) -> PyResult<()> {
+        let mut current = self.lock()?;
+        let inner = current.engine.fork();
+        current.engine = Box::new(engine::Panicking {
+            inner,
+            trigger,
+            n: self.coordinates.len(),
+        });
+        Ok(())
     }
 
     /// Runs a scenario given as TOML text (from a dict) or as a file; returns the columns,
@@ -625,63 +720,83 @@ fn scenario_error(message: String) -> PyErr {
     PyValueError::new_err(message)
 }
 
-/// The batch split over threads from [`THREADED_BATCH`] states on, one copy of the model per
-/// thread; each state is computed by the same code as a single call.
-fn batch_accelerations(
+/// What runs on each share of a batch: the rows of `out` from `q`, `qd` and the inputs
+/// (`stride` apart), on one copy of the model.
+type Rows<'a> = &'a (dyn Fn(&dyn Engine, &[f64], &[f64], &[f64], usize, &mut [f64]) -> Result<(), (usize, String)>
+         + Sync);
+
+/// The rows of `out` computed by `rows` on up to `threads` threads (from [`THREADED_BATCH`]
+/// states on; one copy of the model per thread). The threads take [`SHARE`] states at a time
+/// until none are left, so a thread the host deschedules holds up no other; the error is the
+/// first failing state in order, as a loop of single calls reports it. A panic on any thread
+/// is the outer error, with its message.
+fn batch_rows(
     engine: &mut dyn Engine,
     n: usize,
-    states: usize,
+    threads: usize,
     (q, qd, u, stride): (&[f64], &[f64], &[f64], usize),
     out: &mut [f64],
-) -> Result<(), (usize, String)> {
+    rows: Rows<'_>,
+) -> Result<Result<(), (usize, String)>, String> {
+    let states = out.len().checked_div(n).unwrap_or(0);
     let run = || -> Result<(), (usize, String)> {
-        let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
-        if states < THREADED_BATCH || threads < 2 || n == 0 {
-            return engine.accelerations(q, qd, u, stride, out);
+        if states < THREADED_BATCH || threads < 2 {
+            return rows(engine, q, qd, u, stride, out);
         }
         let threads = threads.min(states / (THREADED_BATCH / 2)).max(1);
-        let per = states.div_ceil(threads);
         let forks: Vec<Box<dyn Engine>> = (1..threads).map(|_| engine.fork()).collect();
-        std::thread::scope(|scope| {
-            let mut handles = Vec::new();
-            let mut chunks = out.chunks_mut(per * n).enumerate();
-            let first = chunks.next();
-            for ((k, chunk), fork) in chunks.zip(forks) {
-                let start = k * per;
-                let us = if stride == 0 { u } else { &u[start * stride..] };
-                let (qk, qdk) = (&q[start * n..], &qd[start * n..]);
-                handles.push(scope.spawn(move || {
-                    fork.accelerations(qk, qdk, us, stride, chunk)
-                        .map_err(|(i, e)| (start + i, e))
-                }));
-            }
-            let mut result = match first {
-                Some((_, chunk)) => engine.accelerations(q, qd, u, stride, chunk),
-                None => Ok(()),
+        let shares = Mutex::new(out.chunks_mut(SHARE * n).enumerate());
+        // The first failing state so far: shares after it are left undone.
+        let first = AtomicUsize::new(usize::MAX);
+        let failure = Mutex::new(None::<(usize, String)>);
+        let work = |engine: &dyn Engine| loop {
+            let next = match shares.lock() {
+                Ok(mut s) => s.next(),
+                Err(_) => None,
             };
-            for h in handles {
-                let r = h.join().unwrap_or_else(|_| {
-                    Err((
-                        0,
-                        "internal error in flexlink: a worker thread panicked".into(),
-                    ))
-                });
-                // The first failing state in order, as a loop of single calls would report.
-                if let (Ok(()), Err(e)) = (&result, r) {
-                    result = Err(e);
+            let Some((c, chunk)) = next else { return };
+            let start = c * SHARE;
+            if start > first.load(Ordering::Relaxed) {
+                continue;
+            }
+            let us = if stride == 0 { u } else { &u[start * stride..] };
+            if let Err((i, e)) = rows(engine, &q[start * n..], &qd[start * n..], us, stride, chunk)
+            {
+                let at = start + i;
+                first.fetch_min(at, Ordering::Relaxed);
+                if let Ok(mut f) = failure.lock() {
+                    if f.as_ref().is_none_or(|(k, _)| at < *k) {
+                        *f = Some((at, e));
+                    }
                 }
             }
-            result
-        })
+        };
+        let work = &work;
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = forks
+                .into_iter()
+                .map(|fork| scope.spawn(move || work(fork.as_ref())))
+                .collect();
+            work(&*engine);
+            // A worker's panic is re-raised here, so that its message is the one reported.
+            for h in handles {
+                if let Err(p) = h.join() {
+                    std::panic::resume_unwind(p);
+                }
+            }
+        });
+        match failure.into_inner() {
+            Ok(Some(e)) => Err(e),
+            Ok(None) => Ok(()),
+            Err(_) => Err((0, "a worker thread failed".into())),
+        }
     };
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).unwrap_or_else(|p| {
-        let text = p
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_default();
-        Err((0, format!("internal error in flexlink: {text}")))
-    })
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).map_err(convert::panic_text)
+}
+
+/// The machine's cores, the threads a large batch is split over.
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |t| t.get())
 }
 
 /// Emits the kernels of the model file at `path`: Rust into the file `out` (or `NAME.rs` in the

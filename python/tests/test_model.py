@@ -120,6 +120,19 @@ def test_a_failing_state_of_a_batch_is_named(beam):
         beam.accelerations(params, q, qd, u)
 
 
+def test_a_split_batch_names_its_first_failing_state(beam):
+    # 10^4 states are split over threads in shares of 1024; the later bad state may well be
+    # computed first, on the other thread.
+    q, qd, u = random_states(10_000)
+    q[7_500, 1] = np.nan
+    qd[3_100, 2] = np.inf
+    with pytest.raises(ValueError, match=r"state 3100: .*non-finite state.*u_dot = inf"):
+        beam.accelerations(BEAM_PARAMS, q, qd, u)
+    single = r"^non-finite state at t = 0: .*u_dot = inf"
+    with pytest.raises(ValueError, match=single):
+        beam.accelerations(BEAM_PARAMS, q[3_100], qd[3_100], u[3_100])
+
+
 def test_models_pickle_by_their_source_text(beam):
     copy = pickle.loads(pickle.dumps(beam))
     assert copy.name == beam.name and copy.evaluator == beam.evaluator and copy.path == beam.path
