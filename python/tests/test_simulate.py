@@ -36,6 +36,38 @@ def test_simulate_equals_the_cli(cli, tmp_path, scenario):
     np.testing.assert_array_equal(sim.qd[:, -1], sim.columns[model.coordinates[-1] + "_dot"])
 
 
+def test_simulate_runs_radau_as_the_cli_does(cli, tmp_path):
+    # The default slew's first second on `method = "radau"`, from a dict and from the same
+    # scenario as a file on the command line.
+    model = flexlink.load(ROOT / "model" / "beam_particle.flex")
+    scenario = dict(
+        model=str(ROOT / "model" / "beam_particle.flex"),
+        t_end=1.0,
+        output_interval=0.01,
+        params=BEAM_PARAMS,
+        initial=dict(q1=-0.031, q2=-0.041, u=0.2),
+        inputs=dict(
+            tau="0.8*(0.8 - theta) - 0.6*theta_dot + (rho_a*l^2/2 + m*u)*g*cos(theta)",
+            f="-3.0*(u - 0.6) - 0.5*u_dot + m*g*sin(theta)",
+        ),
+        integrator=dict(method="radau", rtol=1e-8, atol=1e-8),
+    )
+    path = tmp_path / "radau.toml"
+    path.write_text(flexlink.scenario_toml(scenario))
+    summary = cli.json("simulate", str(path), "--out", str(tmp_path), "--json")
+    _, rows = read_csv(tmp_path / "radau.csv")
+    sim = model.simulate(scenario)
+    np.testing.assert_allclose(sim.rows, rows, rtol=1e-12, atol=1e-12)
+    for key in ["steps", "rejected", "evaluations", "newton_iterations", "jacobians", "factorizations"]:
+        assert sim.summary[key] == summary[key], key
+    assert sim.summary["newton_iterations"] > 0 and sim.summary["factorizations"] > 0
+    # And it integrates the same slew as a tight explicit run (radau's accuracy is tested in
+    # tests/it/simulate/radau.rs; here it is 1.05e-7 relative at this rtol, 2026-12-25).
+    tight = model.simulate(dict(scenario, integrator=dict(method="dopri5", rtol=1e-12, atol=1e-14)))
+    scale = np.abs(tight.q).max(axis=0)
+    assert (np.abs(sim.q - tight.q) / scale).max() < 1e-6
+
+
 def test_a_dict_scenario_equals_its_file(beam):
     tomllib = pytest.importorskip("tomllib")
 
