@@ -63,7 +63,7 @@ pub(crate) trait Engine: Send {
     /// exactly as a simulation's right-hand side computes it. The first failing state is the
     /// error, with its index.
     ///
-    /// The numbers are checked once for the whole batch, and while every state runs cleanly
+    /// While every state runs cleanly (finite numbers in and out, the fused kernel succeeds)
     /// the model's fused kernel writes the rows directly: bit for bit what
     /// [`Dynamics::acceleration`] returns, without its per-call set-up. From the first state
     /// that does not (or for a model without a fused kernel) `Dynamics` runs, and reports.
@@ -118,9 +118,9 @@ where
         &inputs[k * stride..k * stride + m]
     }
 
-    /// The model's fused kernel state by state straight into `out`, nothing checked; returns
-    /// how many rows it wrote (all of them, unless the model has no fused kernel or a state
-    /// fails it).
+    /// The model's fused kernel state by state straight into `out`; returns how many rows it
+    /// wrote: all of them, unless the model has no fused kernel, a state fails it or, when
+    /// `checked`, a state, its inputs or its accelerations are not finite.
     fn fused_rows(
         &self,
         q: &[f64],
@@ -128,6 +128,7 @@ where
         inputs: &[f64],
         stride: usize,
         out: &mut [f64],
+        checked: bool,
     ) -> usize {
         let dim = self.0.dimension();
         let n = dim.value();
@@ -136,11 +137,17 @@ where
         let mut qdv = Vector::zeros_generic(dim, Const::<1>);
         let mut acc = Vector::zeros_generic(dim, Const::<1>);
         for (k, row) in out.chunks_exact_mut(n).enumerate() {
-            qv.as_mut_slice().copy_from_slice(&q[k * n..(k + 1) * n]);
-            qdv.as_mut_slice().copy_from_slice(&qd[k * n..(k + 1) * n]);
+            let (qk, qdk) = (&q[k * n..(k + 1) * n], &qd[k * n..(k + 1) * n]);
             let u = Self::inputs_of(inputs, stride, m, k);
+            if checked && !(finite(qk) & finite(qdk) & finite(u)) {
+                return k;
+            }
+            qv.as_mut_slice().copy_from_slice(qk);
+            qdv.as_mut_slice().copy_from_slice(qdk);
             match self.0.accelerations(&qv, &qdv, u, &mut acc) {
-                Ok(true) => row.copy_from_slice(acc.as_slice()),
+                Ok(true) if !checked || finite(acc.as_slice()) => {
+                    row.copy_from_slice(acc.as_slice())
+                }
                 _ => return k,
             }
         }
@@ -243,22 +250,10 @@ where
         if n == 0 {
             return Ok(());
         }
-        let states = out.len() / n;
-        let m = self.0.inputs().len();
-        let used = if stride == 0 { m } else { states * stride };
-        // Where every number is finite the fused kernel's rows are the simulation step's own;
+        // While every number is finite the fused kernel's rows are the simulation step's own;
         // from the first row it does not finish cleanly on, the step itself runs (and reports).
-        let clean =
-            finite(&q[..states * n]) && finite(&qd[..states * n]) && finite(&inputs[..used]);
-        let mut done = if clean {
-            self.fused_rows(q, qd, inputs, stride, out)
-        } else {
-            0
-        };
-        if let Some(bad) = out[..done * n].chunks_exact(n).position(|row| !finite(row)) {
-            done = bad;
-        }
-        if done < states {
+        let done = self.fused_rows(q, qd, inputs, stride, out, true);
+        if done < out.len() / n {
             self.stepped_rows(done, q, qd, inputs, stride, out)?;
         }
         Ok(())
@@ -273,7 +268,7 @@ where
         out: &mut [f64],
     ) -> bool {
         let n = self.0.dimension().value();
-        n == 0 || self.fused_rows(q, qd, inputs, stride, out) == out.len() / n
+        n == 0 || self.fused_rows(q, qd, inputs, stride, out, false) == out.len() / n
     }
 
     fn simulate(&mut self, scenario: &Scenario, evaluator: &str) -> Result<Report, ScenarioError> {

@@ -195,10 +195,12 @@ impl PyModel {
         let batch = match q_shape.as_slice() {
             [k] if *k == n => None,
             [b, k] if *k == n => Some(*b),
-            other => return Err(PyValueError::new_err(format!(
+            other => {
+                return Err(PyValueError::new_err(format!(
                 "`q` must have shape ({n},) or (batch, {n}) for the coordinates {}, got {other:?}",
                 listed(&self.coordinates)
-            ))),
+            )))
+            }
         };
         let states = batch.unwrap_or(1);
         // The inputs: one set for every state, or one row per state.
