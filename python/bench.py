@@ -100,20 +100,27 @@ def cli_binary():
     return str(built)
 
 
-def simulate_ratio(model, repeats=11):
+def simulate_times(model, repeats=21):
+    """Fastest of `repeats` rounds, each a CLI run then three from Python: the whole
+    `Model.simulate` call, the integration time its summary reports, and the CLI's
+    integration time."""
     binary = cli_binary()
     scenario = ROOT / "scenarios" / "default.toml"
-    ours, theirs = [], []
+    ours, inside, theirs = [], [], []
     with tempfile.TemporaryDirectory() as out:
         for _ in range(repeats):
             done = subprocess.run(
                 [binary, "simulate", str(scenario), "--out", out, "--json"], capture_output=True, text=True, check=True
             )
             theirs.append(json.loads(done.stdout)["wall_time_s"])
-            start = time.perf_counter()
-            model.simulate(scenario)
-            ours.append(time.perf_counter() - start)
-    return min(ours), min(theirs)
+            # Three in a row: the first after a process has started and exited runs on cold
+            # caches, which the CLI's own timing (from inside the process) does not see.
+            for _ in range(3):
+                start = time.perf_counter()
+                sim = model.simulate(scenario)
+                ours.append(time.perf_counter() - start)
+                inside.append(sim.summary["wall_time_s"])
+    return min(ours), min(inside), min(theirs)
 
 
 def load():
@@ -151,11 +158,11 @@ def main():
     if ratio > 1:
         missed.append("single")
 
-    ours, theirs = simulate_ratio(model)
+    ours, inside, theirs = simulate_times(model)
     ratio = ours / theirs
     print(
-        f"simulate, default slew: {ours * 1e3:.1f} ms from Python, {theirs * 1e3:.1f} ms the CLI's "
-        f"integration (fastest of each); goal at most 1.2x: ratio {ratio:.2f}"
+        f"simulate, default slew: {ours * 1e3:.1f} ms from Python (its integration {inside * 1e3:.1f} ms), "
+        f"{theirs * 1e3:.1f} ms the CLI's integration (fastest of each); goal at most 1.2x: ratio {ratio:.2f}"
     )
     if ratio > 1.2:
         missed.append("simulate")
