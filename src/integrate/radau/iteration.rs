@@ -1,0 +1,122 @@
+//! The simplified Newton iteration on the stage accelerations.
+
+use super::{Radau, State, MAX_ITERATIONS};
+use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::model::{Allocator, DefaultAllocator, Dim, Vector};
+
+impl<D: Dim> Radau<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// The stage coordinates and velocities of the stage accelerations in `work.x`.
+    pub(super) fn stages(&mut self, h: f64) {
+        let (tab, w) = (&self.tab, &mut self.work);
+        let State { q, qd, .. } = &self.state;
+        for i in 0..3 {
+            let (ci, a, a2) = (tab.c[i], tab.a[i], tab.a2[i]);
+            let (qi, vi) = (&mut w.q[i], &mut w.v[i]);
+            for k in 0..q.len() {
+                let (x0, x1, x2) = (w.x[0][k], w.x[1][k], w.x[2][k]);
+                vi[k] = qd[k] + h * (a[0] * x0 + a[1] * x1 + a[2] * x2);
+                qi[k] = q[k] + ci * h * qd[k] + h * h * (a2[0] * x0 + a2[1] * x1 + a2[2] * x2);
+            }
+        }
+    }
+
+    /// The weighted root mean square of `(dq, dv)` against the tolerances at the start.
+    pub(super) fn norm(&self, dq: &Vector<D>, dv: &Vector<D>) -> f64 {
+        let State { q, qd, .. } = &self.state;
+        let mut sum = 0.0;
+        for k in 0..q.len() {
+            let sq = self.atol + self.rtol * q[k].abs();
+            let sv = self.atol + self.rtol * qd[k].abs();
+            sum += (dq[k] / sq).powi(2) + (dv[k] / sv).powi(2);
+        }
+        (sum / (2 * q.len()).max(1) as f64).sqrt()
+    }
+
+    /// Simplified Newton iterations for step `h` from the predictor. `Ok(Ok(n))`: converged in
+    /// `n` iterations; `Ok(Err(ratio))`: not converging, retry with the step times `ratio`.
+    pub(super) fn solve<S: SecondOrderSystem<D>>(
+        &mut self,
+        sys: &mut S,
+        h: f64,
+    ) -> Result<Result<u32, f64>, DynamicsError> {
+        self.predict(h);
+        let t0 = self.state.t;
+        self.eta = self.eta.max(f64::EPSILON).powf(0.8);
+        let (mut previous, mut rate_old) = (1.0, 1.0);
+        for iteration in 0..MAX_ITERATIONS {
+            self.stats.newton_iterations += 1;
+            self.stages(h);
+            let w = &mut self.work;
+            for i in 0..3 {
+                let t = t0 + self.tab.c[i] * h;
+                sys.mass_and_force(t, &w.q[i], &w.v[i], &mut w.m, &mut w.f)?;
+                w.r[i].gemv(1.0, &w.m, &w.x[i], 0.0);
+                w.r[i] -= &w.f;
+            }
+            self.stats.evaluations += 3;
+            // Transformed: W = -(T^-1 (x) I) R, then the block solves, then dX = (T (x) I) W.
+            let ti = self.tab.ti;
+            for k in 0..w.r[0].len() {
+                let (r0, r1, r2) = (w.r[0][k], w.r[1][k], w.r[2][k]);
+                for (j, row) in ti.iter().enumerate() {
+                    w.w[j][k] = -(row[0] * r0 + row[1] * r1 + row[2] * r2);
+                }
+            }
+            self.real.solve_in_place(&mut w.w[0]);
+            let [_, w1, w2] = &mut w.w;
+            self.complex.solve_in_place(w1, w2);
+            let t = self.tab.t;
+            // The increments of the accelerations into `r`, and of the last stage's state.
+            for k in 0..w.r[0].len() {
+                let (y0, y1, y2) = (w.w[0][k], w.w[1][k], w.w[2][k]);
+                for (i, row) in t.iter().enumerate() {
+                    w.r[i][k] = row[0] * y0 + row[1] * y1 + row[2] * y2;
+                }
+            }
+            for k in 0..w.r[0].len() {
+                let (d0, d1, d2) = (w.r[0][k], w.r[1][k], w.r[2][k]);
+                let (a, a2) = (self.tab.a[2], self.tab.a2[2]);
+                w.eq[k] = h * h * (a2[0] * d0 + a2[1] * d1 + a2[2] * d2);
+                w.ev[k] = h * (a[0] * d0 + a[1] * d1 + a[2] * d2);
+            }
+            let size = self.norm(&self.work.eq, &self.work.ev);
+            if !size.is_finite() {
+                return Ok(Err(0.5));
+            }
+            if iteration >= 1 {
+                let rate = size / previous;
+                self.theta = if iteration == 1 {
+                    rate
+                } else {
+                    (rate * rate_old).sqrt()
+                };
+                rate_old = rate;
+                if self.theta < 0.99 {
+                    self.eta = self.theta / (1.0 - self.theta);
+                    let left = (MAX_ITERATIONS - 1 - iteration) as i32;
+                    let expected = self.eta * size * self.theta.powi(left) / self.newton_tol;
+                    if expected >= 1.0 {
+                        let q = expected.clamp(1e-4, 20.0);
+                        return Ok(Err(0.8 * q.powf(-1.0 / (4.0 + left as f64))));
+                    }
+                } else {
+                    return Ok(Err(0.5));
+                }
+            }
+            previous = size.max(f64::EPSILON);
+            let w = &mut self.work;
+            for i in 0..3 {
+                w.x[i] += &w.r[i];
+            }
+            if self.eta * size <= self.newton_tol {
+                // The stages of the converged accelerations (the last increment included).
+                self.stages(h);
+                return Ok(Ok(iteration + 1));
+            }
+        }
+        Ok(Err(0.5))
+    }
+}
