@@ -1,7 +1,14 @@
-//! The collocation polynomials: dense output for the output grid and events, and the
-//! predictor of the next step.
+//! Dense output and the predictor.
+//!
+//! The collocation polynomial of a step is only of the stage order, 3: its error inside the
+//! step is `O(h^4)`, the size of the embedded error estimate, which RADAU5 measures against
+//! `0.1 rtol^(2/3)`, well above `rtol` at tight tolerances (46 `rtol` at `rtol = 1e-8`). The
+//! output grid and events therefore read the quintic Hermite interpolant of `q` through `q`,
+//! `q'` and `q''` at both ends of the step, whose values there are of the method's order 5
+//! (`q'` is its derivative); the collocation polynomial of `q'` still extrapolates the next
+//! step's stage accelerations, where its accuracy only costs Newton iterations.
 
-use super::Radau;
+use super::{Radau, State};
 use crate::model::{Allocator, DefaultAllocator, Dim};
 
 impl<D: Dim> Radau<D>
@@ -55,5 +62,49 @@ where
             }
         }
         self.has_poly = true;
+    }
+
+    /// The state at `t` in the last step (`prev` to `state`) by the quintic Hermite
+    /// interpolant of `q` through `(q, q', q'')` at both ends, and its derivative for `q'`.
+    pub(super) fn hermite_into(&self, t: f64, out: &mut State<D>) {
+        let h = self.state.t - self.prev.t;
+        if h <= 0.0 || !self.has_poly {
+            out.copy_from(&self.state);
+            return;
+        }
+        let s = (t - self.prev.t) / h;
+        let (s2, s3) = (s * s, s * s * s);
+        let (s4, s5) = (s3 * s, s3 * s2);
+        // The basis on s in [0, 1] for q0, h v0, h^2 a0, q1, h v1, h^2 a1, and its derivative.
+        let p = [
+            1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5,
+            s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5,
+            0.5 * (s2 - 3.0 * s3 + 3.0 * s4 - s5),
+            10.0 * s3 - 15.0 * s4 + 6.0 * s5,
+            -4.0 * s3 + 7.0 * s4 - 3.0 * s5,
+            0.5 * (s3 - 2.0 * s4 + s5),
+        ];
+        let d = [
+            -30.0 * s2 + 60.0 * s3 - 30.0 * s4,
+            1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4,
+            0.5 * (2.0 * s - 9.0 * s2 + 12.0 * s3 - 5.0 * s4),
+            30.0 * s2 - 60.0 * s3 + 30.0 * s4,
+            -12.0 * s2 + 28.0 * s3 - 15.0 * s4,
+            0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4),
+        ];
+        let (a, b) = (&self.prev, &self.state);
+        out.t = t;
+        for k in 0..out.q.len() {
+            let y = [
+                a.q[k],
+                h * a.qd[k],
+                h * h * self.prev_acc[k],
+                b.q[k],
+                h * b.qd[k],
+                h * h * self.acc[k],
+            ];
+            out.q[k] = (0..6).map(|i| p[i] * y[i]).sum();
+            out.qd[k] = (0..6).map(|i| d[i] * y[i]).sum::<f64>() / h;
+        }
     }
 }

@@ -3,7 +3,7 @@
 
 use super::{Radau, State};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
-use crate::model::{Allocator, DefaultAllocator, Dim};
+use crate::model::{Allocator, DefaultAllocator, Dim, Matrix};
 
 impl<D: Dim> Radau<D>
 where
@@ -73,32 +73,60 @@ where
         let b = &self.blocks;
         let cr = h * self.tab.l_real;
         let (lr, li) = self.tab.l_complex;
-        let (mr, mi) = (h * lr, h * li);
-        // mu^2 and the complex matrix M + mu^2 K_t - mu C.
-        let (m2r, m2i) = (mr * mr - mi * mi, 2.0 * mr * mi);
-        let entries = b
-            .mass
-            .as_slice()
-            .iter()
-            .zip(b.stiffness.as_slice())
-            .zip(b.damping.as_slice());
-        let real = self.real.matrix().as_mut_slice();
-        let (cre, cim) = (
-            self.complex.re.as_mut_slice(),
-            self.complex.im.as_mut_slice(),
-        );
-        for ((((m, k), c), o), (zr, zi)) in entries
-            .zip(real.iter_mut())
-            .zip(cre.iter_mut().zip(cim.iter_mut()))
-        {
-            *o = m + cr * cr * k - cr * c;
-            *zr = m + m2r * k - mr * c;
-            *zi = m2i * k - mi * c;
-        }
+        b.newton_matrix(cr * cr, cr, self.real.matrix());
         self.stats.factorizations += 2;
-        let result = self.real.factor().and_then(|()| self.complex.factor());
+        let result = self.real.factor().and_then(|()| {
+            self.complex
+                .factor(&b.mass, &b.stiffness, &b.damping, (h * lr, h * li))
+        });
+        self.stats.dense_newton += u64::from(
+            self.real.is_structured()
+                && !(self.real.last_was_structured() && self.complex.last_was_structured()),
+        );
         self.singular = result.err();
         self.factored = result.is_ok().then_some(h);
         result.is_ok()
+    }
+}
+
+/// The Jacobian blocks at the start of a step: `M`, `K_t = (dM/dq) q'' - dr/dq + K` and
+/// `C = dr/dq'`.
+#[derive(Clone, Debug)]
+pub(super) struct Blocks<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    pub(super) mass: Matrix<D>,
+    pub(super) stiffness: Matrix<D>,
+    pub(super) damping: Matrix<D>,
+}
+
+impl<D: Dim> Blocks<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// Zero blocks of dimension `dim`.
+    pub(super) fn zeros(dim: D) -> Self {
+        let square = || Matrix::zeros_generic(dim, dim);
+        Blocks {
+            mass: square(),
+            stiffness: square(),
+            damping: square(),
+        }
+    }
+
+    /// Newton's matrix of an implicit step, `M + c_q K_t - c_v C`, into `out`: HHT-alpha's
+    /// with `c_q = (1 + alpha) beta h^2`, `c_v = (1 + alpha) gamma h`, the real one of Radau
+    /// IIA with `c_q = (h / gamma)^2`, `c_v = h / gamma`.
+    pub(super) fn newton_matrix(&self, c_q: f64, c_v: f64, out: &mut Matrix<D>) {
+        let entries = self
+            .mass
+            .as_slice()
+            .iter()
+            .zip(self.stiffness.as_slice())
+            .zip(self.damping.as_slice());
+        for (((m, k), c), o) in entries.zip(out.as_mut_slice()) {
+            *o = m + c_q * k - c_v * c;
+        }
     }
 }

@@ -14,25 +14,34 @@
 //! ```
 //!
 //! (`gamma`, `alpha +- i beta` the eigenvalues of `A^-1`): Newton's matrix of HHT-alpha's step
-//! with other coefficients, so the real one is factored in the arrow pattern on a mesh. The
+//! with other coefficients, so both are factored in the arrow pattern on a mesh (the complex one
+//! as a real matrix of 2 x 2 blocks, `complex`). The
 //! blocks `M`, `K_t`, `C` are kept across steps while Newton converges quickly; only the
 //! factorisations follow the step size.
 //!
 //! The error estimate is RADAU5's, `(I - h gamma0 J)^-1 (gamma0 h f(y0) + sum e_i Z_i)`, on
 //! `q` and `q'`, solved with the real factors (the `q'` block eliminated); the step follows
-//! Gustafsson's predictive controller, and the dense output is the collocation polynomial.
+//! Gustafsson's predictive controller; the dense output is the quintic Hermite interpolant
+//! through `q`, `q'`, `q''` at both ends of the step (`dense`).
+//!
+//! Files: `tableau` (the coefficients), `linear` (the Jacobian blocks and the real Newton
+//! matrix), `complex` (the complex one), `iteration` (Newton), `estimate` (the error),
+//! `dense` (output and predictor); the step and its control are here.
 
+mod complex;
 mod dense;
 mod estimate;
 mod iteration;
 mod linear;
 mod tableau;
 
-use super::newton::{ComplexLu, NewtonSolver, Singular};
+use super::newton::{NewtonSolver, Singular};
 use super::{min_step, IntegrateError, State, Stats, Stepper};
 use crate::arrow::ArrowShape;
 use crate::dynamics::SecondOrderSystem;
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
+use complex::ComplexSolver;
+use linear::Blocks;
 use tableau::Tableau;
 
 /// Most Newton iterations of one step.
@@ -78,17 +87,6 @@ where
     f2: Vector<D>,
 }
 
-/// The Jacobian blocks at the start of a step.
-#[derive(Clone, Debug)]
-struct Blocks<D: Dim>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    mass: Matrix<D>,
-    stiffness: Matrix<D>,
-    damping: Matrix<D>,
-}
-
 /// Three-stage Radau IIA with simplified Newton iterations, error control and dense output.
 #[derive(Clone, Debug)]
 pub struct Radau<D: Dim>
@@ -98,8 +96,9 @@ where
     tab: Tableau,
     state: State<D>,
     prev: State<D>,
-    /// The acceleration at the current state.
+    /// The acceleration at the current state and at the previous one (dense output).
     acc: Vector<D>,
+    prev_acc: Vector<D>,
     started: bool,
     h: f64,
     h_max: f64,
@@ -114,7 +113,7 @@ where
     /// Whether any blocks are held.
     have_blocks: bool,
     real: NewtonSolver<D>,
-    complex: ComplexLu<D>,
+    complex: ComplexSolver<D>,
     /// The step the factors are for (`None`: none valid).
     factored: Option<f64>,
     singular: Option<Singular>,
@@ -181,21 +180,18 @@ where
             prev: state.clone(),
             state,
             acc: zero.clone(),
+            prev_acc: zero.clone(),
             started: false,
             h,
             h_max: f64::INFINITY,
             rtol: rtol_t,
             atol: atol_t,
             newton_tol,
-            blocks: Blocks {
-                mass: square(),
-                stiffness: square(),
-                damping: square(),
-            },
+            blocks: Blocks::zeros(dim),
             fresh: false,
             have_blocks: false,
             real: NewtonSolver::new(dim, None),
-            complex: ComplexLu::new(dim),
+            complex: ComplexSolver::new(dim, None),
             factored: None,
             singular: None,
             eta: 1.0,
@@ -249,10 +245,12 @@ where
         self
     }
 
-    /// Factors the real Newton matrix in the arrow pattern `shape` of the model's mass matrix
-    /// when it holds (see [`crate::arrow::ArrowLu`]); `None` keeps the dense factorisation.
+    /// Factors the real and the complex Newton matrices in the arrow pattern `shape` of the
+    /// model's mass matrix when it holds (see [`crate::arrow::ArrowLu`]); `None` keeps the
+    /// dense factorisations.
     pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {
         self.real = NewtonSolver::new(self.state.dimension(), shape.as_ref());
+        self.complex = ComplexSolver::new(self.state.dimension(), shape.as_ref());
         self.factored = None;
         self
     }
@@ -371,6 +369,7 @@ where
             self.state.qd.copy_from(&self.work.v[2]);
             // Stiffly accurate: the last stage is the end of the step, and its acceleration
             // the equation of motion's there.
+            std::mem::swap(&mut self.prev_acc, &mut self.acc);
             self.acc.copy_from(&self.work.x[2]);
             self.stats.accepted += 1;
             self.singular = None;
@@ -391,21 +390,7 @@ where
     }
 
     fn interpolate_into(&self, t: f64, out: &mut State<D>) {
-        let h = self.state.t - self.prev.t;
-        if h <= 0.0 || !self.has_poly {
-            out.copy_from(&self.state);
-            return;
-        }
-        let s = (t - self.prev.t) / h;
-        let c = self.tab.c;
-        out.t = t;
-        for (poly, dst) in [(&self.poly_q, &mut out.q), (&self.poly_v, &mut out.qd)] {
-            for k in 0..dst.len() {
-                let u2 = poly[2][k] + (s - c[1]) * poly[3][k];
-                let u1 = poly[1][k] + (s - c[0]) * u2;
-                dst[k] = poly[0][k] + s * u1;
-            }
-        }
+        self.hermite_into(t, out);
     }
 
     fn previous_time(&self) -> f64 {

@@ -9,7 +9,8 @@ use flexlink::model::{Const, Model};
 use models::{BeadBar, Blowup, Cantilever, Chain, ChainN, Pendulum};
 use nalgebra::{SVector, Vector1, Vector2};
 
-fn run<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
+/// Steps `stepper` to `t_end` and returns the end state (shared with the Radau IIA tests).
+pub(super) fn run<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
     stepper: &mut I,
     sys: &mut S,
     t_end: f64,
@@ -20,7 +21,8 @@ fn run<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
     Ok(*stepper.state())
 }
 
-fn energy<const N: usize, M: Model<Const<N>>>(model: &M, s: &State<Const<N>>) -> f64 {
+/// The model's energy at `s` with its inputs at zero.
+pub(super) fn energy<const N: usize, M: Model<Const<N>>>(model: &M, s: &State<Const<N>>) -> f64 {
     let mut e = flexlink::model::Evaluation::zeros();
     model
         .eval(&s.q, &s.qd, &vec![0.0; model.inputs().len()], &mut e)
@@ -205,7 +207,7 @@ fn energy_is_conserved_at_tight_tolerances() {
 
 /// Angular frequencies of `(K, M)` for 2x2 matrices from the characteristic quadratic
 /// `det(K - w^2 M) = 0`, independent of any library eigen-solver.
-fn frequencies_2x2(
+pub(super) fn frequencies_2x2(
     m: nalgebra::Matrix2<f64>,
     k: nalgebra::Matrix2<f64>,
 ) -> (f64, f64, Vector2<f64>) {

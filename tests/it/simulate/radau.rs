@@ -2,47 +2,15 @@
 //! behaviour (never gaining energy on a conservative linear system, damping the unresolved
 //! modes), and its agreement with dopri5 on a shipped mesh model.
 
+use super::integrators::{energy, frequencies_2x2, run};
 use super::models::{Chain, ChainN, Pendulum};
 
 use std::path::Path;
 
-use flexlink::dynamics::{Dynamics, SecondOrderSystem, ZeroInputs};
-use flexlink::integrate::{IntegrateError, Radau, State, Stepper};
-use flexlink::model::{Const, Model};
+use flexlink::dynamics::{Dynamics, ZeroInputs};
+use flexlink::integrate::{Radau, State, Stepper};
 use flexlink::simulate;
 use nalgebra::{SVector, Vector1, Vector2};
-
-fn run<const N: usize, S: SecondOrderSystem<Const<N>>, I: Stepper<Const<N>>>(
-    stepper: &mut I,
-    sys: &mut S,
-    t_end: f64,
-) -> Result<State<Const<N>>, IntegrateError> {
-    while stepper.state().t < t_end {
-        stepper.step(sys, t_end)?;
-    }
-    Ok(*stepper.state())
-}
-
-fn energy<const N: usize, M: Model<Const<N>>>(model: &M, s: &State<Const<N>>) -> f64 {
-    let mut e = flexlink::model::Evaluation::zeros();
-    model
-        .eval(&s.q, &s.qd, &vec![0.0; model.inputs().len()], &mut e)
-        .unwrap();
-    e.energy()
-}
-
-/// The angular frequency and mode shape of the slow mode of a 2x2 `(K, M)`.
-fn slow_mode(m: nalgebra::Matrix2<f64>, k: nalgebra::Matrix2<f64>) -> (f64, Vector2<f64>) {
-    let a = m.determinant();
-    let b = -(k[(0, 0)] * m[(1, 1)] + k[(1, 1)] * m[(0, 0)]
-        - k[(0, 1)] * m[(1, 0)]
-        - k[(1, 0)] * m[(0, 1)]);
-    let c = k.determinant();
-    let w2 = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
-    // (K - w^2 M) x = 0 from its first row.
-    let x = Vector2::new(-(k[(0, 1)] - w2 * m[(0, 1)]), k[(0, 0)] - w2 * m[(0, 0)]);
-    (w2.sqrt(), x / x.amax())
-}
 
 #[test]
 fn radau_converges_with_order_five_at_the_step_points() {
@@ -50,7 +18,7 @@ fn radau_converges_with_order_five_at_the_step_points() {
     // three-stage Radau IIA is of order 5, so halving the step divides the error by about 32.
     let chain = Chain::new(1.0, 1.0, 1.0, 2.0);
     let (m, k) = chain.mass_stiffness();
-    let (w1, mode) = slow_mode(m, k);
+    let (w1, _, mode) = frequencies_2x2(m, k);
     let t_end = 10.0;
     let errors: Vec<f64> = [0.4, 0.2, 0.1]
         .iter()
@@ -65,6 +33,50 @@ fn radau_converges_with_order_five_at_the_step_points() {
     eprintln!("errors {errors:?}, ratios {ratios:.2?}");
     assert!(
         ratios.iter().all(|&r| (26.0..40.0).contains(&r)),
+        "errors {errors:?}, ratios {ratios:?}"
+    );
+}
+
+#[test]
+fn radau_dense_output_keeps_order_five_between_steps() {
+    // The same oscillator read between the step points: the interpolant of `q` through `q`,
+    // `q'`, `q''` at both ends of a step adds an error of order 6 to the end points' order 5,
+    // so the worst error over a fine grid still falls about 32 times per halving (the
+    // collocation polynomial alone, of the stage order 3, would give 16).
+    let chain = Chain::new(1.0, 1.0, 1.0, 2.0);
+    let (m, k) = chain.mass_stiffness();
+    let (w1, _, mode) = frequencies_2x2(m, k);
+    let t_end = 10.0;
+    let errors: Vec<[f64; 2]> = [0.4, 0.2, 0.1]
+        .iter()
+        .map(|&h| {
+            let mut sys = Dynamics::new(&chain, ZeroInputs);
+            let start = State::new(0.0, mode * 0.1, Vector2::zeros());
+            let mut radau = Radau::fixed(start, h).unwrap();
+            let mut out = start;
+            let mut worst = [0.0f64; 2];
+            let mut t = 0.0;
+            while radau.state().t < t_end {
+                radau.step(&mut sys, t_end).unwrap();
+                while t <= radau.state().t {
+                    radau.interpolate_into(t, &mut out);
+                    let exact_q = mode * (0.1 * (w1 * t).cos());
+                    let exact_v = mode * (-0.1 * w1 * (w1 * t).sin());
+                    worst[0] = worst[0].max((out.q - exact_q).amax());
+                    worst[1] = worst[1].max((out.qd - exact_v).amax());
+                    t += 0.0137;
+                }
+            }
+            worst
+        })
+        .collect();
+    let ratios: Vec<[f64; 2]> = errors
+        .windows(2)
+        .map(|w| [w[0][0] / w[1][0], w[0][1] / w[1][1]])
+        .collect();
+    eprintln!("errors (q, q') {errors:?}, ratios {ratios:.2?}");
+    assert!(
+        ratios.iter().flatten().all(|&r| (26.0..40.0).contains(&r)),
         "errors {errors:?}, ratios {ratios:?}"
     );
 }
