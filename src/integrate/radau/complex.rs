@@ -141,3 +141,79 @@ where
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Dyn;
+    use nalgebra::{DMatrix, DVector};
+
+    /// A random positive semidefinite arrow matrix of `elements` beam elements (two field
+    /// coordinates per node, the first node clamped) and two border coordinates.
+    fn arrow_psd(elements: usize, seed: &mut u64) -> DMatrix<f64> {
+        let n = 2 * elements + 2;
+        let mut m = DMatrix::zeros(n, n);
+        for e in 0..elements {
+            let mut dofs: Vec<usize> = (2 * e.saturating_sub(1)..2 * e + 2).collect();
+            dofs.extend([n - 2, n - 1]);
+            let k = dofs.len();
+            let a = DMatrix::from_fn(k, k, |_, _| {
+                *seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (*seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            });
+            let p = &a * a.transpose();
+            for (i, &di) in dofs.iter().enumerate() {
+                for (j, &dj) in dofs.iter().enumerate() {
+                    m[(di, dj)] += p[(i, j)];
+                }
+            }
+        }
+        m
+    }
+
+    #[test]
+    fn the_arrow_factors_of_the_turned_real_form_solve_the_complex_matrix() {
+        // M + mu^2 K - mu C with Radau's complex eigenvalue at steps from quasi-static to far
+        // beyond the stiffest mode: the 2 x 2 block arrow solve agrees with the dense complex
+        // L U and with the residual computed in complex arithmetic.
+        let elements = 6;
+        let n = 2 * elements + 2;
+        let shape = ArrowShape::hermite(n, 0, elements);
+        let mut seed = 7;
+        let mass = arrow_psd(elements, &mut seed) + DMatrix::identity(n, n);
+        let stiffness = arrow_psd(elements, &mut seed) * 1e4;
+        let damping = -arrow_psd(elements, &mut seed) * 0.1;
+        let (lr, li) = super::super::tableau::Tableau::new().l_complex;
+        let b0 = DVector::from_fn(n, |i, _| (i as f64 * 0.7).sin());
+        let c0 = DVector::from_fn(n, |i, _| (i as f64 * 0.3).cos());
+        for h in [1e-4, 1e-2, 1.0] {
+            let mu = (h * lr, h * li);
+            let mut arrow = ComplexSolver::<Dyn>::new(Dyn(n), Some(&shape));
+            let mut dense = ComplexSolver::<Dyn>::new(Dyn(n), None);
+            arrow.factor(&mass, &stiffness, &damping, mu).unwrap();
+            dense.factor(&mass, &stiffness, &damping, mu).unwrap();
+            assert!(arrow.last_was_structured() && !dense.last_was_structured());
+            let (mut xa, mut ya) = (b0.clone(), c0.clone());
+            let (mut xd, mut yd) = (b0.clone(), c0.clone());
+            arrow.solve_in_place(&mut xa, &mut ya);
+            dense.solve_in_place(&mut xd, &mut yd);
+            // (A + i B)(x + i y) = b + i c with A = M + Re(mu^2) K - Re(mu) C, B its imaginary.
+            let (m2r, m2i) = (mu.0 * mu.0 - mu.1 * mu.1, 2.0 * mu.0 * mu.1);
+            let a = &mass + &stiffness * m2r - &damping * mu.0;
+            let b = &stiffness * m2i - &damping * mu.1;
+            let rr = &a * &xa - &b * &ya - &b0;
+            let ri = &a * &ya + &b * &xa - &c0;
+            let scale = a.amax().max(b.amax()) * xa.amax().max(ya.amax());
+            assert!(
+                rr.amax().max(ri.amax()) < 1e-12 * scale,
+                "h {h}: residual {:e}, {:e}",
+                rr.amax(),
+                ri.amax()
+            );
+            let diff = (&xa - &xd).amax().max((&ya - &yd).amax());
+            assert!(diff < 1e-10 * xd.amax().max(yd.amax()), "h {h}: {diff:e}");
+        }
+    }
+}

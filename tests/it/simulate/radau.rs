@@ -41,8 +41,7 @@ fn radau_converges_with_order_five_at_the_step_points() {
 fn radau_dense_output_keeps_order_five_between_steps() {
     // The same oscillator read between the step points: the interpolant of `q` through `q`,
     // `q'`, `q''` at both ends of a step adds an error of order 6 to the end points' order 5,
-    // so the worst error over a fine grid still falls about 32 times per halving (the
-    // collocation polynomial alone, of the stage order 3, would give 16).
+    // so the worst error over a fine grid still falls about 32 times per halving.
     let chain = Chain::new(1.0, 1.0, 1.0, 2.0);
     let (m, k) = chain.mass_stiffness();
     let (w1, _, mode) = frequencies_2x2(m, k);
