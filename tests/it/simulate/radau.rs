@@ -195,4 +195,28 @@ fn radau_agrees_with_dopri5_on_the_eight_element_slew() {
     );
     assert!(worst < 1e-8, "worst relative difference {worst:e}");
     assert!(radau.stats.accepted < reference.stats.accepted);
+    // The measure at the tolerances users run: the largest difference in `q` over the
+    // output points, relative to each coordinate's largest magnitude, within 10 rtol (with
+    // atol = rtol / 100, below the elastic coordinates' size of 1e-3 to 6e-2).
+    let largest: Vec<f64> = (1..=n)
+        .map(|c| reference.rows.iter().fold(0.0f64, |m, r| m.max(r[c].abs())))
+        .collect();
+    for rtol in [1e-6, 1e-8] {
+        let run = with(&format!(
+            "[integrator]\nmethod = \"radau\"\nrtol = {rtol:e}\natol = {:e}\n",
+            rtol / 100.0
+        ));
+        let error = reference
+            .rows
+            .iter()
+            .zip(&run.rows)
+            .flat_map(|(a, b)| (1..=n).map(move |c| (a[c] - b[c]).abs()))
+            .enumerate()
+            .fold(0.0f64, |m, (k, d)| m.max(d / largest[k % n]));
+        eprintln!(
+            "rtol {rtol:e}: {} steps, error in q {error:e}",
+            run.stats.accepted
+        );
+        assert!(error < 10.0 * rtol, "rtol {rtol:e}: error in q {error:e}");
+    }
 }
