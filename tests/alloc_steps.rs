@@ -371,3 +371,31 @@ fn hht_on_a_compiled_mesh_kernel_with_its_arrow_structure_does_not_allocate() {
         "hht allocated {n} times in {steps} steps at Const<18>"
     );
 }
+
+#[test]
+fn radau_on_a_compiled_mesh_kernel_with_its_arrow_structure_does_not_allocate() {
+    use flexlink::kernels::BeamParticle8;
+    use flexlink_kernels::beam_particle_8 as k;
+    // The same beam under Radau IIA: its real and complex Newton matrices both factored in
+    // the arrow pattern (the complex one as 2 x 2 real blocks).
+    let model = BeamParticle8::new(k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]));
+    let law = |_: f64, q: &SVector<f64, 18>, qd: &SVector<f64, 18>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[k::THETA]) - 0.6 * qd[k::THETA];
+        out[1] = -3.0 * (q[k::U] - 0.6) - 0.5 * qd[k::U];
+    };
+    let mut sys = Dynamics::new(&model, law);
+    let mut q0 = SVector::<f64, 18>::zeros();
+    q0[k::U] = 0.2;
+    let start = State::new(0.0, q0, SVector::zeros());
+    let mut radau = Radau::new(start, 1e-6, 1e-8, None)
+        .unwrap()
+        .with_structure(model.mass_structure());
+    let (n, steps) = count(&mut radau, &mut sys, 0.02);
+    assert!(steps > 50);
+    assert!(radau.stats().factorizations > 0);
+    assert_eq!(radau.stats().dense_newton, 0);
+    assert_eq!(
+        n, 0,
+        "radau allocated {n} times in {steps} steps at Const<18>"
+    );
+}
