@@ -41,8 +41,7 @@ fn radau_converges_with_order_five_at_the_step_points() {
 fn radau_dense_output_keeps_order_five_between_steps() {
     // The same oscillator read between the step points: the interpolant of `q` through `q`,
     // `q'`, `q''` at both ends of a step adds an error of order 6 to the end points' order 5,
-    // so the worst error over a fine grid still falls about 32 times per halving (the
-    // collocation polynomial alone, of the stage order 3, would give 16).
+    // so the worst error over a fine grid still falls about 32 times per halving.
     let chain = Chain::new(1.0, 1.0, 1.0, 2.0);
     let (m, k) = chain.mass_stiffness();
     let (w1, _, mode) = frequencies_2x2(m, k);
@@ -196,4 +195,28 @@ fn radau_agrees_with_dopri5_on_the_eight_element_slew() {
     );
     assert!(worst < 1e-8, "worst relative difference {worst:e}");
     assert!(radau.stats.accepted < reference.stats.accepted);
+    // The measure at the tolerances users run: the largest difference in `q` over the
+    // output points, relative to each coordinate's largest magnitude, within 10 rtol (with
+    // atol = rtol / 100, below the elastic coordinates' size of 1e-3 to 6e-2).
+    let largest: Vec<f64> = (1..=n)
+        .map(|c| reference.rows.iter().fold(0.0f64, |m, r| m.max(r[c].abs())))
+        .collect();
+    for rtol in [1e-6, 1e-8] {
+        let run = with(&format!(
+            "[integrator]\nmethod = \"radau\"\nrtol = {rtol:e}\natol = {:e}\n",
+            rtol / 100.0
+        ));
+        let error = reference
+            .rows
+            .iter()
+            .zip(&run.rows)
+            .flat_map(|(a, b)| (1..=n).map(move |c| (a[c] - b[c]).abs()))
+            .enumerate()
+            .fold(0.0f64, |m, (k, d)| m.max(d / largest[k % n]));
+        eprintln!(
+            "rtol {rtol:e}: {} steps, error in q {error:e}",
+            run.stats.accepted
+        );
+        assert!(error < 10.0 * rtol, "rtol {rtol:e}: error in q {error:e}");
+    }
 }
