@@ -69,17 +69,31 @@ impl ElementEquations {
         let local_truncation = match &model.truncation {
             None => None,
             Some((names, order)) => {
-                let field = |n: &str| {
-                    n.strip_prefix(form.field.as_str())
-                        .is_some_and(|k| k.parse::<usize>().is_ok())
+                // The field's coordinates (or their velocities) are truncated all or none: the
+                // element's local ones stand for every node's.
+                let field = |n: &str, velocity: bool| {
+                    let k = n.strip_prefix(form.field.as_str());
+                    let k = match velocity {
+                        true => k.and_then(|k| k.strip_suffix("_dot")),
+                        false => k,
+                    };
+                    k.is_some_and(|k| k.parse::<usize>().is_ok())
                 };
-                let fields = names.iter().filter(|n| field(n)).count();
-                if fields != 0 && fields != 2 * form.elements {
-                    return None;
-                }
-                let mut local: Vec<String> = names.iter().filter(|n| !field(n)).cloned().collect();
-                if fields != 0 {
-                    local.extend(form.coordinates[..LOCAL].iter().cloned());
+                let mut local: Vec<String> = names
+                    .iter()
+                    .filter(|n| !field(n, false) && !field(n, true))
+                    .cloned()
+                    .collect();
+                for velocity in [false, true] {
+                    let fields = names.iter().filter(|n| field(n, velocity)).count();
+                    if fields != 0 && fields != 2 * form.elements {
+                        return None;
+                    }
+                    if fields != 0 {
+                        let suffix = if velocity { "_dot" } else { "" };
+                        let own = form.coordinates[..LOCAL].iter();
+                        local.extend(own.map(|c| format!("{c}{suffix}")));
+                    }
                 }
                 Some((local, *order))
             }

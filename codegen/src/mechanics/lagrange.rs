@@ -19,6 +19,23 @@ pub(super) fn lagrange(
     truncation: Option<(&[String], i32)>,
 ) -> PieceEquations {
     let n = coords.len();
+    let (whole_kinetic, whole_potential) = (kinetic, potential);
+    // Each derivative the equations take lowers the degree in the truncated symbols by at most
+    // one, and M and r take at most two, so the energy terms of degree above `order + 2` in
+    // them cannot reach a kept term: dropped before deriving (the quartic terms of a
+    // foreshortened beam are most of its energy).
+    let early = truncation.map(|(names, order)| {
+        let small: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+        let order = order.saturating_add(2);
+        (
+            kinetic.truncate(&small, order),
+            potential.truncate(&small, order),
+        )
+    });
+    let (kinetic, potential) = match &early {
+        Some((t, v)) => (t, v),
+        None => (kinetic, potential),
+    };
     // A coordinate the Lagrangian does not mention has zero rows and columns: a particle's
     // terms on one element touch six of a mesh's hundreds of coordinates, so the work stays
     // proportional to the coordinates involved instead of their square.
@@ -109,7 +126,7 @@ pub(super) fn lagrange(
         mass,
         stiffness,
         rhs,
-        kinetic: kinetic.clone(),
-        potential: potential.clone(),
+        kinetic: whole_kinetic.clone(),
+        potential: whole_potential.clone(),
     }
 }

@@ -3,6 +3,7 @@
 //! limits that bound the work of hostile input.
 
 mod bounded;
+mod cumulative;
 mod diagnostics;
 mod element_equations;
 mod element_jacobians;

@@ -1,5 +1,7 @@
 //! `scenarios/spin_up.toml` and `spin_up_no_stiffening.toml`: a prescribed spin-up of a long
-//! beam with and without centrifugal stiffening (Kane, Ryan and Banerjee's test).
+//! beam with and without the foreshortening of its centerline, and so with and without
+//! centrifugal stiffening (Kane, Ryan and Banerjee's test), on the model as derived, with no
+//! stiffening term added by hand.
 
 use flexlink::simulate::{self, Report};
 
@@ -13,8 +15,33 @@ fn run(file: &str) -> Report {
     let s = simulate::read_scenario(Some(&scenarios().join(file))).unwrap();
     let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
     assert!(r.error.is_none(), "{file}: {:?}", r.error);
-    assert!(r.evaluator.contains("interpreted"), "{}", r.evaluator);
+    assert!(
+        r.evaluator.contains("derived at start-up"),
+        "{}",
+        r.evaluator
+    );
     r
+}
+
+/// `spin_up.toml` on its model with `truncate w above 1;` appended: the consistent
+/// first-order equations (the linear theory of Kane, Ryan and Banerjee).
+fn run_first_order() -> Report {
+    let s = simulate::read_scenario(Some(&scenarios().join("spin_up.toml"))).unwrap();
+    let loader = |path: &std::path::Path, text: &str| {
+        simulate::load_model(path, &format!("{text}truncate w above 1;\n"))
+    };
+    let r = simulate::run(&s, &loader, &mut |_| {}).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    r
+}
+
+/// The most negative tip deflection and its time.
+fn peak(r: &Report) -> (f64, f64) {
+    let (tip, times) = (column(r, "tip_deflection"), column(r, "t"));
+    tip.iter().zip(&times).fold(
+        (0.0_f64, 0.0),
+        |m, (&x, &t)| if x < m.0 { (x, t) } else { m },
+    )
 }
 
 fn column(r: &Report, name: &str) -> Vec<f64> {
@@ -62,20 +89,27 @@ fn the_stiffened_beam_settles_and_the_unstiffened_one_diverges_past_the_first_fr
         "{summary}"
     );
     // With stiffening: the tip lags during the ramp, then rings down about the steady spin.
-    // Kane, Ryan and Banerjee (1987) publish the peak: -0.5723 m at 6.75 s. The run
-    // gives -0.5744 m at 6.76 s (0.4 % and 0.01 s off, on rows 0.02 s apart).
-    let (tip, times) = (column(&stiff, "tip_deflection"), column(&stiff, "t"));
-    let (peak, at) = tip.iter().zip(&times).fold(
-        (0.0_f64, 0.0),
-        |m, (&x, &t)| if x < m.0 { (x, t) } else { m },
-    );
+    // Kane, Ryan and Banerjee (1987) publish the peak of their first-order theory: -0.5723 m
+    // at 6.75 s. The inextensible beam as derived gives -0.5759 m at 6.78 s (0.63 %; its
+    // cubic and quartic terms deepen the peak), its first-order equations -0.5744 m at 6.76 s
+    // (0.37 %), on rows 0.02 s apart; eight elements move neither by 2e-5 m.
+    let tip = column(&stiff, "tip_deflection");
+    let first_order = run_first_order();
+    for (r, what) in [(&stiff, "derived"), (&first_order, "first order")] {
+        let (peak, at) = peak(r);
+        assert!(
+            (peak - -0.5723).abs() <= 0.01 * 0.5723,
+            "{what}: peak tip deflection {peak} m, published -0.5723 m"
+        );
+        assert!(
+            (at - 6.75).abs() <= 0.05,
+            "{what}: peak at t = {at} s, published 6.75 s"
+        );
+    }
+    let (nonlinear, linear) = (peak(&stiff).0, peak(&first_order).0);
     assert!(
-        (peak - -0.5723).abs() <= 0.02 * 0.5723,
-        "peak tip deflection {peak} m, published -0.5723 m"
-    );
-    assert!(
-        (at - 6.75).abs() <= 0.3,
-        "peak at t = {at} s, published 6.75 s"
+        nonlinear < linear && linear - nonlinear < 3e-3 * linear.abs(),
+        "{nonlinear} vs {linear}"
     );
     assert!(tip.last().unwrap().abs() < 1e-2, "{}", tip.last().unwrap());
     assert_eq!(stiff.t_final, 20.0);

@@ -7,12 +7,12 @@ use crate::algebra::poly::Expr;
 use crate::lang::ast::{Ast, Span};
 use crate::lang::text::trig;
 
-use super::mesh::{at_piecewise, integrate_mesh};
+use super::mesh::{at_piecewise, cumulative_mesh, integrate_mesh};
 use super::value::{algebra, dot, Value};
 use super::Context;
 
 /// The names of the built-in functions, for the message on an unknown one.
-const FUNCTIONS: &str = "sin, cos, rot, dot, dt, d, at, integral";
+const FUNCTIONS: &str = "sin, cos, rot, dot, dt, d, at, integral, cumulative";
 
 impl Context {
     pub(super) fn call(&mut self, name: &str, args: &[Ast], span: Span) -> Option<Value> {
@@ -64,6 +64,8 @@ impl Context {
                 }
                 self.report(v.map_at(span, &mut |e| e.integrate(&var, &lo, &hi)))
             }
+            ("cumulative", [a, x]) => self.cumulative(a, x, span),
+            ("cumulative", _) => arity(self, "2 arguments: f and a space variable"),
             ("integral", _) => arity(
                 self,
                 "1 argument (over the one `space`), 2 (f and a space variable) or 4: f, x, a, b",
@@ -196,6 +198,32 @@ impl Context {
                 result.and_then(|v| v.map_at(span, &mut |e| Ok(e * &super::element::marker())))
             }
             None => result,
+        };
+        self.report(result)
+    }
+
+    /// `cumulative(a, x)`: the integral of `a` over the space of `x` from its lower end to `x`,
+    /// element by element on its mesh (on element `k` the full integrals over the elements
+    /// before it plus the partial one on `k`).
+    fn cumulative(&mut self, a: &Ast, x: &Ast, span: Span) -> Option<Value> {
+        let name = self.symbol_arg(x, "cumulative")?;
+        let space = self.report(self.space_named(&name, x.span))?;
+        if self.element.is_some() && space.mesh.is_some() {
+            // One generic element does not see the elements before it: a model that reads
+            // them is derived whole (this message stays inside the element analysis).
+            self.error(span, "`cumulative` reads the elements before each one");
+            return None;
+        }
+        let result = match self.eval(a)? {
+            Value::Piecewise(p) if p.var == name => cumulative_mesh(&p, &name, &space.lower, span),
+            Value::Piecewise(p) => {
+                self.error(span, format!("the integrand is piecewise in `{}`, not on the mesh of `{name}`: `cumulative` integrates along a space", p.var));
+                return None;
+            }
+            v => {
+                let upper = Expr::symbol(&name);
+                v.map_at(span, &mut |e| e.integrate(&name, &space.lower, &upper))
+            }
         };
         self.report(result)
     }

@@ -224,15 +224,17 @@ impl Context {
                 }
             }
             Item::Truncate(names, order, span) => {
+                let mut small = Vec::new();
                 for n in names {
-                    if self.coordinate_index(n).is_none() {
-                        self.unknown_coordinate(n);
+                    match self.truncated_names(n) {
+                        Some(names) => small.extend(names),
+                        None => self.unknown_truncated(n),
                     }
                 }
                 if *order < 0 {
                     self.error(*span, "the truncation order must be 0 or more");
                 }
-                model.truncation = Some((names.iter().map(|n| n.name.clone()).collect(), *order));
+                model.truncation = Some((small, *order));
             }
             _ => {}
         }
@@ -248,6 +250,35 @@ impl Context {
             return;
         }
         self.symbols.insert(name.name.clone(), (kind, name.span));
+    }
+
+    /// The symbols a name in `truncate` stands for: a coordinate or a velocity itself; a
+    /// field every one of its coordinates and their velocities (a deflection and its rate are
+    /// small of the same order).
+    fn truncated_names(&self, n: &Named) -> Option<Vec<String>> {
+        if let Some(coordinates) = self.fields.get(&n.name) {
+            let velocities = coordinates.iter().map(|c| format!("{c}_dot"));
+            return Some(coordinates.iter().cloned().chain(velocities).collect());
+        }
+        let known = self
+            .coordinates
+            .iter()
+            .any(|c| *c.position == *n.name || *c.velocity == *n.name);
+        known.then(|| vec![n.name.clone()])
+    }
+
+    fn unknown_truncated(&mut self, n: &Named) {
+        let coordinates = self.coordinates.iter().map(|c| format!("`{}`", c.position));
+        let fields = self.fields.keys().map(|f| format!("`{f}`"));
+        let declared: Vec<String> = coordinates.chain(fields).collect();
+        self.error(
+            n.span,
+            format!(
+                "`truncate` takes coordinates, their velocities and fields; `{}` is none of them; declared: {}",
+                n.name,
+                declared.join(", ")
+            ),
+        );
     }
 
     pub(super) fn coordinate_index(&self, n: &Named) -> Option<usize> {

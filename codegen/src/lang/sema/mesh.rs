@@ -82,7 +82,9 @@ impl Context {
         };
         if let Some(element) = &mut self.element {
             element.fields.push(prefix.name.clone());
-            for name in super::element::local_names(&prefix.name) {
+            let names = super::element::local_names(&prefix.name);
+            self.fields.insert(w.name.clone(), names.to_vec());
+            for name in names {
                 self.declare_coordinate(&name, prefix.span);
                 model.coordinates.push(Declaration {
                     name: Named {
@@ -98,6 +100,8 @@ impl Context {
                 .or_insert(w.span.start);
             return;
         }
+        let names: Vec<String> = (1..=2 * n).map(|k| format!("{}{k}", prefix.name)).collect();
+        self.fields.insert(w.name.clone(), names);
         for k in 1..=2 * n {
             let name = format!("{}{k}", prefix.name);
             let what = if k % 2 == 1 { "deflection" } else { "slope" };
@@ -337,4 +341,38 @@ pub(super) fn integrate_mesh(
         total = plain_add(total, part, span)?;
     }
     Ok(total)
+}
+
+/// `cumulative(f, x)` of a field on the mesh of `x` from `lo`: the shared part integrated from
+/// `lo` to `x`; on element `k` the full integrals of the elements before it (each taken once)
+/// plus the integral over `k` from its first node to `x`.
+pub(super) fn cumulative_mesh(p: &Piecewise, x: &str, lo: &Expr, span: Span) -> Checked<Value> {
+    let upper = Expr::symbol(x);
+    let base = p.base.map_at(span, &mut |e| e.integrate(x, lo, &upper))?;
+    let elements: Vec<usize> = (0..p.pieces.len()).collect();
+    let whole = each_piece(&elements, &|&e| {
+        let (a, b) = (&p.breaks[e], &p.breaks[e + 1]);
+        p.pieces[e].map_at(span, &mut |f| f.integrate(x, a, b))
+    })?;
+    let partial = each_piece(&elements, &|&e| {
+        p.pieces[e].map_at(span, &mut |f| f.integrate(x, &p.breaks[e], &upper))
+    })?;
+    let mut before: Option<Value> = None;
+    let mut pieces = Vec::with_capacity(partial.len());
+    for (part, full) in partial.into_iter().zip(whole) {
+        pieces.push(match &before {
+            Some(sum) => plain_add(sum.clone(), part, span)?,
+            None => part,
+        });
+        before = Some(match before {
+            Some(sum) => plain_add(sum, full, span)?,
+            None => full,
+        });
+    }
+    Ok(Value::Piecewise(Box::new(Piecewise {
+        var: p.var.clone(),
+        breaks: p.breaks.clone(),
+        base,
+        pieces,
+    })))
 }

@@ -160,6 +160,8 @@ struct Context {
     spaces: Vec<Space>,
     /// Elements declared on each `space` item, by space name (known in the first pass).
     elements: BTreeMap<String, i64>,
+    /// The coordinates of each `field`, by field name.
+    fields: BTreeMap<String, Vec<String>>,
     /// Set while analysing one generic element in place of the mesh.
     element: Option<element::ElementMode>,
     /// Set while analysing with the values at a particle kept as symbols.

@@ -1,0 +1,13 @@
+model cumulative;
+param rho_a;
+param ei;
+coord theta;
+coord u;
+space x in 0..1 elements 2;
+field w = hermite(x, q);
+let a = cumulative(d(w, x)^2);
+let b = cumulative(d(w, x)^2, theta);
+let c = cumulative(at(w, x, u)^2, x);
+kinetic = integral(1/2*rho_a*dt(w)^2) + 1/2*theta_dot^2 + 1/2*u_dot^2;
+potential = integral(1/2*ei*d(w, x, 2)^2);
+truncate w, v above 1;
