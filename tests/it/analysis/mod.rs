@@ -6,3 +6,4 @@ mod eigen_cli;
 mod eval_reference;
 mod linearize_cli;
 mod linearize_reference;
+mod rotating_beam;
