@@ -72,8 +72,8 @@ fn chordwise_frequencies_are_the_flapwise_ones_softened_by_the_spin() {
     // The same beam bending in its plane of rotation: the centrifugal force now also pulls
     // the deflected points outward, `rho_a Omega^2 v`, which lowers every squared frequency
     // by exactly `Omega^2`; the Coriolis coupling with the foreshortening is of second order.
-    let flap = EquationsOfMotion::from_source(&std::fs::read_to_string(model_path()).unwrap())
-        .unwrap();
+    let flap =
+        EquationsOfMotion::from_source(&std::fs::read_to_string(model_path()).unwrap()).unwrap();
     let chord = EquationsOfMotion::from_source(
         "model chordwise; param rho_a; param ei; param l; coord theta;
          space x in 0..l elements 10;
@@ -117,7 +117,11 @@ fn the_command_line_gives_the_same_poles() {
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     let mut omega: Vec<f64> = json["poles"]
         .as_array()
