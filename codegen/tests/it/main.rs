@@ -13,5 +13,6 @@ mod mechanics;
 mod mesh;
 mod multi_link;
 mod properties;
+mod space;
 mod stubs;
 mod trig;

@@ -8,11 +8,12 @@ use crate::lang::ast::{Ast, Span};
 use crate::lang::text::trig;
 
 use super::mesh::{at_piecewise, cumulative_mesh, integrate_mesh};
-use super::value::{algebra, dot, Value};
+use super::value::{algebra, cross, dot, Value};
 use super::Context;
 
 /// The names of the built-in functions, for the message on an unknown one.
-const FUNCTIONS: &str = "sin, cos, rot, dot, dt, d, at, integral, cumulative";
+const FUNCTIONS: &str =
+    "sin, cos, rot, rot_x, rot_y, rot_z, dot, cross, dt, d, at, integral, cumulative";
 
 impl Context {
     pub(super) fn call(&mut self, name: &str, args: &[Ast], span: Span) -> Option<Value> {
@@ -32,6 +33,11 @@ impl Context {
                 self.report(algebra(span, trig(name, &inner).map(Value::Scalar)))
             }
             ("rot", [a]) => self.rotation(a),
+            ("rot_x" | "rot_y" | "rot_z", [a]) => self.rotation_about(name, a),
+            ("cross", [a, b]) => {
+                let (x, y) = (self.eval(a)?, self.eval(b)?);
+                self.report(cross(x, y, span))
+            }
             ("dot", [a, b]) => {
                 let (x, y) = (self.eval(a)?, self.eval(b)?);
                 self.report(dot(x, y, span))
@@ -70,8 +76,10 @@ impl Context {
                 self,
                 "1 argument (over the one `space`), 2 (f and a space variable) or 4: f, x, a, b",
             ),
-            ("sin" | "cos" | "rot" | "dt", _) => arity(self, "1 argument"),
-            ("dot", _) => arity(self, "2 arguments"),
+            ("sin" | "cos" | "rot" | "rot_x" | "rot_y" | "rot_z" | "dt", _) => {
+                arity(self, "1 argument")
+            }
+            ("dot" | "cross", _) => arity(self, "2 arguments"),
             ("at", _) => arity(self, "3 arguments: an expression, a symbol and its value"),
             _ => {
                 self.error(
@@ -93,6 +101,38 @@ impl Context {
                 None
             }
         }
+    }
+
+    /// `rot_x(a)`, `rot_y(a)`, `rot_z(a)`: the 3 x 3 rotation by `a` about that axis of a
+    /// right-handed frame (`rot_z` is `rot` with the z axis kept).
+    fn rotation_about(&mut self, name: &str, a: &Ast) -> Option<Value> {
+        let inner = self.scalar(a)?;
+        let (s, c) = match Expr::sin_cos_of(&inner) {
+            Ok(pair) => pair,
+            Err(e) => {
+                self.error(a.span, e.to_string());
+                return None;
+            }
+        };
+        let (zero, one) = (Expr::zero(), Expr::int(1));
+        let rows = match name {
+            "rot_x" => [
+                [one, zero.clone(), zero.clone()],
+                [zero.clone(), c.clone(), -&s],
+                [zero, s, c],
+            ],
+            "rot_y" => [
+                [c.clone(), zero.clone(), s.clone()],
+                [zero.clone(), one, zero.clone()],
+                [-&s, zero, c],
+            ],
+            _ => [
+                [c.clone(), -&s, zero.clone()],
+                [s, c, zero.clone()],
+                [zero.clone(), zero, one],
+            ],
+        };
+        Some(Value::Matrix(rows.into_iter().map(Vec::from).collect()))
     }
 
     /// `d(a, var)` and `d(a, var, order)`, the partial derivative.

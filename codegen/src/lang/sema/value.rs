@@ -419,6 +419,43 @@ pub(super) fn dot(x: Value, y: Value, span: Span) -> Checked<Value> {
     })
 }
 
+/// `cross(x, y)` of two 3-vectors, piecewise or not.
+pub(super) fn cross(x: Value, y: Value, span: Span) -> Checked<Value> {
+    bilinear(x, y, span, false, &|x, y| match (x, y) {
+        (Value::Vector(a), Value::Vector(b)) if a.len() == 3 && b.len() == 3 => {
+            let component = |i: usize, j: usize| {
+                let ab = a[i].checked_mul(&b[j])?;
+                let ba = a[j].checked_mul(&b[i])?;
+                Ok(&ab - &ba)
+            };
+            let items = [component(1, 2), component(2, 0), component(0, 1)];
+            algebra(
+                span,
+                items
+                    .into_iter()
+                    .collect::<Result<_, _>>()
+                    .map(Value::Vector),
+            )
+        }
+        (x, y) => fail(
+            span,
+            format!(
+                "`cross` takes two 3-vectors, found {} and {}",
+                describe(&x),
+                describe(&y)
+            ),
+        ),
+    })
+}
+
+/// A value's kind with a vector's length, for messages: `a 2-vector`.
+fn describe(v: &Value) -> String {
+    match v {
+        Value::Vector(items) => format!("a {}-vector", items.len()),
+        other => other.kind().to_string(),
+    }
+}
+
 /// A vector literal; components that are fields on a mesh make the vector piecewise.
 pub(super) fn vector(values: Vec<Value>, span: Span) -> Checked<Value> {
     let scalar = |v: &Value| match v {
