@@ -66,7 +66,9 @@ pub enum Item {
     /// `field W = hermite(X, Q);` a beam deflection field on the mesh of `X`, interpolated by
     /// cubic Hermite polynomials, clamped at the lower end; declares the coordinates
     /// `Q1, Q2, ..., Q2N` (deflection and slope of each free node, from the hub out).
-    Field(Named, Named, Named),
+    /// `field W = linear(X, Q);` the same with linear elements, continuous but not smooth
+    /// (torsion, axial stretch): `Q1, ..., QN`, the value at each free node.
+    Field(Named, Interpolation, Named, Named),
     /// `let NAME = EXPR;`
     Let(Named, Ast),
     /// `kinetic = EXPR;` (several add up)
@@ -85,6 +87,15 @@ pub enum Item {
     Shape(Declaration, Ast, Option<Named>),
     /// `truncate A, B above K;` drop equation terms of total degree above K in A, B.
     Truncate(Vec<Named>, i32, Span),
+}
+
+/// How a `field` interpolates between the nodes of its mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interpolation {
+    /// Cubic Hermite elements: deflection and slope at each node (a beam in bending).
+    Hermite,
+    /// Linear elements: the value at each node (torsion, axial stretch).
+    Linear,
 }
 
 /// A parsed model file: its leading `//!` text and its items.
@@ -270,23 +281,28 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
                 let name = named(input)?;
                 input.parse::<Token![=]>()?;
                 let function = named(input)?;
-                if function.name != "hermite" {
-                    return Err(syn::Error::new(
-                        input.span(),
-                        "expected `hermite(x, q)`: the only field interpolation",
-                    ));
-                }
+                let interpolation =
+                    match function.name.as_str() {
+                        "hermite" => Interpolation::Hermite,
+                        "linear" => Interpolation::Linear,
+                        _ => return Err(syn::Error::new(
+                            input.span(),
+                            "expected `hermite(x, q)` or `linear(x, q)`: the field interpolations",
+                        )),
+                    };
                 let content;
                 syn::parenthesized!(content in input);
                 let space = named(&content)?;
                 content.parse::<Token![,]>()?;
                 let coords = named(&content)?;
                 if !content.is_empty() {
-                    return Err(
-                        content.error("`hermite` takes the space variable and a coordinate prefix")
+                    let message = format!(
+                        "`{}` takes the space variable and a coordinate prefix",
+                        function.name
                     );
+                    return Err(content.error(message));
                 }
-                Item::Field(name, space, coords)
+                Item::Field(name, interpolation, space, coords)
             }
             "kinetic" | "potential" | "dissipation" => {
                 input.parse::<Token![=]>()?;

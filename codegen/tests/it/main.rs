@@ -9,6 +9,7 @@ mod element_equations;
 mod element_jacobians;
 mod identities;
 mod jacobian;
+mod linear_field;
 mod mechanics;
 mod mesh;
 mod multi_link;

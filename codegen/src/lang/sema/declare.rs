@@ -4,7 +4,7 @@
 
 use crate::algebra::poly::Expr;
 use crate::lang::ast::Span;
-use crate::lang::parse::{Item, ModelFile, Named};
+use crate::lang::parse::{Interpolation, Item, ModelFile, Named};
 
 use super::{Context, Model, SymbolKind, TimeCoordinate};
 
@@ -104,7 +104,7 @@ impl Context {
                     self.declare_coordinate(&d.name.name, d.name.span);
                     model.coordinates.push(d.clone());
                 }
-                Item::Field(w, x, prefix) => self.declare_field(w, x, prefix, model),
+                Item::Field(w, kind, x, prefix) => self.declare_field(w, *kind, x, prefix, model),
                 Item::Let(n, _) => {
                     self.later_lets
                         .entry(n.name.clone())
@@ -155,9 +155,12 @@ impl Context {
     /// One item's definitions: fields and `let`s, energies, forces, outputs, truncation.
     fn define(&mut self, item: &Item, model: &mut Model) {
         match item {
-            Item::Field(w, x, prefix) => {
+            Item::Field(w, kind, x, prefix) => {
                 self.later_lets.remove(&w.name);
-                let field = self.hermite_field(w, x, prefix);
+                let field = match kind {
+                    Interpolation::Hermite => self.hermite_field(w, x, prefix),
+                    Interpolation::Linear => self.linear_field(x, prefix),
+                };
                 self.lets.insert(w.name.clone(), field);
             }
             Item::Let(n, value) => {

@@ -6,7 +6,7 @@ use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::{AlgebraError, Expr};
 use crate::algebra::rational::Rational;
 use crate::lang::ast::{Ast, Span};
-use crate::lang::parse::{Declaration, Named};
+use crate::lang::parse::{Declaration, Interpolation, Named};
 
 use super::value::{each_piece, fail, plain_add, Checked, Piecewise, Value};
 use super::{Context, Model, Regions, Space, SymbolKind};
@@ -66,6 +66,7 @@ impl Context {
     pub(super) fn declare_field(
         &mut self,
         w: &Named,
+        kind: Interpolation,
         x: &Named,
         prefix: &Named,
         model: &mut Model,
@@ -80,6 +81,33 @@ impl Context {
             );
             return;
         };
+        if kind == Interpolation::Linear {
+            if self.element.is_some() {
+                // The generic element has the four coordinates of a Hermite element: a model
+                // with a linear field is derived whole (this message stays inside the
+                // element analysis).
+                self.error(w.span, "a linear field has no generic element");
+                return;
+            }
+            let names: Vec<String> = (1..=n).map(|k| format!("{}{k}", prefix.name)).collect();
+            for (k, name) in names.iter().enumerate() {
+                let decl = Declaration {
+                    name: Named {
+                        name: name.clone(),
+                        span: prefix.span,
+                    },
+                    unit: None,
+                    doc: Some(format!("value of node {} of `{}`", k + 1, w.name)),
+                };
+                self.declare_coordinate(name, prefix.span);
+                model.coordinates.push(decl);
+            }
+            self.fields.insert(w.name.clone(), names);
+            self.later_lets
+                .entry(w.name.clone())
+                .or_insert(w.span.start);
+            return;
+        }
         if let Some(element) = &mut self.element {
             element.fields.push(prefix.name.clone());
             let names = super::element::local_names(&prefix.name);
@@ -193,6 +221,37 @@ impl Context {
         }
         Some(Value::Piecewise(Box::new(Piecewise {
             var: space,
+            breaks: nodes,
+            base: Value::Scalar(Expr::zero()),
+            pieces,
+        })))
+    }
+
+    /// `linear(x, q)`: on element `e` with nodes `x_e`, `x_e + h` and `s = (x - x_e)/h`,
+    /// `u = (1 - s) u_e + s u_e+1`; node 0 is clamped (`u_0 = 0`) and node `k` carries `q(k)`.
+    pub(super) fn linear_field(&mut self, x: &Named, prefix: &Named) -> Option<Value> {
+        let space = self.report(self.space_named(&x.name, x.span))?;
+        let nodes = space.mesh?;
+        let xs = Expr::symbol(&space.name);
+        let node = |k: usize| match k {
+            0 => Expr::zero(),
+            k => Expr::symbol(&format!("{}{k}", prefix.name)),
+        };
+        let mut pieces = Vec::new();
+        for e in 0..nodes.len() - 1 {
+            let h = &nodes[e + 1] - &nodes[e];
+            let local = match (&xs - &nodes[e]).div(&h) {
+                Ok(s) => s,
+                Err(err) => {
+                    self.error(x.span, err.to_string());
+                    return None;
+                }
+            };
+            let value = &(&(&Expr::int(1) - &local) * &node(e)) + &(&local * &node(e + 1));
+            pieces.push(Value::Scalar(value));
+        }
+        Some(Value::Piecewise(Box::new(Piecewise {
+            var: space.name,
             breaks: nodes,
             base: Value::Scalar(Expr::zero()),
             pieces,
