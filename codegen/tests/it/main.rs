@@ -3,14 +3,17 @@
 //! limits that bound the work of hostile input.
 
 mod bounded;
+mod cumulative;
 mod diagnostics;
 mod element_equations;
 mod element_jacobians;
 mod identities;
 mod jacobian;
+mod linear_field;
 mod mechanics;
 mod mesh;
 mod multi_link;
 mod properties;
+mod space;
 mod stubs;
 mod trig;

@@ -4,7 +4,7 @@
 
 use crate::algebra::poly::Expr;
 use crate::lang::ast::Span;
-use crate::lang::parse::{Item, ModelFile, Named};
+use crate::lang::parse::{Interpolation, Item, ModelFile, Named};
 
 use super::{Context, Model, SymbolKind, TimeCoordinate};
 
@@ -104,7 +104,7 @@ impl Context {
                     self.declare_coordinate(&d.name.name, d.name.span);
                     model.coordinates.push(d.clone());
                 }
-                Item::Field(w, x, prefix) => self.declare_field(w, x, prefix, model),
+                Item::Field(w, kind, x, prefix) => self.declare_field(w, *kind, x, prefix, model),
                 Item::Let(n, _) => {
                     self.later_lets
                         .entry(n.name.clone())
@@ -155,9 +155,12 @@ impl Context {
     /// One item's definitions: fields and `let`s, energies, forces, outputs, truncation.
     fn define(&mut self, item: &Item, model: &mut Model) {
         match item {
-            Item::Field(w, x, prefix) => {
+            Item::Field(w, kind, x, prefix) => {
                 self.later_lets.remove(&w.name);
-                let field = self.hermite_field(w, x, prefix);
+                let field = match kind {
+                    Interpolation::Hermite => self.hermite_field(w, x, prefix),
+                    Interpolation::Linear => self.linear_field(x, prefix),
+                };
                 self.lets.insert(w.name.clone(), field);
             }
             Item::Let(n, value) => {
@@ -224,15 +227,17 @@ impl Context {
                 }
             }
             Item::Truncate(names, order, span) => {
+                let mut small = Vec::new();
                 for n in names {
-                    if self.coordinate_index(n).is_none() {
-                        self.unknown_coordinate(n);
+                    match self.truncated_names(n) {
+                        Some(names) => small.extend(names),
+                        None => self.unknown_truncated(n),
                     }
                 }
                 if *order < 0 {
                     self.error(*span, "the truncation order must be 0 or more");
                 }
-                model.truncation = Some((names.iter().map(|n| n.name.clone()).collect(), *order));
+                model.truncation = Some((small, *order));
             }
             _ => {}
         }
@@ -248,6 +253,35 @@ impl Context {
             return;
         }
         self.symbols.insert(name.name.clone(), (kind, name.span));
+    }
+
+    /// The symbols a name in `truncate` stands for: a coordinate or a velocity itself; a
+    /// field every one of its coordinates and their velocities (a deflection and its rate are
+    /// small of the same order).
+    fn truncated_names(&self, n: &Named) -> Option<Vec<String>> {
+        if let Some(coordinates) = self.fields.get(&n.name) {
+            let velocities = coordinates.iter().map(|c| format!("{c}_dot"));
+            return Some(coordinates.iter().cloned().chain(velocities).collect());
+        }
+        let known = self
+            .coordinates
+            .iter()
+            .any(|c| *c.position == *n.name || *c.velocity == *n.name);
+        known.then(|| vec![n.name.clone()])
+    }
+
+    fn unknown_truncated(&mut self, n: &Named) {
+        let coordinates = self.coordinates.iter().map(|c| format!("`{}`", c.position));
+        let fields = self.fields.keys().map(|f| format!("`{f}`"));
+        let declared: Vec<String> = coordinates.chain(fields).collect();
+        self.error(
+            n.span,
+            format!(
+                "`truncate` takes coordinates, their velocities and fields; `{}` is none of them; declared: {}",
+                n.name,
+                declared.join(", ")
+            ),
+        );
     }
 
     pub(super) fn coordinate_index(&self, n: &Named) -> Option<usize> {

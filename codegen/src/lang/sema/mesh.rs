@@ -6,7 +6,7 @@ use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::{AlgebraError, Expr};
 use crate::algebra::rational::Rational;
 use crate::lang::ast::{Ast, Span};
-use crate::lang::parse::{Declaration, Named};
+use crate::lang::parse::{Declaration, Interpolation, Named};
 
 use super::value::{each_piece, fail, plain_add, Checked, Piecewise, Value};
 use super::{Context, Model, Regions, Space, SymbolKind};
@@ -66,6 +66,7 @@ impl Context {
     pub(super) fn declare_field(
         &mut self,
         w: &Named,
+        kind: Interpolation,
         x: &Named,
         prefix: &Named,
         model: &mut Model,
@@ -80,9 +81,38 @@ impl Context {
             );
             return;
         };
+        if kind == Interpolation::Linear {
+            if self.element.is_some() {
+                // The generic element has the four coordinates of a Hermite element: a model
+                // with a linear field is derived whole (this message stays inside the
+                // element analysis).
+                self.error(w.span, "a linear field has no generic element");
+                return;
+            }
+            let names: Vec<String> = (1..=n).map(|k| format!("{}{k}", prefix.name)).collect();
+            for (k, name) in names.iter().enumerate() {
+                let decl = Declaration {
+                    name: Named {
+                        name: name.clone(),
+                        span: prefix.span,
+                    },
+                    unit: None,
+                    doc: Some(format!("value of node {} of `{}`", k + 1, w.name)),
+                };
+                self.declare_coordinate(name, prefix.span);
+                model.coordinates.push(decl);
+            }
+            self.fields.insert(w.name.clone(), names);
+            self.later_lets
+                .entry(w.name.clone())
+                .or_insert(w.span.start);
+            return;
+        }
         if let Some(element) = &mut self.element {
             element.fields.push(prefix.name.clone());
-            for name in super::element::local_names(&prefix.name) {
+            let names = super::element::local_names(&prefix.name);
+            self.fields.insert(w.name.clone(), names.to_vec());
+            for name in names {
                 self.declare_coordinate(&name, prefix.span);
                 model.coordinates.push(Declaration {
                     name: Named {
@@ -98,6 +128,8 @@ impl Context {
                 .or_insert(w.span.start);
             return;
         }
+        let names: Vec<String> = (1..=2 * n).map(|k| format!("{}{k}", prefix.name)).collect();
+        self.fields.insert(w.name.clone(), names);
         for k in 1..=2 * n {
             let name = format!("{}{k}", prefix.name);
             let what = if k % 2 == 1 { "deflection" } else { "slope" };
@@ -189,6 +221,37 @@ impl Context {
         }
         Some(Value::Piecewise(Box::new(Piecewise {
             var: space,
+            breaks: nodes,
+            base: Value::Scalar(Expr::zero()),
+            pieces,
+        })))
+    }
+
+    /// `linear(x, q)`: on element `e` with nodes `x_e`, `x_e + h` and `s = (x - x_e)/h`,
+    /// `u = (1 - s) u_e + s u_e+1`; node 0 is clamped (`u_0 = 0`) and node `k` carries `q(k)`.
+    pub(super) fn linear_field(&mut self, x: &Named, prefix: &Named) -> Option<Value> {
+        let space = self.report(self.space_named(&x.name, x.span))?;
+        let nodes = space.mesh?;
+        let xs = Expr::symbol(&space.name);
+        let node = |k: usize| match k {
+            0 => Expr::zero(),
+            k => Expr::symbol(&format!("{}{k}", prefix.name)),
+        };
+        let mut pieces = Vec::new();
+        for e in 0..nodes.len() - 1 {
+            let h = &nodes[e + 1] - &nodes[e];
+            let local = match (&xs - &nodes[e]).div(&h) {
+                Ok(s) => s,
+                Err(err) => {
+                    self.error(x.span, err.to_string());
+                    return None;
+                }
+            };
+            let value = &(&(&Expr::int(1) - &local) * &node(e)) + &(&local * &node(e + 1));
+            pieces.push(Value::Scalar(value));
+        }
+        Some(Value::Piecewise(Box::new(Piecewise {
+            var: space.name,
             breaks: nodes,
             base: Value::Scalar(Expr::zero()),
             pieces,
@@ -337,4 +400,38 @@ pub(super) fn integrate_mesh(
         total = plain_add(total, part, span)?;
     }
     Ok(total)
+}
+
+/// `cumulative(f, x)` of a field on the mesh of `x` from `lo`: the shared part integrated from
+/// `lo` to `x`; on element `k` the full integrals of the elements before it (each taken once)
+/// plus the integral over `k` from its first node to `x`.
+pub(super) fn cumulative_mesh(p: &Piecewise, x: &str, lo: &Expr, span: Span) -> Checked<Value> {
+    let upper = Expr::symbol(x);
+    let base = p.base.map_at(span, &mut |e| e.integrate(x, lo, &upper))?;
+    let elements: Vec<usize> = (0..p.pieces.len()).collect();
+    let whole = each_piece(&elements, &|&e| {
+        let (a, b) = (&p.breaks[e], &p.breaks[e + 1]);
+        p.pieces[e].map_at(span, &mut |f| f.integrate(x, a, b))
+    })?;
+    let partial = each_piece(&elements, &|&e| {
+        p.pieces[e].map_at(span, &mut |f| f.integrate(x, &p.breaks[e], &upper))
+    })?;
+    let mut before: Option<Value> = None;
+    let mut pieces = Vec::with_capacity(partial.len());
+    for (part, full) in partial.into_iter().zip(whole) {
+        pieces.push(match &before {
+            Some(sum) => plain_add(sum.clone(), part, span)?,
+            None => part,
+        });
+        before = Some(match before {
+            Some(sum) => plain_add(sum, full, span)?,
+            None => full,
+        });
+    }
+    Ok(Value::Piecewise(Box::new(Piecewise {
+        var: p.var.clone(),
+        breaks: p.breaks.clone(),
+        base,
+        pieces,
+    })))
 }
