@@ -1,42 +1,67 @@
-//! One right-hand side of the rotating beam with a particle on 8, 64 and 256 elements: assemble
-//! M and r from the element kernels and solve the accelerations, `rhs/N` with the fixed part
-//! of M factored once (only the corner and the particle's element change), `assembled/N` with
-//! M assembled whole and factored as an arrow matrix in O(N) at every call. The element kernels are those of the shipped eight-element model, assembled
-//! at run time for any number of elements (`benches/common/mesh_beam.rs`).
+//! One right-hand side of the rotating beam with a particle on 8, 64, 256 and 1024 elements,
+//! through the product path `flexlink simulate` runs ([`flexlink::kernels::BeamParticle8Mesh`],
+//! the element kernels of `model/beam_particle_8.flex` assembled by
+//! `flexlink::assembly::AssembledMesh` over any number of elements): `rhs/N` the model's
+//! accelerations (the fixed part of M factored once, only the particle's element and the
+//! border factored per call), `assembled/N` the same with M assembled whole and factored in
+//! arrow storage at every call (`AssembledMesh::assembled_accelerations`, the interpreter's
+//! path).
 #![allow(missing_docs, unreachable_pub)] // test and bench support code, not an API
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use flexlink::kernels::BeamParticle8Mesh;
+use flexlink::model::Model;
 use flexlink_kernels::beam_particle_8 as k;
+use nalgebra::DVector;
 
-#[path = "common/mesh_beam.rs"]
-#[allow(dead_code)]
-mod mesh_beam;
-
-use mesh_beam::{state, MeshBeam};
+/// A smooth state of the beam: a bent beam, the particle at `u`, the hub at `theta`.
+fn state(n: usize, u: f64, theta: f64) -> (DVector<f64>, DVector<f64>) {
+    let elements = (n - 2) / 2;
+    let mut q = DVector::zeros(n);
+    let mut qd = DVector::zeros(n);
+    for k in 0..elements {
+        let x = (k + 1) as f64 / elements as f64;
+        q[2 * k] = 0.02 * x * x;
+        q[2 * k + 1] = 0.04 * x;
+        qd[2 * k] = -0.1 * x * x;
+        qd[2 * k + 1] = -0.2 * x;
+    }
+    q[n - 2] = u;
+    q[n - 1] = theta;
+    qd[n - 2] = 0.3;
+    qd[n - 1] = 0.7;
+    (q, qd)
+}
 
 fn mesh(c: &mut Criterion) {
     let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
     let mut group = c.benchmark_group("mesh");
-    for elements in [8, 64, 256] {
-        let mut beam = MeshBeam::new(elements, p);
-        let n = beam.dimension();
+    for elements in [8, 64, 256, 1024] {
+        let model = BeamParticle8Mesh::with_elements(elements, p).expect("a re-meshable kernel");
+        let n = model.coordinates().len();
         let (q, qd) = state(n, 0.61, 0.3);
         let inputs = [0.4, -0.2];
-        let mut out = vec![0.0; n];
+        let mut out = DVector::zeros(n);
         group.bench_function(format!("rhs/{elements}"), |b| {
             b.iter(|| {
-                let ok = beam.accelerations(black_box(&q), black_box(&qd), &inputs, &mut out);
-                black_box((ok, out[n - 1]))
+                let ok = model.accelerations(black_box(&q), black_box(&qd), &inputs, &mut out);
+                black_box((ok.is_ok(), out[n - 1]))
             })
         });
-        // The same right-hand side with M assembled whole and factored at every call.
+        if elements == 1024 {
+            continue;
+        }
         group.bench_function(format!("assembled/{elements}"), |b| {
             b.iter(|| {
-                let ok =
-                    beam.assembled_accelerations(black_box(&q), black_box(&qd), &inputs, &mut out);
-                black_box((ok, out[n - 1]))
+                let ok = model.mesh().assembled_accelerations(
+                    black_box(q.as_slice()),
+                    black_box(qd.as_slice()),
+                    &inputs,
+                    out.as_mut_slice(),
+                );
+                black_box((ok.is_ok(), out[n - 1]))
             })
         });
     }

@@ -249,6 +249,73 @@ impl ArrowMatrix {
         }
     }
 
+    /// Calls `f(i, j, v)` for every stored entry of the symmetric matrix and its mirror
+    /// (model indices; the diagonal once): the pattern's entries, zeros included.
+    pub fn for_each_entry(&self, mut f: impl FnMut(usize, usize, f64)) {
+        let (start, nb, bw) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+        );
+        let nr = self.border.len();
+        for a in 0..nb {
+            f(start + a, start + a, self.band[a * (bw + 1)]);
+            for k in 1..=bw.min(a) {
+                let v = self.band[a * (bw + 1) + k];
+                f(start + a, start + a - k, v);
+                f(start + a - k, start + a, v);
+            }
+        }
+        for (r, &g) in self.border.iter().enumerate() {
+            for b in 0..nb {
+                let v = self.cross[r * nb + b];
+                f(g, start + b, v);
+                f(start + b, g, v);
+            }
+            for (c, &h) in self.border.iter().enumerate().take(r + 1) {
+                let v = self.corner[r * nr + c];
+                f(g, h, v);
+                if c != r {
+                    f(h, g, v);
+                }
+            }
+        }
+    }
+
+    /// `out += A x` (model order) for the symmetric matrix: O(N), what `K q` and `M x` cost on
+    /// a mesh without forming either.
+    pub fn mul_add(&self, x: &[f64], out: &mut [f64]) {
+        let (start, nb, bw) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+        );
+        let nr = self.border.len();
+        let (xb, ob) = (&x[start..start + nb], start);
+        for a in 0..nb {
+            let row = &self.band[a * (bw + 1)..][..bw + 1];
+            let mut v = row[0] * xb[a];
+            for k in 1..=bw.min(a) {
+                v += row[k] * xb[a - k];
+                out[ob + a - k] += row[k] * xb[a];
+            }
+            out[ob + a] += v;
+        }
+        for (r, &g) in self.border.iter().enumerate() {
+            let cross = &self.cross[r * nb..][..nb];
+            let mut v = 0.0;
+            for (b, c) in cross.iter().enumerate() {
+                v += c * xb[b];
+                out[ob + b] += c * x[g];
+            }
+            for (c, &h) in self.border.iter().enumerate() {
+                let e = self.corner[r.max(c) * nr + r.min(c)];
+                v += e * x[h];
+            }
+            out[g] += v;
+        }
+    }
+
     /// Entry `(i, j)` (model indices) of the symmetric matrix; zero outside the pattern.
     pub fn get(&self, i: usize, j: usize) -> f64 {
         let bw = self.shape.bandwidth;
@@ -279,8 +346,9 @@ pub enum MassSolver<D: Dim>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    /// Dense `L D L^T`.
-    Dense(Ldl<D>),
+    /// Dense `L D L^T`, its workspace made on first use (an integrator that sets its
+    /// structure later never allocates it).
+    Dense(Option<Ldl<D>>),
     /// Banded block with a bordered Schur complement.
     Arrow {
         /// The pattern of `M`, loaded from the dense evaluation.
@@ -288,8 +356,9 @@ where
         /// Its factors.
         ldl: ArrowLdl,
         /// The dense factors of an `M` with a nonzero outside the pattern (a model whose terms
-        /// outside the elements couple distant nodes), so that nothing is dropped.
-        dense: Ldl<D>,
+        /// outside the elements couple distant nodes), so that nothing is dropped; made on
+        /// first use.
+        dense: Option<Ldl<D>>,
         /// Whether the last factorisation was the dense one.
         dense_used: bool,
     },
@@ -305,17 +374,19 @@ where
             Some(s) => MassSolver::Arrow {
                 matrix: ArrowMatrix::new(&s),
                 ldl: ArrowLdl::new(&s),
-                dense: Ldl::new(dim),
+                dense: None,
                 dense_used: false,
             },
-            None => MassSolver::Dense(Ldl::new(dim)),
+            None => MassSolver::Dense(None),
         }
     }
 
     /// Factors `m`; `false` exactly when it is not positive definite.
     pub fn factor(&mut self, m: &Matrix<D>) -> bool {
         match self {
-            MassSolver::Dense(ldl) => ldl.factor(m),
+            MassSolver::Dense(ldl) => ldl
+                .get_or_insert_with(|| Ldl::new(D::from_usize(m.nrows())))
+                .factor(m),
             MassSolver::Arrow {
                 matrix,
                 ldl,
@@ -324,7 +395,8 @@ where
             } => {
                 *dense_used = outside_band(matrix.shape(), |i, j| m[(i, j)]);
                 if *dense_used {
-                    return dense.factor(m);
+                    let dim = D::from_usize(m.nrows());
+                    return dense.get_or_insert_with(|| Ldl::new(dim)).factor(m);
                 }
                 matrix.load(|i, j| m[(i, j)]);
                 ldl.factor(matrix)
@@ -347,9 +419,10 @@ where
     /// Solves `M x = b` in place with the last successful factors.
     pub fn solve_in_place(&mut self, b: &mut Vector<D>) {
         match self {
-            MassSolver::Dense(ldl) => ldl.solve_in_place(b),
+            MassSolver::Dense(Some(ldl)) => ldl.solve_in_place(b),
+            MassSolver::Dense(None) => {}
             MassSolver::Arrow {
-                dense,
+                dense: Some(dense),
                 dense_used: true,
                 ..
             } => dense.solve_in_place(b),

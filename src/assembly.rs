@@ -9,8 +9,18 @@
 
 use crate::arrow::{ArrowMatrix, ArrowShape};
 
+mod assembled;
+mod compiled;
+mod source;
+
+pub use assembled::AssembledMesh;
+pub use compiled::CompiledMesh;
+pub use source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
+
 /// The field coordinates of a cubic Hermite element (two nodes, deflection and slope).
-const LOCAL: usize = 4;
+pub(crate) const LOCAL: usize = 4;
+/// The most element coordinates the fast scatter takes (the field's four and the border's).
+const MAX_LOCAL: usize = 16;
 
 /// A uniform mesh of cubic Hermite elements and where the element coordinates go.
 #[derive(Clone, Debug, PartialEq)]
@@ -96,30 +106,47 @@ impl HermiteMesh {
         }
     }
 
+    /// Element `e`'s values of the model vector `v` (zero at the clamped node) into `out`,
+    /// one per element coordinate.
+    #[inline]
+    pub fn gather_slice(&self, v: &[f64], e: usize, out: &mut [f64]) {
+        let lo = if e == 0 { 2 } else { 0 };
+        let first = self.field_start + 2 * e;
+        let field = LOCAL.min(out.len());
+        out[..lo].fill(0.0);
+        out[lo..field].copy_from_slice(&v[first + lo - 2..first + field - 2]);
+        for (x, &g) in out[field..].iter_mut().zip(&self.others) {
+            *x = v[g];
+        }
+    }
+
     /// Adds an element's symmetric matrix (read in its lower triangle) and vector to the
     /// model's, straight into the band, border rows and corner of `out_mass` when it has this
     /// mesh's pattern, entry by entry through [`ArrowMatrix::add_symmetric`] otherwise.
     #[inline]
-    pub fn scatter<const NE: usize>(
+    /// `mass` is row-major, `rhs.len()` by `rhs.len()` (an element matrix flattened).
+    pub fn scatter(
         &self,
         e: usize,
-        mass: &[[f64; NE]; NE],
-        rhs: &[f64; NE],
+        mass: &[f64],
+        rhs: &[f64],
         out_mass: &mut ArrowMatrix,
         out_rhs: &mut [f64],
     ) {
+        let ne = rhs.len();
         let shape = out_mass.shape();
         let bw = shape.bandwidth;
         let (nb, nr) = (shape.band_len, shape.dimension - shape.band_len);
         let fits = shape.band_start == self.field_start
             && nb == 2 * self.elements
             && bw >= LOCAL - 1
-            && NE == LOCAL + self.others.len();
+            && ne == LOCAL + self.others.len()
+            && ne <= MAX_LOCAL;
         if !fits {
             return self.scatter_entries(e, mass, rhs, out_mass, out_rhs);
         }
-        // Where each coordinate after the field sits in the border (`fits`: at most `NE`).
-        let mut border = [0usize; NE];
+        // Where each coordinate after the field sits in the border (`fits`: at most `ne`).
+        let mut border = [0usize; MAX_LOCAL];
         for (r, &g) in self.others.iter().enumerate() {
             match out_mass.border_position(g) {
                 Some(p) => border[r] = p,
@@ -134,7 +161,7 @@ impl HermiteMesh {
             let a = first + i - 2;
             out_rhs[self.field_start + a] += rhs[i];
             for j in lo..=i {
-                band[a * (bw + 1) + (i - j)] += mass[i][j];
+                band[a * (bw + 1) + (i - j)] += mass[i * ne + j];
             }
         }
         for (r, &g) in self.others.iter().enumerate() {
@@ -142,30 +169,30 @@ impl HermiteMesh {
             out_rhs[g] += rhs[row];
             let cross_row = &mut cross[p * nb..][..nb];
             for j in lo..LOCAL {
-                cross_row[first + j - 2] += mass[row][j];
+                cross_row[first + j - 2] += mass[row * ne + j];
             }
             for (c, &pc) in border[..=r].iter().enumerate() {
-                corner[p.max(pc) * nr + p.min(pc)] += mass[row][LOCAL + c];
+                corner[p.max(pc) * nr + p.min(pc)] += mass[row * ne + LOCAL + c];
             }
         }
     }
 
     /// [`HermiteMesh::scatter`] entry by entry, for any pattern.
-    #[allow(clippy::needless_range_loop)]
-    fn scatter_entries<const NE: usize>(
+    fn scatter_entries(
         &self,
         e: usize,
-        mass: &[[f64; NE]; NE],
-        rhs: &[f64; NE],
+        mass: &[f64],
+        rhs: &[f64],
         out_mass: &mut ArrowMatrix,
         out_rhs: &mut [f64],
     ) {
-        for i in 0..NE {
+        let ne = rhs.len();
+        for i in 0..ne {
             let Some(gi) = self.dof(e, i) else { continue };
             out_rhs[gi] += rhs[i];
             for j in 0..=i {
                 if let Some(gj) = self.dof(e, j) {
-                    out_mass.add_symmetric(gi, gj, mass[i][j]);
+                    out_mass.add_symmetric(gi, gj, mass[i * ne + j]);
                 }
             }
         }

@@ -8,7 +8,7 @@
 
 use std::fmt::Write as _;
 
-use crate::arrow::{ArrowShape, MassSolver};
+use crate::arrow::{ArrowLu, ArrowShape, MassSolver};
 use crate::jacobian::{newton_matrix, ExactJacobian};
 use crate::model::{
     copy_matrix, Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model,
@@ -97,6 +97,40 @@ where
         Ok(false)
     }
 
+    /// The residual `M(q) x - F(t, q, q')` of an implicit step at the trial acceleration `x`
+    /// into `out` without forming `M` (a mesh model: O(N)); `Ok(false)` when the system has
+    /// no such path (the default), and the caller forms `M` by
+    /// [`SecondOrderSystem::mass_and_force`].
+    fn residual(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, DynamicsError> {
+        let _ = (t, q, qd, x, out);
+        Ok(false)
+    }
+
+    /// Newton's matrix of [`SecondOrderSystem::newton_matrix`] built straight into arrow
+    /// storage (a mesh model: O(N)); `Ok(false)` when the system has no such path (the
+    /// default) or its matrix leaves the pattern.
+    #[allow(clippy::too_many_arguments)]
+    fn newton_matrix_arrow(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        c_q: f64,
+        c_v: f64,
+        out: &mut ArrowLu,
+    ) -> Result<bool, DynamicsError> {
+        let _ = (t, q, qd, x, c_q, c_v, out);
+        Ok(false)
+    }
+
     /// The mesh element whose terms apply at `q` ([`Model::element`]); `None` by default.
     fn element(&self, q: &Vector<D>) -> Option<usize> {
         let _ = q;
@@ -154,7 +188,8 @@ where
 {
     model: &'m M,
     law: L,
-    eval: Evaluation<D>,
+    /// The dense evaluation, made on first use (a mesh model's time steps never need it).
+    eval: Option<Evaluation<D>>,
     inputs: Vec<f64>,
     forces: Vector<D>,
     force: Vector<D>,
@@ -174,7 +209,7 @@ where
         Dynamics {
             model,
             law,
-            eval: Evaluation::with_dimension(dim),
+            eval: None,
             inputs: vec![0.0; model.inputs().len()],
             forces: Vector::zeros_generic(dim, Const::<1>),
             force: Vector::zeros_generic(dim, Const::<1>),
@@ -218,11 +253,36 @@ where
         qd: &Vector<D>,
     ) -> Result<(&Evaluation<D>, &[f64]), DynamicsError> {
         self.law.inputs(t, q, qd, &mut self.inputs);
+        let dim = self.model.dimension();
+        let eval = self
+            .eval
+            .get_or_insert_with(|| Evaluation::with_dimension(dim));
         self.model
-            .eval(q, qd, &self.inputs, &mut self.eval)
+            .eval(q, qd, &self.inputs, eval)
             .map_err(|source| DynamicsError::Eval { t, source })?;
         self.evaluations += 1;
-        Ok((&self.eval, &self.inputs))
+        Ok((eval, &self.inputs))
+    }
+
+    /// The kinetic and potential energy at a state and the inputs there: in O(N) where the
+    /// model can ([`Model::energies`]), else from the dense evaluation.
+    pub fn energies(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+    ) -> Result<((f64, f64), &[f64]), DynamicsError> {
+        let energies = self
+            .model
+            .energies(q, qd)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
+        if let Some(e) = energies {
+            self.law.inputs(t, q, qd, &mut self.inputs);
+            return Ok((e, &self.inputs));
+        }
+        let (ev, _) = self.evaluate(t, q, qd)?;
+        let e = (ev.kinetic, ev.potential);
+        Ok((e, &self.inputs))
     }
 
     /// Input power `Q . q'` at a state, from the model's generalized input forces.
@@ -284,14 +344,25 @@ where
 
     /// Model evaluation and `F = r - K q` at the inputs already in the buffer.
     fn model_force(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>) -> Result<(), DynamicsError> {
+        let dim = self.model.dimension();
+        let eval = self
+            .eval
+            .get_or_insert_with(|| Evaluation::with_dimension(dim));
         self.model
-            .eval_dynamics(q, qd, &self.inputs, &mut self.eval)
+            .eval_dynamics(q, qd, &self.inputs, eval)
             .map_err(|source| DynamicsError::Eval { t, source })?;
         self.evaluations += 1;
         // F = r - K q, with K q summed first as `K * q` would.
-        self.force.gemv(1.0, &self.eval.stiffness, q, 0.0);
-        self.force.zip_apply(&self.eval.rhs, |f, r| *f = r - *f);
+        self.force.gemv(1.0, &eval.stiffness, q, 0.0);
+        self.force.zip_apply(&eval.rhs, |f, r| *f = r - *f);
         Ok(())
+    }
+
+    /// The dense evaluation buffer (made on first use; [`Dynamics::model_force`] fills it).
+    fn eval_buffer(&mut self) -> &mut Evaluation<D> {
+        let dim = self.model.dimension();
+        self.eval
+            .get_or_insert_with(|| Evaluation::with_dimension(dim))
     }
 
     /// `M` and `F` from the model (inputs already applied), `L D L^T` of `M`, `x = M^-1 F`
@@ -304,7 +375,11 @@ where
         out: &mut Vector<D>,
     ) -> Result<(), DynamicsError> {
         self.model_force(t, q, qd)?;
-        if !self.solver.factor(&self.eval.mass) {
+        let dim = self.model.dimension();
+        let eval = self
+            .eval
+            .get_or_insert_with(|| Evaluation::with_dimension(dim));
+        if !self.solver.factor(&eval.mass) {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
                 state: self.describe_state(q, qd),
@@ -329,9 +404,71 @@ where
         force: &mut Vector<D>,
     ) -> Result<(), DynamicsError> {
         self.evaluate_force(t, q, qd)?;
-        copy_matrix(mass, &self.eval.mass);
+        copy_matrix(mass, &self.eval_buffer().mass);
         force.copy_from(&self.force);
         Ok(())
+    }
+
+    fn residual(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, DynamicsError> {
+        self.apply_law(t, q, qd)?;
+        let done = self
+            .model
+            .mesh_residual((q, qd, &self.inputs), x, out)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
+        self.evaluations += u64::from(done);
+        Ok(done)
+    }
+
+    fn newton_matrix_arrow(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        c_q: f64,
+        c_v: f64,
+        out: &mut ArrowLu,
+    ) -> Result<bool, DynamicsError> {
+        if !self.exact.enabled {
+            return Ok(false);
+        }
+        self.apply_law(t, q, qd)?;
+        let done = self
+            .model
+            .mesh_newton_matrix(
+                (q, qd, &self.inputs),
+                x,
+                (c_q, c_v),
+                out,
+                &mut self.exact.rhs_input,
+            )
+            .map_err(|source| DynamicsError::Eval { t, source })?;
+        if !done {
+            return Ok(false);
+        }
+        self.evaluations += 1;
+        if !self.inputs.is_empty() {
+            let n = q.len();
+            let rhs_input = std::mem::take(&mut self.exact.rhs_input);
+            self.exact.add_input_law(
+                &mut self.law,
+                (t, q, qd),
+                &self.inputs,
+                (c_q, c_v),
+                &rhs_input,
+                &mut |i, j, v| out.add(i, j, v),
+            );
+            self.exact.rhs_input = rhs_input;
+            let _ = n;
+        }
+        Ok(true)
     }
 
     fn describe_state(&self, q: &Vector<D>, qd: &Vector<D>) -> String {
@@ -356,25 +493,37 @@ where
             return Ok(false);
         }
         self.evaluate_force(t, q, qd)?;
+        let dim = self.model.dimension();
+        let inputs = self.inputs.len();
+        let jacobians = self
+            .exact
+            .jacobians
+            .get_or_insert_with(|| crate::jacobian::Jacobians::with_dimension(dim, inputs));
         let filled = self
             .model
-            .eval_jacobians(q, qd, &self.inputs, x, &mut self.exact.jacobians)
+            .eval_jacobians(q, qd, &self.inputs, x, jacobians)
             .map_err(|source| DynamicsError::Eval { t, source })?;
         if !filled {
             self.exact.enabled = false;
             return Ok(false);
         }
-        newton_matrix(
-            &self.eval.mass,
-            &self.eval.stiffness,
-            &self.exact.jacobians,
-            c_q,
-            c_v,
-            out,
-        );
+        let eval = self
+            .eval
+            .get_or_insert_with(|| Evaluation::with_dimension(dim));
+        newton_matrix(&eval.mass, &eval.stiffness, jacobians, c_q, c_v, out);
         if !self.inputs.is_empty() {
-            self.exact
-                .add_input_law(&mut self.law, t, q, qd, &self.inputs, c_q, c_v, out);
+            let rhs_input = std::mem::take(&mut jacobians.rhs_input);
+            self.exact.add_input_law(
+                &mut self.law,
+                (t, q, qd),
+                &self.inputs,
+                (c_q, c_v),
+                &rhs_input,
+                &mut |i, j, v| out[(i, j)] += v,
+            );
+            if let Some(j) = &mut self.exact.jacobians {
+                j.rhs_input = rhs_input;
+            }
         }
         Ok(true)
     }

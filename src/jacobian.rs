@@ -95,14 +95,19 @@ where
 {
     /// Whether to use them (off when asked, or once the model says it has none).
     pub(crate) enabled: bool,
-    /// The model's derivatives at the last state.
-    pub(crate) jacobians: Jacobians<D>,
+    /// The model's dense derivatives at the last state, made on first use (a mesh model
+    /// builds Newton's matrix in arrow storage instead).
+    pub(crate) jacobians: Option<Jacobians<D>>,
+    /// `dr/du` of an arrow Newton matrix, column-major (`k * n + i`).
+    pub(crate) rhs_input: Vec<f64>,
     /// A perturbed coordinate or velocity vector.
     shifted: Vector<D>,
     /// The inputs at the perturbed state.
     inputs: Vec<f64>,
     /// `du/dq_j` or `du/dq'_j` for one `j`.
     slope: Vec<f64>,
+    /// The rows of `r` an input moves (where `dr/du` is not zero).
+    rows: Vec<usize>,
 }
 
 impl<D: Dim> ExactJacobian<D>
@@ -113,29 +118,39 @@ where
     pub(crate) fn new(dim: D, inputs: usize) -> Self {
         ExactJacobian {
             enabled: true,
-            jacobians: Jacobians::with_dimension(dim, inputs),
+            jacobians: None,
+            rhs_input: vec![0.0; dim.value() * inputs],
             shifted: Vector::zeros_generic(dim, Const::<1>),
             inputs: vec![0.0; inputs],
             slope: vec![0.0; inputs],
+            rows: Vec::with_capacity(dim.value()),
         }
     }
 
-    /// Adds `-dr/du (c_q du/dq + c_v du/dq')` to `out`, the part of Newton's matrix an input
-    /// law that reads the state contributes; the law's own derivatives by forward differences
-    /// (it is cheap next to the model), `dr/du` exact. `u0` are the inputs at `(t, q, q')`.
-    #[allow(clippy::too_many_arguments)]
+    /// Adds `-dr/du (c_q du/dq + c_v du/dq')` through `add(i, j, v)`, the part of Newton's
+    /// matrix an input law that reads the state contributes; the law's own derivatives by
+    /// forward differences (it is cheap next to the model), `dr/du` (`rhs_input`,
+    /// column-major) exact. `u0` are the inputs at `(t, q, q')`; only the rows an input moves
+    /// are visited.
     pub(crate) fn add_input_law<L: InputLaw<D>>(
         &mut self,
         law: &mut L,
-        t: f64,
-        q: &Vector<D>,
-        qd: &Vector<D>,
+        (t, q, qd): (f64, &Vector<D>, &Vector<D>),
         u0: &[f64],
-        c_q: f64,
-        c_v: f64,
-        out: &mut Matrix<D>,
+        (c_q, c_v): (f64, f64),
+        rhs_input: &[f64],
+        add: &mut dyn FnMut(usize, usize, f64),
     ) {
         let n = q.len();
+        self.rows.clear();
+        for i in 0..n {
+            if (0..u0.len()).any(|k| rhs_input[k * n + i] != 0.0) {
+                self.rows.push(i);
+            }
+        }
+        if self.rows.is_empty() {
+            return;
+        }
         for (velocity, c) in [(false, c_q), (true, c_v)] {
             for j in 0..n {
                 let base = if velocity { qd[j] } else { q[j] };
@@ -155,12 +170,12 @@ where
                 if !any {
                     continue;
                 }
-                for i in 0..n {
+                for &i in &self.rows {
                     let mut v = 0.0;
                     for (k, s) in self.slope.iter().enumerate() {
-                        v += self.jacobians.rhs_input[k * n + i] * s;
+                        v += rhs_input[k * n + i] * s;
                     }
-                    out[(i, j)] -= c * v;
+                    add(i, j, -c * v);
                 }
             }
         }

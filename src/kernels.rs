@@ -23,6 +23,7 @@ use std::cell::RefCell;
 use flexlink_codegen::{CseError, EquationsOfMotion, Kernel as Program, Slot};
 
 use crate::arrow::ArrowShape;
+use crate::assembly::AssembledMesh;
 use crate::model::{
     zero_matrix, Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
     ModelError, ShapeInfo, StateError, Units, Vector,
@@ -47,6 +48,15 @@ pub type BeamParticleSeed = Compiled<
 /// The exact beam of eight elements with a sliding particle, `model/beam_particle_8.flex`.
 pub type BeamParticle8 =
     Compiled<flexlink_kernels::beam_particle_8::Kernel, { flexlink_kernels::beam_particle_8::N }>;
+/// The same eight-element beam on the product path of compiled meshes: its element kernels
+/// assembled in arrow storage by [`crate::assembly::AssembledMesh`] (what `simulate` runs), on
+/// its own eight elements or, by [`crate::assembly::CompiledMesh::with_elements`], on any
+/// number.
+pub type BeamParticle8Mesh = crate::assembly::CompiledMesh<
+    flexlink_kernels::beam_particle_8::Kernel,
+    { flexlink_kernels::beam_particle_8::N },
+    { flexlink_kernels::beam_particle_8::NE },
+>;
 /// The motor-driven flexible link in assumed modes, `model/flexible_link.flex`.
 pub type FlexibleLink =
     Compiled<flexlink_kernels::flexible_link::Kernel, { flexlink_kernels::flexible_link::N }>;
@@ -58,7 +68,11 @@ pub type TwoLinkFlexible = Compiled<
 /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
 pub type BeamParticleMacro = Compiled<beam_particle_macro::Kernel, { beam_particle_macro::N }>;
 
-fn check_parameters(model: &str, names: &[String], values: &[f64]) -> Result<(), ModelError> {
+pub(crate) fn check_parameters(
+    model: &str,
+    names: &[String],
+    values: &[f64],
+) -> Result<(), ModelError> {
     if values.len() != names.len() {
         return Err(ModelError::ParameterCount {
             model: model.into(),
@@ -105,11 +119,9 @@ pub struct InterpretedModel<D: Dim = Dyn> {
     shapes: Program,
     /// The exact Jacobians of a model without element kernels.
     jacobians: Option<InterpretedJacobians>,
-    /// On a mesh, the element programs assembled at every evaluation; `fused` then holds the
-    /// terms outside the elements.
-    mesh: Option<MeshAssembly>,
-    /// On a mesh, the constant K (column-major) for the current parameters, once evaluated.
-    stiffness: RefCell<(bool, Vec<f64>)>,
+    /// On a mesh, the element programs assembled in arrow storage at every evaluation;
+    /// `fused` then holds the terms outside the elements.
+    mesh: Option<AssembledMesh<MeshAssembly>>,
     names: Names,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
@@ -153,14 +165,10 @@ impl<D: Dim> InterpretedModel<D> {
         })?;
         // On a mesh the element programs, whose lowering does not grow with the number of
         // elements, replace the model's own programs of M, r and their Jacobians.
-        let (fused, mut mesh) = match MeshAssembly::new(eom)? {
+        let (fused, mesh) = match MeshAssembly::new(eom)? {
             Some((mesh, rest)) => (rest, Some(mesh)),
             None => (Program::fused(eom)?, None),
         };
-        // Parameters start at zero, the nodes with them.
-        if let Some(mesh) = &mut mesh {
-            mesh.set_parameters(&vec![0.0; eom.parameters.len()]);
-        }
         let jacobians = match mesh {
             Some(_) => None,
             None => Some(InterpretedJacobians::new(eom)?),
@@ -194,7 +202,6 @@ impl<D: Dim> InterpretedModel<D> {
             shapes,
             jacobians,
             mesh,
-            stiffness: RefCell::new((false, vec![0.0; n * n])),
             buffers: RefCell::new(buffers),
             structure: eom
                 .elements
@@ -280,36 +287,70 @@ where
     fn set_parameters(&mut self, values: &[f64]) -> Result<(), ModelError> {
         check_parameters(&self.name, &self.names.parameters, values)?;
         self.params.copy_from_slice(values);
-        self.stiffness.get_mut().0 = false;
         if let Some(mesh) = &mut self.mesh {
             mesh.set_parameters(values);
         }
         Ok(())
     }
 
-    /// On a mesh, M and r from the element programs of M and r alone and the constant K kept
-    /// from the first evaluation at these parameters; otherwise [`Model::eval`].
-    fn eval_dynamics(
+    /// On a mesh, the accelerations from M assembled and factored in arrow storage, in O(N).
+    fn accelerations(
         &self,
         q: &Vector<D>,
         qd: &Vector<D>,
         inputs: &[f64],
-        out: &mut Evaluation<D>,
-    ) -> Result<(), EvalError> {
+        out: &mut Vector<D>,
+    ) -> Result<bool, EvalError> {
         let Some(mesh) = &self.mesh else {
-            return self.eval(q, qd, inputs, out);
+            return Ok(false);
         };
-        let mut cache = self.stiffness.borrow_mut();
-        if !cache.0 {
-            self.eval(q, qd, inputs, out)?;
-            cache.1.copy_from_slice(out.stiffness.as_slice());
-            cache.0 = true;
-            return Ok(());
-        }
         self.check_inputs(inputs)?;
-        mesh.dynamics(&self.params, (q, qd, inputs), out)?;
-        out.stiffness.as_mut_slice().copy_from_slice(&cache.1);
-        Ok(())
+        mesh.accelerations(q.as_slice(), qd.as_slice(), inputs, out.as_mut_slice())?;
+        Ok(true)
+    }
+
+    fn mesh_residual(
+        &self,
+        (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, EvalError> {
+        let Some(mesh) = &self.mesh else {
+            return Ok(false);
+        };
+        self.check_inputs(inputs)?;
+        mesh.residual(
+            q.as_slice(),
+            qd.as_slice(),
+            inputs,
+            x.as_slice(),
+            out.as_mut_slice(),
+        )?;
+        Ok(true)
+    }
+
+    fn mesh_newton_matrix(
+        &self,
+        (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),
+        x: &Vector<D>,
+        c: (f64, f64),
+        out: &mut crate::arrow::ArrowLu,
+        rhs_input: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        let Some(mesh) = &self.mesh else {
+            return Ok(false);
+        };
+        self.check_inputs(inputs)?;
+        mesh.newton_matrix(q.as_slice(), qd.as_slice(), inputs, x.as_slice(), c, out)?;
+        rhs_input.copy_from_slice(&mesh.rhs_input());
+        Ok(true)
+    }
+
+    fn energies(&self, q: &Vector<D>, qd: &Vector<D>) -> Result<Option<(f64, f64)>, EvalError> {
+        match &self.mesh {
+            Some(mesh) => mesh.energies(q.as_slice(), qd.as_slice()).map(Some),
+            None => Ok(None),
+        }
     }
 
     fn eval(
@@ -320,6 +361,9 @@ where
         out: &mut Evaluation<D>,
     ) -> Result<(), EvalError> {
         self.check_inputs(inputs)?;
+        if let Some(mesh) = &self.mesh {
+            return mesh.eval_dense(q.as_slice(), qd.as_slice(), inputs, out);
+        }
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
         self.load(b, q, Some(qd), Some(inputs));
@@ -352,10 +396,6 @@ where
                 | Slot::PivotScale(_)
                 | Slot::Acceleration(_) => {}
             }
-        }
-        drop(guard);
-        if let Some(mesh) = &self.mesh {
-            mesh.add_terms(&self.params, q, qd, out)?;
         }
         Ok(())
     }
@@ -491,7 +531,9 @@ where
     ) -> Result<bool, EvalError> {
         self.check_inputs(inputs)?;
         match (&self.mesh, &self.jacobians) {
-            (Some(mesh), _) => mesh.jacobians(&self.params, (q, qd, inputs, qdd), out)?,
+            (Some(mesh), _) => {
+                mesh.jacobians_dense(q.as_slice(), qd.as_slice(), inputs, qdd.as_slice(), out)?
+            }
             (None, Some(j)) => j.eval(&self.params, q, qd, inputs, qdd, out)?,
             (None, None) => return Ok(false),
         }

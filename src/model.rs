@@ -308,6 +308,43 @@ where
         Ok(false)
     }
 
+    /// On a mesh, the residual `M(q) x - (r - K q)` of an implicit step at the trial
+    /// acceleration `x` into `out`, in O(N) without forming M or K; `Ok(false)` (the default)
+    /// when the model has no such path and the caller forms M densely.
+    fn mesh_residual(
+        &self,
+        state: (&Vector<D>, &Vector<D>, &[f64]),
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, EvalError> {
+        let _ = (state, x, out);
+        Ok(false)
+    }
+
+    /// On a mesh, Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` (with
+    /// `c = (c_q, c_v)`) from the exact element derivatives, built straight into arrow
+    /// storage, and `dr/du` into `rhs_input` (column-major, `k * n + i`); `Ok(false)` (the
+    /// default) when the model has no such path.
+    fn mesh_newton_matrix(
+        &self,
+        state: (&Vector<D>, &Vector<D>, &[f64]),
+        x: &Vector<D>,
+        c: (f64, f64),
+        out: &mut crate::arrow::ArrowLu,
+        rhs_input: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        let _ = (state, x, c, out, rhs_input);
+        Ok(false)
+    }
+
+    /// The kinetic and potential energy at a state without the matrices, where the model can
+    /// (a mesh: O(N)); `Ok(None)` (the default) and the caller takes them from
+    /// [`Model::eval`].
+    fn energies(&self, q: &Vector<D>, qd: &Vector<D>) -> Result<Option<(f64, f64)>, EvalError> {
+        let _ = (q, qd);
+        Ok(None)
+    }
+
     /// The generalized forces `Q` of the inputs alone (the part of `r` they contribute), so that
     /// the input power is `Q . q'` and the energy balance `E(t) - E(0) - int Q . q' dt` can be
     /// checked.

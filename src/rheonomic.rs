@@ -53,9 +53,10 @@ where
     qd: Vector<D>,
     x: Vector<D>,
     /// `M` and `F` of the wrapped system, their reduced forms, and a solution.
-    mass: Matrix<D>,
+    /// Made on first use (only a run with prescribed coordinates reduces M).
+    mass: Option<Matrix<D>>,
     force: Vector<D>,
-    reduced: Matrix<D>,
+    reduced: Option<Matrix<D>>,
     rhs: Vector<D>,
     solver: MassSolver<D>,
 }
@@ -78,9 +79,9 @@ where
             q: zero.clone(),
             qd: zero.clone(),
             x: zero.clone(),
-            mass: Matrix::zeros_generic(dim, dim),
+            mass: None,
             force: zero.clone(),
-            reduced: Matrix::zeros_generic(dim, dim),
+            reduced: None,
             rhs: zero,
             solver: MassSolver::new(dim, shape),
         }
@@ -133,23 +134,30 @@ where
     /// `reduced`, `rhs`.
     fn reduce(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>) -> Result<(), DynamicsError> {
         self.imposed(t, q, qd);
+        let dim = D::from_usize(q.len());
+        let mass = self
+            .mass
+            .get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
+        let reduced = self
+            .reduced
+            .get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
         self.inner
-            .mass_and_force(t, &self.q, &self.qd, &mut self.mass, &mut self.force)?;
-        copy_matrix(&mut self.reduced, &self.mass);
+            .mass_and_force(t, &self.q, &self.qd, mass, &mut self.force)?;
+        copy_matrix(reduced, mass);
         self.rhs.copy_from(&self.force);
         let n = self.rhs.len();
         for (k, &p) in self.index.iter().enumerate() {
             let a = self.law[2][k];
             for i in 0..n {
-                self.rhs[i] -= self.mass[(i, p)] * a;
+                self.rhs[i] -= mass[(i, p)] * a;
             }
         }
         for (k, &p) in self.index.iter().enumerate() {
             for i in 0..n {
-                self.reduced[(i, p)] = 0.0;
-                self.reduced[(p, i)] = 0.0;
+                reduced[(i, p)] = 0.0;
+                reduced[(p, i)] = 0.0;
             }
-            self.reduced[(p, p)] = 1.0;
+            reduced[(p, p)] = 1.0;
             self.rhs[p] = self.law[2][k];
         }
         Ok(())
@@ -157,7 +165,10 @@ where
 
     /// Solves the reduced system at the last [`Self::reduce`] into `rhs`.
     fn solve_reduced(&mut self, t: f64) -> Result<(), DynamicsError> {
-        if !self.solver.factor(&self.reduced) {
+        let Some(reduced) = &self.reduced else {
+            return Ok(());
+        };
+        if !self.solver.factor(reduced) {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
                 state: self.inner.describe_state(&self.q, &self.qd),
@@ -188,10 +199,13 @@ where
         self.reduce(t, q, qd)?;
         self.solve_reduced(t)?;
         let n = self.rhs.len();
+        let Some(mass) = &self.mass else {
+            return Ok(&self.forces);
+        };
         for (k, &p) in self.index.iter().enumerate() {
             let mut f = -self.force[p];
             for j in 0..n {
-                f += self.mass[(p, j)] * self.rhs[j];
+                f += mass[(p, j)] * self.rhs[j];
             }
             self.forces[k] = f;
         }
@@ -232,7 +246,9 @@ where
             return self.inner.mass_and_force(t, q, qd, mass, force);
         }
         self.reduce(t, q, qd)?;
-        copy_matrix(mass, &self.reduced);
+        if let Some(reduced) = &self.reduced {
+            copy_matrix(mass, reduced);
+        }
         force.copy_from(&self.rhs);
         Ok(())
     }
@@ -243,6 +259,36 @@ where
 
     fn element(&self, q: &Vector<D>) -> Option<usize> {
         self.inner.element(q)
+    }
+
+    fn residual(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, DynamicsError> {
+        if self.index.is_empty() {
+            return self.inner.residual(t, q, qd, x, out);
+        }
+        Ok(false)
+    }
+
+    fn newton_matrix_arrow(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        c_q: f64,
+        c_v: f64,
+        out: &mut crate::arrow::ArrowLu,
+    ) -> Result<bool, DynamicsError> {
+        if self.index.is_empty() {
+            return self.inner.newton_matrix_arrow(t, q, qd, x, c_q, c_v, out);
+        }
+        Ok(false)
     }
 
     fn newton_matrix(

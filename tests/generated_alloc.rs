@@ -14,10 +14,6 @@ use flexlink_codegen::EquationsOfMotion;
 use flexlink_kernels::beam_particle as k;
 use nalgebra::{DVector, SVector};
 
-#[path = "../benches/common/mesh_beam.rs"]
-#[allow(dead_code)]
-mod mesh_beam;
-
 struct Counting;
 
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -173,25 +169,57 @@ fn mesh_jacobians_do_not_allocate() {
 fn mesh_right_hand_sides_do_not_allocate() {
     use flexlink_kernels::beam_particle_8 as k8;
     let p = k8::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);
-    let mut beam = mesh_beam::MeshBeam::new(64, p);
-    assert!(beam.window.is_some());
-    let n = beam.dimension();
-    let (mut q, qd) = mesh_beam::state(n, 0.61, 0.3);
-    let mut out = vec![0.0; n];
+    let model = flexlink::kernels::BeamParticle8Mesh::with_elements(64, p).unwrap();
+    let n = model.coordinates().len();
+    let mut q = nalgebra::DVector::from_fn(n, |i, _| 0.01 * (i as f64).sin());
+    let qd = nalgebra::DVector::from_fn(n, |i, _| 0.02 * (i as f64).cos());
+    q[n - 2] = 0.61;
+    let mut out = nalgebra::DVector::zeros(n);
+    let x = nalgebra::DVector::from_fn(n, |i, _| 0.1 * (i as f64).cos());
+    let mut lu = flexlink::arrow::ArrowLu::new(&model.mass_structure().unwrap());
+    let mut rhs_input = vec![0.0; 2 * n];
+    // The first call evaluates K and factors the fixed part of M, once.
+    model
+        .accelerations(&q, &qd, &[0.4, -0.2], &mut out)
+        .unwrap();
     let mut checksum = 0.0;
     let count = allocations_during(|| {
         for step in 0..200 {
             // The particle crosses every element.
             q[n - 2] = 0.005 * step as f64;
-            assert!(beam.accelerations(&q, &qd, &[0.4, -0.2], &mut out));
+            assert!(model
+                .accelerations(&q, &qd, &[0.4, -0.2], &mut out)
+                .unwrap());
             checksum += out[n - 1];
-            assert!(beam.assembled_accelerations(&q, &qd, &[0.4, -0.2], &mut out));
+            model
+                .mesh()
+                .assembled_accelerations(
+                    q.as_slice(),
+                    qd.as_slice(),
+                    &[0.4, -0.2],
+                    out.as_mut_slice(),
+                )
+                .unwrap();
             checksum += out[n - 1];
+            assert!(model
+                .mesh_residual((&q, &qd, &[0.4, -0.2]), &x, &mut out)
+                .unwrap());
+            checksum += out[n - 1];
+            assert!(model
+                .mesh_newton_matrix(
+                    (&q, &qd, &[0.4, -0.2]),
+                    &x,
+                    (1e-7, 1e-3),
+                    &mut lu,
+                    &mut rhs_input
+                )
+                .unwrap());
+            checksum += rhs_input[n - 1];
         }
     });
     assert!(checksum.is_finite());
     assert_eq!(
         count, 0,
-        "{count} heap allocations in 400 mesh right-hand sides"
+        "{count} heap allocations in 200 steps of mesh right-hand sides, residuals and Newton matrices"
     );
 }

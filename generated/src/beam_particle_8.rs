@@ -1535,6 +1535,48 @@ pub fn rhs_and_changing_mass_element(
     out.mass[0] = t92;
     out.rhs[4] = 0.0;
 }
+/// The terms of `eval` outside the elements alone (23 operations: 5 adds, 16 multiplies, 0 divides, 2 calls), what a runtime that assembles the element kernels itself adds to theirs.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+#[allow(unused_variables)]
+pub fn eval_rest(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    out: &mut Output,
+) {
+    *out = Output::ZERO;
+    let t0 = sin(q[THETA]);
+    let t1 = cos(q[THETA]);
+    let t2 = q[U] * q[U];
+    let t3 = p.m * t2;
+    out.mass[THETA][THETA] = t3;
+    let t4 = t0 * p.g;
+    let t5 = qd[THETA] * qd[THETA];
+    let t6 = q[U] * t5;
+    let t7 = t6 - t4;
+    let t8 = p.m * t7;
+    let t9 = inputs[IN_F] + t8;
+    out.rhs[U] = t9;
+    let t10 = p.g * t1;
+    let t11 = qd[THETA] * qd[U];
+    let t12 = 2.0 * t11;
+    let t13 = t10 + t12;
+    let t14 = p.m * q[U];
+    let t15 = t13 * t14;
+    let t16 = inputs[IN_TAU] - t15;
+    out.rhs[THETA] = t16;
+    let t17 = t2 * t5;
+    let t18 = qd[U] * qd[U];
+    let t19 = t17 + t18;
+    let t20 = 0.5 * p.m;
+    let t21 = t19 * t20;
+    out.kinetic = t21;
+    let t22 = t4 * t14;
+    out.potential = t22;
+    out.mass[U][U] = p.m;
+    out.outputs[OUT_TIP_DEFLECTION] = q[Q15];
+}
 /// Evaluates M, K, r, T, V and the outputs at one state. Assembled over the mesh from one element kernel (212 operations: 65 adds, 144 multiplies, 1 divides, 2 calls per element, 157 operations: 45 adds, 109 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (23 operations: 5 adds, 16 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn eval(
@@ -1608,6 +1650,40 @@ pub fn eval(
         out.kinetic += t.kinetic;
         out.potential += t.potential;
     }
+}
+/// The terms of `mass_and_rhs` outside the elements alone (16 operations: 4 adds, 10 multiplies, 0 divides, 2 calls), what a runtime that assembles the element kernels itself adds to theirs.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+#[allow(unused_variables)]
+pub fn mass_and_rhs_rest(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    inputs: &[f64; NU],
+    mass: &mut [[f64; N]; N],
+    rhs: &mut [f64; N],
+) {
+    *mass = [[0.0; N]; N];
+    *rhs = [0.0; N];
+    let t0 = sin(q[THETA]);
+    let t1 = cos(q[THETA]);
+    let t2 = p.m * q[U];
+    let t3 = q[U] * t2;
+    mass[THETA][THETA] = t3;
+    let t4 = t0 * p.g;
+    let t5 = q[U] * qd[THETA];
+    let t6 = qd[THETA] * t5;
+    let t7 = t6 - t4;
+    let t8 = p.m * t7;
+    let t9 = inputs[IN_F] + t8;
+    rhs[U] = t9;
+    let t10 = p.g * t1;
+    let t11 = qd[THETA] * qd[U];
+    let t12 = 2.0 * t11;
+    let t13 = t10 + t12;
+    let t14 = t2 * t13;
+    let t15 = inputs[IN_TAU] - t14;
+    rhs[THETA] = t15;
+    mass[U][U] = p.m;
 }
 /// Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K. Assembled over the mesh from one element kernel (123 operations: 35 adds, 86 multiplies, 0 divides, 2 calls per element, 136 operations: 38 adds, 95 multiplies, 1 divides, 2 calls for the particle on its element) and the terms outside the elements (16 operations: 4 adds, 10 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
@@ -2476,6 +2552,49 @@ pub fn jacobians_particle(
     let t468 = p.m * t467;
     out.mass_position[5][4] += t468;
 }
+/// The derivatives of the terms outside the elements alone (20 operations: 2 adds, 16 multiplies, 0 divides, 2 calls), what a runtime that assembles the element kernels itself adds to theirs.
+#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
+#[allow(unused_variables)]
+pub fn jacobians_rest(
+    p: &Params,
+    q: &[f64; N],
+    qd: &[f64; N],
+    _inputs: &[f64; NU],
+    qdd: &[f64; N],
+    out: &mut Jacobians,
+) {
+    *out = Jacobians::ZERO;
+    let t0 = cos(q[THETA]);
+    let t1 = sin(q[THETA]);
+    let t2 = qd[THETA] * qd[THETA];
+    let t3 = p.m * t2;
+    out.rhs_position[U][U] = t3;
+    let t4 = t0 * p.g;
+    let t5 = p.m * t4;
+    let t6 = -t5;
+    out.rhs_position[U][THETA] = t6;
+    let t7 = p.m * q[U];
+    let t8 = p.g * t7;
+    let t9 = t1 * t8;
+    out.rhs_position[THETA][THETA] = t9;
+    let t10 = qd[THETA] * t7;
+    let t11 = 2.0 * t10;
+    out.rhs_velocity[U][THETA] = t11;
+    let t12 = -2.0 * t10;
+    out.rhs_velocity[THETA][U] = t12;
+    let t13 = -2.0 * qd[U];
+    let t14 = t7 * t13;
+    out.rhs_velocity[THETA][THETA] = t14;
+    let t15 = 2.0 * qdd[THETA];
+    let t16 = t7 * t15;
+    out.mass_position[THETA][U] = t16;
+    let t17 = qd[THETA] * t13;
+    let t18 = t17 - t4;
+    let t19 = p.m * t18;
+    out.rhs_position[THETA][U] = t19;
+    out.rhs_input[U][IN_F] = 1.0;
+    out.rhs_input[THETA][IN_TAU] = 1.0;
+}
 /// Evaluates the exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at one state and acceleration `qdd`, what Newton's method and linearization need. Assembled over the mesh from one element kernel (150 operations: 36 adds, 112 multiplies, 0 divides, 2 calls per element, 469 operations: 142 adds, 324 multiplies, 1 divides, 2 calls for the particle on its element) and the derivatives of the terms outside the elements (20 operations: 2 adds, 16 multiplies, 0 divides, 2 calls).
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn jacobians(
@@ -2848,6 +2967,192 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             }
         }
         ::core::result::Result::Ok(true)
+    }
+}
+/// Adds one element's terms in the module's form to the interface's.
+fn add_terms(t: &ElementTerms, out: &mut ::flexlink_kernel_api::ElementTerms<NE>) {
+    for i in 0..NE {
+        for j in 0..NE {
+            out.mass[i][j] += t.mass[i][j];
+            out.stiffness[i][j] += t.stiffness[i][j];
+        }
+        out.rhs[i] += t.rhs[i];
+    }
+    out.kinetic += t.kinetic;
+    out.potential += t.potential;
+}
+impl ::flexlink_kernel_api::MeshKernel<N, NE> for Kernel {
+    const LAYOUT: ::flexlink_kernel_api::MeshLayout = ::flexlink_kernel_api::MeshLayout {
+        elements: ELEMENTS,
+        field_start: FIELD_START,
+        others: &ELEMENT_OTHERS,
+        selecting: ::core::option::Option::Some(4usize),
+    };
+    const REST_READS_FIELD: bool = false;
+    const ELEMENT_MASS_CHANGING: &'static [(usize, usize)] = &ELEMENT_MASS_CHANGING;
+    const ELEMENT_SHARED: usize = ELEMENT_SHARED;
+    fn element_shared(p: &Params, qe: &[f64; NE], qde: &[f64; NE], out: &mut [f64]) {
+        let mut o = [0.0; ELEMENT_SHARED];
+        element_shared(p, qe, qde, &mut o);
+        for (a, b) in out.iter_mut().zip(&o) {
+            *a = *b;
+        }
+    }
+    fn rhs_and_changing_mass_element(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        (qe, qde): (&[f64; NE], &[f64; NE]),
+        shared: &[f64],
+        rhs: &mut [f64; NE],
+        mass: &mut [f64],
+    ) {
+        let mut s = [0.0; ELEMENT_SHARED];
+        for (a, b) in s.iter_mut().zip(shared) {
+            *a = *b;
+        }
+        let mut c = ElementChange::ZERO;
+        rhs_and_changing_mass_element(p, x_e, h_e, qe, qde, &s, &mut c);
+        *rhs = c.rhs;
+        for (a, b) in mass.iter_mut().zip(&c.mass) {
+            *a = *b;
+        }
+    }
+    fn mesh_span(p: &Params) -> (f64, f64) {
+        let nodes = mesh_nodes(p);
+        (nodes[0], nodes[ELEMENTS] - nodes[0])
+    }
+    fn eval_element(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        qe: &[f64; NE],
+        qde: &[f64; NE],
+        out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+    ) {
+        let mut t = ElementTerms::ZERO;
+        eval_element(p, x_e, h_e, qe, qde, &mut t);
+        out.mass = t.mass;
+        out.stiffness = t.stiffness;
+        out.rhs = t.rhs;
+        out.kinetic = t.kinetic;
+        out.potential = t.potential;
+    }
+    fn mass_and_rhs_element(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        qe: &[f64; NE],
+        qde: &[f64; NE],
+        out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+    ) {
+        let mut t = ElementTerms::ZERO;
+        mass_and_rhs_element(p, x_e, h_e, qe, qde, &mut t);
+        out.mass = t.mass;
+        out.rhs = t.rhs;
+    }
+    fn jacobians_element(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        (qe, qde, qdde): (&[f64; NE], &[f64; NE], &[f64; NE]),
+        out: &mut ::flexlink_kernel_api::ElementJacobians<NE>,
+    ) {
+        let mut t = ElementJacobians::ZERO;
+        jacobians_element(p, x_e, h_e, qe, qde, qdde, &mut t);
+        out.rhs_position = t.rhs_position;
+        out.rhs_velocity = t.rhs_velocity;
+        out.mass_position = t.mass_position;
+    }
+    fn eval_particle(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        qe: &[f64; NE],
+        qde: &[f64; NE],
+        out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+    ) {
+        let mut t = ElementTerms::ZERO;
+        eval_particle(p, x_e, h_e, qe, qde, &mut t);
+        add_terms(&t, out);
+    }
+    fn mass_and_rhs_particle(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        qe: &[f64; NE],
+        qde: &[f64; NE],
+        out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+    ) {
+        let mut t = ElementTerms::ZERO;
+        mass_and_rhs_particle(p, x_e, h_e, qe, qde, &mut t);
+        add_terms(&t, out);
+    }
+    fn jacobians_particle(
+        p: &Params,
+        x_e: f64,
+        h_e: f64,
+        (qe, qde, qdde): (&[f64; NE], &[f64; NE], &[f64; NE]),
+        out: &mut ::flexlink_kernel_api::ElementJacobians<NE>,
+    ) {
+        let mut t = ElementJacobians::ZERO;
+        t.rhs_position = out.rhs_position;
+        t.rhs_velocity = out.rhs_velocity;
+        t.mass_position = out.mass_position;
+        jacobians_particle(p, x_e, h_e, qe, qde, qdde, &mut t);
+        out.rhs_position = t.rhs_position;
+        out.rhs_velocity = t.rhs_velocity;
+        out.mass_position = t.mass_position;
+    }
+    fn eval_rest(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Evaluation<N>,
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let mut o = Output::ZERO;
+        eval_rest(p, q, qd, inputs, &mut o);
+        out.mass = o.mass;
+        out.stiffness = o.stiffness;
+        out.rhs = o.rhs;
+        out.kinetic = o.kinetic;
+        out.potential = o.potential;
+        ::core::result::Result::Ok(())
+    }
+    fn mass_and_rhs_rest(
+        p: &Params,
+        q: &[f64; N],
+        qd: &[f64; N],
+        inputs: &[f64],
+        mass: &mut [[f64; N]; N],
+        rhs: &mut [f64; N],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        mass_and_rhs_rest(p, q, qd, inputs, mass, rhs);
+        ::core::result::Result::Ok(())
+    }
+    fn jacobians_rest(
+        p: &Params,
+        (q, qd, qdd): (&[f64; N], &[f64; N], &[f64; N]),
+        inputs: &[f64],
+        out: &mut ::flexlink_kernel_api::Jacobians<N>,
+        rhs_input: &mut [f64],
+    ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+        let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+        let rhs_input = ::flexlink_kernel_api::outputs::<{ N * NU }>(rhs_input)?;
+        let mut j = Jacobians::ZERO;
+        jacobians_rest(p, q, qd, inputs, qdd, &mut j);
+        out.rhs_position = j.rhs_position;
+        out.rhs_velocity = j.rhs_velocity;
+        out.mass_position = j.mass_position;
+        for (i, row) in j.rhs_input.iter().enumerate() {
+            for (c, v) in row.iter().enumerate() {
+                rhs_input[c * N + i] = *v;
+            }
+        }
+        ::core::result::Result::Ok(())
     }
 }
 /// `sin` through `libm` where the crate enables it (for `no_std`), else `f64::sin`.

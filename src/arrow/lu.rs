@@ -70,6 +70,10 @@ pub struct ArrowLu {
     perm: Vec<usize>,
     /// The right-hand side in arrow order.
     work: Vec<f64>,
+    /// The border position of each model coordinate (unused for the band's).
+    position: Vec<usize>,
+    /// The first entry [`ArrowLu::add`] met outside the pattern since the last clear.
+    outside: Option<ArrowLuError>,
 }
 
 impl ArrowLu {
@@ -85,6 +89,14 @@ impl ArrowLu {
             corner: vec![0.0; nr * nr],
             perm: vec![0; nr],
             work: vec![0.0; shape.dimension],
+            position: {
+                let mut position = vec![0; shape.dimension];
+                for (r, &g) in border.iter().enumerate() {
+                    position[g] = r;
+                }
+                position
+            },
+            outside: None,
             border,
         }
     }
@@ -92,6 +104,71 @@ impl ArrowLu {
     /// The shape.
     pub fn shape(&self) -> &ArrowShape {
         &self.shape
+    }
+
+    /// Sets every entry to zero, before a matrix is added entry by entry
+    /// ([`ArrowLu::add`]).
+    pub fn clear(&mut self) {
+        for part in [
+            &mut self.band,
+            &mut self.rows,
+            &mut self.cols,
+            &mut self.corner,
+        ] {
+            part.fill(0.0);
+        }
+        self.outside = None;
+    }
+
+    /// Adds `v` to entry `(i, j)` (model indices) of the matrix being built (not symmetric:
+    /// `(j, i)` is another entry). A nonzero of the field block outside the band is dropped
+    /// and reported by [`ArrowLu::norm`], the first one kept.
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let (start, nb, bw) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+        );
+        let band = |k: usize| (start..start + nb).contains(&k).then(|| k - start);
+        match (band(i), band(j)) {
+            (Some(a), Some(b)) => {
+                if a.abs_diff(b) <= bw {
+                    self.band[a * (2 * bw + 1) + bw + b - a] += v;
+                } else if v != 0.0 && self.outside.is_none() {
+                    self.outside = Some(ArrowLuError::Outside {
+                        row: i,
+                        column: j,
+                        value: v,
+                    });
+                }
+            }
+            (None, Some(b)) => {
+                let r = self.position[i];
+                self.rows[r * nb + b] += v;
+            }
+            (Some(a), None) => {
+                let r = self.position[j];
+                self.cols[r * nb + a] += v;
+            }
+            (None, None) => {
+                let nr = self.border.len();
+                let (r, c) = (self.position[i], self.position[j]);
+                self.corner[r * nr + c] += v;
+            }
+        }
+    }
+
+    /// The largest magnitude of the matrix built by [`ArrowLu::add`], what
+    /// [`ArrowLu::factor`] takes; the first entry added outside the pattern, if any.
+    pub fn norm(&self) -> Result<f64, ArrowLuError> {
+        if let Some(e) = self.outside {
+            return Err(e);
+        }
+        Ok([&self.band, &self.rows, &self.cols, &self.corner]
+            .into_iter()
+            .flat_map(|p| p.iter())
+            .fold(0.0f64, |m, v| m.max(v.abs())))
     }
 
     /// Loads the pattern from a matrix given entry by entry (model indices) and checks that

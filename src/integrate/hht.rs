@@ -60,8 +60,9 @@ where
     a1: Vector<D>,
     q1: Vector<D>,
     v1: Vector<D>,
-    /// Mass matrix and force at the new time.
-    m: Matrix<D>,
+    /// Mass matrix and force at the new time; the matrix made on first use (a system with
+    /// its own residual, a mesh model, never forms it).
+    m: Option<Matrix<D>>,
     f: Vector<D>,
     /// The factorisation of `M` that checks it is positive definite at an accepted step.
     mass: MassSolver<D>,
@@ -178,7 +179,7 @@ where
                 a1: zero.clone(),
                 q1: zero.clone(),
                 v1: zero.clone(),
-                m: Matrix::zeros_generic(dim, dim),
+                m: None,
                 f: zero,
                 mass: MassSolver::new(dim, None),
                 trial,
@@ -321,13 +322,18 @@ where
     ) -> Result<(), DynamicsError> {
         self.predict(h, x);
         let w = &mut self.work;
-        sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
         self.stats.evaluations += 1;
         let (x, r) = match x {
             Trial::Iterate => (&w.x, &mut w.r0),
             Trial::Perturbed => (&w.xp, &mut w.rp),
         };
-        r.gemv(1.0, &w.m, x, 0.0);
+        if sys.residual(t1, &w.q1, &w.v1, x, r)? {
+            return Ok(());
+        }
+        let dim = D::from_usize(x.len());
+        let m = w.m.get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
+        sys.mass_and_force(t1, &w.q1, &w.v1, m, &mut w.f)?;
+        r.gemv(1.0, m, x, 0.0);
         *r -= &w.f;
         Ok(())
     }
@@ -344,6 +350,21 @@ where
         self.predict(h, Trial::Iterate);
         let c_q = (1.0 + self.alpha) * self.beta * h * h;
         let c_v = (1.0 + self.alpha) * self.gamma * h;
+        let w = &self.work;
+        if let Some(arrow) = self.jacobian.arrow() {
+            if sys.newton_matrix_arrow(t1, &w.q1, &w.v1, &w.x, c_q, c_v, arrow)? {
+                self.stats.evaluations += 1;
+                self.stats.jacobians += 1;
+                self.stats.factorizations += 1;
+                if self.jacobian.factor_arrow().is_ok() {
+                    self.singular = None;
+                    self.jacobian_step = Some(h);
+                    return Ok(true);
+                }
+                // The pattern did not hold or a pivot vanished: densely, as below.
+                self.stats.dense_newton += 1;
+            }
+        }
         let w = &self.work;
         if sys.newton_matrix(t1, &w.q1, &w.v1, &w.x, c_q, c_v, self.jacobian.matrix())? {
             self.stats.evaluations += 1;
@@ -546,14 +567,22 @@ where
                         }
                     }
                     let w = &mut self.work;
-                    sys.mass_and_force(t1, &w.q1, &w.v1, &mut w.m, &mut w.f)?;
                     self.stats.evaluations += 1;
-                    if !w.mass.factor(&w.m) {
-                        return Err(DynamicsError::NotPositiveDefinite {
-                            t: t1,
-                            state: sys.describe_state(&w.q1, &w.v1),
+                    if w.m.is_none() {
+                        // Without a dense M (a system with its own residual) the solve of
+                        // the accelerations checks that M is positive definite.
+                        sys.acceleration(t1, &w.q1, &w.v1, &mut w.xp)?;
+                    } else {
+                        let dim = D::from_usize(w.x.len());
+                        let m = w.m.get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
+                        sys.mass_and_force(t1, &w.q1, &w.v1, m, &mut w.f)?;
+                        if !w.mass.factor(m) {
+                            return Err(DynamicsError::NotPositiveDefinite {
+                                t: t1,
+                                state: sys.describe_state(&w.q1, &w.v1),
+                            }
+                            .into());
                         }
-                        .into());
                     }
                     std::mem::swap(&mut self.prev, &mut self.state);
                     std::mem::swap(&mut self.prev_acc, &mut self.acc);

@@ -28,7 +28,10 @@ pub(crate) struct NewtonSolver<D: Dim>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    dense: Lu<D>,
+    /// The dense factors, made on first use (a mesh model's Newton matrix is built in arrow
+    /// storage and never needs them).
+    dense: Option<Lu<D>>,
+    dim: D,
     /// The arrow factorisation, when the model reports its structure.
     arrow: Option<ArrowLu>,
     /// Whether the last successful factorisation was the arrow one.
@@ -45,7 +48,8 @@ where
     /// allocation).
     pub(crate) fn new(dim: D, shape: Option<&ArrowShape>) -> Self {
         NewtonSolver {
-            dense: Lu::new(dim),
+            dense: None,
+            dim,
             arrow: shape
                 .filter(|s| s.dimension == dim.value() && s.is_valid())
                 .map(ArrowLu::new),
@@ -66,15 +70,40 @@ where
 
     /// The dense matrix to form Newton's matrix in, before [`NewtonSolver::factor`].
     pub(crate) fn matrix(&mut self) -> &mut Matrix<D> {
-        &mut self.dense.lu
+        let dim = self.dim;
+        &mut self.dense.get_or_insert_with(|| Lu::new(dim)).lu
+    }
+
+    /// The arrow storage to build Newton's matrix in directly (entry by entry,
+    /// [`ArrowLu::add`]), before [`NewtonSolver::factor_arrow`]; `None` without a structure.
+    pub(crate) fn arrow(&mut self) -> Option<&mut ArrowLu> {
+        self.arrow.as_mut()
+    }
+
+    /// Factors the matrix built in [`NewtonSolver::arrow`]; the error says why it could not
+    /// be (an entry outside the pattern, a vanishing pivot), and the caller then forms it
+    /// densely.
+    pub(crate) fn factor_arrow(&mut self) -> Result<(), ArrowLuError> {
+        let Some(arrow) = &mut self.arrow else {
+            return Err(ArrowLuError::Singular {
+                coordinate: 0,
+                value: f64::NAN,
+            });
+        };
+        let result = arrow.norm().and_then(|norm| arrow.factor(norm));
+        self.structured = result.is_ok();
+        self.refused = result.err();
+        result
     }
 
     /// Factors the matrix formed in [`NewtonSolver::matrix`]: in the arrow pattern when there
     /// is one and it takes the matrix, else densely with partial pivoting (which overwrites
     /// the matrix); [`Singular`] when the dense factorisation finds it singular.
     pub(crate) fn factor(&mut self) -> Result<(), Singular> {
+        let dim = self.dim;
+        let dense = self.dense.get_or_insert_with(|| Lu::new(dim));
         if let Some(arrow) = &mut self.arrow {
-            let m = &self.dense.lu;
+            let m = &dense.lu;
             match arrow.load(|i, j| m[(i, j)]).and_then(|n| arrow.factor(n)) {
                 Ok(()) => {
                     self.structured = true;
@@ -85,14 +114,15 @@ where
             }
         }
         self.structured = false;
-        self.dense.factor()
+        dense.factor()
     }
 
     /// Solves `A x = b` in place with the last successful factors.
     pub(crate) fn solve_in_place(&mut self, x: &mut Vector<D>) {
-        match &mut self.arrow {
-            Some(arrow) if self.structured => arrow.solve_in_place(x.as_mut_slice()),
-            _ => self.dense.solve_in_place(x),
+        match (&mut self.arrow, &self.dense) {
+            (Some(arrow), _) if self.structured => arrow.solve_in_place(x.as_mut_slice()),
+            (_, Some(dense)) => dense.solve_in_place(x),
+            _ => {}
         }
     }
 }

@@ -10,15 +10,12 @@
 use std::cell::RefCell;
 
 use flexlink_codegen::{
-    AlgebraError, Block, CseError, ElementKernelSet, EquationsOfMotion, Expr, Kernel as Program,
-    MeshKernels, Slot,
+    Block, CseError, ElementKernelSet, EquationsOfMotion, Expr, Kernel as Program, MeshKernels,
+    Slot,
 };
 
-use crate::assembly::HermiteMesh;
-
-use crate::model::{
-    zero_matrix, Allocator, DefaultAllocator, Dim, EvalError, Evaluation, Jacobians, Vector,
-};
+use crate::assembly::{AssembledMesh, ElementSource, ElementState, LocalTerms, Terms};
+use crate::model::EvalError;
 
 /// The local field coordinates of a cubic Hermite element.
 const LOCAL: usize = 4;
@@ -42,48 +39,40 @@ struct Buffers {
     out: Vec<f64>,
 }
 
-/// Where the selecting coordinate (a particle) is on the mesh.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Holder {
-    /// The element holding it (the lower one at a shared node, the end ones outside).
-    pub(crate) element: usize,
-    /// Whether it lies on the mesh.
-    pub(crate) inside: bool,
-    /// Its index among the model's coordinates and its value.
-    pub(crate) coordinate: (usize, f64),
-    /// The first and the last node.
-    pub(crate) ends: (f64, f64),
-}
-
-/// The element programs of a mesh model, the mesh and where element coordinates go.
+/// The element programs of a mesh model and the programs of its terms outside the elements,
+/// run by the interpreter: an [`ElementSource`] that [`AssembledMesh`] assembles.
 #[derive(Clone, Debug)]
 pub(crate) struct MeshAssembly {
     element: ElementPrograms,
     /// The particle's programs and the element index of the coordinate that selects them.
     particle: Option<(usize, ElementPrograms)>,
+    /// M, K, r, T, V and the outputs of the terms outside the elements, over the model's
+    /// state.
+    rest_fused: Program,
     /// M and r of the terms outside the elements, over the model's state.
     rest_mass_rhs: Program,
     /// The exact derivatives of the terms outside the elements, over the model's state, inputs
     /// and accelerations (only the entries that are not zero).
     rest_jacobians: Program,
-    /// Where element coordinates go, with the nodes of the current parameters.
-    layout: HermiteMesh,
+    /// The number of element coordinates.
+    local: usize,
+    /// The number of elements.
+    elements: usize,
     /// The first node and the element length as expressions of the parameters.
     lower: Expr,
     step: Expr,
-    /// Why the nodes could not be evaluated at the current parameters, if so.
-    nodes_error: Option<AlgebraError>,
     parameter_names: Vec<String>,
+    params: Vec<f64>,
     buffers: RefCell<Buffers>,
 }
 
 impl MeshAssembly {
-    /// The element programs of a model with element equations and the program of its terms
-    /// outside the elements (M, K, r, T, V and the named outputs over the model's state);
-    /// `None` for a model without them. The nodes wait for [`MeshAssembly::set_parameters`].
+    /// The assembly of the element programs of a model with element equations, and the
+    /// program of its terms outside the elements (M, K, r, T, V and the named outputs over the
+    /// model's state); `None` for a model without them. Parameters start at zero.
     pub(crate) fn new(
         eom: &EquationsOfMotion,
-    ) -> Result<Option<(MeshAssembly, Program)>, CseError> {
+    ) -> Result<Option<(AssembledMesh<MeshAssembly>, Program)>, CseError> {
         let (Some(el), Some(kernels)) = (&eom.elements, MeshKernels::new(eom)?) else {
             return Ok(None);
         };
@@ -107,7 +96,7 @@ impl MeshAssembly {
         let element = programs(element);
         let all = std::iter::once(&element).chain(particle.as_ref().map(|(_, p)| p));
         let (mut inputs, mut scratch, mut out) = (0, 0, 0);
-        let rest_programs = [&rest_mass_rhs, &rest_jacobians];
+        let rest_programs = [&rest_fused, &rest_mass_rhs, &rest_jacobians];
         for p in all
             .flat_map(|s| [&s.fused, &s.mass_rhs, &s.jacobians])
             .chain(rest_programs)
@@ -121,306 +110,186 @@ impl MeshAssembly {
             scratch: vec![0.0; scratch],
             out: vec![0.0; out],
         };
-        let layout = HermiteMesh {
+        let source = MeshAssembly {
+            element,
+            particle,
+            rest_fused: rest_fused.clone(),
+            rest_mass_rhs,
+            rest_jacobians,
+            local: LOCAL + el.global.len(),
             elements: el.elements,
-            lower: f64::NAN,
-            step: f64::NAN,
-            field_start: el.field_start,
-            others: el.global.clone(),
-            dimension: eom.coordinates.len(),
-        };
-        Ok(Some((
-            MeshAssembly {
-                element,
-                particle,
-                rest_mass_rhs,
-                rest_jacobians,
-                layout,
-                lower: el.lower.clone(),
-                step: el.step.clone(),
-                nodes_error: None,
-                parameter_names: eom
-                    .parameter_names()
-                    .iter()
-                    .map(|n| n.to_string())
-                    .collect(),
-                buffers: RefCell::new(buffers),
-            },
-            rest_fused,
-        )))
-    }
-
-    /// Places the nodes for the parameter values `params` (in the model's order).
-    pub(crate) fn set_parameters(&mut self, params: &[f64]) {
-        let env = |name: &str| {
-            self.parameter_names
+            lower: el.lower.clone(),
+            step: el.step.clone(),
+            parameter_names: eom
+                .parameter_names()
                 .iter()
-                .position(|n| n == name)
-                .and_then(|k| params.get(k).copied())
+                .map(|n| n.to_string())
+                .collect(),
+            params: vec![0.0; eom.parameters.len()],
+            buffers: RefCell::new(buffers),
         };
-        match (self.lower.eval(&env), self.step.eval(&env)) {
-            (Ok(lower), Ok(step)) => {
-                (self.layout.lower, self.layout.step) = (lower, step);
-                self.nodes_error = None;
-            }
-            (Err(e), _) | (_, Err(e)) => self.nodes_error = Some(e),
-        }
+        let mesh = AssembledMesh::new(
+            source,
+            el.elements,
+            el.field_start,
+            el.global.clone(),
+            eom.coordinates.len(),
+            eom.input_names().len(),
+        );
+        Ok(Some((mesh, rest_fused)))
     }
 
-    /// The error of the last [`MeshAssembly::set_parameters`], if the nodes did not evaluate.
-    fn check_nodes(&self) -> Result<(), EvalError> {
-        match &self.nodes_error {
-            Some(e) => Err(e.clone().into()),
-            None => Ok(()),
-        }
-    }
-
-    /// The model index of the coordinate that selects the particle's element.
-    pub(crate) fn selecting(&self) -> Option<usize> {
-        self.particle
-            .as_ref()
-            .and_then(|(c, _)| self.layout.dof(0, *c))
-    }
-
-    /// The element holding the selecting coordinate at `q` and whether it lies on the mesh;
-    /// `None` for a mesh without a particle.
-    pub(crate) fn holder(&self, q: &[f64]) -> Result<Option<Holder>, EvalError> {
-        self.check_nodes()?;
-        let Some((g, x)) = self.selecting().and_then(|g| q.get(g).map(|x| (g, *x))) else {
-            return Ok(None);
-        };
-        let mesh = &self.layout;
-        let ends = (mesh.node(0), mesh.node(mesh.elements));
-        Ok(Some(Holder {
-            element: mesh.locate(x),
-            inside: x >= ends.0 && x <= ends.1,
-            coordinate: (g, x),
-            ends,
-        }))
-    }
-
-    /// Loads element `e`'s inputs: parameters, `x_e`, `h_e`, `s_e`, its coordinates, their
-    /// velocities and (when given) accelerations.
-    fn load(&self, inputs: &mut [f64], params: &[f64], e: usize, motion: [Option<&[f64]>; 3]) {
-        let mesh = &self.layout;
-        let (x_e, h_e) = (mesh.node(e), mesh.step);
-        let np = params.len();
-        inputs[..np].copy_from_slice(params);
-        inputs[np] = x_e;
-        inputs[np + 1] = h_e;
-        let ne = LOCAL + mesh.others.len();
-        let value = |v: &[f64], i: usize| mesh.dof(e, i).and_then(|g| v.get(g)).copied();
-        let mut at = np + 3;
-        for v in motion.into_iter().flatten() {
-            for i in 0..ne {
-                inputs[at + i] = value(v, i).unwrap_or(0.0);
-            }
-            at += ne;
-        }
-        // The particle's local coordinate, from its position among the element coordinates.
-        let s_e = match (&self.particle, motion[0]) {
-            (Some((c, _)), Some(q)) => value(q, *c).map_or(0.0, |u| (u - x_e) / h_e),
-            _ => 0.0,
-        };
-        inputs[np + 2] = s_e;
-    }
-
-    /// Runs one program of every element (and the particle's on the element holding it) and
-    /// hands each output, with its element, to `add`.
-    fn each_element(
-        &self,
-        params: &[f64],
-        motion: [Option<&[f64]>; 3],
-        program: &dyn Fn(&ElementPrograms) -> &Program,
-        add: &mut dyn FnMut(usize, Slot, f64),
-    ) -> Result<(), EvalError> {
-        let holder = match motion[0] {
-            Some(q) => self.holder(q)?.map(|h| h.element),
-            None => None,
-        };
+    /// Runs `p` on the element inputs loaded in the buffers and hands each output to `add`.
+    fn run(&self, p: &Program, add: &mut dyn FnMut(Slot, f64)) -> Result<(), EvalError> {
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
-        for e in 0..self.layout.elements {
-            self.load(&mut b.inputs, params, e, motion);
-            let particle = self.particle.as_ref().filter(|_| holder == Some(e));
-            for set in std::iter::once(&self.element).chain(particle.map(|(_, p)| p)) {
-                let p = program(set);
-                let n = p.slots.len();
-                p.dag
-                    .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;
-                for (slot, v) in p.slots.iter().zip(&b.out[..n]) {
-                    add(e, *slot, *v);
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// Runs a program of the terms outside the elements on the model's values `values` and
-    /// hands each output to `add`.
-    fn each_rest<'a>(
-        &self,
-        p: &Program,
-        values: impl Iterator<Item = &'a f64>,
-        add: &mut dyn FnMut(Slot, f64),
-    ) -> Result<(), EvalError> {
-        let mut guard = self.buffers.borrow_mut();
-        let b = &mut *guard;
-        for (slot, v) in b.inputs.iter_mut().zip(values) {
-            *slot = *v;
-        }
-        let m = p.slots.len();
+        let n = p.slots.len();
         p.dag
-            .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..m])?;
-        for (slot, v) in p.slots.iter().zip(&b.out[..m]) {
+            .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;
+        for (slot, v) in p.slots.iter().zip(&b.out[..n]) {
             add(*slot, *v);
         }
         Ok(())
     }
 
-    /// Adds every element's M, K, r, T and V (and the particle's on its element) to `out`,
-    /// which holds the terms outside the elements.
-    pub(crate) fn add_terms<D: Dim>(
-        &self,
-        params: &[f64],
-        q: &Vector<D>,
-        qd: &Vector<D>,
-        out: &mut Evaluation<D>,
-    ) -> Result<(), EvalError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        let motion = [Some(q.as_slice()), Some(qd.as_slice()), None];
-        self.each_element(params, motion, &|set| &set.fused, &mut |e, slot, v| {
-            self.scatter(e, slot, v, out)
-        })
-    }
-
-    /// M and r at one state into `out` (the stiffness and the energies untouched): the terms
-    /// outside the elements and every element's, from the programs of M and r alone.
-    pub(crate) fn dynamics<D: Dim>(
-        &self,
-        params: &[f64],
-        (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),
-        out: &mut Evaluation<D>,
-    ) -> Result<(), EvalError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        zero_matrix(&mut out.mass);
-        out.rhs.fill(0.0);
-        let values = params.iter().chain(q.iter()).chain(qd.iter()).chain(inputs);
-        self.each_rest(&self.rest_mass_rhs, values, &mut |slot, v| match slot {
-            Slot::Mass(i, j) => {
-                out.mass[(i, j)] = v;
-                out.mass[(j, i)] = v;
-            }
-            Slot::Rhs(i) => out.rhs[i] = v,
-            _ => {}
-        })?;
-        let motion = [Some(q.as_slice()), Some(qd.as_slice()), None];
-        self.each_element(params, motion, &|set| &set.mass_rhs, &mut |e, slot, v| {
-            self.scatter(e, slot, v, out)
-        })
-    }
-
-    /// Adds one element slot's value to the model's matrices.
-    fn scatter<D: Dim>(&self, e: usize, slot: Slot, v: f64, out: &mut Evaluation<D>)
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        let dof = |i: usize| self.layout.dof(e, i);
-        let pair = |i: usize, j: usize| Some((dof(i)?, dof(j)?));
-        match slot {
-            Slot::Mass(i, j) => {
-                if let Some((gi, gj)) = pair(i, j) {
-                    out.mass[(gi, gj)] += v;
-                    if gi != gj {
-                        out.mass[(gj, gi)] += v;
-                    }
-                }
-            }
-            Slot::Stiffness(i, j) => {
-                if let Some((gi, gj)) = pair(i, j) {
-                    out.stiffness[(gi, gj)] += v;
-                    if gi != gj {
-                        out.stiffness[(gj, gi)] += v;
-                    }
-                }
-            }
-            Slot::Rhs(i) => {
-                if let Some(gi) = dof(i) {
-                    out.rhs[gi] += v;
-                }
-            }
-            Slot::Kinetic => out.kinetic += v,
-            Slot::Potential => out.potential += v,
-            _ => {}
+    /// Loads one element's inputs: parameters, `x_e`, `h_e`, `s_e`, its coordinates, their
+    /// velocities and (for the derivatives) accelerations.
+    fn load(&self, what: Terms, at: &ElementState<'_>) {
+        let mut guard = self.buffers.borrow_mut();
+        let inputs = &mut guard.inputs;
+        let np = self.params.len();
+        inputs[..np].copy_from_slice(&self.params);
+        inputs[np] = at.x_e;
+        inputs[np + 1] = at.h_e;
+        // The particle's local coordinate, from its position among the element coordinates.
+        inputs[np + 2] = match &self.particle {
+            Some((c, _)) => (at.q[*c] - at.x_e) / at.h_e,
+            None => 0.0,
+        };
+        let ne = self.local;
+        let mut at_input = np + 3;
+        let motion = [
+            Some(at.q),
+            Some(at.qd),
+            (what == Terms::Jacobians).then_some(at.qdd),
+        ];
+        for v in motion.into_iter().flatten() {
+            inputs[at_input..at_input + ne].copy_from_slice(&v[..ne]);
+            at_input += ne;
         }
     }
 
-    /// The exact derivatives assembled from the terms outside the elements and every
-    /// element's, into `out` (every entry written).
-    pub(crate) fn jacobians<D: Dim>(
-        &self,
-        params: &[f64],
-        (q, qd, inputs, qdd): (&Vector<D>, &Vector<D>, &[f64], &Vector<D>),
-        out: &mut Jacobians<D>,
-    ) -> Result<(), EvalError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        zero_matrix(&mut out.rhs_position);
-        zero_matrix(&mut out.rhs_velocity);
-        out.rhs_input.fill(0.0);
-        zero_matrix(&mut out.mass_position);
-        let n = q.len();
-        let values = params
-            .iter()
-            .chain(q.iter())
-            .chain(qd.iter())
-            .chain(inputs)
-            .chain(qdd.iter());
-        self.each_rest(&self.rest_jacobians, values, &mut |slot, v| {
-            if let Slot::Derivative(block, i, j) = slot {
-                add_derivative(out, block, (i, j), n, v);
+    /// The element program of `what` in `set`.
+    fn program(set: &ElementPrograms, what: Terms) -> &Program {
+        match what {
+            Terms::Full => &set.fused,
+            Terms::MassRhs => &set.mass_rhs,
+            Terms::Jacobians => &set.jacobians,
+        }
+    }
+
+    /// Adds one element slot's value to the element's terms.
+    fn add_local(out: &mut LocalTerms, ne: usize, slot: Slot, v: f64) {
+        let symmetric = |m: &mut [f64], i: usize, j: usize| {
+            m[i * ne + j] += v;
+            if i != j {
+                m[j * ne + i] += v;
             }
-        })?;
-        let motion = [
-            Some(q.as_slice()),
-            Some(qd.as_slice()),
-            Some(qdd.as_slice()),
-        ];
-        let dof = |e: usize, i: usize| self.layout.dof(e, i);
-        self.each_element(params, motion, &|set| &set.jacobians, &mut |e, slot, v| {
-            if let Slot::Derivative(block, i, j) = slot {
-                if let (Some(gi), Some(gj)) = (dof(e, i), dof(e, j)) {
-                    add_derivative(out, block, (gi, gj), n, v);
-                }
-            }
-        })
+        };
+        match slot {
+            Slot::Mass(i, j) => symmetric(&mut out.mass, i, j),
+            Slot::Stiffness(i, j) => symmetric(&mut out.stiffness, i, j),
+            Slot::Rhs(i) => out.rhs[i] += v,
+            Slot::Kinetic => out.kinetic += v,
+            Slot::Potential => out.potential += v,
+            Slot::Derivative(Block::RhsPosition, i, j) => out.rhs_position[i * ne + j] += v,
+            Slot::Derivative(Block::RhsVelocity, i, j) => out.rhs_velocity[i * ne + j] += v,
+            Slot::Derivative(Block::MassPosition, i, j) => out.mass_position[i * ne + j] += v,
+            _ => {}
+        }
     }
 }
 
-/// Adds `v` to entry `(i, j)` of one derivative block (`dr/du` is stored column-major, `n`
-/// rows).
-fn add_derivative<D: Dim>(
-    out: &mut Jacobians<D>,
-    block: Block,
-    (i, j): (usize, usize),
-    n: usize,
-    v: f64,
-) where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    match block {
-        Block::RhsPosition => out.rhs_position[(i, j)] += v,
-        Block::RhsVelocity => out.rhs_velocity[(i, j)] += v,
-        Block::MassPosition => out.mass_position[(i, j)] += v,
-        Block::RhsInput => {
-            if let Some(x) = out.rhs_input.get_mut(j * n + i) {
-                *x += v;
+impl ElementSource for MeshAssembly {
+    fn local_len(&self) -> usize {
+        self.local
+    }
+
+    fn selecting(&self) -> Option<usize> {
+        self.particle.as_ref().map(|(c, _)| *c)
+    }
+
+    fn span(&self) -> Result<(f64, f64), EvalError> {
+        let env = |name: &str| {
+            self.parameter_names
+                .iter()
+                .position(|n| n == name)
+                .and_then(|k| self.params.get(k).copied())
+        };
+        let lower = self.lower.eval(&env)?;
+        let step = self.step.eval(&env)?;
+        Ok((lower, step * self.elements as f64))
+    }
+
+    fn set_parameters(&mut self, values: &[f64]) {
+        self.params.copy_from_slice(values);
+    }
+
+    fn element(
+        &self,
+        what: Terms,
+        at: &ElementState<'_>,
+        out: &mut LocalTerms,
+    ) -> Result<(), EvalError> {
+        out.clear(what);
+        self.load(what, at);
+        let ne = self.local;
+        self.run(Self::program(&self.element, what), &mut |slot, v| {
+            Self::add_local(out, ne, slot, v)
+        })
+    }
+
+    fn particle(
+        &self,
+        what: Terms,
+        at: &ElementState<'_>,
+        out: &mut LocalTerms,
+    ) -> Result<(), EvalError> {
+        let Some((_, set)) = &self.particle else {
+            return Ok(());
+        };
+        // The element's inputs, loaded by [`ElementSource::element`] at the same state.
+        let _ = at;
+        let ne = self.local;
+        self.run(Self::program(set, what), &mut |slot, v| {
+            Self::add_local(out, ne, slot, v)
+        })
+    }
+
+    fn rest(
+        &self,
+        what: Terms,
+        at: crate::assembly::RestState<'_>,
+        add: &mut dyn FnMut(Slot, f64),
+    ) -> Result<(), EvalError> {
+        let p = match what {
+            Terms::Full => &self.rest_fused,
+            Terms::MassRhs => &self.rest_mass_rhs,
+            Terms::Jacobians => &self.rest_jacobians,
+        };
+        {
+            let mut guard = self.buffers.borrow_mut();
+            let values = self
+                .params
+                .iter()
+                .chain(at.q)
+                .chain(at.qd)
+                .chain(at.inputs)
+                .chain(at.qdd);
+            for (slot, v) in guard.inputs.iter_mut().zip(values) {
+                *slot = *v;
             }
         }
+        self.run(p, add)
     }
 }

@@ -169,6 +169,11 @@ where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
     let dim = model.dimension();
+    // On a mesh the field's coordinates are the elastic ones, known without forming K.
+    if let Some(s) = model.mass_structure() {
+        let band = s.band_start..s.band_start + s.band_len;
+        return (0..dim.value()).map(|i| band.contains(&i)).collect();
+    }
     let zero = Vector::zeros_generic(dim, nalgebra::Const::<1>);
     let inputs = vec![0.0; model.inputs().len()];
     let mut e = Evaluation::with_dimension(dim);

@@ -245,12 +245,12 @@ pub fn compiled_kernel_name(source_text: &str) -> Option<&'static str> {
 /// (trailing spaces and line endings aside).
 pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
     use crate::kernels::{
-        BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, TwoLinkFlexible,
+        BeamParticle, BeamParticle8Mesh, BeamParticleSeed, FlexibleLink, TwoLinkFlexible,
     };
     let name = compiled_kernel_name(source_text)?;
     let model = match name {
         "beam_particle" => AnyModel::new(BeamParticle::new(Default::default())),
-        "beam_particle_8" => AnyModel::new(BeamParticle8::new(Default::default())),
+        "beam_particle_8" => AnyModel::new(BeamParticle8Mesh::new(Default::default())),
         "beam_particle_seed" => AnyModel::new(BeamParticleSeed::new(Default::default())),
         "flexible_link" => AnyModel::new(FlexibleLink::new(Default::default())),
         "two_link_flexible" => AnyModel::new(TwoLinkFlexible::new(Default::default())),

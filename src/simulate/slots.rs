@@ -67,8 +67,7 @@ impl<'a> Slots<'a> {
         slots[1 + n..1 + 2 * n].copy_from_slice(s.qd.as_slice());
         if full {
             let base = 1 + 2 * n + self.params.len();
-            let (ev, inputs) = sys.inner().evaluate(s.t, &s.q, &s.qd)?;
-            let (kin, pot) = (ev.kinetic, ev.potential);
+            let ((kin, pot), inputs) = sys.inner().energies(s.t, &s.q, &s.qd)?;
             slots[base..base + self.n_inputs].copy_from_slice(inputs);
             let base = base + self.n_inputs;
             let forces = sys.forces(s.t, &s.q, &s.qd)?;

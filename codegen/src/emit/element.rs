@@ -531,8 +531,32 @@ fn assembled(
     ));
     let _ = eom;
     let lints = lints();
+    // The terms outside the elements alone, for a runtime that assembles the element kernels
+    // itself (`flexlink_kernel_api::MeshKernel`).
+    let rest_item = (!configuration).then(|| {
+        let rest_f = format_ident!("{name}_rest");
+        let outputs = destination.outputs().into_iter().map(|(n, ty)| {
+            let n = ident(n);
+            quote!(#n: #ty)
+        });
+        let rest_doc = crate::emit::tokens::doc(&format!(
+            "The terms of `{name}` outside the elements alone ({}), what a runtime that \
+             assembles the element kernels itself adds to theirs.",
+            rest.dag.op_count()
+        ));
+        quote! {
+            #rest_doc
+            #lints
+            #[allow(unused_variables)]
+            pub fn #rest_f(#params, #(#outputs),*) {
+                #zero
+                #(#stmts)*
+            }
+        }
+    });
     Emitted {
         item: quote! {
+            #rest_item
             #doc
             #lints
             pub fn #f(#params, #(#outputs),*) {

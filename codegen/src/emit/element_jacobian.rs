@@ -129,8 +129,27 @@ fn assembled(el: &ElementEquations, kernels: &MeshKernels, names: &Names, limit:
             }
         }
     });
+    let rest_doc = crate::emit::tokens::doc(&format!(
+        "The derivatives of the terms outside the elements alone ({}), what a runtime that \
+         assembles the element kernels itself adds to theirs.",
+        rest.dag.op_count()
+    ));
     Emitted {
         item: quote! {
+            #rest_doc
+            #lints
+            #[allow(unused_variables)]
+            pub fn jacobians_rest(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                #inputs: &[f64; NU],
+                qdd: &[f64; N],
+                out: &mut Jacobians,
+            ) {
+                *out = Jacobians::ZERO;
+                #(#stmts)*
+            }
             #doc
             #lints
             pub fn jacobians(

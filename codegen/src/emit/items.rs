@@ -25,7 +25,7 @@ use crate::emit::functions::{
     KernelFunction, Names, Reads,
 };
 use crate::emit::jacobian::jacobians_struct;
-use crate::emit::kernel_trait::kernel_trait_items;
+use crate::emit::kernel_trait::{kernel_trait_items, mesh_kernel_items};
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
 use crate::emit::prepared::{prepared_items, Split};
@@ -146,6 +146,7 @@ fn element_items(
     }
     let module = module_items(eom, consts);
     let kernel = kernel_trait_items(eom, kernels);
+    let mesh_kernel = mesh_kernel_items(eom, el, mesh);
     let items = functions.iter().map(|f| &f.item);
     let helpers = functions.iter().flat_map(|f| &f.helpers);
     let shims = trig_shims(
@@ -157,6 +158,7 @@ fn element_items(
         #(#jacobians)*
         #(#items)*
         #kernel
+        #mesh_kernel
         #(#helpers)*
         #shims
     })

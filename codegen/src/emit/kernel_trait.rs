@@ -272,3 +272,276 @@ fn accelerations_forwarder(kernels: &Kernels) -> TokenStream {
             }
     }
 }
+
+/// `impl ::flexlink_kernel_api::MeshKernel<N, NE> for Kernel` of a mesh model: the element
+/// kernels, the particle's, the terms outside the elements and the layout as data, for a
+/// runtime that assembles them itself over a mesh of any size.
+pub(crate) fn mesh_kernel_items(
+    eom: &EquationsOfMotion,
+    el: &crate::mechanics::ElementEquations,
+    mesh: &crate::lower::element::MeshKernels,
+) -> TokenStream {
+    let selecting = match el.particle.as_ref().map(|(c, _)| *c) {
+        Some(c) => quote!(::core::option::Option::Some(#c)),
+        None => quote!(::core::option::Option::None),
+    };
+    let reads_field = rest_reads_field(eom, el, mesh);
+    let particle = match (&mesh.particle, &el.particle) {
+        (Some(_), Some(_)) => quote! {
+            fn eval_particle(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                qe: &[f64; NE],
+                qde: &[f64; NE],
+                out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+            ) {
+                let mut t = ElementTerms::ZERO;
+                eval_particle(p, x_e, h_e, qe, qde, &mut t);
+                add_terms(&t, out);
+            }
+
+            fn mass_and_rhs_particle(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                qe: &[f64; NE],
+                qde: &[f64; NE],
+                out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+            ) {
+                let mut t = ElementTerms::ZERO;
+                mass_and_rhs_particle(p, x_e, h_e, qe, qde, &mut t);
+                add_terms(&t, out);
+            }
+
+            fn jacobians_particle(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                (qe, qde, qdde): (&[f64; NE], &[f64; NE], &[f64; NE]),
+                out: &mut ::flexlink_kernel_api::ElementJacobians<NE>,
+            ) {
+                let mut t = ElementJacobians::ZERO;
+                t.rhs_position = out.rhs_position;
+                t.rhs_velocity = out.rhs_velocity;
+                t.mass_position = out.mass_position;
+                jacobians_particle(p, x_e, h_e, qe, qde, qdde, &mut t);
+                out.rhs_position = t.rhs_position;
+                out.rhs_velocity = t.rhs_velocity;
+                out.mass_position = t.mass_position;
+            }
+        },
+        _ => TokenStream::new(),
+    };
+    quote! {
+        /// Adds one element's terms in the module's form to the interface's.
+        fn add_terms(t: &ElementTerms, out: &mut ::flexlink_kernel_api::ElementTerms<NE>) {
+            for i in 0..NE {
+                for j in 0..NE {
+                    out.mass[i][j] += t.mass[i][j];
+                    out.stiffness[i][j] += t.stiffness[i][j];
+                }
+                out.rhs[i] += t.rhs[i];
+            }
+            out.kinetic += t.kinetic;
+            out.potential += t.potential;
+        }
+
+        impl ::flexlink_kernel_api::MeshKernel<N, NE> for Kernel {
+            const LAYOUT: ::flexlink_kernel_api::MeshLayout = ::flexlink_kernel_api::MeshLayout {
+                elements: ELEMENTS,
+                field_start: FIELD_START,
+                others: &ELEMENT_OTHERS,
+                selecting: #selecting,
+            };
+            const REST_READS_FIELD: bool = #reads_field;
+            const ELEMENT_MASS_CHANGING: &'static [(usize, usize)] = &ELEMENT_MASS_CHANGING;
+            const ELEMENT_SHARED: usize = ELEMENT_SHARED;
+
+            fn element_shared(p: &Params, qe: &[f64; NE], qde: &[f64; NE], out: &mut [f64]) {
+                let mut o = [0.0; ELEMENT_SHARED];
+                element_shared(p, qe, qde, &mut o);
+                for (a, b) in out.iter_mut().zip(&o) {
+                    *a = *b;
+                }
+            }
+
+            fn rhs_and_changing_mass_element(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                (qe, qde): (&[f64; NE], &[f64; NE]),
+                shared: &[f64],
+                rhs: &mut [f64; NE],
+                mass: &mut [f64],
+            ) {
+                let mut s = [0.0; ELEMENT_SHARED];
+                for (a, b) in s.iter_mut().zip(shared) {
+                    *a = *b;
+                }
+                let mut c = ElementChange::ZERO;
+                rhs_and_changing_mass_element(p, x_e, h_e, qe, qde, &s, &mut c);
+                *rhs = c.rhs;
+                for (a, b) in mass.iter_mut().zip(&c.mass) {
+                    *a = *b;
+                }
+            }
+
+            fn mesh_span(p: &Params) -> (f64, f64) {
+                let nodes = mesh_nodes(p);
+                (nodes[0], nodes[ELEMENTS] - nodes[0])
+            }
+
+            fn eval_element(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                qe: &[f64; NE],
+                qde: &[f64; NE],
+                out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+            ) {
+                let mut t = ElementTerms::ZERO;
+                eval_element(p, x_e, h_e, qe, qde, &mut t);
+                out.mass = t.mass;
+                out.stiffness = t.stiffness;
+                out.rhs = t.rhs;
+                out.kinetic = t.kinetic;
+                out.potential = t.potential;
+            }
+
+            fn mass_and_rhs_element(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                qe: &[f64; NE],
+                qde: &[f64; NE],
+                out: &mut ::flexlink_kernel_api::ElementTerms<NE>,
+            ) {
+                let mut t = ElementTerms::ZERO;
+                mass_and_rhs_element(p, x_e, h_e, qe, qde, &mut t);
+                out.mass = t.mass;
+                out.rhs = t.rhs;
+            }
+
+            fn jacobians_element(
+                p: &Params,
+                x_e: f64,
+                h_e: f64,
+                (qe, qde, qdde): (&[f64; NE], &[f64; NE], &[f64; NE]),
+                out: &mut ::flexlink_kernel_api::ElementJacobians<NE>,
+            ) {
+                let mut t = ElementJacobians::ZERO;
+                jacobians_element(p, x_e, h_e, qe, qde, qdde, &mut t);
+                out.rhs_position = t.rhs_position;
+                out.rhs_velocity = t.rhs_velocity;
+                out.mass_position = t.mass_position;
+            }
+
+            #particle
+
+            fn eval_rest(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64],
+                out: &mut ::flexlink_kernel_api::Evaluation<N>,
+            ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                let mut o = Output::ZERO;
+                eval_rest(p, q, qd, inputs, &mut o);
+                out.mass = o.mass;
+                out.stiffness = o.stiffness;
+                out.rhs = o.rhs;
+                out.kinetic = o.kinetic;
+                out.potential = o.potential;
+                ::core::result::Result::Ok(())
+            }
+
+            fn mass_and_rhs_rest(
+                p: &Params,
+                q: &[f64; N],
+                qd: &[f64; N],
+                inputs: &[f64],
+                mass: &mut [[f64; N]; N],
+                rhs: &mut [f64; N],
+            ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                mass_and_rhs_rest(p, q, qd, inputs, mass, rhs);
+                ::core::result::Result::Ok(())
+            }
+
+            fn jacobians_rest(
+                p: &Params,
+                (q, qd, qdd): (&[f64; N], &[f64; N], &[f64; N]),
+                inputs: &[f64],
+                out: &mut ::flexlink_kernel_api::Jacobians<N>,
+                rhs_input: &mut [f64],
+            ) -> ::core::result::Result<(), ::flexlink_kernel_api::KernelError> {
+                let inputs = ::flexlink_kernel_api::inputs::<NU>(inputs)?;
+                let rhs_input = ::flexlink_kernel_api::outputs::<{ N * NU }>(rhs_input)?;
+                let mut j = Jacobians::ZERO;
+                jacobians_rest(p, q, qd, inputs, qdd, &mut j);
+                out.rhs_position = j.rhs_position;
+                out.rhs_velocity = j.rhs_velocity;
+                out.mass_position = j.mass_position;
+                for (i, row) in j.rhs_input.iter().enumerate() {
+                    for (c, v) in row.iter().enumerate() {
+                        rhs_input[c * N + i] = *v;
+                    }
+                }
+                ::core::result::Result::Ok(())
+            }
+        }
+    }
+}
+
+/// Whether the terms outside the elements read or write a field coordinate (its value,
+/// velocity or acceleration, or an entry of its row): then the element kernels assemble only
+/// over the mesh they were generated for.
+fn rest_reads_field(
+    eom: &EquationsOfMotion,
+    el: &crate::mechanics::ElementEquations,
+    mesh: &crate::lower::element::MeshKernels,
+) -> bool {
+    use crate::lower::dag::{InputClass, Node};
+    use crate::lower::kernel::Slot;
+    let field = el.field_start..el.field_start + 2 * el.elements;
+    let names = eom.coordinate_names();
+    let is_field = |name: &str| {
+        names[field.clone()]
+            .iter()
+            .any(|c| AsRef::<str>::as_ref(c) == name)
+    };
+    // The fused kernel's reads are those of M and r (`rest[1]`) and of the named outputs,
+    // which the runtime drops off the kernel's own mesh; its writes count.
+    let kernels = mesh
+        .rest
+        .iter()
+        .chain(std::iter::once(&mesh.rest_jacobians));
+    kernels.into_iter().enumerate().any(|(index, k)| {
+        let reads = index != 0
+            && k.dag.nodes().iter().any(|n| match n {
+                Node::Input(i) => {
+                    let (name, class) = &k.inputs[*i];
+                    let base = match class {
+                        InputClass::Coordinate => Some(name.as_str()),
+                        InputClass::Velocity => name.strip_suffix("_dot"),
+                        InputClass::Acceleration => name.strip_suffix("_ddot"),
+                        _ => None,
+                    };
+                    base.is_some_and(is_field)
+                }
+                _ => false,
+            });
+        let writes = k.slots.iter().any(|s| match *s {
+            Slot::Derivative(crate::lower::kernel::Block::RhsInput, i, _) | Slot::Rhs(i) => {
+                field.contains(&i)
+            }
+            Slot::Mass(i, j) | Slot::Stiffness(i, j) | Slot::Derivative(_, i, j) => {
+                field.contains(&i) || field.contains(&j)
+            }
+            _ => false,
+        });
+        reads || writes
+    })
+}

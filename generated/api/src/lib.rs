@@ -12,7 +12,9 @@
 use core::fmt;
 
 mod lanes;
+mod mesh;
 pub use lanes::{Lane, LaneNotPositiveDefinite, Lanes};
+pub use mesh::{ElementJacobians, ElementTerms, MeshKernel, MeshLayout};
 
 /// Everything one full evaluation of a kernel produces, for `M(q) q'' + K q = r(q, q', u)`.
 ///

@@ -11,7 +11,8 @@ use flexlink::model::{Dyn, Model};
 use flexlink_kernels::beam_particle_8 as k;
 use nalgebra::{DMatrix, DVector, SVector};
 
-use crate::generated::assembly::mesh_beam;
+use crate::generated::assembly::state;
+use flexlink::kernels::BeamParticle8Mesh;
 
 const PARAMS: [f64; 5] = [0.5, 20.0, 1.0, 0.1, 9.81];
 
@@ -111,8 +112,7 @@ fn the_arrow_lu_solves_real_newton_matrices_of_eight_elements_as_the_dense_lu_do
     let shape = ArrowShape::hermite(k::N, k::FIELD_START, k::ELEMENTS);
     let (c_q, c_v) = coefficients(1e-3);
     for u in [0.07, 0.61, 0.625] {
-        let (q, qd) = mesh_beam::state(k::N, u, 0.3);
-        let (q, qd) = (DVector::from_vec(q), DVector::from_vec(qd));
+        let (q, qd) = state(k::N, u, 0.3);
         // Exact: the interpreted model's derivatives, the input laws' columns included.
         let model = interpreted_eight();
         let mut sys = Dynamics::new(
@@ -163,26 +163,24 @@ fn the_arrow_lu_solves_real_newton_matrices_of_eight_elements_as_the_dense_lu_do
 fn the_arrow_lu_solves_the_newton_matrix_of_64_elements_as_the_dense_lu_does() {
     // The eight-element model's element kernels assembled for 64 elements (130 coordinates),
     // Newton's matrix by finite differences of the assembled residual.
-    let mut beam = mesh_beam::MeshBeam::new(64, k::Params::from_array(PARAMS));
-    let n = beam.dimension();
-    let shape = beam.mesh.shape();
+    let model = BeamParticle8Mesh::with_elements(64, k::Params::from_array(PARAMS)).unwrap();
+    let n = model.coordinates().len();
+    let shape = model.mass_structure().unwrap();
     let (c_q, c_v) = coefficients(1e-3);
     for u in [0.61, 0.625] {
-        let (q, qd) = mesh_beam::state(n, u, 0.3);
+        let (q, qd) = state(n, u, 0.3);
         let mut inputs = [0.0; 2];
-        law(&q, &qd, &mut inputs);
-        let mut x = vec![0.0; n];
-        assert!(beam.accelerations(&q, &qd, &inputs, &mut x));
-        let x0 = DVector::from_vec(x);
+        law(q.as_slice(), qd.as_slice(), &mut inputs);
+        let mut x0 = DVector::zeros(n);
+        assert!(model.accelerations(&q, &qd, &inputs, &mut x0).unwrap());
         let mut residual = |xt: &DVector<f64>| {
-            let q1: Vec<f64> = (0..n).map(|i| q[i] + c_q * (xt[i] - x0[i])).collect();
-            let v1: Vec<f64> = (0..n).map(|i| qd[i] + c_v * (xt[i] - x0[i])).collect();
+            let q1 = &q + (xt - &x0) * c_q;
+            let v1 = &qd + (xt - &x0) * c_v;
             let mut u = [0.0; 2];
-            law(&q1, &v1, &mut u);
-            beam.assemble(&q1, &v1, &u);
-            DVector::from_fn(n, |i, _| {
-                (0..n).map(|j| beam.mass.get(i, j) * xt[j]).sum::<f64>() - beam.rhs[i]
-            })
+            law(q1.as_slice(), v1.as_slice(), &mut u);
+            let mut r = DVector::zeros(n);
+            assert!(model.mesh_residual((&q1, &v1, &u), xt, &mut r).unwrap());
+            r
         };
         let a = finite_difference_newton(&mut residual, &x0);
         assert!(asymmetry(&a) > 1e-9, "u = {u}: symmetric?");

@@ -9,7 +9,7 @@ use crate::lang::parse::{Item, ModelFile, Named};
 use super::{Context, Model, SymbolKind, TimeCoordinate};
 
 /// The largest mesh a model may declare.
-const MAX_ELEMENTS: i64 = 256;
+const MAX_ELEMENTS: i64 = 4096;
 
 impl Context {
     pub(super) fn build(&mut self, file: &ModelFile) -> Model {

@@ -1,0 +1,856 @@
+//! [`AssembledMesh`]: the runtime of every mesh model. It assembles the element kernels of an
+//! [`ElementSource`] over the mesh straight into arrow storage, owns the factorization, and
+//! gives the integrators what they need in O(N) time and memory: the accelerations, the
+//! residual `M x - (r - K q)` of an implicit step, and Newton's matrix with its exact
+//! derivatives in arrow form. Dense matrices are formed only when asked for
+//! ([`AssembledMesh::eval_dense`], [`AssembledMesh::jacobians_dense`]: eigen, linearization).
+
+use std::cell::RefCell;
+
+use flexlink_codegen::{Block, Slot};
+
+use super::source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
+use super::HermiteMesh;
+use crate::arrow::{ArrowLdl, ArrowLu, ArrowMatrix, ArrowShape, WindowLdl};
+use crate::model::{Allocator, DefaultAllocator, Dim, EvalError, Evaluation, Jacobians};
+
+/// Buffers of one evaluation, sized once.
+#[derive(Clone, Debug)]
+struct Work {
+    local: LocalTerms,
+    qe: Vec<f64>,
+    qde: Vec<f64>,
+    qdde: Vec<f64>,
+    mass: ArrowMatrix,
+    ldl: ArrowLdl,
+    /// The constant K at the current parameters, once evaluated.
+    stiffness: Option<ArrowMatrix>,
+    /// `r`, then `F = r - K q`.
+    force: Vec<f64>,
+    /// `dr/du` of the last Newton matrix, column-major (`k * n + i`).
+    rhs_input: Vec<f64>,
+    /// The state K was last evaluated at (zeros).
+    zeros: Vec<f64>,
+    /// The factors of the fixed part of M, once made for the current parameters (`Some(None)`
+    /// when the source has no kernels of the changing part, or they do not fit).
+    window: Option<Option<Window>>,
+}
+
+/// The fixed part of M factored once, for a right-hand side that factors only the
+/// separator of the particle's element and the border ([`WindowLdl`]).
+#[derive(Clone, Debug)]
+struct Window {
+    ldl: WindowLdl,
+    /// The fixed entries of the border's corner summed over the elements, `(i, j, v)` in
+    /// model indices: [`WindowLdl::begin`] leaves the corner to each right-hand side.
+    corner: Vec<(usize, usize, f64)>,
+    /// The changing entries (model indices) and their sums over the elements.
+    changing: Vec<(usize, usize)>,
+    sums: Vec<f64>,
+    /// Local values of one element's changing part, and the shared values.
+    changes: Vec<f64>,
+    shared: Vec<f64>,
+}
+
+/// A mesh model's element kernels assembled over its mesh in arrow storage.
+#[derive(Clone, Debug)]
+pub struct AssembledMesh<S> {
+    source: S,
+    layout: HermiteMesh,
+    inputs: usize,
+    /// The model index of the selecting coordinate.
+    selecting: Option<usize>,
+    /// Why the nodes could not be placed at the current parameters.
+    nodes_error: Option<EvalError>,
+    work: RefCell<Work>,
+}
+
+/// Where the selecting coordinate lies on the mesh.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Holder {
+    /// The element holding it (the lower one at a shared node, the end ones outside).
+    pub element: usize,
+    /// Whether it lies on the mesh.
+    pub inside: bool,
+    /// Its model index and value.
+    pub coordinate: (usize, f64),
+    /// The first and last node.
+    pub ends: (f64, f64),
+}
+
+impl<S: ElementSource> AssembledMesh<S> {
+    /// The assembly of `source` over `elements` elements whose field starts at model index
+    /// `field_start`, the element coordinates after the field's four being the model's
+    /// `others`, among `dimension` coordinates and `inputs` inputs.
+    pub fn new(
+        source: S,
+        elements: usize,
+        field_start: usize,
+        others: Vec<usize>,
+        dimension: usize,
+        inputs: usize,
+    ) -> AssembledMesh<S> {
+        let ne = source.local_len();
+        let layout = HermiteMesh {
+            elements,
+            lower: f64::NAN,
+            step: f64::NAN,
+            field_start,
+            others,
+            dimension,
+        };
+        let shape = layout.shape();
+        let selecting = source.selecting().and_then(|c| layout.dof(0, c));
+        let work = Work {
+            local: LocalTerms::new(ne),
+            qe: vec![0.0; ne],
+            qde: vec![0.0; ne],
+            qdde: vec![0.0; ne],
+            mass: ArrowMatrix::new(&shape),
+            ldl: ArrowLdl::new(&shape),
+            stiffness: None,
+            force: vec![0.0; dimension],
+            rhs_input: vec![0.0; dimension * inputs],
+            zeros: vec![0.0; dimension.max(inputs)],
+            window: None,
+        };
+        let mut mesh = AssembledMesh {
+            source,
+            layout,
+            inputs,
+            selecting,
+            nodes_error: None,
+            work: RefCell::new(work),
+        };
+        mesh.place_nodes();
+        mesh
+    }
+
+    /// The element source.
+    pub fn source(&self) -> &S {
+        &self.source
+    }
+
+    /// The mesh and where element coordinates go.
+    pub fn layout(&self) -> &HermiteMesh {
+        &self.layout
+    }
+
+    /// The arrow pattern of M, K and Newton's matrix.
+    pub fn shape(&self) -> ArrowShape {
+        self.layout.shape()
+    }
+
+    /// The model index of the coordinate that selects the particle's element.
+    pub fn selecting(&self) -> Option<usize> {
+        self.selecting
+    }
+
+    /// Sets the parameters: the source's, the nodes, and K evaluated anew when next needed.
+    pub fn set_parameters(&mut self, values: &[f64]) {
+        self.source.set_parameters(values);
+        self.work.get_mut().stiffness = None;
+        self.work.get_mut().window = None;
+        self.place_nodes();
+    }
+
+    fn place_nodes(&mut self) {
+        match self.source.span() {
+            Ok((lower, span)) => {
+                self.layout.lower = lower;
+                self.layout.step = span / self.layout.elements as f64;
+                self.nodes_error = None;
+            }
+            Err(e) => self.nodes_error = Some(e),
+        }
+    }
+
+    fn check_nodes(&self) -> Result<(), EvalError> {
+        match &self.nodes_error {
+            Some(e) => Err(e.clone()),
+            None => Ok(()),
+        }
+    }
+
+    /// Where the selecting coordinate lies at `q`; `None` for a mesh without a particle.
+    pub fn holder(&self, q: &[f64]) -> Result<Option<Holder>, EvalError> {
+        self.check_nodes()?;
+        let Some((g, x)) = self.selecting.and_then(|g| q.get(g).map(|x| (g, *x))) else {
+            return Ok(None);
+        };
+        let mesh = &self.layout;
+        let ends = (mesh.node(0), mesh.node(mesh.elements));
+        Ok(Some(Holder {
+            element: mesh.locate(x),
+            inside: x >= ends.0 && x <= ends.1,
+            coordinate: (g, x),
+            ends,
+        }))
+    }
+
+    /// Runs `what` on every element (and the particle's on its element) at the model state
+    /// and hands each element's terms to `add`.
+    fn each_element(
+        &self,
+        w: &mut Work,
+        what: Terms,
+        (q, qd, qdd): (&[f64], &[f64], Option<&[f64]>),
+        add: &mut dyn FnMut(&mut Work, usize),
+    ) -> Result<(), EvalError> {
+        let holder = self.holder(q)?.map(|h| h.element);
+        let mesh = &self.layout;
+        for e in 0..mesh.elements {
+            mesh.gather_slice(q, e, &mut w.qe);
+            mesh.gather_slice(qd, e, &mut w.qde);
+            if let Some(qdd) = qdd {
+                mesh.gather_slice(qdd, e, &mut w.qdde);
+            }
+            let Work {
+                local,
+                qe,
+                qde,
+                qdde,
+                ..
+            } = &mut *w;
+            let at = ElementState {
+                x_e: mesh.node(e),
+                h_e: mesh.step,
+                q: qe,
+                qd: qde,
+                qdd: qdde,
+            };
+            self.source.element(what, &at, local)?;
+            if holder == Some(e) {
+                self.source.particle(what, &at, local)?;
+            }
+            add(w, e);
+        }
+        Ok(())
+    }
+
+    /// The constant K at the current parameters into `w.stiffness`, evaluated once.
+    fn ensure_stiffness(&self, w: &mut Work) -> Result<(), EvalError> {
+        if w.stiffness.is_some() {
+            return Ok(());
+        }
+        let mut k = ArrowMatrix::new(&self.layout.shape());
+        let zeros = std::mem::take(&mut w.zeros);
+        let n = self.layout.dimension;
+        let (z, u) = (&zeros[..n], &zeros[..self.inputs]);
+        let result = self
+            .source
+            .rest(
+                Terms::Full,
+                RestState {
+                    q: z,
+                    qd: z,
+                    inputs: u,
+                    qdd: z,
+                },
+                &mut |slot, v| {
+                    if let Slot::Stiffness(i, j) = slot {
+                        k.add_symmetric(i, j, v);
+                    }
+                },
+            )
+            .and_then(|()| {
+                let mesh = &self.layout;
+                self.each_element(w, Terms::Full, (z, z, None), &mut |w, e| {
+                    let ne = w.local.rhs.len();
+                    for i in 0..ne {
+                        let Some(gi) = mesh.dof(e, i) else { continue };
+                        for j in 0..=i {
+                            if let Some(gj) = mesh.dof(e, j) {
+                                k.add_symmetric(gi, gj, w.local.stiffness[i * ne + j]);
+                            }
+                        }
+                    }
+                })
+            });
+        w.zeros = zeros;
+        result?;
+        w.stiffness = Some(k);
+        Ok(())
+    }
+
+    /// M into `w.mass` and r into `w.force` at a state.
+    fn assemble(
+        &self,
+        w: &mut Work,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+    ) -> Result<(), EvalError> {
+        w.mass.clear();
+        w.force.fill(0.0);
+        {
+            let Work { mass, force, .. } = &mut *w;
+            self.source.rest(
+                Terms::MassRhs,
+                RestState {
+                    q,
+                    qd,
+                    inputs,
+                    qdd: q,
+                },
+                &mut |slot, v| match slot {
+                    Slot::Mass(i, j) => mass.add_symmetric(i, j, v),
+                    Slot::Rhs(i) => force[i] += v,
+                    _ => {}
+                },
+            )?;
+        }
+        let mesh = &self.layout;
+        self.each_element(w, Terms::MassRhs, (q, qd, None), &mut |w, e| {
+            let Work {
+                local, mass, force, ..
+            } = w;
+            mesh.scatter(e, &local.mass, &local.rhs, mass, force);
+        })
+    }
+
+    /// `F = r - K q` in `w.force`, after [`AssembledMesh::assemble`].
+    fn subtract_stiffness(&self, w: &mut Work, q: &[f64]) -> Result<(), EvalError> {
+        self.ensure_stiffness(w)?;
+        let Work {
+            stiffness, force, ..
+        } = w;
+        if let Some(k) = stiffness {
+            for f in force.iter_mut() {
+                *f = -*f;
+            }
+            k.mul_add(q, force);
+            for f in force.iter_mut() {
+                *f = -*f;
+            }
+        }
+        Ok(())
+    }
+
+    /// The fixed part of M (every element's mass without its changing entries and without
+    /// the border's corner) factored once per parameter set, when the source has kernels of
+    /// the changing part and the changing entries lie in the border's corner.
+    fn ensure_window(&self, w: &mut Work) -> Result<(), EvalError> {
+        if w.window.is_some() {
+            return Ok(());
+        }
+        w.window = Some(None);
+        let Some(changing) = self.source.mass_changing() else {
+            return Ok(());
+        };
+        let field = super::LOCAL;
+        if changing.iter().any(|&(i, j)| i < field || j < field) || self.selecting.is_none() {
+            return Ok(());
+        }
+        let mesh = &self.layout;
+        let mut fixed = ArrowMatrix::new(&mesh.shape());
+        let mut corner: Vec<(usize, usize, f64)> = Vec::new();
+        let zeros = std::mem::take(&mut w.zeros);
+        let z = &zeros[..mesh.dimension];
+        let mut rhs = vec![0.0; mesh.dimension];
+        let result = self.each_element_only(w, Terms::MassRhs, z, &mut |w, e| {
+            let ne = w.local.rhs.len();
+            for i in field..ne {
+                for j in field..ne {
+                    let v = std::mem::take(&mut w.local.mass[i * ne + j]);
+                    let changes = changing.contains(&(i.min(j), i.max(j)));
+                    if j > i || changes || v == 0.0 {
+                        continue;
+                    }
+                    if let (Some(gi), Some(gj)) = (mesh.dof(e, i), mesh.dof(e, j)) {
+                        match corner.iter_mut().find(|c| (c.0, c.1) == (gi, gj)) {
+                            Some(c) => c.2 += v,
+                            None => corner.push((gi, gj, v)),
+                        }
+                    }
+                }
+            }
+            for &(i, j) in changing {
+                w.local.mass[i * ne + j] = 0.0;
+                w.local.mass[j * ne + i] = 0.0;
+            }
+            mesh.scatter(e, &w.local.mass, &w.local.rhs, &mut fixed, &mut rhs);
+        });
+        w.zeros = zeros;
+        result?;
+        let Ok(ldl) = WindowLdl::new(&fixed, 4) else {
+            return Ok(());
+        };
+        let changing_model: Vec<(usize, usize)> = changing
+            .iter()
+            .filter_map(|&(i, j)| Some((mesh.dof(0, j)?, mesh.dof(0, i)?)))
+            .collect();
+        w.window = Some(Some(Window {
+            ldl,
+            corner,
+            sums: vec![0.0; changing_model.len()],
+            changing: changing_model,
+            changes: vec![0.0; changing.len()],
+            shared: vec![0.0; self.source.shared_len()],
+        }));
+        Ok(())
+    }
+
+    /// Runs `what` on every beam element alone (no particle) at the state `q` (zero
+    /// velocities).
+    fn each_element_only(
+        &self,
+        w: &mut Work,
+        what: Terms,
+        q: &[f64],
+        add: &mut dyn FnMut(&mut Work, usize),
+    ) -> Result<(), EvalError> {
+        let mesh = &self.layout;
+        for e in 0..mesh.elements {
+            mesh.gather_slice(q, e, &mut w.qe);
+            w.qde.fill(0.0);
+            let Work {
+                local,
+                qe,
+                qde,
+                qdde,
+                ..
+            } = &mut *w;
+            let at = ElementState {
+                x_e: mesh.node(e),
+                h_e: mesh.step,
+                q: qe,
+                qd: qde,
+                qdd: qdde,
+            };
+            self.source.element(what, &at, local)?;
+            add(w, e);
+        }
+        Ok(())
+    }
+
+    /// The accelerations by the factors of the fixed part of M: only the particle's element
+    /// and the border change, so each call factors their separator. `Ok(false)` when an
+    /// entry lies outside the window (a term outside the elements on the field), and the
+    /// caller assembles M whole.
+    fn window_accelerations(
+        &self,
+        w: &mut Work,
+        (q, qd, inputs): (&[f64], &[f64], &[f64]),
+        out: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        let Some(holder) = self.holder(q)? else {
+            return Ok(false);
+        };
+        let mesh = &self.layout;
+        let Work {
+            local,
+            qe,
+            qde,
+            qdde,
+            window: Some(Some(win)),
+            ..
+        } = &mut *w
+        else {
+            return Ok(false);
+        };
+        let h = holder.element;
+        // Element `h`'s field coordinates are band rows `2 h - 2 .. 2 h + 2`.
+        if win.ldl.begin((2 * h).saturating_sub(2)..2 * h + 2).is_err() {
+            return Ok(false);
+        }
+        out.fill(0.0);
+        let ldl = &mut win.ldl;
+        self.source.rest(
+            Terms::MassRhs,
+            RestState {
+                q,
+                qd,
+                inputs,
+                qdd: q,
+            },
+            &mut |slot, v| match slot {
+                Slot::Mass(i, j) => ldl.add_symmetric(i, j, v),
+                Slot::Rhs(i) => out[i] += v,
+                _ => {}
+            },
+        )?;
+        // What every element shares (the hub angle's sine and cosine, ...), once.
+        mesh.gather_slice(q, 0, qe);
+        mesh.gather_slice(qd, 0, qde);
+        let first = ElementState {
+            x_e: mesh.node(0),
+            h_e: mesh.step,
+            q: qe,
+            qd: qde,
+            qdd: qdde,
+        };
+        self.source.shared(&first, &mut win.shared);
+        win.sums.fill(0.0);
+        let ne = local.rhs.len();
+        for e in 0..mesh.elements {
+            mesh.gather_slice(q, e, qe);
+            mesh.gather_slice(qd, e, qde);
+            let at = ElementState {
+                x_e: mesh.node(e),
+                h_e: mesh.step,
+                q: qe,
+                qd: qde,
+                qdd: qdde,
+            };
+            self.source
+                .changing(&at, &win.shared, &mut local.rhs, &mut win.changes);
+            for i in 0..ne {
+                if let Some(g) = mesh.dof(e, i) {
+                    out[g] += local.rhs[i];
+                }
+            }
+            for (s, c) in win.sums.iter_mut().zip(&win.changes) {
+                *s += c;
+            }
+            if e == h {
+                local.clear(Terms::MassRhs);
+                self.source.particle(Terms::MassRhs, &at, local)?;
+                for i in 0..ne {
+                    let Some(g) = mesh.dof(e, i) else { continue };
+                    out[g] += local.rhs[i];
+                    for j in 0..=i {
+                        if let Some(k) = mesh.dof(e, j) {
+                            win.ldl.add_symmetric(g, k, local.mass[i * ne + j]);
+                        }
+                    }
+                }
+            }
+        }
+        for (&(i, j), v) in win.changing.iter().zip(&win.sums) {
+            win.ldl.add_symmetric(i, j, *v);
+        }
+        for &(i, j, v) in &win.corner {
+            win.ldl.add_symmetric(i, j, v);
+        }
+        if win.ldl.has_outside() {
+            return Ok(false);
+        }
+        if let Some(k) = &w.stiffness {
+            for x in out.iter_mut() {
+                *x = -*x;
+            }
+            k.mul_add(q, out);
+            for x in out.iter_mut() {
+                *x = -*x;
+            }
+        }
+        let Some(Some(win)) = &mut w.window else {
+            return Ok(false);
+        };
+        if !win.ldl.factor() {
+            return Err(EvalError::NotPositiveDefinite {
+                pivot: 0,
+                value: f64::NAN,
+            });
+        }
+        win.ldl.solve_in_place(out);
+        Ok(true)
+    }
+
+    /// The accelerations `M^-1 (r - K q)` into `out`, M assembled and factored in arrow
+    /// storage (by the factors of its fixed part where the source has kernels of the
+    /// changing part); [`EvalError::NotPositiveDefinite`] when it is not positive definite.
+    pub fn accelerations(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        {
+            let mut guard = self.work.borrow_mut();
+            let w = &mut *guard;
+            self.ensure_stiffness(w)?;
+            self.ensure_window(w)?;
+            if self.window_accelerations(w, (q, qd, inputs), out)? {
+                return Ok(());
+            }
+        }
+        self.assembled_accelerations(q, qd, inputs, out)
+    }
+
+    /// [`AssembledMesh::accelerations`] with M assembled whole and factored in arrow storage
+    /// (what runs when the fixed part cannot be kept: the interpreter, a term outside the
+    /// elements on the field).
+    pub fn assembled_accelerations(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.assemble(w, q, qd, inputs)?;
+        self.subtract_stiffness(w, q)?;
+        if !w.ldl.factor(&w.mass) {
+            return Err(EvalError::NotPositiveDefinite {
+                pivot: 0,
+                value: f64::NAN,
+            });
+        }
+        out.copy_from_slice(&w.force);
+        w.ldl.solve_in_place(out);
+        Ok(())
+    }
+
+    /// Whether M is positive definite at a state (assembled and factored).
+    pub fn mass_is_positive(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+    ) -> Result<bool, EvalError> {
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.assemble(w, q, qd, inputs)?;
+        Ok(w.ldl.factor(&w.mass))
+    }
+
+    /// The residual `M(q) x - (r - K q)` of an implicit step at the trial acceleration `x`
+    /// into `out`, without forming either matrix densely.
+    pub fn residual(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        x: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.assemble(w, q, qd, inputs)?;
+        self.subtract_stiffness(w, q)?;
+        for (o, f) in out.iter_mut().zip(&w.force) {
+            *o = -f;
+        }
+        w.mass.mul_add(x, out);
+        Ok(())
+    }
+
+    /// Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` of an implicit step at
+    /// the trial acceleration `x`, built in `out` (cleared first) from the exact element
+    /// derivatives; `dr/du` is kept for [`AssembledMesh::rhs_input`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn newton_matrix(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        x: &[f64],
+        (c_q, c_v): (f64, f64),
+        out: &mut ArrowLu,
+    ) -> Result<(), EvalError> {
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.assemble(w, q, qd, inputs)?;
+        self.ensure_stiffness(w)?;
+        out.clear();
+        w.mass.for_each_entry(|i, j, v| out.add(i, j, v));
+        if let Some(k) = &w.stiffness {
+            k.for_each_entry(|i, j, v| out.add(i, j, c_q * v));
+        }
+        let n = self.layout.dimension;
+        w.rhs_input.fill(0.0);
+        {
+            let rhs_input = &mut w.rhs_input;
+            self.source.rest(
+                Terms::Jacobians,
+                RestState {
+                    q,
+                    qd,
+                    inputs,
+                    qdd: x,
+                },
+                &mut |slot, v| {
+                    if let Slot::Derivative(block, i, j) = slot {
+                        match block {
+                            Block::RhsPosition => out.add(i, j, -c_q * v),
+                            Block::RhsVelocity => out.add(i, j, -c_v * v),
+                            Block::MassPosition => out.add(i, j, c_q * v),
+                            Block::RhsInput => {
+                                if let Some(d) = rhs_input.get_mut(j * n + i) {
+                                    *d += v;
+                                }
+                            }
+                        }
+                    }
+                },
+            )?;
+        }
+        let mesh = &self.layout;
+        self.each_element(w, Terms::Jacobians, (q, qd, Some(x)), &mut |w, e| {
+            let l = &w.local;
+            let ne = l.rhs.len();
+            for i in 0..ne {
+                let Some(gi) = mesh.dof(e, i) else { continue };
+                for j in 0..ne {
+                    if let Some(gj) = mesh.dof(e, j) {
+                        let k = i * ne + j;
+                        let v = c_q * (l.mass_position[k] - l.rhs_position[k])
+                            - c_v * l.rhs_velocity[k];
+                        out.add(gi, gj, v);
+                    }
+                }
+            }
+        })
+    }
+
+    /// `dr/du` of the last [`AssembledMesh::newton_matrix`], column-major (`k * n + i`).
+    pub fn rhs_input(&self) -> std::cell::Ref<'_, [f64]> {
+        std::cell::Ref::map(self.work.borrow(), |w| w.rhs_input.as_slice())
+    }
+
+    /// The kinetic and potential energy at a state, in O(N).
+    pub fn energies(&self, q: &[f64], qd: &[f64]) -> Result<(f64, f64), EvalError> {
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        let zeros = std::mem::take(&mut w.zeros);
+        let (mut kinetic, mut potential) = (0.0, 0.0);
+        let result = self
+            .source
+            .rest(
+                Terms::Full,
+                RestState {
+                    q,
+                    qd,
+                    inputs: &zeros[..self.inputs],
+                    qdd: q,
+                },
+                &mut |slot, v| match slot {
+                    Slot::Kinetic => kinetic += v,
+                    Slot::Potential => potential += v,
+                    _ => {}
+                },
+            )
+            .and_then(|()| {
+                self.each_element(w, Terms::Full, (q, qd, None), &mut |w, _| {
+                    kinetic += w.local.kinetic;
+                    potential += w.local.potential;
+                })
+            });
+        w.zeros = zeros;
+        result.map(|()| (kinetic, potential))
+    }
+
+    /// M, K, r and the energies densely into `out` (eigen, linearization, tests).
+    pub fn eval_dense<D: Dim>(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        out: &mut Evaluation<D>,
+    ) -> Result<(), EvalError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        out.mass.fill(0.0);
+        out.stiffness.fill(0.0);
+        out.rhs.fill(0.0);
+        out.kinetic = 0.0;
+        out.potential = 0.0;
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.source.rest(
+            Terms::Full,
+            RestState {
+                q,
+                qd,
+                inputs,
+                qdd: q,
+            },
+            &mut |slot, v| match slot {
+                Slot::Mass(i, j) => symmetric(&mut out.mass, i, j, v),
+                Slot::Stiffness(i, j) => symmetric(&mut out.stiffness, i, j, v),
+                Slot::Rhs(i) => out.rhs[i] += v,
+                Slot::Kinetic => out.kinetic += v,
+                Slot::Potential => out.potential += v,
+                _ => {}
+            },
+        )?;
+        let mesh = &self.layout;
+        self.each_element(w, Terms::Full, (q, qd, None), &mut |w, e| {
+            let l = &w.local;
+            let ne = l.rhs.len();
+            for i in 0..ne {
+                let Some(gi) = mesh.dof(e, i) else { continue };
+                out.rhs[gi] += l.rhs[i];
+                for j in 0..ne {
+                    if let Some(gj) = mesh.dof(e, j) {
+                        out.mass[(gi, gj)] += l.mass[i * ne + j];
+                        out.stiffness[(gi, gj)] += l.stiffness[i * ne + j];
+                    }
+                }
+            }
+            out.kinetic += l.kinetic;
+            out.potential += l.potential;
+        })
+    }
+
+    /// The exact derivatives densely into `out` (linearization, tests).
+    pub fn jacobians_dense<D: Dim>(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        qdd: &[f64],
+        out: &mut Jacobians<D>,
+    ) -> Result<(), EvalError>
+    where
+        DefaultAllocator: Allocator<D> + Allocator<D, D>,
+    {
+        out.rhs_position.fill(0.0);
+        out.rhs_velocity.fill(0.0);
+        out.mass_position.fill(0.0);
+        out.rhs_input.fill(0.0);
+        let n = self.layout.dimension;
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.source.rest(
+            Terms::Jacobians,
+            RestState { q, qd, inputs, qdd },
+            &mut |slot, v| {
+                if let Slot::Derivative(block, i, j) = slot {
+                    match block {
+                        Block::RhsPosition => out.rhs_position[(i, j)] += v,
+                        Block::RhsVelocity => out.rhs_velocity[(i, j)] += v,
+                        Block::MassPosition => out.mass_position[(i, j)] += v,
+                        Block::RhsInput => {
+                            if let Some(d) = out.rhs_input.get_mut(j * n + i) {
+                                *d += v;
+                            }
+                        }
+                    }
+                }
+            },
+        )?;
+        let mesh = &self.layout;
+        self.each_element(w, Terms::Jacobians, (q, qd, Some(qdd)), &mut |w, e| {
+            let l = &w.local;
+            let ne = l.rhs.len();
+            for i in 0..ne {
+                let Some(gi) = mesh.dof(e, i) else { continue };
+                for j in 0..ne {
+                    if let Some(gj) = mesh.dof(e, j) {
+                        let k = i * ne + j;
+                        out.rhs_position[(gi, gj)] += l.rhs_position[k];
+                        out.rhs_velocity[(gi, gj)] += l.rhs_velocity[k];
+                        out.mass_position[(gi, gj)] += l.mass_position[k];
+                    }
+                }
+            }
+        })
+    }
+}
+
+/// Adds `v` at `(i, j)` and its mirror (once on the diagonal).
+fn symmetric<D: Dim>(m: &mut crate::model::Matrix<D>, i: usize, j: usize, v: f64)
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    m[(i, j)] += v;
+    if i != j {
+        m[(j, i)] += v;
+    }
+}
