@@ -1,8 +1,10 @@
 //! Small oscillations of any derived model about a configuration: the generalized eigenproblem
 //! `K_t phi = omega^2 M phi` of the linearised equations, with chosen coordinates held fixed.
 
-use flexlink_codegen::{AlgebraError, EquationsOfMotion};
-use nalgebra::{DMatrix, SymmetricEigen};
+use flexlink_codegen::{AlgebraError, EquationsOfMotion, Linearization};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+use crate::evaluator::at_state::AtState;
 
 /// One natural mode.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,6 +57,18 @@ pub enum EigenError {
     /// Evaluating the equations failed (a missing value, a particle off the mesh).
     #[error(transparent)]
     Algebra(#[from] AlgebraError),
+    /// The model's evaluator failed at the state.
+    #[error(transparent)]
+    Model(#[from] crate::model::EvalError),
+    /// The state lies outside the model's domain (a particle off its mesh).
+    #[error(transparent)]
+    State(#[from] crate::model::StateError),
+    /// The model's evaluator has no exact derivatives.
+    #[error("model `{model}` has no exact derivatives with this evaluator")]
+    NoDerivatives {
+        /// The model.
+        model: String,
+    },
 }
 
 /// Natural modes of `eom` about the state in `env` (velocities included, e.g. a steady hub
@@ -64,6 +78,46 @@ pub fn small_oscillations(
     env: &dyn Fn(&str) -> Option<f64>,
     freeze: &[String],
 ) -> Result<Oscillations, EigenError> {
+    let free = free_coordinates(eom, freeze)?;
+    modes(eom, &eom.linearize(env)?, &free, freeze)
+}
+
+/// [`small_oscillations`] through a model's evaluator, in `f64`: M, K, r and the derivatives
+/// of r from `model` at the state (`q`, `qd`, `u` in model order).
+pub fn small_oscillations_model(
+    eom: &EquationsOfMotion,
+    model: &dyn AtState,
+    (q, qd, u): (&[f64], &[f64], &[f64]),
+    freeze: &[String],
+) -> Result<Oscillations, EigenError> {
+    let free = free_coordinates(eom, freeze)?;
+    let n = q.len();
+    model.check_state(q)?;
+    let values = model.values(q, qd, u)?;
+    // The tangent stiffness as `eom.linearize` takes it: without `(dM/dq) q''`.
+    let d =
+        model
+            .derivatives(q, qd, u, &vec![0.0; n])?
+            .ok_or_else(|| EigenError::NoDerivatives {
+                model: eom.name.clone(),
+            })?;
+    let rows = |m: &DMatrix<f64>| -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|i| (0..n).map(|j| m[(i, j)]).collect())
+            .collect()
+    };
+    let residual = &values.rhs - &values.stiffness * DVector::from_column_slice(q);
+    let lin = Linearization {
+        mass: rows(&values.mass),
+        stiffness: rows(&(&values.stiffness - &d.rhs_position)),
+        damping: rows(&(-&d.rhs_velocity)),
+        residual: residual.iter().copied().collect(),
+    };
+    modes(eom, &lin, &free, freeze)
+}
+
+/// The coordinates not in `freeze`, every name checked.
+fn free_coordinates(eom: &EquationsOfMotion, freeze: &[String]) -> Result<Vec<usize>, EigenError> {
     let names: Vec<String> = eom
         .coordinate_names()
         .iter()
@@ -88,7 +142,21 @@ pub fn small_oscillations(
     if free.is_empty() {
         return Err(EigenError::NothingFree);
     }
-    let lin = eom.linearize(env)?;
+    Ok(free)
+}
+
+/// The modes of a linearization over the free coordinates.
+fn modes(
+    eom: &EquationsOfMotion,
+    lin: &Linearization,
+    free: &[usize],
+    freeze: &[String],
+) -> Result<Oscillations, EigenError> {
+    let names: Vec<String> = eom
+        .coordinate_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     let n = free.len();
     let pick = |m: &Vec<Vec<f64>>| DMatrix::from_fn(n, n, |i, j| m[free[i]][free[j]]);
     let (mass, stiffness, damping) = (pick(&lin.mass), pick(&lin.stiffness), pick(&lin.damping));

@@ -2,6 +2,8 @@
 //! compiled at run time ([`crate::kernels::JitModel`]), or the DAG interpreter
 //! ([`crate::kernels::InterpretedModel`]), the reference.
 
+pub mod at_state;
+
 use crate::kernels::{InterpretError, InterpretedModel, JitModel, JitModelError};
 use crate::model::{Dyn, Model};
 

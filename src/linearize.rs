@@ -18,6 +18,8 @@
 pub mod frequency;
 
 use flexlink_codegen::{AlgebraError, EquationsOfMotion, Expr, Rational};
+
+use crate::evaluator::at_state::AtState;
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// How the expressions are evaluated at the state.
@@ -128,6 +130,18 @@ pub enum LinearizeError {
     /// Evaluating the equations failed (a missing value, a particle off the mesh).
     #[error(transparent)]
     Algebra(#[from] AlgebraError),
+    /// The model's evaluator failed at the state.
+    #[error(transparent)]
+    Model(#[from] crate::model::EvalError),
+    /// The state lies outside the model's domain (a particle off its mesh).
+    #[error(transparent)]
+    State(#[from] crate::model::StateError),
+    /// The model's evaluator has no exact derivatives.
+    #[error("model `{model}` has no exact derivatives with this evaluator")]
+    NoDerivatives {
+        /// The model.
+        model: String,
+    },
 }
 
 fn listed(names: &[&str]) -> String {
@@ -445,6 +459,81 @@ pub fn linearize(
             chol.solve(&kq).norm(),
             aq.norm(),
             q_free.norm(),
+        ),
+        accelerations: qdd.iter().copied().collect(),
+    })
+}
+
+/// [`linearize`] through a model's evaluator, in `f64`: M, K, r and their derivatives from
+/// `model` at the state (`q`, `qd`, `u` in model order), C and D of named outputs from their
+/// exact derivatives evaluated at `env`. The same formulas, the same frozen coordinates and
+/// outputs; what differs is only the arithmetic (see docs/linearize.md, Accuracy).
+pub fn linearize_model(
+    eom: &EquationsOfMotion,
+    model: &dyn AtState,
+    (q, qd, u): (&[f64], &[f64], &[f64]),
+    env: &dyn Fn(&str) -> Option<f64>,
+    options: &Options,
+) -> Result<StateSpace, LinearizeError> {
+    let names = eom.coordinate_names();
+    let free = free_coordinates(&names, &options.freeze)?;
+    let outputs = output_rows(eom, &free, options)?;
+    let n = free.len();
+    let inputs = eom.input_names();
+    model.check_state(q)?;
+    let values = model.values(q, qd, u)?;
+    let q_all = DVector::from_column_slice(q);
+    let force = &values.rhs - &values.stiffness * &q_all;
+    let pick = |m: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| m[(free[i], free[j])]);
+    let chol = pick(&values.mass)
+        .cholesky()
+        .ok_or(LinearizeError::MassNotPositiveDefinite)?;
+    let qdd = chol.solve(&DVector::from_fn(n, |i, _| force[free[i]]));
+    let mut acceleration = vec![0.0; names.len()];
+    for (k, &i) in free.iter().enumerate() {
+        acceleration[i] = qdd[k];
+    }
+    let d = model.derivatives(q, qd, u, &acceleration)?.ok_or_else(|| {
+        LinearizeError::NoDerivatives {
+            model: eom.name.clone(),
+        }
+    })?;
+    let tangent = &d.rhs_position - &values.stiffness - &d.mass_position;
+    let aq = chol.solve(&pick(&tangent));
+    let av = chol.solve(&pick(&d.rhs_velocity));
+    let bu = chol.solve(&DMatrix::from_fn(n, inputs.len(), |i, k| {
+        d.rhs_input[(free[i], k)]
+    }));
+    let (a, b) = first_order(&aq, &av, &bu);
+    let eval = Evaluator {
+        env,
+        arithmetic: Arithmetic::Float,
+    };
+    let (c, d) = output_matrices(eom, &eval, &outputs, &free)?;
+    let free_vector = |v: &DVector<f64>| DVector::from_fn(n, |i, _| v[free[i]]);
+    let kq = &values.stiffness * &q_all;
+    Ok(StateSpace {
+        state: free
+            .iter()
+            .map(|&i| names[i].to_string())
+            .chain(free.iter().map(|&i| format!("{}_dot", names[i])))
+            .collect(),
+        inputs: inputs.iter().map(|s| s.to_string()).collect(),
+        outputs: outputs.iter().map(|o| o.name(eom, &free)).collect(),
+        frozen: (0..names.len())
+            .filter(|i| !free.contains(i))
+            .map(|i| names[i].to_string())
+            .collect(),
+        a,
+        b,
+        c,
+        d,
+        equilibrium_residual: qdd.norm(),
+        equilibrium_tolerance: equilibrium_tolerance(
+            chol.solve(&free_vector(&values.rhs)).norm(),
+            chol.solve(&free_vector(&kq)).norm(),
+            aq.norm(),
+            free_vector(&q_all).norm(),
         ),
         accelerations: qdd.iter().copied().collect(),
     })

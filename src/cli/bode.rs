@@ -48,6 +48,7 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
     };
     let omega = log_grid(args.from, args.to, args.points).map_err(usage)?;
     let given = args.point.load()?;
+    given.evaluated.note(args.json);
     let inputs = given.eom.input_names();
     let input = match (&args.from_input, inputs.as_slice()) {
         (Some(name), _) => name.clone(),
@@ -94,6 +95,8 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             "poles": complex_list(&result.poles),
             "equilibrium_residual": ss.equilibrium_residual,
             "defaulted": given.defaulted.json(),
+            "evaluator": given.evaluated.name(),
+            "fallback": given.evaluated.fallback(),
         });
         println!("{out}");
         return Ok(());

@@ -6,7 +6,7 @@ use flexlink::eigen::EigenError;
 
 use serde_json::json;
 
-use super::state::StateArgs;
+use super::state::{EvaluatorArgs, StateArgs};
 use super::{load, Failure};
 
 /// Small-oscillation frequencies and mode shapes about a configuration.
@@ -19,6 +19,8 @@ pub(super) struct Args {
     /// steady hub rate `theta=5`) and constant inputs.
     #[command(flatten)]
     pub state: StateArgs,
+    #[command(flatten)]
+    pub evaluator: EvaluatorArgs,
     /// Coordinates held fixed, `NAME,...` (e.g. `u,theta` for the beam's own modes).
     #[arg(long, value_delimiter = ',')]
     pub freeze: Vec<String>,
@@ -29,17 +31,26 @@ pub(super) struct Args {
 
 /// Runs the subcommand.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
-    let eom = load::equations(&args.model)?;
+    let (eom, text) = load::equations_and_text(&args.model)?;
     let state = args.state.state(&eom)?;
     let env = state.env(&eom);
-    let defaulted = state.defaulted;
-    let result = flexlink::eigen::small_oscillations(&eom, &|n| env.get(n).copied(), &args.freeze)
-        .map_err(|e| match e {
-            EigenError::UnknownCoordinate { .. } | EigenError::NothingFree => {
-                Failure::usage(e.to_string())
-            }
-            other => Failure::runtime(other.to_string()),
-        })?;
+    let evaluated = args.evaluator.evaluate(&eom, &text, &state)?;
+    evaluated.note(args.json);
+    let result = match evaluated.model() {
+        None => flexlink::eigen::small_oscillations(&eom, &|n| env.get(n).copied(), &args.freeze),
+        Some(model) => flexlink::eigen::small_oscillations_model(
+            &eom,
+            model,
+            (&state.q, &state.qd, &state.inputs),
+            &args.freeze,
+        ),
+    }
+    .map_err(|e| match e {
+        EigenError::UnknownCoordinate { .. } | EigenError::NothingFree => {
+            Failure::usage(e.to_string())
+        }
+        other => Failure::runtime(other.to_string()),
+    })?;
     if args.json {
         let modes: Vec<_> = result
             .modes
@@ -70,7 +81,9 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             "equilibrium_residual": result.equilibrium_residual,
             "asymmetry": result.asymmetry,
             "damping_norm": result.damping_norm,
-            "defaulted": defaulted.json(),
+            "defaulted": state.defaulted.json(),
+            "evaluator": evaluated.name(),
+            "fallback": evaluated.fallback(),
         });
         println!("{out}");
         return Ok(());
@@ -85,6 +98,7 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             result.frozen.join(", ")
         }
     );
+    let defaulted = &state.defaulted;
     if let Some(line) = defaulted.line() {
         println!("{line}");
     }

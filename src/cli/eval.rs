@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use flexlink_codegen::{solve_positive_definite, Rational};
 use serde_json::{json, Value};
 
-use super::state::StateArgs;
+use flexlink::evaluator::at_state::AtState;
+
+use super::state::{EvaluatorArgs, State, StateArgs};
 use super::{load, Failure};
 
 /// Evaluate M, K, r, the accelerations and the energies of a model at one state.
@@ -17,6 +19,8 @@ pub(super) struct Args {
     pub model: PathBuf,
     #[command(flatten)]
     pub state: StateArgs,
+    #[command(flatten)]
+    pub evaluator: EvaluatorArgs,
     /// Print one JSON object (the default output is also JSON; the flag is accepted for scripts).
     #[arg(long)]
     pub json: bool,
@@ -65,10 +69,75 @@ fn matrix(name: &str, m: &[Vec<f64>]) -> Result<Value, Failure> {
 
 /// Runs the subcommand.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
-    let eom = load::equations(&args.model)?;
+    let (eom, text) = load::equations_and_text(&args.model)?;
     let coordinates = eom.coordinate_names();
     let state = args.state.state(&eom)?;
-    let env = state.env(&eom);
+    let evaluated = args.evaluator.evaluate(&eom, &text, &state)?;
+    let (numeric, qdd) = match evaluated.model() {
+        None => exact(&args, &eom, &state)?,
+        Some(model) => through(model, &state)?,
+    };
+    let out = json!({
+        "model": eom.name,
+        "coordinates": coordinates,
+        "mass_matrix": matrix("mass_matrix", &numeric.mass)?,
+        "stiffness": matrix("stiffness", &numeric.stiffness)?,
+        "rhs": numeric.rhs.iter().map(|x| finite("rhs", *x)).collect::<Result<Vec<_>, _>>()?,
+        "qdd": qdd.iter().map(|x| finite("qdd", *x)).collect::<Result<Vec<_>, _>>()?,
+        "kinetic_energy": finite("kinetic_energy", numeric.kinetic)?,
+        "potential_energy": finite("potential_energy", numeric.potential)?,
+        "defaulted": state.defaulted.json(),
+        "evaluator": evaluated.name(),
+        "fallback": evaluated.fallback(),
+    });
+    let _ = args.json;
+    println!("{out}");
+    Ok(())
+}
+
+const NOT_POSITIVE_DEFINITE: &str =
+    "the mass matrix is not positive definite at this state, so the accelerations are undefined";
+
+/// M, K, r, the energies and the accelerations from a model's evaluator, in f64.
+fn through(
+    model: &dyn AtState,
+    state: &State,
+) -> Result<(flexlink_codegen::NumericEquations, Vec<f64>), Failure> {
+    model
+        .check_state(&state.q)
+        .map_err(|e| Failure::runtime(e.to_string()))?;
+    let v = model
+        .values(&state.q, &state.qd, &state.inputs)
+        .map_err(|e| Failure::runtime(e.to_string()))?;
+    let force = &v.rhs - &v.stiffness * nalgebra::DVector::from_column_slice(&state.q);
+    let qdd = v
+        .mass
+        .clone()
+        .cholesky()
+        .ok_or_else(|| Failure::runtime(NOT_POSITIVE_DEFINITE))?
+        .solve(&force);
+    let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
+        m.row_iter().map(|r| r.iter().copied().collect()).collect()
+    };
+    let numeric = flexlink_codegen::NumericEquations {
+        mass: rows(&v.mass),
+        stiffness: rows(&v.stiffness),
+        rhs: v.rhs.iter().copied().collect(),
+        kinetic: v.kinetic,
+        potential: v.potential,
+        outputs: Vec::new(),
+    };
+    Ok((numeric, qdd.iter().copied().collect()))
+}
+
+/// M, K, r, the energies and the accelerations in exact arithmetic.
+fn exact(
+    args: &Args,
+    eom: &flexlink_codegen::EquationsOfMotion,
+    state: &State,
+) -> Result<(flexlink_codegen::NumericEquations, Vec<f64>), Failure> {
+    let coordinates = eom.coordinate_names();
+    let env = state.env(eom);
     // Exact arithmetic: each value is taken as the decimal the user wrote (or its exact binary
     // value), so entries whose expanded terms cancel, and the solve for the accelerations, lose
     // nothing; only sin and cos are rounded, once, and every printed number once at the end.
@@ -97,9 +166,8 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             &equations.rhs[i] - &kq
         })
         .collect();
-    let qdd = solve_positive_definite(&equations.mass, &force).ok_or_else(|| {
-        Failure::runtime("the mass matrix is not positive definite at this state, so the accelerations are undefined")
-    })?;
+    let qdd = solve_positive_definite(&equations.mass, &force)
+        .ok_or_else(|| Failure::runtime(NOT_POSITIVE_DEFINITE))?;
     let to_f64 = |m: &Vec<Vec<Rational>>| -> Vec<Vec<f64>> {
         m.iter()
             .map(|row| row.iter().map(Rational::to_f64).collect())
@@ -114,18 +182,5 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
         outputs: Vec::new(),
     };
     let qdd: Vec<f64> = qdd.iter().map(Rational::to_f64).collect();
-    let out = json!({
-        "model": eom.name,
-        "coordinates": coordinates,
-        "mass_matrix": matrix("mass_matrix", &numeric.mass)?,
-        "stiffness": matrix("stiffness", &numeric.stiffness)?,
-        "rhs": numeric.rhs.iter().map(|x| finite("rhs", *x)).collect::<Result<Vec<_>, _>>()?,
-        "qdd": qdd.iter().map(|x| finite("qdd", *x)).collect::<Result<Vec<_>, _>>()?,
-        "kinetic_energy": finite("kinetic_energy", numeric.kinetic)?,
-        "potential_energy": finite("potential_energy", numeric.potential)?,
-        "defaulted": state.defaulted.json(),
-    });
-    let _ = args.json;
-    println!("{out}");
-    Ok(())
+    Ok((numeric, qdd))
 }

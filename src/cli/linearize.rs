@@ -9,9 +9,11 @@ use flexlink_codegen::EquationsOfMotion;
 use nalgebra::{Complex, DMatrix};
 use serde_json::{json, Value};
 
-use super::state::{Defaulted, StateArgs};
+use super::state::{Defaulted, Evaluated, EvaluatorArgs, State, StateArgs};
 use super::{load, Failure};
-use flexlink::linearize::{linearize, Arithmetic, LinearizeError, Options, StateSpace};
+use flexlink::linearize::{
+    linearize, linearize_model, Arithmetic, LinearizeError, Options, StateSpace,
+};
 
 /// The model and the state to linearize about (shared with `flexlink bode`).
 #[derive(Debug, clap::Args)]
@@ -24,10 +26,8 @@ pub(super) struct Point {
     /// leave the state.
     #[arg(long, value_delimiter = ',')]
     pub freeze: Vec<String>,
-    /// Evaluate in f64 instead of exact arithmetic (faster on large meshes, less accurate
-    /// where terms cancel).
-    #[arg(long)]
-    pub float: bool,
+    #[command(flatten)]
+    pub evaluator: EvaluatorArgs,
 }
 
 /// Linearize a model about a state.
@@ -53,16 +53,23 @@ pub(super) struct Given {
     pub env: BTreeMap<String, f64>,
     /// Names left at zero.
     pub defaulted: Defaulted,
+    /// The values in model order.
+    pub state: State,
+    /// How the model is evaluated.
+    pub evaluated: Evaluated,
 }
 
 impl Point {
     /// Reads the model and builds the state; unknown or missing names are usage errors.
     pub(super) fn load(&self) -> Result<Given, Failure> {
-        let eom = load::equations(&self.model)?;
+        let (eom, text) = load::equations_and_text(&self.model)?;
         let state = self.state.state(&eom)?;
+        let evaluated = self.evaluator.evaluate(&eom, &text, &state)?;
         Ok(Given {
             env: state.env(&eom),
-            defaulted: state.defaulted,
+            defaulted: state.defaulted.clone(),
+            state,
+            evaluated,
             eom,
         })
     }
@@ -76,13 +83,17 @@ impl Point {
         let options = Options {
             freeze: self.freeze.clone(),
             outputs,
-            arithmetic: if self.float {
-                Arithmetic::Float
-            } else {
-                Arithmetic::Exact
-            },
+            arithmetic: Arithmetic::Exact,
         };
-        linearize(&given.eom, &|n| given.env.get(n).copied(), &options).map_err(|e| match e {
+        let env = |n: &str| given.env.get(n).copied();
+        let s = &given.state;
+        match given.evaluated.model() {
+            None => linearize(&given.eom, &env, &options),
+            Some(model) => {
+                linearize_model(&given.eom, model, (&s.q, &s.qd, &s.inputs), &env, &options)
+            }
+        }
+        .map_err(|e| match e {
             LinearizeError::UnknownCoordinate { .. }
             | LinearizeError::UnknownOutput { .. }
             | LinearizeError::FrozenOutput { .. }
@@ -143,6 +154,7 @@ fn print_matrix(out: &mut String, name: &str, m: &DMatrix<f64>, rows: &[String],
 /// Runs the subcommand.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
     let given = args.point.load()?;
+    given.evaluated.note(args.json);
     let outputs = (!args.outputs.is_empty()).then(|| args.outputs.clone());
     let ss = args.point.linearize(&given, outputs)?;
     let poles = ss.poles();
@@ -161,6 +173,8 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             "equilibrium": ss.equilibrium_residual <= ss.equilibrium_tolerance,
             "poles": complex_list(&poles),
             "defaulted": given.defaulted.json(),
+            "evaluator": given.evaluated.name(),
+            "fallback": given.evaluated.fallback(),
         });
         println!("{out}");
         return Ok(());

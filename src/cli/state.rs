@@ -6,10 +6,108 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
+use flexlink::evaluator::at_state::{at_state, AtState, Chosen};
+use flexlink::Evaluator;
 use flexlink_codegen::EquationsOfMotion;
 use serde_json::{json, Value};
 
 use super::Failure;
+
+/// How a command evaluates the model at its state.
+#[derive(Debug, clap::Args)]
+pub(super) struct EvaluatorArgs {
+    /// How the model runs, in f64: `jit` (compiled at run time), `interpreter` (the DAG
+    /// interpreter) or `compiled` (the kernel built into the binary). By default a model
+    /// file built into the binary runs on its kernel and any other is compiled at run time;
+    /// when the run-time compiler refuses a model, the interpreter runs it and one line says
+    /// why.
+    #[arg(long, conflicts_with = "exact")]
+    pub evaluator: Option<Evaluator>,
+    /// Evaluate the derived expressions in exact rational arithmetic instead (only sin and
+    /// cos rounded): the reference, slow on large meshes.
+    #[arg(long)]
+    pub exact: bool,
+}
+
+/// The model at the state, ready to evaluate: through an evaluator, or the exact expressions.
+pub(super) enum Evaluated {
+    /// The derived expressions in exact arithmetic.
+    Exact,
+    /// A model run by an evaluator, its parameters set.
+    Model(Chosen),
+}
+
+impl Evaluated {
+    /// `"exact"`, `"compiled"`, `"jit"` or `"interpreter"`, the JSON key `evaluator`.
+    pub(super) fn name(&self) -> &'static str {
+        match self {
+            Evaluated::Exact => "exact",
+            Evaluated::Model(c) => c.evaluator.as_str(),
+        }
+    }
+
+    /// Why the evaluator is not the one asked for, the JSON key `fallback`.
+    pub(super) fn fallback(&self) -> Option<&str> {
+        match self {
+            Evaluated::Exact => None,
+            Evaluated::Model(c) => c.fallback.as_deref(),
+        }
+    }
+
+    /// Prints the fallback note on stderr (the JSON carries it instead).
+    pub(super) fn note(&self, json: bool) {
+        if let (Some(note), false) = (self.fallback(), json) {
+            eprintln!("note: {note}");
+        }
+    }
+
+    /// The model, unless the exact expressions are evaluated.
+    pub(super) fn model(&self) -> Option<&dyn AtState> {
+        match self {
+            Evaluated::Exact => None,
+            Evaluated::Model(c) => Some(c.model.as_ref()),
+        }
+    }
+}
+
+impl EvaluatorArgs {
+    /// The model of `eom` (read from `text`) for the chosen evaluator, with the state's
+    /// parameters set.
+    pub(super) fn evaluate(
+        &self,
+        eom: &EquationsOfMotion,
+        text: &str,
+        state: &State,
+    ) -> Result<Evaluated, Failure> {
+        if self.exact {
+            return Ok(Evaluated::Exact);
+        }
+        let mut chosen =
+            at_state(eom, text, self.evaluator).map_err(|e| Failure::usage(e.to_string()))?;
+        let names = eom.parameter_names();
+        let values: Vec<f64> = chosen
+            .model
+            .parameters()
+            .iter()
+            .map(|p| {
+                names
+                    .iter()
+                    .position(|n| n == p)
+                    .map(|i| state.params[i])
+                    .ok_or_else(|| {
+                        Failure::runtime(format!(
+                            "the evaluator's parameter `{p}` is not the model's"
+                        ))
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        chosen
+            .model
+            .set_parameters(&values)
+            .map_err(|e| Failure::usage(e.to_string()))?;
+        Ok(Evaluated::Model(chosen))
+    }
+}
 
 /// The flags that give a state, shared by every command that evaluates a model at one.
 #[derive(Debug, clap::Args)]

@@ -138,12 +138,14 @@ fn check(extra: &[&str], tolerance: f64) -> f64 {
 
 #[test]
 fn exact_arithmetic_agrees_to_1e_10() {
-    let err = check(&[], 1e-10);
+    let err = check(&["--exact"], 1e-10);
     eprintln!("exact: worst relative error {err:e}");
 }
 
 #[test]
-fn float_arithmetic_agrees_to_1e_9() {
-    let err = check(&["--float"], 1e-9);
-    eprintln!("float: worst relative error {err:e}");
+fn every_evaluator_agrees_to_1e_10() {
+    for evaluator in ["compiled", "jit", "interpreter"] {
+        let err = check(&["--evaluator", evaluator], 1e-10);
+        eprintln!("{evaluator}: worst relative error {err:e}");
+    }
 }

@@ -3,6 +3,7 @@
 //! model order, exit codes; and the evaluators of the commands that evaluate a model.
 
 mod conventions;
+mod evaluator;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};

@@ -1,0 +1,168 @@
+//! `--evaluator` on the commands that evaluate a model at one state: which ran, why another
+//! did not, and the same numbers from each.
+
+use serde_json::Value;
+
+use super::{flexlink, json, scratch};
+
+const PARAMS: &str = "rho_a=0.5,ei=20,l=1,m=0.1,g=9.81";
+
+/// The arguments of `command` on `model` at a state away from equilibrium.
+fn command<'a>(command: &'a str, model: &'a str) -> Vec<&'a str> {
+    let mut args = vec![
+        command,
+        model,
+        "--param",
+        PARAMS,
+        "--q",
+        "q1=0.01,q2=0.02,u=0.5,theta=0.3",
+        "--qd",
+        "q1=0.1,theta=1",
+        "--input",
+        "tau=1",
+    ];
+    match command {
+        "bode" => args.extend([
+            "--from-input",
+            "tau",
+            "--to-output",
+            "tip_deflection",
+            "--from",
+            "1",
+            "--to",
+            "100",
+            "--points",
+            "20",
+            "--freeze",
+            "u",
+        ]),
+        "eigen" | "linearize" => args.extend(["--freeze", "u"]),
+        _ => {}
+    }
+    args.push("--json");
+    args
+}
+
+/// An edited copy of the beam model: the same equations, no kernel compiled in.
+fn edited() -> String {
+    let dir = scratch("evaluator");
+    let path = dir.join("beam_particle_edited.flex");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/model/beam_particle.flex"
+    ))
+    .expect("model");
+    std::fs::write(&path, format!("{text}\n// edited\n")).expect("copy written");
+    path.to_str().expect("utf-8 path").to_string()
+}
+
+/// The numbers of an output: every number in it, in order, but the evaluator's keys.
+fn numbers(v: &Value, out: &mut Vec<f64>) {
+    match v {
+        Value::Number(x) => out.push(x.as_f64().expect("finite")),
+        Value::Array(items) => items.iter().for_each(|x| numbers(x, out)),
+        Value::Object(map) => map
+            .iter()
+            .filter(|(k, _)| !matches!(k.as_str(), "evaluator" | "fallback" | "model"))
+            .for_each(|(_, x)| numbers(x, out)),
+        _ => {}
+    }
+}
+
+fn assert_same(name: &str, a: &Value, b: &Value, tolerance: f64) {
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    numbers(a, &mut x);
+    numbers(b, &mut y);
+    assert_eq!(x.len(), y.len(), "{name}");
+    let scale = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (k, (p, q)) in x.iter().zip(&y).enumerate() {
+        assert!(
+            (p - q).abs() <= tolerance * p.abs().max(1e-6 * scale),
+            "{name}: entry {k}: {p:e} vs {q:e}"
+        );
+    }
+}
+
+const COMMANDS: [&str; 4] = ["eval", "eigen", "linearize", "bode"];
+
+#[test]
+fn every_command_says_which_evaluator_ran() {
+    let copy = edited();
+    for name in COMMANDS {
+        let compiled = json(&command(name, "model/beam_particle.flex"));
+        assert_eq!(compiled["evaluator"], "compiled", "{name}");
+        assert_eq!(compiled["fallback"], Value::Null, "{name}");
+        let jit = json(&command(name, &copy));
+        assert_eq!(jit["evaluator"], "jit", "{name}");
+        assert_eq!(jit["fallback"], Value::Null, "{name}");
+        let mut args = command(name, &copy);
+        args.extend(["--evaluator", "interpreter"]);
+        let interpreted = json(&args);
+        assert_eq!(interpreted["evaluator"], "interpreter", "{name}");
+        let mut args = command(name, &copy);
+        args.extend(["--evaluator", "compiled"]);
+        let asked = json(&args);
+        assert_eq!(asked["evaluator"], "jit", "{name}");
+        assert!(
+            asked["fallback"]
+                .as_str()
+                .is_some_and(|f| f.contains("no kernel compiled into the binary")),
+            "{name}: {}",
+            asked["fallback"]
+        );
+        let mut args = command(name, "model/beam_particle.flex");
+        args.push("--exact");
+        let exact = json(&args);
+        assert_eq!(exact["evaluator"], "exact", "{name}");
+        // The same numbers from every evaluator; the exact expressions within rounding.
+        for (other, tolerance) in [(&jit, 1e-12), (&interpreted, 1e-12), (&exact, 1e-9)] {
+            assert_same(name, &compiled, other, tolerance);
+        }
+    }
+}
+
+#[test]
+fn a_mesh_runs_on_the_interpreter_and_says_why() {
+    let mesh = "scenarios/beam_5_elements.flex";
+    for name in COMMANDS {
+        let v = json(&command(name, mesh));
+        assert_eq!(v["evaluator"], "interpreter", "{name}");
+        assert!(
+            v["fallback"]
+                .as_str()
+                .is_some_and(|f| f.contains("on a mesh") && f.ends_with("interpreted instead")),
+            "{name}: {}",
+            v["fallback"]
+        );
+        // Without --json the note is one line on stderr.
+        let mut args = command(name, mesh);
+        args.retain(|a| *a != "--json");
+        if name == "eval" {
+            continue;
+        }
+        let out = flexlink(&args);
+        assert!(out.status.success(), "{name}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(stderr.lines().count(), 1, "{name}: {stderr}");
+        assert!(
+            stderr.starts_with("note: not compiled at run time"),
+            "{name}: {stderr}"
+        );
+    }
+}
+
+#[test]
+fn an_unknown_evaluator_or_two_choices_are_usage_errors() {
+    let out = flexlink(&["eval", "model/beam_particle.flex", "--evaluator", "llvm"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = flexlink(&[
+        "linearize",
+        "model/beam_particle.flex",
+        "--param",
+        PARAMS,
+        "--evaluator",
+        "jit",
+        "--exact",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}
