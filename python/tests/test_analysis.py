@@ -31,7 +31,7 @@ def test_linearize_equals_the_cli(cli, beam):
     q, qd, u = dict(q1=0.01, u=0.5, theta=0.2), dict(theta=0.3), dict(tau=0.1)
     want = cli.json(
         "linearize", PATH, "--param", assignments(BEAM_PARAMS), "--q", assignments(q), "--qd", assignments(qd),
-        "--input", assignments(u), "--freeze", "u", "--outputs", "tip_deflection,theta", "--json",
+        "--input", assignments(u), "--freeze", "u", "--outputs", "tip_deflection,theta", "--exact", "--json",
     )
     lin = beam.linearize(BEAM_PARAMS, q=q, qd=qd, inputs=u, freeze=["u"], outputs=["tip_deflection", "theta"])
     for key in "abcd":
@@ -79,7 +79,7 @@ def test_linearize_errors_name_the_offender(beam):
 def test_eigen_equals_the_cli(cli, beam):
     params = dict(rho_a=1.0, ei=1.0, l=1.0, m=0.0, g=0.0)
     q = dict(q1=0.0, q2=0.0, u=0.5, theta=0.0)
-    want = cli.json("eigen", PATH, "--param", assignments(params), "--q", assignments(q), "--freeze", "u,theta", "--json")
+    want = cli.json("eigen", PATH, "--param", assignments(params), "--q", assignments(q), "--freeze", "u,theta", "--exact", "--json")
     got = beam.eigen(params, q=q, freeze=["u", "theta"])
     assert got["free"] == want["free"] and got["frozen"] == want["frozen"]
     np.testing.assert_allclose(got["omega"], [m["omega"] for m in want["modes"]], rtol=1e-12)
