@@ -17,21 +17,44 @@ use crate::module::{Code, CompiledFunction, Entry, Module};
 /// thousand), low enough that a runaway program is an error, not minutes of compilation.
 pub const MAX_NODES: usize = 1 << 20;
 
+/// The environment variable that lowers [`MAX_NODES`] for the process: a function with more
+/// nodes is refused ([`JitError::TooLarge`]) and the runtime interprets the model, so a test
+/// (or a user bounding compile time) can take that path with a model of any size.
+pub const MAX_NODES_VARIABLE: &str = "FLEXLINK_JIT_MAX_NODES";
+
+/// The node limit in force: [`MAX_NODES`], or the lower value of [`MAX_NODES_VARIABLE`].
+fn node_limit() -> Result<usize, JitError> {
+    match std::env::var(MAX_NODES_VARIABLE) {
+        Err(_) => Ok(MAX_NODES),
+        Ok(text) => match text.trim().parse::<usize>() {
+            Ok(limit) => Ok(limit.min(MAX_NODES)),
+            Err(_) => Err(JitError::Limit { value: text }),
+        },
+    }
+}
+
 /// Why functions could not be compiled. The runtime then interprets the same programs.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum JitError {
     /// The machine this runs on is not one Cranelift generates code for.
     #[error("cannot compile for this machine: {0}")]
     Target(String),
-    /// A function's program has more nodes than [`MAX_NODES`].
+    /// A function's program has more nodes than [`MAX_NODES`] (or the lower limit of
+    /// [`MAX_NODES_VARIABLE`]).
     #[error("function `{function}` has {nodes} nodes, more than the {limit} a compiled function may have")]
     TooLarge {
         /// The function.
         function: String,
         /// Its nodes.
         nodes: usize,
-        /// [`MAX_NODES`].
+        /// The limit in force.
         limit: usize,
+    },
+    /// [`MAX_NODES_VARIABLE`] is set to something that is not a number of nodes.
+    #[error("`FLEXLINK_JIT_MAX_NODES` = `{value}` is not a number of nodes")]
+    Limit {
+        /// The value as set.
+        value: String,
     },
     /// A function that does not describe a program: a child that is not an earlier node, an
     /// input without a place, an output that does not exist, too many argument slices.
@@ -64,8 +87,9 @@ extern "C" fn cos(x: f64) -> f64 {
 
 /// Compiles `functions` into one module of native code, in their order.
 pub fn compile(functions: &[Function<'_>]) -> Result<Module, JitError> {
+    let limit = node_limit()?;
     for f in functions {
-        validate(f)?;
+        validate(f, limit)?;
     }
     let mut flags = settings::builder();
     let target = |e: &dyn std::fmt::Display| JitError::Target(e.to_string());
@@ -160,17 +184,17 @@ fn fixed(lengths: &[usize]) -> ([usize; MAX_ARGUMENTS], usize) {
 }
 
 /// Checks everything the translation and the call's safety rely on.
-fn validate(f: &Function<'_>) -> Result<(), JitError> {
+fn validate(f: &Function<'_>, limit: usize) -> Result<(), JitError> {
     let malformed = |reason: String| JitError::Malformed {
         function: f.name.clone(),
         reason,
     };
     let nodes = f.dag.nodes();
-    if nodes.len() > MAX_NODES {
+    if nodes.len() > limit {
         return Err(JitError::TooLarge {
             function: f.name.clone(),
             nodes: nodes.len(),
-            limit: MAX_NODES,
+            limit,
         });
     }
     if f.inputs.len() < f.dag.input_len() {

@@ -24,6 +24,6 @@ mod compile;
 mod function;
 mod module;
 
-pub use compile::{compile, JitError, MAX_NODES};
+pub use compile::{compile, JitError, MAX_NODES, MAX_NODES_VARIABLE};
 pub use function::{Check, Function, Place, Store, StoreKind, MAX_ARGUMENTS};
 pub use module::{CallError, CompiledFunction, Module};

@@ -166,3 +166,87 @@ fn an_unknown_evaluator_or_two_choices_are_usage_errors() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// Runs the binary with the run-time compiler's node limit lowered to `limit`.
+fn limited(limit: &str, args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_flexlink"))
+        .args(args)
+        .env("FLEXLINK_JIT_MAX_NODES", limit)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("flexlink runs")
+}
+
+#[test]
+fn a_function_the_backend_refuses_is_named_and_the_run_goes_on_interpreted() {
+    let copy = edited();
+    // `eval`, the first function compiled, has a few hundred nodes: ten refuses it.
+    let refused = "function `beam_particle::eval` has";
+    for name in COMMANDS {
+        let out = limited("10", &command(name, &copy));
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        assert_eq!(v["evaluator"], "interpreter", "{name}");
+        let note = v["fallback"].as_str().expect("a fallback note");
+        assert!(
+            note.contains(refused) && note.contains("more than the 10"),
+            "{name}: {note}"
+        );
+        // Nothing lost: the interpreter's numbers, exactly.
+        let mut args = command(name, &copy);
+        args.extend(["--evaluator", "interpreter"]);
+        assert_same(name, &v, &json(&args), 0.0);
+    }
+    // A simulation: the note on stderr, every row written, the interpreter's rows exactly.
+    let dir = scratch("refused");
+    let scenario = dir.join("refused.toml");
+    std::fs::write(
+        &scenario,
+        format!(
+            "model = \"{copy}\"\nt_end = 0.2\noutput_interval = 0.01\n[params]\nrho_a = 0.5\n\
+             ei = 20.0\nl = 1.0\nm = 0.1\ng = 9.81\n[initial]\nq1 = -0.03\nu = 0.3\n\
+             [inputs]\ntau = \"0.5*(0.8 - theta)\"\n"
+        ),
+    )
+    .expect("scenario written");
+    let scenario = scenario.to_str().expect("utf-8 path");
+    let (jit_dir, interpreter_dir) = (dir.join("jit"), dir.join("interpreter"));
+    let out = limited(
+        "10",
+        &[
+            "simulate",
+            scenario,
+            "--out",
+            jit_dir.to_str().expect("utf-8"),
+        ],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.starts_with("note: not compiled at run time") && stderr.contains(refused));
+    let out = flexlink(&[
+        "simulate",
+        scenario,
+        "--evaluator",
+        "interpreter",
+        "--out",
+        interpreter_dir.to_str().expect("utf-8"),
+    ]);
+    assert!(out.status.success());
+    let rows = |d: &std::path::Path| std::fs::read_to_string(d.join("refused.csv")).expect("csv");
+    let (limited_rows, interpreted) = (rows(&jit_dir), rows(&interpreter_dir));
+    assert!(limited_rows.lines().count() > 20);
+    assert_eq!(limited_rows, interpreted);
+    // A limit that is not a number is named, and the run goes on interpreted too.
+    let out = limited("many", &command("eval", &copy));
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["evaluator"], "interpreter");
+    assert!(v["fallback"]
+        .as_str()
+        .is_some_and(|f| f.contains("`FLEXLINK_JIT_MAX_NODES` = `many`")));
+}
