@@ -12,6 +12,7 @@ use flexlink::linearize::frequency::{bode, log_grid, write_svg, FrequencyError};
 
 /// Frequency response of one channel about a state.
 #[derive(Debug, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub(super) struct Args {
     #[command(flatten)]
     pub point: Point,
@@ -47,7 +48,9 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
         other => Failure::runtime(other.to_string()),
     };
     let omega = log_grid(args.from, args.to, args.points).map_err(usage)?;
-    let given = args.point.load()?;
+    let given = args
+        .point
+        .load(("to-output", std::slice::from_ref(&args.to_output)))?;
     given.evaluated.note(args.json);
     let inputs = given.eom.input_names();
     let input = match (&args.from_input, inputs.as_slice()) {

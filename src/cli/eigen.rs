@@ -32,7 +32,10 @@ pub(super) struct Args {
 /// Runs the subcommand.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
     let (eom, text) = load::equations_and_text(&args.model)?;
-    let state = args.state.state(&eom)?;
+    let coordinates = eom.coordinate_names();
+    let state = args
+        .state
+        .state_and(&eom, &[("freeze", &args.freeze, &coordinates)])?;
     let env = state.env(&eom);
     let evaluated = args.evaluator.evaluate(&eom, &text, &state)?;
     evaluated.note(args.json);

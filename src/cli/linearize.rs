@@ -61,9 +61,23 @@ pub(super) struct Given {
 
 impl Point {
     /// Reads the model and builds the state; unknown or missing names are usage errors.
-    pub(super) fn load(&self) -> Result<Given, Failure> {
+    /// `outputs` are the names of the outputs flag (`--outputs`, or bode's `--to-output`).
+    pub(super) fn load(&self, (flag, outputs): (&str, &[String])) -> Result<Given, Failure> {
         let (eom, text) = load::equations_and_text(&self.model)?;
-        let state = self.state.state(&eom)?;
+        let coordinates = eom.coordinate_names();
+        let mut known_outputs: Vec<&str> = eom
+            .outputs
+            .iter()
+            .map(|(d, _)| d.name.name.as_str())
+            .collect();
+        known_outputs.extend(&coordinates);
+        let state = self.state.state_and(
+            &eom,
+            &[
+                ("freeze", &self.freeze, &coordinates),
+                (flag, outputs, &known_outputs),
+            ],
+        )?;
         let evaluated = self.evaluator.evaluate(&eom, &text, &state)?;
         Ok(Given {
             env: state.env(&eom),
@@ -153,7 +167,7 @@ fn print_matrix(out: &mut String, name: &str, m: &DMatrix<f64>, rows: &[String],
 
 /// Runs the subcommand.
 pub(super) fn run(args: Args) -> Result<(), Failure> {
-    let given = args.point.load()?;
+    let given = args.point.load(("outputs", &args.outputs))?;
     given.evaluated.note(args.json);
     let outputs = (!args.outputs.is_empty()).then(|| args.outputs.clone());
     let ss = args.point.linearize(&given, outputs)?;

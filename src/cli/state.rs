@@ -246,6 +246,16 @@ fn one_flag(
 impl StateArgs {
     /// Checks the flags against `eom`: every problem of every flag in one usage error.
     pub(super) fn state(&self, eom: &EquationsOfMotion) -> Result<State, Failure> {
+        self.state_and(eom, &[])
+    }
+
+    /// [`StateArgs::state`], and the lists of names of other flags (`--freeze`, `--outputs`)
+    /// checked with them: `(flag, given, known)`.
+    pub(super) fn state_and(
+        &self,
+        eom: &EquationsOfMotion,
+        lists: &[(&str, &[String], &[&str])],
+    ) -> Result<State, Failure> {
         let (parameters, coordinates, inputs) = (
             eom.parameter_names(),
             eom.coordinate_names(),
@@ -270,6 +280,15 @@ impl StateArgs {
                 listed(&missing),
                 listed(&parameters)
             ));
+        }
+        for (flag, given, known) in lists {
+            for name in given.iter().filter(|n| !known.contains(&n.as_str())) {
+                let hint = flexlink::assign::did_you_mean(name, known);
+                problems.push(format!(
+                    "--{flag}: unknown name `{name}`; {hint}expected: {}",
+                    listed(known)
+                ));
+            }
         }
         if !problems.is_empty() {
             return Err(usage_errors(problems));

@@ -52,7 +52,7 @@ fn bad_freeze_and_missing_names_are_reported() {
         "phi",
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot freeze `phi`"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--freeze: unknown name `phi`"));
     let out = flexlink(&[
         "eigen",
         "model/beam_particle.flex",

@@ -311,12 +311,12 @@ fn errors_name_the_problem() {
         (
             &["linearize", model, "--param", &param, "--freeze", "q9"],
             2,
-            "cannot freeze `q9`",
+            "--freeze: unknown name `q9`",
         ),
         (
             &["linearize", model, "--param", &param, "--outputs", "nope"],
             2,
-            "unknown output `nope`",
+            "--outputs: unknown name `nope`",
         ),
         (
             &[

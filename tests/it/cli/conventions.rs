@@ -475,3 +475,34 @@ fn exit_codes_are_0_done_1_failed_2_bad_input_for_every_command() {
     let csv = std::fs::read_to_string(dir.join("diverging.csv")).expect("rows kept");
     assert!(csv.lines().count() > 2, "{csv}");
 }
+
+#[test]
+fn unknown_frozen_coordinates_and_outputs_are_reported_with_the_rest() {
+    let (code, stderr) = failing(&[
+        "linearize",
+        BEAM,
+        "--param",
+        PARAMS,
+        "--q",
+        "phi=1",
+        "--freeze",
+        "uu,theta",
+        "--outputs",
+        "tip_deflectio",
+    ]);
+    assert_eq!(code, Some(2), "{stderr}");
+    for expected in [
+        "error: --q: unknown name `phi`",
+        "error: --freeze: unknown name `uu`; did you mean `u`?",
+        "error: --outputs: unknown name `tip_deflectio`; did you mean `tip_deflection`?",
+        "error: found 3 problems in the flags",
+    ] {
+        assert!(stderr.contains(expected), "`{expected}` in {stderr}");
+    }
+    let (code, stderr) = failing(&["eigen", BEAM, "--param", PARAMS, "--freeze", "thet"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--freeze: unknown name `thet`; did you mean `theta`?"),
+        "{stderr}"
+    );
+}
