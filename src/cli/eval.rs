@@ -75,7 +75,23 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
     let evaluated = args.evaluator.evaluate(&eom, &text, &state)?;
     let (numeric, qdd) = match evaluated.model() {
         None => exact(&args, &eom, &state)?,
-        Some(model) => through(model, &state)?,
+        Some(model) => {
+            let values = through(model, &state)?;
+            // A value that is not finite (a parameter that zeroes a denominator): the exact
+            // expressions name its cause.
+            let (n, qdd) = &values;
+            let all = n
+                .mass
+                .iter()
+                .chain(&n.stiffness)
+                .flatten()
+                .chain(&n.rhs)
+                .chain(qdd);
+            if !all.chain([&n.kinetic, &n.potential]).all(|x| x.is_finite()) {
+                exact(&args, &eom, &state)?;
+            }
+            values
+        }
     };
     let out = json!({
         "model": eom.name,
