@@ -127,7 +127,7 @@ fn the_command_line_gives_the_same_poles() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|p| p[1].as_f64().unwrap())
+        .map(|p| p["im"].as_f64().unwrap())
         .filter(|w| *w > 0.0)
         .collect();
     omega.sort_by(f64::total_cmp);
