@@ -104,14 +104,46 @@ pub fn dynamic_model(
             model: eom.name.clone(),
         }),
         Evaluator::Interpreter => interpreted(None),
-        Evaluator::Jit => match JitModel::<Dyn>::new(eom) {
-            Ok(model) => Ok(DynamicModel {
-                model: Box::new(model),
+        Evaluator::Jit => match compile_at_run_time(eom)? {
+            Ok(RunTimeCompiled::Whole(model)) => Ok(DynamicModel {
+                model,
                 evaluator: Evaluator::Jit,
                 fallback: None,
             }),
-            Err(e) => interpreted(Some(fallback_note(&e))),
+            Ok(RunTimeCompiled::Mesh(model)) => Ok(DynamicModel {
+                model,
+                evaluator: Evaluator::Jit,
+                fallback: None,
+            }),
+            Err(note) => interpreted(Some(note)),
         },
+    }
+}
+
+/// A model compiled at run time: every kernel of a model without a mesh, or on a mesh its
+/// element programs (assembled as the interpreter assembles them).
+pub(crate) enum RunTimeCompiled {
+    /// Every kernel function compiled ([`JitModel`]).
+    Whole(Box<JitModel<Dyn>>),
+    /// The element programs of a mesh compiled ([`InterpretedModel::compile_mesh`]).
+    Mesh(Box<InterpretedModel<Dyn>>),
+}
+
+/// The run-time compiler on `eom`; `Ok(Err(note))` when it refuses the model, with the one
+/// line saying why (the function it refused, or the machine), for the interpreter to go on.
+pub(crate) fn compile_at_run_time(
+    eom: &flexlink_codegen::EquationsOfMotion,
+) -> Result<Result<RunTimeCompiled, String>, InterpretError> {
+    match JitModel::<Dyn>::new(eom) {
+        Ok(model) => Ok(Ok(RunTimeCompiled::Whole(Box::new(model)))),
+        Err(JitModelError::Mesh { .. }) => {
+            let mut model = InterpretedModel::<Dyn>::new(eom)?;
+            Ok(match model.compile_mesh() {
+                Ok(_) => Ok(RunTimeCompiled::Mesh(Box::new(model))),
+                Err(e) => Err(fallback_note(&JitModelError::Compile(e))),
+            })
+        }
+        Err(e) => Ok(Err(fallback_note(&e))),
     }
 }
 

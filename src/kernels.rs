@@ -211,6 +211,23 @@ impl<D: Dim> InterpretedModel<D> {
         })
     }
 
+    /// On a mesh, compiles the element programs (the element's, the particle's, the terms
+    /// outside the elements) to native code at run time, which then run in place of the
+    /// interpreter in every evaluation, the assembly unchanged; `Ok(false)` for a model
+    /// without a mesh (nothing compiled). On an error the interpreter goes on running them.
+    pub fn compile_mesh(&mut self) -> Result<bool, flexlink_jit::JitError> {
+        let name = self.name.clone();
+        match &mut self.mesh {
+            Some(mesh) => mesh.source_mut().compile(&name).map(|()| true),
+            None => Ok(false),
+        }
+    }
+
+    /// Whether its mesh's element programs run as native code ([`InterpretedModel::compile_mesh`]).
+    pub fn mesh_is_native(&self) -> bool {
+        self.mesh.as_ref().is_some_and(|m| m.source().is_native())
+    }
+
     /// The fused kernel it interprets.
     pub fn kernel(&self) -> &Program {
         &self.fused

@@ -131,6 +131,12 @@ impl<S: ElementSource> AssembledMesh<S> {
         &self.source
     }
 
+    /// The element source, to change how it evaluates (not what: the assembly's layout and
+    /// factors stay valid).
+    pub(crate) fn source_mut(&mut self) -> &mut S {
+        &mut self.source
+    }
+
     /// The mesh and where element coordinates go.
     pub fn layout(&self) -> &HermiteMesh {
         &self.layout

@@ -4,10 +4,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::{fallback_note, DynamicModelError, Evaluator};
+use super::{compile_at_run_time, DynamicModelError, Evaluator, RunTimeCompiled};
 use crate::kernels::{
-    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
-    TwoLinkFlexible,
+    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, TwoLinkFlexible,
 };
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
@@ -185,15 +184,20 @@ pub fn at_state(
         }
     }
     if wanted != Evaluator::Interpreter {
-        match JitModel::<Dyn>::new(eom) {
-            Ok(model) => {
-                return Ok(Chosen {
-                    model: boxed(model),
-                    evaluator: Evaluator::Jit,
-                    fallback,
-                })
+        let model = match compile_at_run_time(eom)? {
+            Ok(RunTimeCompiled::Whole(model)) => Some(boxed(*model)),
+            Ok(RunTimeCompiled::Mesh(model)) => Some(boxed(*model)),
+            Err(note) => {
+                fallback = Some(note);
+                None
             }
-            Err(e) => fallback = Some(fallback_note(&e)),
+        };
+        if let Some(model) = model {
+            return Ok(Chosen {
+                model,
+                evaluator: Evaluator::Jit,
+                fallback,
+            });
         }
     }
     Ok(Chosen {

@@ -6,6 +6,10 @@
 //! with it: at 64 elements they took most of a simulation's start-up. One evaluation costs one
 //! element program per element, the particle's on the element holding it, and the terms
 //! outside the elements.
+//!
+//! The same programs compiled to native code at run time ([`MeshAssembly::compile`]) run in
+//! place of the interpreter with the same inputs, outputs and assembly: the run-time compiler
+//! on a mesh.
 
 use std::cell::RefCell;
 
@@ -13,6 +17,8 @@ use flexlink_codegen::{
     ir::Block, ir::CseError, ir::ElementKernelSet, ir::Kernel as Program, ir::MeshKernels,
     ir::Slot, EquationsOfMotion, Expr,
 };
+
+use flexlink_jit::{CompiledFunction, Function, JitError, Place, Store, StoreKind};
 
 use crate::assembly::{AssembledMesh, ElementSource, ElementState, LocalTerms, Terms};
 use crate::model::EvalError;
@@ -29,6 +35,46 @@ struct ElementPrograms {
     mass_rhs: Program,
     /// The exact derivatives over the element's inputs and accelerations.
     jacobians: Program,
+}
+
+/// The element programs of one set compiled to native code, in the order of [`Terms`].
+#[derive(Clone, Debug)]
+struct NativeSet([CompiledFunction; 3]);
+
+/// Every program of a [`MeshAssembly`] compiled to native code: the element's, the
+/// particle's and the terms outside the elements.
+#[derive(Clone, Debug)]
+struct NativePrograms {
+    element: NativeSet,
+    particle: Option<NativeSet>,
+    rest: NativeSet,
+}
+
+/// The index of `what` in a [`NativeSet`].
+fn terms_index(what: Terms) -> usize {
+    match what {
+        Terms::Full => 0,
+        Terms::MassRhs => 1,
+        Terms::Jacobians => 2,
+    }
+}
+
+/// The native function of a program: its inputs read from one slice in the program's order,
+/// its outputs written to one slice in the order of its slots, as the interpreter does.
+fn native_function(name: String, p: &Program) -> Function<'_> {
+    Function {
+        name,
+        dag: &p.dag,
+        inputs: (0..p.dag.input_len()).map(|k| Place::new(0, k)).collect(),
+        stores: (0..p.slots.len())
+            .map(|k| Store {
+                output: k,
+                place: Place::new(0, k),
+                kind: StoreKind::Set,
+            })
+            .collect(),
+        checks: Vec::new(),
+    }
 }
 
 /// Buffers of one evaluation, allocated once.
@@ -64,6 +110,8 @@ pub(crate) struct MeshAssembly {
     parameter_names: Vec<String>,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
+    /// The same programs compiled to native code, once [`MeshAssembly::compile`] succeeded.
+    native: Option<NativePrograms>,
 }
 
 impl MeshAssembly {
@@ -127,6 +175,7 @@ impl MeshAssembly {
                 .collect(),
             params: vec![0.0; eom.parameters.len()],
             buffers: RefCell::new(buffers),
+            native: None,
         };
         let mesh = AssembledMesh::new(
             source,
@@ -139,13 +188,86 @@ impl MeshAssembly {
         Ok(Some((mesh, rest_fused)))
     }
 
-    /// Runs `p` on the element inputs loaded in the buffers and hands each output to `add`.
-    fn run(&self, p: &Program, add: &mut dyn FnMut(Slot, f64)) -> Result<(), EvalError> {
+    /// Compiles every program (the element's, the particle's, the terms outside the elements)
+    /// to native code; from then on they run natively. On an error nothing changes and the
+    /// interpreter goes on running them; the error names the function.
+    pub(crate) fn compile(&mut self, model: &str) -> Result<(), JitError> {
+        fn set<'p>(model: &str, what: &str, s: &'p ElementPrograms) -> [Function<'p>; 3] {
+            [
+                native_function(format!("{model}::{what}_fused"), &s.fused),
+                native_function(format!("{model}::{what}_mass_rhs"), &s.mass_rhs),
+                native_function(format!("{model}::{what}_jacobians"), &s.jacobians),
+            ]
+        }
+        let mut functions: Vec<Function<'_>> = set(model, "element", &self.element).into();
+        if let Some((_, p)) = &self.particle {
+            functions.extend(set(model, "particle", p));
+        }
+        functions.push(native_function(
+            format!("{model}::rest_fused"),
+            &self.rest_fused,
+        ));
+        functions.push(native_function(
+            format!("{model}::rest_mass_rhs"),
+            &self.rest_mass_rhs,
+        ));
+        functions.push(native_function(
+            format!("{model}::rest_jacobians"),
+            &self.rest_jacobians,
+        ));
+        let mut compiled = flexlink_jit::compile(&functions)?
+            .into_functions()
+            .into_iter();
+        // The backend returns one function per function asked for, in order.
+        let mut take = || -> Result<NativeSet, JitError> {
+            let mut next = || {
+                compiled.next().ok_or_else(|| JitError::Malformed {
+                    function: model.to_string(),
+                    reason: "fewer compiled functions than asked for".into(),
+                })
+            };
+            Ok(NativeSet([next()?, next()?, next()?]))
+        };
+        let element = take()?;
+        let particle = match self.particle {
+            Some(_) => Some(take()?),
+            None => None,
+        };
+        let rest = take()?;
+        self.native = Some(NativePrograms {
+            element,
+            particle,
+            rest,
+        });
+        Ok(())
+    }
+
+    /// Whether the programs run natively.
+    pub(crate) fn is_native(&self) -> bool {
+        self.native.is_some()
+    }
+
+    /// Runs `p` (natively through `native` when it is compiled) on the element inputs loaded
+    /// in the buffers and hands each output to `add`.
+    fn run(
+        &self,
+        p: &Program,
+        native: Option<&CompiledFunction>,
+        add: &mut dyn FnMut(Slot, f64),
+    ) -> Result<(), EvalError> {
         let mut guard = self.buffers.borrow_mut();
         let b = &mut *guard;
         let n = p.slots.len();
-        p.dag
-            .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;
+        match native {
+            Some(f) => {
+                f.call(&[&b.inputs[..p.inputs.len()]], &mut [&mut b.out[..n]])
+                    .map_err(EvalError::Jit)?;
+            }
+            None => {
+                p.dag
+                    .eval(&b.inputs[..p.inputs.len()], &mut b.scratch, &mut b.out[..n])?;
+            }
+        }
         for (slot, v) in p.slots.iter().zip(&b.out[..n]) {
             add(*slot, *v);
         }
@@ -244,9 +366,15 @@ impl ElementSource for MeshAssembly {
         out.clear(what);
         self.load(what, at);
         let ne = self.local;
-        self.run(Self::program(&self.element, what), &mut |slot, v| {
-            Self::add_local(out, ne, slot, v)
-        })
+        let native = self
+            .native
+            .as_ref()
+            .map(|n| &n.element.0[terms_index(what)]);
+        self.run(
+            Self::program(&self.element, what),
+            native,
+            &mut |slot, v| Self::add_local(out, ne, slot, v),
+        )
     }
 
     fn particle(
@@ -261,7 +389,12 @@ impl ElementSource for MeshAssembly {
         // The element's inputs, loaded by [`ElementSource::element`] at the same state.
         let _ = at;
         let ne = self.local;
-        self.run(Self::program(set, what), &mut |slot, v| {
+        let native = self
+            .native
+            .as_ref()
+            .and_then(|n| n.particle.as_ref())
+            .map(|p| &p.0[terms_index(what)]);
+        self.run(Self::program(set, what), native, &mut |slot, v| {
             Self::add_local(out, ne, slot, v)
         })
     }
@@ -290,6 +423,7 @@ impl ElementSource for MeshAssembly {
                 *slot = *v;
             }
         }
-        self.run(p, add)
+        let native = self.native.as_ref().map(|n| &n.rest.0[terms_index(what)]);
+        self.run(p, native, add)
     }
 }

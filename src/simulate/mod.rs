@@ -42,8 +42,8 @@ pub use scenario::{
 };
 pub use symbolic::{load_derived, DerivedModel};
 
-use crate::evaluator::{fallback_note, Evaluator};
-use crate::kernels::{InterpretError, InterpretedModel, JitModel};
+use crate::evaluator::{compile_at_run_time, Evaluator, RunTimeCompiled};
+use crate::kernels::{InterpretError, InterpretedModel};
 use crate::model::{Allocator, DefaultAllocator, Dim, Dyn, Model};
 
 /// The built-in default scenario: a hub slew of the flexible beam under a PD torque law while a
@@ -311,19 +311,36 @@ fn load(
         )
     });
     if evaluator != Evaluator::Interpreter {
-        match JitModel::<Dyn>::new(&eom) {
-            Ok(model) => {
-                return Ok(LoadedModel {
-                    evaluator: "derived at start-up, compiled at run time".into(),
-                    model: AnyModel::new(model),
-                    kind: Evaluator::Jit,
-                    fallback,
-                })
+        let (model, evaluator) = match compile_at_run_time(&eom)? {
+            Ok(RunTimeCompiled::Whole(model)) => (
+                AnyModel::new(*model),
+                "derived at start-up, compiled at run time",
+            ),
+            Ok(RunTimeCompiled::Mesh(model)) => (
+                AnyModel::new(*model),
+                "derived at start-up, element kernels compiled at run time",
+            ),
+            Err(note) => {
+                fallback = Some(note);
+                return interpreted(&eom, fallback);
             }
-            Err(e) => fallback = Some(fallback_note(&e)),
-        }
+        };
+        return Ok(LoadedModel {
+            evaluator: evaluator.into(),
+            model,
+            kind: Evaluator::Jit,
+            fallback,
+        });
     }
-    let model = InterpretedModel::<Dyn>::new(&eom)?;
+    interpreted(&eom, fallback)
+}
+
+/// The interpreter on `eom`, with the note saying why it runs when another was asked for.
+fn interpreted(
+    eom: &flexlink_codegen::EquationsOfMotion,
+    fallback: Option<String>,
+) -> Result<LoadedModel, LoadError> {
+    let model = InterpretedModel::<Dyn>::new(eom)?;
     Ok(LoadedModel {
         evaluator: "derived at start-up, interpreted".into(),
         model: AnyModel::new(model),

@@ -258,9 +258,11 @@ impl Kernel {
             |points: &[[Expr; 2]]| -> Vec<Expr> { points.iter().flatten().cloned().collect() };
         let base: Vec<Expr> = eom.shapes.iter().flat_map(|s| flat(&s.points)).collect();
         let slots = (0..base.len()).map(Slot::Shape).collect();
+        // One piece per element of the mesh (the regions' own pieces are not derived for a
+        // model run on element kernels, so their count is not the elements').
         let pieces = eom.regions.as_ref().and_then(|r| {
             eom.shapes.iter().any(|s| s.pieces.is_some()).then(|| {
-                (0..r.pieces.len())
+                (0..r.breaks.len().saturating_sub(1))
                     .map(|e| {
                         eom.shapes
                             .iter()

@@ -122,32 +122,45 @@ fn every_command_says_which_evaluator_ran() {
 }
 
 #[test]
-fn a_mesh_runs_on_the_interpreter_and_says_why() {
+fn a_mesh_runs_its_element_kernels_compiled_at_run_time() {
     let mesh = "scenarios/beam_5_elements.flex";
     for name in COMMANDS {
         let v = json(&command(name, mesh));
-        assert_eq!(v["evaluator"], "interpreter", "{name}");
-        assert!(
-            v["fallback"]
-                .as_str()
-                .is_some_and(|f| f.contains("on a mesh") && f.ends_with("interpreted instead")),
-            "{name}: {}",
-            v["fallback"]
-        );
-        // Without --json the note is one line on stderr.
+        assert_eq!(v["evaluator"], "jit", "{name}");
+        assert_eq!(v["fallback"], Value::Null, "{name}");
+        // The same programs, the same operations in the same order: the interpreter's numbers
+        // within rounding of the native code's fused multiply-free arithmetic.
+        let mut args = command(name, mesh);
+        args.extend(["--evaluator", "interpreter"]);
+        let interpreted = json(&args);
+        assert_eq!(interpreted["evaluator"], "interpreter", "{name}");
+        assert_same(name, &v, &interpreted, 1e-12);
+        // Without --json nothing is noted on stderr.
         let mut args = command(name, mesh);
         args.retain(|a| *a != "--json");
-        if name == "eval" {
-            continue;
-        }
         let out = flexlink(&args);
         assert!(out.status.success(), "{name}");
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(stderr.lines().count(), 1, "{name}: {stderr}");
+        assert_eq!(String::from_utf8_lossy(&out.stderr), "", "{name}");
+    }
+}
+
+#[test]
+fn a_mesh_function_the_backend_refuses_is_named_and_the_mesh_runs_interpreted() {
+    let mesh = "scenarios/beam_5_elements.flex";
+    for name in COMMANDS {
+        let out = limited("10", &command(name, mesh));
+        assert!(out.status.success(), "{name}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        assert_eq!(v["evaluator"], "interpreter", "{name}");
+        let note = v["fallback"].as_str().expect("a fallback note");
         assert!(
-            stderr.starts_with("note: not compiled at run time"),
-            "{name}: {stderr}"
+            note.contains("function `beam5::element_fused` has")
+                && note.contains("more than the 10"),
+            "{name}: {note}"
         );
+        let mut args = command(name, mesh);
+        args.extend(["--evaluator", "interpreter"]);
+        assert_same(name, &v, &json(&args), 0.0);
     }
 }
 

@@ -3,10 +3,13 @@
 //! a mesh. Both run the same lowered programs with the same operations in the same order, so
 //! each entry agrees to 1e-13 relative (in practice bit for bit).
 
-use flexlink::kernels::{BeamParticle, BeamParticleSeed, FlexibleLink, JitModel, TwoLinkFlexible};
-use flexlink::model::{Const, Evaluation, Jacobians, Model};
+use flexlink::kernels::{
+    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
+    TwoLinkFlexible,
+};
+use flexlink::model::{Const, Dyn, Evaluation, Jacobians, Model};
 use flexlink_codegen::EquationsOfMotion;
-use nalgebra::SVector;
+use nalgebra::{DVector, SVector};
 
 const TOL: f64 = 1e-13;
 
@@ -41,7 +44,17 @@ fn same(what: &str, jit: &[f64], compiled: &[f64]) {
 }
 
 /// Every kernel function of `jit` against `compiled` at 40 random states.
-fn agree<const N: usize>(jit: &mut JitModel<Const<N>>, compiled: &mut impl Model<Const<N>>) {
+fn agree<const N: usize>(jit: &mut impl Model<Const<N>>, compiled: &mut impl Model<Const<N>>) {
+    agree_on(jit, compiled, None)
+}
+
+/// [`agree`]; on a mesh, `particle` (the particle's coordinate and the parameter of the
+/// mesh's length) places the particle on the beam, where the kernels are defined.
+fn agree_on<const N: usize>(
+    jit: &mut impl Model<Const<N>>,
+    compiled: &mut impl Model<Const<N>>,
+    particle: Option<(usize, usize)>,
+) {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ N as u64);
     let nu = compiled.inputs().len();
     assert_eq!(jit.coordinates(), compiled.coordinates());
@@ -55,7 +68,10 @@ fn agree<const N: usize>(jit: &mut JitModel<Const<N>>, compiled: &mut impl Model
             .collect();
         jit.set_parameters(&params).expect("parameters");
         compiled.set_parameters(&params).expect("parameters");
-        let q = SVector::<f64, N>::from_fn(|_, _| rng.range(-0.5, 0.5));
+        let mut q = SVector::<f64, N>::from_fn(|_, _| rng.range(-0.5, 0.5));
+        if let Some((coordinate, length)) = particle {
+            q[coordinate] = rng.range(0.05, 0.95) * params[length];
+        }
         let qd = SVector::<f64, N>::from_fn(|_, _| rng.range(-2.0, 2.0));
         let qdd = SVector::<f64, N>::from_fn(|_, _| rng.range(-2.0, 2.0));
         let u: Vec<f64> = (0..nu).map(|_| rng.range(-5.0, 5.0)).collect();
@@ -103,7 +119,10 @@ fn agree<const N: usize>(jit: &mut JitModel<Const<N>>, compiled: &mut impl Model
             "{}: {ra:?} {rb:?}",
             what("accelerations")
         );
-        same(&what("accelerations"), a.as_slice(), b.as_slice());
+        // `Ok(false)`: no fused kernel (the caller factors M); compared where both have one.
+        if let (Ok(true), Ok(true)) = (&ra, &rb) {
+            same(&what("accelerations"), a.as_slice(), b.as_slice());
+        }
 
         let (mut a, mut b) = (SVector::<f64, N>::zeros(), SVector::<f64, N>::zeros());
         jit.generalized_forces(&q, &qd, &u, &mut a).expect("forces");
@@ -126,7 +145,22 @@ fn agree<const N: usize>(jit: &mut JitModel<Const<N>>, compiled: &mut impl Model
         let (mut a, mut b) = (vec![0.0; ns], vec![0.0; ns]);
         jit.eval_shapes(&q, &mut a).expect("shapes");
         compiled.eval_shapes(&q, &mut b).expect("shapes");
-        same(&what("shapes"), &a, &b);
+        match particle {
+            None => same(&what("shapes"), &a, &b),
+            // On a mesh the shapes are the element's pieces on one side and the emitted
+            // module's own shape code on the other (not the same program): positions agree to
+            // 1e-13 of the figure's extent.
+            Some(_) => {
+                let extent = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+                    assert!(
+                        (x - y).abs() <= TOL * extent,
+                        "{}[{k}]: {x:e} against {y:e}",
+                        what("shapes")
+                    );
+                }
+            }
+        }
 
         let mut a = Jacobians::with_dimension(Const::<N>, nu);
         let mut b = Jacobians::with_dimension(Const::<N>, nu);
@@ -211,6 +245,52 @@ fn a_mass_matrix_that_is_not_positive_definite_is_the_error_of_the_compiled_kern
 }
 
 #[test]
+fn jit_beam_particle_8_element_kernels_equal_its_compiled_kernel() {
+    let eom = model_file("beam_particle_8");
+    let mut native = InterpretedModel::new(&eom).expect("the model interprets");
+    assert!(native.compile_mesh().expect("the element programs compile"));
+    assert!(native.mesh_is_native());
+    let mut compiled = BeamParticle8::new(Default::default());
+    let iu = compiled
+        .coordinates()
+        .iter()
+        .position(|c| c == "u")
+        .expect("the particle's coordinate");
+    let il = compiled
+        .parameters()
+        .iter()
+        .position(|p| p == "l")
+        .expect("the beam's length");
+    agree_on(&mut native, &mut compiled, Some((iu, il)));
+    // The accelerations, assembled and solved in arrow storage, against the interpreter's:
+    // the same assembly and factorization, the element programs native on one side.
+    let mut native = InterpretedModel::<Dyn>::new(&eom).expect("the model interprets");
+    assert!(native.compile_mesh().expect("the element programs compile"));
+    let mut mesh = InterpretedModel::<Dyn>::new(&eom).expect("the model interprets");
+    assert!(!mesh.mesh_is_native());
+    let mut rng = Rng(0x51ed_2701_f00d_cafe);
+    let n = mesh.coordinates().len();
+    for round in 0..40 {
+        let params: Vec<f64> = (0..5).map(|_| rng.range(0.5, 2.0)).collect();
+        native.set_parameters(&params).expect("parameters");
+        mesh.set_parameters(&params).expect("parameters");
+        let mut q = DVector::from_fn(n, |_, _| rng.range(-0.1, 0.1));
+        // The particle on the beam: `u` in (0, l).
+        q[iu] = rng.range(0.05, 0.95) * params[il];
+        let qd = DVector::from_fn(n, |_, _| rng.range(-2.0, 2.0));
+        let u = [rng.range(-5.0, 5.0), rng.range(-5.0, 5.0)];
+        let (mut a, mut b) = (DVector::zeros(n), DVector::zeros(n));
+        assert!(native.accelerations(&q, &qd, &u, &mut a).expect("solves"));
+        assert!(mesh.accelerations(&q, &qd, &u, &mut b).expect("solves"));
+        same(
+            &format!("accelerations (round {round})"),
+            a.as_slice(),
+            b.as_slice(),
+        );
+    }
+}
+
+#[test]
 fn a_model_on_a_mesh_is_refused_by_name() {
     let eom = model_file("beam_particle_8");
     let err = JitModel::<flexlink::model::Dyn>::new(&eom).unwrap_err();
@@ -279,16 +359,15 @@ fn the_loader_runs_each_evaluator_asked_for_and_falls_back_with_one_line() {
         assert_eq!((loaded.kind, loaded.fallback.as_deref()), (ran, None));
         assert_eq!(loaded.model.dimension(), 10);
     }
-    // A mesh is not compiled at run time: the interpreter runs it, and the note says why.
+    // A mesh: its element kernels compiled at run time, nothing to note.
     let (path, text) = read("beam_particle_8");
     let text = format!("{text}\n// a comment: no longer the text the kernel was built from\n");
     let loaded = load_model_with(&path, &text, Evaluator::Jit).expect("loads");
-    assert_eq!(loaded.kind, Evaluator::Interpreter);
-    let note = loaded.fallback.expect("a note");
-    assert!(
-        note.contains("`beam_particle_8` is on a mesh") && !note.contains('\n'),
-        "{note}"
+    assert_eq!(
+        (loaded.kind, loaded.fallback.as_deref()),
+        (Evaluator::Jit, None)
     );
+    assert_eq!(loaded.model.dimension(), 18);
     // `compiled` for a model the binary was not built from: compiled at run time, noted.
     let (path, text) = read("beam_particle");
     let text = format!("{text}\n// edited\n");
