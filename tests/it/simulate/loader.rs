@@ -171,7 +171,7 @@ fn a_mesh_file_is_interpreted_from_the_derivation_without_pieces_bit_for_bit() {
     let text = std::fs::read_to_string(&path)
         .unwrap()
         .replace("model beam_particle_8;", "model beam_particle_8_copy;");
-    let loaded = simulate::load_model(&path, &text).unwrap();
+    let loaded = simulate::load_model_with(&path, &text, flexlink::Evaluator::Interpreter).unwrap();
     assert!(
         loaded.evaluator.contains("interpreted"),
         "{}",

@@ -291,7 +291,10 @@ fn interpreter_and_reference_evaluation_agree_while_the_particle_crosses_a_node(
          [inputs]\ntau = \"0.3*sin(20*t)\"\n\
          [integrator]\nmethod = \"rk4\"\nstep = 1e-4\n",
     );
-    let fast = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    let interpreter = |path: &std::path::Path, text: &str| {
+        simulate::load_model_with(path, text, flexlink::Evaluator::Interpreter)
+    };
+    let fast = simulate::run(&s, &interpreter, &mut |_| {}).unwrap();
     let reference = simulate::run(&s, &simulate::load_derived, &mut |_| {}).unwrap();
     assert!(fast.evaluator.contains("interpreted"), "{}", fast.evaluator);
     assert!(fast.error.is_none() && reference.error.is_none());
