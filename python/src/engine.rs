@@ -7,7 +7,7 @@ use std::cell::RefCell;
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::kernels::{
     BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
-    TwoLinkFlexible,
+    JitModelError, TwoLinkFlexible,
 };
 use flexlink::model::{Allocator, Const, DefaultAllocator, Dim, Dyn, Evaluation, Model, Vector};
 use flexlink::simulate::{Report, Scenario, ScenarioError};
@@ -328,8 +328,9 @@ pub(crate) fn build(
     }
     let mut fallback = None;
     if evaluator == Evaluator::Jit {
-        // Any other model is compiled at run time, as `flexlink simulate` does; a model the
-        // run-time compiler does not take (a mesh) goes on with the interpreter, saying why.
+        // Any other model is compiled at run time, as `flexlink simulate` does (on a mesh its
+        // element programs); a model the run-time compiler refuses goes on with the
+        // interpreter, saying why.
         match JitModel::<Dyn>::new(eom) {
             Ok(model) => {
                 return Ok(Built {
@@ -338,6 +339,25 @@ pub(crate) fn build(
                     label: "derived at start-up, compiled at run time".into(),
                     fallback: None,
                 })
+            }
+            Err(JitModelError::Mesh { .. }) => {
+                let mut model = InterpretedModel::<Dyn>::new(eom).map_err(|e| e.to_string())?;
+                match model.compile_mesh() {
+                    Ok(_) => {
+                        return Ok(Built {
+                            engine: boxed(model),
+                            evaluator: "jit",
+                            label: "derived at start-up, element kernels compiled at run time"
+                                .into(),
+                            fallback: None,
+                        })
+                    }
+                    Err(e) => {
+                        fallback = Some(format!(
+                            "not compiled at run time ({e}); interpreted instead"
+                        ))
+                    }
+                }
             }
             Err(e) => {
                 fallback = Some(format!(

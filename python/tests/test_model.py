@@ -31,10 +31,9 @@ def test_evaluator_reports_what_runs():
     # A model text not built into the package is compiled at run time.
     edited = flexlink.loads(text + "\n// edited\n")
     assert edited.evaluator == "jit" and edited.fallback is None
-    # A mesh is not compiled at run time: the interpreter runs it and says why.
+    # A mesh: its element programs compiled at run time, nothing to note.
     mesh = flexlink.loads((ROOT / "model" / "beam_particle_8.flex").read_text() + "\n// edited\n")
-    assert mesh.evaluator == "interpreter"
-    assert "mesh" in mesh.fallback and "interpreted instead" in mesh.fallback
+    assert mesh.evaluator == "jit" and mesh.fallback is None
     with pytest.raises(ValueError, match="unknown evaluator `fast`"):
         flexlink.loads(text, evaluator="fast")
 
