@@ -1,8 +1,9 @@
 //! Models of any number of coordinates run: beams of 6, 10, 31 and 64 cubic Hermite elements,
 //! with and without the sliding particle, derived at start-up from a model file and simulated
 //! from a scenario file by `flexlink::simulate::load_model`, the loader `flexlink simulate`
-//! uses (interpreted, at a dimension chosen at run time), each closing its energy balance to
-//! the method's bound, and a chain of 600 springs that takes steps.
+//! uses (at a dimension chosen at run time, a mesh's element programs compiled at run time),
+//! each closing its energy balance to the method's bound, and a chain of 600 springs that
+//! takes steps.
 
 use std::path::PathBuf;
 
@@ -97,13 +98,13 @@ fn run_with(
     (report, s.integrator)
 }
 
-/// [`run_with`] the loader `flexlink simulate` uses: the interpreter for these models (on a
-/// mesh, which the run-time compiler leaves to it).
+/// [`run_with`] the loader `flexlink simulate` uses: for these meshes, their element programs
+/// compiled at run time and assembled as the interpreter assembles them.
 fn run(name: &str, model: &str, scenario: impl Fn(&str) -> String) -> (Report, IntegratorSpec) {
     run_with(name, model, scenario, &simulate::load_model)
 }
 
-/// A beam run reaches `t_end` on the interpreter with the energy balance reported.
+/// A beam run reaches `t_end` on what `simulate` runs with the energy balance reported.
 fn beam_reaches_the_end(elements: usize, particle: bool, t_end: f64, step: f64, rtol: f64) {
     let name = format!("{elements}-{particle}");
     let (r, spec) = run(&name, &beam(elements, particle), |m| {
@@ -112,7 +113,7 @@ fn beam_reaches_the_end(elements: usize, particle: bool, t_end: f64, step: f64, 
     let n = 2 * elements + if particle { 2 } else { 1 };
     assert_eq!(r.coordinates.len(), n, "{name}");
     assert!(
-        r.evaluator.contains("interpreted"),
+        r.evaluator.contains("element kernels compiled at run time"),
         "{name}: {}",
         r.evaluator
     );
