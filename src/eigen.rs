@@ -11,10 +11,32 @@ use crate::evaluator::at_state::AtState;
 pub struct Mode {
     /// `omega^2`; negative for an unstable direction.
     pub eigenvalue: f64,
-    /// Angular frequency `sqrt(eigenvalue)` in rad/s (negative `-sqrt(-eigenvalue)` when unstable).
-    pub omega: f64,
     /// Mode shape over the free coordinates, largest component `+1`.
     pub shape: Vec<f64>,
+}
+
+impl Mode {
+    /// Whether the direction oscillates (`omega^2 >= 0`) rather than grows.
+    pub fn is_stable(&self) -> bool {
+        self.eigenvalue >= 0.0
+    }
+
+    /// Angular frequency `sqrt(omega^2)` in rad/s; `None` for an unstable direction, which has
+    /// no frequency.
+    pub fn omega(&self) -> Option<f64> {
+        self.is_stable().then(|| self.eigenvalue.sqrt())
+    }
+
+    /// Frequency in Hz; `None` for an unstable direction.
+    pub fn frequency_hz(&self) -> Option<f64> {
+        self.omega().map(|w| w / std::f64::consts::TAU)
+    }
+
+    /// Growth rate `sigma = sqrt(-omega^2)` in 1/s of an unstable direction, which moves as
+    /// `e^(sigma t)`; `None` for a stable one.
+    pub fn growth_rate(&self) -> Option<f64> {
+        (!self.is_stable()).then(|| (-self.eigenvalue).sqrt())
+    }
 }
 
 /// Natural modes about one configuration.
@@ -197,7 +219,6 @@ fn modes(
                 .collect();
             Mode {
                 eigenvalue: lambda,
-                omega: lambda.signum() * lambda.abs().sqrt(),
                 shape,
             }
         })

@@ -677,9 +677,10 @@ impl PyModel {
             for m in &result.modes {
                 let mode = PyDict::new(py);
                 mode.set_item("eigenvalue", m.eigenvalue)?;
-                mode.set_item("omega", m.omega)?;
-                mode.set_item("frequency_hz", m.omega / std::f64::consts::TAU)?;
-                mode.set_item("stable", m.eigenvalue > 0.0)?;
+                mode.set_item("omega", m.omega())?;
+                mode.set_item("frequency_hz", m.frequency_hz())?;
+                mode.set_item("growth_rate", m.growth_rate())?;
+                mode.set_item("stable", m.is_stable())?;
                 let shape = PyDict::new(py);
                 for (name, x) in result.free.iter().zip(&m.shape) {
                     shape.set_item(name, x)?;
@@ -688,15 +689,15 @@ impl PyModel {
                 modes.append(mode)?;
                 shapes.extend_from_slice(&m.shape);
             }
-            let omega: Vec<f64> = result.modes.iter().map(|m| m.omega).collect();
-            out.set_item(
-                "frequency_hz",
-                PyArray1::from_vec(
-                    py,
-                    omega.iter().map(|w| w / std::f64::consts::TAU).collect(),
-                ),
-            )?;
-            out.set_item("omega", PyArray1::from_vec(py, omega))?;
+            // An unstable direction has no frequency and a stable one no growth rate: NaN in the
+            // arrays, as `None` in `modes`.
+            let column = |f: fn(&flexlink::eigen::Mode) -> Option<f64>| {
+                let values = result.modes.iter().map(|m| f(m).unwrap_or(f64::NAN));
+                PyArray1::from_vec(py, values.collect())
+            };
+            out.set_item("frequency_hz", column(flexlink::eigen::Mode::frequency_hz))?;
+            out.set_item("omega", column(flexlink::eigen::Mode::omega))?;
+            out.set_item("growth_rate", column(flexlink::eigen::Mode::growth_rate))?;
             out.set_item(
                 "eigenvalues",
                 PyArray1::from_vec(py, result.modes.iter().map(|m| m.eigenvalue).collect()),

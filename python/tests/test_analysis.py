@@ -91,6 +91,35 @@ def test_eigen_equals_the_cli(cli, beam):
     assert got["omega"][0] == pytest.approx(1.87510407**2, rel=5e-3)
 
 
+PENDULUM = """model pendulum;
+param m: "kg";
+param l: "m";
+param g: "m/s^2";
+coord theta: "rad";
+input tau: "N m" -> theta;
+kinetic = 1/2*m*l^2*theta_dot^2;
+potential = m*g*l*cos(theta);
+"""
+
+
+def test_an_unstable_mode_is_a_growth_rate_not_a_negative_frequency():
+    # Upright (theta = 0) the pendulum falls away as e^(sqrt(g/l) t); hanging (theta = pi) it
+    # swings at sqrt(g/l).
+    pendulum = flexlink.loads(PENDULUM)
+    params, rate = dict(m=1.0, l=1.0, g=9.81), np.sqrt(9.81)
+    up = pendulum.eigen(params)
+    mode = up["modes"][0]
+    assert mode["stable"] is False and mode["omega"] is None and mode["frequency_hz"] is None
+    assert mode["growth_rate"] == pytest.approx(rate, rel=1e-12)
+    assert np.isnan(up["omega"][0]) and np.isnan(up["frequency_hz"][0])
+    assert up["growth_rate"][0] == pytest.approx(rate, rel=1e-12)
+    down = pendulum.eigen(params, q=dict(theta=np.pi))
+    mode = down["modes"][0]
+    assert mode["stable"] is True and mode["growth_rate"] is None
+    assert mode["omega"] == pytest.approx(rate, rel=1e-12)
+    assert np.isnan(down["growth_rate"][0]) and down["omega"][0] == pytest.approx(rate, rel=1e-12)
+
+
 @pytest.mark.parametrize("lang", ["rust", "c"])
 def test_generate_writes_what_the_cli_writes(cli, tmp_path, lang):
     ours, theirs = tmp_path / "ours", tmp_path / "theirs"

@@ -65,13 +65,12 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
                     .cloned()
                     .zip(m.shape.iter().map(|x| json!(x)))
                     .collect();
-                let stable = m.eigenvalue >= 0.0;
                 json!({
                     "eigenvalue": m.eigenvalue,
-                    "omega": stable.then_some(m.omega),
-                    "frequency_hz": stable.then(|| m.omega / std::f64::consts::TAU),
-                    "growth_rate": (!stable).then(|| (-m.eigenvalue).sqrt()),
-                    "stable": stable,
+                    "omega": m.omega(),
+                    "frequency_hz": m.frequency_hz(),
+                    "growth_rate": m.growth_rate(),
+                    "stable": m.is_stable(),
                     "shape": shape,
                 })
             })
@@ -117,16 +116,12 @@ pub(super) fn run(args: Args) -> Result<(), Failure> {
             .map(|(n, x)| format!("{n}={x:+.4}"))
             .collect();
         // An unstable direction has no frequency: it grows as e^(sigma t).
-        let (omega, hz) = if m.eigenvalue >= 0.0 {
-            (
-                format!("{:.6}", m.omega),
-                format!("{:.6}", m.omega / std::f64::consts::TAU),
-            )
-        } else {
-            (
-                format!("grows {:.6}/s", (-m.eigenvalue).sqrt()),
+        let (omega, hz) = match (m.omega(), m.frequency_hz(), m.growth_rate()) {
+            (Some(w), Some(f), _) => (format!("{w:.6}"), format!("{f:.6}")),
+            (_, _, sigma) => (
+                format!("grows {:.6}/s", sigma.unwrap_or(f64::NAN)),
                 "unstable".to_string(),
-            )
+            ),
         };
         println!("{:>4} {omega:>16} {hz:>14}  {}", k + 1, shape.join(" "));
     }

@@ -47,7 +47,7 @@ fn frequencies_with(n: usize, theta_dot: f64, mass: f64, stiffening: bool) -> Ve
         .unwrap()
         .modes
         .iter()
-        .map(|m| m.omega)
+        .map(|m| m.omega().expect("every mode stable"))
         .collect()
 }
 

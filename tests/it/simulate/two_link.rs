@@ -97,13 +97,8 @@ fn locked_joint_frequencies_are_those_of_one_uniform_beam() {
     assert_eq!(arm.modes.len(), 8);
     assert_eq!(beam.modes.len(), 8);
     for (a, b) in arm.modes.iter().zip(&beam.modes) {
-        eprintln!("omega arm {:.9} beam {:.9}", a.omega, b.omega);
-        assert!(
-            (a.omega - b.omega).abs() <= 1e-9 * b.omega,
-            "{} vs {}",
-            a.omega,
-            b.omega
-        );
+        let (a, b) = (a.omega().expect("stable"), b.omega().expect("stable"));
+        assert!((a - b).abs() <= 1e-9 * b, "{a} vs {b}");
     }
 }
 
