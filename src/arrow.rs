@@ -25,7 +25,7 @@ pub use ldl::ArrowLdl;
 pub use lu::{ArrowLu, ArrowLuError};
 pub use window::{WindowError, WindowLdl};
 
-use crate::dynamics::Ldl;
+use crate::linalg::Ldl;
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 /// Where the band and the border of an arrow matrix lie among the model's coordinates.
@@ -442,7 +442,7 @@ fn outside_band(shape: &ArrowShape, get: impl Fn(usize, usize) -> f64) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::cholesky_solve;
+    use crate::linalg::cholesky_solve;
     use nalgebra::{DMatrix, DVector};
 
     pub(super) fn random(seed: &mut u64) -> f64 {

@@ -15,6 +15,7 @@ pub mod fmu;
 pub mod integrate;
 pub mod jacobian;
 pub mod kernels;
+pub mod linalg;
 pub mod linearize;
 pub mod link;
 pub mod model;

@@ -501,7 +501,7 @@ fn side_back_terms(side: &Side, y: &[f64], w: usize, reverse: bool, z: &mut [f64
 mod tests {
     use super::super::tests::{arrow_spd, random};
     use super::*;
-    use crate::dynamics::cholesky_solve;
+    use crate::linalg::cholesky_solve;
     use nalgebra::{DMatrix, DVector};
 
     /// `fixed` plus two random rank-one terms on the window's rows and the border (which keep

@@ -5,7 +5,7 @@
 //! the dense ones formed from the same model.
 
 use flexlink::arrow::ArrowLu;
-use flexlink::dynamics::cholesky_solve;
+use flexlink::linalg::cholesky_solve;
 use flexlink::jacobian::{newton_matrix, Jacobians};
 use flexlink::kernels::BeamParticle8Mesh;
 use flexlink::model::{Dyn, Evaluation, Model};

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use flexlink::codegen::EquationsOfMotion;
-use flexlink::dynamics::cholesky_solve;
+use flexlink::linalg::cholesky_solve;
 use flexlink::model::{Const, Evaluation, Model};
 use flexlink::simulate::{self, DerivedModel, Report, Scenario};
 use nalgebra::{DMatrix, DVector, SVector};
