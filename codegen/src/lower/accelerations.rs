@@ -76,7 +76,7 @@ impl Accelerations {
         let n = eom.coordinates.len();
         let names = eom.coordinate_names();
         // M and r over the values at the particle when the model has them.
-        let (mass, rhs, definitions) = match &eom.point {
+        let (mass, rhs, definitions) = match eom.point() {
             Some(p) => (&p.terms.mass, &p.terms.rhs, p.definitions()),
             None => (&eom.mass, &eom.rhs, Vec::new()),
         };

@@ -311,7 +311,7 @@ impl Kernel {
         slots: Vec<Slot>,
     ) -> Result<Kernel, CseError> {
         // Without a mesh, M, r, T and V read the values at the particle, defined once.
-        let (exprs, definitions): (Vec<Expr>, _) = match &eom.point {
+        let (exprs, definitions): (Vec<Expr>, _) = match eom.point() {
             Some(point) => (
                 slots.iter().map(|s| point_expr(eom, point, *s)).collect(),
                 point.definitions(),

@@ -178,8 +178,7 @@ impl EquationsOfMotion {
     /// [`EquationsOfMotion::jacobian_block`] for a kernel: without a mesh, derived through the
     /// values at the particle when they derive, with the values' definitions.
     pub(crate) fn base_jacobian(&self) -> (JacobianBlock, Vec<(String, Expr)>) {
-        self.point
-            .as_ref()
+        self.point()
             .and_then(|p| Some((p.jacobian.clone()?, p.definitions())))
             .unwrap_or_else(|| (self.jacobian_block(), Vec::new()))
     }

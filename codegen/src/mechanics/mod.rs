@@ -26,7 +26,7 @@ use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::Expr;
 use crate::lang::diagnostic::Diagnostics;
 use crate::lang::parse::Declaration;
-use crate::lang::sema::{Model, Shape};
+use crate::lang::sema::{Model, PointEnergy, Shape};
 
 pub use element::ElementEquations;
 use lagrange::lagrange;
@@ -75,8 +75,27 @@ pub struct EquationsOfMotion {
     /// on its element and the terms outside the elements, with their assembly rule.
     pub elements: Option<ElementEquations>,
     /// M, K, r, T and V again with the values at the particle kept as symbols (a model
-    /// without a mesh whose energy reads a field at a coordinate), for the kernels.
-    pub(crate) point: Option<PointEquations>,
+    /// without a mesh whose energy reads a field at a coordinate), for the kernels: derived
+    /// the first time a kernel reads them ([`EquationsOfMotion::point`]), since printing or
+    /// evaluating the equations never does.
+    point: LazyPoint,
+}
+
+/// The particle's energy and the generalized forces, kept until [`EquationsOfMotion::point`]
+/// derives the equations over the values from them (once).
+#[derive(Clone, Debug)]
+struct LazyPoint {
+    energy: Option<PointEnergy>,
+    forces: Vec<Expr>,
+    derived: std::sync::OnceLock<Option<PointEquations>>,
+}
+
+/// Two sets of equations are equal when they were derived from the same energies: whether
+/// either has derived its equations over the values yet does not matter.
+impl PartialEq for LazyPoint {
+    fn eq(&self, other: &Self) -> bool {
+        self.energy == other.energy && self.forces == other.forces
+    }
 }
 
 /// The per-element parts of a model whose energy depends on the element holding a coordinate.
@@ -256,17 +275,45 @@ impl EquationsOfMotion {
             truncation: model.truncation.clone(),
             regions,
             elements,
-            point: model.point.as_ref().and_then(|energy| {
-                // The derivatives through the values too: Newton's matrix and the
-                // linearization evaluate them.
-                let inputs: Vec<&str> = model.inputs.iter().map(|(d, _)| &*d.name.name).collect();
+            point: LazyPoint {
+                energy: model.point.clone(),
+                forces,
+                derived: std::sync::OnceLock::new(),
+            },
+        }
+    }
+
+    /// M, K, r, T and V with the values at the particle kept as symbols, with their
+    /// derivatives through the values (Newton's matrix and the linearization evaluate them);
+    /// `None` for a model without such a particle, or where they do not expand to the ordinary
+    /// equations.
+    pub(crate) fn point(&self) -> Option<&PointEquations> {
+        self.point
+            .derived
+            .get_or_init(|| {
+                let energy = self.point.energy.as_ref()?;
+                let coords = self.time_coordinates();
+                let inputs = self.input_names();
                 let ordinary =
-                    jacobian::block_over(&coords, &inputs, &base.mass, &base.rhs, &mut |e, q| {
+                    jacobian::block_over(&coords, &inputs, &self.mass, &self.rhs, &mut |e, q| {
                         e.diff(q)
                     });
-                PointEquations::derive(&coords, energy, &forces, &base, Some((&ordinary, &inputs)))
-            }),
-        }
+                let base = PieceEquations {
+                    mass: self.mass.clone(),
+                    stiffness: self.stiffness.clone(),
+                    rhs: self.rhs.clone(),
+                    kinetic: self.kinetic.clone(),
+                    potential: self.potential.clone(),
+                };
+                PointEquations::derive(
+                    &coords,
+                    energy,
+                    &self.point.forces,
+                    &base,
+                    Some((&ordinary, &inputs)),
+                )
+            })
+            .as_ref()
     }
 
     /// The coordinates with their velocity and acceleration symbols.

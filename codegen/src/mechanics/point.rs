@@ -222,7 +222,7 @@ mod tests {
             include_str!("../../../model/beam_particle_seed.flex"),
         ] {
             let eom = derive(text);
-            let point = eom.point.as_ref().expect("equations over the values");
+            let point = eom.point().expect("equations over the values");
             // `derive` kept them only because they expand to the ordinary ones; check again.
             let n = eom.coordinates.len();
             for i in 0..n {
@@ -316,6 +316,6 @@ mod tests {
     #[test]
     fn models_without_a_particle_have_no_values() {
         let eom = derive(include_str!("../../../model/flexible_link.flex"));
-        assert!(eom.point.is_none());
+        assert!(eom.point().is_none());
     }
 }
