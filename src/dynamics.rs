@@ -582,4 +582,3 @@ where
     }
     parts.join(", ")
 }
-

@@ -5,9 +5,9 @@
 //! the dense ones formed from the same model.
 
 use flexlink::arrow::ArrowLu;
-use flexlink::linalg::cholesky_solve;
 use flexlink::jacobian::{newton_matrix, Jacobians};
 use flexlink::kernels::BeamParticle8Mesh;
+use flexlink::linalg::cholesky_solve;
 use flexlink::model::{Dyn, Evaluation, Model};
 use flexlink_kernels::beam_particle_8 as k;
 use nalgebra::{DMatrix, DVector};
