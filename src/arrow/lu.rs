@@ -354,6 +354,60 @@ impl ArrowLu {
     }
 }
 
+/// Arithmetic on matrices as built (before [`ArrowLu::factor`]), for an integrator that keeps
+/// Jacobian blocks in the pattern and forms several Newton matrices from them.
+impl ArrowLu {
+    /// `self = a self + b other` entry by entry, for two matrices of one shape as built
+    /// (`a = 0` overwrites, whatever `self` held); an entry `other` met outside the pattern is
+    /// carried over.
+    pub fn combine(&mut self, a: f64, other: &ArrowLu, b: f64) {
+        debug_assert_eq!(self.shape, other.shape);
+        for (mine, theirs) in [
+            (&mut self.band, &other.band),
+            (&mut self.rows, &other.rows),
+            (&mut self.cols, &other.cols),
+            (&mut self.corner, &other.corner),
+        ] {
+            for (x, y) in mine.iter_mut().zip(theirs) {
+                *x = if a == 0.0 { b * y } else { a * *x + b * y };
+            }
+        }
+        if a == 0.0 || self.outside.is_none() {
+            self.outside = other.outside;
+        }
+    }
+
+    /// Calls `f(i, j, v)` for every stored entry of the matrix as built (model indices), zeros
+    /// of the pattern included.
+    pub fn for_each_entry(&self, mut f: impl FnMut(usize, usize, f64)) {
+        let (start, nb, bw) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+        );
+        let (width, nr) = (2 * bw + 1, self.border.len());
+        for i in 0..nb {
+            for j in i.saturating_sub(bw)..nb.min(i + bw + 1) {
+                f(start + i, start + j, self.band[i * width + bw + j - i]);
+            }
+        }
+        for (r, &g) in self.border.iter().enumerate() {
+            for b in 0..nb {
+                f(g, start + b, self.rows[r * nb + b]);
+                f(start + b, g, self.cols[r * nb + b]);
+            }
+            for (c, &h) in self.border.iter().enumerate() {
+                f(g, h, self.corner[r * nr + c]);
+            }
+        }
+    }
+
+    /// `out += A x` (model order) for the matrix as built: O(N).
+    pub fn mul_add(&self, x: &[f64], out: &mut [f64]) {
+        self.for_each_entry(|i, j, v| out[i] += v * x[j]);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,7 +15,7 @@ pub mod root;
 
 pub use dopri5::Dopri5;
 pub use hht::Hht;
-pub use radau::Radau;
+pub use radau::{Radau, VelocityErrors};
 pub use rk4::Rk4;
 
 use crate::dynamics::{DynamicsError, SecondOrderSystem};

@@ -18,7 +18,7 @@ use super::work::{powers, work_over, Work};
 use crate::dynamics::DynamicsError;
 use crate::dynamics::{Dynamics, InputLaw};
 use crate::integrate::root::time_tolerance;
-use crate::integrate::{Dopri5, Hht, Radau, Rk4, State, Stats, Stepper};
+use crate::integrate::{Dopri5, Hht, Radau, Rk4, State, Stats, Stepper, VelocityErrors};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Model, StateError, Vector};
 use crate::rheonomic::Rheonomic;
 
@@ -196,7 +196,12 @@ where
             )
             .map_err(setup_error)?
             .with_max_step(spec.max_step.unwrap_or(f64::INFINITY))
-            .with_structure(structure);
+            .with_structure(structure)
+            .with_velocity_errors(if spec.velocity_error_per_step {
+                VelocityErrors::PerStep
+            } else {
+                VelocityErrors::Full
+            });
             drive(st, &mut sys, ctx)
         }
         Method::Hht => {

@@ -18,6 +18,7 @@
 //!                     # max_step,
 //!                     # newton_rtol, newton_atol,
 //!                     # jacobian = "exact" | "finite-differences" (hht's Newton matrix)
+//!                     # velocity_error = "full" | "per-step" (radau)
 //! [record]            # extra CSV columns: name = expression (may also use inputs, outputs,
 //!                     # `kinetic`, `potential`, `energy`)
 //! ```
@@ -120,6 +121,9 @@ pub struct IntegratorSpec {
     /// Dense factorisations of `M` and of Newton's matrix even where the model reports an
     /// arrow structure (`linear_solve = "dense"`; the default is `"structured"`), to compare.
     pub dense_solve: bool,
+    /// Radau's velocity errors scaled by the step (`velocity_error = "per-step"`, RADAU5's
+    /// index-2 scaling; the default is `"full"`), for fine meshes whose highest modes ring.
+    pub velocity_error_per_step: bool,
 }
 
 /// `[arm]`: which instants the strobe picture of the arm shows, and how much its deflections
@@ -230,6 +234,7 @@ const INTEGRATOR_KEYS: &[&str] = &[
     "newton_atol",
     "jacobian",
     "linear_solve",
+    "velocity_error",
 ];
 
 /// 1-based line and column of a byte offset.
@@ -470,6 +475,7 @@ impl Scenario {
                 newton_atol: None,
                 finite_differences: false,
                 dense_solve: false,
+                velocity_error_per_step: false,
             },
             t_end: f64::NAN,
             output_interval: f64::NAN,
@@ -636,6 +642,7 @@ impl Scenario {
             newton_atol: None,
             finite_differences: false,
             dense_solve: false,
+            velocity_error_per_step: false,
         };
         for (k, v) in r.table(v, "integrator")?.iter() {
             let name = k.get_ref().as_ref();
@@ -689,6 +696,19 @@ impl Scenario {
                         }
                     }
                 }
+                "velocity_error" => {
+                    spec.velocity_error_per_step = match r.string(v, &key)?.as_str() {
+                        "full" => false,
+                        "per-step" => true,
+                        other => {
+                            return Err(r.err(
+                                v.span(),
+                                &key,
+                                format!("unknown velocity_error `{other}`; known: `full`, `per-step`"),
+                            ))
+                        }
+                    }
+                }
                 "jacobian" => {
                     spec.finite_differences = match r.string(v, &key)?.as_str() {
                         "exact" => false,
@@ -707,7 +727,7 @@ impl Scenario {
                         k.span(),
                         &key,
                         format!(
-                            "unknown integrator setting `{other}`; {}known: method, rtol, atol, step, alpha, max_step, newton_rtol, newton_atol, jacobian, linear_solve",
+                            "unknown integrator setting `{other}`; {}known: method, rtol, atol, step, alpha, max_step, newton_rtol, newton_atol, jacobian, linear_solve, velocity_error",
                             crate::assign::did_you_mean(other, INTEGRATOR_KEYS)
                         ),
                     ))

@@ -21,7 +21,10 @@ pub(super) struct ComplexSolver<D: Dim>
 where
     DefaultAllocator: Allocator<D> + Allocator<D, D>,
 {
-    dense: ComplexLu<D>,
+    /// The dense factors, made on first use (a mesh model's complex matrix is factored in the
+    /// arrow pattern).
+    dense: Option<ComplexLu<D>>,
+    dim: D,
     /// The arrow factorisation of the real form, when the model reports its structure.
     arrow: Option<ArrowLu>,
     /// Whether the last successful factorisation was the arrow one.
@@ -49,7 +52,8 @@ where
     /// A workspace for dimension `dim`, structured when `shape` fits it (the only allocation).
     pub(super) fn new(dim: D, shape: Option<&ArrowShape>) -> Self {
         ComplexSolver {
-            dense: ComplexLu::new(dim),
+            dense: None,
+            dim,
             arrow: shape
                 .filter(|s| s.dimension == dim.value() && s.is_valid())
                 .map(|s| ArrowLu::new(&doubled(s))),
@@ -64,7 +68,21 @@ where
         self.structured
     }
 
-    /// Forms `M + mu^2 K - mu C` for `mu = (re, im)` from the blocks, turned by the phase of
+    /// The turned coefficients of `M`, `K` and `C` for `mu`: `e^(-i arg mu)`,
+    /// `|mu|^2 e^(i arg mu)` and `-|mu|` (the phase kept for the right-hand side).
+    fn coefficients(&mut self, mu: (f64, f64)) -> [(f64, f64); 3] {
+        let modulus = mu.0.hypot(mu.1);
+        self.phase = if modulus > 0.0 {
+            (mu.0 / modulus, -mu.1 / modulus)
+        } else {
+            (1.0, 0.0)
+        };
+        let (pr, pi) = self.phase;
+        let m2 = modulus * modulus;
+        [(pr, pi), (m2 * pr, -m2 * pi), (-modulus, 0.0)]
+    }
+
+    /// Forms `M + mu^2 K - mu C` for `mu = (re, im)` from dense blocks, turned by the phase of
     /// `mu`, and factors it: in the arrow pattern when there is one and it takes the matrix,
     /// else densely with partial pivoting; [`Singular`] when the dense factorisation finds it
     /// singular.
@@ -75,20 +93,13 @@ where
         damping: &Matrix<D>,
         mu: (f64, f64),
     ) -> Result<(), Singular> {
-        let modulus = mu.0.hypot(mu.1);
-        self.phase = if modulus > 0.0 {
-            (mu.0 / modulus, -mu.1 / modulus)
-        } else {
-            (1.0, 0.0)
-        };
-        let (pr, pi) = self.phase;
-        // The turned coefficients of M, K and C: e^(-i arg mu), |mu|^2 e^(i arg mu), -|mu|.
-        let cm = (pr, pi);
-        let ck = (modulus * modulus * pr, -modulus * modulus * pi);
-        let cc = -modulus;
+        let [cm, ck, cc] = self.coefficients(mu);
         let entry = |i: usize, j: usize| {
             let (m, k, c) = (mass[(i, j)], stiffness[(i, j)], damping[(i, j)]);
-            (cm.0 * m + ck.0 * k + cc * c, cm.1 * m + ck.1 * k)
+            (
+                cm.0 * m + ck.0 * k + cc.0 * c,
+                cm.1 * m + ck.1 * k + cc.1 * c,
+            )
         };
         if let Some(arrow) = &mut self.arrow {
             let real_form = |r: usize, s: usize| {
@@ -105,15 +116,56 @@ where
             }
         }
         self.structured = false;
+        let dense = self.dense.get_or_insert_with(|| ComplexLu::new(self.dim));
         let n = mass.nrows();
         for j in 0..n {
             for i in 0..n {
                 let (a, b) = entry(i, j);
-                self.dense.re[(i, j)] = a;
-                self.dense.im[(i, j)] = b;
+                dense.re[(i, j)] = a;
+                dense.im[(i, j)] = b;
             }
         }
-        self.dense.factor()
+        dense.factor()
+    }
+
+    /// The same from blocks in the arrow pattern, entry by entry into the real form's pattern
+    /// (O(N)); densely, built from the same entries, when the pattern's elimination refuses it.
+    pub(super) fn factor_arrow(
+        &mut self,
+        mass: &ArrowLu,
+        stiffness: &ArrowLu,
+        damping: &ArrowLu,
+        mu: (f64, f64),
+    ) -> Result<(), Singular> {
+        let coefficients = self.coefficients(mu);
+        let blocks = [mass, stiffness, damping];
+        if let Some(arrow) = &mut self.arrow {
+            arrow.clear();
+            for (block, (cr, ci)) in blocks.iter().zip(coefficients) {
+                block.for_each_entry(|i, j, v| {
+                    let (a, b) = (cr * v, ci * v);
+                    arrow.add(2 * i, 2 * j, a);
+                    arrow.add(2 * i + 1, 2 * j + 1, a);
+                    arrow.add(2 * i, 2 * j + 1, -b);
+                    arrow.add(2 * i + 1, 2 * j, b);
+                });
+            }
+            if let Ok(()) = arrow.norm().and_then(|n| arrow.factor(n)) {
+                self.structured = true;
+                return Ok(());
+            }
+        }
+        self.structured = false;
+        let dense = self.dense.get_or_insert_with(|| ComplexLu::new(self.dim));
+        dense.re.fill(0.0);
+        dense.im.fill(0.0);
+        for (block, (cr, ci)) in blocks.iter().zip(coefficients) {
+            block.for_each_entry(|i, j, v| {
+                dense.re[(i, j)] += cr * v;
+                dense.im[(i, j)] += ci * v;
+            });
+        }
+        dense.factor()
     }
 
     /// Solves `(M + mu^2 K - mu C) (x + i y) = b + i c` in place (`x` in `b`, `y` in `c`) with
@@ -137,7 +189,11 @@ where
                     c[k] = self.work[2 * k + 1];
                 }
             }
-            _ => self.dense.solve_in_place(b, c),
+            _ => {
+                if let Some(dense) = &self.dense {
+                    dense.solve_in_place(b, c);
+                }
+            }
         }
     }
 }

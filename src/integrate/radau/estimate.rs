@@ -20,7 +20,7 @@ where
         // g = f(y0) + sum d_i Z_i / h, split into its q and q' parts.
         self.embedded(h, false);
         self.filter();
-        let mut err = self.norm(&self.work.eq, &self.work.ev);
+        let mut err = self.norm(&self.work.eq, &self.work.ev, self.v_weight);
         if refine && err >= 1.0 {
             let (State { t, q, qd }, w) = (&self.state, &mut self.work);
             w.shifted.copy_from(q);
@@ -31,7 +31,7 @@ where
             self.stats.evaluations += 1;
             self.embedded(h, true);
             self.filter();
-            err = self.norm(&self.work.eq, &self.work.ev);
+            err = self.norm(&self.work.eq, &self.work.ev, self.v_weight);
         }
         Ok(err)
     }
@@ -64,8 +64,7 @@ where
         w.tmp.copy_from(&w.gv);
         w.tmp /= fac;
         w.tmp += &w.gq;
-        w.eq.gemv(1.0 / fac, &b.mass, &w.tmp, 0.0);
-        w.eq.gemv(-1.0 / (fac * fac), &b.damping, &w.gq, 1.0);
+        b.mass_damping((1.0 / fac, &w.tmp), (-1.0 / (fac * fac), &w.gq), &mut w.eq);
         self.real.solve_in_place(&mut w.eq);
         for k in 0..w.eq.len() {
             w.ev[k] = fac * w.eq[k] - w.gq[k];

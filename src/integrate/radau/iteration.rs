@@ -2,7 +2,7 @@
 
 use super::{Radau, State, MAX_ITERATIONS};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
-use crate::model::{Allocator, DefaultAllocator, Dim, Vector};
+use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 impl<D: Dim> Radau<D>
 where
@@ -23,14 +23,15 @@ where
         }
     }
 
-    /// The weighted root mean square of `(dq, dv)` against the tolerances at the start.
-    pub(super) fn norm(&self, dq: &Vector<D>, dv: &Vector<D>) -> f64 {
+    /// The weighted root mean square of `(dq, v_weight dv)` against the tolerances at the
+    /// start.
+    pub(super) fn norm(&self, dq: &Vector<D>, dv: &Vector<D>, v_weight: f64) -> f64 {
         let State { q, qd, .. } = &self.state;
         let mut sum = 0.0;
         for k in 0..q.len() {
             let sq = self.atol + self.rtol * q[k].abs();
             let sv = self.atol + self.rtol * qd[k].abs();
-            sum += (dq[k] / sq).powi(2) + (dv[k] / sv).powi(2);
+            sum += (dq[k] / sq).powi(2) + (v_weight * dv[k] / sv).powi(2);
         }
         (sum / (2 * q.len()).max(1) as f64).sqrt()
     }
@@ -52,8 +53,13 @@ where
             let w = &mut self.work;
             for i in 0..3 {
                 let t = t0 + self.tab.c[i] * h;
-                sys.mass_and_force(t, &w.q[i], &w.v[i], &mut w.m, &mut w.f)?;
-                w.r[i].gemv(1.0, &w.m, &w.x[i], 0.0);
+                if sys.residual(t, &w.q[i], &w.v[i], &w.x[i], &mut w.r[i])? {
+                    continue;
+                }
+                let dim = D::from_usize(w.f.len());
+                let m = w.m.get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
+                sys.mass_and_force(t, &w.q[i], &w.v[i], m, &mut w.f)?;
+                w.r[i].gemv(1.0, m, &w.x[i], 0.0);
                 w.r[i] -= &w.f;
             }
             self.stats.evaluations += 3;
@@ -82,7 +88,7 @@ where
                 w.eq[k] = h * h * (a2[0] * d0 + a2[1] * d1 + a2[2] * d2);
                 w.ev[k] = h * (a[0] * d0 + a[1] * d1 + a[2] * d2);
             }
-            let size = self.norm(&self.work.eq, &self.work.ev);
+            let size = self.norm(&self.work.eq, &self.work.ev, self.v_weight);
             if !size.is_finite() {
                 return Ok(Err(0.5));
             }

@@ -56,6 +56,24 @@ const KEEP_JACOBIAN: f64 = 0.1;
 /// Step ratios in `[1, KEEP_STEP]` keep the step, and with it the factorisations.
 const KEEP_STEP: f64 = 1.2;
 
+/// How the error estimate and Newton's convergence test weigh the errors of `q'`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum VelocityErrors {
+    /// Like those of `q`, against `atol + rtol |q'|`: RADAU5 on the first-order form, every
+    /// component of `(q, q')` held to the tolerances, so every mode whose velocity exceeds them
+    /// is followed, however fast.
+    #[default]
+    Full,
+    /// Times the step, as RADAU5 scales its index-2 variables (the velocities of a mechanical
+    /// system written as an index-3 DAE): a velocity error counts by the displacement it makes
+    /// over one step. Modes whose displacement is below the tolerances, though their velocity
+    /// is not (the highest modes of a fine mesh, rung by the start), are stepped over and
+    /// damped, in far fewer steps; but only each step's displacement error is held to the
+    /// tolerances, and the modes still followed drift over many periods, so the error at the
+    /// end is far above `rtol` (measured in `docs/integrators.md`).
+    PerStep,
+}
+
 /// Three vectors, one per stage.
 type Stages<D> = [Vector<D>; 3];
 
@@ -72,8 +90,9 @@ where
     r: Stages<D>,
     /// Transformed right-hand sides and increments.
     w: Stages<D>,
-    /// Mass matrix and force at a stage.
-    m: Matrix<D>,
+    /// Mass matrix and force at a stage; the matrix made on first use (a system with its own
+    /// residual, a mesh model, never forms it).
+    m: Option<Matrix<D>>,
     f: Vector<D>,
     /// The error estimate's vectors.
     gq: Vector<D>,
@@ -83,7 +102,7 @@ where
     tmp: Vector<D>,
     /// Finite differences of the Jacobian blocks.
     shifted: Vector<D>,
-    m2: Matrix<D>,
+    m2: Option<Matrix<D>>,
     f2: Vector<D>,
 }
 
@@ -135,6 +154,10 @@ where
     fixed: Option<f64>,
     work: Work<D>,
     stats: Stats,
+    /// How the velocities' errors count ([`Radau::with_velocity_errors`]), and their weight in
+    /// the norm of the step being taken (1, or the step).
+    velocity_errors: VelocityErrors,
+    v_weight: f64,
 }
 
 impl<D: Dim> Radau<D>
@@ -174,7 +197,6 @@ where
         let dim = state.dimension();
         let zero = Vector::zeros_generic(dim, Const::<1>);
         let stages = || std::array::from_fn(|_| zero.clone());
-        let square = || Matrix::zeros_generic(dim, dim);
         Ok(Radau {
             tab: Tableau::new(),
             prev: state.clone(),
@@ -187,7 +209,7 @@ where
             rtol: rtol_t,
             atol: atol_t,
             newton_tol,
-            blocks: Blocks::zeros(dim),
+            blocks: Blocks::new(dim, None),
             fresh: false,
             have_blocks: false,
             real: NewtonSolver::new(dim, None),
@@ -210,7 +232,7 @@ where
                 v: stages(),
                 r: stages(),
                 w: stages(),
-                m: square(),
+                m: None,
                 f: zero.clone(),
                 gq: zero.clone(),
                 gv: zero.clone(),
@@ -218,10 +240,12 @@ where
                 ev: zero.clone(),
                 tmp: zero.clone(),
                 shifted: zero.clone(),
-                m2: square(),
+                m2: None,
                 f2: zero,
             },
             stats: Stats::default(),
+            velocity_errors: VelocityErrors::Full,
+            v_weight: 1.0,
         })
     }
 
@@ -245,13 +269,24 @@ where
         self
     }
 
-    /// Factors the real and the complex Newton matrices in the arrow pattern `shape` of the
-    /// model's mass matrix when it holds (see [`crate::arrow::ArrowLu`]); `None` keeps the
-    /// dense factorisations.
+    /// Keeps the Jacobian blocks in the arrow pattern `shape` of the model's mass matrix and
+    /// factors the real and the complex Newton matrices there when it holds (see
+    /// [`crate::arrow::ArrowLu`]); with a system that builds its Newton matrix and residual in
+    /// that pattern (a mesh model) no `N x N` matrix is formed. `None` keeps everything
+    /// dense.
     pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {
+        self.blocks = Blocks::new(self.state.dimension(), shape.as_ref());
+        self.have_blocks = false;
         self.real = NewtonSolver::new(self.state.dimension(), shape.as_ref());
         self.complex = ComplexSolver::new(self.state.dimension(), shape.as_ref());
         self.factored = None;
+        self
+    }
+
+    /// How the velocities' errors count in the error estimate and in Newton's convergence
+    /// test (see [`VelocityErrors`]; [`VelocityErrors::Full`] by default).
+    pub fn with_velocity_errors(mut self, velocity_errors: VelocityErrors) -> Self {
+        self.velocity_errors = velocity_errors;
         self
     }
 
@@ -301,6 +336,10 @@ where
                     h_min: min_step(t),
                 });
             }
+            self.v_weight = match self.velocity_errors {
+                VelocityErrors::Full => 1.0,
+                VelocityErrors::PerStep => h,
+            };
             if !self.have_blocks {
                 self.form_blocks(sys)?;
             }

@@ -29,6 +29,7 @@ fn spec(method: Method, rtol: Option<f64>, step: Option<f64>) -> IntegratorSpec 
         newton_atol: rtol.is_none().then_some(1e-10),
         finite_differences: false,
         dense_solve: false,
+        velocity_error_per_step: false,
     }
 }
 

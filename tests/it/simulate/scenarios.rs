@@ -79,6 +79,7 @@ fn hht_runs_the_stiff_five_element_beam_in_far_fewer_steps_than_dopri5() {
         newton_atol: None,
         finite_differences: false,
         dense_solve: false,
+        velocity_error_per_step: false,
     };
     let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
     let b = simulate::run(&dp, &simulate::load_model, &mut |_| {}).unwrap();
