@@ -6,7 +6,7 @@
 The slews of `scenarios/default_8_elements.toml` and `default_64_elements.toml`, first 0.5 s
 (101 output points, as in the table of `docs/integrators.md`), integrated by
 `scipy.integrate.solve_ivp` with `method="Radau"` and `"BDF"` at `rtol` 1e-6 and 1e-8
-(`atol` equal to `rtol`, as flexlink's radau rows), over `Model.rhs`: the first-order form
+(`atol = rtol / 100` as in the table, `--atol-ratio` to change it), over `Model.rhs`: the first-order form
 `y = [q, q']` whose `q''` comes from the model's accelerations (the compiled kernel for 8
 elements, the interpreter for the 64-element mesh), the scenario's input laws written in
 Python. SciPy forms its Jacobian by finite differences (no Jacobian is passed).
@@ -116,7 +116,7 @@ def error(q, qd, ref_q, ref_qd):
     return rel(q, ref_q), rel(qd, ref_qd)
 
 
-def scipy_run(model, scenario, y0, method, rtol, cap, t_grid):
+def scipy_run(model, scenario, y0, method, rtol, atol, cap, t_grid):
     """One `solve_ivp` run: a dict of steps, nfev, njev, nlu, wall and CPU time, and the solution on
     `t_grid` (or how far it got under the cap)."""
     from scipy.integrate import solve_ivp
@@ -134,7 +134,7 @@ def scipy_run(model, scenario, y0, method, rtol, cap, t_grid):
         return f(t, y)
 
     try:
-        sol = solve_ivp(capped, (0.0, T_END), y0, method=method, rtol=rtol, atol=rtol, dense_output=True)
+        sol = solve_ivp(capped, (0.0, T_END), y0, method=method, rtol=rtol, atol=atol, dense_output=True)
     except Capped:
         return dict(capped=True, wall=time.perf_counter() - start, reached=reached[0], calls=calls[0])
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu
@@ -164,6 +164,9 @@ def main():
         "--reference-rtol", type=float, default=1e-11, help="rtol of flexlink's radau reference on 64 elements"
     )
     parser.add_argument("--no-reference", action="store_true", help="skip flexlink's reference runs")
+    parser.add_argument(
+        "--atol-ratio", type=float, default=0.01, help="atol as a fraction of rtol (the table's 1/100)"
+    )
     args = parser.parse_args()
 
     for elements in args.elements:
@@ -188,17 +191,18 @@ def main():
             if ref is not None and elements == 8:
                 # flexlink's own radau at the same tolerances, in the same sitting (the
                 # 64-element ones take minutes: see docs/integrators.md).
-                _, q, qd, summary, (wall, cpu) = reference(model, scenario, "radau", rtol, rtol)
+                atol = args.atol_ratio * rtol
+                _, q, qd, summary, (wall, cpu) = reference(model, scenario, "radau", rtol, atol)
                 eq, eqd = error(q, qd, *ref)
                 print(
-                    f"  flexlink radau {rtol:g} / {rtol:g}: {summary['steps']} steps, "
+                    f"  flexlink radau {rtol:g} / {atol:g}: {summary['steps']} steps, "
                     f"{summary['evaluations']} evaluations, {summary['jacobians']} Jacobians, "
                     f"{summary['factorizations']} factorizations, {wall:.2f} s ({cpu:.2f} s CPU), "
                     f"error q {eq:.1e} (q' {eqd:.1e})"
                 )
             for method in args.methods:
-                r = scipy_run(model, scenario, y0, method, rtol, args.cap, t_grid)
-                label = f"  scipy {method} {rtol:g} / {rtol:g}:"
+                r = scipy_run(model, scenario, y0, method, rtol, args.atol_ratio * rtol, args.cap, t_grid)
+                label = f"  scipy {method} {rtol:g} / {args.atol_ratio * rtol:g}:"
                 if r.get("capped"):
                     print(
                         f"{label} capped at {args.cap:.0f} s CPU ({r['wall']:.0f} s wall), reached "

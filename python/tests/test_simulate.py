@@ -62,7 +62,9 @@ def test_simulate_runs_radau_as_the_cli_does(cli, tmp_path):
         assert sim.summary[key] == summary[key], key
     assert sim.summary["newton_iterations"] > 0 and sim.summary["factorizations"] > 0
     # And it integrates the same slew as a tight explicit run (radau's accuracy is tested in
-    # tests/it/simulate/radau.rs; here it is 1.05e-7 relative at this rtol, 2026-12-25).
+    # tests/it/simulate/radau.rs; here 1.9e-8 relative with the quintic Hermite output, 1.05e-7
+    # with the stage-order collocation polynomial it replaced, whose error inside a step is the
+    # embedded estimate's, held to 0.1 rtol^(2/3) = 46 rtol).
     tight = model.simulate(dict(scenario, integrator=dict(method="dopri5", rtol=1e-12, atol=1e-14)))
     scale = np.abs(tight.q).max(axis=0)
     assert (np.abs(sim.q - tight.q) / scale).max() < 1e-6
