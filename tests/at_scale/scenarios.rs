@@ -53,6 +53,7 @@ fn hht_follows_dopri5_on_the_eight_element_beam_in_far_fewer_steps() {
         newton_atol: None,
         finite_differences: false,
         dense_solve: false,
+        velocity_error_per_step: false,
     };
     let a = simulate::run(&hht, &simulate::load_model, &mut |_| {}).unwrap();
     let b = simulate::run(&dp, &simulate::load_model, &mut |_| {}).unwrap();
@@ -77,4 +78,101 @@ fn hht_follows_dopri5_on_the_eight_element_beam_in_far_fewer_steps() {
         println!("{name}: worst difference {worst:.1e}");
         assert!(worst < bound, "{name} differs by {worst}");
     }
+}
+
+/// The 64-element slew's first 5 ms, where Radau IIA follows the mesh's highest modes: its
+/// Jacobian blocks and both Newton matrices stay in the arrow pattern (no dense factorisation),
+/// its displacements agree with dopri5 at 1e-10 within 10 `rtol` of each coordinate's largest
+/// magnitude, and with the velocities' errors scaled by the step it steps over those modes.
+#[test]
+fn radau_on_the_64_element_mesh_follows_dopri5_in_the_arrow_pattern() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut base = simulate::read_scenario(Some(&dir.join("default_64_elements.toml"))).unwrap();
+    base.t_end = 0.005;
+    base.output_interval = 0.00025;
+    let with = |method, rtol: f64, per_step| run(&base, method, rtol, per_step, false);
+    let reference = with(simulate::Method::Dopri5, 1e-10, false);
+    let rtol = 1e-6;
+    let radau = with(simulate::Method::Radau, rtol, false);
+    let per_step = with(simulate::Method::Radau, rtol, true);
+    let n = reference.coordinates.len();
+    assert_eq!(n, 130);
+    assert_eq!(radau.rows.len(), reference.rows.len());
+    let largest: Vec<f64> = (1..=n)
+        .map(|c| reference.rows.iter().fold(0.0f64, |m, r| m.max(r[c].abs())))
+        .collect();
+    let error = reference
+        .rows
+        .iter()
+        .zip(&radau.rows)
+        .flat_map(|(a, b)| (1..=n).map(move |c| (a[c] - b[c]).abs()))
+        .enumerate()
+        .fold(0.0f64, |m, (k, d)| m.max(d / largest[k % n]));
+    println!(
+        "radau {} steps ({} factorisations, {} dense), per-step {} steps, dopri5 {}; error in q {error:.2e}",
+        radau.stats.accepted,
+        radau.stats.factorizations,
+        radau.stats.dense_newton,
+        per_step.stats.accepted,
+        reference.stats.accepted
+    );
+    assert!(radau.stats.factorizations > 0);
+    assert_eq!(
+        radau.stats.dense_newton, 0,
+        "a Newton matrix left the pattern"
+    );
+    assert!(error < 10.0 * rtol, "error in q {error:e}");
+    assert!(
+        per_step.stats.accepted * 10 < radau.stats.accepted,
+        "per-step {} steps, full {}",
+        per_step.stats.accepted,
+        radau.stats.accepted
+    );
+    // The dense blocks and factorisations (`linear_solve = "dense"`) follow the same path to
+    // round-off: over the first millisecond (the dense complex `L U` of 130 is slow).
+    base.t_end = 0.001;
+    let arrow = run(&base, simulate::Method::Radau, rtol, false, false);
+    let dense = run(&base, simulate::Method::Radau, rtol, false, true);
+    let worst = arrow
+        .rows
+        .iter()
+        .zip(&dense.rows)
+        .flat_map(|(a, b)| (1..=n).map(move |c| (a[c] - b[c]).abs()))
+        .enumerate()
+        .fold(0.0f64, |m, (k, d)| m.max(d / largest[k % n]));
+    println!(
+        "arrow against dense blocks over 1 ms: {worst:.1e} ({} and {} steps)",
+        arrow.stats.accepted, dense.stats.accepted
+    );
+    assert!(
+        worst < 0.1 * rtol,
+        "arrow and dense blocks differ by {worst:e}"
+    );
+}
+
+/// A run of `base` with the integrator replaced (`atol = rtol / 100`).
+fn run(
+    base: &simulate::Scenario,
+    method: simulate::Method,
+    rtol: f64,
+    per_step: bool,
+    dense_solve: bool,
+) -> simulate::Report {
+    let mut s = base.clone();
+    s.integrator = simulate::IntegratorSpec {
+        method,
+        rtol: Some(rtol),
+        atol: Some(rtol / 100.0),
+        step: None,
+        alpha: None,
+        max_step: None,
+        newton_rtol: None,
+        newton_atol: None,
+        finite_differences: false,
+        dense_solve,
+        velocity_error_per_step: per_step,
+    };
+    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    r
 }
