@@ -12,7 +12,8 @@
 
 use std::hint::black_box;
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
 use flexlink::kernels::InterpretedModel;
 use flexlink::model::{Dyn, Evaluation, Model};
 use flexlink_codegen::EquationsOfMotion;
@@ -247,20 +248,35 @@ fn bench_mesh(c: &mut Criterion) {
     // What `flexlink simulate` runs for a mesh model file it has no kernel of: the element
     // programs assembled, K kept from the first call.
     let model = interpreted_model(include_str!("../model/beam_particle_8.flex"));
-    g.bench_function("interpreted", |b| {
-        let mut out = Evaluation::with_dimension(model.dimension());
-        let (mut qv, mut qdv) = (DVector::zeros(k8::N), DVector::zeros(k8::N));
-        b.iter(|| {
-            n = n.wrapping_add(1);
-            let (q, qd, u) = &table[n & (TABLE - 1)];
-            qv.copy_from_slice(q);
-            qdv.copy_from_slice(qd);
-            let ok = model
-                .eval_dynamics(black_box(&qv), black_box(&qdv), black_box(u), &mut out)
-                .is_ok();
-            black_box((ok, &out));
-        })
-    });
+    let mut timed = |g: &mut BenchmarkGroup<'_, WallTime>, id: &str, model: &dyn Model<Dyn>| {
+        g.bench_function(id, |b| {
+            let mut out = Evaluation::with_dimension(model.dimension());
+            let (mut qv, mut qdv) = (DVector::zeros(k8::N), DVector::zeros(k8::N));
+            b.iter(|| {
+                n = n.wrapping_add(1);
+                let (q, qd, u) = &table[n & (TABLE - 1)];
+                qv.copy_from_slice(q);
+                qdv.copy_from_slice(qd);
+                let ok = model
+                    .eval_dynamics(black_box(&qv), black_box(&qdv), black_box(u), &mut out)
+                    .is_ok();
+                black_box((ok, &out));
+            })
+        });
+    };
+    timed(&mut g, "interpreted", &model);
+    // The same with the element programs compiled at run time (what `simulate` runs by
+    // default), and the compiled element kernels assembled by the same runtime
+    // (`kernels::BeamParticle8Mesh`, what `simulate` runs for this model file): the pair whose
+    // ratio is the run-time compiler's goal on a mesh.
+    let mut native = model.clone();
+    if native.compile_mesh().unwrap_or(false) {
+        timed(&mut g, "jit", &native);
+    }
+    let mut assembled = flexlink::kernels::BeamParticle8Mesh::new(Default::default());
+    if assembled.set_parameters(&PARAMS).is_ok() {
+        timed(&mut g, "assembled", &assembled);
+    }
     g.finish();
 }
 
@@ -497,6 +513,22 @@ fn bench_jit(c: &mut Criterion) {
     if let Some(lowered) = &lowered2 {
         g.bench_function("two_link_flexible", |b| {
             b.iter(|| black_box(JitModel::<flexlink::model::Dyn>::from_lowered(lowered).is_ok()))
+        });
+    }
+    // The 64-element beam with a particle: its element programs (the element's, the
+    // particle's, the terms outside the elements, each as M, K, r, T, V, as M and r, and as
+    // the exact Jacobians), lowered once, compiled anew each time.
+    let text64 = include_str!("../scenarios/beam_particle_64.flex");
+    if let Some(model) = EquationsOfMotion::from_source_for_kernels(text64)
+        .ok()
+        .and_then(|eom| InterpretedModel::<Dyn>::new(&eom).ok())
+    {
+        g.bench_function("beam_particle_64", |b| {
+            b.iter_batched(
+                || model.clone(),
+                |mut m| black_box(m.compile_mesh().is_ok()),
+                criterion::BatchSize::SmallInput,
+            )
         });
     }
     g.finish();

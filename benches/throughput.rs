@@ -6,7 +6,8 @@
 //! for the model compiled in), the hand-written kernel of `benches/sympy_baseline/`, the
 //! run-time compiler and the DAG interpreter as `simulate` loads any other model file (derived
 //! for kernels, boxed at `Dyn`), and the term-by-term reference evaluation of the derivation;
-//! a beam of ten elements with the particle (22 coordinates) loaded the same way; the
+//! beams of ten and 64 elements with the particle (22 and 130 coordinates) loaded the same
+//! way, beside the compiled element kernels assembled over as many elements; the
 //! two-link flexible arm's compiled kernel (10 coordinates); and, for scale, a hand-written
 //! two-degree-of-freedom bead on a rigid bar.
 //! Run: `cargo bench --bench throughput`.
@@ -20,7 +21,8 @@ mod models;
 use std::hint::black_box;
 use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::evaluator::{dynamic_model, Evaluator};
 use flexlink::integrate::{Rk4, State, Stepper};
@@ -292,6 +294,7 @@ fn throughput(c: &mut Criterion) {
         }
     }
     beam_of_ten_elements(c);
+    beam_of_64_elements(c);
     two_link_arm(c);
     let bar = models::BeadBar::new(0.05, 0.2);
     let bar_law = |_: f64, q: &SVector<f64, 2>, _: &SVector<f64, 2>, out: &mut [f64]| {
@@ -349,20 +352,61 @@ const STABLE_STEP: f64 = 5e-5;
 
 /// The same right-hand-side and RK4 measurements on a model of 22 coordinates that is not
 /// compiled in, derived from its text here, at set-up, as `simulate` loads it: by the
-/// interpreter (the element programs assembled) and, where it compiles the mesh, by the
-/// run-time compiler.
+/// interpreter (the element programs assembled) and by the run-time compiler (the element
+/// programs compiled at run time, the default); against them, a compiled kernel of the same
+/// size, the element kernels of `beam_particle_8` (the same energies) assembled over ten
+/// elements by the same runtime (`CompiledMesh::with_elements`).
 fn beam_of_ten_elements(c: &mut Criterion) {
+    let params = [0.5, 20.0, 1.0, 0.1, 9.81];
     for evaluator in [Evaluator::Interpreter, Evaluator::Jit] {
-        let Some(model) = loaded(BEAM_10, evaluator, &[0.5, 20.0, 1.0, 0.1, 9.81]) else {
+        let Some(model) = loaded(BEAM_10, evaluator, &params) else {
             continue;
         };
-        beam_of_ten_elements_on(c, model.as_ref(), evaluator);
+        let g = c.benchmark_group(format!("beam_10_particle/{evaluator}"));
+        mesh_throughput(g, model.as_ref(), Some(20));
+    }
+    if let Some(compiled) = compiled_mesh(10, &params) {
+        let g = c.benchmark_group("beam_10_particle/compiled");
+        mesh_throughput(g, &compiled, Some(20));
     }
 }
 
-fn beam_of_ten_elements_on(c: &mut Criterion, model: &dyn Model<Dyn>, evaluator: Evaluator) {
+/// The 64-element beam with a particle (`scenarios/beam_particle_64.flex`, 130 coordinates,
+/// the model of the 64-element slew), one right-hand side: run-time compiled (what `simulate`
+/// runs for it), interpreted, and the compiled element kernels of `beam_particle_8` assembled
+/// over 64 elements.
+fn beam_of_64_elements(c: &mut Criterion) {
+    let params = [0.5, 20.0, 1.0, 0.1, 9.81];
+    let text = include_str!("../scenarios/beam_particle_64.flex");
+    for evaluator in [Evaluator::Interpreter, Evaluator::Jit] {
+        let Some(model) = loaded(text, evaluator, &params) else {
+            continue;
+        };
+        let g = c.benchmark_group(format!("beam_64_particle/{evaluator}"));
+        mesh_throughput(g, model.as_ref(), None);
+    }
+    if let Some(compiled) = compiled_mesh(64, &params) {
+        let g = c.benchmark_group("beam_64_particle/compiled");
+        mesh_throughput(g, &compiled, None);
+    }
+}
+
+/// The compiled element kernels of `beam_particle_8` assembled over `elements` elements.
+fn compiled_mesh(elements: usize, params: &[f64]) -> Option<flexlink::kernels::BeamParticle8Mesh> {
+    let mut model =
+        flexlink::kernels::BeamParticle8Mesh::with_elements(elements, Default::default()).ok()?;
+    model.set_parameters(params).ok()?;
+    Some(model)
+}
+
+/// One right-hand side of a beam with a particle under the hub's PD law, and `steps` RK4 steps
+/// of [`STABLE_STEP`] where given, in the group `g`.
+fn mesh_throughput(
+    mut g: BenchmarkGroup<'_, WallTime>,
+    model: &dyn Model<Dyn>,
+    steps: Option<u64>,
+) {
     let n = model.coordinates().len();
-    assert_eq!(n, 22);
     let index = |name: &str| model.coordinates().iter().position(|c| c == name);
     let (Some(iu), Some(it)) = (index("u"), index("theta")) else {
         panic!("the beam has `u` and `theta`")
@@ -376,8 +420,6 @@ fn beam_of_ten_elements_on(c: &mut Criterion, model: &dyn Model<Dyn>, evaluator:
     (q[iu], q[it], qd[iu], qd[it]) = (0.3, 0.1, 0.2, 0.5);
     let s = State::new(0.0, q, qd);
     let mut sys = Dynamics::new(model, law);
-    let steps = 20;
-    let mut g = c.benchmark_group(format!("beam_10_particle/{evaluator}"));
     g.throughput(Throughput::Elements(1));
     let mut qdd = DVector::zeros(n);
     // An evaluation that failed would be timed as a fast one.
@@ -390,10 +432,12 @@ fn beam_of_ten_elements_on(c: &mut Criterion, model: &dyn Model<Dyn>, evaluator:
                 .ok()
         })
     });
-    g.throughput(Throughput::Elements(steps));
-    g.bench_function(format!("rk4_{steps}_steps"), |b| {
-        b.iter(|| rk4_steps(&mut sys, black_box(s.clone()), STABLE_STEP, steps))
-    });
+    if let Some(steps) = steps {
+        g.throughput(Throughput::Elements(steps));
+        g.bench_function(format!("rk4_{steps}_steps"), |b| {
+            b.iter(|| rk4_steps(&mut sys, black_box(s.clone()), STABLE_STEP, steps))
+        });
+    }
     g.finish();
 }
 

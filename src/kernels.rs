@@ -218,7 +218,13 @@ impl<D: Dim> InterpretedModel<D> {
     pub fn compile_mesh(&mut self) -> Result<bool, flexlink_jit::JitError> {
         let name = self.name.clone();
         match &mut self.mesh {
-            Some(mesh) => mesh.source_mut().compile(&name).map(|()| true),
+            Some(mesh) => {
+                mesh.source_mut().compile(&name)?;
+                // What the assembly kept of the interpreted programs (K, the factors of the
+                // fixed part of M, which the native programs let it keep) is taken anew.
+                mesh.set_parameters(&self.params);
+                Ok(true)
+            }
             None => Ok(false),
         }
     }

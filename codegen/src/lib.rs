@@ -90,6 +90,7 @@ pub mod ir {
     pub use crate::lower::accelerations::Accelerations;
     pub use crate::lower::dag::{CseError, Dag, InputClass, Node, OpCount};
     pub use crate::lower::element::{element_inputs, ElementKernelSet, MeshKernels};
+    pub use crate::lower::element_change::ChangeKernels;
     pub use crate::lower::kernel::{Block, ElementKernels, Kernel, Kernels, Slot};
     pub use crate::lower::prepared::{split_at_parameters, Prepared};
 }

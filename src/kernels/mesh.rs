@@ -14,8 +14,8 @@
 use std::cell::RefCell;
 
 use flexlink_codegen::{
-    ir::Block, ir::CseError, ir::ElementKernelSet, ir::Kernel as Program, ir::MeshKernels,
-    ir::Slot, EquationsOfMotion, Expr,
+    ir::Block, ir::ChangeKernels, ir::CseError, ir::ElementKernelSet, ir::Kernel as Program,
+    ir::MeshKernels, ir::Slot, EquationsOfMotion, Expr,
 };
 
 use flexlink_jit::{CompiledFunction, Function, JitError, Place, Store, StoreKind};
@@ -48,6 +48,8 @@ struct NativePrograms {
     element: NativeSet,
     particle: Option<NativeSet>,
     rest: NativeSet,
+    /// The beam element's shared values and its changing part ([`ChangeKernels`]).
+    change: [CompiledFunction; 2],
 }
 
 /// The index of `what` in a [`NativeSet`].
@@ -60,7 +62,8 @@ fn terms_index(what: Terms) -> usize {
 }
 
 /// The native function of a program: its inputs read from one slice in the program's order,
-/// its outputs written to one slice in the order of its slots, as the interpreter does.
+/// its outputs written to one slice in the order of its slots, as the interpreter does (the
+/// terms outside the elements, which the assembly takes slot by slot).
 fn native_function(name: String, p: &Program) -> Function<'_> {
     Function {
         name,
@@ -75,6 +78,138 @@ fn native_function(name: String, p: &Program) -> Function<'_> {
             .collect(),
         checks: Vec::new(),
     }
+}
+
+/// The input slices of a native element function: the parameters, the element's geometry
+/// `[x_e, h_e, s_e]`, then its coordinates, velocities and accelerations, each read where the
+/// caller holds it (no input vector is assembled per element).
+const ELEMENT_INPUTS: usize = 5;
+
+/// The output slices of a native element function, the fields of [`LocalTerms`]: `mass`,
+/// `stiffness`, `rhs`, the energies `[kinetic, potential]`, `rhs_position`, `rhs_velocity`,
+/// `mass_position`.
+const ELEMENT_OUTPUTS: usize = 7;
+
+/// The native function of an element program (the element's or the particle's), reading its
+/// inputs from the slices of [`ELEMENT_INPUTS`] and writing each slot straight into its place
+/// in [`LocalTerms`] (both triangles of the symmetric blocks), set (`kind` `Set`, into terms
+/// cleared before) or added (`Add`, the particle's onto the element's). An element program
+/// over `np` parameters and `ne` element coordinates reads, in order, the parameters, `x_e`,
+/// `h_e`, `s_e` and `ne` coordinates, velocities and accelerations (what
+/// [`MeshAssembly::load`] writes for the interpreter).
+fn element_function(
+    name: String,
+    p: &Program,
+    np: usize,
+    ne: usize,
+    kind: StoreKind,
+) -> Function<'_> {
+    let inputs = (0..p.dag.input_len())
+        .map(|k| match k {
+            k if k < np => Place::new(0, k),
+            k if k < np + 3 => Place::new(1, k - np),
+            k => Place::new(2 + (k - np - 3) / ne, (k - np - 3) % ne),
+        })
+        .collect();
+    let both = |argument: usize, i: usize, j: usize| {
+        let mut v = vec![Place::new(argument, i * ne + j)];
+        if i != j {
+            v.push(Place::new(argument, j * ne + i));
+        }
+        v
+    };
+    let mut stores: Vec<Store> = Vec::new();
+    for (output, slot) in p.slots.iter().enumerate() {
+        let places = match *slot {
+            Slot::Mass(i, j) => both(0, i, j),
+            Slot::Stiffness(i, j) => both(1, i, j),
+            Slot::Rhs(i) => vec![Place::new(2, i)],
+            Slot::Kinetic => vec![Place::new(3, 0)],
+            Slot::Potential => vec![Place::new(3, 1)],
+            Slot::Derivative(Block::RhsPosition, i, j) => vec![Place::new(4, i * ne + j)],
+            Slot::Derivative(Block::RhsVelocity, i, j) => vec![Place::new(5, i * ne + j)],
+            Slot::Derivative(Block::MassPosition, i, j) => vec![Place::new(6, i * ne + j)],
+            _ => vec![],
+        };
+        stores.extend(places.into_iter().map(|place| Store {
+            output,
+            place,
+            kind,
+        }));
+    }
+    // A place written twice is a sum, as the interpreter's `+=` makes it.
+    let mut places: Vec<(usize, usize)> = stores
+        .iter()
+        .map(|s| (s.place.argument, s.place.offset))
+        .collect();
+    places.sort_unstable();
+    if places.windows(2).any(|w| w[0] == w[1]) {
+        for s in &mut stores {
+            s.kind = StoreKind::Add;
+        }
+    }
+    Function {
+        name,
+        dag: &p.dag,
+        inputs,
+        stores,
+        checks: Vec::new(),
+    }
+}
+
+/// The native functions of a beam element's changing part: `shared` (the values every element
+/// reads alike, over the inputs of [`ELEMENT_INPUTS`], into one slice) and `change` (the
+/// element's r into the first output slice and its changing mass entries, in the order of
+/// [`ChangeKernels::mass_entries`], into the second), which reads the shared values from a
+/// fifth input slice after the element's own inputs.
+fn change_functions<'p>(
+    model: &str,
+    c: &'p ChangeKernels,
+    (np, ne): (usize, usize),
+) -> [Function<'p>; 2] {
+    let own = np + 3 + 2 * ne;
+    let place = |k: usize| match k {
+        k if k < np => Place::new(0, k),
+        k if k < np + 3 => Place::new(1, k - np),
+        k if k < own => Place::new(2 + (k - np - 3) / ne, (k - np - 3) % ne),
+        k => Place::new(4, k - own),
+    };
+    let set = |output, place| Store {
+        output,
+        place,
+        kind: StoreKind::Set,
+    };
+    let shared = Function {
+        name: format!("{model}::element_shared"),
+        dag: &c.shared.dag,
+        inputs: (0..c.shared.dag.input_len()).map(place).collect(),
+        stores: (0..c.shared.slots.len())
+            .map(|k| set(k, Place::new(0, k)))
+            .collect(),
+        checks: Vec::new(),
+    };
+    let stores = c
+        .change
+        .slots
+        .iter()
+        .enumerate()
+        .filter_map(|(output, slot)| match *slot {
+            Slot::Rhs(i) => Some(set(output, Place::new(0, i))),
+            Slot::Mass(i, j) => {
+                let m = c.mass_entries.iter().position(|&e| e == (i, j))?;
+                Some(set(output, Place::new(1, m)))
+            }
+            _ => None,
+        })
+        .collect();
+    let change = Function {
+        name: format!("{model}::rhs_and_changing_mass_element"),
+        dag: &c.change.dag,
+        inputs: (0..c.change.dag.input_len()).map(place).collect(),
+        stores,
+        checks: Vec::new(),
+    };
+    [shared, change]
 }
 
 /// Buffers of one evaluation, allocated once.
@@ -110,6 +245,9 @@ pub(crate) struct MeshAssembly {
     parameter_names: Vec<String>,
     params: Vec<f64>,
     buffers: RefCell<Buffers>,
+    /// The beam element's changing part and the values all elements share, which the
+    /// assembly reads to keep the factors of the fixed part of M (run natively only).
+    change: ChangeKernels,
     /// The same programs compiled to native code, once [`MeshAssembly::compile`] succeeded.
     native: Option<NativePrograms>,
 }
@@ -129,6 +267,7 @@ impl MeshAssembly {
             particle,
             rest,
             rest_jacobians,
+            change,
             ..
         } = kernels;
         let [rest_fused, rest_mass_rhs, ..] = rest;
@@ -175,6 +314,7 @@ impl MeshAssembly {
                 .collect(),
             params: vec![0.0; eom.parameters.len()],
             buffers: RefCell::new(buffers),
+            change,
             native: None,
         };
         let mesh = AssembledMesh::new(
@@ -192,16 +332,29 @@ impl MeshAssembly {
     /// to native code; from then on they run natively. On an error nothing changes and the
     /// interpreter goes on running them; the error names the function.
     pub(crate) fn compile(&mut self, model: &str) -> Result<(), JitError> {
-        fn set<'p>(model: &str, what: &str, s: &'p ElementPrograms) -> [Function<'p>; 3] {
+        fn set<'p>(
+            name: &str,
+            s: &'p ElementPrograms,
+            (np, ne): (usize, usize),
+            kind: StoreKind,
+        ) -> [Function<'p>; 3] {
+            let f = |part: &str, p| element_function(format!("{name}_{part}"), p, np, ne, kind);
             [
-                native_function(format!("{model}::{what}_fused"), &s.fused),
-                native_function(format!("{model}::{what}_mass_rhs"), &s.mass_rhs),
-                native_function(format!("{model}::{what}_jacobians"), &s.jacobians),
+                f("fused", &s.fused),
+                f("mass_rhs", &s.mass_rhs),
+                f("jacobians", &s.jacobians),
             ]
         }
-        let mut functions: Vec<Function<'_>> = set(model, "element", &self.element).into();
+        let sizes = (self.params.len(), self.local);
+        let mut functions: Vec<Function<'_>> = set(
+            &format!("{model}::element"),
+            &self.element,
+            sizes,
+            StoreKind::Set,
+        )
+        .into();
         if let Some((_, p)) = &self.particle {
-            functions.extend(set(model, "particle", p));
+            functions.extend(set(&format!("{model}::particle"), p, sizes, StoreKind::Add));
         }
         functions.push(native_function(
             format!("{model}::rest_fused"),
@@ -215,6 +368,7 @@ impl MeshAssembly {
             format!("{model}::rest_jacobians"),
             &self.rest_jacobians,
         ));
+        functions.extend(change_functions(model, &self.change, sizes));
         let mut compiled = flexlink_jit::compile(&functions)?
             .into_functions()
             .into_iter();
@@ -234,10 +388,18 @@ impl MeshAssembly {
             None => None,
         };
         let rest = take()?;
+        let mut next = || {
+            compiled.next().ok_or_else(|| JitError::Malformed {
+                function: model.to_string(),
+                reason: "fewer compiled functions than asked for".into(),
+            })
+        };
+        let change = [next()?, next()?];
         self.native = Some(NativePrograms {
             element,
             particle,
             rest,
+            change,
         });
         Ok(())
     }
@@ -245,6 +407,36 @@ impl MeshAssembly {
     /// Whether the programs run natively.
     pub(crate) fn is_native(&self) -> bool {
         self.native.is_some()
+    }
+
+    /// Runs a native element function ([`element_function`]) at `at`, straight from the
+    /// caller's slices into `out`.
+    fn run_element(
+        &self,
+        f: &CompiledFunction,
+        at: &ElementState<'_>,
+        out: &mut LocalTerms,
+    ) -> Result<(), EvalError> {
+        let s_e = match &self.particle {
+            Some((c, _)) => (at.q[*c] - at.x_e) / at.h_e,
+            None => 0.0,
+        };
+        let geometry = [at.x_e, at.h_e, s_e];
+        let mut energies = [out.kinetic, out.potential];
+        let inputs: [&[f64]; ELEMENT_INPUTS] = [&self.params, &geometry, at.q, at.qd, at.qdd];
+        let outputs: [&mut [f64]; ELEMENT_OUTPUTS] = [
+            &mut out.mass,
+            &mut out.stiffness,
+            &mut out.rhs,
+            &mut energies,
+            &mut out.rhs_position,
+            &mut out.rhs_velocity,
+            &mut out.mass_position,
+        ];
+        let mut outputs = outputs;
+        f.call(&inputs, &mut outputs).map_err(EvalError::Jit)?;
+        [out.kinetic, out.potential] = energies;
+        Ok(())
     }
 
     /// Runs `p` (natively through `native` when it is compiled) on the element inputs loaded
@@ -364,17 +556,14 @@ impl ElementSource for MeshAssembly {
         out: &mut LocalTerms,
     ) -> Result<(), EvalError> {
         out.clear(what);
+        if let Some(n) = &self.native {
+            return self.run_element(&n.element.0[terms_index(what)], at, out);
+        }
         self.load(what, at);
         let ne = self.local;
-        let native = self
-            .native
-            .as_ref()
-            .map(|n| &n.element.0[terms_index(what)]);
-        self.run(
-            Self::program(&self.element, what),
-            native,
-            &mut |slot, v| Self::add_local(out, ne, slot, v),
-        )
+        self.run(Self::program(&self.element, what), None, &mut |slot, v| {
+            Self::add_local(out, ne, slot, v)
+        })
     }
 
     fn particle(
@@ -386,15 +575,12 @@ impl ElementSource for MeshAssembly {
         let Some((_, set)) = &self.particle else {
             return Ok(());
         };
+        if let Some(p) = self.native.as_ref().and_then(|n| n.particle.as_ref()) {
+            return self.run_element(&p.0[terms_index(what)], at, out);
+        }
         // The element's inputs, loaded by [`ElementSource::element`] at the same state.
-        let _ = at;
         let ne = self.local;
-        let native = self
-            .native
-            .as_ref()
-            .and_then(|n| n.particle.as_ref())
-            .map(|p| &p.0[terms_index(what)]);
-        self.run(Self::program(set, what), native, &mut |slot, v| {
+        self.run(Self::program(set, what), None, &mut |slot, v| {
             Self::add_local(out, ne, slot, v)
         })
     }
@@ -425,5 +611,48 @@ impl ElementSource for MeshAssembly {
         }
         let native = self.native.as_ref().map(|n| &n.rest.0[terms_index(what)]);
         self.run(p, native, add)
+    }
+
+    /// Only when the programs run natively: the interpreter, the reference, assembles M whole.
+    fn mass_changing(&self) -> Option<&[(usize, usize)]> {
+        self.native.as_ref()?;
+        Some(&self.change.mass_entries)
+    }
+
+    fn shared_len(&self) -> usize {
+        self.change.shared.slots.len()
+    }
+
+    /// A refused call (slices the assembly sized wrong, a bug) leaves NaN, which the
+    /// factorization reports as a mass matrix that is not positive definite.
+    fn shared(&self, at: &ElementState<'_>, out: &mut [f64]) {
+        let Some(n) = &self.native else {
+            out.fill(f64::NAN);
+            return;
+        };
+        let geometry = [at.x_e, at.h_e, 0.0];
+        if n.change[0]
+            .call(&[&self.params, &geometry, at.q, at.qd], &mut [out])
+            .is_err()
+        {
+            out.fill(f64::NAN);
+        }
+    }
+
+    fn changing(&self, at: &ElementState<'_>, shared: &[f64], rhs: &mut [f64], mass: &mut [f64]) {
+        let Some(n) = &self.native else {
+            rhs.fill(f64::NAN);
+            return;
+        };
+        let geometry = [at.x_e, at.h_e, 0.0];
+        if n.change[1]
+            .call(
+                &[&self.params, &geometry, at.q, at.qd, shared],
+                &mut [rhs, mass],
+            )
+            .is_err()
+        {
+            rhs.fill(f64::NAN);
+        }
     }
 }

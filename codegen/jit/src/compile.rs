@@ -3,7 +3,9 @@
 use std::sync::Arc;
 
 use cranelift_codegen::ir::condcodes::FloatCC;
-use cranelift_codegen::ir::{types, AbiParam, FuncRef, InstBuilder, MemFlagsData, Value};
+use cranelift_codegen::ir::{
+    types, AbiParam, FuncRef, InstBuilder, MemFlagsData, StackSlotData, StackSlotKind, Value,
+};
 use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
@@ -12,6 +14,7 @@ use flexlink_codegen::ir::Node;
 
 use crate::function::{Function, StoreKind, MAX_ARGUMENTS};
 use crate::module::{Code, CompiledFunction, Entry, Module};
+use crate::schedule::{Action, Schedule};
 
 /// The most nodes one function may have: far above any model's (two hundred to a few
 /// thousand), low enough that a runaway program is an error, not minutes of compilation.
@@ -21,6 +24,10 @@ pub const MAX_NODES: usize = 1 << 20;
 /// nodes is refused ([`JitError::TooLarge`]) and the runtime interprets the model, so a test
 /// (or a user bounding compile time) can take that path with a model of any size.
 pub const MAX_NODES_VARIABLE: &str = "FLEXLINK_JIT_MAX_NODES";
+
+/// The environment variable naming functions (by a part of their name) whose machine code is
+/// printed to stderr as they are compiled, to read what the backend made of a program.
+pub const DUMP_VARIABLE: &str = "FLEXLINK_JIT_DUMP";
 
 /// The node limit in force: [`MAX_NODES`], or the lower value of [`MAX_NODES_VARIABLE`].
 fn node_limit() -> Result<usize, JitError> {
@@ -85,6 +92,21 @@ extern "C" fn cos(x: f64) -> f64 {
     x.cos()
 }
 
+/// The platform's `sin` and `cos` of one argument in one call (`sincos` where the platform
+/// has it, as the Rust compiler makes of a kernel's `sin x` and `cos x`).
+extern "C" fn sin_cos(x: f64, out: &mut [f64; 2]) {
+    let (s, c) = x.sin_cos();
+    *out = [s, c];
+}
+
+/// The functions a compiled function may call.
+#[derive(Clone, Copy)]
+struct Calls {
+    sin: FuncRef,
+    cos: FuncRef,
+    sin_cos: FuncRef,
+}
+
 /// Compiles `functions` into one module of native code, in their order.
 pub fn compile(functions: &[Function<'_>]) -> Result<Module, JitError> {
     let limit = node_limit()?;
@@ -98,6 +120,18 @@ pub fn compile(functions: &[Function<'_>]) -> Result<Module, JitError> {
         .set("use_colocated_libcalls", "false")
         .map_err(|e| target(&e))?;
     flags.set("is_pic", "false").map_err(|e| target(&e))?;
+    // The IR verifier costs a third of the compile time; the translation it checks is tested
+    // in debug builds.
+    flags
+        .set(
+            "enable_verifier",
+            if cfg!(debug_assertions) {
+                "true"
+            } else {
+                "false"
+            },
+        )
+        .map_err(|e| target(&e))?;
     let isa = cranelift_native::builder()
         .map_err(|e| target(&e))?
         .finish(settings::Flags::new(flags))
@@ -105,6 +139,7 @@ pub fn compile(functions: &[Function<'_>]) -> Result<Module, JitError> {
     let mut builder = JITBuilder::with_isa(isa, default_libcall_names());
     builder.symbol("flexlink_sin", sin as *const u8);
     builder.symbol("flexlink_cos", cos as *const u8);
+    builder.symbol("flexlink_sin_cos", sin_cos as *const u8);
     let mut module = JITModule::new(builder);
     let failed = |function: &str, e: &dyn std::fmt::Display| JitError::Compile {
         function: function.to_string(),
@@ -121,6 +156,12 @@ pub fn compile(functions: &[Function<'_>]) -> Result<Module, JitError> {
     let cos_id = module
         .declare_function("flexlink_cos", Linkage::Import, &unary)
         .map_err(|e| failed("cos", &e))?;
+    let mut pair = module.make_signature();
+    pair.params.push(AbiParam::new(types::F64));
+    pair.params.push(AbiParam::new(ptr));
+    let sin_cos_id = module
+        .declare_function("flexlink_sin_cos", Linkage::Import, &pair)
+        .map_err(|e| failed("sin_cos", &e))?;
     let mut signature = module.make_signature();
     signature.params.push(AbiParam::new(ptr));
     signature.params.push(AbiParam::new(ptr));
@@ -136,14 +177,24 @@ pub fn compile(functions: &[Function<'_>]) -> Result<Module, JitError> {
         ctx.func.signature = signature.clone();
         {
             let mut b = FunctionBuilder::new(&mut ctx.func, &mut fctx);
-            let sin_ref = module.declare_func_in_func(sin_id, b.func);
-            let cos_ref = module.declare_func_in_func(cos_id, b.func);
-            translate(&mut b, f, ptr, (sin_ref, cos_ref));
+            let calls = Calls {
+                sin: module.declare_func_in_func(sin_id, b.func),
+                cos: module.declare_func_in_func(cos_id, b.func),
+                sin_cos: module.declare_func_in_func(sin_cos_id, b.func),
+            };
+            translate(&mut b, f, ptr, calls);
             b.finalize(module.target_config());
         }
+        let dump = std::env::var(DUMP_VARIABLE).is_ok_and(|d| f.name.contains(&d));
+        ctx.set_disasm(dump);
         module
             .define_function(id, &mut ctx)
             .map_err(|e| failed(&f.name, &e))?;
+        if dump {
+            if let Some(code) = ctx.compiled_code() {
+                eprintln!("{}\n{}", f.name, code.vcode.as_deref().unwrap_or(""));
+            }
+        }
         module.clear_context(&mut ctx);
         ids.push(id);
     }
@@ -252,14 +303,10 @@ fn validate(f: &Function<'_>, limit: usize) -> Result<(), JitError> {
     Ok(())
 }
 
-/// The body of one function: the argument pointers loaded once, the nodes in order, the
-/// checks, the stores.
-fn translate(
-    b: &mut FunctionBuilder<'_>,
-    f: &Function<'_>,
-    ptr: types::Type,
-    (sin_ref, cos_ref): (FuncRef, FuncRef),
-) {
+/// The body of one function: the argument pointers loaded once, the nodes, checks and stores
+/// in the order of its [`Schedule`].
+fn translate(b: &mut FunctionBuilder<'_>, f: &Function<'_>, ptr: types::Type, calls: Calls) {
+    let schedule = Schedule::new(f);
     let entry = b.create_block();
     b.append_block_params_for_function_params(entry);
     b.switch_to_block(entry);
@@ -269,73 +316,109 @@ fn translate(
     let slot = |offset: usize| (offset * 8) as i32;
     let mut in_ptr: [Option<Value>; MAX_ARGUMENTS] = [None; MAX_ARGUMENTS];
     let mut out_ptr: [Option<Value>; MAX_ARGUMENTS] = [None; MAX_ARGUMENTS];
-    let mut values: Vec<Value> = Vec::with_capacity(f.dag.nodes().len());
-    for node in f.dag.nodes() {
-        let v = match *node {
-            Node::Input(k) => {
-                let p = f.inputs[k];
-                let base = *in_ptr[p.argument].get_or_insert_with(|| {
-                    b.ins()
-                        .load(ptr, flags, ins, (p.argument as i32) * (ptr.bytes() as i32))
-                });
-                b.ins().load(types::F64, flags, base, slot(p.offset))
-            }
-            Node::Const(c) => b.ins().f64const(c),
-            Node::Add(x, y) => b.ins().fadd(values[x], values[y]),
-            Node::Sub(x, y) => b.ins().fsub(values[x], values[y]),
-            Node::Mul(x, y) => b.ins().fmul(values[x], values[y]),
-            Node::Div(x, y) => b.ins().fdiv(values[x], values[y]),
-            Node::Neg(x) => b.ins().fneg(values[x]),
-            Node::Sin(x) => {
-                let call = b.ins().call(sin_ref, &[values[x]]);
-                b.inst_results(call)[0]
-            }
-            Node::Cos(x) => {
-                let call = b.ins().call(cos_ref, &[values[x]]);
-                b.inst_results(call)[0]
-            }
-        };
-        values.push(v);
-    }
-    let output = |o: usize| values[f.dag.outputs()[o]];
+    let nodes = f.dag.nodes();
+    let mut values: Vec<Option<Value>> = vec![None; nodes.len()];
+    // The two results of a `sincos` call, written by the callee.
+    let mut pair_slot = None;
     let out_base = |b: &mut FunctionBuilder<'_>, out_ptr: &mut [Option<Value>], argument: usize| {
         *out_ptr[argument].get_or_insert_with(|| {
             b.ins()
                 .load(ptr, flags, outs, (argument as i32) * (ptr.bytes() as i32))
         })
     };
-    if !f.checks.is_empty() {
-        let zero = b.ins().f64const(0.0);
-        for c in &f.checks {
-            let value = output(c.value);
-            let positive = b.ins().fcmp(FloatCC::GreaterThan, value, zero);
-            let pass = b.create_block();
-            let fail = b.create_block();
-            b.ins().brif(positive, pass, &[], fail, &[]);
-            b.seal_block(fail);
-            b.switch_to_block(fail);
-            let reported = match c.scale {
-                Some(s) => b.ins().fdiv(value, output(s)),
-                None => value,
+    let zero = (!f.checks.is_empty()).then(|| b.ins().f64const(0.0));
+    for (position, &i) in schedule.order.iter().enumerate() {
+        if values[i].is_none() {
+            // Children come first in the schedule, so their values exist.
+            let v = |k: usize| values[k].unwrap_or_else(|| unreachable!("node {k} before {i}"));
+            let value = match nodes[i] {
+                Node::Input(k) => {
+                    let p = f.inputs[k];
+                    let base = *in_ptr[p.argument].get_or_insert_with(|| {
+                        b.ins()
+                            .load(ptr, flags, ins, (p.argument as i32) * (ptr.bytes() as i32))
+                    });
+                    b.ins().load(types::F64, flags, base, slot(p.offset))
+                }
+                Node::Const(c) => b.ins().f64const(c),
+                Node::Add(x, y) => b.ins().fadd(v(x), v(y)),
+                Node::Sub(x, y) => b.ins().fsub(v(x), v(y)),
+                Node::Mul(x, y) => b.ins().fmul(v(x), v(y)),
+                Node::Div(x, y) => b.ins().fdiv(v(x), v(y)),
+                Node::Neg(x) => b.ins().fneg(v(x)),
+                Node::Sin(x) | Node::Cos(x) => match schedule.partner[i] {
+                    Some(other) => {
+                        let slot = *pair_slot.get_or_insert_with(|| {
+                            b.create_sized_stack_slot(StackSlotData::new(
+                                StackSlotKind::ExplicitSlot,
+                                16,
+                                3,
+                            ))
+                        });
+                        let address = b.ins().stack_addr(ptr, slot, 0);
+                        b.ins().call(calls.sin_cos, &[v(x), address]);
+                        let sin = b.ins().load(types::F64, flags, address, 0);
+                        let cos = b.ins().load(types::F64, flags, address, 8);
+                        let (mine, theirs) = match nodes[i] {
+                            Node::Sin(_) => (sin, cos),
+                            _ => (cos, sin),
+                        };
+                        values[other] = Some(theirs);
+                        mine
+                    }
+                    None => {
+                        let callee = match nodes[i] {
+                            Node::Sin(_) => calls.sin,
+                            _ => calls.cos,
+                        };
+                        let call = b.ins().call(callee, &[v(x)]);
+                        b.inst_results(call)[0]
+                    }
+                },
             };
-            let base = out_base(b, &mut out_ptr, c.report.argument);
-            b.ins().store(flags, reported, base, slot(c.report.offset));
-            let code = b.ins().iconst(types::I32, i64::from(c.code));
-            b.ins().return_(&[code]);
-            b.seal_block(pass);
-            b.switch_to_block(pass);
-            // A pointer loaded in a failure block does not dominate what follows.
-            out_ptr = [None; MAX_ARGUMENTS];
+            values[i] = Some(value);
         }
-    }
-    for s in &f.stores {
-        let base = out_base(b, &mut out_ptr, s.place.argument);
-        let mut v = output(s.output);
-        if s.kind == StoreKind::Add {
-            let old = b.ins().load(types::F64, flags, base, slot(s.place.offset));
-            v = b.ins().fadd(old, v);
+        let output = |o: usize| {
+            let node = f.dag.outputs()[o];
+            values[node].unwrap_or_else(|| unreachable!("output {o} before its node {node}"))
+        };
+        for action in &schedule.after[position] {
+            match *action {
+                Action::Check(k) => {
+                    let c = &f.checks[k];
+                    let value = output(c.value);
+                    let zero = zero.unwrap_or_else(|| unreachable!("a check without its zero"));
+                    let positive = b.ins().fcmp(FloatCC::GreaterThan, value, zero);
+                    let pass = b.create_block();
+                    let fail = b.create_block();
+                    b.ins().brif(positive, pass, &[], fail, &[]);
+                    b.seal_block(fail);
+                    b.switch_to_block(fail);
+                    let reported = match c.scale {
+                        Some(s) => b.ins().fdiv(value, output(s)),
+                        None => value,
+                    };
+                    let base = out_base(b, &mut out_ptr, c.report.argument);
+                    b.ins().store(flags, reported, base, slot(c.report.offset));
+                    let code = b.ins().iconst(types::I32, i64::from(c.code));
+                    b.ins().return_(&[code]);
+                    b.seal_block(pass);
+                    b.switch_to_block(pass);
+                    // A pointer loaded in a failure block does not dominate what follows.
+                    out_ptr = [None; MAX_ARGUMENTS];
+                }
+                Action::Store(k) => {
+                    let s = &f.stores[k];
+                    let base = out_base(b, &mut out_ptr, s.place.argument);
+                    let mut v = output(s.output);
+                    if s.kind == StoreKind::Add {
+                        let old = b.ins().load(types::F64, flags, base, slot(s.place.offset));
+                        v = b.ins().fadd(old, v);
+                    }
+                    b.ins().store(flags, v, base, slot(s.place.offset));
+                }
+            }
         }
-        b.ins().store(flags, v, base, slot(s.place.offset));
     }
     let ok = b.ins().iconst(types::I32, 0);
     b.ins().return_(&[ok]);

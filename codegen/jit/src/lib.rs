@@ -23,7 +23,8 @@
 mod compile;
 mod function;
 mod module;
+mod schedule;
 
-pub use compile::{compile, JitError, MAX_NODES, MAX_NODES_VARIABLE};
+pub use compile::{compile, JitError, DUMP_VARIABLE, MAX_NODES, MAX_NODES_VARIABLE};
 pub use function::{Check, Function, Place, Store, StoreKind, MAX_ARGUMENTS};
 pub use module::{CallError, CompiledFunction, Module};

@@ -46,7 +46,7 @@ pub struct MeshKernels {
     /// The positions of the `shape` items by element, when every shape has an element form.
     pub(crate) shapes: Option<ShapeKernels>,
     /// What changes in a beam element from one state to the next.
-    pub(crate) change: ChangeKernels,
+    pub change: ChangeKernels,
 }
 
 /// The positions of the `shape` items of a mesh model: one element's samples, the particle's

@@ -24,16 +24,16 @@ pub(crate) const SHARED_PREFIX: &str = "#shared";
 
 /// The kernels of what changes in one beam element.
 #[derive(Clone, Debug)]
-pub(crate) struct ChangeKernels {
+pub struct ChangeKernels {
     /// The element's right-hand side ([`Slot::Rhs`]) and the entries of its mass matrix that
     /// change ([`Slot::Mass`], `i <= j`, in the order of `mass_entries`), reading the shared
     /// values as inputs named [`SHARED_PREFIX`]`k`.
-    pub(crate) change: Kernel,
+    pub change: Kernel,
     /// The shared values ([`Slot::Shape`] `k` for value `k`) over the element's inputs, of
     /// which it reads only the parameters and the coordinates that are not the field's.
-    pub(crate) shared: Kernel,
+    pub shared: Kernel,
     /// The mass entries `(i, j)` of `change`, `i <= j`.
-    pub(crate) mass_entries: Vec<(usize, usize)>,
+    pub mass_entries: Vec<(usize, usize)>,
 }
 
 /// Whether a term of an element's mass matrix changes with the state: it reads something

@@ -263,3 +263,75 @@ fn a_function_the_backend_refuses_is_named_and_the_run_goes_on_interpreted() {
         .as_str()
         .is_some_and(|f| f.contains("`FLEXLINK_JIT_MAX_NODES` = `many`")));
 }
+
+/// Every shipped scenario whose model has a kernel compiled into the binary gives the same CSV
+/// rows with `--evaluator jit` as with `--evaluator compiled`, within 1e-12 relative (cut short
+/// as `simulate::scenarios` cuts them; `tests/at_scale` runs them in full). The same programs
+/// run, so in practice the rows are the same bit for bit; on a mesh the compiled model's
+/// assembly and the run-time one's are different code over the same element kernels.
+#[test]
+fn every_scenario_with_a_compiled_kernel_writes_the_same_csv_compiled_at_run_time() {
+    use flexlink::simulate::{self, load_model_with, write_csv, Method};
+    use flexlink::Evaluator;
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let out = scratch("scenario_csv");
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .expect("scenarios")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    let mut compared = Vec::new();
+    for path in paths {
+        let mut s = simulate::read_scenario(Some(&path)).unwrap_or_else(|e| panic!("{e}"));
+        let name = path.file_stem().and_then(|n| n.to_str()).expect("a name");
+        let text = std::fs::read_to_string(&s.model).expect("model file");
+        if simulate::compiled_kernel(&text).is_none() {
+            continue;
+        }
+        let adaptive = s.integrator.method == Method::Hht && s.integrator.rtol.is_some();
+        s.t_end = s.t_end.min(if adaptive { 2.0 } else { 0.3 });
+        let run = |evaluator: Evaluator| {
+            let loader = move |p: &std::path::Path, t: &str| load_model_with(p, t, evaluator);
+            let r = simulate::run(&s, &loader, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
+            assert!(r.error.is_none(), "{}: {:?}", path.display(), r.error);
+            assert_eq!(
+                (r.evaluator_kind, r.fallback.as_deref()),
+                (Some(evaluator), None),
+                "{}",
+                path.display()
+            );
+            let file = out.join(format!("{name}-{}.csv", evaluator.as_str()));
+            write_csv(&r, &file).expect("csv written");
+            std::fs::read_to_string(&file).expect("csv")
+        };
+        let (compiled, jit) = (run(Evaluator::Compiled), run(Evaluator::Jit));
+        let rows = |csv: &str| -> Vec<Vec<f64>> {
+            csv.lines()
+                .skip(2)
+                .map(|l| l.split(',').map(|x| x.parse().expect("a number")).collect())
+                .collect()
+        };
+        let (a, b) = (rows(&compiled), rows(&jit));
+        assert!(a.len() > 10, "{}: {} rows", path.display(), a.len());
+        assert_eq!(a.len(), b.len(), "{}", path.display());
+        let mut worst = 0.0f64;
+        for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+            assert_eq!(x.len(), y.len(), "{}", path.display());
+            for (c, (p, q)) in x.iter().zip(y).enumerate() {
+                let scale = p.abs().max(q.abs());
+                let relative = if p == q { 0.0 } else { (p - q).abs() / scale };
+                worst = worst.max(relative);
+                assert!(
+                    relative <= 1e-12,
+                    "{}: row {k} column {c}: compiled {p:e}, jit {q:e}",
+                    path.display()
+                );
+            }
+        }
+        println!("{}: worst relative difference {worst:e}", path.display());
+        compared.push(name.to_string());
+    }
+    // The default slew, its 8-element mesh and the two-link arm at least.
+    assert!(compared.len() >= 3, "compared {compared:?}");
+}

@@ -262,31 +262,46 @@ fn jit_beam_particle_8_element_kernels_equal_its_compiled_kernel() {
         .position(|p| p == "l")
         .expect("the beam's length");
     agree_on(&mut native, &mut compiled, Some((iu, il)));
-    // The accelerations, assembled and solved in arrow storage, against the interpreter's:
-    // the same assembly and factorization, the element programs native on one side.
+    // The accelerations in arrow storage: natively by the factors of the fixed part of M and
+    // the element's changing part, as the compiled mesh runs them (the same element
+    // programs: to 1e-13), and against the interpreter's, which assembles and factors M whole
+    // (another order of the same operations: to 1e-12, as the assembly's own tests compare
+    // the two solves).
     let mut native = InterpretedModel::<Dyn>::new(&eom).expect("the model interprets");
     assert!(native.compile_mesh().expect("the element programs compile"));
     let mut mesh = InterpretedModel::<Dyn>::new(&eom).expect("the model interprets");
     assert!(!mesh.mesh_is_native());
+    let mut compiled_mesh = flexlink::kernels::BeamParticle8Mesh::new(Default::default());
     let mut rng = Rng(0x51ed_2701_f00d_cafe);
     let n = mesh.coordinates().len();
     for round in 0..40 {
         let params: Vec<f64> = (0..5).map(|_| rng.range(0.5, 2.0)).collect();
         native.set_parameters(&params).expect("parameters");
         mesh.set_parameters(&params).expect("parameters");
+        compiled_mesh.set_parameters(&params).expect("parameters");
         let mut q = DVector::from_fn(n, |_, _| rng.range(-0.1, 0.1));
         // The particle on the beam: `u` in (0, l).
         q[iu] = rng.range(0.05, 0.95) * params[il];
         let qd = DVector::from_fn(n, |_, _| rng.range(-2.0, 2.0));
         let u = [rng.range(-5.0, 5.0), rng.range(-5.0, 5.0)];
-        let (mut a, mut b) = (DVector::zeros(n), DVector::zeros(n));
+        let (mut a, mut b, mut c) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
         assert!(native.accelerations(&q, &qd, &u, &mut a).expect("solves"));
         assert!(mesh.accelerations(&q, &qd, &u, &mut b).expect("solves"));
+        assert!(compiled_mesh
+            .accelerations(&q, &qd, &u, &mut c)
+            .expect("solves"));
         same(
-            &format!("accelerations (round {round})"),
+            &format!("accelerations against the compiled mesh (round {round})"),
             a.as_slice(),
-            b.as_slice(),
+            c.as_slice(),
         );
+        let scale = b.amax();
+        for (k, (x, y)) in a.iter().zip(b.iter()).enumerate() {
+            assert!(
+                (x - y).abs() <= 1e-12 * scale,
+                "accelerations against the interpreter (round {round})[{k}]: {x:e}, {y:e}"
+            );
+        }
     }
 }
 
