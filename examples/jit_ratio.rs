@@ -5,7 +5,8 @@
 //! runs for it, against the element programs compiled at run time and assembled by the same
 //! runtime): `eval_dynamics` (on a mesh M, K, r, T and V assembled into dense matrices) and the
 //! accelerations a time step calls (assembled and solved in arrow storage). The goal of each
-//! ratio is at most 1.5 (docs/jit.md).
+//! ratio is at most 1.5 (docs/jit.md). Last, the compile times of `beam_particle`,
+//! `two_link_flexible` and the 64-element mesh's element programs (goals 5, 30 and 30 ms).
 //!
 //! The two sides of a pair run in turn, A B A B, many short runs each, and each side's figure
 //! is its fastest run: on a shared host the fastest run is the least disturbed one, and
@@ -202,6 +203,44 @@ fn main() -> Result<(), String> {
     print(
         "beam_particle_8 accelerations",
         pair(runs, &compiled, &jit, &states, Call::Accelerations)?,
+    );
+
+    // Compile time, lowered programs to callable functions (derivation and lowering done
+    // once before), the fastest of a few compilations.
+    let compiles = (runs / 20).max(3);
+    let fastest = |f: &mut dyn FnMut() -> Result<(), String>| -> Result<f64, String> {
+        let mut best = f64::INFINITY;
+        for _ in 0..compiles {
+            let start = Instant::now();
+            f()?;
+            best = best.min(start.elapsed().as_secs_f64());
+        }
+        Ok(best * 1e3)
+    };
+    for (name, text) in [
+        ("beam_particle", include_str!("../model/beam_particle.flex")),
+        (
+            "two_link_flexible",
+            include_str!("../model/two_link_flexible.flex"),
+        ),
+    ] {
+        let lowered = LoweredModel::new(&derive(text)?).map_err(|e| fail(&e))?;
+        let ms = fastest(&mut || {
+            JitModel::<Dyn>::from_lowered(&lowered)
+                .map(drop)
+                .map_err(|e| fail(&e))
+        })?;
+        println!("compile {name:<28} {ms:>8.2} ms (fastest of {compiles})");
+    }
+    let eom = derive(include_str!("../scenarios/beam_particle_64.flex"))?;
+    let model = InterpretedModel::<Dyn>::new(&eom).map_err(|e| fail(&e))?;
+    let ms = fastest(&mut || {
+        let mut m = model.clone();
+        m.compile_mesh().map(drop).map_err(|e| fail(&e))
+    })?;
+    println!(
+        "compile {:<28} {ms:>8.2} ms (fastest of {compiles})",
+        "beam_particle_64 (mesh)"
     );
     Ok(())
 }
