@@ -399,3 +399,42 @@ fn radau_on_a_compiled_mesh_kernel_with_its_arrow_structure_does_not_allocate() 
         "radau allocated {n} times in {steps} steps at Const<18>"
     );
 }
+
+#[test]
+fn steps_on_mesh_element_programs_compiled_at_run_time_do_not_allocate() {
+    // The eight-element beam as `simulate` runs a mesh model file by default: the element
+    // programs compiled at run time, written into the element's terms in place, the fixed part
+    // of M factored once and the changing part native (RK4), Newton's matrix assembled (HHT).
+    let text = include_str!("../model/beam_particle_8.flex");
+    let eom = EquationsOfMotion::from_source_for_kernels(text)
+        .unwrap_or_else(|d| panic!("{}", d.render("model/beam_particle_8.flex", text)));
+    let mut model = InterpretedModel::<Dyn>::new(&eom).unwrap();
+    assert!(model.compile_mesh().unwrap());
+    model.set_parameters(&[0.5, 20.0, 1.0, 0.1, 9.81]).unwrap();
+    let n = model.coordinates().len();
+    let at = |name: &str| model.coordinates().iter().position(|c| c == name).unwrap();
+    let (u, theta) = (at("u"), at("theta"));
+    let law = move |_: f64, q: &DVector<f64>, qd: &DVector<f64>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[theta]) - 0.6 * qd[theta];
+        out[1] = -3.0 * (q[u] - 0.6) - 0.5 * qd[u];
+    };
+    let mut q = DVector::zeros(n);
+    q[u] = 0.3;
+    let mut qd = DVector::zeros(n);
+    qd[theta] = 0.5;
+    let start = State::new(0.0, q, qd);
+    let mut sys = Dynamics::new(&model, law);
+    let (n, steps) = count(&mut Rk4::new(start.clone(), 2e-5).unwrap(), &mut sys, 0.004);
+    assert!(steps > 100);
+    assert_eq!(
+        n, 0,
+        "rk4 allocated {n} times in {steps} steps on the native mesh"
+    );
+    let mut hht = Hht::new(start, 1e-3, -0.1, 1e-8, 1e-10).unwrap();
+    let (n, steps) = count(&mut hht, &mut sys, 0.2);
+    assert!(steps > 100);
+    assert_eq!(
+        n, 0,
+        "hht allocated {n} times in {steps} steps on the native mesh"
+    );
+}
