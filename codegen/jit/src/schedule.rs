@@ -94,10 +94,22 @@ impl Schedule {
 /// before it (the machine-code generator places arithmetic at its first use after the loads,
 /// stores and calls, so the order of those is what decides how long values live). Nodes no
 /// root needs are left out.
-fn calls_first(nodes: &[Node], roots: impl IntoIterator<Item = usize>) -> Vec<usize> {
+fn calls_first(nodes: &[Node], roots: impl IntoIterator<Item = usize> + Clone) -> Vec<usize> {
+    // What the roots need at all; the calls among it come first.
+    let mut reached = vec![false; nodes.len()];
+    for r in roots.clone() {
+        reached[r] = true;
+    }
+    for i in (0..nodes.len()).rev() {
+        if reached[i] {
+            for c in nodes[i].children() {
+                reached[c] = true;
+            }
+        }
+    }
     let mut needed = vec![false; nodes.len()];
     for i in (0..nodes.len()).rev() {
-        if matches!(nodes[i], Node::Sin(_) | Node::Cos(_)) {
+        if reached[i] && matches!(nodes[i], Node::Sin(_) | Node::Cos(_)) {
             needed[i] = true;
         }
         if needed[i] {
@@ -183,8 +195,10 @@ mod tests {
             Node::Cos(5),
         ];
         assert_eq!(calls_first(&d, [2, 6, 7]), vec![3, 4, 5, 6, 7, 0, 1, 2]);
-        // Only what a root needs, depth first from each root in turn.
-        assert_eq!(calls_first(&d[..3], [2]), vec![0, 1, 2]);
+        // Only what a root needs, depth first from each root in turn: no call for a root
+        // that needs none.
+        assert_eq!(calls_first(&d, [2]), vec![0, 1, 2]);
+        assert_eq!(calls_first(&d, [6, 2]), vec![3, 4, 5, 6, 0, 1, 2]);
         assert_eq!(calls_first(&d[..3], []), Vec::<usize>::new());
         let p = partners(&d);
         assert_eq!((p[6], p[7], p[2]), (Some(7), Some(6), None));
