@@ -112,6 +112,8 @@ pub struct ShapeInfo {
     pub curve: bool,
     /// Its number of positions (one for a point).
     pub points: usize,
+    /// The components of each position: 2 in the plane (`x`, `y`), 3 in space (`x`, `y`, `z`).
+    pub dimension: usize,
     /// The unit of its positions (`""` where the model gives none).
     pub unit: String,
 }
@@ -410,9 +412,10 @@ where
         &[]
     }
 
-    /// The positions of every shape in the plane at configuration `q`: `x` then `y` of each
-    /// point, shape after shape, into `out` (twice the total number of points). For pictures,
-    /// not for time steps: it may allocate.
+    /// The positions of every shape at configuration `q`: `x`, `y` (and `z` for a shape in
+    /// space) of each point, shape after shape, into `out` (each shape's
+    /// [`ShapeInfo::dimension`] times its points, summed). For pictures, not for time steps:
+    /// it may allocate.
     fn eval_shapes(&self, q: &Vector<D>, out: &mut [f64]) -> Result<(), EvalError> {
         let _ = q;
         if out.is_empty() {

@@ -2841,12 +2841,14 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             name: "beam",
             curve: true,
             points: 17,
+            dimension: 2,
             unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "payload",
             curve: false,
             points: 1,
+            dimension: 2,
             unit: "m",
         },
     ];

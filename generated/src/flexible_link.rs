@@ -378,7 +378,7 @@ pub fn jacobians(
     out.mass_position[Q3][Q2] = 0.0;
     out.mass_position[Q3][Q3] = 0.0;
 }
-/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw.
+/// Evaluates the positions of the `shape` items (`x`, `y` and, for a shape in space, `z` of each point, shape after shape), what pictures of the arm draw.
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     let t0 = cos(q[Q1]);
@@ -749,6 +749,7 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             name: "link",
             curve: true,
             points: 17,
+            dimension: 2,
             unit: "m",
         },
     ];

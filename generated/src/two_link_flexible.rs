@@ -3748,7 +3748,7 @@ pub fn jacobians(
     out.mass_position[B4][B3] = 0.0;
     out.mass_position[B4][B4] = 0.0;
 }
-/// Evaluates the positions of the `shape` items in the plane (`x` then `y` of each point, shape after shape), what pictures of the arm draw.
+/// Evaluates the positions of the `shape` items (`x`, `y` and, for a shape in space, `z` of each point, shape after shape), what pictures of the arm draw.
 #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_lines)]
 pub fn shapes(p: &Params, q: &[f64; N], out: &mut [f64; NS]) {
     let t0 = sin(q[THETA1]);
@@ -7115,24 +7115,28 @@ impl ::flexlink_kernel_api::Kernel<N> for Kernel {
             name: "link1",
             curve: true,
             points: 17,
+            dimension: 2,
             unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "link2",
             curve: true,
             points: 17,
+            dimension: 2,
             unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "motor",
             curve: false,
             points: 1,
+            dimension: 2,
             unit: "m",
         },
         ::flexlink_kernel_api::Shape {
             name: "payload",
             curve: false,
             points: 1,
+            dimension: 2,
             unit: "m",
         },
     ];

@@ -11,4 +11,4 @@ shape beam: "m" = p over s;
 shape tip = at(p, x, l)[0];
 shape trail = [x, 0];
 shape moving = dt(at(p, x, l));
-shape flat = [x, w, 0] over x;
+shape flat = [x, w, 0, 1] over x;

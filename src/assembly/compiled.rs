@@ -385,6 +385,7 @@ impl<K: MeshKernel<N, NE>, const N: usize, const NE: usize> CompiledMesh<K, N, N
                     name: s.name.into(),
                     curve: s.curve,
                     points: s.points,
+                    dimension: s.dimension,
                     unit: s.unit.into(),
                 })
                 .collect()

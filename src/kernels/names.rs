@@ -42,6 +42,7 @@ impl Names {
                     name: s.name.to_string(),
                     curve: s.curve,
                     points: s.points,
+                    dimension: s.dimension,
                     unit: s.unit.to_string(),
                 })
                 .collect(),
@@ -72,6 +73,7 @@ impl Names {
                     name: s.declaration.name.name.clone(),
                     curve: s.over.is_some(),
                     points: s.points.len(),
+                    dimension: s.dimension,
                     unit: s.declaration.unit.clone().unwrap_or_default(),
                 })
                 .collect(),

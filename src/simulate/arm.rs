@@ -1,5 +1,6 @@
-//! The arm in the inertial plane at chosen instants: the model's `shape` items evaluated at
-//! the sampled rows, what the strobe picture and the animation draw. Deflections may be
+//! The arm at chosen instants: the model's `shape` items evaluated at the sampled rows, what
+//! the strobe picture and the animation draw (in the inertial plane, or for shapes in space
+//! as a top view and a side view). Deflections may be
 //! exaggerated about the rigid arm (the same configuration with every elastic coordinate at
 //! zero), so that a stiff beam's bending shows; the factor is stated on the pictures.
 
@@ -13,14 +14,49 @@ const MAX_FRAMES: usize = 240;
 /// Most positions on the traced path of a point; longer runs are subsampled evenly.
 const MAX_PATH: usize = 2000;
 
-/// The shapes of a model at one instant: per shape, its positions `[x, y]`.
+/// The shapes of a model at one instant: per shape, its positions `[x, y, z]` (`z` zero for
+/// a shape in the plane).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Frame {
     /// The time.
     pub t: f64,
     /// One list of positions per shape, in [`ArmFrames::shapes`] order.
-    pub shapes: Vec<Vec<[f64; 2]>>,
+    pub shapes: Vec<Vec<[f64; 3]>>,
 }
+
+/// What one panel of a picture shows: two axes of the positions, horizontal then vertical.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct View {
+    /// How the panel is captioned (empty for the one view of a planar arm).
+    pub name: &'static str,
+    /// The indices of the horizontal and vertical axes in a position (`0` x, `1` y, `2` z).
+    pub axes: [usize; 2],
+}
+
+impl View {
+    /// The names of the two axes, e.g. `["x", "z"]`.
+    pub fn axis_names(&self) -> [&'static str; 2] {
+        self.axes.map(|i| ["x", "y", "z"][i.min(2)])
+    }
+}
+
+/// The one view of an arm in the plane.
+const PLANE: [View; 1] = [View {
+    name: "",
+    axes: [0, 1],
+}];
+
+/// The views of an arm in space (z up): from above, and from the side along -y.
+const SPACE: [View; 2] = [
+    View {
+        name: "top view",
+        axes: [0, 1],
+    },
+    View {
+        name: "side view",
+        axes: [0, 2],
+    },
+];
 
 /// The arm at the instants of a run's pictures.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -33,11 +69,23 @@ pub struct ArmFrames {
     pub frames: Vec<Frame>,
     /// The path of each point shape (or, without points, of each curve's far end) over the
     /// run.
-    pub paths: Vec<(String, Vec<[f64; 2]>)>,
+    pub paths: Vec<(String, Vec<[f64; 3]>)>,
     /// The factor the deflections are drawn with (1: to scale).
     pub exaggeration: f64,
     /// Why the shapes could not be evaluated, when they could not.
     pub error: Option<String>,
+}
+
+impl ArmFrames {
+    /// The panels a picture of these shapes has: one for an arm in the plane, a top and a side
+    /// view when a shape is in space.
+    pub fn views(&self) -> &'static [View] {
+        if self.shapes.iter().any(|s| s.dimension == 3) {
+            &SPACE
+        } else {
+            &PLANE
+        }
+    }
 }
 
 /// The frames of a run's rows (time, then the coordinates, as the CSV holds them).
@@ -205,7 +253,7 @@ impl<M: ?Sized> Evaluator<'_, M> {
         let coordinates = row.get(1..1 + n).ok_or(ShapeError::ShortRow)?;
         let q =
             Vector::from_iterator_generic(dim, nalgebra::Const::<1>, coordinates.iter().copied());
-        let total: usize = self.shapes.iter().map(|s| 2 * s.points).sum();
+        let total: usize = self.shapes.iter().map(|s| s.dimension * s.points).sum();
         let mut values = vec![0.0; total];
         self.model.eval_shapes(&q, &mut values)?;
         if self.exaggeration != 1.0 && self.elastic.iter().any(|e| *e) {
@@ -222,9 +270,12 @@ impl<M: ?Sized> Evaluator<'_, M> {
             }
         }
         let mut shapes = Vec::with_capacity(self.shapes.len());
-        let mut at = values.chunks_exact(2).map(|c| [c[0], c[1]]);
+        let mut rest = values.as_slice();
         for s in self.shapes {
-            shapes.push(at.by_ref().take(s.points).collect());
+            let (own, after) = rest.split_at((s.dimension * s.points).min(rest.len()));
+            rest = after;
+            let position = |c: &[f64]| [0, 1, 2].map(|i| c.get(i).copied().unwrap_or(0.0));
+            shapes.push(own.chunks_exact(s.dimension.max(1)).map(position).collect());
         }
         Ok(Frame {
             t: row.first().copied().unwrap_or(f64::NAN),

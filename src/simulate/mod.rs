@@ -26,7 +26,7 @@ mod work;
 use std::path::{Path, PathBuf};
 
 pub use animate::{animation, write_arm_animation};
-pub use arm::{ArmFrames, Frame};
+pub use arm::{ArmFrames, Frame, View};
 pub use derivative::derivative;
 pub use driver::{simulate, Event, Report};
 pub use events::EVENT_SAMPLES;

@@ -1,13 +1,14 @@
 //! The strobe picture of the arm: its shapes in the inertial plane at the chosen instants,
 //! early ones pale and late ones dark, on equal axes, with the hub marked, the path of the
-//! payload, a time legend and the exaggeration of the deflections stated in the title.
+//! payload, a time legend and the exaggeration of the deflections stated in the title. An arm
+//! in space is drawn twice, in a top view and a side view, one panel under the other.
 
 use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::arm::ArmFrames;
+use super::arm::{ArmFrames, View};
 use super::driver::Report;
 use super::figure::FigureError;
 use super::raster::{register_font, write_png, FAMILY};
@@ -31,9 +32,9 @@ pub(super) fn fade(k: usize, n: usize) -> RGBColor {
     RGBColor(mix(170.0, 8.0), mix(200.0, 48.0), mix(235.0, 107.0))
 }
 
-/// The region the picture shows: every position of the strobe instants and paths and the hub,
+/// The region a view shows: every position of the strobe instants and paths and the hub,
 /// padded; `None` without positions.
-pub(super) fn extent(arm: &ArmFrames) -> Option<((f64, f64), (f64, f64))> {
+pub(super) fn extent(arm: &ArmFrames, view: View) -> Option<((f64, f64), (f64, f64))> {
     let mut lo = [0.0f64, 0.0];
     let mut hi = [0.0f64, 0.0];
     let positions = arm
@@ -43,7 +44,11 @@ pub(super) fn extent(arm: &ArmFrames) -> Option<((f64, f64), (f64, f64))> {
         .flat_map(|f| f.shapes.iter().flatten())
         .chain(arm.paths.iter().flat_map(|(_, p)| p));
     let mut any = false;
-    for p in positions.filter(|p| p[0].is_finite() && p[1].is_finite()) {
+    let [a, b] = view.axes;
+    for p in positions
+        .map(|p| [p[a], p[b]])
+        .filter(|p| p[0].is_finite() && p[1].is_finite())
+    {
         any = true;
         for i in 0..2 {
             lo[i] = lo[i].min(p[i]);
@@ -58,30 +63,30 @@ pub(super) fn extent(arm: &ArmFrames) -> Option<((f64, f64), (f64, f64))> {
 /// A picture's pixel size and its x and y ranges.
 type Layout = ((u32, u32), (f64, f64), (f64, f64));
 
-/// The pixel size and axis ranges of a picture with equal scales on both axes: the plotting
+/// The pixel size and axis ranges of a panel with equal scales on both axes: the plotting
 /// area is measured on a throwaway drawing of the same size and title, then the ranges are
 /// widened to its exact aspect.
-fn layout(report: &Report) -> Option<Layout> {
-    let ((x0, x1), (y0, y1)) = extent(&report.arm)?;
+fn layout(report: &Report, view: View) -> Option<Layout> {
+    let ((x0, x1), (y0, y1)) = extent(&report.arm, view)?;
     let plot_w = f64::from(WIDTH - 2 * MARGIN - Y_LABELS);
     let plot_h = ((y1 - y0) * plot_w / (x1 - x0)).clamp(240.0, 900.0);
     let size = (WIDTH, plot_h.round() as u32 + 2 * MARGIN + X_LABELS + TITLE);
-    let (w, h) = plot_pixels(report, size)?;
+    let (w, h) = plot_pixels(&title(report, view), size)?;
     let per_pixel = ((x1 - x0) / w).max((y1 - y0) / h);
     let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
     let (hw, hh) = (w * per_pixel / 2.0, h * per_pixel / 2.0);
     Some((size, (cx - hw, cx + hw), (cy - hh, cy + hh)))
 }
 
-/// The plotting area's width and height in pixels in a picture of `size`.
-fn plot_pixels(report: &Report, size: (u32, u32)) -> Option<(f64, f64)> {
+/// The plotting area's width and height in pixels in a picture of `size` captioned `caption`.
+fn plot_pixels(caption: &str, size: (u32, u32)) -> Option<(f64, f64)> {
     let mut text = String::new();
     let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
     let chart = ChartBuilder::on(&root)
         .margin(MARGIN)
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
-        .caption(title(report), (FAMILY, 18))
+        .caption(caption, (FAMILY, 18))
         .build_cartesian_2d(0.0..1.0, 0.0..1.0)
         .ok()?;
     let (w, h) = chart.plotting_area().dim_in_pixel();
@@ -98,24 +103,42 @@ pub(super) fn scale_note(report: &Report) -> String {
     }
 }
 
-/// The title: the model, the instants and how deflections are drawn.
-fn title(report: &Report) -> String {
-    format!(
+/// The title of a panel: the model, the instants and how deflections are drawn, and the view
+/// when there are several.
+fn title(report: &Report, view: View) -> String {
+    let title = format!(
         "{}: the arm at {} instants ({})",
         report.model,
         report.arm.strobe.len(),
         scale_note(report)
-    )
+    );
+    match view.name {
+        "" => title,
+        name => format!("{title}, {name}"),
+    }
+}
+
+/// The panels of the picture (one per view) and its whole pixel size; `None` without
+/// positions to draw.
+fn panels(report: &Report) -> Option<((u32, u32), Vec<(View, Layout)>)> {
+    let panels: Vec<(View, Layout)> = report
+        .arm
+        .views()
+        .iter()
+        .filter_map(|v| layout(report, *v).map(|l| (*v, l)))
+        .collect();
+    let height = panels.iter().map(|(_, ((_, h), _, _))| h).sum();
+    (!panels.is_empty()).then_some(((WIDTH, height), panels))
 }
 
 /// Writes the strobe picture as SVG; `Ok(false)` when the model has no shapes to draw.
 pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, FigureError> {
     register_font();
-    let Some((size, xs, ys)) = layout(report) else {
+    let Some((size, panels)) = panels(report) else {
         return Ok(false);
     };
     let root = SVGBackend::new(path, size).into_drawing_area();
-    draw(&root, report, xs, ys).map_err(|e| FigureError::draw(path, e))?;
+    draw_panels(&root, report, &panels).map_err(|e| FigureError::draw(path, e))?;
     root.present().map_err(|e| FigureError::draw(path, e))?;
     Ok(true)
 }
@@ -123,20 +146,40 @@ pub fn write_arm_svg(report: &Report, path: &Path) -> Result<bool, FigureError> 
 /// Writes the strobe picture as PNG; `Ok(false)` when the model has no shapes to draw.
 pub fn write_arm_png(report: &Report, path: &Path) -> Result<bool, FigureError> {
     register_font();
-    let Some((size, xs, ys)) = layout(report) else {
+    let Some((size, panels)) = panels(report) else {
         return Ok(false);
     };
     write_png(path, size, |root| {
-        draw(&root, report, xs, ys).map_err(|e| FigureError::draw(path, e))?;
+        draw_panels(&root, report, &panels).map_err(|e| FigureError::draw(path, e))?;
         root.present().map_err(|e| FigureError::draw(path, e))
     })?;
     Ok(true)
 }
 
-/// Draws the picture on any backend.
+/// Draws the panels one under the other, on any backend.
+fn draw_panels<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    report: &Report,
+    panels: &[(View, Layout)],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut rest = root.clone();
+    for (k, (view, ((_, height), xs, ys))) in panels.iter().enumerate() {
+        if k + 1 == panels.len() {
+            draw(&rest, report, *view, *xs, *ys)?;
+        } else {
+            let (panel, below) = rest.split_vertically(*height);
+            draw(&panel, report, *view, *xs, *ys)?;
+            rest = below;
+        }
+    }
+    Ok(())
+}
+
+/// Draws one panel of the picture on any backend.
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     report: &Report,
+    view: View,
     xs: (f64, f64),
     ys: (f64, f64),
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
@@ -144,16 +187,18 @@ fn draw<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let unit = arm.shapes.first().map_or("", |s| s.unit.as_str());
     let axis = |n: &str| super::plot::label(n, unit);
+    let [a, b] = view.axes;
+    let [x_name, y_name] = view.axis_names();
     let mut chart = ChartBuilder::on(root)
         .margin(MARGIN)
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
-        .caption(title(report), (FAMILY, 18))
+        .caption(title(report, view), (FAMILY, 18))
         .build_cartesian_2d(xs.0..xs.1, ys.0..ys.1)?;
     chart
         .configure_mesh()
-        .x_desc(axis("x"))
-        .y_desc(axis("y"))
+        .x_desc(axis(x_name))
+        .y_desc(axis(y_name))
         .x_label_formatter(&super::plot::tick)
         .y_label_formatter(&super::plot::tick)
         .label_style((FAMILY, 12))
@@ -163,7 +208,7 @@ fn draw<DB: DrawingBackend>(
     let grey = RGBColor(150, 150, 150);
     let traced: Vec<&str> = arm.paths.iter().map(|(n, _)| n.as_str()).collect();
     for (k, (_, path)) in arm.paths.iter().enumerate() {
-        let series = chart.draw_series(LineSeries::new(path.iter().map(|p| (p[0], p[1])), grey))?;
+        let series = chart.draw_series(LineSeries::new(path.iter().map(|p| (p[a], p[b])), grey))?;
         if k == 0 {
             let what = if arm.shapes.iter().any(|s| !s.curve) {
                 traced.join(", ")
@@ -180,7 +225,7 @@ fn draw<DB: DrawingBackend>(
         let color = fade(k, n);
         let mut labelled = false;
         for (shape, positions) in arm.shapes.iter().zip(&frame.shapes) {
-            let points = positions.iter().map(|p| (p[0], p[1]));
+            let points = positions.iter().map(|p| (p[a], p[b]));
             let series = if shape.curve {
                 chart.draw_series(LineSeries::new(
                     points,

@@ -245,8 +245,8 @@ pub(crate) fn shapes(kernel: &Kernel) -> KernelFunction<'_> {
         kernel,
         reads: Reads::Configuration,
         destination: Destination::Shapes,
-        doc: "Evaluates the positions of the `shape` items in the plane (`x` then `y` of each \
-              point, shape after shape), what pictures of the arm draw."
+        doc: "Evaluates the positions of the `shape` items (`x`, `y` and, for a shape in \
+              space, `z` of each point, shape after shape), what pictures of the arm draw."
             .into(),
     }
 }

@@ -222,11 +222,13 @@ fn shape_items(eom: &EquationsOfMotion) -> Vec<TokenStream> {
             let name = &s.declaration.name.name;
             let curve = s.over.is_some();
             let points = proc_macro2::Literal::usize_unsuffixed(s.points.len());
+            let dimension = proc_macro2::Literal::usize_unsuffixed(s.dimension);
             let unit = s.declaration.unit.clone().unwrap_or_default();
             quote!(::flexlink_kernel_api::Shape {
                 name: #name,
                 curve: #curve,
                 points: #points,
+                dimension: #dimension,
                 unit: #unit,
             })
         })

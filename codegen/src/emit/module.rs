@@ -94,7 +94,11 @@ pub(crate) fn module_items(eom: &EquationsOfMotion, mesh_consts: TokenStream) ->
     let coord_units = eom.coordinates.iter().map(unit);
     let input_units = eom.inputs.iter().map(|(d, _)| unit(d));
     let output_units = eom.outputs.iter().map(|(d, _)| unit(d));
-    let ns: usize = eom.shapes.iter().map(|s| 2 * s.points.len()).sum();
+    let ns: usize = eom
+        .shapes
+        .iter()
+        .map(|s| s.dimension * s.points.len())
+        .sum();
     let ns_lit = Literal::usize_unsuffixed(ns);
     let model_doc = doc(&format!("Parameters of the model `{}`.", eom.name));
     quote! {

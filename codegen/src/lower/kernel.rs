@@ -246,7 +246,8 @@ impl Kernel {
         })
     }
 
-    /// The positions of every `shape` item (`x` then `y` of each point, shape after shape),
+    /// The positions of every `shape` item (the components of each point, `x`, `y` and in
+    /// space `z`, shape after shape),
     /// over the parameters and coordinates; on a mesh, a point at a coordinate (a particle)
     /// has one program per element.
     pub fn shapes(eom: &EquationsOfMotion) -> Result<Kernel, CseError> {
@@ -255,7 +256,7 @@ impl Kernel {
             .filter(|(_, c)| matches!(c, InputClass::Parameter | InputClass::Coordinate))
             .collect();
         let flat =
-            |points: &[[Expr; 2]]| -> Vec<Expr> { points.iter().flatten().cloned().collect() };
+            |points: &[Vec<Expr>]| -> Vec<Expr> { points.iter().flatten().cloned().collect() };
         let base: Vec<Expr> = eom.shapes.iter().flat_map(|s| flat(&s.points)).collect();
         let slots = (0..base.len()).map(Slot::Shape).collect();
         // One piece per element of the mesh (the regions' own pieces are not derived for a
@@ -268,7 +269,7 @@ impl Kernel {
                             .iter()
                             .flat_map(|s| match s.pieces.as_ref().and_then(|p| p.points.get(e)) {
                                 Some(points) => flat(points),
-                                None => vec![Expr::zero(); 2 * s.points.len()],
+                                None => vec![Expr::zero(); s.dimension * s.points.len()],
                             })
                             .collect()
                     })

@@ -88,7 +88,9 @@ pub struct Shape {
     pub curve: bool,
     /// How many positions it has (one for a point).
     pub points: usize,
-    /// The unit of its coordinates in the plane, as the model declares it (`""` where none).
+    /// The components of each position: 2 in the plane (`x`, `y`), 3 in space (`x`, `y`, `z`).
+    pub dimension: usize,
+    /// The unit of its coordinates, as the model declares it (`""` where none).
     pub unit: &'static str,
 }
 
@@ -308,9 +310,9 @@ pub trait Kernel<const N: usize> {
         out: &mut [f64],
     ) -> Result<(), KernelError>;
 
-    /// The positions of every shape in the plane at one configuration: `x` then `y` of each
-    /// point, shape after shape ([`Kernel::SHAPES`]), into a slice of twice their total
-    /// number of points.
+    /// The positions of every shape at one configuration: `x`, `y` (and `z` in space) of each
+    /// point, shape after shape ([`Kernel::SHAPES`]), into a slice of their
+    /// [`Shape::dimension`] times their number of points, summed.
     fn shapes(p: &Self::Params, q: &[f64; N], out: &mut [f64]) -> Result<(), KernelError> {
         let _ = (p, q);
         outputs::<0>(out).map(|_| ())

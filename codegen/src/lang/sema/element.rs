@@ -112,10 +112,12 @@ impl ElementShapes {
         values: Option<&PointValues>,
     ) -> Option<ElementShapes> {
         let segments = super::shape::segments_per_element(elements as i64) as usize;
-        let expand = |p: &[Expr; 2]| -> Option<[Expr; 2]> {
+        // Element kernels draw in the plane; a shape in space is drawn from the whole model.
+        let expand = |p: &[Expr]| -> Option<[Expr; 2]> {
+            let [x, y] = p else { return None };
             match values {
-                Some(v) => Some([v.expand(&p[0]).ok()?, v.expand(&p[1]).ok()?]),
-                None => Some(p.clone()),
+                Some(v) => Some([v.expand(x).ok()?, v.expand(y).ok()?]),
+                None => Some([x.clone(), y.clone()]),
             }
         };
         let mut out = ElementShapes {
@@ -142,6 +144,9 @@ impl ElementShapes {
                 (None, Some(pieces)) if pieces.points.len() == 1 && local.points.len() == 1 => {
                     let piece = pieces.points[0].first()?;
                     let base = &local.points[0];
+                    if base.len() != 2 || piece.len() != 2 {
+                        return None;
+                    }
                     let sum = [&base[0] + &piece[0], &base[1] + &piece[1]];
                     out.particle.push(expand(&sum)?);
                     ShapeSource::Particle

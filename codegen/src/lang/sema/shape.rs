@@ -1,5 +1,5 @@
 //! `shape NAME = EXPR over X;` and `shape NAME = EXPR;`: the geometry of the arm in the
-//! inertial plane, what pictures of the arm draw. A curve is sampled at fixed values of its
+//! inertial plane or in space, what pictures of the arm draw. A curve is sampled at fixed values of its
 //! space variable (evenly within each mesh element, the nodes included), a point is one
 //! position; each sample is an exact expression of the parameters and coordinates, evaluated
 //! like an output.
@@ -16,15 +16,18 @@ use super::{Context, Model, SymbolKind};
 /// a beam of one cubic element is drawn as smoothly as one of eight.
 const CURVE_SEGMENTS: i64 = 16;
 
-/// The geometry of one `shape` item as exact positions in the plane.
+/// The geometry of one `shape` item as exact positions in the plane or in space.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shape {
     /// Its name and `///` documentation.
     pub declaration: Declaration,
     /// The space variable of a curve; `None` for a point.
     pub over: Option<String>,
-    /// The positions `[x, y]`, along a curve from the lower end of its space to the upper.
-    pub points: Vec<[Expr; 2]>,
+    /// The components of each position: 2 in the plane (`[x, y]`), 3 in space (`[x, y, z]`).
+    pub dimension: usize,
+    /// The positions, each of `dimension` components, along a curve from the lower end of its
+    /// space to the upper.
+    pub points: Vec<Vec<Expr>>,
     /// Terms added to the positions while a coordinate lies in one mesh element (a particle at
     /// `u` on a beam of several elements).
     pub pieces: Option<ShapePieces>,
@@ -38,16 +41,17 @@ pub struct ShapePieces {
     /// The mesh nodes, increasing.
     pub breaks: Vec<Expr>,
     /// `points[e][k]` is added to position `k` on element `e`.
-    pub points: Vec<Vec<[Expr; 2]>>,
+    pub points: Vec<Vec<Vec<Expr>>>,
 }
 
 impl Shape {
     /// The same declaration with every position zero, for stub items.
     pub(crate) fn zeroed(&self) -> Shape {
-        let zero = |p: &Vec<[Expr; 2]>| vec![[Expr::zero(), Expr::zero()]; p.len()];
+        let zero = |p: &Vec<Vec<Expr>>| vec![vec![Expr::zero(); self.dimension]; p.len()];
         Shape {
             declaration: self.declaration.clone(),
             over: self.over.clone(),
+            dimension: self.dimension,
             points: zero(&self.points),
             pieces: None,
         }
@@ -78,6 +82,18 @@ impl Context {
             None => self.report(point(value, e.span))?,
         };
         let (points, pieces) = shape;
+        let dimension = points.first().map_or(2, Vec::len);
+        if points
+            .iter()
+            .chain(pieces.iter().flat_map(|s| s.points.iter().flatten()))
+            .any(|p| p.len() != dimension)
+        {
+            self.error(
+                e.span,
+                "a shape's positions are all in the plane or all in space",
+            );
+            return None;
+        }
         for p in points
             .iter()
             .chain(pieces.iter().flat_map(|s| s.points.iter().flatten()))
@@ -99,6 +115,7 @@ impl Context {
         Some(Shape {
             declaration: d.clone(),
             over: over.map(|x| x.name.clone()),
+            dimension,
             points,
             pieces,
         })
@@ -134,32 +151,21 @@ impl Context {
     }
 }
 
-type Sampled = (Vec<[Expr; 2]>, Option<ShapePieces>);
+type Sampled = (Vec<Vec<Expr>>, Option<ShapePieces>);
 
-/// The position of a vector value, or the diagnostic of another kind of value.
-fn position(v: Value, span: Span) -> Checked<[Expr; 2]> {
+/// What a shape must be, for diagnostics.
+const POSITION: &str = "a shape is a position in the plane, `[x, y]`, or in space, `[x, y, z]`";
+
+/// The position of a vector value (2 or 3 components), or the diagnostic of another kind of
+/// value.
+fn position(v: Value, span: Span) -> Checked<Vec<Expr>> {
     match v {
-        Value::Vector(c) if c.len() == 2 => {
-            let mut c = c.into_iter();
-            match (c.next(), c.next()) {
-                (Some(x), Some(y)) => Ok([x, y]),
-                _ => fail(span, "a shape is a position in the plane, `[x, y]`"),
-            }
-        }
+        Value::Vector(c) if c.len() == 2 || c.len() == 3 => Ok(c),
         Value::Vector(c) => fail(
             span,
-            format!(
-                "a shape is a position in the plane, `[x, y]`; found a vector of {} components",
-                c.len()
-            ),
+            format!("{POSITION}; found a vector of {} components", c.len()),
         ),
-        other => fail(
-            span,
-            format!(
-                "a shape is a position in the plane, `[x, y]`; found {}",
-                other.kind()
-            ),
-        ),
+        other => fail(span, format!("{POSITION}; found {}", other.kind())),
     }
 }
 
@@ -256,9 +262,9 @@ mod tests {
     }
 
     /// `R(theta) [a, b]` exactly.
-    fn rotated(theta: &str, a: &Expr, b: &Expr) -> [Expr; 2] {
+    fn rotated(theta: &str, a: &Expr, b: &Expr) -> Vec<Expr> {
         let (s, c) = Expr::sin_cos_of(&Expr::symbol(theta)).unwrap();
-        [&(&c * a) - &(&s * b), &(&s * a) + &(&c * b)]
+        vec![&(&c * a) - &(&s * b), &(&s * a) + &(&c * b)]
     }
 
     #[test]
@@ -275,6 +281,7 @@ mod tests {
         assert_eq!(beam.points.len(), 17);
         assert_eq!(beam.declaration.unit.as_deref(), Some("m"));
         assert_eq!(beam.points[0], [Expr::zero(), Expr::zero()]);
+        assert_eq!(beam.dimension, 2);
         let output = |n: &str| {
             m.outputs
                 .iter()
