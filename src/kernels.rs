@@ -65,6 +65,9 @@ pub type TwoLinkFlexible = Compiled<
     flexlink_kernels::two_link_flexible::Kernel,
     { flexlink_kernels::two_link_flexible::N },
 >;
+/// The flexible link in space on an azimuth and an elevation joint, `model/spatial_arm.flex`.
+pub type SpatialArm =
+    Compiled<flexlink_kernels::spatial_arm::Kernel, { flexlink_kernels::spatial_arm::N }>;
 /// The same beam-with-particle kernel as [`BeamParticle`], expanded by `model!`.
 pub type BeamParticleMacro = Compiled<beam_particle_macro::Kernel, { beam_particle_macro::N }>;
 

@@ -50,6 +50,25 @@ pub mod beam_particle_seed;
 /// file and add or remove a coordinate `qk` with its parameters `omega_k`, `gamma_k`, `phik_tip`.
 #[rustfmt::skip]
 pub mod flexible_link;
+/// A flexible link in space on an azimuth joint and an elevation joint, carrying a payload,
+/// under gravity: the link bends in both of its transverse planes and twists.
+///
+/// The inertial frame has z up. The azimuth `psi` turns the link about z; the elevation `beta`
+/// raises it from the horizontal (a turn by `-beta` about the link's horizontal y axis), so the
+/// link frame is `R = rot_z(psi) * rot_y(-beta)` and a point at arc length `x` of the
+/// centerline is at `R [x, v, w]`: `v` along the link's y axis (horizontal, the lag plane),
+/// `w` along its z axis (the plane of elevation), both in two cubic Hermite elements; the
+/// twist `phi` of the sections about the link axis is in linear elements on the same space.
+/// Velocities are written in the link frame, `omega x r + dt(r)` with the frame's angular
+/// velocity `omega = [sin(beta) psi', -beta', cos(beta) psi']`, the same length as in the
+/// inertial frame and far smaller expressions. A section turns by the small angles
+/// `[phi, -w', v']` from the link frame, so its angular velocity is `omega - [phi, -w', v'] x
+/// omega + dt([phi, -w', v'])` to first order in the deflection; the sections carry their
+/// polar inertia about the link axis (bending rotary inertia is neglected, Euler-Bernoulli),
+/// the payload its whole inertia (axial `j_px`, transverse `j_pt`). The axial stretch and the
+/// foreshortening of the bent link are neglected (docs/multi-link.md).
+#[rustfmt::skip]
+pub mod spatial_arm;
 /// Planar arm of two flexible links, a motor at each joint and a payload (exact kinematics).
 ///
 /// Each link is a beam of two cubic Hermite elements clamped in its own base frame: link 1's

@@ -7,7 +7,7 @@ use std::cell::RefCell;
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::kernels::{
     BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
-    JitModelError, TwoLinkFlexible,
+    JitModelError, SpatialArm, TwoLinkFlexible,
 };
 use flexlink::model::{Allocator, Const, DefaultAllocator, Dim, Dyn, Evaluation, Model, Vector};
 use flexlink::simulate::{Report, Scenario, ScenarioError};
@@ -313,6 +313,7 @@ pub(crate) fn build(
                 "beam_particle_8" => Some(boxed(BeamParticle8::new(Default::default()))),
                 "beam_particle_seed" => Some(boxed(BeamParticleSeed::new(Default::default()))),
                 "flexible_link" => Some(boxed(FlexibleLink::new(Default::default()))),
+                "spatial_arm" => Some(boxed(SpatialArm::new(Default::default()))),
                 "two_link_flexible" => Some(boxed(TwoLinkFlexible::new(Default::default()))),
                 _ => None,
             };

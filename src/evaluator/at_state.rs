@@ -6,7 +6,8 @@ use nalgebra::{DMatrix, DVector};
 
 use super::{compile_at_run_time, DynamicModelError, Evaluator, RunTimeCompiled};
 use crate::kernels::{
-    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, TwoLinkFlexible,
+    BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, SpatialArm,
+    TwoLinkFlexible,
 };
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
@@ -166,6 +167,7 @@ pub fn at_state(
             Some("beam_particle_8") => Some(boxed(BeamParticle8::new(Default::default()))),
             Some("beam_particle_seed") => Some(boxed(BeamParticleSeed::new(Default::default()))),
             Some("flexible_link") => Some(boxed(FlexibleLink::new(Default::default()))),
+            Some("spatial_arm") => Some(boxed(SpatialArm::new(Default::default()))),
             Some("two_link_flexible") => Some(boxed(TwoLinkFlexible::new(Default::default()))),
             _ => None,
         };

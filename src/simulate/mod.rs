@@ -205,7 +205,7 @@ pub type ModelLoader = dyn Fn(&Path, &str) -> Result<LoadedModel, LoadError>;
 
 /// The model files compiled into the binary, with the exact text their kernels were generated
 /// from (a test of the generated kernels keeps them in step with these files).
-const COMPILED: [(&str, &str); 5] = [
+const COMPILED: [(&str, &str); 6] = [
     (
         "beam_particle",
         include_str!("../../model/beam_particle.flex"),
@@ -222,6 +222,7 @@ const COMPILED: [(&str, &str); 5] = [
         "flexible_link",
         include_str!("../../model/flexible_link.flex"),
     ),
+    ("spatial_arm", include_str!("../../model/spatial_arm.flex")),
     (
         "two_link_flexible",
         include_str!("../../model/two_link_flexible.flex"),
@@ -247,7 +248,8 @@ pub fn compiled_kernel_name(source_text: &str) -> Option<&'static str> {
 /// (trailing spaces and line endings aside).
 pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
     use crate::kernels::{
-        BeamParticle, BeamParticle8Mesh, BeamParticleSeed, FlexibleLink, TwoLinkFlexible,
+        BeamParticle, BeamParticle8Mesh, BeamParticleSeed, FlexibleLink, SpatialArm,
+        TwoLinkFlexible,
     };
     let name = compiled_kernel_name(source_text)?;
     let model = match name {
@@ -255,6 +257,7 @@ pub fn compiled_kernel(source_text: &str) -> Option<LoadedModel> {
         "beam_particle_8" => AnyModel::new(BeamParticle8Mesh::new(Default::default())),
         "beam_particle_seed" => AnyModel::new(BeamParticleSeed::new(Default::default())),
         "flexible_link" => AnyModel::new(FlexibleLink::new(Default::default())),
+        "spatial_arm" => AnyModel::new(SpatialArm::new(Default::default())),
         "two_link_flexible" => AnyModel::new(TwoLinkFlexible::new(Default::default())),
         _ => return None,
     };

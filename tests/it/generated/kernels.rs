@@ -198,6 +198,11 @@ agreement_test!(
     "two_link_flexible.flex"
 );
 agreement_test!(
+    spatial_arm_agrees_with_the_exact_expressions,
+    spatial_arm,
+    "spatial_arm.flex"
+);
+agreement_test!(
     damped_beam_agrees_with_the_exact_expressions,
     damped_beam,
     "tests/data/damped_beam.flex"

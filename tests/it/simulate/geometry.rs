@@ -258,3 +258,57 @@ fn the_two_link_arm_is_joined_and_ends_at_the_payload_outputs() {
         assert_close(s[3][0], [out("payload_x"), out("payload_y")], "the payload");
     }
 }
+
+/// The spatial arm's shapes are in space: the link ends where the outputs put the payload,
+/// `[tip_x, tip_y, tip_z]`, its first point is the joints' origin, and the compiled kernel and
+/// the interpreter draw the same arm.
+#[test]
+fn the_spatial_arm_is_drawn_in_space_and_ends_at_the_payload() {
+    use flexlink::kernels::SpatialArm;
+    let interpreter = interpreted("model/spatial_arm.flex");
+    let params = [
+        1.1, 0.003, 40.0, 25.0, 9.0, 0.8, 0.1, 0.05, 0.4, 0.001, 0.002, 9.81,
+    ];
+    let mut compiled = SpatialArm::new(Default::default());
+    compiled.set_parameters(&params).unwrap();
+    let mut interpreter = interpreter;
+    interpreter.set_parameters(&params).unwrap();
+    let shapes = compiled.shapes().to_vec();
+    assert_eq!(shapes, interpreter.shapes());
+    assert!(shapes.iter().all(|s| s.dimension == 3), "{shapes:?}");
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    for _ in 0..16 {
+        let q: Vec<f64> = (0..12)
+            .map(|i| match i {
+                0 => rng.uniform(-3.0, 3.0),
+                1 => rng.uniform(-1.5, 1.5),
+                _ => rng.uniform(-0.05, 0.05),
+            })
+            .collect();
+        let total: usize = shapes.iter().map(|s| s.dimension * s.points).sum();
+        let (mut a, mut b) = (vec![0.0; total], vec![0.0; total]);
+        compiled
+            .eval_shapes(&nalgebra::SVector::from_column_slice(&q), &mut a)
+            .unwrap();
+        interpreter
+            .eval_shapes(&DVector::from_column_slice(&q), &mut b)
+            .unwrap();
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-12, "{x} against {y}");
+        }
+        let mut outputs = vec![0.0; 6];
+        let qv = nalgebra::SVector::<f64, 12>::from_column_slice(&q);
+        compiled.eval_outputs(&qv, &qv, &mut outputs).unwrap();
+        let link = shapes[0].points;
+        assert_eq!(&a[..3], &[0.0; 3]);
+        for k in 0..3 {
+            let (end, payload) = (a[3 * (link - 1) + k], a[3 * link + k]);
+            assert!(
+                (end - outputs[k]).abs() < 1e-12,
+                "{end} against {}",
+                outputs[k]
+            );
+            assert!((payload - outputs[k]).abs() < 1e-12, "{payload}");
+        }
+    }
+}

@@ -254,3 +254,49 @@ fn the_pictures_state_the_exaggeration_and_the_animation_needs_nothing_else() {
         );
     }
 }
+
+/// An arm in space (`scenarios/spatial_slew.toml`) is drawn as a top view over a side view:
+/// each panel's axes named, the side view's vertical axis the height z, the frames holding the
+/// payload's height as the model's output does.
+#[test]
+fn an_arm_in_space_is_drawn_from_above_and_from_the_side() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/spatial_slew.toml");
+    let mut s = simulate::read_scenario(Some(&path)).unwrap_or_else(|e| panic!("{e}"));
+    s.t_end = 0.3;
+    s.arm.exaggeration = 1.0;
+    let r = simulate::run(&s, &simulate::load_model, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
+    let views: Vec<[&str; 2]> = r.arm.views().iter().map(|v| v.axis_names()).collect();
+    assert_eq!(views, [["x", "y"], ["x", "z"]]);
+    let column = |c: &str| r.columns.iter().position(|k| k == c).unwrap();
+    for frame in &r.arm.strobe {
+        let row = r
+            .rows
+            .iter()
+            .find(|row| (row[0] - frame.t).abs() < 1e-9)
+            .unwrap();
+        let payload = frame.shapes[1][0];
+        for (k, name) in ["tip_x", "tip_y", "tip_z"].iter().enumerate() {
+            assert!(
+                (payload[k] - row[column(name)]).abs() < 1e-12,
+                "{name} at {}",
+                frame.t
+            );
+        }
+    }
+    let dir = scratch("space");
+    let svg = dir.join("arm.svg");
+    assert!(simulate::write_arm_svg(&r, &svg).unwrap());
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for label in ["top view", "side view", "x [m]", "y [m]", "z [m]"] {
+        assert!(text.contains(label), "no `{label}` in the picture");
+    }
+    let animation = simulate::animation(&r).unwrap();
+    assert!(animation.contains("top view (x to the right, y up)"));
+    assert!(animation.contains("side view (x to the right, z up)"));
+    assert_eq!(
+        animation
+            .matches("<animate attributeName=\"points\"")
+            .count(),
+        2
+    );
+}
