@@ -7,3 +7,4 @@ mod eval_reference;
 mod linearize_cli;
 mod linearize_reference;
 mod rotating_beam;
+mod spatial_arm;
