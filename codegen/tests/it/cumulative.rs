@@ -181,3 +181,101 @@ fn truncating_a_field_truncates_all_its_coordinates_and_their_rates() {
     };
     assert_eq!(sorted(&by_field), sorted(&by_name));
 }
+
+/// A spinning beam in the plane whose centerline is `[offset + x - cumulative(1/2*d(w, x)^2,
+/// x), w]` with the mass per length `rho` and the bodies `bodies`, or (`hand`) the linear
+/// centerline `[offset + x, w]` with `stiffening` added to the kinetic energy by hand; both
+/// truncated to first order.
+fn stiffened(n: usize, offset: &str, rho: &str, bodies: &str, hand: Option<&str>) -> String {
+    let centerline = match hand {
+        Some(_) => format!("[{offset} + x, w]"),
+        None => format!("[{offset} + x - cumulative(1/2*d(w, x)^2, x), w]"),
+    };
+    let extra = hand.map_or(String::new(), |s| format!("kinetic = {s};"));
+    format!(
+        "model spin; param rho0; param rho1; param ei; param l; param r; param m;
+         coord theta; input tau -> theta;
+         space x in 0..l elements {n};
+         field w = hermite(x, q);
+         let p = rot(theta) * {centerline};
+         kinetic = 1/2*theta_dot^2 + integral(1/2*({rho})*dot(dt(p), dt(p)));
+         {bodies}
+         {extra}
+         potential = integral(1/2*ei*d(w, x, 2)^2);
+         truncate w above 1;"
+    )
+}
+
+/// The first-order equations of the foreshortened model and of the hand-stiffened one agree
+/// exactly.
+fn assert_same_first_order(derived: &str, hand: &str) {
+    let (derived, hand) = (derive(derived), derive(hand));
+    assert_eq!(derived.mass, hand.mass);
+    assert_eq!(derived.stiffness, hand.stiffness);
+    assert_eq!(derived.rhs, hand.rhs);
+}
+
+#[test]
+fn a_hub_offset_adds_the_tension_of_the_hub_side_mass() {
+    // Root at radius r: the centrifugal tension at x is rho theta'^2 int_x^l (r + s) ds, so the
+    // stiffening energy is -1/2 rho theta'^2 int (r (l - x) + (l^2 - x^2)/2) w'^2.
+    for n in [1, 3] {
+        assert_same_first_order(
+            &stiffened(n, "r", "rho0", "", None),
+            &stiffened(
+                n,
+                "r",
+                "rho0",
+                "",
+                Some("-integral(1/2*rho0*theta_dot^2*(r*(l - x) + 1/2*(l^2 - x^2))*d(w, x)^2)"),
+            ),
+        );
+    }
+}
+
+#[test]
+fn a_tapered_beam_is_tensioned_by_the_mass_outside_each_point() {
+    // rho = rho0 + rho1 x: the tension at x is theta'^2 int_x^l s (rho0 + rho1 s) ds =
+    // theta'^2 (rho0 (l^2 - x^2)/2 + rho1 (l^3 - x^3)/3).
+    for n in [1, 2] {
+        assert_same_first_order(
+            &stiffened(n, "0", "rho0 + rho1*x", "", None),
+            &stiffened(
+                n,
+                "0",
+                "rho0 + rho1*x",
+                "",
+                Some(
+                    "-integral(1/2*theta_dot^2*(1/2*rho0*(l^2 - x^2) + 1/3*rho1*(l^3 - x^3))*d(w, x)^2)",
+                ),
+            ),
+        );
+    }
+}
+
+#[test]
+fn a_particle_tensions_the_beam_inside_of_it_only() {
+    // A particle m at the middle node of two elements (h = l/2) pulls with m theta'^2 l/2 on
+    // the first element alone: its share of the stiffening is -1/2 m theta'^2 (l/2) int_0^(l/2)
+    // w'^2, the first element's geometric form in its node's deflection q1 and slope q2.
+    let particle = "kinetic = 1/2*m*dot(at(dt(p), x, l/2), at(dt(p), x, l/2));";
+    let beam = "-integral(1/4*rho0*theta_dot^2*(l^2 - x^2)*d(w, x)^2)";
+    let inside = "-m*theta_dot^2*l/2*(6/5*q1^2/l - 1/10*q1*q2 + 1/30*l*q2^2)";
+    assert_same_first_order(
+        &stiffened(2, "0", "rho0", particle, None),
+        &stiffened(
+            2,
+            "0",
+            "rho0",
+            particle,
+            Some(&format!("{beam} + {inside}")),
+        ),
+    );
+    // At the tip of three elements it tensions the whole beam: -1/2 m theta'^2 l int_0^l w'^2.
+    let particle = "kinetic = 1/2*m*dot(at(dt(p), x, l), at(dt(p), x, l));";
+    let whole = "-integral(1/2*m*theta_dot^2*l*d(w, x)^2)";
+    assert_same_first_order(
+        &stiffened(3, "0", "rho0", particle, None),
+        &stiffened(3, "0", "rho0", particle, Some(&format!("{beam} + {whole}"))),
+    );
+}
