@@ -63,6 +63,9 @@ pub(super) fn extent(arm: &ArmFrames, view: View) -> Option<((f64, f64), (f64, f
 /// A picture's pixel size and its x and y ranges.
 type Layout = ((u32, u32), (f64, f64), (f64, f64));
 
+/// Each view with its panel's layout.
+type Panels = Vec<(View, Layout)>;
+
 /// The pixel size and axis ranges of a panel with equal scales on both axes: the plotting
 /// area is measured on a throwaway drawing of the same size and title, then the ranges are
 /// widened to its exact aspect.
@@ -120,8 +123,8 @@ fn title(report: &Report, view: View) -> String {
 
 /// The panels of the picture (one per view) and its whole pixel size; `None` without
 /// positions to draw.
-fn panels(report: &Report) -> Option<((u32, u32), Vec<(View, Layout)>)> {
-    let panels: Vec<(View, Layout)> = report
+fn panels(report: &Report) -> Option<((u32, u32), Panels)> {
+    let panels: Panels = report
         .arm
         .views()
         .iter()

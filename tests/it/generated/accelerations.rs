@@ -194,6 +194,13 @@ accelerations_test!(
     4
 );
 accelerations_test!(
+    spatial_arm_accelerations_solve_the_exact_equations,
+    spatial_arm,
+    "spatial_arm.flex",
+    6,
+    4
+);
+accelerations_test!(
     flexible_link_accelerations_solve_the_exact_equations,
     flexible_link,
     "flexible_link.flex",

@@ -328,6 +328,13 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
     );
     check(
         &cc,
+        "model/spatial_arm.flex",
+        size(g::spatial_arm::NP, g::spatial_arm::N, g::spatial_arm::NU),
+        [true, true],
+        rust_values!(g::spatial_arm, [jacobians], [accelerations]),
+    );
+    check(
+        &cc,
         "model/two_link_flexible.flex",
         size(
             g::two_link_flexible::NP,
@@ -365,6 +372,7 @@ fn c_kernels_agree_with_the_rust_kernels_for_every_model() {
             "beam_particle_8.flex",
             "beam_particle_seed.flex",
             "flexible_link.flex",
+            "spatial_arm.flex",
             "two_link_flexible.flex"
         ],
         "a new model needs its line above"

@@ -72,6 +72,7 @@ fn every_shipped_model_has_a_snapshot() {
             "beam_particle_8",
             "beam_particle_seed",
             "flexible_link",
+            "spatial_arm",
             "two_link_flexible"
         ],
         "a model was added or removed: give it a test below"
@@ -96,6 +97,11 @@ fn flexible_link() {
 #[test]
 fn two_link_flexible() {
     snapshots("two_link_flexible");
+}
+
+#[test]
+fn spatial_arm() {
+    snapshots("spatial_arm");
 }
 
 /// 18 coordinates and the terms of each of the eight elements the particle may be in: about

@@ -5,7 +5,7 @@
 
 use flexlink::kernels::{
     BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
-    TwoLinkFlexible,
+    SpatialArm, TwoLinkFlexible,
 };
 use flexlink::model::{Const, Dyn, Evaluation, Jacobians, Model};
 use flexlink_codegen::EquationsOfMotion;
@@ -220,6 +220,11 @@ jit_agreement!(
     jit_two_link_flexible_equals_its_compiled_kernel,
     "two_link_flexible",
     TwoLinkFlexible
+);
+jit_agreement!(
+    jit_spatial_arm_equals_its_compiled_kernel,
+    "spatial_arm",
+    SpatialArm
 );
 
 #[test]
