@@ -141,7 +141,7 @@ fn agree_on<const N: usize>(
         compiled.eval_outputs(&q, &qd, &mut b).expect("outputs");
         same(&what("outputs"), &a, &b);
 
-        let ns: usize = 2 * jit.shapes().iter().map(|s| s.points).sum::<usize>();
+        let ns: usize = jit.shapes().iter().map(|s| s.dimension * s.points).sum();
         let (mut a, mut b) = (vec![0.0; ns], vec![0.0; ns]);
         jit.eval_shapes(&q, &mut a).expect("shapes");
         compiled.eval_shapes(&q, &mut b).expect("shapes");
