@@ -5,7 +5,7 @@
 
 use flexlink::kernels::{
     BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, JitModel,
-    TwoLinkFlexible,
+    SpatialArm, TwoLinkFlexible,
 };
 use flexlink::model::{Const, Dyn, Evaluation, Jacobians, Model};
 use flexlink_codegen::EquationsOfMotion;
@@ -141,7 +141,7 @@ fn agree_on<const N: usize>(
         compiled.eval_outputs(&q, &qd, &mut b).expect("outputs");
         same(&what("outputs"), &a, &b);
 
-        let ns: usize = 2 * jit.shapes().iter().map(|s| s.points).sum::<usize>();
+        let ns: usize = jit.shapes().iter().map(|s| s.dimension * s.points).sum();
         let (mut a, mut b) = (vec![0.0; ns], vec![0.0; ns]);
         jit.eval_shapes(&q, &mut a).expect("shapes");
         compiled.eval_shapes(&q, &mut b).expect("shapes");
@@ -220,6 +220,11 @@ jit_agreement!(
     jit_two_link_flexible_equals_its_compiled_kernel,
     "two_link_flexible",
     TwoLinkFlexible
+);
+jit_agreement!(
+    jit_spatial_arm_equals_its_compiled_kernel,
+    "spatial_arm",
+    SpatialArm
 );
 
 #[test]
