@@ -231,13 +231,14 @@ fn locked_modes(eom: &EquationsOfMotion, values: &[(&str, f64)]) -> Vec<(char, f
                 .max_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
                 .unwrap();
             let field = modes.free[k].chars().next().unwrap();
+            let omega = m.omega().expect("locked joints: every mode stable");
             // A mode moves one field only: the fields are uncoupled with the joints locked.
             for (name, x) in modes.free.iter().zip(&m.shape) {
                 if !name.starts_with(field) {
-                    assert!(x.abs() < 1e-9, "mode at {} moves {name}", m.omega);
+                    assert!(x.abs() < 1e-9, "mode at {omega} moves {name}");
                 }
             }
-            (field, m.omega)
+            (field, omega)
         })
         .collect()
 }
