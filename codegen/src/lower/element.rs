@@ -96,28 +96,53 @@ impl MeshKernels {
             .cloned()
             .collect();
         let outputs = |k: usize| eom.outputs[k].1.clone();
-        let fused: Vec<Slot> = upper(n, Slot::Mass)
-            .chain(upper(n, Slot::Stiffness))
-            .chain((0..n).map(Slot::Rhs))
+        // The terms outside the elements involve `rest_coordinates` only: their slots are
+        // those coordinates' rows and columns (the others are zero), numbered as the model's.
+        let at = &el.rest_coordinates;
+        let upper_at =
+            |slot: fn(usize, usize) -> Slot| upper(at.len(), slot).map(|s| rest_to_model(at, s));
+        let fused: Vec<Slot> = upper_at(Slot::Mass)
+            .chain(upper_at(Slot::Stiffness))
+            .chain(at.iter().map(|&i| Slot::Rhs(i)))
             .chain([Slot::Kinetic, Slot::Potential, Slot::DissipatedPower])
             .chain((0..eom.outputs.len()).map(Slot::Output))
             .collect();
-        let mass_rhs: Vec<Slot> = upper(n, Slot::Mass).chain((0..n).map(Slot::Rhs)).collect();
-        let mass: Vec<Slot> = upper(n, Slot::Mass).collect();
+        let mass_rhs: Vec<Slot> = upper_at(Slot::Mass)
+            .chain(at.iter().map(|&i| Slot::Rhs(i)))
+            .collect();
+        let mass: Vec<Slot> = upper_at(Slot::Mass).collect();
         let forces: Vec<Slot> = (0..n).map(Slot::Force).collect();
         let rest = &el.rest;
+        let mut local = vec![0; n];
+        for (k, &i) in at.iter().enumerate() {
+            local[i] = k;
+        }
+        let to_rest = |s: Slot| match s {
+            Slot::Mass(i, j) => Slot::Mass(local[i], local[j]),
+            Slot::Stiffness(i, j) => Slot::Stiffness(local[i], local[j]),
+            Slot::Rhs(i) => Slot::Rhs(local[i]),
+            Slot::Derivative(Block::RhsInput, i, k) => {
+                Slot::Derivative(Block::RhsInput, local[i], k)
+            }
+            Slot::Derivative(b, i, j) => Slot::Derivative(b, local[i], local[j]),
+            s => s,
+        };
         let value = |s: Slot| match s {
             Slot::Output(k) => outputs(k),
             Slot::Force(i) => eom.forces[i].clone(),
             // The dissipation is not split by element: all of it is outside the elements.
             Slot::DissipatedPower => eom.dissipated_power.clone(),
-            s => piece_expr(rest, s),
+            s => piece_expr(rest, to_rest(s)),
         };
         let mut with_accelerations = state.clone();
         with_accelerations.extend(accelerations(&eom.coordinate_names()));
         let rest_jacobian = el.rest_jacobian(eom);
-        let rest_jacobians = nonzero(with_accelerations, &[], derivative_slots(n, nu), &|s| {
-            block_expr(&rest_jacobian, s)
+        let slots = derivative_slots(at.len(), nu)
+            .into_iter()
+            .map(|s| rest_to_model(at, s))
+            .collect();
+        let rest_jacobians = nonzero(with_accelerations, &[], slots, &|s| {
+            block_expr(&rest_jacobian, to_rest(s))
         })?;
         let shapes = match &el.shapes {
             Some(layout) => Some(ShapeKernels::new(eom, el, layout)?),
@@ -327,6 +352,18 @@ fn nonzero(
         dag,
         elements: None,
     })
+}
+
+/// A slot over the coordinates `at` (row `i` is coordinate `at[i]`) as the model numbers it.
+fn rest_to_model(at: &[usize], slot: Slot) -> Slot {
+    match slot {
+        Slot::Mass(i, j) => Slot::Mass(at[i], at[j]),
+        Slot::Stiffness(i, j) => Slot::Stiffness(at[i], at[j]),
+        Slot::Rhs(i) => Slot::Rhs(at[i]),
+        Slot::Derivative(Block::RhsInput, i, k) => Slot::Derivative(Block::RhsInput, at[i], k),
+        Slot::Derivative(b, i, j) => Slot::Derivative(b, at[i], at[j]),
+        s => s,
+    }
 }
 
 /// The slots of the upper triangle of an `n x n` matrix, row by row.

@@ -19,8 +19,20 @@ impl EquationsOfMotion {
             Some(el) if without_pieces => el.moved_coordinates(),
             _ => Vec::new(),
         };
+        // Without the whole model's matrices, the terms outside the elements give the rest.
+        let moved_by_rest: Vec<usize> = match &self.elements {
+            Some(el) if self.mass.is_empty() => el
+                .rest_coordinates
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| !zero_row(&el.rest.mass, i))
+                .map(|(_, &g)| g)
+                .collect(),
+            _ => Vec::new(),
+        };
         (0..self.coordinates.len())
             .filter(|&i| zero_row(&self.mass, i) && moved_by_elements.binary_search(&i).is_err())
+            .filter(|i| moved_by_rest.binary_search(i).is_err())
             .filter(|&i| {
                 self.regions
                     .as_ref()

@@ -46,8 +46,12 @@ pub struct ElementEquations {
     pub beam: PieceEquations,
     /// The selecting coordinate's element index and its terms on the element holding it.
     pub particle: Option<(usize, PieceEquations)>,
-    /// The terms outside every element (with the generalized forces), over the model's
-    /// coordinates.
+    /// The model coordinates the terms outside every element involve (their energies,
+    /// generalized forces and dissipation), in increasing order: a hub's terms on a mesh of
+    /// thousands of coordinates read two of them, and the rest's matrices stay that small.
+    pub rest_coordinates: Vec<usize>,
+    /// The terms outside every element (with the generalized forces), over
+    /// `rest_coordinates`: row `i` is the model's coordinate `rest_coordinates[i]`.
     pub rest: PieceEquations,
     /// The particle's terms again with the values at the particle kept as symbols, in
     /// `s_e` as `particle`'s, for the kernels.
@@ -135,11 +139,23 @@ impl ElementEquations {
             .as_ref()
             .map(|(names, order)| (names.as_slice(), *order));
         // The dissipation is not split by element: its forces act outside the elements.
-        let rest = lagrange(
+        let forces = super::damped_forces(model, &global).0;
+        let rest_coordinates = involved(
             &global,
+            &[&form.rest_kinetic, &form.rest_potential],
+            &forces,
+        );
+        let rest = lagrange(
+            &rest_coordinates
+                .iter()
+                .map(|&i| global[i].clone())
+                .collect::<Vec<_>>(),
             &form.rest_kinetic,
             &form.rest_potential,
-            &super::damped_forces(model, &global).0,
+            &rest_coordinates
+                .iter()
+                .map(|&i| forces[i].clone())
+                .collect::<Vec<_>>(),
             model_truncation,
         );
         let shapes = form.shapes.as_ref().and_then(|shapes| {
@@ -165,6 +181,7 @@ impl ElementEquations {
             step: form.step.clone(),
             beam,
             particle,
+            rest_coordinates,
             rest,
             particle_point,
         })
@@ -246,7 +263,8 @@ impl ElementEquations {
             potential: 0.0,
             outputs: Vec::new(),
         };
-        add_terms(&mut out, &self.rest, &|i| Some(i), env, value)?;
+        let rest = &self.rest_coordinates;
+        add_terms(&mut out, &self.rest, &|i| rest.get(i).copied(), env, value)?;
         let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
         let particle = self.particle_element(env, names)?;
         for e in 0..self.elements {
@@ -354,9 +372,15 @@ impl ElementEquations {
     }
 
     /// The exact derivatives of the terms outside the elements (with the generalized forces),
-    /// over the model's coordinates, velocities, inputs and accelerations.
+    /// over the coordinates of `rest_coordinates` (rows and columns as there), their
+    /// velocities and accelerations, and the inputs; every other derivative is zero.
     pub fn rest_jacobian(&self, eom: &EquationsOfMotion) -> JacobianBlock {
-        let coords = eom.time_coordinates();
+        let all = eom.time_coordinates();
+        let coords: Vec<TimeCoordinate> = self
+            .rest_coordinates
+            .iter()
+            .map(|&i| all[i].clone())
+            .collect();
         block_over(
             &coords,
             &eom.input_names(),
@@ -375,7 +399,20 @@ impl ElementEquations {
         env: &dyn Fn(&str) -> Option<f64>,
     ) -> Result<[Vec<Vec<f64>>; 4], AlgebraError> {
         let names = eom.coordinate_names();
-        let mut out = self.rest_jacobian(eom).evaluate(env)?;
+        let n = names.len();
+        let inputs = eom.inputs.len();
+        let mut out = [n, n, inputs, n].map(|columns| vec![vec![0.0; columns]; n]);
+        let rest = self.rest_jacobian(eom).evaluate(env)?;
+        let rest_at = &self.rest_coordinates;
+        for (k, block) in rest.iter().enumerate() {
+            for (i, row) in block.iter().enumerate() {
+                for (j, v) in row.iter().enumerate() {
+                    // The inputs' block keeps its columns; the others are coordinates.
+                    let gj = if k == 2 { j } else { rest_at[j] };
+                    out[k][rest_at[i]][gj] += v;
+                }
+            }
+        }
         let (lower, step) = (self.lower.eval(env)?, self.step.eval(env)?);
         let particle = self.particle_element(env, &names)?.map(|(e, _)| e);
         let (element, on_particle) = (self.element_jacobian(), self.particle_jacobian());
@@ -403,6 +440,22 @@ impl ElementEquations {
         }
         Ok(out)
     }
+}
+
+/// The indices of the coordinates whose position or velocity one of `energies` or `forces`
+/// reads, or that a force acts on, in increasing order.
+fn involved(coords: &[TimeCoordinate], energies: &[&Expr], forces: &[Expr]) -> Vec<usize> {
+    let mut names = crate::algebra::poly::NameSet::default();
+    for e in energies.iter().copied().chain(forces) {
+        names.extend(e.names());
+    }
+    (0..coords.len())
+        .filter(|&i| {
+            !forces[i].is_zero()
+                || names.contains(&*coords[i].position)
+                || names.contains(&*coords[i].velocity)
+        })
+        .collect()
 }
 
 /// The particle's terms with the element's first node written as `x_e = u - h_e s_e`: the

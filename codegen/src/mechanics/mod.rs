@@ -45,7 +45,8 @@ pub struct EquationsOfMotion {
     pub coordinates: Vec<Declaration>,
     /// Inputs with the coordinate index each acts on.
     pub inputs: Vec<(Declaration, usize)>,
-    /// Mass matrix M(q), symmetric.
+    /// Mass matrix M(q), symmetric. Empty (as are `stiffness` and `rhs`) on a mesh derived
+    /// for its kernels whose kernels are all element kernels: its terms are in `elements`.
     pub mass: Vec<Vec<Expr>>,
     /// Constant stiffness K.
     pub stiffness: Vec<Vec<Expr>>,
@@ -148,7 +149,7 @@ pub(crate) fn damped_forces(model: &Model, coords: &[TimeCoordinate]) -> (Vec<Ex
 impl EquationsOfMotion {
     /// Parses, checks and derives a model from its text in one call.
     pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
-        Ok(EquationsOfMotion::derive(&Model::from_source(text)?))
+        EquationsOfMotion::from_source_within(text, crate::lang::sema::Limits::default())
     }
 
     /// [`EquationsOfMotion::from_source`] for running the model on its kernels (what the
@@ -168,9 +169,9 @@ impl EquationsOfMotion {
         text: &str,
         limits: crate::lang::sema::Limits,
     ) -> Result<EquationsOfMotion, Diagnostics> {
-        Ok(EquationsOfMotion::derive(&Model::from_source_within(
-            text, limits,
-        )?))
+        let model = Model::from_source_within(text, limits)?;
+        model.check_whole_derivation(limits)?;
+        Ok(EquationsOfMotion::derive(&model))
     }
 
     /// Derives the equations of a checked model.
@@ -194,13 +195,15 @@ impl EquationsOfMotion {
             .as_ref()
             .map(|(names, order)| (names.as_slice(), *order));
         let (forces, dissipated_power) = damped_forces(model, &coords);
-        let base = lagrange(
-            &coords,
-            &model.kinetic,
-            &model.potential,
-            &forces,
-            truncation,
-        );
+        let whole = || {
+            lagrange(
+                &coords,
+                &model.kinetic,
+                &model.potential,
+                &forces,
+                truncation,
+            )
+        };
         // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
         // energy gives extra terms derived on their own: no copy of the beam per element.
         // They and the generic element's terms are independent of each other: on the
@@ -220,22 +223,35 @@ impl EquationsOfMotion {
                 }
             })
         };
-        let (elements, regions) = if every_piece {
-            crate::algebra::parallel::join(&|| ElementEquations::derive(model), pieces)
+        let (base, elements, regions) = if every_piece {
+            let (elements, regions) =
+                crate::algebra::parallel::join(&|| ElementEquations::derive(model), pieces);
+            (whole(), elements, regions)
         } else {
             let elements = ElementEquations::derive(model);
             let by_elements = elements
                 .as_ref()
                 .is_some_and(|el| el.shapes.is_some() || model.shapes.is_empty());
-            let regions = match by_elements {
-                true => model.regions.as_ref().map(|r| RegionEquations {
-                    coordinate: r.coordinate,
-                    breaks: r.breaks.clone(),
-                    pieces: Vec::new(),
-                }),
-                false => pieces(),
-            };
-            (elements, regions)
+            match by_elements {
+                // Every kernel is an element kernel: the whole model's matrices (N x N, 1.6
+                // GB each at 4096 elements) are never read, so they are not derived.
+                true => {
+                    let regions = model.regions.as_ref().map(|r| RegionEquations {
+                        coordinate: r.coordinate,
+                        breaks: r.breaks.clone(),
+                        pieces: Vec::new(),
+                    });
+                    let lean = PieceEquations {
+                        mass: Vec::new(),
+                        stiffness: Vec::new(),
+                        rhs: Vec::new(),
+                        kinetic: model.kinetic.clone(),
+                        potential: model.potential.clone(),
+                    };
+                    (lean, elements, regions)
+                }
+                false => (whole(), elements, pieces()),
+            }
         };
         EquationsOfMotion {
             name: model.name.clone(),

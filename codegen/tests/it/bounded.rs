@@ -129,3 +129,32 @@ fn the_models_and_the_256_element_mesh_are_far_inside_the_limits() {
         );
     }
 }
+
+#[test]
+fn a_mesh_of_1024_elements_derives_element_by_element_and_is_refused_term_by_term() {
+    let text = include_str!("../../../model/beam_particle_8.flex");
+    // (4096 elements run in release: tests/at_scale.)
+    let mesh = text.replace("elements 8;", "elements 1024;");
+    // The kernels' derivation is one element's whatever the mesh: far inside the limit.
+    let fifth = Limits {
+        derivation_work: MAX_DERIVATION_WORK / 5,
+        ..Limits::default()
+    };
+    let model = Model::from_source_within(&mesh, fifth)
+        .unwrap_or_else(|d| panic!("{}", d.render("m.flex", &mesh)));
+    assert_eq!(model.coordinates.len(), 2 * 1024 + 2);
+    let lean = EquationsOfMotion::from_source_for_kernels(&mesh).expect("derives");
+    let el = lean.elements.as_ref().expect("element equations");
+    assert!(lean.mass.is_empty() && lean.stiffness.is_empty());
+    // The terms outside the elements read the hub angle and the particle only.
+    assert_eq!(el.rest_coordinates.len(), 2);
+    assert_eq!(el.rest.mass.len(), 2);
+    // Term by term, every element's piece is a matrix over all 2050 coordinates: refused
+    // (after the analysis, whose work is linear in the mesh).
+    let (message, _) = refused(&mesh);
+    assert!(
+        message.contains("error: the energies are too large to derive term by term (a mesh is derived element by element for simulation and emission): about"),
+        "{message}"
+    );
+    assert!(message.contains("over 2050 coordinates"), "{message}");
+}

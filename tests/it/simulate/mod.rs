@@ -12,6 +12,7 @@ mod hostile;
 mod integrators;
 mod loader;
 mod mesh_convergence;
+mod mesh_scenarios;
 pub(crate) mod models;
 mod pictures;
 mod prescribed;

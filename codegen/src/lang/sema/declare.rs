@@ -29,6 +29,7 @@ impl Context {
             regions: None,
             element: None,
             point: None,
+            energy_span: None,
         };
         // The mesh sizes decide how many coordinates there are: a size out of range is
         // reported alone, before anything that depends on it.
@@ -61,9 +62,7 @@ impl Context {
             Item::Kinetic(e) | Item::Potential(e) | Item::Dissipation(e) => Some(e.span),
             _ => None,
         });
-        if let (Some(span), true) = (energy, self.errors.is_empty()) {
-            self.check_derivation_work(&model, span);
-        }
+        model.energy_span = energy;
         model
     }
 

@@ -80,6 +80,8 @@ pub struct Model {
     /// The energies again with the values at the particle kept as symbols (a model without a
     /// mesh whose energy reads a field at a coordinate).
     pub(crate) point: Option<PointEnergy>,
+    /// The first energy item, where a derivation too large to make is reported.
+    pub(crate) energy_span: Option<Span>,
 }
 
 /// Energies that depend on which mesh element holds a coordinate.
@@ -131,6 +133,11 @@ impl Model {
         let mut model = cx.build(file);
         if cx.errors.is_empty() {
             model.element = ElementModel::of(file, &model);
+            if let Some(span) = model.energy_span {
+                cx.check_derivation_work(&model, span);
+            }
+        }
+        if cx.errors.is_empty() {
             model.point = PointEnergy::of(file, &model, limits);
             Ok(model)
         } else {
