@@ -17,7 +17,7 @@
 //! pivoting. The band is eliminated without pivoting (a row exchange would widen it): Newton's
 //! matrix is `M` plus terms of order `h`, and `M` is positive definite, so its pivots are
 //! those of a positive definite matrix slightly perturbed. A pivot below working precision
-//! (relative to the matrix's largest entry) is reported as [`ArrowLuError::Singular`]; the
+//! (relative to the matrix's largest entry; the Schur complement's to the border's) is reported as [`ArrowLuError::Singular`]; the
 //! caller then factors densely with pivoting. Storage is sized once; loading, factoring and
 //! solving allocate nothing.
 
@@ -214,8 +214,9 @@ impl ArrowLu {
     }
 
     /// Factors the loaded matrix in place; `norm` is its largest magnitude (from
-    /// [`ArrowLu::load`]), against which a pivot counts as zero below `n eps norm`. O(N) for
-    /// a fixed bandwidth and border.
+    /// [`ArrowLu::load`]), against which a band pivot counts as zero below `n eps norm`; a
+    /// pivot of the Schur complement counts as zero below `n eps` times the border's largest
+    /// entry. O(N) for a fixed bandwidth and border.
     pub fn factor(&mut self, norm: f64) -> Result<(), ArrowLuError> {
         let (start, nb, bw, nr) = (
             self.shape.band_start,
@@ -224,9 +225,19 @@ impl ArrowLu {
             self.border.len(),
         );
         let width = 2 * bw + 1;
-        let tiny = norm * f64::EPSILON * self.shape.dimension as f64;
-        let singular = |coordinate: usize, value: f64| {
-            if value.abs() <= tiny || !value.is_finite() {
+        let units = f64::EPSILON * self.shape.dimension as f64;
+        // The Schur complement's pivots are measured against the border's own entries: on a
+        // fine mesh the band's stiffness dwarfs them (the hub's effective inertia with the
+        // field free is about the first element's, 1e-10 of `c_q K` at 1024 elements) while
+        // the elimination computes them to the rounding of the corner.
+        let corner_scale = self.corner.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let border_norm = if corner_scale > 0.0 {
+            corner_scale
+        } else {
+            norm
+        };
+        let singular = |coordinate: usize, value: f64, scale: f64| {
+            if value.abs() <= scale * units || !value.is_finite() {
                 Err(ArrowLuError::Singular { coordinate, value })
             } else {
                 Ok(())
@@ -241,7 +252,7 @@ impl ArrowLu {
         } = self;
         for k in 0..nb {
             let pivot = band[k * width + bw];
-            singular(start + k, pivot)?;
+            singular(start + k, pivot, norm)?;
             let end = nb.min(k + bw + 1);
             // The band's rows below the pivot, and their entries in the border's columns.
             for i in k + 1..end {
@@ -282,7 +293,7 @@ impl ArrowLu {
                 }
             }
             let pivot = corner[k * nr + k];
-            singular(self.border[k], pivot)?;
+            singular(self.border[k], pivot, border_norm)?;
             for i in k + 1..nr {
                 let l = corner[i * nr + k] / pivot;
                 corner[i * nr + k] = l;
