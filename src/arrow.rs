@@ -285,6 +285,18 @@ impl ArrowMatrix {
     /// `out += A x` (model order) for the symmetric matrix: O(N), what `K q` and `M x` cost on
     /// a mesh without forming either.
     pub fn mul_add(&self, x: &[f64], out: &mut [f64]) {
+        self.product::<false>(x, out);
+    }
+
+    /// `out += |A| |x|` (entry by entry in absolute value): the scale of the rounding errors
+    /// of [`ArrowMatrix::mul_add`].
+    pub fn abs_mul_add(&self, x: &[f64], out: &mut [f64]) {
+        self.product::<true>(x, out);
+    }
+
+    /// [`ArrowMatrix::mul_add`], of the absolute values when `ABS`.
+    fn product<const ABS: bool>(&self, x: &[f64], out: &mut [f64]) {
+        let v = |e: f64| if ABS { e.abs() } else { e };
         let (start, nb, bw) = (
             self.shape.band_start,
             self.shape.band_len,
@@ -294,25 +306,25 @@ impl ArrowMatrix {
         let (xb, ob) = (&x[start..start + nb], start);
         for a in 0..nb {
             let row = &self.band[a * (bw + 1)..][..bw + 1];
-            let mut v = row[0] * xb[a];
+            let mut sum = v(row[0]) * v(xb[a]);
             for k in 1..=bw.min(a) {
-                v += row[k] * xb[a - k];
-                out[ob + a - k] += row[k] * xb[a];
+                sum += v(row[k]) * v(xb[a - k]);
+                out[ob + a - k] += v(row[k]) * v(xb[a]);
             }
-            out[ob + a] += v;
+            out[ob + a] += sum;
         }
         for (r, &g) in self.border.iter().enumerate() {
             let cross = &self.cross[r * nb..][..nb];
-            let mut v = 0.0;
-            for (b, c) in cross.iter().enumerate() {
-                v += c * xb[b];
-                out[ob + b] += c * x[g];
+            let mut sum = 0.0;
+            for (b, &c) in cross.iter().enumerate() {
+                sum += v(c) * v(xb[b]);
+                out[ob + b] += v(c) * v(x[g]);
             }
             for (c, &h) in self.border.iter().enumerate() {
                 let e = self.corner[r.max(c) * nr + r.min(c)];
-                v += e * x[h];
+                sum += v(e) * v(x[h]);
             }
-            out[g] += v;
+            out[g] += sum;
         }
     }
 

@@ -113,6 +113,22 @@ where
         Ok(false)
     }
 
+    /// The scale of the rounding errors of [`SecondOrderSystem::residual`] at the same point
+    /// (the terms' magnitudes summed row by row) into `out`, for Newton's convergence test:
+    /// an increment within the rounding errors of the residual is as converged as the
+    /// arithmetic allows. `Ok(false)` when the system has none (the default).
+    fn residual_scale(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, DynamicsError> {
+        let _ = (t, q, qd, x, out);
+        Ok(false)
+    }
+
     /// Newton's matrix of [`SecondOrderSystem::newton_matrix`] built straight into arrow
     /// storage (a mesh model: O(N)); `Ok(false)` when the system has no such path (the
     /// default) or its matrix leaves the pattern.
@@ -423,6 +439,22 @@ where
             .mesh_residual((q, qd, &self.inputs), x, out)
             .map_err(|source| DynamicsError::Eval { t, source })?;
         self.evaluations += u64::from(done);
+        Ok(done)
+    }
+
+    fn residual_scale(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, DynamicsError> {
+        self.apply_law(t, q, qd)?;
+        let done = self
+            .model
+            .mesh_residual_scale((q, qd, &self.inputs), x, out)
+            .map_err(|source| DynamicsError::Eval { t, source })?;
         Ok(done)
     }
 

@@ -346,6 +346,26 @@ where
         Ok(true)
     }
 
+    fn mesh_residual_scale(
+        &self,
+        (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, EvalError> {
+        let Some(mesh) = &self.mesh else {
+            return Ok(false);
+        };
+        self.check_inputs(inputs)?;
+        mesh.residual_scale(
+            q.as_slice(),
+            qd.as_slice(),
+            inputs,
+            x.as_slice(),
+            out.as_mut_slice(),
+        )?;
+        Ok(true)
+    }
+
     fn mesh_newton_matrix(
         &self,
         (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),

@@ -321,6 +321,19 @@ where
         Ok(false)
     }
 
+    /// On a mesh, the scale of the rounding errors of [`Model::mesh_residual`] at the same
+    /// point (`|M| |x| + |K| |q| + |r|`, row by row) into `out`; `Ok(false)` (the default)
+    /// without one.
+    fn mesh_residual_scale(
+        &self,
+        state: (&Vector<D>, &Vector<D>, &[f64]),
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, EvalError> {
+        let _ = (state, x, out);
+        Ok(false)
+    }
+
     /// On a mesh, Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` (with
     /// `c = (c_q, c_v)`) from the exact element derivatives, built straight into arrow
     /// storage, and `dr/du` into `rhs_input` (column-major, `k * n + i`); `Ok(false)` (the

@@ -275,6 +275,20 @@ where
         Ok(false)
     }
 
+    fn residual_scale(
+        &mut self,
+        t: f64,
+        q: &Vector<D>,
+        qd: &Vector<D>,
+        x: &Vector<D>,
+        out: &mut Vector<D>,
+    ) -> Result<bool, DynamicsError> {
+        if self.index.is_empty() {
+            return self.inner.residual_scale(t, q, qd, x, out);
+        }
+        Ok(false)
+    }
+
     fn newton_matrix_arrow(
         &mut self,
         t: f64,

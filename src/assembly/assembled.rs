@@ -12,7 +12,10 @@ use flexlink_codegen::{ir::Block, ir::Slot};
 use super::source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
 use super::HermiteMesh;
 use crate::arrow::{ArrowLdl, ArrowLu, ArrowMatrix, ArrowShape, WindowLdl};
-use crate::model::{Allocator, DefaultAllocator, Dim, EvalError, Evaluation, Jacobians};
+use crate::model::EvalError;
+
+mod dense;
+mod window;
 
 /// Buffers of one evaluation, sized once.
 #[derive(Clone, Debug)]
@@ -76,6 +79,14 @@ pub struct Holder {
     pub coordinate: (usize, f64),
     /// The first and last node.
     pub ends: (f64, f64),
+}
+
+/// Whether an assembly pass adds the particle's terms on the element that holds it (the
+/// fixed part of M is the beam's alone).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Particle {
+    On,
+    Off,
 }
 
 impl<S: ElementSource> AssembledMesh<S> {
@@ -194,16 +205,19 @@ impl<S: ElementSource> AssembledMesh<S> {
         }))
     }
 
-    /// Runs `what` on every element (and the particle's on its element) at the model state
-    /// and hands each element's terms to `add`.
+    /// Runs `what` on every element (and, with [`Particle::On`], the particle's on its
+    /// element) at the model state and hands each element's terms to `add`.
     fn each_element(
         &self,
         w: &mut Work,
-        what: Terms,
+        (what, particle): (Terms, Particle),
         (q, qd, qdd): (&[f64], &[f64], Option<&[f64]>),
         add: &mut dyn FnMut(&mut Work, usize),
     ) -> Result<(), EvalError> {
-        let holder = self.holder(q)?.map(|h| h.element);
+        let holder = match particle {
+            Particle::On => self.holder(q)?.map(|h| h.element),
+            Particle::Off => None,
+        };
         let mesh = &self.layout;
         for e in 0..mesh.elements {
             mesh.gather_slice(q, e, &mut w.qe);
@@ -261,7 +275,7 @@ impl<S: ElementSource> AssembledMesh<S> {
             )
             .and_then(|()| {
                 let mesh = &self.layout;
-                self.each_element(w, Terms::Full, (z, z, None), &mut |w, e| {
+                self.each_element(w, (Terms::Full, Particle::On), (z, z, None), &mut |w, e| {
                     let ne = w.local.rhs.len();
                     for i in 0..ne {
                         let Some(gi) = mesh.dof(e, i) else { continue };
@@ -307,12 +321,17 @@ impl<S: ElementSource> AssembledMesh<S> {
             )?;
         }
         let mesh = &self.layout;
-        self.each_element(w, Terms::MassRhs, (q, qd, None), &mut |w, e| {
-            let Work {
-                local, mass, force, ..
-            } = w;
-            mesh.scatter(e, &local.mass, &local.rhs, mass, force);
-        })
+        self.each_element(
+            w,
+            (Terms::MassRhs, Particle::On),
+            (q, qd, None),
+            &mut |w, e| {
+                let Work {
+                    local, mass, force, ..
+                } = w;
+                mesh.scatter(e, &local.mass, &local.rhs, mass, force);
+            },
+        )
     }
 
     /// `F = r - K q` in `w.force`, after [`AssembledMesh::assemble`].
@@ -331,227 +350,6 @@ impl<S: ElementSource> AssembledMesh<S> {
             }
         }
         Ok(())
-    }
-
-    /// The fixed part of M (every element's mass without its changing entries and without
-    /// the border's corner) factored once per parameter set, when the source has kernels of
-    /// the changing part and the changing entries lie in the border's corner.
-    fn ensure_window(&self, w: &mut Work) -> Result<(), EvalError> {
-        if w.window.is_some() {
-            return Ok(());
-        }
-        w.window = Some(None);
-        let Some(changing) = self.source.mass_changing() else {
-            return Ok(());
-        };
-        let field = super::LOCAL;
-        if changing.iter().any(|&(i, j)| i < field || j < field) || self.selecting.is_none() {
-            return Ok(());
-        }
-        let mesh = &self.layout;
-        let mut fixed = ArrowMatrix::new(&mesh.shape());
-        let mut corner: Vec<(usize, usize, f64)> = Vec::new();
-        let zeros = std::mem::take(&mut w.zeros);
-        let z = &zeros[..mesh.dimension];
-        let mut rhs = vec![0.0; mesh.dimension];
-        let result = self.each_element_only(w, Terms::MassRhs, z, &mut |w, e| {
-            let ne = w.local.rhs.len();
-            for i in field..ne {
-                for j in field..ne {
-                    let v = std::mem::take(&mut w.local.mass[i * ne + j]);
-                    let changes = changing.contains(&(i.min(j), i.max(j)));
-                    if j > i || changes || v == 0.0 {
-                        continue;
-                    }
-                    if let (Some(gi), Some(gj)) = (mesh.dof(e, i), mesh.dof(e, j)) {
-                        match corner.iter_mut().find(|c| (c.0, c.1) == (gi, gj)) {
-                            Some(c) => c.2 += v,
-                            None => corner.push((gi, gj, v)),
-                        }
-                    }
-                }
-            }
-            for &(i, j) in changing {
-                w.local.mass[i * ne + j] = 0.0;
-                w.local.mass[j * ne + i] = 0.0;
-            }
-            mesh.scatter(e, &w.local.mass, &w.local.rhs, &mut fixed, &mut rhs);
-        });
-        w.zeros = zeros;
-        result?;
-        let Ok(ldl) = WindowLdl::new(&fixed, 4) else {
-            return Ok(());
-        };
-        let changing_model: Vec<(usize, usize)> = changing
-            .iter()
-            .filter_map(|&(i, j)| Some((mesh.dof(0, j)?, mesh.dof(0, i)?)))
-            .collect();
-        w.window = Some(Some(Window {
-            ldl,
-            corner,
-            sums: vec![0.0; changing_model.len()],
-            changing: changing_model,
-            changes: vec![0.0; changing.len()],
-            shared: vec![0.0; self.source.shared_len()],
-        }));
-        Ok(())
-    }
-
-    /// Runs `what` on every beam element alone (no particle) at the state `q` (zero
-    /// velocities).
-    fn each_element_only(
-        &self,
-        w: &mut Work,
-        what: Terms,
-        q: &[f64],
-        add: &mut dyn FnMut(&mut Work, usize),
-    ) -> Result<(), EvalError> {
-        let mesh = &self.layout;
-        for e in 0..mesh.elements {
-            mesh.gather_slice(q, e, &mut w.qe);
-            w.qde.fill(0.0);
-            let Work {
-                local,
-                qe,
-                qde,
-                qdde,
-                ..
-            } = &mut *w;
-            let at = ElementState {
-                x_e: mesh.node(e),
-                h_e: mesh.step,
-                q: qe,
-                qd: qde,
-                qdd: qdde,
-            };
-            self.source.element(what, &at, local)?;
-            add(w, e);
-        }
-        Ok(())
-    }
-
-    /// The accelerations by the factors of the fixed part of M: only the particle's element
-    /// and the border change, so each call factors their separator. `Ok(false)` when an
-    /// entry lies outside the window (a term outside the elements on the field), and the
-    /// caller assembles M whole.
-    fn window_accelerations(
-        &self,
-        w: &mut Work,
-        (q, qd, inputs): (&[f64], &[f64], &[f64]),
-        out: &mut [f64],
-    ) -> Result<bool, EvalError> {
-        let Some(holder) = self.holder(q)? else {
-            return Ok(false);
-        };
-        let mesh = &self.layout;
-        let Work {
-            local,
-            qe,
-            qde,
-            qdde,
-            window: Some(Some(win)),
-            ..
-        } = &mut *w
-        else {
-            return Ok(false);
-        };
-        let h = holder.element;
-        // Element `h`'s field coordinates are band rows `2 h - 2 .. 2 h + 2`.
-        if win.ldl.begin((2 * h).saturating_sub(2)..2 * h + 2).is_err() {
-            return Ok(false);
-        }
-        out.fill(0.0);
-        let ldl = &mut win.ldl;
-        self.source.rest(
-            Terms::MassRhs,
-            RestState {
-                q,
-                qd,
-                inputs,
-                qdd: q,
-            },
-            &mut |slot, v| match slot {
-                Slot::Mass(i, j) => ldl.add_symmetric(i, j, v),
-                Slot::Rhs(i) => out[i] += v,
-                _ => {}
-            },
-        )?;
-        // What every element shares (the hub angle's sine and cosine, ...), once.
-        mesh.gather_slice(q, 0, qe);
-        mesh.gather_slice(qd, 0, qde);
-        let first = ElementState {
-            x_e: mesh.node(0),
-            h_e: mesh.step,
-            q: qe,
-            qd: qde,
-            qdd: qdde,
-        };
-        self.source.shared(&first, &mut win.shared);
-        win.sums.fill(0.0);
-        let ne = local.rhs.len();
-        for e in 0..mesh.elements {
-            mesh.gather_slice(q, e, qe);
-            mesh.gather_slice(qd, e, qde);
-            let at = ElementState {
-                x_e: mesh.node(e),
-                h_e: mesh.step,
-                q: qe,
-                qd: qde,
-                qdd: qdde,
-            };
-            self.source
-                .changing(&at, &win.shared, &mut local.rhs, &mut win.changes);
-            for i in 0..ne {
-                if let Some(g) = mesh.dof(e, i) {
-                    out[g] += local.rhs[i];
-                }
-            }
-            for (s, c) in win.sums.iter_mut().zip(&win.changes) {
-                *s += c;
-            }
-            if e == h {
-                local.clear(Terms::MassRhs);
-                self.source.particle(Terms::MassRhs, &at, local)?;
-                for i in 0..ne {
-                    let Some(g) = mesh.dof(e, i) else { continue };
-                    out[g] += local.rhs[i];
-                    for j in 0..=i {
-                        if let Some(k) = mesh.dof(e, j) {
-                            win.ldl.add_symmetric(g, k, local.mass[i * ne + j]);
-                        }
-                    }
-                }
-            }
-        }
-        for (&(i, j), v) in win.changing.iter().zip(&win.sums) {
-            win.ldl.add_symmetric(i, j, *v);
-        }
-        for &(i, j, v) in &win.corner {
-            win.ldl.add_symmetric(i, j, v);
-        }
-        if win.ldl.has_outside() {
-            return Ok(false);
-        }
-        if let Some(k) = &w.stiffness {
-            for x in out.iter_mut() {
-                *x = -*x;
-            }
-            k.mul_add(q, out);
-            for x in out.iter_mut() {
-                *x = -*x;
-            }
-        }
-        let Some(Some(win)) = &mut w.window else {
-            return Ok(false);
-        };
-        if !win.ldl.factor() {
-            return Err(EvalError::NotPositiveDefinite {
-                pivot: 0,
-                value: f64::NAN,
-            });
-        }
-        win.ldl.solve_in_place(out);
-        Ok(true)
     }
 
     /// The accelerations `M^-1 (r - K q)` into `out`, M assembled and factored in arrow
@@ -635,6 +433,31 @@ impl<S: ElementSource> AssembledMesh<S> {
         Ok(())
     }
 
+    /// The scale of the rounding errors of [`AssembledMesh::residual`] at the same point,
+    /// `|M| |x| + |K| |q| + |r|` row by row: on a fine mesh `K q` cancels between neighbours
+    /// and the residual cannot be smaller than about `eps` times this.
+    pub fn residual_scale(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        inputs: &[f64],
+        x: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EvalError> {
+        let mut guard = self.work.borrow_mut();
+        let w = &mut *guard;
+        self.assemble(w, q, qd, inputs)?;
+        self.ensure_stiffness(w)?;
+        for (o, f) in out.iter_mut().zip(&w.force) {
+            *o = f.abs();
+        }
+        w.mass.abs_mul_add(x, out);
+        if let Some(k) = &w.stiffness {
+            k.abs_mul_add(q, out);
+        }
+        Ok(())
+    }
+
     /// Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` of an implicit step at
     /// the trial acceleration `x`, built in `out` (cleared first) from the exact element
     /// derivatives; `dr/du` is kept for [`AssembledMesh::rhs_input`].
@@ -686,21 +509,26 @@ impl<S: ElementSource> AssembledMesh<S> {
             )?;
         }
         let mesh = &self.layout;
-        self.each_element(w, Terms::Jacobians, (q, qd, Some(x)), &mut |w, e| {
-            let l = &w.local;
-            let ne = l.rhs.len();
-            for i in 0..ne {
-                let Some(gi) = mesh.dof(e, i) else { continue };
-                for j in 0..ne {
-                    if let Some(gj) = mesh.dof(e, j) {
-                        let k = i * ne + j;
-                        let v = c_q * (l.mass_position[k] - l.rhs_position[k])
-                            - c_v * l.rhs_velocity[k];
-                        out.add(gi, gj, v);
+        self.each_element(
+            w,
+            (Terms::Jacobians, Particle::On),
+            (q, qd, Some(x)),
+            &mut |w, e| {
+                let l = &w.local;
+                let ne = l.rhs.len();
+                for i in 0..ne {
+                    let Some(gi) = mesh.dof(e, i) else { continue };
+                    for j in 0..ne {
+                        if let Some(gj) = mesh.dof(e, j) {
+                            let k = i * ne + j;
+                            let v = c_q * (l.mass_position[k] - l.rhs_position[k])
+                                - c_v * l.rhs_velocity[k];
+                            out.add(gi, gj, v);
+                        }
                     }
                 }
-            }
-        })
+            },
+        )
     }
 
     /// `dr/du` of the last [`AssembledMesh::newton_matrix`], column-major (`k * n + i`).
@@ -731,132 +559,17 @@ impl<S: ElementSource> AssembledMesh<S> {
                 },
             )
             .and_then(|()| {
-                self.each_element(w, Terms::Full, (q, qd, None), &mut |w, _| {
-                    kinetic += w.local.kinetic;
-                    potential += w.local.potential;
-                })
+                self.each_element(
+                    w,
+                    (Terms::Full, Particle::On),
+                    (q, qd, None),
+                    &mut |w, _| {
+                        kinetic += w.local.kinetic;
+                        potential += w.local.potential;
+                    },
+                )
             });
         w.zeros = zeros;
         result.map(|()| (kinetic, potential))
-    }
-
-    /// M, K, r and the energies densely into `out` (eigen, linearization, tests).
-    pub fn eval_dense<D: Dim>(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        inputs: &[f64],
-        out: &mut Evaluation<D>,
-    ) -> Result<(), EvalError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        out.mass.fill(0.0);
-        out.stiffness.fill(0.0);
-        out.rhs.fill(0.0);
-        out.kinetic = 0.0;
-        out.potential = 0.0;
-        let mut guard = self.work.borrow_mut();
-        let w = &mut *guard;
-        self.source.rest(
-            Terms::Full,
-            RestState {
-                q,
-                qd,
-                inputs,
-                qdd: q,
-            },
-            &mut |slot, v| match slot {
-                Slot::Mass(i, j) => symmetric(&mut out.mass, i, j, v),
-                Slot::Stiffness(i, j) => symmetric(&mut out.stiffness, i, j, v),
-                Slot::Rhs(i) => out.rhs[i] += v,
-                Slot::Kinetic => out.kinetic += v,
-                Slot::Potential => out.potential += v,
-                _ => {}
-            },
-        )?;
-        let mesh = &self.layout;
-        self.each_element(w, Terms::Full, (q, qd, None), &mut |w, e| {
-            let l = &w.local;
-            let ne = l.rhs.len();
-            for i in 0..ne {
-                let Some(gi) = mesh.dof(e, i) else { continue };
-                out.rhs[gi] += l.rhs[i];
-                for j in 0..ne {
-                    if let Some(gj) = mesh.dof(e, j) {
-                        out.mass[(gi, gj)] += l.mass[i * ne + j];
-                        out.stiffness[(gi, gj)] += l.stiffness[i * ne + j];
-                    }
-                }
-            }
-            out.kinetic += l.kinetic;
-            out.potential += l.potential;
-        })
-    }
-
-    /// The exact derivatives densely into `out` (linearization, tests).
-    pub fn jacobians_dense<D: Dim>(
-        &self,
-        q: &[f64],
-        qd: &[f64],
-        inputs: &[f64],
-        qdd: &[f64],
-        out: &mut Jacobians<D>,
-    ) -> Result<(), EvalError>
-    where
-        DefaultAllocator: Allocator<D> + Allocator<D, D>,
-    {
-        out.rhs_position.fill(0.0);
-        out.rhs_velocity.fill(0.0);
-        out.mass_position.fill(0.0);
-        out.rhs_input.fill(0.0);
-        let n = self.layout.dimension;
-        let mut guard = self.work.borrow_mut();
-        let w = &mut *guard;
-        self.source.rest(
-            Terms::Jacobians,
-            RestState { q, qd, inputs, qdd },
-            &mut |slot, v| {
-                if let Slot::Derivative(block, i, j) = slot {
-                    match block {
-                        Block::RhsPosition => out.rhs_position[(i, j)] += v,
-                        Block::RhsVelocity => out.rhs_velocity[(i, j)] += v,
-                        Block::MassPosition => out.mass_position[(i, j)] += v,
-                        Block::RhsInput => {
-                            if let Some(d) = out.rhs_input.get_mut(j * n + i) {
-                                *d += v;
-                            }
-                        }
-                    }
-                }
-            },
-        )?;
-        let mesh = &self.layout;
-        self.each_element(w, Terms::Jacobians, (q, qd, Some(qdd)), &mut |w, e| {
-            let l = &w.local;
-            let ne = l.rhs.len();
-            for i in 0..ne {
-                let Some(gi) = mesh.dof(e, i) else { continue };
-                for j in 0..ne {
-                    if let Some(gj) = mesh.dof(e, j) {
-                        let k = i * ne + j;
-                        out.rhs_position[(gi, gj)] += l.rhs_position[k];
-                        out.rhs_velocity[(gi, gj)] += l.rhs_velocity[k];
-                        out.mass_position[(gi, gj)] += l.mass_position[k];
-                    }
-                }
-            }
-        })
-    }
-}
-
-/// Adds `v` at `(i, j)` and its mirror (once on the diagonal).
-fn symmetric<D: Dim>(m: &mut crate::model::Matrix<D>, i: usize, j: usize, v: f64)
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    m[(i, j)] += v;
-    if i != j {
-        m[(j, i)] += v;
     }
 }

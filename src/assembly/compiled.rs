@@ -512,6 +512,23 @@ impl<K: MeshKernel<N, NE>, const N: usize, const NE: usize> Model<Dyn> for Compi
         Ok(true)
     }
 
+    fn mesh_residual_scale(
+        &self,
+        (q, qd, inputs): (&Vector<Dyn>, &Vector<Dyn>, &[f64]),
+        x: &Vector<Dyn>,
+        out: &mut Vector<Dyn>,
+    ) -> Result<bool, EvalError> {
+        check_inputs(inputs, self.inputs.len())?;
+        self.mesh.residual_scale(
+            q.as_slice(),
+            qd.as_slice(),
+            inputs,
+            x.as_slice(),
+            out.as_mut_slice(),
+        )?;
+        Ok(true)
+    }
+
     fn mesh_newton_matrix(
         &self,
         (q, qd, inputs): (&Vector<Dyn>, &Vector<Dyn>, &[f64]),

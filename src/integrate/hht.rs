@@ -26,6 +26,13 @@ use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 const MAX_ITERATIONS: u32 = 12;
+/// How many units of rounding of the residual's terms an increment may carry and still count
+/// as converged: below that, the increments are the noise of the residual's own evaluation.
+const ROUNDING_UNITS: f64 = 8.0;
+/// The most the rounding floor loosens the Newton tolerances (to about `1e-8` relative with
+/// the defaults, what the beam scenarios once set by hand): a larger floor means the step is
+/// too long for the residual's precision, and the step is halved instead.
+const ROUNDING_CAP: f64 = 100.0;
 /// Iterations above which the kept Jacobian is rebuilt for the next step.
 const SLOW_CONVERGENCE: u32 = 4;
 /// Step control: safety factor, bounds of the step ratio, and the smallest ratio worth
@@ -56,6 +63,8 @@ where
     r0: Vector<D>,
     rp: Vector<D>,
     da: Vector<D>,
+    /// The scale of the residual's rounding errors, then the increment it alone would cause.
+    noise: Vector<D>,
     /// The predicted algorithmic acceleration, coordinates and velocities.
     a1: Vector<D>,
     q1: Vector<D>,
@@ -176,6 +185,7 @@ where
                 r0: zero.clone(),
                 rp: zero.clone(),
                 da: zero.clone(),
+                noise: zero.clone(),
                 a1: zero.clone(),
                 q1: zero.clone(),
                 v1: zero.clone(),
@@ -408,6 +418,30 @@ where
         Ok(self.factor_jacobian(h))
     }
 
+    /// The scaled size ([`scaled_norm`]) of the increment that [`ROUNDING_UNITS`] units of
+    /// rounding of every term of the residual at the iterate would cause through the current
+    /// Newton matrix; zero when the system has no scale of its residual.
+    fn rounding_floor<S: SecondOrderSystem<D>>(
+        &mut self,
+        sys: &mut S,
+        t1: f64,
+        scales: (f64, f64),
+    ) -> Result<f64, DynamicsError> {
+        let w = &mut self.work;
+        if !sys.residual_scale(t1, &w.q1, &w.v1, &w.x, &mut w.noise)? {
+            return Ok(0.0);
+        }
+        self.stats.evaluations += 1;
+        w.noise *= ROUNDING_UNITS * f64::EPSILON;
+        self.jacobian.solve_in_place(&mut w.noise);
+        let atol_v = self.atol * scales.1 / scales.0;
+        Ok(scaled_norm(
+            (&w.noise, &w.q1, &w.v1),
+            scales,
+            (self.atol, atol_v, self.rtol),
+        ))
+    }
+
     /// Newton iterations for one step of size `h` from `work.x = acc`; the converged
     /// acceleration is left in `work.x`. `Ok(None)` when they do not converge.
     ///
@@ -443,6 +477,9 @@ where
         // increment `d` is about `theta / (1 - theta) d`.
         let mut eta = self.eta.max(f64::EPSILON).powf(0.8);
         let mut previous = f64::INFINITY;
+        // The scaled size of the increment that the rounding of the residual alone causes,
+        // found once the increments stop shrinking (one more evaluation, on few steps).
+        let mut floor: Option<f64> = None;
         for iteration in 1..=MAX_ITERATIONS {
             self.stats.newton_iterations += 1;
             self.residual(sys, t1, h, Trial::Iterate)?;
@@ -458,24 +495,34 @@ where
             }
             self.predict(h, Trial::Iterate);
             let w = &self.work;
-            let mut worst: f64 = 0.0;
-            for i in 0..w.x.len() {
-                worst = worst
-                    .max((dq_scale * w.da[i]).abs() / (self.atol + self.rtol * w.q1[i].abs()))
-                    .max((dv_scale * w.da[i]).abs() / (atol_v + self.rtol * w.v1[i].abs()));
-            }
+            let tolerances = (self.atol, atol_v, self.rtol);
+            let worst = scaled_norm((&w.da, &w.q1, &w.v1), (dq_scale, dv_scale), tolerances);
+            let mut stalled = false;
             if iteration > 1 {
                 let theta = worst / previous;
-                if theta >= 1.0 {
-                    // Diverging, or the increments stopped shrinking: not worth more iterations.
-                    break;
+                // Diverging, or the increments stopped shrinking.
+                stalled = theta >= 1.0;
+                if !stalled {
+                    eta = theta / (1.0 - theta);
                 }
-                eta = theta / (1.0 - theta);
             }
             previous = worst;
-            if worst <= 1.0 || eta * worst <= 1.0 {
+            if worst <= 1.0 || (!stalled && eta * worst <= 1.0) {
                 self.eta = eta;
                 return Ok(Some(iteration));
+            }
+            if stalled || iteration == MAX_ITERATIONS {
+                // An increment within the rounding of the residual is as converged as the
+                // arithmetic allows, whatever the tolerances ask for.
+                let floor = match floor {
+                    Some(f) => f,
+                    None => *floor.insert(self.rounding_floor(sys, t1, (dq_scale, dv_scale))?),
+                };
+                if worst <= floor.min(ROUNDING_CAP) {
+                    self.eta = eta;
+                    return Ok(Some(iteration));
+                }
+                break;
             }
         }
         // A kept Jacobian may be stale: rebuild once before giving up on this step size.
@@ -485,6 +532,26 @@ where
         }
         self.solve(sys, t1, h)
     }
+}
+
+/// The largest increment of the coordinates and velocities that an increment `da` of the
+/// accelerations makes (`dq_scale da`, `dv_scale da`), in units of the tolerances
+/// `atol + rtol |q|` and `atol_v + rtol |v|`.
+fn scaled_norm<D: Dim>(
+    (da, q, v): (&Vector<D>, &Vector<D>, &Vector<D>),
+    (dq_scale, dv_scale): (f64, f64),
+    (atol, atol_v, rtol): (f64, f64, f64),
+) -> f64
+where
+    DefaultAllocator: Allocator<D>,
+{
+    let mut worst: f64 = 0.0;
+    for i in 0..da.len() {
+        worst = worst
+            .max((dq_scale * da[i]).abs() / (atol + rtol * q[i].abs()))
+            .max((dv_scale * da[i]).abs() / (atol_v + rtol * v[i].abs()));
+    }
+    worst
 }
 
 /// Which trial acceleration a prediction or residual is for.
