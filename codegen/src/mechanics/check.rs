@@ -16,7 +16,7 @@ impl EquationsOfMotion {
         };
         let without_pieces = self.regions.as_ref().is_some_and(|r| r.pieces.is_empty());
         let moved_by_elements: Vec<usize> = match &self.elements {
-            Some(el) if without_pieces => el.moved_coordinates(),
+            Some(el) if without_pieces || self.mass.is_empty() => el.moved_coordinates(),
             _ => Vec::new(),
         };
         // Without the whole model's matrices, the terms outside the elements give the rest.
