@@ -13,5 +13,4 @@ mod kernels;
 mod mesh_jacobians;
 mod scaling;
 mod snapshots;
-mod term_by_term;
 mod up_to_date;
