@@ -16,11 +16,23 @@ impl EquationsOfMotion {
         };
         let without_pieces = self.regions.as_ref().is_some_and(|r| r.pieces.is_empty());
         let moved_by_elements: Vec<usize> = match &self.elements {
-            Some(el) if without_pieces => el.moved_coordinates(),
+            Some(el) if without_pieces || self.mass.is_empty() => el.moved_coordinates(),
+            _ => Vec::new(),
+        };
+        // Without the whole model's matrices, the terms outside the elements give the rest.
+        let moved_by_rest: Vec<usize> = match &self.elements {
+            Some(el) if self.mass.is_empty() => el
+                .rest_coordinates
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| !zero_row(&el.rest.mass, i))
+                .map(|(_, &g)| g)
+                .collect(),
             _ => Vec::new(),
         };
         (0..self.coordinates.len())
             .filter(|&i| zero_row(&self.mass, i) && moved_by_elements.binary_search(&i).is_err())
+            .filter(|i| moved_by_rest.binary_search(i).is_err())
             .filter(|&i| {
                 self.regions
                     .as_ref()
