@@ -59,7 +59,16 @@ pub(crate) fn scenario(n: usize) -> String {
             &format!("model = \"beam_particle_{n}.flex\""),
         )
         .replace("x_k = k l / 64", &format!("x_k = k l / {n}"));
-    format!("{head}{sag}{}", &text[end..])
+    // The sizes the default Newton settings do not yet carry to the end say so first.
+    let warning = if n >= 1024 {
+        format!(
+            "# Does not run to the end yet: on {n} elements Newton's matrix becomes singular or the\n\
+             # run outgrows its memory part way (docs/mesh.md, \"Scaling\"); a measurement case.\n"
+        )
+    } else {
+        String::new()
+    };
+    format!("{warning}{head}{sag}{}", &text[end..])
 }
 
 fn scenarios_dir() -> PathBuf {
