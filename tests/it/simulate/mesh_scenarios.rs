@@ -1,5 +1,6 @@
-//! The default slew on beams of 256, 1024 and 4096 elements: the shipped model and scenario
-//! files are `scenarios/beam_particle_64.flex` and `default_64_elements.toml` with `elements`
+//! The default slew on beams of 256, 1024 and 4096 elements: the model and scenario files in
+//! `scenarios/scaling/` (measurement cases, outside the sweeps of every shipped scenario) are
+//! `scenarios/beam_particle_64.flex` and `default_64_elements.toml` with `elements`
 //! and the initial sag changed, and this test checks they are exactly what [`model`] and
 //! [`scenario`] make (`FLEXLINK_WRITE_SCENARIOS=1` writes them).
 
@@ -72,7 +73,7 @@ pub(crate) fn scenario(n: usize) -> String {
 }
 
 fn scenarios_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/scaling")
 }
 
 #[test]
@@ -91,7 +92,7 @@ fn the_shipped_mesh_scenarios_are_the_64_element_slew_on_more_elements() {
             let got = std::fs::read_to_string(&path).unwrap_or_default();
             assert!(
                 got == want,
-                "scenarios/{name} is not what the generator makes; FLEXLINK_WRITE_SCENARIOS=1 cargo test --test it mesh_scenarios rewrites it"
+                "scenarios/scaling/{name} is not what the generator makes; FLEXLINK_WRITE_SCENARIOS=1 cargo test --test it mesh_scenarios rewrites it"
             );
         }
     }
