@@ -534,5 +534,66 @@ fn bench_jit(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(kernels, bench, bench_mesh, bench_batch, bench_jit);
+/// The spatial arm's compiled kernels (`spatial_arm/generated` M + r, `spatial_arm/accel` the
+/// prepared accelerations), to set their time per operation (the file header's counts) beside
+/// the planar models': the same kind of straight-line code, twelve coordinates in space.
+fn bench_spatial(c: &mut Criterion) {
+    use flexlink_kernels::spatial_arm as s;
+    // The arm of docs/multi-link.md's spatial section, at states spread over its slew.
+    let p = s::Params::from_array([
+        1.0, 0.0005, 60.0, 40.0, 30.0, 1.0, 0.05, 0.02, 0.3, 0.0004, 0.0006, 9.81,
+    ]);
+    let prepared = s::Prepared::new(&p);
+    let mut seed = 0x5eed_u64;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let table: Vec<([f64; s::N], [f64; s::N], [f64; s::NU])> = (0..TABLE)
+        .map(|_| {
+            let q = std::array::from_fn(|i| if i < 2 { 2.0 * next() } else { 0.02 * next() });
+            let qd = std::array::from_fn(|_| next());
+            let u = std::array::from_fn(|_| next());
+            (q, qd, u)
+        })
+        .collect();
+    let mut g = c.benchmark_group("spatial_arm");
+    let mut n = 0usize;
+    g.bench_function("generated", |b| {
+        let (mut m, mut r) = ([[0.0; s::N]; s::N], [0.0; s::N]);
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table[n & (TABLE - 1)];
+            s::mass_and_rhs(
+                black_box(&p),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut m,
+                &mut r,
+            );
+            black_box((&m, &r));
+        })
+    });
+    g.bench_function("accel", |b| {
+        let mut qdd = [0.0; s::N];
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table[n & (TABLE - 1)];
+            let ok = s::accelerations_prepared(
+                black_box(&prepared),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut qdd,
+            );
+            black_box((ok.is_ok(), &qdd));
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(kernels, bench, bench_mesh, bench_batch, bench_jit, bench_spatial);
 criterion_main!(kernels);
