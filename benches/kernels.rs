@@ -595,5 +595,12 @@ fn bench_spatial(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(kernels, bench, bench_mesh, bench_batch, bench_jit, bench_spatial);
+criterion_group!(
+    kernels,
+    bench,
+    bench_mesh,
+    bench_batch,
+    bench_jit,
+    bench_spatial
+);
 criterion_main!(kernels);
