@@ -68,6 +68,38 @@ fn state(table: &[([f64; 4], [f64; 4], [f64; 2])], n: usize) -> ([f64; 4], [f64;
     (q, qd, u)
 }
 
+/// The signature every generated `mass_and_rhs` has: parameters, `q`, `q'`, inputs, then `M`
+/// and `r` written in place.
+type MassAndRhs<P, const N: usize, const NU: usize> =
+    fn(&P, &[f64; N], &[f64; N], &[f64; NU], &mut [[f64; N]; N], &mut [f64; N]);
+
+/// `generated`: a kernel's `M` and `r`, one state of `table` after the other.
+fn bench_mass_and_rhs<P, const N: usize, const NU: usize>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    params: &P,
+    table: &[([f64; N], [f64; N], [f64; NU])],
+    kernel: MassAndRhs<P, N, NU>,
+) {
+    assert_eq!(table.len(), TABLE, "the index below masks with `TABLE - 1`");
+    let mut n = 0usize;
+    g.bench_function("generated", |b| {
+        let (mut m, mut r) = ([[0.0; N]; N], [0.0; N]);
+        b.iter(|| {
+            n = n.wrapping_add(1);
+            let (q, qd, u) = &table[n & (TABLE - 1)];
+            kernel(
+                black_box(params),
+                black_box(q),
+                black_box(qd),
+                black_box(u),
+                &mut m,
+                &mut r,
+            );
+            black_box((&m, &r));
+        })
+    });
+}
+
 fn bench(c: &mut Criterion) {
     let table = states();
     let p = k::Params::from_array(PARAMS);
@@ -228,23 +260,7 @@ fn bench_mesh(c: &mut Criterion) {
         })
         .collect();
     let mut g = c.benchmark_group("beam_particle_8");
-    let mut n = 0usize;
-    g.bench_function("generated", |b| {
-        let (mut m, mut r) = ([[0.0; k8::N]; k8::N], [0.0; k8::N]);
-        b.iter(|| {
-            n = n.wrapping_add(1);
-            let (q, qd, u) = &table[n & (TABLE - 1)];
-            k8::mass_and_rhs(
-                black_box(&p),
-                black_box(q),
-                black_box(qd),
-                black_box(u),
-                &mut m,
-                &mut r,
-            );
-            black_box((&m, &r));
-        })
-    });
+    bench_mass_and_rhs(&mut g, &p, &table, k8::mass_and_rhs);
     // What `flexlink simulate` runs for a mesh model file it has no kernel of: the element
     // programs assembled, K kept from the first call.
     let model = interpreted_model(include_str!("../model/beam_particle_8.flex"));
@@ -560,23 +576,8 @@ fn bench_spatial(c: &mut Criterion) {
         })
         .collect();
     let mut g = c.benchmark_group("spatial_arm");
+    bench_mass_and_rhs(&mut g, &p, &table, s::mass_and_rhs);
     let mut n = 0usize;
-    g.bench_function("generated", |b| {
-        let (mut m, mut r) = ([[0.0; s::N]; s::N], [0.0; s::N]);
-        b.iter(|| {
-            n = n.wrapping_add(1);
-            let (q, qd, u) = &table[n & (TABLE - 1)];
-            s::mass_and_rhs(
-                black_box(&p),
-                black_box(q),
-                black_box(qd),
-                black_box(u),
-                &mut m,
-                &mut r,
-            );
-            black_box((&m, &r));
-        })
-    });
     g.bench_function("accel", |b| {
         let mut qdd = [0.0; s::N];
         b.iter(|| {
