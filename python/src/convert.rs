@@ -9,6 +9,8 @@ use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 
+use crate::error::InternalError;
+
 /// `` `a`, `b` `` for messages.
 pub(crate) fn listed(names: &[String]) -> String {
     names
@@ -155,17 +157,7 @@ pub(crate) fn shielded<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
 
 /// The `RuntimeError` for a caught panic's payload.
 pub(crate) fn panic_error(payload: Box<dyn std::any::Any + Send>) -> PyErr {
-    PyRuntimeError::new_err(panic_text(payload))
-}
-
-/// `internal error in flexlink: MESSAGE` for a caught panic's payload.
-pub(crate) fn panic_text(payload: Box<dyn std::any::Any + Send>) -> String {
-    let text = payload
-        .downcast_ref::<String>()
-        .map(String::as_str)
-        .or_else(|| payload.downcast_ref::<&str>().copied())
-        .unwrap_or("unknown cause");
-    format!("internal error in flexlink: {text}")
+    PyRuntimeError::new_err(InternalError::from_panic(payload).to_string())
 }
 
 /// A scenario dict as TOML text, for the scenario parser (which keeps every location).

@@ -13,6 +13,8 @@ use flexlink::model::{Allocator, Const, DefaultAllocator, Dim, Dyn, Evaluation, 
 use flexlink::simulate::{Report, Scenario, ScenarioError};
 use flexlink_codegen::EquationsOfMotion;
 
+use crate::error::{EngineError, StateFailure};
+
 /// Which implementation a user asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Evaluator {
@@ -25,13 +27,11 @@ pub(crate) enum Evaluator {
 
 impl Evaluator {
     /// Parses the `evaluator=` argument.
-    pub(crate) fn parse(name: &str) -> Result<Evaluator, String> {
+    pub(crate) fn parse(name: &str) -> Result<Evaluator, EngineError> {
         match name {
             "jit" => Ok(Evaluator::Jit),
             "interpreter" => Ok(Evaluator::Interpreter),
-            other => Err(format!(
-                "unknown evaluator `{other}`; expected `jit` or `interpreter`"
-            )),
+            other => Err(EngineError::UnknownEvaluator(other.to_owned())),
         }
     }
 }
@@ -53,10 +53,10 @@ pub(crate) trait Engine: Send {
     fn fork(&self) -> Box<dyn Engine>;
 
     /// Sets every parameter, in declaration order.
-    fn set_parameters(&mut self, values: &[f64]) -> Result<(), String>;
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), EngineError>;
 
     /// M, K, r, the energies, the outputs and the accelerations at one state.
-    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, String>;
+    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, EngineError>;
 
     /// The accelerations of `out.len() / n` states, state `k` at `q[k n..]`, `qd[k n..]` and
     /// inputs `inputs[k stride..]` (stride 0: the same inputs for every state), each computed
@@ -74,7 +74,7 @@ pub(crate) trait Engine: Send {
         inputs: &[f64],
         stride: usize,
         out: &mut [f64],
-    ) -> Result<(), (usize, String)>;
+    ) -> Result<(), StateFailure>;
 
     /// The fused kernel alone over the same rows, nothing checked: the baseline the bench
     /// compares [`Engine::accelerations`] with. `false` when the model has no fused kernel
@@ -165,7 +165,7 @@ where
         inputs: &[f64],
         stride: usize,
         out: &mut [f64],
-    ) -> Result<(), (usize, String)> {
+    ) -> Result<(), StateFailure> {
         let dim = self.0.dimension();
         let n = dim.value();
         let m = self.0.inputs().len();
@@ -187,7 +187,7 @@ where
                 .copy_from_slice(Self::inputs_of(inputs, stride, m, k));
             dynamics
                 .acceleration(0.0, &qv, &qdv, &mut acc)
-                .map_err(|e| (k, e.to_string()))?;
+                .map_err(|e| StateFailure::at(k, e))?;
             row.copy_from_slice(acc.as_slice());
         }
         Ok(())
@@ -202,25 +202,21 @@ where
         Box::new(Erased::<M, D>(self.0.clone(), std::marker::PhantomData))
     }
 
-    fn set_parameters(&mut self, values: &[f64]) -> Result<(), String> {
-        self.0.set_parameters(values).map_err(|e| e.to_string())
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), EngineError> {
+        Ok(self.0.set_parameters(values)?)
     }
 
-    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, String> {
+    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, EngineError> {
         let dim = self.0.dimension();
         let n = dim.value();
         let (qv, qdv) = (vector(dim, q), vector(dim, qd));
         let mut e = Evaluation::with_dimension(dim);
-        self.0
-            .eval(&qv, &qdv, inputs, &mut e)
-            .map_err(|e| e.to_string())?;
+        self.0.eval(&qv, &qdv, inputs, &mut e)?;
         let mut outputs = vec![0.0; self.0.outputs().len()];
-        self.0
-            .eval_outputs(&qv, &qdv, &mut outputs)
-            .map_err(|e| e.to_string())?;
+        self.0.eval_outputs(&qv, &qdv, &mut outputs)?;
         let mut qdd = vec![0.0; n];
         self.accelerations(q, qd, inputs, 0, &mut qdd)
-            .map_err(|(_, e)| e)?;
+            .map_err(|failure| failure.error)?;
         let rows = |m: &flexlink::model::Matrix<D>| {
             (0..n)
                 .flat_map(|i| (0..n).map(move |j| (i, j)))
@@ -245,7 +241,7 @@ where
         inputs: &[f64],
         stride: usize,
         out: &mut [f64],
-    ) -> Result<(), (usize, String)> {
+    ) -> Result<(), StateFailure> {
         let n = self.0.dimension().value();
         if n == 0 {
             return Ok(());
@@ -305,7 +301,7 @@ pub(crate) fn build(
     eom: &EquationsOfMotion,
     source: &str,
     evaluator: Evaluator,
-) -> Result<Built, String> {
+) -> Result<Built, EngineError> {
     if evaluator == Evaluator::Jit {
         if let Some(name) = flexlink::simulate::compiled_kernel_name(source) {
             let engine = match name {
@@ -342,7 +338,7 @@ pub(crate) fn build(
                 })
             }
             Err(JitModelError::Mesh { .. }) => {
-                let mut model = InterpretedModel::<Dyn>::new(eom).map_err(|e| e.to_string())?;
+                let mut model = InterpretedModel::<Dyn>::new(eom)?;
                 match model.compile_mesh() {
                     Ok(_) => {
                         return Ok(Built {
@@ -367,7 +363,7 @@ pub(crate) fn build(
             }
         }
     }
-    let model = InterpretedModel::<Dyn>::new(eom).map_err(|e| e.to_string())?;
+    let model = InterpretedModel::<Dyn>::new(eom)?;
     Ok(Built {
         engine: boxed(model),
         evaluator: "interpreter",
@@ -414,11 +410,11 @@ impl Engine for Panicking {
         })
     }
 
-    fn set_parameters(&mut self, values: &[f64]) -> Result<(), String> {
+    fn set_parameters(&mut self, values: &[f64]) -> Result<(), EngineError> {
         self.inner.set_parameters(values)
     }
 
-    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, String> {
+    fn evaluate(&self, q: &[f64], qd: &[f64], inputs: &[f64]) -> Result<Evaluated, EngineError> {
         self.check(q, 1);
         self.inner.evaluate(q, qd, inputs)
     }
@@ -430,7 +426,7 @@ impl Engine for Panicking {
         inputs: &[f64],
         stride: usize,
         out: &mut [f64],
-    ) -> Result<(), (usize, String)> {
+    ) -> Result<(), StateFailure> {
         self.check(q, out.len() / self.n.max(1));
         self.inner.accelerations(q, qd, inputs, stride, out)
     }

@@ -5,6 +5,7 @@
 
 mod convert;
 mod engine;
+mod error;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -24,6 +25,7 @@ use flexlink_codegen::{Diagnostics, EquationsOfMotion};
 
 use convert::{array, listed, shielded, toml_text, values, Numbers};
 use engine::{build, Engine, Evaluator};
+use error::{EngineError, InternalError, StateFailure};
 
 create_exception!(
     flexlink,
@@ -82,9 +84,7 @@ impl Current {
     fn ensure(&mut self, params: &[f64]) -> PyResult<()> {
         if self.params.as_deref() != Some(params) {
             self.params = None;
-            self.engine
-                .set_parameters(params)
-                .map_err(PyValueError::new_err)?;
+            self.engine.set_parameters(params).map_err(value_error)?;
             self.params = Some(params.to_vec());
         }
         Ok(())
@@ -287,7 +287,7 @@ impl PyModel {
         evaluator: &str,
     ) -> PyResult<Self> {
         shielded(|| {
-            let choice = Evaluator::parse(evaluator).map_err(PyValueError::new_err)?;
+            let choice = Evaluator::parse(evaluator).map_err(value_error)?;
             let file = path.clone().unwrap_or_else(|| "<string>".into());
             let eom = py
                 .detach(|| EquationsOfMotion::from_source_for_kernels(&source))
@@ -301,7 +301,7 @@ impl PyModel {
                     &Diagnostics { items: warnings },
                 ));
             }
-            let built = build(&eom, &source, choice).map_err(PyValueError::new_err)?;
+            let built = build(&eom, &source, choice).map_err(value_error)?;
             let names = |v: Vec<&str>| v.into_iter().map(String::from).collect::<Vec<_>>();
             let mut units = Vec::new();
             let declared = eom
@@ -431,7 +431,7 @@ impl PyModel {
                 current
                     .engine
                     .evaluate(&qv, &qdv, &u)
-                    .map_err(PyValueError::new_err)?
+                    .map_err(value_error)?
             };
             let n = self.coordinates.len();
             let out = PyDict::new(py);
@@ -479,13 +479,15 @@ impl PyModel {
                     py.detach(|| {
                         batch_rows(engine, n, cores(), (qs, qds, u, stride), &mut out, rows)
                     })
-                    .map_err(PyRuntimeError::new_err)?
+                    .map_err(runtime_error)?
                 }
             };
             drop(current);
-            result.map_err(|(k, e)| match args.batch {
-                None => PyValueError::new_err(e),
-                Some(_) => PyValueError::new_err(format!("state {k}: {e}")),
+            result.map_err(|failure| match args.batch {
+                None => value_error(failure.error),
+                Some(_) => {
+                    PyValueError::new_err(format!("state {}: {}", failure.index, failure.error))
+                }
             })?;
             match args.batch {
                 None => Ok(PyArray1::from_slice(py, &out).into_any()),
@@ -519,11 +521,11 @@ impl PyModel {
             let engine = &mut *current.engine;
             let rows: Rows<'_> = &|e, q, qd, u, s, out| match e.kernel_rows(q, qd, u, s, out) {
                 true => Ok(()),
-                false => Err((0, "no fused kernel ran".into())),
+                false => Err(StateFailure::at(0, EngineError::NoFusedKernel)),
             };
             py.detach(|| batch_rows(engine, n, threads, (qs, qds, u, stride), &mut out, rows))
-                .map_err(PyRuntimeError::new_err)?
-                .map_err(|(_, e)| PyValueError::new_err(e))?;
+                .map_err(runtime_error)?
+                .map_err(|failure| value_error(failure.error))?;
             drop(current);
             matrix(py, args.states(), n, out)
         })
@@ -717,6 +719,16 @@ impl PyModel {
     }
 }
 
+/// A `ValueError` with the runtime's message.
+fn value_error(error: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(error.to_string())
+}
+
+/// A `RuntimeError` with the runtime's message.
+fn runtime_error(error: impl std::fmt::Display) -> PyErr {
+    PyRuntimeError::new_err(error.to_string())
+}
+
 /// A scenario that cannot run (a wrong key, a missing parameter): a `ValueError` with the
 /// scenario's location in its text.
 fn scenario_error(message: String) -> PyErr {
@@ -725,7 +737,7 @@ fn scenario_error(message: String) -> PyErr {
 
 /// What runs on each share of a batch: the rows of `out` from `q`, `qd` and the inputs
 /// (`stride` apart), on one copy of the model.
-type Rows<'a> = &'a (dyn Fn(&dyn Engine, &[f64], &[f64], &[f64], usize, &mut [f64]) -> Result<(), (usize, String)>
+type Rows<'a> = &'a (dyn Fn(&dyn Engine, &[f64], &[f64], &[f64], usize, &mut [f64]) -> Result<(), StateFailure>
          + Sync);
 
 /// The rows of `out` computed by `rows` on up to `threads` threads (from [`THREADED_BATCH`]
@@ -740,9 +752,9 @@ fn batch_rows(
     (q, qd, u, stride): (&[f64], &[f64], &[f64], usize),
     out: &mut [f64],
     rows: Rows<'_>,
-) -> Result<Result<(), (usize, String)>, String> {
+) -> Result<Result<(), StateFailure>, InternalError> {
     let states = out.len().checked_div(n).unwrap_or(0);
-    let run = || -> Result<(), (usize, String)> {
+    let run = || -> Result<(), StateFailure> {
         if states < THREADED_BATCH || threads < 2 {
             return rows(engine, q, qd, u, stride, out);
         }
@@ -751,7 +763,7 @@ fn batch_rows(
         let shares = Mutex::new(out.chunks_mut(SHARE * n).enumerate());
         // The first failing state so far: shares after it are left undone.
         let first = AtomicUsize::new(usize::MAX);
-        let failure = Mutex::new(None::<(usize, String)>);
+        let failure = Mutex::new(None::<StateFailure>);
         let work = |engine: &dyn Engine| loop {
             let next = match shares.lock() {
                 Ok(mut s) => s.next(),
@@ -763,13 +775,14 @@ fn batch_rows(
                 continue;
             }
             let us = if stride == 0 { u } else { &u[start * stride..] };
-            if let Err((i, e)) = rows(engine, &q[start * n..], &qd[start * n..], us, stride, chunk)
+            if let Err(StateFailure { index, error }) =
+                rows(engine, &q[start * n..], &qd[start * n..], us, stride, chunk)
             {
-                let at = start + i;
+                let at = start + index;
                 first.fetch_min(at, Ordering::Relaxed);
                 if let Ok(mut f) = failure.lock() {
-                    if f.as_ref().is_none_or(|(k, _)| at < *k) {
-                        *f = Some((at, e));
+                    if f.as_ref().is_none_or(|earlier| at < earlier.index) {
+                        *f = Some(StateFailure::at(at, error));
                     }
                 }
             }
@@ -791,10 +804,10 @@ fn batch_rows(
         match failure.into_inner() {
             Ok(Some(e)) => Err(e),
             Ok(None) => Ok(()),
-            Err(_) => Err((0, "a worker thread failed".into())),
+            Err(_) => Err(StateFailure::at(0, EngineError::WorkerFailed)),
         }
     };
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).map_err(convert::panic_text)
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).map_err(InternalError::from_panic)
 }
 
 /// The machine's cores, the threads a large batch is split over.
