@@ -261,6 +261,7 @@ fn bench_mesh(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("beam_particle_8");
     bench_mass_and_rhs(&mut g, &p, &table, k8::mass_and_rhs);
+    let mut n = 0usize;
     // What `flexlink simulate` runs for a mesh model file it has no kernel of: the element
     // programs assembled, K kept from the first call.
     let model = interpreted_model(include_str!("../model/beam_particle_8.flex"));
