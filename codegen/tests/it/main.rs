@@ -1,6 +1,7 @@
 //! The generator's tests, one binary: exact identities and property tests of the algebra,
-//! derivations checked against hand results, meshes, Jacobians, diagnostics, stubs and the
-//! limits that bound the work of hostile input.
+//! derivations checked against hand results, meshes, Jacobians, diagnostics, stubs, the
+//! limits that bound the work of hostile input, snapshots of the emitted code and the
+//! staleness check of `generated/`.
 
 mod bounded;
 mod cumulative;
@@ -14,6 +15,8 @@ mod mechanics;
 mod mesh;
 mod multi_link;
 mod properties;
+mod snapshots;
 mod space;
 mod stubs;
 mod trig;
+mod up_to_date;

@@ -1,5 +1,6 @@
-//! The emitted kernels: agreement with the exact expressions, the C kernels against the Rust
-//! ones, snapshots, the macro, the `generate` command and the staleness check of `generated/`.
+//! The emitted kernels at work: agreement with the exact expressions, the C kernels against the
+//! Rust ones, the macro and the `generate` command (the snapshots of the emitted code and the
+//! staleness check of `generated/` are the generator's own tests, `codegen/tests/it`).
 
 mod accelerations;
 pub(crate) mod assembly;
@@ -12,5 +13,3 @@ mod jit;
 mod kernels;
 mod mesh_jacobians;
 mod scaling;
-mod snapshots;
-mod up_to_date;

@@ -2,11 +2,12 @@
 
 use std::path::Path;
 
-use flexlink::codegen::printers::generate_workspace;
+use flexlink_codegen::printers::generate_workspace;
 
 #[test]
 fn generated_kernels_are_up_to_date() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // The repository: `generated/` and `model/` sit beside `codegen/`.
+    let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
     let files = match generate_workspace(root) {
         Ok(files) => files,
         Err(e) => panic!("cannot generate the kernels: {e}"),

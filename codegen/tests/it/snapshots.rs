@@ -4,12 +4,11 @@
 
 use flexlink_codegen::{printers::kernel_file, EquationsOfMotion};
 
-/// Asserts a snapshot stored as `tests/snapshots/generated_snapshots__NAME.snap`, the name the
-/// files had before the tests were grouped into one binary.
+/// Asserts a snapshot stored as `codegen/tests/snapshots/generated_snapshots__NAME.snap`.
 macro_rules! assert_generated_snapshot {
     ($name:literal, $value:expr) => {
         insta::with_settings!({
-            snapshot_path => "../../snapshots",
+            snapshot_path => "../snapshots",
             prepend_module_to_snapshot => false,
         }, {
             insta::assert_snapshot!(concat!("generated_snapshots__", $name), $value);
@@ -19,7 +18,7 @@ macro_rules! assert_generated_snapshot {
 
 fn emitted(file: &str) -> String {
     let source = format!("model/{file}");
-    let path = format!("{}/{source}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../{source}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let eom = EquationsOfMotion::from_source(&text)
         .unwrap_or_else(|d| panic!("{}", d.render(&source, &text)));
@@ -62,7 +61,7 @@ fn beam_particle_8_header() {
 #[test]
 fn beam_particle_c_header() {
     let source = "model/beam_particle.flex";
-    let path = format!("{}/{source}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../{source}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let files = flexlink_codegen::c_files_from_source(source, &text)
         .unwrap_or_else(|e| panic!("{source}: {e}"));
