@@ -1,5 +1,5 @@
 //! A mesh-size-generic assembly of element kernels: any number of elements from one element
-//! kernel, into the runtime's arrow storage ([`crate::arrow`]).
+//! kernel, into the runtime's arrow storage ([`crate::linalg`]).
 //!
 //! The emitted element kernels (`mass_and_rhs_element`, `mass_and_rhs_particle`, ...) take the
 //! element's position `x_e` and length `h_e` as arguments and do not depend on the number of
@@ -7,7 +7,7 @@
 //! just as well: this module holds the part that depends on `N` (which model coordinate each
 //! element coordinate is, where the nodes are, which element holds the particle).
 
-use crate::arrow::{ArrowMatrix, ArrowShape};
+use crate::linalg::{ArrowMatrix, ArrowShape};
 
 mod assembled;
 mod compiled;

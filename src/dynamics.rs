@@ -8,8 +8,8 @@
 
 use std::fmt::Write as _;
 
-use crate::arrow::{ArrowLu, ArrowShape, MassSolver};
 use crate::jacobian::{newton_matrix, ExactJacobian};
+use crate::linalg::{ArrowLu, ArrowShape, MassSolver};
 use crate::model::{
     copy_matrix, Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model,
     Vector,

@@ -22,8 +22,8 @@ use std::cell::RefCell;
 
 use flexlink_codegen::{ir::CseError, ir::Kernel as Program, ir::Slot, EquationsOfMotion};
 
-use crate::arrow::ArrowShape;
 use crate::assembly::AssembledMesh;
+use crate::linalg::ArrowShape;
 use crate::model::{
     zero_matrix, Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
     ModelError, ShapeInfo, StateError, Units, Vector,
@@ -380,7 +380,7 @@ where
         (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),
         x: &Vector<D>,
         c: (f64, f64),
-        out: &mut crate::arrow::ArrowLu,
+        out: &mut crate::linalg::ArrowLu,
         rhs_input: &mut [f64],
     ) -> Result<bool, EvalError> {
         let Some(mesh) = &self.mesh else {

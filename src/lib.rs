@@ -5,7 +5,6 @@
 //! models, integrators, modal analysis, state space, strain-gauge estimation and the CLI.
 #![forbid(unsafe_code)]
 
-pub mod arrow;
 pub mod assembly;
 pub mod assign;
 pub mod dynamics;

@@ -251,8 +251,8 @@ where
 
     /// The sparsity of the mass matrix, when it is an arrow matrix (a mesh model: the field's
     /// banded block and dense rows for the other coordinates); the runtime then factors it in
-    /// O(N) ([`crate::arrow`]). `None` by default: a dense factorisation.
-    fn mass_structure(&self) -> Option<crate::arrow::ArrowShape> {
+    /// O(N) ([`crate::linalg`]). `None` by default: a dense factorisation.
+    fn mass_structure(&self) -> Option<crate::linalg::ArrowShape> {
         None
     }
 
@@ -345,7 +345,7 @@ where
         state: (&Vector<D>, &Vector<D>, &[f64]),
         x: &Vector<D>,
         c: (f64, f64),
-        out: &mut crate::arrow::ArrowLu,
+        out: &mut crate::linalg::ArrowLu,
         rhs_input: &mut [f64],
     ) -> Result<bool, EvalError> {
         let _ = (state, x, c, out, rhs_input);

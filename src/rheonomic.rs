@@ -17,9 +17,9 @@
 //! method (explicit, implicit, with dense output) integrates the reduced system unchanged and
 //! the prescribed coordinates' accelerations come out as the law's.
 
-use crate::arrow::{ArrowShape, MassSolver};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::integrate::State;
+use crate::linalg::{ArrowShape, MassSolver};
 use crate::model::{copy_matrix, Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 /// The law of the prescribed coordinates: their values, velocities and accelerations at `t`,
@@ -297,7 +297,7 @@ where
         x: &Vector<D>,
         c_q: f64,
         c_v: f64,
-        out: &mut crate::arrow::ArrowLu,
+        out: &mut crate::linalg::ArrowLu,
     ) -> Result<bool, DynamicsError> {
         if self.index.is_empty() {
             return self.inner.newton_matrix_arrow(t, q, qd, x, c_q, c_v, out);

@@ -176,7 +176,7 @@ fn mesh_right_hand_sides_do_not_allocate() {
     q[n - 2] = 0.61;
     let mut out = nalgebra::DVector::zeros(n);
     let x = nalgebra::DVector::from_fn(n, |i, _| 0.1 * (i as f64).cos());
-    let mut lu = flexlink::arrow::ArrowLu::new(&model.mass_structure().unwrap());
+    let mut lu = flexlink::linalg::ArrowLu::new(&model.mass_structure().unwrap());
     let mut rhs_input = vec![0.0; 2 * n];
     // The first call evaluates K and factors the fixed part of M, once.
     model

@@ -11,7 +11,7 @@ use flexlink_codegen::{ir::Block, ir::Slot};
 
 use super::source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
 use super::HermiteMesh;
-use crate::arrow::{ArrowLdl, ArrowLu, ArrowMatrix, ArrowShape, WindowLdl};
+use crate::linalg::{ArrowLdl, ArrowLu, ArrowMatrix, ArrowShape, WindowLdl};
 use crate::model::EvalError;
 
 mod dense;

@@ -9,7 +9,7 @@ use flexlink_kernel_api::{ElementJacobians, ElementTerms, MeshKernel};
 
 use super::assembled::AssembledMesh;
 use super::source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
-use crate::arrow::{ArrowLu, ArrowShape};
+use crate::linalg::{ArrowLu, ArrowShape};
 use crate::model::{
     Dyn, EvalError, Evaluation, Jacobians, Model, ModelError, ShapeInfo, StateError, Units, Vector,
 };

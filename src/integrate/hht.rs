@@ -19,10 +19,10 @@
 //! shorter, and the step grows when the estimate allows, in jumps large enough that Newton's
 //! kept Jacobian survives most steps.
 
-use super::newton::{NewtonSolver, Singular};
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
-use crate::arrow::{ArrowShape, MassSolver};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::linalg::{ArrowShape, MassSolver};
+use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 const MAX_ITERATIONS: u32 = 12;
@@ -230,7 +230,7 @@ where
 
     /// Solves Newton's systems, and checks `M` at accepted steps, in O(N) with the arrow
     /// structure `shape` of the model's mass matrix ([`crate::model::Model::mass_structure`],
-    /// which Newton's matrix shares; see [`crate::arrow::ArrowLu`]); `None`, or a shape of
+    /// which Newton's matrix shares; see [`crate::linalg::ArrowLu`]); `None`, or a shape of
     /// another dimension, keeps the dense factorisations. A Newton matrix the pattern does not
     /// hold (an input law reading a field coordinate) is factored densely instead.
     pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {

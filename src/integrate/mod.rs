@@ -8,7 +8,6 @@
 
 mod dopri5;
 mod hht;
-mod newton;
 mod radau;
 mod rk4;
 pub mod root;

@@ -4,7 +4,7 @@ use flexlink_kernel_api::Kernel;
 use nalgebra::SMatrix;
 
 use super::{check_parameters, Names};
-use crate::arrow::ArrowShape;
+use crate::linalg::ArrowShape;
 use crate::model::{
     Const, EvalError, Evaluation, Jacobians, Model, ModelError, ShapeInfo, StateError, Units,
     Vector,

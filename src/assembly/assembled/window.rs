@@ -6,7 +6,7 @@ use flexlink_codegen::ir::Slot;
 
 use super::super::source::{ElementSource, ElementState, RestState, Terms};
 use super::{AssembledMesh, Particle, Window, Work};
-use crate::arrow::{ArrowMatrix, WindowLdl};
+use crate::linalg::{ArrowMatrix, WindowLdl};
 use crate::model::EvalError;
 
 impl<S: ElementSource> AssembledMesh<S> {

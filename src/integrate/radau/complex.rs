@@ -11,8 +11,8 @@
 //! whose real part `cos(arg mu) (M + |mu|^2 K_t) - |mu| C` is positive definite like HHT-alpha's
 //! Newton matrix (`arg mu` is about -49 degrees). The right-hand side is turned alike.
 
-use super::super::newton::{ComplexLu, Singular};
-use crate::arrow::{ArrowLu, ArrowShape};
+use crate::linalg::{ArrowLu, ArrowShape};
+use crate::linalg::{ComplexLu, Singular};
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 /// The complex Newton matrix's factors, sized once.

@@ -6,9 +6,9 @@
 //! matrix is formed anywhere in a step; without that path they are dense.
 
 use super::{Radau, State};
-use crate::arrow::{ArrowLu, ArrowShape};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
-use crate::integrate::newton::{NewtonSolver, Singular};
+use crate::linalg::{ArrowLu, ArrowShape};
+use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 impl<D: Dim> Radau<D>

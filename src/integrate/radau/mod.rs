@@ -35,10 +35,10 @@ mod iteration;
 mod linear;
 mod tableau;
 
-use super::newton::{NewtonSolver, Singular};
 use super::{min_step, IntegrateError, State, Stats, Stepper};
-use crate::arrow::ArrowShape;
 use crate::dynamics::SecondOrderSystem;
+use crate::linalg::ArrowShape;
+use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 use complex::ComplexSolver;
 use linear::Blocks;
@@ -271,7 +271,7 @@ where
 
     /// Keeps the Jacobian blocks in the arrow pattern `shape` of the model's mass matrix and
     /// factors the real and the complex Newton matrices there when it holds (see
-    /// [`crate::arrow::ArrowLu`]); with a system that builds its Newton matrix and residual in
+    /// [`crate::linalg::ArrowLu`]); with a system that builds its Newton matrix and residual in
     /// that pattern (a mesh model) no `N x N` matrix is formed. `None` keeps everything
     /// dense.
     pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {

@@ -2,11 +2,11 @@
 //! the arrow `L U` solves real Newton matrices of 8 and 64 elements as the dense LU does, and
 //! HHT-alpha's trajectories with the structured and the dense solves agree.
 
-use flexlink::arrow::{ArrowLu, ArrowShape};
 use flexlink::codegen::EquationsOfMotion;
 use flexlink::dynamics::{Dynamics, SecondOrderSystem};
 use flexlink::integrate::{Hht, State, Stepper};
 use flexlink::kernels::{BeamParticle8, FlexibleLink, InterpretedModel};
+use flexlink::linalg::{ArrowLu, ArrowShape};
 use flexlink::model::{Dyn, Model};
 use flexlink_kernels::beam_particle_8 as k;
 use nalgebra::{DMatrix, DVector, SVector};

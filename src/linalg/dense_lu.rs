@@ -9,7 +9,7 @@
 //! exchanges cannot take) the same matrix is factored densely, so the structure only ever
 //! makes the solve faster, never different in what it accepts.
 
-use crate::arrow::{ArrowLu, ArrowLuError, ArrowShape};
+use crate::linalg::{ArrowLu, ArrowLuError, ArrowShape};
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 /// A pivot of Newton's matrix that vanished to working precision in the dense factorisation

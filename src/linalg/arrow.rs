@@ -25,7 +25,7 @@ pub use ldl::ArrowLdl;
 pub use lu::{ArrowLu, ArrowLuError};
 pub use window::{WindowError, WindowLdl};
 
-use crate::linalg::Ldl;
+use super::Ldl;
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 /// Where the band and the border of an arrow matrix lie among the model's coordinates.
