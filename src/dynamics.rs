@@ -9,10 +9,9 @@
 use std::fmt::Write as _;
 
 use crate::jacobian::{newton_matrix, ExactJacobian};
-use crate::linalg::{ArrowLu, ArrowShape, MassSolver};
+use crate::linalg::{copy_matrix, ArrowLu, ArrowShape, Factorization, MassSolver};
 use crate::model::{
-    copy_matrix, Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model,
-    Vector,
+    Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
 };
 
 /// Why the right-hand side could not be evaluated.
@@ -229,7 +228,7 @@ where
             inputs: vec![0.0; model.inputs().len()],
             forces: Vector::zeros_generic(dim, Const::<1>),
             force: Vector::zeros_generic(dim, Const::<1>),
-            solver: MassSolver::new(dim, model.mass_structure()),
+            solver: MassSolver::new(dim, model.mass_structure().as_ref()),
             evaluations: 0,
             exact: ExactJacobian::new(dim, model.inputs().len()),
         }
@@ -246,7 +245,7 @@ where
     /// [`Model::mass_structure`] (which [`Dynamics::new`] takes); `None` factors it densely, to
     /// compare.
     pub fn with_mass_structure(mut self, shape: Option<ArrowShape>) -> Self {
-        self.solver = MassSolver::new(self.model.dimension(), shape);
+        self.solver = MassSolver::new(self.model.dimension(), shape.as_ref());
         self
     }
 
@@ -395,7 +394,7 @@ where
         let eval = self
             .eval
             .get_or_insert_with(|| Evaluation::with_dimension(dim));
-        if !self.solver.factor(&eval.mass) {
+        if self.solver.factor(&eval.mass).is_err() {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
                 state: self.describe_state(q, qd),

@@ -23,10 +23,10 @@ use std::cell::RefCell;
 use flexlink_codegen::{ir::CseError, ir::Kernel as Program, ir::Slot, EquationsOfMotion};
 
 use crate::assembly::AssembledMesh;
-use crate::linalg::ArrowShape;
+use crate::linalg::{zero_matrix, ArrowShape};
 use crate::model::{
-    zero_matrix, Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model,
-    ModelError, ShapeInfo, StateError, Units, Vector,
+    Allocator, DefaultAllocator, Dim, Dyn, EvalError, Evaluation, Jacobians, Model, ModelError,
+    ShapeInfo, StateError, Units, Vector,
 };
 
 /// The kernel of `model/beam_particle.flex` expanded in place by the proc macro; a test checks

@@ -8,35 +8,8 @@
 //! `Const<N>` (stack storage, loops the compiler unrolls) for kernels compiled into the binary
 //! and `Dyn` (heap storage, sized once when a model is built) for models derived at start-up.
 
-pub use nalgebra::allocator::Allocator;
-pub use nalgebra::{Const, DefaultAllocator, Dim, Dyn};
-use nalgebra::{OMatrix, OVector};
-
 pub use crate::jacobian::Jacobians;
-
-/// A vector of `D` coordinates (or velocities, accelerations, forces).
-pub type Vector<D> = OVector<f64, D>;
-
-/// A `D` by `D` matrix (mass, stiffness, Jacobian).
-pub type Matrix<D> = OMatrix<f64, D, D>;
-
-/// Every entry of `m` set to zero in one pass over its storage: nalgebra's `fill` walks a
-/// matrix sized at run time entry by entry, several times slower on the large matrices of a
-/// mesh.
-pub(crate) fn zero_matrix<D: Dim>(m: &mut Matrix<D>)
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    m.as_mut_slice().fill(0.0);
-}
-
-/// `to = from` in one pass over the storage (see [`zero_matrix`]).
-pub(crate) fn copy_matrix<D: Dim>(to: &mut Matrix<D>, from: &Matrix<D>)
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    to.as_mut_slice().copy_from_slice(from.as_slice());
-}
+pub use crate::linalg::{Allocator, Const, DefaultAllocator, Dim, Dyn, Matrix, Vector};
 
 /// Everything one evaluation of a model produces, filled in place so that no call allocates.
 #[derive(Clone, Debug, PartialEq)]

@@ -19,8 +19,10 @@
 
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::integrate::State;
+use crate::linalg::{
+    copy_matrix, Allocator, Const, DefaultAllocator, Dim, Factorization, Matrix, Vector,
+};
 use crate::linalg::{ArrowShape, MassSolver};
-use crate::model::{copy_matrix, Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 /// The law of the prescribed coordinates: their values, velocities and accelerations at `t`,
 /// in the order the coordinates were given. Must not allocate.
@@ -83,7 +85,7 @@ where
             force: zero.clone(),
             reduced: None,
             rhs: zero,
-            solver: MassSolver::new(dim, shape),
+            solver: MassSolver::new(dim, shape.as_ref()),
         }
     }
 
@@ -168,7 +170,7 @@ where
         let Some(reduced) = &self.reduced else {
             return Ok(());
         };
-        if !self.solver.factor(reduced) {
+        if self.solver.factor(reduced).is_err() {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
                 state: self.inner.describe_state(&self.q, &self.qd),

@@ -388,12 +388,12 @@ impl<S: ElementSource> AssembledMesh<S> {
         let w = &mut *guard;
         self.assemble(w, q, qd, inputs)?;
         self.subtract_stiffness(w, q)?;
-        if !w.ldl.factor(&w.mass) {
-            return Err(EvalError::NotPositiveDefinite {
-                pivot: 0,
-                value: f64::NAN,
-            });
-        }
+        w.ldl
+            .factor(&w.mass)
+            .map_err(|e| EvalError::NotPositiveDefinite {
+                pivot: e.pivot,
+                value: e.value,
+            })?;
         out.copy_from_slice(&w.force);
         w.ldl.solve_in_place(out);
         Ok(())
@@ -409,7 +409,7 @@ impl<S: ElementSource> AssembledMesh<S> {
         let mut guard = self.work.borrow_mut();
         let w = &mut *guard;
         self.assemble(w, q, qd, inputs)?;
-        Ok(w.ldl.factor(&w.mass))
+        Ok(w.ldl.factor(&w.mass).is_ok())
     }
 
     /// The residual `M(q) x - (r - K q)` of an implicit step at the trial acceleration `x`

@@ -21,7 +21,7 @@
 
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
-use crate::linalg::{ArrowShape, MassSolver};
+use crate::linalg::{ArrowShape, Factorization, MassSolver};
 use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
@@ -236,7 +236,7 @@ where
     pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {
         let dim = self.state.dimension();
         self.jacobian = NewtonSolver::new(dim, shape.as_ref());
-        self.work.mass = MassSolver::new(dim, shape);
+        self.work.mass = MassSolver::new(dim, shape.as_ref());
         self.jacobian_step = None;
         self
     }
@@ -361,7 +361,7 @@ where
         let c_q = (1.0 + self.alpha) * self.beta * h * h;
         let c_v = (1.0 + self.alpha) * self.gamma * h;
         let w = &self.work;
-        if let Some(arrow) = self.jacobian.arrow() {
+        if let Some(arrow) = self.jacobian.structured_mut() {
             if sys.newton_matrix_arrow(t1, &w.q1, &w.v1, &w.x, c_q, c_v, arrow)? {
                 self.stats.evaluations += 1;
                 self.stats.jacobians += 1;
@@ -386,7 +386,7 @@ where
 
     /// Factors the Newton matrix just formed for step `h`; `false` when it is singular.
     fn factor_jacobian(&mut self, h: f64) -> bool {
-        let result = self.jacobian.factor();
+        let result = self.jacobian.factor_formed();
         self.stats.factorizations += 1;
         self.stats.dense_newton +=
             u64::from(self.jacobian.is_structured() && !self.jacobian.last_was_structured());
@@ -643,7 +643,7 @@ where
                         let dim = D::from_usize(w.x.len());
                         let m = w.m.get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
                         sys.mass_and_force(t1, &w.q1, &w.v1, m, &mut w.f)?;
-                        if !w.mass.factor(m) {
+                        if w.mass.factor(m).is_err() {
                             return Err(DynamicsError::NotPositiveDefinite {
                                 t: t1,
                                 state: sys.describe_state(&w.q1, &w.v1),

@@ -25,9 +25,6 @@ pub use ldl::ArrowLdl;
 pub use lu::{ArrowLu, ArrowLuError};
 pub use window::{WindowError, WindowLdl};
 
-use super::Ldl;
-use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
-
 /// Where the band and the border of an arrow matrix lie among the model's coordinates.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ArrowShape {
@@ -350,114 +347,44 @@ impl ArrowMatrix {
     }
 }
 
-/// The factorisation of `M` a [`crate::dynamics::Dynamics`] uses: dense [`Ldl`], or the arrow
-/// factorisation when the model reports its [`crate::model::Model::mass_structure`].
-#[derive(Clone, Debug)]
-#[allow(clippy::large_enum_variant)] // made once per simulation, never moved in a step
-pub enum MassSolver<D: Dim>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    /// Dense `L D L^T`, its workspace made on first use (an integrator that sets its
-    /// structure later never allocates it).
-    Dense(Option<Ldl<D>>),
-    /// Banded block with a bordered Schur complement.
-    Arrow {
-        /// The pattern of `M`, loaded from the dense evaluation.
-        matrix: ArrowMatrix,
-        /// Its factors.
-        ldl: ArrowLdl,
-        /// The dense factors of an `M` with a nonzero outside the pattern (a model whose terms
-        /// outside the elements couple distant nodes), so that nothing is dropped; made on
-        /// first use.
-        dense: Option<Ldl<D>>,
-        /// Whether the last factorisation was the dense one.
-        dense_used: bool,
-    },
+/// A nonzero entry of a matrix outside the arrow pattern: a term that couples field
+/// coordinates of elements that are not neighbours (a spring between distant nodes, a term
+/// outside the elements that touches the field).
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error("entry ({row}, {column}) = {value} lies outside the arrow pattern")]
+pub struct OutsidePattern {
+    /// Its row (model index).
+    pub row: usize,
+    /// Its column (model index).
+    pub column: usize,
+    /// Its value.
+    pub value: f64,
 }
 
-impl<D: Dim> MassSolver<D>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    /// A workspace for dimension `dim`, structured when `shape` fits it.
-    pub fn new(dim: D, shape: Option<ArrowShape>) -> Self {
-        match shape.filter(|s| s.dimension == dim.value() && s.is_valid()) {
-            Some(s) => MassSolver::Arrow {
-                matrix: ArrowMatrix::new(&s),
-                ldl: ArrowLdl::new(&s),
-                dense: None,
-                dense_used: false,
-            },
-            None => MassSolver::Dense(None),
-        }
-    }
-
-    /// Factors `m`; `false` exactly when it is not positive definite.
-    pub fn factor(&mut self, m: &Matrix<D>) -> bool {
-        match self {
-            MassSolver::Dense(ldl) => ldl
-                .get_or_insert_with(|| Ldl::new(D::from_usize(m.nrows())))
-                .factor(m),
-            MassSolver::Arrow {
-                matrix,
-                ldl,
-                dense,
-                dense_used,
-            } => {
-                *dense_used = outside_band(matrix.shape(), |i, j| m[(i, j)]);
-                if *dense_used {
-                    let dim = D::from_usize(m.nrows());
-                    return dense.get_or_insert_with(|| Ldl::new(dim)).factor(m);
-                }
-                matrix.load(|i, j| m[(i, j)]);
-                ldl.factor(matrix)
-            }
-        }
-    }
-
-    /// Whether the last factorisation fell back to the dense one because `M` had a nonzero
-    /// outside the arrow pattern.
-    pub fn fell_back_to_dense(&self) -> bool {
-        matches!(
-            self,
-            MassSolver::Arrow {
-                dense_used: true,
-                ..
-            }
-        )
-    }
-
-    /// Solves `M x = b` in place with the last successful factors.
-    pub fn solve_in_place(&mut self, b: &mut Vector<D>) {
-        match self {
-            MassSolver::Dense(Some(ldl)) => ldl.solve_in_place(b),
-            MassSolver::Dense(None) => {}
-            MassSolver::Arrow {
-                dense: Some(dense),
-                dense_used: true,
-                ..
-            } => dense.solve_in_place(b),
-            MassSolver::Arrow { ldl, .. } => ldl.solve_in_place(b.as_mut_slice()),
-        }
-    }
-}
-
-/// Whether the symmetric matrix given entry by entry has a nonzero in its field block beyond
-/// the bandwidth (the only entries [`ArrowMatrix::load`] does not read): O(N^2) reads, as many
-/// as the dense evaluation wrote.
-fn outside_band(shape: &ArrowShape, get: impl Fn(usize, usize) -> f64) -> bool {
+/// The first nonzero of the symmetric matrix given entry by entry in its field block beyond
+/// the bandwidth (the only entries [`ArrowMatrix::load`] does not read): O(N^2) reads, as
+/// many as the dense evaluation wrote.
+pub(super) fn outside_band(
+    shape: &ArrowShape,
+    get: impl Fn(usize, usize) -> f64,
+) -> Option<OutsidePattern> {
     let (start, bw) = (shape.band_start, shape.bandwidth);
-    (0..shape.band_len).any(|a| (0..a.saturating_sub(bw)).any(|b| get(start + a, start + b) != 0.0))
+    (0..shape.band_len).find_map(|a| {
+        (0..a.saturating_sub(bw)).find_map(|b| {
+            let (row, column) = (start + a, start + b);
+            let value = get(row, column);
+            (value != 0.0).then_some(OutsidePattern { row, column, value })
+        })
+    })
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
-    use crate::linalg::cholesky_solve;
+    use crate::linalg::{cholesky_solve, NotPositiveDefinite};
     use nalgebra::{DMatrix, DVector};
 
-    pub(super) fn random(seed: &mut u64) -> f64 {
+    pub(crate) fn random(seed: &mut u64) -> f64 {
         *seed = seed
             .wrapping_mul(6364136223846793005)
             .wrapping_add(1442695040888963407);
@@ -466,7 +393,7 @@ mod tests {
 
     /// A random SPD arrow matrix: a sum of random element matrices on neighbouring nodes
     /// (coupled to the border) plus a diagonal shift.
-    pub(super) fn arrow_spd(shape: &ArrowShape, seed: &mut u64) -> DMatrix<f64> {
+    pub(crate) fn arrow_spd(shape: &ArrowShape, seed: &mut u64) -> DMatrix<f64> {
         let n = shape.dimension;
         let mut m = DMatrix::<f64>::identity(n, n) * 0.5;
         let border = shape.border();
@@ -528,7 +455,7 @@ mod tests {
                 }
             }
             let mut ldl = ArrowLdl::new(&shape);
-            assert!(ldl.factor(&a));
+            assert_eq!(ldl.factor(&a), Ok(()));
             let mut x = b.clone();
             ldl.solve_in_place(x.as_mut_slice());
             let y = cholesky_solve(&m, &b).expect("positive definite");
@@ -551,7 +478,11 @@ mod tests {
                     m[(i, j)]
                 }
             });
-            assert!(!ArrowLdl::new(&shape).factor(&a), "pivot {bad}");
+            // The pivots before it are those of a positive definite matrix; its own is
+            // at most the entry itself.
+            let err = ArrowLdl::new(&shape).factor(&a).unwrap_err();
+            assert_eq!(err.pivot, bad, "the failing coordinate");
+            assert!(err.value <= -1e3, "pivot {bad}: {err:?}");
         }
         let mut a = ArrowMatrix::new(&shape);
         a.load(|i, j| {
@@ -561,33 +492,14 @@ mod tests {
                 m[(i, j)]
             }
         });
-        assert!(!ArrowLdl::new(&shape).factor(&a));
+        assert!(matches!(
+            ArrowLdl::new(&shape).factor(&a),
+            Err(NotPositiveDefinite { pivot: 1, value }) if value.is_nan()
+        ));
         let mut a = ArrowMatrix::new(&ArrowShape::hermite(8, 0, 3));
         a.add(6, 0, 1.0);
         assert!(!a.has_outside(), "a border entry");
         a.add(5, 0, 1.0);
         assert!(a.has_outside(), "outside the band");
-    }
-
-    #[test]
-    fn a_mass_matrix_outside_the_pattern_is_solved_densely_not_truncated() {
-        let shape = ArrowShape::hermite(18, 0, 8);
-        let mut seed = 11u64;
-        let mut m = arrow_spd(&shape, &mut seed);
-        let b = DVector::from_fn(18, |_, _| random(&mut seed));
-        let mut solver = MassSolver::new(nalgebra::Dyn(18), Some(shape.clone()));
-        assert!(solver.factor(&m));
-        assert!(!solver.fell_back_to_dense());
-        let mut x = b.clone();
-        solver.solve_in_place(&mut x);
-        assert!((&m * &x - &b).amax() < 1e-10);
-        // A spring between the first and the last node couples entries far outside the band.
-        m[(14, 0)] += 0.3;
-        m[(0, 14)] += 0.3;
-        assert!(solver.factor(&m));
-        assert!(solver.fell_back_to_dense());
-        let mut x = b.clone();
-        solver.solve_in_place(&mut x);
-        assert!((&m * &x - &b).amax() < 1e-10, "the coupling is kept");
     }
 }

@@ -1,7 +1,9 @@
 //! The dense square-root-free Cholesky factorisation `L D L^T` the runtime factors small mass
 //! matrices with, in a workspace sized once.
 
-use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
+use super::{
+    Allocator, Const, DefaultAllocator, Dim, Factorization, Matrix, NotPositiveDefinite, Vector,
+};
 
 /// The square-root-free Cholesky factorisation `M = L D L^T` of a symmetric matrix (reading
 /// its lower triangle), in a workspace sized once: factoring and solving allocate nothing.
@@ -34,9 +36,9 @@ where
         }
     }
 
-    /// Factors `m`; `false` when a pivot of `D` is not positive (or not finite), which is
-    /// exactly when `m` is not positive definite.
-    pub fn factor(&mut self, m: &Matrix<D>) -> bool {
+    /// Factors `m`; the first pivot of `D` that is not positive (or not finite) when there is
+    /// one, which is exactly when `m` is not positive definite.
+    pub fn factor(&mut self, m: &Matrix<D>) -> Result<(), NotPositiveDefinite> {
         let n = m.nrows();
         let a = m.as_slice();
         let lt = self.lt.as_mut_slice();
@@ -49,7 +51,7 @@ where
             }
             // `d > 0` is false for NaN too.
             if !(d > 0.0 && d.is_finite()) {
-                return false;
+                return Err(NotPositiveDefinite { pivot: j, value: d });
             }
             let inv = 1.0 / d;
             inv_d[j] = inv;
@@ -64,7 +66,7 @@ where
                 lt[row_i + j] = v * inv;
             }
         }
-        true
+        Ok(())
     }
 
     /// Solves `M x = b` in place (`b` becomes `x`) with the factors of the last successful
@@ -100,12 +102,29 @@ where
 {
     let (dim, _) = m.shape_generic();
     let mut ldl = Ldl::new(dim);
-    if !ldl.factor(m) {
-        return None;
-    }
+    ldl.factor(m).ok()?;
     let mut x = b.clone();
     ldl.solve_in_place(&mut x);
     Some(x)
+}
+
+impl<D: Dim> Factorization<D> for Ldl<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    type Error = NotPositiveDefinite;
+
+    fn with_dimension(dim: D) -> Self {
+        Ldl::new(dim)
+    }
+
+    fn factor(&mut self, m: &Matrix<D>) -> Result<(), NotPositiveDefinite> {
+        Ldl::factor(self, m)
+    }
+
+    fn solve_in_place(&mut self, b: &mut Vector<D>) {
+        Ldl::solve_in_place(self, b);
+    }
 }
 
 #[cfg(test)]
@@ -137,5 +156,31 @@ mod tests {
         assert!(cholesky_solve(&Matrix4::zeros(), &Vector4::zeros()).is_none());
         let nan = Matrix4::from_diagonal(&Vector4::new(1.0, f64::NAN, 1.0, 1.0));
         assert!(cholesky_solve(&nan, &Vector4::zeros()).is_none());
+    }
+
+    #[test]
+    fn the_failing_pivot_is_reported_with_its_value() {
+        // diag(1, 2, -1e-9, 3): the third pivot is the diagonal entry itself.
+        let mut ldl = Ldl::new(Const::<4>);
+        let indefinite = Matrix4::from_diagonal(&Vector4::new(1.0, 2.0, -1e-9, 3.0));
+        assert_eq!(
+            ldl.factor(&indefinite),
+            Err(NotPositiveDefinite {
+                pivot: 2,
+                value: -1e-9
+            })
+        );
+        // [[1, 2], [2, 1]] (in the leading block): the second pivot is 1 - 2 * 2 / 1 = -3.
+        let mut m = Matrix4::identity();
+        m[(0, 1)] = 2.0;
+        m[(1, 0)] = 2.0;
+        assert_eq!(
+            ldl.factor(&m),
+            Err(NotPositiveDefinite {
+                pivot: 1,
+                value: -3.0
+            })
+        );
+        assert_eq!(ldl.factor(&Matrix4::identity()), Ok(()));
     }
 }

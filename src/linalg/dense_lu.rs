@@ -1,130 +1,18 @@
-//! The linear solve inside Newton's iterations of an implicit step: dense `L U` with partial
-//! pivoting, or the O(N) arrow `L U` ([`ArrowLu`]) when the model reports the arrow structure
-//! of its mass matrix, which Newton's matrix shares.
-//!
-//! Newton's matrix is formed densely (by the system's exact derivatives or by finite
-//! differences) into [`NewtonSolver::matrix`]; [`NewtonSolver::factor`] then loads it into the
-//! arrow pattern and factors it there. When that fails (an entry outside the pattern, say an
-//! input law that reads a field coordinate, or a pivot the band's elimination without row
-//! exchanges cannot take) the same matrix is factored densely, so the structure only ever
-//! makes the solve faster, never different in what it accepts.
+//! Dense `L U` with partial pivoting, real ([`Lu`]) and complex ([`ComplexLu`]), in place in
+//! storage sized once: the factorisations of Newton's matrices (HHT-alpha's real one, Radau
+//! IIA's complex one) when no structure applies or the structure refuses the matrix.
 
-use crate::linalg::{ArrowLu, ArrowLuError, ArrowShape};
-use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
+use super::{Allocator, DefaultAllocator, Dim, Factorization, Matrix, Vector};
 
-/// A pivot of Newton's matrix that vanished to working precision in the dense factorisation
-/// with partial pivoting: the matrix is singular.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Singular {
+/// A pivot that vanished to working precision in a dense factorisation with partial
+/// pivoting: the matrix (Newton's, in the integrators) is singular.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error("pivot of coordinate {coordinate} is {value}: singular to working precision")]
+pub struct Singular {
     /// The column (coordinate index) whose pivot vanished.
-    pub(crate) coordinate: usize,
+    pub coordinate: usize,
     /// The pivot.
-    pub(crate) value: f64,
-}
-
-/// Newton's matrix and its factors, sized once.
-#[derive(Clone, Debug)]
-pub(crate) struct NewtonSolver<D: Dim>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    /// The dense factors, made on first use (a mesh model's Newton matrix is built in arrow
-    /// storage and never needs them).
-    dense: Option<Lu<D>>,
-    dim: D,
-    /// The arrow factorisation, when the model reports its structure.
-    arrow: Option<ArrowLu>,
-    /// Whether the last successful factorisation was the arrow one.
-    structured: bool,
-    /// Why the arrow factorisation was last refused (kept for tests and diagnostics).
-    pub(crate) refused: Option<ArrowLuError>,
-}
-
-impl<D: Dim> NewtonSolver<D>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    /// A workspace for dimension `dim`, structured when `shape` fits it (the only
-    /// allocation).
-    pub(crate) fn new(dim: D, shape: Option<&ArrowShape>) -> Self {
-        NewtonSolver {
-            dense: None,
-            dim,
-            arrow: shape
-                .filter(|s| s.dimension == dim.value() && s.is_valid())
-                .map(ArrowLu::new),
-            structured: false,
-            refused: None,
-        }
-    }
-
-    /// Whether a structure is in use (the arrow factorisation is tried first).
-    pub(crate) fn is_structured(&self) -> bool {
-        self.arrow.is_some()
-    }
-
-    /// Whether the last successful factorisation was the arrow one.
-    pub(crate) fn last_was_structured(&self) -> bool {
-        self.structured
-    }
-
-    /// The dense matrix to form Newton's matrix in, before [`NewtonSolver::factor`].
-    pub(crate) fn matrix(&mut self) -> &mut Matrix<D> {
-        let dim = self.dim;
-        &mut self.dense.get_or_insert_with(|| Lu::new(dim)).lu
-    }
-
-    /// The arrow storage to build Newton's matrix in directly (entry by entry,
-    /// [`ArrowLu::add`]), before [`NewtonSolver::factor_arrow`]; `None` without a structure.
-    pub(crate) fn arrow(&mut self) -> Option<&mut ArrowLu> {
-        self.arrow.as_mut()
-    }
-
-    /// Factors the matrix built in [`NewtonSolver::arrow`]; the error says why it could not
-    /// be (an entry outside the pattern, a vanishing pivot), and the caller then forms it
-    /// densely.
-    pub(crate) fn factor_arrow(&mut self) -> Result<(), ArrowLuError> {
-        let Some(arrow) = &mut self.arrow else {
-            return Err(ArrowLuError::Singular {
-                coordinate: 0,
-                value: f64::NAN,
-            });
-        };
-        let result = arrow.norm().and_then(|norm| arrow.factor(norm));
-        self.structured = result.is_ok();
-        self.refused = result.err();
-        result
-    }
-
-    /// Factors the matrix formed in [`NewtonSolver::matrix`]: in the arrow pattern when there
-    /// is one and it takes the matrix, else densely with partial pivoting (which overwrites
-    /// the matrix); [`Singular`] when the dense factorisation finds it singular.
-    pub(crate) fn factor(&mut self) -> Result<(), Singular> {
-        let dim = self.dim;
-        let dense = self.dense.get_or_insert_with(|| Lu::new(dim));
-        if let Some(arrow) = &mut self.arrow {
-            let m = &dense.lu;
-            match arrow.load(|i, j| m[(i, j)]).and_then(|n| arrow.factor(n)) {
-                Ok(()) => {
-                    self.structured = true;
-                    self.refused = None;
-                    return Ok(());
-                }
-                Err(e) => self.refused = Some(e),
-            }
-        }
-        self.structured = false;
-        dense.factor()
-    }
-
-    /// Solves `A x = b` in place with the last successful factors.
-    pub(crate) fn solve_in_place(&mut self, x: &mut Vector<D>) {
-        match (&mut self.arrow, &self.dense) {
-            (Some(arrow), _) if self.structured => arrow.solve_in_place(x.as_mut_slice()),
-            (_, Some(dense)) => dense.solve_in_place(x),
-            _ => {}
-        }
-    }
+    pub value: f64,
 }
 
 /// LU factors with partial pivoting, in place in a matrix sized once.
@@ -148,9 +36,9 @@ where
         }
     }
 
-    /// Factors the matrix held in `lu`; [`Singular`] when a pivot vanishes (singular to
-    /// working precision).
-    pub(crate) fn factor(&mut self) -> Result<(), Singular> {
+    /// Factors the matrix held in `lu` (formed there, so nothing is copied); [`Singular`] when
+    /// a pivot vanishes (singular to working precision).
+    pub(crate) fn factor_in_place(&mut self) -> Result<(), Singular> {
         let a = &mut self.lu;
         let n = a.nrows();
         let norm = a.amax();
@@ -198,6 +86,26 @@ where
             }
             x[i] /= self.lu[(i, i)];
         }
+    }
+}
+
+impl<D: Dim> Factorization<D> for Lu<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    type Error = Singular;
+
+    fn with_dimension(dim: D) -> Self {
+        Lu::new(dim)
+    }
+
+    fn factor(&mut self, m: &Matrix<D>) -> Result<(), Singular> {
+        super::copy_matrix(&mut self.lu, m);
+        self.factor_in_place()
+    }
+
+    fn solve_in_place(&mut self, b: &mut Vector<D>) {
+        Lu::solve_in_place(self, b);
     }
 }
 

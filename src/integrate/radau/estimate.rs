@@ -2,6 +2,7 @@
 
 use super::{Radau, State};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::linalg::Factorization;
 use crate::model::{Allocator, DefaultAllocator, Dim};
 
 impl<D: Dim> Radau<D>

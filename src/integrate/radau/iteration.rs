@@ -2,6 +2,7 @@
 
 use super::{Radau, State, MAX_ITERATIONS};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::linalg::Factorization;
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 impl<D: Dim> Radau<D>

@@ -210,7 +210,7 @@ where
         solver: &mut NewtonSolver<D>,
     ) -> Result<(), Singular> {
         if let (Some([m, k, c]), true) = (&self.arrow, self.in_arrow) {
-            if let Some(arrow) = solver.arrow() {
+            if let Some(arrow) = solver.structured_mut() {
                 arrow.combine(0.0, m, 1.0);
                 arrow.combine(1.0, k, c_q);
                 arrow.combine(1.0, c, -c_v);
@@ -223,7 +223,7 @@ where
             m.for_each_entry(|i, j, v| out[(i, j)] += v);
             k.for_each_entry(|i, j, v| out[(i, j)] += c_q * v);
             c.for_each_entry(|i, j, v| out[(i, j)] -= c_v * v);
-            return solver.factor();
+            return solver.factor_formed();
         }
         let Some(b) = &self.dense else {
             return Err(Singular {
@@ -240,6 +240,6 @@ where
         for (((m, k), c), o) in entries.zip(solver.matrix().as_mut_slice()) {
             *o = m + c_q * k - c_v * c;
         }
-        solver.factor()
+        solver.factor_formed()
     }
 }

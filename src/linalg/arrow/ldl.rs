@@ -2,6 +2,7 @@
 //! forward solve, the corner by its Schur complement (see the parent module for the pattern).
 
 use super::{ArrowMatrix, ArrowShape};
+use crate::linalg::NotPositiveDefinite;
 
 /// The `L D L^T` factors of an [`ArrowMatrix`] in a workspace sized once.
 #[derive(Clone, Debug)]
@@ -42,30 +43,52 @@ impl ArrowLdl {
         }
     }
 
-    /// Factors `a`; `false` when a pivot is not positive (or not finite), which is exactly
-    /// when `a` is not positive definite. O(N) for a fixed bandwidth and border.
-    pub fn factor(&mut self, a: &ArrowMatrix) -> bool {
+    /// Factors `a`; the first pivot that is not positive (or not finite), with the model
+    /// coordinate it eliminates, when there is one, which is exactly when `a` is not positive
+    /// definite. O(N) for a fixed bandwidth and border.
+    pub fn factor(&mut self, a: &ArrowMatrix) -> Result<(), NotPositiveDefinite> {
         // The Hermite band (half-bandwidth 3) with the width known to the compiler.
-        match self.shape.bandwidth {
+        let factored = match self.shape.bandwidth {
             3 => self.factor_with(a, Fixed::<3>),
             bw => self.factor_with(a, bw),
+        };
+        factored.map_err(|e| NotPositiveDefinite {
+            pivot: self.coordinate(e.pivot),
+            value: e.value,
+        })
+    }
+
+    fn factor_with(
+        &mut self,
+        a: &ArrowMatrix,
+        width: impl Width,
+    ) -> Result<(), NotPositiveDefinite> {
+        self.factor_band_with(a, width)?;
+        self.factor_corner(a)
+    }
+
+    /// The model coordinate at position `k` of the arrow ordering (the band, then the border).
+    pub(super) fn coordinate(&self, k: usize) -> usize {
+        match k.checked_sub(self.shape.band_len) {
+            None => self.shape.band_start + k,
+            Some(r) => self.border[r],
         }
     }
 
-    fn factor_with(&mut self, a: &ArrowMatrix, width: impl Width) -> bool {
-        self.factor_band_with(a, width) && self.factor_corner(a)
-    }
-
-    /// Factors the band and the border rows of `a` (not its corner); `false` when a pivot of
-    /// the band is not positive.
-    pub(super) fn factor_band(&mut self, a: &ArrowMatrix) -> bool {
+    /// Factors the band and the border rows of `a` (not its corner); the first pivot of the
+    /// band that is not positive (its position in the band) when there is one.
+    pub(super) fn factor_band(&mut self, a: &ArrowMatrix) -> Result<(), NotPositiveDefinite> {
         match self.shape.bandwidth {
             3 => self.factor_band_with(a, Fixed::<3>),
             bw => self.factor_band_with(a, bw),
         }
     }
 
-    fn factor_band_with(&mut self, a: &ArrowMatrix, width: impl Width) -> bool {
+    fn factor_band_with(
+        &mut self,
+        a: &ArrowMatrix,
+        width: impl Width,
+    ) -> Result<(), NotPositiveDefinite> {
         let (nb, nr) = (self.shape.band_len, self.border.len());
         let bw = width.get();
         // The band: B = L D L^T. Row `j` of `L D` is kept beside `L` (`ld_band`), so each
@@ -75,19 +98,13 @@ impl ArrowLdl {
         // Rows in order: the first `bw`, the inner ones, the last `bw`.
         let (head, tail) = (bw.min(nb), nb.saturating_sub(bw).max(bw.min(nb)));
         for j in 0..head {
-            if !self.band_row::<false>(a, j, bw) {
-                return false;
-            }
+            self.band_row::<false>(a, j, bw)?;
         }
         for j in head..tail {
-            if !self.band_row::<true>(a, j, bw) {
-                return false;
-            }
+            self.band_row::<true>(a, j, bw)?;
         }
         for j in tail..nb {
-            if !self.band_row::<false>(a, j, bw) {
-                return false;
-            }
+            self.band_row::<false>(a, j, bw)?;
         }
         // The border rows: L_C = C L_B^-T D^-1, a banded forward solve per row, the rows side
         // by side so that their recurrences overlap.
@@ -102,12 +119,13 @@ impl ArrowLdl {
                 self.l_cross[row + j] = v * self.d_inverse[j];
             }
         }
-        true
+        Ok(())
     }
 
     /// The corner from the factored band and border rows: the Schur complement
-    /// `E - L_C D L_C^T`, factored densely; `false` when a pivot is not positive.
-    fn factor_corner(&mut self, a: &ArrowMatrix) -> bool {
+    /// `E - L_C D L_C^T`, factored densely; the first pivot that is not positive (its
+    /// position in the arrow ordering) when there is one.
+    fn factor_corner(&mut self, a: &ArrowMatrix) -> Result<(), NotPositiveDefinite> {
         let (nb, nr) = (self.shape.band_len, self.border.len());
         for r in 0..nr {
             for c in 0..=r {
@@ -115,14 +133,23 @@ impl ArrowLdl {
                 self.s[r * nr + c] = a.corner[r * nr + c] - weighted_dot(lr, lc, &self.d);
             }
         }
-        dense_ldl(&mut self.s, nr)
+        dense_ldl(&mut self.s, nr).map_err(|e| NotPositiveDefinite {
+            pivot: nb + e.pivot,
+            value: e.value,
+        })
     }
 
     /// Row `j` of the band's factors from the rows above it: its pivot, then the entries of
-    /// `L` and `L D` below it; `false` when the pivot is not positive. `INNER`: the row has
+    /// `L` and `L D` below it; the pivot (at its position `j`) when it is not positive.
+    /// `INNER`: the row has
     /// `bw` rows above and below it, so no bound is clamped.
     #[inline(always)]
-    fn band_row<const INNER: bool>(&mut self, a: &ArrowMatrix, j: usize, bw: usize) -> bool {
+    fn band_row<const INNER: bool>(
+        &mut self,
+        a: &ArrowMatrix,
+        j: usize,
+        bw: usize,
+    ) -> Result<(), NotPositiveDefinite> {
         let nb = self.shape.band_len;
         let (lo, end) = if INNER {
             (j - bw, j + bw + 1)
@@ -135,7 +162,10 @@ impl ArrowLdl {
             dj -= self.l_band[at] * self.ld_band[at];
         }
         if !(dj > 0.0 && dj.is_finite()) {
-            return false;
+            return Err(NotPositiveDefinite {
+                pivot: j,
+                value: dj,
+            });
         }
         self.d[j] = dj;
         let inverse = 1.0 / dj;
@@ -149,7 +179,7 @@ impl ArrowLdl {
             self.l_band[i * bw + (i - j) - 1] = v * inverse;
         }
         self.d_inverse[j] = inverse;
-        true
+        Ok(())
     }
 
     /// Solves `A x = b` in place (model order) with the factors of the last successful
@@ -276,8 +306,9 @@ fn weighted_dot(a: &[f64], b: &[f64], w: &[f64]) -> f64 {
 }
 
 /// `L D L^T` of the dense symmetric `a` (`n x n`, lower triangle by rows) in place: `L`
-/// strictly below the diagonal, `D` on it; `false` when a pivot is not positive.
-pub(super) fn dense_ldl(a: &mut [f64], n: usize) -> bool {
+/// strictly below the diagonal, `D` on it; the first pivot that is not positive (its row)
+/// when there is one.
+pub(super) fn dense_ldl(a: &mut [f64], n: usize) -> Result<(), NotPositiveDefinite> {
     for j in 0..n {
         let mut dj = a[j * n + j];
         for k in 0..j {
@@ -285,7 +316,10 @@ pub(super) fn dense_ldl(a: &mut [f64], n: usize) -> bool {
             dj -= l * l * a[k * n + k];
         }
         if !(dj > 0.0 && dj.is_finite()) {
-            return false;
+            return Err(NotPositiveDefinite {
+                pivot: j,
+                value: dj,
+            });
         }
         a[j * n + j] = dj;
         for i in j + 1..n {
@@ -296,5 +330,5 @@ pub(super) fn dense_ldl(a: &mut [f64], n: usize) -> bool {
             a[i * n + j] = v / dj;
         }
     }
-    true
+    Ok(())
 }

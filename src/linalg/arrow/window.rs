@@ -62,7 +62,7 @@ impl Side {
             }
         }
         let mut ldl = ArrowLdl::new(&shape);
-        if !ldl.factor_band(&ordered) {
+        if ldl.factor_band(&ordered).is_err() {
             return None;
         }
         let mut prefix = vec![0.0; (nb + 1) * nr * nr];
@@ -314,7 +314,7 @@ impl WindowLdl {
                 }
             }
         }
-        dense_ldl(&mut self.s[..ns * ns], ns)
+        dense_ldl(&mut self.s[..ns * ns], ns).is_ok()
     }
 
     /// Solves `A x = b` in place (model order) with the factors of the last successful
