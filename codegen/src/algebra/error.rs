@@ -1,5 +1,9 @@
 //! The one error type of exact algebra: every operation that can fail names the offending term.
 
+use std::fmt;
+
+use super::limits::{MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS};
+
 /// What went wrong in an algebraic operation; the message names the offending term.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum AlgebraError {
@@ -30,7 +34,7 @@ pub enum AlgebraError {
         /// The argument, printed.
         argument: String,
         /// The part of the argument that is not allowed.
-        reason: super::trig::AngleError,
+        reason: AngleError,
     },
     /// An integrand that is not polynomial in the integration variable.
     #[error("term `{term}` is not polynomial in `{variable}`, so it cannot be integrated exactly")]
@@ -95,3 +99,76 @@ pub enum AlgebraError {
         name: String,
     },
 }
+
+/// Why an argument of `sin` or `cos` cannot be expanded exactly.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum AngleError {
+    /// A non-zero constant term, as in `theta + 1/2`: `sin(1/2)` is not exact in the algebra.
+    ConstantTerm {
+        /// The constant, printed.
+        constant: String,
+    },
+    /// A fractional coefficient, as in `theta/2`: half angles are not polynomial in
+    /// `sin(theta)`, `cos(theta)`.
+    NonIntegerCoefficient {
+        /// The symbol.
+        symbol: String,
+        /// Its coefficient, printed.
+        coefficient: String,
+    },
+    /// A term other than an integer times one symbol, such as `x^2`, `l*x` or `sin(t)`:
+    /// usually a parameter multiplying a coordinate.
+    NonLinearTerm {
+        /// The term, printed.
+        term: String,
+    },
+    /// A coefficient beyond [`MAX_ANGLE_COEFFICIENT`], usually a unit mistake.
+    CoefficientTooLarge {
+        /// The symbol.
+        symbol: String,
+        /// Its coefficient.
+        coefficient: String,
+    },
+    /// An argument whose expansion could exceed [`MAX_ANGLE_EXPANSION_TERMS`] terms: many
+    /// symbols, or several large multiples.
+    ExpansionTooLarge {
+        /// The bound `prod_i (|n_i| + 1)` on the number of terms (saturating).
+        bound: u64,
+    },
+}
+
+impl fmt::Display for AngleError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        const RULE: &str =
+            "sin and cos take an integer combination of symbols, such as `theta1 + theta2` or `2*theta`";
+        match self {
+            AngleError::ConstantTerm { constant } => {
+                write!(f, "constant term `{constant}` is not allowed; {RULE}")
+            }
+            AngleError::NonIntegerCoefficient {
+                symbol,
+                coefficient,
+            } => write!(
+                f,
+                "coefficient `{coefficient}` of `{symbol}` is not an integer; {RULE}"
+            ),
+            AngleError::NonLinearTerm { term } => write!(
+                f,
+                "term `{term}` is not an integer multiple of one symbol; {RULE}"
+            ),
+            AngleError::CoefficientTooLarge {
+                symbol,
+                coefficient,
+            } => write!(
+                f,
+                "coefficient `{coefficient}` of `{symbol}` exceeds {MAX_ANGLE_COEFFICIENT} in absolute value"
+            ),
+            AngleError::ExpansionTooLarge { bound } => write!(
+                f,
+                "the expansion could have {bound} terms, more than the limit of {MAX_ANGLE_EXPANSION_TERMS}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for AngleError {}

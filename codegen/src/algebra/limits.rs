@@ -1,10 +1,8 @@
 //! The limits that bound the work of exact algebra on hostile input: terms of one polynomial,
-//! term products of one multiplication, and a per-thread count of the products formed, which
-//! a derivation reads to bound its total work.
+//! term products of one multiplication, a per-thread count of the products formed, which a
+//! derivation reads to bound its total work, and the angles `sin` and `cos` expand.
 
 use std::cell::Cell;
-
-use super::poly::{AlgebraError, Expr};
 
 /// Most terms one canonical polynomial may hold. The largest energy of the models in `model/`
 /// has a few hundred terms, that of a 256-element mesh 3,600; a typo such as `w^99` for `w`
@@ -21,68 +19,16 @@ thread_local! {
     static WORK: Cell<u64> = const { Cell::new(0) };
 }
 
-/// Term products formed by [`Expr::checked_mul`] on this thread so far. A derivation reads it
+/// Term products formed by [`Expr::checked_mul`](super::poly::Expr::checked_mul) on this
+/// thread so far. A derivation reads it
 /// before and during its work to bound the total, whatever the shape of the model.
 pub fn work_done() -> u64 {
     WORK.with(Cell::get)
 }
 
-/// Records `products` term products formed outside [`Expr::checked_mul`].
+/// Records `products` term products formed outside the checked products.
 pub(crate) fn add_work(products: u64) {
     WORK.with(|w| w.set(w.get().saturating_add(products)));
-}
-
-impl Expr {
-    /// `self * rhs`, refused before any work when it would form more than [`MAX_PRODUCTS`]
-    /// term products, or after when it holds more than [`MAX_TERMS`] terms.
-    pub fn checked_mul(&self, rhs: &Expr) -> Result<Expr, AlgebraError> {
-        self.count_product(rhs)?;
-        (self * rhs).checked_size()
-    }
-
-    /// `sum_k a_k b_k`, each product refused and counted as [`Expr::checked_mul`] does, all
-    /// summed in one accumulation (a dot product of a beam's velocities), the sum refused
-    /// when it holds more than [`MAX_TERMS`] terms.
-    pub(crate) fn checked_inner<'a>(
-        pairs: impl Iterator<Item = (&'a Expr, &'a Expr)>,
-    ) -> Result<Expr, AlgebraError> {
-        let pairs: Vec<_> = pairs.collect();
-        for (a, b) in &pairs {
-            a.count_product(b)?;
-        }
-        Expr::sum_of_products(&pairs).checked_size()
-    }
-
-    /// Refuses `self * rhs` when it would form more than [`MAX_PRODUCTS`] term products, and
-    /// records them as work otherwise.
-    fn count_product(&self, rhs: &Expr) -> Result<(), AlgebraError> {
-        let products = self.len().saturating_mul(rhs.len());
-        if products > MAX_PRODUCTS {
-            return Err(AlgebraError::TooLarge {
-                what: format!(
-                    "a product of a {}-term and a {}-term polynomial",
-                    self.len(),
-                    rhs.len()
-                ),
-                limit: MAX_PRODUCTS,
-                unit: "term products",
-            });
-        }
-        WORK.with(|w| w.set(w.get().saturating_add(products as u64)));
-        Ok(())
-    }
-
-    /// The expression itself, or an error when it holds more than [`MAX_TERMS`] terms.
-    pub fn checked_size(self) -> Result<Expr, AlgebraError> {
-        if self.len() > MAX_TERMS {
-            return Err(AlgebraError::TooLarge {
-                what: format!("a polynomial of {} terms", self.len()),
-                limit: MAX_TERMS,
-                unit: "terms",
-            });
-        }
-        Ok(self)
-    }
 }
 
 /// The most terms a `k`-term polynomial to the power `n` can have: the monomials of degree `n`
@@ -102,3 +48,11 @@ pub(super) fn power_terms_bound(k: usize, n: u32) -> u128 {
     }
     c
 }
+
+/// The largest `|n|` accepted for a term `n*s` of an angle: `cos(64*t)` is a polynomial of
+/// degree 64 in `sin(t)` with coefficients near `2^63`.
+pub const MAX_ANGLE_COEFFICIENT: u32 = 64;
+
+/// The largest accepted bound `prod_i (|n_i| + 1)` on the number of terms of the expansion of
+/// `sin` and `cos` of `sum_i n_i*s_i` together (14 symbols with coefficient 1, or `64*a + 64*b`).
+pub const MAX_ANGLE_EXPANSION_TERMS: u64 = 1 << 14;

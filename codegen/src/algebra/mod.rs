@@ -17,6 +17,7 @@
 
 mod arith;
 pub(crate) mod calculus;
+mod checked;
 pub(crate) mod error;
 pub(crate) mod fast_hash;
 pub(crate) mod limits;

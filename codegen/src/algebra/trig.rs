@@ -11,91 +11,11 @@
 //! and a non-linear term are refused, as are coefficients above [`MAX_ANGLE_COEFFICIENT`] and
 //! arguments whose expansion could exceed [`MAX_ANGLE_EXPANSION_TERMS`] terms.
 
-use std::fmt;
-
-use super::poly::{AlgebraError, Atom, Expr, Monomial, Name};
+use super::error::AlgebraError;
+pub use super::error::AngleError;
+pub use super::limits::{MAX_ANGLE_COEFFICIENT, MAX_ANGLE_EXPANSION_TERMS};
+use super::poly::{Atom, Expr, Monomial, Name};
 use super::rational::Rational;
-
-/// The largest `|n|` accepted for a term `n*s` of an angle: `cos(64*t)` is a polynomial of
-/// degree 64 in `sin(t)` with coefficients near `2^63`.
-pub const MAX_ANGLE_COEFFICIENT: u32 = 64;
-
-/// The largest accepted bound `prod_i (|n_i| + 1)` on the number of terms of the expansion of
-/// `sin` and `cos` of `sum_i n_i*s_i` together (14 symbols with coefficient 1, or `64*a + 64*b`).
-pub const MAX_ANGLE_EXPANSION_TERMS: u64 = 1 << 14;
-
-/// Why an argument of `sin` or `cos` cannot be expanded exactly.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum AngleError {
-    /// A non-zero constant term, as in `theta + 1/2`: `sin(1/2)` is not exact in the algebra.
-    ConstantTerm {
-        /// The constant, printed.
-        constant: String,
-    },
-    /// A fractional coefficient, as in `theta/2`: half angles are not polynomial in
-    /// `sin(theta)`, `cos(theta)`.
-    NonIntegerCoefficient {
-        /// The symbol.
-        symbol: String,
-        /// Its coefficient, printed.
-        coefficient: String,
-    },
-    /// A term other than an integer times one symbol, such as `x^2`, `l*x` or `sin(t)`:
-    /// usually a parameter multiplying a coordinate.
-    NonLinearTerm {
-        /// The term, printed.
-        term: String,
-    },
-    /// A coefficient beyond [`MAX_ANGLE_COEFFICIENT`], usually a unit mistake.
-    CoefficientTooLarge {
-        /// The symbol.
-        symbol: String,
-        /// Its coefficient.
-        coefficient: String,
-    },
-    /// An argument whose expansion could exceed [`MAX_ANGLE_EXPANSION_TERMS`] terms: many
-    /// symbols, or several large multiples.
-    ExpansionTooLarge {
-        /// The bound `prod_i (|n_i| + 1)` on the number of terms (saturating).
-        bound: u64,
-    },
-}
-
-impl fmt::Display for AngleError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        const RULE: &str =
-            "sin and cos take an integer combination of symbols, such as `theta1 + theta2` or `2*theta`";
-        match self {
-            AngleError::ConstantTerm { constant } => {
-                write!(f, "constant term `{constant}` is not allowed; {RULE}")
-            }
-            AngleError::NonIntegerCoefficient {
-                symbol,
-                coefficient,
-            } => write!(
-                f,
-                "coefficient `{coefficient}` of `{symbol}` is not an integer; {RULE}"
-            ),
-            AngleError::NonLinearTerm { term } => write!(
-                f,
-                "term `{term}` is not an integer multiple of one symbol; {RULE}"
-            ),
-            AngleError::CoefficientTooLarge {
-                symbol,
-                coefficient,
-            } => write!(
-                f,
-                "coefficient `{coefficient}` of `{symbol}` exceeds {MAX_ANGLE_COEFFICIENT} in absolute value"
-            ),
-            AngleError::ExpansionTooLarge { bound } => write!(
-                f,
-                "the expansion could have {bound} terms, more than the limit of {MAX_ANGLE_EXPANSION_TERMS}"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for AngleError {}
 
 /// An angle `sum_i n_i*s_i`: distinct symbols with non-zero integer coefficients, in canonical
 /// symbol order, within the limits of this module.
