@@ -8,11 +8,18 @@
 
 use std::fmt::Write as _;
 
-use crate::jacobian::{newton_matrix, ExactJacobian};
+mod exact_jacobian;
+mod input_law;
+
+pub use input_law::{InputLaw, ZeroInputs};
+
+use crate::integrate::newton_matrix::newton_matrix;
 use crate::linalg::{copy_matrix, ArrowLu, ArrowShape, Factorization, MassSolver};
+use crate::model::Jacobians;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
 };
+use exact_jacobian::ExactJacobian;
 
 /// Why the right-hand side could not be evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -80,7 +87,7 @@ where
     /// Newton's matrix of an implicit step, `d/dx [M(q) x - F(t, q, q')]` where `q` and `q'`
     /// move with the trial acceleration `x` as `dq/dx = c_q I`, `dq'/dx = c_v I`, from exact
     /// derivatives, into `out`; `Ok(false)` when the system has none (the default), and the
-    /// caller takes finite differences instead. See [`crate::jacobian`].
+    /// caller takes finite differences instead. See [`crate::integrate::newton_matrix()`].
     #[allow(clippy::too_many_arguments)]
     fn newton_matrix(
         &mut self,
@@ -162,38 +169,6 @@ where
         qd: &Vector<D>,
         out: &mut Vector<D>,
     ) -> Result<(), DynamicsError>;
-}
-
-/// An input law: fills the model's inputs (in [`Model::inputs`] order) from time and state.
-pub trait InputLaw<D: Dim>
-where
-    DefaultAllocator: Allocator<D>,
-{
-    /// Writes the input values into `out`; must not allocate.
-    fn inputs(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]);
-}
-
-impl<D: Dim, F> InputLaw<D> for F
-where
-    DefaultAllocator: Allocator<D>,
-    F: FnMut(f64, &Vector<D>, &Vector<D>, &mut [f64]),
-{
-    fn inputs(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]) {
-        self(t, q, qd, out)
-    }
-}
-
-/// No inputs at all (every input held at zero).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ZeroInputs;
-
-impl<D: Dim> InputLaw<D> for ZeroInputs
-where
-    DefaultAllocator: Allocator<D>,
-{
-    fn inputs(&mut self, _: f64, _: &Vector<D>, _: &Vector<D>, out: &mut [f64]) {
-        out.iter_mut().for_each(|x| *x = 0.0);
-    }
 }
 
 /// A model driven by an input law, as a [`SecondOrderSystem`].
@@ -529,7 +504,7 @@ where
         let jacobians = self
             .exact
             .jacobians
-            .get_or_insert_with(|| crate::jacobian::Jacobians::with_dimension(dim, inputs));
+            .get_or_insert_with(|| Jacobians::with_dimension(dim, inputs));
         let filled = self
             .model
             .eval_jacobians(q, qd, &self.inputs, x, jacobians)

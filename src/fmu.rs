@@ -17,7 +17,10 @@ pub mod compile;
 pub mod description;
 pub mod table;
 pub mod variables;
+mod version;
 pub mod zip;
+
+pub use version::FmiVersion;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -35,15 +38,6 @@ const FMU_H: &str = include_str!("fmu/c/flexlink_fmu.h");
 const FMI2_C: &str = include_str!("fmu/c/flexlink_fmi2.c");
 /// The FMI 3.0 functions.
 const FMI3_C: &str = include_str!("fmu/c/flexlink_fmi3.c");
-
-/// The version of the standard an FMU implements.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FmiVersion {
-    /// FMI 2.0.
-    Two,
-    /// FMI 3.0.
-    Three,
-}
 
 /// What to export.
 #[derive(Clone, Debug)]

@@ -12,7 +12,6 @@ pub mod eigen;
 pub mod evaluator;
 pub mod fmu;
 pub mod integrate;
-pub mod jacobian;
 pub mod kernels;
 pub mod linalg;
 pub mod linearize;

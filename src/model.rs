@@ -8,7 +8,6 @@
 //! `Const<N>` (stack storage, loops the compiler unrolls) for kernels compiled into the binary
 //! and `Dyn` (heap storage, sized once when a model is built) for models derived at start-up.
 
-pub use crate::jacobian::Jacobians;
 pub use crate::linalg::{Allocator, Const, DefaultAllocator, Dim, Dyn, Matrix, Vector};
 
 /// Everything one evaluation of a model produces, filled in place so that no call allocates.
@@ -60,6 +59,51 @@ impl<const N: usize> Evaluation<Const<N>> {
 impl<const N: usize> Default for Evaluation<Const<N>> {
     fn default() -> Self {
         Self::zeros()
+    }
+}
+
+/// The exact derivatives of a model at one state and acceleration, sized once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jacobians<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// `dr_i/dq_j`.
+    pub rhs_position: Matrix<D>,
+    /// `dr_i/dq'_j`.
+    pub rhs_velocity: Matrix<D>,
+    /// `sum_k dM_ik/dq_j qdd_k`.
+    pub mass_position: Matrix<D>,
+    /// `dr_i/du_k`, column-major: entry `k * n + i` for `n` coordinates.
+    pub rhs_input: Vec<f64>,
+}
+
+impl<D: Dim> Jacobians<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// All zeros for `dim` coordinates and `inputs` inputs, as a buffer to evaluate into
+    /// (allocates, once).
+    pub fn with_dimension(dim: D, inputs: usize) -> Self {
+        Jacobians {
+            rhs_position: Matrix::zeros_generic(dim, dim),
+            rhs_velocity: Matrix::zeros_generic(dim, dim),
+            mass_position: Matrix::zeros_generic(dim, dim),
+            rhs_input: vec![0.0; dim.value() * inputs],
+        }
+    }
+}
+
+impl<const N: usize> Jacobians<Const<N>> {
+    /// Copies a kernel's row-major blocks into the runtime's matrices.
+    pub fn copy_from_kernel(&mut self, j: &flexlink_kernel_api::Jacobians<N>) {
+        for i in 0..N {
+            for c in 0..N {
+                self.rhs_position[(i, c)] = j.rhs_position[i][c];
+                self.rhs_velocity[(i, c)] = j.rhs_velocity[i][c];
+                self.mass_position[(i, c)] = j.mass_position[i][c];
+            }
+        }
     }
 }
 

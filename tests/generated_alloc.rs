@@ -7,8 +7,8 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use flexlink::jacobian::Jacobians;
 use flexlink::kernels::{BeamParticle, BeamParticle8, InterpretedModel};
+use flexlink::model::Jacobians;
 use flexlink::model::{Const, Dyn, Evaluation, Model};
 use flexlink_codegen::EquationsOfMotion;
 use flexlink_kernels::beam_particle as k;

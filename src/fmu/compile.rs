@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use crate::fmu::FmiVersion;
+use super::version::FmiVersion;
 
 /// Why the shared library was not built.
 #[derive(Debug, thiserror::Error)]

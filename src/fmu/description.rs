@@ -2,8 +2,8 @@
 
 use std::fmt::Write as _;
 
+use super::version::FmiVersion;
 use crate::fmu::variables::{Role, Variables};
-use crate::fmu::FmiVersion;
 
 /// What the description says besides the variables.
 #[derive(Clone, Debug)]

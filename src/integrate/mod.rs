@@ -8,12 +8,14 @@
 
 mod dopri5;
 mod hht;
+pub(crate) mod newton_matrix;
 mod radau;
 mod rk4;
 pub mod root;
 
 pub use dopri5::Dopri5;
 pub use hht::Hht;
+pub use newton_matrix::newton_matrix;
 pub use radau::{Radau, VelocityErrors};
 pub use rk4::Rk4;
 

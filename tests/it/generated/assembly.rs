@@ -4,10 +4,11 @@
 //! solves equal the dense solve at every size, and its residual and arrow Newton matrix equal
 //! the dense ones formed from the same model.
 
-use flexlink::jacobian::{newton_matrix, Jacobians};
+use flexlink::integrate::newton_matrix;
 use flexlink::kernels::BeamParticle8Mesh;
 use flexlink::linalg::cholesky_solve;
 use flexlink::linalg::ArrowLu;
+use flexlink::model::Jacobians;
 use flexlink::model::{Dyn, Evaluation, Model};
 use flexlink_kernels::beam_particle_8 as k;
 use nalgebra::{DMatrix, DVector};

@@ -3,8 +3,8 @@
 //! term-by-term Jacobian expressions, at random states with the particle on every node and
 //! inside every element, on one, two and eight elements; the interpreter's on sixty-four.
 
-use flexlink::jacobian::Jacobians;
 use flexlink::kernels::{BeamParticle8, InterpretedModel};
+use flexlink::model::Jacobians;
 use flexlink::model::{Const, Dyn, Evaluation, Model};
 use flexlink_codegen::equations::jacobian::JacobianBlock;
 use flexlink_codegen::{EquationsOfMotion, Expr};

@@ -1,90 +1,11 @@
-//! Exact Jacobians at run time: the buffer a [`Model`](crate::model::Model) fills with the
-//! derivatives of its equations, and Newton's matrix of an implicit step formed from them.
-//!
-//! With `M(q) q'' + K q = r(q, q', u)` and `F = r - K q`, the residual of an implicit step
-//! `R(x) = M(q(x)) x - F(t, q(x), q'(x))`, where the step's formulas give `q` and `q'` as affine
-//! functions of the trial acceleration `x` (`dq/dx = c_q I`, `dq'/dx = c_v I`), has the Jacobian
-//!
-//! ```text
-//! dR/dx = M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'
-//! ```
-//!
-//! which [`newton_matrix`] assembles from the blocks; an input law that reads the state adds
-//! `-dr/du (c_q du/dq + c_v du/dq')`.
+//! What a [`Dynamics`](super::Dynamics) needs to form Newton's matrix exactly: the model's
+//! derivatives and the buffers of the input law's, all sized once. An input law that reads the
+//! state adds `-dr/du (c_q du/dq + c_v du/dq')` to Newton's matrix
+//! ([`crate::integrate::newton_matrix()`]), its own derivatives by forward differences.
 
-use crate::dynamics::InputLaw;
-use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
-
-/// The exact derivatives of a model at one state and acceleration, sized once.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Jacobians<D: Dim>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    /// `dr_i/dq_j`.
-    pub rhs_position: Matrix<D>,
-    /// `dr_i/dq'_j`.
-    pub rhs_velocity: Matrix<D>,
-    /// `sum_k dM_ik/dq_j qdd_k`.
-    pub mass_position: Matrix<D>,
-    /// `dr_i/du_k`, column-major: entry `k * n + i` for `n` coordinates.
-    pub rhs_input: Vec<f64>,
-}
-
-impl<D: Dim> Jacobians<D>
-where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    /// All zeros for `dim` coordinates and `inputs` inputs, as a buffer to evaluate into
-    /// (allocates, once).
-    pub fn with_dimension(dim: D, inputs: usize) -> Self {
-        Jacobians {
-            rhs_position: Matrix::zeros_generic(dim, dim),
-            rhs_velocity: Matrix::zeros_generic(dim, dim),
-            mass_position: Matrix::zeros_generic(dim, dim),
-            rhs_input: vec![0.0; dim.value() * inputs],
-        }
-    }
-}
-
-impl<const N: usize> Jacobians<Const<N>> {
-    /// Copies a kernel's row-major blocks into the runtime's matrices.
-    pub fn copy_from_kernel(&mut self, j: &flexlink_kernel_api::Jacobians<N>) {
-        for i in 0..N {
-            for c in 0..N {
-                self.rhs_position[(i, c)] = j.rhs_position[i][c];
-                self.rhs_velocity[(i, c)] = j.rhs_velocity[i][c];
-                self.mass_position[(i, c)] = j.mass_position[i][c];
-            }
-        }
-    }
-}
-
-/// Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` of an implicit step into
-/// `out`, from the mass matrix, the stiffness and the blocks evaluated at the trial
-/// acceleration `x`.
-pub fn newton_matrix<D: Dim>(
-    mass: &Matrix<D>,
-    stiffness: &Matrix<D>,
-    j: &Jacobians<D>,
-    c_q: f64,
-    c_v: f64,
-    out: &mut Matrix<D>,
-) where
-    DefaultAllocator: Allocator<D> + Allocator<D, D>,
-{
-    // Entry by entry in storage order, without an index check per operand.
-    let columns = mass.as_slice().iter().zip(stiffness.as_slice());
-    let derivatives = j
-        .mass_position
-        .as_slice()
-        .iter()
-        .zip(j.rhs_position.as_slice());
-    let entries = columns.zip(derivatives).zip(j.rhs_velocity.as_slice());
-    for (o, (((m, k), (dm, dr)), dv)) in out.as_mut_slice().iter_mut().zip(entries) {
-        *o = m + c_q * (dm - dr + k) - c_v * dv;
-    }
-}
+use super::input_law::InputLaw;
+use crate::linalg::{Allocator, Const, DefaultAllocator, Dim, Vector};
+use crate::model::Jacobians;
 
 /// What a [`crate::dynamics::Dynamics`] needs to form Newton's matrix exactly: the model's
 /// derivatives and the buffers of the input law's, all sized once.
