@@ -14,7 +14,9 @@ mod input_law;
 pub use input_law::{InputLaw, ZeroInputs};
 
 use crate::integrate::newton_matrix::newton_matrix;
-use crate::linalg::{copy_matrix, ArrowLu, ArrowShape, Factorization, MassSolver};
+use crate::linalg::{
+    copy_matrix, ArrowLu, ArrowShape, Factorization, MassSolver, NotPositiveDefinite,
+};
 use crate::model::Jacobians;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
@@ -26,10 +28,14 @@ use exact_jacobian::ExactJacobian;
 pub enum DynamicsError {
     /// Cholesky of `M` failed; usually a truncated model driven far outside its validity, or a
     /// parameter such as a mass set to zero.
-    #[error("mass matrix is not positive definite at t = {t}: {state}")]
+    #[error("mass matrix is not positive definite at t = {t}: pivot {pivot} is {value}; {state}")]
     NotPositiveDefinite {
         /// Time of the failure.
         t: f64,
+        /// The coordinate index of the first pivot of `M = L D L^T` that is not positive.
+        pivot: usize,
+        /// That pivot: zero, negative or NaN.
+        value: f64,
         /// The state, as `name = value` pairs.
         state: String,
     },
@@ -369,9 +375,11 @@ where
         let eval = self
             .eval
             .get_or_insert_with(|| Evaluation::with_dimension(dim));
-        if self.solver.factor(&eval.mass).is_err() {
+        if let Err(NotPositiveDefinite { pivot, value }) = self.solver.factor(&eval.mass) {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
+                pivot,
+                value,
                 state: self.describe_state(q, qd),
             });
         }
@@ -553,9 +561,11 @@ where
         match self.model.accelerations(q, qd, &self.inputs, out) {
             Ok(true) => self.evaluations += 1,
             Ok(false) => self.factor_and_solve(t, q, qd, out)?,
-            Err(EvalError::NotPositiveDefinite { .. }) => {
+            Err(EvalError::NotPositiveDefinite { pivot, value }) => {
                 return Err(DynamicsError::NotPositiveDefinite {
                     t,
+                    pivot,
+                    value,
                     state: self.describe_state(q, qd),
                 })
             }

@@ -115,7 +115,7 @@ pub fn dynamic_model(
                 evaluator: Evaluator::Jit,
                 fallback: None,
             }),
-            Err(note) => interpreted(Some(note)),
+            Err(refusal) => interpreted(Some(fallback_note(&refusal))),
         },
     }
 }
@@ -129,21 +129,21 @@ pub(crate) enum RunTimeCompiled {
     Mesh(Box<InterpretedModel<Dyn>>),
 }
 
-/// The run-time compiler on `eom`; `Ok(Err(note))` when it refuses the model, with the one
-/// line saying why (the function it refused, or the machine), for the interpreter to go on.
+/// The run-time compiler on `eom`; `Ok(Err(refusal))` when it refuses the model (the function
+/// it refused, or the machine), for the interpreter to go on ([`fallback_note`] says so).
 pub(crate) fn compile_at_run_time(
     eom: &flexlink_codegen::EquationsOfMotion,
-) -> Result<Result<RunTimeCompiled, String>, InterpretError> {
+) -> Result<Result<RunTimeCompiled, JitModelError>, InterpretError> {
     match JitModel::<Dyn>::new(eom) {
         Ok(model) => Ok(Ok(RunTimeCompiled::Whole(Box::new(model)))),
         Err(JitModelError::Mesh { .. }) => {
             let mut model = InterpretedModel::<Dyn>::new(eom)?;
             Ok(match model.compile_mesh() {
                 Ok(_) => Ok(RunTimeCompiled::Mesh(Box::new(model))),
-                Err(e) => Err(fallback_note(&JitModelError::Compile(e))),
+                Err(e) => Err(JitModelError::Compile(e)),
             })
         }
-        Err(e) => Ok(Err(fallback_note(&e))),
+        Err(e) => Ok(Err(e)),
     }
 }
 

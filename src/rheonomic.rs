@@ -170,9 +170,11 @@ where
         let Some(reduced) = &self.reduced else {
             return Ok(());
         };
-        if self.solver.factor(reduced).is_err() {
+        if let Err(e) = self.solver.factor(reduced) {
             return Err(DynamicsError::NotPositiveDefinite {
                 t,
+                pivot: e.pivot,
+                value: e.value,
                 state: self.inner.describe_state(&self.q, &self.qd),
             });
         }

@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::{compile_at_run_time, DynamicModelError, Evaluator, RunTimeCompiled};
+use super::{compile_at_run_time, fallback_note, DynamicModelError, Evaluator, RunTimeCompiled};
 use crate::kernels::{
     BeamParticle, BeamParticle8, BeamParticleSeed, FlexibleLink, InterpretedModel, SpatialArm,
     TwoLinkFlexible,
@@ -189,8 +189,8 @@ pub fn at_state(
         let model = match compile_at_run_time(eom)? {
             Ok(RunTimeCompiled::Whole(model)) => Some(boxed(*model)),
             Ok(RunTimeCompiled::Mesh(model)) => Some(boxed(*model)),
-            Err(note) => {
-                fallback = Some(note);
+            Err(refusal) => {
+                fallback = Some(fallback_note(&refusal));
                 None
             }
         };

@@ -643,9 +643,11 @@ where
                         let dim = D::from_usize(w.x.len());
                         let m = w.m.get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
                         sys.mass_and_force(t1, &w.q1, &w.v1, m, &mut w.f)?;
-                        if w.mass.factor(m).is_err() {
+                        if let Err(e) = w.mass.factor(m) {
                             return Err(DynamicsError::NotPositiveDefinite {
                                 t: t1,
+                                pivot: e.pivot,
+                                value: e.value,
                                 state: sys.describe_state(&w.q1, &w.v1),
                             }
                             .into());

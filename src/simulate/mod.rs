@@ -42,7 +42,7 @@ pub use scenario::{
 };
 pub use symbolic::{load_derived, DerivedModel};
 
-use crate::evaluator::{compile_at_run_time, Evaluator, RunTimeCompiled};
+use crate::evaluator::{compile_at_run_time, fallback_note, Evaluator, RunTimeCompiled};
 use crate::kernels::{InterpretError, InterpretedModel};
 use crate::model::{Allocator, DefaultAllocator, Dim, Dyn, Model};
 
@@ -323,8 +323,8 @@ fn load(
                 AnyModel::new(*model),
                 "derived at start-up, element kernels compiled at run time",
             ),
-            Err(note) => {
-                fallback = Some(note);
+            Err(refusal) => {
+                fallback = Some(fallback_note(&refusal));
                 return interpreted(&eom, fallback);
             }
         };
