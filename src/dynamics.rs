@@ -21,7 +21,7 @@ use crate::model::Jacobians;
 use crate::model::{
     Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
 };
-use exact_jacobian::ExactJacobian;
+use exact_jacobian::{ExactJacobian, InputBlock};
 
 /// Why the right-hand side could not be evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -375,17 +375,11 @@ where
         let eval = self
             .eval
             .get_or_insert_with(|| Evaluation::with_dimension(dim));
-        if let Err(NotPositiveDefinite { pivot, value }) = self.solver.factor(&eval.mass) {
-            return Err(DynamicsError::NotPositiveDefinite {
-                t,
-                pivot,
-                value,
-                state: self.describe_state(q, qd),
-            });
-        }
         out.copy_from(&self.force);
-        self.solver.solve_in_place(out);
-        Ok(())
+        let names = self.model.coordinates();
+        solve_mass(&mut self.solver, &eval.mass, out, t, || {
+            describe_named(names, q, qd)
+        })
     }
 }
 
@@ -468,20 +462,14 @@ where
             return Ok(false);
         }
         self.evaluations += 1;
-        if !self.inputs.is_empty() {
-            let n = q.len();
-            let rhs_input = std::mem::take(&mut self.exact.rhs_input);
-            self.exact.add_input_law(
-                &mut self.law,
-                (t, q, qd),
-                &self.inputs,
-                (c_q, c_v),
-                &rhs_input,
-                &mut |i, j, v| out.add(i, j, v),
-            );
-            self.exact.rhs_input = rhs_input;
-            let _ = n;
-        }
+        self.exact.add_input_law(
+            &mut self.law,
+            (t, q, qd),
+            &self.inputs,
+            (c_q, c_v),
+            InputBlock::Arrow,
+            &mut |i, j, v| out.add(i, j, v),
+        );
         Ok(true)
     }
 
@@ -525,20 +513,14 @@ where
             .eval
             .get_or_insert_with(|| Evaluation::with_dimension(dim));
         newton_matrix(&eval.mass, &eval.stiffness, jacobians, c_q, c_v, out);
-        if !self.inputs.is_empty() {
-            let rhs_input = std::mem::take(&mut jacobians.rhs_input);
-            self.exact.add_input_law(
-                &mut self.law,
-                (t, q, qd),
-                &self.inputs,
-                (c_q, c_v),
-                &rhs_input,
-                &mut |i, j, v| out[(i, j)] += v,
-            );
-            if let Some(j) = &mut self.exact.jacobians {
-                j.rhs_input = rhs_input;
-            }
-        }
+        self.exact.add_input_law(
+            &mut self.law,
+            (t, q, qd),
+            &self.inputs,
+            (c_q, c_v),
+            InputBlock::Dense,
+            &mut |i, j, v| out[(i, j)] += v,
+        );
         Ok(true)
     }
 
@@ -580,6 +562,32 @@ where
         }
         Ok(())
     }
+}
+
+/// Factors `mass` and solves `mass x = b` in place (`b` becomes `x`): the mass solve of the
+/// dynamics and of prescribed motion. A pivot that is not positive is
+/// [`DynamicsError::NotPositiveDefinite`] at `t`, with the state `describe` formats (called
+/// only then).
+pub(crate) fn solve_mass<D: Dim>(
+    solver: &mut MassSolver<D>,
+    mass: &Matrix<D>,
+    b: &mut Vector<D>,
+    t: f64,
+    describe: impl FnOnce() -> String,
+) -> Result<(), DynamicsError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    if let Err(NotPositiveDefinite { pivot, value }) = solver.factor(mass) {
+        return Err(DynamicsError::NotPositiveDefinite {
+            t,
+            pivot,
+            value,
+            state: describe(),
+        });
+    }
+    solver.solve_in_place(b);
+    Ok(())
 }
 
 /// Formats `q1 = .., u = .., q1_dot = ..` from coordinate names (for error messages).

@@ -17,11 +17,9 @@
 //! method (explicit, implicit, with dense output) integrates the reduced system unchanged and
 //! the prescribed coordinates' accelerations come out as the law's.
 
-use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::dynamics::{solve_mass, DynamicsError, SecondOrderSystem};
 use crate::integrate::State;
-use crate::linalg::{
-    copy_matrix, Allocator, Const, DefaultAllocator, Dim, Factorization, Matrix, Vector,
-};
+use crate::linalg::{copy_matrix, Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 use crate::linalg::{ArrowShape, MassSolver};
 
 /// The law of the prescribed coordinates: their values, velocities and accelerations at `t`,
@@ -105,10 +103,7 @@ where
             return;
         }
         self.eval_law(s.t);
-        for (k, &i) in self.index.iter().enumerate() {
-            s.q[i] = self.law[0][k];
-            s.qd[i] = self.law[1][k];
-        }
+        write_law(&self.index, &self.law, &mut s.q, &mut s.qd);
     }
 
     fn eval_law(&mut self, t: f64) {
@@ -121,10 +116,7 @@ where
         self.eval_law(t);
         self.q.copy_from(q);
         self.qd.copy_from(qd);
-        for (k, &i) in self.index.iter().enumerate() {
-            self.q[i] = self.law[0][k];
-            self.qd[i] = self.law[1][k];
-        }
+        write_law(&self.index, &self.law, &mut self.q, &mut self.qd);
     }
 }
 
@@ -170,15 +162,9 @@ where
         let Some(reduced) = &self.reduced else {
             return Ok(());
         };
-        if let Err(e) = self.solver.factor(reduced) {
-            return Err(DynamicsError::NotPositiveDefinite {
-                t,
-                pivot: e.pivot,
-                value: e.value,
-                state: self.inner.describe_state(&self.q, &self.qd),
-            });
-        }
-        self.solver.solve_in_place(&mut self.rhs);
+        solve_mass(&mut self.solver, reduced, &mut self.rhs, t, || {
+            self.inner.describe_state(&self.q, &self.qd)
+        })?;
         if !self.rhs.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
                 what: "acceleration".into(),
@@ -366,5 +352,17 @@ where
         self.solve_reduced(t)?;
         out.copy_from(&self.rhs);
         Ok(())
+    }
+}
+
+/// The law's values and velocities (`law[0]`, `law[1]`, last evaluated) into the prescribed
+/// entries `index` of a state.
+fn write_law<D: Dim>(index: &[usize], law: &[Vec<f64>; 3], q: &mut Vector<D>, qd: &mut Vector<D>)
+where
+    DefaultAllocator: Allocator<D>,
+{
+    for (k, &i) in index.iter().enumerate() {
+        q[i] = law[0][k];
+        qd[i] = law[1][k];
     }
 }

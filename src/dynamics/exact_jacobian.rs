@@ -50,50 +50,69 @@ where
 
     /// Adds `-dr/du (c_q du/dq + c_v du/dq')` through `add(i, j, v)`, the part of Newton's
     /// matrix an input law that reads the state contributes; the law's own derivatives by
-    /// forward differences (it is cheap next to the model), `dr/du` (`rhs_input`,
-    /// column-major) exact. `u0` are the inputs at `(t, q, q')`; only the rows an input moves
-    /// are visited.
+    /// forward differences (it is cheap next to the model), `dr/du` exact: the dense
+    /// [`Jacobians::rhs_input`] when `from` is [`InputBlock::Dense`], else the arrow path's
+    /// [`ExactJacobian::rhs_input`] (column-major both). `u0` are the inputs at `(t, q, q')`
+    /// (none: nothing to add); only the rows an input moves are visited.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn add_input_law<L: InputLaw<D>>(
         &mut self,
         law: &mut L,
         (t, q, qd): (f64, &Vector<D>, &Vector<D>),
         u0: &[f64],
         (c_q, c_v): (f64, f64),
-        rhs_input: &[f64],
+        from: InputBlock,
         add: &mut dyn FnMut(usize, usize, f64),
     ) {
+        let ExactJacobian {
+            jacobians,
+            rhs_input,
+            shifted,
+            inputs,
+            slope,
+            rows,
+            ..
+        } = self;
+        let rhs_input: &[f64] = match (from, jacobians) {
+            (InputBlock::Arrow, _) => rhs_input,
+            (InputBlock::Dense, Some(j)) => &j.rhs_input,
+            (InputBlock::Dense, None) => return,
+        };
+        if u0.is_empty() {
+            return;
+        }
         let n = q.len();
-        self.rows.clear();
+        rows.clear();
         for i in 0..n {
             if (0..u0.len()).any(|k| rhs_input[k * n + i] != 0.0) {
-                self.rows.push(i);
+                rows.push(i);
             }
         }
-        if self.rows.is_empty() {
+        if rows.is_empty() {
             return;
         }
         for (velocity, c) in [(false, c_q), (true, c_v)] {
             for j in 0..n {
                 let base = if velocity { qd[j] } else { q[j] };
                 let delta = f64::EPSILON.sqrt() * base.abs().max(1.0);
-                self.shifted.copy_from(if velocity { qd } else { q });
-                self.shifted[j] = base + delta;
+                shifted.copy_from(if velocity { qd } else { q });
+                shifted[j] = base + delta;
                 if velocity {
-                    law.inputs(t, q, &self.shifted, &mut self.inputs);
+                    law.inputs(t, q, shifted, inputs);
                 } else {
-                    law.inputs(t, &self.shifted, qd, &mut self.inputs);
+                    law.inputs(t, shifted, qd, inputs);
                 }
                 let mut any = false;
-                for ((s, u), u0) in self.slope.iter_mut().zip(&self.inputs).zip(u0) {
+                for ((s, u), u0) in slope.iter_mut().zip(inputs.iter()).zip(u0) {
                     *s = (u - u0) / delta;
                     any |= *s != 0.0;
                 }
                 if !any {
                     continue;
                 }
-                for &i in &self.rows {
+                for &i in rows.iter() {
                     let mut v = 0.0;
-                    for (k, s) in self.slope.iter().enumerate() {
+                    for (k, s) in slope.iter().enumerate() {
                         v += rhs_input[k * n + i] * s;
                     }
                     add(i, j, -c * v);
@@ -101,4 +120,13 @@ where
             }
         }
     }
+}
+
+/// Which `dr/du` [`ExactJacobian::add_input_law`] reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum InputBlock {
+    /// The model's dense [`Jacobians`].
+    Dense,
+    /// The buffer the arrow path fills ([`ExactJacobian::rhs_input`]).
+    Arrow,
 }

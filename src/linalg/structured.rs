@@ -24,6 +24,9 @@ pub enum NotFactored<R, E> {
     Failed(E),
 }
 
+/// What a structured factorisation made of one matrix.
+type Attempt<R, E> = Result<(), NotFactored<R, E>>;
+
 /// A factorisation in a sparsity structure (the arrow pattern), given the matrix densely.
 pub trait StructuredFactorization<D: Dim>
 where
@@ -111,7 +114,7 @@ where
     /// factorisation is to take the matrix.
     fn settle(
         &mut self,
-        attempt: Option<Result<(), NotFactored<S::Refusal, S::Error>>>,
+        attempt: Option<Attempt<S::Refusal, S::Error>>,
     ) -> Option<Result<(), S::Error>> {
         self.structured_used = false;
         let result = match attempt? {
