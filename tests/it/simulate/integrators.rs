@@ -372,7 +372,9 @@ fn singular_mass_matrix_is_an_error_naming_t_and_the_state() {
     assert!(
         matches!(
             err,
-            IntegrateError::Dynamics(DynamicsError::NotPositiveDefinite { .. })
+            // M = 0: the first pivot is zero, and the error keeps it.
+            IntegrateError::Dynamics(DynamicsError::NotPositiveDefinite { pivot: 0, value, .. })
+                if value == 0.0
         ),
         "{text}"
     );
