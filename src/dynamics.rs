@@ -8,22 +8,34 @@
 
 use std::fmt::Write as _;
 
-use crate::arrow::{ArrowLu, ArrowShape, MassSolver};
-use crate::jacobian::{newton_matrix, ExactJacobian};
-use crate::model::{
-    copy_matrix, Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model,
-    Vector,
+mod exact_jacobian;
+mod input_law;
+
+pub use input_law::{InputLaw, ZeroInputs};
+
+use crate::integrate::newton_matrix::newton_matrix;
+use crate::linalg::{
+    copy_matrix, ArrowLu, ArrowShape, Factorization, MassSolver, NotPositiveDefinite,
 };
+use crate::model::Jacobians;
+use crate::model::{
+    Allocator, Const, DefaultAllocator, Dim, EvalError, Evaluation, Matrix, Model, Vector,
+};
+use exact_jacobian::{ExactJacobian, InputBlock};
 
 /// Why the right-hand side could not be evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
     /// Cholesky of `M` failed; usually a truncated model driven far outside its validity, or a
     /// parameter such as a mass set to zero.
-    #[error("mass matrix is not positive definite at t = {t}: {state}")]
+    #[error("mass matrix is not positive definite at t = {t}: pivot {pivot} is {value}; {state}")]
     NotPositiveDefinite {
         /// Time of the failure.
         t: f64,
+        /// The coordinate index of the first pivot of `M = L D L^T` that is not positive.
+        pivot: usize,
+        /// That pivot: zero, negative or NaN.
+        value: f64,
         /// The state, as `name = value` pairs.
         state: String,
     },
@@ -81,7 +93,7 @@ where
     /// Newton's matrix of an implicit step, `d/dx [M(q) x - F(t, q, q')]` where `q` and `q'`
     /// move with the trial acceleration `x` as `dq/dx = c_q I`, `dq'/dx = c_v I`, from exact
     /// derivatives, into `out`; `Ok(false)` when the system has none (the default), and the
-    /// caller takes finite differences instead. See [`crate::jacobian`].
+    /// caller takes finite differences instead. See [`crate::integrate::newton_matrix()`].
     #[allow(clippy::too_many_arguments)]
     fn newton_matrix(
         &mut self,
@@ -165,38 +177,6 @@ where
     ) -> Result<(), DynamicsError>;
 }
 
-/// An input law: fills the model's inputs (in [`Model::inputs`] order) from time and state.
-pub trait InputLaw<D: Dim>
-where
-    DefaultAllocator: Allocator<D>,
-{
-    /// Writes the input values into `out`; must not allocate.
-    fn inputs(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]);
-}
-
-impl<D: Dim, F> InputLaw<D> for F
-where
-    DefaultAllocator: Allocator<D>,
-    F: FnMut(f64, &Vector<D>, &Vector<D>, &mut [f64]),
-{
-    fn inputs(&mut self, t: f64, q: &Vector<D>, qd: &Vector<D>, out: &mut [f64]) {
-        self(t, q, qd, out)
-    }
-}
-
-/// No inputs at all (every input held at zero).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct ZeroInputs;
-
-impl<D: Dim> InputLaw<D> for ZeroInputs
-where
-    DefaultAllocator: Allocator<D>,
-{
-    fn inputs(&mut self, _: f64, _: &Vector<D>, _: &Vector<D>, out: &mut [f64]) {
-        out.iter_mut().for_each(|x| *x = 0.0);
-    }
-}
-
 /// A model driven by an input law, as a [`SecondOrderSystem`].
 pub struct Dynamics<'m, M: ?Sized, L, D: Dim>
 where
@@ -229,7 +209,7 @@ where
             inputs: vec![0.0; model.inputs().len()],
             forces: Vector::zeros_generic(dim, Const::<1>),
             force: Vector::zeros_generic(dim, Const::<1>),
-            solver: MassSolver::new(dim, model.mass_structure()),
+            solver: MassSolver::new(dim, model.mass_structure().as_ref()),
             evaluations: 0,
             exact: ExactJacobian::new(dim, model.inputs().len()),
         }
@@ -246,7 +226,7 @@ where
     /// [`Model::mass_structure`] (which [`Dynamics::new`] takes); `None` factors it densely, to
     /// compare.
     pub fn with_mass_structure(mut self, shape: Option<ArrowShape>) -> Self {
-        self.solver = MassSolver::new(self.model.dimension(), shape);
+        self.solver = MassSolver::new(self.model.dimension(), shape.as_ref());
         self
     }
 
@@ -395,15 +375,11 @@ where
         let eval = self
             .eval
             .get_or_insert_with(|| Evaluation::with_dimension(dim));
-        if !self.solver.factor(&eval.mass) {
-            return Err(DynamicsError::NotPositiveDefinite {
-                t,
-                state: self.describe_state(q, qd),
-            });
-        }
         out.copy_from(&self.force);
-        self.solver.solve_in_place(out);
-        Ok(())
+        let names = self.model.coordinates();
+        solve_mass(&mut self.solver, &eval.mass, out, t, || {
+            describe_named(names, q, qd)
+        })
     }
 }
 
@@ -486,20 +462,14 @@ where
             return Ok(false);
         }
         self.evaluations += 1;
-        if !self.inputs.is_empty() {
-            let n = q.len();
-            let rhs_input = std::mem::take(&mut self.exact.rhs_input);
-            self.exact.add_input_law(
-                &mut self.law,
-                (t, q, qd),
-                &self.inputs,
-                (c_q, c_v),
-                &rhs_input,
-                &mut |i, j, v| out.add(i, j, v),
-            );
-            self.exact.rhs_input = rhs_input;
-            let _ = n;
-        }
+        self.exact.add_input_law(
+            &mut self.law,
+            (t, q, qd),
+            &self.inputs,
+            (c_q, c_v),
+            InputBlock::Arrow,
+            &mut |i, j, v| out.add(i, j, v),
+        );
         Ok(true)
     }
 
@@ -530,7 +500,7 @@ where
         let jacobians = self
             .exact
             .jacobians
-            .get_or_insert_with(|| crate::jacobian::Jacobians::with_dimension(dim, inputs));
+            .get_or_insert_with(|| Jacobians::with_dimension(dim, inputs));
         let filled = self
             .model
             .eval_jacobians(q, qd, &self.inputs, x, jacobians)
@@ -543,20 +513,14 @@ where
             .eval
             .get_or_insert_with(|| Evaluation::with_dimension(dim));
         newton_matrix(&eval.mass, &eval.stiffness, jacobians, c_q, c_v, out);
-        if !self.inputs.is_empty() {
-            let rhs_input = std::mem::take(&mut jacobians.rhs_input);
-            self.exact.add_input_law(
-                &mut self.law,
-                (t, q, qd),
-                &self.inputs,
-                (c_q, c_v),
-                &rhs_input,
-                &mut |i, j, v| out[(i, j)] += v,
-            );
-            if let Some(j) = &mut self.exact.jacobians {
-                j.rhs_input = rhs_input;
-            }
-        }
+        self.exact.add_input_law(
+            &mut self.law,
+            (t, q, qd),
+            &self.inputs,
+            (c_q, c_v),
+            InputBlock::Dense,
+            &mut |i, j, v| out[(i, j)] += v,
+        );
         Ok(true)
     }
 
@@ -579,9 +543,11 @@ where
         match self.model.accelerations(q, qd, &self.inputs, out) {
             Ok(true) => self.evaluations += 1,
             Ok(false) => self.factor_and_solve(t, q, qd, out)?,
-            Err(EvalError::NotPositiveDefinite { .. }) => {
+            Err(EvalError::NotPositiveDefinite { pivot, value }) => {
                 return Err(DynamicsError::NotPositiveDefinite {
                     t,
+                    pivot,
+                    value,
                     state: self.describe_state(q, qd),
                 })
             }
@@ -596,6 +562,32 @@ where
         }
         Ok(())
     }
+}
+
+/// Factors `mass` and solves `mass x = b` in place (`b` becomes `x`): the mass solve of the
+/// dynamics and of prescribed motion. A pivot that is not positive is
+/// [`DynamicsError::NotPositiveDefinite`] at `t`, with the state `describe` formats (called
+/// only then).
+pub(crate) fn solve_mass<D: Dim>(
+    solver: &mut MassSolver<D>,
+    mass: &Matrix<D>,
+    b: &mut Vector<D>,
+    t: f64,
+    describe: impl FnOnce() -> String,
+) -> Result<(), DynamicsError>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    if let Err(NotPositiveDefinite { pivot, value }) = solver.factor(mass) {
+        return Err(DynamicsError::NotPositiveDefinite {
+            t,
+            pivot,
+            value,
+            state: describe(),
+        });
+    }
+    solver.solve_in_place(b);
+    Ok(())
 }
 
 /// Formats `q1 = .., u = .., q1_dot = ..` from coordinate names (for error messages).

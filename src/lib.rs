@@ -5,7 +5,6 @@
 //! models, integrators, modal analysis, state space, strain-gauge estimation and the CLI.
 #![forbid(unsafe_code)]
 
-pub mod arrow;
 pub mod assembly;
 pub mod assign;
 pub mod dynamics;
@@ -13,7 +12,6 @@ pub mod eigen;
 pub mod evaluator;
 pub mod fmu;
 pub mod integrate;
-pub mod jacobian;
 pub mod kernels;
 pub mod linalg;
 pub mod linearize;

@@ -8,35 +8,7 @@
 //! `Const<N>` (stack storage, loops the compiler unrolls) for kernels compiled into the binary
 //! and `Dyn` (heap storage, sized once when a model is built) for models derived at start-up.
 
-pub use nalgebra::allocator::Allocator;
-pub use nalgebra::{Const, DefaultAllocator, Dim, Dyn};
-use nalgebra::{OMatrix, OVector};
-
-pub use crate::jacobian::Jacobians;
-
-/// A vector of `D` coordinates (or velocities, accelerations, forces).
-pub type Vector<D> = OVector<f64, D>;
-
-/// A `D` by `D` matrix (mass, stiffness, Jacobian).
-pub type Matrix<D> = OMatrix<f64, D, D>;
-
-/// Every entry of `m` set to zero in one pass over its storage: nalgebra's `fill` walks a
-/// matrix sized at run time entry by entry, several times slower on the large matrices of a
-/// mesh.
-pub(crate) fn zero_matrix<D: Dim>(m: &mut Matrix<D>)
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    m.as_mut_slice().fill(0.0);
-}
-
-/// `to = from` in one pass over the storage (see [`zero_matrix`]).
-pub(crate) fn copy_matrix<D: Dim>(to: &mut Matrix<D>, from: &Matrix<D>)
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    to.as_mut_slice().copy_from_slice(from.as_slice());
-}
+pub use crate::linalg::{Allocator, Const, DefaultAllocator, Dim, Dyn, Matrix, Vector};
 
 /// Everything one evaluation of a model produces, filled in place so that no call allocates.
 #[derive(Clone, Debug, PartialEq)]
@@ -87,6 +59,51 @@ impl<const N: usize> Evaluation<Const<N>> {
 impl<const N: usize> Default for Evaluation<Const<N>> {
     fn default() -> Self {
         Self::zeros()
+    }
+}
+
+/// The exact derivatives of a model at one state and acceleration, sized once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jacobians<D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// `dr_i/dq_j`.
+    pub rhs_position: Matrix<D>,
+    /// `dr_i/dq'_j`.
+    pub rhs_velocity: Matrix<D>,
+    /// `sum_k dM_ik/dq_j qdd_k`.
+    pub mass_position: Matrix<D>,
+    /// `dr_i/du_k`, column-major: entry `k * n + i` for `n` coordinates.
+    pub rhs_input: Vec<f64>,
+}
+
+impl<D: Dim> Jacobians<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// All zeros for `dim` coordinates and `inputs` inputs, as a buffer to evaluate into
+    /// (allocates, once).
+    pub fn with_dimension(dim: D, inputs: usize) -> Self {
+        Jacobians {
+            rhs_position: Matrix::zeros_generic(dim, dim),
+            rhs_velocity: Matrix::zeros_generic(dim, dim),
+            mass_position: Matrix::zeros_generic(dim, dim),
+            rhs_input: vec![0.0; dim.value() * inputs],
+        }
+    }
+}
+
+impl<const N: usize> Jacobians<Const<N>> {
+    /// Copies a kernel's row-major blocks into the runtime's matrices.
+    pub fn copy_from_kernel(&mut self, j: &flexlink_kernel_api::Jacobians<N>) {
+        for i in 0..N {
+            for c in 0..N {
+                self.rhs_position[(i, c)] = j.rhs_position[i][c];
+                self.rhs_velocity[(i, c)] = j.rhs_velocity[i][c];
+                self.mass_position[(i, c)] = j.mass_position[i][c];
+            }
+        }
     }
 }
 
@@ -251,8 +268,8 @@ where
 
     /// The sparsity of the mass matrix, when it is an arrow matrix (a mesh model: the field's
     /// banded block and dense rows for the other coordinates); the runtime then factors it in
-    /// O(N) ([`crate::arrow`]). `None` by default: a dense factorisation.
-    fn mass_structure(&self) -> Option<crate::arrow::ArrowShape> {
+    /// O(N) ([`crate::linalg`]). `None` by default: a dense factorisation.
+    fn mass_structure(&self) -> Option<crate::linalg::ArrowShape> {
         None
     }
 
@@ -345,7 +362,7 @@ where
         state: (&Vector<D>, &Vector<D>, &[f64]),
         x: &Vector<D>,
         c: (f64, f64),
-        out: &mut crate::arrow::ArrowLu,
+        out: &mut crate::linalg::ArrowLu,
         rhs_input: &mut [f64],
     ) -> Result<bool, EvalError> {
         let _ = (state, x, c, out, rhs_input);

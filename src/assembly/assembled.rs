@@ -11,7 +11,7 @@ use flexlink_codegen::{ir::Block, ir::Slot};
 
 use super::source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
 use super::HermiteMesh;
-use crate::arrow::{ArrowLdl, ArrowLu, ArrowMatrix, ArrowShape, WindowLdl};
+use crate::linalg::{ArrowLdl, ArrowLu, ArrowMatrix, ArrowShape, WindowLdl};
 use crate::model::EvalError;
 
 mod dense;
@@ -388,12 +388,12 @@ impl<S: ElementSource> AssembledMesh<S> {
         let w = &mut *guard;
         self.assemble(w, q, qd, inputs)?;
         self.subtract_stiffness(w, q)?;
-        if !w.ldl.factor(&w.mass) {
-            return Err(EvalError::NotPositiveDefinite {
-                pivot: 0,
-                value: f64::NAN,
-            });
-        }
+        w.ldl
+            .factor(&w.mass)
+            .map_err(|e| EvalError::NotPositiveDefinite {
+                pivot: e.pivot,
+                value: e.value,
+            })?;
         out.copy_from_slice(&w.force);
         w.ldl.solve_in_place(out);
         Ok(())
@@ -409,7 +409,7 @@ impl<S: ElementSource> AssembledMesh<S> {
         let mut guard = self.work.borrow_mut();
         let w = &mut *guard;
         self.assemble(w, q, qd, inputs)?;
-        Ok(w.ldl.factor(&w.mass))
+        Ok(w.ldl.factor(&w.mass).is_ok())
     }
 
     /// The residual `M(q) x - (r - K q)` of an implicit step at the trial acceleration `x`

@@ -19,10 +19,10 @@
 //! shorter, and the step grows when the estimate allows, in jumps large enough that Newton's
 //! kept Jacobian survives most steps.
 
-use super::newton::{NewtonSolver, Singular};
 use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
-use crate::arrow::{ArrowShape, MassSolver};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::linalg::{ArrowShape, Factorization, MassSolver};
+use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 
 const MAX_ITERATIONS: u32 = 12;
@@ -230,13 +230,13 @@ where
 
     /// Solves Newton's systems, and checks `M` at accepted steps, in O(N) with the arrow
     /// structure `shape` of the model's mass matrix ([`crate::model::Model::mass_structure`],
-    /// which Newton's matrix shares; see [`crate::arrow::ArrowLu`]); `None`, or a shape of
+    /// which Newton's matrix shares; see [`crate::linalg::ArrowLu`]); `None`, or a shape of
     /// another dimension, keeps the dense factorisations. A Newton matrix the pattern does not
     /// hold (an input law reading a field coordinate) is factored densely instead.
     pub fn with_structure(mut self, shape: Option<ArrowShape>) -> Self {
         let dim = self.state.dimension();
         self.jacobian = NewtonSolver::new(dim, shape.as_ref());
-        self.work.mass = MassSolver::new(dim, shape);
+        self.work.mass = MassSolver::new(dim, shape.as_ref());
         self.jacobian_step = None;
         self
     }
@@ -361,7 +361,7 @@ where
         let c_q = (1.0 + self.alpha) * self.beta * h * h;
         let c_v = (1.0 + self.alpha) * self.gamma * h;
         let w = &self.work;
-        if let Some(arrow) = self.jacobian.arrow() {
+        if let Some(arrow) = self.jacobian.structured_mut() {
             if sys.newton_matrix_arrow(t1, &w.q1, &w.v1, &w.x, c_q, c_v, arrow)? {
                 self.stats.evaluations += 1;
                 self.stats.jacobians += 1;
@@ -386,7 +386,7 @@ where
 
     /// Factors the Newton matrix just formed for step `h`; `false` when it is singular.
     fn factor_jacobian(&mut self, h: f64) -> bool {
-        let result = self.jacobian.factor();
+        let result = self.jacobian.factor_formed();
         self.stats.factorizations += 1;
         self.stats.dense_newton +=
             u64::from(self.jacobian.is_structured() && !self.jacobian.last_was_structured());
@@ -643,9 +643,11 @@ where
                         let dim = D::from_usize(w.x.len());
                         let m = w.m.get_or_insert_with(|| Matrix::zeros_generic(dim, dim));
                         sys.mass_and_force(t1, &w.q1, &w.v1, m, &mut w.f)?;
-                        if !w.mass.factor(m) {
+                        if let Err(e) = w.mass.factor(m) {
                             return Err(DynamicsError::NotPositiveDefinite {
                                 t: t1,
+                                pivot: e.pivot,
+                                value: e.value,
                                 state: sys.describe_state(&w.q1, &w.v1),
                             }
                             .into());
