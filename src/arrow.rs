@@ -285,46 +285,72 @@ impl ArrowMatrix {
     /// `out += A x` (model order) for the symmetric matrix: O(N), what `K q` and `M x` cost on
     /// a mesh without forming either.
     pub fn mul_add(&self, x: &[f64], out: &mut [f64]) {
-        self.product::<false>(x, out);
+        self.product::<false, false>(x, out);
+    }
+
+    /// `out -= A x` (model order), what `r - K q` costs.
+    pub fn mul_sub(&self, x: &[f64], out: &mut [f64]) {
+        self.product::<false, true>(x, out);
     }
 
     /// `out += |A| |x|` (entry by entry in absolute value): the scale of the rounding errors
     /// of [`ArrowMatrix::mul_add`].
     pub fn abs_mul_add(&self, x: &[f64], out: &mut [f64]) {
-        self.product::<true>(x, out);
+        self.product::<true, false>(x, out);
     }
 
-    /// [`ArrowMatrix::mul_add`], of the absolute values when `ABS`.
-    fn product<const ABS: bool>(&self, x: &[f64], out: &mut [f64]) {
+    /// [`ArrowMatrix::mul_add`], of the absolute values when `ABS`, subtracted when `SUB`.
+    fn product<const ABS: bool, const SUB: bool>(&self, x: &[f64], out: &mut [f64]) {
+        match self.shape.bandwidth {
+            3 => self.product_with::<ABS, SUB>(x, out, ldl::Fixed::<3>),
+            bw => self.product_with::<ABS, SUB>(x, out, bw),
+        }
+    }
+
+    /// Each band row's sum is gathered from both triangles (its own row and the column below
+    /// it), so rows do not wait on each other's stores; the border rows are a dot product and
+    /// an update of the band's rows each.
+    #[inline(always)]
+    fn product_with<const ABS: bool, const SUB: bool>(
+        &self,
+        x: &[f64],
+        out: &mut [f64],
+        width: impl ldl::Width,
+    ) {
         let v = |e: f64| if ABS { e.abs() } else { e };
-        let (start, nb, bw) = (
-            self.shape.band_start,
-            self.shape.band_len,
-            self.shape.bandwidth,
-        );
+        let signed = |e: f64| if SUB { -e } else { e };
+        let (start, nb, bw) = (self.shape.band_start, self.shape.band_len, width.get());
         let nr = self.border.len();
-        let (xb, ob) = (&x[start..start + nb], start);
-        for a in 0..nb {
-            let row = &self.band[a * (bw + 1)..][..bw + 1];
-            let mut sum = v(row[0]) * v(xb[a]);
-            for k in 1..=bw.min(a) {
-                sum += v(row[k]) * v(xb[a - k]);
-                out[ob + a - k] += v(row[k]) * v(xb[a]);
-            }
-            out[ob + a] += sum;
+        let xb = &x[start..start + nb];
+        let band = &self.band[..nb * (bw + 1)];
+        let ob = &mut out[start..start + nb];
+        let head = bw.min(nb);
+        let tail = nb.saturating_sub(bw).max(head);
+        for a in 0..head {
+            ob[a] += signed(band_row_sum::<ABS, false>(band, xb, a, bw));
+        }
+        for a in head..tail {
+            ob[a] += signed(band_row_sum::<ABS, true>(band, xb, a, bw));
+        }
+        for a in tail..nb {
+            ob[a] += signed(band_row_sum::<ABS, false>(band, xb, a, bw));
         }
         for (r, &g) in self.border.iter().enumerate() {
             let cross = &self.cross[r * nb..][..nb];
-            let mut sum = 0.0;
-            for (b, &c) in cross.iter().enumerate() {
-                sum += v(c) * v(xb[b]);
-                out[ob + b] += v(c) * v(x[g]);
+            let xg = signed(v(x[g]));
+            for (o, &c) in out[start..start + nb].iter_mut().zip(cross) {
+                *o += v(c) * xg;
             }
+            let mut sum = if ABS {
+                abs_dot(cross, xb)
+            } else {
+                ldl::dot(cross, xb)
+            };
             for (c, &h) in self.border.iter().enumerate() {
                 let e = self.corner[r.max(c) * nr + r.min(c)];
                 sum += v(e) * v(x[h]);
             }
-            out[g] += sum;
+            out[g] += signed(sum);
         }
     }
 
@@ -443,6 +469,59 @@ where
     }
 }
 
+/// Row `a` of the symmetric band (stored by its lower triangle, `bw + 1` entries a row) times
+/// `x`, of the absolute values when `ABS`; `INNER`: the row has `bw` neighbours on both sides.
+#[inline(always)]
+fn band_row_sum<const ABS: bool, const INNER: bool>(
+    band: &[f64],
+    x: &[f64],
+    a: usize,
+    bw: usize,
+) -> f64 {
+    let v = |e: f64| if ABS { e.abs() } else { e };
+    let stride = bw + 1;
+    let nb = x.len();
+    if INNER {
+        // One bound check per slice: the row, its column below the diagonal, `x` around `a`.
+        let own = &band[a * stride..][..stride];
+        let below = &band[(a + 1) * stride..][..bw * stride];
+        let near = &x[a - bw..][..2 * bw + 1];
+        let (mut lower, mut upper) = (v(own[0]) * v(near[bw]), 0.0);
+        for k in 1..=bw {
+            lower += v(own[k]) * v(near[bw - k]);
+            upper += v(below[(k - 1) * stride + k]) * v(near[bw + k]);
+        }
+        return lower + upper;
+    }
+    let (lo, hi) = if INNER {
+        (bw, bw)
+    } else {
+        (bw.min(a), bw.min(nb - 1 - a))
+    };
+    let mut sum = v(band[a * stride]) * v(x[a]);
+    for k in 1..=lo {
+        sum += v(band[a * stride + k]) * v(x[a - k]);
+    }
+    for k in 1..=hi {
+        sum += v(band[(a + k) * stride + k]) * v(x[a + k]);
+    }
+    sum
+}
+
+/// `sum |a[k]| |b[k]|` in four interleaved sums, like [`ldl::dot`].
+fn abs_dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (a4.remainder(), b4.remainder());
+    for (x, y) in a4.zip(b4) {
+        for i in 0..4 {
+            acc[i] += x[i].abs() * y[i].abs();
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x.abs() * y.abs()).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
 /// Whether the symmetric matrix given entry by entry has a nonzero in its field block beyond
 /// the bandwidth (the only entries [`ArrowMatrix::load`] does not read): O(N^2) reads, as many
 /// as the dense evaluation wrote.
@@ -534,6 +613,45 @@ mod tests {
             let y = cholesky_solve(&m, &b).expect("positive definite");
             assert!((&x - &y).amax() < 1e-10 * (1.0 + y.amax()), "{x} vs {y}");
             assert!((&m * &x - &b).amax() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn products_agree_with_the_dense_products() {
+        let mut seed = 5u64;
+        for (elements, start, dimension, bandwidth) in
+            [(1, 0, 4, 3), (2, 1, 6, 3), (8, 0, 18, 3), (9, 2, 21, 5)]
+        {
+            let shape = ArrowShape {
+                bandwidth,
+                ..ArrowShape::hermite(dimension, start, elements)
+            };
+            let mut m = arrow_spd(&shape, &mut seed);
+            // Entries of both signs, so that the absolute product differs from the product.
+            m.iter_mut().for_each(|v| *v -= 0.3);
+            for i in 0..dimension {
+                for j in 0..dimension {
+                    let (a, b) = (i.max(j), i.min(j));
+                    let band = |k: usize| (start..start + 2 * elements).contains(&k);
+                    if band(a) && band(b) && a - b > bandwidth {
+                        m[(i, j)] = 0.0;
+                    }
+                }
+            }
+            let mut a = ArrowMatrix::new(&shape);
+            a.load(|i, j| m[(i, j)]);
+            let x = DVector::from_fn(dimension, |_, _| random(&mut seed));
+            let base = DVector::from_fn(dimension, |_, _| random(&mut seed));
+            let abs = m.abs() * x.abs();
+            for (got, want) in [
+                (ArrowMatrix::mul_add as fn(&_, &_, &mut _), &base + &m * &x),
+                (ArrowMatrix::mul_sub, &base - &m * &x),
+                (ArrowMatrix::abs_mul_add, &base + &abs),
+            ] {
+                let mut out = base.clone();
+                got(&a, x.as_slice(), out.as_mut_slice());
+                assert!((&out - &want).amax() < 1e-13, "{out} vs {want}");
+            }
         }
     }
 

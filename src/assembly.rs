@@ -79,7 +79,22 @@ impl HermiteMesh {
     /// The element holding `x`: the lower one at a shared node, the end ones outside the mesh
     /// (the rule of the emitted `element_of`).
     pub fn locate(&self, x: f64) -> usize {
-        (1..self.elements).take_while(|&k| x > self.node(k)).count()
+        // The count of nodes `k` in `1..elements` below `x`, found from the nearest guess
+        // rather than by a scan of the mesh: O(1) at any number of elements.
+        let last = self.elements.saturating_sub(1);
+        let guess = ((x - self.lower) / self.step).ceil() - 1.0;
+        let mut e = if guess > 0.0 {
+            (guess.min(last as f64)) as usize
+        } else {
+            0
+        };
+        while e > 0 && !(x > self.node(e)) {
+            e -= 1;
+        }
+        while e < last && x > self.node(e + 1) {
+            e += 1;
+        }
+        e
     }
 
     /// Element `e`'s coordinates and velocities (zero at the clamped node) into `qe` and
@@ -194,6 +209,29 @@ impl HermiteMesh {
                 if let Some(gj) = self.dof(e, j) {
                     out_mass.add_symmetric(gi, gj, mass[i * ne + j]);
                 }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::HermiteMesh;
+
+    #[test]
+    fn locate_follows_the_rule_of_the_emitted_element_of_at_every_node() {
+        for (elements, lower, span) in
+            [(1, 0.0, 1.0), (3, 0.0, 1.0), (7, -0.3, 2.1), (64, 0.1, 1.0)]
+        {
+            let mesh = HermiteMesh::field_first(elements, lower, span, 2);
+            let scan = |x: f64| (1..elements).take_while(|&k| x > mesh.node(k)).count();
+            let mut xs = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, lower - 1.0];
+            for k in 0..=elements {
+                let x = mesh.node(k);
+                xs.extend([x, x.next_up(), x.next_down(), x + 0.37 * mesh.step]);
+            }
+            for x in xs {
+                assert_eq!(mesh.locate(x), scan(x), "x = {x} on {elements} elements");
             }
         }
     }

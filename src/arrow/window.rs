@@ -351,11 +351,10 @@ impl WindowLdl {
         }
         let (f, u) = (&self.forward, &self.backward);
         // z = L^-1 b on both sides at once: two independent chains of dependent rows.
-        chains(
+        chains::<true>(
             width,
             (&f.ldl.l_band, &mut zf[..cf]),
             (&u.ldl.l_band, &mut zb[..cb]),
-            forward_row,
         );
         side_rhs(f, &self.y_t, w, false, &zf[..cf], g);
         side_rhs(u, &self.y_u, w, true, &zb[..cb], g);
@@ -382,11 +381,10 @@ impl WindowLdl {
         // then the two chains.
         side_back_terms(f, &self.y_t, w, false, &mut zf[..cf], g);
         side_back_terms(u, &self.y_u, w, true, &mut zb[..cb], g);
-        chains(
+        chains::<false>(
             width,
             (&f.ldl.l_band, &mut zf[..cf]),
             (&u.ldl.l_band, &mut zb[..cb]),
-            back_row,
         );
         let out = &mut b[start0..start0 + nb];
         out[..cf].copy_from_slice(&zf[..cf]);
@@ -407,14 +405,32 @@ type Row = fn(&[f64], &mut [f64], usize, usize, bool);
 /// Runs `row` over the rows of two independent chains side by side (step `t` of each at
 /// once), so that their latencies overlap.
 #[inline(always)]
-fn chains(
+fn chains<const FORWARD: bool>(
     width: impl Width,
     (la, za): (&[f64], &mut [f64]),
     (lb, zb): (&[f64], &mut [f64]),
-    row: Row,
 ) {
+    let row: Row = if FORWARD { forward_row } else { back_row };
     let bw = width.get();
     let (ca, cb) = (za.len(), zb.len());
+    if bw == 3 {
+        // The Hermite band with the last rows solved kept in registers: each row then waits
+        // on one product and one difference, not on a store and a load of the row before.
+        for t in 0..bw {
+            if t < ca {
+                row(la, za, t, bw, false);
+            }
+            if t < cb {
+                row(lb, zb, t, bw, false);
+            }
+        }
+        if FORWARD {
+            forward_pair3(la, za, lb, zb);
+        } else {
+            back_pair3(la, za, lb, zb);
+        }
+        return;
+    }
     let common = ca.min(cb);
     for t in 0..common {
         let inner = t >= bw;
@@ -426,6 +442,65 @@ fn chains(
     }
     for t in common..cb {
         row(lb, zb, t, bw, t >= bw);
+    }
+}
+
+/// Rows 3.. of the forward substitution of two chains of half-bandwidth 3 (rows 0..3 done;
+/// a chain of at most three rows is left as it is),
+/// each chain's last three values in registers.
+fn forward_pair3(la: &[f64], za: &mut [f64], lb: &[f64], zb: &mut [f64]) {
+    #[inline(always)]
+    fn step(l: &[f64], z: &mut [f64], i: usize, last: &mut [f64; 3]) {
+        let l = &l[i * 3..][..3];
+        let v = (z[i] - l[2] * last[2] - l[1] * last[1]) - l[0] * last[0];
+        z[i] = v;
+        *last = [v, last[0], last[1]];
+    }
+    let last3 = |z: &[f64]| {
+        let at = |i: usize| z.get(i).copied().unwrap_or(0.0);
+        [at(2), at(1), at(0)]
+    };
+    let (mut a, mut b) = (last3(za), last3(zb));
+    let common = za.len().min(zb.len()).max(3);
+    for i in 3..common {
+        step(la, za, i, &mut a);
+        step(lb, zb, i, &mut b);
+    }
+    for i in common..za.len() {
+        step(la, za, i, &mut a);
+    }
+    for i in common..zb.len() {
+        step(lb, zb, i, &mut b);
+    }
+}
+
+/// Rows `len - 4` down to 0 of the back substitution of two chains of half-bandwidth 3 (the
+/// last three rows done), each chain's last three values in registers.
+fn back_pair3(la: &[f64], xa: &mut [f64], lb: &[f64], xb: &mut [f64]) {
+    #[inline(always)]
+    fn step(l: &[f64], x: &mut [f64], i: usize, last: &mut [f64; 3]) {
+        // `L[i + k][i]` is `l[(i + k) * 3 + k - 1]`.
+        let l = &l[i * 3..][..12];
+        let v = (x[i] - l[11] * last[2] - l[7] * last[1]) - l[3] * last[0];
+        x[i] = v;
+        *last = [v, last[0], last[1]];
+    }
+    let (ca, cb) = (xa.len(), xb.len());
+    let last3 = |x: &[f64]| {
+        let at = |k: usize| x.len().checked_sub(k).map_or(0.0, |i| x[i]);
+        [at(3), at(2), at(1)]
+    };
+    let (mut a, mut b) = (last3(xa), last3(xb));
+    let common = ca.min(cb).max(3);
+    for t in 3..common {
+        step(la, xa, ca - 1 - t, &mut a);
+        step(lb, xb, cb - 1 - t, &mut b);
+    }
+    for t in common..ca {
+        step(la, xa, ca - 1 - t, &mut a);
+    }
+    for t in common..cb {
+        step(lb, xb, cb - 1 - t, &mut b);
     }
 }
 

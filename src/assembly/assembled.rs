@@ -50,6 +50,8 @@ struct Window {
     /// The changing entries (model indices) and their sums over the elements.
     changing: Vec<(usize, usize)>,
     sums: Vec<f64>,
+    /// The elements' right-hand side on the coordinates after the field, summed.
+    border_rhs: Vec<f64>,
     /// Local values of one element's changing part, and the shared values.
     changes: Vec<f64>,
     shared: Vec<f64>,
@@ -341,13 +343,7 @@ impl<S: ElementSource> AssembledMesh<S> {
             stiffness, force, ..
         } = w;
         if let Some(k) = stiffness {
-            for f in force.iter_mut() {
-                *f = -*f;
-            }
-            k.mul_add(q, force);
-            for f in force.iter_mut() {
-                *f = -*f;
-            }
+            k.mul_sub(q, force);
         }
         Ok(())
     }

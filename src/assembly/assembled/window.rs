@@ -74,6 +74,7 @@ impl<S: ElementSource> AssembledMesh<S> {
             sums: vec![0.0; changing_model.len()],
             changing: changing_model,
             changes: vec![0.0; changing.len()],
+            border_rhs: vec![0.0; mesh.others.len()],
             shared: vec![0.0; self.source.shared_len()],
         }));
         Ok(())
@@ -137,7 +138,9 @@ impl<S: ElementSource> AssembledMesh<S> {
         };
         self.source.shared(&first, &mut win.shared);
         win.sums.fill(0.0);
+        win.border_rhs.fill(0.0);
         let ne = local.rhs.len();
+        let field = crate::assembly::LOCAL;
         for e in 0..mesh.elements {
             mesh.gather_slice(q, e, qe);
             mesh.gather_slice(qd, e, qde);
@@ -150,10 +153,18 @@ impl<S: ElementSource> AssembledMesh<S> {
             };
             self.source
                 .changing(&at, &win.shared, &mut local.rhs, &mut win.changes);
-            for i in 0..ne {
-                if let Some(g) = mesh.dof(e, i) {
-                    out[g] += local.rhs[i];
-                }
+            // Local field coordinate `i` is model coordinate `field_start + 2 e + i - 2`
+            // (none at the clamped node); the border's terms are summed apart, added once.
+            let lo = if e == 0 { 2 } else { 0 };
+            let first = mesh.field_start + 2 * e;
+            for (o, r) in out[first + lo - 2..first + 2]
+                .iter_mut()
+                .zip(&local.rhs[lo..field])
+            {
+                *o += r;
+            }
+            for (b, r) in win.border_rhs.iter_mut().zip(&local.rhs[field..]) {
+                *b += r;
             }
             for (s, c) in win.sums.iter_mut().zip(&win.changes) {
                 *s += c;
@@ -172,6 +183,9 @@ impl<S: ElementSource> AssembledMesh<S> {
                 }
             }
         }
+        for (&g, v) in mesh.others.iter().zip(&win.border_rhs) {
+            out[g] += v;
+        }
         for (&(i, j), v) in win.changing.iter().zip(&win.sums) {
             win.ldl.add_symmetric(i, j, *v);
         }
@@ -182,13 +196,7 @@ impl<S: ElementSource> AssembledMesh<S> {
             return Ok(false);
         }
         if let Some(k) = &w.stiffness {
-            for x in out.iter_mut() {
-                *x = -*x;
-            }
-            k.mul_add(q, out);
-            for x in out.iter_mut() {
-                *x = -*x;
-            }
+            k.mul_sub(q, out);
         }
         let Some(Some(win)) = &mut w.window else {
             return Ok(false);
