@@ -326,14 +326,13 @@ impl ArrowMatrix {
         let ob = &mut out[start..start + nb];
         let head = bw.min(nb);
         let tail = nb.saturating_sub(bw).max(head);
-        for a in 0..head {
-            ob[a] += signed(band_row_sum::<ABS, false>(band, xb, a, bw));
-        }
-        for a in head..tail {
-            ob[a] += signed(band_row_sum::<ABS, true>(band, xb, a, bw));
-        }
-        for a in tail..nb {
-            ob[a] += signed(band_row_sum::<ABS, false>(band, xb, a, bw));
+        for (a, o) in ob.iter_mut().enumerate() {
+            let sum = if (head..tail).contains(&a) {
+                band_row_sum::<ABS, true>(band, xb, a, bw)
+            } else {
+                band_row_sum::<ABS, false>(band, xb, a, bw)
+            };
+            *o += signed(sum);
         }
         for (r, &g) in self.border.iter().enumerate() {
             let cross = &self.cross[r * nb..][..nb];

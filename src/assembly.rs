@@ -88,7 +88,8 @@ impl HermiteMesh {
         } else {
             0
         };
-        while e > 0 && !(x > self.node(e)) {
+        // (A NaN `x` starts and stays at 0.)
+        while e > 0 && x <= self.node(e) {
             e -= 1;
         }
         while e < last && x > self.node(e + 1) {
