@@ -10,3 +10,4 @@ mod balance;
 
 mod any_size;
 mod scenarios;
+mod term_by_term;

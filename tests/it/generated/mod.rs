@@ -13,4 +13,5 @@ mod kernels;
 mod mesh_jacobians;
 mod scaling;
 mod snapshots;
+mod term_by_term;
 mod up_to_date;
