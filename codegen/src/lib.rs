@@ -4,7 +4,8 @@
 //! Layers, each using only the ones above it in this list:
 //! `algebra` (exact rationals, canonical polynomials, calculus), `lang` (the model language:
 //! parser, semantic analysis, diagnostics), `mechanics` (Euler-Lagrange, meshes), `lower` (one
-//! DAG of everything a kernel computes, built by CSE and factoring) and `emit` (Rust and C99 printing).
+//! DAG of everything a kernel computes, built by CSE and factoring), `plan` (whole functions as
+//! a language-neutral tree, decided once per model) and `emit` (Rust and C99 printers of the plan).
 //! What a user calls is exported at the root: derive a model, generate Rust or C to tokens or
 //! to a file, the diagnostics, the equations and their evaluation. The rest is grouped in
 //! modules: [`language`] (the model language's syntax and limits), [`symbolic`] (the exact
@@ -18,6 +19,7 @@ mod emit;
 mod lang;
 mod lower;
 mod mechanics;
+mod plan;
 
 pub use algebra::poly::{AlgebraError, Expr};
 pub use algebra::rational::Rational;
@@ -89,8 +91,10 @@ pub mod printers {
 pub mod ir {
     pub use crate::lower::accelerations::Accelerations;
     pub use crate::lower::dag::{CseError, Dag, InputClass, Node, OpCount};
-    pub use crate::lower::element::{element_inputs, ElementKernelSet, MeshKernels};
+    pub use crate::lower::element::{ElementKernelSet, MeshKernels};
     pub use crate::lower::element_change::ChangeKernels;
-    pub use crate::lower::kernel::{Block, ElementKernels, Kernel, Kernels, Slot};
+    pub use crate::lower::element_inputs::element_inputs;
+    pub use crate::lower::kernel::{Block, ElementKernels, Kernel, Slot};
+    pub use crate::lower::kernels::Kernels;
     pub use crate::lower::prepared::{split_at_parameters, Prepared};
 }

@@ -11,11 +11,12 @@ use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
 use crate::emit::body::Body;
-use crate::emit::functions::{Emitted, Names};
+use crate::emit::functions::Emitted;
 use crate::emit::prepared::Split;
 use crate::emit::tokens::{argument, doc, literal};
 use crate::lower::accelerations::{Accelerations, SolveForm};
 use crate::lower::kernel::Slot;
+use crate::plan::functions::Names;
 
 /// The name of the emitted function.
 const NAME: &str = "accelerations";

@@ -4,8 +4,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::emit::program::{Index, Op, Operand, Place, Program, Stmt};
 use crate::emit::tokens::{coordinate_const, doc, ident, input_const, literal, output_const};
+use crate::plan::program::{Index, Op, Operand, Place, Program, Stmt};
 
 /// The statements evaluating a DAG and a way to name any of its nodes.
 pub(crate) struct Body {

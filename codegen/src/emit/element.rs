@@ -11,74 +11,39 @@
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::emit::body::{body, Body, Parts};
+use crate::emit::body::{body, operand, place, Body, Parts};
 use crate::emit::element_change::change_functions;
-use crate::emit::error::EmitError;
-use crate::emit::functions::{dag_body, dag_program, lints, Destination, Emitted, Names};
+use crate::emit::functions::{lints, Emitted};
 use crate::emit::mesh::locate_items;
-use crate::emit::program::{lower, Index, Operand, Place, Program};
 use crate::emit::tokens::{argument, doc, ident};
-use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
-use crate::lower::cse;
-use crate::lower::dag::{Dag, InputClass, Node};
 use crate::lower::element::MeshKernels;
-use crate::lower::element_change::SHARED_PREFIX;
-use crate::lower::kernel::{Block, Kernel, Slot};
-use crate::mechanics::{ElementEquations, EquationsOfMotion};
-
-/// The three assembled functions: name, kernel index in [`MeshKernels::rest`], destination.
-const ASSEMBLED: [(&str, usize, Destination); 3] = [
-    ("eval", 0, Destination::Output),
-    ("mass_and_rhs", 1, Destination::MassAndRhs),
-    ("mass_matrix", 2, Destination::Mass),
-];
+use crate::lower::kernel::Kernel;
+use crate::plan::assembly::{set_kernel, Assembly, Scatter, Shape};
+use crate::plan::element::{element_program, read_inputs, ASSEMBLED};
+use crate::plan::functions::{Destination, Names};
+use crate::plan::mesh::{ElementMesh, IntExpr};
 
 /// The mesh constants, node values, lookup and element coordinate map.
-pub(crate) fn element_mesh_items(
-    eom: &EquationsOfMotion,
-    el: &ElementEquations,
-    names: &Names,
-    limit: usize,
-) -> Result<TokenStream, EmitError> {
-    let inputs = Kernel::state_inputs(eom);
-    let span = el.step.scale(&crate::algebra::rational::Rational::integer(
-        el.elements as i64,
-    ));
-    let dag = cse::optimise(&inputs, &[el.lower.clone(), span])?;
-    let kernel = Kernel {
-        inputs,
-        slots: Vec::new(),
-        dag: dag.clone(),
-        elements: None,
-    };
+pub(crate) fn element_mesh_items(mesh: &ElementMesh, names: &Names) -> TokenStream {
     let parts = Parts {
         name: "mesh_nodes".into(),
         params: quote!(p: &Params),
         args: quote!(p),
     };
-    let b = dag_body(&kernel, &dag, limit, &parts);
-    if b.reads[1..].iter().any(|r| *r) {
-        return Err(EmitError::MovingMesh {
-            model: eom.name.clone(),
-        });
-    }
+    let b = body(&mesh.nodes, &parts);
     let p = argument(b.reads[0], "p");
-    let (lower, span) = (&b.operands[dag.outputs()[0]], &b.operands[dag.outputs()[1]]);
+    let (lower, span) = (operand(&mesh.lower), operand(&mesh.span));
     let stmts = &b.statements;
-    let (c, _) = el
-        .particle
-        .as_ref()
-        .map_or((None, ()), |(c, _)| (el.dof(0, *c), ()));
-    let selecting = c.map(|g| names.coordinate(g));
+    let selecting = mesh.selecting.map(|g| names.coordinate(g));
     let element_coordinate = match &selecting {
         Some(s) => quote!(Some(#s)),
         None => quote!(None),
     };
-    let ne = Literal::usize_unsuffixed(el.coordinates.len());
-    let nelements = Literal::usize_unsuffixed(el.elements);
-    let field = names.coordinate(el.field_start);
-    let others = el.global.iter().map(|g| names.coordinate(*g));
-    let others_len = Literal::usize_unsuffixed(el.global.len());
+    let ne = Literal::usize_unsuffixed(mesh.ne);
+    let nelements = Literal::usize_unsuffixed(mesh.elements);
+    let field = names.coordinate(mesh.field_start);
+    let others = mesh.others.iter().map(|g| names.coordinate(*g));
+    let others_len = Literal::usize_unsuffixed(mesh.others.len());
     let locate = match selecting {
         Some(s) => locate_items(&s, &quote!(ELEMENTS + 1)),
         None => quote! {
@@ -88,7 +53,13 @@ pub(crate) fn element_mesh_items(
             }
         },
     };
-    Ok(quote! {
+    let local = Literal::usize_unsuffixed(mesh.dof.local);
+    let (node, field_dof, other) = (
+        int_expr(&mesh.dof.node),
+        int_expr(&mesh.dof.field),
+        int_expr(&mesh.dof.other),
+    );
+    quote! {
         /// Number of mesh elements.
         pub const ELEMENTS: usize = #nelements;
         /// The coordinate that selects the mesh element whose particle terms apply.
@@ -120,15 +91,15 @@ pub(crate) fn element_mesh_items(
         }
         /// The model coordinate of coordinate `i` of element `e`; `None` at the clamped node 0.
         pub const fn element_dof(e: usize, i: usize) -> Option<usize> {
-            if i < 4 {
-                let node = e + i / 2;
+            if i < #local {
+                let node = #node;
                 if node == 0 {
                     None
                 } else {
-                    Some(FIELD_START + 2 * (node - 1) + i % 2)
+                    Some(#field_dof)
                 }
-            } else if i - 4 < ELEMENT_OTHERS.len() {
-                Some(ELEMENT_OTHERS[i - 4])
+            } else if #other < ELEMENT_OTHERS.len() {
+                Some(ELEMENT_OTHERS[#other])
             } else {
                 None
             }
@@ -169,19 +140,64 @@ pub(crate) fn element_mesh_items(
             };
         }
         #locate
-    })
+    }
+}
+
+/// An integer expression of the plan as Rust, parenthesized where precedence needs it.
+fn int_expr(e: &IntExpr) -> TokenStream {
+    let child = |c: &IntExpr, tighter: bool| {
+        let t = int_expr(c);
+        if c.precedence() < e.precedence() || (tighter && c.precedence() == e.precedence()) {
+            quote!((#t))
+        } else {
+            t
+        }
+    };
+    match e {
+        IntExpr::Var(n) => {
+            let n = ident(n);
+            quote!(#n)
+        }
+        IntExpr::Literal(k) => {
+            let k = Literal::usize_unsuffixed(*k);
+            quote!(#k)
+        }
+        IntExpr::Const(n) => {
+            let n = ident(n);
+            quote!(#n)
+        }
+        IntExpr::Add(a, b) => {
+            let (a, b) = (child(a, false), child(b, false));
+            quote!(#a + #b)
+        }
+        IntExpr::Sub(a, b) => {
+            let (a, b) = (child(a, false), child(b, true));
+            quote!(#a - #b)
+        }
+        IntExpr::Mul(a, b) => {
+            let (a, b) = (child(a, false), child(b, true));
+            quote!(#a * #b)
+        }
+        IntExpr::Div(a, b) => {
+            let (a, b) = (child(a, false), child(b, true));
+            quote!(#a / #b)
+        }
+        IntExpr::Rem(a, b) => {
+            let (a, b) = (child(a, false), child(b, true));
+            quote!(#a % #b)
+        }
+    }
 }
 
 /// The element kernels and the assembled `eval`, `mass_and_rhs` and `mass_matrix`.
 pub(crate) fn element_functions(
-    eom: &EquationsOfMotion,
-    el: &ElementEquations,
+    mesh: &ElementMesh,
     kernels: &MeshKernels,
+    assemblies: &[Assembly],
     names: &Names,
     limit: usize,
 ) -> Vec<Emitted> {
     let mut out = Vec::new();
-    let at = el.particle.as_ref().map_or(0, |(c, _)| *c);
     let sets = [
         ("element", Some(&kernels.element)),
         ("particle", kernels.particle.as_ref()),
@@ -189,31 +205,19 @@ pub(crate) fn element_functions(
     for (what, set) in sets {
         let Some(set) = set else { continue };
         for (name, kind, _) in ASSEMBLED {
-            let kernel = [&set.fused, &set.mass_rhs, &set.mass][kind];
             let signature = ElementSignature::Terms(name);
             out.push(element_kernel(
-                kernel,
+                set_kernel(set, kind),
                 signature,
                 &format!("{name}_{what}"),
                 what,
-                at,
+                mesh.at,
                 limit,
             ));
         }
     }
     out.extend(change_functions(&kernels.change, limit));
-    for (name, kind, destination) in ASSEMBLED {
-        out.push(assembled(
-            eom,
-            el,
-            kernels,
-            names,
-            limit,
-            name,
-            kind,
-            destination,
-        ));
-    }
+    out.extend(assemblies.iter().map(|a| assembled(a, names)));
     out
 }
 
@@ -316,234 +320,39 @@ pub(crate) fn element_kernel(
     }
 }
 
-/// Whether a DAG reads any parameter, `x_e`, `h_e`, `s_e`.
-pub(crate) fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool, bool) {
-    let mut used = (false, false, false, false);
-    for node in dag.nodes() {
-        if let Node::Input(k) = node {
-            match inputs[*k].0.as_str() {
-                ELEMENT_START => used.1 = true,
-                ELEMENT_LENGTH => used.2 = true,
-                PARTICLE_LOCAL => used.3 = true,
-                n if n.starts_with(SHARED_PREFIX) => {}
-                _ if inputs[*k].1 == InputClass::Parameter => used.0 = true,
-                _ => {}
-            }
-        }
-    }
-    used
-}
-
-/// The program of an element kernel with its terms added to `out: &mut ElementTerms`; shared
-/// by the Rust and the C printers.
-pub(crate) fn element_program(kernel: &Kernel, limit: usize) -> Program {
-    let slots = &kernel.slots;
-    element_program_into(kernel, limit, &mut |k| local_targets(slots[k]), true)
-}
-
-/// The program of an element kernel with output `k` written (`add`: added) to `targets(k)`.
-pub(crate) fn element_program_into(
-    kernel: &Kernel,
-    limit: usize,
-    targets: &mut dyn FnMut(usize) -> Vec<Place>,
-    add: bool,
-) -> Program {
-    let refs: Vec<Operand> = kernel
-        .inputs
-        .iter()
-        .map(|(n, class)| element_ref(n, *class, kernel))
-        .collect();
-    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
-    let mut program = lower(&kernel.dag, &refs, &classes, limit);
-    program.write_outputs(&kernel.dag, targets, add);
-    program
-}
-
-/// How an element kernel refers to one of its inputs (`s_e` is bound at the top of the kernel).
-pub(crate) fn element_ref(name: &str, class: InputClass, kernel: &Kernel) -> Operand {
-    let index = |n: &str| {
-        let i = kernel
-            .inputs
-            .iter()
-            .filter(|(_, c)| *c == InputClass::Coordinate)
-            .position(|(c, _)| c == n)
-            .unwrap_or(0);
-        vec![Index::Literal(i)]
-    };
-    // The values `element_shared` computed (`lower::element_change`).
-    if let Some(k) = name.strip_prefix(SHARED_PREFIX) {
-        return Operand::Place(Place::at(
-            "shared",
-            vec![Index::Literal(k.parse().unwrap_or(0))],
-        ));
-    }
-    Operand::Place(match class {
-        _ if name == ELEMENT_START => Place::var("x_e"),
-        _ if name == ELEMENT_LENGTH => Place::var("h_e"),
-        _ if name == PARTICLE_LOCAL => Place::var("s_e"),
-        InputClass::Parameter | InputClass::Input => Place::field("p", name, vec![]),
-        InputClass::Coordinate => Place::at("qe", index(name)),
-        InputClass::Velocity => Place::at("qde", index(name.strip_suffix("_dot").unwrap_or(name))),
-        InputClass::Acceleration => {
-            Place::at("qdde", index(name.strip_suffix("_ddot").unwrap_or(name)))
-        }
-    })
-}
-
-/// Where an element kernel's slot goes in `out: &mut ElementTerms`.
-fn local_targets(slot: Slot) -> Vec<Place> {
-    let lit = Index::Literal;
-    let mirrored = |m: &str, i: usize, j: usize| {
-        if i == j {
-            vec![Place::field("out", m, vec![lit(i), lit(j)])]
-        } else {
-            vec![
-                Place::field("out", m, vec![lit(i), lit(j)]),
-                Place::field("out", m, vec![lit(j), lit(i)]),
-            ]
-        }
-    };
-    match slot {
-        Slot::Mass(i, j) => mirrored("mass", i, j),
-        Slot::Stiffness(i, j) => mirrored("stiffness", i, j),
-        Slot::Rhs(i) => vec![Place::field("out", "rhs", vec![lit(i)])],
-        Slot::Kinetic => vec![Place::field("out", "kinetic", vec![])],
-        Slot::Potential => vec![Place::field("out", "potential", vec![])],
-        Slot::Derivative(block, i, j) => {
-            let field = match block {
-                Block::RhsPosition => "rhs_position",
-                Block::RhsVelocity => "rhs_velocity",
-                Block::MassPosition => "mass_position",
-                // Element terms read no inputs.
-                Block::RhsInput => return Vec::new(),
-            };
-            vec![Place::field("out", field, vec![lit(i), lit(j)])]
-        }
-        Slot::Shape(k) => vec![Place::at("out", vec![lit(k)])],
-        Slot::Output(_)
-        | Slot::Force(_)
-        | Slot::DissipatedPower
-        | Slot::Pivot(_)
-        | Slot::PivotScale(_)
-        | Slot::Acceleration(_) => Vec::new(),
-    }
-}
-
-/// The program of the terms outside the elements, assigned to `destination`.
-pub(crate) fn rest_program(
-    rest: &Kernel,
-    destination: Destination,
-    names: &Names,
-    limit: usize,
-) -> Program {
-    let mut program = dag_program(rest, &rest.dag, limit);
-    let slots = &rest.slots;
-    program.write_outputs(
-        &rest.dag,
-        &mut |k| destination.targets(slots[k], names),
-        false,
-    );
-    program
-}
-
 /// An assembled function: zero the outputs, the terms outside the elements, then each
-/// element's (and the particle's on its element) scattered to the model's coordinates.
-#[allow(clippy::too_many_arguments)]
-fn assembled(
-    eom: &EquationsOfMotion,
-    el: &ElementEquations,
-    kernels: &MeshKernels,
-    names: &Names,
-    limit: usize,
-    name: &str,
-    kind: usize,
-    destination: Destination,
-) -> Emitted {
-    let rest = &kernels.rest[kind];
-    let configuration = destination == Destination::Mass;
-    let params = if configuration {
-        quote!(p: &Params, q: &[f64; N])
-    } else {
-        quote!(p: &Params, q: &[f64; N], qd: &[f64; N], inputs: &[f64; NU])
-    };
-    let args = if configuration {
-        quote!(p, q)
-    } else {
-        quote!(p, q, qd, inputs)
-    };
+/// element's (and the particle's on its element) scattered to the model's coordinates; and,
+/// where the plan has one, the terms outside the elements alone as `NAME_rest`.
+pub(crate) fn assembled(a: &Assembly, names: &Names) -> Emitted {
     let parts = Parts {
-        name: format!("{name}_rest"),
-        params: params.clone(),
-        args,
+        name: format!("{}_rest", a.name),
+        params: a.reads.params([true; 5]),
+        args: a.reads.args(&[]),
     };
-    let b = body(&rest_program(rest, destination, names, limit), &parts);
-    let kernel_of = |what: &str| format_ident!("{name}_{what}");
-    let element = kernel_of("element");
-    let qd = if configuration {
-        quote!(&[0.0; N])
-    } else {
-        quote!(qd)
-    };
-    let particle = match (&kernels.particle, &el.particle) {
-        (Some(_), Some((c, _))) => {
-            let call = kernel_of("particle");
-            let u = names.coordinate(el.dof(0, *c).unwrap_or(0));
-            quote! {
-                if e == locate(&nodes, q[#u]) {
-                    #call(p, nodes[e], h_e, &qe, &qde, &mut t);
-                }
-            }
-        }
-        _ => TokenStream::new(),
-    };
-    let (zero, scatter) = scatter(destination);
-    let stmts = &b.statements;
-    let outputs = destination.outputs().into_iter().map(|(n, ty)| {
-        let n = ident(n);
-        quote!(#n: #ty)
-    });
-    let inputs_used = b.reads[3];
-    let params = if configuration {
-        params
-    } else {
-        let inputs = argument(inputs_used, "inputs");
-        quote!(p: &Params, q: &[f64; N], qd: &[f64; N], #inputs: &[f64; NU])
-    };
-    let f: Ident = ident(name);
-    let doc = doc(&format!(
-        "{} Assembled over the mesh from one element kernel ({} per element, {} for the \
-         particle on its element) and the terms outside the elements ({}).",
-        match destination {
-            Destination::Output => "Evaluates M, K, r, T, V and the outputs at one state.",
-            Destination::MassAndRhs =>
-                "Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the constant K.",
-            _ => "Evaluates the mass matrix M(q) alone.",
-        },
-        [&kernels.element.fused, &kernels.element.mass_rhs, &kernels.element.mass][kind]
-            .dag
-            .op_count(),
-        kernels
-            .particle
-            .as_ref()
-            .map(|s| [&s.fused, &s.mass_rhs, &s.mass][kind].dag.op_count().to_string())
-            .unwrap_or_else(|| "none".into()),
-        rest.dag.op_count()
-    ));
-    let _ = eom;
-    let lints = lints();
-    // The terms outside the elements alone, for a runtime that assembles the element kernels
-    // itself (`flexlink_kernel_api::MeshKernel`).
-    let rest_item = (!configuration).then(|| {
-        let rest_f = format_ident!("{name}_rest");
-        let outputs = destination.outputs().into_iter().map(|(n, ty)| {
+    let b = body(&a.rest, &parts);
+    let mut used = [true; 5];
+    used[3] = b.reads[3];
+    let params = a.reads.params(used);
+    let outputs: Vec<TokenStream> = a
+        .destination
+        .outputs()
+        .into_iter()
+        .map(|(n, ty)| {
             let n = ident(n);
             quote!(#n: #ty)
-        });
-        let rest_doc = crate::emit::tokens::doc(&format!(
-            "The terms of `{name}` outside the elements alone ({}), what a runtime that \
-             assembles the element kernels itself adds to theirs.",
-            rest.dag.op_count()
-        ));
+        })
+        .collect();
+    let zero = match a.destination {
+        Destination::Output => quote!(*out = Output::ZERO;),
+        Destination::MassAndRhs => quote!(*mass = [[0.0; N]; N]; *rhs = [0.0; N];),
+        Destination::Jacobians => quote!(*out = Jacobians::ZERO;),
+        _ => quote!(*out = [[0.0; N]; N];),
+    };
+    let stmts = &b.statements;
+    let lints = lints();
+    let rest_item = a.rest_doc.as_ref().map(|rest_doc| {
+        let rest_f = format_ident!("{}_rest", a.name);
+        let rest_doc = doc(rest_doc);
         quote! {
             #rest_doc
             #lints
@@ -554,6 +363,36 @@ fn assembled(
             }
         }
     });
+    let element = ident(&a.kernel("element"));
+    let (qdde, qdde_arg, terms) = if a.derivatives {
+        (
+            quote!(let (qdde, _) = element_state(qdd, qdd, e);),
+            quote!(&qdde,),
+            quote!(ElementJacobians),
+        )
+    } else {
+        (TokenStream::new(), TokenStream::new(), quote!(ElementTerms))
+    };
+    let particle = match (a.particle, a.selecting) {
+        (true, Some(g)) => {
+            let call = ident(&a.kernel("particle"));
+            let u = names.coordinate(g);
+            quote! {
+                if e == locate(&nodes, q[#u]) {
+                    #call(p, nodes[e], h_e, &qe, &qde, #qdde_arg &mut t);
+                }
+            }
+        }
+        _ => TokenStream::new(),
+    };
+    let qd = if a.configuration() {
+        quote!(&[0.0; N])
+    } else {
+        quote!(qd)
+    };
+    let scatter = a.scatter.iter().map(scatter);
+    let f: Ident = ident(a.name);
+    let doc = doc(&a.doc);
     Emitted {
         item: quote! {
             #rest_item
@@ -566,10 +405,11 @@ fn assembled(
                 let h_e = element_length(p);
                 for e in 0..ELEMENTS {
                     let (qe, qde) = element_state(q, #qd, e);
-                    let mut t = ElementTerms::ZERO;
-                    #element(p, nodes[e], h_e, &qe, &qde, &mut t);
+                    #qdde
+                    let mut t = #terms::ZERO;
+                    #element(p, nodes[e], h_e, &qe, &qde, #qdde_arg &mut t);
                     #particle
-                    #scatter
+                    #(#scatter)*
                 }
             }
         },
@@ -579,50 +419,28 @@ fn assembled(
     }
 }
 
-/// The zeroing of a destination and the scatter of one element's terms `t` into it.
-fn scatter(destination: Destination) -> (TokenStream, TokenStream) {
-    let matrix = |m: TokenStream, from: TokenStream| {
-        quote! {
+/// One of the element's terms `t` added into the model's output through `element_dof`.
+fn scatter(s: &Scatter) -> TokenStream {
+    let into = place(&s.into);
+    let from = ident(s.from);
+    match s.shape {
+        Shape::Matrix => quote! {
             for i in 0..NE {
                 let Some(gi) = element_dof(e, i) else { continue };
                 for j in 0..NE {
                     if let Some(gj) = element_dof(e, j) {
-                        #m[gi][gj] += #from[i][j];
+                        #into[gi][gj] += t.#from[i][j];
                     }
                 }
             }
-        }
-    };
-    let vector = |v: TokenStream, from: TokenStream| {
-        quote! {
+        },
+        Shape::Vector => quote! {
             for i in 0..NE {
                 if let Some(gi) = element_dof(e, i) {
-                    #v[gi] += #from[i];
+                    #into[gi] += t.#from[i];
                 }
             }
-        }
-    };
-    match destination {
-        Destination::Output => {
-            let m = matrix(quote!(out.mass), quote!(t.mass));
-            let k = matrix(quote!(out.stiffness), quote!(t.stiffness));
-            let r = vector(quote!(out.rhs), quote!(t.rhs));
-            (
-                quote!(*out = Output::ZERO;),
-                quote!(#m #k #r out.kinetic += t.kinetic; out.potential += t.potential;),
-            )
-        }
-        Destination::MassAndRhs => {
-            let m = matrix(quote!(mass), quote!(t.mass));
-            let r = vector(quote!(rhs), quote!(t.rhs));
-            (
-                quote!(*mass = [[0.0; N]; N]; *rhs = [0.0; N];),
-                quote!(#m #r),
-            )
-        }
-        _ => {
-            let m = matrix(quote!(out), quote!(t.mass));
-            (quote!(*out = [[0.0; N]; N];), m)
-        }
+        },
+        Shape::Scalar => quote!(#into += t.#from;),
     }
 }

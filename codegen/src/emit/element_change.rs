@@ -7,13 +7,13 @@ use proc_macro2::Literal;
 use quote::quote;
 
 use crate::emit::body::{body, Body, Parts};
-use crate::emit::element::{element_program_into, read_inputs};
 use crate::emit::functions::{lints, Emitted};
-use crate::emit::program::{Index, Place, Program};
 use crate::emit::tokens::{argument, doc};
 use crate::lower::dag::Node;
 use crate::lower::element_change::{ChangeKernels, SHARED_PREFIX};
 use crate::lower::kernel::{Kernel, Slot};
+use crate::plan::element::{element_program_into, read_inputs};
+use crate::plan::program::{Index, Place, Program};
 
 /// Which arguments the program of `kernel` reads: `p`, `x_e`, `h_e`, `qe`, `qde`, `shared`
 /// (`b` its body, which knows the coordinates and velocities read).

@@ -11,12 +11,12 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::emit::body::{body, Parts};
-use crate::emit::element::{element_kernel, rest_program, ElementSignature};
-use crate::emit::functions::{Destination, Emitted, Names, Reads};
-use crate::emit::tokens::{argument, doc};
+use crate::emit::element::{assembled, element_kernel, ElementSignature};
+use crate::emit::functions::Emitted;
 use crate::lower::element::MeshKernels;
-use crate::mechanics::ElementEquations;
+use crate::plan::assembly::Assembly;
+use crate::plan::functions::Names;
+use crate::plan::mesh::ElementMesh;
 
 /// The `ElementJacobians` struct and its zero constant.
 pub(crate) fn element_jacobians_struct() -> TokenStream {
@@ -45,12 +45,12 @@ pub(crate) fn element_jacobians_struct() -> TokenStream {
 
 /// `jacobians_element`, `jacobians_particle` and the assembled `jacobians`.
 pub(crate) fn element_jacobian_functions(
-    el: &ElementEquations,
+    mesh: &ElementMesh,
     kernels: &MeshKernels,
+    jacobians: &Assembly,
     names: &Names,
     limit: usize,
 ) -> Vec<Emitted> {
-    let at = el.particle.as_ref().map_or(0, |(c, _)| *c);
     let mut out = Vec::new();
     let sets = [
         ("element", Some(&kernels.element)),
@@ -63,119 +63,10 @@ pub(crate) fn element_jacobian_functions(
             ElementSignature::Jacobians,
             &format!("jacobians_{what}"),
             what,
-            at,
+            mesh.at,
             limit,
         ));
     }
-    out.push(assembled(el, kernels, names, limit));
+    out.push(assembled(jacobians, names));
     out
-}
-
-/// `jacobians`: zero the output, the derivatives of the terms outside the elements, then each
-/// element's (and the particle's on its element) scattered to the model's coordinates.
-fn assembled(el: &ElementEquations, kernels: &MeshKernels, names: &Names, limit: usize) -> Emitted {
-    let rest = &kernels.rest_jacobians;
-    let reads = Reads::StateAndAcceleration;
-    let parts = Parts {
-        name: "jacobians_rest".into(),
-        params: reads.params([true; 5]),
-        args: quote!(p, q, qd, inputs, qdd),
-    };
-    let b = body(
-        &rest_program(rest, Destination::Jacobians, names, limit),
-        &parts,
-    );
-    let particle = match (&kernels.particle, &el.particle) {
-        (Some(_), Some((c, _))) => {
-            let u = names.coordinate(el.dof(0, *c).unwrap_or(0));
-            quote! {
-                if e == locate(&nodes, q[#u]) {
-                    jacobians_particle(p, nodes[e], h_e, &qe, &qde, &qdde, &mut t);
-                }
-            }
-        }
-        _ => TokenStream::new(),
-    };
-    let inputs = argument(b.reads[3] || !b.helpers.is_empty(), "inputs");
-    let stmts = &b.statements;
-    let doc = doc(&format!(
-        "Evaluates the exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at one \
-         state and acceleration `qdd`, what Newton's method and linearization need. Assembled \
-         over the mesh from one element kernel ({} per element, {} for the particle on its \
-         element) and the derivatives of the terms outside the elements ({}).",
-        kernels.element.jacobians.dag.op_count(),
-        kernels
-            .particle
-            .as_ref()
-            .map(|s| s.jacobians.dag.op_count().to_string())
-            .unwrap_or_else(|| "none".into()),
-        rest.dag.op_count()
-    ));
-    let lints = crate::emit::functions::lints();
-    let scatter = [
-        quote!(rhs_position),
-        quote!(rhs_velocity),
-        quote!(mass_position),
-    ]
-    .map(|m| {
-        quote! {
-            for i in 0..NE {
-                let Some(gi) = element_dof(e, i) else { continue };
-                for j in 0..NE {
-                    if let Some(gj) = element_dof(e, j) {
-                        out.#m[gi][gj] += t.#m[i][j];
-                    }
-                }
-            }
-        }
-    });
-    let rest_doc = crate::emit::tokens::doc(&format!(
-        "The derivatives of the terms outside the elements alone ({}), what a runtime that \
-         assembles the element kernels itself adds to theirs.",
-        rest.dag.op_count()
-    ));
-    Emitted {
-        item: quote! {
-            #rest_doc
-            #lints
-            #[allow(unused_variables)]
-            pub fn jacobians_rest(
-                p: &Params,
-                q: &[f64; N],
-                qd: &[f64; N],
-                #inputs: &[f64; NU],
-                qdd: &[f64; N],
-                out: &mut Jacobians,
-            ) {
-                *out = Jacobians::ZERO;
-                #(#stmts)*
-            }
-            #doc
-            #lints
-            pub fn jacobians(
-                p: &Params,
-                q: &[f64; N],
-                qd: &[f64; N],
-                #inputs: &[f64; NU],
-                qdd: &[f64; N],
-                out: &mut Jacobians,
-            ) {
-                *out = Jacobians::ZERO;
-                #(#stmts)*
-                let nodes = mesh_nodes(p);
-                let h_e = element_length(p);
-                for e in 0..ELEMENTS {
-                    let (qe, qde) = element_state(q, qd, e);
-                    let (qdde, _) = element_state(qdd, qdd, e);
-                    let mut t = ElementJacobians::ZERO;
-                    jacobians_element(p, nodes[e], h_e, &qe, &qde, &qdde, &mut t);
-                    #particle
-                    #(#scatter)*
-                }
-            }
-        },
-        helpers: b.helpers,
-        uses_sin: b.uses_sin,
-        uses_cos: b.uses_cos,
-    }
 }

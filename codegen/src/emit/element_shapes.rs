@@ -7,11 +7,13 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::{body, Parts};
-use crate::emit::element::{element_kernel, rest_program, ElementSignature};
-use crate::emit::functions::{lints, Destination, Emitted, Names};
+use crate::emit::element::{element_kernel, ElementSignature};
+use crate::emit::functions::{lints, Emitted};
 use crate::emit::tokens::doc;
 use crate::lower::element::ShapeKernels;
 use crate::mechanics::ElementEquations;
+use crate::plan::element::rest_program;
+use crate::plan::functions::{Destination, Names};
 
 /// `shapes_element`, `shapes_particle` (with a particle) and the assembled `shapes`.
 pub(crate) fn shape_functions(

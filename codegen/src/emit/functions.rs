@@ -1,49 +1,20 @@
-//! The kernel functions of a model described as data: each [`KernelFunction`] names its kernel,
-//! what it reads ([`Reads`]), where each output goes ([`Destination`]) and its documentation.
-//! One emitter turns a description into the function, its parts when it is split and, on a
-//! mesh, one function per element with the `match` that selects it.
-//!
-//! To emit a new kernel function, build its [`Kernel`] in [`Kernels`], add a [`Destination`]
-//! (its output parameters and where each [`Slot`] is written) and one entry to
-//! [`kernel_functions`].
+//! The Rust printer of the kernel functions of [`crate::plan::functions`]: one emitter turns a
+//! [`KernelFunction`] into the function, its parts when it is split and, on a mesh of
+//! piecewise terms, one function per element with the `match` that selects it; and the Rust
+//! spelling of the plan's argument lists and output parameters.
 
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::{body, Body, Parts};
-use crate::emit::program::{lower, Index, Operand, Place, Program};
 use crate::emit::tokens::{argument, coordinate_const, doc, ident};
-use crate::lower::dag::{Dag, InputClass};
-use crate::lower::kernel::{Block, Kernel, Kernels, Slot};
-use crate::mechanics::EquationsOfMotion;
-
-/// The argument names of every kernel function, in order.
-pub(crate) const ARGUMENTS: [&str; 5] = ["p", "q", "qd", "inputs", "qdd"];
-
-/// What a kernel function reads besides its outputs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Reads {
-    /// `p, q, qd, inputs`: parameters, the full state and the inputs.
-    State,
-    /// `p, q, qd`: parameters and the state, no inputs.
-    Motion,
-    /// `p, q`: parameters and coordinates only.
-    Configuration,
-    /// `p, q, qd, inputs, qdd`: the state, the inputs and the accelerations.
-    StateAndAcceleration,
-}
+use crate::lower::dag::Dag;
+use crate::lower::kernel::Kernel;
+use crate::plan::functions::{
+    dag_program, function_program, Destination, KernelFunction, Names, Reads, ARGUMENTS,
+};
 
 impl Reads {
-    /// How many of [`ARGUMENTS`] the function takes.
-    pub(crate) fn count(self) -> usize {
-        match self {
-            Reads::State => 4,
-            Reads::Motion => 3,
-            Reads::Configuration => 2,
-            Reads::StateAndAcceleration => 5,
-        }
-    }
-
     /// The parameter list, e.g. `p: &Params, q: &[f64; N]`; an argument whose `used` entry is
     /// false is `_`-prefixed.
     pub(crate) fn params(self, used: [bool; 5]) -> TokenStream {
@@ -63,7 +34,7 @@ impl Reads {
     }
 
     /// The argument names, e.g. `p, q`, followed by `outputs`.
-    fn args(self, outputs: &[(&str, TokenStream)]) -> TokenStream {
+    pub(crate) fn args(self, outputs: &[(&str, TokenStream)]) -> TokenStream {
         let names = ARGUMENTS[..self.count()]
             .iter()
             .chain(outputs.iter().map(|(n, _)| n))
@@ -79,25 +50,6 @@ impl Reads {
             args: self.args(&[]),
         }
     }
-}
-
-/// Where the outputs of a kernel function go.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Destination {
-    /// One `out: &mut Output` holding M, K, r, T, V and the named outputs.
-    Output,
-    /// `mass: &mut [[f64; N]; N]` and `rhs: &mut [f64; N]`.
-    MassAndRhs,
-    /// `out: &mut [[f64; N]; N]`, the mass matrix.
-    Mass,
-    /// `out: &mut [f64; N]`, the generalized forces.
-    Forces,
-    /// `out: &mut f64`, the dissipated power.
-    Power,
-    /// `out: &mut Jacobians`, the exact derivatives.
-    Jacobians,
-    /// `out: &mut [f64; NS]`, the positions of the shapes.
-    Shapes,
 }
 
 impl Destination {
@@ -116,204 +68,12 @@ impl Destination {
             Destination::Shapes => vec![("out", quote!(&mut [f64; NS]))],
         }
     }
-
-    /// The places one output is written to: both mirror entries of a symmetric matrix, none
-    /// for a slot this function does not hold.
-    pub(crate) fn targets(self, slot: Slot, names: &Names) -> Vec<Place> {
-        let coordinate = |i: usize| Index::Coordinate(names.coordinates[i].clone());
-        let out = |field: &str, index| vec![Place::field("out", field, index)];
-        match (self, slot) {
-            (Destination::Output, Slot::Mass(i, j)) => names.mirrored("out", Some("mass"), i, j),
-            (Destination::Output, Slot::Stiffness(i, j)) => {
-                names.mirrored("out", Some("stiffness"), i, j)
-            }
-            (Destination::Output, Slot::Rhs(i) | Slot::Force(i)) => out("rhs", vec![coordinate(i)]),
-            (Destination::Output, Slot::Kinetic) => out("kinetic", vec![]),
-            (Destination::Output, Slot::Potential) => out("potential", vec![]),
-            (Destination::Output, Slot::DissipatedPower) => out("dissipated_power", vec![]),
-            (Destination::Output, Slot::Output(k)) => {
-                out("outputs", vec![Index::Output(names.outputs[k].clone())])
-            }
-            (Destination::MassAndRhs, Slot::Mass(i, j)) => names.mirrored("mass", None, i, j),
-            (Destination::MassAndRhs, Slot::Rhs(i)) => vec![Place::at("rhs", vec![coordinate(i)])],
-            (Destination::Mass, Slot::Mass(i, j)) => names.mirrored("out", None, i, j),
-            (Destination::Forces, Slot::Force(i)) => vec![Place::at("out", vec![coordinate(i)])],
-            (Destination::Power, Slot::DissipatedPower) => vec![Place::deref("out")],
-            (Destination::Shapes, Slot::Shape(k)) => {
-                vec![Place::at("out", vec![Index::Literal(k)])]
-            }
-            (Destination::Jacobians, Slot::Derivative(block, i, j)) => {
-                let field = match block {
-                    Block::RhsPosition => "rhs_position",
-                    Block::RhsVelocity => "rhs_velocity",
-                    Block::MassPosition => "mass_position",
-                    Block::RhsInput => {
-                        let k = Index::Input(names.inputs[j].clone());
-                        return out("rhs_input", vec![coordinate(i), k]);
-                    }
-                };
-                out(field, vec![coordinate(i), coordinate(j)])
-            }
-            _ => Vec::new(),
-        }
-    }
-}
-
-/// One emitted kernel function.
-pub(crate) struct KernelFunction<'a> {
-    /// Its name, also the prefix of its parts and element functions.
-    pub(crate) name: &'static str,
-    /// The DAGs it evaluates.
-    pub(crate) kernel: &'a Kernel,
-    /// Its arguments before the outputs.
-    pub(crate) reads: Reads,
-    /// Its outputs.
-    pub(crate) destination: Destination,
-    /// Its documentation.
-    pub(crate) doc: String,
-}
-
-/// Every kernel function of a model, in the order they are emitted.
-pub(crate) fn kernel_functions(kernels: &Kernels) -> Vec<KernelFunction<'_>> {
-    let mut functions = vec![
-        KernelFunction {
-            name: "eval",
-            kernel: &kernels.fused,
-            reads: Reads::State,
-            destination: Destination::Output,
-            doc: format!(
-                "Evaluates M, K, r, T, V, the dissipated power and the outputs at one state, \
-                 sharing every temporary ({}).",
-                kernels.fused.dag.op_count()
-            ),
-        },
-        KernelFunction {
-            name: "mass_and_rhs",
-            kernel: &kernels.mass_rhs,
-            reads: Reads::State,
-            destination: Destination::MassAndRhs,
-            doc: format!(
-                "Evaluates M(q) and r(q, q', inputs) alone, what a time step needs besides the \
-                 constant K ({}).",
-                kernels.mass_rhs.dag.op_count()
-            ),
-        },
-        KernelFunction {
-            name: "mass_matrix",
-            kernel: &kernels.mass,
-            reads: Reads::Configuration,
-            destination: Destination::Mass,
-            doc: format!(
-                "Evaluates the mass matrix M(q) alone ({}).",
-                kernels.mass.dag.op_count()
-            ),
-        },
-        KernelFunction {
-            name: "generalized_forces",
-            kernel: &kernels.forces,
-            reads: Reads::State,
-            destination: Destination::Forces,
-            doc: "Evaluates the generalized forces Q of the inputs and `force` items (part of r)."
-                .into(),
-        },
-        dissipated_power(&kernels.dissipation),
-    ];
-    if let Some(jacobians) = &kernels.jacobians {
-        functions.push(KernelFunction {
-            name: "jacobians",
-            kernel: jacobians,
-            reads: Reads::StateAndAcceleration,
-            destination: Destination::Jacobians,
-            doc: format!(
-                "Evaluates the exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) qdd` at \
-                 one state and acceleration `qdd`, what Newton's method and linearization need \
-                 ({}).",
-                jacobians.dag.op_count()
-            ),
-        });
-    }
-    if let Some(kernel) = &kernels.shapes {
-        functions.push(shapes(kernel));
-    }
-    functions
-}
-
-/// The function of the shapes' positions, emitted for every model (with or without a mesh).
-pub(crate) fn shapes(kernel: &Kernel) -> KernelFunction<'_> {
-    KernelFunction {
-        name: "shapes",
-        kernel,
-        reads: Reads::Configuration,
-        destination: Destination::Shapes,
-        doc: "Evaluates the positions of the `shape` items (`x`, `y` and, for a shape in \
-              space, `z` of each point, shape after shape), what pictures of the arm draw."
-            .into(),
-    }
-}
-
-/// The function of the dissipated power, emitted for every model (with or without a mesh).
-pub(crate) fn dissipated_power(kernel: &Kernel) -> KernelFunction<'_> {
-    KernelFunction {
-        name: "dissipated_power",
-        kernel,
-        reads: Reads::Motion,
-        destination: Destination::Power,
-        doc: "Evaluates the power `q' . dD/dq'` the dissipation function `D` takes out of the \
-              system (zero without `dissipation` items), so that `d(T + V)/dt = Q . q' - P`."
-            .into(),
-    }
-}
-
-/// The names the kernel code indexes with, as declared (each syntax spells its constants).
-pub(crate) struct Names {
-    /// One per coordinate, e.g. `theta`.
-    pub(crate) coordinates: Vec<String>,
-    /// One per named output, e.g. `tip`.
-    pub(crate) outputs: Vec<String>,
-    /// One per input, e.g. `tau`.
-    pub(crate) inputs: Vec<String>,
 }
 
 impl Names {
-    /// The names of a model.
-    pub(crate) fn of(eom: &EquationsOfMotion) -> Names {
-        Names {
-            coordinates: eom
-                .coordinate_names()
-                .iter()
-                .map(|c| c.to_string())
-                .collect(),
-            outputs: eom
-                .outputs
-                .iter()
-                .map(|(d, _)| d.name.name.clone())
-                .collect(),
-            inputs: eom.input_names().iter().map(|n| n.to_string()).collect(),
-        }
-    }
-
     /// The Rust index constant of coordinate `i`, e.g. `THETA`.
     pub(crate) fn coordinate(&self, i: usize) -> Ident {
         coordinate_const(&self.coordinates[i])
-    }
-
-    /// `root.field[i][j]`, and `[j][i]` off the diagonal.
-    fn mirrored(&self, root: &'static str, field: Option<&str>, i: usize, j: usize) -> Vec<Place> {
-        let at = |a: usize, b: usize| {
-            let index = vec![
-                Index::Coordinate(self.coordinates[a].clone()),
-                Index::Coordinate(self.coordinates[b].clone()),
-            ];
-            match field {
-                Some(f) => Place::field(root, f, index),
-                None => Place::at(root, index),
-            }
-        };
-        if i == j {
-            vec![at(i, j)]
-        } else {
-            vec![at(i, j), at(j, i)]
-        }
     }
 }
 
@@ -397,51 +157,9 @@ pub(crate) fn emit_function(
     }
 }
 
-/// How the kernel code refers to one input of a DAG.
-pub(crate) fn input_refs(kernel: &Kernel) -> Vec<Operand> {
-    kernel
-        .inputs
-        .iter()
-        .map(|(name, class)| {
-            let strip = |suffix: &str| name.strip_suffix(suffix).unwrap_or(name).to_string();
-            Operand::Place(match class {
-                InputClass::Parameter => Place::field("p", name, vec![]),
-                InputClass::Coordinate => Place::at("q", vec![Index::Coordinate(name.clone())]),
-                InputClass::Velocity => Place::at("qd", vec![Index::Coordinate(strip("_dot"))]),
-                InputClass::Input => Place::at("inputs", vec![Index::Input(name.clone())]),
-                InputClass::Acceleration => {
-                    Place::at("qdd", vec![Index::Coordinate(strip("_ddot"))])
-                }
-            })
-        })
-        .collect()
-}
-
-/// The program of `dag` over the kernel's inputs.
-pub(crate) fn dag_program(kernel: &Kernel, dag: &Dag, limit: usize) -> Program {
-    let refs = input_refs(kernel);
-    let classes: Vec<InputClass> = kernel.inputs.iter().map(|(_, c)| *c).collect();
-    lower(dag, &refs, &classes, limit)
-}
-
 /// The Rust statements of `dag` over the kernel's inputs.
 pub(crate) fn dag_body(kernel: &Kernel, dag: &Dag, limit: usize, parts: &Parts) -> Body {
     body(&dag_program(kernel, dag, limit), parts)
-}
-
-/// The program of one of a function's DAGs (its own or an element's) with every output
-/// assigned to its targets, or added to them with `add`; and whether it writes anything.
-pub(crate) fn function_program(
-    f: &KernelFunction<'_>,
-    dag: &Dag,
-    limit: usize,
-    names: &Names,
-    add: bool,
-) -> (Program, bool) {
-    let mut program = dag_program(f.kernel, dag, limit);
-    let slots = &f.kernel.slots;
-    let writes = program.write_outputs(dag, &mut |k| f.destination.targets(slots[k], names), add);
-    (program, writes)
 }
 
 /// One element's function: its own shared temporaries, then its terms added to the outputs.

@@ -20,18 +20,20 @@ use crate::emit::element::{element_functions, element_mesh_items};
 use crate::emit::element_jacobian::{element_jacobian_functions, element_jacobians_struct};
 use crate::emit::element_shapes::shape_functions;
 use crate::emit::error::EmitError;
-use crate::emit::functions::{
-    dissipated_power, emit_function, kernel_functions, shapes, Destination, Emitted,
-    KernelFunction, Names, Reads,
-};
+use crate::emit::functions::{emit_function, Emitted};
 use crate::emit::jacobian::jacobians_struct;
 use crate::emit::kernel_trait::{kernel_trait_items, mesh_kernel_items};
 use crate::emit::mesh::{mesh_items, no_mesh_items, select};
 use crate::emit::module::{check_names, module_items};
 use crate::emit::prepared::{prepared_items, Split};
 use crate::lower::element::MeshKernels;
-use crate::lower::kernel::Kernels;
+use crate::lower::kernels::Kernels;
 use crate::mechanics::EquationsOfMotion;
+use crate::plan::assembly::assemblies;
+use crate::plan::functions::{
+    dissipated_power, kernel_functions, shapes, Destination, KernelFunction, Names, Reads,
+};
+use crate::plan::mesh::ElementMesh;
 
 /// The items of a model's kernel module: what both the macro and `generated/` contain.
 pub fn kernel_items(eom: &EquationsOfMotion) -> Result<TokenStream, EmitError> {
@@ -108,9 +110,13 @@ fn element_items(
     let el = eom.elements.as_ref().ok_or_else(|| EmitError::MovingMesh {
         model: eom.name.clone(),
     })?;
-    let consts = element_mesh_items(eom, el, names, limit)?;
-    let mut functions = element_functions(eom, el, mesh, names, limit);
-    functions.extend(element_jacobian_functions(el, mesh, names, limit));
+    let plan = ElementMesh::new(eom, el, mesh, limit)?;
+    let (assembled, jacobians) = assemblies(&plan, mesh, names, limit);
+    let consts = element_mesh_items(&plan, names);
+    let mut functions = element_functions(&plan, mesh, &assembled, names, limit);
+    functions.extend(element_jacobian_functions(
+        &plan, mesh, &jacobians, names, limit,
+    ));
     let jacobians = [jacobians_struct(), element_jacobians_struct()];
     let forces = KernelFunction {
         name: "generalized_forces",

@@ -12,7 +12,7 @@ use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::emit::tokens::{coordinate_const, doc};
-use crate::lower::kernel::Kernels;
+use crate::lower::kernels::Kernels;
 use crate::mechanics::EquationsOfMotion;
 
 /// `pub struct Kernel;` and `impl ::flexlink_kernel_api::Kernel<N> for Kernel`.

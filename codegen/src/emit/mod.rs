@@ -1,9 +1,7 @@
-//! Emission: printers of the lowered DAGs as Rust (token streams built with `quote!`, files
+//! Emission: printers of the function plan ([`crate::plan`]) as Rust (token streams built with `quote!`, files
 //! formatted by prettyplease) and as C99. The top layer; uses [`crate::lower`], [`crate::mechanics`] and the
 //! language's declarations for documentation.
 //!
-//! - [`program`]: the one lowering every printer reads: a DAG's statements over named places,
-//!   split into parts when a function would grow too large.
 //! - [`body`]: the Rust printer of a program.
 //! - [`c`]: the C99 printer of the same programs: a header and a source file per model.
 //! - [`error`]: why a model could not be emitted.
@@ -36,7 +34,6 @@ pub(crate) mod kernel_trait;
 pub(crate) mod mesh;
 pub(crate) mod module;
 pub(crate) mod prepared;
-pub(crate) mod program;
 pub(crate) mod source;
 pub(crate) mod stub;
 pub(crate) mod tokens;

@@ -7,12 +7,13 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::{body, Body, Parts};
-use crate::emit::functions::{dag_program, input_refs, Emitted};
-use crate::emit::program::{lower, Index, Operand, Place, Program};
+use crate::emit::functions::Emitted;
 use crate::emit::tokens::doc;
 use crate::lower::dag::{InputClass, Node};
 use crate::lower::kernel::Kernel;
 use crate::lower::prepared::{split_at_parameters, Prepared};
+use crate::plan::functions::{dag_program, input_refs};
+use crate::plan::program::{lower, Index, Operand, Place, Program};
 
 /// The fused kernel split at its values of the parameters alone, with what the state program
 /// reads of `Prepared`.

@@ -8,7 +8,8 @@ use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
 use crate::emit::error::EmitError;
 use crate::emit::items::items;
 use crate::lower::dag::OpCount;
-use crate::lower::kernel::{Kernel, Kernels};
+use crate::lower::kernel::Kernel;
+use crate::lower::kernels::Kernels;
 use crate::mechanics::EquationsOfMotion;
 
 /// The formatted module file for `generated/src/<model>.rs`, with its `@generated` header;

@@ -4,13 +4,13 @@
 //! assembly loop over the mesh is ordinary code around them.
 
 use crate::algebra::poly::Expr;
-use crate::lang::sema::{
-    ElementShapes, ShapeSource, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
-};
+use crate::algebra::rational::Rational;
+use crate::lang::sema::{ElementShapes, ShapeSource};
 use crate::lower::cse;
 use crate::lower::dag::{CseError, InputClass};
 use crate::lower::element_change::ChangeKernels;
-use crate::lower::kernel::{piece_expr, Block, Kernel, Slot};
+use crate::lower::element_inputs::{accelerations, element_inputs};
+use crate::lower::kernel::{block_expr, derivative_slots, piece_expr, Block, Kernel, Slot};
 use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations, PointEquations};
 
@@ -47,6 +47,9 @@ pub struct MeshKernels {
     pub(crate) shapes: Option<ShapeKernels>,
     /// What changes in a beam element from one state to the next.
     pub change: ChangeKernels,
+    /// The mesh's lower end and span (`ELEMENTS` times the element length) over the
+    /// parameters: one DAG every printer's `mesh_nodes` and `element_length` read.
+    pub geometry: Kernel,
 }
 
 /// The positions of the `shape` items of a mesh model: one element's samples, the particle's
@@ -148,8 +151,16 @@ impl MeshKernels {
             Some(layout) => Some(ShapeKernels::new(eom, el, layout)?),
             None => None,
         };
+        let span = el.step.scale(&Rational::integer(el.elements as i64));
+        let geometry = Kernel {
+            dag: cse::optimise(&state, &[el.lower.clone(), span])?,
+            inputs: state.clone(),
+            slots: Vec::new(),
+            elements: None,
+        };
         Ok(Some(MeshKernels {
             change: ChangeKernels::new(eom, el, &el.beam)?,
+            geometry,
             shapes,
             element,
             particle,
@@ -276,59 +287,6 @@ impl ShapeKernels {
             offset += 2 * points;
         }
         out
-    }
-}
-
-/// The inputs of an element kernel: parameters, `x_e`, `h_e` and the particle's `s_e` (as
-/// parameters), the element's coordinates and their velocities.
-pub fn element_inputs(eom: &EquationsOfMotion, el: &ElementEquations) -> Vec<(String, InputClass)> {
-    let mut v: Vec<(String, InputClass)> = eom
-        .parameter_names()
-        .into_iter()
-        .chain([ELEMENT_START, ELEMENT_LENGTH, PARTICLE_LOCAL])
-        .map(|n| (n.to_string(), InputClass::Parameter))
-        .collect();
-    v.extend(
-        el.coordinates
-            .iter()
-            .map(|c| (c.clone(), InputClass::Coordinate)),
-    );
-    v.extend(
-        el.coordinates
-            .iter()
-            .map(|c| (format!("{c}_dot"), InputClass::Velocity)),
-    );
-    v
-}
-
-/// The accelerations `<c>_ddot` of the coordinates `names`, as kernel inputs.
-fn accelerations<S: AsRef<str>>(names: &[S]) -> Vec<(String, InputClass)> {
-    names
-        .iter()
-        .map(|c| (format!("{}_ddot", c.as_ref()), InputClass::Acceleration))
-        .collect()
-}
-
-/// Every entry of the derivative blocks of `n` coordinates and `nu` inputs, block by block,
-/// row-major, in the order of [`Kernel::jacobians`].
-pub(crate) fn derivative_slots(n: usize, nu: usize) -> Vec<Slot> {
-    let square =
-        |b: Block| (0..n).flat_map(move |i| (0..n).map(move |j| Slot::Derivative(b, i, j)));
-    square(Block::RhsPosition)
-        .chain(square(Block::RhsVelocity))
-        .chain((0..n).flat_map(|i| (0..nu).map(move |k| Slot::Derivative(Block::RhsInput, i, k))))
-        .chain(square(Block::MassPosition))
-        .collect()
-}
-
-/// The expression of a derivative slot in one block; other slots have none.
-pub(crate) fn block_expr(block: &JacobianBlock, slot: Slot) -> Expr {
-    match slot {
-        Slot::Derivative(Block::RhsPosition, i, j) => block.rhs_position[i][j].clone(),
-        Slot::Derivative(Block::RhsVelocity, i, j) => block.rhs_velocity[i][j].clone(),
-        Slot::Derivative(Block::RhsInput, i, k) => block.rhs_input[i][k].clone(),
-        Slot::Derivative(Block::MassPosition, i, j) => block.mass_position[i][j].clone(),
-        _ => Expr::zero(),
     }
 }
 

@@ -13,7 +13,7 @@ use crate::algebra::poly::Expr;
 use crate::lang::sema::{ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL};
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass, Node};
-use crate::lower::element::element_inputs;
+use crate::lower::element_inputs::element_inputs;
 use crate::lower::kernel::{Kernel, Slot};
 use crate::mechanics::element::LOCAL;
 use crate::mechanics::{ElementEquations, EquationsOfMotion, PieceEquations};

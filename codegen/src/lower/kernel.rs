@@ -2,88 +2,11 @@
 //! with what each input and output means.
 
 use crate::algebra::poly::Expr;
-use crate::lower::accelerations::Accelerations;
 use crate::lower::cse;
 use crate::lower::dag::{CseError, Dag, InputClass};
-use crate::lower::element::{block_expr, derivative_slots, MeshKernels};
 use crate::mechanics::jacobian::JacobianBlock;
 use crate::mechanics::mesh::locate;
 use crate::mechanics::{EquationsOfMotion, PieceEquations, PointEquations};
-
-/// The kernels of a model: fused, mass alone, mass and right-hand side, forces, dissipation.
-#[derive(Clone, Debug)]
-pub struct Kernels {
-    /// M, K, r, T, V and the outputs.
-    pub fused: Kernel,
-    /// M alone.
-    pub mass: Kernel,
-    /// M and r.
-    pub mass_rhs: Kernel,
-    /// The generalized forces Q.
-    pub forces: Kernel,
-    /// The dissipated power `q' . dD/dq'` (over the whole model, also on a mesh).
-    pub dissipation: Kernel,
-    /// On a mesh with element equations, the element kernels; the four kernels above then
-    /// hold only the terms outside the elements.
-    pub mesh: Option<MeshKernels>,
-    /// The exact derivatives `dr/dq`, `dr/dq'`, `dr/du` and `(dM/dq) q''`
-    /// ([`Kernel::jacobians`]); on a mesh with element kernels only the terms outside the
-    /// elements, as for the four kernels above (the elements' are in [`MeshKernels`]).
-    pub jacobians: Option<Kernel>,
-    /// The positions of the `shape` items, over the parameters and coordinates; `None` on a
-    /// mesh whose shapes are element kernels ([`MeshKernels`]), which is all that is emitted
-    /// for it (building this program of the whole mesh cost a tenth of a 64-element model's
-    /// generation).
-    pub shapes: Option<Kernel>,
-    /// The fused accelerations (M, `r - K q` and the straight-line `L D L^T` solve); `None`
-    /// on a mesh, whose runtime assembles M and solves with its arrow structure.
-    pub accelerations: Option<Accelerations>,
-}
-
-impl Kernels {
-    /// Builds all kernels of a model: on a mesh, element kernels and the terms outside the
-    /// elements, whatever the number of elements.
-    pub fn new(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
-        if let Some(mesh) = MeshKernels::new(eom)? {
-            let [fused, mass_rhs, mass, forces] = mesh.rest.clone();
-            return Ok(Kernels {
-                fused,
-                mass,
-                mass_rhs,
-                forces,
-                dissipation: Kernel::dissipation(eom)?,
-                jacobians: Some(mesh.rest_jacobians.clone()),
-                shapes: match mesh.shapes {
-                    Some(_) => None,
-                    None => Some(Kernel::shapes(eom)?),
-                },
-                mesh: Some(mesh),
-                accelerations: None,
-            });
-        }
-        Kernels::term_by_term(eom)
-    }
-
-    /// The kernels of the whole model with one program per mesh element for the terms that
-    /// depend on the element holding a coordinate: the reference the element kernels are
-    /// checked against, and what the interpreter evaluates.
-    pub fn term_by_term(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
-        Ok(Kernels {
-            fused: Kernel::fused(eom)?,
-            mass: Kernel::mass(eom)?,
-            mass_rhs: Kernel::mass_rhs(eom)?,
-            forces: Kernel::forces(eom)?,
-            dissipation: Kernel::dissipation(eom)?,
-            mesh: None,
-            jacobians: Some(Kernel::jacobians(eom)?),
-            shapes: Some(Kernel::shapes(eom)?),
-            accelerations: match eom.regions {
-                None => Some(Accelerations::new(eom)?),
-                Some(_) => None,
-            },
-        })
-    }
-}
 
 /// Where one output of a [`Kernel`] goes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -516,9 +439,33 @@ pub(crate) fn piece_expr(piece: &PieceEquations, slot: Slot) -> Expr {
     }
 }
 
+/// Every entry of the derivative blocks of `n` coordinates and `nu` inputs, block by block,
+/// row-major, in the order of [`Kernel::jacobians`].
+pub(crate) fn derivative_slots(n: usize, nu: usize) -> Vec<Slot> {
+    let square =
+        |b: Block| (0..n).flat_map(move |i| (0..n).map(move |j| Slot::Derivative(b, i, j)));
+    square(Block::RhsPosition)
+        .chain(square(Block::RhsVelocity))
+        .chain((0..n).flat_map(|i| (0..nu).map(move |k| Slot::Derivative(Block::RhsInput, i, k))))
+        .chain(square(Block::MassPosition))
+        .collect()
+}
+
+/// The expression of a derivative slot in one block; other slots have none.
+pub(crate) fn block_expr(block: &JacobianBlock, slot: Slot) -> Expr {
+    match slot {
+        Slot::Derivative(Block::RhsPosition, i, j) => block.rhs_position[i][j].clone(),
+        Slot::Derivative(Block::RhsVelocity, i, j) => block.rhs_velocity[i][j].clone(),
+        Slot::Derivative(Block::RhsInput, i, k) => block.rhs_input[i][k].clone(),
+        Slot::Derivative(Block::MassPosition, i, j) => block.mass_position[i][j].clone(),
+        _ => Expr::zero(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lower::element::MeshKernels;
 
     const EXACT: &str = include_str!("../../../model/beam_particle.flex");
 

@@ -5,6 +5,8 @@
 //!   operation counts; it knows nothing of how it was built.
 //! - [`cse`]: the pass that builds a DAG from polynomials, sharing common subexpressions and
 //!   factoring (Horner, rational roots), trying several orders and keeping the cheapest.
+//! - [`kernels`]: all kernels of a model in one value, whole-model or on a mesh.
+//! - [`element_inputs`]: the inputs an element kernel reads.
 //! - [`kernel`]: what each kernel of a model computes (M, K, r, energies, outputs, forces) as
 //!   DAGs with the meaning of every input and output, per mesh element where there is one.
 //! - [`accelerations`]: the fused accelerations, M and `r - K q` followed by a straight-line
@@ -20,6 +22,8 @@ pub(crate) mod cse;
 pub(crate) mod dag;
 pub(crate) mod element;
 pub(crate) mod element_change;
+pub(crate) mod element_inputs;
 pub(crate) mod kernel;
+pub(crate) mod kernels;
 pub(crate) mod prepared;
 pub(crate) mod reassociate;

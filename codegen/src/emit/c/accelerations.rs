@@ -12,13 +12,13 @@ use crate::emit::accelerations::solve_name;
 use crate::emit::c::header::record;
 use crate::emit::c::kernels::read_params;
 use crate::emit::c::syntax::{block, line, list, roots, unused, CNames, Function, Param, RESTRICT};
-use crate::emit::functions::{dag_program, Names, Reads};
 use crate::emit::prepared::Split;
-use crate::emit::program::Operand;
 use crate::emit::tokens::coordinate_const;
 use crate::lower::accelerations::Accelerations;
 use crate::lower::dag::Dag;
 use crate::lower::kernel::{Kernel, Slot};
+use crate::plan::functions::{dag_program, Names, Reads};
+use crate::plan::program::Operand;
 
 /// The typedef of `NAME_prepared` (for the header), and `NAME_prepare(p, out)`,
 /// `int NAME_accelerations_prepared(c, q, qd, inputs, qdd)` with the parts it calls and

@@ -6,12 +6,12 @@ use crate::emit::c::syntax::{
     args, block, line, list, roots, unused, CNames, Function, Param, RESTRICT,
 };
 use crate::emit::error::EmitError;
-use crate::emit::functions::{
-    dag_program, function_program, Destination, KernelFunction, Names, Reads, ARGUMENTS,
-};
-use crate::emit::program::{Index, Place};
 use crate::emit::tokens::coordinate_const;
 use crate::lower::kernel::{ElementKernels, Kernel};
+use crate::plan::functions::{
+    dag_program, function_program, Destination, KernelFunction, Names, Reads, ARGUMENTS,
+};
+use crate::plan::program::{Index, Place};
 
 /// The C parameters a kernel function reads before its outputs.
 pub(crate) fn read_params(reads: Reads, cn: &CNames) -> Vec<Param> {

@@ -1,4 +1,4 @@
-//! C99 kernels: the same programs as the Rust module ([`crate::emit::program`]), printed as a
+//! C99 kernels: the same programs as the Rust module ([`crate::plan::program`]), printed as a
 //! header `NAME.h` (macros, structs, prototypes, the documentation) and a source `NAME.c`
 //! (straight-line `double` code with `const` temporaries, `sin`/`cos` from `<math.h>`, no
 //! allocation, no globals, every pointer `restrict`).
@@ -8,12 +8,16 @@
 //! - [`header`]: macros, structs and the parameter functions.
 //! - [`kernels`]: the kernel functions of [`crate::emit::functions::kernel_functions`], and the
 //!   mesh functions of a model with piecewise terms.
+//! - [`assembly`]: the functions assembled over a mesh from the element kernels.
+//! - [`element_kernel`]: one element kernel, of the terms or of the exact derivatives.
 //! - [`mesh`]: element kernels and the assembly loops of a model with element equations.
 //! - [`mesh_jacobian`]: the element kernels of its exact derivatives and their assembly.
 //! - [`accelerations`]: the fused accelerations with their pivot checks, on prepared parameters
 //!   (`NAME_prepared`, `NAME_prepare`) and on the parameters themselves.
 
 pub(crate) mod accelerations;
+pub(crate) mod assembly;
+pub(crate) mod element_kernel;
 pub(crate) mod header;
 pub(crate) mod kernels;
 pub(crate) mod mesh;
@@ -29,13 +33,13 @@ use crate::emit::c::kernels::{kernel_function, no_mesh, piecewise_mesh};
 use crate::emit::c::mesh::mesh_model;
 use crate::emit::c::syntax::{comment, print_function, signature, CNames, Function, RESTRICT};
 use crate::emit::error::EmitError;
-use crate::emit::functions::{
-    dissipated_power, kernel_functions, Destination, KernelFunction, Names, Reads,
-};
 use crate::emit::module::check_names;
 use crate::emit::workspace::preamble;
-use crate::lower::kernel::Kernels;
+use crate::lower::kernels::Kernels;
 use crate::mechanics::EquationsOfMotion;
+use crate::plan::functions::{
+    dissipated_power, kernel_functions, Destination, KernelFunction, Names, Reads,
+};
 
 /// The two files of a model's C kernels.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -5,8 +5,9 @@
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
-use crate::emit::program::{Index, Op, Operand, Place, Program, Stmt};
 use crate::emit::tokens::{coordinate_const, input_const, output_const};
+use crate::plan::mesh::IntExpr;
+use crate::plan::program::{Index, Op, Operand, Place, Program, Stmt};
 
 /// One C statement or block.
 #[derive(Clone, Debug, PartialEq)]
@@ -184,6 +185,31 @@ impl CNames {
             let _ = write!(s, "[{}]", self.index(i));
         }
         s
+    }
+
+    /// An integer expression of the plan as C, parenthesized where precedence needs it.
+    pub(crate) fn int_expr(&self, e: &IntExpr) -> String {
+        let child = |c: &IntExpr, tighter: bool| {
+            let t = self.int_expr(c);
+            if c.precedence() < e.precedence() || (tighter && c.precedence() == e.precedence()) {
+                format!("({t})")
+            } else {
+                t
+            }
+        };
+        let binary = |a: &IntExpr, op: &str, b: &IntExpr, tighter: bool| {
+            format!("{} {op} {}", child(a, false), child(b, tighter))
+        };
+        match e {
+            IntExpr::Var(n) => n.to_string(),
+            IntExpr::Literal(k) => k.to_string(),
+            IntExpr::Const(n) => self.konst(n),
+            IntExpr::Add(a, b) => binary(a, "+", b, false),
+            IntExpr::Sub(a, b) => binary(a, "-", b, true),
+            IntExpr::Mul(a, b) => binary(a, "*", b, true),
+            IntExpr::Div(a, b) => binary(a, "/", b, true),
+            IntExpr::Rem(a, b) => binary(a, "%", b, true),
+        }
     }
 
     /// An operand as C.
