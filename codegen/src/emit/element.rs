@@ -17,9 +17,8 @@ use crate::emit::functions::{lints, Emitted};
 use crate::emit::mesh::locate_items;
 use crate::emit::tokens::{argument, doc, ident};
 use crate::lower::element::MeshKernels;
-use crate::lower::kernel::Kernel;
 use crate::plan::assembly::{set_kernel, Assembly, Scatter, Shape};
-use crate::plan::element::{element_program, read_inputs, ASSEMBLED};
+use crate::plan::element::{ElementKernel, ElementSignature, ASSEMBLED};
 use crate::plan::functions::{Destination, Names};
 use crate::plan::mesh::{ElementMesh, IntExpr};
 
@@ -205,15 +204,14 @@ pub(crate) fn element_functions(
     for (what, set) in sets {
         let Some(set) = set else { continue };
         for (name, kind, _) in ASSEMBLED {
-            let signature = ElementSignature::Terms(name);
-            out.push(element_kernel(
+            out.push(element_kernel(&ElementKernel::new(
                 set_kernel(set, kind),
-                signature,
+                ElementSignature::Terms(name),
                 &format!("{name}_{what}"),
                 what,
                 mesh.at,
                 limit,
-            ));
+            )));
         }
     }
     out.extend(change_functions(&kernels.change, limit));
@@ -221,30 +219,11 @@ pub(crate) fn element_functions(
     out
 }
 
-/// What an element kernel computes: the terms of one assembled function (its name) into
-/// `ElementTerms`, or the exact derivatives into `ElementJacobians` (reading `qdde` too).
-#[derive(Clone, Copy, Debug)]
-pub(crate) enum ElementSignature {
-    /// The terms of `eval`, `mass_and_rhs` or `mass_matrix`.
-    Terms(&'static str),
-    /// The derivatives of `jacobians`.
-    Jacobians,
-    /// The `len` positions of `shapes` into `out: &mut [f64; len]`.
-    Shapes(usize),
-}
-
 /// One element kernel: `fn NAME(p, x_e, h_e, qe, qde, out: &mut ElementTerms)` (with `qdde`
-/// before `out: &mut ElementJacobians` for the derivatives), adding its terms; `at` is the
-/// element coordinate of the particle (what `s_e` is computed from).
-pub(crate) fn element_kernel(
-    kernel: &Kernel,
-    signature: ElementSignature,
-    name: &str,
-    what: &str,
-    at: usize,
-    limit: usize,
-) -> Emitted {
-    let used = read_inputs(&kernel.dag, &kernel.inputs);
+/// before `out: &mut ElementJacobians` for the derivatives), adding its terms.
+pub(crate) fn element_kernel(plan: &ElementKernel) -> Emitted {
+    let (signature, name, at) = (plan.signature, plan.name.as_str(), plan.at);
+    let used = plan.reads;
     let jacobians = matches!(signature, ElementSignature::Jacobians);
     let (qdde_param, qdde_arg) = if jacobians {
         (quote!(, qdde: &[f64; NE]), quote!(, qdde))
@@ -265,7 +244,7 @@ pub(crate) fn element_kernel(
             args: quote!(p, x_e, h_e, qe, qde #qdde_arg),
         }
     };
-    let mut b: Body = body(&element_program(kernel, limit), &parts);
+    let mut b: Body = body(&plan.program, &parts);
     if used.3 {
         let at = Literal::usize_unsuffixed(at);
         b.statements
@@ -276,35 +255,20 @@ pub(crate) fn element_kernel(
     let h_e = argument(used.2 || used.3 || !b.helpers.is_empty(), "h_e");
     let qe = argument(b.reads[1] || used.3 || !b.helpers.is_empty(), "qe");
     let qde = argument(b.reads[2] || !b.helpers.is_empty(), "qde");
-    let (qdde, out_type, of) = match signature {
-        ElementSignature::Terms(of) => (TokenStream::new(), quote!(ElementTerms), of),
+    let (qdde, out_type) = match signature {
+        ElementSignature::Terms(_) => (TokenStream::new(), quote!(ElementTerms)),
         ElementSignature::Jacobians => {
             let qdde = argument(b.reads[4] || !b.helpers.is_empty(), "qdde");
-            (
-                quote!(#qdde: &[f64; NE],),
-                quote!(ElementJacobians),
-                "jacobians",
-            )
+            (quote!(#qdde: &[f64; NE],), quote!(ElementJacobians))
         }
         ElementSignature::Shapes(len) => {
             let len = Literal::usize_unsuffixed(len);
-            (TokenStream::new(), quote!([f64; #len]), "shapes")
+            (TokenStream::new(), quote!([f64; #len]))
         }
     };
     let f = ident(name);
     let lints = lints();
-    let doc = doc(&match signature {
-        ElementSignature::Shapes(_) => format!(
-            "The {what}'s positions of `shapes` on one element from `x_e` to `x_e + h_e`, \
-             written to `out` ({}).",
-            kernel.dag.op_count()
-        ),
-        _ => format!(
-            "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to \
-             `out` ({}).",
-            kernel.dag.op_count()
-        ),
-    });
+    let doc = doc(&plan.doc);
     let stmts = &b.statements;
     Emitted {
         item: quote! {

@@ -11,10 +11,11 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use crate::emit::element::{assembled, element_kernel, ElementSignature};
+use crate::emit::element::{assembled, element_kernel};
 use crate::emit::functions::Emitted;
 use crate::lower::element::MeshKernels;
 use crate::plan::assembly::Assembly;
+use crate::plan::element::{ElementKernel, ElementSignature};
 use crate::plan::functions::Names;
 use crate::plan::mesh::ElementMesh;
 
@@ -58,14 +59,14 @@ pub(crate) fn element_jacobian_functions(
     ];
     for (what, set) in sets {
         let Some(set) = set else { continue };
-        out.push(element_kernel(
+        out.push(element_kernel(&ElementKernel::new(
             &set.jacobians,
             ElementSignature::Jacobians,
             &format!("jacobians_{what}"),
             what,
             mesh.at,
             limit,
-        ));
+        )));
     }
     out.push(assembled(jacobians, names));
     out

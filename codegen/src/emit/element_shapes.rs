@@ -7,12 +7,13 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::body::{body, Parts};
-use crate::emit::element::{element_kernel, ElementSignature};
+use crate::emit::element::element_kernel;
 use crate::emit::functions::{lints, Emitted};
 use crate::emit::tokens::doc;
 use crate::lower::element::ShapeKernels;
 use crate::mechanics::ElementEquations;
 use crate::plan::element::rest_program;
+use crate::plan::element::{ElementKernel, ElementSignature};
 use crate::plan::functions::{Destination, Names};
 
 /// `shapes_element`, `shapes_particle` (with a particle) and the assembled `shapes`.
@@ -25,14 +26,14 @@ pub(crate) fn shape_functions(
     let layout = &kernels.layout;
     let at = el.particle.as_ref().map_or(0, |(c, _)| *c);
     let element_len = kernels.element.slots.len();
-    let mut out = vec![element_kernel(
+    let mut out = vec![element_kernel(&ElementKernel::new(
         &kernels.element,
         ElementSignature::Shapes(element_len),
         "shapes_element",
         "beam element",
         at,
         limit,
-    )];
+    ))];
     let [curves, particles, _] = ShapeKernels::offsets(layout, el.elements);
     let lit = |v: usize| Literal::usize_unsuffixed(v);
     let per_curve = lit(2 * (layout.segments + 1));
@@ -43,14 +44,14 @@ pub(crate) fn shape_functions(
     let particle = match (&kernels.particle, &el.particle) {
         (Some(kernel), Some((c, _))) => {
             let len = kernel.slots.len();
-            out.push(element_kernel(
+            out.push(element_kernel(&ElementKernel::new(
                 kernel,
                 ElementSignature::Shapes(len),
                 "shapes_particle",
                 "particle",
                 at,
                 limit,
-            ));
+            )));
             let u = names.coordinate(el.dof(0, *c).unwrap_or(0));
             let offsets = particles.iter().map(|&o| lit(o));
             let count = lit(particles.len());

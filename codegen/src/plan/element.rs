@@ -18,6 +18,74 @@ pub(crate) const ASSEMBLED: [(&str, usize, Destination); 3] = [
     ("mass_matrix", 2, Destination::Mass),
 ];
 
+/// What an element kernel computes: the terms of one assembled function (its name) into
+/// `ElementTerms`, or the exact derivatives into `ElementJacobians` (reading `qdde` too).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum ElementSignature {
+    /// The terms of `eval`, `mass_and_rhs` or `mass_matrix`.
+    Terms(&'static str),
+    /// The derivatives of `jacobians`.
+    Jacobians,
+    /// The `len` positions of `shapes` into `out: &mut [f64; len]`.
+    Shapes(usize),
+}
+
+/// One element kernel as every printer prints it: its name, what it computes, its program
+/// with the terms added to `out`, which of `p`, `x_e`, `h_e`, `s_e` its DAG reads, the
+/// element coordinate of the particle (what `s_e` is computed from) and its documentation.
+#[derive(Clone, Debug)]
+pub(crate) struct ElementKernel {
+    /// E.g. `eval_element`.
+    pub(crate) name: String,
+    /// What it computes, and so its output type.
+    pub(crate) signature: ElementSignature,
+    /// The statements, the outputs added to `out`.
+    pub(crate) program: Program,
+    /// Whether the DAG reads a parameter, `x_e`, `h_e`, `s_e` ([`read_inputs`]).
+    pub(crate) reads: (bool, bool, bool, bool),
+    /// The element coordinate `s_e = (qe[at] - x_e) / h_e` is computed from.
+    pub(crate) at: usize,
+    /// The documentation.
+    pub(crate) doc: String,
+}
+
+impl ElementKernel {
+    /// The kernel `name` of `kernel` computing `signature` for `what` (`element`, `particle`,
+    /// `beam element`).
+    pub(crate) fn new(
+        kernel: &Kernel,
+        signature: ElementSignature,
+        name: &str,
+        what: &str,
+        at: usize,
+        limit: usize,
+    ) -> ElementKernel {
+        let ops = kernel.dag.op_count();
+        let doc = match signature {
+            ElementSignature::Shapes(_) => format!(
+                "The {what}'s positions of `shapes` on one element from `x_e` to `x_e + h_e`, \
+                 written to `out` ({ops})."
+            ),
+            ElementSignature::Terms(of) => format!(
+                "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to \
+                 `out` ({ops})."
+            ),
+            ElementSignature::Jacobians => format!(
+                "The {what}'s terms of `jacobians` on one element from `x_e` to `x_e + h_e`, \
+                 added to `out` ({ops})."
+            ),
+        };
+        ElementKernel {
+            name: name.to_string(),
+            signature,
+            program: element_program(kernel, limit),
+            reads: read_inputs(&kernel.dag, &kernel.inputs),
+            at,
+            doc,
+        }
+    }
+}
+
 /// Whether a DAG reads any parameter, `x_e`, `h_e`, `s_e`.
 pub(crate) fn read_inputs(dag: &Dag, inputs: &[(String, InputClass)]) -> (bool, bool, bool, bool) {
     let mut used = (false, false, false, false);

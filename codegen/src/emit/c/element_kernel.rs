@@ -1,11 +1,10 @@
 //! The C form of one element kernel: its parameters (`p`, `x_e`, `h_e`, `qe`, `qde`, `qdde`
 //! for the derivatives, `out`), the binding of the particle's `s_e` and the program of
-//! [`crate::plan::element::element_program`]; shared by the kernels of the terms and of the
+//! [`crate::plan::element::ElementKernel`]; shared by the kernels of the terms and of the
 //! exact derivatives.
 
 use crate::emit::c::syntax::{line, list, roots, unused, CNames, Function, Param, RESTRICT};
-use crate::lower::kernel::Kernel;
-use crate::plan::element::element_program;
+use crate::plan::element::{ElementKernel, ElementSignature};
 
 /// The parameters of an element kernel; with `jacobians`, `qdde` before the element's
 /// `element_jacobians` output instead of `element_terms`.
@@ -30,27 +29,18 @@ fn element_params(cn: &CNames, jacobians: bool) -> Vec<Param> {
     params
 }
 
-/// One element kernel computing the terms of `of` (an assembled function's name), adding
-/// them to `out`, after its parts; `at` is the element coordinate of the particle (what
-/// `s_e` is computed from). The kernel of `jacobians` also reads `qdde`.
-pub(crate) fn element_kernel(
-    kernel: &Kernel,
-    of: &str,
-    name: &str,
-    what: &str,
-    at: usize,
-    cn: &CNames,
-    limit: usize,
-) -> Vec<Function> {
-    let program = element_program(kernel, limit);
-    let jacobians = of == "jacobians";
+/// One element kernel adding its terms to `out`, after its parts; the kernel of `jacobians`
+/// also reads `qdde`.
+pub(crate) fn element_kernel(plan: &ElementKernel, cn: &CNames) -> Vec<Function> {
+    let (program, name, at) = (&plan.program, plan.name.as_str(), plan.at);
+    let jacobians = matches!(plan.signature, ElementSignature::Jacobians);
     let params = element_params(cn, jacobians);
     let (reads, args) = if jacobians {
         (6, "p, x_e, h_e, qe, qde, qdde")
     } else {
         (5, "p, x_e, h_e, qe, qde")
     };
-    let (stmts, mut functions) = cn.program(&program, name, &params[..reads], args);
+    let (stmts, mut functions) = cn.program(program, name, &params[..reads], args);
     // The particle's local coordinate on its element, as the Rust kernel binds it, in every
     // function that reads it (a part has the kernel's arguments, not its locals).
     let local = line(format!("const double s_e = (qe[{at}] - x_e) / h_e;"));
@@ -70,11 +60,7 @@ pub(crate) fn element_kernel(
     }
     body.extend(stmts);
     functions.push(Function {
-        doc: format!(
-            "The {what}'s terms of `{of}` on one element from `x_e` to `x_e + h_e`, added to `out` \
-             ({}).",
-            kernel.dag.op_count()
-        ),
+        doc: plan.doc.clone(),
         signature: format!("void {}({})", cn.item(name), list(&params)),
         body,
         is_static: false,

@@ -13,7 +13,7 @@ use crate::emit::tokens::coordinate_const;
 use crate::lower::element::MeshKernels;
 use crate::mechanics::{ElementEquations, EquationsOfMotion};
 use crate::plan::assembly::{assemblies, set_kernel};
-use crate::plan::element::ASSEMBLED;
+use crate::plan::element::{ElementKernel, ElementSignature, ASSEMBLED};
 use crate::plan::functions::Names;
 use crate::plan::mesh::ElementMesh;
 
@@ -114,15 +114,15 @@ pub(crate) fn mesh_model(
     for (what, set) in sets {
         let Some(set) = set else { continue };
         for (name, kind, _) in ASSEMBLED {
-            functions.extend(element_kernel(
+            let plan = ElementKernel::new(
                 set_kernel(set, kind),
-                name,
+                ElementSignature::Terms(name),
                 &format!("{name}_{what}"),
                 what,
                 at,
-                cn,
                 limit,
-            ));
+            );
+            functions.extend(element_kernel(&plan, cn));
         }
     }
     let (terms, jacobians) = assemblies(&mesh, kernels, names, limit);

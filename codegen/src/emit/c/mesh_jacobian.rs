@@ -8,6 +8,7 @@ use crate::emit::c::header::record;
 use crate::emit::c::syntax::{CNames, Function};
 use crate::lower::element::MeshKernels;
 use crate::plan::assembly::Assembly;
+use crate::plan::element::{ElementKernel, ElementSignature};
 use crate::plan::functions::Names;
 use crate::plan::mesh::ElementMesh;
 
@@ -48,15 +49,15 @@ pub(crate) fn jacobian_functions(
     ];
     for (what, set) in sets {
         let Some(set) = set else { continue };
-        functions.extend(element_kernel(
+        let plan = ElementKernel::new(
             &set.jacobians,
-            "jacobians",
+            ElementSignature::Jacobians,
             &format!("jacobians_{what}"),
             what,
             mesh.at,
-            cn,
             limit,
-        ));
+        );
+        functions.extend(element_kernel(&plan, cn));
     }
     functions.extend(assembled(jacobians, names, cn, selecting));
     functions
