@@ -3,7 +3,7 @@
 //! In a rotating frame most of an element's mass matrix is fixed by the parameters and the
 //! element's `x_e` and `h_e` (`rho A int N^T N`, the coupling `rho A int x N` to the hub); an
 //! assembly keeps those entries, and factors of them, across evaluations
-//! (`flexlink::arrow::WindowLdl`), and needs only the right-hand side and the entries that
+//! (`flexlink::linalg::arrow::WindowLdl`), and needs only the right-hand side and the entries that
 //! change. And every element reads the coordinates that are not the field's (the hub angle)
 //! alike: the values made of those alone (`sin(theta)`, `theta'^2`, `g cos(theta)`) are the
 //! same in every element, so they are computed once per state (`element_shared`) and read by
