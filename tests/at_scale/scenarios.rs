@@ -176,3 +176,47 @@ fn run(
     assert!(r.error.is_none(), "{:?}", r.error);
     r
 }
+
+/// The 64-element slew from a consistent start (`data/default_64_consistent_start.toml`: the
+/// sag under the particle's weight too, the input laws' set points ramped over 5 ms): nothing
+/// rings the mesh's highest modes, and Radau IIA with every velocity held to the tolerances
+/// takes a hundredth of the steps it takes from the shipped start, within 10 `rtol` of dopri5
+/// at 1e-10 over the first 10 ms at `rtol` 1e-6 and 1e-8.
+#[test]
+fn radau_on_a_consistent_start_of_the_64_element_mesh_holds_rtol_in_few_steps() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/at_scale/data");
+    let mut base =
+        simulate::read_scenario(Some(&dir.join("default_64_consistent_start.toml"))).unwrap();
+    base.t_end = 0.01;
+    base.output_interval = 0.0005;
+    let reference = run(&base, simulate::Method::Dopri5, 1e-10, false, false);
+    let n = reference.coordinates.len();
+    assert_eq!(n, 130);
+    let largest: Vec<f64> = (1..=n)
+        .map(|c| reference.rows.iter().fold(0.0f64, |m, r| m.max(r[c].abs())))
+        .collect();
+    for (rtol, most_steps) in [(1e-6, 150), (1e-8, 1000)] {
+        let radau = run(&base, simulate::Method::Radau, rtol, false, false);
+        assert_eq!(radau.rows.len(), reference.rows.len());
+        let error = reference
+            .rows
+            .iter()
+            .zip(&radau.rows)
+            .flat_map(|(a, b)| (1..=n).map(move |c| (a[c] - b[c]).abs()))
+            .enumerate()
+            .fold(0.0f64, |m, (k, d)| m.max(d / largest[k % n]));
+        println!(
+            "rtol {rtol:e}: radau {} steps ({} rejected), dopri5 {}; error in q {:.2} rtol",
+            radau.stats.accepted,
+            radau.stats.rejected,
+            reference.stats.accepted,
+            error / rtol
+        );
+        assert!(error < 10.0 * rtol, "rtol {rtol:e}: error in q {error:e}");
+        assert!(
+            radau.stats.accepted < most_steps,
+            "rtol {rtol:e}: {} steps",
+            radau.stats.accepted
+        );
+    }
+}

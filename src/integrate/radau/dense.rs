@@ -9,6 +9,7 @@
 //! step's stage accelerations, where its accuracy only costs Newton iterations.
 
 use super::{Radau, State};
+use crate::dynamics::SecondOrderSystem;
 use crate::model::{Allocator, DefaultAllocator, Dim};
 
 impl<D: Dim> Radau<D>
@@ -106,5 +107,49 @@ where
             out.q[k] = (0..6).map(|i| p[i] * y[i]).sum();
             out.qd[k] = (0..6).map(|i| d[i] * y[i]).sum::<f64>() / h;
         }
+    }
+}
+
+impl<D: Dim> Radau<D>
+where
+    DefaultAllocator: Allocator<D> + Allocator<D, D>,
+{
+    /// When the converged step of size `h` (stages in `work`) ends in another mesh element
+    /// than it starts in, the shorter step that ends just before the node, located on the
+    /// step's collocation polynomial of `q`: `r` jumps at a node (the shape functions' second
+    /// derivative does), and a step across it collocates two right-hand sides, so its order
+    /// and its estimate fail and it is rejected, often several times. `None` when the element
+    /// does not change, or changes within the step's first millionth (the step starts on the
+    /// node).
+    pub(super) fn landing<S: SecondOrderSystem<D>>(&mut self, sys: &S, h: f64) -> Option<f64> {
+        let start = sys.element(&self.state.q);
+        if sys.element(&self.work.q[2]) == start {
+            return None;
+        }
+        let c = [0.0, self.tab.c[0], self.tab.c[1], 1.0];
+        let (mut lo, mut hi) = (0.0, 1.0);
+        while hi - lo > 1e-9 {
+            let s: f64 = 0.5 * (lo + hi);
+            // Lagrange weights of the nodes 0, c1, c2, 1 at s.
+            let weight = |j: usize| {
+                (0..4)
+                    .filter(|&m| m != j)
+                    .map(|m| (s - c[m]) / (c[j] - c[m]))
+                    .product::<f64>()
+            };
+            let l = [weight(0), weight(1), weight(2), weight(3)];
+            let w = &mut self.work;
+            let q0 = &self.state.q;
+            for k in 0..q0.len() {
+                w.shifted[k] =
+                    l[0] * q0[k] + l[1] * w.q[0][k] + l[2] * w.q[1][k] + l[3] * w.q[2][k];
+            }
+            if sys.element(&self.work.shifted) == start {
+                lo = s;
+            } else {
+                hi = s;
+            }
+        }
+        (lo > 1e-6).then_some(lo * h)
     }
 }

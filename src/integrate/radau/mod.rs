@@ -316,8 +316,10 @@ where
             self.stats.evaluations += 1;
             self.started = true;
         }
+        // A step cut short to end before a mesh node ([`Radau::landing`]).
+        let mut landing: Option<f64> = None;
         loop {
-            let mut h = self.h.min(self.h_max);
+            let mut h = landing.unwrap_or(self.h).min(self.h_max);
             // A remainder below a millionth of a step joins this step instead of trailing it.
             if t + h > t_max || t_max - (t + h) < min_step(t_max).max(1e-6 * h) {
                 h = t_max - t;
@@ -346,6 +348,7 @@ where
             if self.factored != Some(h) && !self.factor(h) {
                 self.stats.rejected += 1;
                 self.rejected = true;
+                landing = None;
                 self.h = 0.5 * h;
                 if !self.fresh {
                     self.form_blocks(sys)?;
@@ -357,6 +360,7 @@ where
                 Err(ratio) => {
                     self.stats.rejected += 1;
                     self.rejected = true;
+                    landing = None;
                     self.h = h * ratio;
                     if ratio <= 0.5 && !self.fresh {
                         self.form_blocks(sys)?;
@@ -364,6 +368,12 @@ where
                     continue;
                 }
             };
+            if self.fixed.is_none() && landing.is_none() {
+                if let Some(shorter) = self.landing(sys, h) {
+                    landing = Some(shorter);
+                    continue;
+                }
+            }
             let err = match self.fixed {
                 Some(_) => 0.0,
                 None => self.error(sys, h, self.first || self.rejected)?,
@@ -375,6 +385,7 @@ where
             let mut quot = (err.powf(0.25) / fac).clamp(1.0 / GROW_MAX, SHRINK_MAX);
             if !err.is_finite() || err >= 1.0 {
                 self.stats.rejected += 1;
+                landing = None;
                 self.h = if self.first || !err.is_finite() {
                     0.1 * h
                 } else {
@@ -411,12 +422,15 @@ where
             std::mem::swap(&mut self.prev_acc, &mut self.acc);
             self.acc.copy_from(&self.work.x[2]);
             self.stats.accepted += 1;
+            self.stats.landings += u64::from(landing.is_some());
             self.singular = None;
             self.fresh = false;
             if self.theta > KEEP_JACOBIAN {
                 self.have_blocks = false;
             }
             let ratio = h_new / h;
+            // After a landing the step planned before it, unless the controller asks for less.
+            let planned = self.h;
             self.h = if let Some(fixed) = self.fixed {
                 fixed
             } else if self.theta <= KEEP_JACOBIAN && (1.0..=KEEP_STEP).contains(&ratio) {
@@ -424,6 +438,9 @@ where
             } else {
                 h_new
             };
+            if landing.is_some() && h_new >= h {
+                self.h = self.h.max(planned);
+            }
             return Ok(());
         }
     }

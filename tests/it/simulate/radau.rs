@@ -220,3 +220,41 @@ fn radau_agrees_with_dopri5_on_the_eight_element_slew() {
         assert!(error < 10.0 * rtol, "rtol {rtol:e}: error in q {error:e}");
     }
 }
+
+#[test]
+fn radau_lands_on_the_mesh_node_the_particle_crosses() {
+    use flexlink::kernels::BeamParticle8;
+    use flexlink_kernels::beam_particle_8 as k;
+    // The compiled eight-element beam, the particle started just inside the node at 0.25 and
+    // pushed outward: `r` jumps there, and the step that would cross it is cut to end on it
+    // (once), so the run crosses with the rejections of a smooth right-hand side. The end
+    // state agrees with dopri5 at 1e-12 to a few `rtol`.
+    let model = BeamParticle8::new(k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]));
+    let law = |_: f64, q: &SVector<f64, 18>, qd: &SVector<f64, 18>, out: &mut [f64]| {
+        out[0] = 0.8 * (0.8 - q[k::THETA]) - 0.6 * qd[k::THETA];
+        out[1] = -3.0 * (q[k::U] - 0.6) - 0.5 * qd[k::U];
+    };
+    let mut sys = Dynamics::new(&model, law);
+    let mut q0 = SVector::<f64, 18>::zeros();
+    q0[k::U] = 0.2499;
+    let start = State::new(0.0, q0, SVector::zeros());
+    let t_end = 0.01;
+    let rtol = 1e-6;
+    let mut radau = Radau::new(start.clone(), rtol, rtol / 100.0, None)
+        .unwrap()
+        .with_structure(model.mass_structure());
+    while radau.state().t < t_end {
+        radau.step(&mut sys, t_end).unwrap();
+    }
+    let mut dopri = flexlink::integrate::Dopri5::new(start, 1e-12, 1e-14, None).unwrap();
+    while dopri.state().t < t_end {
+        dopri.step(&mut sys, t_end).unwrap();
+    }
+    let (a, b) = (radau.state(), dopri.state());
+    let stats = radau.stats();
+    let error = (&a.q - &b.q).amax() / b.q.amax();
+    eprintln!("{stats:?}; u = {}, error {error:e}", a.q[k::U]);
+    assert!(a.q[k::U] > 0.25, "the particle stayed at u = {}", a.q[k::U]);
+    assert_eq!(stats.landings, 1, "{stats:?}");
+    assert!(error < 10.0 * rtol, "error {error:e}");
+}
