@@ -224,6 +224,7 @@ fn radau_agrees_with_dopri5_on_the_eight_element_slew() {
 #[test]
 fn radau_lands_on_the_mesh_node_the_particle_crosses() {
     use flexlink::kernels::BeamParticle8;
+    use flexlink::model::Model;
     use flexlink_kernels::beam_particle_8 as k;
     // The compiled eight-element beam, the particle started just inside the node at 0.25 and
     // pushed outward: `r` jumps there, and the step that would cross it is cut to end on it
