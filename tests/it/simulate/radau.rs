@@ -241,7 +241,7 @@ fn radau_lands_on_the_mesh_node_the_particle_crosses() {
     let start = State::new(0.0, q0, SVector::zeros());
     let t_end = 0.01;
     let rtol = 1e-6;
-    let mut radau = Radau::new(start.clone(), rtol, rtol / 100.0, None)
+    let mut radau = Radau::new(start, rtol, rtol / 100.0, None)
         .unwrap()
         .with_structure(model.mass_structure());
     while radau.state().t < t_end {
@@ -253,7 +253,7 @@ fn radau_lands_on_the_mesh_node_the_particle_crosses() {
     }
     let (a, b) = (radau.state(), dopri.state());
     let stats = radau.stats();
-    let error = (&a.q - &b.q).amax() / b.q.amax();
+    let error = (a.q - b.q).amax() / b.q.amax();
     eprintln!("{stats:?}; u = {}, error {error:e}", a.q[k::U]);
     assert!(a.q[k::U] > 0.25, "the particle stayed at u = {}", a.q[k::U]);
     assert_eq!(stats.landings, 1, "{stats:?}");
