@@ -123,8 +123,15 @@ pub(super) fn by_name(
     what: &str,
 ) -> Result<Vec<Option<f64>>, ScenarioError> {
     let mut out = vec![None; names.len()];
+    // An index, not a search per value: a mesh's initial state names thousands of coordinates.
+    let index: std::collections::HashMap<&str, usize> = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.as_str(), i))
+        .rev()
+        .collect();
     for v in values {
-        match names.iter().position(|n| *n == v.name) {
+        match index.get(v.name.as_str()).copied() {
             Some(i) => out[i] = Some(v.value),
             None => {
                 return Err(ScenarioError {

@@ -3,6 +3,8 @@
 
 use std::collections::{BTreeMap, HashMap};
 
+use super::fast_hash::FastMap;
+
 use super::limits::{add_work, MAX_TERMS};
 use super::poly::{intern, AlgebraError, Atom, Expr, Monomial, Name};
 use super::rational::Rational;
@@ -26,6 +28,27 @@ impl TimeCoordinate {
             velocity: intern(&format!("{name}_dot")),
             acceleration: intern(&format!("{name}_ddot")),
         }
+    }
+}
+
+/// Each coordinate's position and velocity symbol with the factors their time derivatives
+/// are multiplied by (`q'` and `q''`), for [`Expr::time_derivative_by`].
+pub(crate) struct Rates<'a> {
+    by: FastMap<&'a str, Vec<Monomial>>,
+}
+
+impl<'a> Rates<'a> {
+    /// The table of `coordinates`.
+    pub(crate) fn new(coordinates: &'a [TimeCoordinate]) -> Rates<'a> {
+        let mut by: FastMap<&str, Vec<Monomial>> = FastMap::default();
+        for c in coordinates {
+            let rate = |n: &Name| Monomial::atom(Atom::Symbol(n.clone()), 1);
+            by.entry(&*c.position).or_default().push(rate(&c.velocity));
+            by.entry(&*c.velocity)
+                .or_default()
+                .push(rate(&c.acceleration));
+        }
+        Rates { by }
     }
 }
 
@@ -69,22 +92,21 @@ impl Expr {
     /// the given coordinates; every other symbol is constant in time. One pass over the terms,
     /// whatever the number of coordinates.
     pub fn time_derivative(&self, coordinates: &[TimeCoordinate]) -> Expr {
-        // Each position and velocity symbol with the symbol its derivative is multiplied by.
-        let mut rate: HashMap<&str, Vec<&Name>> = HashMap::new();
-        for c in coordinates {
-            rate.entry(&c.position).or_default().push(&c.velocity);
-            rate.entry(&c.velocity).or_default().push(&c.acceleration);
-        }
+        self.time_derivative_by(&Rates::new(coordinates))
+    }
+
+    /// [`Expr::time_derivative`] with the table of rates made once: a mesh's field has a
+    /// piece per element, and a table per piece made `dt` quadratic in the mesh size.
+    pub(crate) fn time_derivative_by(&self, rates: &Rates<'_>) -> Expr {
         let mut out = Vec::new();
         for (m, c) in self.terms() {
             for (atom, e) in m.factors() {
-                let Some(rates) = rate.get(&**atom.name()) else {
+                let Some(by) = rates.by.get(&**atom.name()) else {
                     continue;
                 };
                 let (rest, coefficient) = factor_derivative(m, atom, *e, c);
-                for r in rates {
-                    let by = Monomial::atom(Atom::Symbol((*r).clone()), 1);
-                    out.push((rest.mul(&by), coefficient.clone()));
+                for by in by {
+                    out.push((rest.mul(by), coefficient.clone()));
                 }
             }
         }

@@ -439,7 +439,12 @@ pub(crate) fn function_program(
     add: bool,
 ) -> (Program, bool) {
     let mut program = dag_program(f.kernel, dag, limit);
-    let slots = &f.kernel.slots;
+    // An element's outputs start at the kernel's first output its pieces add to.
+    let first = match (&f.kernel.elements, add) {
+        (Some(el), true) => el.first,
+        _ => 0,
+    };
+    let slots = &f.kernel.slots[first..];
     let writes = program.write_outputs(dag, &mut |k| f.destination.targets(slots[k], names), add);
     (program, writes)
 }

@@ -155,8 +155,12 @@ pub struct ElementKernels {
     pub input: usize,
     /// The `N + 1` mesh nodes over the kernel's inputs, increasing.
     pub nodes: Dag,
-    /// One program per element; its output `k` adds to the base output `k`.
+    /// One program per element; its output `k` adds to the base output `first + k`.
     pub pieces: Vec<Dag>,
+    /// The first base output the pieces add to: the shapes before the first one that depends
+    /// on the element (a beam's samples before the particle) have no outputs in the pieces,
+    /// which would otherwise hold `N` zeros each on `N` elements.
+    pub first: usize,
 }
 
 impl Kernel {
@@ -259,6 +263,9 @@ impl Kernel {
             |points: &[Vec<Expr>]| -> Vec<Expr> { points.iter().flatten().cloned().collect() };
         let base: Vec<Expr> = eom.shapes.iter().flat_map(|s| flat(&s.points)).collect();
         let slots = (0..base.len()).map(Slot::Shape).collect();
+        // The pieces hold the outputs from the first shape that depends on the element on.
+        let before = eom.shapes.iter().take_while(|s| s.pieces.is_none());
+        let first = before.map(|s| s.dimension * s.points.len()).sum();
         // One piece per element of the mesh (the regions' own pieces are not derived for a
         // model run on element kernels, so their count is not the elements').
         let pieces = eom.regions.as_ref().and_then(|r| {
@@ -267,6 +274,7 @@ impl Kernel {
                     .map(|e| {
                         eom.shapes
                             .iter()
+                            .skip_while(|s| s.pieces.is_none())
                             .flat_map(|s| match s.pieces.as_ref().and_then(|p| p.points.get(e)) {
                                 Some(points) => flat(points),
                                 None => vec![Expr::zero(); s.dimension * s.points.len()],
@@ -276,7 +284,7 @@ impl Kernel {
                     .collect()
             })
         });
-        Kernel::from_exprs(eom, inputs, slots, (base, &[]), pieces)
+        Kernel::from_exprs(eom, inputs, slots, (base, &[]), (pieces, first))
     }
 
     /// The exact derivatives of the right-hand side and of the mass matrix contracted with the
@@ -302,7 +310,7 @@ impl Kernel {
                 .map(|b| pick(&b))
                 .collect::<Vec<_>>()
         });
-        Kernel::from_exprs(eom, inputs, slots, (base, &definitions), pieces)
+        Kernel::from_exprs(eom, inputs, slots, (base, &definitions), (pieces, 0))
     }
 
     /// The kernel of `slots` over `inputs`, with per-element programs on a mesh.
@@ -326,17 +334,18 @@ impl Kernel {
                 .map(|piece| slots.iter().map(|s| piece_expr(piece, *s)).collect())
                 .collect()
         });
-        Kernel::from_exprs(eom, inputs, slots, (exprs, &definitions), pieces)
+        Kernel::from_exprs(eom, inputs, slots, (exprs, &definitions), (pieces, 0))
     }
 
     /// The kernel of `slots` holding `exprs` (reading `definitions`) over `inputs`, plus on a
-    /// mesh one program per element of `pieces` (each with one expression per slot).
+    /// mesh one program per element of `pieces` (each with one expression per slot from
+    /// `first` on).
     fn from_exprs(
         eom: &EquationsOfMotion,
         inputs: Vec<(String, InputClass)>,
         slots: Vec<Slot>,
         (exprs, definitions): (Vec<Expr>, &[(String, Expr)]),
-        pieces: Option<Vec<Vec<Expr>>>,
+        (pieces, first): (Option<Vec<Vec<Expr>>>, usize),
     ) -> Result<Kernel, CseError> {
         let dag = cse::optimise_defined(&inputs, definitions, &exprs)?;
         let elements = match (&eom.regions, pieces) {
@@ -373,6 +382,7 @@ impl Kernel {
                     input,
                     nodes: cse::optimise(&inputs, &regions.breaks)?,
                     pieces,
+                    first,
                 })
             }
             _ => None,
@@ -436,8 +446,9 @@ impl Kernel {
         let (e, inside) = self.element(inputs, scratch)?;
         let (s, extra) = split_tail(scratch, out.len(), self.scratch_len())?;
         if let Some(piece) = el.pieces.get(e) {
+            let extra = &mut extra[..piece.outputs().len()];
             piece.eval(inputs, s, extra)?;
-            for (o, x) in out.iter_mut().zip(extra.iter()) {
+            for (o, x) in out.iter_mut().skip(el.first).zip(extra.iter()) {
                 *o += *x;
             }
         }
@@ -606,6 +617,57 @@ mod tests {
         let particle = at(p, x, u);
         kinetic = integral(1/2*rho_a*dot(dt(p), dt(p))) + 1/2*m*dot(dt(particle), dt(particle));
         potential = integral(1/2*ei*d(w, x, 2)^2 + rho_a*g*p[1]) + m*g*particle[1];";
+
+    #[test]
+    fn the_pieces_of_the_shapes_hold_the_particle_alone() {
+        // A beam's samples do not depend on the particle's element: on N elements a piece
+        // holding them as zeros made the shapes N^2 in memory (200 MB at N = 1024).
+        let source = format!("{MESH}\nshape beam = p over x; shape payload = particle;");
+        let eom = EquationsOfMotion::from_source(&source).expect("model derives");
+        let kernel = Kernel::shapes(&eom).expect("kernel builds");
+        let el = kernel.elements.as_ref().expect("the shapes have elements");
+        let beam = 2 * eom.shapes[0].points.len();
+        assert_eq!((el.first, kernel.slots.len()), (beam, beam + 2));
+        assert!(el.pieces.iter().all(|p| p.outputs().len() == 2));
+        let mut scratch = vec![0.0; kernel.scratch_len()];
+        let mut out = vec![0.0; kernel.slots.len()];
+        let mut x: Vec<f64> = kernel.inputs.iter().map(|_| 0.3).collect();
+        let l = x[2];
+        for u in [0.1, 0.5, 0.9] {
+            x[el.input] = u * l;
+            let env = |name: &str| {
+                kernel
+                    .inputs
+                    .iter()
+                    .position(|(n, _)| n == name)
+                    .map(|i| x[i])
+            };
+            kernel
+                .eval(&x, &mut scratch, &mut out)
+                .expect("lengths match");
+            let regions = eom.regions.as_ref().expect("mesh");
+            let e = eom.element(regions, &env).expect("on the mesh");
+            let pieces = eom.shapes[1]
+                .pieces
+                .as_ref()
+                .expect("the particle's pieces");
+            let payload: Vec<f64> = eom.shapes[1].points[0]
+                .iter()
+                .zip(&pieces.points[e][0])
+                .map(|(b, p)| b.eval(&env).unwrap() + p.eval(&env).unwrap())
+                .collect();
+            for (got, want) in out[beam..].iter().zip(&payload) {
+                assert!(
+                    (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+                    "{got} {want}"
+                );
+            }
+            let tip = eom.shapes[0].points.last().expect("samples")[1]
+                .eval(&env)
+                .unwrap();
+            assert!((out[beam - 1] - tip).abs() <= 1e-12 * tip.abs().max(1.0));
+        }
+    }
 
     #[test]
     fn mesh_kernel_agrees_with_the_reference_evaluation_in_every_element() {

@@ -3,6 +3,7 @@
 //! function in [`super::value`]) that computes it; then document it in
 //! `docs/model-language.md` and add a `model/fail/` case for its misuse.
 
+use crate::algebra::calculus::Rates;
 use crate::algebra::poly::Expr;
 use crate::lang::ast::{Ast, Span};
 use crate::lang::text::trig;
@@ -53,7 +54,8 @@ impl Context {
                     let r = v.map_at(span, &mut |e| Ok(point.time_derivative(e, &coords)));
                     return self.report(r);
                 }
-                self.report(v.map_shared(span, &|e| Ok(e.time_derivative(&coords))))
+                let rates = Rates::new(&coords);
+                self.report(v.map_shared(span, &|e| Ok(e.time_derivative_by(&rates))))
             }
             ("d", [a, var]) | ("d", [a, var, _]) => self.derivative(a, var, args.get(2), span),
             ("d", _) => arity(self, "an expression, a symbol and an optional order"),

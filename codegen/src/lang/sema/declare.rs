@@ -330,10 +330,11 @@ impl Context {
             return false;
         }
         if which == "potential" {
+            let names = value.names();
             if let Some(v) = self
                 .coordinates
                 .iter()
-                .find(|c| value.depends_on(&c.velocity))
+                .find(|c| names.contains(&*c.velocity))
             {
                 let v = v.velocity.clone();
                 self.error(

@@ -36,14 +36,13 @@ impl Context {
             self.error(e.span, format!("the dissipation function depends on the input `{input}`; inputs enter as generalized forces"));
             return None;
         }
-        let velocities: Vec<String> = self
-            .coordinates
-            .iter()
-            .map(|c| c.velocity.to_string())
-            .collect();
-        let still = value
-            .terms()
-            .find(|(m, _)| !velocities.iter().any(|v| m.mentions(v)));
+        let velocities: std::collections::HashSet<&str> =
+            self.coordinates.iter().map(|c| &*c.velocity).collect();
+        let still = value.terms().find(|(m, _)| {
+            !m.factors()
+                .iter()
+                .any(|(a, _)| velocities.contains(&**a.name()))
+        });
         if let Some((m, c)) = still {
             let term = Expr::monomial(m.clone(), c.clone());
             self.error(e.span, format!("the dissipation function has the term `{term}` free of every velocity; a Rayleigh function depends on the velocities, e.g. `1/2*b*theta_dot^2`"));

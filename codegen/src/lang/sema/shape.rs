@@ -123,11 +123,20 @@ impl Context {
 
     /// Whether a position depends on the configuration only: no velocity, no input.
     fn check_configuration(&mut self, value: &Expr, span: Span) -> bool {
-        let moving = self.symbols.iter().find(|(n, (k, _))| {
-            matches!(k, SymbolKind::Velocity | SymbolKind::Input) && value.depends_on(n)
-        });
-        if let Some((name, _)) = moving {
-            let name = name.clone();
+        // The position's own names looked up, not every symbol's searched in it: a mesh has
+        // thousands of symbols and a curve a sample per element.
+        let moving = value
+            .names()
+            .into_iter()
+            .filter(|n| {
+                matches!(
+                    self.symbols.get(*n),
+                    Some((SymbolKind::Velocity | SymbolKind::Input, _))
+                )
+            })
+            .min();
+        if let Some(name) = moving {
+            let name = name.to_string();
             self.error(span, format!("a shape depends on `{name}`: a position depends on the parameters and coordinates only"));
             return false;
         }
