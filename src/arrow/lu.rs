@@ -17,7 +17,7 @@
 //! pivoting. The band is eliminated without pivoting (a row exchange would widen it): Newton's
 //! matrix is `M` plus terms of order `h`, and `M` is positive definite, so its pivots are
 //! those of a positive definite matrix slightly perturbed. A pivot below working precision
-//! (relative to the matrix's largest entry; the Schur complement's to the border's) is reported as [`ArrowLuError::Singular`]; the
+//! (relative to its own diagonal entry as loaded; the Schur complement's to the border's) is reported as [`ArrowLuError::Singular`]; the
 //! caller then factors densely with pivoting. Storage is sized once; loading, factoring and
 //! solving allocate nothing.
 
@@ -47,6 +47,15 @@ pub enum ArrowLuError {
         /// The pivot.
         value: f64,
     },
+}
+
+/// The scale a band pivot is measured against: its diagonal entry as loaded, or the matrix's
+/// norm where that is zero.
+fn diagonal_scale(diagonal: f64, norm: f64) -> f64 {
+    match diagonal.abs() {
+        d if d > 0.0 => d,
+        _ => norm,
+    }
 }
 
 /// A general arrow matrix and its `L U` factors, in place in storage sized once.
@@ -213,8 +222,9 @@ impl ArrowLu {
         Ok(norm)
     }
 
-    /// Factors the loaded matrix in place; `norm` is its largest magnitude (from
-    /// [`ArrowLu::load`]), against which a band pivot counts as zero below `n eps norm`; a
+    /// Factors the loaded matrix in place; a band pivot counts as zero below `n eps` times
+    /// its diagonal entry as loaded (`norm`, the largest magnitude from [`ArrowLu::load`],
+    /// where that entry is zero); a
     /// pivot of the Schur complement counts as zero below `n eps` times the border's largest
     /// entry. O(N) for a fixed bandwidth and border.
     pub fn factor(&mut self, norm: f64) -> Result<(), ArrowLuError> {
@@ -248,11 +258,21 @@ impl ArrowLu {
             rows,
             cols,
             corner,
+            work: diagonal,
             ..
         } = self;
+        // The band's diagonal as loaded (the solve's workspace is free until the solve).
+        for k in 0..nb {
+            diagonal[k] = band[k * width + bw];
+        }
         for k in 0..nb {
             let pivot = band[k * width + bw];
-            singular(start + k, pivot, norm)?;
+            // Against the pivot's own diagonal entry as loaded, which the band's elimination
+            // only reduces: a change of a coordinate's unit scales both alike, and on a fine
+            // mesh a slope's row is `h^2` of a deflection's (the tip slope's pivot is `c_q EI / l`
+            // against `c_q EI / h^3` for the norm), so a test against the whole matrix's norm
+            // refused a regular matrix at 1024 elements once the step had shrunk.
+            singular(start + k, pivot, diagonal_scale(diagonal[k], norm))?;
             let end = nb.min(k + bw + 1);
             // The band's rows below the pivot, and their entries in the border's columns.
             for i in k + 1..end {
@@ -474,6 +494,31 @@ mod tests {
             );
             assert!((&a * &x - &b).amax() < 1e-12);
         }
+    }
+
+    #[test]
+    fn a_change_of_units_does_not_make_a_regular_matrix_singular() {
+        // A fine beam's slope rows and columns are `h` of its deflection's (and the border's
+        // far larger): `D A D` with `d` of 1 and 1e-8 in turn is as regular as `A`, and was
+        // refused against the norm of the whole matrix.
+        let mut seed = 3u64;
+        let shape = ArrowShape::hermite(36, 2, 17);
+        let a = arrow(&shape, &mut seed);
+        let d = DVector::from_fn(36, |i, _| if i % 2 == 1 { 1e-8 } else { 1.0 });
+        let scaled = DMatrix::from_fn(36, 36, |i, j| d[i] * a[(i, j)] * d[j]);
+        let b = DVector::from_fn(36, |_, _| random(&mut seed));
+        let mut lu = ArrowLu::new(&shape);
+        let norm = lu.load(|i, j| scaled[(i, j)]).unwrap();
+        lu.factor(norm).expect("regular");
+        let mut x = b.clone();
+        lu.solve_in_place(x.as_mut_slice());
+        // x = D^-1 A^-1 D^-1 b.
+        let y = a
+            .lu()
+            .solve(&b.component_div(&d))
+            .unwrap()
+            .component_div(&d);
+        assert!((&x - &y).amax() <= 1e-9 * y.amax(), "{}", (&x - &y).amax());
     }
 
     #[test]
