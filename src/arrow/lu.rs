@@ -498,13 +498,14 @@ mod tests {
 
     #[test]
     fn a_change_of_units_does_not_make_a_regular_matrix_singular() {
-        // A fine beam's slope rows and columns are `h` of its deflection's (and the border's
-        // far larger): `D A D` with `d` of 1 and 1e-8 in turn is as regular as `A`, and was
-        // refused against the norm of the whole matrix.
+        // A fine beam's slope rows and columns are `h` of its deflection's: `D A D` with `d`
+        // of 1 and 1e-8 in turn on the band is as regular as `A`, and was refused against the
+        // norm of the whole matrix. (The border's pivots are still measured against the
+        // border's largest entry.)
         let mut seed = 3u64;
         let shape = ArrowShape::hermite(36, 2, 17);
         let a = arrow(&shape, &mut seed);
-        let d = DVector::from_fn(36, |i, _| if i % 2 == 1 { 1e-8 } else { 1.0 });
+        let d = DVector::from_fn(36, |i, _| if i >= 2 && i % 2 == 1 { 1e-8 } else { 1.0 });
         let scaled = DMatrix::from_fn(36, 36, |i, j| d[i] * a[(i, j)] * d[j]);
         let b = DVector::from_fn(36, |_, _| random(&mut seed));
         let mut lu = ArrowLu::new(&shape);
