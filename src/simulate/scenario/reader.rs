@@ -113,6 +113,33 @@ impl Reader<'_> {
         }
     }
 
+    /// One of a fixed set of spellings, each naming a value. The first spelling of each entry is
+    /// the one the error lists; the others are accepted aliases.
+    fn choice<T: Copy>(
+        &self,
+        v: &Spanned<DeValue<'_>>,
+        key: &str,
+        what: &str,
+        options: &[(&[&str], T)],
+    ) -> Result<T, ScenarioError> {
+        let given = self.string(v, key)?;
+        if let Some((_, value)) = options
+            .iter()
+            .find(|(names, _)| names.contains(&given.as_str()))
+        {
+            return Ok(*value);
+        }
+        let known: Vec<String> = options
+            .iter()
+            .map(|(names, _)| format!("`{}`", names[0]))
+            .collect();
+        Err(self.err(
+            v.span(),
+            key,
+            format!("unknown {what} `{given}`; known: {}", known.join(", ")),
+        ))
+    }
+
     fn table<'t, 'i>(
         &self,
         v: &'t Spanned<DeValue<'i>>,
@@ -452,19 +479,17 @@ impl Scenario {
             };
             match name {
                 "method" => {
-                    spec.method = match r.string(v, &key)?.as_str() {
-                        "rk4" => Method::Rk4,
-                        "dopri5" => Method::Dopri5,
-                        "hht" | "hht-alpha" => Method::Hht,
-                        "radau" | "radau5" => Method::Radau,
-                        other => {
-                            return Err(r.err(
-                                v.span(),
-                                &key,
-                                format!("unknown method `{other}`; known: `rk4`, `dopri5`, `hht`, `radau`"),
-                            ))
-                        }
-                    }
+                    spec.method = r.choice(
+                        v,
+                        &key,
+                        "method",
+                        &[
+                            (&["rk4"], Method::Rk4),
+                            (&["dopri5"], Method::Dopri5),
+                            (&["hht", "hht-alpha"], Method::Hht),
+                            (&["radau", "radau5"], Method::Radau),
+                        ],
+                    )?
                 }
                 "rtol" => spec.rtol = positive(r.number(v, &key)?)?,
                 "atol" => spec.atol = positive(r.number(v, &key)?)?,
@@ -480,43 +505,28 @@ impl Scenario {
                     spec.alpha = Some(a);
                 }
                 "linear_solve" => {
-                    spec.dense_solve = match r.string(v, &key)?.as_str() {
-                        "structured" => false,
-                        "dense" => true,
-                        other => {
-                            return Err(r.err(
-                                v.span(),
-                                &key,
-                                format!("unknown linear_solve `{other}`; known: `structured`, `dense`"),
-                            ))
-                        }
-                    }
+                    spec.dense_solve = r.choice(
+                        v,
+                        &key,
+                        "linear_solve",
+                        &[(&["structured"], false), (&["dense"], true)],
+                    )?
                 }
                 "velocity_error" => {
-                    spec.velocity_error_per_step = match r.string(v, &key)?.as_str() {
-                        "full" => false,
-                        "per-step" => true,
-                        other => {
-                            return Err(r.err(
-                                v.span(),
-                                &key,
-                                format!("unknown velocity_error `{other}`; known: `full`, `per-step`"),
-                            ))
-                        }
-                    }
+                    spec.velocity_error_per_step = r.choice(
+                        v,
+                        &key,
+                        "velocity_error",
+                        &[(&["full"], false), (&["per-step"], true)],
+                    )?
                 }
                 "jacobian" => {
-                    spec.finite_differences = match r.string(v, &key)?.as_str() {
-                        "exact" => false,
-                        "finite-differences" => true,
-                        other => {
-                            return Err(r.err(
-                                v.span(),
-                                &key,
-                                format!("unknown jacobian `{other}`; known: `exact`, `finite-differences`"),
-                            ))
-                        }
-                    }
+                    spec.finite_differences = r.choice(
+                        v,
+                        &key,
+                        "jacobian",
+                        &[(&["exact"], false), (&["finite-differences"], true)],
+                    )?
                 }
                 other => {
                     return Err(r.err(

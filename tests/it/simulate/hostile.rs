@@ -90,6 +90,40 @@ fn unknown_keys_suggest_the_known_one() {
 }
 
 #[test]
+fn an_integrator_choice_outside_its_set_lists_the_set_where_it_is_written() {
+    for (key, given, known) in [
+        ("method", "euler", "`rk4`, `dopri5`, `hht`, `radau`"),
+        ("linear_solve", "sparse", "`structured`, `dense`"),
+        ("velocity_error", "none", "`full`, `per-step`"),
+        ("jacobian", "fd", "`exact`, `finite-differences`"),
+    ] {
+        let e = parse_err(&format!("{BASE}[integrator]\n{key} = \"{given}\"\n"));
+        let column = key.len() + 4;
+        assert_eq!(
+            e,
+            format!(
+                "s.toml:6:{column} (`integrator.{key}`): unknown {key} `{given}`; known: {known}"
+            )
+        );
+    }
+    let e = parse_err(&format!("{BASE}[integrator]\njacobian = 1\n"));
+    assert!(e.contains("expected a string, found a integer"), "{e}");
+}
+
+#[test]
+fn an_integrator_choice_accepts_its_aliases() {
+    for (text, method) in [("hht-alpha", "hht"), ("radau5", "radau"), ("rk4", "rk4")] {
+        let s = Scenario::parse(
+            &format!("{BASE}[integrator]\nmethod = \"{text}\"\n"),
+            "s.toml",
+            Path::new("."),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(s.integrator.method.name(), method);
+    }
+}
+
+#[test]
 fn a_huge_run_on_a_tiny_interval_is_refused_before_it_starts() {
     let text = BASE.replace("t_end = 1.0", "t_end = 1e300\noutput_interval = 1e-300");
     let e = parse_err(&text);
