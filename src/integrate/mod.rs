@@ -89,6 +89,26 @@ pub struct Stats {
     /// outside the pattern, or a pivot the band cannot take); zero when the structured solve
     /// took every one (HHT-alpha).
     pub dense_newton: u64,
+    /// What the rejections were (Radau IIA; the other methods leave it at zero).
+    pub rejections: Rejections,
+    /// Newton solves taken as converged because their increments stopped shrinking within the
+    /// rounding of the residual, above the Newton tolerance (Radau IIA).
+    pub rounding_converged: u64,
+}
+
+/// The rejected steps of an implicit method split by cause; the causes sum to
+/// [`Stats::rejected`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Rejections {
+    /// The error estimate exceeded the tolerance.
+    pub error: u64,
+    /// Newton diverged: a contraction rate of 0.99 or more, or increments not finite.
+    pub newton_diverged: u64,
+    /// Newton contracted, but too slowly to converge within its iterations (the step is
+    /// retried shorter before they are spent), or it spent them.
+    pub newton_slow: u64,
+    /// A Newton matrix was singular.
+    pub singular: u64,
 }
 
 /// Why integration stopped early.

@@ -175,6 +175,13 @@ pub fn json(report: &Report) -> serde_json::Value {
         "jacobians": report.stats.jacobians,
         "factorizations": report.stats.factorizations,
         "node_landings": report.stats.landings,
+        "rejections": {
+            "error": report.stats.rejections.error,
+            "newton_diverged": report.stats.rejections.newton_diverged,
+            "newton_slow": report.stats.rejections.newton_slow,
+            "singular": report.stats.rejections.singular,
+        },
+        "newton_rounding_converged": report.stats.rounding_converged,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,
         "input_work": report.input_work,

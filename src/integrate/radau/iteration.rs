@@ -1,6 +1,15 @@
 //! The simplified Newton iteration on the stage accelerations.
 
 use super::{Radau, State, MAX_ITERATIONS};
+
+/// How many units of rounding of the residual's terms an increment may carry and still count
+/// as converged (HHT-alpha's rule): below that, the increments are the noise of the
+/// residual's own evaluation.
+const ROUNDING_UNITS: f64 = 8.0;
+/// The most the rounding floor loosens Newton's tolerance, in the norm where the error
+/// estimate must stay below 1: RADAU5's loosest `FNEWT`. A larger floor means the step is
+/// too long for the residual's precision, and it is retried shorter.
+const ROUNDING_CAP: f64 = 0.03;
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::linalg::Factorization;
 use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
@@ -37,16 +46,80 @@ where
         (sum / (2 * q.len()).max(1) as f64).sqrt()
     }
 
+    /// The Newton increments of the stage accelerations for the residuals in `work.r`, into
+    /// `work.r`, and the increments of the last stage's coordinates and velocities into
+    /// `work.eq`, `work.ev`: `W = -(T^-1 (x) I) R`, the real and complex block solves, then
+    /// `dX = (T (x) I) W`.
+    fn increment(&mut self, h: f64) {
+        let w = &mut self.work;
+        let ti = self.tab.ti;
+        for k in 0..w.r[0].len() {
+            let (r0, r1, r2) = (w.r[0][k], w.r[1][k], w.r[2][k]);
+            for (j, row) in ti.iter().enumerate() {
+                w.w[j][k] = -(row[0] * r0 + row[1] * r1 + row[2] * r2);
+            }
+        }
+        self.real.solve_in_place(&mut w.w[0]);
+        let [_, w1, w2] = &mut w.w;
+        self.complex.solve_in_place(w1, w2);
+        let t = self.tab.t;
+        for k in 0..w.r[0].len() {
+            let (y0, y1, y2) = (w.w[0][k], w.w[1][k], w.w[2][k]);
+            for (i, row) in t.iter().enumerate() {
+                w.r[i][k] = row[0] * y0 + row[1] * y1 + row[2] * y2;
+            }
+        }
+        let (a, a2) = (self.tab.a[2], self.tab.a2[2]);
+        for k in 0..w.r[0].len() {
+            let (d0, d1, d2) = (w.r[0][k], w.r[1][k], w.r[2][k]);
+            w.eq[k] = h * h * (a2[0] * d0 + a2[1] * d1 + a2[2] * d2);
+            w.ev[k] = h * (a[0] * d0 + a[1] * d1 + a[2] * d2);
+        }
+    }
+
+    /// The size, in Newton's norm, of the increment that [`ROUNDING_UNITS`] units of rounding
+    /// of every term of the stage residuals (at the stages in `work`) would cause; zero when
+    /// the system has no scale of its residual. Overwrites `work.r`, `work.w`, `work.eq`,
+    /// `work.ev`.
+    fn rounding_floor<S: SecondOrderSystem<D>>(
+        &mut self,
+        sys: &mut S,
+        h: f64,
+    ) -> Result<f64, DynamicsError> {
+        let t0 = self.state.t;
+        let w = &mut self.work;
+        for i in 0..3 {
+            let t = t0 + self.tab.c[i] * h;
+            if !sys.residual_scale(t, &w.q[i], &w.v[i], &w.x[i], &mut w.r[i])? {
+                return Ok(0.0);
+            }
+            w.r[i] *= ROUNDING_UNITS * f64::EPSILON;
+        }
+        self.stats.evaluations += 3;
+        self.increment(h);
+        Ok(self.norm(&self.work.eq, &self.work.ev, self.v_weight))
+    }
+
     /// Simplified Newton iterations for step `h` from the predictor. `Ok(Ok(n))`: converged in
-    /// `n` iterations; `Ok(Err(ratio))`: not converging, retry with the step times `ratio`.
+    /// `n` iterations; `Ok(Err(failure))`: not converging, retry with a shorter step.
+    ///
+    /// Converged means RADAU5's test, the increment times `theta / (1 - theta)` within
+    /// `newton_tol`; or, where the iterations would be given up (increments that stopped
+    /// shrinking, or shrink too slowly), an increment within the rounding of the residual's
+    /// terms, up to [`ROUNDING_CAP`]: on a fine mesh the velocities' round-off (about `eps |q|
+    /// w_max`) exceeds `newton_tol` times a tight `atol`, and no step size brings the
+    /// increments below it.
     pub(super) fn solve<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
         h: f64,
-    ) -> Result<Result<u32, f64>, DynamicsError> {
+    ) -> Result<Result<u32, NewtonFailure>, DynamicsError> {
         self.predict(h);
         let t0 = self.state.t;
         self.eta = self.eta.max(f64::EPSILON).powf(0.8);
+        // RADAU5 starts each iteration at `THETA = THET`: a step converged at once keeps the
+        // Jacobian.
+        self.theta = 0.0;
         let (mut previous, mut rate_old) = (1.0, 1.0);
         for iteration in 0..MAX_ITERATIONS {
             self.stats.newton_iterations += 1;
@@ -64,35 +137,12 @@ where
                 w.r[i] -= &w.f;
             }
             self.stats.evaluations += 3;
-            // Transformed: W = -(T^-1 (x) I) R, then the block solves, then dX = (T (x) I) W.
-            let ti = self.tab.ti;
-            for k in 0..w.r[0].len() {
-                let (r0, r1, r2) = (w.r[0][k], w.r[1][k], w.r[2][k]);
-                for (j, row) in ti.iter().enumerate() {
-                    w.w[j][k] = -(row[0] * r0 + row[1] * r1 + row[2] * r2);
-                }
-            }
-            self.real.solve_in_place(&mut w.w[0]);
-            let [_, w1, w2] = &mut w.w;
-            self.complex.solve_in_place(w1, w2);
-            let t = self.tab.t;
-            // The increments of the accelerations into `r`, and of the last stage's state.
-            for k in 0..w.r[0].len() {
-                let (y0, y1, y2) = (w.w[0][k], w.w[1][k], w.w[2][k]);
-                for (i, row) in t.iter().enumerate() {
-                    w.r[i][k] = row[0] * y0 + row[1] * y1 + row[2] * y2;
-                }
-            }
-            for k in 0..w.r[0].len() {
-                let (d0, d1, d2) = (w.r[0][k], w.r[1][k], w.r[2][k]);
-                let (a, a2) = (self.tab.a[2], self.tab.a2[2]);
-                w.eq[k] = h * h * (a2[0] * d0 + a2[1] * d1 + a2[2] * d2);
-                w.ev[k] = h * (a[0] * d0 + a[1] * d1 + a[2] * d2);
-            }
+            self.increment(h);
             let size = self.norm(&self.work.eq, &self.work.ev, self.v_weight);
             if !size.is_finite() {
-                return Ok(Err(0.5));
+                return Ok(Err(NewtonFailure::Diverged));
             }
+            let mut failure = None;
             if iteration >= 1 {
                 let rate = size / previous;
                 self.theta = if iteration == 1 {
@@ -107,10 +157,11 @@ where
                     let expected = self.eta * size * self.theta.powi(left) / self.newton_tol;
                     if expected >= 1.0 {
                         let q = expected.clamp(1e-4, 20.0);
-                        return Ok(Err(0.8 * q.powf(-1.0 / (4.0 + left as f64))));
+                        let ratio = 0.8 * q.powf(-1.0 / (4.0 + left as f64));
+                        failure = Some(NewtonFailure::Slow(ratio));
                     }
                 } else {
-                    return Ok(Err(0.5));
+                    failure = Some(NewtonFailure::Diverged);
                 }
             }
             previous = size.max(f64::EPSILON);
@@ -118,12 +169,40 @@ where
             for i in 0..3 {
                 w.x[i] += &w.r[i];
             }
-            if self.eta * size <= self.newton_tol {
+            if failure.is_none() && self.eta * size <= self.newton_tol {
                 // The stages of the converged accelerations (the last increment included).
                 self.stages(h);
                 return Ok(Ok(iteration + 1));
             }
+            if failure.is_some() || iteration + 1 == MAX_ITERATIONS {
+                self.stages(h);
+                if size <= self.rounding_floor(sys, h)?.min(ROUNDING_CAP) {
+                    self.stats.rounding_converged += 1;
+                    return Ok(Ok(iteration + 1));
+                }
+                return Ok(Err(failure.unwrap_or(NewtonFailure::Slow(0.5))));
+            }
         }
-        Ok(Err(0.5))
+        Ok(Err(NewtonFailure::Slow(0.5)))
+    }
+}
+
+/// Why Newton's iterations were given up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum NewtonFailure {
+    /// A contraction rate of 0.99 or more, or increments not finite: retry at half the step.
+    Diverged,
+    /// Contracting, but not to the tolerance within the iterations left: retry at the step
+    /// times this ratio (RADAU5's `0.8 QNEWT^(-1 / (4 + NIT - 1 - NEWT))`).
+    Slow(f64),
+}
+
+impl NewtonFailure {
+    /// The factor on the step for the retry.
+    pub(super) fn ratio(self) -> f64 {
+        match self {
+            NewtonFailure::Diverged => 0.5,
+            NewtonFailure::Slow(ratio) => ratio,
+        }
     }
 }

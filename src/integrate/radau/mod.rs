@@ -41,6 +41,7 @@ use crate::linalg::ArrowShape;
 use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 use complex::ComplexSolver;
+use iteration::NewtonFailure;
 use linear::Blocks;
 use tableau::Tableau;
 
@@ -347,6 +348,7 @@ where
             }
             if self.factored != Some(h) && !self.factor(h) {
                 self.stats.rejected += 1;
+                self.stats.rejections.singular += 1;
                 self.rejected = true;
                 landing = None;
                 self.h = 0.5 * h;
@@ -357,12 +359,20 @@ where
             }
             let iterations = match self.solve(sys, h)? {
                 Ok(n) => n,
-                Err(ratio) => {
+                Err(failure) => {
+                    let ratio = failure.ratio();
                     self.stats.rejected += 1;
+                    match failure {
+                        NewtonFailure::Diverged => self.stats.rejections.newton_diverged += 1,
+                        NewtonFailure::Slow(_) => self.stats.rejections.newton_slow += 1,
+                    }
                     self.rejected = true;
                     landing = None;
                     self.h = h * ratio;
-                    if ratio <= 0.5 && !self.fresh {
+                    // RADAU5's rule: a failed iteration on kept blocks rebuilds them before the
+                    // retry (a kept Jacobian that no longer contracts fails again at every
+                    // shorter step).
+                    if !self.fresh {
                         self.form_blocks(sys)?;
                     }
                     continue;
@@ -385,6 +395,7 @@ where
             let mut quot = (err.powf(0.25) / fac).clamp(1.0 / GROW_MAX, SHRINK_MAX);
             if !err.is_finite() || err >= 1.0 {
                 self.stats.rejected += 1;
+                self.stats.rejections.error += 1;
                 landing = None;
                 self.h = if self.first || !err.is_finite() {
                     0.1 * h
