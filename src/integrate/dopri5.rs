@@ -354,6 +354,7 @@ where
             };
             if !err.is_finite() {
                 self.stats.rejected += 1;
+                self.stats.rejections.error += 1;
                 self.h = h * FAC_MIN;
                 self.last_rejected = true;
                 continue;
@@ -416,6 +417,7 @@ where
                 return Ok(());
             }
             self.stats.rejected += 1;
+            self.stats.rejections.error += 1;
             self.h = h / (1.0 / FAC_MIN).min(fac11 / SAFETY);
             self.last_rejected = true;
         }

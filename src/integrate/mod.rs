@@ -89,7 +89,7 @@ pub struct Stats {
     /// outside the pattern, or a pivot the band cannot take); zero when the structured solve
     /// took every one (HHT-alpha).
     pub dense_newton: u64,
-    /// What the rejections were (Radau IIA; the other methods leave it at zero).
+    /// What the rejections were (Radau IIA and Dopri5; HHT-alpha leaves it at zero).
     pub rejections: Rejections,
     /// Newton solves taken as converged because their increments stopped shrinking within the
     /// rounding of the residual, above the Newton tolerance (Radau IIA).

@@ -152,6 +152,21 @@ pub fn summary(report: &Report) -> String {
     s
 }
 
+/// The rejected steps split by cause; `null` for HHT-alpha, which does not split its Newton
+/// failures.
+fn rejections(report: &Report) -> serde_json::Value {
+    let r = report.stats.rejections;
+    if report.method == crate::simulate::Method::Hht {
+        return serde_json::Value::Null;
+    }
+    serde_json::json!({
+        "error": r.error,
+        "newton_diverged": r.newton_diverged,
+        "newton_slow": r.newton_slow,
+        "singular": r.singular,
+    })
+}
+
 /// The machine-readable result, one JSON object.
 pub fn json(report: &Report) -> serde_json::Value {
     let map = |suffix: &str, values: &[f64]| {
@@ -175,12 +190,7 @@ pub fn json(report: &Report) -> serde_json::Value {
         "jacobians": report.stats.jacobians,
         "factorizations": report.stats.factorizations,
         "node_landings": report.stats.landings,
-        "rejections": {
-            "error": report.stats.rejections.error,
-            "newton_diverged": report.stats.rejections.newton_diverged,
-            "newton_slow": report.stats.rejections.newton_slow,
-            "singular": report.stats.rejections.singular,
-        },
+        "rejections": rejections(report),
         "newton_rounding_converged": report.stats.rounding_converged,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,

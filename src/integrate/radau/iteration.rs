@@ -1,6 +1,9 @@
 //! The simplified Newton iteration on the stage accelerations.
 
 use super::{Radau, State, MAX_ITERATIONS};
+use crate::dynamics::{DynamicsError, SecondOrderSystem};
+use crate::linalg::Factorization;
+use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 /// How many units of rounding of the residual's terms an increment may carry and still count
 /// as converged (HHT-alpha's rule): below that, the increments are the noise of the
@@ -10,9 +13,6 @@ const ROUNDING_UNITS: f64 = 8.0;
 /// estimate must stay below 1: RADAU5's loosest `FNEWT`. A larger floor means the step is
 /// too long for the residual's precision, and it is retried shorter.
 const ROUNDING_CAP: f64 = 0.03;
-use crate::dynamics::{DynamicsError, SecondOrderSystem};
-use crate::linalg::Factorization;
-use crate::model::{Allocator, DefaultAllocator, Dim, Matrix, Vector};
 
 impl<D: Dim> Radau<D>
 where

@@ -16,8 +16,8 @@
 //! (`gamma`, `alpha +- i beta` the eigenvalues of `A^-1`): Newton's matrix of HHT-alpha's step
 //! with other coefficients, so both are factored in the arrow pattern on a mesh (the complex one
 //! as a real matrix of 2 x 2 blocks, `complex`). The
-//! blocks `M`, `K_t`, `C` are kept across steps while Newton converges quickly; only the
-//! factorisations follow the step size.
+//! blocks `M`, `K_t`, `C` are kept across steps while Newton converges quickly and rebuilt when
+//! an iteration on them fails; only the factorisations follow the step size.
 //!
 //! The error estimate is RADAU5's, `(I - h gamma0 J)^-1 (gamma0 h f(y0) + sum e_i Z_i)`, on
 //! `q` and `q'`, solved with the real factors (the `q'` block eliminated); the step follows

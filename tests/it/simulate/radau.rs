@@ -102,8 +102,15 @@ fn radau_meets_its_tolerance_on_a_large_amplitude_pendulum() {
         let error = (end.q - tight.q)
             .amax()
             .max((end.qd - tight.qd).amax() / 5.0);
-        let steps = radau.stats().accepted;
-        eprintln!("rtol {rtol:e}: {steps} steps, error {error:e}, energy drift {drift:e}");
+        let stats = radau.stats();
+        eprintln!("rtol {rtol:e}: {stats:?}, error {error:e}, energy drift {drift:e}");
+        // Every rejection has one cause.
+        let causes = stats.rejections;
+        assert_eq!(
+            causes.error + causes.newton_diverged + causes.newton_slow + causes.singular,
+            stats.rejected,
+            "{stats:?}"
+        );
         // Four swings of a global error that the local tolerance only bounds per step.
         assert!(
             error < 100.0 * rtol && drift < 10.0 * rtol,
