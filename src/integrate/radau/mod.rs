@@ -16,8 +16,8 @@
 //! (`gamma`, `alpha +- i beta` the eigenvalues of `A^-1`): Newton's matrix of HHT-alpha's step
 //! with other coefficients, so both are factored in the arrow pattern on a mesh (the complex one
 //! as a real matrix of 2 x 2 blocks, `complex`). The
-//! blocks `M`, `K_t`, `C` are kept across steps while Newton converges quickly; only the
-//! factorisations follow the step size.
+//! blocks `M`, `K_t`, `C` are kept across steps while Newton converges quickly and rebuilt when
+//! an iteration on them fails; only the factorisations follow the step size.
 //!
 //! The error estimate is RADAU5's, `(I - h gamma0 J)^-1 (gamma0 h f(y0) + sum e_i Z_i)`, on
 //! `q` and `q'`, solved with the real factors (the `q'` block eliminated); the step follows
@@ -41,6 +41,7 @@ use crate::linalg::ArrowShape;
 use crate::linalg::{NewtonSolver, Singular};
 use crate::model::{Allocator, Const, DefaultAllocator, Dim, Matrix, Vector};
 use complex::ComplexSolver;
+use iteration::NewtonFailure;
 use linear::Blocks;
 use tableau::Tableau;
 
@@ -347,6 +348,7 @@ where
             }
             if self.factored != Some(h) && !self.factor(h) {
                 self.stats.rejected += 1;
+                self.stats.rejections.singular += 1;
                 self.rejected = true;
                 landing = None;
                 self.h = 0.5 * h;
@@ -357,12 +359,20 @@ where
             }
             let iterations = match self.solve(sys, h)? {
                 Ok(n) => n,
-                Err(ratio) => {
+                Err(failure) => {
+                    let ratio = failure.ratio();
                     self.stats.rejected += 1;
+                    match failure {
+                        NewtonFailure::Diverged => self.stats.rejections.newton_diverged += 1,
+                        NewtonFailure::Slow(_) => self.stats.rejections.newton_slow += 1,
+                    }
                     self.rejected = true;
                     landing = None;
                     self.h = h * ratio;
-                    if ratio <= 0.5 && !self.fresh {
+                    // RADAU5's rule: a failed iteration on kept blocks rebuilds them before the
+                    // retry (a kept Jacobian that no longer contracts fails again at every
+                    // shorter step).
+                    if !self.fresh {
                         self.form_blocks(sys)?;
                     }
                     continue;
@@ -385,6 +395,7 @@ where
             let mut quot = (err.powf(0.25) / fac).clamp(1.0 / GROW_MAX, SHRINK_MAX);
             if !err.is_finite() || err >= 1.0 {
                 self.stats.rejected += 1;
+                self.stats.rejections.error += 1;
                 landing = None;
                 self.h = if self.first || !err.is_finite() {
                     0.1 * h
