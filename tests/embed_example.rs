@@ -3,8 +3,11 @@
 //!
 //! It builds in this workspace's target directory with this workspace's profiles appended to
 //! its manifest, so the registry crates the workspace's own tests compiled (nalgebra, syn and
-//! the rest) are reused instead of built again. This workspace's own crates do compile again
-//! (about two minutes on two cores): outside their workspace cargo gives them other metadata.
+//! the rest) are reused instead of built again. This workspace's own crates do compile again:
+//! outside their workspace cargo gives them other metadata (it hashes a path dependency's
+//! path relative to the workspace root). As they compile anyway, they compile without the
+//! optimisation the workspace's tests give them: the example derives one small model and runs
+//! it for 5 s, and optimising the generator and the runtime costs more than it saves.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -46,13 +49,15 @@ fn absolute_paths(manifest: &str, base: &Path) -> String {
 }
 
 /// The `[profile...]` tables of a manifest, so that a crate built with them compiles its
-/// dependencies exactly as the workspace does.
+/// registry dependencies exactly as the workspace does; the tables of the workspace's own
+/// crates (`[profile.dev.package.flexlink...]`) are left out, see the module's comment.
 fn profiles(manifest: &str) -> String {
     let mut out = String::from("\n");
     let mut inside = false;
     for line in manifest.lines() {
         if line.starts_with('[') {
-            inside = line.starts_with("[profile.");
+            inside =
+                line.starts_with("[profile.") && !line.starts_with("[profile.dev.package.flexlink");
         }
         if inside {
             out.push_str(line);
