@@ -207,8 +207,7 @@ impl<D: Dim> InterpretedModel<D> {
             mesh,
             buffers: RefCell::new(buffers),
             structure: eom
-                .elements
-                .as_ref()
+                .elements()
                 .map(|el| ArrowShape::hermite(n, el.field_start, el.elements))
                 .filter(ArrowShape::is_valid),
         })

@@ -224,7 +224,7 @@ struct Equations {
 
 fn equations_on(eom: &EquationsOfMotion, element: Option<usize>) -> Equations {
     let coords = eom.time_coordinates();
-    let piece = element.and_then(|e| eom.regions.as_ref().map(|r| &r.pieces[e]));
+    let piece = element.and_then(|e| eom.regions().map(|r| &r.pieces[e]));
     let mass = plus(&eom.mass, piece.map(|p| p.mass.as_slice()));
     let stiffness = plus(&eom.stiffness, piece.map(|p| p.stiffness.as_slice()));
     let rhs: Vec<Expr> = match piece {
@@ -364,7 +364,7 @@ pub fn linearize(
     let m_in = inputs.len();
 
     // The element holding the state, then M, K and r with its terms added.
-    let element = match &eom.regions {
+    let element = match eom.regions() {
         Some(regions) => Some(eom.element(regions, env)?),
         None => None,
     };

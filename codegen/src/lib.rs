@@ -71,7 +71,9 @@ pub mod equations {
     pub use crate::mechanics::jacobian;
     pub use crate::mechanics::mesh::locate;
     pub use crate::mechanics::solve::solve_positive_definite;
-    pub use crate::mechanics::{ElementEquations, PieceEquations, RegionEquations};
+    pub use crate::mechanics::{
+        ElementEquations, Form, PieceEquations, RegionEquations, Selection,
+    };
 }
 
 /// The emitters' finer entry points: split and stub items for the procedural macro, the C

@@ -55,7 +55,7 @@ fn base(eom: &EquationsOfMotion) -> PieceEquations {
 
 /// Where each element's extra terms hold, e.g. `0 <= u <= 1/8*l`.
 fn element_ranges(eom: &EquationsOfMotion) -> Vec<(String, &PieceEquations)> {
-    let Some(regions) = &eom.regions else {
+    let Some(regions) = eom.regions() else {
         return Vec::new();
     };
     let var = &eom.coordinates[regions.coordinate].name.name;
@@ -186,7 +186,7 @@ fn json(eom: &EquationsOfMotion) -> serde_json::Value {
         "kinetic_energy": eom.kinetic.to_string(),
         "potential_energy": eom.potential.to_string(),
         "outputs": eom.outputs.iter().map(|(d, e)| json!({"name": d.name.name, "expression": e.to_string()})).collect::<Vec<_>>(),
-        "regions": eom.regions.as_ref().map(|r| json!({
+        "regions": eom.regions().map(|r| json!({
             "coordinate": eom.coordinates[r.coordinate].name.name,
             "breaks": r.breaks.iter().map(|b| b.to_string()).collect::<Vec<_>>(),
             "pieces": r.pieces.iter().map(|p| json!({

@@ -154,7 +154,7 @@ pub struct LoweredModel {
 impl LoweredModel {
     /// Lowers every kernel of `eom`; a model on a mesh is refused.
     pub fn new(eom: &EquationsOfMotion) -> Result<Self, JitModelError> {
-        if eom.regions.is_some() || eom.elements.is_some() {
+        if !matches!(eom.form, flexlink_codegen::equations::Form::Lumped) {
             return Err(JitModelError::Mesh {
                 model: eom.name.clone(),
             });

@@ -259,9 +259,10 @@ impl MeshAssembly {
     pub(crate) fn new(
         eom: &EquationsOfMotion,
     ) -> Result<Option<(AssembledMesh<MeshAssembly>, Program)>, CseError> {
-        let (Some(el), Some(kernels)) = (&eom.elements, MeshKernels::new(eom)?) else {
+        let Some(el) = eom.elements() else {
             return Ok(None);
         };
+        let kernels = MeshKernels::new(eom, el)?;
         let MeshKernels {
             element,
             particle,

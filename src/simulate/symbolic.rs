@@ -77,8 +77,7 @@ impl<D: Dim> DerivedModel<D> {
     /// The selecting coordinate of the mesh, by name.
     fn mesh_coordinate(&self) -> String {
         self.eom
-            .regions
-            .as_ref()
+            .regions()
             .and_then(|r| self.coordinates.get(r.coordinate))
             .cloned()
             .unwrap_or_else(|| "?".into())
@@ -90,7 +89,7 @@ impl<D: Dim> DerivedModel<D> {
         &self,
         env: &dyn Fn(&str) -> Option<f64>,
     ) -> (Option<usize>, Result<(), StateError>) {
-        let Some(regions) = &self.eom.regions else {
+        let Some(regions) = self.eom.regions() else {
             return (None, Ok(()));
         };
         let last = regions.pieces.len().saturating_sub(1);
@@ -222,7 +221,7 @@ where
         out.kinetic = value(&self.eom.kinetic)?;
         out.potential = value(&self.eom.potential)?;
         // Outside the mesh the end element extrapolates; `check_state` reports the state.
-        let (Some(e), Some(regions)) = (self.element(&env).0, &self.eom.regions) else {
+        let (Some(e), Some(regions)) = (self.element(&env).0, self.eom.regions()) else {
             return Ok(());
         };
         let Some(piece) = regions.pieces.get(e) else {
@@ -241,7 +240,7 @@ where
     }
 
     fn element(&self, q: &Vector<D>) -> Option<usize> {
-        self.eom.regions.as_ref()?;
+        self.eom.regions()?;
         let env = self.lookup(q, None, None);
         match self.element(&env) {
             (Some(e), Ok(())) => Some(e),
@@ -250,7 +249,7 @@ where
     }
 
     fn check_state(&self, q: &Vector<D>) -> Result<(), StateError> {
-        if self.eom.regions.is_none() {
+        if self.eom.regions().is_none() {
             return Ok(());
         }
         let env = self.lookup(q, None, None);

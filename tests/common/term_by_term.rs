@@ -110,13 +110,12 @@ fn reference(
 ) -> Reference {
     let exact_env = |name: &str| env(name).and_then(Rational::from_f64);
     let exact = whole.evaluate_exact(&exact_env).expect("evaluates exactly");
-    let piece = whole.regions.as_ref().map(|regions| {
+    let piece = whole.regions().map(|regions| {
         let e = whole.element(regions, env).expect("on the mesh");
         &regions.pieces[e]
     });
     let elements = lean
-        .elements
-        .as_ref()
+        .elements()
         .expect("the model has element equations")
         .assemble_by(&lean.coordinate_names(), env, &|e, env| {
             Ok(magnitude(e, env))

@@ -107,9 +107,7 @@ fn element_items(
     names: &Names,
     limit: usize,
 ) -> Result<TokenStream, EmitError> {
-    let el = eom.elements.as_ref().ok_or_else(|| EmitError::MovingMesh {
-        model: eom.name.clone(),
-    })?;
+    let el = &mesh.equations;
     let plan = ElementMesh::new(eom, el, mesh, limit)?;
     let (assembled, jacobians) = assemblies(&plan, mesh, names, limit);
     let consts = element_mesh_items(&plan, names);

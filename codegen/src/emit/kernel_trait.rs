@@ -155,7 +155,7 @@ pub(crate) fn kernel_trait_items(eom: &EquationsOfMotion, kernels: &Kernels) -> 
 /// two neighbouring nodes), and every other coordinate borders it. Nothing for a model without
 /// a mesh, which keeps the trait's default `None`.
 fn mass_structure(eom: &EquationsOfMotion) -> Option<TokenStream> {
-    let el = eom.elements.as_ref()?;
+    let el = eom.elements()?;
     let band = el.field_start..el.field_start + 2 * el.elements;
     let border = eom
         .coordinate_names()

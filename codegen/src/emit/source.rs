@@ -235,6 +235,7 @@ pub fn expand_model(file: &str, text: &str, max_operations: usize) -> Expansion 
 mod tests {
     use super::*;
     use crate::emit::body::MAX_OPERATIONS_PER_FUNCTION;
+    use crate::mechanics::Form;
 
     /// A fresh directory under the system's temporary directory.
     fn scratch(name: &str) -> std::path::PathBuf {
@@ -252,15 +253,20 @@ mod tests {
             let model = crate::lang::sema::Model::from_source(&text).expect("checks");
             let full = EquationsOfMotion::derive(&model);
             let lean = EquationsOfMotion::derive_for_kernels(&model);
-            let lean_regions = lean.regions.as_ref().expect("mesh");
-            // Not vacuous: the pieces were skipped, and the full derivation has them.
-            assert!(lean_regions.pieces.is_empty());
-            let full_regions = full.regions.as_ref().expect("mesh");
+            // Not vacuous: the lean form holds the element alone, the whole one every piece.
+            let Form::Elements {
+                selection: Some(selection),
+                ..
+            } = &lean.form
+            else {
+                panic!("a mesh held as its element: {:?}", lean.form);
+            };
+            let full_regions = full.regions().expect("mesh");
             assert_eq!(
                 full_regions.pieces.len(),
                 elements.parse::<usize>().unwrap()
             );
-            assert_eq!(lean_regions.breaks, full_regions.breaks);
+            assert_eq!(selection.breaks, full_regions.breaks);
             let rust = |eom: &EquationsOfMotion| crate::emit::workspace::kernel_file(eom, "m.flex");
             assert_eq!(
                 rust(&lean).unwrap(),

@@ -32,6 +32,10 @@ pub struct ElementKernelSet {
 /// The kernels of a mesh model: the element, the particle on its element and the rest.
 #[derive(Clone, Debug)]
 pub struct MeshKernels {
+    /// The element equations these kernels were lowered from (the mesh's sizes, its
+    /// degree-of-freedom rule and the particle's coordinate), so that a printer needs nothing
+    /// else of the equations' form.
+    pub equations: ElementEquations,
     /// The beam element's terms.
     pub element: ElementKernelSet,
     /// The particle's terms on the element that holds it.
@@ -68,11 +72,8 @@ pub(crate) struct ShapeKernels {
 }
 
 impl MeshKernels {
-    /// The kernels of a model with element equations; `None` without them.
-    pub fn new(eom: &EquationsOfMotion) -> Result<Option<MeshKernels>, CseError> {
-        let Some(el) = &eom.elements else {
-            return Ok(None);
-        };
+    /// The kernels of the element equations `el` of the mesh model `eom`.
+    pub fn new(eom: &EquationsOfMotion, el: &ElementEquations) -> Result<MeshKernels, CseError> {
         let element =
             ElementKernelSet::new(eom, el, (&el.beam, &[]), (&el.element_jacobian(), &[]))?;
         // M, K, r, T and V, and their derivatives, over the values at the particle when they
@@ -158,7 +159,8 @@ impl MeshKernels {
             slots: Vec::new(),
             elements: None,
         };
-        Ok(Some(MeshKernels {
+        Ok(MeshKernels {
+            equations: el.clone(),
             change: ChangeKernels::new(eom, el, &el.beam)?,
             geometry,
             shapes,
@@ -177,7 +179,7 @@ impl MeshKernels {
                     elements: None,
                 },
             ],
-        }))
+        })
     }
 }
 

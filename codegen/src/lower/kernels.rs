@@ -5,7 +5,7 @@ use crate::lower::accelerations::Accelerations;
 use crate::lower::dag::CseError;
 use crate::lower::element::MeshKernels;
 use crate::lower::kernel::Kernel;
-use crate::mechanics::EquationsOfMotion;
+use crate::mechanics::{EquationsOfMotion, Form};
 
 /// The kernels of a model: fused, mass alone, mass and right-hand side, forces, dissipation.
 #[derive(Clone, Debug)]
@@ -38,27 +38,36 @@ pub struct Kernels {
 }
 
 impl Kernels {
-    /// Builds all kernels of a model: on a mesh, element kernels and the terms outside the
-    /// elements, whatever the number of elements.
+    /// Builds all kernels of a model: on a mesh with a generic element (in either mesh form),
+    /// element kernels and the terms outside the elements, whatever the number of elements;
+    /// otherwise the kernels of the whole model ([`Kernels::term_by_term`]).
     pub fn new(eom: &EquationsOfMotion) -> Result<Kernels, CseError> {
-        if let Some(mesh) = MeshKernels::new(eom)? {
-            let [fused, mass_rhs, mass, forces] = mesh.rest.clone();
-            return Ok(Kernels {
-                fused,
-                mass,
-                mass_rhs,
-                forces,
-                dissipation: Kernel::dissipation(eom)?,
-                jacobians: Some(mesh.rest_jacobians.clone()),
-                shapes: match mesh.shapes {
-                    Some(_) => None,
-                    None => Some(Kernel::shapes(eom)?),
-                },
-                mesh: Some(mesh),
-                accelerations: None,
-            });
-        }
-        Kernels::term_by_term(eom)
+        let el = match &eom.form {
+            Form::Elements { elements, .. }
+            | Form::Whole {
+                elements: Some(elements),
+                ..
+            } => elements,
+            Form::Lumped | Form::Whole { elements: None, .. } => {
+                return Kernels::term_by_term(eom);
+            }
+        };
+        let mesh = MeshKernels::new(eom, el)?;
+        let [fused, mass_rhs, mass, forces] = mesh.rest.clone();
+        Ok(Kernels {
+            fused,
+            mass,
+            mass_rhs,
+            forces,
+            dissipation: Kernel::dissipation(eom)?,
+            jacobians: Some(mesh.rest_jacobians.clone()),
+            shapes: match mesh.shapes {
+                Some(_) => None,
+                None => Some(Kernel::shapes(eom)?),
+            },
+            mesh: Some(mesh),
+            accelerations: None,
+        })
     }
 
     /// The kernels of the whole model with one program per mesh element for the terms that
@@ -74,7 +83,8 @@ impl Kernels {
             mesh: None,
             jacobians: Some(Kernel::jacobians(eom)?),
             shapes: Some(Kernel::shapes(eom)?),
-            accelerations: match eom.regions {
+            // With a coordinate on the mesh, M and r differ by element: no one fused solve.
+            accelerations: match eom.regions() {
                 None => Some(Accelerations::new(eom)?),
                 Some(_) => None,
             },

@@ -4,41 +4,42 @@
 use crate::algebra::poly::Expr;
 use crate::lang::diagnostic::Diagnostic;
 
-use super::EquationsOfMotion;
+use super::{EquationsOfMotion, Form};
 
 impl EquationsOfMotion {
     /// The indices of coordinates whose row of the mass matrix is zero for every state (also
-    /// in every element of a mesh): nothing in the kinetic energy moves them. A mesh derived
-    /// for its kernels holds no pieces; its element terms say which coordinates they move.
+    /// in every element of a mesh): nothing in the kinetic energy moves them. A mesh held as
+    /// its generic element has no whole matrices: the element's, the particle's and the rest's
+    /// terms say which coordinates they move.
     pub fn massless_coordinates(&self) -> Vec<usize> {
         let zero_row = |m: &Vec<Vec<Expr>>, i: usize| {
             m.get(i).is_none_or(|row| row.iter().all(|e| e.is_zero()))
         };
-        let without_pieces = self.regions.as_ref().is_some_and(|r| r.pieces.is_empty());
-        let moved_by_elements: Vec<usize> = match &self.elements {
-            Some(el) if without_pieces || self.mass.is_empty() => el.moved_coordinates(),
-            _ => Vec::new(),
-        };
-        // Without the whole model's matrices, the terms outside the elements give the rest.
-        let moved_by_rest: Vec<usize> = match &self.elements {
-            Some(el) if self.mass.is_empty() => el
-                .rest_coordinates
-                .iter()
-                .enumerate()
-                .filter(|&(i, _)| !zero_row(&el.rest.mass, i))
-                .map(|(_, &g)| g)
+        let all = 0..self.coordinates.len();
+        match &self.form {
+            Form::Lumped => all.filter(|&i| zero_row(&self.mass, i)).collect(),
+            Form::Whole { regions, .. } => all
+                .filter(|&i| zero_row(&self.mass, i))
+                .filter(|&i| {
+                    regions
+                        .as_ref()
+                        .is_none_or(|r| r.pieces.iter().all(|p| zero_row(&p.mass, i)))
+                })
                 .collect(),
-            _ => Vec::new(),
-        };
-        (0..self.coordinates.len())
-            .filter(|&i| zero_row(&self.mass, i) && moved_by_elements.binary_search(&i).is_err())
-            .filter(|i| moved_by_rest.binary_search(i).is_err())
-            .filter(|&i| {
-                self.regions
-                    .as_ref()
-                    .is_none_or(|r| r.pieces.iter().all(|p| zero_row(&p.mass, i)))
-            })
-            .collect()
+            Form::Elements { elements: el, .. } => {
+                let moved_by_elements = el.moved_coordinates();
+                let moved_by_rest: Vec<usize> = el
+                    .rest_coordinates
+                    .iter()
+                    .enumerate()
+                    .filter(|&(i, _)| !zero_row(&el.rest.mass, i))
+                    .map(|(_, &g)| g)
+                    .collect();
+                all.filter(|i| moved_by_elements.binary_search(i).is_err())
+                    .filter(|i| moved_by_rest.binary_search(i).is_err())
+                    .collect()
+            }
+        }
     }
 
     /// Warnings about equations that derive but cannot be integrated, each at the
@@ -76,8 +77,9 @@ mod tests {
     fn a_mesh_derived_for_its_kernels_finds_the_same_coordinates_without_inertia() {
         let full = EquationsOfMotion::from_source(BEAD).expect("derives");
         let lean = EquationsOfMotion::from_source_for_kernels(BEAD).expect("derives");
-        let pieces = |eom: &EquationsOfMotion| eom.regions.as_ref().map(|r| r.pieces.len());
-        assert_eq!((pieces(&full), pieces(&lean)), (Some(3), Some(0)));
+        let pieces = |eom: &EquationsOfMotion| eom.regions().map(|r| r.pieces.len());
+        assert_eq!((pieces(&full), pieces(&lean)), (Some(3), None));
+        assert!(matches!(lean.form, crate::mechanics::Form::Elements { .. }));
         let index = |name: &str| full.coordinates.iter().position(|c| c.name.name == name);
         let (u, z) = (index("u").expect("u"), index("z").expect("z"));
         // `u` moves only on the elements: the terms outside them leave its row zero.

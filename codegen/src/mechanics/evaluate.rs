@@ -145,7 +145,7 @@ impl EquationsOfMotion {
                 .map(|(_, e)| scalar(e))
                 .collect::<Result<_, _>>()?;
         }
-        if let Some(regions) = &self.regions {
+        if let Some(regions) = self.regions() {
             let piece = &regions.pieces[self.element_of(regions, env)?];
             let add = |a: &mut [T], b: Vec<T>| {
                 for (x, y) in a.iter_mut().zip(b) {

@@ -190,7 +190,7 @@ impl EquationsOfMotion {
     pub fn rhs_jacobian_block(&self, element: Option<usize>) -> Option<JacobianBlock> {
         let rhs = match element {
             None => &self.rhs,
-            Some(e) => &self.regions.as_ref()?.pieces.get(e)?.rhs,
+            Some(e) => &self.regions()?.pieces.get(e)?.rhs,
         };
         let coords = self.time_coordinates();
         Some(block_over(
@@ -205,7 +205,7 @@ impl EquationsOfMotion {
     /// The derivatives of element `e`'s extra terms on a mesh; `None` for a model without a
     /// mesh or an element it does not have.
     pub fn element_jacobian_block(&self, e: usize) -> Option<JacobianBlock> {
-        let piece = self.regions.as_ref()?.pieces.get(e)?;
+        let piece = self.regions()?.pieces.get(e)?;
         Some(block(self, &piece.mass, &piece.rhs))
     }
 
@@ -224,7 +224,7 @@ impl EquationsOfMotion {
 
     /// Every exact derivative: base, each mesh element, outputs.
     pub fn jacobians(&self) -> Jacobians {
-        let pieces = self.regions.as_ref().map_or(0, |r| r.pieces.len());
+        let pieces = self.regions().map_or(0, |r| r.pieces.len());
         Jacobians {
             base: block(self, &self.mass, &self.rhs),
             pieces: (0..pieces)
@@ -240,7 +240,7 @@ impl EquationsOfMotion {
         &self,
         env: &dyn Fn(&str) -> Option<Rational>,
     ) -> Result<Option<usize>, AlgebraError> {
-        match &self.regions {
+        match self.regions() {
             None => Ok(None),
             Some(regions) => self
                 .element(regions, &|name| env(name).map(|x| x.to_f64()))

@@ -28,11 +28,11 @@ impl EquationsOfMotion {
     ) -> Result<Linearization, AlgebraError> {
         let coords = self.time_coordinates();
         let n = coords.len();
-        let element = match &self.regions {
+        let element = match self.regions() {
             Some(regions) => Some(self.element(regions, env)?),
             None => None,
         };
-        let piece = element.and_then(|e| self.regions.as_ref().map(|r| &r.pieces[e]));
+        let piece = element.and_then(|e| self.regions().map(|r| &r.pieces[e]));
         let sum = |a: &Expr, b: Option<&Expr>| -> Result<f64, AlgebraError> {
             Ok(a.eval(env)? + b.map(|b| b.eval(env)).transpose()?.unwrap_or(0.0))
         };

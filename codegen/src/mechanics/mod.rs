@@ -6,6 +6,7 @@
 //! - [`evaluate`]: every expression at one state, one algorithm over any [`evaluate::Scalar`].
 //! - [`linearize`]: tangent stiffness and damping about a state.
 //! - [`mesh`]: which element holds a coordinate; the one rule every consumer of a mesh follows.
+//! - [`Form`]: lumped, or a mesh held whole or as its generic element.
 //! - [`element`]: the terms of one generic mesh element and their assembly over the mesh.
 //! - [`point`]: the same equations with the values at a particle kept as symbols.
 //! - [`solve`]: the exact `L D L^T` solve of `M x = b`.
@@ -14,6 +15,7 @@
 mod check;
 pub(crate) mod element;
 pub(crate) mod evaluate;
+mod form;
 pub mod jacobian;
 pub(crate) mod lagrange;
 pub(crate) mod linearize;
@@ -29,6 +31,7 @@ use crate::lang::parse::Declaration;
 use crate::lang::sema::{Model, PointEnergy, Shape};
 
 pub use element::ElementEquations;
+pub use form::{Form, RegionEquations, Selection};
 use lagrange::lagrange;
 pub(crate) use point::PointEquations;
 
@@ -45,8 +48,8 @@ pub struct EquationsOfMotion {
     pub coordinates: Vec<Declaration>,
     /// Inputs with the coordinate index each acts on.
     pub inputs: Vec<(Declaration, usize)>,
-    /// Mass matrix M(q), symmetric. Empty (as are `stiffness` and `rhs`) on a mesh derived
-    /// for its kernels whose kernels are all element kernels: its terms are in `elements`.
+    /// Mass matrix M(q), symmetric; on a mesh the terms every element shares. Empty (as are
+    /// `stiffness` and `rhs`) in [`Form::Elements`], whose terms are the element's.
     pub mass: Vec<Vec<Expr>>,
     /// Constant stiffness K.
     pub stiffness: Vec<Vec<Expr>>,
@@ -69,12 +72,8 @@ pub struct EquationsOfMotion {
     pub shapes: Vec<Shape>,
     /// The truncation applied to M and r, if any.
     pub truncation: Option<(Vec<String>, i32)>,
-    /// Extra terms that hold while a coordinate lies in one mesh element (a particle on a
-    /// multi-element beam): the full equations there are these plus the ones above.
-    pub regions: Option<RegionEquations>,
-    /// On a mesh, the same equations as the terms of one generic element, the particle's terms
-    /// on its element and the terms outside the elements, with their assembly rule.
-    pub elements: Option<ElementEquations>,
+    /// Lumped, or on a mesh held whole or by its generic element: decided here, once.
+    pub form: Form,
     /// M, K, r, T and V again with the values at the particle kept as symbols (a model
     /// without a mesh whose energy reads a field at a coordinate), for the kernels: derived
     /// the first time a kernel reads them ([`EquationsOfMotion::point`]), since printing or
@@ -97,17 +96,6 @@ impl PartialEq for LazyPoint {
     fn eq(&self, other: &Self) -> bool {
         self.energy == other.energy && self.forces == other.forces
     }
-}
-
-/// The per-element parts of a model whose energy depends on the element holding a coordinate.
-#[derive(Clone, Debug, PartialEq)]
-pub struct RegionEquations {
-    /// Index of the selecting coordinate.
-    pub coordinate: usize,
-    /// The mesh nodes, increasing; element `e` is `breaks[e] <= q <= breaks[e + 1]`.
-    pub breaks: Vec<Expr>,
-    /// The terms added on each element.
-    pub pieces: Vec<PieceEquations>,
 }
 
 /// M, K, r, T and V of one energy contribution.
@@ -165,6 +153,47 @@ pub(crate) fn damped_forces(model: &Model, coords: &[TimeCoordinate]) -> (Vec<Ex
     (forces, power)
 }
 
+/// The truncation of a model as the Euler-Lagrange derivation takes it.
+fn truncation_of(model: &Model) -> Option<(&[String], i32)> {
+    model
+        .truncation
+        .as_ref()
+        .map(|(names, order)| (names.as_slice(), *order))
+}
+
+/// M, K, r, T and V of the whole model.
+fn whole_equations(model: &Model) -> PieceEquations {
+    let coords = model.time_coordinates();
+    let forces = damped_forces(model, &coords).0;
+    lagrange(
+        &coords,
+        &model.kinetic,
+        &model.potential,
+        &forces,
+        truncation_of(model),
+    )
+}
+
+/// The extra terms on each element of a coordinate on a mesh. The Euler-Lagrange operator is
+/// linear in the Lagrangian, so each element's extra energy gives extra terms derived on their
+/// own (no copy of the beam per element), on the machine's threads side by side.
+fn region_equations(model: &Model) -> Option<RegionEquations> {
+    let coords = model.time_coordinates();
+    model.regions.as_ref().map(|r| {
+        let no_force = vec![Expr::zero(); coords.len()];
+        let energies: Vec<(&Expr, &Expr)> = r.kinetic.iter().zip(&r.potential).collect();
+        RegionEquations {
+            coordinate: r.coordinate,
+            breaks: r.breaks.clone(),
+            pieces: crate::algebra::parallel::map(
+                &energies,
+                crate::algebra::parallel::threads(),
+                &|(t, v)| lagrange(&coords, t, v, &no_force, truncation_of(model)),
+            ),
+        }
+    })
+}
+
 impl EquationsOfMotion {
     /// Parses, checks and derives a model from its text in one call.
     pub fn from_source(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
@@ -172,11 +201,10 @@ impl EquationsOfMotion {
     }
 
     /// [`EquationsOfMotion::from_source`] for running the model on its kernels (what the
-    /// interpreter of a model file does): on a mesh whose kernels are all element kernels, the
-    /// particle's terms on each element are not derived, as the kernels assemble them from the
-    /// element's. Such a mesh's `regions` hold no pieces; the dense per-element pieces of
-    /// [`EquationsOfMotion::from_source`] grow as the cube of the number of elements (3.4 GB at
-    /// 256 elements).
+    /// interpreter of a model file does): a mesh whose kernels are all element kernels is held
+    /// in [`Form::Elements`], without the dense
+    /// per-element pieces of [`EquationsOfMotion::from_source`], which grow as the cube of the
+    /// number of elements (3.4 GB at 256 elements).
     pub fn from_source_for_kernels(text: &str) -> Result<EquationsOfMotion, Diagnostics> {
         Ok(EquationsOfMotion::derive_for_kernels(&Model::from_source(
             text,
@@ -193,104 +221,78 @@ impl EquationsOfMotion {
         Ok(EquationsOfMotion::derive(&model))
     }
 
-    /// Derives the equations of a checked model.
+    /// Derives the equations of a checked model: [`Form::Lumped`] without a mesh, a mesh held
+    /// [`Form::Whole`].
     pub fn derive(model: &Model) -> EquationsOfMotion {
-        EquationsOfMotion::derive_with(model, true)
-    }
-
-    /// [`EquationsOfMotion::derive`] for emission: on a mesh whose kernels are all element
-    /// kernels (the terms, their derivatives and the shapes), the particle's terms on each
-    /// element are not derived, as the emitted module assembles them from the element's. Its
-    /// `regions` then hold the mesh without pieces. A test checks the emitted files are the
-    /// same either way.
-    pub(crate) fn derive_for_kernels(model: &Model) -> EquationsOfMotion {
-        EquationsOfMotion::derive_with(model, false)
-    }
-
-    fn derive_with(model: &Model, every_piece: bool) -> EquationsOfMotion {
-        let coords = model.time_coordinates();
-        let truncation = model
-            .truncation
-            .as_ref()
-            .map(|(names, order)| (names.as_slice(), *order));
-        let (forces, dissipated_power) = damped_forces(model, &coords);
-        let whole = || {
-            lagrange(
-                &coords,
-                &model.kinetic,
-                &model.potential,
-                &forces,
-                truncation,
-            )
+        let (elements, regions) =
+            crate::algebra::parallel::join(&|| ElementEquations::derive(model), &|| {
+                region_equations(model)
+            });
+        let form = match (regions, elements) {
+            (None, None) => Form::Lumped,
+            (regions, elements) => Form::Whole { regions, elements },
         };
-        // The Euler-Lagrange operator is linear in the Lagrangian, so each element's extra
-        // energy gives extra terms derived on their own: no copy of the beam per element.
-        // They and the generic element's terms are independent of each other: on the
-        // machine's threads side by side.
-        let pieces = || {
-            model.regions.as_ref().map(|r| {
-                let no_force = vec![Expr::zero(); coords.len()];
-                let energies: Vec<(&Expr, &Expr)> = r.kinetic.iter().zip(&r.potential).collect();
-                RegionEquations {
+        EquationsOfMotion::assemble(model, whole_equations(model), form)
+    }
+
+    /// [`EquationsOfMotion::derive`] for the kernels: a mesh whose kernels are all element
+    /// kernels (the terms, their derivatives and the shapes) is held in [`Form::Elements`],
+    /// as the kernels assemble everything from the element's terms; any other model as
+    /// [`EquationsOfMotion::derive`] holds it. A test checks the emitted files are the same
+    /// either way.
+    pub(crate) fn derive_for_kernels(model: &Model) -> EquationsOfMotion {
+        let elements = ElementEquations::derive(model);
+        match elements {
+            Some(elements) if elements.shapes.is_some() || model.shapes.is_empty() => {
+                let selection = model.regions.as_ref().map(|r| Selection {
                     coordinate: r.coordinate,
                     breaks: r.breaks.clone(),
-                    pieces: crate::algebra::parallel::map(
-                        &energies,
-                        crate::algebra::parallel::threads(),
-                        &|(t, v)| lagrange(&coords, t, v, &no_force, truncation),
-                    ),
-                }
-            })
-        };
-        let (base, elements, regions) = if every_piece {
-            let (elements, regions) =
-                crate::algebra::parallel::join(&|| ElementEquations::derive(model), pieces);
-            (whole(), elements, regions)
-        } else {
-            let elements = ElementEquations::derive(model);
-            let by_elements = elements
-                .as_ref()
-                .is_some_and(|el| el.shapes.is_some() || model.shapes.is_empty());
-            match by_elements {
-                // Every kernel is an element kernel: the whole model's matrices (N x N, 1.6
-                // GB each at 4096 elements) are never read, so they are not derived.
-                true => {
-                    let regions = model.regions.as_ref().map(|r| RegionEquations {
-                        coordinate: r.coordinate,
-                        breaks: r.breaks.clone(),
-                        pieces: Vec::new(),
-                    });
-                    let lean = PieceEquations {
-                        mass: Vec::new(),
-                        stiffness: Vec::new(),
-                        rhs: Vec::new(),
-                        kinetic: model.kinetic.clone(),
-                        potential: model.potential.clone(),
-                    };
-                    (lean, elements, regions)
-                }
-                false => (whole(), elements, pieces()),
+                });
+                let lean = PieceEquations {
+                    mass: Vec::new(),
+                    stiffness: Vec::new(),
+                    rhs: Vec::new(),
+                    kinetic: model.kinetic.clone(),
+                    potential: model.potential.clone(),
+                };
+                let form = Form::Elements {
+                    elements,
+                    selection,
+                };
+                EquationsOfMotion::assemble(model, lean, form)
             }
-        };
+            elements => {
+                let form = match (region_equations(model), elements) {
+                    (None, None) => Form::Lumped,
+                    (regions, elements) => Form::Whole { regions, elements },
+                };
+                EquationsOfMotion::assemble(model, whole_equations(model), form)
+            }
+        }
+    }
+
+    /// The equations of `model` with `base`'s M, K, r, T and V, held in `form`.
+    fn assemble(model: &Model, base: PieceEquations, form: Form) -> EquationsOfMotion {
+        let coords = model.time_coordinates();
+        let (forces, dissipated_power) = damped_forces(model, &coords);
         EquationsOfMotion {
             name: model.name.clone(),
             doc: model.doc.clone(),
             parameters: model.parameters.clone(),
             coordinates: model.coordinates.clone(),
             inputs: model.inputs.clone(),
-            mass: base.mass.clone(),
-            stiffness: base.stiffness.clone(),
-            rhs: base.rhs.clone(),
-            kinetic: base.kinetic.clone(),
-            potential: base.potential.clone(),
+            mass: base.mass,
+            stiffness: base.stiffness,
+            rhs: base.rhs,
+            kinetic: base.kinetic,
+            potential: base.potential,
             forces: model.forces.clone(),
             dissipation: model.dissipation.clone(),
             dissipated_power,
             outputs: model.outputs.clone(),
             shapes: model.shapes.clone(),
             truncation: model.truncation.clone(),
-            regions,
-            elements,
+            form,
             point: LazyPoint {
                 energy: model.point.clone(),
                 forces,

@@ -254,7 +254,7 @@ mod tests {
     #[test]
     fn the_mesh_particle_derives_through_the_values_in_its_local_coordinate() {
         let eom = derive(include_str!("../../../model/beam_particle_8.flex"));
-        let el = eom.elements.as_ref().expect("element equations");
+        let el = eom.elements().expect("element equations");
         let point = el
             .particle_point
             .as_ref()
@@ -280,7 +280,7 @@ mod tests {
         for elements in ["1", "3", "8"] {
             let text = text.replace("elements 8", &format!("elements {elements}"));
             let eom = derive(&text);
-            let el = eom.elements.as_ref().expect("element equations");
+            let el = eom.elements().expect("element equations");
             let point = el.particle_point.as_ref().expect("values at the particle");
             let structured = point
                 .jacobian

@@ -191,7 +191,7 @@ mod tests {
     fn the_emitted_rule_places_every_coordinate_as_the_equations_do() {
         let text = include_str!("../../../tests/ui/mesh_model.flex");
         let eom = EquationsOfMotion::from_source(text).expect("model derives");
-        let el = eom.elements.as_ref().expect("element equations");
+        let el = eom.elements().expect("element equations");
         let rule = DofRule::beam();
         for e in 0..el.elements {
             for i in 0..el.coordinates.len() + 2 {

@@ -4,8 +4,8 @@
 use std::time::{Duration, Instant};
 
 use flexlink_codegen::{
-    language::MAX_DERIVATION_WORK, language::MAX_WORK, symbolic::work_done, EquationsOfMotion,
-    Limits, Model,
+    equations::Form, language::MAX_DERIVATION_WORK, language::MAX_WORK, symbolic::work_done,
+    EquationsOfMotion, Limits, Model,
 };
 
 /// Most time a refused blow-up may take, in the unoptimised test build.
@@ -144,7 +144,9 @@ fn a_mesh_of_1024_elements_derives_element_by_element_and_is_refused_term_by_ter
         .unwrap_or_else(|d| panic!("{}", d.render("m.flex", &mesh)));
     assert_eq!(model.coordinates.len(), 2 * 1024 + 2);
     let lean = EquationsOfMotion::from_source_for_kernels(&mesh).expect("derives");
-    let el = lean.elements.as_ref().expect("element equations");
+    let Form::Elements { elements: el, .. } = &lean.form else {
+        panic!("a mesh held as its generic element");
+    };
     assert!(lean.mass.is_empty() && lean.stiffness.is_empty());
     // The terms outside the elements read the hub angle and the particle only.
     assert_eq!(el.rest_coordinates.len(), 2);

@@ -49,13 +49,10 @@ fn scale(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> f64 {
 fn check(n: usize, hub: bool, states: usize) {
     let text = beam_particle(n, hub);
     let eom = EquationsOfMotion::from_source(&text).expect("model derives");
-    let el = eom
-        .elements
-        .as_ref()
-        .expect("the model has element equations");
+    let el = eom.elements().expect("the model has element equations");
     assert_eq!(el.elements, n);
     let names = eom.coordinate_names();
-    let regions = eom.regions.as_ref().expect("a particle on the mesh");
+    let regions = eom.regions().expect("a particle on the mesh");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ n as u64);
     let mut seen = vec![0usize; n];
     for k in 0..states {
@@ -137,7 +134,10 @@ fn assembled_element_terms_equal_the_model_on_sixty_four_elements() {
 fn the_element_terms_do_not_depend_on_the_number_of_elements() {
     let a = EquationsOfMotion::from_source(&beam_particle(2, false)).expect("derives");
     let b = EquationsOfMotion::from_source(&beam_particle(64, false)).expect("derives");
-    let (a, b) = (a.elements.expect("elements"), b.elements.expect("elements"));
+    let (a, b) = (
+        a.elements().expect("elements"),
+        b.elements().expect("elements"),
+    );
     assert_eq!(a.beam, b.beam);
     assert_eq!(a.particle, b.particle);
     assert_ne!(a.step, b.step);

@@ -48,8 +48,8 @@ fn scale(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> f64 {
 
 fn check(n: usize, states: usize) {
     let eom = EquationsOfMotion::from_source(&beam_particle(n)).expect("model derives");
-    let el = eom.elements.as_ref().expect("element equations");
-    let regions = eom.regions.as_ref().expect("a particle on the mesh");
+    let el = eom.elements().expect("element equations");
+    let regions = eom.regions().expect("a particle on the mesh");
     let base = eom.jacobian_block();
     let pieces: Vec<_> = (0..n)
         .map(|e| eom.element_jacobian_block(e).expect("an element block"))

@@ -35,7 +35,7 @@ fn derive(text: &str) -> EquationsOfMotion {
 }
 
 fn total_mass(eom: &EquationsOfMotion, element: usize) -> Vec<Vec<Expr>> {
-    let piece = &eom.regions.as_ref().unwrap().pieces[element];
+    let piece = &eom.regions().unwrap().pieces[element];
     eom.mass
         .iter()
         .zip(&piece.mass)
@@ -44,7 +44,7 @@ fn total_mass(eom: &EquationsOfMotion, element: usize) -> Vec<Vec<Expr>> {
 }
 
 fn total_rhs(eom: &EquationsOfMotion, element: usize) -> Vec<Expr> {
-    let piece = &eom.regions.as_ref().unwrap().pieces[element];
+    let piece = &eom.regions().unwrap().pieces[element];
     eom.rhs.iter().zip(&piece.rhs).map(|(a, b)| a + b).collect()
 }
 
@@ -73,7 +73,7 @@ fn node_coordinates_and_element_selection() {
         eom.coordinate_names(),
         ["q1", "q2", "q3", "q4", "q5", "q6", "u", "theta"]
     );
-    let regions = eom.regions.as_ref().unwrap();
+    let regions = eom.regions().unwrap();
     assert_eq!(regions.breaks, vec![e("0"), e("1/3*l"), e("2/3*l"), e("l")]);
     assert_eq!(regions.coordinate, 6);
     // The tip output is the last node's deflection.
@@ -110,7 +110,7 @@ fn node_coordinates_and_element_selection() {
 fn equations_are_continuous_across_nodes() {
     for exact in [false, true] {
         let eom = derive(&beam_particle(4, exact));
-        let breaks = &eom.regions.as_ref().unwrap().breaks;
+        let breaks = &eom.regions().unwrap().breaks;
         for k in 1..4 {
             let at = |x: &Expr| x.subs("u", &breaks[k]).unwrap();
             let (left, right) = (total_mass(&eom, k - 1), total_mass(&eom, k));

@@ -64,7 +64,7 @@ fn the_model_declares_the_names_other_tools_use() {
             "tip_deflection2"
         ]
     );
-    assert!(eom.regions.is_none());
+    assert!(eom.regions().is_none());
 }
 
 /// The model writes each link's velocities in its own base frame; their length is the

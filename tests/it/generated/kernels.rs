@@ -373,10 +373,7 @@ fn element_sizes(
     eom: &EquationsOfMotion,
     env: &dyn Fn(&str) -> Option<f64>,
 ) -> flexlink_codegen::NumericEquations {
-    let el = eom
-        .elements
-        .as_ref()
-        .expect("the model has element equations");
+    let el = eom.elements().expect("the model has element equations");
     match el.assemble_by(&eom.coordinate_names(), env, &|e, env| Ok(scale(e, env))) {
         Ok(sizes) => sizes,
         Err(err) => panic!("element terms do not evaluate: {err}"),
@@ -417,7 +414,7 @@ fn beam_particle_8_agrees_with_the_exact_expressions_in_every_element() {
     use flexlink::kernels::BeamParticle8;
     use flexlink_kernels::beam_particle_8 as k;
     let eom = source("beam_particle_8.flex");
-    let regions = eom.regions.as_ref().expect("the model has a mesh");
+    let regions = eom.regions().expect("the model has a mesh");
     assert_eq!(
         (k::N, k::ELEMENTS, k::ELEMENT_COORDINATE),
         (18, 8, Some(k::U))
@@ -547,7 +544,7 @@ fn beam_particle_8_outside_the_mesh_extrapolates_and_is_reported() {
     };
     assert!(interpreted.set_parameters(&values).is_ok());
     assert!(adapter.set_parameters(&values).is_ok());
-    let regions = eom.regions.as_ref().expect("the model has a mesh");
+    let regions = eom.regions().expect("the model has a mesh");
     for (u, end) in [(1.3, 7), (-0.2, 0)] {
         let mut q = [0.1; k::N];
         q[k::U] = u;

@@ -67,7 +67,7 @@ impl State {
     /// `k % n` otherwise; `u` is coordinate `iu`.
     fn new(eom: &EquationsOfMotion, rng: &mut Rng, k: usize, iu: usize) -> State {
         let n = eom.coordinates.len();
-        let elements = eom.elements.as_ref().map_or(1, |el| el.elements);
+        let elements = eom.elements().map_or(1, |el| el.elements);
         let params = vec![
             rng.range(0.3, 1.0),
             rng.range(5.0, 30.0),
@@ -128,7 +128,7 @@ type Exact = (JacobianBlock, Vec<JacobianBlock>);
 
 /// The term-by-term blocks of `eom`.
 fn exact(eom: &EquationsOfMotion) -> Exact {
-    let elements = eom.regions.as_ref().map_or(0, |r| r.pieces.len());
+    let elements = eom.regions().map_or(0, |r| r.pieces.len());
     let pieces = (0..elements)
         .map(|e| eom.element_jacobian_block(e).expect("an element block"))
         .collect();
@@ -147,7 +147,7 @@ fn check(
     worst: &mut [f64; 2],
 ) {
     let env = s.env(eom);
-    let regions = eom.regions.as_ref().expect("a particle on the mesh");
+    let regions = eom.regions().expect("a particle on the mesh");
     let e = eom.element(regions, &env).expect("on the mesh");
     let (base, piece) = (&exact.0, &exact.1[e]);
     let want = base.evaluate(&env).expect("evaluates");
@@ -193,12 +193,12 @@ fn differences(
     let n = eom.coordinates.len();
     let e = {
         let env = s.env(eom);
-        let regions = eom.regions.as_ref().expect("a particle on the mesh");
+        let regions = eom.regions().expect("a particle on the mesh");
         eom.element(regions, &env).expect("on the mesh")
     };
     // The particle's terms are polynomials in `s_e = (u - x_e) / h_e`: the step is a fixed
     // fraction of the element, so that the stencils' truncation does not grow with `N`.
-    let h_e = s.params[2] / eom.elements.as_ref().expect("elements").elements as f64;
+    let h_e = s.params[2] / eom.elements().expect("elements").elements as f64;
     let on_node = {
         let r = s.q[iu] / h_e;
         (r - r.round()).abs() < 1e-12
@@ -388,7 +388,7 @@ fn interpreted_jacobians_on_sixty_four_elements_match_differences_and_the_elemen
         .position(|c| *c == "u")
         .expect("u");
     let mut model = InterpretedModel::<Dyn>::new(&eom).expect("lowers");
-    let el = eom.elements.as_ref().expect("element equations");
+    let el = eom.elements().expect("element equations");
     let rhs_blocks: Exact = (
         eom.rhs_jacobian_block(None).expect("the base block"),
         (0..64)
@@ -423,7 +423,7 @@ fn interpreted_jacobians_on_sixty_four_elements_match_differences_and_the_elemen
         ];
         // The interpreter evaluates the term-by-term expansions: `dr/dq` and `dr/dq'` agree
         // with the element assembly to the rounding of those terms' magnitudes.
-        let regions = eom.regions.as_ref().expect("a particle on the mesh");
+        let regions = eom.regions().expect("a particle on the mesh");
         let e = eom.element(regions, &env).expect("on the mesh");
         let (base, piece) = (&rhs_blocks.0, &rhs_blocks.1[e]);
         for b in 0..2 {

@@ -180,8 +180,12 @@ fn a_mesh_file_is_interpreted_from_the_derivation_without_pieces_bit_for_bit() {
     // What the loader derives holds no dense per-element pieces; the full derivation does.
     let full = EquationsOfMotion::from_source(&text).unwrap();
     let lean = EquationsOfMotion::from_source_for_kernels(&text).unwrap();
-    let pieces = |eom: &EquationsOfMotion| eom.regions.as_ref().map(|r| r.pieces.len());
-    assert_eq!((pieces(&full), pieces(&lean)), (Some(8), Some(0)));
+    let pieces = |eom: &EquationsOfMotion| eom.regions().map(|r| r.pieces.len());
+    assert_eq!((pieces(&full), pieces(&lean)), (Some(8), None));
+    assert!(matches!(
+        lean.form,
+        flexlink::codegen::equations::Form::Elements { .. }
+    ));
     assert!(lean.massless_coordinates().is_empty());
     let params = [0.5, 20.0, 1.0, 0.1, 9.81];
     let mut models = [&full, &lean].map(|eom| InterpretedModel::<Dyn>::new(eom).unwrap());

@@ -41,7 +41,7 @@ const PARAMS: [(&str, f64); 5] = [
 #[test]
 fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_nodes() {
     let eom = five_elements();
-    let regions = eom.regions.clone().expect("a mesh model");
+    let regions = eom.regions().cloned().expect("a mesh model");
     let names: Vec<String> = eom
         .coordinate_names()
         .iter()
@@ -111,7 +111,7 @@ fn derived_accelerations_match_the_evaluated_equations_in_every_element_and_at_n
 #[test]
 fn outside_the_mesh_the_end_element_extrapolates_and_the_state_is_reported() {
     let eom = five_elements();
-    let regions = eom.regions.clone().unwrap();
+    let regions = eom.regions().cloned().unwrap();
     let mut model = DerivedModel::<Const<12>>::new(eom.clone()).unwrap();
     let order: Vec<f64> = model
         .parameters()

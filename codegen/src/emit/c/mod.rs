@@ -86,9 +86,7 @@ fn items(
 ) -> Result<Items, EmitError> {
     let mut functions = params_functions(eom, cn);
     if let Some(mesh) = &kernels.mesh {
-        let el = eom.elements.as_ref().ok_or_else(|| EmitError::MovingMesh {
-            model: eom.name.clone(),
-        })?;
+        let el = &mesh.equations;
         let m = mesh_model(eom, el, mesh, names, cn, limit)?;
         functions.extend(m.functions);
         let forces = KernelFunction {
