@@ -225,7 +225,7 @@ impl EquationsOfMotion {
     /// [`Form::Whole`].
     pub fn derive(model: &Model) -> EquationsOfMotion {
         let (elements, regions) =
-            crate::algebra::parallel::join(&|| ElementEquations::derive(model), &|| {
+            crate::algebra::parallel::join(&|| ElementEquations::derive(model), || {
                 region_equations(model)
             });
         let form = match (regions, elements) {
