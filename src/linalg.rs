@@ -9,6 +9,7 @@
 //! factoring and solving allocate nothing.
 
 mod arrow;
+mod compensated;
 mod dense_ldl;
 mod dense_lu;
 mod structured;
@@ -22,6 +23,7 @@ pub use arrow::{
     ArrowLdl, ArrowLu, ArrowLuError, ArrowMatrix, ArrowShape, OutsidePattern, WindowError,
     WindowLdl,
 };
+pub(crate) use compensated::CompensatedSum;
 pub use dense_ldl::{cholesky_solve, Ldl};
 pub use dense_lu::Singular;
 pub(crate) use dense_lu::{ComplexLu, Lu};

@@ -30,6 +30,8 @@ struct Work {
     stiffness: Option<ArrowMatrix>,
     /// `r`, then `F = r - K q`.
     force: Vec<f64>,
+    /// `-K q` alone, for the scale of the residual's rounding.
+    product: Vec<f64>,
     /// `dr/du` of the last Newton matrix, column-major (`k * n + i`).
     rhs_input: Vec<f64>,
     /// The state K was last evaluated at (zeros).
@@ -123,6 +125,7 @@ impl<S: ElementSource> AssembledMesh<S> {
             ldl: ArrowLdl::new(&shape),
             stiffness: None,
             force: vec![0.0; dimension],
+            product: vec![0.0; dimension],
             rhs_input: vec![0.0; dimension * inputs],
             zeros: vec![0.0; dimension.max(inputs)],
             window: None,
@@ -336,14 +339,17 @@ impl<S: ElementSource> AssembledMesh<S> {
         )
     }
 
-    /// `F = r - K q` in `w.force`, after [`AssembledMesh::assemble`].
+    /// `F = r - K q` in `w.force`, after [`AssembledMesh::assemble`]. `K q` is compensated
+    /// ([`ArrowMatrix::mul_sub_compensated`]): its terms cancel to the load by ten orders of
+    /// magnitude on a fine mesh, and a plain product's rounding would be the floor below which
+    /// Newton's increments of an implicit step cannot shrink.
     fn subtract_stiffness(&self, w: &mut Work, q: &[f64]) -> Result<(), EvalError> {
         self.ensure_stiffness(w)?;
         let Work {
             stiffness, force, ..
         } = w;
         if let Some(k) = stiffness {
-            k.mul_sub(q, force);
+            k.mul_sub_compensated(q, force);
         }
         Ok(())
     }
@@ -430,8 +436,8 @@ impl<S: ElementSource> AssembledMesh<S> {
     }
 
     /// The scale of the rounding errors of [`AssembledMesh::residual`] at the same point,
-    /// `|M| |x| + |K| |q| + |r|` row by row: on a fine mesh `K q` cancels between neighbours
-    /// and the residual cannot be smaller than about `eps` times this.
+    /// `|M| |x| + |r| + |K q|` row by row (`K q` is compensated, so its terms' size `|K| |q|`
+    /// does not enter): the residual cannot be smaller than about `eps` times this.
     pub fn residual_scale(
         &self,
         q: &[f64],
@@ -444,13 +450,14 @@ impl<S: ElementSource> AssembledMesh<S> {
         let w = &mut *guard;
         self.assemble(w, q, qd, inputs)?;
         self.ensure_stiffness(w)?;
-        for (o, f) in out.iter_mut().zip(&w.force) {
-            *o = f.abs();
+        w.product.fill(0.0);
+        if let Some(k) = &w.stiffness {
+            k.mul_sub_compensated(q, &mut w.product);
+        }
+        for ((o, f), kq) in out.iter_mut().zip(&w.force).zip(&w.product) {
+            *o = f.abs() + kq.abs();
         }
         w.mass.abs_mul_add(x, out);
-        if let Some(k) = &w.stiffness {
-            k.abs_mul_add(q, out);
-        }
         Ok(())
     }
 

@@ -442,6 +442,15 @@ where
         ))
     }
 
+    /// The longest step that may follow a step of size `h`: the nominal step without error
+    /// control, else the step the control proposed (a step cut to land on a node is shorter).
+    fn following_step(&self, h: f64) -> f64 {
+        match self.control {
+            None => h.max(self.h_nominal),
+            Some(_) => h.max(self.h),
+        }
+    }
+
     /// Newton iterations for one step of size `h` from `work.x = acc`; the converged
     /// acceleration is left in `work.x`. `Ok(None)` when they do not converge.
     ///
@@ -465,8 +474,15 @@ where
             }
             fresh = true;
         }
-        let dq_scale = (1.0 + self.alpha) * self.beta * h * h;
-        let dv_scale = (1.0 + self.alpha) * self.gamma * h;
+        // The increments are measured as the step that follows would feel them: HHT-alpha hands
+        // the acceleration on (`q2` moves `h2^2 (1/2 - beta)` times its error), so an
+        // acceleration converged only to `atol / c_q(h)` on a short step (one cut to land on a
+        // node, or halved) would become a displacement error `(h2 / h)^2` times the
+        // tolerance on the next, full step, which the stiff modes of a fine mesh turn into
+        // energy (docs/mesh.md, "Newton at 1024 elements").
+        let reach = self.following_step(h);
+        let dq_scale = (1.0 + self.alpha) * self.beta * reach * reach;
+        let dv_scale = (1.0 + self.alpha) * self.gamma * reach;
         // The velocity moves `dv_scale / dq_scale` times as far as the coordinate for the same
         // increment of the acceleration: its absolute tolerance is the coordinate's scaled by
         // that ratio, so both measure the same increment (an absolute tolerance in `q'` as small

@@ -21,6 +21,7 @@ mod ldl;
 mod lu;
 mod window;
 
+use super::CompensatedSum;
 pub use ldl::ArrowLdl;
 pub use lu::{ArrowLu, ArrowLuError};
 pub use window::{WindowError, WindowLdl};
@@ -288,6 +289,44 @@ impl ArrowMatrix {
     /// `out -= A x` (model order), what `r - K q` costs.
     pub fn mul_sub(&self, x: &[f64], out: &mut [f64]) {
         self.product::<false, true>(x, out);
+    }
+
+    /// `out -= A x` (model order) as accurate as if computed in twice the working precision
+    /// and rounded once ([`CompensatedSum`]): `r - K q` on a fine mesh, where the terms of a
+    /// row cancel by ten orders of magnitude and a plain product's rounding would be the
+    /// residual's floor. About four times the work of [`ArrowMatrix::mul_sub`].
+    pub fn mul_sub_compensated(&self, x: &[f64], out: &mut [f64]) {
+        let (start, nb, bw) = (
+            self.shape.band_start,
+            self.shape.band_len,
+            self.shape.bandwidth,
+        );
+        let stride = bw + 1;
+        let nr = self.border.len();
+        let xb = &x[start..start + nb];
+        for a in 0..nb {
+            let mut sum = CompensatedSum::new(out[start + a]);
+            for k in 0..=bw.min(a) {
+                sum.add_product(-self.band[a * stride + k], xb[a - k]);
+            }
+            for k in 1..=bw.min(nb - 1 - a) {
+                sum.add_product(-self.band[(a + k) * stride + k], xb[a + k]);
+            }
+            for (r, &g) in self.border.iter().enumerate() {
+                sum.add_product(-self.cross[r * nb + a], x[g]);
+            }
+            out[start + a] = sum.value();
+        }
+        for (r, &g) in self.border.iter().enumerate() {
+            let mut sum = CompensatedSum::new(out[g]);
+            for (&c, &xv) in self.cross[r * nb..][..nb].iter().zip(xb) {
+                sum.add_product(-c, xv);
+            }
+            for (c, &h) in self.border.iter().enumerate() {
+                sum.add_product(-self.corner[r.max(c) * nr + r.min(c)], x[h]);
+            }
+            out[g] = sum.value();
+        }
     }
 
     /// `out += |A| |x|` (entry by entry in absolute value): the scale of the rounding errors
@@ -572,6 +611,7 @@ pub(super) mod tests {
             for (got, want) in [
                 (ArrowMatrix::mul_add as fn(&_, &_, &mut _), &base + &m * &x),
                 (ArrowMatrix::mul_sub, &base - &m * &x),
+                (ArrowMatrix::mul_sub_compensated, &base - &m * &x),
                 (ArrowMatrix::abs_mul_add, &base + &abs),
             ] {
                 let mut out = base.clone();
@@ -579,6 +619,62 @@ pub(super) mod tests {
                 assert!((&out - &want).amax() < 1e-13, "{out} vs {want}");
             }
         }
+    }
+
+    /// The bending stiffness of a fine Hermite mesh times a cantilever's sag: each row's
+    /// terms are about `|K| |q|` = `1e10` and cancel to the nodal load. The compensated product
+    /// keeps the load to rounding of the load; the plain one leaves noise of `eps |K| |q|`.
+    #[test]
+    fn the_compensated_product_keeps_what_the_stiffness_rows_cancel_to() {
+        let (elements, ei, load) = (1024usize, 20.0, 4.905);
+        let h = 1.0 / elements as f64;
+        let shape = ArrowShape::hermite(2 * elements, 0, elements);
+        let mut k = ArrowMatrix::new(&shape);
+        let ke = [
+            [12.0, 6.0 * h, -12.0, 6.0 * h],
+            [6.0 * h, 4.0 * h * h, -6.0 * h, 2.0 * h * h],
+            [-12.0, -6.0 * h, 12.0, -6.0 * h],
+            [6.0 * h, 2.0 * h * h, -6.0 * h, 4.0 * h * h],
+        ];
+        let dof = |e: usize, i: usize| (2 * e + i).checked_sub(2);
+        for e in 0..elements {
+            for i in 0..4 {
+                for j in 0..=i {
+                    if let (Some(a), Some(b)) = (dof(e, i), dof(e, j)) {
+                        k.add_symmetric(a, b, ke[i][j] * ei / h.powi(3));
+                    }
+                }
+            }
+        }
+        // The exact static sag under the uniform load (Hermite elements are exact at nodes).
+        let (mut q, mut f) = (vec![0.0; 2 * elements], vec![0.0; 2 * elements]);
+        for n in 1..=elements {
+            let x = n as f64 * h;
+            q[2 * n - 2] = -load * x * x * (6.0 - 4.0 * x + x * x) / (24.0 * ei);
+            q[2 * n - 1] = -load * x * (3.0 - 3.0 * x + x * x) / (6.0 * ei);
+            // The consistent nodal load: `-load h` at inner nodes (the slopes' moments cancel).
+            f[2 * n - 2] = -load * h * if n == elements { 0.5 } else { 1.0 };
+            f[2 * n - 1] = if n == elements {
+                load * h * h / 12.0
+            } else {
+                0.0
+            };
+        }
+        // The resultant of `f - K q` over the deflections. Rounding the sag to doubles moves
+        // each node by an ulp, which `K` turns into forces of about `1e-6` N that sum to
+        // nothing (the beam's translation carries no strain); the rounding of a plain product
+        // does not sum to nothing.
+        let resultant = |product: fn(&ArrowMatrix, &[f64], &mut [f64])| {
+            let mut r = f.clone();
+            product(&k, &q, &mut r);
+            r.iter().step_by(2).sum::<f64>().abs()
+        };
+        let (plain, compensated) = (
+            resultant(ArrowMatrix::mul_sub),
+            resultant(ArrowMatrix::mul_sub_compensated),
+        );
+        assert!(plain > 1e-6, "{plain}");
+        assert!(compensated < 1e-10, "{compensated} vs {plain}");
     }
 
     #[test]
