@@ -638,10 +638,10 @@ pub(super) mod tests {
         ];
         let dof = |e: usize, i: usize| (2 * e + i).checked_sub(2);
         for e in 0..elements {
-            for i in 0..4 {
-                for j in 0..=i {
+            for (i, row) in ke.iter().enumerate() {
+                for (j, &entry) in row.iter().enumerate().take(i + 1) {
                     if let (Some(a), Some(b)) = (dof(e, i), dof(e, j)) {
-                        k.add_symmetric(a, b, ke[i][j] * ei / h.powi(3));
+                        k.add_symmetric(a, b, entry * ei / h.powi(3));
                     }
                 }
             }
