@@ -16,24 +16,9 @@ use flexlink::model::Model;
 use flexlink_kernels::beam_particle_8 as k;
 use nalgebra::DVector;
 
-/// A smooth state of the beam: a bent beam, the particle at `u`, the hub at `theta`.
-fn state(n: usize, u: f64, theta: f64) -> (DVector<f64>, DVector<f64>) {
-    let elements = (n - 2) / 2;
-    let mut q = DVector::zeros(n);
-    let mut qd = DVector::zeros(n);
-    for k in 0..elements {
-        let x = (k + 1) as f64 / elements as f64;
-        q[2 * k] = 0.02 * x * x;
-        q[2 * k + 1] = 0.04 * x;
-        qd[2 * k] = -0.1 * x * x;
-        qd[2 * k + 1] = -0.2 * x;
-    }
-    q[n - 2] = u;
-    q[n - 1] = theta;
-    qd[n - 2] = 0.3;
-    qd[n - 1] = 0.7;
-    (q, qd)
-}
+#[path = "../tests/common/mesh_state.rs"]
+mod mesh_state;
+use mesh_state::state;
 
 fn mesh(c: &mut Criterion) {
     let p = k::Params::from_array([0.5, 20.0, 1.0, 0.1, 9.81]);

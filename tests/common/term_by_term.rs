@@ -30,7 +30,6 @@ use flexlink::model::{Dyn, Evaluation, Model};
 use flexlink_codegen::symbolic::Atom;
 use flexlink_codegen::{EquationsOfMotion, Expr, Rational};
 use flexlink_kernels::beam_particle_8 as k;
-use nalgebra::DVector;
 
 const PARAMS: [(&str, f64); 5] = [
     ("rho_a", 0.5),
@@ -52,24 +51,9 @@ fn mesh(elements: usize) -> String {
         .replace("elements 8;", &format!("elements {elements};"))
 }
 
-/// A smooth state of the beam: a bent beam, the particle at `u`, the hub at `theta`.
-fn state(n: usize, u: f64, theta: f64) -> (DVector<f64>, DVector<f64>) {
-    let elements = (n - 2) / 2;
-    let mut q = DVector::zeros(n);
-    let mut qd = DVector::zeros(n);
-    for k in 0..elements {
-        let x = (k + 1) as f64 / elements as f64;
-        q[2 * k] = 0.02 * x * x;
-        q[2 * k + 1] = 0.04 * x;
-        qd[2 * k] = -0.1 * x * x;
-        qd[2 * k + 1] = -0.2 * x;
-    }
-    q[n - 2] = u;
-    q[n - 1] = theta;
-    qd[n - 2] = 0.3;
-    qd[n - 1] = 0.7;
-    (q, qd)
-}
+#[path = "mesh_state.rs"]
+mod mesh_state;
+pub(crate) use mesh_state::state;
 
 /// `S = sum_k |t_k|`: every term of `e` with its coefficient and factors in absolute value.
 fn magnitude(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> f64 {

@@ -162,21 +162,32 @@ impl Reader<'_> {
         at
     }
 
-    fn numbers(
+    /// The entries of table `table`, each read by `read` and located by `locate`.
+    fn values<T>(
         &self,
         v: &Spanned<DeValue<'_>>,
         table: &str,
-    ) -> Result<Vec<Value<f64>>, ScenarioError> {
+        read: impl Fn(&Self, &Spanned<DeValue<'_>>, &str) -> Result<T, ScenarioError>,
+        locate: impl Fn(&Self, &Spanned<DeValue<'_>>, &str) -> Location,
+    ) -> Result<Vec<Value<T>>, ScenarioError> {
         let mut out = Vec::new();
         for (k, v) in self.table(v, table)?.iter() {
             let key = format!("{table}.{}", k.get_ref());
             out.push(Value {
                 name: k.get_ref().to_string(),
-                value: self.number(v, &key)?,
-                at: self.at(v.span(), &key),
+                value: read(self, v, &key)?,
+                at: locate(self, v, &key),
             });
         }
         Ok(out)
+    }
+
+    fn numbers(
+        &self,
+        v: &Spanned<DeValue<'_>>,
+        table: &str,
+    ) -> Result<Vec<Value<f64>>, ScenarioError> {
+        self.values(v, table, Self::number, |r, v, key| r.at(v.span(), key))
     }
 
     fn strings(
@@ -184,16 +195,7 @@ impl Reader<'_> {
         v: &Spanned<DeValue<'_>>,
         table: &str,
     ) -> Result<Vec<Value<String>>, ScenarioError> {
-        let mut out = Vec::new();
-        for (k, v) in self.table(v, table)?.iter() {
-            let key = format!("{table}.{}", k.get_ref());
-            out.push(Value {
-                name: k.get_ref().to_string(),
-                value: self.string(v, &key)?,
-                at: self.string_at(v, &key),
-            });
-        }
-        Ok(out)
+        self.values(v, table, Self::string, Self::string_at)
     }
 
     fn string_list(

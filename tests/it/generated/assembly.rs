@@ -15,24 +15,8 @@ use nalgebra::{DMatrix, DVector};
 
 const PARAMS: [f64; 5] = [0.5, 20.0, 1.0, 0.1, 9.81];
 
-/// A smooth state of the beam: a bent beam, the particle at `u`, the hub at `theta`.
-pub(crate) fn state(n: usize, u: f64, theta: f64) -> (DVector<f64>, DVector<f64>) {
-    let elements = (n - 2) / 2;
-    let mut q = DVector::zeros(n);
-    let mut qd = DVector::zeros(n);
-    for k in 0..elements {
-        let x = (k + 1) as f64 / elements as f64;
-        q[2 * k] = 0.02 * x * x;
-        q[2 * k + 1] = 0.04 * x;
-        qd[2 * k] = -0.1 * x * x;
-        qd[2 * k + 1] = -0.2 * x;
-    }
-    q[n - 2] = u;
-    q[n - 1] = theta;
-    qd[n - 2] = 0.3;
-    qd[n - 1] = 0.7;
-    (q, qd)
-}
+/// The state the term-by-term check evaluates, shared with the mesh benchmark.
+pub(crate) use super::term_by_term::term_by_term_check::state;
 
 #[test]
 fn run_time_assembly_of_eight_elements_equals_the_emitted_kernel() {

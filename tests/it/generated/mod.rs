@@ -13,4 +13,4 @@ mod jit;
 mod kernels;
 mod mesh_jacobians;
 mod scaling;
-mod term_by_term;
+pub(crate) mod term_by_term;

@@ -3,7 +3,7 @@
 //! its reasons are in `tests/common/term_by_term.rs`.
 
 #[path = "../../common/term_by_term.rs"]
-mod term_by_term_check;
+pub(crate) mod term_by_term_check;
 
 #[test]
 fn every_evaluator_assembles_the_term_by_term_equations_on_1_2_3_and_8_elements() {
