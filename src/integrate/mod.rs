@@ -94,6 +94,9 @@ pub struct Stats {
     /// Newton solves taken as converged because their increments stopped shrinking within the
     /// rounding of the residual, above the Newton tolerance (Radau IIA).
     pub rounding_converged: u64,
+    /// Steps accepted with some velocity held only to its rounding, `eps |q| w` (a coordinate's
+    /// rounding times its frequency), because the tolerance asked for is below it (Radau IIA).
+    pub velocity_tolerance_lifted: u64,
 }
 
 /// The rejected steps of an implicit method split by cause; the causes sum to

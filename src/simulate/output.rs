@@ -138,6 +138,15 @@ pub fn summary(report: &Report) -> String {
         "balance      E(t) - E(0) - input work + dissipated = {:.3e} ({rel:.2e} relative)",
         report.energy_balance_error
     );
+    if st.velocity_tolerance_lifted > 0 {
+        let _ = writeln!(
+            s,
+            "warning      {} steps held some velocities only to their rounding (eps |q| w, the \
+             coordinate's rounding times its frequency), above `atol` + `rtol` |q'|: the \
+             tolerance asked for is below what f64 carries there",
+            st.velocity_tolerance_lifted
+        );
+    }
     for e in &report.events {
         let _ = writeln!(s, "stopped      `{}` at t = {}", e.condition, e.t);
     }
@@ -192,6 +201,7 @@ pub fn json(report: &Report) -> serde_json::Value {
         "node_landings": report.stats.landings,
         "rejections": rejections(report),
         "newton_rounding_converged": report.stats.rounding_converged,
+        "velocity_tolerance_lifted": report.stats.velocity_tolerance_lifted,
         "energy_initial": report.energy_initial,
         "energy_final": report.energy_final,
         "input_work": report.input_work,

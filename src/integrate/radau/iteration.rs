@@ -13,6 +13,10 @@ const ROUNDING_UNITS: f64 = 8.0;
 /// estimate must stay below 1: RADAU5's loosest `FNEWT`. A larger floor means the step is
 /// too long for the residual's precision, and it is retried shorter.
 const ROUNDING_CAP: f64 = 0.03;
+/// The velocity scales are lifted to this many units of the velocities' rounding: where the
+/// tolerance asked for is below it, Newton's floor of [`ROUNDING_UNITS`] units would exceed
+/// [`ROUNDING_CAP`] and no step size would converge.
+const LIFTED_ROUNDING: f64 = ROUNDING_UNITS / ROUNDING_CAP;
 
 impl<D: Dim> Radau<D>
 where
@@ -36,12 +40,53 @@ where
     /// The weighted root mean square of `(dq, v_weight dv)` against the tolerances at the
     /// start.
     pub(super) fn norm(&self, dq: &Vector<D>, dv: &Vector<D>, v_weight: f64) -> f64 {
-        let State { q, qd, .. } = &self.state;
+        let q = &self.state.q;
         let mut sum = 0.0;
         for k in 0..q.len() {
             let sq = self.atol + self.rtol * q[k].abs();
-            let sv = self.atol + self.rtol * qd[k].abs();
+            let sv = self.velocity_scale(k);
             sum += (dq[k] / sq).powi(2) + (v_weight * dv[k] / sv).powi(2);
+        }
+        (sum / (2 * q.len()).max(1) as f64).sqrt()
+    }
+
+    /// The rounding of coordinate `k`'s velocity, `eps |q_k| w_k`: a coordinate is carried to
+    /// `eps |q_k|`, and a velocity of a mode of frequency `w` is determined no better than its
+    /// displacement times `w` (the residual's `K q` moves by `K` times the coordinates'
+    /// rounding, which Newton turns into `w` times it in the velocities).
+    pub(super) fn velocity_rounding(&self, k: usize) -> f64 {
+        f64::EPSILON * self.state.q[k].abs() * self.frequency[k]
+    }
+
+    /// The scale of coordinate `k`'s velocity errors: `atol + rtol |q'_k|`, lifted where that
+    /// is below what the arithmetic carries ([`LIFTED_ROUNDING`] units of
+    /// [`Radau::velocity_rounding`]), so that Newton's increments can get below the
+    /// tolerance.
+    pub(super) fn velocity_scale(&self, k: usize) -> f64 {
+        let asked = self.atol + self.rtol * self.state.qd[k].abs();
+        asked.max(LIFTED_ROUNDING * self.velocity_rounding(k))
+    }
+
+    /// Whether some velocity's scale is lifted above the tolerance asked for.
+    pub(super) fn velocity_tolerance_lifted(&self) -> bool {
+        let State { q, qd, .. } = &self.state;
+        (0..q.len()).any(|k| {
+            self.atol + self.rtol * qd[k].abs() < LIFTED_ROUNDING * self.velocity_rounding(k)
+        })
+    }
+
+    /// [`ROUNDING_UNITS`] units of the state's own rounding (`eps |q|` in the coordinates,
+    /// [`Radau::velocity_rounding`] in the velocities) in Newton's norm: increments that size
+    /// are as small as the arithmetic makes them. The velocity scales' lift keeps it below
+    /// [`ROUNDING_CAP`].
+    fn attainable(&self) -> f64 {
+        let q = &self.state.q;
+        let mut sum = 0.0;
+        for k in 0..q.len() {
+            let dq = ROUNDING_UNITS * f64::EPSILON * q[k].abs();
+            let dv = ROUNDING_UNITS * self.velocity_rounding(k);
+            let sq = self.atol + self.rtol * q[k].abs();
+            sum += (dq / sq).powi(2) + (self.v_weight * dv / self.velocity_scale(k)).powi(2);
         }
         (sum / (2 * q.len()).max(1) as f64).sqrt()
     }
@@ -106,9 +151,9 @@ where
     /// Converged means RADAU5's test, the increment times `theta / (1 - theta)` within
     /// `newton_tol`; or, where the iterations would be given up (increments that stopped
     /// shrinking, or shrink too slowly), an increment within the rounding of the residual's
-    /// terms, up to [`ROUNDING_CAP`]: on a fine mesh the velocities' round-off (about `eps |q|
-    /// w_max`) exceeds `newton_tol` times a tight `atol`, and no step size brings the
-    /// increments below it.
+    /// terms or of the state itself ([`Radau::attainable`]), up to [`ROUNDING_CAP`]: on a fine
+    /// mesh the velocities' round-off (about `eps |q| w_max`) exceeds `newton_tol` times a
+    /// tight `atol`, and no step size brings the increments below it.
     pub(super) fn solve<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
@@ -176,7 +221,8 @@ where
             }
             if failure.is_some() || iteration + 1 == MAX_ITERATIONS {
                 self.stages(h);
-                if size <= self.rounding_floor(sys, h)?.min(ROUNDING_CAP) {
+                let floor = self.rounding_floor(sys, h)?.max(self.attainable());
+                if size <= floor.min(ROUNDING_CAP) {
                     self.stats.rounding_converged += 1;
                     return Ok(Ok(iteration + 1));
                 }

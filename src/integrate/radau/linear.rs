@@ -18,11 +18,17 @@ where
     /// The Jacobian blocks `M`, `K_t`, `C` at the current state: in the arrow pattern where the
     /// system builds Newton's matrix there (`M + K_t`, `M - C` and `M`), else exact and dense
     /// (two Newton matrices less `M`), else by forward differences of `M(q) q'' - F` in `q` and
-    /// of `F` in `q'`.
+    /// of `F` in `q'`; and the coordinates' frequencies that bound their velocities' rounding.
     pub(super) fn form_blocks<S: SecondOrderSystem<D>>(
         &mut self,
         sys: &mut S,
     ) -> Result<(), DynamicsError> {
+        self.build_blocks(sys)?;
+        self.blocks.frequencies(&mut self.frequency);
+        Ok(())
+    }
+
+    fn build_blocks<S: SecondOrderSystem<D>>(&mut self, sys: &mut S) -> Result<(), DynamicsError> {
         self.stats.jacobians += 1;
         self.fresh = true;
         self.have_blocks = true;
@@ -194,6 +200,36 @@ where
             (_, Some(b)) => {
                 out.gemv(a, &b.mass, x, 0.0);
                 out.gemv(c, &b.damping, y, 1.0);
+            }
+            _ => out.fill(0.0),
+        }
+    }
+
+    /// Each coordinate's own frequency `sqrt(|K_t,kk| / M_kk)` into `out` (zero where the
+    /// mass's diagonal is not positive): the rate at which a rounding of the coordinate turns
+    /// into an error of its velocity. On a mesh the largest is within a small factor of the
+    /// mesh's top frequency (a consistent mass matrix puts it above the diagonal's estimate).
+    pub(super) fn frequencies(&self, out: &mut Vector<D>) {
+        let ratio = |k: f64, m: f64| if m > 0.0 { (k.abs() / m).sqrt() } else { 0.0 };
+        match (&self.arrow, &self.dense) {
+            (Some([m, k, _]), _) if self.in_arrow => {
+                out.fill(0.0);
+                let o = out.as_mut_slice();
+                k.for_each_entry(|i, j, v| {
+                    if i == j {
+                        o[i] += v;
+                    }
+                });
+                m.for_each_entry(|i, j, v| {
+                    if i == j {
+                        o[i] = ratio(o[i], v);
+                    }
+                });
+            }
+            (_, Some(b)) => {
+                for i in 0..out.len() {
+                    out[i] = ratio(b.stiffness[(i, i)], b.mass[(i, i)]);
+                }
             }
             _ => out.fill(0.0),
         }

@@ -159,6 +159,9 @@ where
     /// the norm of the step being taken (1, or the step).
     velocity_errors: VelocityErrors,
     v_weight: f64,
+    /// Each coordinate's own frequency at the blocks' state (`Blocks::frequencies`), which
+    /// bounds how precisely its velocity can be computed.
+    frequency: Vector<D>,
 }
 
 impl<D: Dim> Radau<D>
@@ -242,11 +245,12 @@ where
                 tmp: zero.clone(),
                 shifted: zero.clone(),
                 m2: None,
-                f2: zero,
+                f2: zero.clone(),
             },
             stats: Stats::default(),
             velocity_errors: VelocityErrors::Full,
             v_weight: 1.0,
+            frequency: zero.clone(),
         })
     }
 
@@ -434,6 +438,7 @@ where
             self.acc.copy_from(&self.work.x[2]);
             self.stats.accepted += 1;
             self.stats.landings += u64::from(landing.is_some());
+            self.stats.velocity_tolerance_lifted += u64::from(self.velocity_tolerance_lifted());
             self.singular = None;
             self.fresh = false;
             if self.theta > KEEP_JACOBIAN {

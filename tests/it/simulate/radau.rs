@@ -7,10 +7,10 @@ use super::models::{Chain, ChainN, Pendulum};
 
 use std::path::Path;
 
-use flexlink::dynamics::{Dynamics, ZeroInputs};
+use flexlink::dynamics::{Dynamics, DynamicsError, SecondOrderSystem, ZeroInputs};
 use flexlink::integrate::{Radau, State, Stepper};
 use flexlink::simulate;
-use nalgebra::{SVector, Vector1, Vector2};
+use nalgebra::{Const, SMatrix, SVector, Vector1, Vector2};
 
 #[test]
 fn radau_converges_with_order_five_at_the_step_points() {
@@ -265,4 +265,80 @@ fn radau_lands_on_the_mesh_node_the_particle_crosses() {
     assert!(a.q[k::U] > 0.25, "the particle stayed at u = {}", a.q[k::U]);
     assert_eq!(stats.landings, 1, "{stats:?}");
     assert!(error < 10.0 * rtol, "error {error:e}");
+}
+
+/// Twelve unit masses in a line, at absolute positions near `X0 = 1e3`, joined by springs of
+/// stiffness `1e10` to each other and the first to a wall at `X0`: the forces are differences of
+/// large coordinates, as on a mesh, so they carry the coordinates' rounding times the stiffness.
+struct AnchoredChain;
+
+const X0: f64 = 1e3;
+const STIFF: f64 = 1e10;
+
+impl AnchoredChain {
+    fn force(q: &SVector<f64, 12>, out: &mut SVector<f64, 12>) {
+        for k in 0..12 {
+            let left = if k == 0 { X0 } else { q[k - 1] };
+            let right = if k == 11 {
+                0.0
+            } else {
+                STIFF * (q[k + 1] - q[k])
+            };
+            out[k] = right - STIFF * (q[k] - left);
+        }
+    }
+}
+
+impl SecondOrderSystem<Const<12>> for AnchoredChain {
+    fn mass_and_force(
+        &mut self,
+        _: f64,
+        q: &SVector<f64, 12>,
+        _: &SVector<f64, 12>,
+        mass: &mut SMatrix<f64, 12, 12>,
+        force: &mut SVector<f64, 12>,
+    ) -> Result<(), DynamicsError> {
+        mass.fill_with_identity();
+        Self::force(q, force);
+        Ok(())
+    }
+
+    fn acceleration(
+        &mut self,
+        _: f64,
+        q: &SVector<f64, 12>,
+        _: &SVector<f64, 12>,
+        out: &mut SVector<f64, 12>,
+    ) -> Result<(), DynamicsError> {
+        Self::force(q, out);
+        Ok(())
+    }
+}
+
+#[test]
+fn radau_holds_velocities_to_their_rounding_where_atol_is_below_it() {
+    // The anchored chain (top frequency 2e5 rad/s) swinging in its slow mode with amplitude
+    // 1e-3 about coordinates of 1e3: a velocity is computed no better than about eps |q| w
+    // (3e-8 here), far above the transformed `atol` at `rtol = 1e-11` (4.6e-13) and near
+    // `rtol' |q'|` (6e-8), so Newton's increments cannot reach RADAU5's test at any step size.
+    // The velocities' scales are lifted to their rounding (and counted), the run ends without
+    // rejecting most attempts, and the slow mode, `q(t) = X0 + A cos(w1 t)` exactly, is followed
+    // to 1e-8 of its amplitude.
+    let chain = ChainN::<12>::new(1.0, STIFF);
+    let (w1, amplitude) = (chain.frequency(1), 1e-3);
+    let rest = SVector::<f64, 12>::repeat(X0);
+    let start = State::new(0.0, rest + chain.mode(1) * amplitude, SVector::zeros());
+    let (rtol, t_end) = (1e-11, 2e-4);
+    let mut radau = Radau::new(start, rtol, rtol / 100.0, None).unwrap();
+    while radau.state().t < t_end {
+        radau.step(&mut AnchoredChain, t_end).unwrap();
+    }
+    let stats = radau.stats();
+    let exact = rest + chain.mode(1) * (amplitude * (w1 * t_end).cos());
+    let error = (radau.state().q - exact).amax() / amplitude;
+    eprintln!("{stats:?}; error {error:e} of the amplitude");
+    assert!(stats.velocity_tolerance_lifted > 0, "{stats:?}");
+    let newton = stats.rejections.newton_slow + stats.rejections.newton_diverged;
+    assert!(newton * 10 < stats.accepted, "{stats:?}");
+    assert!(error < 1e-8, "error {error:e}");
 }
