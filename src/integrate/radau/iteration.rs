@@ -13,10 +13,11 @@ const ROUNDING_UNITS: f64 = 8.0;
 /// estimate must stay below 1: RADAU5's loosest `FNEWT`. A larger floor means the step is
 /// too long for the residual's precision, and it is retried shorter.
 const ROUNDING_CAP: f64 = 0.03;
-/// The velocity scales are lifted to this many units of the velocities' rounding: where the
-/// tolerance asked for is below it, Newton's floor of [`ROUNDING_UNITS`] units would exceed
-/// [`ROUNDING_CAP`] and no step size would converge.
-const LIFTED_ROUNDING: f64 = ROUNDING_UNITS / ROUNDING_CAP;
+/// The velocity scales are lifted to this many units of the velocities' rounding: a tolerance
+/// below it cannot be met by any step size (RADAU5 refuses `rtol` below ten units of rounding
+/// for the same reason), and with it Newton's floor of [`ROUNDING_UNITS`] units stays within
+/// the tolerance itself.
+const LIFTED_ROUNDING: f64 = ROUNDING_UNITS;
 
 impl<D: Dim> Radau<D>
 where
@@ -77,8 +78,7 @@ where
 
     /// [`ROUNDING_UNITS`] units of the state's own rounding (`eps |q|` in the coordinates,
     /// [`Radau::velocity_rounding`] in the velocities) in Newton's norm: increments that size
-    /// are as small as the arithmetic makes them. The velocity scales' lift keeps it below
-    /// [`ROUNDING_CAP`].
+    /// are as small as the arithmetic makes them. The velocity scales' lift keeps it below 1.
     fn attainable(&self) -> f64 {
         let q = &self.state.q;
         let mut sum = 0.0;
@@ -151,7 +151,7 @@ where
     /// Converged means RADAU5's test, the increment times `theta / (1 - theta)` within
     /// `newton_tol`; or, where the iterations would be given up (increments that stopped
     /// shrinking, or shrink too slowly), an increment within the rounding of the residual's
-    /// terms or of the state itself ([`Radau::attainable`]), up to [`ROUNDING_CAP`]: on a fine
+    /// terms (up to [`ROUNDING_CAP`]) or of the state itself ([`Radau::attainable`]): on a fine
     /// mesh the velocities' round-off (about `eps |q| w_max`) exceeds `newton_tol` times a
     /// tight `atol`, and no step size brings the increments below it.
     pub(super) fn solve<S: SecondOrderSystem<D>>(
@@ -221,8 +221,11 @@ where
             }
             if failure.is_some() || iteration + 1 == MAX_ITERATIONS {
                 self.stages(h);
-                let floor = self.rounding_floor(sys, h)?.max(self.attainable());
-                if size <= floor.min(ROUNDING_CAP) {
+                // The residual's floor is capped (a larger one means a step too long for its
+                // precision); the state's is not, as RADAU5's `10 eps / rtol'` is not: no step
+                // size carries the state more precisely.
+                let floor = self.rounding_floor(sys, h)?.min(ROUNDING_CAP);
+                if size <= floor.max(self.attainable()) {
                     self.stats.rounding_converged += 1;
                     return Ok(Ok(iteration + 1));
                 }

@@ -319,11 +319,11 @@ impl SecondOrderSystem<Const<12>> for AnchoredChain {
 fn radau_holds_velocities_to_their_rounding_where_atol_is_below_it() {
     // The anchored chain (top frequency 2e5 rad/s) swinging in its slow mode with amplitude
     // 1e-3 about coordinates of 1e3: a velocity is computed no better than about eps |q| w
-    // (3e-8 here), far above the transformed `atol` at `rtol = 1e-11` (4.6e-13) and near
-    // `rtol' |q'|` (6e-8), so Newton's increments cannot reach RADAU5's test at any step size.
-    // The velocities' scales are lifted to their rounding (and counted), the run ends without
-    // rejecting most attempts, and the slow mode, `q(t) = X0 + A cos(w1 t)` exactly, is followed
-    // to 1e-8 of its amplitude.
+    // (3e-8 here), and eight units of it are above `atol' + rtol' |q'|` at `rtol = 1e-11`
+    // (4.6e-13 + 6e-8 at most): no step size meets that tolerance. The velocities' scales are
+    // lifted to their rounding (and counted), Newton converges without rejections, and the
+    // slow mode, `q(t) = X0 + A cos(w1 t)` exactly, is followed as closely as without the lift
+    // (5.7e-10 of its amplitude, against 6.8e-10 unlifted in 147 steps instead of 53).
     let chain = ChainN::<12>::new(1.0, STIFF);
     let (w1, amplitude) = (chain.frequency(1), 1e-3);
     let rest = SVector::<f64, 12>::repeat(X0);
@@ -340,5 +340,5 @@ fn radau_holds_velocities_to_their_rounding_where_atol_is_below_it() {
     assert!(stats.velocity_tolerance_lifted > 0, "{stats:?}");
     let newton = stats.rejections.newton_slow + stats.rejections.newton_diverged;
     assert!(newton * 10 < stats.accepted, "{stats:?}");
-    assert!(error < 1e-8, "error {error:e}");
+    assert!(error < 2e-9, "error {error:e}");
 }
