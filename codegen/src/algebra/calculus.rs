@@ -167,6 +167,11 @@ impl Expr {
         if !self.depends_on(name) {
             return Ok(self.clone());
         }
+        if let Some((m, c)) = replacement.as_monomial() {
+            if m.factors().iter().all(|(a, _)| !a.is_trig()) {
+                return self.subs_term(name, m, c, replacement.as_symbol());
+            }
+        }
         let renamed = replacement.as_symbol().cloned();
         let is_zero = replacement.is_zero();
         let mut powers: BTreeMap<i32, Expr> = BTreeMap::new();
@@ -225,6 +230,81 @@ impl Expr {
         }
         Ok(out)
     }
+
+    /// [`Expr::subs`] of `name` by the one term `c * m` free of sin and cos (a sample point
+    /// of a curve, `k/n l`): each term's power of `name` becomes a power of the term, with no
+    /// product of polynomials. The same terms and the same work as the general case.
+    fn subs_term(
+        &self,
+        name: &str,
+        m: &Monomial,
+        c: &Rational,
+        renamed: Option<&Name>,
+    ) -> Result<Expr, AlgebraError> {
+        let mut powers: BTreeMap<i32, (Monomial, Rational)> = BTreeMap::new();
+        let mut work = 0u64;
+        let mut terms = Vec::with_capacity(self.len());
+        for (term, coefficient) in self.terms() {
+            let mut rest = Monomial::one();
+            let mut power = 0;
+            for (atom, e) in term.factors() {
+                if &**atom.name() != name {
+                    rest = rest.mul(&Monomial::atom(atom.clone(), *e));
+                    continue;
+                }
+                match (atom, renamed) {
+                    (Atom::Symbol(_), _) => {
+                        if !powers.contains_key(e) {
+                            powers.insert(*e, term_power(m, c, *e)?);
+                        }
+                        work += 1;
+                        power = *e;
+                    }
+                    (Atom::Sin(_), Some(n)) => {
+                        rest = rest.mul(&Monomial::atom(Atom::Sin(n.clone()), *e))
+                    }
+                    (Atom::Cos(_), Some(n)) => {
+                        rest = rest.mul(&Monomial::atom(Atom::Cos(n.clone()), *e))
+                    }
+                    (_, None) => {
+                        return Err(AlgebraError::SubstitutionIntoTrig {
+                            symbol: name.to_string(),
+                            replacement: Expr::monomial(m.clone(), c.clone()).to_string(),
+                        })
+                    }
+                }
+            }
+            match powers.get(&power) {
+                Some((pm, pc)) => terms.push((rest.mul(pm), coefficient * pc)),
+                None => terms.push((rest, coefficient.clone())),
+            }
+        }
+        // What `Expr::pow` counts for each power of a one-term polynomial.
+        work += powers.keys().map(|&e| power_products(e)).sum::<u64>();
+        add_work(work);
+        Expr::from_terms(terms).checked_size()
+    }
+}
+
+/// `(c m)^e` of one term free of sin and cos, as a monomial and its coefficient.
+fn term_power(m: &Monomial, c: &Rational, e: i32) -> Result<(Monomial, Rational), AlgebraError> {
+    let mut monomial = Monomial::one();
+    for (atom, k) in m.factors() {
+        monomial = monomial.mul(&Monomial::atom(atom.clone(), k * e));
+    }
+    let coefficient = c.pow(e).ok_or(AlgebraError::DivisionByZero)?;
+    Ok((monomial, coefficient))
+}
+
+/// The products `Expr::pow` forms for `^e` by squaring (each one term by one term).
+fn power_products(e: i32) -> u64 {
+    let (mut e, mut products) = (e.unsigned_abs(), 0);
+    while e > 0 {
+        products += u64::from(e & 1);
+        e >>= 1;
+        products += u64::from(e > 0);
+    }
+    products
 }
 
 /// The derivative of the term `c * m` through its factor `atom^e`, as a monomial and its
@@ -304,5 +384,24 @@ mod tests {
         assert_eq!(e("cos(x) + sin(x)").subs("x", &e("0")).unwrap(), e("1"));
         assert!(e("sin(x)").subs("x", &e("2*u")).is_err());
         assert!(e("x^-1").subs("x", &e("a + b")).is_err());
+    }
+
+    /// One term in place of a symbol (a curve's sample point) gives the terms that the sum of
+    /// each power's coefficient times the power of the term gives, negative powers included;
+    /// a symbol renames the angles too.
+    #[test]
+    fn substitution_of_one_term_agrees_with_the_sum_over_powers() {
+        let f = e("3*x^3*cos(t) - x^2*y/5 + 2*x^-2*l + sin(t)*x + l");
+        let at = e("3/4*l");
+        let mut by_powers = Expr::zero();
+        for p in -2..=3 {
+            by_powers += &(&f.coefficient("x", p) * &at.pow(p).unwrap());
+        }
+        assert_eq!(f.subs("x", &at).unwrap(), by_powers);
+        assert!(e("x*sin(x)").subs("x", &at).is_err());
+        assert_eq!(
+            e("cos(x)*cos(u)*x + x^-1").subs("x", &e("u")).unwrap(),
+            e("cos(u)^2*u + u^-1")
+        );
     }
 }

@@ -28,7 +28,7 @@ use crate::algebra::calculus::TimeCoordinate;
 use crate::algebra::poly::Expr;
 use crate::lang::diagnostic::Diagnostics;
 use crate::lang::parse::Declaration;
-use crate::lang::sema::{Model, PointEnergy, Shape};
+use crate::lang::sema::{Model, PointSource, Shape};
 
 pub use element::ElementEquations;
 pub use form::{Form, RegionEquations, Selection};
@@ -75,26 +75,27 @@ pub struct EquationsOfMotion {
     /// Lumped, or on a mesh held whole or by its generic element: decided here, once.
     pub form: Form,
     /// M, K, r, T and V again with the values at the particle kept as symbols (a model
-    /// without a mesh whose energy reads a field at a coordinate), for the kernels: derived
-    /// the first time a kernel reads them ([`EquationsOfMotion::point`]), since printing or
-    /// evaluating the equations never does.
+    /// without a mesh whose energy reads a field at a coordinate), for the kernels: the
+    /// energies analysed and the equations derived the first time a kernel reads them
+    /// ([`EquationsOfMotion::point`]), since printing or evaluating the equations never does.
     point: LazyPoint,
 }
 
-/// The particle's energy and the generalized forces, kept until [`EquationsOfMotion::point`]
-/// derives the equations over the values from them (once).
+/// The source of the particle's energies and the generalized forces, kept until
+/// [`EquationsOfMotion::point`] analyses the energies and derives the equations over the
+/// values from them (once).
 #[derive(Clone, Debug)]
 struct LazyPoint {
-    energy: Option<PointEnergy>,
+    source: Option<PointSource>,
     forces: Vec<Expr>,
     derived: std::sync::OnceLock<Option<PointEquations>>,
 }
 
-/// Two sets of equations are equal when they were derived from the same energies: whether
+/// Two sets of equations are equal when they were derived from the same model: whether
 /// either has derived its equations over the values yet does not matter.
 impl PartialEq for LazyPoint {
     fn eq(&self, other: &Self) -> bool {
-        self.energy == other.energy && self.forces == other.forces
+        self.source == other.source && self.forces == other.forces
     }
 }
 
@@ -224,10 +225,15 @@ impl EquationsOfMotion {
     /// Derives the equations of a checked model: [`Form::Lumped`] without a mesh, a mesh held
     /// [`Form::Whole`].
     pub fn derive(model: &Model) -> EquationsOfMotion {
-        let (elements, regions) =
-            crate::algebra::parallel::join(&|| ElementEquations::derive(model), || {
-                region_equations(model)
-            });
+        let (elements, regions) = match (&model.element, &model.regions) {
+            (Some(_), Some(_)) => {
+                crate::algebra::parallel::join(&|| ElementEquations::derive(model), || {
+                    region_equations(model)
+                })
+            }
+            // One part alone: no thread to start.
+            _ => (ElementEquations::derive(model), region_equations(model)),
+        };
         let form = match (regions, elements) {
             (None, None) => Form::Lumped,
             (regions, elements) => Form::Whole { regions, elements },
@@ -294,7 +300,7 @@ impl EquationsOfMotion {
             truncation: model.truncation.clone(),
             form,
             point: LazyPoint {
-                energy: model.point.clone(),
+                source: model.point.clone(),
                 forces,
                 derived: std::sync::OnceLock::new(),
             },
@@ -309,7 +315,8 @@ impl EquationsOfMotion {
         self.point
             .derived
             .get_or_init(|| {
-                let energy = self.point.energy.as_ref()?;
+                let source = self.point.source.as_ref()?;
+                let energy = source.energy(&self.kinetic, &self.potential)?;
                 let coords = self.time_coordinates();
                 let inputs = self.input_names();
                 let ordinary =
@@ -325,7 +332,7 @@ impl EquationsOfMotion {
                 };
                 PointEquations::derive(
                     &coords,
-                    energy,
+                    &energy,
                     &self.point.forces,
                     &base,
                     Some((&ordinary, &inputs)),

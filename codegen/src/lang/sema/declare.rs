@@ -198,6 +198,7 @@ impl Context {
                     _ => {}
                 }
             }
+            Item::Output(..) | Item::Shape(..) if self.energies_only => {}
             Item::Output(..) if self.element.is_some() => {}
             Item::Output(d, e) => {
                 if let Some(value) = self.scalar(e) {

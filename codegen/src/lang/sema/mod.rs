@@ -39,7 +39,7 @@ pub use element::{
     local_names, ElementModel, ParticleTerms, ELEMENT_LENGTH, ELEMENT_START, PARTICLE_LOCAL,
 };
 pub(crate) use element::{ElementShapes, ShapeSource};
-pub(crate) use point::PointEnergy;
+pub(crate) use point::{PointEnergy, PointSource};
 pub use shape::{Shape, ShapePieces};
 use value::{Checked, Value};
 
@@ -77,9 +77,9 @@ pub struct Model {
     /// The energy of one generic mesh element in its local coordinates, when the model's
     /// energy is a sum over elements (see [`ElementModel`]).
     pub element: Option<ElementModel>,
-    /// The energies again with the values at the particle kept as symbols (a model without a
-    /// mesh whose energy reads a field at a coordinate).
-    pub(crate) point: Option<PointEnergy>,
+    /// What the analysis of the energies with the values at the particle kept as symbols
+    /// reads (a model without a mesh whose energy may read a field at a coordinate).
+    pub(crate) point: Option<PointSource>,
     /// The first energy item, where a derivation too large to make is reported.
     pub(crate) energy_span: Option<Span>,
 }
@@ -138,7 +138,7 @@ impl Model {
             }
         }
         if cx.errors.is_empty() {
-            model.point = PointEnergy::of(file, &model, limits);
+            model.point = PointSource::of(file, &model, limits);
             Ok(model)
         } else {
             Err(Diagnostics { items: cx.errors })
@@ -173,6 +173,9 @@ struct Context {
     element: Option<element::ElementMode>,
     /// Set while analysing with the values at a particle kept as symbols.
     point: Option<crate::algebra::point::PointValues>,
+    /// Set when only the energies are read (the particle's analysis): outputs and shapes are
+    /// left out.
+    energies_only: bool,
     /// The work done so far against the limit of one analysis.
     budget: budget::Budget,
 }

@@ -1,6 +1,9 @@
 //! The energies analysed again with the values at a particle kept as symbols
 //! ([`PointValues`]): `at(p, x, u)` becomes the field's value, slope and rates at `u` over the
-//! shape functions at `u`, so that equations derived from these energies read them once.
+//! shape functions at `u`, so that equations derived from these energies read them once. The
+//! analysis waits until a kernel reads them, and reads only the energies.
+
+use std::sync::Arc;
 
 use crate::algebra::point::PointValues;
 use crate::algebra::poly::Expr;
@@ -20,20 +23,39 @@ pub(crate) struct PointEnergy {
     pub(crate) values: PointValues,
 }
 
-impl PointEnergy {
-    /// The energies of a model without a mesh and without truncation, read through the values
-    /// at its particle; `None` when it has no particle (or several), or when the second
-    /// analysis does not give back the same energies.
-    pub(super) fn of(file: &ModelFile, model: &Model, limits: Limits) -> Option<PointEnergy> {
+/// What the particle's analysis needs, kept by a model whose energies may read a point: the
+/// analysis runs only when a kernel reads the energies over the values
+/// ([`PointSource::energy`]), since printing or evaluating the equations never does.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct PointSource {
+    file: Arc<ModelFile>,
+    limits: Limits,
+}
+
+impl PointSource {
+    /// The source of the particle's analysis of a model without a mesh and without
+    /// truncation whose energies may read an expression at a coordinate; `None` otherwise.
+    pub(super) fn of(file: &ModelFile, model: &Model, limits: Limits) -> Option<PointSource> {
         if model.regions.is_some() || model.truncation.is_some() || !reads_a_point(file, model) {
             return None;
         }
+        Some(PointSource {
+            file: Arc::new(file.clone()),
+            limits,
+        })
+    }
+
+    /// The energies read through the values at the particle, analysed now; `None` when there
+    /// is no particle (or several), or when they do not expand to `kinetic` and `potential`,
+    /// the model's.
+    pub(crate) fn energy(&self, kinetic: &Expr, potential: &Expr) -> Option<PointEnergy> {
         let mut cx = Context {
             point: Some(PointValues::default()),
+            energies_only: true,
             ..Context::default()
         };
-        cx.budget.limits = limits;
-        let local = cx.build(file);
+        cx.budget.limits = self.limits;
+        let local = cx.build(&self.file);
         let values = cx.point.take()?;
         if !cx.errors.is_empty() || values.is_unused() {
             return None;
@@ -41,7 +63,7 @@ impl PointEnergy {
         let same = |structured: &Expr, expanded: &Expr| {
             values.expand(structured).is_ok_and(|e| e == *expanded)
         };
-        if !same(&local.kinetic, &model.kinetic) || !same(&local.potential, &model.potential) {
+        if !same(&local.kinetic, kinetic) || !same(&local.potential, potential) {
             return None;
         }
         Some(PointEnergy {
