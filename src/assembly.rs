@@ -13,7 +13,7 @@ mod assembled;
 mod compiled;
 mod source;
 
-pub use assembled::AssembledMesh;
+pub use assembled::{AssembledMesh, StiffnessProduct};
 pub use compiled::CompiledMesh;
 pub use source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
 

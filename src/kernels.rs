@@ -374,6 +374,12 @@ where
         Ok(true)
     }
 
+    fn mesh_newton_tolerance(&self, atol: f64, rtol: f64) {
+        if let Some(mesh) = &self.mesh {
+            mesh.set_newton_tolerance(atol, rtol);
+        }
+    }
+
     fn mesh_newton_matrix(
         &self,
         (q, qd, inputs): (&Vector<D>, &Vector<D>, &[f64]),

@@ -341,7 +341,8 @@ where
     }
 
     /// On a mesh, the scale of the rounding errors of [`Model::mesh_residual`] at the same
-    /// point (`|M| |x| + |K| |q| + |r|`, row by row) into `out`; `Ok(false)` (the default)
+    /// point (`|M| |x| + |K q| + |r|` row by row, `|K| |q|` in place of `|K q|` where the
+    /// product is not compensated) into `out`; `Ok(false)` (the default)
     /// without one.
     fn mesh_residual_scale(
         &self,
@@ -351,6 +352,14 @@ where
     ) -> Result<bool, EvalError> {
         let _ = (state, x, out);
         Ok(false)
+    }
+
+    /// On a mesh, the tolerances `atol + rtol |q_i|` that Newton's iterations of an implicit
+    /// step judge displacements by: they decide where `K q` needs a compensated product
+    /// ([`crate::assembly::AssembledMesh::set_newton_tolerance`]). Nothing (the default) on
+    /// other models.
+    fn mesh_newton_tolerance(&self, atol: f64, rtol: f64) {
+        let _ = (atol, rtol);
     }
 
     /// On a mesh, Newton's matrix `M + c_q ((dM/dq) x - dr/dq + K) - c_v dr/dq'` (with

@@ -530,6 +530,10 @@ impl<K: MeshKernel<N, NE>, const N: usize, const NE: usize> Model<Dyn> for Compi
         Ok(true)
     }
 
+    fn mesh_newton_tolerance(&self, atol: f64, rtol: f64) {
+        self.mesh.set_newton_tolerance(atol, rtol);
+    }
+
     fn mesh_newton_matrix(
         &self,
         (q, qd, inputs): (&Vector<Dyn>, &Vector<Dyn>, &[f64]),

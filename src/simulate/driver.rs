@@ -205,6 +205,8 @@ where
             drive(st, &mut sys, ctx)
         }
         Method::Hht => {
+            let (newton_rtol, newton_atol) = newton_tolerances(spec);
+            model.mesh_newton_tolerance(newton_atol, newton_rtol);
             let st = hht(start, spec, default_step)
                 .map_err(setup_error)?
                 .with_structure(structure);
@@ -242,22 +244,30 @@ where
 {
     let alpha = spec.alpha.unwrap_or(-0.05);
     let step = spec.step.unwrap_or(default_step);
+    let (newton_rtol, newton_atol) = newton_tolerances(spec);
+    let hht = Hht::new(start, step, alpha, newton_rtol, newton_atol)?;
+    match spec.rtol {
+        Some(rtol) => hht.with_error_control(
+            rtol,
+            spec.atol.unwrap_or(1e-2 * rtol),
+            spec.max_step.unwrap_or(f64::INFINITY),
+        ),
+        None => Ok(hht),
+    }
+}
+
+/// HHT-alpha's Newton tolerances `(rtol, atol)`: as given, else a tenth of the error
+/// tolerances with error control, else `(1e-10, 1e-12)`.
+fn newton_tolerances(spec: &super::scenario::IntegratorSpec) -> (f64, f64) {
     match spec.rtol {
         Some(rtol) => {
             let atol = spec.atol.unwrap_or(1e-2 * rtol);
-            Hht::new(
-                start,
-                step,
-                alpha,
+            (
                 spec.newton_rtol.unwrap_or(0.1 * rtol),
                 spec.newton_atol.unwrap_or(0.1 * atol),
-            )?
-            .with_error_control(rtol, atol, spec.max_step.unwrap_or(f64::INFINITY))
+            )
         }
-        None => Hht::new(
-            start,
-            step,
-            alpha,
+        None => (
             spec.newton_rtol.unwrap_or(1e-10),
             spec.newton_atol.unwrap_or(1e-12),
         ),
