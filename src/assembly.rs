@@ -17,8 +17,9 @@ pub use assembled::{AssembledMesh, StiffnessProduct};
 pub use compiled::CompiledMesh;
 pub use source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
 
-/// The field coordinates of a cubic Hermite element (two nodes, deflection and slope).
-pub(crate) const LOCAL: usize = 4;
+/// The field coordinates of a cubic Hermite element (two nodes, deflection and slope), as the
+/// generated kernels lay them out.
+pub(crate) const LOCAL: usize = flexlink_kernel_api::MeshLayout::FIELD_PER_ELEMENT;
 /// The most element coordinates the fast scatter takes (the field's four and the border's).
 const MAX_LOCAL: usize = 16;
 

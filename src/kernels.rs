@@ -261,18 +261,23 @@ where
     /// Fills the input vector: parameters, coordinates, velocities, inputs (all zero when
     /// `inputs` is `None`). The lengths were checked by the caller or fixed at construction.
     fn load(&self, b: &mut Buffers, q: &Vector<D>, qd: Option<&Vector<D>>, inputs: Option<&[f64]>) {
-        let zeros = std::iter::repeat(0.0);
-        let velocities = qd.into_iter().flat_map(|v| v.iter().copied());
-        let inputs = inputs.into_iter().flat_map(|u| u.iter().copied());
-        let values = self
-            .params
-            .iter()
-            .copied()
-            .chain(q.iter().copied())
-            .chain(velocities.chain(zeros.clone()).take(q.len()))
-            .chain(inputs.chain(zeros));
-        for (slot, v) in b.inputs.iter_mut().zip(values) {
-            *slot = v;
+        // Parameters, coordinates, `n` velocities (zeros without), then the inputs and zeros to
+        // the end, each copied as a slice: a mesh's programs read hundreds of values.
+        let n = q.len();
+        let slots = b.inputs.as_mut_slice();
+        let mut at = 0;
+        for (values, len) in [
+            (self.params.as_slice(), self.params.len()),
+            (q.as_slice(), n),
+            (qd.map_or(&[][..], |v| v.as_slice()), n),
+            (inputs.unwrap_or(&[]), usize::MAX),
+        ] {
+            let room = &mut slots[at..];
+            let len = len.min(room.len());
+            let copied = values.len().min(len);
+            room[..copied].copy_from_slice(&values[..copied]);
+            room[copied..len].fill(0.0);
+            at += len;
         }
     }
 }

@@ -20,11 +20,8 @@ use flexlink_codegen::{
 
 use flexlink_jit::{CompiledFunction, Function, JitError, Place, Store, StoreKind};
 
-use crate::assembly::{AssembledMesh, ElementSource, ElementState, LocalTerms, Terms};
+use crate::assembly::{AssembledMesh, ElementSource, ElementState, LocalTerms, Terms, LOCAL};
 use crate::model::EvalError;
-
-/// The local field coordinates of a cubic Hermite element.
-const LOCAL: usize = 4;
 
 /// The programs of one set of element terms the interpreter runs.
 #[derive(Clone, Debug)]

@@ -494,15 +494,20 @@ where
         let (a, b) = (st.previous_time(), st.state().t);
         end.copy_from(st.state());
         sys.impose(&mut end);
-        // Crossings inside this step, from the dense output.
+        // Crossings inside this step, from the dense output, sampled once for every watch
+        // that reads no more than what was filled at the same time.
+        let mut filled: Option<(f64, bool)> = None;
         scan(
             watches,
             &mut last,
             (a, b),
             &mut found,
             &mut |t, w: &Watch| {
-                sample(st, sys, t, &mut probe);
-                slots.fill(sys, &probe, w.derived)?;
+                if filled.is_none_or(|(at, full)| at != t || (w.derived && !full)) {
+                    sample(st, sys, t, &mut probe);
+                    slots.fill(sys, &probe, w.derived)?;
+                    filled = Some((t, w.derived));
+                }
                 Ok((
                     w.condition.value(&slots.values),
                     w.condition.holds(&slots.values),

@@ -29,7 +29,9 @@ pub(super) type Probe<'a, E> = dyn FnMut(f64, &Watch) -> Result<(f64, bool), E> 
 
 /// The crossings of one step `[a, b]` into `found` as `(t, watch)`, in time order. `last`
 /// holds each watch's value and truth at `a` and is left at `b`; `eval(t, watch)` evaluates a
-/// watch on the dense output. A stopping watch reports its first crossing only.
+/// watch on the dense output. A stopping watch reports its first crossing only. The samples
+/// run in time order with every watch at each, so that a caller may evaluate the dense
+/// output once per sample for all of them.
 pub(super) fn scan<E>(
     watches: &[Watch],
     last: &mut [(f64, bool)],
@@ -38,30 +40,26 @@ pub(super) fn scan<E>(
     eval: &mut Probe<'_, E>,
 ) -> Result<(), E> {
     found.clear();
-    for (w, watch) in watches.iter().enumerate() {
-        let mut prev = (a, last[w].0, last[w].1);
-        for k in 1..=EVENT_SAMPLES {
-            let t = if k == EVENT_SAMPLES {
-                b
-            } else {
-                a + (b - a) * k as f64 / EVENT_SAMPLES as f64
-            };
-            let (g, holds) = eval(t, watch)?;
-            if holds && !prev.2 {
-                let at = locate(
-                    |s| eval(s, watch),
-                    (prev.0, prev.1),
-                    (t, g),
-                    time_tolerance(t),
-                )?;
-                found.push((at, w));
-                if watch.stops {
-                    break;
-                }
+    let mut before = a;
+    for k in 1..=EVENT_SAMPLES {
+        let t = if k == EVENT_SAMPLES {
+            b
+        } else {
+            a + (b - a) * k as f64 / EVENT_SAMPLES as f64
+        };
+        for (w, watch) in watches.iter().enumerate() {
+            if watch.stops && found.iter().any(|&(_, v)| v == w) {
+                continue;
             }
-            prev = (t, g, holds);
+            let (g, holds) = eval(t, watch)?;
+            let (g0, held) = last[w];
+            if holds && !held {
+                let at = locate(|s| eval(s, watch), (before, g0), (t, g), time_tolerance(t))?;
+                found.push((at, w));
+            }
+            last[w] = (g, holds);
         }
-        last[w] = (prev.1, prev.2);
+        before = t;
     }
     found.sort_by(|x, y| x.0.total_cmp(&y.0));
     Ok(())

@@ -69,6 +69,12 @@ pub struct MeshLayout {
     pub selecting: Option<usize>,
 }
 
+impl MeshLayout {
+    /// The field coordinates of one element, the first of its `NE`: deflection and slope of
+    /// its two nodes (cubic Hermite elements); [`MeshLayout::others`] follow them.
+    pub const FIELD_PER_ELEMENT: usize = 4;
+}
+
 /// The element kernels of a mesh model with `N` coordinates and `NE` coordinates per element.
 ///
 /// Element kernels overwrite their output; the particle's add to it (on the element that
