@@ -63,11 +63,11 @@ impl HermiteMesh {
     /// The model coordinate of element `e`'s coordinate `i`; `None` at the clamped node 0.
     #[inline]
     pub fn dof(&self, e: usize, i: usize) -> Option<usize> {
-        if i < 4 {
+        if i < LOCAL {
             let node = e + i / 2;
             (node > 0).then(|| self.field_start + 2 * (node - 1) + i % 2)
         } else {
-            self.others.get(i - 4).copied()
+            self.others.get(i - LOCAL).copied()
         }
     }
 

@@ -24,6 +24,8 @@ struct Work {
     qe: Vec<f64>,
     qde: Vec<f64>,
     qdde: Vec<f64>,
+    /// One element's part of `M x`.
+    ye: Vec<f64>,
     mass: ArrowMatrix,
     ldl: ArrowLdl,
     /// The constant K at the current parameters, once evaluated.
@@ -178,6 +180,7 @@ impl<S: ElementSource> AssembledMesh<S> {
             qe: vec![0.0; ne],
             qde: vec![0.0; ne],
             qdde: vec![0.0; ne],
+            ye: vec![0.0; ne],
             mass: ArrowMatrix::new(&shape),
             ldl: ArrowLdl::new(&shape),
             stiffness: None,
@@ -549,7 +552,8 @@ impl<S: ElementSource> AssembledMesh<S> {
     }
 
     /// The residual `M(q) x - (r - K q)` of an implicit step at the trial acceleration `x`
-    /// into `out`, without forming either matrix densely.
+    /// into `out`, without forming either matrix: `M x` is summed element by element, each
+    /// element's matrix times its part of `x` (what an iteration of Newton needs of `M`).
     pub fn residual(
         &self,
         q: &[f64],
@@ -560,12 +564,68 @@ impl<S: ElementSource> AssembledMesh<S> {
     ) -> Result<(), EvalError> {
         let mut guard = self.work.borrow_mut();
         let w = &mut *guard;
-        self.assemble(w, q, qd, inputs)?;
+        out.fill(0.0);
+        w.force.fill(0.0);
+        {
+            let force = &mut w.force;
+            self.source.rest(
+                Terms::MassRhs,
+                RestState {
+                    q,
+                    qd,
+                    inputs,
+                    qdd: q,
+                },
+                // One entry of each symmetric pair, as `ArrowMatrix::add_symmetric` takes them.
+                &mut |slot, v| match slot {
+                    Slot::Mass(i, j) => {
+                        out[i] += v * x[j];
+                        if i != j {
+                            out[j] += v * x[i];
+                        }
+                    }
+                    Slot::Rhs(i) => force[i] += v,
+                    _ => {}
+                },
+            )?;
+        }
+        let mesh = &self.layout;
+        self.each_element(
+            w,
+            (Terms::MassRhs, Particle::On),
+            (q, qd, None),
+            &mut |w, e| {
+                let Work {
+                    local,
+                    qdde: xe,
+                    ye,
+                    force,
+                    ..
+                } = w;
+                let ne = local.rhs.len();
+                mesh.gather_slice(x, e, xe);
+                // The element's matrix by its lower triangle, as `HermiteMesh::scatter` reads it.
+                ye.fill(0.0);
+                for i in 0..ne {
+                    let row = &local.mass[i * ne..][..ne];
+                    for j in 0..i {
+                        ye[i] += row[j] * xe[j];
+                        ye[j] += row[j] * xe[i];
+                    }
+                    ye[i] += row[i] * xe[i];
+                }
+                for i in 0..ne {
+                    if let Some(g) = mesh.dof(e, i) {
+                        out[g] += ye[i];
+                        force[g] += local.rhs[i];
+                    }
+                }
+            },
+        )?;
         self.subtract_stiffness(w, q)?;
         for (o, f) in out.iter_mut().zip(&w.force) {
-            *o = -f;
+            *o -= f;
         }
-        w.mass.mul_add(x, out);
         Ok(())
     }
 
