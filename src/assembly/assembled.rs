@@ -605,19 +605,23 @@ impl<S: ElementSource> AssembledMesh<S> {
                 let ne = local.rhs.len();
                 mesh.gather_slice(x, e, xe);
                 // The element's matrix by its lower triangle, as `HermiteMesh::scatter` reads it.
+                // Row `i` of the lower triangle gives entry `i` (a dot product) and adds its
+                // mirror to the entries before it, in slices without bound checks inside.
                 ye.fill(0.0);
-                for i in 0..ne {
-                    let row = &local.mass[i * ne..][..ne];
-                    for j in 0..i {
-                        ye[i] += row[j] * xe[j];
-                        ye[j] += row[j] * xe[i];
+                for (i, row) in local.mass.chunks_exact(ne).enumerate() {
+                    let (before, rest) = ye.split_at_mut(i);
+                    let (xb, xi) = (&xe[..i], xe[i]);
+                    let mut sum = 0.0;
+                    for ((y, &m), &x) in before.iter_mut().zip(&row[..i]).zip(xb) {
+                        sum += m * x;
+                        *y += m * xi;
                     }
-                    ye[i] += row[i] * xe[i];
+                    rest[0] += sum + row[i] * xi;
                 }
-                for i in 0..ne {
+                for (i, (&y, &r)) in ye.iter().zip(&local.rhs).enumerate() {
                     if let Some(g) = mesh.dof(e, i) {
-                        out[g] += ye[i];
-                        force[g] += local.rhs[i];
+                        out[g] += y;
+                        force[g] += r;
                     }
                 }
             },
