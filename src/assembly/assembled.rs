@@ -488,7 +488,7 @@ impl<S: ElementSource> AssembledMesh<S> {
                 |m: f64, v| if v.is_nan() { f64::INFINITY } else { m.max(v) },
             );
         product.margin = worst;
-        product.compensated = !(ROUNDING_MARGIN * worst <= 1.0);
+        product.compensated = ROUNDING_MARGIN * worst > 1.0;
     }
 
     /// The accelerations `M^-1 (r - K q)` into `out`, M assembled and factored in arrow
