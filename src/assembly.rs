@@ -13,12 +13,13 @@ mod assembled;
 mod compiled;
 mod source;
 
-pub use assembled::AssembledMesh;
+pub use assembled::{AssembledMesh, StiffnessProduct};
 pub use compiled::CompiledMesh;
 pub use source::{ElementSource, ElementState, LocalTerms, RestState, Terms};
 
-/// The field coordinates of a cubic Hermite element (two nodes, deflection and slope).
-pub(crate) const LOCAL: usize = 4;
+/// The field coordinates of a cubic Hermite element (two nodes, deflection and slope), as the
+/// generated kernels lay them out.
+pub(crate) const LOCAL: usize = flexlink_kernel_api::MeshLayout::FIELD_PER_ELEMENT;
 /// The most element coordinates the fast scatter takes (the field's four and the border's).
 const MAX_LOCAL: usize = 16;
 
@@ -62,11 +63,11 @@ impl HermiteMesh {
     /// The model coordinate of element `e`'s coordinate `i`; `None` at the clamped node 0.
     #[inline]
     pub fn dof(&self, e: usize, i: usize) -> Option<usize> {
-        if i < 4 {
+        if i < LOCAL {
             let node = e + i / 2;
             (node > 0).then(|| self.field_start + 2 * (node - 1) + i % 2)
         } else {
-            self.others.get(i - 4).copied()
+            self.others.get(i - LOCAL).copied()
         }
     }
 
