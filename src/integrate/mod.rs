@@ -228,6 +228,33 @@ pub(crate) fn interpolate_step<D: Dim>(
     );
 }
 
+/// The state at `t` between two accepted steps by linear interpolation of `q` and `q'`: the
+/// dense output of HHT-alpha, second order like the method. The Hermite interpolants carry
+/// the step ends' accelerations (quintic) or velocities (cubic) of the fast elastic modes the
+/// method steps over, which a step of `omega h >> 1` leaves unresolved; between the step ends
+/// they grow those modes' energy by about `(omega h)^2` (docs/mesh.md, "Newton at 1024
+/// elements"). A convex combination of the ends keeps every quadratic energy within theirs.
+pub(crate) fn interpolate_linear<D: Dim>(
+    prev: &State<D>,
+    state: &State<D>,
+    t: f64,
+    out: &mut State<D>,
+) where
+    DefaultAllocator: Allocator<D>,
+{
+    let h = state.t - prev.t;
+    if h <= 0.0 {
+        out.copy_from(state);
+        return;
+    }
+    let s = (t - prev.t) / h;
+    out.t = t;
+    for i in 0..state.q.len() {
+        out.q[i] = prev.q[i] * (1.0 - s) + state.q[i] * s;
+        out.qd[i] = prev.qd[i] * (1.0 - s) + state.qd[i] * s;
+    }
+}
+
 /// Quintic Hermite interpolation of `q` from `q, q', q''` at both ends (fifth order), into
 /// `q` and `v`; used for the coordinates where the accelerations at both ends are known.
 #[allow(clippy::too_many_arguments)]

@@ -21,7 +21,9 @@
 
 mod newton;
 
-use super::{interpolate_step, min_step, IntegrateError, State, Stats, Stepper};
+use super::{
+    interpolate_linear, interpolate_step, min_step, IntegrateError, State, Stats, Stepper,
+};
 use crate::dynamics::{DynamicsError, SecondOrderSystem};
 use crate::linalg::{ArrowShape, Factorization, MassSolver};
 use crate::linalg::{NewtonSolver, Singular};
@@ -89,9 +91,8 @@ where
     atol: f64,
     state: State<D>,
     prev: State<D>,
-    /// True acceleration at the current and previous state.
+    /// True acceleration at the current state.
     acc: Vector<D>,
-    prev_acc: Vector<D>,
     /// Algorithmic acceleration of the current state.
     alg: Vector<D>,
     started: bool,
@@ -164,7 +165,6 @@ where
             prev: state.clone(),
             state,
             acc: zero.clone(),
-            prev_acc: zero.clone(),
             alg: zero.clone(),
             started: false,
             jacobian: NewtonSolver::new(dim, None),
@@ -270,9 +270,11 @@ where
 
     /// When the step of size `h` just solved (its end in `work.q1`, `work.v1`, `work.x`) ends
     /// in another mesh element than it starts in, the shorter step that ends just before the
-    /// node (located on the step's dense output): `r` jumps at a node, and a step across it
-    /// would iterate on two different right-hand sides. `None` when the element does not
-    /// change, or changes within the step's first millionth (the step starts on the node).
+    /// node (located on the step's quintic Hermite interpolant, accurate in the particle's
+    /// coordinate; the output rows interpolate linearly, see [`interpolate_linear`]): `r` jumps
+    /// at a node, and a step across it would iterate on two different right-hand sides. `None`
+    /// when the element does not change, or changes within the step's first millionth (the
+    /// step starts on the node).
     fn landing<S: SecondOrderSystem<D>>(&mut self, sys: &S, h: f64) -> Option<f64> {
         let start = sys.element(&self.state.q);
         if sys.element(&self.work.q1) == start {
@@ -513,7 +515,6 @@ where
                         }
                     }
                     std::mem::swap(&mut self.prev, &mut self.state);
-                    std::mem::swap(&mut self.prev_acc, &mut self.acc);
                     self.state.t = t1;
                     self.state.q.copy_from(&w.q1);
                     self.state.qd.copy_from(&w.v1);
@@ -544,7 +545,7 @@ where
     }
 
     fn interpolate_into(&self, t: f64, out: &mut State<D>) {
-        interpolate_step(&self.prev, &self.prev_acc, &self.state, &self.acc, t, out)
+        interpolate_linear(&self.prev, &self.state, t, out)
     }
 
     fn previous_time(&self) -> f64 {

@@ -460,6 +460,39 @@ fn input_power_integral_matches_the_energy_change() {
     );
 }
 
+/// HHT-alpha steps over modes of `w h >> 1` without resolving them; its output between the step
+/// ends must not make up energy in them. The Hermite interpolants did, through the step ends'
+/// accelerations (quintic) or velocities (cubic) of the unresolved mode, by about `(w h)^2`;
+/// the linear interpolant of `q` and `q'` stays within the ends' energies (docs/mesh.md,
+/// "Newton at 1024 elements").
+#[test]
+fn hht_output_between_steps_makes_no_energy_in_unresolved_modes() {
+    let chain = ChainN::<12>::new(1.0, 1e4);
+    let h = 50.0 / chain.frequency(12);
+    let start = State::new(
+        0.0,
+        chain.mode(1) * 0.01 + chain.mode(12) * 1e-3,
+        SVector::zeros(),
+    );
+    let mut sys = Dynamics::new(&chain, ZeroInputs);
+    // Undamped, so the fast mode keeps its energy at the step ends.
+    let mut hht = Hht::new(start, h, 0.0, 1e-12, 1e-15).unwrap();
+    let mut worst: f64 = 0.0;
+    for _ in 0..40 {
+        let (t0, e0) = (hht.state().t, energy(&chain, hht.state()));
+        hht.step(&mut sys, 1e3).unwrap();
+        let (t1, e1) = (hht.state().t, energy(&chain, hht.state()));
+        for s in [0.25, 0.5, 0.75] {
+            let e = energy(&chain, &hht.interpolate(t0 + s * (t1 - t0)));
+            worst = worst.max(e / e0.max(e1));
+        }
+    }
+    assert!(
+        worst <= 1.0 + 1e-12,
+        "output energy {worst} times the step ends'"
+    );
+}
+
 #[test]
 fn hht_runs_a_stiff_twelve_mass_chain_at_steps_where_rk4_explodes() {
     let chain = ChainN::<12>::new(1.0, 1e4);
